@@ -1,0 +1,21 @@
+#!/bin/sh
+# The whole test suite on a fresh Debian 12 machine: installs the packages, builds with
+# warnings as errors, runs every CTest test (rendering tests under Xvfb), then the threaded
+# graph tests again under ThreadSanitizer and the detector fuzz targets briefly.
+set -eu
+cd "$(dirname "$0")/.."
+./scripts/install-deps.sh
+./scripts/build.sh
+echo "== tests (build/)"
+ctest --test-dir build --output-on-failure -j "$(nproc)" --timeout 600
+
+echo "== ThreadSanitizer: graph, DDS layer (build-tsan/)"
+VG_BUILD_DIR=build-tsan ./scripts/build.sh -DVG_SANITIZER=thread -DVG_BUILD_VTK=OFF \
+  -DVG_BUILD_BENCH=OFF >build-tsan.log 2>&1 || { tail -50 build-tsan.log; exit 1; }
+TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1" \
+  ctest --test-dir build-tsan --output-on-failure -j "$(nproc)" -L tsan --timeout 600
+
+if [ -x scripts/fuzz-smoke.sh ]; then
+  echo "== fuzz smoke run"
+  ./scripts/fuzz-smoke.sh
+fi
