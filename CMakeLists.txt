@@ -48,8 +48,14 @@ set(VG_MODULES
   tracker/graph
   tracker/synth
   tracker/detect
-  tracker/pose
+  tracker/identify
+  tracker/pose4
+  tracker/pose6
+  tracker/filter
+  tracker/calib
+  tracker/capture
   tracker/io
+  tracker/publish
   tracker/protocol
   tracker/app
   vtk_plugin
