@@ -1,0 +1,77 @@
+#pragma once
+// A typed DDS reader. It owns its topic and takes its QoS from profile_for(kind) unless told
+// otherwise. Move-only. Samples are copied out of loans, which are always returned.
+#include <cstring>
+#include <optional>
+#include <string_view>
+#include <vector>
+
+#include "vg/dds/participant.hpp"
+#include "vg/dds/topic.hpp"
+#include "vg/dds/untyped_reader.hpp"
+
+namespace vg::dds {
+
+template <WireType T>
+class Reader {
+ public:
+  explicit Reader(const Participant& participant, std::optional<QosProfile> qos = std::nullopt,
+                  ReaderEvents events = {})
+      : topic_(participant),
+        reader_(participant.handle(), topic_.handle(), topic_.name(),
+                qos.value_or(profile_for(TopicTraits<T>::kind)), std::move(events)) {}
+
+  // Every sample held, all keys, oldest first per key.
+  std::vector<T> take_all() {
+    std::vector<T> out;
+    reader_.take([&](const void* s, const dds_sample_info_t&) {
+      out.push_back(*static_cast<const T*>(s));
+    });
+    return out;
+  }
+
+  // The newest sample (by source timestamp) over all keys; everything held is taken.
+  std::optional<T> take_latest() {
+    std::optional<T> newest;
+    dds_time_t newest_ts = 0;
+    reader_.take([&](const void* s, const dds_sample_info_t& info) {
+      if (!newest || info.source_timestamp >= newest_ts) {
+        newest = *static_cast<const T*>(s);
+        newest_ts = info.source_timestamp;
+      }
+    });
+    return newest;
+  }
+
+  // The newest sample of one device (key); the other keys' samples stay in the reader.
+  std::optional<T> take_latest(std::string_view device_id) {
+    T key{};
+    const std::size_t n = std::min(device_id.size(), sizeof(key.device_id) - 1);
+    std::memcpy(key.device_id, device_id.data(), n);
+    const dds_instance_handle_t instance = reader_.lookup_instance(&key);
+    if (instance == DDS_HANDLE_NIL) return std::nullopt;
+    std::optional<T> newest;
+    dds_time_t newest_ts = 0;
+    reader_.take_instance(instance, [&](const void* s, const dds_sample_info_t& info) {
+      if (!newest || info.source_timestamp >= newest_ts) {
+        newest = *static_cast<const T*>(s);
+        newest_ts = info.source_timestamp;
+      }
+    });
+    return newest;
+  }
+
+  bool wait_for_data(std::chrono::nanoseconds timeout) { return reader_.wait_for_data(timeout); }
+  LivelinessChanged liveliness_changed() const { return reader_.liveliness_changed(); }
+  IncompatibleQos requested_incompatible_qos() const {
+    return reader_.requested_incompatible_qos();
+  }
+  MatchStatus subscription_matched() const { return reader_.subscription_matched(); }
+  dds_entity_t handle() const noexcept { return reader_.handle(); }
+
+ private:
+  Topic<T> topic_;
+  UntypedReader reader_;  // declared after topic_: deleted first
+};
+
+}  // namespace vg::dds

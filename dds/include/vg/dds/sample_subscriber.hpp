@@ -1,0 +1,43 @@
+#pragma once
+// Subscribes to a set of Vision Graph topics and hands back vg::record samples. Wire samples
+// that fail validation (NaN, absurd values) are dropped and counted, never passed on.
+#include <chrono>
+#include <cstdint>
+#include <initializer_list>
+#include <memory>
+#include <vector>
+
+#include "vg/dds/participant.hpp"
+#include "vg/dds/reader_events.hpp"
+#include "vg/dds/status.hpp"
+#include "vg/record/samples.hpp"
+
+namespace vg::dds {
+
+class SampleSubscriber {
+ public:
+  SampleSubscriber(const Participant& participant, std::initializer_list<TopicKind> kinds,
+                   const ReaderEvents& events = {});
+  ~SampleSubscriber();
+  SampleSubscriber(SampleSubscriber&&) noexcept;
+  SampleSubscriber& operator=(SampleSubscriber&&) noexcept;
+
+  // Everything received since the last call, topic by topic.
+  std::vector<record::Sample> take_all();
+  // Blocks until some topic holds data, wake() is called, or the timeout passes.
+  // Returns true when data is there.
+  bool wait(std::chrono::nanoseconds timeout);
+  // Thread-safe: makes wait() return now.
+  void wake();
+
+  // Wire samples dropped because they failed validation.
+  std::uint64_t rejected() const noexcept;
+  // Liveliness of the writers of one subscribed topic (polled; resets the change counts).
+  LivelinessChanged liveliness(TopicKind kind) const;
+
+ private:
+  struct Readers;
+  std::unique_ptr<Readers> readers_;
+};
+
+}  // namespace vg::dds

@@ -1,0 +1,49 @@
+#pragma once
+// Checks that a sample is publishable: finite numbers, values in a physical range, and the
+// state/field contract of DESIGN.md 6 (a tracking pose has all its fields, a lost one none).
+// Shared by the JSONL codec and the DDS conversion so both reject the same things.
+#include <stdexcept>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
+
+#include "vg/record/samples.hpp"
+
+namespace vg::record {
+
+// What is wrong with a sample: `field` names the offending key (JSONL spelling).
+class InvalidSample : public std::runtime_error {
+ public:
+  InvalidSample(std::string field, const std::string& what)
+      : std::runtime_error(field + ": " + what), field_(std::move(field)) {}
+  const std::string& field() const noexcept { return field_; }
+
+ private:
+  std::string field_;
+};
+
+// Largest device id the DDS key (string<64>) carries.
+inline constexpr std::size_t kMaxDeviceIdLength = 64;
+// Positions beyond this many metres from the camera are not a tracked hand.
+inline constexpr double kMaxPositionM = 100.0;
+// A unit quaternion within this tolerance of norm 1.
+inline constexpr double kQuaternionNormTolerance = 1e-3;
+
+// Throws InvalidSample on the first problem found.
+void validate(const Sample& sample);
+void validate(const Pose6Sample& s);
+void validate(const Pose4Sample& s);
+void validate(const TriggerSample& s);
+void validate(const CursorSample& s);
+void validate(const ScreenSample& s);
+void validate(const StatusSample& s);
+
+// "tracking" / "lost" / "initialising" (the JSONL spelling), and back (nullopt if unknown).
+const char* to_string(TrackingState state) noexcept;
+std::optional<TrackingState> tracking_state_from_string(std::string_view text) noexcept;
+
+// The topic of a sample without the "vg/" prefix: "pose6", "pose4", "trigger", ...
+const char* topic_of(const Sample& sample) noexcept;
+
+}  // namespace vg::record
