@@ -1,0 +1,226 @@
+#include "vg/scene/scene_loader.hpp"
+
+#include <set>
+
+namespace vg::scene {
+
+const Object* Scene::find(const std::string& object_name) const {
+  for (const auto& o : objects) {
+    if (o.name == object_name) return &o;
+  }
+  return nullptr;
+}
+
+namespace {
+
+Rgb parse_color(const JsonValue& v) {
+  const auto c = v.numbers<3>();
+  for (std::size_t i = 0; i < 3; ++i) {
+    if (c[i] < 0 || c[i] > 1) v.at(i).fail("colour components are in [0, 1]");
+  }
+  return c;
+}
+
+Shape parse_shape(const JsonValue& v) {
+  const std::string s = v.string();
+  if (s == "cube") return Shape::Cube;
+  if (s == "sphere") return Shape::Sphere;
+  if (s == "cylinder") return Shape::Cylinder;
+  if (s == "cone") return Shape::Cone;
+  if (s == "plane") return Shape::Plane;
+  v.fail("unknown shape \"" + s + "\" (cube, sphere, cylinder, cone, plane; or give \"mesh\")");
+}
+
+Object parse_object(const JsonValue& v, const JsonFile& file) {
+  v.require_object();
+  v.allow_only({"name", "shape", "mesh", "size_m", "radius_m", "height_m", "position_m",
+                "rotation_deg", "scale", "color", "opacity", "pickable", "label"});
+  Object o;
+  o.name = v["name"].string();
+  if (o.name.empty()) v["name"].fail("an object needs a non-empty name");
+  if (v.has("mesh") == v.has("shape")) v.fail("give exactly one of \"shape\" and \"mesh\"");
+  if (v.has("mesh")) {
+    o.shape = Shape::Mesh;
+    std::filesystem::path mesh = v["mesh"].string();
+    if (mesh.is_relative()) mesh = file.directory() / mesh;
+    const std::string ext = mesh.extension().string();
+    if (ext != ".stl" && ext != ".obj" && ext != ".vtp" && ext != ".ply") {
+      v["mesh"].fail("mesh files are .stl, .obj, .vtp or .ply, got \"" + ext + "\"");
+    }
+    if (!std::filesystem::is_regular_file(mesh)) {
+      v["mesh"].fail("mesh file does not exist: " + mesh.string());
+    }
+    o.mesh = mesh;
+  } else {
+    o.shape = parse_shape(v["shape"]);
+  }
+  if (v.has("size_m")) {
+    const JsonValue s = v["size_m"];
+    o.size_m = s.numbers<3>();
+    for (std::size_t i = 0; i < 3; ++i) {
+      if (o.size_m[i] < 0) s.at(i).fail("sizes are >= 0");
+    }
+  }
+  o.radius_m = v.positive_or("radius_m", o.radius_m);
+  o.height_m = v.positive_or("height_m", o.height_m);
+  o.placement.position_m = v.numbers_or<3>("position_m", o.placement.position_m);
+  o.placement.rotation_deg = v.numbers_or<3>("rotation_deg", o.placement.rotation_deg);
+  o.placement.scale = v.positive_or("scale", 1.0);
+  if (v.has("color")) o.color = parse_color(v["color"]);
+  o.opacity = v.number_or("opacity", 1.0);
+  if (o.opacity < 0 || o.opacity > 1) v["opacity"].fail("opacity is in [0, 1]");
+  o.pickable = v.boolean_or("pickable", true);
+  o.label = v.string_or("label", "");
+  return o;
+}
+
+Light parse_light(const JsonValue& v) {
+  v.require_object();
+  v.allow_only({"type", "position_m", "focal_point_m", "color", "intensity"});
+  Light l;
+  const std::string type = v.string_or("type", "scene");
+  if (type == "headlight") {
+    l.kind = LightKind::Headlight;
+  } else if (type == "scene") {
+    l.kind = LightKind::Scene;
+  } else {
+    v["type"].fail("light type is \"headlight\" or \"scene\", got \"" + type + "\"");
+  }
+  l.position_m = v.numbers_or<3>("position_m", l.position_m);
+  l.focal_point_m = v.numbers_or<3>("focal_point_m", l.focal_point_m);
+  if (v.has("color")) l.color = parse_color(v["color"]);
+  l.intensity = v.number_or("intensity", 1.0);
+  if (l.intensity < 0) v["intensity"].fail("intensity is >= 0");
+  return l;
+}
+
+CameraSetup parse_camera(const JsonValue& v) {
+  v.require_object();
+  v.allow_only({"position_m", "focal_point_m", "view_up", "view_angle_deg"});
+  CameraSetup c;
+  c.position_m = v.numbers_or<3>("position_m", c.position_m);
+  c.focal_point_m = v.numbers_or<3>("focal_point_m", c.focal_point_m);
+  c.view_up = v.numbers_or<3>("view_up", c.view_up);
+  c.view_angle_deg = v.positive_or("view_angle_deg", c.view_angle_deg);
+  if (c.view_angle_deg >= 180) v["view_angle_deg"].fail("view angle is below 180 degrees");
+  if (c.position_m == c.focal_point_m) v.fail("camera position equals its focal point");
+  return c;
+}
+
+int parse_pixels(const JsonValue& v) {
+  const double n = v.positive();
+  if (n != static_cast<double>(static_cast<int>(n)) || n > 16384) {
+    v.fail("expected a whole number of pixels up to 16384");
+  }
+  return static_cast<int>(n);
+}
+
+WorkbenchScreen parse_screen(const JsonValue& v) {
+  v.require_object();
+  v.allow_only({"width_m", "height_m", "width_px", "height_px", "center_m", "rotation_deg"});
+  WorkbenchScreen s;
+  s.width_m = v.positive_or("width_m", s.width_m);
+  s.height_m = v.positive_or("height_m", s.height_m);
+  if (v.has("width_px")) s.width_px = parse_pixels(v["width_px"]);
+  if (v.has("height_px")) s.height_px = parse_pixels(v["height_px"]);
+  s.center_m = v.numbers_or<3>("center_m", s.center_m);
+  s.rotation_deg = v.numbers_or<3>("rotation_deg", s.rotation_deg);
+  return s;
+}
+
+}  // namespace
+
+Interaction parse_interaction(const JsonValue& v) {
+  v.require_object();
+  v.allow_only({"roles", "tracker_to_world", "navigation", "laser", "lost_after_s",
+                "max_position_m", "cursor_margin_px", "grab_radius_m"});
+  Interaction in;
+  if (v.has("roles")) {
+    const JsonValue r = v["roles"];
+    r.allow_only({"manipulate", "navigate", "laser", "head"});
+    in.roles.manipulate = r.string_or("manipulate", in.roles.manipulate);
+    in.roles.navigate = r.string_or("navigate", in.roles.navigate);
+    in.roles.laser = r.string_or("laser", in.roles.laser);
+    in.roles.head = r.string_or("head", in.roles.head);
+  }
+  if (v.has("tracker_to_world")) {
+    const JsonValue t = v["tracker_to_world"];
+    t.allow_only({"rotation_deg", "translation_m", "scale"});
+    in.tracker_to_world.rotation_deg =
+        t.numbers_or<3>("rotation_deg", in.tracker_to_world.rotation_deg);
+    in.tracker_to_world.translation_m =
+        t.numbers_or<3>("translation_m", in.tracker_to_world.translation_m);
+    in.tracker_to_world.scale = t.positive_or("scale", in.tracker_to_world.scale);
+  }
+  if (v.has("navigation")) {
+    const JsonValue n = v["navigation"];
+    n.allow_only({"mode", "neutral_m", "dead_zone_m", "gain", "max_speed_mps", "roll_gain"});
+    const std::string mode = n.string_or("mode", "fly");
+    if (mode == "fly") {
+      in.navigation.mode = NavigationMode::Fly;
+    } else if (mode == "grab_world") {
+      in.navigation.mode = NavigationMode::GrabWorld;
+    } else {
+      n["mode"].fail("navigation mode is \"fly\" or \"grab_world\", got \"" + mode + "\"");
+    }
+    in.navigation.neutral_m = n.numbers_or<3>("neutral_m", in.navigation.neutral_m);
+    in.navigation.dead_zone_m = n.number_or("dead_zone_m", in.navigation.dead_zone_m);
+    if (in.navigation.dead_zone_m < 0) n["dead_zone_m"].fail("dead zone is >= 0");
+    in.navigation.gain = n.positive_or("gain", in.navigation.gain);
+    in.navigation.max_speed_mps = n.positive_or("max_speed_mps", in.navigation.max_speed_mps);
+    in.navigation.roll_gain = n.number_or("roll_gain", in.navigation.roll_gain);
+  }
+  if (v.has("laser")) {
+    const JsonValue l = v["laser"];
+    l.allow_only({"dwell_s", "dwell_radius_px", "white_calibration"});
+    in.laser.dwell_s = l.number_or("dwell_s", in.laser.dwell_s);
+    if (in.laser.dwell_s < 0) l["dwell_s"].fail("dwell time is >= 0 (0: off)");
+    in.laser.dwell_radius_px = l.positive_or("dwell_radius_px", in.laser.dwell_radius_px);
+    in.laser.white_calibration = l.boolean_or("white_calibration", in.laser.white_calibration);
+  }
+  in.lost_after_s = v.positive_or("lost_after_s", in.lost_after_s);
+  in.max_position_m = v.positive_or("max_position_m", in.max_position_m);
+  in.cursor_margin_px = v.positive_or("cursor_margin_px", in.cursor_margin_px);
+  in.grab_radius_m = v.number_or("grab_radius_m", in.grab_radius_m);
+  if (in.grab_radius_m < 0) v["grab_radius_m"].fail("grab radius is >= 0");
+  return in;
+}
+
+Interaction load_interaction(const std::filesystem::path& path) {
+  const JsonFile file = JsonFile::load(path);
+  return parse_interaction(JsonValue(file));
+}
+
+Scene parse_scene(const JsonFile& file) {
+  const JsonValue root(file);
+  root.require_object();
+  root.allow_only({"name", "background", "background_top", "camera", "lights", "objects", "screen",
+                   "interaction"});
+  Scene scene;
+  scene.file = file.name();
+  scene.name = root.string_or("name", std::filesystem::path(file.name()).stem().string());
+  if (root.has("background")) scene.background = parse_color(root["background"]);
+  if (root.has("background_top")) scene.background_top = parse_color(root["background_top"]);
+  if (root.has("camera")) scene.camera = parse_camera(root["camera"]);
+  if (root.has("lights")) {
+    const JsonValue lights = root["lights"];
+    for (std::size_t i = 0; i < lights.size(); ++i)
+      scene.lights.push_back(parse_light(lights.at(i)));
+  }
+  const JsonValue objects = root["objects"];
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < objects.size(); ++i) {
+    Object o = parse_object(objects.at(i), file);
+    if (!names.insert(o.name).second) {
+      objects.at(i)["name"].fail("duplicate object name \"" + o.name + "\"");
+    }
+    scene.objects.push_back(std::move(o));
+  }
+  if (root.has("screen")) scene.screen = parse_screen(root["screen"]);
+  if (root.has("interaction")) scene.interaction = parse_interaction(root["interaction"]);
+  return scene;
+}
+
+Scene load_scene(const std::filesystem::path& path) { return parse_scene(JsonFile::load(path)); }
+
+}  // namespace vg::scene
