@@ -1,0 +1,46 @@
+#pragma once
+// Picks the two LEDs among the detected spots and solves the 4-DOF pose with a model. Lost
+// when fewer or more than two plausible LEDs are seen: it never guesses.
+#include <memory>
+#include <span>
+
+#include "vg/pose4/device.hpp"
+#include "vg/pose4/pose4.hpp"
+#include "vg/pose4/pose4_model.hpp"
+#include "vg/pose4/spot.hpp"
+
+namespace vg::pose4 {
+
+// What makes a spot, and a pair of spots, plausibly the device's two LEDs.
+struct PlausibilityRules {
+  double min_area_px{1};
+  double max_area_px{20000};
+  double min_peak{0};
+  double max_area_ratio{4.0};  // similar size (a marked-by-area LED must stay below this)
+  double max_peak_ratio{3.0};  // similar brightness (likewise for a brighter marked LED)
+  double min_depth_m{0.10};    // the pair's depth, as the model solves it, must lie in range
+  double max_depth_m{5.0};
+  int max_spots{16};  // more candidate spots than this: lost (too many), not a search
+};
+
+class Pose4Estimator {
+ public:
+  // Throws std::invalid_argument when model is null or the rules are inconsistent.
+  Pose4Estimator(std::shared_ptr<const Pose4Model> model, Device4 device,
+                 PlausibilityRules rules = {});
+
+  Result estimate(std::span<const Spot> spots) const;
+
+  const Device4& device() const { return device_; }
+  const PlausibilityRules& rules() const { return rules_; }
+
+ private:
+  bool plausible_spot(const Spot& s) const;
+  bool plausible_pair(const Spot& a, const Spot& b) const;
+
+  std::shared_ptr<const Pose4Model> model_;
+  Device4 device_;
+  PlausibilityRules rules_;
+};
+
+}  // namespace vg::pose4
