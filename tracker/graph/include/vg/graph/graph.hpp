@@ -1,0 +1,16 @@
+#pragma once
+// The Vision Graph library (thesis Annex A), everything in one include.
+#include "vg/graph/active_node.hpp"
+#include "vg/graph/buffer.hpp"
+#include "vg/graph/grabber.hpp"
+#include "vg/graph/item.hpp"
+#include "vg/graph/node.hpp"
+#include "vg/graph/node_manager.hpp"
+#include "vg/graph/node_stats.hpp"
+#include "vg/graph/ports.hpp"
+#include "vg/graph/processor.hpp"
+#include "vg/graph/queue_buffer.hpp"
+#include "vg/graph/quick_buffer.hpp"
+#include "vg/graph/stop_signals.hpp"
+#include "vg/graph/synchronizer.hpp"
+#include "vg/graph/writer.hpp"

@@ -1,0 +1,258 @@
+#pragma once
+// QueueBuffer (thesis A.4.1): a bounded FIFO between nodes.
+//
+// Modes with several consumers:
+//   PopEachRequest     every request pops the front: each item goes to exactly one consumer
+//                      (work sharing);
+//   HoldUntilAllTaken  each item is held until every connected consumer has taken it: every
+//                      consumer sees every item, in order (broadcast).
+// Full queue (size == capacity):
+//   BlockProducer  push() waits for room (or for stop): nothing is ever dropped; the policy for
+//                  file sources, where no frame may be lost;
+//   DropOldest     the oldest item is discarded to make room (counted as dropped); the producer
+//                  never waits.
+// Consumers that connect late start at the current front. When the last consumer of a buffer
+// that had consumers disconnects, later pushes are discarded (counted) instead of blocking.
+#include <algorithm>
+#include <condition_variable>
+#include <cstdint>
+#include <deque>
+#include <memory>
+#include <mutex>
+#include <stdexcept>
+#include <vector>
+
+#include "vg/graph/buffer.hpp"
+
+namespace vg::graph {
+
+enum class QueueMode { PopEachRequest, HoldUntilAllTaken };
+enum class FullPolicy { BlockProducer, DropOldest };
+
+struct QueueOptions {
+  QueueMode mode{QueueMode::PopEachRequest};
+  std::size_t capacity{64};
+  FullPolicy full{FullPolicy::BlockProducer};
+};
+
+template <class T>
+class QueueBuffer final : public Buffer<T> {
+ public:
+  explicit QueueBuffer(std::string name, QueueOptions options = {})
+      : Buffer<T>(std::move(name)), s_(std::make_shared<Shared>(options)) {
+    if (options.capacity == 0) throw std::invalid_argument("QueueBuffer capacity must be > 0");
+  }
+  using Buffer<T>::push;
+
+  const QueueOptions& options() const noexcept { return s_->opt; }
+
+  void add_producer() override {
+    std::lock_guard l(s_->m);
+    ++s_->producers;
+    s_->had_producers = true;
+  }
+
+  bool push(Item<T> item, std::stop_token st = {}) override {
+    Shared& s = *s_;
+    std::unique_lock l(s.m);
+    for (;;) {
+      if (s.closed) {
+        ++s.dropped;
+        return false;
+      }
+      if (s.orphaned()) {
+        ++s.pushed;
+        ++s.dropped;
+        return true;
+      }
+      if (s.q.size() < s.opt.capacity) break;
+      if (s.opt.full == FullPolicy::DropOldest) {
+        s.pop_front();
+        ++s.dropped;
+        continue;
+      }
+      if (!s.writable.wait(l, st, [&] {
+            return s.closed || s.orphaned() || s.q.size() < s.opt.capacity;
+          })) {
+        ++s.dropped;
+        return false;  // stop requested while the queue was full
+      }
+    }
+    s.q.push_back(std::move(item));
+    ++s.pushed;
+    l.unlock();
+    s.readable.notify_all();
+    return true;
+  }
+
+  void close_producer() override {
+    {
+      std::lock_guard l(s_->m);
+      if (s_->producers > 0) --s_->producers;
+      if (s_->producers == 0) s_->closed = true;
+    }
+    s_->notify_everyone();
+  }
+
+  void close() override {
+    {
+      std::lock_guard l(s_->m);
+      s_->closed = true;
+    }
+    s_->notify_everyone();
+  }
+
+  bool closed() const override {
+    std::lock_guard l(s_->m);
+    return s_->closed;
+  }
+
+  std::unique_ptr<Reader<T>> connect_reader() override {
+    std::lock_guard l(s_->m);
+    const std::uint64_t id = s_->next_reader_id++;
+    s_->cursors.push_back({id, s_->front_seq});
+    s_->had_readers = true;
+    return std::make_unique<QueueReader>(s_, id);
+  }
+
+  std::size_t size() const override {
+    std::lock_guard l(s_->m);
+    return s_->q.size();
+  }
+
+  NodeStats stats() const override {
+    NodeStats st = Node::stats();
+    std::lock_guard l(s_->m);
+    st.items_in = s_->pushed;
+    st.items_out = s_->taken;
+    st.dropped = s_->dropped;
+    st.queued = s_->q.size();
+    return st;
+  }
+
+ private:
+  struct Cursor {
+    std::uint64_t id;
+    std::uint64_t next_seq;  // sequence number of the next item this consumer takes
+  };
+
+  struct Shared {
+    explicit Shared(QueueOptions o) : opt(o) {}
+    QueueOptions opt;
+    mutable std::mutex m;
+    std::condition_variable_any readable;
+    std::condition_variable_any writable;
+    std::deque<Item<T>> q;
+    std::uint64_t front_seq{0};  // sequence number of q.front()
+    std::vector<Cursor> cursors;
+    std::uint64_t next_reader_id{0};
+    int producers{0};
+    bool had_producers{false};
+    bool had_readers{false};
+    bool closed{false};
+    std::uint64_t pushed{0};
+    std::uint64_t taken{0};
+    std::uint64_t dropped{0};
+
+    bool orphaned() const { return had_readers && cursors.empty(); }
+    std::uint64_t end_seq() const { return front_seq + q.size(); }
+    void pop_front() {
+      q.pop_front();
+      ++front_seq;
+    }
+    // Hold mode: pop every front item that every consumer has taken. Returns true if any.
+    bool trim() {
+      std::uint64_t min_next = end_seq();
+      for (const Cursor& c : cursors) min_next = std::min(min_next, c.next_seq);
+      bool popped = false;
+      while (!q.empty() && front_seq < min_next) {
+        pop_front();
+        popped = true;
+      }
+      return popped;
+    }
+    Cursor& cursor(std::uint64_t id) {
+      for (Cursor& c : cursors)
+        if (c.id == id) return c;
+      throw std::logic_error("QueueBuffer: reader is not connected");
+    }
+    void notify_everyone() {
+      readable.notify_all();
+      writable.notify_all();
+    }
+  };
+
+  class QueueReader final : public Reader<T> {
+   public:
+    QueueReader(std::shared_ptr<Shared> s, std::uint64_t id) : s_(std::move(s)), id_(id) {}
+    ~QueueReader() override {
+      {
+        std::lock_guard l(s_->m);
+        std::erase_if(s_->cursors, [&](const Cursor& c) { return c.id == id_; });
+        if (s_->opt.mode == QueueMode::HoldUntilAllTaken) s_->trim();
+        if (s_->orphaned()) {
+          s_->dropped += s_->q.size();
+          while (!s_->q.empty()) s_->pop_front();
+        }
+      }
+      s_->writable.notify_all();
+    }
+
+    Item<T> next(std::stop_token st = {}) override {
+      Shared& s = *s_;
+      std::unique_lock l(s.m);
+      if (!s.readable.wait(l, st, [&] { return available() || s.closed; })) return nullptr;
+      return take(l);
+    }
+
+    Item<T> try_next() override {
+      std::unique_lock l(s_->m);
+      return take(l);
+    }
+
+    std::uint64_t skipped() const override {
+      std::lock_guard l(s_->m);
+      return skipped_;
+    }
+
+   private:
+    bool available() {
+      if (s_->opt.mode == QueueMode::PopEachRequest) return !s_->q.empty();
+      return s_->cursor(id_).next_seq < s_->end_seq();
+    }
+
+    Item<T> take(std::unique_lock<std::mutex>& l) {
+      Shared& s = *s_;
+      Item<T> item;
+      bool room = false;
+      if (s.opt.mode == QueueMode::PopEachRequest) {
+        if (s.q.empty()) return nullptr;
+        item = std::move(s.q.front());
+        s.pop_front();
+        room = true;
+      } else {
+        Cursor& c = s.cursor(id_);
+        if (c.next_seq < s.front_seq) {  // items dropped before this consumer got them
+          skipped_ += s.front_seq - c.next_seq;
+          c.next_seq = s.front_seq;
+        }
+        if (c.next_seq >= s.end_seq()) return nullptr;
+        item = s.q[static_cast<std::size_t>(c.next_seq - s.front_seq)];
+        ++c.next_seq;
+        room = s.trim();
+      }
+      ++s.taken;
+      l.unlock();
+      if (room) s.writable.notify_all();
+      return item;
+    }
+
+    std::shared_ptr<Shared> s_;
+    std::uint64_t id_;
+    std::uint64_t skipped_{0};
+  };
+
+  std::shared_ptr<Shared> s_;
+};
+
+}  // namespace vg::graph

@@ -1,0 +1,11 @@
+#pragma once
+// Every grabber hands out 8-bit single-channel images (vg::Frame contract).
+#include <opencv2/core/mat.hpp>
+
+namespace vg::io {
+
+// Converts 1/3/4-channel images of 8 or 16 bits to CV_8UC1 (16-bit scaled by 1/256).
+// Throws SourceError for anything else or an empty image.
+cv::Mat to_grey8(const cv::Mat& image);
+
+}  // namespace vg::io

@@ -1,0 +1,48 @@
+#pragma once
+// Frames of an image sequence given as a printf pattern, e.g. "dir/%05d.png", read with
+// cv::imread and converted to 8-bit grey. The sequence starts at the first existing number in
+// 0..1000 and ends before the first missing number after it. Frame index = position in the
+// sequence (0-based); Frame::source = the file's path.
+//
+// A file that exists but does not decode (corrupt) is, by default, an error: grab() throws
+// SourceError naming the file and the frame index, and the graph stops with that message,
+// because a silently missing frame would shift every later measurement. With
+// CorruptFrame::Skip it is logged to stderr and skipped instead (its index is not reused).
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "vg/core/frame.hpp"
+#include "vg/graph/grabber.hpp"
+
+namespace vg::io {
+
+enum class CorruptFrame { Stop, Skip };
+
+class ImageSequenceGrabber final : public graph::Grabber<Frame> {
+ public:
+  // Throws SourceError if the pattern has no integer field (%d, %05d, ...) or no file exists.
+  explicit ImageSequenceGrabber(std::string pattern, CorruptFrame on_corrupt = CorruptFrame::Stop,
+                                std::string node_name = "image-sequence");
+
+  const std::string& pattern() const noexcept { return pattern_; }
+  int first_number() const noexcept { return first_; }
+  // Number of consecutive files found when opened.
+  std::int64_t length() const noexcept { return length_; }
+  std::uint64_t skipped_frames() const noexcept { return skipped_; }
+  // The file name for a sequence number.
+  std::string file_for(int number) const;
+
+ protected:
+  std::optional<Frame> grab() override;
+
+ private:
+  std::string pattern_;
+  CorruptFrame on_corrupt_;
+  int first_{0};
+  std::int64_t length_{0};
+  std::int64_t next_{0};  // position in the sequence
+  std::uint64_t skipped_{0};
+};
+
+}  // namespace vg::io

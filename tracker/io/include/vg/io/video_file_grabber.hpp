@@ -1,0 +1,37 @@
+#pragma once
+// Frames of a video file (OpenCV VideoCapture), converted to 8-bit grey. File semantics: every
+// frame is delivered, in order, indexed from 0; end of stream at the end of the file.
+// capture_ns is the monotonic time at which the frame was decoded.
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <opencv2/videoio.hpp>
+
+#include "vg/core/frame.hpp"
+#include "vg/graph/grabber.hpp"
+
+namespace vg::io {
+
+class VideoFileGrabber final : public graph::Grabber<Frame> {
+ public:
+  // Throws SourceError if the file is missing or cannot be opened as a video.
+  explicit VideoFileGrabber(std::string path, std::string node_name = "video-file");
+
+  const std::string& path() const noexcept { return path_; }
+  // As reported by the container (may be 0 or approximate).
+  std::int64_t frame_count_hint() const noexcept { return count_hint_; }
+  double fps_hint() const noexcept { return fps_hint_; }
+
+ protected:
+  std::optional<Frame> grab() override;
+
+ private:
+  std::string path_;
+  cv::VideoCapture capture_;
+  std::int64_t next_index_{0};
+  std::int64_t count_hint_{0};
+  double fps_hint_{0.0};
+};
+
+}  // namespace vg::io
