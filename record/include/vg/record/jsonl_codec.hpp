@@ -10,20 +10,25 @@
 #include <string>
 #include <string_view>
 
+#include <nlohmann/json_fwd.hpp>
+
 #include "vg/record/samples.hpp"
 
 namespace vg::record {
 
 class JsonlError : public std::runtime_error {
  public:
-  // line: 1-based line number, 0 when unknown; field: the JSON key at fault, may be empty.
-  JsonlError(std::size_t line, std::string field, const std::string& what);
+  // line: 1-based line number, 0 when unknown; field: the JSON key at fault, may be empty;
+  // source: the file, may be empty. what() reads "<source>: line N: \"field\": reason".
+  JsonlError(std::size_t line, std::string field, std::string reason, std::string source = {});
   std::size_t line() const noexcept { return line_; }
   const std::string& field() const noexcept { return field_; }
+  const std::string& reason() const noexcept { return reason_; }
 
  private:
   std::size_t line_;
   std::string field_;
+  std::string reason_;
 };
 
 // One line of JSON, without the trailing newline. Throws JsonlError (line 0) on an invalid
@@ -32,5 +37,12 @@ std::string to_jsonl(const Sample& sample);
 
 // Parses one line (a trailing '\r' or '\n' is ignored). line_number goes into the errors.
 Sample from_jsonl(std::string_view line, std::size_t line_number = 0);
+
+// The same on a parsed JSON object, for formats that embed samples (interaction scenarios).
+// With UnknownKeys::Ignore, keys this codec does not know are left for the caller.
+enum class UnknownKeys { Reject, Ignore };
+nlohmann::json to_json_object(const Sample& sample);
+Sample from_json_object(const nlohmann::json& object, std::size_t line_number = 0,
+                        UnknownKeys unknown = UnknownKeys::Reject);
 
 }  // namespace vg::record

@@ -15,12 +15,16 @@ namespace vg::record {
 // What is wrong with a sample: `field` names the offending key (JSONL spelling).
 class InvalidSample : public std::runtime_error {
  public:
-  InvalidSample(std::string field, const std::string& what)
-      : std::runtime_error(field + ": " + what), field_(std::move(field)) {}
+  InvalidSample(std::string field, std::string reason)
+      : std::runtime_error(field + ": " + reason),
+        field_(std::move(field)),
+        reason_(std::move(reason)) {}
   const std::string& field() const noexcept { return field_; }
+  const std::string& reason() const noexcept { return reason_; }
 
  private:
   std::string field_;
+  std::string reason_;
 };
 
 // Largest device id the DDS key (string<64>) carries.

@@ -1,0 +1,161 @@
+#include "vg/record/validate.hpp"
+
+#include <cmath>
+#include <string>
+#include <type_traits>
+
+namespace vg::record {
+namespace {
+
+void require(bool ok, const char* field, const std::string& what) {
+  if (!ok) throw InvalidSample(field, what);
+}
+
+void check_finite(double v, const char* field, double max_abs) {
+  require(std::isfinite(v), field, "not a finite number");
+  require(std::fabs(v) <= max_abs, field,
+          "absurd value " + std::to_string(v) + " (|x| > " + std::to_string(max_abs) + ")");
+}
+
+template <std::size_t N>
+void check_finite(const std::array<double, N>& a, const char* field, double max_abs) {
+  for (double v : a) check_finite(v, field, max_abs);
+}
+
+void check_header(const SampleHeader& h) {
+  require(!h.device.empty(), "device", "empty device id");
+  require(h.device.size() <= kMaxDeviceIdLength, "device",
+          "device id longer than " + std::to_string(kMaxDeviceIdLength) + " characters");
+  for (char c : h.device) {
+    require(static_cast<unsigned char>(c) >= 0x20, "device", "control character in device id");
+  }
+  require(h.frame >= 0, "frame", "negative frame index");
+  require(h.capture_ns >= 0, "stamp_ns", "negative capture stamp");
+  require(h.publish_ns >= 0, "publish_ns", "negative publish stamp");
+}
+
+void check_leds(int leds) { require(leds >= 0 && leds <= 64, "leds", "LED count not in 0..64"); }
+
+constexpr double kMaxAngleDeg = 360.0;
+constexpr double kMaxScreenPx = 1e6;  // screen and camera coordinates
+constexpr double kMaxNormalised = 1e3;
+
+}  // namespace
+
+void validate(const Pose6Sample& s) {
+  check_header(s.header);
+  check_leds(s.leds);
+  if (s.state == TrackingState::Tracking) {
+    require(s.position_m.has_value(), "position_m", "missing while tracking");
+    require(s.quaternion_wxyz.has_value(), "quaternion_wxyz", "missing while tracking");
+    require(s.euler_deg.has_value(), "euler_deg", "missing while tracking");
+    check_finite(*s.position_m, "position_m", kMaxPositionM);
+    check_finite(*s.quaternion_wxyz, "quaternion_wxyz", 1.0 + kQuaternionNormTolerance);
+    const auto& q = *s.quaternion_wxyz;
+    const double norm = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+    require(std::fabs(norm - 1.0) <= kQuaternionNormTolerance, "quaternion_wxyz",
+            "not a unit quaternion (norm " + std::to_string(norm) + ")");
+    check_finite(*s.euler_deg, "euler_deg", kMaxAngleDeg);
+    if (s.reproj_px) {
+      check_finite(*s.reproj_px, "reproj_px", kMaxScreenPx);
+      require(*s.reproj_px >= 0, "reproj_px", "negative reprojection error");
+    }
+  } else {
+    const char* what = "a pose field on a sample that is not tracking";
+    require(!s.position_m, "position_m", what);
+    require(!s.quaternion_wxyz, "quaternion_wxyz", what);
+    require(!s.euler_deg, "euler_deg", what);
+    require(!s.reproj_px, "reproj_px", what);
+  }
+}
+
+void validate(const Pose4Sample& s) {
+  check_header(s.header);
+  check_leds(s.leds);
+  if (s.state == TrackingState::Tracking) {
+    require(s.position_m.has_value(), "position_m", "missing while tracking");
+    require(s.roll_deg.has_value(), "roll_deg", "missing while tracking");
+    check_finite(*s.position_m, "position_m", kMaxPositionM);
+    check_finite(*s.roll_deg, "roll_deg", kMaxAngleDeg);
+  } else {
+    const char* what = "a pose field on a sample that is not tracking";
+    require(!s.position_m, "position_m", what);
+    require(!s.roll_deg, "roll_deg", what);
+  }
+}
+
+void validate(const TriggerSample& s) { check_header(s.header); }
+
+void validate(const CursorSample& s) {
+  check_header(s.header);
+  if (s.visible) {
+    require(s.screen_px.has_value(), "screen_px", "missing on a visible cursor");
+    check_finite(*s.screen_px, "screen_px", kMaxScreenPx);
+    if (s.normalised) check_finite(*s.normalised, "normalised", kMaxNormalised);
+  } else {
+    require(!s.screen_px, "screen_px", "a position on an invisible cursor");
+    require(!s.normalised, "normalised", "a position on an invisible cursor");
+  }
+}
+
+void validate(const ScreenSample& s) {
+  check_header(s.header);
+  for (const auto& c : s.corners_px) check_finite(c, "corners_px", kMaxScreenPx);
+  bool any_nonzero = false;
+  for (double h : s.homography) {
+    require(std::isfinite(h), "homography", "not a finite number");
+    any_nonzero = any_nonzero || h != 0.0;
+  }
+  require(any_nonzero, "homography", "all zero");
+  require(s.camera_width >= 0 && s.camera_height >= 0 && s.camera_width <= 100000 &&
+              s.camera_height <= 100000,
+          "camera_size", "not in 0..100000");
+  require(s.screen_width > 0 && s.screen_height > 0 && s.screen_width <= 100000 &&
+              s.screen_height <= 100000,
+          "screen_size", "not in 1..100000");
+}
+
+void validate(const StatusSample& s) {
+  check_header(s.header);
+  const auto rate = [](double v, const char* field) {
+    check_finite(v, field, 1e12);
+    require(v >= 0, field, "negative");
+  };
+  rate(s.capture_rate_hz, "capture_rate_hz");
+  rate(s.algorithm_rate_hz, "algorithm_rate_hz");
+  rate(s.processing_us, "processing_us");
+  rate(s.latency_us, "latency_us");
+  require(s.message.size() <= 256, "message", "longer than 256 characters");
+}
+
+void validate(const Sample& sample) {
+  std::visit([](const auto& s) { validate(s); }, sample);
+}
+
+const char* to_string(TrackingState state) noexcept {
+  switch (state) {
+    case TrackingState::Tracking:
+      return "tracking";
+    case TrackingState::Lost:
+      return "lost";
+    case TrackingState::Initialising:
+      return "initialising";
+  }
+  return "lost";
+}
+
+std::optional<TrackingState> tracking_state_from_string(std::string_view text) noexcept {
+  if (text == "tracking") return TrackingState::Tracking;
+  if (text == "lost") return TrackingState::Lost;
+  if (text == "initialising") return TrackingState::Initialising;
+  return std::nullopt;
+}
+
+const char* topic_of(const Sample& sample) noexcept {
+  static constexpr const char* kNames[] = {"pose6", "pose4", "trigger",
+                                           "cursor", "screen", "status"};
+  static_assert(std::size(kNames) == std::variant_size_v<Sample>);
+  return kNames[sample.index()];
+}
+
+}  // namespace vg::record
