@@ -1,0 +1,74 @@
+#pragma once
+// The synthetic camera: a scene (camera, sensor, an LED device on a scripted motion, a projected
+// screen, distractor lights) rendered frame by frame into 8-bit images with their ground truth.
+// Deterministic: frame k of a scene with seed s always has the same bytes, whatever order the
+// frames are rendered in.
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <opencv2/core/mat.hpp>
+
+#include "vg/synth/camera_model.hpp"
+#include "vg/synth/frame_truth.hpp"
+#include "vg/synth/led_device.hpp"
+#include "vg/synth/motion.hpp"
+#include "vg/synth/projected_screen.hpp"
+#include "vg/synth/sensor_model.hpp"
+#include "vg/synth/spot.hpp"
+
+namespace vg::synth {
+
+struct Scene {
+  std::string name{"custom"};
+  CameraModel camera{camera_from_hfov(640, 480, 37.0 * 3.14159265358979323846 / 180.0)};
+  SensorModel sensor;
+  std::optional<LedDevice> device;
+  Motion motion;
+  std::optional<ProjectedScreen> screen;
+  // Laser spot path in screen coordinates per frame (used when screen is set); none = off.
+  std::function<std::optional<cv::Point2d>(std::int64_t frame)> laser_path;
+  std::vector<Spot> distractors;  // extra lights, image coordinates
+  // LED halo: fraction of each LED's flux in a wide gaussian around it (glare).
+  double led_halo_fraction{0.02};
+  double fps{60.0};
+  // Motion blur: the exposure lasts exposure_fraction of the frame period and is integrated
+  // over motion_blur_samples sub-frame poses (1: no motion blur).
+  double exposure_fraction{0.5};
+  int motion_blur_samples{1};
+  std::uint64_t seed{1};
+  std::int64_t start_stamp_ns{1'000'000'000};  // capture stamp of frame 0
+
+  // Frames in the scene (the motion's count; < 0: endless).
+  std::int64_t frame_count() const { return motion.frame_count(); }
+};
+
+struct SyntheticFrame {
+  cv::Mat image;  // CV_8UC1, camera.width x camera.height
+  FrameTruth truth;
+};
+
+class SyntheticCamera {
+ public:
+  // Validates the scene; throws std::invalid_argument with a clear message when it is bad.
+  explicit SyntheticCamera(Scene scene);
+
+  SyntheticFrame render(std::int64_t frame) const;
+  // Ground truth only (no image), e.g. for an accuracy evaluation after the fact.
+  FrameTruth truth(std::int64_t frame) const;
+
+  const Scene& scene() const { return scene_; }
+
+ private:
+  Scene scene_;
+};
+
+// Named scenes, the ones `synthetic:NAME` serves: mouse6d-static, mouse6d-grid,
+// mouse6d-lissajous, mouse4d-static, mouse4d-grid, laser, laser-calibration.
+std::vector<std::string> scene_names();
+// Throws std::invalid_argument listing the known names when `name` is unknown.
+Scene make_scene(const std::string& name);
+
+}  // namespace vg::synth
