@@ -1,0 +1,104 @@
+#include "vg/input/input_queue.hpp"
+
+#include <atomic>
+#include <limits>
+#include <thread>
+
+#include <gtest/gtest.h>
+
+#include "samples_for_tests.hpp"
+
+namespace vg::input {
+namespace {
+
+using testing::pose6;
+using testing::trigger;
+
+TEST(InputQueue, KeepsOnlyTheNewestPosePerDevice) {
+  InputQueue q;
+  for (int f = 0; f < 10; ++f) q.push(pose6("a", f, 0.01 * f));
+  q.push(pose6("b", 3, 0.5));
+  const auto out = q.drain();
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_EQ(header_of(out[0]).device, "b");  // frame 3 before frame 9
+  EXPECT_EQ(header_of(out[1]).frame, 9);
+  EXPECT_DOUBLE_EQ((*std::get<record::Pose6Sample>(out[1]).position_m)[0], 0.09);
+  EXPECT_EQ(q.counters().coalesced, 9u);
+  EXPECT_TRUE(q.drain().empty());
+}
+
+TEST(InputQueue, KeepsEveryTriggerEdgeInOrder) {
+  InputQueue q;
+  q.push(trigger("a", 5, true));
+  q.push(pose6("a", 5, 0.1));
+  q.push(trigger("a", 6, false));
+  q.push(trigger("a", 7, true));
+  const auto out = q.drain();
+  ASSERT_EQ(out.size(), 4u);
+  // At equal frames the pose comes first, so the press acts at that pose.
+  EXPECT_TRUE(std::holds_alternative<record::Pose6Sample>(out[0]));
+  EXPECT_TRUE(std::get<record::TriggerSample>(out[1]).pressed);
+  EXPECT_FALSE(std::get<record::TriggerSample>(out[2]).pressed);
+  EXPECT_TRUE(std::get<record::TriggerSample>(out[3]).pressed);
+}
+
+TEST(InputQueue, EdgeQueueIsBoundedAndCountsOverflow) {
+  InputQueue q(SampleFilter{}, 4);
+  for (int f = 0; f < 10; ++f) q.push(trigger("a", f, f % 2 == 0));
+  const auto out = q.drain();
+  ASSERT_EQ(out.size(), 4u);
+  EXPECT_EQ(header_of(out.front()).frame, 6);  // the oldest were dropped
+  EXPECT_EQ(q.counters().edges_overflowed, 6u);
+}
+
+TEST(InputQueue, DropsAndCountsInvalidSamples) {
+  InputQueue q(SampleFilter(Limits{.max_position_m = 5.0}));
+  auto nan_pose = pose6("a", 1, std::numeric_limits<double>::quiet_NaN());
+  q.push(nan_pose);
+  q.push(pose6("a", 2, 50.0));  // 50 m from the camera
+  q.push(pose6("a", 3, 0.1));
+  const auto out = q.drain();
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(header_of(out[0]).frame, 3);
+  const auto c = q.counters();
+  EXPECT_EQ(c.received, 3u);
+  EXPECT_EQ(c.dropped, 2u);
+  EXPECT_EQ(c.accepted, 1u);
+  EXPECT_NE(c.last_drop_reason.find("position_m"), std::string::npos) << c.last_drop_reason;
+}
+
+TEST(InputQueue, ListenerAndRenderThreadsHandOverWithoutLosingEdges) {
+  InputQueue q(SampleFilter{}, 4096);
+  constexpr int kSamples = 2000;
+  std::atomic<bool> done{false};
+  std::thread listener([&] {
+    for (int f = 0; f < kSamples; ++f) {
+      q.push(pose6("a", f, 0.0001 * f));
+      q.push(trigger("a", f, f % 2 == 0));
+    }
+    done = true;
+  });
+  int edges = 0;
+  std::int64_t last_pose_frame = -1;
+  while (!done || edges < kSamples) {
+    for (const auto& s : q.drain()) {
+      if (std::holds_alternative<record::TriggerSample>(s)) {
+        ++edges;
+      } else {
+        EXPECT_GT(header_of(s).frame, last_pose_frame);  // poses only move forward
+        last_pose_frame = header_of(s).frame;
+      }
+    }
+    if (done && edges < kSamples && q.counters().accepted == 2u * kSamples) {
+      for (const auto& s : q.drain()) edges += std::holds_alternative<record::TriggerSample>(s);
+      break;
+    }
+  }
+  listener.join();
+  EXPECT_EQ(edges, kSamples);
+  EXPECT_EQ(last_pose_frame, kSamples - 1);
+  EXPECT_EQ(q.counters().edges_overflowed, 0u);
+}
+
+}  // namespace
+}  // namespace vg::input
