@@ -1,0 +1,16 @@
+# vg_io: frame sources as Vision Graph grabbers (video file, image sequence, synthetic spots)
+# and the --source URI registry. No DDS, no VTK.
+vg_add_library(vg_io
+  SOURCES
+    src/grey.cpp
+    src/image_sequence_grabber.cpp
+    src/source_registry.cpp
+    src/source_uri.cpp
+    src/spots_grabber.cpp
+    src/video_file_grabber.cpp
+  PUBLIC_LIBS vg_graph vg_core opencv_core
+  PRIVATE_LIBS opencv_imgproc opencv_imgcodecs opencv_videoio)
+
+if(VG_BUILD_TESTS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test/CMakeLists.txt)
+  add_subdirectory(test)
+endif()

@@ -1,0 +1,44 @@
+#include "vg/io/video_file_grabber.hpp"
+
+#include <filesystem>
+
+#include "vg/io/grey.hpp"
+#include "vg/io/source_error.hpp"
+
+namespace vg::io {
+
+VideoFileGrabber::VideoFileGrabber(std::string path, std::string node_name)
+    : graph::Grabber<Frame>(std::move(node_name)), path_(std::move(path)) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path_, ec))
+    throw SourceError("video file not found: '" + path_ + "'");
+  if (!std::filesystem::is_regular_file(path_, ec))
+    throw SourceError("not a regular file: '" + path_ + "'");
+  if (!capture_.open(path_, cv::CAP_ANY) || !capture_.isOpened())
+    throw SourceError("cannot open video file '" + path_ +
+                      "': not a video OpenCV can decode, or unreadable");
+  count_hint_ = static_cast<std::int64_t>(capture_.get(cv::CAP_PROP_FRAME_COUNT));
+  fps_hint_ = capture_.get(cv::CAP_PROP_FPS);
+  // Decode the first frame now, so that a file that opens but holds no decodable frame is an
+  // error at open time rather than an empty run.
+  if (!capture_.grab())
+    throw SourceError("video file '" + path_ + "' has no decodable frame");
+}
+
+std::optional<Frame> VideoFileGrabber::grab() {
+  if (next_index_ > 0 && !capture_.grab()) return std::nullopt;  // end of the file
+  cv::Mat raw;
+  if (!capture_.retrieve(raw) || raw.empty()) {
+    if (next_index_ == 0)
+      throw SourceError("video file '" + path_ + "': frame 0 could not be decoded");
+    return std::nullopt;
+  }
+  Frame f;
+  f.capture_ns = monotonic_now_ns();
+  f.image = to_grey8(raw);
+  f.index = next_index_++;
+  f.source = path_;
+  return f;
+}
+
+}  // namespace vg::io
