@@ -1,6 +1,8 @@
 #pragma once
 // Publishes vg::record samples on their topics: converts (rejecting invalid samples), stamps
 // publish_ns when the caller left it 0, and creates each topic's writer on first use.
+#include <chrono>
+#include <cstdint>
 #include <memory>
 #include <optional>
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "vg/dds/participant.hpp"
+#include "vg/dds/qos.hpp"
 #include "vg/dds/reader_events.hpp"
 #include "vg/dds/status.hpp"
 #include "vg/record/samples.hpp"

@@ -20,8 +20,9 @@ class WaitSet {
 
   // Ready while `reader` holds any sample (a read condition; deleted with the WaitSet).
   void attach_data(dds_entity_t reader, Token token);
-  // Ready while one of `status_mask` (DDS_*_STATUS bits) is set on `entity`; enables those
-  // statuses on the entity. Reading the status (e.g. Reader::liveliness_changed) resets it.
+  // Ready while one of `status_mask` (DDS_*_STATUS bits) is set on `entity`; sets the
+  // entity's status mask to exactly those. Reading the status (e.g.
+  // Reader::liveliness_changed) resets it.
   void attach_status(dds_entity_t entity, std::uint32_t status_mask, Token token);
 
   // Thread-safe: the current (or next) wait() returns with woken = true.

@@ -1,0 +1,16 @@
+# vg_dds: a small RAII layer over the Cyclone DDS C API, the topic QoS profiles, and the
+# conversion between vg::record samples and the IDL types. No detection, no VTK.
+vg_add_library(vg_dds
+  SOURCES
+    src/error.cpp
+    src/participant.cpp
+    src/qos.cpp
+    src/status.cpp
+    src/untyped_writer.cpp
+    src/untyped_reader.cpp
+    src/waitset.cpp
+    src/convert.cpp
+    src/sample_publisher.cpp
+    src/sample_subscriber.cpp
+  PUBLIC_LIBS vg_idl vg_record CycloneDDS::ddsc
+  PRIVATE_LIBS vg_core)

@@ -1,0 +1,88 @@
+#include "vg/dds/participant.hpp"
+
+#include <cerrno>
+#include <charconv>
+#include <cstdlib>
+#include <fstream>
+#include <stdexcept>
+#include <string>
+
+#include "vg/dds/error.hpp"
+
+namespace vg::dds {
+namespace {
+
+std::string uri_for_messages() {
+  const char* uri = std::getenv("CYCLONEDDS_URI");
+  return uri ? std::string("CYCLONEDDS_URI=") + uri : std::string("CYCLONEDDS_URI unset");
+}
+
+dds_entity_t create_participant(dds_domainid_t domain, const std::string& config_text) {
+  const dds_entity_t p = dds_create_participant(domain, nullptr, nullptr);
+  if (p < 0) {
+    throw ConfigError("cannot create a DDS participant on domain " + std::to_string(domain) +
+                          " (" + config_text + "): " + dds_strretcode(p),
+                      p);
+  }
+  return p;
+}
+
+}  // namespace
+
+dds_domainid_t domain_from_env(dds_domainid_t fallback) {
+  for (const char* name : {"VG_DOMAIN", "VG_TEST_DOMAIN"}) {
+    const char* text = std::getenv(name);
+    if (!text || !*text) continue;
+    const std::string_view sv(text);
+    unsigned value = 0;
+    const auto [end, ec] = std::from_chars(sv.data(), sv.data() + sv.size(), value);
+    if (ec != std::errc() || end != sv.data() + sv.size() || value > 232) {
+      throw std::invalid_argument(std::string(name) + "=\"" + text +
+                                  "\" is not a DDS domain id (0..232)");
+    }
+    return static_cast<dds_domainid_t>(value);
+  }
+  return fallback;
+}
+
+Participant::Participant(dds_domainid_t domain)
+    : participant_(create_participant(domain, uri_for_messages())), domain_id_(domain) {}
+
+Participant::Participant(Entity domain, dds_domainid_t id)
+    : domain_(std::move(domain)),
+      participant_(create_participant(id, "explicit configuration")),
+      domain_id_(id) {}
+
+Participant Participant::with_config_xml(dds_domainid_t domain, std::string_view xml) {
+  const std::string config(xml);
+  const dds_entity_t d = dds_create_domain(domain, config.c_str());
+  if (d == DDS_RETCODE_PRECONDITION_NOT_MET) {
+    throw ConfigError("DDS domain " + std::to_string(domain) +
+                          " already exists in this process; it cannot get another configuration",
+                      d);
+  }
+  if (d < 0) {
+    throw ConfigError("Cyclone DDS rejected the configuration for domain " +
+                          std::to_string(domain) + ": " + dds_strretcode(d),
+                      d);
+  }
+  return Participant(Entity(d), domain);
+}
+
+Participant Participant::with_config_file(dds_domainid_t domain,
+                                          const std::filesystem::path& xml) {
+  std::ifstream in(xml);
+  if (!in) {
+    throw ConfigError("cannot read DDS configuration file " + xml.string(),
+                      DDS_RETCODE_BAD_PARAMETER);
+  }
+  const std::string uri = "file://" + std::filesystem::absolute(xml).string();
+  try {
+    return with_config_xml(domain, uri);
+  } catch (const ConfigError& e) {
+    throw ConfigError("DDS configuration file " + xml.string() + " failed to load: " + e.what(),
+                      e.code());
+  }
+}
+
+}  // namespace vg::dds

@@ -1,0 +1,90 @@
+#include "vg/dds/sample_publisher.hpp"
+
+#include <tuple>
+
+#include "vg/core/clock.hpp"
+#include "vg/dds/convert.hpp"
+
+namespace vg::dds {
+
+// One lazily created writer per topic, in the order of record::Sample's alternatives.
+struct SamplePublisher::Writers {
+  std::tuple<std::optional<Writer<vg_msg_Pose6>>, std::optional<Writer<vg_msg_Pose4>>,
+             std::optional<Writer<vg_msg_Trigger>>, std::optional<Writer<vg_msg_Cursor>>,
+             std::optional<Writer<vg_msg_Screen>>, std::optional<Writer<vg_msg_Status>>>
+      all;
+};
+
+namespace {
+
+template <class W>
+W& ensure(std::optional<W>& slot, const Participant& p) {
+  if (!slot) slot.emplace(p);
+  return *slot;
+}
+
+// Calls f(optional<Writer<...>>&) for the writer slot of `kind`.
+template <class F>
+decltype(auto) with_slot(auto& all, TopicKind kind, F&& f) {
+  switch (kind) {
+    case TopicKind::Pose6:
+      return f(std::get<0>(all));
+    case TopicKind::Pose4:
+      return f(std::get<1>(all));
+    case TopicKind::Trigger:
+      return f(std::get<2>(all));
+    case TopicKind::Cursor:
+      return f(std::get<3>(all));
+    case TopicKind::Screen:
+      return f(std::get<4>(all));
+    case TopicKind::Status:
+      break;
+  }
+  return f(std::get<5>(all));
+}
+
+}  // namespace
+
+SamplePublisher::SamplePublisher(const Participant& participant)
+    : participant_(&participant), writers_(std::make_unique<Writers>()) {}
+SamplePublisher::~SamplePublisher() = default;
+SamplePublisher::SamplePublisher(SamplePublisher&&) noexcept = default;
+SamplePublisher& SamplePublisher::operator=(SamplePublisher&&) noexcept = default;
+
+void SamplePublisher::publish(const record::Sample& sample) {
+  std::visit(
+      [&](const auto& s) {
+        using S = std::decay_t<decltype(s)>;
+        using W = WireOfT<S>;
+        W wire = to_wire(s);  // throws InvalidSample before anything is sent
+        if (s.header.publish_ns == 0) {
+          if constexpr (requires { wire.publish_ns; }) {
+            wire.publish_ns = monotonic_now_ns();
+          } else {
+            wire.stamp_ns = monotonic_now_ns();
+          }
+        }
+        auto& slot = std::get<std::optional<Writer<W>>>(writers_->all);
+        ensure(slot, *participant_).write(wire);
+      },
+      sample);
+}
+
+void SamplePublisher::prepare(TopicKind kind) {
+  with_slot(writers_->all, kind, [&](auto& slot) { ensure(slot, *participant_); });
+}
+
+MatchStatus SamplePublisher::publication_matched(TopicKind kind) const {
+  return with_slot(writers_->all, kind, [](auto& slot) {
+    return slot ? slot->publication_matched() : MatchStatus{};
+  });
+}
+
+bool SamplePublisher::wait_for_readers(TopicKind kind, std::uint32_t count,
+                                       std::chrono::milliseconds timeout) {
+  return with_slot(writers_->all, kind, [&](auto& slot) {
+    return ensure(slot, *participant_).wait_for_readers(count, timeout);
+  });
+}
+
+}  // namespace vg::dds

@@ -1,0 +1,100 @@
+#include "vg/dds/sample_subscriber.hpp"
+
+#include <atomic>
+#include <optional>
+#include <tuple>
+
+#include "vg/dds/convert.hpp"
+#include "vg/dds/reader.hpp"
+#include "vg/dds/waitset.hpp"
+
+namespace vg::dds {
+
+struct SampleSubscriber::Readers {
+  Readers(const Participant& p) : waitset(p) {}
+  std::tuple<std::optional<Reader<vg_msg_Pose6>>, std::optional<Reader<vg_msg_Pose4>>,
+             std::optional<Reader<vg_msg_Trigger>>, std::optional<Reader<vg_msg_Cursor>>,
+             std::optional<Reader<vg_msg_Screen>>, std::optional<Reader<vg_msg_Status>>>
+      all;
+  WaitSet waitset;
+  std::atomic<std::uint64_t> rejected{0};
+};
+
+namespace {
+
+template <class F>
+void for_kind(auto& all, TopicKind kind, F&& f) {
+  switch (kind) {
+    case TopicKind::Pose6:
+      return f(std::get<0>(all));
+    case TopicKind::Pose4:
+      return f(std::get<1>(all));
+    case TopicKind::Trigger:
+      return f(std::get<2>(all));
+    case TopicKind::Cursor:
+      return f(std::get<3>(all));
+    case TopicKind::Screen:
+      return f(std::get<4>(all));
+    case TopicKind::Status:
+      return f(std::get<5>(all));
+  }
+}
+
+}  // namespace
+
+SampleSubscriber::SampleSubscriber(const Participant& participant,
+                                   std::initializer_list<TopicKind> kinds,
+                                   const ReaderEvents& events)
+    : readers_(std::make_unique<Readers>(participant)) {
+  for (TopicKind kind : kinds) {
+    for_kind(readers_->all, kind, [&](auto& slot) {
+      if (slot) return;
+      slot.emplace(participant, std::nullopt, events);
+      readers_->waitset.attach_data(slot->handle(), static_cast<WaitSet::Token>(kind));
+    });
+  }
+}
+
+SampleSubscriber::~SampleSubscriber() = default;
+SampleSubscriber::SampleSubscriber(SampleSubscriber&&) noexcept = default;
+SampleSubscriber& SampleSubscriber::operator=(SampleSubscriber&&) noexcept = default;
+
+std::vector<record::Sample> SampleSubscriber::take_all() {
+  std::vector<record::Sample> out;
+  std::apply(
+      [&](auto&... slot) {
+        const auto drain = [&](auto& s) {
+          if (!s) return;
+          for (const auto& wire : s->take_all()) {
+            try {
+              out.emplace_back(from_wire(wire));
+            } catch (const record::InvalidSample&) {
+              readers_->rejected.fetch_add(1, std::memory_order_relaxed);
+            }
+          }
+        };
+        (drain(slot), ...);
+      },
+      readers_->all);
+  return out;
+}
+
+bool SampleSubscriber::wait(std::chrono::nanoseconds timeout) {
+  return !readers_->waitset.wait(timeout).ready.empty();
+}
+
+void SampleSubscriber::wake() { readers_->waitset.wake(); }
+
+std::uint64_t SampleSubscriber::rejected() const noexcept {
+  return readers_->rejected.load(std::memory_order_relaxed);
+}
+
+LivelinessChanged SampleSubscriber::liveliness(TopicKind kind) const {
+  LivelinessChanged out;
+  for_kind(readers_->all, kind, [&](auto& slot) {
+    if (slot) out = slot->liveliness_changed();
+  });
+  return out;
+}
+
+}  // namespace vg::dds

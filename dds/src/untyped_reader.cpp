@@ -1,0 +1,147 @@
+#include "vg/dds/untyped_reader.hpp"
+
+#include "loan_guard.hpp"
+#include "vg/dds/error.hpp"
+
+namespace vg::dds {
+namespace {
+
+void on_liveliness(dds_entity_t, const dds_liveliness_changed_status_t st, void* arg) {
+  const auto* events = static_cast<const ReaderEvents*>(arg);
+  events->on_liveliness_changed({st.alive_count, st.not_alive_count, st.alive_count_change,
+                                 st.not_alive_count_change});
+}
+
+void on_incompatible(dds_entity_t, const dds_requested_incompatible_qos_status_t st,
+                     void* arg) {
+  const auto* events = static_cast<const ReaderEvents*>(arg);
+  events->on_requested_incompatible_qos(
+      {st.total_count, st.total_count_change,
+       std::string(qos_policy_name(static_cast<dds_qos_policy_id_t>(st.last_policy_id)))});
+}
+
+// Listener callbacks must not throw into Cyclone's threads.
+template <auto Fn, class Status>
+void guarded(dds_entity_t reader, const Status st, void* arg) noexcept {
+  try {
+    Fn(reader, st, arg);
+  } catch (...) {
+  }
+}
+
+dds_entity_t create_reader(dds_entity_t participant, dds_entity_t topic,
+                           const std::string& topic_name, const QosProfile& qos,
+                           const ReaderEvents* events) {
+  dds_listener_t* listener = nullptr;
+  if (events->on_liveliness_changed || events->on_requested_incompatible_qos) {
+    listener = dds_create_listener(const_cast<ReaderEvents*>(events));
+    if (events->on_liveliness_changed) {
+      dds_lset_liveliness_changed(listener,
+                                  guarded<on_liveliness, dds_liveliness_changed_status_t>);
+    }
+    if (events->on_requested_incompatible_qos) {
+      dds_lset_requested_incompatible_qos(
+          listener, guarded<on_incompatible, dds_requested_incompatible_qos_status_t>);
+    }
+  }
+  const dds_entity_t r = dds_create_reader(participant, topic, Qos(qos).get(), listener);
+  if (listener) dds_delete_listener(listener);  // the reader keeps its own copy
+  return check(r, "dds_create_reader(" + topic_name + ")");
+}
+
+}  // namespace
+
+UntypedReader::UntypedReader(dds_entity_t participant, dds_entity_t topic,
+                             std::string topic_name, const QosProfile& qos, ReaderEvents events)
+    : topic_name_(std::move(topic_name)),
+      events_(std::make_unique<ReaderEvents>(std::move(events))),
+      reader_(create_reader(participant, topic, topic_name_, qos, events_.get())),
+      waitset_(check(dds_create_waitset(participant), "dds_create_waitset")) {
+  const dds_entity_t cond = check(dds_create_readcondition(reader_.get(), DDS_ANY_STATE),
+                                  "dds_create_readcondition(" + topic_name_ + ")");
+  check(dds_waitset_attach(waitset_.get(), cond, 0), "dds_waitset_attach");
+}
+
+UntypedReader::~UntypedReader() {
+  // The waitset first, then the reader (and its listener): events_ dies last.
+  waitset_.reset();
+  reader_.reset();
+}
+
+UntypedReader::UntypedReader(UntypedReader&&) noexcept = default;
+UntypedReader& UntypedReader::operator=(UntypedReader&& other) noexcept {
+  if (this != &other) {
+    waitset_.reset();
+    reader_.reset();
+    topic_name_ = std::move(other.topic_name_);
+    events_ = std::move(other.events_);
+    reader_ = std::move(other.reader_);
+    waitset_ = std::move(other.waitset_);
+  }
+  return *this;
+}
+
+std::size_t UntypedReader::take(const Visitor& visit) {
+  std::size_t valid = 0;
+  for (;;) {
+    LoanGuard loan(reader_.get());
+    check(loan.take(), "dds_take(" + topic_name_ + ")");
+    for (std::int32_t i = 0; i < loan.count(); ++i) {
+      if (!loan.info(i).valid_data) continue;
+      ++valid;
+      visit(loan.sample(i), loan.info(i));
+    }
+    if (loan.count() < LoanGuard::kMaxSamples) return valid;
+  }
+}
+
+std::size_t UntypedReader::take_instance(dds_instance_handle_t instance, const Visitor& visit) {
+  std::size_t valid = 0;
+  for (;;) {
+    LoanGuard loan(reader_.get());
+    const dds_return_t n = loan.take_instance(instance);
+    // The instance may vanish between lookup and take (e.g. all its writers left).
+    if (n == DDS_RETCODE_PRECONDITION_NOT_MET || n == DDS_RETCODE_BAD_PARAMETER) return valid;
+    check(n, "dds_take_instance(" + topic_name_ + ")");
+    for (std::int32_t i = 0; i < loan.count(); ++i) {
+      if (!loan.info(i).valid_data) continue;
+      ++valid;
+      visit(loan.sample(i), loan.info(i));
+    }
+    if (loan.count() < LoanGuard::kMaxSamples) return valid;
+  }
+}
+
+dds_instance_handle_t UntypedReader::lookup_instance(const void* key_sample) const {
+  return dds_lookup_instance(reader_.get(), key_sample);
+}
+
+bool UntypedReader::wait_for_data(std::chrono::nanoseconds timeout) {
+  const dds_return_t n = dds_waitset_wait(waitset_.get(), nullptr, 0, timeout.count());
+  check(n, "dds_waitset_wait(" + topic_name_ + ")");
+  return n > 0;
+}
+
+LivelinessChanged UntypedReader::liveliness_changed() const {
+  dds_liveliness_changed_status_t st{};
+  check(dds_get_liveliness_changed_status(reader_.get(), &st),
+        "dds_get_liveliness_changed_status(" + topic_name_ + ")");
+  return {st.alive_count, st.not_alive_count, st.alive_count_change, st.not_alive_count_change};
+}
+
+IncompatibleQos UntypedReader::requested_incompatible_qos() const {
+  dds_requested_incompatible_qos_status_t st{};
+  check(dds_get_requested_incompatible_qos_status(reader_.get(), &st),
+        "dds_get_requested_incompatible_qos_status(" + topic_name_ + ")");
+  return {st.total_count, st.total_count_change,
+          std::string(qos_policy_name(static_cast<dds_qos_policy_id_t>(st.last_policy_id)))};
+}
+
+MatchStatus UntypedReader::subscription_matched() const {
+  dds_subscription_matched_status_t st{};
+  check(dds_get_subscription_matched_status(reader_.get(), &st),
+        "dds_get_subscription_matched_status(" + topic_name_ + ")");
+  return {st.current_count, st.current_count_change, st.total_count};
+}
+
+}  // namespace vg::dds
