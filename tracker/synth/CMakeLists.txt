@@ -1,10 +1,19 @@
 # vg_synth: the synthetic camera (virtual measurement table and ground truth). No DDS, no VTK.
 vg_add_library(vg_synth
   SOURCES
+    src/camera_model.cpp
+    src/frame_truth.cpp
+    src/led_device.cpp
+    src/motion.cpp
+    src/pose.cpp
+    src/projected_screen.cpp
     src/random.cpp
+    src/scenes.cpp
+    src/screen_painter.cpp
     src/signal_image.cpp
     src/spot_renderer.cpp
-  PUBLIC_LIBS vg_core opencv_core Eigen3::Eigen
+    src/synthetic_camera.cpp
+  PUBLIC_LIBS vg_core opencv_core Eigen3::Eigen nlohmann_json::nlohmann_json
 )
 
 if(VG_BUILD_TESTS)

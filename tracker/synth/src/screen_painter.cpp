@@ -1,0 +1,90 @@
+#include "screen_painter.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace vg::synth::detail {
+
+namespace {
+
+struct EdgeLine {
+  double a, b, c;  // a u + b v + c = signed distance (px), positive inside
+};
+
+}  // namespace
+
+void paint_screen(SignalImage& signal, const ProjectedScreen& screen, double contrast,
+                  double scale) {
+  const auto& q = screen.corners_px;
+  double area2 = 0.0;
+  for (std::size_t i = 0; i < 4; ++i) {
+    const auto& p0 = q[i];
+    const auto& p1 = q[(i + 1) % 4];
+    area2 += p0.x * p1.y - p1.x * p0.y;
+  }
+  const double orient = area2 >= 0.0 ? 1.0 : -1.0;
+  std::array<EdgeLine, 4> edges{};
+  for (std::size_t i = 0; i < 4; ++i) {
+    const auto& p0 = q[i];
+    const auto& p1 = q[(i + 1) % 4];
+    const double dx = p1.x - p0.x, dy = p1.y - p0.y;
+    const double len = std::hypot(dx, dy);
+    if (len < 1e-9) return;
+    // Left normal (-dy, dx) points inside for a positively oriented polygon.
+    const double a = orient * -dy / len, b = orient * dx / len;
+    edges[i] = {a, b, -(a * p0.x + b * p0.y)};
+  }
+  double umin = q[0].x, umax = q[0].x, vmin = q[0].y, vmax = q[0].y;
+  for (const auto& p : q) {
+    umin = std::min(umin, p.x), umax = std::max(umax, p.x);
+    vmin = std::min(vmin, p.y), vmax = std::max(vmax, p.y);
+  }
+  const int i0 = std::max(0, static_cast<int>(std::floor(umin)));
+  const int i1 = std::min(signal.width() - 1, static_cast<int>(std::ceil(umax)));
+  const int j0 = std::max(0, static_cast<int>(std::floor(vmin)));
+  const int j1 = std::min(signal.height() - 1, static_cast<int>(std::ceil(vmax)));
+  if (i0 > i1 || j0 > j1) return;
+
+  const cv::Matx33d H = screen.camera_to_screen();
+  const int cells_x = std::max(1, screen.content_cells);
+  const int cells_y = std::max(1, cells_x * 3 / 4);
+  const double cell_w = static_cast<double>(screen.screen_width) / cells_x;
+  const double cell_h = static_cast<double>(screen.screen_height) / cells_y;
+  const double white = screen.level_dn * scale;
+  const double dark = white * (1.0 - std::clamp(contrast, 0.0, 1.0));
+  auto content = [&](double u, double v) {
+    const double w = H(2, 0) * u + H(2, 1) * v + H(2, 2);
+    const double x = (H(0, 0) * u + H(0, 1) * v + H(0, 2)) / w;
+    const double y = (H(1, 0) * u + H(1, 1) * v + H(1, 2)) / w;
+    const auto cx = static_cast<long>(std::floor(x / cell_w));
+    const auto cy = static_cast<long>(std::floor(y / cell_h));
+    return ((cx + cy) & 1) != 0 ? dark : white;
+  };
+  constexpr int kSub = 4;  // sub-samples per side in pixels that an edge crosses
+  constexpr double kHalfDiagonal = 0.7072;
+  for (int j = j0; j <= j1; ++j) {
+    float* row = signal.signal().ptr<float>(j);
+    for (int i = i0; i <= i1; ++i) {
+      double dmin = 1e300;
+      for (const auto& e : edges) dmin = std::min(dmin, e.a * i + e.b * j + e.c);
+      if (dmin <= -kHalfDiagonal) continue;
+      if (dmin >= kHalfDiagonal) {
+        row[i] += static_cast<float>(content(i, j));
+        continue;
+      }
+      double sum = 0.0;
+      for (int sj = 0; sj < kSub; ++sj)
+        for (int si = 0; si < kSub; ++si) {
+          const double u = i - 0.5 + (si + 0.5) / kSub;
+          const double v = j - 0.5 + (sj + 0.5) / kSub;
+          bool inside = true;
+          for (const auto& e : edges) inside = inside && e.a * u + e.b * v + e.c >= 0.0;
+          if (inside) sum += content(u, v);
+        }
+      row[i] += static_cast<float>(sum / (kSub * kSub));
+    }
+  }
+}
+
+}  // namespace vg::synth::detail

@@ -1,0 +1,195 @@
+#include "vg/synth/synthetic_camera.hpp"
+
+#include <cmath>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "random.hpp"
+#include "screen_painter.hpp"
+#include "signal_image.hpp"
+
+namespace vg::synth {
+
+namespace {
+
+void fail(const std::string& what) { throw std::invalid_argument("synthetic scene: " + what); }
+
+bool finite_non_negative(double x) { return std::isfinite(x) && x >= 0.0; }
+
+void validate_device(const LedDevice& d) {
+  if (!finite_non_negative(d.emission_exponent)) fail("emission exponent must be >= 0");
+  if (!(d.marked_radiance_scale > 0.0) || !(d.marked_radius_scale > 0.0) ||
+      !std::isfinite(d.marked_radiance_scale) || !std::isfinite(d.marked_radius_scale))
+    fail("marked LED scales must be > 0");
+  for (const Led& l : d.leds) {
+    if (!l.position_m.allFinite()) fail("LED " + l.name + " has a non-finite position");
+    if (!l.normal.allFinite() || l.normal.norm() < 1e-9)
+      fail("LED " + l.name + " needs a non-zero normal");
+    if (!(l.radius_m > 0.0) || !std::isfinite(l.radius_m))
+      fail("LED " + l.name + " radius must be > 0");
+    if (!finite_non_negative(l.radiance_dn)) fail("LED " + l.name + " radiance must be >= 0");
+  }
+  if (!d.trigger_led.empty() && d.find(d.trigger_led) == nullptr)
+    fail("trigger LED '" + d.trigger_led + "' is not on the device");
+}
+
+void validate_screen(const ProjectedScreen& s) {
+  if (s.screen_width <= 0 || s.screen_height <= 0) fail("screen size must be > 0");
+  for (const auto& c : s.corners_px)
+    if (!std::isfinite(c.x) || !std::isfinite(c.y)) fail("screen corners must be finite");
+  double sign = 0.0;
+  for (std::size_t i = 0; i < 4; ++i) {
+    const auto& a = s.corners_px[i];
+    const auto& b = s.corners_px[(i + 1) % 4];
+    const auto& c = s.corners_px[(i + 2) % 4];
+    const double cross = (b.x - a.x) * (c.y - b.y) - (b.y - a.y) * (c.x - b.x);
+    if (std::abs(cross) < 1e-9 || (sign != 0.0 && cross * sign < 0.0))
+      fail("screen corners must form a convex quadrilateral (TL, TR, BR, BL)");
+    sign = cross;
+  }
+  if (!finite_non_negative(s.level_dn) || !finite_non_negative(s.laser_peak_dn) ||
+      !finite_non_negative(s.laser_diameter_px) || !std::isfinite(s.content_contrast))
+    fail("screen levels, contrast and laser size must be finite and >= 0");
+}
+
+struct LedImage {
+  LedTruth truth;
+  Spot spot;
+};
+
+LedImage image_led(const Scene& scene, const LedDevice& device, const Led& led,
+                   const MotionSample& m) {
+  LedImage out;
+  LedTruth& t = out.truth;
+  t.name = led.name;
+  const Eigen::Vector3d p = m.pose.apply(led.position_m);
+  const Eigen::Vector3d n = m.pose.R * led.normal.normalized();
+  t.depth_m = p.z();
+  t.on = led.on && (device.trigger_led.empty() || led.name != device.trigger_led || m.trigger);
+  const auto uv = scene.camera.project(p);
+  t.in_front = uv.has_value();
+  const double distance = p.norm();
+  const double cos_emit = distance > 0.0 ? -n.dot(p) / distance : 0.0;
+  t.facing = cos_emit > 0.0;
+  if (!t.in_front) return out;
+  t.uv = *uv;
+  t.in_frame = scene.camera.in_frame(t.uv);
+  const double radius = led.radius_m * (led.marked ? device.marked_radius_scale : 1.0);
+  const double radiance = led.radiance_dn * (led.marked ? device.marked_radiance_scale : 1.0);
+  const double focal = std::sqrt(scene.camera.fx() * scene.camera.fy());
+  const double r_px = focal * radius / p.z();
+  t.diameter_px = 2.0 * r_px;
+  t.visible = t.on && t.facing && t.in_frame;
+  if (!t.on || !t.facing) return out;
+  // Flux = level x image area, with the level from the emission cone and (z/d)^2, so that the
+  // flux falls exactly with the inverse square of the distance d (level is radiance-like).
+  const double zd = p.z() / distance;
+  const double level = radiance * std::pow(cos_emit, device.emission_exponent) * zd * zd;
+  out.spot = Spot{t.uv.x, t.uv.y, t.diameter_px, level, scene.led_halo_fraction, 0.0};
+  t.flux_dn = level * 3.14159265358979323846 * r_px * r_px * (1.0 + scene.led_halo_fraction) *
+              scene.sensor.exposure_scale;
+  return out;
+}
+
+std::optional<cv::Point2d> laser_at(const Scene& scene, std::int64_t frame) {
+  if (!scene.screen || !scene.laser_path || frame < scene.screen_white_frames) return std::nullopt;
+  return scene.laser_path(frame);
+}
+
+}  // namespace
+
+SyntheticCamera::SyntheticCamera(Scene scene) : scene_(std::move(scene)) {
+  scene_.camera.validate();
+  detail::validate(scene_.sensor);
+  if (scene_.device) validate_device(*scene_.device);
+  if (scene_.screen) validate_screen(*scene_.screen);
+  if (!(scene_.fps > 0.0) || !std::isfinite(scene_.fps)) fail("fps must be > 0");
+  if (!(scene_.exposure_fraction >= 0.0 && scene_.exposure_fraction <= 1.0))
+    fail("exposure fraction must be in [0, 1]");
+  if (scene_.motion_blur_samples < 1 || scene_.motion_blur_samples > 64)
+    fail("motion blur samples must be in 1..64");
+  if (!finite_non_negative(scene_.led_halo_fraction)) fail("LED halo fraction must be >= 0");
+  for (const Spot& d : scene_.distractors)
+    if (!std::isfinite(d.u) || !std::isfinite(d.v) || !finite_non_negative(d.diameter_px) ||
+        !finite_non_negative(d.peak_dn))
+      fail("distractor lights need a finite centre and non-negative size and level");
+}
+
+FrameTruth SyntheticCamera::truth(std::int64_t frame) const {
+  FrameTruth t;
+  t.frame = frame;
+  t.stamp_ns = scene_.start_stamp_ns +
+               static_cast<std::int64_t>(std::llround(static_cast<double>(frame) * 1e9 / scene_.fps));
+  if (scene_.device) {
+    const MotionSample m = scene_.motion.at(static_cast<double>(frame));
+    t.device = scene_.device->name;
+    t.pose = m.pose;
+    t.trigger = m.trigger;
+    for (const Led& led : scene_.device->leds)
+      t.leds.push_back(image_led(scene_, *scene_.device, led, m).truth);
+  }
+  if (scene_.screen) {
+    if (t.device.empty()) t.device = "laser";
+    t.screen = ScreenTruth{scene_.screen->corners_px, scene_.screen->screen_width,
+                           scene_.screen->screen_height};
+    CursorTruth c;
+    if (const auto laser = laser_at(scene_, frame)) {
+      c.screen_px = *laser;
+      c.camera_px = scene_.screen->to_camera(*laser);
+      c.visible = scene_.camera.in_frame(c.camera_px);
+    }
+    t.cursor = c;
+  }
+  for (const Spot& d : scene_.distractors) t.distractors.push_back({{d.u, d.v}, d.diameter_px});
+  return t;
+}
+
+SyntheticFrame SyntheticCamera::render(std::int64_t frame) const {
+  SyntheticFrame out;
+  out.truth = truth(frame);
+  const SensorModel& sensor = scene_.sensor;
+  // One signal buffer per thread: rendering allocates nothing per frame after the first.
+  thread_local std::unique_ptr<detail::SignalImage> buffer;
+  if (!buffer || buffer->width() != scene_.camera.width || buffer->height() != scene_.camera.height)
+    buffer = std::make_unique<detail::SignalImage>(scene_.camera.width, scene_.camera.height);
+  detail::SignalImage& signal = *buffer;
+  signal.fill_ambient(sensor);
+  const double scale = sensor.exposure_scale;
+
+  if (scene_.screen) {
+    const bool white = frame < scene_.screen_white_frames;
+    detail::paint_screen(signal, *scene_.screen, white ? 0.0 : scene_.screen->content_contrast,
+                         scale);
+    if (laser_at(scene_, frame)) {
+      const auto& c = out.truth.cursor->camera_px;
+      signal.add_spot({c.x, c.y, scene_.screen->laser_diameter_px, scene_.screen->laser_peak_dn,
+                       0.05, 0.0},
+                      sensor.psf_sigma_px, scale);
+    }
+  }
+
+  if (scene_.device) {
+    const int n = scene_.motion_blur_samples;
+    for (int s = 0; s < n; ++s) {
+      const double t = n == 1 ? static_cast<double>(frame)
+                              : static_cast<double>(frame) +
+                                    scene_.exposure_fraction * ((s + 0.5) / n - 0.5);
+      const MotionSample m = scene_.motion.at(t);
+      for (const Led& led : scene_.device->leds) {
+        const LedImage li = image_led(scene_, *scene_.device, led, m);
+        if (li.truth.on && li.truth.facing && li.truth.in_front)
+          signal.add_spot(li.spot, sensor.psf_sigma_px, scale / n);
+      }
+    }
+  }
+
+  for (const Spot& d : scene_.distractors) signal.add_spot(d, sensor.psf_sigma_px, scale);
+
+  detail::apply_sensor(signal.signal(), sensor,
+                       detail::derive_seed(scene_.seed, static_cast<std::uint64_t>(frame)),
+                       out.image);
+  return out;
+}
+
+}  // namespace vg::synth
