@@ -1,0 +1,465 @@
+#include "vg/graph/node_manager.hpp"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <mutex>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "vg/graph/graph.hpp"
+
+namespace vg::graph {
+namespace {
+
+using namespace std::chrono_literals;
+
+// Counts live instances, to check that nothing in flight leaks at shutdown.
+struct Tracked {
+  static inline std::atomic<int> live{0};
+  int value{0};
+  explicit Tracked(int v) : value(v) { ++live; }
+  Tracked(const Tracked& o) : value(o.value) { ++live; }
+  Tracked(Tracked&& o) noexcept : value(o.value) { ++live; }
+  Tracked& operator=(const Tracked&) = default;
+  ~Tracked() { --live; }
+};
+
+// Shared event log (start order, etc.).
+struct Log {
+  std::mutex m;
+  std::vector<std::string> events;
+  void add(std::string e) {
+    std::lock_guard l(m);
+    events.push_back(std::move(e));
+  }
+};
+
+void busy_for(std::chrono::microseconds d) {
+  const auto end = std::chrono::steady_clock::now() + d;
+  while (std::chrono::steady_clock::now() < end) {
+  }
+}
+
+class CountGrabber final : public Grabber<Tracked> {
+ public:
+  // count < 0: endless.
+  CountGrabber(std::string name, int count, int first = 0, Log* log = nullptr,
+               std::chrono::microseconds period = {})
+      : Grabber(std::move(name)), count_(count), next_(first), first_(first), log_(log),
+        period_(period) {}
+  std::atomic<int> produced{0};
+
+ protected:
+  void on_start() override {
+    if (log_) log_->add("start " + name());
+  }
+  std::optional<Tracked> grab() override {
+    if (count_ >= 0 && next_ - first_ >= count_) return std::nullopt;
+    if (period_.count()) std::this_thread::sleep_for(period_);
+    ++produced;
+    return Tracked(next_++);
+  }
+
+ private:
+  int count_, next_, first_;
+  Log* log_;
+  std::chrono::microseconds period_;
+};
+
+class Scale final : public MapProcessor<Tracked, Tracked> {
+ public:
+  Scale(std::string name, int factor, Log* log = nullptr, std::chrono::microseconds work = {},
+        int throw_at = -1)
+      : MapProcessor(std::move(name)), factor_(factor), log_(log), work_(work),
+        throw_at_(throw_at) {}
+
+ protected:
+  void on_start() override {
+    if (log_) log_->add("start " + name());
+  }
+  std::optional<Tracked> transform(const Tracked& in) override {
+    if (in.value == throw_at_) throw std::runtime_error("bad item " + std::to_string(in.value));
+    if (work_.count()) busy_for(work_);
+    if (factor_ == 0) return std::nullopt;
+    return Tracked(in.value * factor_);
+  }
+
+ private:
+  int factor_;
+  Log* log_;
+  std::chrono::microseconds work_;
+  int throw_at_;
+};
+
+class Collect final : public Writer<Tracked> {
+ public:
+  explicit Collect(std::string name, Log* log = nullptr, std::chrono::microseconds delay = {})
+      : Writer(std::move(name)), log_(log), delay_(delay) {}
+  std::vector<int> values;  // read after the graph has been joined
+  bool flushed{false};
+
+ protected:
+  void on_start() override {
+    if (log_) log_->add("start " + name());
+  }
+  void write(const Tracked& t) override {
+    if (delay_.count()) std::this_thread::sleep_for(delay_);
+    values.push_back(t.value);
+  }
+  void flush() override { flushed = true; }
+
+ private:
+  Log* log_;
+  std::chrono::microseconds delay_;
+};
+
+// Two inputs, two outputs: sums and differences of paired items.
+class SumAndDifference final : public Processor {
+ public:
+  using Processor::Processor;
+  InputPort<Tracked> a{*this};
+  InputPort<Tracked> b{*this};
+  OutputPort<Tracked> sum{*this};
+  OutputPort<Tracked> difference{*this};
+
+ protected:
+  bool process() override {
+    Item<Tracked> x = a.next();
+    Item<Tracked> y = b.next();
+    if (!x || !y) return false;
+    return sum.push(Tracked(x->value + y->value)) &&
+           difference.push(Tracked(y->value - x->value));
+  }
+};
+
+TEST(NodeManager, EndOfStreamPropagatesAndTheGraphFinishes) {
+  NodeManager m;
+  auto& g = m.make<CountGrabber>("grab", 1000);
+  auto& q1 = m.make<QueueBuffer<Tracked>>("q1", QueueOptions{.capacity = 4});
+  auto& p = m.make<Scale>("scale", 3);
+  auto& q2 = m.make<QueueBuffer<Tracked>>("q2", QueueOptions{.capacity = 4});
+  auto& w = m.make<Collect>("collect");
+  connect(g.output, q1);
+  connect(q1, p.input);
+  connect(p.output, q2);
+  connect(q2, w.input);
+
+  const GraphResult r = m.run();
+  EXPECT_EQ(r.outcome, GraphOutcome::Finished);
+  EXPECT_TRUE(r.ok());
+  ASSERT_EQ(w.values.size(), 1000u);  // blocking queues: nothing dropped
+  for (int i = 0; i < 1000; ++i) ASSERT_EQ(w.values[static_cast<std::size_t>(i)], 3 * i);
+  EXPECT_TRUE(w.flushed);
+  EXPECT_EQ(g.state(), NodeState::Finished);
+  EXPECT_EQ(w.state(), NodeState::Finished);
+  EXPECT_EQ(g.stats().iterations, 1000u);
+  EXPECT_EQ(g.stats().items_out, 1000u);
+  EXPECT_EQ(p.stats().items_in, 1000u);
+  EXPECT_EQ(w.stats().items_in, 1000u);
+  EXPECT_EQ(q1.stats().dropped, 0u);
+}
+
+TEST(NodeManager, StartsConsumersFirstWhateverTheRegistrationOrder) {
+  Log log;
+  NodeManager m;
+  auto& g = m.make<CountGrabber>("grab", 10, 0, &log);
+  auto& q1 = m.make<QueueBuffer<Tracked>>("q1");
+  auto& w = m.make<Collect>("collect", &log);
+  auto& q2 = m.make<QueueBuffer<Tracked>>("q2");
+  auto& p = m.make<Scale>("scale", 1, &log);
+  connect(g.output, q1);
+  connect(q1, p.input);
+  connect(p.output, q2);
+  connect(q2, w.input);
+  m.start();
+  ASSERT_EQ(m.start_order().size(), 3u);
+  EXPECT_EQ(m.start_order()[0], &w);
+  EXPECT_EQ(m.start_order()[1], &p);
+  EXPECT_EQ(m.start_order()[2], &g);
+  EXPECT_EQ(m.wait().outcome, GraphOutcome::Finished);
+  EXPECT_EQ(w.values.size(), 10u);
+  // Each node's thread was launched in that order; their on_start() can interleave, but the
+  // grabber, launched last, produced only into buffers that already had readers.
+  EXPECT_EQ(log.events.size(), 3u);
+}
+
+TEST(NodeManager, StopsCleanlyWithFramesInFlightAndLeaksNothing) {
+  {
+    NodeManager m;
+    auto& g = m.make<CountGrabber>("grab", -1);
+    auto& quick = m.make<QuickBuffer<Tracked>>("quick");
+    auto& p = m.make<Scale>("slow", 1, nullptr, 300us);
+    auto& q = m.make<QueueBuffer<Tracked>>("queue", QueueOptions{.capacity = 2});
+    auto& w = m.make<Collect>("slow-writer", nullptr, 2000us);
+    connect(g.output, quick);
+    connect(quick, p.input);
+    connect(p.output, q);
+    connect(q, w.input);
+    m.start();
+    std::this_thread::sleep_for(60ms);
+    m.request_stop();
+    const GraphResult r = m.wait();  // would hang if a blocked node were not woken
+    EXPECT_EQ(r.outcome, GraphOutcome::Stopped);
+    EXPECT_GT(g.produced.load(), 0);
+    EXPECT_GT(quick.stats().dropped, 0u);  // the fast grabber overran the slow processor
+    for (const ActiveNode* n : m.start_order()) EXPECT_EQ(n->state(), NodeState::Stopped);
+  }
+  EXPECT_EQ(Tracked::live.load(), 0);
+}
+
+TEST(NodeManager, AnExceptionInANodeStopsTheGraphAndIsReported) {
+  NodeManager m;
+  auto& g = m.make<CountGrabber>("grab", -1);
+  auto& q1 = m.make<QueueBuffer<Tracked>>("q1", QueueOptions{.capacity = 4});
+  auto& p = m.make<Scale>("fragile", 1, nullptr, std::chrono::microseconds{}, 17);
+  auto& q2 = m.make<QueueBuffer<Tracked>>("q2");
+  auto& w = m.make<Collect>("collect");
+  connect(g.output, q1);
+  connect(q1, p.input);
+  connect(p.output, q2);
+  connect(q2, w.input);
+  const GraphResult r = m.run();
+  EXPECT_EQ(r.outcome, GraphOutcome::Failed);
+  EXPECT_FALSE(r.ok());
+  EXPECT_EQ(r.failed_node, "fragile");
+  EXPECT_NE(r.message.find("bad item 17"), std::string::npos) << r.message;
+  EXPECT_THROW(r.rethrow_if_failed(), std::runtime_error);
+  EXPECT_EQ(p.state(), NodeState::Failed);
+  EXPECT_TRUE(g.done());
+  EXPECT_TRUE(w.done());
+  // Downstream got exactly the items before the failing one: the failure closed its output.
+  ASSERT_EQ(w.values.size(), 17u);
+  EXPECT_TRUE(w.flushed);
+}
+
+TEST(NodeManager, SigintStopsTheGraph) {
+  NodeManager m;
+  auto& g = m.make<CountGrabber>("grab", -1, 0, nullptr, 100us);
+  auto& q = m.make<QuickBuffer<Tracked>>("quick");
+  auto& w = m.make<Collect>("collect");
+  connect(g.output, q);
+  connect(q, w.input);
+  m.stop_on_signals();
+  m.start();
+  std::jthread killer([] {
+    std::this_thread::sleep_for(30ms);
+    std::raise(SIGINT);
+  });
+  const GraphResult r = m.wait();
+  EXPECT_EQ(r.outcome, GraphOutcome::Stopped);
+  EXPECT_EQ(r.signal, SIGINT);
+  EXPECT_FALSE(w.values.empty());
+}
+
+TEST(NodeManager, ProcessorWithTwoInputsAndTwoOutputs) {
+  NodeManager m;
+  auto& ga = m.make<CountGrabber>("a", 100, 0);
+  auto& gb = m.make<CountGrabber>("b", 100, 1000);
+  auto& qa = m.make<QueueBuffer<Tracked>>("qa");
+  auto& qb = m.make<QueueBuffer<Tracked>>("qb");
+  auto& p = m.make<SumAndDifference>("sum-diff");
+  auto& qs = m.make<QueueBuffer<Tracked>>("qs");
+  auto& qd = m.make<QueueBuffer<Tracked>>("qd");
+  auto& ws = m.make<Collect>("sums");
+  auto& wd = m.make<Collect>("differences");
+  connect(ga.output, qa);
+  connect(gb.output, qb);
+  connect(qa, p.a);
+  connect(qb, p.b);
+  connect(p.sum, qs);
+  connect(p.difference, qd);
+  connect(qs, ws.input);
+  connect(qd, wd.input);
+  EXPECT_EQ(m.run().outcome, GraphOutcome::Finished);
+  ASSERT_EQ(ws.values.size(), 100u);
+  ASSERT_EQ(wd.values.size(), 100u);
+  for (int i = 0; i < 100; ++i) {
+    EXPECT_EQ(ws.values[static_cast<std::size_t>(i)], 1000 + 2 * i);
+    EXPECT_EQ(wd.values[static_cast<std::size_t>(i)], 1000);
+  }
+  EXPECT_EQ(p.stats().items_in, 200u);
+  EXPECT_EQ(p.stats().items_out, 200u);
+}
+
+TEST(NodeManager, AnOutputFeedsSeveralBuffersWithTheSameItems) {
+  NodeManager m;
+  auto& g = m.make<CountGrabber>("grab", 200);
+  auto& q1 = m.make<QueueBuffer<Tracked>>("q1", QueueOptions{.capacity = 3});
+  auto& q2 = m.make<QueueBuffer<Tracked>>("q2", QueueOptions{.capacity = 3});
+  auto& w1 = m.make<Collect>("w1");
+  auto& w2 = m.make<Collect>("w2", nullptr, 50us);
+  connect(g.output, q1);
+  connect(g.output, q2);
+  connect(q1, w1.input);
+  connect(q2, w2.input);
+  EXPECT_EQ(m.run().outcome, GraphOutcome::Finished);
+  EXPECT_EQ(w1.values.size(), 200u);
+  EXPECT_EQ(w1.values, w2.values);
+}
+
+TEST(NodeManager, HoldModeQueueFeedsTwoWritersEveryItem) {
+  NodeManager m;
+  auto& g = m.make<CountGrabber>("grab", 300);
+  auto& q = m.make<QueueBuffer<Tracked>>(
+      "broadcast", QueueOptions{.mode = QueueMode::HoldUntilAllTaken, .capacity = 4});
+  auto& w1 = m.make<Collect>("w1");
+  auto& w2 = m.make<Collect>("w2", nullptr, 20us);
+  connect(g.output, q);
+  connect(q, w1.input);
+  connect(q, w2.input);
+  EXPECT_EQ(m.run().outcome, GraphOutcome::Finished);
+  EXPECT_EQ(w1.values.size(), 300u);
+  EXPECT_EQ(w1.values, w2.values);
+}
+
+// Two grabbers in lock step through a Synchronizer (e.g. a stereo pair): neither ever gets
+// more than one frame ahead of the other.
+class StepGrabber final : public Grabber<Tracked> {
+ public:
+  StepGrabber(std::string name, std::atomic<int>& mine, const std::atomic<int>& other,
+              std::atomic<bool>& violated)
+      : Grabber(std::move(name)), mine_(mine), other_(other), violated_(violated) {}
+
+ protected:
+  std::optional<Tracked> grab() override {
+    const int k = mine_.load();
+    if (k == 500) return std::nullopt;
+    if (other_.load() < k) violated_ = true;
+    mine_.store(k + 1);
+    return Tracked(k);
+  }
+
+ private:
+  std::atomic<int>& mine_;
+  const std::atomic<int>& other_;
+  std::atomic<bool>& violated_;
+};
+
+TEST(NodeManager, SynchronizedGrabbersRunInLockStep) {
+  std::atomic<int> na{0}, nb{0};
+  std::atomic<bool> violated{false};
+  NodeManager m;
+  auto& sync = m.make<Synchronizer>("stereo");
+  auto& ga = m.make<StepGrabber>("left", na, nb, violated);
+  auto& gb = m.make<StepGrabber>("right", nb, na, violated);
+  auto& qa = m.make<QueueBuffer<Tracked>>("qa");
+  auto& qb = m.make<QueueBuffer<Tracked>>("qb");
+  auto& wa = m.make<Collect>("wa");
+  auto& wb = m.make<Collect>("wb");
+  connect(ga.output, qa);
+  connect(gb.output, qb);
+  connect(qa, wa.input);
+  connect(qb, wb.input);
+  ga.sync_with(sync);
+  gb.sync_with(sync);
+  EXPECT_EQ(m.run().outcome, GraphOutcome::Finished);
+  EXPECT_FALSE(violated.load());
+  EXPECT_EQ(wa.values.size(), 500u);
+  EXPECT_EQ(wb.values.size(), 500u);
+  EXPECT_GE(sync.generation(), 500u);
+}
+
+TEST(NodeManager, TimersMeasureProcessingButNotWaiting) {
+  NodeManager m;
+  auto& g = m.make<CountGrabber>("grab", 40);
+  auto& q1 = m.make<QueueBuffer<Tracked>>("q1");
+  auto& p = m.make<Scale>("busy", 1, nullptr, 2000us);
+  auto& q2 = m.make<QueueBuffer<Tracked>>("q2");
+  auto& w = m.make<Collect>("collect");
+  connect(g.output, q1);
+  connect(q1, p.input);
+  connect(p.output, q2);
+  connect(q2, w.input);
+  EXPECT_EQ(m.run().outcome, GraphOutcome::Finished);
+  const NodeStats ps = p.stats();
+  const NodeStats ws = w.stats();
+  EXPECT_EQ(ps.iterations, 40u);
+  EXPECT_GE(ps.proc_min_ns, 2'000'000);
+  EXPECT_LE(static_cast<double>(ps.proc_min_ns), ps.proc_mean_ns);
+  EXPECT_LE(ps.proc_mean_ns, static_cast<double>(ps.proc_max_ns));
+  EXPECT_GT(ps.rate_hz, 0.0);
+  EXPECT_LT(ps.rate_hz, 501.0);  // at most one item per 2 ms
+  EXPECT_GT(ps.recent_rate_hz, 0.0);
+  // The writer waits ~2 ms for every item; that waiting is not its processing time.
+  EXPECT_EQ(ws.iterations, 40u);
+  EXPECT_LT(ws.proc_mean_ns, 0.25 * ps.proc_mean_ns);
+  // Stats are readable for every node, passive ones included.
+  const std::vector<NodeStats> all = m.stats();
+  ASSERT_EQ(all.size(), 5u);
+  EXPECT_EQ(all[1].name, "q1");
+  EXPECT_EQ(all[1].items_in, 40u);
+}
+
+TEST(NodeManager, StatsAreReadableWhileTheGraphRuns) {
+  NodeManager m;
+  auto& g = m.make<CountGrabber>("grab", -1, 0, nullptr, 50us);
+  auto& q = m.make<QuickBuffer<Tracked>>("quick");
+  auto& w = m.make<Collect>("collect");
+  connect(g.output, q);
+  connect(q, w.input);
+  m.start();
+  std::uint64_t last = 0;
+  for (int i = 0; i < 20; ++i) {
+    for (const NodeStats& s : m.stats()) EXPECT_FALSE(s.name.empty());
+    const std::uint64_t now = g.stats().iterations;
+    EXPECT_GE(now, last);
+    last = now;
+    std::this_thread::sleep_for(1ms);
+  }
+  m.request_stop();
+  EXPECT_EQ(m.wait().outcome, GraphOutcome::Stopped);
+  EXPECT_GT(last, 0u);
+}
+
+TEST(NodeManager, MapProcessorCountsFilteredItemsAsDropped) {
+  NodeManager m;
+  auto& g = m.make<CountGrabber>("grab", 25);
+  auto& q1 = m.make<QueueBuffer<Tracked>>("q1");
+  auto& p = m.make<Scale>("filter-all", 0);
+  auto& q2 = m.make<QueueBuffer<Tracked>>("q2");
+  auto& w = m.make<Collect>("collect");
+  connect(g.output, q1);
+  connect(q1, p.input);
+  connect(p.output, q2);
+  connect(q2, w.input);
+  EXPECT_EQ(m.run().outcome, GraphOutcome::Finished);
+  EXPECT_EQ(p.stats().dropped, 25u);
+  EXPECT_TRUE(w.values.empty());
+}
+
+TEST(NodeManager, MisuseIsAnError) {
+  NodeManager m;
+  auto& g = m.make<CountGrabber>("grab", 1);
+  auto& q = m.make<QueueBuffer<Tracked>>("q");
+  auto& w = m.make<Collect>("collect");
+  connect(g.output, q);
+  connect(q, w.input);
+  EXPECT_THROW(connect(q, w.input), std::logic_error);  // an input reads one buffer
+  EXPECT_THROW(m.wait(), std::logic_error);
+  m.start();
+  EXPECT_THROW(m.start(), std::logic_error);
+  EXPECT_THROW(m.make<QueueBuffer<Tracked>>("late"), std::logic_error);
+  EXPECT_EQ(m.wait().outcome, GraphOutcome::Finished);
+}
+
+TEST(NodeManager, DestroyingARunningGraphStopsIt) {
+  {
+    NodeManager m;
+    auto& g = m.make<CountGrabber>("grab", -1);
+    auto& q = m.make<QueueBuffer<Tracked>>("q", QueueOptions{.capacity = 2});
+    auto& w = m.make<Collect>("collect", nullptr, 500us);
+    connect(g.output, q);
+    connect(q, w.input);
+    m.start();
+    std::this_thread::sleep_for(10ms);
+  }  // no wait(): the destructor stops and joins
+  EXPECT_EQ(Tracked::live.load(), 0);
+}
+
+}  // namespace
+}  // namespace vg::graph
