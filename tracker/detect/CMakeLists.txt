@@ -1,0 +1,34 @@
+# vg_detect: preprocessing, target detectors (Red-Blue scanline, connected components) and
+# ROI tracking (thesis chapter 3). Image code only: OpenCV and vg_core, no DDS, no VTK.
+vg_add_library(vg_detect
+  SOURCES
+    src/blob_detector.cpp
+    src/detector.cpp
+    src/input.cpp
+    src/preprocess.cpp
+    src/red_blue_detector.cpp
+    src/refine.cpp
+    src/roi_tracker.cpp
+    src/run_image.cpp
+  PUBLIC_LIBS vg_core opencv_core
+  PRIVATE_LIBS opencv_imgproc)
+
+if(VG_BUILD_TESTS)
+  add_subdirectory(test)
+endif()
+if(VG_BUILD_BENCH)
+  add_subdirectory(perf)
+endif()
+
+# libFuzzer target: only with clang (-fsanitize=fuzzer,address), see scripts/fuzz-smoke.sh.
+if(VG_BUILD_FUZZ)
+  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    add_executable(vg_detect_fuzz fuzz/detect_fuzz.cpp)
+    target_link_libraries(vg_detect_fuzz PRIVATE vg_detect opencv_core)
+    target_compile_options(vg_detect_fuzz PRIVATE -fsanitize=fuzzer,address)
+    target_link_options(vg_detect_fuzz PRIVATE -fsanitize=fuzzer,address)
+    vg_set_warnings(vg_detect_fuzz)
+  else()
+    message(STATUS "vg_detect_fuzz: VG_BUILD_FUZZ needs clang; skipped with ${CMAKE_CXX_COMPILER_ID}")
+  endif()
+endif()

@@ -1,0 +1,45 @@
+#pragma once
+// The interface every target detector implements. Input: an 8-bit single-channel image
+// (CV_8UC1, any row stride; convert other frames with to_grey8()). Anything else, or an empty
+// image, gives status bad_input and no targets, never an exception or a crash.
+#include <string_view>
+#include <vector>
+
+#include <opencv2/core/mat.hpp>
+
+#include "vg/detect/detect_params.hpp"
+#include "vg/detect/detections.hpp"
+
+namespace vg::detect {
+
+class Detector {
+ public:
+  explicit Detector(const DetectParams& params) : params_(params) {}
+  virtual ~Detector() = default;
+  Detector(const Detector&) = delete;
+  Detector& operator=(const Detector&) = delete;
+
+  // Searches the whole image.
+  Detections detect(const cv::Mat& image);
+  // Searches only `roi` (clipped to the image); coordinates stay full-image coordinates.
+  Detections detect(const cv::Mat& image, const cv::Rect& roi);
+
+  [[nodiscard]] const DetectParams& params() const noexcept { return params_; }
+  void set_params(const DetectParams& params) { params_ = params; }
+  [[nodiscard]] virtual std::string_view name() const = 0;
+
+ protected:
+  // Fills targets_ (all that pass the filters, raster order) for a valid image and area.
+  virtual void find(const cv::Mat& image, const cv::Rect& area) = 0;
+  // Counts a candidate that passes the area and border filters; true when there is still
+  // room for it under max_targets (the caller then refines it and appends it to targets_).
+  bool admit(int area, const cv::Rect& bbox, const cv::Rect& search);
+
+  std::vector<Target> targets_;
+  std::size_t found_{0};
+
+ private:
+  DetectParams params_;
+};
+
+}  // namespace vg::detect

@@ -1,0 +1,17 @@
+#pragma once
+// One detected bright target (an LED, a laser spot, an inverted calibration square).
+#include <cstdint>
+
+#include <opencv2/core/types.hpp>
+
+namespace vg::detect {
+
+struct Target {
+  // Sub-pixel centre in OpenCV image coordinates: (0, 0) is the centre of the top-left pixel.
+  cv::Point2d centre;
+  int area{0};           // pixels above the threshold
+  cv::Rect bbox;         // of the pixels above the threshold, in full-image coordinates
+  std::uint8_t peak{0};  // brightest pixel value of the target
+};
+
+}  // namespace vg::detect

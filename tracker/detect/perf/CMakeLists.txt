@@ -1,0 +1,1 @@
+# The detection benchmark lives in bench/detect/ (it needs the synthetic camera).

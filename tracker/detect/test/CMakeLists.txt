@@ -1,0 +1,10 @@
+vg_add_gtest(vg_detect_test
+  SOURCES
+    blob_detector_test.cpp
+    red_blue_detector_test.cpp
+    bad_input_test.cpp
+    preprocess_test.cpp
+    roi_tracker_test.cpp
+    run_image_test.cpp
+  LIBS vg_detect opencv_imgproc
+  TIMEOUT 60)

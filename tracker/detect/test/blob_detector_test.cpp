@@ -1,0 +1,117 @@
+#include "vg/detect/blob_detector.hpp"
+
+#include <gtest/gtest.h>
+
+#include "draw.hpp"
+
+namespace vg::detect {
+namespace {
+
+using testing::blank;
+using testing::box;
+
+DetectParams binary_params() {
+  DetectParams p;
+  p.threshold = 100;
+  p.refinement = Refinement::none;
+  return p;
+}
+
+TEST(BlobDetector, ReportsCentroidAreaBoxAndPeakOfRectangles) {
+  cv::Mat img = blank();
+  box(img, 5, 6, 4, 3);    // centre (6.5, 7)
+  box(img, 30, 20, 7, 9);  // centre (33, 24)
+  img.at<std::uint8_t>(22, 31) = 250;
+  BlobDetector det(binary_params());
+  const Detections d = det.detect(img);
+  ASSERT_TRUE(d.ok());
+  ASSERT_EQ(d.targets.size(), 2u);
+  EXPECT_DOUBLE_EQ(d.targets[0].centre.x, 6.5);
+  EXPECT_DOUBLE_EQ(d.targets[0].centre.y, 7.0);
+  EXPECT_EQ(d.targets[0].area, 12);
+  EXPECT_EQ(d.targets[0].bbox, cv::Rect(5, 6, 4, 3));
+  EXPECT_EQ(d.targets[0].peak, 200);
+  EXPECT_DOUBLE_EQ(d.targets[1].centre.x, 33.0);
+  EXPECT_DOUBLE_EQ(d.targets[1].centre.y, 24.0);
+  EXPECT_EQ(d.targets[1].area, 63);
+  EXPECT_EQ(d.targets[1].peak, 250);
+}
+
+TEST(BlobDetector, DiagonalNeighboursJoinOnlyWithEightConnectivity) {
+  cv::Mat img = blank();
+  box(img, 10, 10, 3, 3);
+  box(img, 13, 13, 3, 3);  // touches the first at one corner
+  DetectParams p = binary_params();
+  p.connectivity = Connectivity::eight;
+  BlobDetector eight(p);
+  EXPECT_EQ(eight.detect(img).targets.size(), 1u);
+  p.connectivity = Connectivity::four;
+  BlobDetector four(p);
+  EXPECT_EQ(four.detect(img).targets.size(), 2u);
+}
+
+TEST(BlobDetector, JoinsUShapesThatMeetBelow) {
+  cv::Mat img = blank();
+  box(img, 10, 10, 2, 10);  // left arm
+  box(img, 20, 10, 2, 10);  // right arm
+  box(img, 10, 20, 12, 2);  // the bottom joins them
+  BlobDetector det(binary_params());
+  const Detections d = det.detect(img);
+  ASSERT_EQ(d.targets.size(), 1u);
+  EXPECT_EQ(d.targets[0].area, 20 + 20 + 24);
+  EXPECT_EQ(d.targets[0].bbox, cv::Rect(10, 10, 12, 12));
+}
+
+TEST(BlobDetector, AreaFiltersBorderRejectionAndRoi) {
+  cv::Mat img = blank();
+  box(img, 0, 0, 3, 3);    // touches the image border
+  box(img, 20, 20, 1, 1);  // single pixel
+  box(img, 40, 30, 5, 5);
+  DetectParams p = binary_params();
+  p.min_area = 2;
+  BlobDetector det(p);
+  EXPECT_EQ(det.detect(img).targets.size(), 2u);
+  p.reject_border = true;
+  det.set_params(p);
+  const Detections d = det.detect(img);
+  ASSERT_EQ(d.targets.size(), 1u);
+  EXPECT_EQ(d.targets[0].area, 25);
+  // In a window the coordinates stay full-image coordinates.
+  const Detections w = det.detect(img, cv::Rect(35, 25, 15, 15));
+  ASSERT_EQ(w.targets.size(), 1u);
+  EXPECT_DOUBLE_EQ(w.targets[0].centre.x, 42.0);
+  EXPECT_DOUBLE_EQ(w.targets[0].centre.y, 32.0);
+}
+
+TEST(BlobDetector, WeightedRefinementFollowsTheIntensity) {
+  cv::Mat img = blank(40, 40, 0);
+  // A 2x1 target whose right pixel is three times as bright: the weighted centre is at
+  // x = 10 + 3/4 once the background (0) is subtracted.
+  img.at<std::uint8_t>(20, 10) = 60;
+  img.at<std::uint8_t>(20, 11) = 180;
+  DetectParams p;
+  p.threshold = 30;
+  p.background = 0;
+  BlobDetector det(p);
+  const Detections d = det.detect(img);
+  ASSERT_EQ(d.targets.size(), 1u);
+  EXPECT_NEAR(d.targets[0].centre.x, 10.75, 1e-12);
+  EXPECT_NEAR(d.targets[0].centre.y, 20.0, 1e-12);
+}
+
+TEST(BlobDetector, CapsTheTargetCountAndReportsIt) {
+  cv::Mat img = blank(200, 200, 0);
+  for (int y = 1; y < 200; y += 3) {
+    for (int x = 1; x < 200; x += 3) img.at<std::uint8_t>(y, x) = 255;
+  }
+  DetectParams p = binary_params();
+  p.max_targets = 100;
+  BlobDetector det(p);
+  const Detections d = det.detect(img);
+  EXPECT_EQ(d.targets.size(), 100u);
+  EXPECT_EQ(d.found, 67u * 67u);
+  EXPECT_TRUE(d.capped);
+}
+
+}  // namespace
+}  // namespace vg::detect

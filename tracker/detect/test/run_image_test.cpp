@@ -1,0 +1,75 @@
+#include "vg/detect/run_image.hpp"
+
+#include <gtest/gtest.h>
+
+#include "draw.hpp"
+
+namespace vg::detect {
+namespace {
+
+using testing::blank;
+using testing::box;
+
+TEST(RunImage, FindsRunsAcrossBlockBoundariesAndRowEnds) {
+  cv::Mat img = blank(200, 3);
+  img.at<std::uint8_t>(0, 0) = 255;    // first pixel
+  img.at<std::uint8_t>(0, 199) = 255;  // last pixel (tail block)
+  box(img, 60, 1, 10, 1);              // crosses the 64-pixel block boundary
+  box(img, 0, 2, 200, 1);              // the whole row
+  RunImage runs;
+  runs.encode(img, cv::Rect(0, 0, 200, 3), 100);
+  ASSERT_EQ(runs.size(), 4u);
+  EXPECT_EQ(runs[0].x0, 0);
+  EXPECT_EQ(runs[0].x1, 0);
+  EXPECT_EQ(runs[1].x0, 199);
+  EXPECT_EQ(runs[1].x1, 199);
+  EXPECT_EQ(runs[2].x0, 60);
+  EXPECT_EQ(runs[2].x1, 69);
+  EXPECT_EQ(runs[2].y, 1);
+  EXPECT_EQ(runs[3].x0, 0);
+  EXPECT_EQ(runs[3].x1, 199);
+  EXPECT_EQ(runs.row_begin(1), 2);
+  EXPECT_EQ(runs.find(1, 65), 2);
+  EXPECT_EQ(runs.find(1, 70), -1);
+  EXPECT_EQ(runs.find(5, 0), -1);
+}
+
+TEST(RunImage, MatchesAPlainPixelLoopOnNoise) {
+  cv::Mat img(37, 301, CV_8UC1);
+  cv::RNG rng(7);
+  rng.fill(img, cv::RNG::UNIFORM, 0, 256);
+  const cv::Rect area(3, 2, 290, 33);
+  for (const int t : {0, 100, 128, 200, 254}) {
+    RunImage runs;
+    runs.encode(img, area, t);
+    std::size_t k = 0;
+    for (int y = area.y; y < area.y + area.height; ++y) {
+      for (int x = area.x; x < area.x + area.width;) {
+        if (img.at<std::uint8_t>(y, x) <= t) {
+          ++x;
+          continue;
+        }
+        const int x0 = x;
+        while (x < area.x + area.width && img.at<std::uint8_t>(y, x) > t) ++x;
+        ASSERT_LT(k, runs.size());
+        EXPECT_EQ(runs[k].x0, x0);
+        EXPECT_EQ(runs[k].x1, x - 1);
+        EXPECT_EQ(runs[k].y, y);
+        ++k;
+      }
+    }
+    EXPECT_EQ(k, runs.size()) << "threshold " << t;
+  }
+}
+
+TEST(RunImage, ThresholdsOutsideTheByteRange) {
+  cv::Mat img = blank(10, 4, 255);
+  RunImage runs;
+  runs.encode(img, cv::Rect(0, 0, 10, 4), 255);
+  EXPECT_EQ(runs.size(), 0u);
+  runs.encode(img, cv::Rect(0, 0, 10, 4), -1);
+  EXPECT_EQ(runs.size(), 4u);
+}
+
+}  // namespace
+}  // namespace vg::detect
