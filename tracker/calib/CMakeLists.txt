@@ -1,0 +1,34 @@
+# vg_calib: camera model, camera file (OpenCV / ROS YAML) and OpenCV calibration;
+# vg-calibrate: the calibration command.
+find_package(yaml-cpp REQUIRED)
+
+vg_add_library(vg_calib
+  SOURCES
+    src/camera_model.cpp
+    src/camera_file.cpp
+    src/calibration_board.cpp
+    src/calibrator.cpp
+  PUBLIC_LIBS vg_core opencv_core
+  PRIVATE_LIBS opencv_calib3d opencv_imgproc yaml-cpp)
+
+# vg_capture is defined after this folder; CMake resolves the name at generate time.
+if(TRUE)
+  add_executable(vg-calibrate app/vg_calibrate.cpp)
+  target_link_libraries(vg-calibrate PRIVATE vg_calib vg_capture CLI11::CLI11 opencv_imgcodecs
+                                             opencv_imgproc opencv_calib3d)
+  vg_set_warnings(vg-calibrate)
+endif()
+
+if(VG_BUILD_TESTS)
+  add_library(vg_calib_board_renderer STATIC test/board_renderer.cpp)
+  target_include_directories(vg_calib_board_renderer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/test)
+  target_link_libraries(vg_calib_board_renderer PUBLIC vg_calib opencv_calib3d opencv_imgproc)
+  vg_set_warnings(vg_calib_board_renderer)
+  vg_add_gtest(vg_calib_test
+    SOURCES
+      test/camera_file_test.cpp
+      test/calibrator_test.cpp
+      test/zhang_data_test.cpp
+    LIBS vg_calib_board_renderer
+    TIMEOUT 60)
+endif()

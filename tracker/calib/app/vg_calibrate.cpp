@@ -1,0 +1,163 @@
+// vg-calibrate: camera intrinsics from images of a chessboard or circle grid, written as the
+// camera file vg-tracker reads (DESIGN.md 6). Exit codes: 0 written, 2 bad command line,
+// 3 unreadable input (image, folder, camera), 4 calibration failed, 5 output not writable.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+// GCC 12 reports a false "potential null pointer dereference" inside CLI11's inline helpers.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wnull-dereference"
+#include <CLI/CLI.hpp>
+#pragma GCC diagnostic pop
+#include <opencv2/imgcodecs.hpp>
+
+#include "vg/calib/calibrator.hpp"
+#include "vg/calib/camera_file.hpp"
+#include "vg/capture/v4l2_camera.hpp"
+
+namespace {
+
+enum Exit { kOk = 0, kUsage = 2, kInput = 3, kCalibration = 4, kOutput = 5 };
+
+bool is_image(const std::filesystem::path& p) {
+  std::string ext = p.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
+  return ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".bmp" || ext == ".tif" ||
+         ext == ".tiff" || ext == ".pgm";
+}
+
+std::vector<std::string> expand_inputs(const std::vector<std::string>& inputs) {
+  std::vector<std::string> files;
+  for (const auto& in : inputs) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(in, ec)) {
+      std::vector<std::string> found;
+      for (const auto& e : std::filesystem::directory_iterator(in, ec))
+        if (e.is_regular_file() && is_image(e.path())) found.push_back(e.path().string());
+      std::sort(found.begin(), found.end());
+      if (found.empty()) throw std::runtime_error("folder " + in + " holds no images");
+      files.insert(files.end(), found.begin(), found.end());
+    } else if (std::filesystem::exists(in, ec)) {
+      files.push_back(in);
+    } else {
+      throw std::runtime_error("image or folder " + in + " does not exist");
+    }
+  }
+  return files;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"vg-calibrate: camera calibration from a chessboard or circle grid"};
+  app.footer(R"(Examples:
+  vg-calibrate --images shots/ --board chessboard --cols 9 --rows 6 --pitch-mm 25 -o camera.yaml
+  vg-calibrate --device /dev/video0 --views 20 --cols 9 --rows 6 --pitch-mm 25 -o camera.yaml
+The output is OpenCV FileStorage YAML (camera_matrix, distortion_coefficients, image_width,
+image_height); pass it to vg-tracker --camera. Exit codes: 0 ok, 2 usage, 3 input, 4 calibration
+failed, 5 output not writable.)");
+  std::vector<std::string> images;
+  std::string device;
+  std::string board_name = "chessboard";
+  vg::calib::BoardSpec board;
+  double pitch_mm = 25;
+  int views = 15;
+  double interval_s = 1.0;
+  std::string output;
+  vg::calib::CalibrationOptions options;
+  bool k3 = false;
+  auto* images_opt = app.add_option("--images", images, "image files or folders of images");
+  auto* device_opt = app.add_option("--device", device, "V4L2 camera to take the views from");
+  images_opt->excludes(device_opt);
+  app.add_option("--board", board_name, "chessboard | circles | acircles")
+      ->check(CLI::IsMember({"chessboard", "circles", "acircles"}));
+  app.add_option("--cols", board.cols, "inner corners (or circles) per row")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--rows", board.rows, "inner corners (or circles) per column")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--pitch-mm", pitch_mm, "square size or circle spacing, mm")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--views", views, "views to collect from the camera")->check(CLI::PositiveNumber);
+  app.add_option("--interval", interval_s, "seconds between camera views");
+  app.add_option("-o,--output", output, "camera file to write")->required();
+  app.add_flag("--k3", k3, "also estimate k3 (wide-angle lenses)");
+  app.add_flag("--zero-tangent", options.zero_tangential, "assume no tangential distortion");
+  app.add_flag("--fix-aspect", options.fix_aspect, "assume square pixels (fx = fy)");
+  try {
+    app.parse(argc, argv);
+    if (images.empty() && device.empty()) throw CLI::RequiredError("--images or --device");
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? kOk : kUsage;
+  }
+  options.fix_k3 = !k3;
+  board.kind = *vg::calib::parse_board_kind(board_name);
+  board.pitch_m = pitch_mm / 1000.0;
+
+  vg::calib::Calibrator calibrator(board);
+  try {
+    if (!images.empty()) {
+      for (const auto& file : expand_inputs(images)) {
+        const cv::Mat grey = cv::imread(file, cv::IMREAD_GRAYSCALE);
+        if (grey.empty()) throw std::runtime_error("cannot read image " + file);
+        const bool found = calibrator.add_view(grey, file);
+        std::cerr << file << ": " << (found ? "board found" : "no board, skipped") << '\n';
+      }
+    } else {
+      vg::capture::CaptureSettings settings;
+      settings.device = device;
+      settings.manual_controls = false;  // calibration wants a well exposed board
+      vg::capture::V4l2Camera camera(vg::capture::system_device_io(), settings);
+      camera.open();
+      std::cerr << device << ": " << camera.format().card << ", show the board in " << views
+                << " different poses\n";
+      auto last = std::chrono::steady_clock::now() - std::chrono::hours(1);
+      while (static_cast<int>(calibrator.views()) < views) {
+        auto frame = camera.grab();
+        if (!frame) continue;
+        const auto now = std::chrono::steady_clock::now();
+        if (now - last < std::chrono::duration<double>(interval_s)) continue;
+        if (calibrator.add_view(frame->image, "frame " + std::to_string(frame->index))) {
+          last = now;
+          std::cerr << "view " << calibrator.views() << "/" << views << " taken\n";
+        }
+      }
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "vg-calibrate: " << e.what() << '\n';
+    return kInput;
+  }
+
+  vg::calib::CalibrationResult result;
+  try {
+    result = calibrator.calibrate(options);
+  } catch (const std::exception& e) {
+    std::cerr << "vg-calibrate: " << e.what() << '\n';
+    return kCalibration;
+  }
+  for (std::size_t i = 0; i < result.per_view_rms_px.size(); ++i)
+    std::printf("%s: reprojection error %.3f px\n", result.view_names[i].c_str(),
+                result.per_view_rms_px[i]);
+  const auto& m = result.model;
+  std::printf("fx %.3f fy %.3f cx %.3f cy %.3f (horizontal FOV %.2f deg)\n", m.fx(), m.fy(), m.cx(),
+              m.cy(), m.horizontal_fov_deg());
+  std::printf("distortion");
+  for (double d : m.distortion) std::printf(" %.5f", d);
+  std::printf("\nRMS reprojection error %.3f px over %zu views\n", result.rms_px,
+              result.per_view_rms_px.size());
+  try {
+    vg::calib::write_camera_file(
+        output, m,
+        vg::calib::CalibrationInfo{result.rms_px, static_cast<int>(result.per_view_rms_px.size()),
+                                   board.describe()});
+  } catch (const std::exception& e) {
+    std::cerr << "vg-calibrate: " << e.what() << '\n';
+    return kOutput;
+  }
+  std::printf("wrote %s\n", output.c_str());
+  return kOk;
+}

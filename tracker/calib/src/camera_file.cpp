@@ -1,0 +1,159 @@
+#include "vg/calib/camera_file.hpp"
+
+#include <unistd.h>
+#include <yaml-cpp/yaml.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <opencv2/core.hpp>
+
+namespace vg::calib {
+namespace {
+
+[[noreturn]] void fail(const std::string& path, const std::string& what) {
+  throw CameraFileError("camera file " + path + ": " + what);
+}
+
+// OpenCV writes "%YAML:1.0", which is not a valid YAML directive; the rest of its format (a
+// !!opencv-matrix map of rows, cols, dt, data) is plain YAML, as ROS camera_info is.
+std::string yaml_text(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) fail(path, "cannot be read (" + std::string(std::strerror(errno)) + ")");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  std::string text = buffer.str();
+  if (text.rfind("%YAML:", 0) == 0) {
+    const auto eol = text.find('\n');
+    text = eol == std::string::npos ? std::string{} : text.substr(eol + 1);
+  }
+  return text;
+}
+
+int read_int(const YAML::Node& root, const std::string& key, const std::string& path) {
+  const YAML::Node node = root[key];
+  if (!node) fail(path, "missing key '" + key + "'");
+  try {
+    return node.as<int>();
+  } catch (const YAML::Exception&) {
+    fail(path, "'" + key + "' is not an integer");
+  }
+}
+
+std::vector<double> read_matrix(const YAML::Node& root, const std::string& key,
+                                const std::string& path, int& rows, int& cols) {
+  const YAML::Node node = root[key];
+  if (!node) fail(path, "missing key '" + key + "'");
+  if (!node.IsMap() || !node["data"] || !node["rows"] || !node["cols"])
+    fail(path, "'" + key + "' must be a matrix with rows, cols and data");
+  std::vector<double> data;
+  try {
+    rows = node["rows"].as<int>();
+    cols = node["cols"].as<int>();
+    data = node["data"].as<std::vector<double>>();
+  } catch (const YAML::Exception&) {
+    fail(path, "'" + key + "' has non-numeric rows, cols or data");
+  }
+  if (rows < 0 || cols < 0 ||
+      static_cast<std::size_t>(rows) * static_cast<std::size_t>(cols) != data.size())
+    fail(path, "'" + key + "' has " + std::to_string(data.size()) + " values for " +
+                   std::to_string(rows) + "x" + std::to_string(cols));
+  for (double v : data)
+    if (!std::isfinite(v)) fail(path, "'" + key + "' has a non-finite value");
+  return data;
+}
+
+}  // namespace
+
+CameraModel read_camera_file(const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text(path));
+  } catch (const YAML::Exception& e) {
+    fail(path, "is not valid YAML (line " + std::to_string(e.mark.line + 1) + ": " + e.msg + ")");
+  }
+  if (!root.IsMap()) fail(path, "is not a YAML map of camera parameters");
+
+  CameraModel m;
+  m.image_width = read_int(root, "image_width", path);
+  m.image_height = read_int(root, "image_height", path);
+  if (m.image_width <= 0 || m.image_height <= 0)
+    fail(path, "image size " + std::to_string(m.image_width) + "x" +
+                   std::to_string(m.image_height) + " is not positive");
+
+  int rows = 0, cols = 0;
+  const auto k = read_matrix(root, "camera_matrix", path, rows, cols);
+  if (rows != 3 || cols != 3) fail(path, "'camera_matrix' must be 3x3");
+  m.camera_matrix = cv::Matx33d(k.data());
+  if (!(m.fx() > 0 && m.fy() > 0)) fail(path, "'camera_matrix' has a non-positive focal length");
+  if (m.camera_matrix(1, 0) != 0 || m.camera_matrix(2, 0) != 0 || m.camera_matrix(2, 1) != 0 ||
+      m.camera_matrix(2, 2) != 1)
+    fail(path, "'camera_matrix' is not an intrinsic matrix [fx s cx; 0 fy cy; 0 0 1]");
+  if (m.cx() < 0 || m.cx() > m.image_width || m.cy() < 0 || m.cy() > m.image_height)
+    fail(path, "principal point lies outside the " + std::to_string(m.image_width) + "x" +
+                   std::to_string(m.image_height) + " image");
+
+  // ROS calls the key distortion_coefficients too (and D in ROS 2 messages, not files).
+  m.distortion = read_matrix(root, "distortion_coefficients", path, rows, cols);
+  const std::size_t n = m.distortion.size();
+  if (n != 0 && n != 4 && n != 5 && n != 8 && n != 12 && n != 14)
+    fail(path, "'distortion_coefficients' must have 0, 4, 5, 8, 12 or 14 values, has " +
+                   std::to_string(n));
+  if (root["distortion_model"]) {
+    const auto model = root["distortion_model"].as<std::string>("");
+    if (model != "plumb_bob" && model != "rational_polynomial")
+      fail(path,
+           "distortion_model '" + model + "' is not supported (plumb_bob, rational_polynomial)");
+  }
+  return m;
+}
+
+void check_image_size(const CameraModel& model, int width, int height, const std::string& path) {
+  if (model.image_width != width || model.image_height != height)
+    throw CameraFileError("camera file " + path + ": calibrated for " +
+                          std::to_string(model.image_width) + "x" +
+                          std::to_string(model.image_height) + " but the source gives " +
+                          std::to_string(width) + "x" + std::to_string(height));
+}
+
+void write_camera_file(const std::string& path, const CameraModel& model,
+                       const std::optional<CalibrationInfo>& info) {
+  const std::string tmp = path + ".tmp-" + std::to_string(::getpid());
+  try {
+    cv::FileStorage fs(tmp, cv::FileStorage::WRITE | cv::FileStorage::FORMAT_YAML);
+    if (!fs.isOpened()) throw CameraFileError("camera file " + path + ": cannot be written");
+    std::time_t now = std::time(nullptr);
+    char stamp[64];
+    std::strftime(stamp, sizeof stamp, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+    fs << "calibration_time" << stamp;
+    fs << "image_width" << model.image_width;
+    fs << "image_height" << model.image_height;
+    if (info) {
+      fs << "board" << info->board;
+      fs << "nr_of_frames" << info->views;
+      fs << "avg_reprojection_error" << info->rms_px;
+    }
+    fs << "camera_matrix" << cv::Mat(model.camera_matrix);
+    std::vector<double> dist = model.distortion;
+    if (dist.empty()) dist.assign(5, 0.0);  // OpenCV's readers expect the matrix
+    fs << "distortion_coefficients" << cv::Mat(dist, true);
+    fs.release();
+  } catch (const cv::Exception& e) {
+    std::remove(tmp.c_str());
+    throw CameraFileError("camera file " + path + ": cannot be written (" + e.what() + ")");
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::remove(tmp.c_str());
+    throw CameraFileError("camera file " + path + ": cannot be written (" + ec.message() + ")");
+  }
+}
+
+}  // namespace vg::calib
