@@ -14,3 +14,7 @@ vg_add_library(vg_dds
     src/sample_subscriber.cpp
   PUBLIC_LIBS vg_idl vg_record CycloneDDS::ddsc
   PRIVATE_LIBS vg_core)
+
+if(VG_BUILD_TESTS)
+  add_subdirectory(test)
+endif()

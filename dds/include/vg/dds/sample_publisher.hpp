@@ -9,6 +9,7 @@
 #include "vg/dds/participant.hpp"
 #include "vg/dds/writer.hpp"
 #include "vg/record/samples.hpp"
+#include "vg/record/validate.hpp"
 
 namespace vg::dds {
 

@@ -1,0 +1,74 @@
+#include <chrono>
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "test_domain.hpp"
+#include "vg/core/clock.hpp"
+#include "vg/dds/sample_publisher.hpp"
+#include "vg/dds/sample_subscriber.hpp"
+
+namespace vg::dds {
+namespace {
+
+using namespace std::chrono_literals;
+using record::TrackingState;
+
+std::vector<record::Sample> receive(SampleSubscriber& sub, std::size_t count) {
+  std::vector<record::Sample> got;
+  const auto deadline = std::chrono::steady_clock::now() + 5s;
+  while (got.size() < count && std::chrono::steady_clock::now() < deadline) {
+    sub.wait(100ms);
+    for (auto& s : sub.take_all()) got.push_back(std::move(s));
+  }
+  return got;
+}
+
+TEST(SampleBus, RecordSamplesTravelOnTheirTopics) {
+  Participant p(test::test_domain());
+  SampleSubscriber sub(p, {TopicKind::Pose4, TopicKind::Trigger, TopicKind::Screen});
+  SamplePublisher pub(p);
+  ASSERT_TRUE(pub.wait_for_readers(TopicKind::Pose4, 1, 5s));
+  ASSERT_TRUE(pub.wait_for_readers(TopicKind::Trigger, 1, 5s));
+
+  record::Pose4Sample lost;
+  lost.header = {"mouse4d", 1, 11, 0};
+  lost.state = TrackingState::Lost;
+  record::TriggerSample pressed{{"mouse6d", 2, 22, 0}, true};
+  const Nanos before = monotonic_now_ns();
+  pub.publish(lost);
+  pub.publish(pressed);
+
+  const auto got = receive(sub, 2);
+  ASSERT_EQ(got.size(), 2u);
+  const auto& p4 = std::get<record::Pose4Sample>(got[0]);
+  EXPECT_EQ(p4.state, TrackingState::Lost);
+  EXPECT_FALSE(p4.position_m);
+  EXPECT_EQ(p4.header.capture_ns, 11);
+  EXPECT_GE(p4.header.publish_ns, before);  // stamped by the publisher
+  EXPECT_TRUE(std::get<record::TriggerSample>(got[1]).pressed);
+}
+
+TEST(SampleBus, InvalidSamplesAreRefusedBeforeSending) {
+  Participant p(test::test_domain());
+  SamplePublisher pub(p);
+  record::Pose4Sample bad;
+  bad.header = {"mouse4d", 1, 0, 0};
+  bad.state = TrackingState::Tracking;
+  bad.position_m = std::array<double, 3>{0, NAN, 1};
+  bad.roll_deg = 0;
+  EXPECT_THROW(pub.publish(bad), record::InvalidSample);
+  EXPECT_EQ(pub.publication_matched(TopicKind::Cursor).current_count, 0u);
+}
+
+TEST(SampleBus, WakeEndsASubscriberWait) {
+  Participant p(test::test_domain());
+  SampleSubscriber sub(p, {TopicKind::Cursor});
+  sub.wake();
+  const auto t0 = std::chrono::steady_clock::now();
+  EXPECT_FALSE(sub.wait(10s));
+  EXPECT_LT(std::chrono::steady_clock::now() - t0, 5s);
+}
+
+}  // namespace
+}  // namespace vg::dds

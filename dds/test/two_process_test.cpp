@@ -1,0 +1,136 @@
+// DDS between two processes on loopback: this test and vg_dds_test_peer (spawned).
+#include <chrono>
+#include <cstring>
+#include <thread>
+
+#include <gtest/gtest.h>
+
+#include "child_process.hpp"
+#include "test_domain.hpp"
+#include "vg/dds/convert.hpp"
+#include "vg/dds/reader.hpp"
+#include "vg/dds/writer.hpp"
+
+namespace vg::dds {
+namespace {
+
+using namespace std::chrono_literals;
+using Clock = std::chrono::steady_clock;
+
+test::ChildProcess spawn_peer(const std::vector<std::string>& args) {
+  std::vector<std::string> argv;
+  argv.reserve(args.size() + 1);
+  argv.emplace_back(VG_DDS_PEER_PATH);
+  for (const auto& a : args) argv.push_back(a);
+  return test::ChildProcess(argv);
+}
+
+vg_msg_Pose6 ping(std::int64_t frame) {
+  record::Pose6Sample s;
+  s.header = {"ping", frame, 1'000'000 + frame, 2'000'000 + frame};
+  s.state = record::TrackingState::Tracking;
+  s.position_m = std::array<double, 3>{0.001 * static_cast<double>(frame), -0.125, 0.75};
+  s.quaternion_wxyz = std::array<double, 4>{0.5, -0.5, 0.5, -0.5};
+  s.euler_deg = std::array<double, 3>{-90, 0, 90};
+  s.leds = 5;
+  s.reproj_px = 0.0625;
+  return to_wire(s);
+}
+
+TEST(TwoProcesses, PoseSamplesMakeARoundTripThroughAnotherProcess) {
+  auto peer = spawn_peer({"echo"});
+  Participant p(test::test_domain());
+  Reader<vg_msg_Pose6> reader(p);
+  Writer<vg_msg_Pose6> writer(p);
+  // Our reader matches our own writer and the peer's; our writer our reader and the peer's.
+  ASSERT_TRUE(writer.wait_for_readers(2, 10s)) << "the peer never showed up";
+  const auto matched_deadline = Clock::now() + 10s;
+  while (reader.subscription_matched().current_count < 2 && Clock::now() < matched_deadline) {
+    std::this_thread::sleep_for(10ms);
+  }
+  ASSERT_EQ(reader.subscription_matched().current_count, 2u);
+
+  constexpr int kSamples = 50;
+  int answered = 0;
+  for (int frame = 0; frame < kSamples; ++frame) {
+    const vg_msg_Pose6 sent = ping(frame);
+    std::optional<vg_msg_Pose6> back;
+    for (int attempt = 0; attempt < 5 && !back; ++attempt) {  // best effort: may resend
+      writer.write(sent);
+      const auto deadline = Clock::now() + 500ms;
+      while (!back && Clock::now() < deadline) {
+        if (!reader.wait_for_data(50ms)) continue;
+        auto pong = reader.take_latest("pong");
+        if (pong && pong->frame == frame) back = pong;
+      }
+    }
+    ASSERT_TRUE(back.has_value()) << "no answer to frame " << frame;
+    ++answered;
+    EXPECT_EQ(back->capture_ns, sent.capture_ns);
+    EXPECT_EQ(back->publish_ns, sent.publish_ns);
+    EXPECT_EQ(back->state, vg_msg_TRACKING);
+    EXPECT_EQ(std::memcmp(back->position_m, sent.position_m, sizeof sent.position_m), 0);
+    EXPECT_EQ(std::memcmp(back->quaternion_wxyz, sent.quaternion_wxyz,
+                          sizeof sent.quaternion_wxyz), 0);
+    EXPECT_EQ(back->leds_seen, 5);
+    EXPECT_EQ(back->reproj_px, 0.0625);
+  }
+  EXPECT_EQ(answered, kSamples);
+  vg_msg_Pose6 stop = ping(0);
+  stop.frame = -1;
+  writer.write(stop);
+}
+
+TEST(TwoProcesses, LivelinessLossIsReportedSoonAfterTheWriterIsKilled) {
+  auto peer = spawn_peer({"publish", "mouse6d"});
+  Participant p(test::test_domain());
+  std::atomic<int> alive{-1};
+  ReaderEvents events;
+  events.on_liveliness_changed = [&](const LivelinessChanged& st) {
+    alive.store(static_cast<int>(st.alive_count));
+  };
+  Reader<vg_msg_Pose6> reader(p, std::nullopt, events);
+
+  // The peer publishes every 20 ms: wait for its data and an alive writer.
+  auto deadline = Clock::now() + 10s;
+  bool got_data = false;
+  while ((!got_data || alive.load() != 1) && Clock::now() < deadline) {
+    if (reader.wait_for_data(50ms)) got_data = reader.take_latest("mouse6d").has_value() || got_data;
+  }
+  ASSERT_TRUE(got_data);
+  ASSERT_EQ(alive.load(), 1);
+
+  peer.kill(SIGKILL);  // no goodbye message: only the lease can tell
+  const auto killed_at = Clock::now();
+  EXPECT_EQ(peer.wait(), 128 + SIGKILL);
+  deadline = killed_at + 5s;
+  while (alive.load() != 0 && Clock::now() < deadline) std::this_thread::sleep_for(5ms);
+  const auto noticed_after = Clock::now() - killed_at;
+  EXPECT_EQ(alive.load(), 0) << "liveliness loss not reported";
+  EXPECT_LT(noticed_after, 2s);
+  EXPECT_EQ(reader.liveliness_changed().alive_count, 0u);
+  std::printf("liveliness loss noticed %.0f ms after SIGKILL (lease %lld ms)\n",
+              std::chrono::duration<double, std::milli>(noticed_after).count(),
+              static_cast<long long>(kStreamLivelinessLease.count()));
+}
+
+TEST(TwoProcesses, LateReaderGetsTheTransientLocalScreenCalibration) {
+  auto peer = spawn_peer({"screen", "laser"});
+  ASSERT_EQ(peer.read_line(), "published");
+  Participant p(test::test_domain());
+  Reader<vg_msg_Screen> reader(p);  // created after the sample was written
+  std::optional<vg_msg_Screen> got;
+  const auto deadline = Clock::now() + 10s;
+  while (!got && Clock::now() < deadline) {
+    if (reader.wait_for_data(100ms)) got = reader.take_latest("laser");
+  }
+  ASSERT_TRUE(got.has_value());
+  const auto s = from_wire(*got);
+  EXPECT_EQ(s.header.frame, 9);
+  EXPECT_EQ(s.corners_px[2][0], 610);
+  EXPECT_EQ(s.homography[0], 1.7);
+  EXPECT_EQ(s.camera_width, 640);
+}
+
+}  // namespace
+}  // namespace vg::dds
