@@ -1,0 +1,16 @@
+# vg_identify: which blob is which LED of a 6-DOF pattern, and the trigger (thesis chapter 5).
+# No DDS, no VTK.
+find_package(yaml-cpp REQUIRED)
+
+vg_add_library(vg_identify
+  SOURCES
+    src/identifier.cpp
+    src/pattern.cpp
+    src/quad_homography.cpp
+    src/trigger_debouncer.cpp
+  PUBLIC_LIBS opencv_core
+  PRIVATE_LIBS yaml-cpp)
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test/CMakeLists.txt)
+  add_subdirectory(test)
+endif()

@@ -1,0 +1,63 @@
+#pragma once
+// An LED pattern on the 6-DOF device (DESIGN.md 4): four homography corners, LEDs that only
+// tell which corner is which, and the trigger LED. Coordinates in the device frame, metres.
+#include <array>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <opencv2/core/types.hpp>
+
+namespace vg::identify {
+
+enum class LedRole { Corner, Identification, Trigger };
+
+struct PatternLed {
+  std::string name;
+  cv::Point2d position_m;  // device frame x, y (z = 0)
+  LedRole role{LedRole::Corner};
+};
+
+class Pattern {
+ public:
+  // Validates: unique names, exactly four corners forming a convex quadrilateral, at most one
+  // trigger, finite coordinates. Throws std::invalid_argument naming the problem.
+  Pattern(std::string name, std::vector<PatternLed> leds);
+
+  const std::string& name() const { return name_; }
+  const std::vector<PatternLed>& leds() const { return leds_; }
+  // Corner LED indices in convex order, turning from +x towards +y (L2, L3, L4, L5 by default).
+  const std::array<int, 4>& corners() const { return corners_; }
+  // Identification and trigger LEDs (everything that is not a corner).
+  const std::vector<int>& interior() const { return interior_; }
+  std::optional<int> trigger() const { return trigger_; }
+  std::optional<int> index_of(std::string_view led_name) const;
+  // Square root of the corner quadrilateral's area: the pattern's size, metres.
+  double size_m() const { return size_m_; }
+
+ private:
+  std::string name_;
+  std::vector<PatternLed> leds_;
+  std::array<int, 4> corners_{};
+  std::vector<int> interior_;
+  std::optional<int> trigger_;
+  double size_m_{0};
+};
+
+// The built-in default pattern of DESIGN.md 4 (L2..L5 corners, L1 identification, Lt trigger).
+Pattern default_pattern();
+
+// A device file, YAML or JSON (JSON is read as YAML flow style):
+//   name: my-mouse
+//   units: mm            # mm (default) or m
+//   leds:
+//     - {name: L2, x: -40, y: -30, role: corner}     # role: corner | identification | trigger
+// Throws std::invalid_argument with the file name and the problem.
+Pattern parse_pattern(std::string_view text, std::string_view origin = "<text>");
+Pattern load_pattern(const std::filesystem::path& file);
+
+std::string_view to_string(LedRole role);
+
+}  // namespace vg::identify

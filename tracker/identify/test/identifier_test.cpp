@@ -1,0 +1,246 @@
+#include <random>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "projection.hpp"
+#include "vg/identify/identifier.hpp"
+
+namespace vg::identify {
+namespace {
+
+using test::project;
+using test::rotation;
+
+Identifier thesis_identifier(Pattern p = default_pattern(), IdentifyRules rules = {}) {
+  return Identifier(std::move(p), rules, CameraHint{{319.5, 239.5}, 300, 5000});
+}
+
+// Blob index (into `blobs`) that each visible LED should get, given the same hidden list.
+std::vector<int> expected_labels(const Pattern& p, const std::vector<std::string>& hidden) {
+  std::vector<int> e(p.leds().size(), -1);
+  int next = 0;
+  for (std::size_t i = 0; i < p.leds().size(); ++i) {
+    bool skip = false;
+    for (const auto& h : hidden) skip = skip || h == p.leds()[i].name;
+    if (!skip) e[i] = next++;
+  }
+  return e;
+}
+
+TEST(Identifier, FrontalPatternWithTrigger) {
+  const Identifier id(default_pattern());  // no camera hint: interior LEDs alone decide
+  const auto blobs = project(id.pattern(), rotation(0, 0, 0), {0, 0, 0.3});
+  const Identification r = id.identify(blobs);
+  ASSERT_TRUE(r.identified()) << to_string(r.status);
+  EXPECT_EQ(r.blob_of_led, expected_labels(id.pattern(), {}));
+  EXPECT_TRUE(r.trigger_lit);
+  EXPECT_EQ(r.leds_seen, 6);
+  EXPECT_LT(r.worst_residual_m, 1e-9);
+  // The corner homography maps the pattern centre to the image centre.
+  const cv::Vec3d c = r.image_from_pattern * cv::Vec3d(0, 0, 1);
+  EXPECT_NEAR(c[0] / c[2], 319.5, 1e-6);
+  EXPECT_NEAR(c[1] / c[2], 239.5, 1e-6);
+}
+
+TEST(Identifier, FullTurnInPlaneWithPerspective) {
+  const Identifier id = thesis_identifier();
+  int cases = 0;
+  for (double rz = 0; rz < 360; rz += 10)
+    for (double rx : {-40.0, 0.0, 35.0})
+      for (double ry : {-45.0, 0.0, 30.0})
+        for (const std::vector<std::string>& hidden :
+             {std::vector<std::string>{}, {"Lt"}, {"L1"}}) {
+          const auto blobs =
+              project(id.pattern(), rotation(rx, ry, rz), {0.05, -0.03, 0.35}, hidden);
+          const Identification r = id.identify(blobs);
+          ASSERT_TRUE(r.identified()) << rx << " " << ry << " " << rz << " " << to_string(r.status);
+          ASSERT_EQ(r.blob_of_led, expected_labels(id.pattern(), hidden))
+              << rx << " " << ry << " " << rz;
+          EXPECT_EQ(r.trigger_lit, hidden.empty() || hidden[0] != "Lt");
+          ++cases;
+        }
+  EXPECT_EQ(cases, 36 * 9 * 3);
+}
+
+TEST(Identifier, StrongPerspective) {
+  const Identifier id = thesis_identifier();
+  for (double tilt : {55.0, 60.0, -60.0}) {
+    const auto blobs = project(id.pattern(), rotation(tilt, tilt / 2, 20), {0, 0, 0.25});
+    const Identification r = id.identify(blobs);
+    ASSERT_TRUE(r.identified()) << tilt;
+    EXPECT_EQ(r.blob_of_led, expected_labels(id.pattern(), {}));
+  }
+}
+
+TEST(Identifier, LostWhenNeitherL1NorLtIsSeen) {
+  const Identifier id = thesis_identifier();
+  const auto blobs = project(id.pattern(), rotation(10, -5, 30), {0, 0, 0.3}, {"L1", "Lt"});
+  const Identification r = id.identify(blobs);
+  EXPECT_FALSE(r.identified());
+  EXPECT_EQ(r.status, IdentifyStatus::NoPattern);
+}
+
+TEST(Identifier, LostWhenACornerIsMissing) {
+  const Identifier id = thesis_identifier();
+  for (const char* corner : {"L2", "L3", "L4", "L5"}) {
+    const auto blobs = project(id.pattern(), rotation(10, -15, 70), {0, 0, 0.3}, {corner});
+    EXPECT_FALSE(id.identify(blobs).identified()) << corner;
+  }
+  EXPECT_EQ(id.identify(std::vector<Blob>(3)).status, IdentifyStatus::TooFewBlobs);
+}
+
+TEST(Identifier, NeverMislabelsUnderRandomDistractors) {
+  const Identifier id = thesis_identifier();
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> angle(-180, 180), tilt(-35, 35), u(0, 640), v(0, 480);
+  std::uniform_real_distribution<double> x(-0.08, 0.08), z(0.25, 0.6);
+  std::uniform_int_distribution<int> extra(1, 6), which(0, 2);
+  int identified = 0, wrong = 0;
+  constexpr int kTrials = 400;
+  for (int trial = 0; trial < kTrials; ++trial) {
+    std::vector<std::string> hidden;
+    if (which(rng) == 1) hidden = {"L1"};
+    if (which(rng) == 2) hidden = {"Lt"};
+    auto blobs = project(id.pattern(), rotation(tilt(rng), tilt(rng), angle(rng)),
+                         {x(rng), x(rng), z(rng)}, hidden);
+    const auto expect = expected_labels(id.pattern(), hidden);
+    for (int k = extra(rng); k > 0; --k) blobs.push_back(Blob{{u(rng), v(rng)}, 12, 220});
+    const Identification r = id.identify(blobs);
+    if (r.identified()) {
+      ++identified;
+      wrong += r.blob_of_led != expect;
+    }
+  }
+  EXPECT_EQ(wrong, 0);
+  EXPECT_GE(identified, kTrials * 9 / 10);
+  std::printf("identified %d of %d frames with 1-6 random distractors, %d wrong\n", identified,
+              kTrials, wrong);
+}
+
+TEST(Identifier, ReflectionsNextToTheLedsDoNotConfuseIt) {
+  const Identifier id = thesis_identifier();
+  auto blobs = project(id.pattern(), rotation(20, 10, 100), {0.02, 0.01, 0.3});
+  const auto expect = expected_labels(id.pattern(), {});
+  // Dim reflections of L4 and L5 a little below them, as off a glossy table.
+  for (const char* led : {"L4", "L5"})
+    blobs.push_back(Blob{blobs[*id.pattern().index_of(led)].centroid + cv::Point2d(0, 25), 6, 90});
+  const Identification r = id.identify(blobs);
+  ASSERT_TRUE(r.identified()) << to_string(r.status);
+  EXPECT_EQ(r.blob_of_led, expect);
+}
+
+TEST(Identifier, CapsTheSearch) {
+  IdentifyRules rules;
+  rules.max_area_px = 400;
+  const Identifier id = thesis_identifier(default_pattern(), rules);
+  auto blobs = project(id.pattern(), rotation(0, 0, 45), {0, 0, 0.3});
+  // 40 lamps, too large to be LEDs: kept out of the search, the pattern is still found.
+  for (int k = 0; k < 40; ++k) blobs.push_back(Blob{{10.0 + 15 * k, 470}, 900, 255});
+  Identification r = id.identify(blobs);
+  ASSERT_TRUE(r.identified());
+  EXPECT_EQ(r.blob_of_led, expected_labels(id.pattern(), {}));
+  EXPECT_LE(r.hypotheses, 15 * 4);
+  // 40 LED-like blobs: the search stays bounded (12 blobs: C(12,4) quadrilaterals x 4).
+  for (auto& b : blobs) b.area = 12;
+  r = id.identify(blobs);
+  EXPECT_LE(r.hypotheses, 495 * 4);
+  if (r.identified()) {
+    EXPECT_EQ(r.blob_of_led, expected_labels(id.pattern(), {}));
+  }
+}
+
+// Blobs of the pattern through a lens with k1 = -0.2 (cv::projectPoints), raw or undistorted.
+std::vector<Blob> distorted_blobs(const Pattern& p, double x, double y, double rz, bool undistort) {
+  const std::vector<double> dist{-0.2, 0, 0, 0, 0};
+  std::vector<cv::Point3d> obj;
+  for (const PatternLed& l : p.leds()) obj.emplace_back(l.position_m.x, l.position_m.y, 0);
+  std::vector<cv::Point2d> img;
+  cv::Vec3d rvec;
+  cv::Rodrigues(test::rotation(20, -15, rz), rvec);
+  const cv::Mat k(test::thesis_k());
+  cv::projectPoints(obj, rvec, cv::Vec3d(x, y, 0.3), k, dist, img);
+  if (undistort) cv::undistortPoints(std::vector<cv::Point2d>(img), img, k, dist, cv::noArray(), k);
+  std::vector<Blob> blobs;
+  for (const auto& pt : img) blobs.push_back(Blob{pt, 12, 220});
+  return blobs;
+}
+
+TEST(Identifier, DistortedLensIdentifiesOnUndistortedPoints) {
+  // With a calibrated camera the pipeline undistorts the centroids first: the corner
+  // homography and the rigidity test then hold as on an ideal lens.
+  const Identifier id = thesis_identifier();
+  for (double x : {-0.12, 0.0, 0.12})
+    for (double y : {-0.08, 0.0, 0.08})
+      for (double rz : {0.0, 90.0, 200.0}) {
+        const Identification r = id.identify(distorted_blobs(id.pattern(), x, y, rz, true));
+        ASSERT_TRUE(r.identified()) << x << " " << y << " " << rz;
+        EXPECT_EQ(r.blob_of_led, expected_labels(id.pattern(), {}));
+        EXPECT_LT(r.rigidity, 0.01);
+      }
+}
+
+TEST(Identifier, RawDistortedPointsNeedTheRigidityTestRelaxed) {
+  // Uncalibrated, k1 = -0.2 bends a pattern near the image corner far from any plane's
+  // homography (rigidity violation up to ~1.3, as large as a wrong labelling's): with the
+  // rigidity test relaxed, the interior LEDs still pick the right labelling.
+  IdentifyRules relaxed;
+  relaxed.max_rigidity = 3;
+  relaxed.rigidity_tolerance = 1;
+  relaxed.match_tolerance = 0.12;
+  const Identifier id = thesis_identifier(default_pattern(), relaxed);
+  int ok = 0;
+  for (double x : {-0.12, 0.0, 0.12})
+    for (double y : {-0.08, 0.0, 0.08})
+      for (double rz : {0.0, 90.0, 200.0}) {
+        const Identification r = id.identify(distorted_blobs(id.pattern(), x, y, rz, false));
+        if (!r.identified()) continue;
+        ++ok;
+        EXPECT_EQ(r.blob_of_led, expected_labels(id.pattern(), {})) << x << " " << y << " " << rz;
+      }
+  EXPECT_GE(ok, 25);
+}
+
+TEST(Identifier, WorksOnAPatternFromADeviceFile) {
+  const Pattern p = parse_pattern(R"(
+name: wide-trapezoid
+units: mm
+leds:
+  - {name: A, x: -60, y: -20, role: corner}
+  - {name: B, x: 60, y: -20, role: corner}
+  - {name: C, x: 40, y: 25, role: corner}
+  - {name: D, x: -40, y: 25, role: corner}
+  - {name: I, x: 0, y: -10, role: identification}
+  - {name: T, x: 20, y: 10, role: trigger}
+)");
+  const Identifier id = thesis_identifier(p);
+  for (double rz = 0; rz < 360; rz += 30) {
+    const auto blobs = project(p, rotation(15, -20, rz), {0, 0, 0.4}, {"T"});
+    const Identification r = id.identify(blobs);
+    ASSERT_TRUE(r.identified()) << rz;
+    EXPECT_EQ(r.blob_of_led, expected_labels(p, {"T"}));
+    EXPECT_FALSE(r.trigger_lit);
+  }
+}
+
+TEST(Identifier, LabelledPointsPairPatternAndImage) {
+  const Identifier id = thesis_identifier();
+  const auto blobs = project(id.pattern(), rotation(0, 0, 0), {0, 0, 0.3}, {"Lt"});
+  const auto pts = labelled_points(id.pattern(), id.identify(blobs), blobs);
+  ASSERT_EQ(pts.size(), 5u);
+  for (const LabelledPoint& lp : pts) {
+    EXPECT_EQ(id.pattern().leds()[lp.led].name, lp.name);
+    EXPECT_EQ(lp.image_px, blobs[id.identify(blobs).blob_of_led[lp.led]].centroid);
+  }
+}
+
+TEST(Identifier, RefusesAPatternWithoutInteriorLeds) {
+  const Pattern corners_only("corners", {{"a", {-1, -1}, LedRole::Corner},
+                                         {"b", {1, -1}, LedRole::Corner},
+                                         {"c", {1, 1}, LedRole::Corner},
+                                         {"d", {-1, 1}, LedRole::Corner}});
+  EXPECT_THROW(Identifier{corners_only}, std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace vg::identify
