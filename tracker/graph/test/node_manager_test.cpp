@@ -207,7 +207,10 @@ TEST(NodeManager, StopsCleanlyWithFramesInFlightAndLeaksNothing) {
     EXPECT_EQ(r.outcome, GraphOutcome::Stopped);
     EXPECT_GT(g.produced.load(), 0);
     EXPECT_GT(quick.stats().dropped, 0u);  // the fast grabber overran the slow processor
-    for (const ActiveNode* n : m.start_order()) EXPECT_EQ(n->state(), NodeState::Stopped);
+    // The endless grabber was stopped; downstream nodes, stopped after it, may instead have
+    // seen its end of stream first and finished.
+    EXPECT_EQ(g.state(), NodeState::Stopped);
+    for (const ActiveNode* n : m.start_order()) EXPECT_TRUE(n->done()) << n->name();
   }
   EXPECT_EQ(Tracked::live.load(), 0);
 }
@@ -232,8 +235,10 @@ TEST(NodeManager, AnExceptionInANodeStopsTheGraphAndIsReported) {
   EXPECT_EQ(p.state(), NodeState::Failed);
   EXPECT_TRUE(g.done());
   EXPECT_TRUE(w.done());
-  // Downstream got exactly the items before the failing one: the failure closed its output.
-  ASSERT_EQ(w.values.size(), 17u);
+  // The graph was stopped at once: downstream got at most the items before the failing one,
+  // in order, and was still flushed.
+  ASSERT_LE(w.values.size(), 17u);
+  for (std::size_t i = 0; i < w.values.size(); ++i) EXPECT_EQ(w.values[i], static_cast<int>(i));
   EXPECT_TRUE(w.flushed);
 }
 

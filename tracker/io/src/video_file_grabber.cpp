@@ -14,7 +14,7 @@ VideoFileGrabber::VideoFileGrabber(std::string path, std::string node_name)
     throw SourceError("video file not found: '" + path_ + "'");
   if (!std::filesystem::is_regular_file(path_, ec))
     throw SourceError("not a regular file: '" + path_ + "'");
-  if (!capture_.open(path_, cv::CAP_ANY) || !capture_.isOpened())
+  if (!capture_.open(path_, cv::CAP_FFMPEG) || !capture_.isOpened())
     throw SourceError("cannot open video file '" + path_ +
                       "': not a video OpenCV can decode, or unreadable");
   count_hint_ = static_cast<std::int64_t>(capture_.get(cv::CAP_PROP_FRAME_COUNT));

@@ -1,0 +1,9 @@
+vg_add_gtest(vg_io_test
+  SOURCES
+    source_uri_test.cpp
+    source_registry_test.cpp
+    file_grabbers_test.cpp
+    spots_grabber_test.cpp
+  LIBS vg_io opencv_imgcodecs opencv_videoio opencv_imgproc
+  LABELS tsan
+  TIMEOUT 120)

@@ -1,0 +1,223 @@
+// Video file and image sequence grabbers on files written by the test itself.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+
+#include "temp_dir.hpp"
+#include "vg/graph/graph.hpp"
+#include "vg/io/io.hpp"
+
+namespace vg::io {
+namespace {
+
+using graph::GraphOutcome;
+
+// Collects the frames it receives (read after the graph has been joined).
+class FrameSink final : public graph::Writer<Frame> {
+ public:
+  using Writer::Writer;
+  std::vector<Frame> frames;
+
+ protected:
+  void write(const Frame& f) override { frames.push_back(f); }
+};
+
+// Runs grabber -> blocking queue -> sink to the end.
+graph::GraphResult drain(std::unique_ptr<FrameGrabber> grabber, std::vector<Frame>& out) {
+  graph::NodeManager m;
+  auto& g = m.adopt(std::move(grabber));
+  auto& q = m.make<graph::QueueBuffer<Frame>>("frames", graph::QueueOptions{.capacity = 4});
+  auto& w = m.make<FrameSink>("sink");
+  graph::connect(g.output, q);
+  graph::connect(q, w.input);
+  graph::GraphResult r = m.run();
+  out = w.frames;
+  return r;
+}
+
+cv::Mat colour_frame(int i) {
+  cv::Mat img(48, 64, CV_8UC3, cv::Scalar(20, 20, 20));
+  cv::circle(img, cv::Point(8 + 4 * i, 24), 5, cv::Scalar(255, 255, 255), cv::FILLED);
+  return img;
+}
+
+template <class F>
+std::string error_of(F&& f) {
+  try {
+    f();
+  } catch (const SourceError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(VideoFileGrabber, DeliversEveryFrameInGreyThenEnds) {
+  test::TempDir dir;
+  const std::string path = dir.file("clip.avi");
+  {
+    cv::VideoWriter vw(path, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 30.0, cv::Size(64, 48));
+    ASSERT_TRUE(vw.isOpened());
+    for (int i = 0; i < 10; ++i) vw.write(colour_frame(i));
+  }
+  std::vector<Frame> frames;
+  const auto r = drain(std::make_unique<VideoFileGrabber>(path), frames);
+  EXPECT_EQ(r.outcome, GraphOutcome::Finished);
+  ASSERT_EQ(frames.size(), 10u);
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    EXPECT_EQ(frames[i].index, static_cast<std::int64_t>(i));
+    EXPECT_EQ(frames[i].image.type(), CV_8UC1);
+    EXPECT_EQ(frames[i].image.size(), cv::Size(64, 48));
+    EXPECT_GT(frames[i].capture_ns, 0);
+    EXPECT_EQ(frames[i].source, path);
+    cv::Point peak;
+    cv::minMaxLoc(frames[i].image, nullptr, nullptr, nullptr, &peak);
+    EXPECT_NEAR(peak.x, 8 + 4 * static_cast<int>(i), 6);  // the spot moves as written
+  }
+}
+
+TEST(VideoFileGrabber, MissingFileIsAClearError) {
+  const std::string e = error_of([] { VideoFileGrabber g("/nonexistent/dir/clip.avi"); });
+  EXPECT_NE(e.find("video file not found"), std::string::npos) << e;
+  EXPECT_NE(e.find("/nonexistent/dir/clip.avi"), std::string::npos) << e;
+}
+
+TEST(VideoFileGrabber, UnreadableFileIsAClearError) {
+  test::TempDir dir;
+  const std::string path = dir.file("garbage.avi");
+  std::ofstream(path) << "this is not a video at all, just some text padding padding padding";
+  const std::string e = error_of([&] { VideoFileGrabber g(path); });
+  EXPECT_TRUE(e.find("cannot open video file") != std::string::npos ||
+              e.find("no decodable frame") != std::string::npos)
+      << e;
+  EXPECT_NE(e.find(path), std::string::npos) << e;
+  EXPECT_NE(error_of([&] { VideoFileGrabber g(dir.path().string()); }).find("not a regular file"),
+            std::string::npos);
+}
+
+class ImageSequence : public ::testing::Test {
+ protected:
+  void write_frames(int first, int count) {
+    for (int i = 0; i < count; ++i) {
+      char name[32];
+      std::snprintf(name, sizeof name, "%05d.png", first + i);
+      ASSERT_TRUE(cv::imwrite(dir.file(name), colour_frame(i)));
+    }
+  }
+  std::string pattern() const { return dir.file("%05d.png"); }
+  test::TempDir dir;
+};
+
+TEST_F(ImageSequence, DeliversEveryFrameInOrderThenEnds) {
+  write_frames(1, 6);  // starting at 1, as many tools number them
+  auto g = std::make_unique<ImageSequenceGrabber>(pattern());
+  EXPECT_EQ(g->first_number(), 1);
+  EXPECT_EQ(g->length(), 6);
+  std::vector<Frame> frames;
+  EXPECT_EQ(drain(std::move(g), frames).outcome, GraphOutcome::Finished);
+  ASSERT_EQ(frames.size(), 6u);
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    EXPECT_EQ(frames[i].index, static_cast<std::int64_t>(i));
+    EXPECT_EQ(frames[i].image.type(), CV_8UC1);
+    EXPECT_EQ(frames[i].source, dir.file(cv::format("%05d.png", static_cast<int>(i) + 1)));
+    cv::Point peak;
+    cv::minMaxLoc(frames[i].image, nullptr, nullptr, nullptr, &peak);
+    EXPECT_NEAR(peak.x, 8 + 4 * static_cast<int>(i), 3);
+  }
+}
+
+TEST_F(ImageSequence, SixteenBitAndAlphaImagesBecomeEightBitGrey) {
+  cv::Mat deep(10, 10, CV_16UC1, cv::Scalar(40000));
+  ASSERT_TRUE(cv::imwrite(dir.file("00000.png"), deep));
+  cv::Mat bgra(10, 10, CV_8UC4, cv::Scalar(100, 100, 100, 255));
+  ASSERT_TRUE(cv::imwrite(dir.file("00001.png"), bgra));
+  std::vector<Frame> frames;
+  EXPECT_EQ(drain(std::make_unique<ImageSequenceGrabber>(pattern()), frames).outcome,
+            GraphOutcome::Finished);
+  ASSERT_EQ(frames.size(), 2u);
+  EXPECT_EQ(frames[0].image.type(), CV_8UC1);
+  EXPECT_EQ(frames[0].image.at<std::uint8_t>(5, 5), 40000 / 256);
+  EXPECT_EQ(frames[1].image.type(), CV_8UC1);
+  EXPECT_EQ(frames[1].image.at<std::uint8_t>(5, 5), 100);
+}
+
+// The corrupt frame: a file with a PNG name and signature whose data is garbage.
+void corrupt(const std::string& path) {
+  std::ofstream f(path, std::ios::binary | std::ios::trunc);
+  const char signature[] = "\x89PNG\r\n\x1a\n";
+  f.write(signature, 8);
+  f << "garbage instead of chunks";
+}
+
+TEST_F(ImageSequence, ACorruptFrameStopsTheGraphNamingTheFrame) {
+  write_frames(0, 5);
+  corrupt(dir.file("00002.png"));
+  std::vector<Frame> frames;
+  const auto r = drain(std::make_unique<ImageSequenceGrabber>(pattern()), frames);
+  EXPECT_EQ(r.outcome, GraphOutcome::Failed);
+  EXPECT_NE(r.message.find("frame 2"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("00002.png"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("cannot decode"), std::string::npos) << r.message;
+  EXPECT_EQ(frames.size(), 2u);  // the frames before it went through
+}
+
+TEST_F(ImageSequence, ATruncatedFrameIsCorruptToo) {
+  write_frames(0, 3);
+  const std::string victim = dir.file("00001.png");
+  std::filesystem::resize_file(victim, std::filesystem::file_size(victim) / 2);
+  std::vector<Frame> frames;
+  const auto r = drain(std::make_unique<ImageSequenceGrabber>(pattern()), frames);
+  EXPECT_EQ(r.outcome, GraphOutcome::Failed);
+  EXPECT_NE(r.message.find("frame 1"), std::string::npos) << r.message;
+}
+
+TEST_F(ImageSequence, SkipPolicyDropsTheCorruptFrameAndKeepsIndices) {
+  write_frames(0, 5);
+  corrupt(dir.file("00002.png"));
+  auto g = std::make_unique<ImageSequenceGrabber>(pattern(), CorruptFrame::Skip);
+  ImageSequenceGrabber& seq = *g;
+  std::vector<Frame> frames;
+  graph::NodeManager m;
+  auto& node = m.adopt(std::move(g));
+  auto& q = m.make<graph::QueueBuffer<Frame>>("frames");
+  auto& w = m.make<FrameSink>("sink");
+  graph::connect(node.output, q);
+  graph::connect(q, w.input);
+  EXPECT_EQ(m.run().outcome, GraphOutcome::Finished);
+  ASSERT_EQ(w.frames.size(), 4u);
+  EXPECT_EQ(w.frames[1].index, 1);
+  EXPECT_EQ(w.frames[2].index, 3);  // index 2 is not reused
+  EXPECT_EQ(seq.skipped_frames(), 1u);
+  EXPECT_EQ(seq.stats().dropped, 1u);
+}
+
+TEST_F(ImageSequence, BadPatternsAndEmptySequencesAreClearErrors) {
+  std::string e = error_of([&] { ImageSequenceGrabber g(dir.file("frame.png")); });
+  EXPECT_NE(e.find("has no %d field"), std::string::npos) << e;
+  e = error_of([&] { ImageSequenceGrabber g(dir.file("%s.png")); });
+  EXPECT_NE(e.find("only %d"), std::string::npos) << e;
+  e = error_of([&] { ImageSequenceGrabber g(dir.file("%d_%d.png")); });
+  EXPECT_NE(e.find("more than one"), std::string::npos) << e;
+  e = error_of([&] { ImageSequenceGrabber g(pattern()); });
+  EXPECT_NE(e.find("no file found"), std::string::npos) << e;
+}
+
+TEST_F(ImageSequence, OpensThroughTheRegistry) {
+  write_frames(0, 3);
+  OpenedSource src = SourceRegistry::with_builtins().open(pattern());
+  EXPECT_FALSE(src.live);
+  EXPECT_NE(src.description.find("3 frames"), std::string::npos) << src.description;
+}
+
+TEST(Grey, ConvertsOrRefuses) {
+  EXPECT_EQ(to_grey8(cv::Mat(4, 4, CV_8UC3, cv::Scalar(0, 0, 255))).at<std::uint8_t>(0, 0), 76);
+  EXPECT_THROW(to_grey8(cv::Mat()), SourceError);
+  EXPECT_THROW(to_grey8(cv::Mat(4, 4, CV_32FC1)), SourceError);
+  EXPECT_THROW(to_grey8(cv::Mat(4, 4, CV_8UC2)), SourceError);
+}
+
+}  // namespace
+}  // namespace vg::io
