@@ -19,8 +19,13 @@ vg_add_library(vg_synth
 if(VG_BUILD_TESTS)
   vg_add_gtest(vg_synth_test
     SOURCES
+      test/camera_model_test.cpp
+      test/motion_test.cpp
       test/spot_renderer_test.cpp
-    LIBS vg_synth opencv_imgproc
+      test/synthetic_camera_test.cpp
+    LIBS vg_synth opencv_imgproc opencv_calib3d
     TIMEOUT 60
   )
 endif()
+
+vg_add_bench(vg_synth_bench SOURCES perf/synth_bench.cpp LIBS vg_synth)

@@ -71,4 +71,24 @@ inline double normal_pdf(double z) { return 0.3989422804014327 * std::exp(-0.5 *
 // Psi(z) = integral of normal_cdf from -inf to z = z Phi(z) + phi(z).
 inline double normal_cdf_integral(double z) { return z * normal_cdf(z) + normal_pdf(z); }
 
+// Fast Phi and Psi: cubic Hermite interpolation of tables with their exact derivatives
+// (Phi' = phi, Psi' = Phi), step 1/64 on [-9, 9]; absolute error below 1e-9.
+class NormalTables {
+ public:
+  static const NormalTables& get();
+  double cdf(double z) const { return interpolate(z, cdf_, pdf_, false); }
+  double cdf_integral(double z) const { return interpolate(z, psi_, cdf_, true); }
+
+ private:
+  NormalTables();
+  double interpolate(double z, const double* f, const double* df, bool psi) const;
+
+  static constexpr double kRange = 9.0;
+  static constexpr int kPerUnit = 64;
+  static constexpr int kSize = static_cast<int>(2 * kRange) * kPerUnit + 1;
+  double cdf_[kSize];
+  double pdf_[kSize];
+  double psi_[kSize];
+};
+
 }  // namespace vg::synth::detail

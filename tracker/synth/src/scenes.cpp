@@ -21,7 +21,7 @@ GridSpec mouse6d_grid() {
   GridSpec g;
   g.half_extent_x_m = 0.04;
   g.half_extent_y_m = 0.03;
-  g.depths_m = {0.25, 0.35, 0.5};
+  g.depths_m = {0.3, 0.4, 0.5};
   g.rx_deg = 15.0;
   g.ry_deg = 15.0;
   return g;

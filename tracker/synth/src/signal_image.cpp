@@ -30,13 +30,59 @@ Window window_around(double u, double v, double reach, int width, int height) {
 // Fraction of a gaussian (centre c, sigma s) falling in each pixel [k - 0.5, k + 0.5).
 void gaussian_pixel_weights(double c, double sigma, int k0, int k1, std::vector<double>& w) {
   w.resize(static_cast<std::size_t>(k1 - k0 + 1));
-  double lower = normal_cdf((k0 - 0.5 - c) / sigma);
+  const NormalTables& nt = NormalTables::get();
+  double lower = nt.cdf((k0 - 0.5 - c) / sigma);
   for (int k = k0; k <= k1; ++k) {
-    const double upper = normal_cdf((k + 0.5 - c) / sigma);
+    const double upper = nt.cdf((k + 0.5 - c) / sigma);
     w[static_cast<std::size_t>(k - k0)] = upper - lower;
     lower = upper;
   }
 }
+
+// Exact Poisson deviates for small means. The background is mostly one level repeated over
+// many pixels, so the CDF of a mean that repeats is tabulated and sampled by inversion; other
+// means use the multiplication method. A guide table (the first k whose CDF reaches each
+// 1/256 step of u) makes the inversion search short and branch-predictable.
+class SmallPoisson {
+ public:
+  double sample(double mean, Random& rng) {
+    if (mean == table_mean_) {
+      const double u = rng.uniform();
+      std::size_t k = guide_[static_cast<std::size_t>(u * kGuide)];
+      while (cdf_[k] <= u) ++k;
+      return static_cast<double>(k);
+    }
+    if (mean == last_mean_) build(mean);
+    last_mean_ = mean;
+    return rng.poisson(mean);
+  }
+
+ private:
+  void build(double mean) {
+    table_mean_ = mean;
+    cdf_.clear();
+    const int k_max = static_cast<int>(mean + 12.0 * std::sqrt(mean) + 12.0);
+    double p = std::exp(-mean), sum = 0.0;
+    for (int k = 0; k <= k_max; ++k) {
+      sum += p;
+      cdf_.push_back(sum);
+      p *= mean / (k + 1);
+    }
+    cdf_.back() = 2.0;  // the far tail goes to the last entry
+    std::size_t k = 0;
+    for (std::size_t g = 0; g < kGuide; ++g) {
+      const double u = static_cast<double>(g) / kGuide;
+      while (cdf_[k] <= u) ++k;
+      guide_[g] = k;
+    }
+  }
+
+  static constexpr std::size_t kGuide = 256;
+  std::size_t guide_[kGuide]{};
+  double table_mean_{-1.0};
+  double last_mean_{-1.0};
+  std::vector<double> cdf_;
+};
 
 }  // namespace
 
@@ -121,6 +167,7 @@ double SignalImage::add_spot(const Spot& spot, double psf_sigma_px, double weigh
     std::vector<double> jy(static_cast<std::size_t>(rows) * k_count);
     std::vector<double> edge_cdf(static_cast<std::size_t>(cols + 1));
     std::vector<double> edge_psi(static_cast<std::size_t>(rows + 1) * 2);
+    const NormalTables& nt = NormalTables::get();
     for (int k = 0; k < k_count; ++k) {
       const double theta = -0.5 * std::numbers::pi + (k + 0.5) * dtheta;
       const double xk = r * std::sin(theta);
@@ -128,15 +175,14 @@ double SignalImage::add_spot(const Spot& spot, double psf_sigma_px, double weigh
       const double wk = half_chord * dtheta;  // dx' = r cos(theta) dtheta
       for (int e = 0; e <= cols; ++e)
         edge_cdf[static_cast<std::size_t>(e)] =
-            normal_cdf((win.i0 + e - 0.5 - spot.u - xk) / sigma);
+            nt.cdf((win.i0 + e - 0.5 - spot.u - xk) / sigma);
       for (int c = 0; c < cols; ++c)
         bx[static_cast<std::size_t>(c) * k_count + k] =
             wk * (edge_cdf[static_cast<std::size_t>(c + 1)] - edge_cdf[static_cast<std::size_t>(c)]);
       for (int e = 0; e <= rows; ++e) {
         const double edge = win.j0 + e - 0.5 - spot.v;
-        edge_psi[2 * static_cast<std::size_t>(e)] = normal_cdf_integral((edge + half_chord) / sigma);
-        edge_psi[2 * static_cast<std::size_t>(e) + 1] =
-            normal_cdf_integral((edge - half_chord) / sigma);
+        edge_psi[2 * static_cast<std::size_t>(e)] = nt.cdf_integral((edge + half_chord) / sigma);
+        edge_psi[2 * static_cast<std::size_t>(e) + 1] = nt.cdf_integral((edge - half_chord) / sigma);
       }
       for (int rr = 0; rr < rows; ++rr) {
         const std::size_t a = 2 * static_cast<std::size_t>(rr);
@@ -184,14 +230,13 @@ void apply_sensor(const cv::Mat& signal, const SensorModel& sensor, std::uint64_
     for (int j = 0; j < signal.rows; ++j) {
       const float* in = signal.ptr<float>(j);
       auto* o = out.ptr<std::uint8_t>(j);
-      for (int i = 0; i < signal.cols; ++i) {
-        const float x = std::round(in[i] + black);
-        o[i] = static_cast<std::uint8_t>(std::clamp(x, 0.0f, 255.0f));
-      }
+      for (int i = 0; i < signal.cols; ++i)
+        o[i] = static_cast<std::uint8_t>(std::clamp(in[i] + black, 0.0f, 255.0f) + 0.5f);
     }
     return;
   }
   Random rng(seed);
+  SmallPoisson small_poisson;
   const double epd = sensor.electrons_per_dn;
   const float read_var = static_cast<float>(sensor.read_noise_dn * sensor.read_noise_dn);
   const float read_sigma = static_cast<float>(sensor.read_noise_dn);
@@ -210,10 +255,9 @@ void apply_sensor(const cv::Mat& signal, const SensorModel& sensor, std::uint64_
       } else if (s >= gaussian_from_dn) {
         x = s + std::sqrt(s * inv_epd + read_var) * rng.normal();
       } else {
-        x = static_cast<float>(rng.poisson(s * epd)) * inv_epd + read_sigma * rng.normal();
+        x = static_cast<float>(small_poisson.sample(s * epd, rng)) * inv_epd + read_sigma * rng.normal();
       }
-      x = std::round(x + black);
-      o[i] = static_cast<std::uint8_t>(std::clamp(x, 0.0f, 255.0f));
+      o[i] = static_cast<std::uint8_t>(std::clamp(x + black, 0.0f, 255.0f) + 0.5f);
     }
   }
 }
