@@ -8,7 +8,8 @@ vg_add_library(vg_capture
     src/v4l2_camera.cpp
     src/reconnecting_camera.cpp
     src/device_list.cpp
-  PUBLIC_LIBS vg_core opencv_core
+    src/v4l2_grabber.cpp
+  PUBLIC_LIBS vg_core vg_graph opencv_core
   PRIVATE_LIBS opencv_imgproc opencv_imgcodecs)
 
 if(VG_BUILD_TESTS)
@@ -22,6 +23,8 @@ if(VG_BUILD_TESTS)
       test/v4l2_camera_test.cpp
       test/reconnecting_camera_test.cpp
       test/device_list_test.cpp
+      test/v4l2_grabber_test.cpp
     LIBS vg_capture_fake opencv_imgcodecs opencv_imgproc
+    LABELS tsan
     TIMEOUT 60)
 endif()
