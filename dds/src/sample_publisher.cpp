@@ -1,5 +1,7 @@
 #include "vg/dds/sample_publisher.hpp"
 
+#include <mutex>
+#include <thread>
 #include <tuple>
 
 #include "vg/core/clock.hpp"
@@ -8,7 +10,9 @@
 namespace vg::dds {
 
 // One lazily created writer per topic, in the order of record::Sample's alternatives.
+// The mutex lets statuses be polled from another thread than the publishing one.
 struct SamplePublisher::Writers {
+  std::mutex m;
   std::tuple<std::optional<Writer<vg_msg_Pose6>>, std::optional<Writer<vg_msg_Pose4>>,
              std::optional<Writer<vg_msg_Trigger>>, std::optional<Writer<vg_msg_Cursor>>,
              std::optional<Writer<vg_msg_Screen>>, std::optional<Writer<vg_msg_Status>>>
@@ -64,6 +68,7 @@ void SamplePublisher::publish(const record::Sample& sample) {
             wire.stamp_ns = monotonic_now_ns();
           }
         }
+        std::lock_guard l(writers_->m);
         auto& slot = std::get<std::optional<Writer<W>>>(writers_->all);
         ensure(slot, *participant_).write(wire);
       },
@@ -71,10 +76,12 @@ void SamplePublisher::publish(const record::Sample& sample) {
 }
 
 void SamplePublisher::prepare(TopicKind kind) {
+  std::lock_guard l(writers_->m);
   with_slot(writers_->all, kind, [&](auto& slot) { ensure(slot, *participant_); });
 }
 
 MatchStatus SamplePublisher::publication_matched(TopicKind kind) const {
+  std::lock_guard l(writers_->m);
   return with_slot(writers_->all, kind, [](auto& slot) {
     return slot ? slot->publication_matched() : MatchStatus{};
   });
@@ -82,9 +89,17 @@ MatchStatus SamplePublisher::publication_matched(TopicKind kind) const {
 
 bool SamplePublisher::wait_for_readers(TopicKind kind, std::uint32_t count,
                                        std::chrono::milliseconds timeout) {
-  return with_slot(writers_->all, kind, [&](auto& slot) {
-    return ensure(slot, *participant_).wait_for_readers(count, timeout);
-  });
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  {
+    std::lock_guard l(writers_->m);
+    with_slot(writers_->all, kind, [&](auto& slot) { ensure(slot, *participant_); });
+  }
+  // Poll without holding the lock, so publishing goes on meanwhile.
+  for (;;) {
+    if (publication_matched(kind).current_count >= count) return true;
+    if (std::chrono::steady_clock::now() >= deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
 }
 
 }  // namespace vg::dds

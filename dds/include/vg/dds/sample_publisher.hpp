@@ -1,6 +1,7 @@
 #pragma once
 // Publishes vg::record samples on their topics: converts (rejecting invalid samples), stamps
 // publish_ns when the caller left it 0, and creates each topic's writer on first use.
+// Thread-safe: statuses may be polled while another thread publishes.
 #include <chrono>
 #include <cstdint>
 #include <memory>
