@@ -1,0 +1,54 @@
+#pragma once
+// Planar pose with a calibrated camera: undistort the image points, solve the planar pose
+// (IPPE, cv::solvePnPGeneric(SOLVEPNP_IPPE), which returns both solutions of the planar
+// two-fold ambiguity; or our homography decomposition), refine every candidate by
+// Levenberg-Marquardt on the reprojection error in the distorted image (cv::solvePnPRefineLM),
+// then pick one: the best reprojection, unless the other candidate reprojects as well
+// (within ambiguity_ratio x + ambiguity_margin_px), in which case the one nearest the previous
+// pose is kept, so that the choice does not flip from frame to frame.
+#include <optional>
+
+#include "vg/pose6/camera_model.hpp"
+#include "vg/pose6/expected.hpp"
+#include "vg/pose6/pattern.hpp"
+#include "vg/pose6/pose.hpp"
+
+namespace vg::pose6 {
+
+enum class PlanarInit { Ippe, Homography };
+
+struct CalibratedPoseOptions {
+  PlanarInit init{PlanarInit::Ippe};
+  bool refine{true};
+  double ambiguity_ratio{2.0};
+  double ambiguity_margin_px{0.1};
+  double max_rms_px{3.0};  // a pose reprojecting worse than this is refused
+};
+
+struct CalibratedPoseDiagnostics {
+  int candidates{0};
+  bool ambiguous{false};            // the second candidate reprojected as well as the first
+  bool chosen_by_continuity{false}; // ... and the previous pose decided
+  double best_rms_px{0.0};
+  double other_rms_px{0.0};
+  std::optional<Eigen::Matrix3d> other_rotation;  // the candidate not chosen, if any
+};
+
+class CalibratedPoseSolver {
+ public:
+  explicit CalibratedPoseSolver(CameraModel camera, CalibratedPoseOptions options = {});
+
+  Expected<Pose6> solve(const Correspondences& points);
+  void reset() { previous_.reset(); }
+
+  [[nodiscard]] const CalibratedPoseDiagnostics& last_diagnostics() const { return diag_; }
+  [[nodiscard]] const CameraModel& camera() const { return camera_; }
+
+ private:
+  CameraModel camera_;
+  CalibratedPoseOptions options_;
+  std::optional<Pose6> previous_;
+  CalibratedPoseDiagnostics diag_;
+};
+
+}  // namespace vg::pose6

@@ -1,0 +1,163 @@
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "synthetic_views.hpp"
+#include "vg/pose6/calibrated_pose_solver.hpp"
+#include "vg/pose6/rotation.hpp"
+
+namespace vg::pose6 {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+CalibratedPoseSolver make_solver(const testing::SyntheticCamera& synth,
+                                 CalibratedPoseOptions options = {}) {
+  auto camera = CameraModel::create(synth.k, synth.dist);
+  EXPECT_TRUE(camera.ok()) << camera.error();
+  return CalibratedPoseSolver(std::move(camera).value(), options);
+}
+
+struct Errors {
+  double position_mm{0};
+  double angle_deg{0};
+};
+
+Errors errors(const Pose6& pose, const Eigen::Matrix3d& r, const Eigen::Vector3d& t) {
+  return {(pose.position_m - t).norm() * 1e3, rotation_angle_between(pose.rotation, r) / kDeg};
+}
+
+TEST(CalibratedPose, ExactOnNoiseFreePointsWithBothInitialisations) {
+  const auto synth = testing::SyntheticCamera::thesis(-0.2);
+  std::mt19937 rng(1);
+  for (PlanarInit init : {PlanarInit::Ippe, PlanarInit::Homography}) {
+    auto solver = make_solver(synth, {.init = init});
+    for (const auto& p : testing::protocol_poses(synth, 0.3, 20)) {
+      const auto pose = solver.solve(testing::pattern_view(synth, p.rotation, p.translation, 0, rng));
+      ASSERT_TRUE(pose.ok()) << pose.error();
+      const auto e = errors(*pose, p.rotation, p.translation);
+      EXPECT_LT(e.position_mm, 1e-6);
+      EXPECT_LT(e.angle_deg, 1e-6);
+      EXPECT_LT(pose->reprojection_rms_px, 1e-6);
+      EXPECT_EQ(pose->points_used, 6);
+    }
+  }
+}
+
+// The protocol (25 positions x 3 depths around 30 cm, RX = RY = RZ = 20 deg) on a k1 = -0.2
+// lens with 0.05 px centroid noise: worst errors far below 0.2 mm / 0.2 deg.
+TEST(CalibratedPose, ProtocolOnDistortedLensWithNoise) {
+  const auto synth = testing::SyntheticCamera::thesis(-0.2);
+  std::mt19937 rng(2);
+  auto solver = make_solver(synth);
+  Errors worst;
+  double sum_p2 = 0, sum_a2 = 0;
+  int n = 0;
+  for (double z : {0.25, 0.30, 0.35}) {
+    for (const auto& p : testing::protocol_poses(synth, z, 20)) {
+      const auto pose =
+          solver.solve(testing::pattern_view(synth, p.rotation, p.translation, 0.05, rng));
+      ASSERT_TRUE(pose.ok()) << pose.error();
+      const auto e = errors(*pose, p.rotation, p.translation);
+      worst.position_mm = std::max(worst.position_mm, e.position_mm);
+      worst.angle_deg = std::max(worst.angle_deg, e.angle_deg);
+      sum_p2 += e.position_mm * e.position_mm;
+      sum_a2 += e.angle_deg * e.angle_deg;
+      ++n;
+      EXPECT_LT(pose->reprojection_rms_px, 0.15);
+    }
+  }
+  std::printf("calibrated, k1=-0.2, 0.05 px: worst %.4f mm %.4f deg, RMS %.4f mm %.4f deg\n",
+              worst.position_mm, worst.angle_deg, std::sqrt(sum_p2 / n), std::sqrt(sum_a2 / n));
+  EXPECT_LT(worst.position_mm, 0.2);
+  EXPECT_LT(worst.angle_deg, 0.2);
+}
+
+TEST(CalibratedPose, UsesCornersOnlyWhenInteriorLedsAreHidden) {
+  const auto synth = testing::SyntheticCamera::thesis(-0.2);
+  std::mt19937 rng(3);
+  auto solver = make_solver(synth);
+  const Eigen::Matrix3d r = rotation_from_euler_xyz({20 * kDeg, 20 * kDeg, 20 * kDeg});
+  const auto pose =
+      solver.solve(testing::pattern_view(synth, r, {0.01, 0.0, 0.3}, 0.0, rng, false));
+  ASSERT_TRUE(pose.ok()) << pose.error();
+  EXPECT_EQ(pose->points_used, 4);
+  EXPECT_LT(errors(*pose, r, {0.01, 0.0, 0.3}).position_mm, 1e-6);
+}
+
+// At 1.5 m with a small tilt the planar pose has two distinct solutions (mirror tilts)
+// that reproject almost equally well, and the best-reprojecting one flips with the noise.
+// The solver keeps the one nearest the previous pose: starting from an unambiguous, strongly
+// tilted frame it stays on the true solution through the whole sequence.
+TEST(CalibratedPose, AmbiguityResolutionIsStableOverASequence) {
+  const auto synth = testing::SyntheticCamera::thesis(0.0);
+  std::mt19937 rng(4);
+  auto tracked = make_solver(synth);
+  auto naive = make_solver(synth, {.ambiguity_ratio = 0.0, .ambiguity_margin_px = 0.0});
+  int two_solutions = 0, tracked_wrong = 0, naive_wrong = 0;
+  for (int i = 0; i < 300; ++i) {
+    // From 35 deg tilt at 0.5 m to 10 deg at 1.5 m, then a slow wobble there.
+    const double s = std::min(1.0, i / 60.0);
+    const double tilt = (35.0 - 25.0 * s + 2.0 * std::sin(0.05 * i)) * kDeg;
+    const Eigen::Matrix3d r = rotation_from_euler_xyz({tilt, 0.5 * tilt, 0.2});
+    const Eigen::Vector3d t(0.03, -0.02, 0.5 + 1.0 * s);
+    const auto view = testing::pattern_view(synth, r, t, 0.1, rng);
+    const auto a = tracked.solve(view);
+    const auto b = naive.solve(view);
+    ASSERT_TRUE(a.ok()) << a.error();
+    ASSERT_TRUE(b.ok()) << b.error();
+    const auto& d = tracked.last_diagnostics();
+    if (!d.other_rotation || rotation_angle_between(*d.other_rotation, a->rotation) < 8 * kDeg) {
+      continue;  // one solution only (or both refined into one)
+    }
+    ++two_solutions;
+    const double truth_chosen = rotation_angle_between(a->rotation, r);
+    const double truth_other = rotation_angle_between(*d.other_rotation, r);
+    if (truth_chosen > truth_other) ++tracked_wrong;
+    if (rotation_angle_between(b->rotation, r) > rotation_angle_between(a->rotation, r) + 4 * kDeg) {
+      ++naive_wrong;
+    }
+  }
+  std::printf("ambiguity: %d/300 frames with two distinct solutions; best-reprojection choice "
+              "wrong in %d, tracked choice wrong in %d\n",
+              two_solutions, naive_wrong, tracked_wrong);
+  EXPECT_GT(two_solutions, 100);  // the sequence does exercise the ambiguity
+  EXPECT_GT(naive_wrong, 0);      // ... enough to fool the naive choice
+  EXPECT_EQ(tracked_wrong, 0);
+}
+
+TEST(CalibratedPose, RefusesDegenerateFrames) {
+  const auto synth = testing::SyntheticCamera::thesis(-0.2);
+  auto solver = make_solver(synth);
+  std::mt19937 rng(5);
+  const Eigen::Matrix3d r = rotation_from_euler_xyz({0.3, 0.2, 0.1});
+  auto view = testing::pattern_view(synth, r, {0, 0, 0.3}, 0, rng);
+
+  auto collinear = view;
+  for (std::size_t i = 0; i < collinear.image.size(); ++i) {
+    collinear.image[i] = {100.0 + 10.0 * i, 200.0 + 5.0 * i};
+  }
+  EXPECT_FALSE(solver.solve(collinear).ok());
+  // Edge-on: the device plane contains the line of sight.
+  const Eigen::Matrix3d edge_on = rotation_from_euler_xyz({90 * kDeg, 0, 0});
+  EXPECT_FALSE(solver.solve(testing::pattern_view(synth, edge_on, {0, 0, 0.3}, 0, rng)).ok());
+  auto with_nan = view;
+  with_nan.image[1].y() = std::nan("");
+  EXPECT_FALSE(solver.solve(with_nan).ok());
+  auto three = view;
+  three.model.resize(3);
+  three.image.resize(3);
+  EXPECT_FALSE(solver.solve(three).ok());
+  // Points that no pose explains.
+  auto scrambled = view;
+  std::swap(scrambled.image[0], scrambled.image[2]);
+  const auto bad = solver.solve(scrambled);
+  EXPECT_FALSE(bad.ok());
+  EXPECT_FALSE(bad.error().empty());
+}
+
+}  // namespace
+}  // namespace vg::pose6
