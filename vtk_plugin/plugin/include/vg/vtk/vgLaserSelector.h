@@ -1,0 +1,76 @@
+#pragma once
+// Laser selection on the projected (workbench) screen: the cursor's screen pixel maps to the
+// display coordinates of the window that shows the screen; the object under it (picked at
+// display coordinates) is hovered; a trigger edge or a dwell selects it; holding the trigger
+// drags the selection in the view plane. Until a screen calibration arrives a white image
+// covers the view, so the tracker can find the screen's corners.
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <optional>
+
+#include <vtkNew.h>
+#include <vtkObject.h>
+#include <vtkSmartPointer.h>
+
+#include "vg/scene/scene.hpp"
+
+class vtkActor;
+class vtkActor2D;
+class vtkCellPicker;
+class vtkRenderer;
+class vgSceneView;
+namespace vg::input {
+class DwellDetector;
+}
+
+class vgLaserSelector : public vtkObject {
+ public:
+  static vgLaserSelector* New();
+  vtkTypeMacro(vgLaserSelector, vtkObject)
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  void Configure(const vg::scene::Laser& laser, const vg::scene::WorkbenchScreen& screen);
+  void SetSceneView(vgSceneView* view);
+  void AddToRenderer(vtkRenderer* renderer);  // calibration image and cursor marker
+
+  // A cursor sample (screen pixels, top-left origin). Returns true when the scene changed.
+  bool OnCursor(bool visible, double xPx, double yPx, std::int64_t stampNs);
+  bool OnTrigger(bool pressed);
+  void OnScreenCalibration(int widthPx, int heightPx);
+  bool IsCalibrated() const { return this->Calibrated; }
+  bool IsCalibrationImageShown() const;
+
+  // Screen pixels -> display coordinates of the renderer's window (bottom-left origin).
+  std::array<double, 2> ToDisplay(double xPx, double yPx) const;
+  int GetClickCount() const { return this->Clicks; }
+  bool IsDragging() const { return this->Dragging; }
+
+ protected:
+  vgLaserSelector();
+  ~vgLaserSelector() override;
+
+ private:
+  vgLaserSelector(const vgLaserSelector&) = delete;
+  void operator=(const vgLaserSelector&) = delete;
+  vtkActor* PickAt(double displayX, double displayY);
+  void Click();
+  void DragTo(double displayX, double displayY);
+
+  vg::scene::Laser Laser;
+  int ScreenWidthPx{1024};
+  int ScreenHeightPx{768};
+  vtkSmartPointer<vgSceneView> View;
+  vtkSmartPointer<vtkRenderer> Renderer;
+  vtkNew<vtkCellPicker> Picker;
+  vtkNew<vtkActor2D> CalibrationImage;
+  vtkNew<vtkActor2D> Marker;
+  std::unique_ptr<vg::input::DwellDetector> Dwell;
+  std::optional<std::array<double, 2>> Display;  // last cursor, display coordinates
+  bool Calibrated{false};
+  bool Pressed{false};
+  bool Dragging{false};
+  double DragDepth{0};        // display z of the dragged object
+  double DragOffset[3]{0, 0, 0};
+  int Clicks{0};
+};

@@ -1,0 +1,67 @@
+#pragma once
+// Manipulation with the 6-DOF mouse: a 3-D cursor and ray follow the hand (world pose); a
+// trigger press near a pickable object grabs it, the object then follows the hand rigidly,
+// and the release drops it where it is.
+#include <vtkNew.h>
+#include <vtkObject.h>
+#include <vtkSmartPointer.h>
+
+class vtkActor;
+class vtkMatrix4x4;
+class vtkRenderer;
+class vgSceneView;
+
+class vgManipulator : public vtkObject {
+ public:
+  static vgManipulator* New();
+  vtkTypeMacro(vgManipulator, vtkObject)
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  void SetSceneView(vgSceneView* view);
+  // Adds the cursor and ray actors to the renderer (hidden until the first hand pose).
+  void AddToRenderer(vtkRenderer* renderer);
+
+  vtkSetMacro(GrabRadius, double)  // metres from an object's bounds that still grab it
+  vtkGetMacro(GrabRadius, double)
+  vtkSetMacro(RayLength, double)
+  vtkGetMacro(RayLength, double)
+
+  // The hand's world pose (rigid). Moves the cursor, and the grabbed object with it.
+  void SetHandPose(vtkMatrix4x4* world);
+  bool HasHandPose() const { return this->HaveHand; }
+  // Trigger press: grabs the pickable object nearest to the cursor within GrabRadius.
+  // Returns true when something was grabbed.
+  bool Press();
+  void Release();
+  // Tracking lost: hold everything; the next hand pose re-anchors a held object so it does
+  // not jump by however far the hand moved meanwhile.
+  void Suspend();
+  void SetLost(bool lost);  // shows the state: the cursor turns red while lost
+
+  vtkActor* GetGrabbed() const;
+  vtkActor* GetCursorActor() const { return this->Cursor; }
+  vtkActor* GetRayActor() const { return this->Ray; }
+  // The pickable object nearest to a world point within GrabRadius of its bounds.
+  vtkActor* FindNearest(const double point[3]) const;
+
+ protected:
+  vgManipulator();
+  ~vgManipulator() override;
+
+ private:
+  vgManipulator(const vgManipulator&) = delete;
+  void operator=(const vgManipulator&) = delete;
+  void Anchor();
+
+  vtkSmartPointer<vgSceneView> View;
+  vtkNew<vtkActor> Cursor;
+  vtkNew<vtkActor> Ray;
+  vtkNew<vtkMatrix4x4> Hand;
+  vtkNew<vtkMatrix4x4> HandAtGrab;
+  vtkNew<vtkMatrix4x4> ObjectAtGrab;
+  vtkActor* Held{nullptr};
+  bool HaveHand{false};
+  bool NeedAnchor{false};
+  double GrabRadius{0.03};
+  double RayLength{0.5};
+};

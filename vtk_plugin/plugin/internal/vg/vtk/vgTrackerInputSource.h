@@ -1,0 +1,64 @@
+#pragma once
+// The DDS listener of the plugin: a thread subscribed to the Vision Graph topics that puts
+// every sample into the input queue (latest value per topic and device, trigger edges kept),
+// which the render thread drains. Samples can also be pushed directly (replay without DDS).
+// Internal to the plugin and its tools: it exposes vg::record types.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <vtkObject.h>
+
+#include "vg/record/samples.hpp"
+
+namespace vg::input {
+struct Limits;
+}
+
+struct vgTrackerInputStats {
+  std::uint64_t received{0};   // samples that reached the plugin (DDS and pushed)
+  std::uint64_t accepted{0};
+  std::uint64_t dropped{0};    // rejected by the plugin's filter or by the DDS layer
+  std::uint64_t coalesced{0};  // replaced by a newer sample before the render thread ran
+  std::uint64_t edges_overflowed{0};
+  std::uint64_t liveliness_lost{0};  // writer liveliness losses reported by DDS
+  std::string last_drop_reason;
+};
+
+class vgTrackerInputSource : public vtkObject {
+ public:
+  static vgTrackerInputSource* New();
+  vtkTypeMacro(vgTrackerInputSource, vtkObject)
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  // Joins DDS domain `domain` (configuration from CYCLONEDDS_URI) and starts the listener
+  // thread. Returns false and sets GetLastError() when DDS cannot be set up.
+  bool Start(int domain);
+  void Stop();
+  bool IsRunning() const;
+  const std::string& GetLastError() const { return this->LastError; }
+
+  void SetLimits(const vg::input::Limits& limits);
+  // Any thread: as if the sample had arrived over DDS.
+  void Push(const vg::record::Sample& sample);
+  // Render thread: everything new since the last call, in frame order.
+  std::vector<vg::record::Sample> Drain();
+  // Liveliness losses since the last call (render thread).
+  std::uint64_t TakeLivelinessLost();
+
+  vgTrackerInputStats GetStats() const;
+  // Samples the listener has seen (accepted, dropped by the filter, or rejected by DDS).
+  std::uint64_t GetSeenCount() const;
+
+ protected:
+  vgTrackerInputSource();
+  ~vgTrackerInputSource() override;
+
+ private:
+  vgTrackerInputSource(const vgTrackerInputSource&) = delete;
+  void operator=(const vgTrackerInputSource&) = delete;
+  struct Internals;
+  std::unique_ptr<Internals> Internal;
+  std::string LastError;
+};

@@ -1,0 +1,60 @@
+#include "vg/vtk/vgHeadTracker.h"
+
+#include <vtkCamera.h>
+#include <vtkObjectFactory.h>
+#include <vtkRenderer.h>
+
+#include "vg/vtk/vgTrackerMath.h"
+
+vtkStandardNewMacro(vgHeadTracker)
+
+vgHeadTracker::vgHeadTracker() = default;
+vgHeadTracker::~vgHeadTracker() = default;
+
+void vgHeadTracker::Configure(const vg::scene::WorkbenchScreen& screen,
+                              const vg::scene::TrackerToWorld& trackerToWorld) {
+  this->Screen = screen;
+  this->TrackerToWorld = trackerToWorld;
+}
+
+void vgHeadTracker::SetRenderer(vtkRenderer* renderer) { this->Renderer = renderer; }
+
+std::array<std::array<double, 3>, 3> vgHeadTracker::GetScreenCorners() const {
+  double r[3][3];
+  vg::vtk::RotationFromEulerXYZ(this->Screen.rotation_deg, r);
+  const double hw = this->Screen.width_m / 2;
+  const double hh = this->Screen.height_m / 2;
+  const auto corner = [&](double x, double y) {
+    std::array<double, 3> p{};
+    for (int i = 0; i < 3; ++i) p[i] = this->Screen.center_m[i] + r[i][0] * x + r[i][1] * y;
+    return p;
+  };
+  return {corner(-hw, -hh), corner(hw, -hh), corner(hw, hh)};
+}
+
+void vgHeadTracker::Update(const std::array<double, 3>& positionCam) {
+  if (!this->Renderer) return;
+  auto eye = vg::vtk::PointToWorld(this->TrackerToWorld, positionCam);
+  const auto corners = this->GetScreenCorners();
+  double r[3][3];
+  vg::vtk::RotationFromEulerXYZ(this->Screen.rotation_deg, r);
+  const double up[3] = {r[0][1], r[1][1], r[2][1]};
+  const double normal[3] = {r[0][2], r[1][2], r[2][2]};  // the screen faces +z
+  vtkCamera* camera = this->Renderer->GetActiveCamera();
+  camera->SetUseOffAxisProjection(true);
+  camera->SetScreenBottomLeft(corners[0][0], corners[0][1], corners[0][2]);
+  camera->SetScreenBottomRight(corners[1][0], corners[1][1], corners[1][2]);
+  camera->SetScreenTopRight(corners[2][0], corners[2][1], corners[2][2]);
+  // The eye looks straight at the screen plane; the off-axis frustum does the rest.
+  camera->SetPosition(eye.data());
+  camera->SetFocalPoint(eye[0] - normal[0], eye[1] - normal[1], eye[2] - normal[2]);
+  camera->SetViewUp(up);
+  camera->SetEyePosition(eye.data());
+  this->Renderer->ResetCameraClippingRange();
+}
+
+void vgHeadTracker::PrintSelf(ostream& os, vtkIndent indent) {
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Screen: " << this->Screen.width_m << " x " << this->Screen.height_m
+     << " m\n";
+}

@@ -1,0 +1,205 @@
+#include "vg/vtk/vgLaserSelector.h"
+
+#include <vtkActor.h>
+#include <vtkActor2D.h>
+#include <vtkCellArray.h>
+#include <vtkCellPicker.h>
+#include <vtkCoordinate.h>
+#include <vtkMatrix4x4.h>
+#include <vtkNew.h>
+#include <vtkObjectFactory.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper2D.h>
+#include <vtkProperty2D.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+
+#include "vg/input/dwell_detector.hpp"
+#include "vg/vtk/vgSceneView.h"
+
+vtkStandardNewMacro(vgLaserSelector)
+
+namespace {
+
+vtkSmartPointer<vtkPolyData> Polygon(std::initializer_list<std::array<double, 2>> corners,
+                                     bool lines) {
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> cells;
+  for (const auto& c : corners) points->InsertNextPoint(c[0], c[1], 0);
+  auto data = vtkSmartPointer<vtkPolyData>::New();
+  data->SetPoints(points);
+  if (lines) {
+    for (vtkIdType i = 0; i + 1 < points->GetNumberOfPoints(); i += 2) {
+      const vtkIdType ids[2] = {i, i + 1};
+      cells->InsertNextCell(2, ids);
+    }
+    data->SetLines(cells);
+  } else {
+    std::vector<vtkIdType> ids;
+    for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i) ids.push_back(i);
+    cells->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
+    data->SetPolys(cells);
+  }
+  return data;
+}
+
+}  // namespace
+
+vgLaserSelector::vgLaserSelector() : Dwell(std::make_unique<vg::input::DwellDetector>(1.0, 12.0)) {
+  this->Picker->PickFromListOn();
+  this->Picker->SetTolerance(0.001);
+  // The white calibration image: a quad covering the whole viewport.
+  vtkNew<vtkPolyDataMapper2D> white;
+  white->SetInputData(Polygon({{0, 0}, {1, 0}, {1, 1}, {0, 1}}, false));
+  vtkNew<vtkCoordinate> normalised;
+  normalised->SetCoordinateSystemToNormalizedViewport();
+  white->SetTransformCoordinate(normalised);
+  this->CalibrationImage->SetMapper(white);
+  this->CalibrationImage->GetProperty()->SetColor(1, 1, 1);
+  this->CalibrationImage->VisibilityOff();
+  this->CalibrationImage->SetPickable(false);
+  // The cursor marker: a cross of 2 x 20 display pixels, moved by SetPosition.
+  vtkNew<vtkPolyDataMapper2D> cross;
+  cross->SetInputData(Polygon({{-10, 0}, {10, 0}, {0, -10}, {0, 10}}, true));
+  this->Marker->SetMapper(cross);
+  this->Marker->GetProperty()->SetColor(1, 0.2, 0.1);
+  this->Marker->GetProperty()->SetLineWidth(2);
+  this->Marker->VisibilityOff();
+  this->Marker->SetPickable(false);
+}
+
+vgLaserSelector::~vgLaserSelector() = default;
+
+void vgLaserSelector::Configure(const vg::scene::Laser& laser,
+                                const vg::scene::WorkbenchScreen& screen) {
+  this->Laser = laser;
+  this->ScreenWidthPx = screen.width_px;
+  this->ScreenHeightPx = screen.height_px;
+  this->Dwell = std::make_unique<vg::input::DwellDetector>(laser.dwell_s, laser.dwell_radius_px);
+  this->CalibrationImage->SetVisibility(laser.white_calibration && !this->Calibrated);
+}
+
+void vgLaserSelector::SetSceneView(vgSceneView* view) {
+  this->View = view;
+  this->Picker->InitializePickList();
+  if (view) {
+    for (vtkActor* a : view->GetPickableActors()) this->Picker->AddPickList(a);
+  }
+}
+
+void vgLaserSelector::AddToRenderer(vtkRenderer* renderer) {
+  this->Renderer = renderer;
+  renderer->AddActor2D(this->Marker);
+  renderer->AddActor2D(this->CalibrationImage);
+}
+
+bool vgLaserSelector::IsCalibrationImageShown() const {
+  return this->CalibrationImage->GetVisibility() != 0;
+}
+
+void vgLaserSelector::OnScreenCalibration(int widthPx, int heightPx) {
+  if (widthPx > 0 && heightPx > 0) {
+    this->ScreenWidthPx = widthPx;
+    this->ScreenHeightPx = heightPx;
+  }
+  this->Calibrated = true;
+  this->CalibrationImage->VisibilityOff();
+}
+
+std::array<double, 2> vgLaserSelector::ToDisplay(double xPx, double yPx) const {
+  int w = this->ScreenWidthPx;
+  int h = this->ScreenHeightPx;
+  if (this->Renderer && this->Renderer->GetRenderWindow()) {
+    const int* size = this->Renderer->GetRenderWindow()->GetSize();
+    w = size[0];
+    h = size[1];
+  }
+  // Screen pixels have their origin at the top-left corner (DESIGN.md 4); VTK's display
+  // coordinates at the bottom-left.
+  return {xPx / this->ScreenWidthPx * w, h - yPx / this->ScreenHeightPx * h};
+}
+
+vtkActor* vgLaserSelector::PickAt(double x, double y) {
+  if (!this->Renderer || !this->View) return nullptr;
+  if (!this->Picker->Pick(x, y, 0, this->Renderer)) return nullptr;
+  vtkActor* actor = this->Picker->GetActor();
+  return this->View->IsPickable(actor) ? actor : nullptr;
+}
+
+void vgLaserSelector::Click() {
+  ++this->Clicks;
+  if (this->View) this->View->SetSelected(this->View->GetHovered());
+}
+
+void vgLaserSelector::DragTo(double x, double y) {
+  vtkActor* target = this->View ? this->View->GetSelected() : nullptr;
+  if (!target || !this->Renderer) return;
+  this->Renderer->SetDisplayPoint(x, y, this->DragDepth);
+  this->Renderer->DisplayToWorld();
+  double world[4];
+  this->Renderer->GetWorldPoint(world);
+  if (world[3] == 0) return;
+  vtkMatrix4x4* pose = target->GetUserMatrix();
+  for (int i = 0; i < 3; ++i) pose->SetElement(i, 3, world[i] / world[3] + this->DragOffset[i]);
+  target->Modified();
+  this->View->SyncLabels();
+}
+
+bool vgLaserSelector::OnCursor(bool visible, double xPx, double yPx, std::int64_t stampNs) {
+  if (!visible) {
+    this->Display.reset();
+    this->Dwell->reset();
+    this->Marker->VisibilityOff();
+    if (this->View && !this->Dragging) this->View->SetHovered(nullptr);
+    return true;
+  }
+  const auto d = this->ToDisplay(xPx, yPx);
+  this->Display = d;
+  this->Marker->SetPosition(d[0], d[1]);
+  this->Marker->VisibilityOn();
+  if (this->Dragging) {
+    this->DragTo(d[0], d[1]);
+    return true;
+  }
+  if (this->View) this->View->SetHovered(this->PickAt(d[0], d[1]));
+  if (this->Dwell->update(xPx, yPx, stampNs) && this->View && this->View->GetHovered()) {
+    this->Click();
+  }
+  return true;
+}
+
+bool vgLaserSelector::OnTrigger(bool pressed) {
+  if (pressed == this->Pressed) return false;
+  this->Pressed = pressed;
+  if (!pressed) {
+    this->Dragging = false;
+    return true;
+  }
+  this->Click();
+  vtkActor* target = this->View ? this->View->GetSelected() : nullptr;
+  if (target && this->Display && this->Renderer) {
+    // Keep the object's depth and its offset from the point under the cursor.
+    const double* centre = target->GetCenter();
+    this->Renderer->SetWorldPoint(centre[0], centre[1], centre[2], 1.0);
+    this->Renderer->WorldToDisplay();
+    double display[3];
+    this->Renderer->GetDisplayPoint(display);
+    this->DragDepth = display[2];
+    this->Renderer->SetDisplayPoint((*this->Display)[0], (*this->Display)[1], this->DragDepth);
+    this->Renderer->DisplayToWorld();
+    double world[4];
+    this->Renderer->GetWorldPoint(world);
+    vtkMatrix4x4* pose = target->GetUserMatrix();
+    for (int i = 0; i < 3; ++i) this->DragOffset[i] = pose->GetElement(i, 3) - world[i] / world[3];
+    this->Dragging = true;
+  }
+  return true;
+}
+
+void vgLaserSelector::PrintSelf(ostream& os, vtkIndent indent) {
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Calibrated: " << this->Calibrated << "\n";
+  os << indent << "Clicks: " << this->Clicks << " Dragging: " << this->Dragging << "\n";
+  os << indent << "Screen: " << this->ScreenWidthPx << "x" << this->ScreenHeightPx << "\n";
+}

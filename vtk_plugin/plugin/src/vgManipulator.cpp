@@ -1,0 +1,145 @@
+#include "vg/vtk/vgManipulator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <vtkActor.h>
+#include <vtkLineSource.h>
+#include <vtkMatrix4x4.h>
+#include <vtkObjectFactory.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderer.h>
+#include <vtkSphereSource.h>
+
+#include "vg/vtk/vgSceneView.h"
+
+vtkStandardNewMacro(vgManipulator)
+
+vgManipulator::vgManipulator() {
+  vtkNew<vtkSphereSource> ball;
+  ball->SetRadius(0.008);
+  vtkNew<vtkPolyDataMapper> ballMapper;
+  ballMapper->SetInputConnection(ball->GetOutputPort());
+  this->Cursor->SetMapper(ballMapper);
+  this->Cursor->SetPickable(false);
+  this->Cursor->VisibilityOff();
+  // The ray points along the device's -z: the LEDs face the camera, so -z points from the
+  // hand towards the screen and into the scene.
+  vtkNew<vtkLineSource> line;
+  line->SetPoint1(0, 0, 0);
+  line->SetPoint2(0, 0, -1);
+  vtkNew<vtkPolyDataMapper> lineMapper;
+  lineMapper->SetInputConnection(line->GetOutputPort());
+  this->Ray->SetMapper(lineMapper);
+  this->Ray->SetPickable(false);
+  this->Ray->VisibilityOff();
+  this->Ray->GetProperty()->SetLineWidth(2);
+  this->SetLost(false);
+}
+
+vgManipulator::~vgManipulator() = default;
+
+void vgManipulator::SetSceneView(vgSceneView* view) { this->View = view; }
+
+void vgManipulator::AddToRenderer(vtkRenderer* renderer) {
+  renderer->AddActor(this->Cursor);
+  renderer->AddActor(this->Ray);
+}
+
+void vgManipulator::SetLost(bool lost) {
+  double colour[3] = {lost ? 0.9 : 1.0, lost ? 0.1 : 1.0, lost ? 0.1 : 1.0};
+  this->Cursor->GetProperty()->SetColor(colour);
+  this->Ray->GetProperty()->SetColor(colour);
+}
+
+void vgManipulator::SetHandPose(vtkMatrix4x4* world) {
+  this->Hand->DeepCopy(world);
+  this->HaveHand = true;
+  this->Cursor->SetUserMatrix(this->Hand);
+  vtkNew<vtkMatrix4x4> rayPose;
+  rayPose->DeepCopy(world);
+  for (int i = 0; i < 3; ++i) rayPose->SetElement(i, 2, world->GetElement(i, 2) * this->RayLength);
+  this->Ray->SetUserMatrix(rayPose);
+  this->Cursor->VisibilityOn();
+  this->Ray->VisibilityOn();
+  if (!this->Held) return;
+  if (this->NeedAnchor) {
+    this->Anchor();
+    return;
+  }
+  // Rigid follow: M_obj = M_hand * inv(M_hand_at_grab) * M_obj_at_grab.
+  vtkNew<vtkMatrix4x4> inverse;
+  vtkMatrix4x4::Invert(this->HandAtGrab, inverse);
+  vtkNew<vtkMatrix4x4> delta;
+  vtkMatrix4x4::Multiply4x4(this->Hand, inverse, delta);
+  vtkNew<vtkMatrix4x4> pose;
+  vtkMatrix4x4::Multiply4x4(delta, this->ObjectAtGrab, pose);
+  this->Held->GetUserMatrix()->DeepCopy(pose);
+  this->Held->Modified();
+}
+
+void vgManipulator::Anchor() {
+  this->HandAtGrab->DeepCopy(this->Hand);
+  this->ObjectAtGrab->DeepCopy(this->Held->GetUserMatrix());
+  this->NeedAnchor = false;
+}
+
+vtkActor* vgManipulator::FindNearest(const double p[3]) const {
+  if (!this->View) return nullptr;
+  vtkActor* best = nullptr;
+  double bestScore = std::numeric_limits<double>::infinity();
+  for (vtkActor* a : this->View->GetPickableActors()) {
+    if (!a->GetVisibility()) continue;
+    const double* b = a->GetBounds();
+    double d2 = 0;
+    for (int i = 0; i < 3; ++i) {
+      const double below = b[2 * i] - p[i];
+      const double above = p[i] - b[2 * i + 1];
+      const double out = std::max({below, above, 0.0});
+      d2 += out * out;
+    }
+    const double d = std::sqrt(d2);
+    if (d > this->GrabRadius) continue;
+    // Outside: nearer bounds win. Inside (d = 0, scored below every outside one): the object
+    // whose centre is nearest wins.
+    const double* c = a->GetCenter();
+    const double centre = std::hypot(c[0] - p[0], c[1] - p[1], c[2] - p[2]);
+    const double score = d > 0 ? d : -1.0 / (1e-9 + centre);
+    if (score < bestScore) {
+      bestScore = score;
+      best = a;
+    }
+  }
+  return best;
+}
+
+bool vgManipulator::Press() {
+  if (!this->HaveHand || this->Held) return this->Held != nullptr;
+  const double p[3] = {this->Hand->GetElement(0, 3), this->Hand->GetElement(1, 3),
+                       this->Hand->GetElement(2, 3)};
+  this->Held = this->FindNearest(p);
+  if (!this->Held) return false;
+  this->Anchor();
+  if (this->View) this->View->SetGrabbed(this->Held);
+  return true;
+}
+
+void vgManipulator::Release() {
+  this->Held = nullptr;
+  this->NeedAnchor = false;
+  if (this->View) this->View->SetGrabbed(nullptr);
+}
+
+void vgManipulator::Suspend() {
+  if (this->Held) this->NeedAnchor = true;
+}
+
+vtkActor* vgManipulator::GetGrabbed() const { return this->Held; }
+
+void vgManipulator::PrintSelf(ostream& os, vtkIndent indent) {
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "GrabRadius: " << this->GrabRadius << "\n";
+  os << indent << "Holding: " << (this->Held ? "yes" : "no") << "\n";
+}
