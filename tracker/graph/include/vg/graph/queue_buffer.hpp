@@ -19,10 +19,12 @@
 #include <deque>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <stdexcept>
 #include <vector>
 
 #include "vg/graph/buffer.hpp"
+#include "vg/graph/detail/stop_wake.hpp"
 
 namespace vg::graph {
 
@@ -54,6 +56,8 @@ class QueueBuffer final : public Buffer<T> {
 
   bool push(Item<T> item, std::stop_token st = {}) override {
     Shared& s = *s_;
+    // Declared before the lock: a stop callback must never be destroyed with s.m held.
+    std::optional<std::stop_callback<detail::WakeOnStop>> wake;
     std::unique_lock l(s.m);
     for (;;) {
       if (s.closed) {
@@ -71,7 +75,13 @@ class QueueBuffer final : public Buffer<T> {
         ++s.dropped;
         continue;
       }
-      if (!s.writable.wait(l, st, [&] {
+      if (!wake && st.stop_possible()) {  // full: register the stop wake-up unlocked, re-check
+        l.unlock();
+        wake.emplace(st, detail::WakeOnStop{&s.m, &s.writable});
+        l.lock();
+        continue;
+      }
+      if (!detail::wait_or_stop(s.writable, l, st, [&] {
             return s.closed || s.orphaned() || s.q.size() < s.opt.capacity;
           })) {
         ++s.dropped;
@@ -140,8 +150,8 @@ class QueueBuffer final : public Buffer<T> {
     explicit Shared(QueueOptions o) : opt(o) {}
     QueueOptions opt;
     mutable std::mutex m;
-    std::condition_variable_any readable;
-    std::condition_variable_any writable;
+    std::condition_variable readable;
+    std::condition_variable writable;
     std::deque<Item<T>> q;
     std::uint64_t front_seq{0};  // sequence number of q.front()
     std::vector<Cursor> cursors;
@@ -200,8 +210,10 @@ class QueueBuffer final : public Buffer<T> {
 
     Item<T> next(std::stop_token st = {}) override {
       Shared& s = *s_;
+      stop_watch_.watch(st, s.m, s.readable);
       std::unique_lock l(s.m);
-      if (!s.readable.wait(l, st, [&] { return available() || s.closed; })) return nullptr;
+      if (!detail::wait_or_stop(s.readable, l, st, [&] { return available() || s.closed; }))
+        return nullptr;
       return take(l);
     }
 
@@ -247,9 +259,10 @@ class QueueBuffer final : public Buffer<T> {
       return item;
     }
 
-    std::shared_ptr<Shared> s_;
+    std::shared_ptr<Shared> s_;  // declared first: outlives stop_watch_'s callback
     std::uint64_t id_;
     std::uint64_t skipped_{0};
+    detail::StopWatch stop_watch_;
   };
 
   std::shared_ptr<Shared> s_;

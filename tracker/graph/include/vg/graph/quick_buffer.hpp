@@ -15,9 +15,11 @@
 #include <cstdint>
 #include <memory>
 #include <mutex>
+#include <optional>
 
 #include "vg/core/clock.hpp"
 #include "vg/graph/buffer.hpp"
+#include "vg/graph/detail/stop_wake.hpp"
 
 namespace vg::graph {
 
@@ -91,9 +93,11 @@ class QuickBuffer final : public Buffer<T> {
 
   // Waits for an item with seq > after_seq; item is nullptr at end of stream or on stop.
   Stamped<T> wait_newer(std::uint64_t after_seq, std::stop_token st = {}) const {
+    std::optional<std::stop_callback<detail::WakeOnStop>> wake;
+    if (st.stop_possible()) wake.emplace(st, detail::WakeOnStop{&s_->m, &s_->readable});
     std::unique_lock l(s_->m);
-    const bool ok =
-        s_->readable.wait(l, st, [&] { return s_->newest.seq > after_seq || s_->closed; });
+    const bool ok = detail::wait_or_stop(
+        s_->readable, l, st, [&] { return s_->newest.seq > after_seq || s_->closed; });
     if (!ok || s_->newest.seq <= after_seq) return {};
     s_->newest_taken = true;
     return s_->newest;
@@ -120,8 +124,8 @@ class QuickBuffer final : public Buffer<T> {
 
  private:
   struct Shared {
-    mutable std::mutex m;
-    mutable std::condition_variable_any readable;
+    std::mutex m;
+    std::condition_variable readable;
     Stamped<T> newest;
     bool newest_taken{false};
     int producers{0};
@@ -136,8 +140,10 @@ class QuickBuffer final : public Buffer<T> {
     explicit QuickReader(std::shared_ptr<Shared> s) : s_(std::move(s)) {}
 
     Item<T> next(std::stop_token st = {}) override {
+      stop_watch_.watch(st, s_->m, s_->readable);
       std::unique_lock l(s_->m);
-      if (!s_->readable.wait(l, st, [&] { return s_->newest.seq > seen_ || s_->closed; }))
+      if (!detail::wait_or_stop(s_->readable, l, st,
+                                [&] { return s_->newest.seq > seen_ || s_->closed; }))
         return nullptr;
       return take();
     }
@@ -162,9 +168,10 @@ class QuickBuffer final : public Buffer<T> {
       return s_->newest.item;
     }
 
-    std::shared_ptr<Shared> s_;
+    std::shared_ptr<Shared> s_;  // declared first: outlives stop_watch_'s callback
     std::uint64_t seen_{0};
     std::uint64_t skipped_{0};
+    detail::StopWatch stop_watch_;
   };
 
   std::shared_ptr<Shared> s_{std::make_shared<Shared>()};
