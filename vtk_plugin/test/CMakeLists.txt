@@ -1,0 +1,11 @@
+# Unit tests of the plugin's VTK classes; they render off-screen, so they run under Xvfb.
+vg_add_gtest(vg_vtk_plugin_test
+  SOURCES plugin_test.cpp
+  LIBS vgTrackerStyleInternal vg_scene
+  XVFB
+  TIMEOUT 60)
+if(TARGET vg_vtk_plugin_test)
+  target_compile_definitions(vg_vtk_plugin_test PRIVATE
+    VG_SCENES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../scenes")
+  vtk_module_autoinit(TARGETS vg_vtk_plugin_test MODULES ${VTK_LIBRARIES})
+endif()

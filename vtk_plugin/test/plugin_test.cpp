@@ -1,0 +1,323 @@
+// The plugin's classes on real VTK rendering (off-screen, under Xvfb), fed with samples
+// pushed straight into the input source (the DDS path is covered by the scenario tests).
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+
+#include <gtest/gtest.h>
+#include <vtkActor.h>
+#include <vtkCallbackCommand.h>
+#include <vtkCamera.h>
+#include <vtkCommand.h>
+#include <vtkMatrix4x4.h>
+#include <vtkNew.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderWindowInteractor.h>
+#include <vtkRenderer.h>
+
+#include "vg/scene/scene_loader.hpp"
+#include "vg/vtk/vgInteractorStyleTracker.h"
+#include "vg/vtk/vgLaserSelector.h"
+#include "vg/vtk/vgManipulator.h"
+#include "vg/vtk/vgSceneView.h"
+#include "vg/vtk/vgTrackerInputSource.h"
+#include "vg/vtk/vgTrackerMath.h"
+
+namespace {
+
+using vg::record::TrackingState;
+
+std::filesystem::path ScenesDir() { return VG_SCENES_DIR; }
+
+struct Rig {
+  vtkNew<vtkRenderer> renderer;
+  vtkNew<vtkRenderWindow> window;
+  vtkNew<vtkRenderWindowInteractor> interactor;
+  vtkNew<vgSceneView> view;
+  vtkNew<vgInteractorStyleTracker> style;
+  std::int64_t frame{0};
+
+  explicit Rig(const std::string& sceneFile) {
+    window->SetOffScreenRendering(1);
+    window->SetSize(512, 384);
+    window->AddRenderer(renderer);
+    interactor->SetRenderWindow(window);
+    const auto scene = vg::scene::load_scene(ScenesDir() / sceneFile);
+    view->Build(scene, renderer);
+    style->SetInteraction(scene.interaction);
+    style->SetSceneView(view);
+    interactor->SetInteractorStyle(style);
+    window->Render();
+  }
+  vg::record::SampleHeader Header(const std::string& device) {
+    vg::record::SampleHeader h;
+    h.device = device;
+    h.frame = ++frame;
+    h.capture_ns = frame * 16'666'667;
+    return h;
+  }
+  // A 6-DOF pose of `device` that puts the hand at `world` (default tracker-to-world).
+  void Hand(const std::string& device, const vg::vtk::Vec3& world) {
+    vg::record::Pose6Sample s;
+    s.header = Header(device);
+    s.state = TrackingState::Tracking;
+    // Inverse of the default transform: p_cam = Rz(180) (p_world - t), t = (0, 0, -0.6).
+    s.position_m = std::array<double, 3>{-world[0], -world[1], world[2] + 0.6};
+    s.quaternion_wxyz = std::array<double, 4>{1, 0, 0, 0};
+    s.euler_deg = std::array<double, 3>{0, 0, 0};
+    s.leds = 5;
+    s.reproj_px = 0.1;
+    Push(s);
+  }
+  void Lost(const std::string& device) {
+    vg::record::Pose6Sample s;
+    s.header = Header(device);
+    s.state = TrackingState::Lost;
+    Push(s);
+  }
+  void Trigger(const std::string& device, bool pressed) {
+    vg::record::TriggerSample t;
+    t.header = Header(device);
+    t.pressed = pressed;
+    Push(t);
+  }
+  void Push(const vg::record::Sample& s) {
+    style->GetInputSource()->Push(s);
+    style->ProcessInput();
+  }
+  vg::vtk::Vec3 Position(const std::string& name) {
+    return vg::vtk::TranslationOf(view->FindActor(name)->GetUserMatrix());
+  }
+};
+
+double Distance(const vg::vtk::Vec3& a, const vg::vtk::Vec3& b) {
+  return std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
+}
+
+TEST(SceneView, BuildsTheLabBench) {
+  Rig rig("lab-bench.json");
+  EXPECT_EQ(rig.view->GetObjectNames().size(), 8u);
+  ASSERT_NE(rig.view->FindActor("tetrahedron"), nullptr);
+  EXPECT_FALSE(rig.view->IsPickable(rig.view->FindActor("bench")));
+  EXPECT_EQ(rig.view->GetPickableActors().size(), 7u);
+  const auto p = rig.Position("red-cube");
+  EXPECT_NEAR(p[0], -0.20, 1e-12);
+  EXPECT_NEAR(p[2], 0.05, 1e-12);
+  EXPECT_EQ(rig.view->NameOf(rig.view->FindActor("pyramid")), "pyramid");
+}
+
+TEST(SceneView, MeshThatDoesNotParseIsReported) {
+  const auto dir = std::filesystem::temp_directory_path() / "vg_plugin_test";
+  std::filesystem::create_directories(dir);
+  for (const char* name : {"broken.stl", "broken.ply", "broken.obj", "broken.vtp"}) {
+    std::ofstream(dir / name) << "this is not a mesh\n";
+    vg::scene::Scene scene;
+    vg::scene::Object o;
+    o.name = "m";
+    o.shape = vg::scene::Shape::Mesh;
+    o.mesh = dir / name;
+    scene.objects.push_back(o);
+    vtkNew<vtkRenderer> renderer;
+    vtkNew<vgSceneView> view;
+    try {
+      view->Build(scene, renderer);
+      ADD_FAILURE() << name << " was accepted";
+    } catch (const vg::vtk::SceneError& e) {
+      EXPECT_NE(std::string(e.what()).find("object \"m\""), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();
+    }
+  }
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Manipulation, GrabMoveRelease) {
+  Rig rig("lab-bench.json");
+  vtkNew<vtkCallbackCommand> observer;
+  int seen = 0;
+  observer->SetClientData(&seen);
+  observer->SetCallback([](vtkObject*, unsigned long, void* client, void*) {
+    ++*static_cast<int*>(client);
+  });
+  rig.interactor->AddObserver(vtkCommand::Move3DEvent, observer);
+
+  const auto start = rig.Position("red-cube");
+  rig.Hand("mouse6d", start);
+  rig.Trigger("mouse6d", true);
+  EXPECT_EQ(rig.view->GetGrabbed(), rig.view->FindActor("red-cube"));
+  rig.Hand("mouse6d", {start[0] + 0.10, start[1] + 0.05, start[2]});
+  auto moved = rig.Position("red-cube");
+  EXPECT_NEAR(moved[0], start[0] + 0.10, 1e-9);
+  EXPECT_NEAR(moved[1], start[1] + 0.05, 1e-9);
+  rig.Trigger("mouse6d", false);
+  EXPECT_EQ(rig.view->GetGrabbed(), nullptr);
+  rig.Hand("mouse6d", {0.3, 0.2, 0.1});
+  EXPECT_LT(Distance(rig.Position("red-cube"), moved), 1e-12);  // released: stays
+  // The poses went through the interactor as VTK 3-D events.
+  EXPECT_EQ(seen, 3);
+  EXPECT_EQ(rig.style->GetMove3DEventCount(), 3u);
+  EXPECT_EQ(rig.style->GetButton3DEventCount(), 2u);
+}
+
+TEST(Manipulation, PressFarFromEverythingGrabsNothing) {
+  Rig rig("lab-bench.json");
+  rig.Hand("mouse6d", {0.0, 0.25, 0.3});
+  rig.Trigger("mouse6d", true);
+  EXPECT_EQ(rig.view->GetGrabbed(), nullptr);
+}
+
+TEST(Manipulation, TrackerLossHoldsAndResumesWithoutAJump) {
+  Rig rig("lab-bench.json");
+  const auto start = rig.Position("blue-sphere");
+  rig.Hand("mouse6d", start);
+  rig.Trigger("mouse6d", true);
+  rig.Hand("mouse6d", {start[0] + 0.05, start[1], start[2]});
+  rig.Lost("mouse6d");
+  EXPECT_EQ(rig.style->GetRoleState("manipulate"), "lost");
+  EXPECT_NE(rig.style->GetStatusText().find("holding last state"), std::string::npos);
+  const auto held = rig.Position("blue-sphere");
+  EXPECT_NEAR(held[0], start[0] + 0.05, 1e-9);
+  // Tracking resumes with the hand elsewhere: the object stays, then follows from there.
+  rig.Hand("mouse6d", {0.2, 0.1, 0.0});
+  EXPECT_EQ(rig.style->GetRoleState("manipulate"), "tracking");
+  EXPECT_LT(Distance(rig.Position("blue-sphere"), held), 1e-9);
+  rig.Hand("mouse6d", {0.2, 0.13, 0.0});
+  EXPECT_NEAR(rig.Position("blue-sphere")[1], held[1] + 0.03, 1e-9);
+  EXPECT_EQ(rig.style->GetLostEpisodes("manipulate"), 1u);
+}
+
+TEST(Manipulation, BadSamplesAreDroppedAndCounted) {
+  Rig rig("lab-bench.json");
+  const auto start = rig.Position("red-cube");
+  rig.Hand("mouse6d", start);
+  rig.Trigger("mouse6d", true);
+  vg::record::Pose6Sample bad;
+  bad.header = rig.Header("mouse6d");
+  bad.state = TrackingState::Tracking;
+  bad.position_m = std::array<double, 3>{std::numeric_limits<double>::quiet_NaN(), 0, 0.5};
+  bad.quaternion_wxyz = std::array<double, 4>{1, 0, 0, 0};
+  bad.euler_deg = std::array<double, 3>{0, 0, 0};
+  rig.Push(bad);
+  bad.position_m = std::array<double, 3>{0, 0, 250.0};  // 250 m from the camera
+  rig.Push(bad);
+  EXPECT_EQ(rig.style->GetDroppedCount(), 2u);
+  EXPECT_LT(Distance(rig.Position("red-cube"), start), 1e-12);
+  EXPECT_NE(rig.style->GetStatusText().find("dropped 2"), std::string::npos)
+      << rig.style->GetStatusText();
+}
+
+TEST(Navigation, FlyHasDeadZoneGainAndSpeedLimit) {
+  Rig rig("lab-bench.json");
+  vtkCamera* camera = rig.renderer->GetActiveCamera();
+  double before[3];
+  camera->GetPosition(before);
+  const auto pose4 = [&](double x_cam, double z_cam) {
+    vg::record::Pose4Sample s;
+    s.header = rig.Header("mouse4d");
+    s.state = TrackingState::Tracking;
+    s.position_m = std::array<double, 3>{x_cam, 0.0, z_cam};
+    s.roll_deg = 0.0;
+    s.leds = 2;
+    rig.Push(s);
+  };
+  // Inside the dead zone (1 cm from neutral): nothing moves.
+  for (int i = 0; i < 30; ++i) pose4(0.01, 0.6);
+  double after[3];
+  camera->GetPosition(after);
+  EXPECT_NEAR(std::hypot(after[0] - before[0], after[1] - before[1], after[2] - before[2]), 0, 1e-12);
+  // Hand 12 cm to the user's left of neutral (camera +x): 0.1 m beyond the dead zone, gain 2
+  // = 0.2 m/s to the left for 60 frames of 1/60 s.
+  for (int i = 0; i < 61; ++i) pose4(0.12, 0.6);
+  camera->GetPosition(before);
+  EXPECT_NEAR(before[0] - after[0], -0.2, 0.01);
+  // Far out: the 0.5 m/s speed limit holds.
+  for (int i = 0; i < 61; ++i) pose4(0.0, 0.1);
+  camera->GetPosition(after);
+  EXPECT_NEAR(std::hypot(after[0] - before[0], after[1] - before[1], after[2] - before[2]), 0.5,
+              0.02);
+}
+
+TEST(Laser, HoverSelectDragAndCalibrationImage) {
+  Rig rig("presentation-screen.json");
+  vgLaserSelector* laser = rig.style->GetLaserSelector();
+  EXPECT_TRUE(laser->IsCalibrationImageShown());
+  vg::record::ScreenSample screen;
+  screen.header = rig.Header("laser");
+  screen.homography = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+  screen.camera_width = 640;
+  screen.camera_height = 480;
+  rig.Push(screen);
+  EXPECT_FALSE(laser->IsCalibrationImageShown());
+  rig.window->Render();
+  // The centre of button-next, in screen pixels.
+  vtkActor* next = rig.view->FindActor("button-next");
+  const double* c = next->GetCenter();
+  rig.renderer->SetWorldPoint(c[0], c[1], c[2], 1);
+  rig.renderer->WorldToDisplay();
+  double d[3];
+  rig.renderer->GetDisplayPoint(d);
+  const double x = d[0] / 512 * 1024;
+  const double y = (384 - d[1]) / 384 * 768;
+  const auto cursor = [&](double cx, double cy) {
+    vg::record::CursorSample s;
+    s.header = rig.Header("laser");
+    s.visible = true;
+    s.screen_px = std::array<double, 2>{cx, cy};
+    s.normalised = std::array<double, 2>{cx / 1024, cy / 768};
+    rig.Push(s);
+  };
+  cursor(x, y);
+  EXPECT_EQ(rig.view->GetHovered(), next);
+  EXPECT_EQ(rig.view->GetSelected(), nullptr);
+  rig.Trigger("laser", true);
+  EXPECT_EQ(rig.view->GetSelected(), next);
+  const double x0 = vg::vtk::TranslationOf(next->GetUserMatrix())[0];
+  cursor(x - 128, y);  // an eighth of the screen to the left: 0.4 m on the 3.2 m screen
+  EXPECT_NEAR(vg::vtk::TranslationOf(next->GetUserMatrix())[0], x0 - 0.4, 0.01);
+  rig.Trigger("laser", false);
+  cursor(10, 10);
+  EXPECT_EQ(rig.view->GetHovered(), nullptr);
+  EXPECT_EQ(rig.view->GetSelected(), next);  // the selection stays
+}
+
+TEST(Laser, DwellClicks) {
+  Rig rig("presentation-screen.json");
+  rig.window->Render();
+  vtkActor* marker = rig.view->FindActor("marker");
+  const double* c = marker->GetCenter();
+  rig.renderer->SetWorldPoint(c[0], c[1], c[2], 1);
+  rig.renderer->WorldToDisplay();
+  double d[3];
+  rig.renderer->GetDisplayPoint(d);
+  for (int i = 0; i < 70; ++i) {  // 70 frames of 1/60 s: more than the 1 s dwell
+    vg::record::CursorSample s;
+    s.header = rig.Header("laser");
+    s.visible = true;
+    s.screen_px = std::array<double, 2>{d[0] / 512 * 1024 + (i % 3), (384 - d[1]) / 384 * 768};
+    rig.Push(s);
+  }
+  EXPECT_EQ(rig.view->GetSelected(), marker);
+  EXPECT_EQ(rig.style->GetLaserSelector()->GetClickCount(), 1);
+}
+
+TEST(HeadTracking, HeadPoseDrivesAnOffAxisProjection) {
+  Rig rig("lab-bench.json");
+  auto in = rig.style->GetInteraction();
+  in.roles.head = "head";
+  rig.style->SetInteraction(in);
+  rig.Hand("head", {0.0, 0.1, 0.9});
+  vtkCamera* camera = rig.renderer->GetActiveCamera();
+  EXPECT_TRUE(camera->GetUseOffAxisProjection());
+  double eye[3];
+  camera->GetPosition(eye);
+  EXPECT_NEAR(eye[2], 0.9, 1e-9);
+  vtkNew<vtkMatrix4x4> p1;
+  p1->DeepCopy(camera->GetProjectionTransformMatrix(4.0 / 3.0, -1, 1));
+  rig.Hand("head", {0.2, 0.1, 0.9});
+  vtkMatrix4x4* p2 = camera->GetProjectionTransformMatrix(4.0 / 3.0, -1, 1);
+  // Moving the head sideways skews the frustum (the screen stays put).
+  EXPECT_GT(std::abs(p2->GetElement(0, 2) - p1->GetElement(0, 2)), 0.1);
+  rig.window->Render();
+}
+
+}  // namespace
