@@ -10,6 +10,7 @@ vg_add_library(vg_synth
     src/random.cpp
     src/scenes.cpp
     src/screen_painter.cpp
+    src/sensor_noise.cpp
     src/signal_image.cpp
     src/spot_renderer.cpp
     src/synthetic_camera.cpp

@@ -41,17 +41,20 @@ class Random {
   // Uniform in [0, 1).
   double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
 
-  // Standard normal deviate.
-  float normal() {
+  // 16 uniform random bits (a quarter of one 64-bit draw).
+  std::uint16_t bits16() {
     if (left_ == 0) {
       bits_ = next();
       left_ = 4;
     }
-    const auto index = static_cast<std::uint16_t>(bits_);
+    const auto b = static_cast<std::uint16_t>(bits_);
     bits_ >>= 16;
     --left_;
-    return normal_table()[index];
+    return b;
   }
+
+  // Standard normal deviate.
+  float normal() { return normal_table()[bits16()]; }
 
   // Poisson deviate; exact (multiplication method) for mean < 30, gaussian approximation above.
   double poisson(double mean);

@@ -39,51 +39,6 @@ void gaussian_pixel_weights(double c, double sigma, int k0, int k1, std::vector<
   }
 }
 
-// Exact Poisson deviates for small means. The background is mostly one level repeated over
-// many pixels, so the CDF of a mean that repeats is tabulated and sampled by inversion; other
-// means use the multiplication method. A guide table (the first k whose CDF reaches each
-// 1/256 step of u) makes the inversion search short and branch-predictable.
-class SmallPoisson {
- public:
-  double sample(double mean, Random& rng) {
-    if (mean == table_mean_) {
-      const double u = rng.uniform();
-      std::size_t k = guide_[static_cast<std::size_t>(u * kGuide)];
-      while (cdf_[k] <= u) ++k;
-      return static_cast<double>(k);
-    }
-    if (mean == last_mean_) build(mean);
-    last_mean_ = mean;
-    return rng.poisson(mean);
-  }
-
- private:
-  void build(double mean) {
-    table_mean_ = mean;
-    cdf_.clear();
-    const int k_max = static_cast<int>(mean + 12.0 * std::sqrt(mean) + 12.0);
-    double p = std::exp(-mean), sum = 0.0;
-    for (int k = 0; k <= k_max; ++k) {
-      sum += p;
-      cdf_.push_back(sum);
-      p *= mean / (k + 1);
-    }
-    cdf_.back() = 2.0;  // the far tail goes to the last entry
-    std::size_t k = 0;
-    for (std::size_t g = 0; g < kGuide; ++g) {
-      const double u = static_cast<double>(g) / kGuide;
-      while (cdf_[k] <= u) ++k;
-      guide_[g] = k;
-    }
-  }
-
-  static constexpr std::size_t kGuide = 256;
-  std::size_t guide_[kGuide]{};
-  double table_mean_{-1.0};
-  double last_mean_{-1.0};
-  std::vector<double> cdf_;
-};
-
 }  // namespace
 
 void validate(const SensorModel& s) {
@@ -204,7 +159,7 @@ double SignalImage::add_spot(const Spot& spot, double psf_sigma_px, double weigh
   }
 
   if (halo_flux > 0.0) {
-    const double halo_reach = 5.0 * halo_sigma + 1.0;
+    const double halo_reach = 3.5 * halo_sigma + 1.0;
     const Window hw = window_around(spot.u, spot.v, halo_reach, width(), height());
     if (!hw.empty()) {
       std::vector<double> wx, wy;
@@ -219,47 +174,6 @@ double SignalImage::add_spot(const Spot& spot, double psf_sigma_px, double weigh
     }
   }
   return disc_flux + halo_flux;
-}
-
-void apply_sensor(const cv::Mat& signal, const SensorModel& sensor, std::uint64_t seed,
-                  cv::Mat& out) {
-  CV_Assert(signal.type() == CV_32FC1);
-  out.create(signal.size(), CV_8UC1);
-  const float black = static_cast<float>(sensor.black_level_dn);
-  if (!sensor.noise) {
-    for (int j = 0; j < signal.rows; ++j) {
-      const float* in = signal.ptr<float>(j);
-      auto* o = out.ptr<std::uint8_t>(j);
-      for (int i = 0; i < signal.cols; ++i)
-        o[i] = static_cast<std::uint8_t>(std::clamp(in[i] + black, 0.0f, 255.0f) + 0.5f);
-    }
-    return;
-  }
-  Random rng(seed);
-  SmallPoisson small_poisson;
-  const double epd = sensor.electrons_per_dn;
-  const float read_var = static_cast<float>(sensor.read_noise_dn * sensor.read_noise_dn);
-  const float read_sigma = static_cast<float>(sensor.read_noise_dn);
-  const float inv_epd = epd > 0.0 ? static_cast<float>(1.0 / epd) : 0.0f;
-  // Above this many electrons the Poisson is replaced by a gaussian of the same variance,
-  // merged with the read noise into one deviate.
-  const float gaussian_from_dn = epd > 0.0 ? static_cast<float>(30.0 / epd) : 0.0f;
-  for (int j = 0; j < signal.rows; ++j) {
-    const float* in = signal.ptr<float>(j);
-    auto* o = out.ptr<std::uint8_t>(j);
-    for (int i = 0; i < signal.cols; ++i) {
-      const float s = std::max(0.0f, in[i]);
-      float x;
-      if (epd <= 0.0 || s == 0.0f) {
-        x = s + read_sigma * rng.normal();
-      } else if (s >= gaussian_from_dn) {
-        x = s + std::sqrt(s * inv_epd + read_var) * rng.normal();
-      } else {
-        x = static_cast<float>(small_poisson.sample(s * epd, rng)) * inv_epd + read_sigma * rng.normal();
-      }
-      o[i] = static_cast<std::uint8_t>(std::clamp(x + black, 0.0f, 255.0f) + 0.5f);
-    }
-  }
 }
 
 }  // namespace vg::synth::detail

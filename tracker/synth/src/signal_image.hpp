@@ -31,10 +31,6 @@ class SignalImage {
   cv::Mat signal_;  // CV_32FC1
 };
 
-// Shot noise, read noise, black level, rounding and saturation: signal (CV_32FC1) -> CV_8UC1.
-void apply_sensor(const cv::Mat& signal, const SensorModel& sensor, std::uint64_t seed,
-                  cv::Mat& out);
-
 void validate(const SensorModel& sensor);
 
 }  // namespace vg::synth::detail

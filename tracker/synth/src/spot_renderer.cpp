@@ -1,5 +1,6 @@
 #include <stdexcept>
 
+#include "sensor_noise.hpp"
 #include "signal_image.hpp"
 #include "vg/synth/spot.hpp"
 

@@ -7,6 +7,7 @@
 
 #include "random.hpp"
 #include "screen_painter.hpp"
+#include "sensor_noise.hpp"
 #include "signal_image.hpp"
 
 namespace vg::synth {

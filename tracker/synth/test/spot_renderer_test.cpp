@@ -89,18 +89,26 @@ TEST(SpotRenderer, DarkFrameShowsReadNoise) {
 TEST(SpotRenderer, ShotNoiseVarianceFollowsSignal) {
   SensorModel sensor;
   sensor.ambient_dn = 100.0;
-  sensor.read_noise_dn = 0.0;
+  sensor.read_noise_dn = 0.5;
   sensor.electrons_per_dn = 2.0;
   const auto out = render_spots(320, 240, {}, sensor, 5);
   cv::Scalar mean, stddev;
   cv::meanStdDev(out.image, mean, stddev);
   EXPECT_NEAR(mean[0], 100.0, 0.1);
-  EXPECT_NEAR(stddev[0] * stddev[0], 100.0 / 2.0 + 1.0 / 12.0, 1.5);
+  EXPECT_NEAR(stddev[0] * stddev[0], 100.0 / 2.0 + 0.25 + 1.0 / 12.0, 1.5);
   // Low light: the exact Poisson branch (mean 10 electrons = 10 DN at 1 e-/DN).
   sensor.ambient_dn = 10.0;
   sensor.electrons_per_dn = 1.0;
+  sensor.read_noise_dn = 0.0;
   const auto dim = render_spots(320, 240, {}, sensor, 5);
   cv::meanStdDev(dim.image, mean, stddev);
+  EXPECT_NEAR(mean[0], 10.0, 0.05);
+  EXPECT_NEAR(stddev[0] * stddev[0], 10.0, 0.3);
+  // The same statistics where the level is not uniform (the per-pixel path): a gentle
+  // gradient makes every pixel's level different.
+  sensor.ambient_gradient_u = 1e-4;
+  const auto ramp = render_spots(320, 240, {}, sensor, 5);
+  cv::meanStdDev(ramp.image, mean, stddev);
   EXPECT_NEAR(mean[0], 10.0, 0.05);
   EXPECT_NEAR(stddev[0] * stddev[0], 10.0, 0.3);
 }
