@@ -4,6 +4,7 @@ vg_add_library(vg_io
   SOURCES
     src/grey.cpp
     src/image_sequence_grabber.cpp
+    src/source_node.cpp
     src/source_registry.cpp
     src/source_uri.cpp
     src/spots_grabber.cpp

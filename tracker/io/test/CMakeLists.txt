@@ -1,6 +1,7 @@
 vg_add_gtest(vg_io_test
   SOURCES
     source_uri_test.cpp
+    source_node_test.cpp
     source_registry_test.cpp
     file_grabbers_test.cpp
     spots_grabber_test.cpp

@@ -79,3 +79,4 @@ TEST(SourceRegistry, AFactoryThatReturnsNothingIsAnError) {
 
 }  // namespace
 }  // namespace vg::io
+

@@ -3,6 +3,7 @@
 #include "vg/io/grey.hpp"
 #include "vg/io/image_sequence_grabber.hpp"
 #include "vg/io/source_error.hpp"
+#include "vg/io/source_node.hpp"
 #include "vg/io/source_registry.hpp"
 #include "vg/io/source_uri.hpp"
 #include "vg/io/spots_grabber.hpp"
