@@ -1,6 +1,7 @@
 #include "vg/detect/red_blue_detector.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <cstdlib>
 #include <limits>
 
@@ -63,8 +64,12 @@ void RedBlueDetector::close_column(const cv::Mat& image, const cv::Rect& area, i
     // A junction. The target is the chain of horizontal runs through the red run, one per
     // row, each touching the one before (8-connectivity) and preferring the run on this
     // column: exact for convex targets. Claiming the runs stops the neighbouring junctions
-    // of the same target (up to 2 x 2 pixels) from reporting it again.
+    // of the same target (up to 2 x 2 pixels) from reporting it again; a chain that reaches
+    // a claimed run is such a repeat (e.g. from a speck on a target's ragged edge).
     int area_px = 0;
+    std::int64_t sum_x2 = 0;
+    std::int64_t sum_y = 0;
+    bool repeat = false;
     int x0 = red.x0;
     int x1 = red.x1;
     int top = row;
@@ -73,7 +78,10 @@ void RedBlueDetector::close_column(const cv::Mat& image, const cv::Rect& area, i
     auto take = [&](int index) {
       claimed_[static_cast<std::size_t>(index)] = 1;
       const Run& run = runs_[static_cast<std::size_t>(index)];
-      area_px += run.x1 - run.x0 + 1;
+      const int len = run.x1 - run.x0 + 1;
+      area_px += len;
+      sum_x2 += static_cast<std::int64_t>(len) * (run.x0 + run.x1);
+      sum_y += static_cast<std::int64_t>(len) * run.y;
       x0 = std::min(x0, run.x0);
       x1 = std::max(x1, run.x1);
       top = std::min(top, run.y);
@@ -89,18 +97,26 @@ void RedBlueDetector::close_column(const cv::Mat& image, const cv::Rect& area, i
           next = runs_.find_overlap(y, prev->x0 - 1, prev->x1 + 1);
         }
         if (next < 0) break;
+        if (claimed_[static_cast<std::size_t>(next)] != 0) {
+          repeat = true;
+          break;
+        }
         take(next);
         prev = &runs_[static_cast<std::size_t>(next)];
       }
     }
+    if (repeat) return;
     const cv::Rect box(x0, top, x1 - x0 + 1, bottom - top + 1);
     if (!admit(area_px, box, area)) return;
     Target t;
     t.area = area_px;
     t.bbox = box;
     t.peak = peak;
-    t.centre = cv::Point2d(red2 / 2.0, blue2 / 2.0);
-    if (params().refinement == Refinement::weighted) {
+    t.centre = cv::Point2d(red2 / 2.0, blue2 / 2.0);  // the junction (half pixels)
+    if (params().refinement == Refinement::binary) {
+      t.centre = cv::Point2d(static_cast<double>(sum_x2) / (2.0 * area_px),
+                             static_cast<double>(sum_y) / area_px);
+    } else if (params().refinement == Refinement::weighted) {
       if (const auto c = detail::weighted_centroid(image, box, area, params())) t.centre = *c;
     }
     targets_.push_back(t);

@@ -8,8 +8,11 @@ namespace vg::detect {
 enum class Connectivity { four = 4, eight = 8 };
 
 enum class Refinement {
-  none,      // the detector's own centre (binary centroid; Red-Blue: half-pixel run centres)
-  weighted,  // background-subtracted intensity-weighted centroid over the target's window
+  none,      // the detector's own centre (blob: binary centroid; Red-Blue: the junction of
+             // the half-pixel run centres, the thesis's quarter-pixel claim)
+  binary,    // centroid of the target's bright pixels: best for large flat targets
+  weighted,  // background-subtracted intensity-weighted centroid over the target's window:
+             // best for spots (LEDs, laser dots), whose profile carries the sub-pixel centre
 };
 
 struct DetectParams {
@@ -22,7 +25,7 @@ struct DetectParams {
   Refinement refinement{Refinement::weighted};
   // Weighted refinement: the window is the target's box grown by this many pixels; the
   // background is this value, or (when negative) the mean of the window's outer ring.
-  int refine_margin{2};
+  int refine_margin{1};
   int background{-1};
   bool reject_border{false};  // drop targets whose box touches the edge of the searched area
 };
