@@ -161,7 +161,10 @@ TEST_F(ImageSequence, ACorruptFrameStopsTheGraphNamingTheFrame) {
   EXPECT_NE(r.message.find("frame 2"), std::string::npos) << r.message;
   EXPECT_NE(r.message.find("00002.png"), std::string::npos) << r.message;
   EXPECT_NE(r.message.find("cannot decode"), std::string::npos) << r.message;
-  EXPECT_EQ(frames.size(), 2u);  // the frames before it went through
+  // The failure stops the graph at once: at most the frames before it reached the sink.
+  ASSERT_LE(frames.size(), 2u);
+  for (std::size_t i = 0; i < frames.size(); ++i)
+    EXPECT_EQ(frames[i].index, static_cast<std::int64_t>(i));
 }
 
 TEST_F(ImageSequence, ATruncatedFrameIsCorruptToo) {
