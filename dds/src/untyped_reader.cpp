@@ -1,5 +1,7 @@
 #include "vg/dds/untyped_reader.hpp"
 
+#include <stdexcept>
+
 #include "loan_guard.hpp"
 #include "vg/dds/error.hpp"
 
@@ -25,6 +27,13 @@ template <auto Fn, class Status>
 void guarded(dds_entity_t reader, const Status st, void* arg) noexcept {
   try {
     Fn(reader, st, arg);
+  } catch (...) {
+  }
+}
+
+void on_data(dds_entity_t, void* arg) noexcept {
+  try {
+    (*static_cast<const std::function<void()>*>(arg))();
   } catch (...) {
   }
 }
@@ -75,6 +84,7 @@ UntypedReader& UntypedReader::operator=(UntypedReader&& other) noexcept {
     reader_.reset();
     topic_name_ = std::move(other.topic_name_);
     events_ = std::move(other.events_);
+    on_data_ = std::move(other.on_data_);
     reader_ = std::move(other.reader_);
     waitset_ = std::move(other.waitset_);
   }
@@ -120,6 +130,18 @@ bool UntypedReader::wait_for_data(std::chrono::nanoseconds timeout) {
   const dds_return_t n = dds_waitset_wait(waitset_.get(), nullptr, 0, timeout.count());
   check(n, "dds_waitset_wait(" + topic_name_ + ")");
   return n > 0;
+}
+
+void UntypedReader::on_data_available(std::function<void()> callback) {
+  if (on_data_) throw std::logic_error("on_data_available already set on " + topic_name_);
+  on_data_ = std::make_unique<std::function<void()>>(std::move(callback));
+  // Keep the listeners set at creation (liveliness, incompatible QoS) and add this one.
+  dds_listener_t* listener = dds_create_listener(nullptr);
+  dds_return_t rc = dds_get_listener(reader_.get(), listener);
+  if (rc >= 0) rc = dds_lset_data_available_arg(listener, on_data, on_data_.get(), true);
+  if (rc >= 0) rc = dds_set_listener(reader_.get(), listener);
+  dds_delete_listener(listener);
+  check(rc, "dds_set_listener(" + topic_name_ + ")");
 }
 
 LivelinessChanged UntypedReader::liveliness_changed() const {

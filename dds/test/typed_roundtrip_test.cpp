@@ -1,6 +1,9 @@
 // In-process: a writer and a reader on the same domain.
 #include <chrono>
+#include <condition_variable>
 #include <cstring>
+#include <mutex>
+#include <stdexcept>
 #include <thread>
 
 #include <gtest/gtest.h>
@@ -118,6 +121,28 @@ TEST(TypedRoundTrip, ReadersAndWritersAreMovable) {
   writer.write(trigger("m", 1, true));
   ASSERT_TRUE(reader.wait_for_data(2s));
   EXPECT_EQ(reader.take_all().size(), 1u);
+}
+
+TEST(TypedRoundTrip, DataAvailableCallbackRunsOnArrivalAndCanTake) {
+  Participant p(test::test_domain());
+  Reader<vg_msg_Trigger> reader(p);
+  std::mutex m;
+  std::condition_variable cv;
+  std::vector<std::int64_t> frames;
+  reader.on_data_available([&] {
+    for (const auto& t : reader.take_all()) {
+      std::lock_guard l(m);
+      frames.push_back(t.frame);
+    }
+    cv.notify_all();
+  });
+  EXPECT_THROW(reader.on_data_available([] {}), std::logic_error);
+  Writer<vg_msg_Trigger> writer(p);
+  ASSERT_TRUE(writer.wait_for_readers(1, 5s));
+  for (int i = 1; i <= 3; ++i) writer.write(trigger("m", i, true));
+  std::unique_lock l(m);
+  ASSERT_TRUE(cv.wait_for(l, 5s, [&] { return frames.size() == 3; }));
+  EXPECT_EQ(frames, (std::vector<std::int64_t>{1, 2, 3}));
 }
 
 TEST(TypedRoundTrip, StatusesReportTheMatch) {

@@ -1,6 +1,7 @@
 #pragma once
 // A typed DDS reader. It owns its topic and takes its QoS from profile_for(kind) unless told
 // otherwise. Move-only. Samples are copied out of loans, which are always returned.
+#include <algorithm>
 #include <cstring>
 #include <optional>
 #include <string_view>
@@ -17,7 +18,11 @@ class Reader {
  public:
   explicit Reader(const Participant& participant, std::optional<QosProfile> qos = std::nullopt,
                   ReaderEvents events = {})
-      : topic_(participant),
+      : Reader(participant, topic_name(TopicTraits<T>::kind), std::move(qos), std::move(events)) {}
+  // On a topic of this type with another name (e.g. an echo topic of a benchmark).
+  Reader(const Participant& participant, std::string_view topic,
+         std::optional<QosProfile> qos = std::nullopt, ReaderEvents events = {})
+      : topic_(participant, topic),
         reader_(participant.handle(), topic_.handle(), topic_.name(),
                 qos.value_or(profile_for(TopicTraits<T>::kind)), std::move(events)) {}
 
@@ -62,6 +67,10 @@ class Reader {
   }
 
   bool wait_for_data(std::chrono::nanoseconds timeout) { return reader_.wait_for_data(timeout); }
+  // See UntypedReader::on_data_available: called on Cyclone's receive thread.
+  void on_data_available(std::function<void()> callback) {
+    reader_.on_data_available(std::move(callback));
+  }
   LivelinessChanged liveliness_changed() const { return reader_.liveliness_changed(); }
   IncompatibleQos requested_incompatible_qos() const {
     return reader_.requested_incompatible_qos();

@@ -36,6 +36,12 @@ class UntypedReader {
   // True as soon as the reader holds any sample; false after `timeout`.
   bool wait_for_data(std::chrono::nanoseconds timeout);
 
+  // Calls `callback` on Cyclone's receive thread whenever data arrives (a DATA_AVAILABLE
+  // listener): the lowest-latency way to react, with no thread switch. The callback may take
+  // from this reader and write elsewhere; it must not throw (exceptions are swallowed) or
+  // block. Set it once (std::logic_error otherwise); it stays until the reader is destroyed.
+  void on_data_available(std::function<void()> callback);
+
   // Polled statuses; reading one resets its *_change counters.
   LivelinessChanged liveliness_changed() const;
   IncompatibleQos requested_incompatible_qos() const;
@@ -47,6 +53,7 @@ class UntypedReader {
  private:
   std::string topic_name_;
   std::unique_ptr<ReaderEvents> events_;  // listener argument: outlives reader_
+  std::unique_ptr<std::function<void()>> on_data_;  // likewise
   Entity reader_;
   Entity waitset_;  // wait_for_data: a waitset on a read condition of reader_
 };

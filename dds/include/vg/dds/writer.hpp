@@ -2,6 +2,7 @@
 // A typed DDS writer. It owns its topic and takes its QoS from profile_for(kind) unless
 // told otherwise (tests use that to provoke a mismatch). Move-only.
 #include <optional>
+#include <string_view>
 
 #include "vg/dds/participant.hpp"
 #include "vg/dds/topic.hpp"
@@ -13,7 +14,11 @@ template <WireType T>
 class Writer {
  public:
   explicit Writer(const Participant& participant, std::optional<QosProfile> qos = std::nullopt)
-      : topic_(participant),
+      : Writer(participant, topic_name(TopicTraits<T>::kind), std::move(qos)) {}
+  // On a topic of this type with another name (e.g. an echo topic of a benchmark).
+  Writer(const Participant& participant, std::string_view topic,
+         std::optional<QosProfile> qos = std::nullopt)
+      : topic_(participant, topic),
         writer_(participant.handle(), topic_.handle(), topic_.name(),
                 qos.value_or(profile_for(TopicTraits<T>::kind))) {}
 
