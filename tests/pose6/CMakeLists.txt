@@ -6,3 +6,10 @@ vg_add_gtest(vg_pose6_zhang_test
   SOURCES zhang_test.cpp zhang_data.cpp
   LIBS vg_pose6
   TIMEOUT 60)
+
+# Jitter of a static device and lag in motion, raw and through the default One Euro filter.
+vg_add_gtest(vg_pose6_filter_jitter_test
+  SOURCES jitter_lag_test.cpp ${_vg_pose6_test_helpers}/synthetic_views.cpp
+  LIBS vg_pose6 vg_filter
+  TIMEOUT 60)
+target_include_directories(vg_pose6_filter_jitter_test PRIVATE ${_vg_pose6_test_helpers})

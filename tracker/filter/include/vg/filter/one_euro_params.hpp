@@ -13,9 +13,9 @@ struct OneEuroParams {
 
 // Defaults measured on the reference scenario (docs/filter.md: default pattern at 30 cm,
 // 640x480 37 deg camera, 0.05 px centroid noise, 60 Hz): a static device's jitter below
-// 0.01 mm and 0.01 deg, lag at 0.5 m/s of a few millimetres.
-inline constexpr OneEuroParams kDefaultPositionParams{0.3, 150.0, 1.0};
-inline constexpr OneEuroParams kDefaultOrientationParams{0.3, 8.0, 1.0};
+// 0.01 mm and 0.01 deg, lag at 0.5 m/s about 0.5 mm in steady state.
+inline constexpr OneEuroParams kDefaultPositionParams{0.3, 300.0, 1.0};
+inline constexpr OneEuroParams kDefaultOrientationParams{0.3, 15.0, 1.0};
 
 // A sample more than this after the previous one restarts the filter (the device was lost).
 inline constexpr double kDefaultResetGapS = 0.5;
