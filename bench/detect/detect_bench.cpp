@@ -1,0 +1,318 @@
+// Detection speed (issue 3, thesis Figure 3.4): 1, 16, 49, 100, 165 targets on 640x480
+// synthetic frames; time and false detections of each detector and of the OpenCV baselines,
+// with the plain memcpy of the frame measured in the same run; ROI tracking per frame; and
+// the scaling from 320x240 to 1920x1080. One thread. Usage: vg_detect_bench [--quick]
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <ctime>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <benchmark/benchmark.h>
+#include <opencv2/features2d.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "vg/detect/blob_detector.hpp"
+#include "vg/detect/preprocess.hpp"
+#include "vg/detect/red_blue_detector.hpp"
+#include "vg/detect/roi_tracker.hpp"
+#include "vg/synth/spot.hpp"
+
+namespace {
+
+using vg::detect::BlobDetector;
+using vg::detect::Detector;
+using vg::detect::DetectParams;
+using vg::detect::RedBlueDetector;
+
+double g_budget_s = 0.25;  // time spent per measurement
+
+// CPU time of this thread in seconds. The machine is shared by many processes, so wall time
+// would count the time others hold the core; thread CPU time counts only our own work.
+double cpu_s() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+// Median over 5 batches of the CPU time per call, in microseconds.
+double time_us(const std::function<void()>& op) {
+  op();  // warm up caches and buffers
+  int n = 1;
+  for (;;) {  // calls per batch: a batch lasts about budget / 5
+    const double t0 = cpu_s();
+    for (int i = 0; i < n; ++i) op();
+    if (cpu_s() - t0 > g_budget_s / 5.0 || n > (1 << 24)) break;
+    n *= 2;
+  }
+  std::vector<double> per_call;
+  for (int b = 0; b < 5; ++b) {
+    const double t0 = cpu_s();
+    for (int i = 0; i < n; ++i) op();
+    per_call.push_back(1e6 * (cpu_s() - t0) / n);
+  }
+  std::sort(per_call.begin(), per_call.end());
+  return per_call[2];
+}
+
+struct Scene {
+  cv::Mat image;
+  std::vector<cv::Point2d> truth;
+};
+
+vg::synth::SensorModel sensor() {
+  vg::synth::SensorModel s;
+  s.read_noise_dn = 2.0;
+  return s;
+}
+
+// n targets on a near-square grid filling the frame, each at its own sub-pixel offset.
+Scene make_scene(int width, int height, int n, double diameter = 6.0) {
+  const int cols = static_cast<int>(std::ceil(std::sqrt(n * static_cast<double>(width) / height)));
+  const int rows = (n + cols - 1) / cols;
+  std::vector<vg::synth::Spot> spots;
+  for (int k = 0; k < n; ++k) {
+    vg::synth::Spot s;
+    s.u = (k % cols + 0.5) * width / cols + 0.37 * (k % 7) / 7.0;
+    s.v = (k / cols + 0.5) * height / rows + 0.41 * (k % 5) / 5.0;
+    s.diameter_px = diameter;
+    s.peak_dn = 200.0;
+    spots.push_back(s);
+  }
+  const auto img = vg::synth::render_spots(width, height, spots, sensor(), 42);
+  Scene scene;
+  scene.image = img.image;
+  for (const auto& t : img.truth) scene.truth.emplace_back(t.u, t.v);
+  return scene;
+}
+
+struct Errors {
+  int false_targets{0};
+  int missed{0};
+};
+
+Errors score(const std::vector<cv::Point2d>& found, const std::vector<cv::Point2d>& truth) {
+  Errors e;
+  std::vector<bool> hit(truth.size(), false);
+  for (const auto& f : found) {
+    bool matched = false;
+    for (std::size_t i = 0; i < truth.size(); ++i) {
+      if (!hit[i] && std::hypot(f.x - truth[i].x, f.y - truth[i].y) < 2.0) {
+        hit[i] = true;
+        matched = true;
+        break;
+      }
+    }
+    if (!matched) ++e.false_targets;
+  }
+  for (const bool h : hit) e.missed += h ? 0 : 1;
+  return e;
+}
+
+// OpenCV baseline 1: threshold + findContours + moments (buffers reused).
+class ContoursBaseline {
+ public:
+  explicit ContoursBaseline(int threshold) : threshold_(threshold) {}
+  const std::vector<cv::Point2d>& run(const cv::Mat& img) {
+    cv::threshold(img, binary_, threshold_, 255, cv::THRESH_BINARY);
+    cv::findContours(binary_, contours_, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
+    centres_.clear();
+    for (const auto& c : contours_) {
+      const cv::Moments m = cv::moments(c);
+      if (m.m00 > 0) centres_.emplace_back(m.m10 / m.m00, m.m01 / m.m00);
+    }
+    return centres_;
+  }
+
+ private:
+  int threshold_;
+  cv::Mat binary_;
+  std::vector<std::vector<cv::Point>> contours_;
+  std::vector<cv::Point2d> centres_;
+};
+
+// OpenCV baseline 2: SimpleBlobDetector on bright blobs.
+class SimpleBlobBaseline {
+ public:
+  explicit SimpleBlobBaseline(int threshold) {
+    cv::SimpleBlobDetector::Params p;
+    p.blobColor = 255;
+    p.minThreshold = static_cast<float>(threshold);
+    p.maxThreshold = 255.0f;
+    p.thresholdStep = 40.0f;
+    p.minArea = 3.0f;
+    p.filterByCircularity = false;
+    p.filterByConvexity = false;
+    p.filterByInertia = false;
+    detector_ = cv::SimpleBlobDetector::create(p);
+  }
+  const std::vector<cv::Point2d>& run(const cv::Mat& img) {
+    detector_->detect(img, keypoints_);
+    centres_.clear();
+    for (const auto& k : keypoints_) centres_.emplace_back(k.pt.x, k.pt.y);
+    return centres_;
+  }
+
+ private:
+  cv::Ptr<cv::SimpleBlobDetector> detector_;
+  std::vector<cv::KeyPoint> keypoints_;
+  std::vector<cv::Point2d> centres_;
+};
+
+std::vector<cv::Point2d> centres_of(Detector& det, const cv::Mat& img) {
+  std::vector<cv::Point2d> c;
+  for (const auto& t : det.detect(img).targets) c.push_back(t.centre);
+  return c;
+}
+
+DetectParams params_for(const cv::Mat& img) {
+  DetectParams p;
+  p.threshold = vg::detect::background_sigma_threshold(img, 8.0);
+  p.min_area = 3;
+  return p;
+}
+
+double memcpy_us(const cv::Mat& img) {
+  cv::Mat copy(img.size(), img.type());
+  return time_us([&] {
+    std::memcpy(copy.data, img.data, img.total());
+    benchmark::DoNotOptimize(copy.data);
+    benchmark::ClobberMemory();
+  });
+}
+
+void figure_3_4() {
+  std::printf(
+      "\n== Thesis Figure 3.4: full-frame detection, 640x480, spots 6 px, read noise 2 DN\n");
+  std::printf("%7s %8s | %9s %9s %9s %11s | %7s %7s %8s | %s\n", "targets", "memcpy", "red-blue",
+              "blob", "contours", "simpleblob", "rb/mcpy", "rb/cont", "blob/cnt",
+              "false (missed): red-blue blob contours simpleblob");
+  for (const int n : {1, 16, 49, 100, 165}) {
+    const Scene s = make_scene(640, 480, n);
+    const DetectParams p = params_for(s.image);
+    RedBlueDetector rb(p);
+    BlobDetector blob(p);
+    ContoursBaseline contours(p.threshold);
+    SimpleBlobBaseline simple(p.threshold);
+    const double t_mem = memcpy_us(s.image);
+    const double t_rb = time_us([&] { benchmark::DoNotOptimize(rb.detect(s.image)); });
+    const double t_blob = time_us([&] { benchmark::DoNotOptimize(blob.detect(s.image)); });
+    const double t_cont = time_us([&] { benchmark::DoNotOptimize(contours.run(s.image)); });
+    const double saved = g_budget_s;
+    g_budget_s = std::min(g_budget_s, 0.1);  // ~20 ms a call
+    const double t_simple = time_us([&] { benchmark::DoNotOptimize(simple.run(s.image)); });
+    g_budget_s = saved;
+    const Errors e_rb = score(centres_of(rb, s.image), s.truth);
+    const Errors e_blob = score(centres_of(blob, s.image), s.truth);
+    const Errors e_cont = score(contours.run(s.image), s.truth);
+    const Errors e_simple = score(simple.run(s.image), s.truth);
+    std::printf(
+        "%7d %6.2fus | %7.2fus %7.2fus %7.2fus %9.0fus | %7.2f %7.2f %8.2f | %d(%d) %d(%d) %d(%d) "
+        "%d(%d)\n",
+        n, t_mem, t_rb, t_blob, t_cont, t_simple, t_rb / t_mem, t_rb / t_cont, t_blob / t_cont,
+        e_rb.false_targets, e_rb.missed, e_blob.false_targets, e_blob.missed, e_cont.false_targets,
+        e_cont.missed, e_simple.false_targets, e_simple.missed);
+  }
+}
+
+// Targets moving on closed ellipses (the sequence loops without a jump).
+std::vector<cv::Mat> moving_sequence(int n, int frames, double speed_px_per_frame) {
+  std::vector<cv::Mat> seq;
+  for (int f = 0; f < frames; ++f) {
+    std::vector<vg::synth::Spot> spots;
+    for (int k = 0; k < n; ++k) {
+      const double a = 2.0 * M_PI * f / frames + k;
+      const double r = speed_px_per_frame * frames / (2.0 * M_PI);
+      vg::synth::Spot s;
+      s.u = 80.0 + (k % 4) * 150.0 + r * std::cos(a);
+      s.v = 80.0 + (k / 4) * 110.0 + r * std::sin(a);
+      s.diameter_px = 6.0;
+      s.peak_dn = 200.0;
+      spots.push_back(s);
+    }
+    seq.push_back(vg::synth::render_spots(640, 480, spots, sensor(), 7 + f).image);
+  }
+  return seq;
+}
+
+void roi_tracking() {
+  std::printf("\n== ROI tracking (thesis 3.3), 640x480, targets moving 3 px/frame at 60 Hz\n");
+  std::printf("%7s | %10s %10s | %9s %13s\n", "targets", "roi/frame", "full/frame", "full/roi",
+              "acquisitions");
+  for (const int n : {1, 2, 6, 16}) {
+    const auto seq = moving_sequence(n, 64, 3.0);
+    const DetectParams p = params_for(seq[0]);
+    BlobDetector det(p);
+    vg::detect::RoiTrackerParams rp;
+    rp.expected_targets = static_cast<std::size_t>(n);
+    vg::detect::RoiTracker tracker(det, rp);
+    std::size_t f = 0;
+    const double t_roi = time_us([&] {
+      benchmark::DoNotOptimize(tracker.update(seq[f], 1.0 / 60.0));
+      f = (f + 1) % seq.size();
+    });
+    BlobDetector full(p);
+    const double t_full = time_us([&] {
+      benchmark::DoNotOptimize(full.detect(seq[f]));
+      f = (f + 1) % seq.size();
+    });
+    std::printf("%7d | %8.2fus %8.2fus | %9.1f %13lld\n", n, t_roi, t_full, t_full / t_roi,
+                static_cast<long long>(tracker.acquisitions()));
+  }
+}
+
+void scaling() {
+  std::printf("\n== Scaling with the frame size, 49 targets of 6 px\n");
+  std::printf("%10s %8s | %9s %9s %9s | %10s %10s %9s\n", "size", "memcpy", "red-blue", "blob",
+              "contours", "rb ns/px", "rb/mcpy", "rb/cont");
+  for (const cv::Size sz :
+       {cv::Size(320, 240), cv::Size(640, 480), cv::Size(1280, 720), cv::Size(1920, 1080)}) {
+    const Scene s = make_scene(sz.width, sz.height, 49);
+    const DetectParams p = params_for(s.image);
+    RedBlueDetector rb(p);
+    BlobDetector blob(p);
+    ContoursBaseline contours(p.threshold);
+    const double t_mem = memcpy_us(s.image);
+    const double t_rb = time_us([&] { benchmark::DoNotOptimize(rb.detect(s.image)); });
+    const double t_blob = time_us([&] { benchmark::DoNotOptimize(blob.detect(s.image)); });
+    const double t_cont = time_us([&] { benchmark::DoNotOptimize(contours.run(s.image)); });
+    std::printf("%4dx%-5d %6.2fus | %7.2fus %7.2fus %7.2fus | %10.4f %10.2f %9.2f\n", sz.width,
+                sz.height, t_mem, t_rb, t_blob, t_cont, 1000.0 * t_rb / sz.area(), t_rb / t_mem,
+                t_rb / t_cont);
+  }
+}
+
+// --profile red-blue|blob N: loops one detector on the N-target frame for about 3 s (perf).
+int profile(const std::string& which, int n) {
+  const Scene s = make_scene(640, 480, n);
+  const DetectParams p = params_for(s.image);
+  RedBlueDetector rb(p);
+  BlobDetector blob(p);
+  Detector& det = which == "blob" ? static_cast<Detector&>(blob) : static_cast<Detector&>(rb);
+  vg::detect::RunImage runs;
+  runs.encode(s.image, cv::Rect(0, 0, 640, 480), p.threshold);
+  const auto d = det.detect(s.image);
+  std::printf("threshold %d, %zu runs, %zu targets (%zu found)\n", p.threshold, runs.size(),
+              d.targets.size(), d.found);
+  g_budget_s = 3.0;
+  std::printf("%s, %d targets: %.2f us per frame\n", which.c_str(), n,
+              time_us([&] { benchmark::DoNotOptimize(det.detect(s.image)); }));
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc > 3 && std::strcmp(argv[1], "--profile") == 0)
+    return profile(argv[2], std::atoi(argv[3]));
+  if (argc > 1 && std::strcmp(argv[1], "--quick") == 0) g_budget_s = 0.05;
+  std::printf("vg_detect_bench: one thread, thread CPU time, median of 5 batches per figure\n");
+  figure_3_4();
+  roi_tracking();
+  scaling();
+  return 0;
+}
