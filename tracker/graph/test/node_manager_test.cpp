@@ -261,6 +261,41 @@ TEST(NodeManager, SigintStopsTheGraph) {
   EXPECT_FALSE(w.values.empty());
 }
 
+// Takes a few items then ends (e.g. a tracker asked for N frames).
+class TakeFirst final : public Processor {
+ public:
+  TakeFirst(std::string name, int n) : Processor(std::move(name)), n_(n) {}
+  InputPort<Tracked> input{*this};
+  int taken{0};
+
+ protected:
+  bool process() override {
+    if (taken == n_) return false;
+    if (!input.next()) return false;
+    ++taken;
+    return true;
+  }
+
+ private:
+  int n_;
+};
+
+TEST(NodeManager, WhenTheLastConsumerEndsItsProducersEndToo) {
+  for (bool quick : {false, true}) {
+    NodeManager m;
+    auto& g = m.make<CountGrabber>("endless", -1);
+    Buffer<Tracked>& b = quick ? static_cast<Buffer<Tracked>&>(m.make<QuickBuffer<Tracked>>("b"))
+                               : m.make<QueueBuffer<Tracked>>("b", QueueOptions{.capacity = 2});
+    auto& p = m.make<TakeFirst>("take-10", 10);
+    connect(g.output, b);
+    connect(b, p.input);
+    const GraphResult r = m.run();  // would never return if the grabber kept pushing
+    EXPECT_EQ(r.outcome, GraphOutcome::Finished) << (quick ? "quick" : "queue");
+    EXPECT_EQ(p.taken, 10);
+    EXPECT_EQ(g.state(), NodeState::Finished);
+  }
+}
+
 TEST(NodeManager, ProcessorWithTwoInputsAndTwoOutputs) {
   NodeManager m;
   auto& ga = m.make<CountGrabber>("a", 100, 0);

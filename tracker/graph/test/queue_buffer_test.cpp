@@ -178,11 +178,13 @@ TEST(QueueBuffer, ItemsOutliveTheBufferWhileHeld) {
   EXPECT_EQ(reader->try_next(), nullptr);  // the reader keeps the shared state alive
 }
 
-TEST(QueueBuffer, AfterTheLastConsumerLeavesPushesAreDiscardedNotBlocked) {
+TEST(QueueBuffer, AfterTheLastConsumerLeavesPushesAreRefusedNotBlocked) {
   QueueBuffer<int> q("q", {.capacity = 1});
+  EXPECT_TRUE(q.push(0));  // no consumer yet: held for one that connects later
   auto r = q.connect_reader();
+  EXPECT_EQ(*r->next(), 0);
   r.reset();
-  for (int i = 0; i < 10; ++i) EXPECT_TRUE(q.push(i));  // would block forever otherwise
+  for (int i = 1; i <= 10; ++i) EXPECT_FALSE(q.push(i));  // would block forever otherwise
   EXPECT_EQ(q.stats().dropped, 10u);
 }
 

@@ -78,6 +78,15 @@ TEST(QuickBuffer, AfterCloseAConsumerGetsTheLastItemThenEndOfStream) {
   EXPECT_EQ(r->next(), nullptr);
 }
 
+TEST(QuickBuffer, RefusesItemsOnceEveryConsumerHasGone) {
+  QuickBuffer<int> b("b");
+  EXPECT_TRUE(b.push(1));
+  auto r = b.connect_reader();
+  EXPECT_TRUE(b.push(2));
+  r.reset();
+  EXPECT_FALSE(b.push(3));
+}
+
 TEST(QuickBuffer, StopReleasesAWaitingConsumer) {
   QuickBuffer<int> b("b");
   auto r = b.connect_reader();

@@ -37,7 +37,8 @@ class Buffer : public Node {
 
   // Producer side.
   virtual void add_producer() = 0;
-  // false when the item was not accepted: buffer closed, or st stopped while waiting for room.
+  // false when the item was not accepted: buffer closed, every consumer gone (orphaned), or
+  // st stopped while waiting for room.
   virtual bool push(Item<T> item, std::stop_token st = {}) = 0;
   bool push(T value, std::stop_token st = {}) {
     return push(std::make_shared<const T>(std::move(value)), st);

@@ -75,12 +75,12 @@ class OutputPort final : public PortBase {
   }
   bool connected() const noexcept { return !sinks_.empty(); }
 
-  // To every connected buffer. false if a buffer refused it (closed, or stop while it was
-  // full): the node should end its loop.
+  // To every connected buffer. false if every buffer refused it (closed, orphaned, or stop
+  // while full): nobody takes this node's output any more and it should end its loop.
   bool push(Item<T> item) {
     const Nanos t0 = monotonic_now_ns();
-    bool ok = true;
-    for (Buffer<T>* sink : sinks_) ok = sink->push(item, owner_.stop_token()) && ok;
+    bool ok = sinks_.empty();
+    for (Buffer<T>* sink : sinks_) ok = sink->push(item, owner_.stop_token()) || ok;
     owner_.add_wait_ns(monotonic_now_ns() - t0);
     owner_.port_timer().add_out();
     return ok;

@@ -12,7 +12,9 @@
 //   DropOldest     the oldest item is discarded to make room (counted as dropped); the producer
 //                  never waits.
 // Consumers that connect late start at the current front. When the last consumer of a buffer
-// that had consumers disconnects, later pushes are discarded (counted) instead of blocking.
+// that had consumers disconnects (its node ended), the buffer is orphaned: what it holds is
+// discarded and push() refuses further items (returns false) instead of blocking, so the
+// producer learns that nobody listens and can end in turn.
 #include <algorithm>
 #include <condition_variable>
 #include <cstdint>
@@ -65,9 +67,8 @@ class QueueBuffer final : public Buffer<T> {
         return false;
       }
       if (s.orphaned()) {
-        ++s.pushed;
         ++s.dropped;
-        return true;
+        return false;
       }
       if (s.q.size() < s.opt.capacity) break;
       if (s.opt.full == FullPolicy::DropOldest) {

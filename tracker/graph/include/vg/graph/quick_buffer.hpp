@@ -41,13 +41,14 @@ class QuickBuffer final : public Buffer<T> {
     ++s_->producers;
   }
 
-  // Never waits for a consumer. false only when the buffer is closed.
+  // Never waits for a consumer. false when the buffer is closed or every consumer that was
+  // connected has gone (orphaned).
   bool push(Item<T> item, std::stop_token /*unused: never blocks*/ = {}) override {
     const Nanos stamp = monotonic_now_ns();
     Item<T> previous;  // released outside the lock
     {
       std::lock_guard l(s_->m);
-      if (s_->closed) {
+      if (s_->closed || (s_->had_readers && s_->readers == 0)) {
         ++s_->dropped;
         return false;
       }
@@ -104,6 +105,11 @@ class QuickBuffer final : public Buffer<T> {
   }
 
   std::unique_ptr<Reader<T>> connect_reader() override {
+    {
+      std::lock_guard l(s_->m);
+      ++s_->readers;
+      s_->had_readers = true;
+    }
     return std::make_unique<QuickReader>(s_);
   }
 
@@ -129,6 +135,8 @@ class QuickBuffer final : public Buffer<T> {
     Stamped<T> newest;
     bool newest_taken{false};
     int producers{0};
+    int readers{0};
+    bool had_readers{false};
     bool closed{false};
     std::uint64_t pushed{0};
     std::uint64_t taken{0};
@@ -138,6 +146,10 @@ class QuickBuffer final : public Buffer<T> {
   class QuickReader final : public Reader<T> {
    public:
     explicit QuickReader(std::shared_ptr<Shared> s) : s_(std::move(s)) {}
+    ~QuickReader() override {
+      std::lock_guard l(s_->m);
+      --s_->readers;
+    }
 
     Item<T> next(std::stop_token st = {}) override {
       stop_watch_.watch(st, s_->m, s_->readable);
