@@ -30,3 +30,8 @@ if(VG_BUILD_TESTS)
 endif()
 
 vg_add_bench(vg_synth_bench SOURCES perf/synth_bench.cpp LIBS vg_synth)
+
+# vg-synth: the command line renderer.
+add_executable(vg-synth app/vg_synth.cpp app/synth_options.cpp)
+target_link_libraries(vg-synth PRIVATE vg_synth CLI11::CLI11 opencv_imgcodecs)
+vg_set_warnings(vg-synth)

@@ -13,11 +13,11 @@ const LedTruth* FrameTruth::led(const std::string& name) const {
 }
 
 namespace {
-nlohmann::json point(const cv::Point2d& p) { return nlohmann::json::array({p.x, p.y}); }
+nlohmann::ordered_json point(const cv::Point2d& p) { return nlohmann::ordered_json::array({p.x, p.y}); }
 }  // namespace
 
-nlohmann::json to_json(const FrameTruth& t) {
-  nlohmann::json j;
+nlohmann::ordered_json to_json(const FrameTruth& t) {
+  nlohmann::ordered_json j;
   j["frame"] = t.frame;
   j["stamp_ns"] = t.stamp_ns;
   j["device"] = t.device;
@@ -28,7 +28,7 @@ nlohmann::json to_json(const FrameTruth& t) {
                  {"euler_deg", t.pose->euler_deg()}};
   }
   if (!t.leds.empty()) {
-    auto& leds = j["leds"] = nlohmann::json::array();
+    auto& leds = j["leds"] = nlohmann::ordered_json::array();
     for (const LedTruth& l : t.leds)
       leds.push_back({{"name", l.name},
                       {"uv", point(l.uv)},
@@ -42,17 +42,19 @@ nlohmann::json to_json(const FrameTruth& t) {
                       {"visible", l.visible}});
   }
   if (t.screen) {
-    auto corners = nlohmann::json::array();
+    auto corners = nlohmann::ordered_json::array();
     for (const auto& c : t.screen->corners_px) corners.push_back(point(c));
     j["screen"] = {{"corners_px", corners}, {"size", {t.screen->width, t.screen->height}}};
   }
   if (t.cursor) {
-    j["cursor"] = {{"visible", t.cursor->visible},
-                   {"screen_px", point(t.cursor->screen_px)},
-                   {"camera_px", point(t.cursor->camera_px)}};
+    auto& c = j["cursor"] = {{"visible", t.cursor->visible}};
+    if (t.cursor->laser_on) {
+      c["screen_px"] = point(t.cursor->screen_px);
+      c["camera_px"] = point(t.cursor->camera_px);
+    }
   }
   if (!t.distractors.empty()) {
-    auto& d = j["distractors"] = nlohmann::json::array();
+    auto& d = j["distractors"] = nlohmann::ordered_json::array();
     for (const auto& x : t.distractors)
       d.push_back({{"uv", point(x.uv)}, {"diameter_px", x.diameter_px}});
   }

@@ -8,10 +8,11 @@ namespace vg::synth {
 
 namespace {
 
-Scene base_scene(const std::string& name) {
+Scene base_scene(const std::string& name, const CameraModel& camera) {
+  camera.validate();
   Scene s;
   s.name = name;
-  s.camera = camera_from_hfov(640, 480, 37.0 * std::numbers::pi / 180.0);
+  s.camera = camera;
   return s;
 }
 
@@ -53,7 +54,11 @@ std::vector<std::string> scene_names() {
 }
 
 Scene make_scene(const std::string& name) {
-  Scene s = base_scene(name);
+  return make_scene(name, camera_from_hfov(640, 480, 37.0 * std::numbers::pi / 180.0));
+}
+
+Scene make_scene(const std::string& name, const CameraModel& camera) {
+  Scene s = base_scene(name, camera);
   if (name == "mouse6d-static") {
     s.device = mouse6d_device();
     s.motion = static_motion(Pose::from_euler_deg(10.0, -15.0, 5.0, {0.01, -0.005, 0.3}), 300);

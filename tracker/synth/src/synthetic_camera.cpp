@@ -136,6 +136,7 @@ FrameTruth SyntheticCamera::truth(std::int64_t frame) const {
                            scene_.screen->screen_height};
     CursorTruth c;
     if (const auto laser = laser_at(scene_, frame)) {
+      c.laser_on = true;
       c.screen_px = *laser;
       c.camera_px = scene_.screen->to_camera(*laser);
       c.visible = scene_.camera.in_frame(c.camera_px);

@@ -5,7 +5,8 @@
 //  "leds":[{"name":"L2","uv":[u,v],"diameter_px":d,"flux_dn":f,"depth_m":z,
 //           "on":true,"in_front":true,"facing":true,"in_frame":true,"visible":true}, ...],
 //  "screen":{"corners_px":[[u,v]x4],"size":[W,H]},
-//  "cursor":{"visible":true,"screen_px":[x,y],"camera_px":[u,v]},
+//  "cursor":{"visible":true,"screen_px":[x,y],"camera_px":[u,v]},  (positions only while the
+//           laser is on)
 //  "distractors":[{"uv":[u,v],"diameter_px":d}]}
 // Absent parts (no device, no screen) are omitted. See docs/synth.md.
 #include <array>
@@ -35,6 +36,7 @@ struct LedTruth {
 };
 
 struct CursorTruth {
+  bool laser_on{false};       // the laser spot is on the screen (off: positions meaningless)
   bool visible{false};        // laser on and its spot inside the image
   cv::Point2d screen_px;      // the true cursor (continuous screen pixels)
   cv::Point2d camera_px;      // where the laser spot is in the image
@@ -64,7 +66,7 @@ struct FrameTruth {
   const LedTruth* led(const std::string& name) const;
 };
 
-nlohmann::json to_json(const FrameTruth& truth);
+nlohmann::ordered_json to_json(const FrameTruth& truth);
 // One line of truth.jsonl (no trailing newline).
 std::string to_jsonl(const FrameTruth& truth);
 

@@ -73,5 +73,7 @@ class SyntheticCamera {
 std::vector<std::string> scene_names();
 // Throws std::invalid_argument listing the known names when `name` is unknown.
 Scene make_scene(const std::string& name);
+// The same scene seen by another camera (the laser screen is placed for that camera).
+Scene make_scene(const std::string& name, const CameraModel& camera);
 
 }  // namespace vg::synth

@@ -1,0 +1,198 @@
+#include "synth_options.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+
+#include <opencv2/core/persistence.hpp>
+
+namespace vg::synth::app {
+
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+void need(bool ok, const std::string& message) {
+  if (!ok) throw std::invalid_argument(message);
+}
+
+std::vector<double> parse_numbers(const std::string& text, const std::string& option) {
+  std::vector<double> out;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    std::size_t used = 0;
+    double v = 0;
+    try {
+      v = std::stod(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    need(used == item.size() && used > 0 && std::isfinite(v),
+         option + ": '" + text + "' is not a comma-separated list of numbers");
+    out.push_back(v);
+  }
+  return out;
+}
+
+CameraModel camera_from_options(const SynthOptions& o) {
+  int width = 640, height = 480;
+  if (o.size) {
+    const auto x = o.size->find('x');
+    need(x != std::string::npos, "--size: expected WxH, e.g. 640x480, got '" + *o.size + "'");
+    try {
+      std::size_t used_w = 0, used_h = 0;
+      const std::string w = o.size->substr(0, x), h = o.size->substr(x + 1);
+      width = std::stoi(w, &used_w);
+      height = std::stoi(h, &used_h);
+      need(used_w == w.size() && used_h == h.size(), "");
+    } catch (const std::exception&) {
+      throw std::invalid_argument("--size: expected WxH, e.g. 640x480, got '" + *o.size + "'");
+    }
+    need(width > 0 && height > 0 && width <= 8192 && height <= 8192,
+         "--size: width and height must be 1..8192");
+  }
+  std::vector<double> distortion;
+  if (o.k1 || o.k2 || o.p1 || o.p2 || o.k3) {
+    distortion = {o.k1.value_or(0.0), o.k2.value_or(0.0), o.p1.value_or(0.0), o.p2.value_or(0.0)};
+    if (o.k3) distortion.push_back(*o.k3);
+  }
+  if (!o.camera_matrix.empty()) {
+    need(!o.fov_deg, "--camera-matrix and --fov are exclusive");
+    need(o.camera_matrix.size() == 4, "--camera-matrix: expected fx,fy,cx,cy");
+    CameraModel c;
+    c.width = width;
+    c.height = height;
+    c.camera_matrix = cv::Matx33d(o.camera_matrix[0], 0, o.camera_matrix[2], 0, o.camera_matrix[1],
+                                  o.camera_matrix[3], 0, 0, 1);
+    c.distortion = distortion;
+    c.validate();
+    return c;
+  }
+  const double fov = o.fov_deg.value_or(37.0);
+  need(fov > 0.0 && fov < 180.0, "--fov: must be in (0, 180) degrees");
+  return camera_from_hfov(width, height, fov * kDeg, distortion);
+}
+
+std::string default_scene_for_device(const std::string& device) {
+  if (device == "mouse6d") return "mouse6d-static";
+  if (device == "mouse4d") return "mouse4d-static";
+  if (device == "laser") return "laser";
+  throw std::invalid_argument("--device: expected mouse6d, mouse4d or laser, got '" + device + "'");
+}
+
+std::string scene_device(const std::string& scene) {
+  return scene.substr(0, scene.find('-'));
+}
+
+}  // namespace
+
+Scene scene_from_options(const SynthOptions& o) {
+  std::string name = o.scene;
+  if (!o.device.empty()) {
+    const std::string fallback = default_scene_for_device(o.device);
+    if (scene_device(name) != o.device) name = fallback;
+  }
+  const CameraModel camera = camera_from_options(o);
+  Scene s = make_scene(name, camera);
+  s.seed = o.seed;
+
+  if (s.device) {
+    const bool four = s.device->name == "mouse4d";
+    if (four && o.mark_b) s.device = mouse4d_device(true);
+    for (Led& led : s.device->leds) {
+      if (o.led_radiance) led.radiance_dn = *o.led_radiance;
+      if (o.led_radius_mm) led.radius_m = *o.led_radius_mm * 1e-3;
+    }
+    if (o.emission_exponent) s.device->emission_exponent = *o.emission_exponent;
+
+    const Pose start = s.motion.at(0.0).pose;
+    Pose pose = start;
+    if (!o.pose.empty()) {
+      need(o.pose.size() == 6, "--pose: expected x,y,z,rx,ry,rz (m, deg)");
+      pose = Pose::from_euler_deg(o.pose[3], o.pose[4], o.pose[5], {o.pose[0], o.pose[1], o.pose[2]});
+    }
+    const std::string motion = o.motion.empty() ? (o.pose.empty() ? "" : "static") : o.motion;
+    if (motion == "static") {
+      s.motion = static_motion(pose, 300);
+    } else if (motion == "grid") {
+      GridSpec g;
+      g.points = o.grid_points;
+      g.frames_per_point = o.frames_per_point;
+      if (four) {
+        g.half_extent_x_m = 0.08, g.half_extent_y_m = 0.06, g.depths_m = {0.5, 1.0, 1.5};
+      } else {
+        g.half_extent_x_m = 0.04, g.half_extent_y_m = 0.03, g.depths_m = {0.3, 0.4, 0.5};
+        g.rx_deg = 15.0, g.ry_deg = 15.0;
+      }
+      if (!o.depths.empty()) g.depths_m = o.depths;
+      if (!o.grid_extent.empty()) {
+        need(o.grid_extent.size() == 2, "--grid-extent: expected X,Y half extents (m)");
+        g.half_extent_x_m = o.grid_extent[0], g.half_extent_y_m = o.grid_extent[1];
+      }
+      if (!o.grid_angles.empty()) {
+        need(o.grid_angles.size() == 3, "--grid-angles: expected rx,ry,rz (deg)");
+        g.rx_deg = o.grid_angles[0], g.ry_deg = o.grid_angles[1], g.rz_deg = o.grid_angles[2];
+      }
+      s.motion = grid_motion(g);
+    } else if (motion == "lissajous") {
+      LissajousSpec l;
+      l.centre = pose;
+      need(o.speed > 0.0 && std::isfinite(o.speed), "--speed: must be > 0");
+      l.period_frames = 600.0 / o.speed;
+      if (four) l.angle_amplitude_deg = {0.0, 0.0, 30.0};
+      if (o.trigger_period >= 0) l.trigger_period = o.trigger_period;
+      if (o.trigger_on >= 0) l.trigger_on = o.trigger_on;
+      s.motion = lissajous_motion(l, 600);
+    } else {
+      need(motion.empty(), "--motion: expected static, grid or lissajous, got '" + motion + "'");
+    }
+  } else {
+    need(o.motion.empty() && o.pose.empty(), "--motion and --pose apply to mouse4d and mouse6d");
+  }
+
+  if (s.screen) {
+    if (o.screen_contrast) s.screen->content_contrast = *o.screen_contrast;
+    if (o.laser_off) s.laser_path = nullptr;
+  }
+
+  SensorModel& sn = s.sensor;
+  if (o.no_noise) sn.noise = false;
+  if (o.read_noise) sn.read_noise_dn = *o.read_noise;
+  if (o.gain) sn.electrons_per_dn = *o.gain;
+  if (o.ambient) sn.ambient_dn = *o.ambient;
+  if (o.black_level) sn.black_level_dn = *o.black_level;
+  if (o.exposure) sn.exposure_scale = *o.exposure;
+  if (o.psf) sn.psf_sigma_px = *o.psf;
+  if (!o.ambient_gradient.empty()) {
+    need(o.ambient_gradient.size() == 2, "--ambient-gradient: expected du,dv (DN per px)");
+    sn.ambient_gradient_u = o.ambient_gradient[0];
+    sn.ambient_gradient_v = o.ambient_gradient[1];
+  }
+  for (const std::string& d : o.distractors) {
+    const auto v = parse_numbers(d, "--distractor");
+    need(v.size() == 4, "--distractor: expected u,v,diameter_px,level_dn, got '" + d + "'");
+    s.distractors.push_back(Spot{v[0], v[1], v[2], v[3], 0.02, 0.0});
+  }
+  s.motion_blur_samples = o.blur_samples;
+  if (o.exposure_fraction) s.exposure_fraction = *o.exposure_fraction;
+  if (o.fps) s.fps = *o.fps;
+  if (o.frames >= 0) {
+    const Motion m = s.motion;
+    s.motion = Motion(m.name(), o.frames, [m](double t) { return m.at(t); });
+  }
+  return s;
+}
+
+void write_camera_file(const CameraModel& camera, const std::string& path) {
+  cv::FileStorage fs(path, cv::FileStorage::WRITE);
+  if (!fs.isOpened()) throw std::runtime_error("cannot write " + path);
+  fs << "image_width" << camera.width << "image_height" << camera.height;
+  fs << "camera_matrix" << cv::Mat(camera.camera_matrix);
+  std::vector<double> d = camera.distortion;
+  if (d.empty()) d = {0.0, 0.0, 0.0, 0.0, 0.0};
+  fs << "distortion_coefficients" << cv::Mat(d).reshape(1, 1);
+}
+
+}  // namespace vg::synth::app

@@ -1,0 +1,203 @@
+// vg-synth: renders a synthetic camera scene to an image sequence with its ground truth.
+// Exit codes: 0 written, 2 bad command line or scene, 5 output not writable.
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+// GCC 12 reports a false "potential null pointer dereference" inside CLI11's inline helpers.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wnull-dereference"
+#include <CLI/CLI.hpp>
+#pragma GCC diagnostic pop
+#include <opencv2/imgcodecs.hpp>
+
+#include "synth_options.hpp"
+
+namespace {
+
+constexpr const char* kExamples = R"(
+Output: DIR/00000.png, DIR/00001.png, ... (8-bit grey), DIR/truth.jsonl (one JSON line per
+frame: true pose, LED image positions, cursor; see docs/synth.md) and DIR/camera.yaml (the camera
+the images were rendered with, in the format vg-tracker --camera reads).
+
+Scenes: mouse6d-static mouse6d-grid mouse6d-lissajous mouse4d-static mouse4d-grid laser
+        laser-calibration
+
+Examples:
+  vg-synth --scene mouse6d-grid --out /tmp/grid6
+  vg-synth --device mouse4d --motion grid --depths 0.5,1,1.5 --frames-per-point 10 --out /tmp/g4
+  vg-synth --device mouse6d --pose 0,0,0.3,10,-15,5 --frames 200 --read-noise 2 --out /tmp/jit
+  vg-synth --scene mouse6d-lissajous --speed 2 --blur 8 --exposure-fraction 1 --out /tmp/fast
+  vg-synth --scene laser --ambient 40 --distractor 100,80,6,250 --out /tmp/laser
+  vg-synth --scene mouse6d-static --fov 50 --size 800x600 --k1 -0.2 --k2 0.05 --out /tmp/wide
+)";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using vg::synth::app::SynthOptions;
+  SynthOptions o;
+  std::string out_dir;
+  bool quiet = false, truth_only = false;
+
+  CLI::App app{"vg-synth: the synthetic camera (virtual measurement table with ground truth)"};
+  app.footer(kExamples);
+  app.add_option("--out", out_dir, "Output folder (created if missing)")->required();
+  app.add_option("--scene", o.scene, "Named scene to start from")
+      ->capture_default_str()
+      ->check(CLI::IsMember(vg::synth::scene_names()));
+  app.add_option("--device", o.device, "mouse6d | mouse4d | laser (picks that device's scene)")
+      ->check(CLI::IsMember({"mouse6d", "mouse4d", "laser"}));
+  app.add_option("--motion", o.motion, "static | grid | lissajous")
+      ->check(CLI::IsMember({"static", "grid", "lissajous"}));
+  app.add_option("--frames", o.frames, "Number of frames (default: the scene's)")
+      ->check(CLI::Range(std::int64_t{0}, std::int64_t{10'000'000}));
+  app.add_option("--seed", o.seed, "Noise seed (same seed, same bytes)")->capture_default_str();
+
+  auto* cam = app.add_option_group("Camera");
+  cam->add_option("--fov", o.fov_deg, "Horizontal field of view, degrees (default 37)");
+  cam->add_option("--size", o.size, "Image size WxH (default 640x480)");
+  cam->add_option("--camera-matrix", o.camera_matrix, "fx,fy,cx,cy instead of --fov")
+      ->delimiter(',');
+  cam->add_option("--k1", o.k1, "Radial distortion k1");
+  cam->add_option("--k2", o.k2, "Radial distortion k2");
+  cam->add_option("--p1", o.p1, "Tangential distortion p1");
+  cam->add_option("--p2", o.p2, "Tangential distortion p2");
+  cam->add_option("--k3", o.k3, "Radial distortion k3");
+
+  auto* mot = app.add_option_group("Motion");
+  mot->add_option("--pose", o.pose, "x,y,z,rx,ry,rz (m, deg): static pose or trajectory centre")
+      ->delimiter(',');
+  mot->add_option("--depths", o.depths, "Grid depths, m (e.g. 0.3,0.4,0.5)")->delimiter(',');
+  mot->add_option("--grid-extent", o.grid_extent, "Grid half extents X,Y, m")->delimiter(',');
+  mot->add_option("--grid-angles", o.grid_angles, "Grid orientation rx,ry,rz, deg")
+      ->delimiter(',');
+  mot->add_option("--grid-points", o.grid_points, "Grid points per side")
+      ->check(CLI::Range(1, 101))
+      ->capture_default_str();
+  mot->add_option("--frames-per-point", o.frames_per_point, "Frames held at each grid point")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  mot->add_option("--speed", o.speed, "Lissajous speed scale (1: 10 s period at 60 fps)")
+      ->capture_default_str();
+  mot->add_option("--trigger-period", o.trigger_period, "Trigger cycle, frames (0: never)")
+      ->check(CLI::NonNegativeNumber);
+  mot->add_option("--trigger-on", o.trigger_on, "Frames pressed per trigger cycle")
+      ->check(CLI::NonNegativeNumber);
+
+  auto* dev = app.add_option_group("Device");
+  dev->add_flag("--mark-b", o.mark_b, "4-DOF: mark LED B (brighter, larger)");
+  dev->add_option("--led-radiance", o.led_radiance, "LED face level on axis, DN (default 230)")
+      ->check(CLI::NonNegativeNumber);
+  dev->add_option("--led-radius-mm", o.led_radius_mm, "LED face radius, mm (default 1.5)")
+      ->check(CLI::PositiveNumber);
+  dev->add_option("--emission-exponent", o.emission_exponent, "cos^n emission cone (default 4)")
+      ->check(CLI::NonNegativeNumber);
+
+  auto* sen = app.add_option_group("Sensor");
+  sen->add_flag("--no-noise", o.no_noise, "Noise-free render (rounding and saturation only)");
+  sen->add_option("--read-noise", o.read_noise, "Read noise sigma, DN (default 1)")
+      ->check(CLI::NonNegativeNumber);
+  sen->add_option("--gain", o.gain, "Electrons per DN for shot noise, 0 = off (default 4)")
+      ->check(CLI::NonNegativeNumber);
+  sen->add_option("--ambient", o.ambient, "Ambient light level, DN (default 6)")
+      ->check(CLI::NonNegativeNumber);
+  sen->add_option("--ambient-gradient", o.ambient_gradient, "du,dv ambient slope, DN per px")
+      ->delimiter(',');
+  sen->add_option("--black-level", o.black_level, "Sensor offset, DN (default 0)")
+      ->check(CLI::NonNegativeNumber);
+  sen->add_option("--exposure", o.exposure, "Exposure scale on all light (default 1)")
+      ->check(CLI::NonNegativeNumber);
+  sen->add_option("--psf", o.psf, "Lens blur sigma, px (default 0.6)")->check(CLI::Range(0.05, 50.0));
+  sen->add_option("--distractor", o.distractors, "Extra light u,v,diameter_px,level_dn (repeat)");
+  sen->add_option("--blur", o.blur_samples, "Motion blur sub-frames (1: none)")
+      ->check(CLI::Range(1, 64))
+      ->capture_default_str();
+  sen->add_option("--exposure-fraction", o.exposure_fraction, "Exposure / frame period (0.5)")
+      ->check(CLI::Range(0.0, 1.0));
+  sen->add_option("--fps", o.fps, "Frame rate (stamps, motion blur), default 60")
+      ->check(CLI::PositiveNumber);
+
+  auto* scr = app.add_option_group("Laser screen");
+  scr->add_option("--screen-contrast", o.screen_contrast, "Checkerboard content contrast 0..1")
+      ->check(CLI::Range(0.0, 1.0));
+  scr->add_flag("--laser-off", o.laser_off, "No laser spot");
+
+  app.add_flag("--truth-only", truth_only, "Write truth.jsonl and camera.yaml, no images");
+  app.add_flag("-q,--quiet", quiet, "No progress on stderr");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+
+  vg::synth::Scene scene;
+  try {
+    scene = vg::synth::app::scene_from_options(o);
+  } catch (const std::exception& e) {
+    std::cerr << "vg-synth: " << e.what() << "\n";
+    return 2;
+  }
+  std::int64_t frames = scene.frame_count();
+  if (frames < 0) frames = 300;
+
+  std::unique_ptr<vg::synth::SyntheticCamera> camera;
+  try {
+    camera = std::make_unique<vg::synth::SyntheticCamera>(scene);
+  } catch (const std::exception& e) {
+    std::cerr << "vg-synth: " << e.what() << "\n";
+    return 2;
+  }
+
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(out_dir, ec);
+  const fs::path dir(out_dir);
+  std::ofstream truth(dir / "truth.jsonl");
+  if (ec || !truth) {
+    std::cerr << "vg-synth: cannot write to " << out_dir << (ec ? ": " + ec.message() : "") << "\n";
+    return 5;
+  }
+  try {
+    vg::synth::app::write_camera_file(scene.camera, (dir / "camera.yaml").string());
+  } catch (const std::exception& e) {
+    std::cerr << "vg-synth: " << e.what() << "\n";
+    return 5;
+  }
+
+  const auto start = std::chrono::steady_clock::now();
+  auto last_report = start;
+  for (std::int64_t k = 0; k < frames; ++k) {
+    if (truth_only) {
+      truth << vg::synth::to_jsonl(camera->truth(k)) << '\n';
+    } else {
+      const vg::synth::SyntheticFrame f = camera->render(k);
+      char name[32];
+      std::snprintf(name, sizeof name, "%05lld.png", static_cast<long long>(k));
+      if (!cv::imwrite((dir / name).string(), f.image)) {
+        std::cerr << "vg-synth: cannot write " << (dir / name).string() << "\n";
+        return 5;
+      }
+      truth << vg::synth::to_jsonl(f.truth) << '\n';
+    }
+    const auto now = std::chrono::steady_clock::now();
+    if (!quiet && now - last_report > std::chrono::seconds(1)) {
+      std::cerr << "vg-synth: " << (k + 1) << "/" << frames << " frames\r" << std::flush;
+      last_report = now;
+    }
+  }
+  truth.flush();
+  if (!truth) {
+    std::cerr << "vg-synth: writing truth.jsonl failed\n";
+    return 5;
+  }
+  if (!quiet) {
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::cerr << "vg-synth: wrote " << frames << " frames of scene '" << scene.name << "' to "
+              << out_dir << " in " << s << " s\n";
+  }
+  return 0;
+}
