@@ -35,3 +35,18 @@ vg_add_bench(vg_synth_bench SOURCES perf/synth_bench.cpp LIBS vg_synth)
 add_executable(vg-synth app/vg_synth.cpp app/synth_options.cpp)
 target_link_libraries(vg-synth PRIVATE vg_synth CLI11::CLI11 opencv_imgcodecs)
 vg_set_warnings(vg-synth)
+
+# vg_synth_source: the synthetic camera as a graph frame source ("synthetic:NAME"); separate so
+# that the renderer itself has no graph dependency.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/../io/CMakeLists.txt)
+  vg_add_library(vg_synth_source
+    SOURCES src/synthetic_camera_grabber.cpp
+    PUBLIC_LIBS vg_synth vg_io vg_graph)
+  if(VG_BUILD_TESTS)
+    vg_add_gtest(vg_synth_source_test
+      SOURCES test/synthetic_camera_grabber_test.cpp
+      LIBS vg_synth_source
+      LABELS tsan
+      TIMEOUT 60)
+  endif()
+endif()
