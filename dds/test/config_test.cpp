@@ -77,6 +77,23 @@ TEST(Config, TheProjectLoopbackFileLoadsAndCarriesTraffic) {
               ::testing::ThrowsMessage<ConfigError>(HasSubstr("already exists")));
 }
 
+TEST(Config, BrokenCycloneddsUriIsAClearErrorNamingIt) {
+  const char* saved = std::getenv("CYCLONEDDS_URI");
+  const std::string restore = saved ? saved : "";
+  const auto path = temp_file("env-broken.xml", "<CycloneDDS><Domain><Oops></Domain>");
+  ::setenv("CYCLONEDDS_URI", ("file://" + path.string()).c_str(), 1);
+  try {
+    Participant p(test::test_domain());
+    ADD_FAILURE() << "a participant was created from a broken configuration";
+  } catch (const ConfigError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("CYCLONEDDS_URI=file://" + path.string()));
+    EXPECT_THAT(e.what(), HasSubstr("cannot create a DDS participant"));
+  }
+  if (saved) ::setenv("CYCLONEDDS_URI", restore.c_str(), 1);
+  else ::unsetenv("CYCLONEDDS_URI");
+  std::filesystem::remove(path);
+}
+
 TEST(Config, BadDomainEnvironmentIsAClearError) {
   ::setenv("VG_DOMAIN", "seven", 1);
   EXPECT_THAT([] { domain_from_env(); },
