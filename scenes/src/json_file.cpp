@@ -188,6 +188,10 @@ JsonFile JsonFile::parse(const std::string& text, const std::string& name) {
   return file;
 }
 
+std::pair<int, int> JsonFile::position(const nlohmann::json::json_pointer& pointer) const {
+  return line_column(text_, locate_pointer(text_, pointer));
+}
+
 void JsonFile::fail(const nlohmann::json::json_pointer& pointer, const std::string& message) const {
   const auto [line, column] = line_column(text_, locate_pointer(text_, pointer));
   const std::string where = pointer.empty() ? std::string("(top level)") : pointer.to_string();

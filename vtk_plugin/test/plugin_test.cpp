@@ -136,9 +136,8 @@ TEST(Manipulation, GrabMoveRelease) {
   vtkNew<vtkCallbackCommand> observer;
   int seen = 0;
   observer->SetClientData(&seen);
-  observer->SetCallback([](vtkObject*, unsigned long, void* client, void*) {
-    ++*static_cast<int*>(client);
-  });
+  observer->SetCallback(
+      [](vtkObject*, unsigned long, void* client, void*) { ++*static_cast<int*>(client); });
   rig.interactor->AddObserver(vtkCommand::Move3DEvent, observer);
 
   const auto start = rig.Position("red-cube");
@@ -224,7 +223,8 @@ TEST(Navigation, FlyHasDeadZoneGainAndSpeedLimit) {
   for (int i = 0; i < 30; ++i) pose4(0.01, 0.6);
   double after[3];
   camera->GetPosition(after);
-  EXPECT_NEAR(std::hypot(after[0] - before[0], after[1] - before[1], after[2] - before[2]), 0, 1e-12);
+  EXPECT_NEAR(std::hypot(after[0] - before[0], after[1] - before[1], after[2] - before[2]), 0,
+              1e-12);
   // Hand 12 cm to the user's left of neutral (camera +x): 0.1 m beyond the dead zone, gain 2
   // = 0.2 m/s to the left for 60 frames of 1/60 s.
   for (int i = 0; i < 61; ++i) pose4(0.12, 0.6);

@@ -80,8 +80,8 @@ TEST(InputQueue, ListenerAndRenderThreadsHandOverWithoutLosingEdges) {
   });
   int edges = 0;
   std::int64_t last_pose_frame = -1;
-  while (!done || edges < kSamples) {
-    for (const auto& s : q.drain()) {
+  const auto consume = [&](const std::vector<record::Sample>& batch) {
+    for (const auto& s : batch) {
       if (std::holds_alternative<record::TriggerSample>(s)) {
         ++edges;
       } else {
@@ -89,12 +89,10 @@ TEST(InputQueue, ListenerAndRenderThreadsHandOverWithoutLosingEdges) {
         last_pose_frame = header_of(s).frame;
       }
     }
-    if (done && edges < kSamples && q.counters().accepted == 2u * kSamples) {
-      for (const auto& s : q.drain()) edges += std::holds_alternative<record::TriggerSample>(s);
-      break;
-    }
-  }
+  };
+  while (!done) consume(q.drain());
   listener.join();
+  consume(q.drain());
   EXPECT_EQ(edges, kSamples);
   EXPECT_EQ(last_pose_frame, kSamples - 1);
   EXPECT_EQ(q.counters().edges_overflowed, 0u);

@@ -37,6 +37,8 @@ class JsonFile {
   const std::string& name() const { return name_; }
   const std::filesystem::path& directory() const { return directory_; }
 
+  // 1-based line and column of the value at `pointer` (or its closest existing parent).
+  std::pair<int, int> position(const nlohmann::json::json_pointer& pointer) const;
   // Throws JsonFileError located at the value `pointer` (or its closest existing parent).
   [[noreturn]] void fail(const nlohmann::json::json_pointer& pointer,
                          const std::string& message) const;
