@@ -141,7 +141,7 @@ TEST_F(Zhang, CalibratedPoseOfEachViewMatchesZhangsExtrinsics) {
     // His R is printed to 6 digits: project it onto the rotations before comparing.
     const double angle = rotation_angle_between(pose->rotation, nearest_rotation(c.rotation[v]));
     const double t_error = (pose->position_m - c.translation[v]).norm() / c.translation[v].norm();
-    std::printf("| %d | %.4f | %.4f%% | %.3f |\n", view + 1, angle / kDeg, 100 * t_error,
+    std::printf("| %d | %.6f | %.5f%% | %.3f |\n", view + 1, angle / kDeg, 100 * t_error,
                 pose->reprojection_rms_px);
     EXPECT_LT(angle / kDeg, 0.1) << "view " << view + 1;
     EXPECT_LT(t_error, 0.001) << "view " << view + 1;

@@ -14,6 +14,7 @@ vg_add_library(vg_pose6
     src/autocal_pose_solver.cpp
     src/camera_model.cpp
     src/calibrated_pose_solver.cpp
+    src/pose_refinement.cpp
   PUBLIC_LIBS vg_core Eigen3::Eigen opencv_core opencv_calib3d
   PRIVATE_LIBS nlohmann_json::nlohmann_json)
 

@@ -10,6 +10,7 @@
 #include "vg/pose6/homography.hpp"
 #include "vg/pose6/homography_pose.hpp"
 #include "vg/pose6/point_set_checks.hpp"
+#include "vg/pose6/pose_refinement.hpp"
 #include "vg/pose6/rotation.hpp"
 
 namespace vg::pose6 {
@@ -24,18 +25,6 @@ struct Candidate {
 
 cv::Vec3d to_cv(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 Eigen::Vector3d to_eigen(const cv::Vec3d& v) { return {v[0], v[1], v[2]}; }
-
-double rms_px(const CameraModel& camera, const Correspondences& points,
-              const Eigen::Matrix3d& r, const Eigen::Vector3d& t) {
-  double sum = 0.0;
-  for (std::size_t i = 0; i < points.model.size(); ++i) {
-    const Eigen::Vector3d p =
-        r * Eigen::Vector3d(points.model[i].x(), points.model[i].y(), 0.0) + t;
-    if (!(p.z() > 0.0)) return std::numeric_limits<double>::infinity();
-    sum += (camera.project(p) - points.image[i]).squaredNorm();
-  }
-  return std::sqrt(sum / static_cast<double>(points.model.size()));
-}
 
 }  // namespace
 
@@ -80,17 +69,37 @@ Expected<Pose6> CalibratedPoseSolver::solve(const Correspondences& points) {
       tvecs.push_back(to_cv(p->position_m));
     }
     for (std::size_t i = 0; i < rvecs.size(); ++i) {
-      cv::Vec3d rvec = rvecs[i], tvec = tvecs[i];
-      if (!(tvec[2] > 0.0)) continue;
-      if (options_.refine) {
-        cv::solvePnPRefineLM(object, distorted_cv, identity, camera_.dist_coeffs(), rvec, tvec,
-                             cv::TermCriteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS,
-                                              30, 1e-12));
-      }
-      Candidate c{rotation_from_rotation_vector(to_eigen(rvec)), to_eigen(tvec), 0.0};
+      if (!(tvecs[i][2] > 0.0)) continue;
+      Candidate c{rotation_from_rotation_vector(to_eigen(rvecs[i])), to_eigen(tvecs[i]), 0.0};
       if (!c.rotation.allFinite() || !c.translation.allFinite()) continue;
-      c.rms_px = rms_px(camera_, points, c.rotation, c.translation);
+      c.rms_px = reprojection_rms_px(camera_, points.model, points.image, c.rotation,
+                                     c.translation);
       if (std::isfinite(c.rms_px)) candidates.push_back(c);
+    }
+    std::sort(candidates.begin(), candidates.end(),
+              [](const Candidate& a, const Candidate& b) { return a.rms_px < b.rms_px; });
+    // A second solution far worse than the first before refinement stays far worse after
+    // (IPPE saw undistorted points): not worth refining.
+    const double contender_limit =
+        candidates.empty() ? 0.0
+                           : 2.0 * (options_.ambiguity_ratio * candidates[0].rms_px +
+                                    options_.ambiguity_margin_px);
+    for (std::size_t i = 0; i < candidates.size(); ++i) {
+      Candidate& c = candidates[i];
+      if (i > 0 && c.rms_px > contender_limit) continue;
+      if (options_.refinement == Refinement::Own) {
+        const RefinedPose r = refine_pose_lm(camera_, points.model, points.image, c.rotation,
+                                             c.translation);
+        if (r.rms_px <= c.rms_px) c = {r.rotation, r.translation, r.rms_px};
+      } else if (options_.refinement == Refinement::OpenCv) {
+        cv::Vec3d rvec = to_cv(rotation_vector_from_rotation(c.rotation));
+        cv::Vec3d tvec = to_cv(c.translation);
+        cv::solvePnPRefineLM(object, distorted_cv, identity, camera_.dist_coeffs(), rvec, tvec);
+        const Eigen::Matrix3d r = rotation_from_rotation_vector(to_eigen(rvec));
+        const double rms = reprojection_rms_px(camera_, points.model, points.image, r,
+                                               to_eigen(tvec));
+        if (rms <= c.rms_px) c = {r, to_eigen(tvec), rms};
+      }
     }
   } catch (const cv::Exception& e) {
     return Failure{std::string("planar pose solver failed: ") + e.what()};

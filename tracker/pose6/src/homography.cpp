@@ -5,7 +5,7 @@
 
 #include <Eigen/Geometry>
 #include <Eigen/LU>
-#include <Eigen/SVD>
+#include <Eigen/Eigenvalues>
 
 #include "vg/pose6/point_set_checks.hpp"
 
@@ -88,23 +88,27 @@ Expected<Eigen::Matrix3d> homography_dlt(std::span<const Eigen::Vector2d> model,
   const Eigen::Matrix3d tm = hartley_normalisation(model);
   const Eigen::Matrix3d ti = hartley_normalisation(image);
 
-  const auto n = static_cast<Eigen::Index>(model.size());
-  Eigen::MatrixXd a(2 * n, 9);
-  for (Eigen::Index i = 0; i < n; ++i) {
-    const Eigen::Vector2d m = transform(tm, model[static_cast<std::size_t>(i)]);
-    const Eigen::Vector2d p = transform(ti, image[static_cast<std::size_t>(i)]);
-    a.row(2 * i) << -m.x(), -m.y(), -1, 0, 0, 0, p.x() * m.x(), p.x() * m.y(), p.x();
-    a.row(2 * i + 1) << 0, 0, 0, -m.x(), -m.y(), -1, p.y() * m.x(), p.y() * m.y(), p.y();
+  // Normal matrix A'A of the 2N x 9 homogeneous system, accumulated row by row: 9x9
+  // whatever N, and on normalised points well enough conditioned for its eigenvectors.
+  Eigen::Matrix<double, 9, 9> ata = Eigen::Matrix<double, 9, 9>::Zero();
+  Eigen::Matrix<double, 9, 1> row_x, row_y;
+  for (std::size_t i = 0; i < model.size(); ++i) {
+    const Eigen::Vector2d m = transform(tm, model[i]);
+    const Eigen::Vector2d p = transform(ti, image[i]);
+    row_x << -m.x(), -m.y(), -1, 0, 0, 0, p.x() * m.x(), p.x() * m.y(), p.x();
+    row_y << 0, 0, 0, -m.x(), -m.y(), -1, p.y() * m.x(), p.y() * m.y(), p.y();
+    ata.selfadjointView<Eigen::Lower>().rankUpdate(row_x);
+    ata.selfadjointView<Eigen::Lower>().rankUpdate(row_y);
   }
-  // The normal matrix is 9x9 whatever N; on normalised points its conditioning is fine.
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(a, Eigen::ComputeFullV);
-  const Eigen::VectorXd& sv = svd.singularValues();
-  // Second-smallest singular value of the 9 (for N = 4 the ninth is an implicit zero).
-  const double second_smallest = sv(7);
-  if (!(second_smallest > kMinSingularRatioDlt * sv(0))) {
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 9, 9>> eig(ata);
+  if (eig.info() != Eigen::Success) return Failure{"homography eigen-solver failed"};
+  const auto& ev = eig.eigenvalues();  // ascending; squared singular values of A
+  // The second-smallest singular value must stand clear of zero, or the null space is not
+  // one-dimensional.
+  if (!(ev(1) > kMinSingularRatioDlt * kMinSingularRatioDlt * ev(8))) {
     return Failure{"homography is not unique: degenerate point configuration"};
   }
-  const Eigen::Matrix<double, 9, 1> h = svd.matrixV().col(8);
+  const Eigen::Matrix<double, 9, 1> h = eig.eigenvectors().col(0);
   Eigen::Matrix3d hn;
   hn << h(0), h(1), h(2), h(3), h(4), h(5), h(6), h(7), h(8);
   return finish(hn, tm, ti);

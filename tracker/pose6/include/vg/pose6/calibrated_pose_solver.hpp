@@ -1,9 +1,9 @@
 #pragma once
 // Planar pose with a calibrated camera: undistort the image points, solve the planar pose
 // (IPPE, cv::solvePnPGeneric(SOLVEPNP_IPPE), which returns both solutions of the planar
-// two-fold ambiguity; or our homography decomposition), refine every candidate by
-// Levenberg-Marquardt on the reprojection error in the distorted image (cv::solvePnPRefineLM),
-// then pick one: the best reprojection, unless the other candidate reprojects as well
+// two-fold ambiguity; or our homography decomposition), refine the candidates by
+// Levenberg-Marquardt on the reprojection error in pixels (refine_pose_lm; the second IPPE
+// solution only when it could be a contender), then pick one: the best reprojection, unless the other candidate reprojects as well
 // (within ambiguity_ratio x + ambiguity_margin_px), in which case the one nearest the previous
 // pose is kept, so that the choice does not flip from frame to frame.
 #include <optional>
@@ -16,10 +16,13 @@
 namespace vg::pose6 {
 
 enum class PlanarInit { Ippe, Homography };
+// Own: refine_pose_lm (pixels, full camera model); OpenCv: cv::solvePnPRefineLM (in
+// distorted normalised coordinates, for comparison).
+enum class Refinement { None, Own, OpenCv };
 
 struct CalibratedPoseOptions {
   PlanarInit init{PlanarInit::Ippe};
-  bool refine{true};
+  Refinement refinement{Refinement::Own};
   double ambiguity_ratio{2.0};
   double ambiguity_margin_px{0.1};
   double max_rms_px{3.0};  // a pose reprojecting worse than this is refused

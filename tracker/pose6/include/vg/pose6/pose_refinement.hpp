@@ -1,0 +1,33 @@
+#pragma once
+// Levenberg-Marquardt refinement of a planar pose on the reprojection error in pixels,
+// through the full camera model (skew and distortion included). Parameters: a left rotation
+// increment R <- exp([w]x) R and the translation; forward-difference Jacobian (the residual
+// is exact, so the fixed point is the true minimum). Cheaper than cv::solvePnPRefineLM on a
+// handful of points (bench/pose6).
+#include <span>
+
+#include <Eigen/Core>
+
+#include "vg/pose6/camera_model.hpp"
+
+namespace vg::pose6 {
+
+struct RefinedPose {
+  Eigen::Matrix3d rotation;
+  Eigen::Vector3d translation;
+  double rms_px{0.0};
+  int iterations{0};
+};
+
+// model: points on the device plane (z = 0); image: their pixels. Returns the start pose
+// unchanged (with its RMS) when no step lowers the error.
+RefinedPose refine_pose_lm(const CameraModel& camera, std::span<const Eigen::Vector2d> model,
+                           std::span<const Eigen::Vector2d> image, const Eigen::Matrix3d& rotation,
+                           const Eigen::Vector3d& translation, int max_iterations = 20);
+
+// RMS reprojection error in pixels (infinity when a point is not in front of the camera).
+double reprojection_rms_px(const CameraModel& camera, std::span<const Eigen::Vector2d> model,
+                           std::span<const Eigen::Vector2d> image, const Eigen::Matrix3d& rotation,
+                           const Eigen::Vector3d& translation);
+
+}  // namespace vg::pose6
