@@ -1,0 +1,145 @@
+// vg-viewer: shows a scene driven by Vision Graph trackers over DDS.
+//   vg-viewer SCENE.json [--offscreen] [--size WxH] [--domain N] [--interaction FILE]
+//             [--screenshot OUT.png] [--duration S] [--no-dds]
+// On screen: an interactor timer drains the input; keys: s = screenshot, r = reset camera,
+// q = quit. Off screen (needs an X server, e.g. xvfb-run): renders at ~60 Hz for --duration
+// seconds, then writes --screenshot if given.
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+#include <thread>
+
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wnull-dereference"
+#include <CLI/CLI.hpp>
+#pragma GCC diagnostic pop
+#include <vtkCallbackCommand.h>
+#include <vtkCommand.h>
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderWindowInteractor.h>
+#include <vtkRenderer.h>
+
+#include "image_compare.hpp"
+#include "vg/dds/participant.hpp"
+#include "vg/scene/scene_loader.hpp"
+#include "vg/vtk/vgInteractorStyleTracker.h"
+#include "vg/vtk/vgSceneView.h"
+
+namespace {
+
+struct KeyContext {
+  vtkRenderWindow* window;
+  vgSceneView* view;
+  std::string screenshot;
+  int count{0};
+};
+
+void OnKey(vtkObject* caller, unsigned long, void* client, void*) {
+  auto* ctx = static_cast<KeyContext*>(client);
+  auto* interactor = static_cast<vtkRenderWindowInteractor*>(caller);
+  const std::string key = interactor->GetKeySym() ? interactor->GetKeySym() : "";
+  if (key == "s") {
+    std::filesystem::path out = ctx->screenshot.empty() ? "vg-viewer.png" : ctx->screenshot;
+    if (ctx->count > 0) {
+      out.replace_filename(out.stem().string() + "-" + std::to_string(ctx->count) + ".png");
+    }
+    ++ctx->count;
+    vg::scenario::WritePng(vg::scenario::Capture(ctx->window), out);
+    std::cout << "screenshot: " << out.string() << std::endl;
+  } else if (key == "r") {
+    ctx->view->ResetCamera();
+    ctx->window->Render();
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Vision Graph viewer: a scene driven by trackers over DDS"};
+  std::string sceneFile, interactionFile, screenshot, size = "1024x768";
+  int domain = -1;
+  bool offscreen = false, noDds = false;
+  double duration = 2.0;
+  app.add_option("scene", sceneFile, "scene JSON file")->required()->check(CLI::ExistingFile);
+  app.add_flag("--offscreen", offscreen, "render off screen (still needs an X server)");
+  app.add_option("--size", size, "window size WxH");
+  app.add_option("--domain", domain, "DDS domain (default: VG_DOMAIN, VG_TEST_DOMAIN or 0)");
+  app.add_option("--interaction", interactionFile, "interaction JSON overriding the scene's");
+  app.add_option("--screenshot", screenshot, "PNG written at the end (off screen) or on 's'");
+  app.add_option("--duration", duration, "seconds to run off screen");
+  app.add_flag("--no-dds", noDds, "do not subscribe (just show the scene)");
+  CLI11_PARSE(app, argc, argv);
+
+  int width = 0, height = 0;
+  if (std::sscanf(size.c_str(), "%dx%d", &width, &height) != 2 || width < 64 || height < 64) {
+    std::cerr << "vg-viewer: --size is WxH, e.g. 1024x768\n";
+    return 2;
+  }
+  vg::scene::Scene scene;
+  try {
+    scene = vg::scene::load_scene(sceneFile);
+  } catch (const std::exception& e) {
+    std::cerr << "vg-viewer: " << e.what() << "\n";
+    return 2;
+  }
+  vtkNew<vtkRenderer> renderer;
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(offscreen ? 1 : 0);
+  window->SetSize(width, height);
+  window->SetWindowName(("vg-viewer: " + scene.name).c_str());
+  window->AddRenderer(renderer);
+  vtkNew<vtkRenderWindowInteractor> interactor;
+  interactor->SetRenderWindow(window);
+  vtkNew<vgSceneView> view;
+  try {
+    view->Build(scene, renderer);
+  } catch (const std::exception& e) {
+    std::cerr << "vg-viewer: " << scene.file.string() << ": " << e.what() << "\n";
+    return 2;
+  }
+  vtkNew<vgInteractorStyleTracker> style;
+  style->SetInteraction(scene.interaction);
+  if (!interactionFile.empty() && !style->LoadInteractionFile(interactionFile.c_str())) return 2;
+  style->SetSceneView(view);
+  interactor->SetInteractorStyle(style);
+  if (!noDds) {
+    try {
+      domain = domain >= 0 ? domain : static_cast<int>(vg::dds::domain_from_env(0));
+    } catch (const std::exception& e) {
+      std::cerr << "vg-viewer: " << e.what() << "\n";
+      return 2;
+    }
+    if (!style->StartListening(domain)) return 1;
+    std::cout << "vg-viewer: " << scene.name << ", listening on DDS domain " << domain << std::endl;
+  }
+  style->ProcessInput();
+  window->Render();
+
+  if (offscreen) {
+    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(duration);
+    while (std::chrono::steady_clock::now() < end) {
+      if (style->ProcessInput() > 0) window->Render();
+      std::this_thread::sleep_for(std::chrono::milliseconds(16));
+    }
+    window->Render();
+    if (!screenshot.empty()) {
+      vg::scenario::WritePng(vg::scenario::Capture(window), screenshot);
+      std::cout << "screenshot: " << screenshot << std::endl;
+    }
+    std::cout << style->GetStatusText() << std::endl;
+    style->StopListening();
+    return 0;
+  }
+  KeyContext ctx{window, view, screenshot};
+  vtkNew<vtkCallbackCommand> keys;
+  keys->SetCallback(OnKey);
+  keys->SetClientData(&ctx);
+  interactor->AddObserver(vtkCommand::KeyPressEvent, keys);
+  interactor->Initialize();
+  style->StartInputTimer(10);
+  interactor->Start();
+  style->StopListening();
+  return 0;
+}
