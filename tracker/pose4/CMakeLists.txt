@@ -7,6 +7,7 @@ vg_add_library(vg_pose4
     src/pose4_estimator.cpp
     src/thesis_model.cpp
     src/tilt.cpp
+    src/windowed_centroid.cpp
   PUBLIC_LIBS opencv_core
   PRIVATE_LIBS opencv_calib3d)
 

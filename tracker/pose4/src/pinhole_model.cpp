@@ -6,6 +6,14 @@
 #include <opencv2/calib3d.hpp>
 
 namespace vg::pose4 {
+namespace {
+
+// The default 5 iterations leave ~0.1 px of error in the corners at k1 = -0.2; iterate on.
+cv::TermCriteria criteria() {
+  return cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 50, 1e-14);
+}
+
+}  // namespace
 
 PinholeModel::PinholeModel(const CameraModel& camera, double baseline_m)
     : camera_matrix_(cv::Mat(camera.camera_matrix, true)),
@@ -32,15 +40,27 @@ cv::Point2d PinholeModel::normalise(cv::Point2d pixel) const {
   cv::Point2d out[1];
   cv::Mat src(1, 1, CV_64FC2, in);
   cv::Mat dst(1, 1, CV_64FC2, out);
-  // The default 5 iterations leave ~0.1 px of error in the corners at k1 = -0.2; iterate on.
   cv::undistortPoints(src, dst, camera_matrix_, distortion_, cv::noArray(), cv::noArray(),
-                      cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 50, 1e-14));
+                      criteria());
   return out[0];
 }
 
 std::optional<Pose4> PinholeModel::solve(cv::Point2d a, cv::Point2d b) const {
-  const cv::Point2d na = normalise(a);
-  const cv::Point2d nb = normalise(b);
+  cv::Point2d na, nb;
+  if (!distorted_) {
+    na = {(a.x - cx_) / fx_, (a.y - cy_) / fy_};
+    nb = {(b.x - cx_) / fx_, (b.y - cy_) / fy_};
+  } else {
+    // Both points in one call: the per-call set-up of cv::undistortPoints dominates its cost.
+    cv::Point2d in[2] = {a, b};
+    cv::Point2d out[2];
+    cv::Mat src(1, 2, CV_64FC2, in);
+    cv::Mat dst(1, 2, CV_64FC2, out);
+    cv::undistortPoints(src, dst, camera_matrix_, distortion_, cv::noArray(), cv::noArray(),
+                        criteria());
+    na = out[0];
+    nb = out[1];
+  }
   const cv::Point2d d = nb - na;
   const double span = std::hypot(d.x, d.y);
   if (!(span > 1e-12) || !std::isfinite(span)) return std::nullopt;

@@ -54,13 +54,14 @@ bool Pose4Estimator::plausible_spot(const Spot& s) const {
          s.area >= rules_.min_area_px && s.area <= rules_.max_area_px && s.peak >= rules_.min_peak;
 }
 
-bool Pose4Estimator::plausible_pair(const Spot& a, const Spot& b) const {
-  if (ratio(a.area, b.area) > rules_.max_area_ratio) return false;
-  if (ratio(a.peak, b.peak) > rules_.max_peak_ratio) return false;
-  const auto pose = model_->solve(a.centroid, b.centroid);
-  if (!pose) return false;
+std::optional<Pose4> Pose4Estimator::plausible_pair(const Spot& a, const Spot& b) const {
+  if (ratio(a.area, b.area) > rules_.max_area_ratio) return std::nullopt;
+  if (ratio(a.peak, b.peak) > rules_.max_peak_ratio) return std::nullopt;
+  auto pose = model_->solve(a.centroid, b.centroid);
+  if (!pose) return std::nullopt;
   const double z = pose->position_m[2];
-  return z >= rules_.min_depth_m && z <= rules_.max_depth_m;
+  if (!(z >= rules_.min_depth_m && z <= rules_.max_depth_m)) return std::nullopt;
+  return pose;
 }
 
 Result Pose4Estimator::estimate(std::span<const Spot> spots) const {
@@ -82,11 +83,12 @@ Result Pose4Estimator::estimate(std::span<const Spot> spots) const {
   // A plausible LED is a spot that forms a plausible pair with another one.
   std::vector<bool> in_pair(cand.size(), false);
   int pairs = 0, first = -1, second = -1;
+  std::optional<Pose4> pose;  // solved for (first, second)
   for (std::size_t i = 0; i < cand.size(); ++i)
     for (std::size_t j = i + 1; j < cand.size(); ++j)
-      if (plausible_pair(spots[cand[i]], spots[cand[j]])) {
+      if (auto p = plausible_pair(spots[cand[i]], spots[cand[j]])) {
         in_pair[i] = in_pair[j] = true;
-        if (pairs++ == 0) first = cand[i], second = cand[j];
+        if (pairs++ == 0) first = cand[i], second = cand[j], pose = p;
       }
   r.quality.plausible_leds = static_cast<int>(std::count(in_pair.begin(), in_pair.end(), true));
   if (r.quality.plausible_leds < 2) {
@@ -116,10 +118,8 @@ Result Pose4Estimator::estimate(std::span<const Spot> spots) const {
     a = device_.marked == MarkedLed::A ? marked : other;
     b = device_.marked == MarkedLed::A ? other : marked;
   }
-  auto pose = model_->solve(spots[a].centroid, spots[b].centroid);
-  if (!pose) {
-    r.reason = LostReason::Degenerate;
-    return r;
+  if (a != first) {  // B -> A: the same midpoint, the roll turned by 180 degrees
+    pose->roll_rad += pose->roll_rad > 0 ? -std::numbers::pi : std::numbers::pi;
   }
   if (device_.marked == MarkedLed::None) {
     // Identical LEDs: A and B are interchangeable, so roll is only known modulo 180 degrees.

@@ -1,5 +1,6 @@
 vg_add_gtest(vg_pose4_test
   SOURCES pose4_models_test.cpp pose4_estimator_test.cpp fov_tilt_test.cpp
-  LIBS vg_pose4 opencv_calib3d
+          windowed_centroid_test.cpp
+  LIBS vg_pose4 opencv_calib3d opencv_imgproc
   LABELS tsan
   TIMEOUT 60)

@@ -2,6 +2,7 @@
 // Picks the two LEDs among the detected spots and solves the 4-DOF pose with a model. Lost
 // when fewer or more than two plausible LEDs are seen: it never guesses.
 #include <memory>
+#include <optional>
 #include <span>
 
 #include "vg/pose4/device.hpp"
@@ -36,7 +37,7 @@ class Pose4Estimator {
 
  private:
   bool plausible_spot(const Spot& s) const;
-  bool plausible_pair(const Spot& a, const Spot& b) const;
+  std::optional<Pose4> plausible_pair(const Spot& a, const Spot& b) const;
 
   std::shared_ptr<const Pose4Model> model_;
   Device4 device_;

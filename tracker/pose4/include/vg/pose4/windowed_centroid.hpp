@@ -1,0 +1,29 @@
+#pragma once
+// Sub-pixel spot centre by an iterated gaussian-windowed centroid (the "windowed" position of
+// astronomical photometry): c <- c + 2 sum w (I - b)(x - c) / sum w (I - b), with the window
+// w = exp(-|x - c|^2 / (2 s^2)) re-centred on c at every step and b the median of a ring
+// around it. For a symmetric spot its fixed point is the spot's centre whatever the window's
+// truncation of a halo, which a box-window centroid around a thresholded box is not: at 1 m a
+// 0.05 px bias on each LED is 1 mm of depth for the 4-DOF mouse.
+#include <optional>
+
+#include <opencv2/core/mat.hpp>
+#include <opencv2/core/types.hpp>
+
+namespace vg::pose4 {
+
+struct WindowedCentroidParams {
+  double min_sigma_px{0.8};  // window sigma: max(min, sigma_per_diameter x equivalent diameter)
+  double sigma_per_diameter{0.35};
+  int iterations{8};
+  double tolerance_px{1e-3};
+};
+
+// Refines `start` (e.g. a detector's centroid) for a spot of `area_px` pixels in an 8-bit
+// grey image. nullopt when the image is not CV_8UC1, the window leaves the image, the
+// weights vanish, or the iteration runs away (more than a window sigma from the start).
+std::optional<cv::Point2d> windowed_centroid(const cv::Mat& image, cv::Point2d start,
+                                             double area_px,
+                                             const WindowedCentroidParams& params = {});
+
+}  // namespace vg::pose4
