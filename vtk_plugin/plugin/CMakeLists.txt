@@ -43,16 +43,18 @@ target_include_directories(vgTrackerStyleInternal INTERFACE ${CMAKE_CURRENT_SOUR
 target_link_libraries(vgTrackerStyleInternal INTERFACE vgTrackerStyle vg_record)
 
 # The installed CMake package: find_package(VisionGraphVtk) gives VisionGraph::vgTrackerStyle.
+# Component VisionGraphVtk: cmake --install <build> --component VisionGraphVtk --prefix <dir>.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 install(TARGETS vgTrackerStyle vg_scene EXPORT VisionGraphVtkTargets
-  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
-  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(FILES ${_vg_plugin_headers} DESTINATION include/vg/vtk)
-install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/../../scenes/include/vg/scene DESTINATION include/vg)
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT VisionGraphVtk
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT VisionGraphVtk
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT VisionGraphVtk)
+install(FILES ${_vg_plugin_headers} DESTINATION include/vg/vtk COMPONENT VisionGraphVtk)
+install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/../../scenes/include/vg/scene DESTINATION include/vg
+  COMPONENT VisionGraphVtk)
 install(EXPORT VisionGraphVtkTargets NAMESPACE VisionGraph::
-  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/VisionGraphVtk)
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/VisionGraphVtk COMPONENT VisionGraphVtk)
 configure_package_config_file(VisionGraphVtkConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/VisionGraphVtkConfig.cmake
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/VisionGraphVtk)
@@ -60,4 +62,4 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/VisionGraphVtkConfi
   VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/VisionGraphVtkConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/VisionGraphVtkConfigVersion.cmake
-        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/VisionGraphVtk)
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/VisionGraphVtk COMPONENT VisionGraphVtk)
