@@ -1,0 +1,27 @@
+# vg-tracker (the tracker command: sources, mode pipelines, DDS/JSONL outputs, status, preview)
+# and vg-echo (prints every sample it receives over DDS as JSONL).
+find_package(yaml-cpp REQUIRED)
+
+vg_add_library(vg_tracker_app
+  SOURCES
+    src/tracker_options.cpp
+    src/synthetic_grabber.cpp
+    src/sources.cpp
+    src/mode_pipeline.cpp
+    src/mouse4d_pipeline.cpp
+    src/mouse6d_pipeline.cpp
+    src/laser_pipeline.cpp
+    src/mode_processor.cpp
+    src/status_tap.cpp
+    src/status_line.cpp
+    src/video_recorder.cpp
+    src/preview.cpp
+    src/tracker_app.cpp
+  PUBLIC_LIBS vg_core vg_graph vg_io vg_capture vg_calib vg_synth vg_detect vg_identify vg_pose4
+              vg_pose6 vg_publish vg_dds vg_record CLI11::CLI11 opencv_core
+  PRIVATE_LIBS yaml-cpp opencv_imgproc opencv_imgcodecs opencv_highgui opencv_calib3d)
+target_include_directories(vg_tracker_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+
+add_executable(vg-tracker src/vg_tracker_main.cpp)
+target_link_libraries(vg-tracker PRIVATE vg_tracker_app)
+vg_set_warnings(vg-tracker)

@@ -1,0 +1,23 @@
+#pragma once
+// What the preview draws over a frame: the detected targets, the LED labels, the pose axes,
+// the screen outline and the cursor. Filled by the mode pipelines, drawn by preview.cpp.
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <opencv2/core/types.hpp>
+
+namespace vg::app {
+
+struct Overlay {
+  std::vector<cv::Point2d> targets;
+  std::vector<std::pair<std::string, cv::Point2d>> labels;
+  // Projected device origin and the ends of its x, y, z axes.
+  std::optional<std::array<cv::Point2d, 4>> axes;
+  std::optional<std::array<cv::Point2d, 4>> screen;  // TL, TR, BR, BL
+  std::optional<cv::Point2d> cursor;                 // in the camera image
+  std::string state;                                 // "tracking", "lost: too few LEDs", ...
+};
+
+}  // namespace vg::app

@@ -1,0 +1,37 @@
+#include "status_line.hpp"
+
+#include <cstdio>
+
+namespace vg::app {
+namespace {
+
+const char* state_name(record::TrackingState s) {
+  switch (s) {
+    case record::TrackingState::Tracking:
+      return "tracking";
+    case record::TrackingState::Lost:
+      return "lost";
+    case record::TrackingState::Initialising:
+      return "initialising";
+  }
+  return "?";
+}
+
+}  // namespace
+
+std::string format_status_line(const record::StatusSample& s, double latency_max_us,
+                               std::uint64_t tracking, std::uint64_t lost) {
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "[%s] frames in %llu (%.1f/s) processed %llu | algorithm %.0f Hz, %.2f ms/frame | "
+                "latency %.2f ms (max %.2f) | %s (tracked %llu, lost %llu)%s%s",
+                s.header.device.c_str(), static_cast<unsigned long long>(s.frames_in),
+                s.capture_rate_hz, static_cast<unsigned long long>(s.frames_processed),
+                s.algorithm_rate_hz, s.processing_us / 1000.0, s.latency_us / 1000.0,
+                latency_max_us / 1000.0, state_name(s.state),
+                static_cast<unsigned long long>(tracking), static_cast<unsigned long long>(lost),
+                s.message.empty() ? "" : " | ", s.message.c_str());
+  return buf;
+}
+
+}  // namespace vg::app

@@ -1,0 +1,320 @@
+#include "tracker_app.hpp"
+
+#include <chrono>
+#include <condition_variable>
+#include <iostream>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+#include "exit_codes.hpp"
+#include "mode_pipeline.hpp"
+#include "mode_processor.hpp"
+#include "preview.hpp"
+#include "sources.hpp"
+#include "status_line.hpp"
+#include "status_tap.hpp"
+#include "vg/dds/error.hpp"
+#include "vg/dds/participant.hpp"
+#include "vg/dds/sample_publisher.hpp"
+#include "vg/graph/graph.hpp"
+#include "vg/io/source_error.hpp"
+#include "vg/publish/dds_writer_node.hpp"
+#include "vg/publish/jsonl_recorder_node.hpp"
+#include "video_recorder.hpp"
+
+namespace vg::app {
+namespace {
+
+using publish::SampleBatch;
+
+// The camera link state of one device, written by the grabber's thread.
+struct LinkStatus {
+  std::mutex m;
+  std::string message;
+  bool lost{false};
+};
+
+struct DeviceRun {
+  DeviceOptions options;
+  io::OpenedSource source;
+  std::unique_ptr<ModePipeline> pipeline;
+  std::shared_ptr<LinkStatus> link{std::make_shared<LinkStatus>()};
+  graph::Grabber<Frame>* grabber{nullptr};
+  ModeProcessor* processor{nullptr};
+  StatusTap* tap{nullptr};
+  std::uint64_t last_frames_in{0};
+};
+
+class Failure : public std::runtime_error {
+ public:
+  Failure(int code, const std::string& what) : std::runtime_error(what), code_(code) {}
+  int code() const { return code_; }
+
+ private:
+  int code_;
+};
+
+void open_inputs(const TrackerOptions& o, std::vector<DeviceRun>& runs) {
+  for (const auto& d : o.devices) {
+    DeviceRun run;
+    run.options = d;
+    auto link = run.link;
+    const bool synthetic_default = d.source.empty();
+    const std::string src = synthetic_default ? default_source(d.mode) : d.source;
+    try {
+      const io::SourceRegistry registry =
+          make_source_registry(d, [link](const capture::LinkEvent& e) {
+            std::lock_guard l(link->m);
+            link->lost = e.state != capture::LinkState::Streaming;
+            link->message =
+                e.state == capture::LinkState::Streaming ? "camera streaming" : e.message;
+            std::cerr << "vg-tracker: " << e.message
+                      << (e.retry_in.count()
+                              ? ", retrying in " + std::to_string(e.retry_in.count()) + " ms"
+                              : "")
+                      << '\n';
+          });
+      run.source = registry.open(src);
+    } catch (const std::exception& e) {
+      throw Failure(kExitInput, std::string("source: ") + e.what());
+    }
+    try {
+      run.pipeline = make_pipeline(d);
+    } catch (const std::exception& e) {
+      throw Failure(kExitInput, e.what());
+    }
+    if (synthetic_default)
+      std::cerr << "vg-tracker: no --source given: running on the built-in synthetic camera\n";
+    std::cerr << "vg-tracker: " << d.device_id << ": " << to_string(d.mode) << " on "
+              << run.source.description << '\n';
+    runs.push_back(std::move(run));
+  }
+}
+
+record::StatusSample status_of(DeviceRun& run, double interval_s, const std::string& extra,
+                               TapSnapshot& tap) {
+  record::StatusSample s;
+  s.header.device = run.options.device_id;
+  s.header.capture_ns = monotonic_now_ns();
+  tap = run.tap->snapshot();
+  const graph::NodeStats g = run.grabber->stats();
+  const graph::NodeStats p = run.processor->stats();
+  s.frames_in = g.items_out;
+  s.frames_processed = p.iterations;
+  s.header.frame = static_cast<std::int64_t>(p.iterations);
+  s.capture_rate_hz = static_cast<double>(s.frames_in - run.last_frames_in) / interval_s;
+  run.last_frames_in = s.frames_in;
+  s.processing_us = p.proc_mean_ns / 1000.0;
+  s.algorithm_rate_hz = p.proc_mean_ns > 0 ? 1e9 / p.proc_mean_ns : 0;
+  s.latency_us = tap.latency_mean_us;
+  s.state = tap.batches == 0 ? record::TrackingState::Initialising : tap.state;
+  {
+    std::lock_guard l(run.link->m);
+    s.message = run.link->lost ? run.link->message : extra;
+    if (run.link->lost) s.state = record::TrackingState::Lost;
+  }
+  return s;
+}
+
+// Reports every device once per interval until stopped: stderr line and vg/status sample.
+class StatusReporter {
+ public:
+  StatusReporter(std::vector<DeviceRun>& runs, const TrackerOptions& o,
+                 const dds::Participant* participant)
+      : runs_(runs), options_(o) {
+    if (participant) publisher_.emplace(*participant);
+  }
+  void start() {
+    thread_ = std::jthread([this](std::stop_token st) { loop(st); });
+  }
+  void stop() {
+    if (thread_.joinable()) {
+      thread_.request_stop();
+      cv_.notify_all();
+      thread_.join();
+    }
+  }
+  void report(double interval_s, const std::string& extra) {
+    for (auto& run : runs_) {
+      TapSnapshot tap;
+      record::StatusSample s = status_of(run, interval_s, extra, tap);
+      if (!options_.quiet)
+        std::cerr << format_status_line(s, tap.latency_max_us, tap.tracking, tap.lost) << '\n';
+      if (publisher_) {
+        try {
+          publisher_->publish(s);
+        } catch (const std::exception& e) {
+          std::cerr << "vg-tracker: status not published: " << e.what() << '\n';
+        }
+      }
+    }
+  }
+
+ private:
+  void loop(std::stop_token st) {
+    const auto interval = std::chrono::duration<double>(options_.status_interval_s);
+    auto next = std::chrono::steady_clock::now() + interval;
+    std::mutex m;
+    std::unique_lock l(m);
+    while (!st.stop_requested()) {
+      cv_.wait_until(l, st, std::chrono::time_point_cast<std::chrono::steady_clock::duration>(next),
+                     [] { return false; });
+      if (st.stop_requested()) break;
+      report(options_.status_interval_s, "");
+      next += std::chrono::duration_cast<std::chrono::steady_clock::duration>(interval);
+    }
+  }
+
+  std::vector<DeviceRun>& runs_;
+  const TrackerOptions& options_;
+  std::optional<dds::SamplePublisher> publisher_;
+  std::condition_variable_any cv_;
+  std::jthread thread_;
+};
+
+int exit_code_for(const graph::GraphResult& r) {
+  try {
+    r.rethrow_if_failed();
+  } catch (const InputError&) {
+    return kExitInput;
+  } catch (const io::SourceError&) {
+    return kExitInput;
+  } catch (const std::system_error&) {
+    return kExitOutput;
+  } catch (...) {
+    return kExitRuntime;
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+int run_tracker(const TrackerOptions& o) {
+  std::vector<DeviceRun> runs;
+  std::optional<dds::Participant> participant;
+  graph::NodeManager manager;
+  try {
+    // 1. Inputs: nothing is created on disk or on the network before they all open.
+    open_inputs(o, runs);
+    // 2. DDS.
+    if (o.dds) {
+      try {
+        const int domain = o.domain >= 0 ? o.domain : static_cast<int>(dds::domain_from_env(0));
+        participant.emplace(static_cast<dds_domainid_t>(domain));
+        std::cerr << "vg-tracker: publishing on DDS domain " << domain << '\n';
+      } catch (const std::exception& e) {
+        throw Failure(kExitDds, std::string("DDS: ") + e.what());
+      }
+    }
+    // 3. Outputs and the graph.
+    graph::QueueBuffer<SampleBatch>* record_queue = nullptr;
+    if (!o.record.empty()) {
+      try {
+        auto& recorder = manager.make<publish::JsonlBatchRecorderNode>("record", o.record);
+        record_queue = &manager.make<graph::QueueBuffer<SampleBatch>>(
+            "record-queue", graph::QueueOptions{graph::QueueMode::PopEachRequest, 256,
+                                                graph::FullPolicy::BlockProducer});
+        graph::connect(*record_queue, recorder.input);
+      } catch (const std::exception& e) {
+        throw Failure(kExitOutput, std::string("--record: ") + e.what());
+      }
+    }
+    for (auto& run : runs) {
+      const std::string id = run.options.device_id;
+      run.grabber = run.source.grabber.get();
+      auto& grabber = manager.adopt(std::move(run.source.grabber));
+      graph::Buffer<Frame>* frames = nullptr;
+      if (run.source.live)
+        frames = &manager.make<graph::QuickBuffer<Frame>>(id + "-frames");
+      else
+        frames = &manager.make<graph::QueueBuffer<Frame>>(
+            id + "-frames", graph::QueueOptions{graph::QueueMode::PopEachRequest, 4,
+                                                graph::FullPolicy::BlockProducer});
+      graph::connect(grabber.output, *frames);
+      auto& processor = manager.make<ModeProcessor>(id + "-process", std::move(run.pipeline));
+      run.processor = &processor;
+      graph::connect(*frames, processor.input);
+
+      const graph::QueueOptions samples_q{graph::QueueMode::PopEachRequest, 64,
+                                          graph::FullPolicy::BlockProducer};
+      if (participant) {
+        auto& q = manager.make<graph::QueueBuffer<SampleBatch>>(id + "-dds-queue", samples_q);
+        auto& writer = manager.make<publish::DdsBatchWriterNode>(
+            id + "-dds", *participant,
+            std::initializer_list<dds::TopicKind>{dds::TopicKind::Pose6, dds::TopicKind::Pose4,
+                                                  dds::TopicKind::Trigger, dds::TopicKind::Cursor,
+                                                  dds::TopicKind::Screen});
+        graph::connect(processor.samples, q);
+        graph::connect(q, writer.input);
+      }
+      if (record_queue) graph::connect(processor.samples, *record_queue);
+      auto& tap_q = manager.make<graph::QueueBuffer<SampleBatch>>(id + "-tap-queue", samples_q);
+      run.tap = &manager.make<StatusTap>(id + "-status");
+      graph::connect(processor.samples, tap_q);
+      graph::connect(tap_q, run.tap->input);
+
+      if (!run.options.record_video.empty()) {
+        try {
+          auto& rec = manager.make<VideoRecorder>(id + "-video", run.options.record_video);
+          auto& q = manager.make<graph::QueueBuffer<Frame>>(
+              id + "-video-queue",
+              graph::QueueOptions{graph::QueueMode::PopEachRequest, 64,
+                                  run.source.live ? graph::FullPolicy::DropOldest
+                                                  : graph::FullPolicy::BlockProducer});
+          graph::connect(grabber.output, q);
+          graph::connect(q, rec.input);
+        } catch (const std::exception& e) {
+          throw Failure(kExitOutput, e.what());
+        }
+      }
+      if (o.preview || !o.preview_dump.empty()) {
+        std::string dump = o.preview_dump;
+        if (!dump.empty() && runs.size() > 1) {
+          const auto dot = dump.rfind('.');
+          dump =
+              dump.substr(0, dot) + "-" + id + (dot == std::string::npos ? "" : dump.substr(dot));
+        }
+        try {
+          auto& preview = manager.make<PreviewNode>(id, o.preview, dump);
+          auto& q = manager.make<graph::QuickBuffer<TrackedFrame>>(id + "-view");
+          graph::connect(processor.view, q);
+          graph::connect(q, preview.input);
+        } catch (const std::exception& e) {
+          throw Failure(kExitUsage, e.what());
+        }
+      }
+    }
+  } catch (const Failure& f) {
+    std::cerr << "vg-tracker: " << f.what() << '\n';
+    return f.code();
+  }
+
+  // 4. Run.
+  StatusReporter status(runs, o, participant ? &*participant : nullptr);
+  manager.stop_on_signals();
+  manager.start();
+  status.start();
+  std::optional<graph::GraphResult> result;
+  if (o.duration_s > 0) {
+    result =
+        manager.wait_for(std::chrono::milliseconds(static_cast<long long>(o.duration_s * 1000)));
+    if (!result) {
+      manager.request_stop();
+      result = manager.wait();
+    }
+  } else {
+    result = manager.wait();
+  }
+  status.stop();
+  status.report(o.status_interval_s, std::string("stopped: ") + graph::to_string(result->outcome));
+
+  if (!result->ok()) {
+    std::cerr << "vg-tracker: " << result->failed_node << " failed: " << result->message << '\n';
+    return exit_code_for(*result);
+  }
+  if (result->signal) std::cerr << "vg-tracker: stopped by signal " << result->signal << '\n';
+  return kExitOk;
+}
+
+}  // namespace vg::app

@@ -1,0 +1,66 @@
+#pragma once
+// What vg-tracker was asked to do: the command line of DESIGN.md 6, or a YAML config file
+// that mirrors it with one section per device (several devices in one process).
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace vg::app {
+
+enum class Mode { Mouse4d, Mouse6d, Laser };
+std::string to_string(Mode mode);
+std::optional<Mode> parse_mode(const std::string& text);
+
+enum class FilterKind { None, OneEuro };
+
+// One tracked device: its own camera and graph.
+struct DeviceOptions {
+  Mode mode{Mode::Mouse6d};
+  std::string source;       // empty: the built-in synthetic camera for the mode
+  std::string camera_file;  // OpenCV / ROS camera YAML; empty: the FOV model
+  double fov_deg{37.0};     // horizontal FOV when there is no camera file
+  std::string device_file;  // LED geometry (6-DOF pattern or 4-DOF pair); empty: defaults
+  int screen_width{1024};
+  int screen_height{768};
+  FilterKind filter{FilterKind::None};
+  std::string device_id;     // DDS key; empty: the mode name (+ index when several)
+  int threshold{-1};         // detector threshold, -1: the mode's default
+  std::string record_video;  // folder for the raw frames (replay with --source DIR/%06d.png)
+  // V4L2 only.
+  int width{640}, height{480};
+  double fps{60};
+  std::string pixel_format;  // grey | yuyv | mjpeg; empty: first the camera offers
+  std::optional<int> exposure, gain;
+  bool auto_controls{false};  // leave the camera's auto exposure / gain / white balance on
+};
+
+struct TrackerOptions {
+  std::vector<DeviceOptions> devices;
+  std::string record;  // JSONL record of every published sample
+  bool dds{true};
+  int domain{-1};        // -1: VG_DOMAIN / VG_TEST_DOMAIN / 0
+  double duration_s{0};  // 0: until the source ends or a signal
+  double status_interval_s{1.0};
+  bool quiet{false};  // no status line
+  bool preview{false};
+  std::string preview_dump;  // PNG of what the preview shows (last frame), no window
+  bool list_devices{false};
+};
+
+// A usage error: bad flag value, unknown mode, bad config key. One line, names the problem.
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Parses argv (and the --config file it names). Returns nullopt when --help was printed
+// (exit 0). Throws UsageError.
+std::optional<TrackerOptions> parse_command_line(int argc, char** argv);
+
+// Loads a config file into `options` (device sections replace the devices). Throws UsageError.
+void load_config_file(const std::string& path, TrackerOptions& options);
+
+std::string help_footer();
+
+}  // namespace vg::app

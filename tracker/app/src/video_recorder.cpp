@@ -1,0 +1,42 @@
+#include "video_recorder.hpp"
+
+#include <cerrno>
+#include <cstring>
+#include <stdexcept>
+
+#include <opencv2/imgcodecs.hpp>
+
+namespace vg::app {
+
+VideoRecorder::VideoRecorder(std::string name, const std::filesystem::path& dir)
+    : graph::Writer<Frame>(std::move(name)), dir_(dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir_, ec);
+  if (ec) throw std::runtime_error("--record-video " + dir_.string() + ": " + ec.message());
+  index_ = std::fopen((dir_ / "frames.csv").c_str(), "w");
+  if (!index_)
+    throw std::runtime_error("--record-video " + dir_.string() + ": " + std::strerror(errno));
+  std::fputs("index,capture_ns\n", index_);
+}
+
+VideoRecorder::~VideoRecorder() {
+  if (index_) std::fclose(index_);
+}
+
+void VideoRecorder::write(const Frame& frame) {
+  char name[32];
+  std::snprintf(name, sizeof name, "%06lld.png", static_cast<long long>(frame.index));
+  const auto path = dir_ / name;
+  // Fastest PNG compression: the frames must keep up with the camera.
+  if (!cv::imwrite(path.string(), frame.image, {cv::IMWRITE_PNG_COMPRESSION, 1}))
+    throw std::runtime_error("--record-video: cannot write " + path.string());
+  std::fprintf(index_, "%lld,%lld\n", static_cast<long long>(frame.index),
+               static_cast<long long>(frame.capture_ns));
+  ++written_;
+}
+
+void VideoRecorder::flush() {
+  if (index_) std::fflush(index_);
+}
+
+}  // namespace vg::app
