@@ -286,19 +286,29 @@ void scaling() {
   }
 }
 
-// --profile red-blue|blob N: loops one detector on the N-target frame for about 3 s (perf).
+// --profile red-blue|blob|roi N: loops one detector (or the ROI tracker) on N targets for
+// about 3 s, for perf.
 int profile(const std::string& which, int n) {
+  g_budget_s = 3.0;
+  if (which == "roi") {
+    const auto seq = moving_sequence(n, 64, 3.0);
+    BlobDetector det(params_for(seq[0]));
+    vg::detect::RoiTrackerParams rp;
+    rp.expected_targets = static_cast<std::size_t>(n);
+    vg::detect::RoiTracker tracker(det, rp);
+    std::size_t f = 0;
+    std::printf("roi, %d targets: %.2f us per frame, %lld acquisitions\n", n, time_us([&] {
+                  benchmark::DoNotOptimize(tracker.update(seq[f], 1.0 / 60.0));
+                  f = (f + 1) % seq.size();
+                }),
+                static_cast<long long>(tracker.acquisitions()));
+    return 0;
+  }
   const Scene s = make_scene(640, 480, n);
   const DetectParams p = params_for(s.image);
   RedBlueDetector rb(p);
   BlobDetector blob(p);
   Detector& det = which == "blob" ? static_cast<Detector&>(blob) : static_cast<Detector&>(rb);
-  vg::detect::RunImage runs;
-  runs.encode(s.image, cv::Rect(0, 0, 640, 480), p.threshold);
-  const auto d = det.detect(s.image);
-  std::printf("threshold %d, %zu runs, %zu targets (%zu found)\n", p.threshold, runs.size(),
-              d.targets.size(), d.found);
-  g_budget_s = 3.0;
   std::printf("%s, %d targets: %.2f us per frame\n", which.c_str(), n,
               time_us([&] { benchmark::DoNotOptimize(det.detect(s.image)); }));
   return 0;

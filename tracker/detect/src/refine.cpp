@@ -5,29 +5,73 @@
 namespace vg::detect::detail {
 namespace {
 
+// Sum and count of the pixels at or below `threshold` in [x0, x1) of one row.
+struct Dim {
+  std::int64_t sum{0};
+  int count{0};
+};
+void add_dim(const std::uint8_t* row, int x0, int x1, int threshold, Dim& d) {
+  for (int x = x0; x < x1; ++x) {
+    const int v = row[x];
+    const int keep = v <= threshold ? 1 : 0;
+    d.sum += keep * v;
+    d.count += keep;
+  }
+}
+
 // Mean of the outer ring of `w`, over pixels at or below the threshold.
 int ring_background(const cv::Mat& image, const cv::Rect& w, int threshold) {
-  std::int64_t sum = 0;
-  int count = 0;
-  auto take = [&](int x, int y) {
-    const int v = image.at<std::uint8_t>(y, x);
-    if (v <= threshold) {
-      sum += v;
-      ++count;
+  Dim d;
+  const int x_end = w.x + w.width;
+  const int y_last = w.y + w.height - 1;
+  add_dim(image.ptr<std::uint8_t>(w.y), w.x, x_end, threshold, d);
+  if (y_last != w.y) add_dim(image.ptr<std::uint8_t>(y_last), w.x, x_end, threshold, d);
+  for (int y = w.y + 1; y < y_last; ++y) {
+    const std::uint8_t* row = image.ptr<std::uint8_t>(y);
+    add_dim(row, w.x, w.x + 1, threshold, d);
+    if (w.width > 1) add_dim(row, x_end - 1, x_end, threshold, d);
+  }
+  if (d.count == 0) return std::clamp(threshold, 0, 255);
+  return static_cast<int>((d.sum + d.count / 2) / d.count);
+}
+
+// Sums of v and v * x over [x0, x1) of one row; `only_dim` leaves out pixels above the
+// threshold (the margin, where they belong to other targets).
+struct Moments {
+  std::int64_t n{0};
+  std::int64_t sum_v{0};
+  std::int64_t sum_vx{0};
+  std::int64_t sum_x{0};
+};
+inline __attribute__((always_inline)) void add_row(const std::uint8_t* row, int x0, int x1,
+                                                   bool only_dim, int threshold, Moments& m) {
+  int n = 0;
+  int sv = 0;
+  std::int64_t svx = 0;
+  std::int64_t sx = 0;
+  if (only_dim) {
+    for (int x = x0; x < x1; ++x) {
+      const int v = row[x];
+      const int keep = v <= threshold ? 1 : 0;
+      n += keep;
+      sv += keep * v;
+      svx += static_cast<std::int64_t>(keep * v) * x;
+      sx += keep * x;
     }
-  };
-  const int x1 = w.x + w.width - 1;
-  const int y1 = w.y + w.height - 1;
-  for (int x = w.x; x <= x1; ++x) {
-    take(x, w.y);
-    if (y1 != w.y) take(x, y1);
+  } else {
+    int svx_rel = 0;  // relative to x0: fits an int for any row of a 8-bit image
+    for (int x = x0; x < x1; ++x) {
+      sv += row[x];
+      svx_rel += row[x] * (x - x0);
+    }
+    n = x1 - x0;
+    svx = svx_rel + static_cast<std::int64_t>(sv) * x0;
+    sx = (static_cast<std::int64_t>(x0 + x1 - 1) * n) / 2;
   }
-  for (int y = w.y + 1; y < y1; ++y) {
-    take(w.x, y);
-    if (x1 != w.x) take(x1, y);
-  }
-  if (count == 0) return std::clamp(threshold, 0, 255);
-  return static_cast<int>((sum + count / 2) / count);
+  m.n += n;
+  m.sum_v += sv;
+  m.sum_vx += svx;
+  m.sum_x += sx;
 }
 
 }  // namespace
@@ -38,26 +82,27 @@ std::optional<cv::Point2d> weighted_centroid(const cv::Mat& image, const cv::Rec
   const cv::Rect w = cv::Rect(box.x - m, box.y - m, box.width + 2 * m, box.height + 2 * m) & limit;
   if (w.empty()) return std::nullopt;
   const int t = params.threshold;
-  const int b = params.background >= 0 ? params.background : ring_background(image, w, t);
-  const int bx1 = box.x + box.width;
+  const std::int64_t b = params.background >= 0 ? params.background : ring_background(image, w, t);
+  const cv::Rect inner = box & w;
+  const int w_end = w.x + w.width;
+  const int in_end = inner.x + inner.width;
+  // Weights are v - b: sum (v - b) = sum v - n b, sum (v - b) x = sum v x - b sum x.
   std::int64_t sw = 0;
   std::int64_t swx = 0;
   std::int64_t swy = 0;
   for (int y = w.y; y < w.y + w.height; ++y) {
     const std::uint8_t* row = image.ptr<std::uint8_t>(y);
-    const bool in_box_rows = y >= box.y && y < box.y + box.height;
-    std::int64_t row_w = 0;
-    std::int64_t row_wx = 0;
-    for (int x = w.x; x < w.x + w.width; ++x) {
-      const int v = row[x];
-      const bool inside = in_box_rows && x >= box.x && x < bx1;
-      if (!inside && v > t) continue;  // another target's pixel
-      const int wt = v - b;
-      row_w += wt;
-      row_wx += static_cast<std::int64_t>(wt) * x;
+    Moments r;
+    if (y >= inner.y && y < inner.y + inner.height) {
+      add_row(row, w.x, inner.x, true, t, r);
+      add_row(row, inner.x, in_end, false, t, r);
+      add_row(row, in_end, w_end, true, t, r);
+    } else {
+      add_row(row, w.x, w_end, true, t, r);
     }
+    const std::int64_t row_w = r.sum_v - r.n * b;
     sw += row_w;
-    swx += row_wx;
+    swx += r.sum_vx - b * r.sum_x;
     swy += row_w * y;
   }
   if (sw <= 0) return std::nullopt;

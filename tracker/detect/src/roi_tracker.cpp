@@ -21,7 +21,7 @@ cv::Rect window_around(cv::Point2d c, double half, const cv::Size& image) {
   return cv::Rect(cx - h, cy - h, 2 * h + 1, 2 * h + 1) & cv::Rect(cv::Point(0, 0), image);
 }
 
-double norm(cv::Point2d p) { return std::hypot(p.x, p.y); }
+double norm(cv::Point2d p) { return std::sqrt(p.x * p.x + p.y * p.y); }
 
 }  // namespace
 

@@ -106,7 +106,8 @@ class RowRuns {
   bool in_run_{false};
 };
 
-void scan_row(const std::uint8_t* p, int width, const BlockTest& test, RowRuns& row) {
+// `readable`: bytes that may be read from p on (to the end of the image row), >= width.
+void scan_row(const std::uint8_t* p, int width, int readable, const BlockTest& test, RowRuns& row) {
   int i = 0;
   for (; i + kBlock <= width; i += kBlock) {
     if (row.in_run() ? test.all(p + i) : !test.any(p + i)) continue;
@@ -114,10 +115,14 @@ void scan_row(const std::uint8_t* p, int width, const BlockTest& test, RowRuns& 
   }
   const int rest = width - i;
   if (rest > 0) {
-    alignas(16) std::uint8_t tail[kBlock] = {};  // zeros are never bright (threshold >= 0)
-    std::memcpy(tail, p + i, static_cast<std::size_t>(rest));
-    const std::uint64_t keep = rest == kBlock ? ~0ull : (1ull << rest) - 1;
-    row.add(test.mask(tail) & keep, i, rest);
+    const std::uint64_t keep = (1ull << rest) - 1;  // rest < 64
+    if (readable - i >= kBlock) {                   // a narrow window: read the block in place
+      row.add(test.mask(p + i) & keep, i, rest);
+    } else {
+      alignas(16) std::uint8_t tail[kBlock] = {};
+      std::memcpy(tail, p + i, static_cast<std::size_t>(rest));
+      row.add(test.mask(tail) & keep, i, rest);
+    }
   }
   row.finish(width - 1);
 }
@@ -139,7 +144,7 @@ void RunImage::encode(const cv::Mat& image, const cv::Rect& area, int threshold)
       continue;
     }
     RowRuns row(runs_, area.x, y);
-    scan_row(image.ptr<std::uint8_t>(y) + area.x, area.width, test, row);
+    scan_row(image.ptr<std::uint8_t>(y) + area.x, area.width, image.cols - area.x, test, row);
   }
   row_begin_[static_cast<std::size_t>(rows_)] = static_cast<int>(runs_.size());
 }

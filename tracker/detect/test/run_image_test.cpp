@@ -38,27 +38,29 @@ TEST(RunImage, MatchesAPlainPixelLoopOnNoise) {
   cv::Mat img(37, 301, CV_8UC1);
   cv::RNG rng(7);
   rng.fill(img, cv::RNG::UNIFORM, 0, 256);
-  const cv::Rect area(3, 2, 290, 33);
-  for (const int t : {0, 100, 128, 200, 254}) {
-    RunImage runs;
-    runs.encode(img, area, t);
-    std::size_t k = 0;
-    for (int y = area.y; y < area.y + area.height; ++y) {
-      for (int x = area.x; x < area.x + area.width;) {
-        if (img.at<std::uint8_t>(y, x) <= t) {
-          ++x;
-          continue;
+  // A wide area (full blocks and a copied tail) and a narrow window (read in place).
+  for (const cv::Rect area : {cv::Rect(3, 2, 290, 33), cv::Rect(40, 5, 23, 20)}) {
+    for (const int t : {0, 100, 128, 200, 254}) {
+      RunImage runs;
+      runs.encode(img, area, t);
+      std::size_t k = 0;
+      for (int y = area.y; y < area.y + area.height; ++y) {
+        for (int x = area.x; x < area.x + area.width;) {
+          if (img.at<std::uint8_t>(y, x) <= t) {
+            ++x;
+            continue;
+          }
+          const int x0 = x;
+          while (x < area.x + area.width && img.at<std::uint8_t>(y, x) > t) ++x;
+          ASSERT_LT(k, runs.size());
+          EXPECT_EQ(runs[k].x0, x0);
+          EXPECT_EQ(runs[k].x1, x - 1);
+          EXPECT_EQ(runs[k].y, y);
+          ++k;
         }
-        const int x0 = x;
-        while (x < area.x + area.width && img.at<std::uint8_t>(y, x) > t) ++x;
-        ASSERT_LT(k, runs.size());
-        EXPECT_EQ(runs[k].x0, x0);
-        EXPECT_EQ(runs[k].x1, x - 1);
-        EXPECT_EQ(runs[k].y, y);
-        ++k;
       }
+      EXPECT_EQ(k, runs.size()) << "threshold " << t;
     }
-    EXPECT_EQ(k, runs.size()) << "threshold " << t;
   }
 }
 

@@ -27,6 +27,8 @@ class RunImage {
   [[nodiscard]] int row_begin(int y) const noexcept {
     return row_begin_[static_cast<std::size_t>(y - y0_)];
   }
+  // Pointer to the first run of full-image row y (y may be end_row(): one past the last run).
+  [[nodiscard]] const Run* row_data(int y) const noexcept { return runs_.data() + row_begin(y); }
   [[nodiscard]] int first_row() const noexcept { return y0_; }
   [[nodiscard]] int end_row() const noexcept { return y0_ + rows_; }
   // The run of row y that contains column x, or -1.
