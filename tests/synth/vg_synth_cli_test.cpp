@@ -1,0 +1,133 @@
+// Runs the vg-synth command and checks what it writes against the library it is built on.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "vg/synth/synthetic_camera.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct RunResult {
+  int exit_code;
+  std::string err;
+};
+
+RunResult run(const std::string& args, const fs::path& dir) {
+  const fs::path err = dir / "stderr.txt";
+  const std::string cmd = std::string(VG_SYNTH_EXE) + " " + args + " 2>" + err.string() + " >" +
+                          (dir / "stdout.txt").string();
+  const int status = std::system(cmd.c_str());
+  std::ifstream in(err);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, ss.str()};
+}
+
+class VgSynthCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("vg_synth_cli_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path dir_;
+};
+
+TEST_F(VgSynthCli, WritesImagesTruthAndCameraThatMatchTheLibrary) {
+  const fs::path out = dir_ / "grid";
+  const RunResult r = run("--scene mouse4d-grid --frames 5 --seed 9 -q --out " + out.string(), dir_);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (int k = 0; k < 5; ++k) {
+    char name[16];
+    std::snprintf(name, sizeof name, "%05d.png", k);
+    EXPECT_TRUE(fs::exists(out / name)) << name;
+  }
+  EXPECT_FALSE(fs::exists(out / "00005.png"));
+
+  std::ifstream truth(out / "truth.jsonl");
+  std::string line;
+  int lines = 0;
+  nlohmann::json third;
+  while (std::getline(truth, line)) {
+    const auto j = nlohmann::json::parse(line);
+    EXPECT_EQ(j["frame"], lines);
+    if (lines == 3) third = j;
+    ++lines;
+  }
+  EXPECT_EQ(lines, 5);
+
+  vg::synth::Scene scene = vg::synth::make_scene("mouse4d-grid");
+  scene.seed = 9;
+  const vg::synth::SyntheticCamera cam(scene);
+  const vg::synth::SyntheticFrame expected = cam.render(3);
+  const cv::Mat written = cv::imread((out / "00003.png").string(), cv::IMREAD_UNCHANGED);
+  ASSERT_EQ(written.type(), CV_8UC1);
+  EXPECT_EQ(cv::norm(written, expected.image, cv::NORM_INF), 0.0);
+  EXPECT_EQ(third, nlohmann::json::parse(vg::synth::to_jsonl(expected.truth)));
+  EXPECT_NEAR(third["pose"]["position_m"][0].get<double>(), 0.04, 1e-12);  // grid point 3
+
+  cv::FileStorage fs_cam((out / "camera.yaml").string(), cv::FileStorage::READ);
+  ASSERT_TRUE(fs_cam.isOpened());
+  cv::Mat K;
+  fs_cam["camera_matrix"] >> K;
+  EXPECT_EQ(static_cast<int>(fs_cam["image_width"]), 640);
+  EXPECT_NEAR(cv::norm(K, cv::Mat(scene.camera.camera_matrix)), 0.0, 1e-9);
+}
+
+TEST_F(VgSynthCli, FlagsChangeTheScene) {
+  const fs::path out = dir_ / "custom";
+  const RunResult r = run("--device mouse6d --pose 0.01,0,0.4,0,20,0 --frames 2 --fov 50 --size 320x240 "
+                    "--k1 -0.1 --no-noise --distractor 20,20,6,200 --truth-only -q --out " +
+                        out.string(),
+                    dir_);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_FALSE(fs::exists(out / "00000.png"));
+  std::ifstream truth(out / "truth.jsonl");
+  std::string line;
+  ASSERT_TRUE(std::getline(truth, line));
+  const auto j = nlohmann::json::parse(line);
+  EXPECT_NEAR(j["pose"]["position_m"][2].get<double>(), 0.4, 1e-12);
+  EXPECT_NEAR(j["pose"]["euler_deg"][1].get<double>(), 20.0, 1e-9);
+  EXPECT_EQ(j["distractors"].size(), 1u);
+  cv::FileStorage fs_cam((out / "camera.yaml").string(), cv::FileStorage::READ);
+  cv::Mat d;
+  fs_cam["distortion_coefficients"] >> d;
+  EXPECT_DOUBLE_EQ(d.at<double>(0), -0.1);
+  EXPECT_EQ(static_cast<int>(fs_cam["image_height"]), 240);
+}
+
+TEST_F(VgSynthCli, BadFlagsFailWithAClearMessage) {
+  const std::string out = " --out " + (dir_ / "bad").string();
+  RunResult r = run("--scene mouse9d" + out, dir_);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("mouse9d"), std::string::npos) << r.err;
+  r = run("--size 640by480" + out, dir_);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--size"), std::string::npos) << r.err;
+  r = run("--pose 1,2,3" + out, dir_);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--pose"), std::string::npos) << r.err;
+  r = run("--scene laser --motion grid" + out, dir_);
+  EXPECT_EQ(r.exit_code, 2);
+  r = run("--scene mouse6d-static", dir_);  // --out is required
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--out"), std::string::npos) << r.err;
+  r = run("--help", dir_);
+  EXPECT_EQ(r.exit_code, 0);
+}
+
+}  // namespace
