@@ -106,8 +106,15 @@ std::optional<cv::Point2d> weighted_centroid(const cv::Mat& image, const cv::Rec
     swy += row_w * y;
   }
   if (sw <= 0) return std::nullopt;
-  return cv::Point2d(static_cast<double>(swx) / static_cast<double>(sw),
-                     static_cast<double>(swy) / static_cast<double>(sw));
+  const cv::Point2d c(static_cast<double>(swx) / static_cast<double>(sw),
+                      static_cast<double>(swy) / static_cast<double>(sw));
+  // Signed weights can put the centre of a ragged, faint target anywhere: a centre outside
+  // the target's own box is not a refinement, keep the detector's centre then.
+  if (c.x < box.x - 0.5 || c.x > box.x + box.width - 0.5 || c.y < box.y - 0.5 ||
+      c.y > box.y + box.height - 0.5) {
+    return std::nullopt;
+  }
+  return c;
 }
 
 std::uint8_t run_peak(const cv::Mat& image, const Run& run) {

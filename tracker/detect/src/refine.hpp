@@ -15,7 +15,8 @@ namespace vg::detect::detail {
 // are above the threshold belong to other targets and are left out. b is params.background,
 // or the mean of the window's outer ring pixels at or below the threshold. Weights are not
 // clipped at 0, so background noise averages out instead of pulling the centre towards the
-// window's middle. Returns nothing when the total weight is not positive.
+// window's middle. Returns nothing when the total weight is not positive or the centre falls
+// outside the box.
 std::optional<cv::Point2d> weighted_centroid(const cv::Mat& image, const cv::Rect& box,
                                              const cv::Rect& limit, const DetectParams& params);
 
