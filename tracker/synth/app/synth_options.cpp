@@ -138,10 +138,16 @@ Scene scene_from_options(const SynthOptions& o) {
       s.motion = grid_motion(g);
     } else if (motion == "lissajous") {
       LissajousSpec l;
-      l.centre = pose;
+      l.centre = o.pose.empty() ? Pose::from_euler_deg(0, 0, 0, {0.0, 0.0, four ? 1.0 : 0.35}) : pose;
+      if (four) l.amplitude_m = {0.15, 0.1, 0.3};
       need(o.speed > 0.0 && std::isfinite(o.speed), "--speed: must be > 0");
       l.period_frames = 600.0 / o.speed;
       if (four) l.angle_amplitude_deg = {0.0, 0.0, 30.0};
+      if (o.peak_speed_mps) {
+        need(*o.peak_speed_mps > 0.0, "--peak-speed: must be > 0");
+        const double fps = o.fps.value_or(60.0);
+        l.period_frames *= lissajous_peak_speed(l, fps) / *o.peak_speed_mps;
+      }
       if (o.trigger_period >= 0) l.trigger_period = o.trigger_period;
       if (o.trigger_on >= 0) l.trigger_on = o.trigger_on;
       s.motion = lissajous_motion(l, 600);

@@ -31,6 +31,7 @@ struct SynthOptions {
   int grid_points{5};
   int frames_per_point{1};
   double speed{1.0};
+  std::optional<double> peak_speed_mps;  // overrides speed
   int trigger_period{-1}, trigger_on{-1};
 
   // Device.

@@ -82,6 +82,8 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   mot->add_option("--speed", o.speed, "Lissajous speed scale (1: 10 s period at 60 fps)")
       ->capture_default_str();
+  mot->add_option("--peak-speed", o.peak_speed_mps, "Lissajous peak speed, m/s (overrides --speed)")
+      ->check(CLI::PositiveNumber);
   mot->add_option("--trigger-period", o.trigger_period, "Trigger cycle, frames (0: never)")
       ->check(CLI::NonNegativeNumber);
   mot->add_option("--trigger-on", o.trigger_on, "Frames pressed per trigger cycle")

@@ -1,4 +1,5 @@
 #include <cmath>
+#include <iostream>
 #include <numbers>
 #include <stdexcept>
 
@@ -39,6 +40,7 @@ TEST(SpotRenderer, NoiseFreeCentroidMatchesTrueCentreAcrossSubpixelOffsets) {
       worst = std::max({worst, std::abs(c.x - u), std::abs(c.y - v)});
     }
   }
+  std::cout << "worst centroid error, noise-free, 3-8 px spots: " << worst << " px\n";
   EXPECT_LT(worst, 0.01);
 }
 
