@@ -102,6 +102,16 @@ class LevelSampler {
 
   float level() const { return level_; }
 
+  // Samples out[i] for the leading run of pixels whose signal is this level; returns its length.
+  // Works on a local copy of the generator so its state stays in registers.
+  int sample_run(const float* in, std::uint8_t* out, int n, Random& rng) const {
+    Random r = rng;
+    int i = 0;
+    for (; i < n && in[i] == level_; ++i) out[i] = sample(r);
+    rng = r;
+    return i;
+  }
+
   // Exact inversion: a 12-bit bucket of u decides the value unless the bucket straddles a CDF
   // step, in which case the position inside the bucket is drawn too.
   std::uint8_t sample(Random& rng) const {
@@ -213,7 +223,7 @@ void apply_sensor(const cv::Mat& signal, const SensorModel& sensor, std::uint64_
     for (int i = 0; i < signal.cols; ++i) {
       const float s = std::max(0.0f, in[i]);
       if (const LevelSampler* fast = levels.find(s)) {
-        o[i] = fast->sample(rng);
+        i += fast->sample_run(in + i, o + i, signal.cols - i, rng) - 1;
         continue;
       }
       float x;
