@@ -264,7 +264,8 @@ int main(int argc, char** argv) {
   const Figures queue = run_graph("graph, QueueBuffer x2 (3 threads)", n, true, make_queue);
   const Figures quick = run_graph("graph, QuickBuffer x2 (3 threads)", n, true, make_quick);
 
-  std::printf("paced latency (us)                     median      p99    p99.9       max  vs condvar\n");
+  std::printf(
+      "paced latency (us)                     median      p99    p99.9       max  vs condvar\n");
   const double base = percentile(condvar.latency_us, 0.5);
   for (const Figures* f : {&direct, &condvar, &queue, &quick}) print_latency(*f, base);
 
@@ -273,11 +274,13 @@ int main(int argc, char** argv) {
   const Figures queue_t = run_graph("graph, QueueBuffer x2 (3 threads)", n, false, make_queue);
   for (const Figures* f : {&direct, &condvar_t, &queue_t})
     std::printf("%-36s %9.0f frames/s  %7.2f us/frame\n", f->name.c_str(),
-                static_cast<double>(f->frames) / f->seconds, f->seconds * 1e6 / static_cast<double>(f->frames));
+                static_cast<double>(f->frames) / f->seconds,
+                f->seconds * 1e6 / static_cast<double>(f->frames));
   const double quick_median = percentile(quick.latency_us, 0.5);
   const double queue_median = percentile(queue.latency_us, 0.5);
-  std::printf("\ntarget: graph median < 20 us: QueueBuffer %s (%.2f us), QuickBuffer %s (%.2f us)\n",
-              queue_median < 20 ? "met" : "MISSED", queue_median,
-              quick_median < 20 ? "met" : "MISSED", quick_median);
+  std::printf(
+      "\ntarget: graph median < 20 us: QueueBuffer %s (%.2f us), QuickBuffer %s (%.2f us)\n",
+      queue_median < 20 ? "met" : "MISSED", queue_median, quick_median < 20 ? "met" : "MISSED",
+      quick_median);
   return 0;
 }

@@ -9,11 +9,16 @@ namespace vg::graph {
 
 const char* to_string(NodeState state) noexcept {
   switch (state) {
-    case NodeState::Idle: return "idle";
-    case NodeState::Running: return "running";
-    case NodeState::Finished: return "finished";
-    case NodeState::Stopped: return "stopped";
-    case NodeState::Failed: return "failed";
+    case NodeState::Idle:
+      return "idle";
+    case NodeState::Running:
+      return "running";
+    case NodeState::Finished:
+      return "finished";
+    case NodeState::Stopped:
+      return "stopped";
+    case NodeState::Failed:
+      return "failed";
   }
   return "?";
 }

@@ -6,11 +6,16 @@ namespace vg::graph {
 
 const char* to_string(NodeKind kind) noexcept {
   switch (kind) {
-    case NodeKind::Grabber: return "grabber";
-    case NodeKind::Processor: return "processor";
-    case NodeKind::Writer: return "writer";
-    case NodeKind::Buffer: return "buffer";
-    case NodeKind::Synchronizer: return "synchronizer";
+    case NodeKind::Grabber:
+      return "grabber";
+    case NodeKind::Processor:
+      return "processor";
+    case NodeKind::Writer:
+      return "writer";
+    case NodeKind::Buffer:
+      return "buffer";
+    case NodeKind::Synchronizer:
+      return "synchronizer";
   }
   return "?";
 }

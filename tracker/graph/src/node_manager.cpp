@@ -7,9 +7,12 @@ namespace vg::graph {
 
 const char* to_string(GraphOutcome outcome) noexcept {
   switch (outcome) {
-    case GraphOutcome::Finished: return "finished";
-    case GraphOutcome::Stopped: return "stopped";
-    case GraphOutcome::Failed: return "failed";
+    case GraphOutcome::Finished:
+      return "finished";
+    case GraphOutcome::Stopped:
+      return "stopped";
+    case GraphOutcome::Failed:
+      return "failed";
   }
   return "?";
 }
@@ -63,7 +66,8 @@ NodeManager::~NodeManager() {
 void NodeManager::add(std::unique_ptr<Node> node) {
   if (!node) throw std::invalid_argument("NodeManager: null node");
   std::lock_guard l(m_);
-  if (started_) throw std::logic_error("NodeManager: cannot add '" + node->name() + "' after start");
+  if (started_)
+    throw std::logic_error("NodeManager: cannot add '" + node->name() + "' after start");
   nodes_.push_back(std::move(node));
 }
 

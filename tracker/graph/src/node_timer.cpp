@@ -40,7 +40,8 @@ NodeStats NodeTimer::snapshot() const {
   s.proc_max_ns = max_;
   s.proc_mean_ns = iterations_ ? sum_ / static_cast<double>(iterations_) : 0.0;
   if (iterations_ > 1 && last_end_ > first_end_)
-    s.rate_hz = static_cast<double>(iterations_ - 1) * 1e9 / static_cast<double>(last_end_ - first_end_);
+    s.rate_hz =
+        static_cast<double>(iterations_ - 1) * 1e9 / static_cast<double>(last_end_ - first_end_);
   if (ema_interval_ns_ > 0.0) s.recent_rate_hz = 1e9 / ema_interval_ns_;
   return s;
 }

@@ -50,7 +50,11 @@ class CountGrabber final : public Grabber<Tracked> {
   // count < 0: endless.
   CountGrabber(std::string name, int count, int first = 0, Log* log = nullptr,
                std::chrono::microseconds period = {})
-      : Grabber(std::move(name)), count_(count), next_(first), first_(first), log_(log),
+      : Grabber(std::move(name)),
+        count_(count),
+        next_(first),
+        first_(first),
+        log_(log),
         period_(period) {}
   std::atomic<int> produced{0};
 
@@ -75,7 +79,10 @@ class Scale final : public MapProcessor<Tracked, Tracked> {
  public:
   Scale(std::string name, int factor, Log* log = nullptr, std::chrono::microseconds work = {},
         int throw_at = -1)
-      : MapProcessor(std::move(name)), factor_(factor), log_(log), work_(work),
+      : MapProcessor(std::move(name)),
+        factor_(factor),
+        log_(log),
+        work_(work),
         throw_at_(throw_at) {}
 
  protected:
@@ -132,8 +139,7 @@ class SumAndDifference final : public Processor {
     Item<Tracked> x = a.next();
     Item<Tracked> y = b.next();
     if (!x || !y) return false;
-    return sum.push(Tracked(x->value + y->value)) &&
-           difference.push(Tracked(y->value - x->value));
+    return sum.push(Tracked(x->value + y->value)) && difference.push(Tracked(y->value - x->value));
   }
 };
 

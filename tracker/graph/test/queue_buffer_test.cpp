@@ -155,9 +155,8 @@ TEST(QueueBuffer, HoldModeDisconnectingAConsumerReleasesItsItems) {
 }
 
 TEST(QueueBuffer, HoldModeDropOldestCountsWhatEachConsumerMissed) {
-  QueueBuffer<int> q("q", {.mode = QueueMode::HoldUntilAllTaken,
-                           .capacity = 2,
-                           .full = FullPolicy::DropOldest});
+  QueueBuffer<int> q(
+      "q", {.mode = QueueMode::HoldUntilAllTaken, .capacity = 2, .full = FullPolicy::DropOldest});
   auto a = q.connect_reader();
   for (int i = 0; i < 5; ++i) q.push(i);
   EXPECT_EQ(*a->next(), 3);

@@ -12,17 +12,27 @@ cv::Mat to_grey8(const cv::Mat& image) {
   if (image.empty()) throw SourceError("empty image");
   cv::Mat eight;
   switch (image.depth()) {
-    case CV_8U: eight = image; break;
-    case CV_16U: image.convertTo(eight, CV_8U, 1.0 / 256.0); break;
+    case CV_8U:
+      eight = image;
+      break;
+    case CV_16U:
+      image.convertTo(eight, CV_8U, 1.0 / 256.0);
+      break;
     default:
       throw SourceError("unsupported pixel depth " + std::to_string(image.depth()) +
                         " (8 or 16-bit images only)");
   }
   cv::Mat grey;
   switch (eight.channels()) {
-    case 1: grey = eight; break;
-    case 3: cv::cvtColor(eight, grey, cv::COLOR_BGR2GRAY); break;
-    case 4: cv::cvtColor(eight, grey, cv::COLOR_BGRA2GRAY); break;
+    case 1:
+      grey = eight;
+      break;
+    case 3:
+      cv::cvtColor(eight, grey, cv::COLOR_BGR2GRAY);
+      break;
+    case 4:
+      cv::cvtColor(eight, grey, cv::COLOR_BGRA2GRAY);
+      break;
     default:
       throw SourceError("unsupported channel count " + std::to_string(eight.channels()));
   }

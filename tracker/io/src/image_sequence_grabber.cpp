@@ -37,7 +37,8 @@ Pattern parse_pattern(const std::string& pattern) {
       ++i;
       continue;
     }
-    if (found) throw SourceError("image sequence pattern '" + pattern + "' has more than one % field");
+    if (found)
+      throw SourceError("image sequence pattern '" + pattern + "' has more than one % field");
     std::size_t j = i + 1;
     if (j < pattern.size() && pattern[j] == '0') {
       p.zero_pad = true;
@@ -55,7 +56,8 @@ Pattern parse_pattern(const std::string& pattern) {
     i = j;
   }
   if (!found)
-    throw SourceError("image sequence pattern '" + pattern + "' has no %d field (e.g. dir/%05d.png)");
+    throw SourceError("image sequence pattern '" + pattern +
+                      "' has no %d field (e.g. dir/%05d.png)");
   return p;
 }
 

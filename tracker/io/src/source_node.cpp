@@ -13,8 +13,8 @@ SourceNodes add_source(graph::NodeManager& m, OpenedSource src, std::string buff
     frames = &m.make<graph::QuickBuffer<Frame>>(std::move(buffer_name));
   else
     frames = &m.make<graph::QueueBuffer<Frame>>(
-        std::move(buffer_name),
-        graph::QueueOptions{.capacity = file_queue_capacity, .full = graph::FullPolicy::BlockProducer});
+        std::move(buffer_name), graph::QueueOptions{.capacity = file_queue_capacity,
+                                                    .full = graph::FullPolicy::BlockProducer});
   graph::connect(g.output, *frames);
   return {g, *frames, src.live};
 }

@@ -26,14 +26,22 @@ Number parse_number(const SourceSpec& spec, const std::string& key, const std::s
 OpenedSource open_spots(const SourceSpec& spec) {
   SpotsOptions o;
   for (const auto& [key, value] : spec.params) {
-    if (key == "w") o.width = parse_number<int>(spec, key, value);
-    else if (key == "h") o.height = parse_number<int>(spec, key, value);
-    else if (key == "n") o.spots = parse_number<int>(spec, key, value);
-    else if (key == "r") o.radius_px = parse_number<double>(spec, key, value);
-    else if (key == "frames") o.frames = parse_number<std::int64_t>(spec, key, value);
-    else if (key == "fps") o.fps = parse_number<double>(spec, key, value);
-    else if (key == "seed") o.seed = parse_number<std::uint32_t>(spec, key, value);
-    else if (key == "noise") o.noise_sigma = parse_number<double>(spec, key, value);
+    if (key == "w")
+      o.width = parse_number<int>(spec, key, value);
+    else if (key == "h")
+      o.height = parse_number<int>(spec, key, value);
+    else if (key == "n")
+      o.spots = parse_number<int>(spec, key, value);
+    else if (key == "r")
+      o.radius_px = parse_number<double>(spec, key, value);
+    else if (key == "frames")
+      o.frames = parse_number<std::int64_t>(spec, key, value);
+    else if (key == "fps")
+      o.fps = parse_number<double>(spec, key, value);
+    else if (key == "seed")
+      o.seed = parse_number<std::uint32_t>(spec, key, value);
+    else if (key == "noise")
+      o.noise_sigma = parse_number<double>(spec, key, value);
     else
       throw SourceError("source '" + spec.uri + "': unknown parameter '" + key +
                         "' (known: w, h, n, r, frames, fps, seed, noise)");
@@ -82,11 +90,14 @@ SourceRegistry SourceRegistry::with_builtins() {
 }
 
 void SourceRegistry::add(std::string key, SourceFactory factory) {
-  if (key.empty() || !factory) throw std::invalid_argument("SourceRegistry::add: empty key or factory");
+  if (key.empty() || !factory)
+    throw std::invalid_argument("SourceRegistry::add: empty key or factory");
   factories_[std::move(key)] = std::move(factory);
 }
 
-bool SourceRegistry::has(std::string_view key) const { return factories_.find(key) != factories_.end(); }
+bool SourceRegistry::has(std::string_view key) const {
+  return factories_.find(key) != factories_.end();
+}
 
 std::vector<std::string> SourceRegistry::keys() const {
   std::vector<std::string> out;
@@ -112,8 +123,8 @@ OpenedSource SourceRegistry::open(const SourceSpec& spec) const {
     for (const auto& [k, f] : factories_)
       if (k.rfind(spec.scheme + ":", 0) == 0) known += (known.empty() ? "" : ", ") + k;
     if (!known.empty())
-      throw SourceError("unknown " + spec.scheme + " source '" + spec.target + "' in '" +
-                        spec.uri + "' (known: " + known + ")");
+      throw SourceError("unknown " + spec.scheme + " source '" + spec.target + "' in '" + spec.uri +
+                        "' (known: " + known + ")");
     std::string all;
     for (const std::string& s : schemes()) all += (all.empty() ? "" : ", ") + s;
     throw SourceError("unknown source scheme '" + spec.scheme + "' in '" + spec.uri +

@@ -64,8 +64,10 @@ std::string join(const std::vector<std::string>& v) {
 SourceSpec parse_source_uri(std::string_view uri, const std::vector<std::string>& known_schemes) {
   SourceSpec spec;
   spec.uri = std::string(uri);
-  if (uri.empty()) throw SourceError("empty source (expected v4l2:/dev/videoN, a video file, "
-                                     "'dir/%05d.png' or synthetic:NAME)");
+  if (uri.empty())
+    throw SourceError(
+        "empty source (expected v4l2:/dev/videoN, a video file, "
+        "'dir/%05d.png' or synthetic:NAME)");
   const std::size_t colon = uri.find(':');
   if (colon != std::string_view::npos && looks_like_scheme(uri.substr(0, colon))) {
     const std::string scheme(uri.substr(0, colon));
@@ -88,8 +90,8 @@ SourceSpec parse_source_uri(std::string_view uri, const std::vector<std::string>
       spec.scheme = "file";  // an existing file whose name happens to contain ':'
       spec.target = spec.uri;
     }
-    if (spec.target.empty()) throw SourceError("source '" + spec.uri + "': nothing after '" +
-                                               scheme + ":'");
+    if (spec.target.empty())
+      throw SourceError("source '" + spec.uri + "': nothing after '" + scheme + ":'");
     return spec;
   }
   spec.scheme = has_integer_field(uri) ? "images" : "file";

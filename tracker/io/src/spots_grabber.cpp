@@ -28,14 +28,17 @@ SpotsGrabber::SpotsGrabber(SpotsOptions options, std::string node_name)
   if (opt_.frames < 0) throw std::invalid_argument("synthetic spots: frames must be >= 0");
   if (!(opt_.fps >= 0.0) || opt_.fps > 10000.0)
     throw std::invalid_argument("synthetic spots: fps must be 0..10000");
-  if (!(opt_.noise_sigma >= 0.0)) throw std::invalid_argument("synthetic spots: noise must be >= 0");
+  if (!(opt_.noise_sigma >= 0.0))
+    throw std::invalid_argument("synthetic spots: noise must be >= 0");
   if (opt_.background < 0 || opt_.brightness > 255 || opt_.background >= opt_.brightness)
     throw std::invalid_argument("synthetic spots: need 0 <= background < brightness <= 255");
 
   // Each spot follows its own Lissajous path inside the image, at most ~2 px per frame.
   std::mt19937 rng(opt_.seed);
   const double margin = opt_.radius_px + 2.0;
-  auto uniform = [&](double lo, double hi) { return std::uniform_real_distribution<>(lo, hi)(rng); };
+  auto uniform = [&](double lo, double hi) {
+    return std::uniform_real_distribution<>(lo, hi)(rng);
+  };
   for (int i = 0; i < opt_.spots; ++i) {
     Motion m{};
     const double half_w = opt_.width / 2.0 - margin;

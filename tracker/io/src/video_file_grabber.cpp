@@ -21,8 +21,7 @@ VideoFileGrabber::VideoFileGrabber(std::string path, std::string node_name)
   fps_hint_ = capture_.get(cv::CAP_PROP_FPS);
   // Decode the first frame now, so that a file that opens but holds no decodable frame is an
   // error at open time rather than an empty run.
-  if (!capture_.grab())
-    throw SourceError("video file '" + path_ + "' has no decodable frame");
+  if (!capture_.grab()) throw SourceError("video file '" + path_ + "' has no decodable frame");
 }
 
 std::optional<Frame> VideoFileGrabber::grab() {

@@ -79,4 +79,3 @@ TEST(SourceRegistry, AFactoryThatReturnsNothingIsAnError) {
 
 }  // namespace
 }  // namespace vg::io
-

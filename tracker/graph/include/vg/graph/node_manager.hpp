@@ -29,10 +29,10 @@ const char* to_string(GraphOutcome outcome) noexcept;
 
 struct GraphResult {
   GraphOutcome outcome{GraphOutcome::Finished};
-  int signal{0};                 // SIGINT/SIGTERM that stopped it, 0 otherwise
-  std::string failed_node;       // first node that failed
-  std::string message;           // its exception's what()
-  std::exception_ptr error;      // its exception
+  int signal{0};             // SIGINT/SIGTERM that stopped it, 0 otherwise
+  std::string failed_node;   // first node that failed
+  std::string message;       // its exception's what()
+  std::exception_ptr error;  // its exception
   bool ok() const noexcept { return outcome != GraphOutcome::Failed; }
   void rethrow_if_failed() const {
     if (error) std::rethrow_exception(error);

@@ -25,9 +25,9 @@ namespace vg::graph {
 
 template <class T>
 struct Stamped {
-  Item<T> item;            // nullptr when nothing was pushed yet
-  std::uint64_t seq{0};    // 1 for the first item pushed, 0 for none
-  Nanos stamp_ns{0};       // when it was pushed
+  Item<T> item;          // nullptr when nothing was pushed yet
+  std::uint64_t seq{0};  // 1 for the first item pushed, 0 for none
+  Nanos stamp_ns{0};     // when it was pushed
 };
 
 template <class T>
@@ -97,8 +97,8 @@ class QuickBuffer final : public Buffer<T> {
     std::optional<std::stop_callback<detail::WakeOnStop>> wake;
     if (st.stop_possible()) wake.emplace(st, detail::WakeOnStop{&s_->m, &s_->readable});
     std::unique_lock l(s_->m);
-    const bool ok = detail::wait_or_stop(
-        s_->readable, l, st, [&] { return s_->newest.seq > after_seq || s_->closed; });
+    const bool ok = detail::wait_or_stop(s_->readable, l, st,
+                                         [&] { return s_->newest.seq > after_seq || s_->closed; });
     if (!ok || s_->newest.seq <= after_seq) return {};
     s_->newest_taken = true;
     return s_->newest;

@@ -18,7 +18,7 @@ struct SourceNodes {
 };
 
 // Adopts src.grabber into m and connects it to a new buffer named buffer_name.
-SourceNodes add_source(graph::NodeManager& m, OpenedSource src,
-                       std::string buffer_name = "frames", std::size_t file_queue_capacity = 8);
+SourceNodes add_source(graph::NodeManager& m, OpenedSource src, std::string buffer_name = "frames",
+                       std::size_t file_queue_capacity = 8);
 
 }  // namespace vg::io

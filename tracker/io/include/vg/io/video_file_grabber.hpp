@@ -1,7 +1,7 @@
 #pragma once
-// Frames of a video file (OpenCV VideoCapture, FFmpeg backend), converted to 8-bit grey. File semantics: every
-// frame is delivered, in order, indexed from 0; end of stream at the end of the file.
-// capture_ns is the monotonic time at which the frame was decoded.
+// Frames of a video file (OpenCV VideoCapture, FFmpeg backend), converted to 8-bit grey. File
+// semantics: every frame is delivered, in order, indexed from 0; end of stream at the end of the
+// file. capture_ns is the monotonic time at which the frame was decoded.
 #include <memory>
 #include <optional>
 #include <string>
