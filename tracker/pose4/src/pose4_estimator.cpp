@@ -61,6 +61,12 @@ std::optional<Pose4> Pose4Estimator::plausible_pair(const Spot& a, const Spot& b
   if (!pose) return std::nullopt;
   const double z = pose->position_m[2];
   if (!(z >= rules_.min_depth_m && z <= rules_.max_depth_m)) return std::nullopt;
+  if (device_.led_diameter_m > 0) {
+    const double limit = rules_.max_size_ratio * model_->focal_px() * device_.led_diameter_m / z +
+                         rules_.size_allowance_px;
+    for (const Spot* s : {&a, &b})
+      if (2 * std::sqrt(s->area / std::numbers::pi) > limit) return std::nullopt;
+  }
   return pose;
 }
 

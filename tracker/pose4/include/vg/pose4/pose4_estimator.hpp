@@ -21,6 +21,10 @@ struct PlausibilityRules {
   double max_peak_ratio{3.0};  // similar brightness (likewise for a brighter marked LED)
   double min_depth_m{0.10};    // the pair's depth, as the model solves it, must lie in range
   double max_depth_m{5.0};
+  // When the device's LED diameter is known: a spot may not look larger than that LED would at
+  // the pair's depth, by more than this factor plus the blur allowance (a lamp is not an LED).
+  double max_size_ratio{1.5};
+  double size_allowance_px{3.0};
   int max_spots{16};  // more candidate spots than this: lost (too many), not a search
 };
 

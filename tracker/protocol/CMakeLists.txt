@@ -1,0 +1,18 @@
+# vg_protocol: the measurement protocol (DESIGN.md 7, thesis 1.4) on the synthetic camera, and
+# the vg-measure command. Drives vg_synth, runs vg_detect + vg_pose4. No DDS, no VTK.
+vg_add_library(vg_protocol
+  SOURCES
+    src/mouse4d_processor.cpp
+    src/mouse4d_protocol.cpp
+    src/mouse4d_report.cpp
+  PUBLIC_LIBS vg_pose4 vg_detect vg_synth opencv_core)
+
+add_executable(vg-measure tools/vg_measure.cpp)
+target_link_libraries(vg-measure PRIVATE vg_protocol opencv_imgcodecs CLI11::CLI11)
+vg_set_warnings(vg-measure)
+# GCC 12 reports a false null dereference inside CLI11::detail::split (inlined std::string).
+target_compile_options(vg-measure PRIVATE -Wno-null-dereference)
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test/CMakeLists.txt)
+  add_subdirectory(test)
+endif()

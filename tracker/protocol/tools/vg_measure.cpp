@@ -1,0 +1,193 @@
+// vg-measure: the measurement protocol (DESIGN.md 7) and the camera FOV measurement (thesis
+// 4.5.3).
+//   vg-measure mouse4d --out DIR [--quick]          Markdown report + raw CSV
+//   vg-measure fov --sample D:PX ... | --csv FILE | --image D=PATH ... | --synthetic
+//   vg-measure tilt [--z 1.0]                       error of the 4-DOF pose against yaw
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <numbers>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "vg/detect/blob_detector.hpp"
+#include "vg/pose4/camera.hpp"
+#include "vg/pose4/fov.hpp"
+#include "vg/pose4/pinhole_model.hpp"
+#include "vg/pose4/thesis_model.hpp"
+#include "vg/pose4/tilt.hpp"
+#include "vg/protocol/mouse4d_processor.hpp"
+#include "vg/protocol/mouse4d_report.hpp"
+
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180;
+
+std::string command_line(int argc, char** argv) {
+  std::string s = "vg-measure";
+  for (int i = 1; i < argc; ++i) s += std::string(" ") + argv[i];
+  return s;
+}
+
+// Baseline in pixels of the two LEDs in an image (thesis model: only the pixel distance).
+double baseline_from_image(const std::string& path) {
+  const cv::Mat im = cv::imread(path, cv::IMREAD_GRAYSCALE);
+  if (im.empty()) throw std::runtime_error("cannot read image " + path);
+  vg::protocol::Mouse4dProcessing p = vg::protocol::default_mouse4d_processing();
+  p.adaptive_threshold = true;
+  p.rules.min_depth_m = 1e-3;
+  p.rules.max_depth_m = 1e3;
+  auto model = std::make_shared<vg::pose4::ThesisModel>(im.cols, im.rows, 37 * kDeg, 0.1);
+  vg::protocol::Mouse4dProcessor proc(model, p);
+  const auto r = proc.process(im);
+  if (!r.tracking())
+    throw std::runtime_error(path + ": the two LEDs were not found (" +
+                             std::string(vg::pose4::to_string(r.reason)) + ")");
+  return r.quality.baseline_px;
+}
+
+int run_fov(const std::vector<std::string>& samples, const std::string& csv,
+            const std::vector<std::string>& images, bool synthetic, int width, double baseline,
+            bool through_origin) {
+  std::vector<vg::pose4::FovSample> s;
+  for (const std::string& t : samples) {
+    const auto colon = t.find(':');
+    if (colon == std::string::npos) throw std::runtime_error("--sample wants D:PX, got " + t);
+    s.push_back({std::stod(t.substr(0, colon)), std::stod(t.substr(colon + 1))});
+  }
+  if (!csv.empty()) {
+    std::ifstream in(csv);
+    if (!in) throw std::runtime_error("cannot read " + csv);
+    std::string line;
+    int n = 0;
+    while (std::getline(in, line)) {
+      ++n;
+      if (line.empty() || line[0] == '#' || std::isalpha(static_cast<unsigned char>(line[0])))
+        continue;
+      std::vector<double> v;
+      std::stringstream ls(line);
+      for (std::string cell; std::getline(ls, cell, ',');) v.push_back(std::stod(cell));
+      if (v.size() == 2)
+        s.push_back({v[0], v[1]});
+      else if (v.size() == 5)
+        s.push_back({v[0], std::hypot(v[3] - v[1], v[4] - v[2])});
+      else
+        throw std::runtime_error(csv + ":" + std::to_string(n) +
+                                 ": want distance_m,baseline_px or distance_m,ua,va,ub,vb");
+    }
+  }
+  for (const std::string& t : images) {
+    const auto eq = t.find('=');
+    if (eq == std::string::npos) throw std::runtime_error("--image wants D=PATH, got " + t);
+    s.push_back({std::stod(t.substr(0, eq)), baseline_from_image(t.substr(eq + 1))});
+  }
+  if (synthetic) {
+    // The device straight ahead at known distances on the thesis camera (37 degrees).
+    vg::protocol::Mouse4dSetup setup;
+    setup.lens = vg::protocol::Lens::Ideal;
+    for (double d : {0.4, 0.6, 0.8, 1.0, 1.2, 1.5}) {
+      const vg::synth::SyntheticCamera cam(vg::protocol::mouse4d_scene(
+          setup, vg::synth::static_motion(vg::synth::Pose::from_euler(0, 0, 0, {0, 0, d}), 1)));
+      vg::protocol::Mouse4dProcessor proc(vg::protocol::make_model(setup), setup.processing);
+      const auto r = proc.process(cam.render(0).image);
+      if (!r.tracking())
+        throw std::runtime_error("synthetic frame at " + std::to_string(d) + " m lost");
+      s.push_back({d, r.quality.baseline_px});
+    }
+    std::cout << "synthetic camera: 640x480, true horizontal FOV 37.000 deg\n";
+  }
+  const auto e = through_origin ? vg::pose4::estimate_fov_through_origin(s, width, baseline)
+                                : vg::pose4::estimate_fov(s, width, baseline);
+  std::cout << "samples: " << e.samples << "\n"
+            << "horizontal FOV: " << e.hfov_rad / kDeg << " deg\n"
+            << "distance offset d0: " << e.distance_offset_m << " m (add to measured distances)\n"
+            << "RMS misfit of the image width: " << e.rms_residual_m * 1e3 << " mm\n";
+  return 0;
+}
+
+int run_tilt(double z) {
+  const auto ideal = vg::pose4::camera_from_fov(640, 480, 37 * kDeg);
+  const vg::pose4::PinholeModel model(ideal, 0.1);
+  std::vector<double> yaws;
+  for (int d = 0; d <= 60; d += 5) yaws.push_back(d * kDeg);
+  std::cout << "yaw_deg,z_error_mm,x_error_mm,z_error_first_order_mm\n";
+  for (const auto& e : vg::pose4::tilt_error_curve(model, ideal, 0.1, {0, 0, z}, yaws))
+    std::cout << e.yaw_rad / kDeg << "," << e.position_error_m[2] * 1e3 << ","
+              << e.position_error_m[0] * 1e3 << "," << z * (1 / std::cos(e.yaw_rad) - 1) * 1e3
+              << "\n";
+  return 0;
+}
+
+int run_mouse4d(const std::string& out_dir, bool quick, int frames_per_point, std::uint64_t seed,
+                const std::string& command) {
+  vg::protocol::Mouse4dRunOptions o;
+  o.quick = quick;
+  o.frames_per_point = frames_per_point;
+  o.seed = seed;
+  const auto report = vg::protocol::run_mouse4d_protocol(o);
+  std::filesystem::create_directories(out_dir);
+  const auto md = std::filesystem::path(out_dir) / "mouse4d-report.md";
+  const auto csv = std::filesystem::path(out_dir) / "mouse4d-raw.csv";
+  std::ofstream m(md), c(csv);
+  if (!m || !c) throw std::runtime_error("cannot write into " + out_dir);
+  vg::protocol::write_markdown(report, m, command);
+  vg::protocol::write_csv(report.records, c);
+  std::cout << "wrote " << md.string() << " and " << csv.string() << " (" << report.records.size()
+            << " frames)\n";
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"vg-measure: the Vision Graph measurement protocol (DESIGN.md 7)"};
+  app.require_subcommand(1);
+
+  auto* m4 = app.add_subcommand("mouse4d", "4-DOF protocol on the synthetic camera: report + CSV");
+  std::string out_dir = "measure-out";
+  bool quick = false;
+  int fpp = 4;
+  std::uint64_t seed = 1;
+  m4->add_option("--out", out_dir, "output directory")->capture_default_str();
+  m4->add_flag("--quick", quick, "fewer frames (a smoke run)");
+  m4->add_option("--frames-per-point", fpp, "frames at each grid position")
+      ->check(CLI::Range(1, 100))
+      ->capture_default_str();
+  m4->add_option("--seed", seed, "noise seed")->capture_default_str();
+
+  auto* fov =
+      app.add_subcommand("fov", "horizontal FOV from the device at known distances (4.5.3)");
+  std::vector<std::string> samples, images;
+  std::string csv;
+  bool synthetic = false, through_origin = false;
+  int width = 640;
+  double baseline = 0.1;
+  fov->add_option("--sample", samples, "distance_m:baseline_px (repeatable)");
+  fov->add_option("--csv", csv, "CSV rows distance_m,baseline_px or distance_m,ua,va,ub,vb");
+  fov->add_option("--image", images, "distance_m=image.png (repeatable)");
+  fov->add_flag("--synthetic", synthetic, "measure the synthetic 37-degree camera");
+  fov->add_option("--width", width, "image width (px)")->capture_default_str();
+  fov->add_option("--baseline", baseline, "LED baseline (m)")->capture_default_str();
+  fov->add_flag("--through-origin", through_origin,
+                "distances are measured from the centre of projection (no offset fitted)");
+
+  auto* tilt = app.add_subcommand("tilt", "4-DOF pose error against yaw (CSV on stdout)");
+  double tilt_z = 1.0;
+  tilt->add_option("--z", tilt_z, "depth (m)")->capture_default_str();
+
+  CLI11_PARSE(app, argc, argv);
+  try {
+    if (*m4) return run_mouse4d(out_dir, quick, fpp, seed, command_line(argc, argv));
+    if (*fov) return run_fov(samples, csv, images, synthetic, width, baseline, through_origin);
+    if (*tilt) return run_tilt(tilt_z);
+  } catch (const std::exception& e) {
+    std::cerr << "vg-measure: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
