@@ -32,9 +32,16 @@ void ActiveNode::start() {
   std::lock_guard l(control_m_);
   if (state_.load() != NodeState::Idle || thread_.joinable())
     throw std::logic_error(name() + ": node already started");
+  check_connected();
   state_.store(NodeState::Running, std::memory_order_release);
   thread_ = std::jthread([this](std::stop_token st) { run(std::move(st)); });
   if (stop_before_start_) thread_.request_stop();
+}
+
+void ActiveNode::check_connected() const {
+  for (const PortBase* p : ports_)
+    if (p->is_input() && !p->connected())
+      throw std::logic_error(name() + ": an input port is not connected");
 }
 
 void ActiveNode::request_stop() noexcept {

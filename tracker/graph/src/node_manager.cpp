@@ -81,6 +81,7 @@ void NodeManager::start() {
       if (n->is_active()) active.push_back(static_cast<ActiveNode*>(n.get()));
     active_count_ = active.size();
   }
+  for (const ActiveNode* node : active) node->check_connected();  // before starting any
   std::vector<ActiveNode*> order = flow_order(active);
   std::reverse(order.begin(), order.end());  // consumers first
   start_order_ = order;

@@ -493,6 +493,20 @@ TEST(NodeManager, MisuseIsAnError) {
   EXPECT_EQ(m.wait().outcome, GraphOutcome::Finished);
 }
 
+TEST(NodeManager, AnUnconnectedInputIsAnErrorAtStart) {
+  NodeManager m;
+  auto& g = m.make<CountGrabber>("grab", -1);
+  m.make<Collect>("orphan-writer");
+  EXPECT_FALSE(g.output.connected());
+  try {
+    m.start();
+    FAIL() << "start() accepted an unconnected input";
+  } catch (const std::logic_error& e) {
+    EXPECT_NE(std::string(e.what()).find("orphan-writer"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(g.state(), NodeState::Idle);  // nothing was started
+}
+
 TEST(NodeManager, DestroyingARunningGraphStopsIt) {
   {
     NodeManager m;

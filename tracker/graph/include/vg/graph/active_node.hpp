@@ -40,8 +40,11 @@ class ActiveNode : public Node {
 
   bool is_active() const noexcept override { return true; }
 
-  // Launches the node's thread. Throws std::logic_error if already started.
+  // Launches the node's thread. Throws std::logic_error if already started or if an input
+  // port is not connected (an unconnected output is allowed: its items go nowhere).
   void start();
+  // Throws std::logic_error naming the node if an input port is not connected.
+  void check_connected() const;
   // Any thread, any time, idempotent.
   void request_stop() noexcept;
   void join();

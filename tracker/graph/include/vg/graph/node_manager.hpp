@@ -58,7 +58,8 @@ class NodeManager {
     return ref;
   }
 
-  // Starts every active node, consumers first. Throws std::logic_error if already started.
+  // Starts every active node, consumers first. Throws std::logic_error if already started or
+  // if a node has an unconnected input (then no node is started).
   void start();
   // Any thread (also from a signal watcher); wait() then stops the graph.
   void request_stop() noexcept;

@@ -18,6 +18,7 @@ class PortBase {
  public:
   virtual ~PortBase() = default;
   virtual bool is_input() const noexcept = 0;
+  virtual bool connected() const noexcept = 0;
   virtual std::vector<const Node*> buffers() const = 0;
   // At node exit: an output closes its buffers (end of stream), an input disconnects.
   virtual void release() noexcept = 0;
@@ -33,7 +34,7 @@ class InputPort final : public PortBase {
     reader_ = buffer.connect_reader();
     buffer_ = &buffer;
   }
-  bool connected() const noexcept { return reader_ != nullptr; }
+  bool connected() const noexcept override { return reader_ != nullptr; }
 
   // Blocks on the owner's stop token. nullptr: end of stream, stop, or not connected.
   Item<T> next() {
@@ -73,7 +74,7 @@ class OutputPort final : public PortBase {
     buffer.add_producer();
     sinks_.push_back(&buffer);
   }
-  bool connected() const noexcept { return !sinks_.empty(); }
+  bool connected() const noexcept override { return !sinks_.empty(); }
 
   // To every connected buffer. false if every buffer refused it (closed, orphaned, or stop
   // while full): nobody takes this node's output any more and it should end its loop.

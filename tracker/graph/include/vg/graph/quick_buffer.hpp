@@ -101,6 +101,7 @@ class QuickBuffer final : public Buffer<T> {
                                          [&] { return s_->newest.seq > after_seq || s_->closed; });
     if (!ok || s_->newest.seq <= after_seq) return {};
     s_->newest_taken = true;
+    ++s_->taken;
     return s_->newest;
   }
 
