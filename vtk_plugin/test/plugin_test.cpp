@@ -17,6 +17,7 @@
 #include <vtkRenderer.h>
 
 #include "vg/scene/scene_loader.hpp"
+#include "vg/vtk/vgHeadTracker.h"
 #include "vg/vtk/vgInteractorStyleTracker.h"
 #include "vg/vtk/vgLaserSelector.h"
 #include "vg/vtk/vgManipulator.h"
@@ -309,12 +310,29 @@ TEST(HeadTracking, HeadPoseDrivesAnOffAxisProjection) {
   vtkCamera* camera = rig.renderer->GetActiveCamera();
   EXPECT_TRUE(camera->GetUseOffAxisProjection());
   double eye[3];
-  camera->GetPosition(eye);
+  camera->GetEyePosition(eye);
+  EXPECT_NEAR(eye[1], 0.1, 1e-9);
   EXPECT_NEAR(eye[2], 0.9, 1e-9);
+  // The screen plane maps onto the whole viewport wherever the eye is: its corners land on
+  // the corners of the normalised device coordinates.
+  const auto corners = rig.style->GetHeadTracker()->GetScreenCorners();
+  const auto ndc = [&](const std::array<double, 3>& p) {
+    rig.renderer->SetWorldPoint(p[0], p[1], p[2], 1);
+    rig.renderer->WorldToView();
+    double v[3];
+    rig.renderer->GetViewPoint(v);
+    return std::array<double, 2>{v[0], v[1]};
+  };
+  EXPECT_NEAR(ndc(corners[0])[0], -1, 1e-6);
+  EXPECT_NEAR(ndc(corners[0])[1], -1, 1e-6);
+  EXPECT_NEAR(ndc(corners[2])[0], 1, 1e-6);
+  EXPECT_NEAR(ndc(corners[2])[1], 1, 1e-6);
   vtkNew<vtkMatrix4x4> p1;
   p1->DeepCopy(camera->GetProjectionTransformMatrix(4.0 / 3.0, -1, 1));
   rig.Hand("head", {0.2, 0.1, 0.9});
   vtkMatrix4x4* p2 = camera->GetProjectionTransformMatrix(4.0 / 3.0, -1, 1);
+  EXPECT_NEAR(ndc(corners[0])[0], -1, 1e-6);
+  EXPECT_NEAR(ndc(corners[2])[1], 1, 1e-6);
   // Moving the head sideways skews the frustum (the screen stays put).
   EXPECT_GT(std::abs(p2->GetElement(0, 2) - p1->GetElement(0, 2)), 0.1);
   rig.window->Render();

@@ -36,21 +36,31 @@ void vgHeadTracker::Update(const std::array<double, 3>& positionCam) {
   if (!this->Renderer) return;
   auto eye = vg::vtk::PointToWorld(this->TrackerToWorld, positionCam);
   const auto corners = this->GetScreenCorners();
-  double r[3][3];
-  vg::vtk::RotationFromEulerXYZ(this->Screen.rotation_deg, r);
-  const double up[3] = {r[0][1], r[1][1], r[2][1]};
-  const double normal[3] = {r[0][2], r[1][2], r[2][2]};  // the screen faces +z
   vtkCamera* camera = this->Renderer->GetActiveCamera();
   camera->SetUseOffAxisProjection(true);
   camera->SetScreenBottomLeft(corners[0][0], corners[0][1], corners[0][2]);
   camera->SetScreenBottomRight(corners[1][0], corners[1][1], corners[1][2]);
   camera->SetScreenTopRight(corners[2][0], corners[2][1], corners[2][2]);
-  // The eye looks straight at the screen plane; the off-axis frustum does the rest.
-  camera->SetPosition(eye.data());
-  camera->SetFocalPoint(eye[0] - normal[0], eye[1] - normal[1], eye[2] - normal[2]);
-  camera->SetViewUp(up);
+  // VTK 9.1's off-axis projection maps world -> screen itself (WorldToScreenMatrix) after
+  // the camera's view transform, so the view transform must be the identity (camera at the
+  // origin looking down -z); the eye is given on its own, with no stereo eye offset.
+  camera->SetPosition(0, 0, 0);
+  camera->SetFocalPoint(0, 0, -1);
+  camera->SetViewUp(0, 1, 0);
+  camera->SetEyeSeparation(0);
   camera->SetEyePosition(eye.data());
   this->Renderer->ResetCameraClippingRange();
+}
+
+std::array<double, 3> vgHeadTracker::ViewpointOf(vtkRenderer* renderer) {
+  std::array<double, 3> p{};
+  vtkCamera* camera = renderer->GetActiveCamera();
+  if (camera->GetUseOffAxisProjection()) {
+    camera->GetEyePosition(p.data());
+  } else {
+    camera->GetPosition(p.data());
+  }
+  return p;
 }
 
 void vgHeadTracker::PrintSelf(ostream& os, vtkIndent indent) {

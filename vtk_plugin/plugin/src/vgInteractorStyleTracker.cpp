@@ -30,7 +30,7 @@
 
 vtkStandardNewMacro(vgInteractorStyleTracker)
 
-using Clock = vg::input::DeviceHealth::Clock;
+static_assert(std::is_same_v<vg::input::DeviceHealth::Clock, vgInteractorStyleTracker::Clock>);
 
 namespace {
 constexpr const char* kRoles[] = {"manipulate", "navigate", "laser", "head"};
@@ -201,9 +201,13 @@ void WorldOrientationWXYZ(vtkMatrix4x4* m, double wxyz[4]) {
 
 }  // namespace
 
+void vgInteractorStyleTracker::SetClock(std::function<Clock::time_point()> clock) {
+  this->Now = clock ? std::move(clock) : std::function<Clock::time_point()>(&Clock::now);
+}
+
 int vgInteractorStyleTracker::ProcessInput() {
   auto& in = *this->Internal;
-  const auto now = Clock::now();
+  const auto now = this->Now();
   const auto& roles = this->Interaction.roles;
   const auto& t2w = this->Interaction.tracker_to_world;
   int applied = 0;
@@ -322,12 +326,12 @@ std::string vgInteractorStyleTracker::GetRoleState(const std::string& role) cons
   if (in.device(this->Interaction, role).empty()) return "off";
   const auto it = in.health.find(role);
   if (it == in.health.end()) return "off";
-  return vg::input::to_string(it->second.state(Clock::now()));
+  return vg::input::to_string(it->second.state(this->Now()));
 }
 
 std::uint64_t vgInteractorStyleTracker::GetLostEpisodes(const std::string& role) const {
   const auto it = this->Internal->health.find(role);
-  return it == this->Internal->health.end() ? 0 : it->second.lost_episodes(Clock::now());
+  return it == this->Internal->health.end() ? 0 : it->second.lost_episodes(this->Now());
 }
 
 std::uint64_t vgInteractorStyleTracker::GetDroppedCount() const {

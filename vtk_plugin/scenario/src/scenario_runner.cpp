@@ -1,9 +1,11 @@
 #include "scenario_runner.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -22,6 +24,7 @@
 #include "vg/dds/writer.hpp"
 #include "vg/record/validate.hpp"
 #include "vg/scene/scene_loader.hpp"
+#include "vg/vtk/vgHeadTracker.h"
 #include "vg/vtk/vgInteractorStyleTracker.h"
 #include "vg/vtk/vgLaserSelector.h"
 #include "vg/vtk/vgSceneView.h"
@@ -59,6 +62,10 @@ struct Player {
   vtkNew<vgSceneView> view;
   vtkNew<vgInteractorStyleTracker> style;
   double startCamera[3]{0, 0, 0};
+  // Replay time: advances by the samples' capture-stamp steps and by waits, so "silent for
+  // lost_after_s" means the same thing however loaded the machine running the scenario is.
+  Clock::time_point replayNow{Clock::now()};
+  std::optional<std::int64_t> lastStampNs;
 
   Player(const Scenario& s, const RunOptions& o) : scenario(s), options(o) {}
 
@@ -73,8 +80,16 @@ struct Player {
     style->SetInteraction(scene.interaction);
     style->SetSceneView(view);
     interactor->SetInteractorStyle(style);
+    style->SetClock([this] { return replayNow; });
     window->Render();
-    renderer->GetActiveCamera()->GetPosition(startCamera);
+    const auto start = vgHeadTracker::ViewpointOf(renderer);
+    std::copy(start.begin(), start.end(), startCamera);
+  }
+
+  void Advance(std::int64_t stampNs) {
+    if (lastStampNs && stampNs > *lastStampNs)
+      replayNow += std::chrono::nanoseconds(stampNs - *lastStampNs);
+    lastStampNs = stampNs;
   }
 
   void Pump() {
@@ -142,13 +157,12 @@ struct Player {
       }
       case K::CameraMoved:
       case K::CameraStill: {
-        double p[3];
-        renderer->GetActiveCamera()->GetPosition(p);
+        const auto p = vgHeadTracker::ViewpointOf(renderer);
         const double d =
             std::hypot(p[0] - startCamera[0], p[1] - startCamera[1], p[2] - startCamera[2]);
         std::ostringstream o;
         o.precision(4);
-        o << "camera moved " << d << " m, now at " << fmt({p[0], p[1], p[2]});
+        o << "viewpoint moved " << d << " m, now at " << fmt(p);
         r.detail = o.str();
         if (c.kind == K::CameraMoved) {
           r.what = "camera_moved >= " + std::to_string(c.distance_m) + " m";
@@ -231,6 +245,10 @@ struct Player {
   }
 };
 
+std::int64_t StampOf(const vg::record::Sample& s) {
+  return std::visit([](const auto& x) { return x.header.capture_ns; }, s);
+}
+
 vg_msg_Pose6 NanPose(const std::string& device, std::int64_t frame) {
   vg_msg_Pose6 w;
   std::memset(&w, 0, sizeof w);
@@ -286,6 +304,7 @@ RunReport run_scenario(const Scenario& scenario, const RunOptions& options) {
           return report;
         }
         ++report.samples;
+        player.Advance(StampOf(s->sample));
         if (!player.WaitSeen(++expected)) {
           report.fatal = "sample " + std::to_string(report.samples) +
                          " was not received by the plugin within the timeout";
@@ -304,6 +323,8 @@ RunReport run_scenario(const Scenario& scenario, const RunOptions& options) {
           player.Pump();
           std::this_thread::sleep_for(std::chrono::milliseconds(10));
         }
+        player.replayNow +=
+            std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(w->seconds));
         player.style->ProcessInput();
         player.window->Render();
       } else if (const auto* c = std::get_if<CheckStep>(&step)) {

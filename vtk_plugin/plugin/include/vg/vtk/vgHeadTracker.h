@@ -20,10 +20,13 @@ class vgHeadTracker : public vtkObject {
   void Configure(const vg::scene::WorkbenchScreen& screen,
                  const vg::scene::TrackerToWorld& trackerToWorld);
   void SetRenderer(vtkRenderer* renderer);
-  // A tracked head position (camera frame): the eye moves, the screen stays.
+  // A tracked head position (camera frame): the eye moves, the screen stays. The viewpoint
+  // is then vtkCamera::GetEyePosition (see ViewpointOf).
   void Update(const std::array<double, 3>& positionCam);
   // The screen corners in the world: bottom-left, bottom-right, top-right.
   std::array<std::array<double, 3>, 3> GetScreenCorners() const;
+  // Where the scene is seen from: the eye under off-axis projection, else the camera position.
+  static std::array<double, 3> ViewpointOf(vtkRenderer* renderer);
 
  protected:
   vgHeadTracker();

@@ -8,7 +8,9 @@
 // head tracking act directly. Roles are bound to device ids by configuration. A lost device
 // holds the last state, is shown in the status overlay, and resumes when samples return;
 // non-finite or absurd samples are dropped and counted.
+#include <chrono>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -52,6 +54,10 @@ class vgInteractorStyleTracker : public vtkInteractorStyle3D {
 
   // Drains the input and applies it; returns the number of samples applied.
   int ProcessInput();
+  // The clock that decides when a silent device counts as lost (default: steady_clock).
+  // The scenario runner replaces it with the replayed session's own time.
+  using Clock = std::chrono::steady_clock;
+  void SetClock(std::function<Clock::time_point()> clock);
 
   // One line per role plus counters, as shown in the overlay.
   std::string GetStatusText() const;
@@ -89,4 +95,5 @@ class vgInteractorStyleTracker : public vtkInteractorStyle3D {
   std::uint64_t Move3DEvents{0};
   std::uint64_t Button3DEvents{0};
   int TimerId{-1};
+  std::function<Clock::time_point()> Now{&Clock::now};
 };
