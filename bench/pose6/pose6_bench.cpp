@@ -94,8 +94,12 @@ void calibrated(benchmark::State& state, PlanarInit init, Refinement refinement)
     benchmark::DoNotOptimize(pose);
   }
 }
-void BM_CalibratedIppeRefine6(benchmark::State& s) { calibrated(s, PlanarInit::Ippe, Refinement::Own); }
-void BM_CalibratedIppeOnly6(benchmark::State& s) { calibrated(s, PlanarInit::Ippe, Refinement::None); }
+void BM_CalibratedIppeRefine6(benchmark::State& s) {
+  calibrated(s, PlanarInit::Ippe, Refinement::Own);
+}
+void BM_CalibratedIppeOnly6(benchmark::State& s) {
+  calibrated(s, PlanarInit::Ippe, Refinement::None);
+}
 void BM_CalibratedHomographyRefine6(benchmark::State& s) {
   calibrated(s, PlanarInit::Homography, Refinement::Own);
 }
@@ -154,8 +158,9 @@ class RatioReporter : public benchmark::ConsoleReporter {
   void print_ratios() const {
     const auto base = ns_.find("BM_CvSolvePnPIppe6");
     if (base == ns_.end()) return;
-    std::printf("\n| benchmark | CPU ns per pose | poses/s | time / cv::solvePnP(IPPE) |\n"
-                "|---|---|---|---|\n");
+    std::printf(
+        "\n| benchmark | CPU ns per pose | poses/s | time / cv::solvePnP(IPPE) |\n"
+        "|---|---|---|---|\n");
     for (const auto& [name, ns] : ns_) {
       std::printf("| %s | %.0f | %.0f | %.2f |\n", name.c_str(), ns, 1e9 / ns, ns / base->second);
     }

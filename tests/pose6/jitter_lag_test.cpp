@@ -76,14 +76,16 @@ TEST(FilterJitter, StaticDeviceRawAndFiltered) {
     raw_p.push_back(pose->position_m * 1e3);
     filt_p.push_back(out.position_m * 1e3);
     raw_r.push_back(rotation_vector_from_rotation(r.transpose() * pose->rotation) / kDeg);
-    filt_r.push_back(rotation_vector_from_rotation(r.transpose() * out.orientation.toRotationMatrix()) / kDeg);
+    filt_r.push_back(
+        rotation_vector_from_rotation(r.transpose() * out.orientation.toRotationMatrix()) / kDeg);
   }
   const Spread rp = spread(raw_p), fp = spread(filt_p), rr = spread(raw_r), fr = spread(filt_r);
-  std::printf("jitter (RMS / peak-to-peak), static at 30 cm, 0.05 px:\n"
-              "  position raw %.4f / %.4f mm, filtered %.4f / %.4f mm\n"
-              "  rotation raw %.4f / %.4f deg, filtered %.4f / %.4f deg\n",
-              rp.rms, rp.peak_to_peak, fp.rms, fp.peak_to_peak, rr.rms, rr.peak_to_peak, fr.rms,
-              fr.peak_to_peak);
+  std::printf(
+      "jitter (RMS / peak-to-peak), static at 30 cm, 0.05 px:\n"
+      "  position raw %.4f / %.4f mm, filtered %.4f / %.4f mm\n"
+      "  rotation raw %.4f / %.4f deg, filtered %.4f / %.4f deg\n",
+      rp.rms, rp.peak_to_peak, fp.rms, fp.peak_to_peak, rr.rms, rr.peak_to_peak, fr.rms,
+      fr.peak_to_peak);
   EXPECT_LT(fp.rms, 0.01);
   EXPECT_LT(fr.rms, 0.01);
   EXPECT_LT(fp.rms, 0.3 * rp.rms);
@@ -95,7 +97,8 @@ TEST(FilterLag, MovingAtHalfAMetrePerSecond) {
   filter::OneEuroPoseFilter ramp(params);
   double steady_lag_m = 0;
   for (int i = 0; i < 240; ++i) {
-    const filter::PoseSample in{i * kPeriod, {0.5 * i / 60.0, 0, 0.3}, Eigen::Quaterniond::Identity()};
+    const filter::PoseSample in{
+        i * kPeriod, {0.5 * i / 60.0, 0, 0.3}, Eigen::Quaterniond::Identity()};
     steady_lag_m = in.position_m.x() - ramp.apply(in).position_m.x();
   }
   // Through the camera: 1 s at rest, then 0.5 m/s across the field of view at 30 cm.
@@ -121,13 +124,15 @@ TEST(FilterLag, MovingAtHalfAMetrePerSecond) {
   filter::OneEuroPoseFilter spin(params);
   double angle_lag = 0;
   for (int i = 0; i < 240; ++i) {
-    const Eigen::Quaterniond q(Eigen::AngleAxisd(0.5 * std::numbers::pi * i / 60.0, Eigen::Vector3d::UnitY()));
+    const Eigen::Quaterniond q(
+        Eigen::AngleAxisd(0.5 * std::numbers::pi * i / 60.0, Eigen::Vector3d::UnitY()));
     angle_lag = spin.apply({i * kPeriod, {0, 0, 0.3}, q}).orientation.angularDistance(q);
   }
-  std::printf("lag at 0.5 m/s: steady state %.2f mm (%.1f ms); from rest through the camera: "
-              "worst %.2f mm, after 0.3 s %.2f mm\nlag at 90 deg/s: %.2f deg (%.1f ms)\n",
-              steady_lag_m * 1e3, steady_lag_m / 0.5 * 1e3, worst_lag_m * 1e3, end_lag_m * 1e3,
-              angle_lag / kDeg, angle_lag / (0.5 * std::numbers::pi) * 1e3);
+  std::printf(
+      "lag at 0.5 m/s: steady state %.2f mm (%.1f ms); from rest through the camera: "
+      "worst %.2f mm, after 0.3 s %.2f mm\nlag at 90 deg/s: %.2f deg (%.1f ms)\n",
+      steady_lag_m * 1e3, steady_lag_m / 0.5 * 1e3, worst_lag_m * 1e3, end_lag_m * 1e3,
+      angle_lag / kDeg, angle_lag / (0.5 * std::numbers::pi) * 1e3);
   EXPECT_LT(steady_lag_m, 0.003);
   EXPECT_LT(worst_lag_m, 0.02);
   EXPECT_LT(angle_lag / kDeg, 2.0);

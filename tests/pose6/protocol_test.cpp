@@ -96,10 +96,11 @@ ProtocolRun run(Mode mode, double k1, std::uint32_t seed) {
 
 void print_row(const char* name, const ProtocolRun& r) {
   const auto& t = r.table;
-  std::printf("| %s | %.3f / %.3f | %.3f / %.3f | %.3f | %.3f / %.3f | %.3f / %.3f | %.3f / %.3f | "
-              "%.3f / %.3f |\n",
-              name, t.worst[0], t.rms(0), t.worst[1], t.rms(1), t.worst_z_centred, t.worst[2], t.rms(2), t.worst[3],
-              t.rms(3), t.worst[4], t.rms(4), t.worst[5], t.rms(5));
+  std::printf(
+      "| %s | %.3f / %.3f | %.3f / %.3f | %.3f | %.3f / %.3f | %.3f / %.3f | %.3f / %.3f | "
+      "%.3f / %.3f |\n",
+      name, t.worst[0], t.rms(0), t.worst[1], t.rms(1), t.worst_z_centred, t.worst[2], t.rms(2),
+      t.worst[3], t.rms(3), t.worst[4], t.rms(4), t.worst[5], t.rms(5));
 }
 
 TEST(Protocol, AutocalibratedAgainstCalibrated) {
@@ -109,7 +110,9 @@ TEST(Protocol, AutocalibratedAgainstCalibrated) {
   const ProtocolRun autocal_perfect = run(Mode::Autocal, 0.0, 4);
 
   std::printf("\nProtocol at Z = 25/30/35 cm, RX = RY = RZ = 20 deg, 0.05 px: worst / RMS error\n");
-  std::printf("| mode, lens | X (mm) | Y (mm) | Z centred (mm) | Z all (mm) | RX (deg) | RY (deg) | RZ (deg) |\n");
+  std::printf(
+      "| mode, lens | X (mm) | Y (mm) | Z centred (mm) | Z all (mm) | RX (deg) | RY (deg) | RZ "
+      "(deg) |\n");
   std::printf("|---|---|---|---|---|---|---|---|\n");
   std::printf("| thesis Table 5.1 (worst) | 6 | 3 | 8 | | 11 | 11 | 3 |\n");
   print_row("calibrated, k1 = -0.2", calibrated_distorted);
@@ -120,7 +123,9 @@ TEST(Protocol, AutocalibratedAgainstCalibrated) {
               100 * autocal_distorted.focal_error, 100 * autocal_perfect.focal_error);
 
   std::printf("\nError along X at Z = 30 cm, Y = 0 (thesis Figure 5.3), k1 = -0.2\n");
-  std::printf("| X (mm) | auto-cal X error (mm) | calibrated X error (mm) | auto-cal RX error (deg) | calibrated RX error (deg) |\n|---|---|---|---|---|\n");
+  std::printf(
+      "| X (mm) | auto-cal X error (mm) | calibrated X error (mm) | auto-cal RX error (deg) | "
+      "calibrated RX error (deg) |\n|---|---|---|---|---|\n");
   ASSERT_EQ(autocal_distorted.x_series.size(), calibrated_distorted.x_series.size());
   ASSERT_EQ(autocal_distorted.x_series.size(), 5u);
   for (std::size_t i = 0; i < autocal_distorted.x_series.size(); ++i) {

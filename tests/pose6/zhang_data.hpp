@@ -16,9 +16,9 @@ struct ZhangCalibration {
 };
 
 struct ZhangData {
-  std::vector<Eigen::Vector2d> model;                   // 256 corners, inches, z = 0
-  std::array<std::vector<Eigen::Vector2d>, 5> image;    // measured pixels per view
-  ZhangCalibration calibration;                         // the published fit with distortion
+  std::vector<Eigen::Vector2d> model;                 // 256 corners, inches, z = 0
+  std::array<std::vector<Eigen::Vector2d>, 5> image;  // measured pixels per view
+  ZhangCalibration calibration;                       // the published fit with distortion
 };
 
 // nullopt (and a message in `why`) when the directory or a file is missing or malformed.

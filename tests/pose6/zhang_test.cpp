@@ -77,8 +77,10 @@ TEST_F(Zhang, FocalLengthFromEachViewsHomography) {
   const Variant variants[] = {{"undistorted, Zhang's principal point", true, false},
                               {"raw points, Zhang's principal point", false, false},
                               {"undistorted, principal point at image centre", true, true}};
-  std::printf("\nFocal length from each view's homography (256 points, normalised DLT); "
-              "Zhang's alpha = %.2f, beta = %.2f\n", c.alpha, c.beta);
+  std::printf(
+      "\nFocal length from each view's homography (256 points, normalised DLT); "
+      "Zhang's alpha = %.2f, beta = %.2f\n",
+      c.alpha, c.beta);
   std::printf("| points | view | tilt (deg) | f (f_u = f_v) | error | f_u, f_v (separate) |\n");
   std::printf("|---|---|---|---|---|---|\n");
   double combined_error[3] = {0, 0, 0};
@@ -87,8 +89,8 @@ TEST_F(Zhang, FocalLengthFromEachViewsHomography) {
     const Variant& variant = variants[v_index];
     FocalNormalEquations all;
     for (int view = 0; view < 5; ++view) {
-      const auto image = variant.undistort ? undistorted_px(view)
-                                           : data_->image[static_cast<std::size_t>(view)];
+      const auto image =
+          variant.undistort ? undistorted_px(view) : data_->image[static_cast<std::size_t>(view)];
       const auto h = homography_dlt(data_->model, image);
       ASSERT_TRUE(h.ok()) << h.error();
       const auto constraints =
@@ -130,7 +132,8 @@ TEST_F(Zhang, CalibratedPoseOfEachViewMatchesZhangsExtrinsics) {
   const auto& c = data_->calibration;
   CalibratedPoseSolver solver(camera());
   std::printf("\nPose of each view (his intrinsics and distortion, IPPE + LM) against Zhang's\n");
-  std::printf("| view | rotation difference (deg) | |t - t_Zhang| / |t_Zhang| | reprojection RMS (px) |\n");
+  std::printf(
+      "| view | rotation difference (deg) | |t - t_Zhang| / |t_Zhang| | reprojection RMS (px) |\n");
   std::printf("|---|---|---|---|\n");
   for (int view = 0; view < 5; ++view) {
     solver.reset();  // independent views

@@ -16,7 +16,8 @@ Eigen::Vector3d log_map(const Eigen::Quaterniond& q_in) {
 
 Eigen::Quaterniond exp_map(const Eigen::Vector3d& v) {
   const double angle = v.norm();
-  if (angle < 1e-12) return Eigen::Quaterniond(1.0, 0.5 * v.x(), 0.5 * v.y(), 0.5 * v.z()).normalized();
+  if (angle < 1e-12)
+    return Eigen::Quaterniond(1.0, 0.5 * v.x(), 0.5 * v.y(), 0.5 * v.z()).normalized();
   return Eigen::Quaterniond(Eigen::AngleAxisd(angle, v / angle));
 }
 

@@ -13,8 +13,7 @@ std::unique_ptr<PoseFilter> make_pose_filter(std::string_view name,
                                              const OneEuroPoseParams& one_euro) {
   if (name == "none") return std::make_unique<NonePoseFilter>();
   if (name == "oneeuro") return std::make_unique<OneEuroPoseFilter>(one_euro);
-  throw std::invalid_argument("unknown filter '" + std::string(name) +
-                              "' (known: none, oneeuro)");
+  throw std::invalid_argument("unknown filter '" + std::string(name) + "' (known: none, oneeuro)");
 }
 
 }  // namespace vg::filter

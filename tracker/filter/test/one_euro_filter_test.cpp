@@ -53,7 +53,8 @@ TEST(OneEuro, ReducesWhiteNoiseAsPredicted) {
 double ramp_lag(const OneEuroParams& p, double speed) {
   OneEuroScalarFilter f(p);
   double lag = 0;
-  for (int i = 0; i < 600; ++i) lag = speed * i * kDt - f.filter(v1(speed * i * kDt), i * kPeriod)(0);
+  for (int i = 0; i < 600; ++i)
+    lag = speed * i * kDt - f.filter(v1(speed * i * kDt), i * kPeriod)(0);
   return lag;
 }
 

@@ -72,32 +72,32 @@ Expected<Pose6> CalibratedPoseSolver::solve(const Correspondences& points) {
       if (!(tvecs[i][2] > 0.0)) continue;
       Candidate c{rotation_from_rotation_vector(to_eigen(rvecs[i])), to_eigen(tvecs[i]), 0.0};
       if (!c.rotation.allFinite() || !c.translation.allFinite()) continue;
-      c.rms_px = reprojection_rms_px(camera_, points.model, points.image, c.rotation,
-                                     c.translation);
+      c.rms_px =
+          reprojection_rms_px(camera_, points.model, points.image, c.rotation, c.translation);
       if (std::isfinite(c.rms_px)) candidates.push_back(c);
     }
     std::sort(candidates.begin(), candidates.end(),
               [](const Candidate& a, const Candidate& b) { return a.rms_px < b.rms_px; });
     // A second solution far worse than the first before refinement stays far worse after
     // (IPPE saw undistorted points): not worth refining.
-    const double contender_limit =
-        candidates.empty() ? 0.0
-                           : 2.0 * (options_.ambiguity_ratio * candidates[0].rms_px +
-                                    options_.ambiguity_margin_px);
+    const double contender_limit = candidates.empty()
+                                       ? 0.0
+                                       : 2.0 * (options_.ambiguity_ratio * candidates[0].rms_px +
+                                                options_.ambiguity_margin_px);
     for (std::size_t i = 0; i < candidates.size(); ++i) {
       Candidate& c = candidates[i];
       if (i > 0 && c.rms_px > contender_limit) continue;
       if (options_.refinement == Refinement::Own) {
-        const RefinedPose r = refine_pose_lm(camera_, points.model, points.image, c.rotation,
-                                             c.translation);
+        const RefinedPose r =
+            refine_pose_lm(camera_, points.model, points.image, c.rotation, c.translation);
         if (r.rms_px <= c.rms_px) c = {r.rotation, r.translation, r.rms_px};
       } else if (options_.refinement == Refinement::OpenCv) {
         cv::Vec3d rvec = to_cv(rotation_vector_from_rotation(c.rotation));
         cv::Vec3d tvec = to_cv(c.translation);
         cv::solvePnPRefineLM(object, distorted_cv, identity, camera_.dist_coeffs(), rvec, tvec);
         const Eigen::Matrix3d r = rotation_from_rotation_vector(to_eigen(rvec));
-        const double rms = reprojection_rms_px(camera_, points.model, points.image, r,
-                                               to_eigen(tvec));
+        const double rms =
+            reprojection_rms_px(camera_, points.model, points.image, r, to_eigen(tvec));
         if (rms <= c.rms_px) c = {r, to_eigen(tvec), rms};
       }
     }
@@ -113,8 +113,8 @@ Expected<Pose6> CalibratedPoseSolver::solve(const Correspondences& points) {
   std::size_t chosen = 0;
   if (candidates.size() > 1) {
     diag_.other_rms_px = candidates[1].rms_px;
-    diag_.ambiguous = candidates[1].rms_px <=
-                      options_.ambiguity_ratio * candidates[0].rms_px + options_.ambiguity_margin_px;
+    diag_.ambiguous = candidates[1].rms_px <= options_.ambiguity_ratio * candidates[0].rms_px +
+                                                  options_.ambiguity_margin_px;
     if (diag_.ambiguous && previous_) {
       const double d0 = rotation_angle_between(previous_->rotation, candidates[0].rotation);
       const double d1 = rotation_angle_between(previous_->rotation, candidates[1].rotation);

@@ -61,10 +61,9 @@ std::vector<Eigen::Vector2d> CameraModel::undistort_normalised(
   std::vector<cv::Point2d> in_cv, out_cv;
   in_cv.reserve(out.size());
   for (const auto& p : out) in_cv.emplace_back(p.x(), p.y());
-  cv::undistortPoints(in_cv, out_cv, cv::Mat::eye(3, 3, CV_64F), dist_, cv::noArray(),
-                      cv::noArray(),
-                      cv::TermCriteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 100,
-                                       1e-14));
+  cv::undistortPoints(
+      in_cv, out_cv, cv::Mat::eye(3, 3, CV_64F), dist_, cv::noArray(), cv::noArray(),
+      cv::TermCriteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 100, 1e-14));
   for (std::size_t i = 0; i < out.size(); ++i) out[i] = {out_cv[i].x, out_cv[i].y};
   return out;
 }
@@ -75,7 +74,8 @@ Eigen::Vector2d CameraModel::distort(const Eigen::Vector2d& ideal) const {
   const double x = ideal.x(), y = ideal.y();
   const double r2 = x * x + y * y, r4 = r2 * r2, r6 = r4 * r2;
   const auto& d = d_;
-  const double radial = (1 + d[0] * r2 + d[1] * r4 + d[4] * r6) / (1 + d[5] * r2 + d[6] * r4 + d[7] * r6);
+  const double radial =
+      (1 + d[0] * r2 + d[1] * r4 + d[4] * r6) / (1 + d[5] * r2 + d[6] * r4 + d[7] * r6);
   const double xd = x * radial + 2 * d[2] * x * y + d[3] * (r2 + 2 * x * x);
   const double yd = y * radial + d[2] * (r2 + 2 * y * y) + 2 * d[3] * x * y;
   return (k_ * Eigen::Vector3d(xd, yd, 1.0)).hnormalized();

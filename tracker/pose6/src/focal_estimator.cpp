@@ -24,8 +24,7 @@ FocalFrameVerdict FocalEstimator::add(const Eigen::Matrix3d& h_px) {
     verdict.reason = std::move(reason);
     return verdict;
   };
-  const auto constraints =
-      focal_constraints(h_px, options_.principal_point_px, options_.scale_px);
+  const auto constraints = focal_constraints(h_px, options_.principal_point_px, options_.scale_px);
   if (!constraints) return refuse(constraints.error());
   verdict.tilt_deg = constraints->tilt_rad * kDegPerRad;
   if (verdict.tilt_deg < options_.min_tilt_deg) {

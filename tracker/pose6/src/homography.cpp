@@ -3,9 +3,9 @@
 #include <cmath>
 #include <vector>
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <Eigen/LU>
-#include <Eigen/Eigenvalues>
 
 #include "vg/pose6/point_set_checks.hpp"
 

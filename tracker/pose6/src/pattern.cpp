@@ -22,7 +22,8 @@ Expected<Correspondences> correspondences(const PatternGeometry& pattern,
                                           const LedObservations& seen, bool with_interior) {
   Correspondences c;
   for (Led led : kCornerLeds) {
-    if (!seen[led]) return Failure{"corner LED L" + std::to_string(index_of(led) + 1) + " not seen"};
+    if (!seen[led])
+      return Failure{"corner LED L" + std::to_string(index_of(led) + 1) + " not seen"};
     c.model.push_back(pattern[led]);
     c.image.push_back(*seen[led]);
   }

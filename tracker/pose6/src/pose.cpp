@@ -9,8 +9,8 @@ namespace vg::pose6 {
 
 Expected<Pose6> make_pose(const Eigen::Matrix3d& rotation, const Eigen::Vector3d& translation) {
   if (!rotation.allFinite() || !translation.allFinite()) return Failure{"pose is not finite"};
-  const double orthogonality = (rotation.transpose() * rotation -
-                                Eigen::Matrix3d::Identity()).norm();
+  const double orthogonality =
+      (rotation.transpose() * rotation - Eigen::Matrix3d::Identity()).norm();
   if (orthogonality > 1e-6 || rotation.determinant() < 0.0) {
     return Failure{"orientation is not a rotation"};
   }

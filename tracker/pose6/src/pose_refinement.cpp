@@ -73,8 +73,7 @@ RefinedPose refine_pose_lm(const CameraModel& camera, std::span<const Eigen::Vec
       a.diagonal() *= 1.0 + mu;
       const Eigen::Matrix<double, 6, 1> delta = a.ldlt().solve(-g);
       if (!delta.allFinite()) break;
-      const Eigen::Matrix3d r_new =
-          rotation_from_rotation_vector(delta.head<3>()) * best.rotation;
+      const Eigen::Matrix3d r_new = rotation_from_rotation_vector(delta.head<3>()) * best.rotation;
       const Eigen::Vector3d t_new = best.translation + delta.tail<3>();
       if (residuals(camera, model, image, r_new, t_new, r_try) && r_try.squaredNorm() < cost) {
         const double decrease = cost - r_try.squaredNorm();

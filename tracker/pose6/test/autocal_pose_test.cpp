@@ -19,7 +19,8 @@ TEST(AutocalPose, RecoversFocalRotationAndTranslationOnAPerfectLens) {
   AutocalPoseSolver solver(AutocalPoseSolver::options_for_image(640, 480));
   std::mt19937 rng(1);
   for (const auto& p : testing::protocol_poses(synth, 0.3, 20)) {
-    const auto pose = solver.solve(testing::pattern_view(synth, p.rotation, p.translation, 0, rng, false));
+    const auto pose =
+        solver.solve(testing::pattern_view(synth, p.rotation, p.translation, 0, rng, false));
     ASSERT_TRUE(pose.ok()) << pose.error();
     EXPECT_LT((pose->position_m - p.translation).norm(), 1e-9);
     EXPECT_LT(rotation_angle_between(pose->rotation, p.rotation), 1e-9);
@@ -41,7 +42,8 @@ TEST(AutocalPose, WithNoiseWithinTwoMillimetresAndTwoDegreesOnceConverged) {
         ASSERT_TRUE(pose.ok()) << pose.error();
         if (pass == 1) {
           worst_mm = std::max(worst_mm, (pose->position_m - p.translation).norm() * 1e3);
-          worst_deg = std::max(worst_deg, rotation_angle_between(pose->rotation, p.rotation) / kDeg);
+          worst_deg =
+              std::max(worst_deg, rotation_angle_between(pose->rotation, p.rotation) / kDeg);
         }
       }
     }
@@ -59,13 +61,15 @@ TEST(AutocalPose, FrontoParallelFirstFrameGivesNoPoseUntilATiltedOne) {
   AutocalPoseSolver solver(AutocalPoseSolver::options_for_image(640, 480));
   std::mt19937 rng(3);
   const Eigen::Vector3d t(0.0, 0.0, 0.3);
-  const auto frontal = solver.solve(testing::pattern_view(synth, Eigen::Matrix3d::Identity(), t, 0.05, rng));
+  const auto frontal =
+      solver.solve(testing::pattern_view(synth, Eigen::Matrix3d::Identity(), t, 0.05, rng));
   ASSERT_FALSE(frontal.ok());
   EXPECT_NE(frontal.error().find("fronto-parallel"), std::string::npos) << frontal.error();
   const Eigen::Matrix3d tilted = rotation_from_euler_xyz({25 * kDeg, 10 * kDeg, 0});
   EXPECT_TRUE(solver.solve(testing::pattern_view(synth, tilted, t, 0.05, rng)).ok());
   // Once the focal length is known, a frontal frame has a pose (it is not learnt from).
-  const auto again = solver.solve(testing::pattern_view(synth, Eigen::Matrix3d::Identity(), t, 0.05, rng));
+  const auto again =
+      solver.solve(testing::pattern_view(synth, Eigen::Matrix3d::Identity(), t, 0.05, rng));
   ASSERT_TRUE(again.ok()) << again.error();
   EXPECT_FALSE(solver.last_focal_verdict().accepted);
   EXPECT_LT((again->position_m - t).norm(), 0.005);

@@ -36,7 +36,8 @@ TEST(CalibratedPose, ExactOnNoiseFreePointsWithBothInitialisations) {
   for (PlanarInit init : {PlanarInit::Ippe, PlanarInit::Homography}) {
     auto solver = make_solver(synth, {.init = init});
     for (const auto& p : testing::protocol_poses(synth, 0.3, 20)) {
-      const auto pose = solver.solve(testing::pattern_view(synth, p.rotation, p.translation, 0, rng));
+      const auto pose =
+          solver.solve(testing::pattern_view(synth, p.rotation, p.translation, 0, rng));
       ASSERT_TRUE(pose.ok()) << pose.error();
       const auto e = errors(*pose, p.rotation, p.translation);
       EXPECT_LT(e.position_mm, 1e-6);
@@ -51,29 +52,40 @@ TEST(CalibratedPose, ExactOnNoiseFreePointsWithBothInitialisations) {
 // lens with 0.05 px centroid noise: worst errors far below 0.2 mm / 0.2 deg.
 TEST(CalibratedPose, ProtocolOnDistortedLensWithNoise) {
   const auto synth = testing::SyntheticCamera::thesis(-0.2);
-  std::mt19937 rng(2);
-  auto solver = make_solver(synth);
-  Errors worst;
-  double sum_p2 = 0, sum_a2 = 0;
-  int n = 0;
-  for (double z : {0.25, 0.30, 0.35}) {
-    for (const auto& p : testing::protocol_poses(synth, z, 20)) {
-      const auto pose =
-          solver.solve(testing::pattern_view(synth, p.rotation, p.translation, 0.05, rng));
-      ASSERT_TRUE(pose.ok()) << pose.error();
-      const auto e = errors(*pose, p.rotation, p.translation);
-      worst.position_mm = std::max(worst.position_mm, e.position_mm);
-      worst.angle_deg = std::max(worst.angle_deg, e.angle_deg);
-      sum_p2 += e.position_mm * e.position_mm;
-      sum_a2 += e.angle_deg * e.angle_deg;
-      ++n;
-      EXPECT_LT(pose->reprojection_rms_px, 0.15);
+  struct Variant {
+    const char* name;
+    CalibratedPoseOptions options;
+  };
+  const Variant variants[] = {{"IPPE + LM", {}},
+                              {"homography decomposition + LM", {.init = PlanarInit::Homography}},
+                              {"IPPE + cv::solvePnPRefineLM", {.refinement = Refinement::OpenCv}},
+                              {"IPPE alone", {.refinement = Refinement::None}}};
+  for (const auto& variant : variants) {
+    std::mt19937 rng(2);  // the same noisy frames for every variant
+    auto solver = make_solver(synth, variant.options);
+    Errors worst;
+    double sum_p2 = 0, sum_a2 = 0;
+    int n = 0;
+    for (double z : {0.25, 0.30, 0.35}) {
+      for (const auto& p : testing::protocol_poses(synth, z, 20)) {
+        const auto pose =
+            solver.solve(testing::pattern_view(synth, p.rotation, p.translation, 0.05, rng));
+        ASSERT_TRUE(pose.ok()) << pose.error();
+        const auto e = errors(*pose, p.rotation, p.translation);
+        worst.position_mm = std::max(worst.position_mm, e.position_mm);
+        worst.angle_deg = std::max(worst.angle_deg, e.angle_deg);
+        sum_p2 += e.position_mm * e.position_mm;
+        sum_a2 += e.angle_deg * e.angle_deg;
+        ++n;
+        EXPECT_LT(pose->reprojection_rms_px, 0.15);
+      }
     }
+    std::printf("calibrated (%s), k1=-0.2, 0.05 px: worst %.4f mm %.4f deg, RMS %.4f mm %.4f deg\n",
+                variant.name, worst.position_mm, worst.angle_deg, std::sqrt(sum_p2 / n),
+                std::sqrt(sum_a2 / n));
+    EXPECT_LT(worst.position_mm, 0.2) << variant.name;
+    EXPECT_LT(worst.angle_deg, 0.2) << variant.name;
   }
-  std::printf("calibrated, k1=-0.2, 0.05 px: worst %.4f mm %.4f deg, RMS %.4f mm %.4f deg\n",
-              worst.position_mm, worst.angle_deg, std::sqrt(sum_p2 / n), std::sqrt(sum_a2 / n));
-  EXPECT_LT(worst.position_mm, 0.2);
-  EXPECT_LT(worst.angle_deg, 0.2);
 }
 
 TEST(CalibratedPose, UsesCornersOnlyWhenInteriorLedsAreHidden) {
@@ -117,13 +129,15 @@ TEST(CalibratedPose, AmbiguityResolutionIsStableOverASequence) {
     const double truth_chosen = rotation_angle_between(a->rotation, r);
     const double truth_other = rotation_angle_between(*d.other_rotation, r);
     if (truth_chosen > truth_other) ++tracked_wrong;
-    if (rotation_angle_between(b->rotation, r) > rotation_angle_between(a->rotation, r) + 4 * kDeg) {
+    if (rotation_angle_between(b->rotation, r) >
+        rotation_angle_between(a->rotation, r) + 4 * kDeg) {
       ++naive_wrong;
     }
   }
-  std::printf("ambiguity: %d/300 frames with two distinct solutions; best-reprojection choice "
-              "wrong in %d, tracked choice wrong in %d\n",
-              two_solutions, naive_wrong, tracked_wrong);
+  std::printf(
+      "ambiguity: %d/300 frames with two distinct solutions; best-reprojection choice "
+      "wrong in %d, tracked choice wrong in %d\n",
+      two_solutions, naive_wrong, tracked_wrong);
   EXPECT_GT(two_solutions, 100);  // the sequence does exercise the ambiguity
   EXPECT_GT(naive_wrong, 0);      // ... enough to fool the naive choice
   EXPECT_EQ(tracked_wrong, 0);

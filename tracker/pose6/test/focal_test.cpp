@@ -55,7 +55,7 @@ TEST(FocalConstraints, ThesisEq511IsRightAndEq512AsPrintedGivesMinusFv2) {
   const double c = h(1, 0) * h(1, 1), d = h(1, 0) * h(1, 0) - h(1, 1) * h(1, 1);
   const double e = h(2, 0) * h(2, 1), g = h(2, 0) * h(2, 0) - h(2, 1) * h(2, 1);
   const double numerator = a * d - c * b;
-  const double fu2 = numerator / (-e * d + c * g);     // eq. 5.1.1
+  const double fu2 = numerator / (-e * d + c * g);          // eq. 5.1.1
   const double fv2_printed = numerator / (-e * b + a * g);  // eq. 5.1.2 as printed
   EXPECT_NEAR(fu2, 900.0 * 900.0, 1e-6);
   EXPECT_NEAR(fv2_printed, -1000.0 * 1000.0, 1e-5);
@@ -157,8 +157,8 @@ TEST_F(FocalEstimatorTest, SavesAndLoadsTheEstimate) {
   const auto options = AutocalPoseSolver::options_for_image(640, 480).focal;
   FocalEstimator estimator(options);
   for (int i = 0; i < 10; ++i) ASSERT_TRUE(estimator.add(noisy_h(25.0, 0.05)).accepted);
-  const auto path = std::filesystem::temp_directory_path() /
-                    ("vg_focal_" + std::to_string(::getpid()) + ".json");
+  const auto path =
+      std::filesystem::temp_directory_path() / ("vg_focal_" + std::to_string(::getpid()) + ".json");
   ASSERT_FALSE(estimator.save(path.string()).has_value());
   auto loaded = FocalEstimator::load(path.string(), options);
   ASSERT_TRUE(loaded.ok()) << loaded.error();

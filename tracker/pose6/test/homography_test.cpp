@@ -4,8 +4,8 @@
 #include <random>
 #include <vector>
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 #include "vg/pose6/homography.hpp"
 
@@ -24,7 +24,8 @@ std::vector<Eigen::Vector2d> map(const Eigen::Matrix3d& h, const std::vector<Eig
   return out;
 }
 
-const std::vector<Eigen::Vector2d> kCorners{{-0.04, -0.03}, {0.04, -0.03}, {0.04, 0.03}, {-0.04, 0.03}};
+const std::vector<Eigen::Vector2d> kCorners{
+    {-0.04, -0.03}, {0.04, -0.03}, {0.04, 0.03}, {-0.04, 0.03}};
 
 std::span<const Eigen::Vector2d, 4> four(const std::vector<Eigen::Vector2d>& v) {
   return std::span<const Eigen::Vector2d, 4>(v.data(), 4);

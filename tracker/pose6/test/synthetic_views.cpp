@@ -12,8 +12,7 @@ namespace vg::pose6::testing {
 SyntheticCamera SyntheticCamera::thesis(double k1) {
   SyntheticCamera c;
   const double f = 0.5 * c.width / std::tan(0.5 * 37.0 * std::numbers::pi / 180.0);
-  c.k = (cv::Mat_<double>(3, 3) << f, 0, 0.5 * (c.width - 1), 0, f, 0.5 * (c.height - 1), 0, 0,
-         1);
+  c.k = (cv::Mat_<double>(3, 3) << f, 0, 0.5 * (c.width - 1), 0, f, 0.5 * (c.height - 1), 0, 0, 1);
   c.dist = (cv::Mat_<double>(1, 5) << k1, 0, 0, 0, 0);
   return c;
 }

@@ -19,7 +19,9 @@ inline double smoothing_alpha(double cutoff_hz, double dt_s) {
   return 1.0 / (1.0 + tau / dt_s);
 }
 
-inline double seconds_between(Nanos from, Nanos to) { return static_cast<double>(to - from) * 1e-9; }
+inline double seconds_between(Nanos from, Nanos to) {
+  return static_cast<double>(to - from) * 1e-9;
+}
 
 template <int N>
 class OneEuroFilter {

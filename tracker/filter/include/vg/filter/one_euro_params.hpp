@@ -7,7 +7,7 @@ namespace vg::filter {
 
 struct OneEuroParams {
   double min_cutoff_hz{1.0};
-  double beta{0.0};         // per unit of speed: s/m for position, s/rad for orientation
+  double beta{0.0};  // per unit of speed: s/m for position, s/rad for orientation
   double d_cutoff_hz{1.0};
 };
 

@@ -3,9 +3,10 @@
 // (IPPE, cv::solvePnPGeneric(SOLVEPNP_IPPE), which returns both solutions of the planar
 // two-fold ambiguity; or our homography decomposition), refine the candidates by
 // Levenberg-Marquardt on the reprojection error in pixels (refine_pose_lm; the second IPPE
-// solution only when it could be a contender), then pick one: the best reprojection, unless the other candidate reprojects as well
-// (within ambiguity_ratio x + ambiguity_margin_px), in which case the one nearest the previous
-// pose is kept, so that the choice does not flip from frame to frame.
+// solution only when it could be a contender), then pick one: the best reprojection, unless the
+// other candidate reprojects as well (within ambiguity_ratio x + ambiguity_margin_px), in which
+// case the one nearest the previous pose is kept, so that the choice does not flip from frame to
+// frame.
 #include <optional>
 
 #include "vg/pose6/camera_model.hpp"
@@ -30,8 +31,8 @@ struct CalibratedPoseOptions {
 
 struct CalibratedPoseDiagnostics {
   int candidates{0};
-  bool ambiguous{false};            // the second candidate reprojected as well as the first
-  bool chosen_by_continuity{false}; // ... and the previous pose decided
+  bool ambiguous{false};             // the second candidate reprojected as well as the first
+  bool chosen_by_continuity{false};  // ... and the previous pose decided
   double best_rms_px{0.0};
   double other_rms_px{0.0};
   std::optional<Eigen::Matrix3d> other_rotation;  // the candidate not chosen, if any

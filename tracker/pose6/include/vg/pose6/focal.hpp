@@ -30,8 +30,8 @@ struct FocalLengths {
 struct FocalConstraints {
   Eigen::Matrix2d a{Eigen::Matrix2d::Zero()};  // rows: orthogonality (x2), equal norms
   Eigen::Vector2d b{Eigen::Vector2d::Zero()};
-  double scale_px{1.0};                        // s
-  double tilt_rad{0.0};                        // device plane vs image plane, from H alone
+  double scale_px{1.0};  // s
+  double tilt_rad{0.0};  // device plane vs image plane, from H alone
 };
 
 Expected<FocalConstraints> focal_constraints(const Eigen::Matrix3d& h_px,

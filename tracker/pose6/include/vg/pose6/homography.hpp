@@ -18,8 +18,8 @@ Expected<Eigen::Matrix3d> homography_lu4(std::span<const Eigen::Vector2d, 4> mod
 
 // Normalised DLT (Hartley & Zisserman, Alg. 4.2) for four or more correspondences: the 2N x 9
 // homogeneous system on normalised points; the null vector is the eigenvector of its 9x9
-// normal matrix with the smallest eigenvalue (the right singular vector). Fails when the null space is not
-// one-dimensional (degenerate configuration), besides the checks above. Scaled to h33 = 1
+// normal matrix with the smallest eigenvalue (the right singular vector). Fails when the null space
+// is not one-dimensional (degenerate configuration), besides the checks above. Scaled to h33 = 1
 // when h33 is not near zero, otherwise to unit Frobenius norm.
 Expected<Eigen::Matrix3d> homography_dlt(std::span<const Eigen::Vector2d> model,
                                          std::span<const Eigen::Vector2d> image);
