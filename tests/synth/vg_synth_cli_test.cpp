@@ -49,7 +49,8 @@ class VgSynthCli : public ::testing::Test {
 
 TEST_F(VgSynthCli, WritesImagesTruthAndCameraThatMatchTheLibrary) {
   const fs::path out = dir_ / "grid";
-  const RunResult r = run("--scene mouse4d-grid --frames 5 --seed 9 -q --out " + out.string(), dir_);
+  const RunResult r =
+      run("--scene mouse4d-grid --frames 5 --seed 9 -q --out " + out.string(), dir_);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   for (int k = 0; k < 5; ++k) {
     char name[16];
@@ -90,10 +91,11 @@ TEST_F(VgSynthCli, WritesImagesTruthAndCameraThatMatchTheLibrary) {
 
 TEST_F(VgSynthCli, FlagsChangeTheScene) {
   const fs::path out = dir_ / "custom";
-  const RunResult r = run("--device mouse6d --pose 0.01,0,0.4,0,20,0 --frames 2 --fov 50 --size 320x240 "
-                    "--k1 -0.1 --no-noise --distractor 20,20,6,200 --truth-only -q --out " +
-                        out.string(),
-                    dir_);
+  const RunResult r =
+      run("--device mouse6d --pose 0.01,0,0.4,0,20,0 --frames 2 --fov 50 --size 320x240 "
+          "--k1 -0.1 --no-noise --distractor 20,20,6,200 --truth-only -q --out " +
+              out.string(),
+          dir_);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_FALSE(fs::exists(out / "00000.png"));
   std::ifstream truth(out / "truth.jsonl");

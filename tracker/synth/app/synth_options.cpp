@@ -82,9 +82,7 @@ std::string default_scene_for_device(const std::string& device) {
   throw std::invalid_argument("--device: expected mouse6d, mouse4d or laser, got '" + device + "'");
 }
 
-std::string scene_device(const std::string& scene) {
-  return scene.substr(0, scene.find('-'));
-}
+std::string scene_device(const std::string& scene) { return scene.substr(0, scene.find('-')); }
 
 }  // namespace
 
@@ -111,7 +109,8 @@ Scene scene_from_options(const SynthOptions& o) {
     Pose pose = start;
     if (!o.pose.empty()) {
       need(o.pose.size() == 6, "--pose: expected x,y,z,rx,ry,rz (m, deg)");
-      pose = Pose::from_euler_deg(o.pose[3], o.pose[4], o.pose[5], {o.pose[0], o.pose[1], o.pose[2]});
+      pose =
+          Pose::from_euler_deg(o.pose[3], o.pose[4], o.pose[5], {o.pose[0], o.pose[1], o.pose[2]});
     }
     const std::string motion = o.motion.empty() ? (o.pose.empty() ? "" : "static") : o.motion;
     if (motion == "static") {
@@ -138,7 +137,8 @@ Scene scene_from_options(const SynthOptions& o) {
       s.motion = grid_motion(g);
     } else if (motion == "lissajous") {
       LissajousSpec l;
-      l.centre = o.pose.empty() ? Pose::from_euler_deg(0, 0, 0, {0.0, 0.0, four ? 1.0 : 0.35}) : pose;
+      l.centre =
+          o.pose.empty() ? Pose::from_euler_deg(0, 0, 0, {0.0, 0.0, four ? 1.0 : 0.35}) : pose;
       if (four) l.amplitude_m = {0.15, 0.1, 0.3};
       need(o.speed > 0.0 && std::isfinite(o.speed), "--speed: must be > 0");
       l.period_frames = 600.0 / o.speed;

@@ -12,15 +12,15 @@ namespace vg::synth::app {
 
 struct SynthOptions {
   std::string scene{"mouse6d-static"};
-  std::string device;  // mouse6d | mouse4d | laser; empty: the scene's
-  std::string motion;  // static | grid | lissajous; empty: the scene's
+  std::string device;       // mouse6d | mouse4d | laser; empty: the scene's
+  std::string motion;       // static | grid | lissajous; empty: the scene's
   std::int64_t frames{-1};  // < 0: the scene's count
   std::uint64_t seed{1};
 
   // Camera.
   std::optional<double> fov_deg;
-  std::optional<std::string> size;             // WxH
-  std::vector<double> camera_matrix;           // fx fy cx cy
+  std::optional<std::string> size;    // WxH
+  std::vector<double> camera_matrix;  // fx fy cx cy
   std::optional<double> k1, k2, p1, p2, k3;
 
   // Motion.
@@ -42,7 +42,7 @@ struct SynthOptions {
   bool no_noise{false};
   std::optional<double> read_noise, gain, ambient, black_level, exposure, psf;
   std::vector<double> ambient_gradient;  // du dv (DN per px)
-  std::vector<std::string> distractors;   // "u,v,diameter,level"
+  std::vector<std::string> distractors;  // "u,v,diameter,level"
 
   // Exposure and blur.
   int blur_samples{1};

@@ -72,8 +72,7 @@ int main(int argc, char** argv) {
       ->delimiter(',');
   mot->add_option("--depths", o.depths, "Grid depths, m (e.g. 0.3,0.4,0.5)")->delimiter(',');
   mot->add_option("--grid-extent", o.grid_extent, "Grid half extents X,Y, m")->delimiter(',');
-  mot->add_option("--grid-angles", o.grid_angles, "Grid orientation rx,ry,rz, deg")
-      ->delimiter(',');
+  mot->add_option("--grid-angles", o.grid_angles, "Grid orientation rx,ry,rz, deg")->delimiter(',');
   mot->add_option("--grid-points", o.grid_points, "Grid points per side")
       ->check(CLI::Range(1, 101))
       ->capture_default_str();
@@ -112,7 +111,8 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   sen->add_option("--exposure", o.exposure, "Exposure scale on all light (default 1)")
       ->check(CLI::NonNegativeNumber);
-  sen->add_option("--psf", o.psf, "Lens blur sigma, px (default 0.6)")->check(CLI::Range(0.05, 50.0));
+  sen->add_option("--psf", o.psf, "Lens blur sigma, px (default 0.6)")
+      ->check(CLI::Range(0.05, 50.0));
   sen->add_option("--distractor", o.distractors, "Extra light u,v,diameter_px,level_dn (repeat)");
   sen->add_option("--blur", o.blur_samples, "Motion blur sub-frames (1: none)")
       ->check(CLI::Range(1, 64))
@@ -197,7 +197,8 @@ int main(int argc, char** argv) {
     return 5;
   }
   if (!quiet) {
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::cerr << "vg-synth: wrote " << frames << " frames of scene '" << scene.name << "' to "
               << out_dir << " in " << s << " s\n";
   }

@@ -13,7 +13,9 @@ const LedTruth* FrameTruth::led(const std::string& name) const {
 }
 
 namespace {
-nlohmann::ordered_json point(const cv::Point2d& p) { return nlohmann::ordered_json::array({p.x, p.y}); }
+nlohmann::ordered_json point(const cv::Point2d& p) {
+  return nlohmann::ordered_json::array({p.x, p.y});
+}
 }  // namespace
 
 nlohmann::ordered_json to_json(const FrameTruth& t) {

@@ -37,9 +37,8 @@ Motion grid_motion(const GridSpec& spec) {
   for (double z : spec.depths_m)
     if (!(z > 0.0) || !std::isfinite(z)) throw std::invalid_argument("grid: depths must be > 0");
   if (spec.frames_per_point < 1) throw std::invalid_argument("grid: frames_per_point must be >= 1");
-  const std::int64_t points =
-      static_cast<std::int64_t>(spec.points) * spec.points *
-      static_cast<std::int64_t>(spec.depths_m.size());
+  const std::int64_t points = static_cast<std::int64_t>(spec.points) * spec.points *
+                              static_cast<std::int64_t>(spec.depths_m.size());
   const std::int64_t frames = points * spec.frames_per_point;
   return Motion("grid", frames, [spec, points](double t) {
     const auto frame = static_cast<std::int64_t>(std::floor(std::max(0.0, t)));
@@ -56,7 +55,8 @@ MotionSample lissajous_at(const LissajousSpec& s, double t) {
   Eigen::Vector3d dp;
   std::array<double, 3> angle{};
   for (std::size_t i = 0; i < 3; ++i) {
-    dp[static_cast<Eigen::Index>(i)] = s.amplitude_m[i] * std::sin(s.frequency[i] * phase + kOffset[i]);
+    dp[static_cast<Eigen::Index>(i)] =
+        s.amplitude_m[i] * std::sin(s.frequency[i] * phase + kOffset[i]);
     angle[i] = s.angle_amplitude_deg[i] * std::sin(s.angle_frequency[i] * phase + kOffset[2 - i]);
   }
   const Pose wobble = Pose::from_euler_deg(angle[0], angle[1], angle[2], Eigen::Vector3d::Zero());

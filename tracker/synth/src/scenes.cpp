@@ -49,8 +49,8 @@ ProjectedScreen laser_screen(const CameraModel& camera) {
 }  // namespace
 
 std::vector<std::string> scene_names() {
-  return {"mouse6d-static", "mouse6d-grid",  "mouse6d-lissajous", "mouse4d-static",
-          "mouse4d-grid",   "laser",         "laser-calibration"};
+  return {"mouse6d-static", "mouse6d-grid", "mouse6d-lissajous", "mouse4d-static",
+          "mouse4d-grid",   "laser",        "laser-calibration"};
 }
 
 Scene make_scene(const std::string& name) {

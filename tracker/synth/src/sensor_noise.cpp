@@ -232,7 +232,8 @@ void apply_sensor(const cv::Mat& signal, const SensorModel& sensor, std::uint64_
       } else if (s >= gaussian_from_dn) {
         x = s + std::sqrt(s * inv_epd + read_var) * rng.normal();
       } else {
-        x = static_cast<float>(small_poisson.sample(s * epd, rng)) * inv_epd + read_sigma * rng.normal();
+        x = static_cast<float>(small_poisson.sample(s * epd, rng)) * inv_epd +
+            read_sigma * rng.normal();
       }
       o[i] = static_cast<std::uint8_t>(std::clamp(x + black, 0.0f, 255.0f) + 0.5f);
     }

@@ -100,8 +100,7 @@ double SignalImage::add_spot(const Spot& spot, double psf_sigma_px, double weigh
   if (disc_flux <= 0.0) return 0.0;
 
   // Far outside the image: nothing to draw (also bounds the work for absurd centres).
-  const double halo_sigma =
-      spot.halo_sigma_px > 0.0 ? spot.halo_sigma_px : 1.5 * r + 1.0;
+  const double halo_sigma = spot.halo_sigma_px > 0.0 ? spot.halo_sigma_px : 1.5 * r + 1.0;
   const double halo_flux = spot.halo_fraction * disc_flux;
   const double reach = r + 5.0 * sigma + 1.0;
   const Window win = window_around(spot.u, spot.v, reach, width(), height());
@@ -129,15 +128,16 @@ double SignalImage::add_spot(const Spot& spot, double psf_sigma_px, double weigh
       const double half_chord = r * std::cos(theta);
       const double wk = half_chord * dtheta;  // dx' = r cos(theta) dtheta
       for (int e = 0; e <= cols; ++e)
-        edge_cdf[static_cast<std::size_t>(e)] =
-            nt.cdf((win.i0 + e - 0.5 - spot.u - xk) / sigma);
+        edge_cdf[static_cast<std::size_t>(e)] = nt.cdf((win.i0 + e - 0.5 - spot.u - xk) / sigma);
       for (int c = 0; c < cols; ++c)
         bx[static_cast<std::size_t>(c) * k_count + k] =
-            wk * (edge_cdf[static_cast<std::size_t>(c + 1)] - edge_cdf[static_cast<std::size_t>(c)]);
+            wk *
+            (edge_cdf[static_cast<std::size_t>(c + 1)] - edge_cdf[static_cast<std::size_t>(c)]);
       for (int e = 0; e <= rows; ++e) {
         const double edge = win.j0 + e - 0.5 - spot.v;
         edge_psi[2 * static_cast<std::size_t>(e)] = nt.cdf_integral((edge + half_chord) / sigma);
-        edge_psi[2 * static_cast<std::size_t>(e) + 1] = nt.cdf_integral((edge - half_chord) / sigma);
+        edge_psi[2 * static_cast<std::size_t>(e) + 1] =
+            nt.cdf_integral((edge - half_chord) / sigma);
       }
       for (int rr = 0; rr < rows; ++rr) {
         const std::size_t a = 2 * static_cast<std::size_t>(rr);

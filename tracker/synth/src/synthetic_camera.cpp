@@ -120,8 +120,9 @@ SyntheticCamera::SyntheticCamera(Scene scene) : scene_(std::move(scene)) {
 FrameTruth SyntheticCamera::truth(std::int64_t frame) const {
   FrameTruth t;
   t.frame = frame;
-  t.stamp_ns = scene_.start_stamp_ns +
-               static_cast<std::int64_t>(std::llround(static_cast<double>(frame) * 1e9 / scene_.fps));
+  t.stamp_ns =
+      scene_.start_stamp_ns +
+      static_cast<std::int64_t>(std::llround(static_cast<double>(frame) * 1e9 / scene_.fps));
   if (scene_.device) {
     const MotionSample m = scene_.motion.at(static_cast<double>(frame));
     t.device = scene_.device->name;
@@ -165,18 +166,18 @@ SyntheticFrame SyntheticCamera::render(std::int64_t frame) const {
                          scale);
     if (laser_at(scene_, frame)) {
       const auto& c = out.truth.cursor->camera_px;
-      signal.add_spot({c.x, c.y, scene_.screen->laser_diameter_px, scene_.screen->laser_peak_dn,
-                       0.05, 0.0},
-                      sensor.psf_sigma_px, scale);
+      signal.add_spot(
+          {c.x, c.y, scene_.screen->laser_diameter_px, scene_.screen->laser_peak_dn, 0.05, 0.0},
+          sensor.psf_sigma_px, scale);
     }
   }
 
   if (scene_.device) {
     const int n = scene_.motion_blur_samples;
     for (int s = 0; s < n; ++s) {
-      const double t = n == 1 ? static_cast<double>(frame)
-                              : static_cast<double>(frame) +
-                                    scene_.exposure_fraction * ((s + 0.5) / n - 0.5);
+      const double t =
+          n == 1 ? static_cast<double>(frame)
+                 : static_cast<double>(frame) + scene_.exposure_fraction * ((s + 0.5) / n - 0.5);
       const MotionSample m = scene_.motion.at(t);
       for (const Led& led : scene_.device->leds) {
         const LedImage li = image_led(scene_, *scene_.device, led, m);

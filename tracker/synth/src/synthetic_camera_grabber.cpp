@@ -31,13 +31,20 @@ io::OpenedSource open_scene(const io::SourceSpec& spec, const std::string& scene
   std::int64_t frames = -1;
   double fps = 0.0;
   for (const auto& [key, value] : spec.params) {
-    if (key == "frames") frames = parse_number<std::int64_t>(spec, key, value);
-    else if (key == "seed") scene.seed = parse_number<std::uint64_t>(spec, key, value);
-    else if (key == "fps") fps = parse_number<double>(spec, key, value);
-    else if (key == "noise") scene.sensor.noise = parse_number<int>(spec, key, value) != 0;
-    else if (key == "read_noise") scene.sensor.read_noise_dn = parse_number<double>(spec, key, value);
-    else if (key == "ambient") scene.sensor.ambient_dn = parse_number<double>(spec, key, value);
-    else if (key == "blur") scene.motion_blur_samples = parse_number<int>(spec, key, value);
+    if (key == "frames")
+      frames = parse_number<std::int64_t>(spec, key, value);
+    else if (key == "seed")
+      scene.seed = parse_number<std::uint64_t>(spec, key, value);
+    else if (key == "fps")
+      fps = parse_number<double>(spec, key, value);
+    else if (key == "noise")
+      scene.sensor.noise = parse_number<int>(spec, key, value) != 0;
+    else if (key == "read_noise")
+      scene.sensor.read_noise_dn = parse_number<double>(spec, key, value);
+    else if (key == "ambient")
+      scene.sensor.ambient_dn = parse_number<double>(spec, key, value);
+    else if (key == "blur")
+      scene.motion_blur_samples = parse_number<int>(spec, key, value);
     else
       throw io::SourceError("source '" + spec.uri + "': unknown parameter '" + key +
                             "' (known: frames, seed, fps, noise, read_noise, ambient, blur)");

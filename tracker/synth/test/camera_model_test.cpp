@@ -74,9 +74,9 @@ TEST(CameraModel, UndistortPointsInvertsTheProjection) {
     normalised.emplace_back(p.x() / p.z(), p.y() / p.z());
   }
   std::vector<cv::Point2d> recovered;
-  cv::undistortPoints(pixels, recovered, c.camera_matrix, c.distortion, cv::noArray(),
-                      cv::noArray(),
-                      cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 100, 1e-12));
+  cv::undistortPoints(
+      pixels, recovered, c.camera_matrix, c.distortion, cv::noArray(), cv::noArray(),
+      cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 100, 1e-12));
   for (std::size_t i = 0; i < pixels.size(); ++i) {
     EXPECT_NEAR(recovered[i].x, normalised[i].x, 1e-6);
     EXPECT_NEAR(recovered[i].y, normalised[i].y, 1e-6);
@@ -111,11 +111,10 @@ TEST(Pose, EulerFollowsRxRyRzAndRoundTrips) {
   // Standard right-handed rotation: Rz(90) takes x to y.
   const Pose rz = Pose::from_euler_deg(0, 0, 90, Eigen::Vector3d::Zero());
   EXPECT_TRUE(rz.apply({1, 0, 0}).isApprox(Eigen::Vector3d(0, 1, 0), 1e-12));
-  const Eigen::Matrix3d expected =
-      (Eigen::AngleAxisd(20 * kDeg, Eigen::Vector3d::UnitX()) *
-       Eigen::AngleAxisd(-35 * kDeg, Eigen::Vector3d::UnitY()) *
-       Eigen::AngleAxisd(70 * kDeg, Eigen::Vector3d::UnitZ()))
-          .toRotationMatrix();
+  const Eigen::Matrix3d expected = (Eigen::AngleAxisd(20 * kDeg, Eigen::Vector3d::UnitX()) *
+                                    Eigen::AngleAxisd(-35 * kDeg, Eigen::Vector3d::UnitY()) *
+                                    Eigen::AngleAxisd(70 * kDeg, Eigen::Vector3d::UnitZ()))
+                                       .toRotationMatrix();
   EXPECT_TRUE(p.R.isApprox(expected, 1e-12));
   const auto q = p.quaternion_wxyz();
   const Eigen::Quaterniond qq(q[0], q[1], q[2], q[3]);

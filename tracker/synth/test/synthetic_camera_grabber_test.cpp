@@ -72,7 +72,8 @@ TEST(SyntheticCameraGrabber, ParametersAndErrors) {
 
 TEST(SyntheticCameraGrabber, PacedSourceRunsAsALiveCamera) {
   graph::NodeManager m;
-  io::SourceNodes s = io::add_source(m, registry().open("synthetic:mouse4d-static?fps=200&frames=6"));
+  io::SourceNodes s =
+      io::add_source(m, registry().open("synthetic:mouse4d-static?fps=200&frames=6"));
   EXPECT_TRUE(s.live);
   auto& sink = m.make<FrameSink>("sink");
   graph::connect(s.frames, sink.input);

@@ -92,14 +92,17 @@ TEST(SyntheticCamera, LedCentroidsMatchTheirTrueImagePositions) {
 }
 
 TEST(SyntheticCamera, FluxFallsWithTheInverseSquareOfDistance) {
-  const auto near = SyntheticCamera(single_led_scene(Pose::from_euler(0, 0, 0, {0, 0, 0.5}))).render(0);
-  const auto far = SyntheticCamera(single_led_scene(Pose::from_euler(0, 0, 0, {0, 0, 1.0}))).render(0);
+  const auto near =
+      SyntheticCamera(single_led_scene(Pose::from_euler(0, 0, 0, {0, 0, 0.5}))).render(0);
+  const auto far =
+      SyntheticCamera(single_led_scene(Pose::from_euler(0, 0, 0, {0, 0, 1.0}))).render(0);
   EXPECT_NEAR(near.truth.leds[0].flux_dn / far.truth.leds[0].flux_dn, 4.0, 1e-9);
   EXPECT_NEAR(near.truth.leds[0].diameter_px / far.truth.leds[0].diameter_px, 2.0, 1e-9);
   const double ratio = cv::sum(near.image)[0] / cv::sum(far.image)[0];
   EXPECT_NEAR(ratio, 4.0, 0.1);
   // Off axis at the same depth: further away, so dimmer by (z/d)^2 in flux.
-  const auto side = SyntheticCamera(single_led_scene(Pose::from_euler(0, 0, 0, {0.2, 0, 0.5}))).render(0);
+  const auto side =
+      SyntheticCamera(single_led_scene(Pose::from_euler(0, 0, 0, {0.2, 0, 0.5}))).render(0);
   // The LED axis is -z, so off-axis the emission angle is the ray angle too.
   const double cos_a = 0.5 / std::hypot(0.2, 0.5);
   EXPECT_NEAR(side.truth.leds[0].flux_dn / near.truth.leds[0].flux_dn,
@@ -107,13 +110,16 @@ TEST(SyntheticCamera, FluxFallsWithTheInverseSquareOfDistance) {
 }
 
 TEST(SyntheticCamera, BrightnessFollowsTheEmissionCone) {
-  const auto frontal = SyntheticCamera(single_led_scene(Pose::from_euler(0, 0, 0, {0, 0, 0.5}))).render(0);
+  const auto frontal =
+      SyntheticCamera(single_led_scene(Pose::from_euler(0, 0, 0, {0, 0, 0.5}))).render(0);
   for (double deg : {30.0, 60.0}) {
     const auto tilted =
-        SyntheticCamera(single_led_scene(Pose::from_euler(0, deg * kDeg, 0, {0, 0, 0.5}))).render(0);
+        SyntheticCamera(single_led_scene(Pose::from_euler(0, deg * kDeg, 0, {0, 0, 0.5})))
+            .render(0);
     const double expected = std::pow(std::cos(deg * kDeg), 4.0);
     EXPECT_NEAR(tilted.truth.leds[0].flux_dn / frontal.truth.leds[0].flux_dn, expected, 1e-9);
-    EXPECT_NEAR(cv::sum(tilted.image)[0] / cv::sum(frontal.image)[0], expected, 0.03 + 0.02 * expected);
+    EXPECT_NEAR(cv::sum(tilted.image)[0] / cv::sum(frontal.image)[0], expected,
+                0.03 + 0.02 * expected);
   }
   // Facing away: not lit in the image, reported not visible.
   const auto away =
@@ -180,7 +186,7 @@ TEST(SyntheticCamera, MotionBlurSmearsAlongTheMotionAroundTheMidExposurePose) {
   const Moments mb = moments(blurred.image, blurred.truth.leds[0].uv, 20);
   EXPECT_NEAR(mb.u, blurred.truth.leds[0].uv.x, 0.05);
   EXPECT_NEAR(mb.v, blurred.truth.leds[0].uv.y, 0.05);
-  EXPECT_GT(mb.uu, 4.0 * ms.uu);         // smeared along u ...
+  EXPECT_GT(mb.uu, 4.0 * ms.uu);           // smeared along u ...
   EXPECT_NEAR(mb.vv, ms.vv, 0.2 * ms.vv);  // ... not along v
   EXPECT_NEAR(mb.sum, ms.sum, 0.02 * ms.sum);
 }
@@ -204,7 +210,8 @@ TEST(SyntheticCamera, ScreenCornersLandWhereProjected) {
   }
   // Area-integrated: the total signal is the level times the quadrilateral's area.
   double area2 = 0;
-  for (std::size_t i = 0; i < 4; ++i) area2 += q[i].x * q[(i + 1) % 4].y - q[(i + 1) % 4].x * q[i].y;
+  for (std::size_t i = 0; i < 4; ++i)
+    area2 += q[i].x * q[(i + 1) % 4].y - q[(i + 1) % 4].x * q[i].y;
   EXPECT_NEAR(cv::sum(white.image)[0] / (level * std::abs(area2) / 2.0), 1.0, 0.002);
   // The corners are the projections of the physical rectangle.
   const Pose pose = Pose::from_euler_deg(0.0, 15.0, 0.0, {0.0, 0.0, 2.0});

@@ -24,22 +24,22 @@ namespace vg::synth {
 
 struct LedTruth {
   std::string name;
-  cv::Point2d uv;          // true image position (the projected LED centre; lens distortion)
-  double diameter_px{0};   // apparent diameter of the lit face
-  double flux_dn{0};       // total signal (DN) after emission cone, distance and exposure
-  double depth_m{0};       // z in the camera frame
-  bool on{false};          // lit (the trigger LED is off while the button is up)
-  bool in_front{false};    // z > 1 mm
-  bool facing{false};      // the camera is inside the LED's front hemisphere
-  bool in_frame{false};    // uv inside the image
-  bool visible{false};     // all of the above: the LED shows in the image
+  cv::Point2d uv;         // true image position (the projected LED centre; lens distortion)
+  double diameter_px{0};  // apparent diameter of the lit face
+  double flux_dn{0};      // total signal (DN) after emission cone, distance and exposure
+  double depth_m{0};      // z in the camera frame
+  bool on{false};         // lit (the trigger LED is off while the button is up)
+  bool in_front{false};   // z > 1 mm
+  bool facing{false};     // the camera is inside the LED's front hemisphere
+  bool in_frame{false};   // uv inside the image
+  bool visible{false};    // all of the above: the LED shows in the image
 };
 
 struct CursorTruth {
-  bool laser_on{false};       // the laser spot is on the screen (off: positions meaningless)
-  bool visible{false};        // laser on and its spot inside the image
-  cv::Point2d screen_px;      // the true cursor (continuous screen pixels)
-  cv::Point2d camera_px;      // where the laser spot is in the image
+  bool laser_on{false};   // the laser spot is on the screen (off: positions meaningless)
+  bool visible{false};    // laser on and its spot inside the image
+  cv::Point2d screen_px;  // the true cursor (continuous screen pixels)
+  cv::Point2d camera_px;  // where the laser spot is in the image
 };
 
 struct ScreenTruth {

@@ -15,8 +15,7 @@ struct Pose {
   Eigen::Vector3d apply(const Eigen::Vector3d& p_dev) const { return R * p_dev + t; }
 
   static Pose from_euler(double rx, double ry, double rz, const Eigen::Vector3d& t);  // radians
-  static Pose from_euler_deg(double rx_deg, double ry_deg, double rz_deg,
-                             const Eigen::Vector3d& t);
+  static Pose from_euler_deg(double rx_deg, double ry_deg, double rz_deg, const Eigen::Vector3d& t);
 
   std::array<double, 3> euler_rad() const;  // (rx, ry, rz), ry in [-90, 90] degrees
   std::array<double, 3> euler_deg() const;

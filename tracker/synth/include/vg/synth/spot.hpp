@@ -29,13 +29,13 @@ struct SpotTruth {
   double u{0.0};
   double v{0.0};
   double diameter_px{0.0};
-  double flux_dn{0.0};  // total signal of disc and halo (DN summed over pixels, noise-free,
-                        // before saturation), after exposure scale
+  double flux_dn{0.0};   // total signal of disc and halo (DN summed over pixels, noise-free,
+                         // before saturation), after exposure scale
   bool in_frame{false};  // centre inside the image [-0.5, W-0.5) x [-0.5, H-0.5)
 };
 
 struct SpotImage {
-  cv::Mat image;  // CV_8UC1
+  cv::Mat image;                 // CV_8UC1
   std::vector<SpotTruth> truth;  // one per input spot, same order
 };
 
