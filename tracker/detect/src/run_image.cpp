@@ -1,18 +1,18 @@
 #include "vg/detect/run_image.hpp"
 
 #include <algorithm>
-#include <bit>
 #include <cstdint>
-#include <cstring>
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
 
+#include "run_scan.hpp"
+
 namespace vg::detect {
 namespace {
 
-constexpr int kBlock = 64;  // pixels tested per early-out
+using detail::kBlock;
 
 // Bright-pixel masks of 64 pixels: bit i set when p[i] > threshold.
 class BlockTest {
@@ -37,6 +37,13 @@ class BlockTest {
         _mm_max_epu8(_mm_max_epu8(load(p, 0), load(p, 1)), _mm_max_epu8(load(p, 2), load(p, 3)));
     return ge16(m) != 0;
   }
+  [[nodiscard]] bool any2(const std::uint8_t* p) const {
+    const __m128i a =
+        _mm_max_epu8(_mm_max_epu8(load(p, 0), load(p, 1)), _mm_max_epu8(load(p, 2), load(p, 3)));
+    const __m128i b =
+        _mm_max_epu8(_mm_max_epu8(load(p, 4), load(p, 5)), _mm_max_epu8(load(p, 6), load(p, 7)));
+    return ge16(_mm_max_epu8(a, b)) != 0;
+  }
   [[nodiscard]] bool all(const std::uint8_t* p) const {
     const __m128i m =
         _mm_min_epu8(_mm_min_epu8(load(p, 0), load(p, 1)), _mm_min_epu8(load(p, 2), load(p, 3)));
@@ -55,6 +62,7 @@ class BlockTest {
     return m;
   }
   [[nodiscard]] bool any(const std::uint8_t* p) const { return mask(p) != 0; }
+  [[nodiscard]] bool any2(const std::uint8_t* p) const { return any(p) || any(p + kBlock); }
   [[nodiscard]] bool all(const std::uint8_t* p) const { return ~mask(p) == 0; }
 #endif
 
@@ -64,68 +72,6 @@ class BlockTest {
   __m128i level_v_;
 #endif
 };
-
-// Turns the bright masks of consecutive blocks of one row into runs.
-class RowRuns {
- public:
-  RowRuns(std::vector<Run>& out, int x_offset, int y) : out_(out), x_offset_(x_offset), y_(y) {}
-
-  [[nodiscard]] bool in_run() const noexcept { return in_run_; }
-
-  // Bits at and above `bits` must be 0 (they end an open run there).
-  void add(std::uint64_t m, int base, int bits) {
-    int pos = 0;
-    while (pos < bits) {
-      if (!in_run_) {
-        const std::uint64_t s = m >> pos;
-        if (s == 0) return;
-        pos += std::countr_zero(s);
-        start_ = base + pos;
-        in_run_ = true;
-      } else {
-        const std::uint64_t z = ~m >> pos;
-        if (z == 0) return;
-        pos += std::countr_zero(z);
-        emit(base + pos - 1);
-      }
-    }
-  }
-  void finish(int last) {
-    if (in_run_) emit(last);
-  }
-
- private:
-  void emit(int last) {
-    out_.push_back(Run{start_ + x_offset_, last + x_offset_, y_});
-    in_run_ = false;
-  }
-  std::vector<Run>& out_;
-  int x_offset_;
-  int y_;
-  int start_{0};
-  bool in_run_{false};
-};
-
-// `readable`: bytes that may be read from p on (to the end of the image row), >= width.
-void scan_row(const std::uint8_t* p, int width, int readable, const BlockTest& test, RowRuns& row) {
-  int i = 0;
-  for (; i + kBlock <= width; i += kBlock) {
-    if (row.in_run() ? test.all(p + i) : !test.any(p + i)) continue;
-    row.add(test.mask(p + i), i, kBlock);
-  }
-  const int rest = width - i;
-  if (rest > 0) {
-    const std::uint64_t keep = (1ull << rest) - 1;  // rest < 64
-    if (readable - i >= kBlock) {                   // a narrow window: read the block in place
-      row.add(test.mask(p + i) & keep, i, rest);
-    } else {
-      alignas(16) std::uint8_t tail[kBlock] = {};
-      std::memcpy(tail, p + i, static_cast<std::size_t>(rest));
-      row.add(test.mask(tail) & keep, i, rest);
-    }
-  }
-  row.finish(width - 1);
-}
 
 }  // namespace
 
@@ -143,8 +89,9 @@ void RunImage::encode(const cv::Mat& image, const cv::Rect& area, int threshold)
       runs_.push_back(Run{area.x, area.x + area.width - 1, y});
       continue;
     }
-    RowRuns row(runs_, area.x, y);
-    scan_row(image.ptr<std::uint8_t>(y) + area.x, area.width, image.cols - area.x, test, row);
+    detail::RowRuns row(runs_, area.x, y);
+    detail::scan_row(image.ptr<std::uint8_t>(y) + area.x, area.width, image.cols - area.x, test,
+                     row);
   }
   row_begin_[static_cast<std::size_t>(rows_)] = static_cast<int>(runs_.size());
 }
