@@ -40,10 +40,13 @@ void paint_screen(SignalImage& signal, const ProjectedScreen& screen, double con
     umin = std::min(umin, p.x), umax = std::max(umax, p.x);
     vmin = std::min(vmin, p.y), vmax = std::max(vmax, p.y);
   }
-  const int i0 = std::max(0, static_cast<int>(std::floor(umin)));
-  const int i1 = std::min(signal.width() - 1, static_cast<int>(std::ceil(umax)));
-  const int j0 = std::max(0, static_cast<int>(std::floor(vmin)));
-  const int j1 = std::min(signal.height() - 1, static_cast<int>(std::ceil(vmax)));
+  auto index = [](double x, int limit) {
+    return static_cast<int>(std::clamp(x, -1.0, static_cast<double>(limit)));
+  };
+  const int i0 = std::max(0, index(std::floor(umin), signal.width()));
+  const int i1 = std::min(signal.width() - 1, index(std::ceil(umax), signal.width()));
+  const int j0 = std::max(0, index(std::floor(vmin), signal.height()));
+  const int j1 = std::min(signal.height() - 1, index(std::ceil(vmax), signal.height()));
   if (i0 > i1 || j0 > j1) return;
 
   const cv::Matx33d H = screen.camera_to_screen();

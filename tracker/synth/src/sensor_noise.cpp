@@ -14,6 +14,12 @@ namespace vg::synth::detail {
 
 namespace {
 
+// Above this signal a pixel is white whatever the noise (the sensor model's bounds keep the
+// noise far below it), so levels are capped there to keep the noise model's sums small.
+constexpr float kSaturatedDn = 8192.0f;
+
+float capped(float signal) { return std::clamp(signal, 0.0f, kSaturatedDn); }
+
 // Exact Poisson deviates for small means. Every pixel's level is at least the frame's lowest
 // level (the ambient floor), and a Poisson of mean a + b is the sum of independent Poissons of
 // means a and b: the floor's count comes from a tabulated CDF by inversion (a guide table keeps
@@ -69,8 +75,9 @@ class LevelSampler {
         p[static_cast<std::size_t>(k)] += weight;
         return;
       }
-      const int k0 = std::max(0, static_cast<int>(mu - 9.0 * sigma));
-      const int k1 = std::min(255, static_cast<int>(mu + 9.0 * sigma) + 1);
+      // Beyond 9 sigma the mass is negligible; a level far outside 0..255 puts it all at the end.
+      const int k0 = static_cast<int>(std::clamp(mu - 9.0 * sigma, 0.0, 255.0));
+      const int k1 = static_cast<int>(std::clamp(mu + 9.0 * sigma + 1.0, 0.0, 255.0));
       for (int k = k0; k <= k1; ++k) {
         const double lo = k == 0 ? 0.0 : nt.cdf((k - 0.5 - mu) / sigma);
         const double hi = k == 255 ? 1.0 : nt.cdf((k + 0.5 - mu) / sigma);
@@ -107,7 +114,7 @@ class LevelSampler {
   int sample_run(const float* in, std::uint8_t* out, int n, Random& rng) const {
     Random r = rng;
     int i = 0;
-    for (; i < n && in[i] == level_; ++i) out[i] = sample(r);
+    for (; i < n && capped(in[i]) == level_; ++i) out[i] = sample(r);
     rng = r;
     return i;
   }
@@ -221,7 +228,7 @@ void apply_sensor(const cv::Mat& signal, const SensorModel& sensor, std::uint64_
     const float* in = signal.ptr<float>(j);
     auto* o = out.ptr<std::uint8_t>(j);
     for (int i = 0; i < signal.cols; ++i) {
-      const float s = std::max(0.0f, in[i]);
+      const float s = capped(in[i]);
       if (const LevelSampler* fast = levels.find(s)) {
         i += fast->sample_run(in + i, o + i, signal.cols - i, rng) - 1;
         continue;

@@ -15,16 +15,24 @@ namespace {
 
 bool finite_non_negative(double x) { return std::isfinite(x) && x >= 0.0; }
 
+constexpr double kMaxLevelDn = 1e6;  // far beyond saturation; keeps every sum finite
+
 struct Window {
   int i0, i1, j0, j1;  // inclusive pixel range; empty when i0 > i1 or j0 > j1
   bool empty() const { return i0 > i1 || j0 > j1; }
 };
 
+// Pixel index of a coordinate, clamped to [-1, limit] before the conversion (a far-away
+// coordinate must not overflow int).
+int pixel_index(double x, int limit) {
+  return static_cast<int>(std::clamp(x, -1.0, static_cast<double>(limit)));
+}
+
 Window window_around(double u, double v, double reach, int width, int height) {
-  return Window{std::max(0, static_cast<int>(std::floor(u - reach))),
-                std::min(width - 1, static_cast<int>(std::ceil(u + reach))),
-                std::max(0, static_cast<int>(std::floor(v - reach))),
-                std::min(height - 1, static_cast<int>(std::ceil(v + reach)))};
+  return Window{std::max(0, pixel_index(std::floor(u - reach), width)),
+                std::min(width - 1, pixel_index(std::ceil(u + reach), width)),
+                std::max(0, pixel_index(std::floor(v - reach), height)),
+                std::min(height - 1, pixel_index(std::ceil(v + reach), height))};
 }
 
 // Fraction of a gaussian (centre c, sigma s) falling in each pixel [k - 0.5, k + 0.5).
@@ -47,13 +55,21 @@ void validate(const SensorModel& s) {
   };
   if (!(std::isfinite(s.psf_sigma_px) && s.psf_sigma_px >= 0.05 && s.psf_sigma_px <= 50.0))
     fail("psf_sigma_px must be in [0.05, 50] px");
-  if (!finite_non_negative(s.ambient_dn)) fail("ambient_dn must be finite and >= 0");
+  if (!finite_non_negative(s.ambient_dn) || s.ambient_dn > kMaxLevelDn)
+    fail("ambient_dn must be in [0, 1e6]");
   if (!std::isfinite(s.ambient_gradient_u) || !std::isfinite(s.ambient_gradient_v))
     fail("ambient gradient must be finite");
-  if (!finite_non_negative(s.exposure_scale)) fail("exposure_scale must be finite and >= 0");
-  if (!finite_non_negative(s.black_level_dn)) fail("black_level_dn must be finite and >= 0");
-  if (!finite_non_negative(s.electrons_per_dn)) fail("electrons_per_dn must be finite and >= 0");
-  if (!finite_non_negative(s.read_noise_dn)) fail("read_noise_dn must be finite and >= 0");
+  if (std::abs(s.ambient_gradient_u) > 1e3 || std::abs(s.ambient_gradient_v) > 1e3)
+    fail("ambient gradient must be within +-1000 DN per px");
+  if (!finite_non_negative(s.exposure_scale) || s.exposure_scale > 1e3)
+    fail("exposure_scale must be in [0, 1000]");
+  if (!finite_non_negative(s.black_level_dn) || s.black_level_dn > 255.0)
+    fail("black_level_dn must be in [0, 255]");
+  if (!finite_non_negative(s.electrons_per_dn) || s.electrons_per_dn > 1e4 ||
+      (s.electrons_per_dn > 0.0 && s.electrons_per_dn < 0.1))
+    fail("electrons_per_dn must be 0 (no shot noise) or in [0.1, 1e4]");
+  if (!finite_non_negative(s.read_noise_dn) || s.read_noise_dn > 100.0)
+    fail("read_noise_dn must be in [0, 100]");
 }
 
 SignalImage::SignalImage(int width, int height) {
@@ -89,7 +105,8 @@ double SignalImage::add_spot(const Spot& spot, double psf_sigma_px, double weigh
     throw std::invalid_argument("spot centre must be finite");
   if (!finite_non_negative(spot.diameter_px) || spot.diameter_px > 4096.0)
     throw std::invalid_argument("spot diameter must be in [0, 4096] px");
-  if (!finite_non_negative(spot.peak_dn)) throw std::invalid_argument("spot peak must be >= 0");
+  if (!finite_non_negative(spot.peak_dn) || spot.peak_dn > kMaxLevelDn)
+    throw std::invalid_argument("spot peak must be in [0, 1e6] DN");
   if (!finite_non_negative(spot.halo_fraction) || !finite_non_negative(spot.halo_sigma_px))
     throw std::invalid_argument("spot halo parameters must be finite and >= 0");
 

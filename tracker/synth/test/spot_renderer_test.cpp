@@ -124,7 +124,19 @@ TEST(SpotRenderer, BadInputIsRefusedClearly) {
   SensorModel sharp = SensorModel::noise_free();
   sharp.psf_sigma_px = 0.0;
   EXPECT_THROW(render_spots(10, 10, {}, sharp), std::invalid_argument);
+  EXPECT_THROW(render_spots(10, 10, {{1.0, 1.0, 3.0, 1e300}}, SensorModel::noise_free()),
+               std::invalid_argument);
+  SensorModel noisy;
+  noisy.electrons_per_dn = 1e-6;
+  EXPECT_THROW(render_spots(10, 10, {}, noisy), std::invalid_argument);
+  // A spot far brighter than saturation is white, with or without noise, in bounded time.
+  noisy = SensorModel();
+  const auto white = render_spots(40, 40, {{20.0, 20.0, 30.0, 1e6}}, noisy);
+  EXPECT_EQ(white.image.at<std::uint8_t>(20, 20), 255);
+  EXPECT_EQ(white.image.at<std::uint8_t>(25, 15), 255);
   // Off-frame spots are fine: nothing drawn, reported not in frame.
+  const auto far = render_spots(10, 10, {{1e15, -1e15, 3.0, 100.0}}, SensorModel::noise_free());
+  EXPECT_FALSE(far.truth[0].in_frame);
   const auto out = render_spots(10, 10, {{1e9, -1e9, 3.0, 100.0}}, SensorModel::noise_free());
   EXPECT_FALSE(out.truth[0].in_frame);
   EXPECT_EQ(cv::countNonZero(out.image), 0);
