@@ -41,11 +41,13 @@ void BM_Mouse6dNoisy(benchmark::State& s) { render_scene(s, "mouse6d-lissajous",
 void BM_Mouse6dNoisyBlur4(benchmark::State& s) { render_scene(s, "mouse6d-lissajous", true, 4); }
 void BM_Mouse4dNoisy(benchmark::State& s) { render_scene(s, "mouse4d-grid", true); }
 void BM_LaserNoisy(benchmark::State& s) { render_scene(s, "laser", true); }
+void BM_LaserNoiseFree(benchmark::State& s) { render_scene(s, "laser", false); }
 BENCHMARK(BM_Mouse6dNoiseFree)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Mouse6dNoisy)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Mouse6dNoisyBlur4)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Mouse4dNoisy)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_LaserNoisy)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_LaserNoiseFree)->Unit(benchmark::kMicrosecond);
 
 void BM_OneSpot(benchmark::State& state) {
   const double d = static_cast<double>(state.range(0));

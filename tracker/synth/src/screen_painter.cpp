@@ -12,6 +12,13 @@ struct EdgeLine {
   double a, b, c;  // a u + b v + c = signed distance (px), positive inside
 };
 
+// floor() without a libm call; the argument is bounded (a screen coordinate over a cell size).
+long floor_to_long(double x) {
+  x = std::clamp(x, -1e9, 1e9);
+  const auto t = static_cast<long>(x);
+  return static_cast<double>(t) > x ? t - 1 : t;
+}
+
 }  // namespace
 
 void paint_screen(SignalImage& signal, const ProjectedScreen& screen, double contrast,
@@ -56,36 +63,48 @@ void paint_screen(SignalImage& signal, const ProjectedScreen& screen, double con
   const double cell_h = static_cast<double>(screen.screen_height) / cells_y;
   const double white = screen.level_dn * scale;
   const double dark = white * (1.0 - std::clamp(contrast, 0.0, 1.0));
-  auto content = [&](double u, double v) {
-    const double w = H(2, 0) * u + H(2, 1) * v + H(2, 2);
-    const double x = (H(0, 0) * u + H(0, 1) * v + H(0, 2)) / w;
-    const double y = (H(1, 0) * u + H(1, 1) * v + H(1, 2)) / w;
-    const auto cx = static_cast<long>(std::floor(x / cell_w));
-    const auto cy = static_cast<long>(std::floor(y / cell_h));
+  const double inv_cell_w = 1.0 / cell_w, inv_cell_h = 1.0 / cell_h;
+  const bool plain = dark == white;
+  // Checkerboard value at screen coordinates given as homogeneous (x, y, w).
+  auto content_h = [&](double x, double y, double w) {
+    if (plain) return white;
+    const double inv = 1.0 / w;
+    const long cx = floor_to_long(x * inv * inv_cell_w);
+    const long cy = floor_to_long(y * inv * inv_cell_h);
     return ((cx + cy) & 1) != 0 ? dark : white;
+  };
+  auto content = [&](double u, double v) {
+    return content_h(H(0, 0) * u + H(0, 1) * v + H(0, 2), H(1, 0) * u + H(1, 1) * v + H(1, 2),
+                     H(2, 0) * u + H(2, 1) * v + H(2, 2));
   };
   constexpr int kSub = 4;  // sub-samples per side in pixels that an edge crosses
   constexpr double kHalfDiagonal = 0.7072;
   for (int j = j0; j <= j1; ++j) {
     float* row = signal.signal().ptr<float>(j);
+    // Screen coordinates and edge distances are affine in u along a row: step them.
+    double x = H(0, 0) * i0 + H(0, 1) * j + H(0, 2);
+    double y = H(1, 0) * i0 + H(1, 1) * j + H(1, 2);
+    double w = H(2, 0) * i0 + H(2, 1) * j + H(2, 2);
+    std::array<double, 4> d{};
+    for (std::size_t e = 0; e < 4; ++e) d[e] = edges[e].a * i0 + edges[e].b * j + edges[e].c;
     for (int i = i0; i <= i1; ++i) {
-      double dmin = 1e300;
-      for (const auto& e : edges) dmin = std::min(dmin, e.a * i + e.b * j + e.c);
-      if (dmin <= -kHalfDiagonal) continue;
+      const double dmin = std::min(std::min(d[0], d[1]), std::min(d[2], d[3]));
       if (dmin >= kHalfDiagonal) {
-        row[i] += static_cast<float>(content(i, j));
-        continue;
+        row[i] += static_cast<float>(content_h(x, y, w));
+      } else if (dmin > -kHalfDiagonal) {
+        double sum = 0.0;
+        for (int sj = 0; sj < kSub; ++sj)
+          for (int si = 0; si < kSub; ++si) {
+            const double u = i - 0.5 + (si + 0.5) / kSub;
+            const double v = j - 0.5 + (sj + 0.5) / kSub;
+            bool inside = true;
+            for (const auto& e : edges) inside = inside && e.a * u + e.b * v + e.c >= 0.0;
+            if (inside) sum += content(u, v);
+          }
+        row[i] += static_cast<float>(sum / (kSub * kSub));
       }
-      double sum = 0.0;
-      for (int sj = 0; sj < kSub; ++sj)
-        for (int si = 0; si < kSub; ++si) {
-          const double u = i - 0.5 + (si + 0.5) / kSub;
-          const double v = j - 0.5 + (sj + 0.5) / kSub;
-          bool inside = true;
-          for (const auto& e : edges) inside = inside && e.a * u + e.b * v + e.c >= 0.0;
-          if (inside) sum += content(u, v);
-        }
-      row[i] += static_cast<float>(sum / (kSub * kSub));
+      x += H(0, 0), y += H(1, 0), w += H(2, 0);
+      for (std::size_t e = 0; e < 4; ++e) d[e] += edges[e].a;
     }
   }
 }
