@@ -26,6 +26,7 @@ vg_add_gtest(vg_pose6_unit_test
     test/camera_model_test.cpp
     test/calibrated_pose_test.cpp
     test/autocal_pose_test.cpp
+    test/robustness_test.cpp
     test/synthetic_views.cpp
   LIBS vg_pose6
   TIMEOUT 60)

@@ -54,11 +54,20 @@ Expected<Pose6> AutocalPoseSolver::solve(const Correspondences& points) {
     return Failure{"focal length not estimated yet (tilt the device): " + last_verdict_.reason};
   }
   const Eigen::Matrix3d k = pinhole_matrix(f->fu, f->fv, options_.focal.principal_point_px);
+  const double rigidity = rigidity_error(*h, k);
+  if (!(rigidity <= options_.max_rigidity_error)) {
+    return Failure{"points are not a rigid view of the pattern (rigidity error " +
+                   std::to_string(rigidity) + ")"};
+  }
   auto pose = pose_from_homography(*h, k);
   if (!pose) return pose;
   Pose6 out = *pose;
   out.reprojection_rms_px = reprojection_rms_px(points, out, k);
   out.points_used = static_cast<int>(points.model.size());
+  if (!(out.reprojection_rms_px <= options_.max_rms_px)) {
+    return Failure{"reprojection error " + std::to_string(out.reprojection_rms_px) +
+                   " px is too large"};
+  }
   return out;
 }
 

@@ -32,6 +32,16 @@ FocalFrameVerdict FocalEstimator::add(const Eigen::Matrix3d& h_px) {
                   std::to_string(verdict.tilt_deg) + " deg < " +
                   std::to_string(options_.min_tilt_deg) + ")");
   }
+  {
+    const Eigen::Vector2d c = constraints->a * Eigen::Vector2d::Ones();
+    const Eigen::Vector2d& b = constraints->b;
+    const double x = c.dot(b) / c.squaredNorm();
+    const double inconsistency = (c * x - b).norm() / b.norm();
+    if (!(inconsistency <= options_.max_inconsistency)) {
+      return refuse("the frame's focal constraints disagree (inconsistency " +
+                    std::to_string(inconsistency) + "): not a rigid view of the pattern");
+    }
+  }
   const auto own = solve_focal(*constraints, FocalModel::Single);
   if (own) verdict.frame_estimate = *own;
   if (options_.model == FocalModel::Separate) {

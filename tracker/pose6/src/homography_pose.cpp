@@ -1,5 +1,9 @@
 #include "vg/pose6/homography_pose.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
 #include <Eigen/LU>
 
 #include "vg/pose6/rotation.hpp"
@@ -10,6 +14,16 @@ Eigen::Matrix3d pinhole_matrix(double fu, double fv, const Eigen::Vector2d& prin
   Eigen::Matrix3d k;
   k << fu, 0, principal_point.x(), 0, fv, principal_point.y(), 0, 0, 1;
   return k;
+}
+
+double rigidity_error(const Eigen::Matrix3d& h, const Eigen::Matrix3d& k) {
+  const Eigen::Matrix3d m = k.inverse() * h;
+  const double n1 = m.col(0).norm();
+  const double n2 = m.col(1).norm();
+  if (!(n1 > 0.0) || !(n2 > 0.0) || !m.allFinite()) {
+    return std::numeric_limits<double>::infinity();
+  }
+  return std::max(std::abs(m.col(0).dot(m.col(1))) / (n1 * n2), std::abs(n1 / n2 - 1.0));
 }
 
 Expected<Pose6> pose_from_homography(const Eigen::Matrix3d& h, const Eigen::Matrix3d& k) {

@@ -13,6 +13,7 @@
 #include "vg/pose6/autocal_pose_solver.hpp"
 #include "vg/pose6/focal.hpp"
 #include "vg/pose6/focal_estimator.hpp"
+#include "vg/pose6/homography.hpp"
 #include "vg/pose6/homography_pose.hpp"
 #include "vg/pose6/rotation.hpp"
 
@@ -140,6 +141,22 @@ TEST_F(FocalEstimatorTest, RefusesNearFrontoParallelFramesWithAReason) {
   EXPECT_NE(verdict.reason.find("fronto-parallel"), std::string::npos) << verdict.reason;
   EXPECT_FALSE(estimator.estimate().has_value());
   EXPECT_EQ(estimator.convergence().frames_refused, 1);
+}
+
+TEST_F(FocalEstimatorTest, RefusesHomographiesOfStrayPoints) {
+  FocalEstimator estimator(AutocalPoseSolver::options_for_image(640, 480).focal);
+  const std::vector<Eigen::Vector2d> model{
+      {-0.04, -0.03}, {0.04, -0.03}, {0.04, 0.03}, {-0.04, 0.03}};
+  std::uniform_real_distribution<double> px(0.0, 640.0);
+  int accepted = 0;
+  for (int i = 0; i < 200; ++i) {
+    std::vector<Eigen::Vector2d> image;
+    for (int k = 0; k < 4; ++k) image.emplace_back(px(rng_), px(rng_) * 0.75);
+    const auto h = homography_lu4(std::span<const Eigen::Vector2d, 4>(model.data(), 4),
+                                  std::span<const Eigen::Vector2d, 4>(image.data(), 4));
+    if (h && estimator.add(*h).accepted) ++accepted;
+  }
+  EXPECT_LT(accepted, 20);  // a few random quads happen to look like a rigid view
 }
 
 TEST_F(FocalEstimatorTest, RefusesOutliersOnceConverged) {

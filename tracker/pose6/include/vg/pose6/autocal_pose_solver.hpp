@@ -12,8 +12,11 @@
 namespace vg::pose6 {
 
 struct AutocalPoseOptions {
-  FocalEstimatorOptions focal;  // principal point, model, thresholds
-  bool learn_focal{true};       // feed every frame's homography to the estimator
+  FocalEstimatorOptions focal;     // principal point, model, thresholds
+  bool learn_focal{true};          // feed every frame's homography to the estimator
+  double max_rigidity_error{0.1};  // refuse views farther than this from rigid (see
+                                   // rigidity_error); noise gives ~1e-3
+  double max_rms_px{3.0};          // refuse a pose reprojecting worse (with > 4 points)
 };
 
 class AutocalPoseSolver {

@@ -5,7 +5,8 @@
 // information naturally (their coefficients grow as sin^2 of the tilt, so its weight as
 // sin^4, the inverse variance of its focal estimate). An optional forgetting factor lets the
 // estimate follow a zoom change. Frames are refused when near fronto-parallel (tilt below
-// min_tilt_deg), inconsistent, or outliers against a converged estimate.
+// min_tilt_deg), inconsistent (the two constraints of a rigid view agree on one f; those of
+// four stray points do not), or outliers against a converged estimate.
 #include <optional>
 #include <string>
 
@@ -21,6 +22,8 @@ struct FocalEstimatorOptions {
   Eigen::Vector2d principal_point_px{320.0, 240.0};
   double scale_px{640.0};            // normalising length s (the image width is fine)
   double min_tilt_deg{8.0};          // conditioning threshold (docs/pose6.md)
+  double max_inconsistency{0.2};     // the frame's two constraints must agree on f
+                                     //   (|c x - b| / |b|); stray points do not
   double forgetting{1.0};            // applied before each accepted frame; 1 = keep all
   double outlier_fraction{0.25};     // refuse a frame whose own f is this far from a
   int outlier_test_after_frames{5};  //   converged estimate (after this many frames)

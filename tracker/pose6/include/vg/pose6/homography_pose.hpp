@@ -15,6 +15,11 @@ namespace vg::pose6 {
 // h maps model-plane coordinates (device frame, z = 0) to pixels; k is the pinhole matrix.
 Expected<Pose6> pose_from_homography(const Eigen::Matrix3d& h, const Eigen::Matrix3d& k);
 
+// How far the homography is from a rigid view of the plane through K: with M = K^-1 H, the
+// larger of |cos(angle(m1, m2))| and ||m1| / |m2| - 1| (0 for a perfect view). Four points
+// always fit a homography; this is what tells a view of the pattern from four stray points.
+double rigidity_error(const Eigen::Matrix3d& h, const Eigen::Matrix3d& k);
+
 Eigen::Matrix3d pinhole_matrix(double fu, double fv, const Eigen::Vector2d& principal_point);
 
 }  // namespace vg::pose6
