@@ -219,6 +219,25 @@ void figure_3_4() {
   }
 }
 
+// The same frames without sub-pixel refinement: the thesis's algorithm alone (half-pixel
+// centres), so the cost of the weighted centroid shows.
+void unrefined() {
+  std::printf("\n== The same, Refinement::none (detector centres only)\n");
+  std::printf("%7s | %9s %9s | %7s %8s\n", "targets", "red-blue", "blob", "rb/mcpy", "blob/mcpy");
+  for (const int n : {1, 16, 49, 100, 165}) {
+    const Scene s = make_scene(640, 480, n);
+    DetectParams p = params_for(s.image);
+    p.refinement = vg::detect::Refinement::none;
+    RedBlueDetector rb(p);
+    BlobDetector blob(p);
+    const double t_mem = memcpy_us(s.image);
+    const double t_rb = time_us([&] { benchmark::DoNotOptimize(rb.detect(s.image)); });
+    const double t_blob = time_us([&] { benchmark::DoNotOptimize(blob.detect(s.image)); });
+    std::printf("%7d | %7.2fus %7.2fus | %7.2f %8.2f\n", n, t_rb, t_blob, t_rb / t_mem,
+                t_blob / t_mem);
+  }
+}
+
 // Targets moving on closed ellipses (the sequence loops without a jump).
 std::vector<cv::Mat> moving_sequence(int n, int frames, double speed_px_per_frame) {
   std::vector<cv::Mat> seq;
@@ -305,7 +324,8 @@ int profile(const std::string& which, int n) {
     return 0;
   }
   const Scene s = make_scene(640, 480, n);
-  const DetectParams p = params_for(s.image);
+  DetectParams p = params_for(s.image);
+  if (std::getenv("VG_BENCH_UNREFINED") != nullptr) p.refinement = vg::detect::Refinement::none;
   RedBlueDetector rb(p);
   BlobDetector blob(p);
   Detector& det = which == "blob" ? static_cast<Detector&>(blob) : static_cast<Detector&>(rb);
@@ -322,6 +342,7 @@ int main(int argc, char** argv) {
   if (argc > 1 && std::strcmp(argv[1], "--quick") == 0) g_budget_s = 0.05;
   std::printf("vg_detect_bench: one thread, thread CPU time, median of 5 batches per figure\n");
   figure_3_4();
+  unrefined();
   roi_tracking();
   scaling();
   return 0;
