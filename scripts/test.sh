@@ -9,9 +9,17 @@ cd "$(dirname "$0")/.."
 echo "== tests (build/)"
 ctest --test-dir build --output-on-failure -j "$(nproc)" --timeout 600
 
-echo "== ThreadSanitizer: graph, DDS layer (build-tsan/)"
-VG_BUILD_DIR=build-tsan ./scripts/build.sh -DVG_SANITIZER=thread -DVG_BUILD_VTK=OFF \
-  -DVG_BUILD_BENCH=OFF >build-tsan.log 2>&1 || { tail -50 build-tsan.log; exit 1; }
+echo "== ThreadSanitizer: the threaded tests again (build-tsan/)"
+# Configure without VTK and benchmarks, then build only the test binaries labelled "tsan"
+# (each CTest test is named after its binary).
+cmake -S . -B build-tsan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVG_WERROR=ON \
+  -DVG_SANITIZER=thread -DVG_BUILD_VTK=OFF -DVG_BUILD_BENCH=OFF >build-tsan.log 2>&1 \
+  || { tail -50 build-tsan.log; exit 1; }
+tsan_targets=$(ctest --test-dir build-tsan -N -L tsan | sed -n 's/^ *Test *#[0-9]*: *//p')
+if [ -z "$tsan_targets" ]; then echo "no tests labelled tsan" >&2; exit 1; fi
+# shellcheck disable=SC2086
+cmake --build build-tsan -j "$(nproc)" --target $tsan_targets >>build-tsan.log 2>&1 \
+  || { tail -50 build-tsan.log; exit 1; }
 TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1" \
   ctest --test-dir build-tsan --output-on-failure -j "$(nproc)" -L tsan --timeout 600
 
