@@ -1,13 +1,16 @@
 // vg-viewer: shows a scene driven by Vision Graph trackers over DDS.
 //   vg-viewer SCENE.json [--offscreen] [--size WxH] [--domain N] [--interaction FILE]
-//             [--screenshot OUT.png] [--duration S] [--no-dds]
+//             [--screenshot OUT.png] [--duration S] [--no-dds] [--replay REC.jsonl]
 // On screen: an interactor timer drains the input; keys: s = screenshot, r = reset camera,
 // q = quit. Off screen (needs an X server, e.g. xvfb-run): renders at ~60 Hz for --duration
-// seconds, then writes --screenshot if given.
+// seconds, then writes --screenshot if given. --replay feeds a recorded JSONL session
+// (DESIGN.md 6) into the plugin at its recorded pace (capture stamps), without DDS.
 #include <chrono>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <thread>
+#include <utility>
 
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wnull-dereference"
@@ -23,11 +26,37 @@
 
 #include "image_compare.hpp"
 #include "vg/dds/participant.hpp"
+#include "vg/record/jsonl_reader.hpp"
 #include "vg/scene/scene_loader.hpp"
 #include "vg/vtk/vgInteractorStyleTracker.h"
 #include "vg/vtk/vgSceneView.h"
+#include "vg/vtk/vgTrackerInputSource.h"
 
 namespace {
+
+// Feeds a recorded session into the input source at the pace of its capture stamps.
+class Replay {
+ public:
+  explicit Replay(std::vector<vg::record::Sample> samples) : samples_(std::move(samples)) {}
+  void Feed(vgTrackerInputSource* source) {
+    const auto now = std::chrono::steady_clock::now();
+    if (next_ == 0) start_ = now;
+    while (next_ < samples_.size()) {
+      const auto stamp =
+          std::visit([](const auto& x) { return x.header.capture_ns; }, samples_[next_]);
+      if (next_ == 0) first_ns_ = stamp;
+      if (start_ + std::chrono::nanoseconds(stamp - first_ns_) > now) break;
+      source->Push(samples_[next_++]);
+    }
+  }
+  bool Done() const { return next_ >= samples_.size(); }
+
+ private:
+  std::vector<vg::record::Sample> samples_;
+  std::size_t next_{0};
+  std::int64_t first_ns_{0};
+  std::chrono::steady_clock::time_point start_{};
+};
 
 struct KeyContext {
   vtkRenderWindow* window;
@@ -70,6 +99,9 @@ int main(int argc, char** argv) {
   app.add_option("--screenshot", screenshot, "PNG written at the end (off screen) or on 's'");
   app.add_option("--duration", duration, "seconds to run off screen");
   app.add_flag("--no-dds", noDds, "do not subscribe (just show the scene)");
+  std::string replayFile;
+  app.add_option("--replay", replayFile, "feed a recorded JSONL session (no DDS needed)")
+      ->check(CLI::ExistingFile);
   CLI11_PARSE(app, argc, argv);
 
   int width = 0, height = 0;
@@ -114,12 +146,22 @@ int main(int argc, char** argv) {
     if (!style->StartListening(domain)) return 1;
     std::cout << "vg-viewer: " << scene.name << ", listening on DDS domain " << domain << std::endl;
   }
+  std::unique_ptr<Replay> replay;
+  if (!replayFile.empty()) {
+    try {
+      replay = std::make_unique<Replay>(vg::record::JsonlReader::read_all(replayFile));
+    } catch (const std::exception& e) {
+      std::cerr << "vg-viewer: " << e.what() << "\n";
+      return 2;
+    }
+  }
   style->ProcessInput();
   window->Render();
 
   if (offscreen) {
     const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(duration);
     while (std::chrono::steady_clock::now() < end) {
+      if (replay) replay->Feed(style->GetInputSource());
       if (style->ProcessInput() > 0) window->Render();
       std::this_thread::sleep_for(std::chrono::milliseconds(16));
     }
@@ -138,6 +180,17 @@ int main(int argc, char** argv) {
   keys->SetClientData(&ctx);
   interactor->AddObserver(vtkCommand::KeyPressEvent, keys);
   interactor->Initialize();
+  vtkNew<vtkCallbackCommand> feeder;
+  std::pair<Replay*, vgInteractorStyleTracker*> feedContext{replay.get(), style.Get()};
+  if (replay) {
+    // Before the style's own timer observer: the samples are pushed, then drained.
+    feeder->SetCallback([](vtkObject*, unsigned long, void* client, void*) {
+      auto* c = static_cast<std::pair<Replay*, vgInteractorStyleTracker*>*>(client);
+      c->first->Feed(c->second->GetInputSource());
+    });
+    feeder->SetClientData(&feedContext);
+    interactor->AddObserver(vtkCommand::TimerEvent, feeder, 1.0f);
+  }
   style->StartInputTimer(10);
   interactor->Start();
   style->StopListening();
