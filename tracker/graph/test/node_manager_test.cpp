@@ -523,3 +523,98 @@ TEST(NodeManager, DestroyingARunningGraphStopsIt) {
 
 }  // namespace
 }  // namespace vg::graph
+
+namespace vg::graph {
+namespace {
+
+// Merges two streams as items arrive, whatever their rates (not in lock step).
+class Merge final : public Processor {
+ public:
+  using Processor::Processor;
+  InputPort<Tracked> a{*this};
+  InputPort<Tracked> b{*this};
+  OutputPort<Tracked> out{*this};
+  int wakeups{0};
+
+ protected:
+  bool process() override {
+    if (!wait_any(a, b)) return false;
+    ++wakeups;
+    bool ok = true;
+    if (Item<Tracked> x = a.try_next()) ok = out.push(*x);
+    if (Item<Tracked> y = b.try_next()) ok = out.push(*y) && ok;
+    return ok;
+  }
+};
+
+// Produces its items only once `gate` has passed `count` items out: with a merge that read its
+// inputs in lock step this graph could never finish (the fast input would wait for this one).
+class GatedGrabber final : public Grabber<Tracked> {
+ public:
+  GatedGrabber(std::string name, const Node& gate, std::uint64_t count)
+      : Grabber(std::move(name)), gate_(gate), count_(count) {}
+
+ protected:
+  std::optional<Tracked> grab() override {
+    while (gate_.stats().items_out < count_ && !stop_requested()) std::this_thread::sleep_for(1ms);
+    if (next_ == 1010) return std::nullopt;
+    return Tracked(next_++);
+  }
+
+ private:
+  const Node& gate_;
+  std::uint64_t count_;
+  int next_{1000};
+};
+
+TEST(NodeManager, AProcessorServesSeveralInputsAsItemsArrive) {
+  NodeManager m;
+  auto& p = m.make<Merge>("merge");
+  auto& fast = m.make<CountGrabber>("fast", 200, 0);
+  auto& slow = m.make<GatedGrabber>("slow", p, 200);
+  auto& qa = m.make<QueueBuffer<Tracked>>("qa", QueueOptions{.capacity = 2});
+  auto& qb = m.make<QueueBuffer<Tracked>>("qb", QueueOptions{.capacity = 2});
+  auto& q = m.make<QueueBuffer<Tracked>>("q");
+  auto& w = m.make<Collect>("collect");
+  connect(fast.output, qa);
+  connect(slow.output, qb);
+  connect(qa, p.a);
+  connect(qb, p.b);
+  connect(p.out, q);
+  connect(q, w.input);
+  m.start();
+  const auto r = m.wait_for(10s);  // a lock-step merge would hang here
+  ASSERT_TRUE(r.has_value()) << "merge waited on the idle input";
+  EXPECT_EQ(r->outcome, GraphOutcome::Finished);  // ends when both inputs have ended
+  ASSERT_EQ(w.values.size(), 210u);
+  for (int i = 0; i < 200; ++i) EXPECT_EQ(w.values[static_cast<std::size_t>(i)], i);
+  for (int i = 0; i < 10; ++i) EXPECT_EQ(w.values[200 + static_cast<std::size_t>(i)], 1000 + i);
+}
+
+TEST(NodeManager, WaitAnyReturnsOnStop) {
+  NodeManager m;
+  auto& ga = m.make<CountGrabber>("idle-a", 0);  // ends at once
+  auto& gb = m.make<CountGrabber>("slow-b", -1, 1000, nullptr, 50000us);
+  auto& qa = m.make<QueueBuffer<Tracked>>("qa");
+  auto& qb = m.make<QueueBuffer<Tracked>>("qb");
+  auto& p = m.make<Merge>("merge");
+  auto& q = m.make<QueueBuffer<Tracked>>("q");
+  auto& w = m.make<Collect>("collect");
+  connect(ga.output, qa);
+  connect(gb.output, qb);
+  connect(qa, p.a);
+  connect(qb, p.b);
+  connect(p.out, q);
+  connect(q, w.input);
+  m.start();
+  std::this_thread::sleep_for(20ms);
+  const auto t0 = std::chrono::steady_clock::now();
+  m.request_stop();
+  EXPECT_EQ(m.wait().outcome, GraphOutcome::Stopped);
+  // The merge was parked in wait_any; it returned on the stop, not on a 50 ms item.
+  EXPECT_TRUE(p.done());
+  EXPECT_LT(std::chrono::steady_clock::now() - t0, 5s);
+}
+
+}  // namespace
+}  // namespace vg::graph

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "vg/core/clock.hpp"
+#include "vg/graph/detail/wakeup.hpp"
 #include "vg/graph/node.hpp"
 
 namespace vg::graph {
@@ -81,6 +82,7 @@ class ActiveNode : public Node {
   friend class InputPort;
   template <class>
   friend class OutputPort;
+  friend class Processor;
 
   void register_port(PortBase* port) { ports_.push_back(port); }
   void add_wait_ns(Nanos ns) noexcept { step_wait_ns_ += ns; }
@@ -93,6 +95,7 @@ class ActiveNode : public Node {
   std::function<void(ActiveNode&)> on_exit_;
   std::stop_token token_;
   Nanos step_wait_ns_{0};
+  detail::Wakeup wakeup_;  // poked by input buffers once watched (Processor::wait_any)
   std::atomic<NodeState> state_{NodeState::Idle};
   mutable std::mutex control_m_;  // guards thread_, error_, stop_before_start_
   std::exception_ptr error_;

@@ -9,6 +9,7 @@
 #include <memory>
 #include <stop_token>
 
+#include "vg/graph/detail/wakeup.hpp"
 #include "vg/graph/item.hpp"
 #include "vg/graph/node.hpp"
 
@@ -27,6 +28,13 @@ class Reader {
   virtual Item<T> try_next() = 0;
   // Items this consumer never saw because they were dropped or overwritten before it read.
   virtual std::uint64_t skipped() const = 0;
+  // Never blocks: whether next() would return at once with an item (another consumer of a
+  // pop-mode queue may still take it first).
+  virtual bool ready() const = 0;
+  // Closed and nothing left for this consumer: next() returns nullptr from now on.
+  virtual bool ended() const = 0;
+  // w is poked on every push and close (until the reader is destroyed); nullptr unregisters.
+  virtual void set_wakeup(detail::Wakeup* w) = 0;
 };
 
 template <class T>

@@ -52,6 +52,14 @@ class InputPort final : public PortBase {
     return item;
   }
   std::uint64_t skipped() const { return reader_ ? reader_->skipped() : 0; }
+  // Never block: an item is waiting / the input has ended (see Processor::wait_any).
+  bool ready() const { return reader_ && reader_->ready(); }
+  bool ended() const { return !reader_ || reader_->ended(); }
+  // Registers the owner's wake-up with the buffer (once), for Processor::wait_any.
+  void watch() {
+    if (reader_ && !watched_) reader_->set_wakeup(&owner_.wakeup_);
+    watched_ = true;
+  }
 
   bool is_input() const noexcept override { return true; }
   std::vector<const Node*> buffers() const override {
@@ -63,6 +71,7 @@ class InputPort final : public PortBase {
   ActiveNode& owner_;
   std::unique_ptr<Reader<T>> reader_;
   const Node* buffer_{nullptr};
+  bool watched_{false};
 };
 
 template <class T>

@@ -91,6 +91,7 @@ class QueueBuffer final : public Buffer<T> {
     }
     s.q.push_back(std::move(item));
     ++s.pushed;
+    s.poke_wakeups();
     l.unlock();
     s.readable.notify_all();
     return true;
@@ -101,6 +102,7 @@ class QueueBuffer final : public Buffer<T> {
       std::lock_guard l(s_->m);
       if (s_->producers > 0) --s_->producers;
       if (s_->producers == 0) s_->closed = true;
+      s_->poke_wakeups();
     }
     s_->notify_everyone();
   }
@@ -109,6 +111,7 @@ class QueueBuffer final : public Buffer<T> {
     {
       std::lock_guard l(s_->m);
       s_->closed = true;
+      s_->poke_wakeups();
     }
     s_->notify_everyone();
   }
@@ -187,6 +190,10 @@ class QueueBuffer final : public Buffer<T> {
         if (c.id == id) return c;
       throw std::logic_error("QueueBuffer: reader is not connected");
     }
+    std::vector<detail::Wakeup*> wakeups;  // of consumers waiting on several inputs
+    void poke_wakeups() {                  // with m held
+      for (detail::Wakeup* w : wakeups) w->poke();
+    }
     void notify_everyone() {
       readable.notify_all();
       writable.notify_all();
@@ -199,6 +206,7 @@ class QueueBuffer final : public Buffer<T> {
     ~QueueReader() override {
       {
         std::lock_guard l(s_->m);
+        if (wakeup_) std::erase(s_->wakeups, wakeup_);
         std::erase_if(s_->cursors, [&](const Cursor& c) { return c.id == id_; });
         if (s_->opt.mode == QueueMode::HoldUntilAllTaken) s_->trim();
         if (s_->orphaned()) {
@@ -228,8 +236,25 @@ class QueueBuffer final : public Buffer<T> {
       return skipped_;
     }
 
+    bool ready() const override {
+      std::lock_guard l(s_->m);
+      return available();
+    }
+
+    bool ended() const override {
+      std::lock_guard l(s_->m);
+      return s_->closed && !available();
+    }
+
+    void set_wakeup(detail::Wakeup* w) override {
+      std::lock_guard l(s_->m);
+      if (wakeup_) std::erase(s_->wakeups, wakeup_);
+      wakeup_ = w;
+      if (w) s_->wakeups.push_back(w);
+    }
+
    private:
-    bool available() {
+    bool available() const {
       if (s_->opt.mode == QueueMode::PopEachRequest) return !s_->q.empty();
       return s_->cursor(id_).next_seq < s_->end_seq();
     }
@@ -263,6 +288,7 @@ class QueueBuffer final : public Buffer<T> {
     std::shared_ptr<Shared> s_;  // declared first: outlives stop_watch_'s callback
     std::uint64_t id_;
     std::uint64_t skipped_{0};
+    detail::Wakeup* wakeup_{nullptr};
     detail::StopWatch stop_watch_;
   };
 

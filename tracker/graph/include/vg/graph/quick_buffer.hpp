@@ -16,6 +16,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <vector>
 
 #include "vg/core/clock.hpp"
 #include "vg/graph/buffer.hpp"
@@ -59,6 +60,7 @@ class QuickBuffer final : public Buffer<T> {
       s_->newest.stamp_ns = stamp;
       s_->newest_taken = false;
       ++s_->pushed;
+      s_->poke_wakeups();
     }
     s_->readable.notify_all();
     return true;
@@ -69,6 +71,7 @@ class QuickBuffer final : public Buffer<T> {
       std::lock_guard l(s_->m);
       if (s_->producers > 0) --s_->producers;
       if (s_->producers == 0) s_->closed = true;
+      s_->poke_wakeups();
     }
     s_->readable.notify_all();
   }
@@ -77,6 +80,7 @@ class QuickBuffer final : public Buffer<T> {
     {
       std::lock_guard l(s_->m);
       s_->closed = true;
+      s_->poke_wakeups();
     }
     s_->readable.notify_all();
   }
@@ -141,7 +145,11 @@ class QuickBuffer final : public Buffer<T> {
     bool closed{false};
     std::uint64_t pushed{0};
     std::uint64_t taken{0};
-    std::uint64_t dropped{0};  // items overwritten before any consumer took them
+    std::uint64_t dropped{0};              // items overwritten before any consumer took them
+    std::vector<detail::Wakeup*> wakeups;  // of consumers waiting on several inputs
+    void poke_wakeups() {                  // with m held
+      for (detail::Wakeup* w : wakeups) w->poke();
+    }
   };
 
   class QuickReader final : public Reader<T> {
@@ -150,6 +158,7 @@ class QuickBuffer final : public Buffer<T> {
     ~QuickReader() override {
       std::lock_guard l(s_->m);
       --s_->readers;
+      if (wakeup_) std::erase(s_->wakeups, wakeup_);
     }
 
     Item<T> next(std::stop_token st = {}) override {
@@ -171,6 +180,23 @@ class QuickBuffer final : public Buffer<T> {
       return skipped_;
     }
 
+    bool ready() const override {
+      std::lock_guard l(s_->m);
+      return s_->newest.seq > seen_;
+    }
+
+    bool ended() const override {
+      std::lock_guard l(s_->m);
+      return s_->closed && s_->newest.seq <= seen_;
+    }
+
+    void set_wakeup(detail::Wakeup* w) override {
+      std::lock_guard l(s_->m);
+      if (wakeup_) std::erase(s_->wakeups, wakeup_);
+      wakeup_ = w;
+      if (w) s_->wakeups.push_back(w);
+    }
+
    private:
     Item<T> take() {  // with the lock held
       if (s_->newest.seq <= seen_) return nullptr;
@@ -184,6 +210,7 @@ class QuickBuffer final : public Buffer<T> {
     std::shared_ptr<Shared> s_;  // declared first: outlives stop_watch_'s callback
     std::uint64_t seen_{0};
     std::uint64_t skipped_{0};
+    detail::Wakeup* wakeup_{nullptr};
     detail::StopWatch stop_watch_;
   };
 
