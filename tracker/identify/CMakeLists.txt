@@ -14,3 +14,5 @@ vg_add_library(vg_identify
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test/CMakeLists.txt)
   add_subdirectory(test)
 endif()
+
+vg_add_bench(vg_identify_bench SOURCES perf/identify_bench.cpp LIBS vg_identify opencv_imgproc opencv_calib3d)

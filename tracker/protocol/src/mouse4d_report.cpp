@@ -82,7 +82,16 @@ Mouse4dReport run_mouse4d_protocol(const Mouse4dRunOptions& options) {
     for (double z : options.depths_m) {
       r.per_depth.push_back(measure_accuracy(setup, accuracy_grid({z}, 0.0, fpp), &rep.records));
     }
-    r.all_depths = measure_accuracy(setup, accuracy_grid(options.depths_m, 0.0, fpp));
+    for (const Accuracy4& a : r.per_depth) {
+      for (auto [all, one] :
+           {std::pair{&r.all_depths.x, &a.x}, std::pair{&r.all_depths.y, &a.y},
+            std::pair{&r.all_depths.z, &a.z}, std::pair{&r.all_depths.roll, &a.roll},
+            std::pair{&r.all_depths.z_centred, &a.z_centred},
+            std::pair{&r.all_depths.z_off_centre, &a.z_off_centre}})
+        all->merge(*one);
+      r.all_depths.frames += a.frames;
+      r.all_depths.lost += a.lost;
+    }
     r.orientation = measure_accuracy(
         setup, accuracy_grid(options.depths_m, options.orientation_deg, fpp), &rep.records);
     r.jitter = measure_jitter(setup, {0, 0, 1.0}, jitter, &rep.records);

@@ -23,6 +23,16 @@ struct ErrorStats {
     rms = std::sqrt(sum2_ / count);
   }
 
+  void merge(const ErrorStats& o) {
+    if (o.count == 0) return;
+    worst = std::max(worst, o.worst);
+    sum_ += o.sum_;
+    sum2_ += o.sum2_;
+    count += o.count;
+    mean = sum_ / count;
+    rms = std::sqrt(sum2_ / count);
+  }
+
  private:
   double sum_{0}, sum2_{0};
 };
