@@ -86,3 +86,16 @@ Participant Participant::with_config_file(dds_domainid_t domain,
 }
 
 }  // namespace vg::dds
+
+// Here rather than in a file of its own: libtsan defines a weak default, so only an object
+// the program pulls in anyway (every DDS user makes a Participant) can override it.
+// Under ThreadSanitizer only: Cyclone DDS (libddsc) is not instrumented and synchronises its
+// threads with its own atomics, which TSan cannot see, so it reports races between Cyclone's
+// internal threads (e.g. "gc" freeing what "tev" sent). Those reports are about the library,
+// not about us: interceptors called from libddsc are ignored. Our own code (also listener
+// callbacks running on Cyclone threads) stays fully checked.
+#if defined(__SANITIZE_THREAD__)
+extern "C" const char* __tsan_default_suppressions() {
+  return "called_from_lib:libddsc.so\n";
+}
+#endif

@@ -46,13 +46,23 @@ SampleSubscriber::SampleSubscriber(const Participant& participant,
                                    std::initializer_list<TopicKind> kinds,
                                    const ReaderEvents& events)
     : readers_(std::make_unique<Readers>(participant)) {
-  for (TopicKind kind : kinds) {
-    for_kind(readers_->all, kind, [&](auto& slot) {
-      if (slot) return;
-      slot.emplace(participant, std::nullopt, events);
-      readers_->waitset.attach_data(slot->handle(), static_cast<WaitSet::Token>(kind));
-    });
-  }
+  for (TopicKind kind : kinds) subscribe(participant, kind, events);
+}
+
+SampleSubscriber::SampleSubscriber(const Participant& participant,
+                                   const std::vector<TopicKind>& kinds,
+                                   const ReaderEvents& events)
+    : readers_(std::make_unique<Readers>(participant)) {
+  for (TopicKind kind : kinds) subscribe(participant, kind, events);
+}
+
+void SampleSubscriber::subscribe(const Participant& participant, TopicKind kind,
+                                 const ReaderEvents& events) {
+  for_kind(readers_->all, kind, [&](auto& slot) {
+    if (slot) return;
+    slot.emplace(participant, std::nullopt, events);
+    readers_->waitset.attach_data(slot->handle(), static_cast<WaitSet::Token>(kind));
+  });
 }
 
 SampleSubscriber::~SampleSubscriber() = default;

@@ -1,5 +1,6 @@
 #include "vg/dds/untyped_reader.hpp"
 
+#include <mutex>
 #include <stdexcept>
 
 #include "loan_guard.hpp"
@@ -8,18 +9,40 @@
 namespace vg::dds {
 namespace {
 
+// Cyclone orders listener set-up, callbacks and dds_delete with its own locks, which
+// ThreadSanitizer cannot see (libddsc is not instrumented). Passing through this mutex at
+// each of those points makes the same order visible to it; it is never held while a callback
+// runs, so a callback may do anything a callback may do.
+std::mutex& handover_mutex() {
+  static std::mutex m;  // constant-initialised: no race on its construction
+  return m;
+}
+void handover() { std::lock_guard l(handover_mutex()); }
+
+template <class Callbacks, class F>
+void invoke(void* arg, F&& f) {
+  struct After {
+    ~After() { handover(); }
+  };
+  handover();
+  const After after;
+  f(*static_cast<const Callbacks*>(arg));
+}
+
 void on_liveliness(dds_entity_t, const dds_liveliness_changed_status_t st, void* arg) {
-  const auto* events = static_cast<const ReaderEvents*>(arg);
-  events->on_liveliness_changed({st.alive_count, st.not_alive_count, st.alive_count_change,
-                                 st.not_alive_count_change});
+  invoke<ReaderEvents>(arg, [&](const ReaderEvents& events) {
+    events.on_liveliness_changed({st.alive_count, st.not_alive_count, st.alive_count_change,
+                                  st.not_alive_count_change});
+  });
 }
 
 void on_incompatible(dds_entity_t, const dds_requested_incompatible_qos_status_t st,
                      void* arg) {
-  const auto* events = static_cast<const ReaderEvents*>(arg);
-  events->on_requested_incompatible_qos(
-      {st.total_count, st.total_count_change,
-       std::string(qos_policy_name(static_cast<dds_qos_policy_id_t>(st.last_policy_id)))});
+  invoke<ReaderEvents>(arg, [&](const ReaderEvents& events) {
+    events.on_requested_incompatible_qos(
+        {st.total_count, st.total_count_change,
+         std::string(qos_policy_name(static_cast<dds_qos_policy_id_t>(st.last_policy_id)))});
+  });
 }
 
 // Listener callbacks must not throw into Cyclone's threads.
@@ -33,17 +56,18 @@ void guarded(dds_entity_t reader, const Status st, void* arg) noexcept {
 
 void on_data(dds_entity_t, void* arg) noexcept {
   try {
-    (*static_cast<const std::function<void()>*>(arg))();
+    invoke<std::function<void()>>(arg, [](const std::function<void()>& fn) { fn(); });
   } catch (...) {
   }
 }
 
 dds_entity_t create_reader(dds_entity_t participant, dds_entity_t topic,
                            const std::string& topic_name, const QosProfile& qos,
-                           const ReaderEvents* events) {
+                           ReaderEvents* events) {
+  handover();  // events is complete before any callback can read it
   dds_listener_t* listener = nullptr;
   if (events->on_liveliness_changed || events->on_requested_incompatible_qos) {
-    listener = dds_create_listener(const_cast<ReaderEvents*>(events));
+    listener = dds_create_listener(events);
     if (events->on_liveliness_changed) {
       dds_lset_liveliness_changed(listener,
                                   guarded<on_liveliness, dds_liveliness_changed_status_t>);
@@ -71,17 +95,21 @@ UntypedReader::UntypedReader(dds_entity_t participant, dds_entity_t topic,
   check(dds_waitset_attach(waitset_.get(), cond, 0), "dds_waitset_attach");
 }
 
-UntypedReader::~UntypedReader() {
-  // The waitset first, then the reader (and its listener): events_ dies last.
+void UntypedReader::delete_reader() noexcept {
+  // The waitset first, then the reader and its listener. dds_delete returns once no callback
+  // runs any more; only then do reader_ and the listener arguments change.
   waitset_.reset();
-  reader_.reset();
+  if (reader_) (void)dds_delete(reader_.get());
+  handover();
+  (void)reader_.release();
 }
+
+UntypedReader::~UntypedReader() { delete_reader(); }
 
 UntypedReader::UntypedReader(UntypedReader&&) noexcept = default;
 UntypedReader& UntypedReader::operator=(UntypedReader&& other) noexcept {
   if (this != &other) {
-    waitset_.reset();
-    reader_.reset();
+    delete_reader();
     topic_name_ = std::move(other.topic_name_);
     events_ = std::move(other.events_);
     on_data_ = std::move(other.on_data_);
@@ -135,6 +163,7 @@ bool UntypedReader::wait_for_data(std::chrono::nanoseconds timeout) {
 void UntypedReader::on_data_available(std::function<void()> callback) {
   if (on_data_) throw std::logic_error("on_data_available already set on " + topic_name_);
   on_data_ = std::make_unique<std::function<void()>>(std::move(callback));
+  handover();
   // Keep the listeners set at creation (liveliness, incompatible QoS) and add this one.
   dds_listener_t* listener = dds_create_listener(nullptr);
   dds_return_t rc = dds_get_listener(reader_.get(), listener);

@@ -124,16 +124,16 @@ TEST(TypedRoundTrip, ReadersAndWritersAreMovable) {
 }
 
 TEST(TypedRoundTrip, DataAvailableCallbackRunsOnArrivalAndCanTake) {
-  Participant p(test::test_domain());
-  Reader<vg_msg_Trigger> reader(p);
+  // Declared before the reader: the callback may run until the reader is deleted.
   std::mutex m;
   std::condition_variable cv;
   std::vector<std::int64_t> frames;
+  Participant p(test::test_domain());
+  Reader<vg_msg_Trigger> reader(p);
   reader.on_data_available([&] {
-    for (const auto& t : reader.take_all()) {
-      std::lock_guard l(m);
-      frames.push_back(t.frame);
-    }
+    const auto got = reader.take_all();
+    std::lock_guard l(m);
+    for (const auto& t : got) frames.push_back(t.frame);
     cv.notify_all();
   });
   EXPECT_THROW(reader.on_data_available([] {}), std::logic_error);

@@ -24,6 +24,8 @@ class Entity {
 
   dds_entity_t get() const noexcept { return handle_; }
   explicit operator bool() const noexcept { return handle_ > 0; }
+  // Gives up ownership without deleting (e.g. after an explicit dds_delete).
+  dds_entity_t release() noexcept { return std::exchange(handle_, 0); }
   void reset() noexcept {
     // A child already deleted with its parent reports an error here; nothing to do then.
     if (handle_ > 0) (void)dds_delete(handle_);

@@ -19,6 +19,8 @@ class SampleSubscriber {
  public:
   SampleSubscriber(const Participant& participant, std::initializer_list<TopicKind> kinds,
                    const ReaderEvents& events = {});
+  SampleSubscriber(const Participant& participant, const std::vector<TopicKind>& kinds,
+                   const ReaderEvents& events = {});
   ~SampleSubscriber();
   SampleSubscriber(SampleSubscriber&&) noexcept;
   SampleSubscriber& operator=(SampleSubscriber&&) noexcept;
@@ -37,6 +39,7 @@ class SampleSubscriber {
   LivelinessChanged liveliness(TopicKind kind) const;
 
  private:
+  void subscribe(const Participant& participant, TopicKind kind, const ReaderEvents& events);
   struct Readers;
   std::unique_ptr<Readers> readers_;
 };

@@ -51,9 +51,11 @@ class UntypedReader {
   const std::string& topic_name() const noexcept { return topic_name_; }
 
  private:
+  void delete_reader() noexcept;
   std::string topic_name_;
-  std::unique_ptr<ReaderEvents> events_;  // listener argument: outlives reader_
-  std::unique_ptr<std::function<void()>> on_data_;  // likewise
+  // Listener arguments: they outlive reader_.
+  std::unique_ptr<ReaderEvents> events_;
+  std::unique_ptr<std::function<void()>> on_data_;
   Entity reader_;
   Entity waitset_;  // wait_for_data: a waitset on a read condition of reader_
 };
