@@ -19,9 +19,3 @@ if(VG_BUILD_TESTS)
   add_subdirectory(test)
 endif()
 
-# vg-dds-echo: prints what it receives as JSONL (the README's "subscriber printing samples").
-add_executable(vg-dds-echo tools/dds_echo_main.cpp)
-target_link_libraries(vg-dds-echo PRIVATE vg_dds CLI11::CLI11 Threads::Threads)
-target_compile_definitions(vg-dds-echo PRIVATE VG_DDS_CONFIG="${VG_DDS_CONFIG}")
-vg_set_warnings(vg-dds-echo)
-
