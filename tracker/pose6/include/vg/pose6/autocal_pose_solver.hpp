@@ -16,7 +16,8 @@ struct AutocalPoseOptions {
   bool learn_focal{true};          // feed every frame's homography to the estimator
   double max_rigidity_error{0.1};  // refuse views farther than this from rigid (see
                                    // rigidity_error); noise gives ~1e-3
-  double max_rms_px{3.0};          // refuse a pose reprojecting worse (with > 4 points)
+  double max_rms_px{10.0};         // refuse a pose reprojecting worse (no distortion model here:
+                                   //   a k1 = -0.2 lens leaves up to ~5 px)
 };
 
 class AutocalPoseSolver {

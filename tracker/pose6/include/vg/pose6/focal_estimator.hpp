@@ -22,7 +22,7 @@ struct FocalEstimatorOptions {
   Eigen::Vector2d principal_point_px{320.0, 240.0};
   double scale_px{640.0};            // normalising length s (the image width is fine)
   double min_tilt_deg{8.0};          // conditioning threshold (docs/pose6.md)
-  double max_inconsistency{0.2};     // the frame's two constraints must agree on f
+  double max_inconsistency{0.6};     // the frame's two constraints must agree on f
                                      //   (|c x - b| / |b|); stray points do not
   double forgetting{1.0};            // applied before each accepted frame; 1 = keep all
   double outlier_fraction{0.25};     // refuse a frame whose own f is this far from a
