@@ -2,6 +2,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -110,6 +111,38 @@ TEST_F(VgSynthCli, FlagsChangeTheScene) {
   fs_cam["distortion_coefficients"] >> d;
   EXPECT_DOUBLE_EQ(d.at<double>(0), -0.1);
   EXPECT_EQ(static_cast<int>(fs_cam["image_height"]), 240);
+}
+
+TEST_F(VgSynthCli, DeviceFileSetsTheLedGeometry) {
+  const fs::path file = dir_ / "wide.yaml";
+  std::ofstream(file) << "name: wide\nunits: mm\nleds:\n"
+                         "  - {name: L2, x: -60, y: -40, role: corner}\n"
+                         "  - {name: L3, x: 60, y: -40, role: corner}\n"
+                         "  - {name: L4, x: 60, y: 40, role: corner}\n"
+                         "  - {name: L5, x: -60, y: 40, role: corner}\n"
+                         "  - {name: Lt, x: 20, y: 0, role: trigger}\n";
+  const fs::path out = dir_ / "wide";
+  const RunResult r =
+      run("--device-file " + file.string() +
+              " --pose 0,0,0.5,0,0,0 --frames 1 --truth-only -q --out " + out.string(),
+          dir_);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream truth(out / "truth.jsonl");
+  std::string line;
+  ASSERT_TRUE(std::getline(truth, line));
+  const auto j = nlohmann::json::parse(line);
+  ASSERT_EQ(j["leds"].size(), 5u);
+  EXPECT_EQ(j["leds"][0]["name"], "L2");
+  // Frontal at 0.5 m: L2 -> L3 spans 120 mm, f * 0.12 / 0.5 px.
+  const double f = 320.0 / std::tan(18.5 * 3.14159265358979323846 / 180.0);
+  EXPECT_NEAR(j["leds"][1]["uv"][0].get<double>() - j["leds"][0]["uv"][0].get<double>(),
+              f * 0.12 / 0.5, 1e-6);
+  EXPECT_FALSE(j["leds"][4]["on"].get<bool>());  // the trigger LED, button up
+  std::ofstream(dir_ / "broken.yaml") << "leds: [\n";
+  const RunResult bad =
+      run("--device-file " + (dir_ / "broken.yaml").string() + " --out " + out.string(), dir_);
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("broken.yaml"), std::string::npos) << bad.err;
 }
 
 TEST_F(VgSynthCli, BadFlagsFailWithAClearMessage) {

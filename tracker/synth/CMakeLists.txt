@@ -35,6 +35,10 @@ vg_add_bench(vg_synth_bench SOURCES perf/synth_bench.cpp LIBS vg_synth)
 add_executable(vg-synth app/vg_synth.cpp app/synth_options.cpp)
 target_link_libraries(vg-synth PRIVATE vg_synth CLI11::CLI11 opencv_imgcodecs)
 vg_set_warnings(vg-synth)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/../identify/CMakeLists.txt)
+  target_link_libraries(vg-synth PRIVATE vg_identify)  # --device-file
+  target_compile_definitions(vg-synth PRIVATE VG_SYNTH_HAS_IDENTIFY)
+endif()
 
 # vg_synth_source: the synthetic camera as a graph frame source ("synthetic:NAME"); separate so
 # that the renderer itself has no graph dependency.

@@ -7,6 +7,10 @@
 
 #include <opencv2/core/persistence.hpp>
 
+#ifdef VG_SYNTH_HAS_IDENTIFY
+#include "vg/identify/pattern.hpp"
+#endif
+
 namespace vg::synth::app {
 
 namespace {
@@ -82,6 +86,26 @@ std::string default_scene_for_device(const std::string& device) {
   throw std::invalid_argument("--device: expected mouse6d, mouse4d or laser, got '" + device + "'");
 }
 
+LedDevice device_from_file(const std::string& path) {
+#ifdef VG_SYNTH_HAS_IDENTIFY
+  const identify::Pattern pattern = identify::load_pattern(path);
+  LedDevice d = mouse6d_device();
+  const Led model = d.leds.front();
+  d.leds.clear();
+  d.trigger_led.clear();
+  for (const identify::PatternLed& p : pattern.leds()) {
+    Led led = model;
+    led.name = p.name;
+    led.position_m = {p.position_m.x, p.position_m.y, 0.0};
+    d.leds.push_back(led);
+    if (p.role == identify::LedRole::Trigger) d.trigger_led = p.name;
+  }
+  return d;
+#else
+  throw std::invalid_argument("--device-file " + path + ": built without vg_identify");
+#endif
+}
+
 std::string scene_device(const std::string& scene) { return scene.substr(0, scene.find('-')); }
 
 }  // namespace
@@ -96,6 +120,10 @@ Scene scene_from_options(const SynthOptions& o) {
   Scene s = make_scene(name, camera);
   s.seed = o.seed;
 
+  if (!o.device_file.empty()) {
+    need(s.device && s.device->name == "mouse6d", "--device-file: applies to the 6-DOF device");
+    s.device = device_from_file(o.device_file);
+  }
   if (s.device) {
     const bool four = s.device->name == "mouse4d";
     if (four && o.mark_b) s.device = mouse4d_device(true);

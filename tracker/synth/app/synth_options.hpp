@@ -35,6 +35,7 @@ struct SynthOptions {
   int trigger_period{-1}, trigger_on{-1};
 
   // Device.
+  std::string device_file;  // 6-DOF LED geometry (vg::identify device file, YAML or JSON)
   bool mark_b{false};
   std::optional<double> led_radiance, led_radius_mm, emission_exponent;
 

@@ -89,6 +89,9 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
 
   auto* dev = app.add_option_group("Device");
+  dev->add_option("--device-file", o.device_file,
+                  "6-DOF LED geometry file (YAML/JSON, as vg-tracker)")
+      ->check(CLI::ExistingFile);
   dev->add_flag("--mark-b", o.mark_b, "4-DOF: mark LED B (brighter, larger)");
   dev->add_option("--led-radiance", o.led_radiance, "LED face level on axis, DN (default 230)")
       ->check(CLI::NonNegativeNumber);
