@@ -34,8 +34,12 @@ struct vgTrackerInputSource::Internals {
       for (auto& s : subscriber->take_all()) queue.push(std::move(s));
       dds_rejected.store(subscriber->rejected());
       for (auto kind : kStreams) {
+        // A writer whose lease expired (process killed) or the last writer gone (tracker
+        // closed): either way the devices on that topic are no longer tracked.
         const auto l = subscriber->liveliness(kind);
-        if (l.not_alive_count_change > 0) liveliness_lost += l.not_alive_count_change;
+        if (l.not_alive_count_change > 0 || (l.alive_count == 0 && l.alive_count_change < 0)) {
+          ++liveliness_lost;
+        }
       }
     }
   }

@@ -143,6 +143,16 @@ Scenario load_scenario(const std::filesystem::path& path) {
     } else if (e.has("check")) {
       e.allow_only({"check"});
       s.steps.push_back(CheckStep{parse_check(e["check"], file)});
+    } else if (e.has("tracker")) {
+      e.allow_only({"tracker"});
+      const std::string what = e["tracker"].string();
+      if (what == "disconnect") {
+        s.steps.push_back(DisconnectStep{});
+      } else if (what == "reconnect") {
+        s.steps.push_back(ReconnectStep{});
+      } else {
+        e["tracker"].fail("\"tracker\" is \"disconnect\" or \"reconnect\"");
+      }
     } else if (e.has("inject")) {
       e.allow_only({"inject", "device"});
       if (e["inject"].string() != "nan_pose6")
@@ -161,7 +171,7 @@ Scenario load_scenario(const std::filesystem::path& path) {
     } else {
       e.fail(
           "a timeline entry is a record line (with \"topic\"), {\"wait_s\"}, {\"check\"}, "
-          "{\"inject\"} or {\"record\"}");
+          "{\"inject\"}, {\"tracker\"} or {\"record\"}");
     }
   }
   if (root.has("checks")) {

@@ -24,6 +24,10 @@ struct InjectNanStep {
   std::int64_t frame{0};
 };
 
+// The runner's DDS writers go away (as when the tracker process ends) and, later, come back.
+struct DisconnectStep {};
+struct ReconnectStep {};
+
 struct WaitStep {
   double seconds{0};
 };
@@ -65,7 +69,8 @@ struct CheckStep {
   Check check;
 };
 
-using Step = std::variant<SampleStep, InjectNanStep, WaitStep, CheckStep>;
+using Step =
+    std::variant<SampleStep, InjectNanStep, WaitStep, CheckStep, DisconnectStep, ReconnectStep>;
 
 struct Scenario {
   std::string name;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <sstream>
 #include <thread>
@@ -262,6 +263,32 @@ vg_msg_Pose6 NanPose(const std::string& device, std::int64_t frame) {
   return w;
 }
 
+// The runner's side of DDS: what a tracker process would own.
+struct Writers {
+  explicit Writers(int domain) : participant(domain), publisher(participant), raw(participant) {}
+  vg::dds::Participant participant;
+  vg::dds::SamplePublisher publisher;
+  vg::dds::Writer<vg_msg_Pose6> raw;  // for samples the publisher would refuse
+};
+
+std::unique_ptr<Writers> Connect(int domain, RunReport& report) {
+  auto w = std::make_unique<Writers>(domain);
+  using vg::dds::TopicKind;
+  for (auto kind : {TopicKind::Pose6, TopicKind::Pose4, TopicKind::Trigger, TopicKind::Cursor,
+                    TopicKind::Screen, TopicKind::Status}) {
+    w->publisher.prepare(kind);
+    if (!w->publisher.wait_for_readers(kind, 1, std::chrono::seconds(5))) {
+      report.fatal = "the plugin's reader did not match the runner's writer within 5 s";
+      return nullptr;
+    }
+  }
+  if (!w->raw.wait_for_readers(1, std::chrono::milliseconds(5000))) {
+    report.fatal = "the plugin's pose6 reader did not match the raw writer within 5 s";
+    return nullptr;
+  }
+  return w;
+}
+
 }  // namespace
 
 RunReport run_scenario(const Scenario& scenario, const RunOptions& options) {
@@ -278,27 +305,13 @@ RunReport run_scenario(const Scenario& scenario, const RunOptions& options) {
     return report;
   }
   try {
-    vg::dds::Participant participant(options.domain);
-    vg::dds::SamplePublisher publisher(participant);
-    vg::dds::Writer<vg_msg_Pose6> raw(participant);
-    using vg::dds::TopicKind;
-    for (auto kind : {TopicKind::Pose6, TopicKind::Pose4, TopicKind::Trigger, TopicKind::Cursor,
-                      TopicKind::Screen, TopicKind::Status}) {
-      publisher.prepare(kind);
-      if (!publisher.wait_for_readers(kind, 1, std::chrono::seconds(5))) {
-        report.fatal = "the plugin's reader did not match the runner's writer within 5 s";
-        return report;
-      }
-    }
-    if (!raw.wait_for_readers(1, std::chrono::milliseconds(5000))) {
-      report.fatal = "the plugin's pose6 reader did not match the raw writer within 5 s";
-      return report;
-    }
+    std::unique_ptr<Writers> writers = Connect(options.domain, report);
+    if (!writers) return report;
     std::uint64_t expected = player.style->GetInputSource()->GetSeenCount();
     for (const auto& step : scenario.steps) {
       if (const auto* s = std::get_if<SampleStep>(&step)) {
         try {
-          publisher.publish(s->sample);
+          writers->publisher.publish(s->sample);
         } catch (const vg::record::InvalidSample& e) {
           report.fatal = std::string("the DDS layer refused a timeline sample: ") + e.what();
           return report;
@@ -311,12 +324,27 @@ RunReport run_scenario(const Scenario& scenario, const RunOptions& options) {
           return report;
         }
       } else if (const auto* n = std::get_if<InjectNanStep>(&step)) {
-        raw.write(NanPose(n->device, n->frame));
+        writers->raw.write(NanPose(n->device, n->frame));
         ++report.samples;
         if (!player.WaitSeen(++expected)) {
           report.fatal = "the injected NaN sample was not seen by the plugin within the timeout";
           return report;
         }
+      } else if (std::holds_alternative<DisconnectStep>(step)) {
+        const auto before = player.style->GetInputSource()->GetStats().liveliness_lost;
+        writers.reset();
+        const auto deadline = Clock::now() + std::chrono::seconds(3);
+        while (player.style->GetInputSource()->GetStats().liveliness_lost == before) {
+          if (Clock::now() > deadline) {
+            report.fatal = "DDS did not report the tracker's writers gone within 3 s";
+            return report;
+          }
+          std::this_thread::sleep_for(std::chrono::milliseconds(1));
+        }
+        player.Pump();
+      } else if (std::holds_alternative<ReconnectStep>(step)) {
+        writers = Connect(options.domain, report);
+        if (!writers) return report;
       } else if (const auto* w = std::get_if<WaitStep>(&step)) {
         const auto end = Clock::now() + std::chrono::duration<double>(w->seconds);
         while (Clock::now() < end) {
