@@ -61,6 +61,20 @@ TEST(RedBlueDetector, OneTargetPerDiscAtManySubPixelCentres) {
   }
 }
 
+TEST(RedBlueDetector, BinaryRefinementIsTheCentroidOfTheTargetPixels) {
+  cv::Mat img = blank();
+  cv::circle(img, cv::Point(20 * 16 + 5, 21 * 16 + 11), 5 * 16, cv::Scalar(220), cv::FILLED,
+             cv::LINE_8, 4);
+  DetectParams p = binary_params();
+  p.refinement = Refinement::binary;
+  RedBlueDetector det(p);
+  const Detections d = det.detect(img);
+  ASSERT_EQ(d.targets.size(), 1u);
+  const cv::Moments m = cv::moments(img > 100, true);
+  EXPECT_NEAR(d.targets[0].centre.x, m.m10 / m.m00, 1e-9);
+  EXPECT_NEAR(d.targets[0].centre.y, m.m01 / m.m00, 1e-9);
+}
+
 TEST(RedBlueDetector, CountsEveryTargetOfAGrid) {
   cv::Mat img = blank(640, 480, 5);
   int drawn = 0;
