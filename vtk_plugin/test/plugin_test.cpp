@@ -12,9 +12,13 @@
 #include <vtkCommand.h>
 #include <vtkMatrix4x4.h>
 #include <vtkNew.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>
+#include <vtkSphereSource.h>
+#include <vtkXMLPolyDataWriter.h>
 
 #include "vg/scene/scene_loader.hpp"
 #include "vg/vtk/vgHeadTracker.h"
@@ -132,6 +136,30 @@ TEST(SceneView, MeshThatDoesNotParseIsReported) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(SceneView, LoadsAValidVtpMesh) {
+  const auto dir = std::filesystem::temp_directory_path() / "vg_plugin_test_vtp";
+  std::filesystem::create_directories(dir);
+  vtkNew<vtkSphereSource> sphere;
+  sphere->Update();
+  vtkNew<vtkXMLPolyDataWriter> writer;
+  writer->SetFileName((dir / "ball.vtp").c_str());
+  writer->SetInputData(sphere->GetOutput());
+  ASSERT_EQ(writer->Write(), 1);
+  vg::scene::Scene scene;
+  vg::scene::Object o;
+  o.name = "ball";
+  o.shape = vg::scene::Shape::Mesh;
+  o.mesh = dir / "ball.vtp";
+  scene.objects.push_back(o);
+  vtkNew<vtkRenderer> renderer;
+  vtkNew<vgSceneView> view;
+  view->Build(scene, renderer);
+  ASSERT_NE(view->FindActor("ball"), nullptr);
+  EXPECT_EQ(view->FindActor("ball")->GetMapper()->GetInput()->GetNumberOfPoints(),
+            sphere->GetOutput()->GetNumberOfPoints());
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Manipulation, GrabMoveRelease) {
   Rig rig("lab-bench.json");
   vtkNew<vtkCallbackCommand> observer;
@@ -236,6 +264,41 @@ TEST(Navigation, FlyHasDeadZoneGainAndSpeedLimit) {
   camera->GetPosition(after);
   EXPECT_NEAR(std::hypot(after[0] - before[0], after[1] - before[1], after[2] - before[2]), 0.5,
               0.02);
+}
+
+TEST(Navigation, GrabTheWorldMovesTheCameraAgainstTheHand) {
+  Rig rig("lab-bench.json");
+  auto in = rig.style->GetInteraction();
+  in.navigation.mode = vg::scene::NavigationMode::GrabWorld;
+  in.navigation.gain = 1.0;
+  in.navigation.max_speed_mps = 10.0;
+  rig.style->SetInteraction(in);
+  vtkCamera* camera = rig.renderer->GetActiveCamera();
+  double before[3];
+  camera->GetPosition(before);
+  const auto pose4 = [&](double x_cam) {
+    vg::record::Pose4Sample s;
+    s.header = rig.Header("mouse4d");
+    s.state = TrackingState::Tracking;
+    s.position_m = std::array<double, 3>{x_cam, 0.0, 0.6};
+    s.roll_deg = 0.0;
+    s.leds = 2;
+    rig.Push(s);
+  };
+  // The hand moves 10 cm to the user's right (camera -x) in 10 steps: the world follows it,
+  // so the camera moves 10 cm to the left.
+  for (int i = 0; i <= 10; ++i) pose4(-0.01 * i);
+  double after[3];
+  camera->GetPosition(after);
+  EXPECT_NEAR(after[0] - before[0], -0.10, 1e-9);
+  EXPECT_NEAR(after[1] - before[1], 0.0, 1e-9);
+  // Speed limit: 0.5 m/s allows 0.5/60 m per 1/60 s frame; a 10 cm jump is clamped.
+  in.navigation.max_speed_mps = 0.5;
+  rig.style->SetInteraction(in);
+  pose4(-0.10);
+  pose4(-0.20);
+  camera->GetPosition(before);
+  EXPECT_NEAR(before[0] - after[0], -0.5 / 60.0, 1e-6);
 }
 
 TEST(Laser, HoverSelectDragAndCalibrationImage) {
