@@ -145,6 +145,32 @@ TEST(TypedRoundTrip, DataAvailableCallbackRunsOnArrivalAndCanTake) {
   EXPECT_EQ(frames, (std::vector<std::int64_t>{1, 2, 3}));
 }
 
+TEST(TypedRoundTrip, AVisitorThatThrowsLeavesTheReaderUsable) {
+  Participant p(test::test_domain());
+  Topic<vg_msg_Trigger> topic(p);
+  UntypedReader reader(p.handle(), topic.handle(), topic.name(), profile_for(TopicKind::Trigger),
+                       {});
+  Writer<vg_msg_Trigger> writer(p);
+  ASSERT_TRUE(writer.wait_for_readers(1, 5s));
+  for (int round = 0; round < 50; ++round) {
+    writer.write(trigger("m", round, true));
+    ASSERT_TRUE(reader.wait_for_data(2s));
+    // The loan guard returns the loan while the exception unwinds.
+    EXPECT_THROW(reader.take([](const void*, const dds_sample_info_t&) {
+      throw std::runtime_error("visitor failed");
+    }),
+                 std::runtime_error);
+  }
+  writer.write(trigger("m", 99, false));
+  ASSERT_TRUE(reader.wait_for_data(2s));
+  std::vector<std::int64_t> frames;
+  reader.take([&](const void* s, const dds_sample_info_t&) {
+    frames.push_back(static_cast<const vg_msg_Trigger*>(s)->frame);
+  });
+  ASSERT_FALSE(frames.empty());
+  EXPECT_EQ(frames.back(), 99);
+}
+
 TEST(TypedRoundTrip, StatusesReportTheMatch) {
   Participant p(test::test_domain());
   Reader<vg_msg_Status> reader(p);
