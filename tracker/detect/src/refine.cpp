@@ -82,29 +82,51 @@ std::optional<cv::Point2d> weighted_centroid(const cv::Mat& image, const cv::Rec
   const cv::Rect w = cv::Rect(box.x - m, box.y - m, box.width + 2 * m, box.height + 2 * m) & limit;
   if (w.empty()) return std::nullopt;
   const int t = params.threshold;
-  const std::int64_t b = params.background >= 0 ? params.background : ring_background(image, w, t);
   const cv::Rect inner = box & w;
   const int w_end = w.x + w.width;
   const int in_end = inner.x + inner.width;
-  // Weights are v - b: sum (v - b) = sum v - n b, sum (v - b) x = sum v x - b sum x.
-  std::int64_t sw = 0;
-  std::int64_t swx = 0;
-  std::int64_t swy = 0;
+  // One pass collects the raw sums; the weights v - b enter afterwards, since
+  // sum (v - b) = sum v - n b, sum (v - b) x = sum v x - b sum x (and likewise for y).
+  Moments margin;  // pixels outside the box at or below the threshold
+  Moments all;
+  std::int64_t sum_vy = 0;
+  std::int64_t sum_ny = 0;
   for (int y = w.y; y < w.y + w.height; ++y) {
     const std::uint8_t* row = image.ptr<std::uint8_t>(y);
     Moments r;
     if (y >= inner.y && y < inner.y + inner.height) {
       add_row(row, w.x, inner.x, true, t, r);
-      add_row(row, inner.x, in_end, false, t, r);
       add_row(row, in_end, w_end, true, t, r);
+      margin.n += r.n;
+      margin.sum_v += r.sum_v;
+      add_row(row, inner.x, in_end, false, t, r);
     } else {
       add_row(row, w.x, w_end, true, t, r);
+      margin.n += r.n;
+      margin.sum_v += r.sum_v;
     }
-    const std::int64_t row_w = r.sum_v - r.n * b;
-    sw += row_w;
-    swx += r.sum_vx - b * r.sum_x;
-    swy += row_w * y;
+    all.n += r.n;
+    all.sum_v += r.sum_v;
+    all.sum_vx += r.sum_vx;
+    all.sum_x += r.sum_x;
+    sum_vy += r.sum_v * y;
+    sum_ny += r.n * y;
   }
+  // The background: given, else the mean of the margin (the window's outer ring when the
+  // margin is 1 pixel), else (no margin) the box's own outer ring.
+  std::int64_t b = params.background;
+  if (b < 0) {
+    if (m == 0) {
+      b = ring_background(image, w, t);
+    } else if (margin.n > 0) {
+      b = (margin.sum_v + margin.n / 2) / margin.n;
+    } else {
+      b = std::clamp(t, 0, 255);
+    }
+  }
+  const std::int64_t sw = all.sum_v - all.n * b;
+  const std::int64_t swx = all.sum_vx - b * all.sum_x;
+  const std::int64_t swy = sum_vy - b * sum_ny;
   if (sw <= 0) return std::nullopt;
   const cv::Point2d c(static_cast<double>(swx) / static_cast<double>(sw),
                       static_cast<double>(swy) / static_cast<double>(sw));
