@@ -269,6 +269,29 @@ TEST(SyntheticCamera, TruthIsWrittenAsOneJsonObject) {
   EXPECT_FALSE(j.contains("screen"));
 }
 
+TEST(SyntheticCamera, TruthReadsBackFromItsJson) {
+  for (const char* name : {"mouse6d-lissajous", "laser"}) {
+    Scene scene = make_scene(name);
+    scene.distractors = {{50.0, 60.0, 12.0, 240.0}};
+    const FrameTruth t = SyntheticCamera(scene).truth(20);
+    const FrameTruth back = truth_from_jsonl(to_jsonl(t));
+    // Everything but the rotation comes back exactly; the rotation to rounding.
+    auto a = nlohmann::json::parse(to_jsonl(back)), b = nlohmann::json::parse(to_jsonl(t));
+    a.erase("pose");
+    b.erase("pose");
+    EXPECT_EQ(a, b) << name;
+    ASSERT_EQ(back.pose.has_value(), t.pose.has_value());
+    if (t.pose) {
+      EXPECT_TRUE(back.pose->R.isApprox(t.pose->R, 1e-12));
+      EXPECT_EQ(back.pose->t, t.pose->t);
+    }
+  }
+  EXPECT_THROW(truth_from_jsonl("{\"frame\":1}"), std::invalid_argument);
+  EXPECT_THROW(truth_from_jsonl("not json"), std::invalid_argument);
+  EXPECT_THROW(truth_from_jsonl(R"({"frame":1,"stamp_ns":2,"device":"x","leds":[{"name":"A"}]})"),
+               std::invalid_argument);
+}
+
 TEST(SyntheticCamera, NamedScenesRenderAndUnknownNamesAreRefused) {
   for (const auto& name : scene_names()) {
     const SyntheticCamera cam(make_scene(name));

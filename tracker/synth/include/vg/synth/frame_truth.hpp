@@ -70,4 +70,11 @@ nlohmann::ordered_json to_json(const FrameTruth& truth);
 // One line of truth.jsonl (no trailing newline).
 std::string to_jsonl(const FrameTruth& truth);
 
+// The inverse (for tools that evaluate a tracker against a vg-synth folder). Throws
+// std::invalid_argument naming the missing or malformed field.
+FrameTruth truth_from_json(const nlohmann::json& j);
+FrameTruth truth_from_jsonl(const std::string& line);
+// Every line of a truth.jsonl file; throws std::runtime_error with the file and line number.
+std::vector<FrameTruth> read_truth_file(const std::string& path);
+
 }  // namespace vg::synth
