@@ -25,3 +25,7 @@ target_include_directories(vg_tracker_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src
 add_executable(vg-tracker src/vg_tracker_main.cpp)
 target_link_libraries(vg-tracker PRIVATE vg_tracker_app)
 vg_set_warnings(vg-tracker)
+
+add_executable(vg-echo src/vg_echo_main.cpp)
+target_link_libraries(vg-echo PRIVATE vg_dds vg_record vg_core CLI11::CLI11 nlohmann_json::nlohmann_json)
+vg_set_warnings(vg-echo)

@@ -131,6 +131,8 @@ publish::SampleBatch LaserPipeline::process(const Frame& frame, Overlay& overlay
     screen.screen_width = device_.screen_width;
     screen.screen_height = device_.screen_height;
     batch.push_back(screen);
+    overlay.screen = corners_;
+    return batch;  // a calibration frame shows the white screen, never the laser
   }
   overlay.screen = corners_;
 

@@ -13,7 +13,7 @@ namespace {
 
 detect::DetectParams params_for(const DeviceOptions& d) {
   detect::DetectParams p;
-  p.threshold = d.threshold >= 0 ? d.threshold : 100;
+  p.threshold = d.threshold >= 0 ? d.threshold : 50;
   p.min_area = 2;
   p.max_targets = 64;
   return p;

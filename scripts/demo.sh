@@ -1,0 +1,59 @@
+#!/bin/sh
+# The main job (README): installs the packages, builds, then runs vg-tracker on the built-in
+# synthetic camera (the three devices of config/demo.yaml, each its own graph) publishing over
+# DDS on the loopback interface, while vg-echo, a second process, prints every sample it
+# receives. Outputs in out/demo/: record.jsonl (the tracker's JSONL record), echo.jsonl (what
+# vg-echo received), tracker.log (status lines), preview-*.png, summary.txt.
+# VG_DEMO_SECONDS (default 8) sets the duration, VG_DOMAIN (default 42) the DDS domain.
+set -eu
+cd "$(dirname "$0")/.."
+./scripts/install-deps.sh
+./scripts/build.sh
+
+BUILD=${VG_BUILD_DIR:-build}
+OUT=out/demo
+SECONDS_TO_RUN=${VG_DEMO_SECONDS:-8}
+DOMAIN=${VG_DOMAIN:-42}
+export CYCLONEDDS_URI="file://$(pwd)/config/cyclonedds-loopback.xml"
+rm -rf "$OUT"
+mkdir -p "$OUT"
+
+echo "== demo: vg-echo listening on DDS domain $DOMAIN (loopback)"
+"$BUILD/tracker/app/vg-echo" --domain "$DOMAIN" --duration $((SECONDS_TO_RUN + 4)) \
+  >"$OUT/echo.jsonl" 2>"$OUT/echo.log" &
+ECHO_PID=$!
+sleep 1
+
+echo "== demo: vg-tracker for ${SECONDS_TO_RUN}s (config/demo.yaml: mouse6d, mouse4d, laser)"
+set +e
+"$BUILD/tracker/app/vg-tracker" --config config/demo.yaml --domain "$DOMAIN" \
+  --duration "$SECONDS_TO_RUN" --record "$OUT/record.jsonl" \
+  --preview-dump "$OUT/preview.png" 2>&1 | tee "$OUT/tracker.log"
+TRACKER_RC=$?
+set -e
+sleep 1
+kill -INT "$ECHO_PID" 2>/dev/null || true
+wait "$ECHO_PID" || true
+
+count() { grep -c "\"topic\":\"$1\"" "$2" || true; }
+{
+  echo "Vision Graph demo, $(date -u +%Y-%m-%dT%H:%M:%SZ), ${SECONDS_TO_RUN}s, DDS domain $DOMAIN"
+  echo "vg-tracker exit code: $TRACKER_RC"
+  printf '%-8s %10s %10s\n' topic recorded received
+  for t in pose6 pose4 trigger cursor screen status; do
+    printf '%-8s %10s %10s\n' "$t" "$(count "$t" "$OUT/record.jsonl")" "$(count "$t" "$OUT/echo.jsonl")"
+  done
+  echo "tracking samples: pose6 $(grep '"topic":"pose6"' "$OUT/record.jsonl" | grep -c '"state":"tracking"' || true)," \
+       "pose4 $(grep '"topic":"pose4"' "$OUT/record.jsonl" | grep -c '"state":"tracking"' || true)," \
+       "visible cursor $(grep '"topic":"cursor"' "$OUT/record.jsonl" | grep -c '"visible":true' || true)"
+  echo "last status lines:"
+  grep '^\[' "$OUT/tracker.log" | tail -3
+} >"$OUT/summary.txt"
+cat "$OUT/summary.txt"
+
+RECEIVED=$(grep -c '"topic":"pose6"' "$OUT/echo.jsonl" || true)
+if [ "$TRACKER_RC" -ne 0 ] || [ "$RECEIVED" -eq 0 ]; then
+  echo "demo: FAILED (tracker exit $TRACKER_RC, $RECEIVED pose6 samples received)" >&2
+  exit 1
+fi
+echo "demo: OK, outputs in $OUT/"

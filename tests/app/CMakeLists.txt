@@ -1,0 +1,30 @@
+# End-to-end tests of the tracker commands (vg-tracker, vg-echo, vg-calibrate) as processes.
+set(_vg_app_exes
+  VG_TRACKER_EXE="$<TARGET_FILE:vg-tracker>"
+  VG_ECHO_EXE="$<TARGET_FILE:vg-echo>"
+  VG_CALIBRATE_EXE="$<TARGET_FILE:vg-calibrate>")
+
+vg_add_gtest(vg_tracker_e2e_test
+  SOURCES tracker_e2e_test.cpp bad_input_test.cpp
+  LIBS vg_synth nlohmann_json::nlohmann_json
+  TIMEOUT 120)
+vg_add_gtest(vg_tracker_dds_e2e_test
+  SOURCES dds_e2e_test.cpp
+  LIBS nlohmann_json::nlohmann_json
+  TIMEOUT 60)
+vg_add_gtest(vg_tracker_preview_test
+  SOURCES preview_test.cpp
+  LIBS opencv_imgcodecs opencv_imgproc
+  XVFB
+  TIMEOUT 60)
+vg_add_gtest(vg_calibrate_e2e_test
+  SOURCES calibrate_e2e_test.cpp
+  LIBS vg_calib_board_renderer opencv_imgcodecs
+  TIMEOUT 60)
+
+if(VG_BUILD_TESTS)
+  foreach(t vg_tracker_e2e_test vg_tracker_dds_e2e_test vg_tracker_preview_test vg_calibrate_e2e_test)
+    target_compile_definitions(${t} PRIVATE ${_vg_app_exes})
+    add_dependencies(${t} vg-tracker vg-echo vg-calibrate)
+  endforeach()
+endif()

@@ -1,0 +1,152 @@
+// Bad input to vg-tracker: a one-line error naming the problem, a documented non-zero exit
+// code, no crash, and nothing written.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "run_command.hpp"
+
+namespace vg::app {
+namespace {
+
+using testing::quote;
+
+class BadInput : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() /
+           ("vg-tracker-bad-" + std::to_string(::getpid()) + "-" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    std::filesystem::create_directories(dir_);
+    record_ = dir_ / "r.jsonl";
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+
+  // Runs vg-tracker and checks: exit code, one line on stderr containing `expected`, no record.
+  void expect_failure(const std::string& args, int code, const std::string& expected) {
+    const auto r = testing::run_command(std::string(VG_TRACKER_EXE) + " " + args +
+                                            " --no-dds --quiet --record " + quote(record_.string()),
+                                        dir_);
+    EXPECT_EQ(r.code, code) << args << "\n" << r.err;
+    EXPECT_NE(r.err.find(expected), std::string::npos) << args << "\n" << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one line expected:\n" << r.err;
+    EXPECT_FALSE(std::filesystem::exists(record_)) << "a record was written for " << args;
+  }
+  std::string write(const std::string& name, const std::string& text) {
+    std::ofstream(dir_ / name) << text;
+    return (dir_ / name).string();
+  }
+
+  std::filesystem::path dir_, record_;
+};
+
+const char* kCamera = R"(%YAML:1.0
+---
+image_width: 1280
+image_height: 720
+camera_matrix: !!opencv-matrix
+   rows: 3
+   cols: 3
+   dt: d
+   data: [ 900., 0., 640., 0., 900., 360., 0., 0., 1. ]
+distortion_coefficients: !!opencv-matrix
+   rows: 5
+   cols: 1
+   dt: d
+   data: [ 0., 0., 0., 0., 0. ]
+)";
+
+TEST_F(BadInput, UnknownMode) { expect_failure("--mode mouse9d", 2, "unknown mode 'mouse9d'"); }
+
+TEST_F(BadInput, MissingMode) {
+  expect_failure("--source synthetic:laser", 2, "--mode is required");
+}
+
+TEST_F(BadInput, CameraFileWithMissingKeys) {
+  std::string text = kCamera;
+  text = text.substr(0, text.find("distortion_coefficients"));
+  expect_failure("--mode mouse6d --camera " + quote(write("cam.yaml", text)), 3,
+                 "missing key 'distortion_coefficients'");
+}
+
+TEST_F(BadInput, CameraFileForAnotherImageSize) {
+  // Found on the first frame: the record may then exist but holds no sample.
+  const auto r = testing::run_command(
+      std::string(VG_TRACKER_EXE) + " --mode mouse6d --source 'synthetic:mouse6d-static?fps=0' " +
+          "--no-dds --quiet --camera " + quote(write("cam.yaml", kCamera)) + " --record " +
+          quote(record_.string()),
+      dir_);
+  EXPECT_EQ(r.code, 3) << r.err;
+  EXPECT_NE(r.err.find("calibrated for 1280x720 but the source gives 640x480"), std::string::npos)
+      << r.err;
+  EXPECT_TRUE(!std::filesystem::exists(record_) || std::filesystem::file_size(record_) == 0);
+}
+
+TEST_F(BadInput, CameraFileThatDoesNotExist) {
+  expect_failure("--mode mouse4d --camera /nonexistent/cam.yaml", 3,
+                 "camera file /nonexistent/cam.yaml: cannot be read");
+}
+
+TEST_F(BadInput, UnreadableDeviceFile) {
+  expect_failure("--mode mouse6d --device /nonexistent/device.yaml", 3, "/nonexistent/device.yaml");
+  expect_failure("--mode mouse6d --device " + quote(write("d.yaml", "leds: [1, 2\n")), 3, "d.yaml");
+  expect_failure("--mode mouse4d --device " + quote(write("d4.yaml", "baseline_mm: -3\n")), 3,
+                 "baseline_mm must be positive");
+}
+
+TEST_F(BadInput, SourceThatDoesNotExist) {
+  expect_failure("--mode mouse6d --source /nonexistent/video.avi", 3, "/nonexistent/video.avi");
+  expect_failure("--mode mouse6d --source v4l2:/dev/video-none", 3, "/dev/video-none");
+  expect_failure("--mode mouse6d --source synthetic:nope", 3, "unknown synthetic scene 'nope'");
+  expect_failure("--mode mouse6d --source foo:bar", 3, "unknown source scheme");
+}
+
+TEST_F(BadInput, BadFlagValues) {
+  expect_failure("--mode laser --screen 1024by768", 2, "--screen must be WIDTHxHEIGHT");
+  expect_failure("--mode mouse6d --filter kalman", 2, "unknown filter 'kalman'");
+  expect_failure("--mode mouse6d --fov 200", 2, "--fov must be in (0, 180)");
+  expect_failure("--mode mouse6d --bogus", 2, "--bogus");
+}
+
+TEST_F(BadInput, BadConfigFile) {
+  expect_failure("--config " + quote(write("c.yaml", "mode: mouse6d\nsorce: x\n")), 2,
+                 "unknown key 'sorce'");
+  expect_failure("--config /nonexistent/c.yaml", 2, "cannot be read");
+}
+
+TEST_F(BadInput, RecordThatCannotBeWritten) {
+  const auto r = testing::run_command(
+      std::string(VG_TRACKER_EXE) +
+          " --mode mouse6d --source 'synthetic:mouse6d-static?fps=0' --no-dds --quiet "
+          "--record /nonexistent/dir/r.jsonl",
+      dir_);
+  EXPECT_EQ(r.code, 4) << r.err;
+  EXPECT_NE(r.err.find("/nonexistent/dir/r.jsonl"), std::string::npos) << r.err;
+}
+
+TEST_F(BadInput, CorruptFrameInAnImageSequence) {
+  std::filesystem::create_directories(dir_ / "seq");
+  const auto seq = dir_ / "seq";
+  // Two good frames, then garbage with a .png name.
+  const auto ok = testing::run_command(
+      std::string(VG_TRACKER_EXE) +
+          " --mode mouse4d --source 'synthetic:mouse4d-static?frames=2&fps=0' --no-dds --quiet "
+          "--record-video " +
+          quote(seq.string()),
+      dir_);
+  ASSERT_EQ(ok.code, 0) << ok.err;
+  std::ofstream(seq / "000002.png") << "not a png";
+  const auto r = testing::run_command(std::string(VG_TRACKER_EXE) + " --mode mouse4d --source " +
+                                          quote((seq / "%06d.png").string()) +
+                                          " --no-dds --quiet --record " + quote(record_.string()),
+                                      dir_);
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.err.find("000002.png"), std::string::npos) << r.err;
+  // The record holds the two good frames, complete lines only.
+  const std::string text = testing::slurp(record_);
+  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 2) << text;
+}
+
+}  // namespace
+}  // namespace vg::app

@@ -1,0 +1,75 @@
+// vg-calibrate on a folder of rendered chessboard images of a camera with known intrinsics,
+// then vg-tracker reading the camera file it wrote.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "board_renderer.hpp"
+#include "run_command.hpp"
+#include "vg/calib/camera_file.hpp"
+
+namespace vg::app {
+namespace {
+
+using testing::quote;
+
+TEST(CalibrateE2E, FolderOfBoardImagesToCameraFileToTracker) {
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("vg-calib-e2e-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir / "shots");
+  calib::CameraModel truth;
+  truth.camera_matrix = cv::Matx33d(600, 0, 320, 0, 600, 240, 0, 0, 1);
+  truth.distortion = {-0.2, 0, 0, 0, 0};
+  truth.image_width = 640;
+  truth.image_height = 480;
+  const calib::BoardSpec board{calib::BoardKind::Chessboard, 9, 6, 0.025};
+  const double views[][6] = {{0, 0, 0.5, 0, 0, 0},           {-0.09, -0.06, 0.5, 25, -20, 5},
+                             {0.09, -0.06, 0.5, 20, 25, -8}, {-0.09, 0.06, 0.5, -25, -20, 10},
+                             {0.09, 0.06, 0.5, -20, 25, -5}, {0, 0, 0.6, 0, 35, 90}};
+  int n = 0;
+  for (const auto& v : views) {
+    cv::Vec3d rvec, tvec;
+    calib::testing::board_pose(board, {v[0], v[1], v[2]}, v[3], v[4], v[5], rvec, tvec);
+    cv::imwrite((dir / "shots" / ("view" + std::to_string(n++) + ".png")).string(),
+                calib::testing::render_chessboard(truth, board, rvec, tvec));
+  }
+  cv::imwrite((dir / "shots" / "zz-blank.png").string(),
+              cv::Mat(480, 640, CV_8UC1, cv::Scalar(90)));
+  const auto cam = dir / "camera.yaml";
+  const auto r = testing::run_command(
+      std::string(VG_CALIBRATE_EXE) + " --images " + quote((dir / "shots").string()) +
+          " --cols 9 --rows 6 --pitch-mm 25 -o " + quote(cam.string()),
+      dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("RMS reprojection error"), std::string::npos) << r.out;
+  EXPECT_NE(r.err.find("zz-blank.png: no board, skipped"), std::string::npos) << r.err;
+  const calib::CameraModel m = calib::read_camera_file(cam.string());
+  EXPECT_NEAR(m.fx(), 600, 3.0);
+  EXPECT_NEAR(m.fy(), 600, 3.0);
+  EXPECT_NEAR(m.distortion[0], -0.2, 0.02);
+
+  // The same camera file drives the tracker (640x480 synthetic frames).
+  const auto t = testing::run_command(
+      std::string(VG_TRACKER_EXE) +
+          " --mode mouse4d --source 'synthetic:mouse4d-static?frames=5&fps=0'" +
+          " --no-dds --quiet --camera " + quote(cam.string()),
+      dir);
+  EXPECT_EQ(t.code, 0) << t.err;
+
+  // Too few boards: calibration fails with its own exit code, no file written.
+  std::filesystem::remove_all(dir / "shots");
+  std::filesystem::create_directories(dir / "shots");
+  cv::imwrite((dir / "shots" / "blank.png").string(), cv::Mat(480, 640, CV_8UC1, cv::Scalar(90)));
+  const auto bad = testing::run_command(std::string(VG_CALIBRATE_EXE) + " --images " +
+                                            quote((dir / "shots").string()) + " -o " +
+                                            quote((dir / "none.yaml").string()),
+                                        dir);
+  EXPECT_EQ(bad.code, 4) << bad.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "none.yaml"));
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace vg::app

@@ -1,0 +1,78 @@
+// A second process receives over DDS (loopback config, this test's own domain) the samples
+// vg-tracker records: vg-echo's JSONL is compared with the tracker's record.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+
+#include <nlohmann/json.hpp>
+
+#include "run_command.hpp"
+
+namespace vg::app {
+namespace {
+
+using nlohmann::json;
+using testing::quote;
+
+std::vector<json> read_jsonl(const std::filesystem::path& p) {
+  std::vector<json> out;
+  std::ifstream in(p);
+  std::string line;
+  while (std::getline(in, line)) out.push_back(json::parse(line));
+  return out;
+}
+
+TEST(TrackerDds, SecondProcessReceivesTheRecordedSamples) {
+  const char* domain_env = std::getenv("VG_TEST_DOMAIN");
+  const std::string domain = domain_env ? domain_env : std::to_string(VG_TEST_DOMAIN_DEFAULT);
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("vg-dds-e2e-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const auto rec = dir / "record.jsonl", echo = dir / "echo.jsonl";
+  const std::string echo_cmd = std::string(VG_ECHO_EXE) + " --domain " + domain +
+                               " --duration 20 >" + quote(echo.string()) + " 2>" +
+                               quote((dir / "echo.err").string());
+  const std::string tracker_cmd =
+      std::string(VG_TRACKER_EXE) + " --mode mouse6d --domain " + domain +
+      " --source 'synthetic:mouse6d-lissajous?frames=150' --quiet --record " + quote(rec.string());
+  // vg-echo first (discovery), the tracker publishing at 60 fps, then stop vg-echo.
+  const auto r =
+      testing::run_command("sh -c " + quote(echo_cmd + " & e=$!; sleep 1; " + tracker_cmd +
+                                            "; t=$?; sleep 0.5; kill -INT $e; wait $e; exit $t"),
+                           dir);
+  ASSERT_EQ(r.code, 0) << r.err << testing::slurp(dir / "echo.err");
+
+  std::map<std::pair<std::string, std::int64_t>, json> recorded;
+  for (auto j : read_jsonl(rec)) recorded[{j["topic"], j["frame"]}] = j;
+  const auto received = read_jsonl(echo);
+  int matched = 0, status = 0, triggers_recorded = 0, triggers_received = 0;
+  for (const auto& [key, j] : recorded) triggers_recorded += key.first == "trigger";
+  for (auto j : received) {
+    if (j["topic"] == "status") {
+      ++status;
+      continue;
+    }
+    EXPECT_GT(j["received_ns"].get<std::int64_t>(), j["stamp_ns"].get<std::int64_t>());
+    const auto it = recorded.find({j["topic"], j["frame"]});
+    ASSERT_NE(it, recorded.end()) << "received a sample that was not recorded: " << j.dump();
+    triggers_received += j["topic"] == "trigger";
+    for (const char* field : {"state", "position_m", "quaternion_wxyz", "euler_deg", "pressed"})
+      if (it->second.contains(field)) {
+        EXPECT_EQ(j[field], it->second[field]) << field;
+      }
+    ++matched;
+  }
+  std::printf("recorded %zu samples, received %d of them over DDS (+%d status)\n", recorded.size(),
+              matched, status);
+  // Best-effort pose topic on loopback: allow for the samples sent before discovery finished.
+  EXPECT_GE(matched, static_cast<int>(recorded.size() * 8 / 10));
+  EXPECT_GE(status, 1);
+  EXPECT_GE(triggers_received, triggers_recorded - 1);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace vg::app

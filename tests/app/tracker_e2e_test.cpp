@@ -1,0 +1,255 @@
+// End to end: the vg-tracker command on the built-in synthetic camera, its JSONL record
+// checked against the scene's ground truth, for every wired mode.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <numbers>
+
+#include <nlohmann/json.hpp>
+
+#include "run_command.hpp"
+#include "vg/synth/synthetic_camera.hpp"
+
+namespace vg::app {
+namespace {
+
+using nlohmann::json;
+using testing::quote;
+using testing::run_command;
+
+class TrackerE2E : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() /
+           ("vg-tracker-e2e-" + std::to_string(::getpid()) + "-" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    std::filesystem::create_directories(dir_);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+
+  testing::CommandResult tracker(const std::string& args) {
+    return run_command(std::string(VG_TRACKER_EXE) + " " + args, dir_);
+  }
+  std::vector<json> read_record(const std::filesystem::path& p) {
+    std::vector<json> lines;
+    std::ifstream in(p);
+    std::string line;
+    while (std::getline(in, line)) lines.push_back(json::parse(line));  // throws if invalid
+    return lines;
+  }
+  std::filesystem::path dir_;
+};
+
+double angle_between_deg(const std::array<double, 4>& a, const std::array<double, 4>& b) {
+  const double dot = std::abs(a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3]);
+  return 2.0 * std::acos(std::min(1.0, dot)) * 180.0 / std::numbers::pi;
+}
+
+int visible_leds(const synth::FrameTruth& t) {
+  int n = 0;
+  for (const auto& l : t.leds) n += l.visible && l.name != "Lt";
+  return n;
+}
+
+TEST_F(TrackerE2E, Mouse6dPosesMatchGroundTruth) {
+  const std::string scene = "mouse6d-lissajous";
+  const int frames = 120;
+  const auto rec = dir_ / "r.jsonl";
+  const auto r =
+      tracker("--mode mouse6d --source " +
+              quote("synthetic:" + scene + "?frames=" + std::to_string(frames) + "&fps=0") +
+              " --no-dds --quiet --record " + quote(rec.string()));
+  ASSERT_EQ(r.code, 0) << r.err;
+  const synth::SyntheticCamera camera(synth::make_scene(scene));
+  std::map<std::int64_t, json> poses;
+  int presses = 0, releases = 0;
+  for (const auto& j : read_record(rec)) {
+    if (j["topic"] == "pose6") poses[j["frame"].get<std::int64_t>()] = j;
+    if (j["topic"] == "trigger") (j["pressed"].get<bool>() ? presses : releases)++;
+    EXPECT_EQ(j["device"], "mouse6d");
+  }
+  ASSERT_EQ(poses.size(), static_cast<std::size_t>(frames)) << "one pose6 sample per frame";
+  int tracked = 0, identifiable = 0;
+  double worst_mm = 0, worst_deg = 0;
+  for (const auto& [frame, j] : poses) {
+    const synth::FrameTruth truth = camera.truth(frame);
+    ASSERT_TRUE(truth.pose);
+    if (visible_leds(truth) == 5) ++identifiable;
+    if (j["state"] != "tracking") {
+      EXPECT_FALSE(j.contains("position_m")) << "a lost frame carries no pose";
+      continue;
+    }
+    ++tracked;
+    const auto p = j["position_m"].get<std::array<double, 3>>();
+    const double err_mm = 1000.0 * std::hypot(p[0] - truth.pose->t.x(), p[1] - truth.pose->t.y(),
+                                              p[2] - truth.pose->t.z());
+    const double err_deg = angle_between_deg(j["quaternion_wxyz"].get<std::array<double, 4>>(),
+                                             truth.pose->quaternion_wxyz());
+    worst_mm = std::max(worst_mm, err_mm);
+    worst_deg = std::max(worst_deg, err_deg);
+  }
+  std::printf(
+      "mouse6d %s: tracked %d of %d frames (%d with all 5 pattern LEDs visible), worst "
+      "error %.2f mm, %.2f deg\n",
+      scene.c_str(), tracked, frames, identifiable, worst_mm, worst_deg);
+  EXPECT_GE(tracked, identifiable * 9 / 10);
+  EXPECT_LT(worst_mm, 8.0);  // thesis Table 5.1: +-6 mm X, +-8 mm Z at 30 cm
+  EXPECT_LT(worst_deg, 3.0);
+  EXPECT_GE(presses, 1);  // the scene presses the trigger every 120 frames
+}
+
+TEST_F(TrackerE2E, Mouse4dPosesMatchGroundTruth) {
+  const std::string scene = "mouse4d-grid";
+  const auto rec = dir_ / "r.jsonl";
+  const auto r = tracker("--mode mouse4d --source " + quote("synthetic:" + scene + "?fps=0") +
+                         " --no-dds --quiet --record " + quote(rec.string()));
+  ASSERT_EQ(r.code, 0) << r.err;
+  const synth::SyntheticCamera camera(synth::make_scene(scene));
+  int tracked = 0, both_visible = 0, samples = 0;
+  double worst_xy = 0, worst_z = 0, worst_roll = 0;
+  for (const auto& j : read_record(rec)) {
+    ASSERT_EQ(j["topic"], "pose4");
+    ++samples;
+    const synth::FrameTruth truth = camera.truth(j["frame"].get<std::int64_t>());
+    if (visible_leds(truth) == 2) ++both_visible;
+    if (j["state"] != "tracking") continue;
+    ++tracked;
+    const auto p = j["position_m"].get<std::array<double, 3>>();
+    worst_xy = std::max(
+        {worst_xy, std::abs(p[0] - truth.pose->t.x()), std::abs(p[1] - truth.pose->t.y())});
+    worst_z = std::max(worst_z, std::abs(p[2] - truth.pose->t.z()));
+    // Roll of the A->B direction about the camera z axis; LEDs alike: (-90, 90].
+    const auto e = truth.pose->euler_deg();
+    double d = j["roll_deg"].get<double>() - e[2];
+    while (d > 90) d -= 180;
+    while (d <= -90) d += 180;
+    worst_roll = std::max(worst_roll, std::abs(d));
+  }
+  const auto n = camera.scene().frame_count();
+  std::printf(
+      "mouse4d %s: tracked %d of %lld frames (%d with both LEDs visible), worst X/Y "
+      "%.2f mm, Z %.2f mm, roll %.2f deg\n",
+      scene.c_str(), tracked, static_cast<long long>(n), both_visible, 1000 * worst_xy,
+      1000 * worst_z, worst_roll);
+  EXPECT_EQ(samples, n);
+  // Measured 75/75, X/Y 0.19 mm, Z 4.4 mm (thesis FOV model), roll 0.27 deg; thesis Table 4.1:
+  // +-1 mm X/Y, +-3..5 mm Z, roll +-2 deg at 1 m.
+  EXPECT_GE(tracked, both_visible * 95 / 100);
+  EXPECT_LT(worst_xy, 0.001);
+  EXPECT_LT(worst_z, 0.008);
+  EXPECT_LT(worst_roll, 1.0);
+}
+
+TEST_F(TrackerE2E, LaserScreenAndCursorMatchGroundTruth) {
+  const auto rec = dir_ / "r.jsonl";
+  const auto r = tracker("--mode laser --source " + quote("synthetic:laser?frames=80&fps=0") +
+                         " --no-dds --quiet --record " + quote(rec.string()));
+  ASSERT_EQ(r.code, 0) << r.err;
+  const synth::SyntheticCamera camera(synth::make_scene("laser"));
+  int screens = 0, visible = 0, truth_visible = 0;
+  double worst_corner = 0, worst_cursor = 0, sum_sq = 0;
+  for (const auto& j : read_record(rec)) {
+    const synth::FrameTruth truth = camera.truth(j["frame"].get<std::int64_t>());
+    if (j["topic"] == "screen") {
+      ++screens;
+      ASSERT_TRUE(truth.screen);
+      const auto c = j["corners_px"].get<std::vector<std::array<double, 2>>>();
+      for (int k = 0; k < 4; ++k)
+        worst_corner = std::max(worst_corner, std::hypot(c[k][0] - truth.screen->corners_px[k].x,
+                                                         c[k][1] - truth.screen->corners_px[k].y));
+    } else if (j["topic"] == "cursor") {
+      if (truth.cursor && truth.cursor->visible) ++truth_visible;
+      if (!j["visible"].get<bool>()) continue;
+      ++visible;
+      ASSERT_TRUE(truth.cursor && truth.cursor->visible) << "cursor without a laser spot";
+      const auto s = j["screen_px"].get<std::array<double, 2>>();
+      const double e =
+          std::hypot(s[0] - truth.cursor->screen_px.x, s[1] - truth.cursor->screen_px.y);
+      worst_cursor = std::max(worst_cursor, e);
+      sum_sq += e * e;
+    }
+  }
+  std::printf(
+      "laser: screen corners worst %.2f px; cursor visible %d of %d, worst %.2f screen px, "
+      "RMS %.2f\n",
+      worst_corner, visible, truth_visible, worst_cursor,
+      visible ? std::sqrt(sum_sq / visible) : 0.0);
+  EXPECT_EQ(screens, 1);
+  EXPECT_LT(worst_corner, 2.0);
+  // Measured: corners 0.19 px, 70/70 visible, worst 3.0 px, RMS 1.0 px; thesis Table 6.1:
+  // +-2 / +-3 screen px average.
+  EXPECT_GE(visible, truth_visible * 95 / 100);
+  EXPECT_LT(worst_cursor, 5.0);
+  EXPECT_LT(std::sqrt(sum_sq / std::max(visible, 1)), 2.0);
+}
+
+TEST_F(TrackerE2E, SeveralDevicesFromOneConfigFile) {
+  const auto cfg = dir_ / "two.yaml";
+  const auto rec = dir_ / "r.jsonl";
+  std::ofstream(cfg) << "dds: false\nquiet: true\nrecord: " << rec.string() << "\n"
+                     << "devices:\n"
+                     << "  - mode: mouse6d\n    source: synthetic:mouse6d-static?frames=20&fps=0\n"
+                     << "    device_id: left-hand\n"
+                     << "  - mode: mouse4d\n    source: synthetic:mouse4d-static?frames=15&fps=0\n";
+  const auto r = tracker("--config " + quote(cfg.string()));
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::map<std::string, int> per_device;
+  for (const auto& j : read_record(rec))
+    ++per_device[j["device"].get<std::string>() + "/" + j["topic"].get<std::string>()];
+  EXPECT_EQ(per_device["left-hand/pose6"], 20);
+  EXPECT_EQ(per_device["mouse4d/pose4"], 15);
+}
+
+TEST_F(TrackerE2E, RecordedFramesReplayToTheSamePoses) {
+  const auto rec1 = dir_ / "live.jsonl", rec2 = dir_ / "replay.jsonl";
+  const auto frames = dir_ / "frames";
+  auto r = tracker("--mode mouse6d --source " + quote("synthetic:mouse6d-grid?frames=25&fps=0") +
+                   " --no-dds --quiet --record " + quote(rec1.string()) + " --record-video " +
+                   quote(frames.string()));
+  ASSERT_EQ(r.code, 0) << r.err;
+  ASSERT_TRUE(std::filesystem::exists(frames / "000024.png"));
+  r = tracker("--mode mouse6d --source " + quote((frames / "%06d.png").string()) +
+              " --no-dds --quiet --record " + quote(rec2.string()));
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto a = read_record(rec1), b = read_record(rec2);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i]["frame"], b[i]["frame"]);
+    EXPECT_EQ(a[i]["state"], b[i]["state"]);
+    EXPECT_EQ(a[i].value("position_m", json()), b[i].value("position_m", json()));
+  }
+}
+
+TEST_F(TrackerE2E, WithoutSourceItSaysItUsesTheSyntheticCamera) {
+  const auto r = tracker("--mode mouse4d --no-dds --duration 0.5 --status-interval 0.2");
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("no --source given: running on the built-in synthetic camera"),
+            std::string::npos)
+      << r.err;
+  // The status line: frames in, processed, algorithm rate, processing time, latency, state.
+  EXPECT_NE(r.err.find("[mouse4d] frames in "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("algorithm "), std::string::npos);
+  EXPECT_NE(r.err.find("latency "), std::string::npos);
+}
+
+TEST_F(TrackerE2E, SigintStopsCleanlyAndTheRecordIsComplete) {
+  const auto rec = dir_ / "r.jsonl";
+  const std::string cmd = std::string(VG_TRACKER_EXE) +
+                          " --mode mouse6d --source 'synthetic:mouse6d-lissajous?loop=1' --no-dds "
+                          "--quiet --record " +
+                          quote(rec.string());
+  const auto r =
+      run_command("sh -c " + quote(cmd + " & pid=$!; sleep 1.5; kill -INT $pid; wait $pid"), dir_);
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("stopped by signal 2"), std::string::npos) << r.err;
+  const auto lines = read_record(rec);  // every line parses: nothing half-written
+  EXPECT_GT(lines.size(), 30u);
+  const std::string text = testing::slurp(rec);
+  EXPECT_EQ(text.back(), '\n');
+}
+
+}  // namespace
+}  // namespace vg::app
