@@ -65,6 +65,5 @@ std::array<double, 3> vgHeadTracker::ViewpointOf(vtkRenderer* renderer) {
 
 void vgHeadTracker::PrintSelf(ostream& os, vtkIndent indent) {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Screen: " << this->Screen.width_m << " x " << this->Screen.height_m
-     << " m\n";
+  os << indent << "Screen: " << this->Screen.width_m << " x " << this->Screen.height_m << " m\n";
 }

@@ -45,8 +45,8 @@ struct vgInteractorStyleTracker::Internals {
   vtkNew<vgHeadTracker> head;
   vtkNew<vgStatusOverlay> overlay;
   std::map<std::string, vg::input::DeviceHealth> health;  // by role
-  std::map<std::string, bool> wasLost;                     // by role
-  std::map<std::string, std::string> statusMessages;       // by device
+  std::map<std::string, bool> wasLost;                    // by role
+  std::map<std::string, std::string> statusMessages;      // by device
   bool added{false};
 
   const std::string& device(const vg::scene::Interaction& in, const std::string& role) const {
@@ -179,8 +179,8 @@ namespace {
 // Sends a 3-D event through the interactor so every observer sees it; falls back to the
 // style itself when there is no interactor (or the event did not reach it).
 template <class Fn>
-void Deliver(vtkRenderWindowInteractor* interactor, unsigned long event,
-             vtkEventDataDevice3D* data, std::uint64_t& received, Fn direct) {
+void Deliver(vtkRenderWindowInteractor* interactor, unsigned long event, vtkEventDataDevice3D* data,
+             std::uint64_t& received, Fn direct) {
   const std::uint64_t before = received;
   if (interactor) interactor->InvokeEvent(event, data);
   if (received == before) direct(data);
@@ -295,7 +295,8 @@ int vgInteractorStyleTracker::ProcessInput() {
     } else if (const auto* st = std::get_if<vg::record::StatusSample>(&sample)) {
       std::ostringstream msg;
       msg << vg::record::to_string(st->state);
-      if (st->algorithm_rate_hz > 0) msg << ", " << static_cast<int>(st->algorithm_rate_hz) << " Hz";
+      if (st->algorithm_rate_hz > 0)
+        msg << ", " << static_cast<int>(st->algorithm_rate_hz) << " Hz";
       if (!st->message.empty()) msg << ", " << st->message;
       in.statusMessages[st->header.device] = msg.str();
     }

@@ -2,6 +2,7 @@
 
 #include <string>
 
+#include <vtkAlgorithm.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCommand.h>
 #include <vtkExecutive.h>
@@ -9,7 +10,6 @@
 #include <vtkOBJReader.h>
 #include <vtkPLYReader.h>
 #include <vtkPolyData.h>
-#include <vtkAlgorithm.h>
 #include <vtkSTLReader.h>
 #include <vtkXMLPolyDataReader.h>
 

@@ -91,9 +91,9 @@ bool vgNavigator::Update(const std::array<double, 3>& positionCam, double rollDe
 
 void vgNavigator::PrintSelf(ostream& os, vtkIndent indent) {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Mode: "
-     << (this->Navigation.mode == vg::scene::NavigationMode::Fly ? "fly" : "grab_world") << "\n";
-  os << indent << "DeadZone: " << this->Navigation.dead_zone_m
-     << " Gain: " << this->Navigation.gain << " MaxSpeed: " << this->Navigation.max_speed_mps
+  os << indent
+     << "Mode: " << (this->Navigation.mode == vg::scene::NavigationMode::Fly ? "fly" : "grab_world")
      << "\n";
+  os << indent << "DeadZone: " << this->Navigation.dead_zone_m << " Gain: " << this->Navigation.gain
+     << " MaxSpeed: " << this->Navigation.max_speed_mps << "\n";
 }

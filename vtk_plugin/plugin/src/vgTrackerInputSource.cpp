@@ -26,8 +26,7 @@ struct vgTrackerInputSource::Internals {
 
   void Listen() {
     using namespace std::chrono_literals;
-    constexpr vg::dds::TopicKind kStreams[] = {vg::dds::TopicKind::Pose6,
-                                               vg::dds::TopicKind::Pose4,
+    constexpr vg::dds::TopicKind kStreams[] = {vg::dds::TopicKind::Pose6, vg::dds::TopicKind::Pose4,
                                                vg::dds::TopicKind::Cursor};
     while (running.load()) {
       subscriber->wait(20ms);
@@ -54,11 +53,11 @@ bool vgTrackerInputSource::Start(int domain) {
   try {
     auto& in = *this->Internal;
     in.participant.emplace(static_cast<dds_domainid_t>(domain));
-    in.subscriber.emplace(*in.participant,
-                          std::initializer_list<vg::dds::TopicKind>{
-                              vg::dds::TopicKind::Pose6, vg::dds::TopicKind::Pose4,
-                              vg::dds::TopicKind::Trigger, vg::dds::TopicKind::Cursor,
-                              vg::dds::TopicKind::Screen, vg::dds::TopicKind::Status});
+    in.subscriber.emplace(
+        *in.participant,
+        std::initializer_list<vg::dds::TopicKind>{
+            vg::dds::TopicKind::Pose6, vg::dds::TopicKind::Pose4, vg::dds::TopicKind::Trigger,
+            vg::dds::TopicKind::Cursor, vg::dds::TopicKind::Screen, vg::dds::TopicKind::Status});
     in.running = true;
     in.listener = std::thread([&in] { in.Listen(); });
   } catch (const std::exception& e) {

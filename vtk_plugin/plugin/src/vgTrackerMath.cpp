@@ -60,8 +60,7 @@ Vec3 PointToWorld(const scene::TrackerToWorld& t2w, const Vec3& p) {
   RotationFromEulerXYZ(t2w.rotation_deg, r);
   Vec3 out{};
   for (int i = 0; i < 3; ++i) {
-    out[i] = t2w.scale * (r[i][0] * p[0] + r[i][1] * p[1] + r[i][2] * p[2]) +
-             t2w.translation_m[i];
+    out[i] = t2w.scale * (r[i][0] * p[0] + r[i][1] * p[1] + r[i][2] * p[2]) + t2w.translation_m[i];
   }
   return out;
 }

@@ -70,7 +70,7 @@ class vgLaserSelector : public vtkObject {
   bool Calibrated{false};
   bool Pressed{false};
   bool Dragging{false};
-  double DragDepth{0};        // display z of the dragged object
+  double DragDepth{0};  // display z of the dragged object
   double DragOffset[3]{0, 0, 0};
   int Clicks{0};
 };

@@ -17,7 +17,7 @@ struct Limits;
 }
 
 struct vgTrackerInputStats {
-  std::uint64_t received{0};   // samples that reached the plugin (DDS and pushed)
+  std::uint64_t received{0};  // samples that reached the plugin (DDS and pushed)
   std::uint64_t accepted{0};
   std::uint64_t dropped{0};    // rejected by the plugin's filter or by the DDS layer
   std::uint64_t coalesced{0};  // replaced by a newer sample before the render thread ran
