@@ -64,15 +64,18 @@ void BlobDetector::find(const cv::Mat& image, const cv::Rect& area) {
   label_.resize(n);
   blobs_.clear();
   peaks_.clear();
+  // Every parent has a smaller index than its child (roots are minima, path halving only
+  // moves links downwards), so the parent's label is known when the child is reached: the
+  // label of a run is its parent's, no root search needed.
   for (std::size_t r = 0; r < n; ++r) {
-    const int root = find_root(parent_, static_cast<int>(r));
+    const int up = parent_[r];
     const Run& run = runs_[r];
-    if (root == static_cast<int>(r)) {
+    if (up == static_cast<int>(r)) {
       label_[r] = static_cast<int>(blobs_.size());
       blobs_.push_back(Blob{0, 0, 0, run.x0, run.y, run.x1, run.y});
       peaks_.push_back(0);
     } else {
-      label_[r] = label_[static_cast<std::size_t>(root)];
+      label_[r] = label_[static_cast<std::size_t>(up)];
     }
     const auto l = static_cast<std::size_t>(label_[r]);
     Blob& b = blobs_[l];

@@ -1,6 +1,10 @@
 #include "vg/detect/blob_detector.hpp"
 
+#include <set>
+#include <tuple>
+
 #include <gtest/gtest.h>
+#include <opencv2/imgproc.hpp>
 
 #include "draw.hpp"
 
@@ -97,6 +101,34 @@ TEST(BlobDetector, WeightedRefinementFollowsTheIntensity) {
   ASSERT_EQ(d.targets.size(), 1u);
   EXPECT_NEAR(d.targets[0].centre.x, 10.75, 1e-12);
   EXPECT_NEAR(d.targets[0].centre.y, 20.0, 1e-12);
+}
+
+TEST(BlobDetector, AgreesWithOpenCvConnectedComponentsOnNoise) {
+  cv::Mat img(120, 150, CV_8UC1);
+  cv::RNG rng(11);
+  rng.fill(img, cv::RNG::UNIFORM, 0, 256);
+  for (const auto conn : {Connectivity::four, Connectivity::eight}) {
+    DetectParams p = binary_params();
+    p.threshold = 150;  // ~40 % bright: large, tangled components
+    p.connectivity = conn;
+    p.max_targets = 100000;
+    BlobDetector det(p);
+    const Detections d = det.detect(img);
+    cv::Mat labels, stats, centroids;
+    const int n = cv::connectedComponentsWithStats(img > 150, labels, stats, centroids,
+                                                   static_cast<int>(conn), CV_32S);
+    ASSERT_EQ(static_cast<int>(d.targets.size()), n - 1);  // label 0 is the background
+    std::multiset<std::tuple<int, int, int, int, int>> ours, theirs;
+    for (const Target& t : d.targets) {
+      ours.emplace(t.area, t.bbox.x, t.bbox.y, t.bbox.width, t.bbox.height);
+    }
+    for (int l = 1; l < n; ++l) {
+      theirs.emplace(stats.at<int>(l, cv::CC_STAT_AREA), stats.at<int>(l, cv::CC_STAT_LEFT),
+                     stats.at<int>(l, cv::CC_STAT_TOP), stats.at<int>(l, cv::CC_STAT_WIDTH),
+                     stats.at<int>(l, cv::CC_STAT_HEIGHT));
+    }
+    EXPECT_EQ(ours, theirs) << "connectivity " << static_cast<int>(conn);
+  }
 }
 
 TEST(BlobDetector, CapsTheTargetCountAndReportsIt) {
