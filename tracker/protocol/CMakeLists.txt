@@ -1,11 +1,14 @@
 # vg_protocol: the measurement protocol (DESIGN.md 7, thesis 1.4) on the synthetic camera, and
-# the vg-measure command. Drives vg_synth, runs vg_detect + vg_pose4. No DDS, no VTK.
+# the vg-measure command. Drives vg_synth, runs vg_detect + vg_pose4 / vg_identify + vg_pose6.
+# No DDS, no VTK.
 vg_add_library(vg_protocol
   SOURCES
     src/mouse4d_processor.cpp
     src/mouse4d_protocol.cpp
     src/mouse4d_report.cpp
-  PUBLIC_LIBS vg_pose4 vg_detect vg_synth opencv_core)
+    src/mouse6d_protocol.cpp
+  PUBLIC_LIBS vg_pose4 vg_identify vg_pose6 vg_detect vg_synth opencv_core
+  PRIVATE_LIBS opencv_calib3d)
 
 add_executable(vg-measure tools/vg_measure.cpp)
 target_link_libraries(vg-measure PRIVATE vg_protocol opencv_imgcodecs CLI11::CLI11)

@@ -1,0 +1,9 @@
+# The 6-DOF mouse through the measurement protocol: vg_synth -> vg_detect -> vg_identify ->
+# vg_pose6 (calibrated), and the trigger edges end to end.
+if(TARGET vg_protocol)
+  vg_add_gtest(vg_protocol_mouse6d_test
+    SOURCES mouse6d_protocol_test.cpp
+    LIBS vg_protocol
+    LABELS tsan
+    TIMEOUT 120)
+endif()
