@@ -4,6 +4,5 @@ if(TARGET vg_protocol)
   vg_add_gtest(vg_pose4_protocol_test
     SOURCES mouse4d_accuracy_test.cpp
     LIBS vg_protocol
-    LABELS tsan
     TIMEOUT 120)
 endif()

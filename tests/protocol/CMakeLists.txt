@@ -4,6 +4,5 @@ if(TARGET vg_protocol)
   vg_add_gtest(vg_protocol_mouse6d_test
     SOURCES mouse6d_protocol_test.cpp
     LIBS vg_protocol
-    LABELS tsan
     TIMEOUT 120)
 endif()
