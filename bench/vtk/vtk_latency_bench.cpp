@@ -17,6 +17,7 @@
 #include <vector>
 
 #include <vtkActor.h>
+#include <vtkMatrix4x4.h>
 #include <vtkNew.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderWindowInteractor.h>
@@ -27,6 +28,7 @@
 #include "vg/scene/scene_loader.hpp"
 #include "vg/vtk/vgInteractorStyleTracker.h"
 #include "vg/vtk/vgSceneView.h"
+#include "vg/vtk/vgStatusOverlay.h"
 #include "vg/vtk/vgTrackerInputSource.h"
 
 namespace {
@@ -93,6 +95,24 @@ int main(int argc, char** argv) {
     const auto t0 = Clock::now();
     window->Render();
     render.push_back(Us(Clock::now() - t0));
+  }
+
+  // 1b. Render of a changed scene without any input: the cube moved and the overlay text
+  // changed, as after every applied sample (the fair baseline for the end-to-end figure).
+  std::vector<double> renderChanged;
+  {
+    vtkActor* cube = view->FindActor("red-cube");
+    const double x0 = cube->GetUserMatrix()->GetElement(0, 3);
+    for (int i = 0; i < frames; ++i) {
+      const auto t0 = Clock::now();
+      cube->GetUserMatrix()->SetElement(0, 3, x0 + 0.0005 * (i % 100));
+      cube->Modified();
+      style->GetStatusOverlay()->SetText("frame " + std::to_string(i));
+      window->Render();
+      renderChanged.push_back(Us(Clock::now() - t0));
+    }
+    cube->GetUserMatrix()->SetElement(0, 3, x0);
+    cube->Modified();
   }
 
   // Grab the red cube so every pose moves an object.
@@ -169,13 +189,17 @@ int main(int argc, char** argv) {
   style->ProcessInput();
   style->StopListening();
 
+  const auto rc = Summarise(renderChanged);
   const auto r = Summarise(render), e = Summarise(total), tr = Summarise(transport),
              ap = Summarise(apply), dr = Summarise(draw), h = Summarise(handling);
   std::printf("vg_vtk_latency_bench: lab-bench 640x480 off screen, %d samples, DDS domain %d\n",
               frames, domain);
   std::printf("render alone                  median %8.1f us  p99 %8.1f us\n", r.median, r.p99);
-  std::printf("published -> applied -> drawn median %8.1f us  p99 %8.1f us  (%.2fx render alone)\n",
-              e.median, e.p99, e.median / r.median);
+  std::printf("render, scene changed, no input median %8.1f us  p99 %8.1f us\n", rc.median, rc.p99);
+  std::printf(
+      "published -> applied -> drawn median %8.1f us  p99 %8.1f us  (%.2fx render alone, %.2fx "
+      "changed)\n",
+      e.median, e.p99, e.median / r.median, e.median / rc.median);
   std::printf("  DDS publish -> listener     median %8.1f us  p99 %8.1f us\n", tr.median, tr.p99);
   std::printf("  drain + apply               median %8.1f us  p99 %8.1f us\n", ap.median, ap.p99);
   std::printf("  render                      median %8.1f us  p99 %8.1f us\n", dr.median, dr.p99);
