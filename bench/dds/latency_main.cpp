@@ -65,8 +65,10 @@ int run_pong(bool listener) {
   std::atomic<bool> stop{false};
   const auto answer = [&] {
     for (const vg_msg_Pose6& s : in.take_all()) {
-      if (s.frame < 0) stop.store(true);
-      else out.write(s);
+      if (s.frame < 0)
+        stop.store(true);
+      else
+        out.write(s);
     }
   };
   if (listener) in.on_data_available(answer);
@@ -151,8 +153,10 @@ Figures ping_listener(Writer<vg_msg_Pose6>& ping, Reader<vg_msg_Pose6>& echo, in
     std::lock_guard l(m);
     if (!back || back->frame != current || current >= total) return;
     if (current >= warmup) one_way_us.push_back(static_cast<double>(t1 - t0) / 2e3);
-    if (++current < total) send(current);
-    else done_cv.notify_all();
+    if (++current < total)
+      send(current);
+    else
+      done_cv.notify_all();
   });
   std::unique_lock l(m);
   send(0);
@@ -251,23 +255,26 @@ int main(int argc, char** argv) {
     for (int r = 0; r < rounds; ++r) {
       if (!no_ddsperf) {
         const Figures f = run_ddsperf(domain + 1, ddsperf_seconds);
-        std::printf("round %d ddsperf -u ping/pong (listener, KS 12 B): median %.2f us, p99 %.2f us, "
-                    "%zu round trips\n",
-                    r + 1, f.median_us, f.p99_us, f.count);
+        std::printf(
+            "round %d ddsperf -u ping/pong (listener, KS 12 B): median %.2f us, p99 %.2f us, "
+            "%zu round trips\n",
+            r + 1, f.median_us, f.p99_us, f.count);
         perf_med.push_back(f.median_us);
         perf_p99.push_back(f.p99_us);
       }
       const Figures l = run_ours(argv[0], true, samples, warmup);
-      std::printf("round %d vg_dds pose6 listener (%zu B): median %.2f us, p99 %.2f us, %zu samples, "
-                  "%zu resent\n",
-                  r + 1, sizeof(vg_msg_Pose6), l.median_us, l.p99_us, l.count, l.lost);
+      std::printf(
+          "round %d vg_dds pose6 listener (%zu B): median %.2f us, p99 %.2f us, %zu samples, "
+          "%zu resent\n",
+          r + 1, sizeof(vg_msg_Pose6), l.median_us, l.p99_us, l.count, l.lost);
       lis_med.push_back(l.median_us);
       lis_p99.push_back(l.p99_us);
       if (with_waitset) {
         const Figures w = run_ours(argv[0], false, samples, warmup);
-        std::printf("round %d vg_dds pose6 waitset  (%zu B): median %.2f us, p99 %.2f us, %zu samples, "
-                    "%zu lost\n",
-                    r + 1, sizeof(vg_msg_Pose6), w.median_us, w.p99_us, w.count, w.lost);
+        std::printf(
+            "round %d vg_dds pose6 waitset  (%zu B): median %.2f us, p99 %.2f us, %zu samples, "
+            "%zu lost\n",
+            r + 1, sizeof(vg_msg_Pose6), w.median_us, w.p99_us, w.count, w.lost);
         ws_med.push_back(w.median_us);
         ws_p99.push_back(w.p99_us);
       }
@@ -281,9 +288,10 @@ int main(int argc, char** argv) {
     }
     if (!no_ddsperf) {
       const double pm = percentile(perf_med, 0.5);
-      std::printf("  ddsperf          median %8.2f us  p99 %8.2f us\n", pm, percentile(perf_p99, 0.5));
-      std::printf("  ratio vg_dds listener / ddsperf (median) %.2f  (target <= 1.50: %s)\n", lm / pm,
-                  lm / pm <= 1.5 ? "met" : "NOT met");
+      std::printf("  ddsperf          median %8.2f us  p99 %8.2f us\n", pm,
+                  percentile(perf_p99, 0.5));
+      std::printf("  ratio vg_dds listener / ddsperf (median) %.2f  (target <= 1.50: %s)\n",
+                  lm / pm, lm / pm <= 1.5 ? "met" : "NOT met");
       if (with_waitset) {
         std::printf("  ratio vg_dds waitset  / ddsperf (median) %.2f\n",
                     percentile(ws_med, 0.5) / pm);

@@ -181,7 +181,8 @@ vg_msg_Screen to_wire(const record::ScreenSample& s) {
 record::ScreenSample from_wire(const vg_msg_Screen& w) {
   record::ScreenSample s;
   s.header = get_header(w);
-  for (std::size_t i = 0; i < 4; ++i) s.corners_px[i] = {w.corners_px[2 * i], w.corners_px[2 * i + 1]};
+  for (std::size_t i = 0; i < 4; ++i)
+    s.corners_px[i] = {w.corners_px[2 * i], w.corners_px[2 * i + 1]};
   s.homography = get(w.homography);
   const auto to_int = [](std::uint32_t v) {
     return static_cast<int>(std::min<std::uint32_t>(v, 1u << 30));
@@ -213,8 +214,8 @@ record::StatusSample from_wire(const vg_msg_Status& w) {
   record::StatusSample s;
   // The status topic carries no frame or capture stamp: frame = frames processed.
   s.header = {read_string(w.device_id),
-              static_cast<std::int64_t>(std::min<std::uint64_t>(w.frames_processed, INT64_MAX)),
-              0, w.stamp_ns};
+              static_cast<std::int64_t>(std::min<std::uint64_t>(w.frames_processed, INT64_MAX)), 0,
+              w.stamp_ns};
   s.state = from_wire(w.state);
   s.frames_in = w.frames_in;
   s.frames_processed = w.frames_processed;

@@ -24,12 +24,14 @@ class LoanGuard {
     return set(dds_take(reader_, buffers_.data(), infos_.data(), kMaxSamples, kMaxSamples));
   }
   dds_return_t take_instance(dds_instance_handle_t instance) {
-    return set(dds_take_instance(reader_, buffers_.data(), infos_.data(), kMaxSamples,
-                                 kMaxSamples, instance));
+    return set(dds_take_instance(reader_, buffers_.data(), infos_.data(), kMaxSamples, kMaxSamples,
+                                 instance));
   }
 
   std::int32_t count() const noexcept { return count_; }
-  const void* sample(std::int32_t i) const noexcept { return buffers_[static_cast<std::size_t>(i)]; }
+  const void* sample(std::int32_t i) const noexcept {
+    return buffers_[static_cast<std::size_t>(i)];
+  }
   const dds_sample_info_t& info(std::int32_t i) const noexcept {
     return infos_[static_cast<std::size_t>(i)];
   }

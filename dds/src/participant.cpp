@@ -20,8 +20,8 @@ std::string uri_for_messages() {
 dds_entity_t create_participant(dds_domainid_t domain, const std::string& config_text) {
   const dds_entity_t p = dds_create_participant(domain, nullptr, nullptr);
   if (p < 0) {
-    throw ConfigError("cannot create a DDS participant on domain " + std::to_string(domain) +
-                          " (" + config_text + "): " + dds_strretcode(p),
+    throw ConfigError("cannot create a DDS participant on domain " + std::to_string(domain) + " (" +
+                          config_text + "): " + dds_strretcode(p),
                       p);
   }
   return p;
@@ -69,8 +69,7 @@ Participant Participant::with_config_xml(dds_domainid_t domain, std::string_view
   return Participant(Entity(d), domain);
 }
 
-Participant Participant::with_config_file(dds_domainid_t domain,
-                                          const std::filesystem::path& xml) {
+Participant Participant::with_config_file(dds_domainid_t domain, const std::filesystem::path& xml) {
   std::ifstream in(xml);
   if (!in) {
     throw ConfigError("cannot read DDS configuration file " + xml.string(),
@@ -95,7 +94,5 @@ Participant Participant::with_config_file(dds_domainid_t domain,
 // not about us: interceptors called from libddsc are ignored. Our own code (also listener
 // callbacks running on Cyclone threads) stays fully checked.
 #if defined(__SANITIZE_THREAD__)
-extern "C" const char* __tsan_default_suppressions() {
-  return "called_from_lib:libddsc.so\n";
-}
+extern "C" const char* __tsan_default_suppressions() { return "called_from_lib:libddsc.so\n"; }
 #endif

@@ -55,8 +55,7 @@ Qos::Qos(const QosProfile& p) : qos_(dds_create_qos()) {
                                 : DDS_DURABILITY_VOLATILE);
   dds_qset_history(qos_, DDS_HISTORY_KEEP_LAST, p.history_depth);
   if (p.liveliness_lease) {
-    dds_qset_liveliness(qos_, DDS_LIVELINESS_AUTOMATIC,
-                        DDS_MSECS(p.liveliness_lease->count()));
+    dds_qset_liveliness(qos_, DDS_LIVELINESS_AUTOMATIC, DDS_MSECS(p.liveliness_lease->count()));
   }
 }
 

@@ -82,9 +82,8 @@ void SamplePublisher::prepare(TopicKind kind) {
 
 MatchStatus SamplePublisher::publication_matched(TopicKind kind) const {
   std::lock_guard l(writers_->m);
-  return with_slot(writers_->all, kind, [](auto& slot) {
-    return slot ? slot->publication_matched() : MatchStatus{};
-  });
+  return with_slot(writers_->all, kind,
+                   [](auto& slot) { return slot ? slot->publication_matched() : MatchStatus{}; });
 }
 
 bool SamplePublisher::wait_for_readers(TopicKind kind, std::uint32_t count,

@@ -50,8 +50,7 @@ SampleSubscriber::SampleSubscriber(const Participant& participant,
 }
 
 SampleSubscriber::SampleSubscriber(const Participant& participant,
-                                   const std::vector<TopicKind>& kinds,
-                                   const ReaderEvents& events)
+                                   const std::vector<TopicKind>& kinds, const ReaderEvents& events)
     : readers_(std::make_unique<Readers>(participant)) {
   for (TopicKind kind : kinds) subscribe(participant, kind, events);
 }

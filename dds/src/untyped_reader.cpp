@@ -31,13 +31,12 @@ void invoke(void* arg, F&& f) {
 
 void on_liveliness(dds_entity_t, const dds_liveliness_changed_status_t st, void* arg) {
   invoke<ReaderEvents>(arg, [&](const ReaderEvents& events) {
-    events.on_liveliness_changed({st.alive_count, st.not_alive_count, st.alive_count_change,
-                                  st.not_alive_count_change});
+    events.on_liveliness_changed(
+        {st.alive_count, st.not_alive_count, st.alive_count_change, st.not_alive_count_change});
   });
 }
 
-void on_incompatible(dds_entity_t, const dds_requested_incompatible_qos_status_t st,
-                     void* arg) {
+void on_incompatible(dds_entity_t, const dds_requested_incompatible_qos_status_t st, void* arg) {
   invoke<ReaderEvents>(arg, [&](const ReaderEvents& events) {
     events.on_requested_incompatible_qos(
         {st.total_count, st.total_count_change,
@@ -84,8 +83,8 @@ dds_entity_t create_reader(dds_entity_t participant, dds_entity_t topic,
 
 }  // namespace
 
-UntypedReader::UntypedReader(dds_entity_t participant, dds_entity_t topic,
-                             std::string topic_name, const QosProfile& qos, ReaderEvents events)
+UntypedReader::UntypedReader(dds_entity_t participant, dds_entity_t topic, std::string topic_name,
+                             const QosProfile& qos, ReaderEvents events)
     : topic_name_(std::move(topic_name)),
       events_(std::make_unique<ReaderEvents>(std::move(events))),
       reader_(create_reader(participant, topic, topic_name_, qos, events_.get())),

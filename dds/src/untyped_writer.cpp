@@ -6,8 +6,8 @@
 
 namespace vg::dds {
 
-UntypedWriter::UntypedWriter(dds_entity_t participant, dds_entity_t topic,
-                             std::string topic_name, const QosProfile& qos)
+UntypedWriter::UntypedWriter(dds_entity_t participant, dds_entity_t topic, std::string topic_name,
+                             const QosProfile& qos)
     : topic_name_(std::move(topic_name)),
       writer_(check(dds_create_writer(participant, topic, Qos(qos).get(), nullptr),
                     "dds_create_writer(" + topic_name_ + ")")) {}
@@ -32,8 +32,7 @@ IncompatibleQos UntypedWriter::offered_incompatible_qos() const {
           std::string(qos_policy_name(static_cast<dds_qos_policy_id_t>(st.last_policy_id)))};
 }
 
-bool UntypedWriter::wait_for_readers(std::uint32_t count,
-                                     std::chrono::milliseconds timeout) const {
+bool UntypedWriter::wait_for_readers(std::uint32_t count, std::chrono::milliseconds timeout) const {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   for (;;) {
     dds_publication_matched_status_t st{};

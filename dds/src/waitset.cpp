@@ -13,8 +13,7 @@ constexpr WaitSet::Token kWakeToken = std::numeric_limits<WaitSet::Token>::min()
 
 WaitSet::WaitSet(const Participant& participant)
     : waitset_(check(dds_create_waitset(participant.handle()), "dds_create_waitset")),
-      guard_(check(dds_create_guardcondition(participant.handle()),
-                   "dds_create_guardcondition")) {
+      guard_(check(dds_create_guardcondition(participant.handle()), "dds_create_guardcondition")) {
   check(dds_waitset_attach(waitset_.get(), guard_.get(), kWakeToken), "dds_waitset_attach");
 }
 

@@ -20,8 +20,8 @@ using ::testing::HasSubstr;
 using namespace std::chrono_literals;
 
 std::filesystem::path temp_file(const char* name, const std::string& text) {
-  const auto path = std::filesystem::temp_directory_path() /
-                    (std::to_string(::getpid()) + "_" + name);
+  const auto path =
+      std::filesystem::temp_directory_path() / (std::to_string(::getpid()) + "_" + name);
   std::ofstream(path) << text;
   return path;
 }
@@ -89,8 +89,10 @@ TEST(Config, BrokenCycloneddsUriIsAClearErrorNamingIt) {
     EXPECT_THAT(e.what(), HasSubstr("CYCLONEDDS_URI=file://" + path.string()));
     EXPECT_THAT(e.what(), HasSubstr("cannot create a DDS participant"));
   }
-  if (saved) ::setenv("CYCLONEDDS_URI", restore.c_str(), 1);
-  else ::unsetenv("CYCLONEDDS_URI");
+  if (saved)
+    ::setenv("CYCLONEDDS_URI", restore.c_str(), 1);
+  else
+    ::unsetenv("CYCLONEDDS_URI");
   std::filesystem::remove(path);
 }
 

@@ -94,8 +94,8 @@ TEST(Convert, DeviceIdMustFitTheKey) {
 }
 
 TEST(Convert, OtherTopicsBothWays) {
-  record::CursorSample c{{"laser", 5, 50, 60}, true, std::array<double, 2>{512, 384},
-                         std::array<double, 2>{0.5, 0.5}};
+  record::CursorSample c{
+      {"laser", 5, 50, 60}, true, std::array<double, 2>{512, 384}, std::array<double, 2>{0.5, 0.5}};
   const auto cb = from_wire(to_wire(c));
   EXPECT_EQ(cb.screen_px, c.screen_px);
   EXPECT_EQ(cb.normalised, c.normalised);

@@ -70,8 +70,8 @@ TEST(TwoProcesses, PoseSamplesMakeARoundTripThroughAnotherProcess) {
     EXPECT_EQ(back->publish_ns, sent.publish_ns);
     EXPECT_EQ(back->state, vg_msg_TRACKING);
     EXPECT_EQ(std::memcmp(back->position_m, sent.position_m, sizeof sent.position_m), 0);
-    EXPECT_EQ(std::memcmp(back->quaternion_wxyz, sent.quaternion_wxyz,
-                          sizeof sent.quaternion_wxyz), 0);
+    EXPECT_EQ(std::memcmp(back->quaternion_wxyz, sent.quaternion_wxyz, sizeof sent.quaternion_wxyz),
+              0);
     EXPECT_EQ(back->leds_seen, 5);
     EXPECT_EQ(back->reproj_px, 0.0625);
   }
@@ -95,7 +95,8 @@ TEST(TwoProcesses, LivelinessLossIsReportedSoonAfterTheWriterIsKilled) {
   auto deadline = Clock::now() + 10s;
   bool got_data = false;
   while ((!got_data || alive.load() != 1) && Clock::now() < deadline) {
-    if (reader.wait_for_data(50ms)) got_data = reader.take_latest("mouse6d").has_value() || got_data;
+    if (reader.wait_for_data(50ms))
+      got_data = reader.take_latest("mouse6d").has_value() || got_data;
   }
   ASSERT_TRUE(got_data);
   ASSERT_EQ(alive.load(), 1);

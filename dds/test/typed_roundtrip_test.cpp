@@ -76,8 +76,10 @@ TEST(TypedRoundTrip, KeepLastOneHoldsOnlyTheNewestPerDevice) {
   const auto all = reader.take_all();
   ASSERT_EQ(all.size(), 2u);  // one per key
   for (const auto& s : all) {
-    if (std::strcmp(s.device_id, "a") == 0) EXPECT_EQ(s.frame, 19);
-    else EXPECT_EQ(s.frame, 109);
+    if (std::strcmp(s.device_id, "a") == 0)
+      EXPECT_EQ(s.frame, 19);
+    else
+      EXPECT_EQ(s.frame, 109);
   }
 }
 

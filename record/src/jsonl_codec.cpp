@@ -17,8 +17,7 @@ namespace vg::record {
 
 using nlohmann::json;
 
-JsonlError::JsonlError(std::size_t line, std::string field, std::string reason,
-                       std::string source)
+JsonlError::JsonlError(std::size_t line, std::string field, std::string reason, std::string source)
     : std::runtime_error((source.empty() ? std::string() : source + ": ") +
                          (line ? "line " + std::to_string(line) + ": " : std::string()) +
                          (field.empty() ? std::string() : "\"" + field + "\": ") + reason),
@@ -327,8 +326,8 @@ json to_json_object(const Sample& sample) {
   try {
     validate(sample);
   } catch (const InvalidSample& e) {
-    throw JsonlError(0, e.field(), std::string("cannot record ") + topic_of(sample) +
-                                       " sample: " + e.reason());
+    throw JsonlError(0, e.field(),
+                     std::string("cannot record ") + topic_of(sample) + " sample: " + e.reason());
   }
   return std::visit([](const auto& s) { return encode(s); }, sample);
 }
@@ -337,8 +336,8 @@ std::string to_jsonl(const Sample& sample) { return to_json_object(sample).dump(
 
 Sample from_json_object(const json& object, std::size_t line_number, UnknownKeys unknown) {
   if (!object.is_object()) {
-    throw JsonlError(line_number, "", std::string("expected a JSON object, got ") +
-                                          type_name(object));
+    throw JsonlError(line_number, "",
+                     std::string("expected a JSON object, got ") + type_name(object));
   }
   Fields f(object, line_number);
   const std::string topic = f.string("topic");
@@ -356,8 +355,8 @@ Sample from_json_object(const json& object, std::size_t line_number, UnknownKeys
   } else if (topic == "status") {
     sample = decode_status(f);
   } else {
-    f.fail("topic", "unknown topic \"" + topic +
-                        "\" (pose6, pose4, trigger, cursor, screen or status)");
+    f.fail("topic",
+           "unknown topic \"" + topic + "\" (pose6, pose4, trigger, cursor, screen or status)");
   }
   if (unknown == UnknownKeys::Reject) f.reject_unknown();
   try {

@@ -152,7 +152,7 @@ std::optional<TrackingState> tracking_state_from_string(std::string_view text) n
 }
 
 const char* topic_of(const Sample& sample) noexcept {
-  static constexpr const char* kNames[] = {"pose6", "pose4", "trigger",
+  static constexpr const char* kNames[] = {"pose6",  "pose4",  "trigger",
                                            "cursor", "screen", "status"};
   static_assert(std::size(kNames) == std::variant_size_v<Sample>);
   return kNames[sample.index()];

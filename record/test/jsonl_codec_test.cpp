@@ -83,9 +83,9 @@ TEST(JsonlCodec, LostPoseOmitsPoseFieldsAndReadsBackEmpty) {
 }
 
 TEST(JsonlCodec, LostPoseWithNullFieldsIsAccepted) {
-  const Sample s = from_jsonl(
-      R"({"topic":"pose4","frame":2,"stamp_ns":5,"device":"mouse4d","state":"lost",)"
-      R"("position_m":null,"roll_deg":null})");
+  const Sample s =
+      from_jsonl(R"({"topic":"pose4","frame":2,"stamp_ns":5,"device":"mouse4d","state":"lost",)"
+                 R"("position_m":null,"roll_deg":null})");
   const auto& p = std::get<Pose4Sample>(s);
   EXPECT_EQ(p.state, TrackingState::Lost);
   EXPECT_FALSE(p.position_m);
@@ -161,8 +161,8 @@ TEST(JsonlCodec, EveryTopicRoundTrips) {
 }
 
 TEST(JsonlCodec, CaptureNsIsAnAliasOfStampNs) {
-  const auto s = std::get<TriggerSample>(from_jsonl(
-      R"({"topic":"trigger","frame":1,"capture_ns":77,"device":"d","pressed":false})"));
+  const auto s = std::get<TriggerSample>(
+      from_jsonl(R"({"topic":"trigger","frame":1,"capture_ns":77,"device":"d","pressed":false})"));
   EXPECT_EQ(s.header.capture_ns, 77);
   EXPECT_THROW(
       from_jsonl(
@@ -201,9 +201,8 @@ TEST(JsonlCodec, MalformedLinesNameLineFieldAndProblem) {
       "position_m", "expected an array of 3 numbers, got an array of 2");
   expect_error(R"({"topic":"pose4","frame":1,"device":"d","state":"tracking","roll_deg":1})",
                "position_m", "missing while tracking");
-  expect_error(
-      R"({"topic":"pose4","frame":1,"device":"d","state":"lost","position_m":[0,0,1]})",
-      "position_m", "not tracking");
+  expect_error(R"({"topic":"pose4","frame":1,"device":"d","state":"lost","position_m":[0,0,1]})",
+               "position_m", "not tracking");
   expect_error(
       R"({"topic":"pose4","frame":1,"device":"d","state":"tracking","position_m":[0,0,1e9],"roll_deg":1})",
       "position_m", "absurd value");

@@ -19,8 +19,8 @@ using ::testing::HasSubstr;
 class JsonlFile : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() /
-           ("vg_record_test_" + std::to_string(::getpid()));
+    dir_ =
+        std::filesystem::temp_directory_path() / ("vg_record_test_" + std::to_string(::getpid()));
     std::filesystem::create_directories(dir_);
   }
   void TearDown() override { std::filesystem::remove_all(dir_); }
@@ -75,7 +75,8 @@ TEST_F(JsonlFile, ReaderSkipsBlankLinesAndNamesTheBadLine) {
   {
     std::ofstream out(path);
     out << to_jsonl(trigger(1, true)) << "\n\n   \n"
-        << R"({"topic":"trigger","frame":2,"device":"d","pressed":"yes"})" << "\n";
+        << R"({"topic":"trigger","frame":2,"device":"d","pressed":"yes"})"
+        << "\n";
   }
   JsonlReader r(path);
   ASSERT_TRUE(r.next().has_value());

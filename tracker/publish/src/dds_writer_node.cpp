@@ -7,8 +7,7 @@
 namespace vg::publish {
 
 template <class Item>
-BasicDdsWriterNode<Item>::BasicDdsWriterNode(std::string name,
-                                             const dds::Participant& participant,
+BasicDdsWriterNode<Item>::BasicDdsWriterNode(std::string name, const dds::Participant& participant,
                                              std::initializer_list<dds::TopicKind> announce)
     : graph::Writer<Item>(std::move(name)), publisher_(participant) {
   for (dds::TopicKind kind : announce) publisher_.prepare(kind);
@@ -20,10 +19,10 @@ void BasicDdsWriterNode<Item>::publish_one(const record::Sample& sample) {
     publisher_.publish(sample);
     counters_.count_published();
   } catch (const record::InvalidSample& e) {
-    counters_.count_rejected(std::string(record::topic_of(sample)) + " frame " +
-                             std::to_string(std::visit([](const auto& s) { return s.header.frame; },
-                                                       sample)) +
-                             ": " + e.what());
+    counters_.count_rejected(
+        std::string(record::topic_of(sample)) + " frame " +
+        std::to_string(std::visit([](const auto& s) { return s.header.frame; }, sample)) + ": " +
+        e.what());
   }
 }
 

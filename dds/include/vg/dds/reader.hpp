@@ -29,9 +29,8 @@ class Reader {
   // Every sample held, all keys, oldest first per key.
   std::vector<T> take_all() {
     std::vector<T> out;
-    reader_.take([&](const void* s, const dds_sample_info_t&) {
-      out.push_back(*static_cast<const T*>(s));
-    });
+    reader_.take(
+        [&](const void* s, const dds_sample_info_t&) { out.push_back(*static_cast<const T*>(s)); });
     return out;
   }
 

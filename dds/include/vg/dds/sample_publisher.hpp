@@ -28,8 +28,7 @@ class SamplePublisher {
   void prepare(TopicKind kind);
   // The writer of `kind`, if created: for statuses and wait_for_readers.
   MatchStatus publication_matched(TopicKind kind) const;
-  bool wait_for_readers(TopicKind kind, std::uint32_t count,
-                        std::chrono::milliseconds timeout);
+  bool wait_for_readers(TopicKind kind, std::uint32_t count, std::chrono::milliseconds timeout);
 
  private:
   struct Writers;

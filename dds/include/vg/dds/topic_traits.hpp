@@ -13,13 +13,20 @@ namespace vg::dds {
 
 template <class T>
 struct TopicTraits;
+// The IDL struct that carries a vg::record sample type.
+template <class S>
+struct WireOf;
 
-#define VG_DDS_TOPIC_TRAITS(WIRE, KIND, SAMPLE)                                     \
-  template <>                                                                       \
-  struct TopicTraits<WIRE> {                                                        \
-    static constexpr TopicKind kind = TopicKind::KIND;                              \
-    using Sample = record::SAMPLE;                                                  \
+#define VG_DDS_TOPIC_TRAITS(WIRE, KIND, SAMPLE)                                         \
+  template <>                                                                           \
+  struct TopicTraits<WIRE> {                                                            \
+    static constexpr TopicKind kind = TopicKind::KIND;                                  \
+    using Sample = record::SAMPLE;                                                      \
     static const dds_topic_descriptor_t* descriptor() noexcept { return &WIRE##_desc; } \
+  };                                                                                    \
+  template <>                                                                           \
+  struct WireOf<record::SAMPLE> {                                                       \
+    using type = WIRE;                                                                  \
   }
 
 VG_DDS_TOPIC_TRAITS(vg_msg_Pose6, Pose6, Pose6Sample);
@@ -39,15 +46,6 @@ concept WireType = requires(T t) {
   t.device_id[0];
 };
 
-// The IDL struct that carries a vg::record sample type.
-template <class S>
-struct WireOf;
-template <> struct WireOf<record::Pose6Sample> { using type = vg_msg_Pose6; };
-template <> struct WireOf<record::Pose4Sample> { using type = vg_msg_Pose4; };
-template <> struct WireOf<record::TriggerSample> { using type = vg_msg_Trigger; };
-template <> struct WireOf<record::CursorSample> { using type = vg_msg_Cursor; };
-template <> struct WireOf<record::ScreenSample> { using type = vg_msg_Screen; };
-template <> struct WireOf<record::StatusSample> { using type = vg_msg_Status; };
 template <class S>
 using WireOfT = typename WireOf<S>::type;
 

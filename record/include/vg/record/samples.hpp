@@ -14,10 +14,10 @@ enum class TrackingState { Tracking, Lost, Initialising };
 
 // Fields every sample carries (Monado: every pose carries its timestamp).
 struct SampleHeader {
-  std::string device;            // device id, the DDS key
-  std::int64_t frame{0};         // 0-based index of the input frame
-  std::int64_t capture_ns{0};    // capture stamp of that frame, monotonic ns
-  std::int64_t publish_ns{0};    // when the tracker published it (0 if unknown)
+  std::string device;          // device id, the DDS key
+  std::int64_t frame{0};       // 0-based index of the input frame
+  std::int64_t capture_ns{0};  // capture stamp of that frame, monotonic ns
+  std::int64_t publish_ns{0};  // when the tracker published it (0 if unknown)
 };
 
 struct Pose6Sample {
@@ -71,7 +71,7 @@ struct StatusSample {
   std::string message;
 };
 
-using Sample = std::variant<Pose6Sample, Pose4Sample, TriggerSample, CursorSample, ScreenSample,
-                            StatusSample>;
+using Sample =
+    std::variant<Pose6Sample, Pose4Sample, TriggerSample, CursorSample, ScreenSample, StatusSample>;
 
 }  // namespace vg::record
