@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <numbers>
 #include <random>
 #include <string>
@@ -60,7 +61,12 @@ ProtocolRun run(Mode mode, double k1, std::uint32_t seed) {
   const auto synth = testing::SyntheticCamera::thesis(k1);
   std::mt19937 rng(seed);
   CalibratedPoseSolver calibrated(CameraModel::create(synth.k, synth.dist).value());
-  AutocalPoseSolver autocal(AutocalPoseSolver::options_for_image(synth.width, synth.height));
+  auto autocal_options = AutocalPoseSolver::options_for_image(synth.width, synth.height);
+  // VG_CENTRE_R overrides the centre weighting radius of the focal estimate (0: off).
+  if (const char* r = std::getenv("VG_CENTRE_R")) {
+    autocal_options.focal.centre_weight_radius_px = std::atof(r);
+  }
+  AutocalPoseSolver autocal(autocal_options);
   auto solve = [&](const Correspondences& c) {
     return mode == Mode::Calibrated ? calibrated.solve(c) : autocal.solve(c);
   };

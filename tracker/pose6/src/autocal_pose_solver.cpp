@@ -42,6 +42,7 @@ AutocalPoseOptions AutocalPoseSolver::options_for_image(int width, int height) {
   // Pixel centres are at integer coordinates, so the centre of a W-wide image is (W - 1) / 2.
   o.focal.principal_point_px = {0.5 * (width - 1), 0.5 * (height - 1)};
   o.focal.scale_px = width;
+  o.focal.centre_weight_radius_px = 0.1 * width;
   return o;
 }
 

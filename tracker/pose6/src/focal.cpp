@@ -54,7 +54,7 @@ void FocalNormalEquations::add(const FocalConstraints& c, double weight) {
   ata_ += weight * c.a.transpose() * c.a;
   atb_ += weight * c.a.transpose() * c.b;
   btb_ += weight * c.b.squaredNorm();
-  rows_ += weight * 2.0;
+  rows_ += 2.0;  // equations counted, not weighted: the degrees of freedom
 }
 
 void FocalNormalEquations::decay(double factor) {

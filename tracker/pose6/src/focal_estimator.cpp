@@ -1,5 +1,6 @@
 #include "vg/pose6/focal_estimator.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <numbers>
@@ -12,6 +13,8 @@ namespace {
 
 constexpr int kFileVersion = 1;
 constexpr double kDegPerRad = 180.0 / std::numbers::pi;
+// Frames far off-centre still count a little, so the estimate converges wherever the user is.
+constexpr double kMinCentreWeight = 0.01;
 
 }  // namespace
 
@@ -59,7 +62,14 @@ FocalFrameVerdict FocalEstimator::add(const Eigen::Matrix3d& h_px) {
 
   FocalNormalEquations next = equations_;
   next.decay(options_.forgetting);
-  next.add(*constraints);
+  double weight = 1.0;
+  if (options_.centre_weight_radius_px > 0.0 && std::abs(h_px(2, 2)) > 0.0) {
+    const Eigen::Vector2d centre(h_px(0, 2) / h_px(2, 2), h_px(1, 2) / h_px(2, 2));
+    const double r =
+        (centre - options_.principal_point_px).norm() / options_.centre_weight_radius_px;
+    weight = std::max(std::exp(-r * r), kMinCentreWeight);
+  }
+  next.add(*constraints, weight);
   auto solved = next.solve(options_.model);
   if (!solved && options_.model == FocalModel::Separate && !estimate_) {
     // One view rarely separates f_u and f_v; keep its constraints and wait for more.

@@ -3,7 +3,8 @@
 // focal length of the first frame). Each well-conditioned frame adds its two constraints
 // (vg/pose6/focal.hpp) to least-squares normal equations; a frame's equations carry its
 // information naturally (their coefficients grow as sin^2 of the tilt, so its weight as
-// sin^4, the inverse variance of its focal estimate). An optional forgetting factor lets the
+// sin^4, the inverse variance of its focal estimate), optionally down-weighted away from the
+// image centre where distortion biases it. An optional forgetting factor lets the
 // estimate follow a zoom change. Frames are refused when near fronto-parallel (tilt below
 // min_tilt_deg), inconsistent (the two constraints of a rigid view agree on one f; those of
 // four stray points do not), or outliers against a converged estimate.
@@ -20,10 +21,14 @@ namespace vg::pose6 {
 struct FocalEstimatorOptions {
   FocalModel model{FocalModel::Single};
   Eigen::Vector2d principal_point_px{320.0, 240.0};
-  double scale_px{640.0};            // normalising length s (the image width is fine)
-  double min_tilt_deg{8.0};          // conditioning threshold (docs/pose6.md)
-  double max_inconsistency{0.6};     // the frame's two constraints must agree on f
-                                     //   (|c x - b| / |b|); stray points do not
+  double scale_px{640.0};         // normalising length s (the image width is fine)
+  double min_tilt_deg{8.0};       // conditioning threshold (docs/pose6.md)
+  double max_inconsistency{0.6};  // the frame's two constraints must agree on f
+                                  //   (|c x - b| / |b|); stray points do not
+  // > 0: weight a frame by max(exp(-(r / this)^2), 0.01), r the distance of the pattern's
+  // origin from the principal point: uncorrected radial distortion biases f less near the
+  // centre (thesis 5.4). options_for_image() sets 0.1 x the image width.
+  double centre_weight_radius_px{0.0};
   double forgetting{1.0};            // applied before each accepted frame; 1 = keep all
   double outlier_fraction{0.25};     // refuse a frame whose own f is this far from a
   int outlier_test_after_frames{5};  //   converged estimate (after this many frames)
