@@ -26,7 +26,10 @@ double norm(cv::Point2d p) { return std::sqrt(p.x * p.x + p.y * p.y); }
 }  // namespace
 
 RoiTracker::RoiTracker(Detector& detector, const RoiTrackerParams& params)
-    : detector_(detector), params_(params) {}
+    : detector_(detector), params_(params) {
+  params_.expected_targets = std::max<std::size_t>(params_.expected_targets, 1);
+  if (!(params_.frame_period_s > 0.0)) params_.frame_period_s = 1.0 / 60.0;
+}
 
 void RoiTracker::reset() {
   phase_ = TrackPhase::acquiring;

@@ -15,10 +15,10 @@
 namespace vg::detect {
 
 struct RoiTrackerParams {
-  std::size_t expected_targets{1};  // acquisition succeeds when it sees exactly this many
-  double frame_period_s{1.0 / 60.0};
-  double margin_px{4.0};          // added to every window's half-size
-  double max_speed_px_s{2000.0};  // velocities are clamped to this (bounds the window)
+  std::size_t expected_targets{1};    // acquisition succeeds when it sees exactly this many (>= 1)
+  double frame_period_s{1.0 / 60.0};  // used when update() gets no dt (<= 0 here: 1/60 s)
+  double margin_px{4.0};              // added to every window's half-size
+  double max_speed_px_s{2000.0};      // velocities are clamped to this (bounds the window)
 };
 
 struct Track {
@@ -32,7 +32,9 @@ enum class TrackPhase { acquiring, tracking };
 
 class RoiTracker {
  public:
-  // The detector is used, not owned; its threshold and filters apply to the windows too.
+  // The detector is used, not owned; its threshold and filters apply to the windows too
+  // (with reject_border, a target cut by a window's edge is not seen in that window, and the
+  // frame is then searched whole).
   RoiTracker(Detector& detector, const RoiTrackerParams& params = {});
 
   // Processes one frame; dt_s is the time since the previous frame (<= 0: the frame period).
