@@ -1,7 +1,7 @@
 // vg-scenario: plays interaction scenarios against the VTK plugin over DDS, off-screen.
 //   vg-scenario SCENARIO.json... [--domain N] [--update-references] [--out DIR]
 // Exit status: 0 all checks passed, 1 a check failed or the scenario could not be played,
-// 2 a scenario file is wrong (the message names file, line and what is wrong).
+// 2 a scenario or scene file is wrong (the message names file, line and what is wrong).
 #include <iostream>
 
 // GCC 12 reports a false -Wnull-dereference inside CLI11's inlined string code.
@@ -45,6 +45,7 @@ int main(int argc, char** argv) {
     }
     const auto report = vg::scenario::run_scenario(scenario, options);
     std::cout << vg::scenario::format_report(scenario, report) << std::flush;
+    if (report.bad_input) return 2;
     ok = ok && report.ok();
   }
   return ok ? 0 : 1;

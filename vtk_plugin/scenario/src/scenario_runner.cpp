@@ -298,6 +298,7 @@ RunReport run_scenario(const Scenario& scenario, const RunOptions& options) {
     player.Setup();
   } catch (const std::exception& e) {
     report.fatal = std::string("cannot show the scene: ") + e.what();
+    report.bad_input = true;
     return report;
   }
   if (!player.style->StartListening(options.domain)) {

@@ -27,7 +27,8 @@ struct CheckResult {
 
 struct RunReport {
   std::vector<CheckResult> checks;
-  std::string fatal;  // the scenario could not be played (DDS, scene)
+  std::string fatal;      // the scenario could not be played (DDS, scene)
+  bool bad_input{false};  // ... because its scene file is wrong
   std::size_t samples{0};
   bool ok() const;
 };
