@@ -1,3 +1,6 @@
+if(NOT VG_BUILD_TESTS)
+  return()
+endif()
 # Each subfolder is one topic, owned by the module it exercises; it is added when it has a
 # CMakeLists.txt of its own.
 file(GLOB _vg_subdirs LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
