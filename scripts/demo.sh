@@ -4,11 +4,14 @@
 # DDS on the loopback interface, while vg-echo, a second process, prints every sample it
 # receives. Outputs in out/demo/: record.jsonl (the tracker's JSONL record), echo.jsonl (what
 # vg-echo received), tracker.log (status lines), preview-*.png, summary.txt.
-# VG_DEMO_SECONDS (default 8) sets the duration, VG_DOMAIN (default 42) the DDS domain.
+# VG_DEMO_SECONDS (default 8) sets the duration, VG_DOMAIN (default 42) the DDS domain,
+# VG_BUILD_DIR (default build) the build; VG_DEMO_NO_BUILD=1 skips install and build.
 set -eu
 cd "$(dirname "$0")/.."
-./scripts/install-deps.sh
-./scripts/build.sh
+if [ "${VG_DEMO_NO_BUILD:-0}" != 1 ]; then
+  ./scripts/install-deps.sh
+  ./scripts/build.sh
+fi
 
 BUILD=${VG_BUILD_DIR:-build}
 OUT=out/demo

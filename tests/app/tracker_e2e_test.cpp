@@ -241,14 +241,53 @@ TEST_F(TrackerE2E, SigintStopsCleanlyAndTheRecordIsComplete) {
                           " --mode mouse6d --source 'synthetic:mouse6d-lissajous?loop=1' --no-dds "
                           "--quiet --record " +
                           quote(rec.string());
-  const auto r =
-      run_command("sh -c " + quote(cmd + " & pid=$!; sleep 1.5; kill -INT $pid; wait $pid"), dir_);
+  // Interrupt once the tracker is well into its run (at most 10 s of waiting).
+  const std::string wait_for_lines =
+      "for i in $(seq 100); do n=$(cat " + quote(rec.string()) +
+      " 2>/dev/null | wc -l); [ \"$n\" -ge 40 ] && break; sleep 0.1; done; ";
+  const auto r = run_command(
+      "sh -c " + quote(cmd + " & pid=$!; " + wait_for_lines + "kill -INT $pid; wait $pid"), dir_);
   EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.err.find("stopped by signal 2"), std::string::npos) << r.err;
   const auto lines = read_record(rec);  // every line parses: nothing half-written
-  EXPECT_GT(lines.size(), 30u);
+  EXPECT_GE(lines.size(), 40u);
   const std::string text = testing::slurp(rec);
   EXPECT_EQ(text.back(), '\n');
+}
+
+}  // namespace
+}  // namespace vg::app
+
+namespace vg::app {
+namespace {
+
+// Position standard deviation (m, norm of the per-axis deviations) of a static device.
+double jitter_m(const std::vector<nlohmann::json>& lines, std::int64_t from_frame) {
+  std::vector<std::array<double, 3>> p;
+  for (const auto& j : lines)
+    if (j["topic"] == "pose6" && j["state"] == "tracking" && j["frame"] >= from_frame)
+      p.push_back(j["position_m"].get<std::array<double, 3>>());
+  std::array<double, 3> mean{};
+  for (const auto& x : p)
+    for (int k = 0; k < 3; ++k) mean[k] += x[k] / static_cast<double>(p.size());
+  double var = 0;
+  for (const auto& x : p)
+    for (int k = 0; k < 3; ++k) var += (x[k] - mean[k]) * (x[k] - mean[k]);
+  return std::sqrt(var / static_cast<double>(p.size()));
+}
+
+TEST_F(TrackerE2E, OneEuroFilterReducesJitterOfAStaticDevice) {
+  const auto raw = dir_ / "raw.jsonl", smooth = dir_ / "smooth.jsonl";
+  const std::string src = " --source 'synthetic:mouse6d-static?frames=120' --no-dds --quiet";
+  auto r = tracker("--mode mouse6d" + src + " --filter none --record " + quote(raw.string()));
+  ASSERT_EQ(r.code, 0) << r.err;
+  r = tracker("--mode mouse6d" + src + " --filter oneeuro --record " + quote(smooth.string()));
+  ASSERT_EQ(r.code, 0) << r.err;
+  const double a = jitter_m(read_record(raw), 30), b = jitter_m(read_record(smooth), 30);
+  std::printf("static mouse6d jitter (position std): none %.3f mm, oneeuro %.3f mm\n", a * 1000,
+              b * 1000);
+  EXPECT_GT(a, 0.0);
+  EXPECT_LT(b, 0.7 * a);
 }
 
 }  // namespace

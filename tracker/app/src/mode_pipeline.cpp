@@ -4,6 +4,7 @@
 #include "mouse4d_pipeline.hpp"
 #include "mouse6d_pipeline.hpp"
 #include "vg/calib/camera_file.hpp"
+#include "vg/filter/pose_filter_factory.hpp"
 
 namespace vg::app {
 
@@ -19,6 +20,10 @@ calib::CameraModel camera_for_frame(const DeviceOptions& device,
     return *file;
   }
   return calib::camera_from_fov(device.fov_deg, width, height);
+}
+
+std::unique_ptr<filter::PoseFilter> make_filter(const DeviceOptions& device) {
+  return filter::make_pose_filter(device.filter == FilterKind::OneEuro ? "oneeuro" : "none");
 }
 
 std::unique_ptr<ModePipeline> make_pipeline(const DeviceOptions& device) {

@@ -9,6 +9,7 @@
 #include "tracker_options.hpp"
 #include "vg/calib/camera_model.hpp"
 #include "vg/core/frame.hpp"
+#include "vg/filter/pose_filter.hpp"
 #include "vg/publish/sample_batch.hpp"
 
 namespace vg::app {
@@ -24,6 +25,9 @@ class ModePipeline {
 // Reads the camera and device files now (throws InputError naming the file); the camera model
 // is fixed on the first frame, when the image size is known.
 std::unique_ptr<ModePipeline> make_pipeline(const DeviceOptions& device);
+
+// The pose filter the device asked for (--filter none|oneeuro).
+std::unique_ptr<filter::PoseFilter> make_filter(const DeviceOptions& device);
 
 class InputError : public std::runtime_error {
  public:

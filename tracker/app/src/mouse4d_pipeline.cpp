@@ -5,6 +5,8 @@
 #include <cmath>
 #include <numbers>
 
+#include <Eigen/Geometry>
+
 #include "vg/pose4/pinhole_model.hpp"
 #include "vg/pose4/thesis_model.hpp"
 
@@ -72,7 +74,10 @@ pose4::Device4 load_device4(const std::string& path) {
 
 Mouse4dPipeline::Mouse4dPipeline(const DeviceOptions& device,
                                  std::optional<calib::CameraModel> camera)
-    : options_(device), camera_file_(std::move(camera)), detector_(params_for(device)) {
+    : options_(device),
+      camera_file_(std::move(camera)),
+      detector_(params_for(device)),
+      filter_(make_filter(device)) {
   if (!device.device_file.empty()) device_ = load_device4(device.device_file);
 }
 
@@ -122,6 +127,7 @@ publish::SampleBatch Mouse4dPipeline::process(const Frame& frame, Overlay& overl
     if (r.spot_index[1] >= 0) overlay.labels.emplace_back("B", spots[r.spot_index[1]].centroid);
   } else {
     s.state = record::TrackingState::Lost;
+    filter_->reset();
     overlay.state = "lost: " + std::string(pose4::to_string(r.reason));
   }
   return {s};

@@ -5,6 +5,7 @@
 
 #include "mode_pipeline.hpp"
 #include "vg/detect/blob_detector.hpp"
+#include "vg/filter/pose_filter.hpp"
 #include "vg/pose4/device.hpp"
 #include "vg/pose4/pose4_estimator.hpp"
 
@@ -27,6 +28,7 @@ class Mouse4dPipeline final : public ModePipeline {
   pose4::Device4 device_;
   detect::BlobDetector detector_;
   std::unique_ptr<pose4::Pose4Estimator> estimator_;
+  std::unique_ptr<filter::PoseFilter> filter_;
   int width_{0}, height_{0};
 };
 

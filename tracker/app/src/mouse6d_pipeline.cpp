@@ -2,7 +2,12 @@
 
 #include <algorithm>
 
+#include <numbers>
+
+#include <Eigen/Geometry>
 #include <opencv2/calib3d.hpp>
+
+#include "vg/pose6/rotation.hpp"
 
 namespace vg::app {
 namespace {
@@ -31,7 +36,8 @@ Mouse6dPipeline::Mouse6dPipeline(const DeviceOptions& device,
     : options_(device),
       camera_file_(std::move(camera)),
       pattern_(pattern_for(device)),
-      detector_(params_for(device)) {}
+      detector_(params_for(device)),
+      filter_(make_filter(device)) {}
 
 void Mouse6dPipeline::init(int width, int height) {
   camera_ = camera_for_frame(options_, camera_file_, width, height);
@@ -82,9 +88,16 @@ publish::SampleBatch Mouse6dPipeline::process(const Frame& frame, Overlay& overl
         c.model.emplace_back(p.pattern_m.x, p.pattern_m.y);
         c.image.emplace_back(p.image_px.x, p.image_px.y);
       }
-    const auto pose = solver_->solve(c);
+    auto pose = solver_->solve(c);
     if (pose) {
-      const pose6::Pose6& p = pose.value();
+      pose6::Pose6 p = pose.value();
+      // --filter: smooth position and orientation (stamped by the frame's capture time).
+      const filter::PoseSample raw{frame.capture_ns, p.position_m, Eigen::Quaterniond(p.rotation)};
+      const filter::PoseSample smooth = filter_->apply(raw);
+      p.position_m = smooth.position_m;
+      p.rotation = smooth.orientation.normalized().toRotationMatrix();
+      p.quaternion_wxyz = pose6::quaternion_wxyz_from_rotation(p.rotation);
+      p.euler_deg = pose6::euler_xyz_from_rotation(p.rotation) * (180.0 / std::numbers::pi);
       s.state = record::TrackingState::Tracking;
       s.position_m = std::array<double, 3>{p.position_m.x(), p.position_m.y(), p.position_m.z()};
       s.quaternion_wxyz = p.quaternion_wxyz;
@@ -108,6 +121,7 @@ publish::SampleBatch Mouse6dPipeline::process(const Frame& frame, Overlay& overl
       overlay.state = "lost: " + pose.error();
     }
   }
+  if (s.state != record::TrackingState::Tracking) filter_->reset();
   publish::SampleBatch batch{s};
   const std::optional<bool> lit =
       id.identified() ? std::optional<bool>(id.trigger_lit) : std::nullopt;

@@ -6,6 +6,7 @@
 
 #include "mode_pipeline.hpp"
 #include "vg/detect/blob_detector.hpp"
+#include "vg/filter/pose_filter.hpp"
 #include "vg/identify/identifier.hpp"
 #include "vg/identify/trigger_debouncer.hpp"
 #include "vg/pose6/calibrated_pose_solver.hpp"
@@ -28,6 +29,7 @@ class Mouse6dPipeline final : public ModePipeline {
   std::unique_ptr<identify::Identifier> identifier_;
   std::unique_ptr<pose6::CalibratedPoseSolver> solver_;
   identify::TriggerDebouncer trigger_{2};
+  std::unique_ptr<filter::PoseFilter> filter_;
   calib::CameraModel camera_;
   int width_{0}, height_{0};
 };

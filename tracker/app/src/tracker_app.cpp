@@ -44,6 +44,7 @@ struct DeviceRun {
   ModeProcessor* processor{nullptr};
   StatusTap* tap{nullptr};
   std::uint64_t last_frames_in{0};
+  Nanos last_report_ns{0};
 };
 
 class Failure : public std::runtime_error {
@@ -92,8 +93,7 @@ void open_inputs(const TrackerOptions& o, std::vector<DeviceRun>& runs) {
   }
 }
 
-record::StatusSample status_of(DeviceRun& run, double interval_s, const std::string& extra,
-                               TapSnapshot& tap) {
+record::StatusSample status_of(DeviceRun& run, const std::string& extra, TapSnapshot& tap) {
   record::StatusSample s;
   s.header.device = run.options.device_id;
   s.header.capture_ns = monotonic_now_ns();
@@ -103,8 +103,12 @@ record::StatusSample status_of(DeviceRun& run, double interval_s, const std::str
   s.frames_in = g.items_out;
   s.frames_processed = p.iterations;
   s.header.frame = static_cast<std::int64_t>(p.iterations);
-  s.capture_rate_hz = static_cast<double>(s.frames_in - run.last_frames_in) / interval_s;
+  const Nanos now = s.header.capture_ns;
+  const double elapsed_s = static_cast<double>(now - run.last_report_ns) * 1e-9;
+  s.capture_rate_hz =
+      elapsed_s > 0 ? static_cast<double>(s.frames_in - run.last_frames_in) / elapsed_s : 0;
   run.last_frames_in = s.frames_in;
+  run.last_report_ns = now;
   s.processing_us = p.proc_mean_ns / 1000.0;
   s.algorithm_rate_hz = p.proc_mean_ns > 0 ? 1e9 / p.proc_mean_ns : 0;
   s.latency_us = tap.latency_mean_us;
@@ -126,6 +130,7 @@ class StatusReporter {
     if (participant) publisher_.emplace(*participant);
   }
   void start() {
+    for (auto& run : runs_) run.last_report_ns = monotonic_now_ns();
     thread_ = std::jthread([this](std::stop_token st) { loop(st); });
   }
   void stop() {
@@ -135,10 +140,10 @@ class StatusReporter {
       thread_.join();
     }
   }
-  void report(double interval_s, const std::string& extra) {
+  void report(const std::string& extra) {
     for (auto& run : runs_) {
       TapSnapshot tap;
-      record::StatusSample s = status_of(run, interval_s, extra, tap);
+      record::StatusSample s = status_of(run, extra, tap);
       if (!options_.quiet)
         std::cerr << format_status_line(s, tap.latency_max_us, tap.tracking, tap.lost) << '\n';
       if (publisher_) {
@@ -161,7 +166,7 @@ class StatusReporter {
       cv_.wait_until(l, st, std::chrono::time_point_cast<std::chrono::steady_clock::duration>(next),
                      [] { return false; });
       if (st.stop_requested()) break;
-      report(options_.status_interval_s, "");
+      report("");
       next += std::chrono::duration_cast<std::chrono::steady_clock::duration>(interval);
     }
   }
@@ -307,7 +312,7 @@ int run_tracker(const TrackerOptions& o) {
     result = manager.wait();
   }
   status.stop();
-  status.report(o.status_interval_s, std::string("stopped: ") + graph::to_string(result->outcome));
+  status.report(std::string("stopped: ") + graph::to_string(result->outcome));
 
   if (!result->ok()) {
     std::cerr << "vg-tracker: " << result->failed_node << " failed: " << result->message << '\n';
