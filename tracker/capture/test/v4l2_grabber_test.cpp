@@ -20,6 +20,7 @@ class Collect final : public graph::Writer<Frame> {
 
  protected:
   void write(const Frame& f) override {
+    if (indices.size() == limit_) return;  // items still queued when the stop was asked
     indices.push_back(f.index);
     stamps.push_back(f.capture_ns);
     if (indices.size() == limit_) manager_.request_stop();
