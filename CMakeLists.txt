@@ -39,7 +39,7 @@ endif()
 set(VG_DDS_CONFIG ${CMAKE_CURRENT_SOURCE_DIR}/config/cyclonedds-loopback.xml)
 
 # Modules, lowest layer first. Image and pose code (tracker/core, detect, synth, pose)
-# depend on neither DDS nor VTK; vtk_plugin depends on idl/, dds/ and record/ only.
+# depend on neither DDS nor VTK; vtk_plugin depends on idl/, dds/, record/ and scenes/ only.
 set(VG_MODULES
   idl
   record
@@ -58,8 +58,8 @@ set(VG_MODULES
   tracker/publish
   tracker/protocol
   tracker/app
-  vtk_plugin
   scenes
+  vtk_plugin
   tests
   bench
 )

@@ -1,10 +1,5 @@
 # vg_scene: the JSON scene format as plain values, and located JSON errors. No VTK: the VTK
 # plugin turns a vg::scene::Scene into actors. The *.json files here are the shipped scenes.
-# vtk_plugin/ adds this folder first when it is built (it needs vg_scene before the top level
-# gets here).
-if(TARGET vg_scene)
-  return()
-endif()
 vg_add_library(vg_scene
   SOURCES src/json_file.cpp src/scene_loader.cpp
   PUBLIC_LIBS nlohmann_json::nlohmann_json)

@@ -8,10 +8,6 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonMath CommonTransforms CommonDataModel CommonExecutionModel
   FiltersSources FiltersCore IOGeometry IOPLY IOXML IOImage ImagingCore
   RenderingCore RenderingOpenGL2 RenderingFreeType RenderingUI InteractionStyle)
-# The top level adds scenes/ after this folder; the plugin needs vg_scene now.
-if(NOT TARGET vg_scene)
-  add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/../scenes ${CMAKE_CURRENT_BINARY_DIR}/scenes)
-endif()
 add_subdirectory(input)
 add_subdirectory(plugin)
 foreach(d viewer scenario test perf)
