@@ -23,8 +23,13 @@ if(VG_BUILD_TESTS)
       test/v4l2_camera_test.cpp
       test/reconnecting_camera_test.cpp
       test/device_list_test.cpp
-      test/v4l2_grabber_test.cpp
     LIBS vg_capture_fake opencv_imgcodecs opencv_imgproc
+    TIMEOUT 60)
+  # The threaded part on its own, for the ThreadSanitizer run: the MJPEG tests above go
+  # through OpenCV's imgcodecs, whose GDAL plugin reports a lock-order inversion of its own.
+  vg_add_gtest(vg_capture_threads_test
+    SOURCES test/v4l2_grabber_test.cpp
+    LIBS vg_capture_fake
     LABELS tsan
     TIMEOUT 60)
 endif()
