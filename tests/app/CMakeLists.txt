@@ -5,8 +5,11 @@ set(_vg_app_exes
   VG_CALIBRATE_EXE="$<TARGET_FILE:vg-calibrate>")
 
 vg_add_gtest(vg_tracker_e2e_test
-  SOURCES tracker_e2e_test.cpp bad_input_test.cpp
+  SOURCES tracker_e2e_test.cpp
   LIBS vg_synth nlohmann_json::nlohmann_json
+  TIMEOUT 120)
+vg_add_gtest(vg_tracker_bad_input_test
+  SOURCES bad_input_test.cpp
   TIMEOUT 120)
 vg_add_gtest(vg_tracker_dds_e2e_test
   SOURCES dds_e2e_test.cpp
@@ -23,7 +26,7 @@ vg_add_gtest(vg_calibrate_e2e_test
   TIMEOUT 60)
 
 if(VG_BUILD_TESTS)
-  foreach(t vg_tracker_e2e_test vg_tracker_dds_e2e_test vg_tracker_preview_test vg_calibrate_e2e_test)
+  foreach(t vg_tracker_e2e_test vg_tracker_bad_input_test vg_tracker_dds_e2e_test vg_tracker_preview_test vg_calibrate_e2e_test)
     target_compile_definitions(${t} PRIVATE ${_vg_app_exes})
     add_dependencies(${t} vg-tracker vg-echo vg-calibrate)
   endforeach()
