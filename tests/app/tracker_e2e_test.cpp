@@ -54,6 +54,37 @@ int visible_leds(const synth::FrameTruth& t) {
   return n;
 }
 
+TEST_F(TrackerE2E, Mouse6dAutocalConvergesToTheTruth) {
+  // The thesis's focal auto-calibration (no camera file, no FOV): after a settling period the
+  // poses match the truth (the worst errors are printed).
+  const std::string scene = "mouse6d-lissajous";
+  const auto rec = dir_ / "r.jsonl";
+  const auto r = tracker("--mode mouse6d --autocal --source " +
+                         quote("synthetic:" + scene + "?frames=240&fps=0") +
+                         " --no-dds --quiet --record " + quote(rec.string()));
+  ASSERT_EQ(r.code, 0) << r.err;
+  const synth::SyntheticCamera camera(synth::make_scene(scene));
+  int tracked = 0;
+  double worst_mm = 0, worst_deg = 0;
+  for (const auto& j : read_record(rec)) {
+    if (j["topic"] != "pose6" || j["state"] != "tracking" || j["frame"] < 120) continue;
+    ++tracked;
+    const synth::FrameTruth truth = camera.truth(j["frame"].get<std::int64_t>());
+    const auto p = j["position_m"].get<std::array<double, 3>>();
+    worst_mm =
+        std::max(worst_mm, 1000.0 * std::hypot(p[0] - truth.pose->t.x(), p[1] - truth.pose->t.y(),
+                                               p[2] - truth.pose->t.z()));
+    worst_deg =
+        std::max(worst_deg, angle_between_deg(j["quaternion_wxyz"].get<std::array<double, 4>>(),
+                                              truth.pose->quaternion_wxyz()));
+  }
+  std::printf("mouse6d --autocal %s frames 120-239: tracked %d, worst error %.2f mm, %.2f deg\n",
+              scene.c_str(), tracked, worst_mm, worst_deg);
+  EXPECT_GE(tracked, 110);  // measured 120, 0.37 mm, 0.19 deg
+  EXPECT_LT(worst_mm, 3.0);
+  EXPECT_LT(worst_deg, 1.0);
+}
+
 TEST_F(TrackerE2E, Mouse6dPosesMatchGroundTruth) {
   const std::string scene = "mouse6d-lissajous";
   const int frames = 120;

@@ -52,6 +52,9 @@ void Mouse6dPipeline::init(int width, int height) {
   auto model = pose6::CameraModel::create(cv::Mat(camera_.camera_matrix), dist);
   if (!model) throw InputError("camera model: " + model.error());
   solver_ = std::make_unique<pose6::CalibratedPoseSolver>(model.value());
+  if (options_.autocal)
+    autocal_ = std::make_unique<pose6::AutocalPoseSolver>(
+        pose6::AutocalPoseSolver::options_for_image(width, height));
   width_ = width;
   height_ = height;
 }
@@ -88,7 +91,10 @@ publish::SampleBatch Mouse6dPipeline::process(const Frame& frame, Overlay& overl
         c.model.emplace_back(p.pattern_m.x, p.pattern_m.y);
         c.image.emplace_back(p.image_px.x, p.image_px.y);
       }
-    auto pose = solver_->solve(c);
+    auto pose = autocal_ ? autocal_->solve(c) : solver_->solve(c);
+    // Auto-calibration: no pose until the focal length has an estimate.
+    if (!pose && autocal_ && !autocal_->focal().estimate())
+      s.state = record::TrackingState::Initialising;
     if (pose) {
       pose6::Pose6 p = pose.value();
       // --filter: smooth position and orientation (stamped by the frame's capture time).
@@ -118,7 +124,9 @@ publish::SampleBatch Mouse6dPipeline::process(const Frame& frame, Overlay& overl
                         cv::Mat(camera_.distortion, true), img);
       overlay.axes = std::array<cv::Point2d, 4>{img[0], img[1], img[2], img[3]};
     } else {
-      overlay.state = "lost: " + pose.error();
+      overlay.state =
+          (s.state == record::TrackingState::Initialising ? "initialising: " : "lost: ") +
+          pose.error();
     }
   }
   if (s.state != record::TrackingState::Tracking) filter_->reset();

@@ -9,6 +9,7 @@
 #include "vg/filter/pose_filter.hpp"
 #include "vg/identify/identifier.hpp"
 #include "vg/identify/trigger_debouncer.hpp"
+#include "vg/pose6/autocal_pose_solver.hpp"
 #include "vg/pose6/calibrated_pose_solver.hpp"
 
 namespace vg::app {
@@ -28,6 +29,7 @@ class Mouse6dPipeline final : public ModePipeline {
   detect::BlobDetector detector_;
   std::unique_ptr<identify::Identifier> identifier_;
   std::unique_ptr<pose6::CalibratedPoseSolver> solver_;
+  std::unique_ptr<pose6::AutocalPoseSolver> autocal_;  // --autocal
   identify::TriggerDebouncer trigger_{2};
   std::unique_ptr<filter::PoseFilter> filter_;
   calib::CameraModel camera_;

@@ -261,6 +261,10 @@ std::optional<TrackerOptions> parse_command_line(int argc, char** argv) {
              [&](DeviceOptions& x) { x.filter = parse_filter(filter); });
   device_opt(app.add_option("--device-id", d.device_id, "DDS key of the device (default: mode)"),
              [&](DeviceOptions& x) { x.device_id = d.device_id; });
+  auto* autocal = device_opt(
+      app.add_flag("--autocal", d.autocal, "mouse6d: auto-calibrate the focal length (thesis 5.1)"),
+      [&](DeviceOptions& x) { x.autocal = d.autocal; });
+  autocal->excludes(camera);
   device_opt(app.add_option("--threshold", d.threshold, "detector threshold 0..255"),
              [&](DeviceOptions& x) { x.threshold = d.threshold; });
   device_opt(app.add_option("--record-video", d.record_video,

@@ -26,6 +26,7 @@ struct DeviceOptions {
   FilterKind filter{FilterKind::None};
   std::string device_id;     // DDS key; empty: the mode name (+ index when several)
   int threshold{-1};         // detector threshold, -1: the mode's default
+  bool autocal{false};       // mouse6d: the thesis's focal auto-calibration (no camera file)
   std::string record_video;  // folder for the raw frames (replay with --source DIR/%06d.png)
   // V4L2 only.
   int width{640}, height{480};
