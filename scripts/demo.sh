@@ -2,8 +2,12 @@
 # The main job (README): installs the packages, builds, then runs vg-tracker on the built-in
 # synthetic camera (the three devices of config/demo.yaml, each its own graph) publishing over
 # DDS on the loopback interface, while vg-echo, a second process, prints every sample it
-# receives. Outputs in out/demo/: record.jsonl (the tracker's JSONL record), echo.jsonl (what
-# vg-echo received), tracker.log (status lines), preview-*.png, summary.txt.
+# receives and two vg-viewer processes render the VTK scenes off screen (under Xvfb) driven by
+# the same samples: the lab bench (6-DOF manipulation, 4-DOF navigation) and the presentation
+# screen (laser selection). Outputs in out/demo/: record.jsonl (the tracker's JSONL record),
+# echo.jsonl (what vg-echo received), tracker.log (status lines), preview-*.png (the tracker's
+# preview), viewer-lab-bench.png and viewer-presentation.png (the scenes at the end, with the
+# status overlay), viewer-*.log, summary.txt.
 # VG_DEMO_SECONDS (default 8) sets the duration, VG_DOMAIN (default 42) the DDS domain,
 # VG_BUILD_DIR (default build) the build; VG_DEMO_NO_BUILD=1 skips install and build.
 set -eu
@@ -25,7 +29,22 @@ echo "== demo: vg-echo listening on DDS domain $DOMAIN (loopback)"
 "$BUILD/tracker/app/vg-echo" --domain "$DOMAIN" --duration $((SECONDS_TO_RUN + 4)) \
   >"$OUT/echo.jsonl" 2>"$OUT/echo.log" &
 ECHO_PID=$!
-sleep 1
+
+VIEWER="$BUILD/vtk_plugin/viewer/vg-viewer"
+VIEWER_PIDS=""
+if [ -x "$VIEWER" ]; then
+  for scene in lab-bench presentation-screen; do
+    name=$scene; [ "$scene" = presentation-screen ] && name=presentation
+    echo "== demo: vg-viewer rendering scenes/$scene.json off screen (Xvfb), DDS domain $DOMAIN"
+    xvfb-run -a -s "-screen 0 1280x1024x24" "$VIEWER" "scenes/$scene.json" --offscreen \
+      --size 800x600 --domain "$DOMAIN" --duration $((SECONDS_TO_RUN + 3)) \
+      --screenshot "$OUT/viewer-$name.png" >"$OUT/viewer-$name.log" 2>&1 &
+    VIEWER_PIDS="$VIEWER_PIDS $!"
+  done
+else
+  echo "demo: $VIEWER not built (VG_BUILD_VTK=OFF?): no rendering" >&2
+fi
+sleep 2
 
 echo "== demo: vg-tracker for ${SECONDS_TO_RUN}s (config/demo.yaml: mouse6d, mouse4d, laser)"
 set +e
@@ -37,6 +56,8 @@ set -e
 sleep 1
 kill -INT "$ECHO_PID" 2>/dev/null || true
 wait "$ECHO_PID" || true
+VIEWER_RC=0
+for pid in $VIEWER_PIDS; do wait "$pid" || VIEWER_RC=1; done
 
 count() { grep -c "\"topic\":\"$1\"" "$2" || true; }
 {
@@ -49,14 +70,17 @@ count() { grep -c "\"topic\":\"$1\"" "$2" || true; }
   echo "tracking samples: pose6 $(grep '"topic":"pose6"' "$OUT/record.jsonl" | grep -c '"state":"tracking"' || true)," \
        "pose4 $(grep '"topic":"pose4"' "$OUT/record.jsonl" | grep -c '"state":"tracking"' || true)," \
        "visible cursor $(grep '"topic":"cursor"' "$OUT/record.jsonl" | grep -c '"visible":true' || true)"
+  for v in lab-bench presentation; do
+    [ -f "$OUT/viewer-$v.log" ] && echo "viewer $v: $(tail -n 1 "$OUT/viewer-$v.log")"
+  done
   echo "last status lines:"
   grep '^\[' "$OUT/tracker.log" | tail -3
 } >"$OUT/summary.txt"
 cat "$OUT/summary.txt"
 
 RECEIVED=$(grep -c '"topic":"pose6"' "$OUT/echo.jsonl" || true)
-if [ "$TRACKER_RC" -ne 0 ] || [ "$RECEIVED" -eq 0 ]; then
-  echo "demo: FAILED (tracker exit $TRACKER_RC, $RECEIVED pose6 samples received)" >&2
+if [ "$TRACKER_RC" -ne 0 ] || [ "$RECEIVED" -eq 0 ] || [ "$VIEWER_RC" -ne 0 ]; then
+  echo "demo: FAILED (tracker exit $TRACKER_RC, $RECEIVED pose6 samples received, viewer $VIEWER_RC)" >&2
   exit 1
 fi
 echo "demo: OK, outputs in $OUT/"
