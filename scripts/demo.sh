@@ -34,11 +34,15 @@ VIEWER="$BUILD/vtk_plugin/viewer/vg-viewer"
 VIEWER_PIDS=""
 if [ -x "$VIEWER" ]; then
   for scene in lab-bench presentation-screen; do
-    name=$scene; [ "$scene" = presentation-screen ] && name=presentation
+    name=$scene; extra=""
+    [ "$scene" = presentation-screen ] && name=presentation
+    # The 4-DOF demo device walks the thesis's grid from 0.5 to 1.5 m: as a fly-navigation
+    # input it would carry the camera away from the bench, so the demo's bench leaves it off.
+    [ "$scene" = lab-bench ] && extra="--interaction config/demo-lab-bench-interaction.json"
     echo "== demo: vg-viewer rendering scenes/$scene.json off screen (Xvfb), DDS domain $DOMAIN"
     xvfb-run -a -s "-screen 0 1280x1024x24" "$VIEWER" "scenes/$scene.json" --offscreen \
       --size 800x600 --domain "$DOMAIN" --duration $((SECONDS_TO_RUN + 3)) \
-      --screenshot "$OUT/viewer-$name.png" >"$OUT/viewer-$name.log" 2>&1 &
+      --screenshot "$OUT/viewer-$name.png" $extra >"$OUT/viewer-$name.log" 2>&1 &
     VIEWER_PIDS="$VIEWER_PIDS $!"
   done
 else
