@@ -55,6 +55,7 @@ set(VG_MODULES
   tracker/calib
   tracker/capture
   tracker/io
+  tracker/device
   tracker/publish
   tracker/protocol
   tracker/app
