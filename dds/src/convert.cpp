@@ -47,14 +47,6 @@ std::string read_string(const char (&src)[N]) {
 }
 
 template <class Wire>
-void put_header(Wire& w, const record::SampleHeader& h) {
-  copy_string(w.device_id, h.device);
-  w.frame = h.frame;
-  w.capture_ns = h.capture_ns;
-  w.publish_ns = h.publish_ns;
-}
-
-template <class Wire>
 record::SampleHeader get_header(const Wire& w) {
   return {read_string(w.device_id), w.frame, w.capture_ns, w.publish_ns};
 }
@@ -77,28 +69,52 @@ S checked(S s) {
   return s;
 }
 
+// The wire struct of a valid sample with its header filled in (the rest zero).
+// Throws record::InvalidSample.
+template <class S>
+WireOfT<S> wire_with_header(const S& s) {
+  record::validate(s);
+  WireOfT<S> w{};
+  copy_string(w.device_id, s.header.device);
+  w.frame = s.header.frame;
+  w.capture_ns = s.header.capture_ns;
+  w.publish_ns = s.header.publish_ns;
+  return w;
+}
+
+// What pose6 and pose4 have in common: header, state, LED count, position.
+template <class S>
+WireOfT<S> pose_to_wire(const S& s) {
+  WireOfT<S> w = wire_with_header(s);
+  w.state = to_wire(s.state);
+  put(w.position_m, s.position_m);
+  w.leds_seen = static_cast<std::uint16_t>(s.leds);
+  return w;
+}
+
+template <class S, class Wire>
+S pose_from_wire(const Wire& w) {
+  S s;
+  s.header = get_header(w);
+  s.state = from_wire(w.state);
+  s.leds = w.leds_seen;
+  if (s.state == TrackingState::Tracking) s.position_m = get(w.position_m);
+  return s;
+}
+
 }  // namespace
 
 vg_msg_Pose6 to_wire(const record::Pose6Sample& s) {
-  record::validate(s);
-  vg_msg_Pose6 w{};
-  put_header(w, s.header);
-  w.state = to_wire(s.state);
-  put(w.position_m, s.position_m);
+  vg_msg_Pose6 w = pose_to_wire(s);
   put(w.quaternion_wxyz, s.quaternion_wxyz);
   put(w.euler_deg, s.euler_deg);
-  w.leds_seen = static_cast<std::uint16_t>(s.leds);
   w.reproj_px = s.reproj_px.value_or(0.0);
   return w;
 }
 
 record::Pose6Sample from_wire(const vg_msg_Pose6& w) {
-  record::Pose6Sample s;
-  s.header = get_header(w);
-  s.state = from_wire(w.state);
-  s.leds = w.leds_seen;
+  auto s = pose_from_wire<record::Pose6Sample>(w);
   if (s.state == TrackingState::Tracking) {
-    s.position_m = get(w.position_m);
     s.quaternion_wxyz = get(w.quaternion_wxyz);
     s.euler_deg = get(w.euler_deg);
     s.reproj_px = w.reproj_px;
@@ -107,32 +123,19 @@ record::Pose6Sample from_wire(const vg_msg_Pose6& w) {
 }
 
 vg_msg_Pose4 to_wire(const record::Pose4Sample& s) {
-  record::validate(s);
-  vg_msg_Pose4 w{};
-  put_header(w, s.header);
-  w.state = to_wire(s.state);
-  put(w.position_m, s.position_m);
+  vg_msg_Pose4 w = pose_to_wire(s);
   w.roll_deg = s.roll_deg.value_or(0.0);
-  w.leds_seen = static_cast<std::uint16_t>(s.leds);
   return w;
 }
 
 record::Pose4Sample from_wire(const vg_msg_Pose4& w) {
-  record::Pose4Sample s;
-  s.header = get_header(w);
-  s.state = from_wire(w.state);
-  s.leds = w.leds_seen;
-  if (s.state == TrackingState::Tracking) {
-    s.position_m = get(w.position_m);
-    s.roll_deg = w.roll_deg;
-  }
+  auto s = pose_from_wire<record::Pose4Sample>(w);
+  if (s.state == TrackingState::Tracking) s.roll_deg = w.roll_deg;
   return checked(std::move(s));
 }
 
 vg_msg_Trigger to_wire(const record::TriggerSample& s) {
-  record::validate(s);
-  vg_msg_Trigger w{};
-  put_header(w, s.header);
+  vg_msg_Trigger w = wire_with_header(s);
   w.pressed = s.pressed;
   return w;
 }
@@ -142,9 +145,7 @@ record::TriggerSample from_wire(const vg_msg_Trigger& w) {
 }
 
 vg_msg_Cursor to_wire(const record::CursorSample& s) {
-  record::validate(s);
-  vg_msg_Cursor w{};
-  put_header(w, s.header);
+  vg_msg_Cursor w = wire_with_header(s);
   w.visible = s.visible;
   put(w.screen_px, s.screen_px);
   put(w.normalised, s.normalised);
@@ -163,9 +164,7 @@ record::CursorSample from_wire(const vg_msg_Cursor& w) {
 }
 
 vg_msg_Screen to_wire(const record::ScreenSample& s) {
-  record::validate(s);
-  vg_msg_Screen w{};
-  put_header(w, s.header);
+  vg_msg_Screen w = wire_with_header(s);
   for (std::size_t i = 0; i < 4; ++i) {
     w.corners_px[2 * i] = s.corners_px[i][0];
     w.corners_px[2 * i + 1] = s.corners_px[i][1];
@@ -194,18 +193,28 @@ record::ScreenSample from_wire(const vg_msg_Screen& w) {
   return checked(std::move(s));
 }
 
+namespace {
+
+// The counters and rates, spelled alike in record::StatusSample and vg_msg_Status.
+template <class To, class From>
+void copy_status_figures(To& to, const From& from) {
+  to.frames_in = from.frames_in;
+  to.frames_processed = from.frames_processed;
+  to.capture_rate_hz = from.capture_rate_hz;
+  to.algorithm_rate_hz = from.algorithm_rate_hz;
+  to.processing_us = from.processing_us;
+  to.latency_us = from.latency_us;
+}
+
+}  // namespace
+
 vg_msg_Status to_wire(const record::StatusSample& s) {
   record::validate(s);
   vg_msg_Status w{};
   copy_string(w.device_id, s.header.device);
   w.stamp_ns = s.header.publish_ns;
   w.state = to_wire(s.state);
-  w.frames_in = s.frames_in;
-  w.frames_processed = s.frames_processed;
-  w.capture_rate_hz = s.capture_rate_hz;
-  w.algorithm_rate_hz = s.algorithm_rate_hz;
-  w.processing_us = s.processing_us;
-  w.latency_us = s.latency_us;
+  copy_status_figures(w, s);
   copy_string(w.message, s.message);
   return w;
 }
@@ -217,12 +226,7 @@ record::StatusSample from_wire(const vg_msg_Status& w) {
               static_cast<std::int64_t>(std::min<std::uint64_t>(w.frames_processed, INT64_MAX)), 0,
               w.stamp_ns};
   s.state = from_wire(w.state);
-  s.frames_in = w.frames_in;
-  s.frames_processed = w.frames_processed;
-  s.capture_rate_hz = w.capture_rate_hz;
-  s.algorithm_rate_hz = w.algorithm_rate_hz;
-  s.processing_us = w.processing_us;
-  s.latency_us = w.latency_us;
+  copy_status_figures(s, w);
   s.message = read_string(w.message);
   return checked(std::move(s));
 }

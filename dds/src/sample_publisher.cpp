@@ -4,19 +4,17 @@
 #include <thread>
 #include <tuple>
 
+#include "topic_slots.hpp"
 #include "vg/core/clock.hpp"
 #include "vg/dds/convert.hpp"
 
 namespace vg::dds {
 
-// One lazily created writer per topic, in the order of record::Sample's alternatives.
-// The mutex lets statuses be polled from another thread than the publishing one.
+// One lazily created writer per topic. The mutex lets statuses be polled from another
+// thread than the publishing one.
 struct SamplePublisher::Writers {
   std::mutex m;
-  std::tuple<std::optional<Writer<vg_msg_Pose6>>, std::optional<Writer<vg_msg_Pose4>>,
-             std::optional<Writer<vg_msg_Trigger>>, std::optional<Writer<vg_msg_Cursor>>,
-             std::optional<Writer<vg_msg_Screen>>, std::optional<Writer<vg_msg_Status>>>
-      all;
+  detail::TopicSlots<Writer> all;
 };
 
 namespace {
@@ -25,26 +23,6 @@ template <class W>
 W& ensure(std::optional<W>& slot, const Participant& p) {
   if (!slot) slot.emplace(p);
   return *slot;
-}
-
-// Calls f(optional<Writer<...>>&) for the writer slot of `kind`.
-template <class F>
-decltype(auto) with_slot(auto& all, TopicKind kind, F&& f) {
-  switch (kind) {
-    case TopicKind::Pose6:
-      return f(std::get<0>(all));
-    case TopicKind::Pose4:
-      return f(std::get<1>(all));
-    case TopicKind::Trigger:
-      return f(std::get<2>(all));
-    case TopicKind::Cursor:
-      return f(std::get<3>(all));
-    case TopicKind::Screen:
-      return f(std::get<4>(all));
-    case TopicKind::Status:
-      break;
-  }
-  return f(std::get<5>(all));
 }
 
 }  // namespace
@@ -77,13 +55,14 @@ void SamplePublisher::publish(const record::Sample& sample) {
 
 void SamplePublisher::prepare(TopicKind kind) {
   std::lock_guard l(writers_->m);
-  with_slot(writers_->all, kind, [&](auto& slot) { ensure(slot, *participant_); });
+  detail::visit_slot(writers_->all, kind, [&](auto& slot) { ensure(slot, *participant_); });
 }
 
 MatchStatus SamplePublisher::publication_matched(TopicKind kind) const {
   std::lock_guard l(writers_->m);
-  return with_slot(writers_->all, kind,
-                   [](auto& slot) { return slot ? slot->publication_matched() : MatchStatus{}; });
+  return detail::visit_slot(writers_->all, kind, [](auto& slot) {
+    return slot ? slot->publication_matched() : MatchStatus{};
+  });
 }
 
 bool SamplePublisher::wait_for_readers(TopicKind kind, std::uint32_t count,
@@ -91,7 +70,7 @@ bool SamplePublisher::wait_for_readers(TopicKind kind, std::uint32_t count,
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   {
     std::lock_guard l(writers_->m);
-    with_slot(writers_->all, kind, [&](auto& slot) { ensure(slot, *participant_); });
+    detail::visit_slot(writers_->all, kind, [&](auto& slot) { ensure(slot, *participant_); });
   }
   // Poll without holding the lock, so publishing goes on meanwhile.
   for (;;) {

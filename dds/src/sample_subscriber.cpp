@@ -4,6 +4,7 @@
 #include <optional>
 #include <tuple>
 
+#include "topic_slots.hpp"
 #include "vg/dds/convert.hpp"
 #include "vg/dds/reader.hpp"
 #include "vg/dds/waitset.hpp"
@@ -12,35 +13,10 @@ namespace vg::dds {
 
 struct SampleSubscriber::Readers {
   Readers(const Participant& p) : waitset(p) {}
-  std::tuple<std::optional<Reader<vg_msg_Pose6>>, std::optional<Reader<vg_msg_Pose4>>,
-             std::optional<Reader<vg_msg_Trigger>>, std::optional<Reader<vg_msg_Cursor>>,
-             std::optional<Reader<vg_msg_Screen>>, std::optional<Reader<vg_msg_Status>>>
-      all;
+  detail::TopicSlots<Reader> all;
   WaitSet waitset;
   std::atomic<std::uint64_t> rejected{0};
 };
-
-namespace {
-
-template <class F>
-void for_kind(auto& all, TopicKind kind, F&& f) {
-  switch (kind) {
-    case TopicKind::Pose6:
-      return f(std::get<0>(all));
-    case TopicKind::Pose4:
-      return f(std::get<1>(all));
-    case TopicKind::Trigger:
-      return f(std::get<2>(all));
-    case TopicKind::Cursor:
-      return f(std::get<3>(all));
-    case TopicKind::Screen:
-      return f(std::get<4>(all));
-    case TopicKind::Status:
-      return f(std::get<5>(all));
-  }
-}
-
-}  // namespace
 
 SampleSubscriber::SampleSubscriber(const Participant& participant,
                                    std::initializer_list<TopicKind> kinds,
@@ -57,7 +33,7 @@ SampleSubscriber::SampleSubscriber(const Participant& participant,
 
 void SampleSubscriber::subscribe(const Participant& participant, TopicKind kind,
                                  const ReaderEvents& events) {
-  for_kind(readers_->all, kind, [&](auto& slot) {
+  detail::visit_slot(readers_->all, kind, [&](auto& slot) {
     if (slot) return;
     slot.emplace(participant, std::nullopt, events);
     readers_->waitset.attach_data(slot->handle(), static_cast<WaitSet::Token>(kind));
@@ -100,7 +76,7 @@ std::uint64_t SampleSubscriber::rejected() const noexcept {
 
 LivelinessChanged SampleSubscriber::liveliness(TopicKind kind) const {
   LivelinessChanged out;
-  for_kind(readers_->all, kind, [&](auto& slot) {
+  detail::visit_slot(readers_->all, kind, [&](auto& slot) {
     if (slot) out = slot->liveliness_changed();
   });
   return out;
