@@ -2,6 +2,10 @@
 
 #include <algorithm>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace vg::detect::detail {
 namespace {
 
@@ -74,59 +78,133 @@ inline __attribute__((always_inline)) void add_row(const std::uint8_t* row, int 
   m.sum_x += sx;
 }
 
-}  // namespace
+// Raw sums over the window: the weights v - b enter afterwards, since
+// sum (v - b) = sum v - n b, sum (v - b) x = sum v x - b sum x (and likewise for y).
+struct WindowSums {
+  std::int64_t margin_n{0};  // pixels outside the box at or below the threshold
+  std::int64_t margin_v{0};
+  std::int64_t n{0};  // every pixel that carries a weight: the box, and the dim margin pixels
+  std::int64_t sum_v{0};
+  std::int64_t sum_vx{0};
+  std::int64_t sum_x{0};
+  std::int64_t sum_vy{0};
+  std::int64_t sum_ny{0};
+};
 
-std::optional<cv::Point2d> weighted_centroid(const cv::Mat& image, const cv::Rect& box,
-                                             const cv::Rect& limit, const DetectParams& params) {
-  const int m = std::max(params.refine_margin, 0);
-  const cv::Rect w = cv::Rect(box.x - m, box.y - m, box.width + 2 * m, box.height + 2 * m) & limit;
-  if (w.empty()) return std::nullopt;
-  const int t = params.threshold;
-  const cv::Rect inner = box & w;
+WindowSums sums_scalar(const cv::Mat& image, const cv::Rect& w, const cv::Rect& inner, int t) {
+  WindowSums s;
   const int w_end = w.x + w.width;
   const int in_end = inner.x + inner.width;
-  // One pass collects the raw sums; the weights v - b enter afterwards, since
-  // sum (v - b) = sum v - n b, sum (v - b) x = sum v x - b sum x (and likewise for y).
-  Moments margin;  // pixels outside the box at or below the threshold
-  Moments all;
-  std::int64_t sum_vy = 0;
-  std::int64_t sum_ny = 0;
   for (int y = w.y; y < w.y + w.height; ++y) {
     const std::uint8_t* row = image.ptr<std::uint8_t>(y);
     Moments r;
     if (y >= inner.y && y < inner.y + inner.height) {
       add_row(row, w.x, inner.x, true, t, r);
       add_row(row, in_end, w_end, true, t, r);
-      margin.n += r.n;
-      margin.sum_v += r.sum_v;
+      s.margin_n += r.n;
+      s.margin_v += r.sum_v;
       add_row(row, inner.x, in_end, false, t, r);
     } else {
       add_row(row, w.x, w_end, true, t, r);
-      margin.n += r.n;
-      margin.sum_v += r.sum_v;
+      s.margin_n += r.n;
+      s.margin_v += r.sum_v;
     }
-    all.n += r.n;
-    all.sum_v += r.sum_v;
-    all.sum_vx += r.sum_vx;
-    all.sum_x += r.sum_x;
-    sum_vy += r.sum_v * y;
-    sum_ny += r.n * y;
+    s.n += r.n;
+    s.sum_v += r.sum_v;
+    s.sum_vx += r.sum_vx;
+    s.sum_x += r.sum_x;
+    s.sum_vy += r.sum_v * y;
+    s.sum_ny += r.n * y;
   }
+  return s;
+}
+
+#if defined(__SSE2__)
+// The same sums, one 16-byte load per window row: needs w.width <= 16, 16 readable bytes
+// from w.x on every row (w.x + 16 <= image.cols) and 0 <= t <= 254. Per row, the kept pixels
+// are the window's columns minus the bright ones outside the box; x is taken relative to w.x
+// (0..15) so v * x fits 16-bit products summed by pmaddwd.
+WindowSums sums_sse2(const cv::Mat& image, const cv::Rect& w, const cv::Rect& inner, int t) {
+  alignas(16) std::uint8_t lane[16];
+  alignas(16) std::uint8_t window_cols[16];
+  alignas(16) std::uint8_t box_cols[16];
+  for (int i = 0; i < 16; ++i) {
+    lane[i] = static_cast<std::uint8_t>(i);
+    window_cols[i] = i < w.width ? 0xFF : 0;
+    const int x = w.x + i;
+    box_cols[i] = x >= inner.x && x < inner.x + inner.width ? 0xFF : 0;
+  }
+  const __m128i zero = _mm_setzero_si128();
+  const __m128i ones = _mm_set1_epi8(1);
+  const __m128i level = _mm_set1_epi8(static_cast<char>(t + 1));
+  const __m128i xrel = _mm_load_si128(reinterpret_cast<const __m128i*>(lane));
+  const __m128i xrel_lo = _mm_unpacklo_epi8(xrel, zero);
+  const __m128i xrel_hi = _mm_unpackhi_epi8(xrel, zero);
+  const __m128i cols = _mm_load_si128(reinterpret_cast<const __m128i*>(window_cols));
+  const __m128i box_row = _mm_load_si128(reinterpret_cast<const __m128i*>(box_cols));
+  __m128i acc_v = zero, acc_n = zero, acc_x = zero, acc_vy = zero, acc_ny = zero;
+  __m128i acc_mv = zero, acc_mn = zero, acc_vx = zero;
+  for (int y = w.y; y < w.y + w.height; ++y) {
+    const __m128i v =
+        _mm_loadu_si128(reinterpret_cast<const __m128i*>(image.ptr<std::uint8_t>(y) + w.x));
+    const __m128i in_box = y >= inner.y && y < inner.y + inner.height ? box_row : zero;
+    const __m128i bright = _mm_cmpeq_epi8(_mm_max_epu8(v, level), v);
+    const __m128i keep = _mm_andnot_si128(_mm_andnot_si128(in_box, bright), cols);
+    const __m128i margin = _mm_andnot_si128(in_box, keep);
+    const __m128i kv = _mm_and_si128(v, keep);
+    const __m128i row_v = _mm_sad_epu8(kv, zero);
+    const __m128i row_n = _mm_sad_epu8(_mm_and_si128(keep, ones), zero);
+    const __m128i yy = _mm_set1_epi32(y);
+    acc_v = _mm_add_epi64(acc_v, row_v);
+    acc_n = _mm_add_epi64(acc_n, row_n);
+    acc_vy = _mm_add_epi64(acc_vy, _mm_mul_epu32(row_v, yy));
+    acc_ny = _mm_add_epi64(acc_ny, _mm_mul_epu32(row_n, yy));
+    acc_x = _mm_add_epi64(acc_x, _mm_sad_epu8(_mm_and_si128(keep, xrel), zero));
+    acc_mv = _mm_add_epi64(acc_mv, _mm_sad_epu8(_mm_and_si128(v, margin), zero));
+    acc_mn = _mm_add_epi64(acc_mn, _mm_sad_epu8(_mm_and_si128(margin, ones), zero));
+    acc_vx = _mm_add_epi32(acc_vx, _mm_madd_epi16(_mm_unpacklo_epi8(kv, zero), xrel_lo));
+    acc_vx = _mm_add_epi32(acc_vx, _mm_madd_epi16(_mm_unpackhi_epi8(kv, zero), xrel_hi));
+  }
+  const auto sum64 = [](__m128i a) {
+    alignas(16) std::int64_t h[2];
+    _mm_store_si128(reinterpret_cast<__m128i*>(h), a);
+    return h[0] + h[1];
+  };
+  alignas(16) std::int32_t vx[4];
+  _mm_store_si128(reinterpret_cast<__m128i*>(vx), acc_vx);
+  WindowSums s;
+  s.margin_n = sum64(acc_mn);
+  s.margin_v = sum64(acc_mv);
+  s.n = sum64(acc_n);
+  s.sum_v = sum64(acc_v);
+  const std::int64_t sum_vx_rel = static_cast<std::int64_t>(vx[0]) + vx[1] + vx[2] + vx[3];
+  s.sum_vx = sum_vx_rel + s.sum_v * w.x;
+  s.sum_x = sum64(acc_x) + s.n * w.x;
+  s.sum_vy = sum64(acc_vy);
+  s.sum_ny = sum64(acc_ny);
+  return s;
+}
+#endif
+
+std::optional<cv::Point2d> centroid_from(const WindowSums& s, const cv::Mat& image,
+                                         const cv::Rect& w, const cv::Rect& box,
+                                         const DetectParams& params, int m) {
+  const int t = params.threshold;
   // The background: given, else the mean of the margin (the window's outer ring when the
   // margin is 1 pixel), else (no margin) the box's own outer ring.
   std::int64_t b = params.background;
   if (b < 0) {
     if (m == 0) {
       b = ring_background(image, w, t);
-    } else if (margin.n > 0) {
-      b = (margin.sum_v + margin.n / 2) / margin.n;
+    } else if (s.margin_n > 0) {
+      b = (s.margin_v + s.margin_n / 2) / s.margin_n;
     } else {
       b = std::clamp(t, 0, 255);
     }
   }
-  const std::int64_t sw = all.sum_v - all.n * b;
-  const std::int64_t swx = all.sum_vx - b * all.sum_x;
-  const std::int64_t swy = sum_vy - b * sum_ny;
+  const std::int64_t sw = s.sum_v - s.n * b;
+  const std::int64_t swx = s.sum_vx - b * s.sum_x;
+  const std::int64_t swy = s.sum_vy - b * s.sum_ny;
   if (sw <= 0) return std::nullopt;
   const cv::Point2d c(static_cast<double>(swx) / static_cast<double>(sw),
                       static_cast<double>(swy) / static_cast<double>(sw));
@@ -137,6 +215,37 @@ std::optional<cv::Point2d> weighted_centroid(const cv::Mat& image, const cv::Rec
     return std::nullopt;
   }
   return c;
+}
+
+std::optional<cv::Point2d> weighted_centroid_impl(const cv::Mat& image, const cv::Rect& box,
+                                                  const cv::Rect& limit,
+                                                  const DetectParams& params, bool allow_simd) {
+  const int m = std::max(params.refine_margin, 0);
+  const cv::Rect w = cv::Rect(box.x - m, box.y - m, box.width + 2 * m, box.height + 2 * m) & limit;
+  if (w.empty()) return std::nullopt;
+  const int t = params.threshold;
+  const cv::Rect inner = box & w;
+#if defined(__SSE2__)
+  if (allow_simd && w.width <= 16 && w.x + 16 <= image.cols && t >= 0 && t <= 254) {
+    return centroid_from(sums_sse2(image, w, inner, t), image, w, box, params, m);
+  }
+#else
+  (void)allow_simd;
+#endif
+  return centroid_from(sums_scalar(image, w, inner, t), image, w, box, params, m);
+}
+
+}  // namespace
+
+std::optional<cv::Point2d> weighted_centroid(const cv::Mat& image, const cv::Rect& box,
+                                             const cv::Rect& limit, const DetectParams& params) {
+  return weighted_centroid_impl(image, box, limit, params, true);
+}
+
+std::optional<cv::Point2d> weighted_centroid_scalar(const cv::Mat& image, const cv::Rect& box,
+                                                    const cv::Rect& limit,
+                                                    const DetectParams& params) {
+  return weighted_centroid_impl(image, box, limit, params, false);
 }
 
 std::uint8_t run_peak(const cv::Mat& image, const Run& run) {

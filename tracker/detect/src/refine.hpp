@@ -19,6 +19,11 @@ namespace vg::detect::detail {
 // outside the box.
 std::optional<cv::Point2d> weighted_centroid(const cv::Mat& image, const cv::Rect& box,
                                              const cv::Rect& limit, const DetectParams& params);
+// The same, always with the plain per-pixel loop (the reference the SIMD path is tested
+// against; weighted_centroid uses SSE2 for windows up to 16 pixels wide).
+std::optional<cv::Point2d> weighted_centroid_scalar(const cv::Mat& image, const cv::Rect& box,
+                                                    const cv::Rect& limit,
+                                                    const DetectParams& params);
 
 // Brightest pixel of one run.
 std::uint8_t run_peak(const cv::Mat& image, const Run& run);

@@ -4,6 +4,7 @@ vg_add_gtest(vg_detect_test
     red_blue_detector_test.cpp
     bad_input_test.cpp
     preprocess_test.cpp
+    refine_test.cpp
     roi_tracker_test.cpp
     run_image_test.cpp
   LIBS vg_detect opencv_imgproc

@@ -1,0 +1,56 @@
+// The SIMD weighted centroid against the per-pixel reference loop: the same integer sums, so
+// the same centres to the last bit.
+#include "../src/refine.hpp"
+
+#include <gtest/gtest.h>
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+
+namespace vg::detect::detail {
+namespace {
+
+TEST(WeightedCentroid, SimdEqualsTheReferenceLoopOnRandomWindows) {
+  cv::Mat img(60, 90, CV_8UC1);
+  cv::RNG rng(11);
+  rng.fill(img, cv::RNG::UNIFORM, 0, 256);
+  const cv::Rect limit(0, 0, img.cols, img.rows);
+  int refined = 0;
+  for (int k = 0; k < 4000; ++k) {
+    DetectParams p;
+    p.threshold = rng.uniform(0, 255);
+    p.refine_margin = rng.uniform(0, 3);
+    p.background = rng.uniform(0, 3) == 0 ? rng.uniform(0, 80) : -1;
+    const cv::Rect box(rng.uniform(0, img.cols - 1), rng.uniform(0, img.rows - 1),
+                       rng.uniform(1, 16), rng.uniform(1, 20));
+    const cv::Rect clipped = box & limit;
+    const auto fast = weighted_centroid(img, clipped, limit, p);
+    const auto ref = weighted_centroid_scalar(img, clipped, limit, p);
+    ASSERT_EQ(fast.has_value(), ref.has_value()) << k;
+    if (!ref) continue;
+    ++refined;
+    EXPECT_EQ(fast->x, ref->x) << k;
+    EXPECT_EQ(fast->y, ref->y) << k;
+  }
+  EXPECT_GT(refined, 500);  // the comparison saw real centres, not only rejections
+}
+
+TEST(WeightedCentroid, SimdEqualsTheReferenceOnASpotInsideAnRoiView) {
+  cv::Mat big(40, 64, CV_8UC1, cv::Scalar(12));
+  cv::circle(big, cv::Point(30, 20), 3, cv::Scalar(180), cv::FILLED);
+  big.at<std::uint8_t>(19, 31) = 230;
+  const cv::Mat view = big(cv::Rect(5, 3, 50, 30));  // not continuous
+  DetectParams p;
+  p.threshold = 40;
+  const cv::Rect box(22, 14, 7, 7);  // view coordinates of the disc
+  const cv::Rect limit(0, 0, view.cols, view.rows);
+  const auto fast = weighted_centroid(view, box, limit, p);
+  const auto ref = weighted_centroid_scalar(view, box, limit, p);
+  ASSERT_TRUE(fast && ref);
+  EXPECT_EQ(fast->x, ref->x);
+  EXPECT_EQ(fast->y, ref->y);
+  EXPECT_NEAR(fast->x, 25.0, 0.3);
+  EXPECT_NEAR(fast->y, 17.0, 0.3);
+}
+
+}  // namespace
+}  // namespace vg::detect::detail
