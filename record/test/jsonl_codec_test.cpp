@@ -233,6 +233,87 @@ TEST(JsonlCodec, NanAndInfinityAreRejected) {
   }
 }
 
+// A good status line with one key replaced by a raw JSON value (or removed when empty).
+std::string status_line(const std::string& key = {}, const std::string& value = {}) {
+  auto j = nlohmann::json::parse(
+      R"({"topic":"status","frame":100,"stamp_ns":5000,"device":"mouse6d","state":"tracking",)"
+      R"("frames_in":101,"frames_processed":100,"capture_rate_hz":60.0,)"
+      R"("algorithm_rate_hz":250.5,"processing_us":3992.0,"latency_us":9000.0,"message":"ok"})");
+  if (!key.empty()) {
+    if (value.empty()) {
+      j.erase(key);
+    } else {
+      j[key] = nlohmann::json::parse(value);
+    }
+  }
+  return j.dump();
+}
+
+TEST(JsonlCodec, StatusLineReadsBackAsAStatusSample) {
+  const auto s = std::get<StatusSample>(from_jsonl(status_line(), 4));
+  EXPECT_EQ(s.header.device, "mouse6d");
+  EXPECT_EQ(s.header.frame, 100);
+  EXPECT_EQ(s.header.capture_ns, 5000);
+  EXPECT_EQ(s.state, TrackingState::Tracking);
+  EXPECT_EQ(s.frames_in, 101u);
+  EXPECT_EQ(s.frames_processed, 100u);
+  EXPECT_EQ(s.algorithm_rate_hz, 250.5);
+  EXPECT_EQ(s.latency_us, 9000.0);
+  EXPECT_EQ(s.message, "ok");
+  // The message is optional on input (empty), always written on output.
+  EXPECT_EQ(std::get<StatusSample>(from_jsonl(status_line("message"))).message, "");
+  EXPECT_EQ(nlohmann::json::parse(to_jsonl(s)), nlohmann::json::parse(status_line()));
+}
+
+TEST(JsonlCodec, BadStatusLinesNameLineFieldAndProblem) {
+  // Wrong types.
+  expect_error(status_line("frames_in", R"("101")"), "frames_in",
+               "expected an integer, got a string");
+  expect_error(status_line("frames_processed", "1.5"), "frames_processed",
+               "expected an integer, got a real number");
+  expect_error(status_line("latency_us", "true"), "latency_us", "expected a number, got a boolean");
+  expect_error(status_line("capture_rate_hz", "[60]"), "capture_rate_hz",
+               "expected a number, got an array");
+  expect_error(status_line("message", "7"), "message", "expected a string, got an integer");
+  expect_error(status_line("state", R"("running")"), "state", "unknown state \"running\"");
+  // Missing.
+  expect_error(status_line("algorithm_rate_hz"), "algorithm_rate_hz", "missing");
+  expect_error(status_line("frames_in"), "frames_in", "missing");
+  // Out of range.
+  expect_error(status_line("frames_in", "-1"), "frames_in", "negative");
+  expect_error(status_line("processing_us", "-3.5"), "processing_us", "negative");
+  expect_error(status_line("capture_rate_hz", "1e13"), "capture_rate_hz", "absurd value");
+  expect_error(status_line("frame", "-2"), "frame", "negative frame index");
+  expect_error(status_line("message", "\"" + std::string(300, 'x') + "\""), "message",
+               "longer than 256 characters");
+  expect_error(status_line("latency", "1"), "latency", "unknown key");
+  // NaN and inf: no JSON literal for them, an overflowing number is how an inf arrives.
+  std::string nan_line = status_line();
+  nan_line.replace(nan_line.find("9000.0"), 6, "NaN");
+  expect_error(nan_line, "", "not valid JSON");
+  std::string inf_line = status_line();
+  inf_line.replace(inf_line.find("9000.0"), 6, "1e999");
+  expect_error(inf_line, "", "not valid JSON");
+}
+
+TEST(JsonlCodec, StatusWithNaNOrNegativeFiguresIsNotRecorded) {
+  StatusSample s = std::get<StatusSample>(from_jsonl(status_line()));
+  s.algorithm_rate_hz = std::numeric_limits<double>::quiet_NaN();
+  try {
+    to_jsonl(s);
+    ADD_FAILURE() << "NaN status encoded";
+  } catch (const JsonlError& e) {
+    EXPECT_EQ(e.field(), "algorithm_rate_hz");
+    EXPECT_THAT(e.what(),
+                AllOf(HasSubstr("cannot record status sample"), HasSubstr("not a finite number")));
+  }
+  s.algorithm_rate_hz = std::numeric_limits<double>::infinity();
+  EXPECT_THROW(to_jsonl(s), JsonlError);
+  s.algorithm_rate_hz = 1;
+  s.latency_us = -1;
+  EXPECT_THROW(to_jsonl(s), JsonlError);
+}
+
 TEST(JsonlCodec, EmbeddedObjectsMayCarryForeignKeys) {
   auto j = nlohmann::json::parse(
       R"({"topic":"trigger","frame":1,"device":"d","pressed":true,"at_ms":250})");

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <string>
 
 #include <gmock/gmock.h>
@@ -88,6 +89,51 @@ TEST_F(JsonlFile, ReaderSkipsBlankLinesAndNamesTheBadLine) {
     EXPECT_EQ(e.field(), "pressed");
     EXPECT_THAT(e.what(), HasSubstr(path.string()));
     EXPECT_THAT(e.what(), HasSubstr("line 4"));
+  }
+}
+
+StatusSample status(std::uint64_t frames, double latency_us) {
+  StatusSample s;
+  s.header = SampleHeader{"mouse6d", static_cast<std::int64_t>(frames), 7000, 0};
+  s.state = TrackingState::Tracking;
+  s.frames_in = frames;
+  s.frames_processed = frames;
+  s.latency_us = latency_us;
+  s.message = "camera streaming";
+  return s;
+}
+
+TEST_F(JsonlFile, StatusLinesSitBetweenTheSamplesAndABadOneIsNamed) {
+  const auto path = dir_ / "g.jsonl";
+  {
+    JsonlWriter w(path);
+    w.write(trigger(1, true));
+    w.write(status(60, 8000));
+    w.write(trigger(2, false));
+    EXPECT_THROW(w.write(status(61, std::numeric_limits<double>::quiet_NaN())), JsonlError);
+    EXPECT_EQ(w.lines_written(), 3u);
+  }
+  auto samples = JsonlReader::read_all(path);
+  ASSERT_EQ(samples.size(), 3u);
+  EXPECT_EQ(std::get<StatusSample>(samples[1]).latency_us, 8000);
+  EXPECT_EQ(std::get<StatusSample>(samples[1]).message, "camera streaming");
+
+  {
+    std::ofstream out(path, std::ios::app);
+    out << R"({"topic":"status","frame":62,"stamp_ns":7000,"device":"mouse6d",)"
+        << R"("state":"tracking","frames_in":62,"frames_processed":62,"capture_rate_hz":60,)"
+        << R"("algorithm_rate_hz":-250,"processing_us":4000,"latency_us":8000,"message":""})"
+        << "\n";
+  }
+  JsonlReader r(path);
+  for (int i = 0; i < 3; ++i) ASSERT_TRUE(r.next().has_value());
+  try {
+    r.next();
+    FAIL() << "negative rate accepted";
+  } catch (const JsonlError& e) {
+    EXPECT_EQ(e.line(), 4u);
+    EXPECT_EQ(e.field(), "algorithm_rate_hz");
+    EXPECT_THAT(e.what(), HasSubstr(path.string() + ": line 4: \"algorithm_rate_hz\": negative"));
   }
 }
 

@@ -28,11 +28,7 @@ void BasicDdsWriterNode<Item>::publish_one(const record::Sample& sample) {
 
 template <class Item>
 void BasicDdsWriterNode<Item>::write(const Item& item) {
-  if constexpr (std::is_same_v<Item, SampleBatch>) {
-    for (const auto& s : item) publish_one(s);
-  } else {
-    publish_one(item);
-  }
+  for_each_sample(item, [this](const record::Sample& s) { publish_one(s); });
 }
 
 template class BasicDdsWriterNode<record::Sample>;

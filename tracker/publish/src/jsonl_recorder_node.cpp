@@ -13,7 +13,8 @@ BasicJsonlRecorderNode<Item>::BasicJsonlRecorderNode(std::string name,
     : graph::Writer<Item>(std::move(name)), writer_(path) {}
 
 template <class Item>
-void BasicJsonlRecorderNode<Item>::record_one(const record::Sample& sample) {
+void BasicJsonlRecorderNode<Item>::append(const record::Sample& sample) {
+  std::lock_guard lock(mutex_);
   try {
     writer_.write(sample);
     counters_.count_published();
@@ -24,11 +25,7 @@ void BasicJsonlRecorderNode<Item>::record_one(const record::Sample& sample) {
 
 template <class Item>
 void BasicJsonlRecorderNode<Item>::write(const Item& item) {
-  if constexpr (std::is_same_v<Item, SampleBatch>) {
-    for (const auto& s : item) record_one(s);
-  } else {
-    record_one(item);
-  }
+  for_each_sample(item, [this](const record::Sample& s) { append(s); });
 }
 
 template class BasicJsonlRecorderNode<record::Sample>;

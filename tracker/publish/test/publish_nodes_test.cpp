@@ -140,6 +140,59 @@ TEST_F(JsonlRecorder, RecordsOneLinePerSampleAndSkipsInvalidOnes) {
   EXPECT_FALSE(std::get<record::Pose6Sample>(samples[2]).position_m);
 }
 
+record::StatusSample status(std::uint64_t frames) {
+  record::StatusSample s;
+  s.header = {"mouse6d", static_cast<std::int64_t>(frames), 5000, 0};
+  s.state = TrackingState::Tracking;
+  s.frames_in = frames;
+  s.frames_processed = frames;
+  s.capture_rate_hz = 60;
+  s.algorithm_rate_hz = 250;
+  s.processing_us = 4000;
+  s.latency_us = 9000;
+  return s;
+}
+
+TEST_F(JsonlRecorder, StatusReportsFromAnotherThreadGoBetweenWholeLines) {
+  graph::QueueBuffer<SampleBatch> in("batches");
+  JsonlBatchRecorderNode node("jsonl", path_);
+  graph::connect(in, node.input);
+  in.add_producer();
+  node.start();
+  constexpr int kFrames = 200;
+  constexpr int kReports = 20;
+  std::thread reporter([&] {
+    for (int i = 0; i < kReports; ++i) node.append(Sample{status(static_cast<std::uint64_t>(i))});
+  });
+  for (int f = 0; f < kFrames; ++f) in.push(SampleBatch{pose(f, 0.001 * f), trigger(f, f % 2)});
+  reporter.join();
+  in.close_producer();
+  node.join();
+  record::StatusSample bad = status(99);
+  bad.latency_us = NAN;
+  node.append(Sample{bad});               // refused, counted
+  node.append(Sample{status(kReports)});  // after the graph stopped: the final report
+  EXPECT_EQ(node.state(), graph::NodeState::Finished) << node.error_message();
+  EXPECT_EQ(node.counters().published(), 2u * kFrames + kReports + 1);
+  EXPECT_EQ(node.counters().rejected(), 1u);
+  EXPECT_THAT(node.counters().last_rejection(), ::testing::HasSubstr("latency_us"));
+
+  const auto samples = record::JsonlReader::read_all(path_);  // every line parses
+  ASSERT_EQ(samples.size(), 2u * kFrames + kReports + 1);
+  std::vector<std::uint64_t> reports;
+  std::int64_t last_pose_frame = -1;
+  for (const auto& s : samples) {
+    if (const auto* st = std::get_if<record::StatusSample>(&s)) reports.push_back(st->frames_in);
+    if (const auto* p6 = std::get_if<record::Pose6Sample>(&s)) {
+      EXPECT_EQ(p6->header.frame, last_pose_frame + 1);  // the graph's order is kept
+      last_pose_frame = p6->header.frame;
+    }
+  }
+  ASSERT_EQ(reports.size(), static_cast<std::size_t>(kReports + 1));
+  for (std::size_t i = 0; i < reports.size(); ++i) EXPECT_EQ(reports[i], i);
+  EXPECT_EQ(std::get<record::StatusSample>(samples.back()).algorithm_rate_hz, 250);
+}
+
 TEST_F(JsonlRecorder, UnwritablePathIsAClearError) {
   EXPECT_THAT([] { JsonlRecorderNode node("jsonl", "/no/such/dir/rec.jsonl"); },
               ::testing::ThrowsMessage<std::system_error>(::testing::HasSubstr("rec.jsonl")));

@@ -3,7 +3,10 @@
 // disk when write() returns, so a crash leaves a valid record up to the last sample.
 // An invalid sample is not recorded: it is counted (rejected()) and the node goes on; an I/O
 // error (disk full, ...) ends the node in state Failed with the file's name in the message.
+// Samples that do not travel through the graph (the tracker's periodic vg/status reports)
+// go in with append(), from any thread, also after the graph has stopped.
 #include <filesystem>
+#include <mutex>
 #include <string>
 
 #include "vg/graph/writer.hpp"
@@ -19,6 +22,10 @@ class BasicJsonlRecorderNode final : public graph::Writer<Item> {
   // Opens (truncates) the file now: throws std::system_error naming it if that fails.
   BasicJsonlRecorderNode(std::string name, const std::filesystem::path& path);
 
+  // Thread-safe: one line, between two of the graph's lines. An invalid sample is counted
+  // as rejected; an I/O error throws std::system_error naming the file.
+  void append(const record::Sample& sample);
+
   const PublishCounters& counters() const noexcept { return counters_; }
   const std::filesystem::path& path() const noexcept { return writer_.path(); }
 
@@ -26,7 +33,7 @@ class BasicJsonlRecorderNode final : public graph::Writer<Item> {
   void write(const Item& item) override;
 
  private:
-  void record_one(const record::Sample& sample);
+  std::mutex mutex_;  // append() runs on the node's thread and on others
   record::JsonlWriter writer_;
   PublishCounters counters_;
 };
