@@ -1,0 +1,44 @@
+#pragma once
+// `vg-measure mouse6d-dynamics`: jitter, filter lag, resolution, Z range and orientation range
+// of the 6-DOF mouse on rendered frames, as a Markdown report (thesis Table 5.1 beside ours)
+// and the raw per-frame CSV.
+#include <cstdint>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "vg/protocol/mouse6d_dynamics.hpp"
+#include "vg/protocol/mouse6d_range.hpp"
+
+namespace vg::protocol {
+
+struct Mouse6dDynamicsOptions {
+  bool quick{false};  // fewer frames and coarser sweeps (a smoke run)
+  std::uint64_t seed{1};
+};
+
+struct Mouse6dDynamicsReport {
+  Mouse6dSetup setup;
+  filter::OneEuroPoseParams filter;
+  int jitter_frames{0}, jitter_settle_frames{0};
+  std::vector<Jitter6> jitter;
+  LagSpec6 lag_spec;
+  std::vector<Lag6> lag;  // one per prediction horizon
+  Resolution6 resolution;
+  int resolution_frames_per_side{0};
+  std::vector<RangeZ6> range_z;
+  int range_frames{0};
+  std::vector<AngleRange6> angles;
+  int angle_frames{0};
+  std::vector<Record6> records;
+};
+
+// The default jitter cases: 30 cm at the protocol's 20/20/20 degrees (the reference), 30 cm
+// frontal and tilted, and 15 cm, 50 cm, 1 m, 2 m.
+std::vector<StaticCase6> default_jitter_cases();
+
+Mouse6dDynamicsReport run_mouse6d_dynamics(const Mouse6dDynamicsOptions& options);
+void write_dynamics_markdown(const Mouse6dDynamicsReport& report, std::ostream& out,
+                             const std::string& command);
+
+}  // namespace vg::protocol

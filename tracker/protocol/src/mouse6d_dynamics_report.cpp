@@ -1,0 +1,214 @@
+#include "vg/protocol/mouse6d_dynamics_report.hpp"
+
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+#include <stdexcept>
+
+namespace vg::protocol {
+namespace {
+
+std::string fmt(double v, int digits) {
+  if (!std::isfinite(v)) return "n/a";
+  std::ostringstream os;
+  os << std::fixed << std::setprecision(digits) << v;
+  return os.str();
+}
+
+std::string mm(double m, int digits = 4) { return fmt(m * 1e3, digits); }
+
+std::string case_label(const StaticCase6& c) {
+  std::ostringstream os;
+  os << c.name << " (" << fmt(c.position_m.z() * 100, 0) << " cm, " << fmt(c.euler_deg[0], 0)
+     << "/" << fmt(c.euler_deg[1], 0) << "/" << fmt(c.euler_deg[2], 0) << "°)";
+  return os.str();
+}
+
+std::string interval(double lo, double hi, double scale, int digits, const char* unit) {
+  if (!std::isfinite(lo) || !std::isfinite(hi)) return "does not hold";
+  return fmt(lo * scale, digits) + unit + " … " + fmt(hi * scale, digits) + unit;
+}
+
+const char* axis_name(int a) {
+  static constexpr const char* kNames[] = {"RX", "RY", "RZ"};
+  return kNames[a];
+}
+
+}  // namespace
+
+std::vector<StaticCase6> default_jitter_cases() {
+  return {
+      {"reference", {0.0, 0.0, 0.30}, {20, 20, 20}},
+      {"frontal", {0.0, 0.0, 0.30}, {0, 0, 0}},
+      {"tilted", {0.0, 0.0, 0.30}, {40, 0, 0}},
+      {"near", {0.0, 0.0, 0.15}, {20, 20, 20}},
+      {"mid", {0.0, 0.0, 0.50}, {20, 20, 20}},
+      {"far", {0.0, 0.0, 1.00}, {20, 20, 20}},
+      {"farthest", {0.0, 0.0, 2.00}, {20, 20, 20}},
+  };
+}
+
+Mouse6dDynamicsReport run_mouse6d_dynamics(const Mouse6dDynamicsOptions& o) {
+  Mouse6dDynamicsReport r;
+  r.setup.seed = o.seed;
+  r.jitter_frames = o.quick ? 300 : 1500;
+  r.jitter_settle_frames = o.quick ? 120 : 300;
+  for (const StaticCase6& c : default_jitter_cases())
+    r.jitter.push_back(measure_jitter6(r.setup, c, r.jitter_frames, r.jitter_settle_frames,
+                                       r.filter, &r.records));
+  for (double prediction_s : {0.0, 0.002, 1.0 / 60}) {
+    filter::OneEuroPoseParams p = r.filter;
+    p.prediction_s = prediction_s;
+    r.lag.push_back(measure_lag6(r.setup, r.lag_spec, p, &r.records));
+  }
+  r.resolution_frames_per_side = o.quick ? 8 : 20;
+  r.resolution = measure_resolution6(r.setup, default_jitter_cases().front(),
+                                     r.resolution_frames_per_side);
+  r.range_frames = o.quick ? 6 : 30;
+  const std::vector<double> near{0.25, 0.20, 0.18, 0.16, 0.15, 0.14, 0.13, 0.12, 0.11, 0.10};
+  const std::vector<double> far{0.4, 0.5, 0.75, 1.0, 1.25, 1.5, 1.75, 2.0, 2.5, 3.0, 3.5, 4.0};
+  for (const std::array<double, 3> e : {std::array<double, 3>{20, 20, 20}, {0, 0, 0}})
+    r.range_z.push_back(
+        measure_range_z6(r.setup, e, 0.30, near, far, r.range_frames, &r.records));
+  r.angle_frames = o.quick ? 4 : 10;
+  for (int axis = 0; axis < 3; ++axis)
+    r.angles.push_back(measure_angle_range6(r.setup, axis, 0.30, o.quick ? 10.0 : 5.0,
+                                            axis == 2 ? 180.0 : 90.0, r.angle_frames,
+                                            &r.records));
+  return r;
+}
+
+void write_dynamics_markdown(const Mouse6dDynamicsReport& r, std::ostream& out,
+                             const std::string& command) {
+  if (r.jitter.empty() || r.lag.empty())
+    throw std::invalid_argument("write_dynamics_markdown: the report has no jitter or lag run");
+  const Jitter6& ref = r.jitter.front();
+  const auto& pos = r.filter.position;
+  const auto& rot = r.filter.orientation;
+  out << "# 6-DOF mouse: jitter, filter lag, resolution and range on rendered frames\n\n"
+      << "Reproduce with `" << command << "`; raw data (one row per frame) in "
+      << "`mouse6d-dynamics-raw.csv`.\n\n"
+      << "Camera: 640x480, 37° FOV, lens k1 = " << r.setup.k1
+      << ", read noise σ " << r.setup.read_noise_dn
+      << " DN, shot noise, PSF σ 0.6 px, 60 Hz. Device: the default pattern (3 mm LEDs, "
+         "emission cos⁴). Processing: the tracker's 6-DOF processing (vg::detect blobs, "
+         "windowed centroid, vg::identify, vg::pose6 calibrated pose given the true "
+         "intrinsics and distortion), then the One Euro filter with its defaults (position "
+      << pos.min_cutoff_hz << " Hz / beta " << pos.beta << " s/m, orientation "
+      << rot.min_cutoff_hz << " Hz / beta " << rot.beta << " s/rad, d_cutoff "
+      << pos.d_cutoff_hz << " Hz). Seed " << r.setup.seed << ".\n\n";
+
+  const Lag6& lag0 = r.lag.front();
+  out << "## Summary beside the thesis\n\n"
+      << "| | Thesis (Table 5.1) | ours |\n|---|---|---|\n"
+      << "| Jitter, static at 30 cm (RX = RY = RZ = 20°), raw | 0.2 mm, 3° (1-3 Hz) | std ≤ "
+      << mm(ref.raw.worst_position_std_m()) << " mm, ≤ " << fmt(ref.raw.worst_angle_std_deg(), 4)
+      << "° (worst axis) |\n"
+      << "| same, One Euro filtered (target < 0.01 mm, < 0.01°) | | std ≤ "
+      << mm(ref.filtered.worst_position_std_m()) << " mm, ≤ "
+      << fmt(ref.filtered.worst_angle_std_deg(), 4) << "° |\n"
+      << "| Lag the filter adds at 0.5 m/s (mean over the motion, from rest) | | "
+      << mm(lag0.added_m.mean, 2) << " mm (last frame " << mm(lag0.added_end_m, 2) << " mm) |\n";
+  for (const RangeZ6& z : r.range_z)
+    out << "| Range Z on the axis, RX/RY/RZ " << fmt(z.euler_deg[0], 0) << "/"
+        << fmt(z.euler_deg[1], 0) << "/" << fmt(z.euler_deg[2], 0) << "° | 14 cm - 1.0 m | "
+        << interval(z.min_z_m, z.max_z_m, 100, 0, " cm") << " |\n";
+  out << "| Range, orientation (each angle alone, 30 cm) | pitch ±180°, roll/heading ±45° | ";
+  for (const AngleRange6& a : r.angles)
+    out << axis_name(a.axis) << " " << interval(a.min_deg, a.max_deg, 1, 0, "°") << "; ";
+  out << "|\n"
+      << "| Resolution at 30 cm, X / Y / Z, RX / RY / RZ | | "
+      << mm(r.resolution.step[0], 3) << " / " << mm(r.resolution.step[1], 3) << " / "
+      << mm(r.resolution.step[2], 3) << " mm, " << fmt(r.resolution.step[3], 3) << " / "
+      << fmt(r.resolution.step[4], 3) << " / " << fmt(r.resolution.step[5], 3) << "° |\n\n";
+
+  out << "## Jitter of a static device\n\n"
+      << r.jitter_frames << " frames (" << fmt(r.jitter_frames / 60.0, 0) << " s) after "
+      << r.jitter_settle_frames
+      << " frames of settling; std (peak-to-peak) of each output; position in mm, angles in "
+         "degrees (Euler, R = Rx Ry Rz).\n\n"
+      << "| case | | X | Y | Z | RX | RY | RZ | lost |\n|---|---|---|---|---|---|---|---|---|\n";
+  for (const Jitter6& j : r.jitter)
+    for (int filtered = 0; filtered < 2; ++filtered) {
+      const Spread6& s = filtered ? j.filtered : j.raw;
+      out << "| " << (filtered ? "" : case_label(j.pose)) << " | "
+          << (filtered ? "filtered" : "raw") << " |";
+      for (int a = 0; a < 6; ++a) {
+        const double scale = a < 3 ? 1e3 : 1.0;
+        out << " " << fmt(s.axis[a].std * scale, 4) << " (" << fmt(s.axis[a].peak_to_peak * scale, 3)
+            << ") |";
+      }
+      out << " " << (filtered ? "" : std::to_string(j.lost) + "/" + std::to_string(j.frames))
+          << " |\n";
+    }
+
+  const LagSpec6& ls = r.lag_spec;
+  out << "\n## Lag in motion\n\n"
+      << "At rest " << ls.rest_frames << " frames, then " << fmt(ls.velocity_mps.norm(), 2)
+      << " m/s along X for " << ls.moving_frames << " frames (" << mm(ls.velocity_mps.norm() *
+      ls.moving_frames / 60.0, 0) << " mm) at Z = " << fmt(ls.start_m.z() * 100, 0)
+      << " cm, RX = RY = RZ = " << fmt(ls.euler_deg[0], 0)
+      << "°. Along the motion, over the moving frames (mean / worst, mm; positive = behind the "
+         "truth). The static jitter column is the worst-axis position std of the filtered "
+         "output over the second half of the rest.\n\n"
+      << "| prediction | filtered behind truth | raw behind truth | added by the filter | "
+         "added, last frame | static jitter std | lost |\n|---|---|---|---|---|---|---|\n";
+  for (const Lag6& l : r.lag)
+    out << "| " << fmt(l.prediction_s * 1e3, 1) << " ms | " << mm(l.filtered_behind_m.mean, 2)
+        << " / " << mm(l.filtered_behind_m.worst, 2) << " | " << mm(l.raw_behind_m.mean, 2)
+        << " / " << mm(l.raw_behind_m.worst, 2) << " | " << mm(l.added_m.mean, 2) << " / "
+        << mm(l.added_m.worst, 2) << " | " << mm(l.added_end_m, 2) << " | "
+        << mm(l.static_jitter_std_m, 4) << " mm | " << l.lost << " |\n";
+
+  out << "\n## Resolution\n\n"
+      << "Smallest step (tried 1 µm … 10 mm and 0.001° … 5°) after which all "
+      << r.resolution_frames_per_side << " raw outputs lie beyond all " << r.resolution_frames_per_side
+      << " before it, at " << case_label(r.resolution.pose) << ": X "
+      << mm(r.resolution.step[0], 3) << ", Y " << mm(r.resolution.step[1], 3) << ", Z "
+      << mm(r.resolution.step[2], 3) << " mm; RX " << fmt(r.resolution.step[3], 3) << ", RY "
+      << fmt(r.resolution.step[4], 3) << ", RZ " << fmt(r.resolution.step[5], 3) << "°.\n";
+
+  out << "\n## Range in Z\n\n"
+      << "On the optical axis, " << r.range_frames
+      << " frames per depth, swept from 30 cm down and up until the first depth that fails. "
+         "Holds: every frame tracked and no false pose (position error > max(2 mm, 2 % Z) or "
+         "orientation error > 5°). Errors: |position error| (3-D) and the rotation angle of "
+         "the orientation error, worst (RMS); Z jitter std raw / filtered; faintest visible "
+         "LED's total signal.\n\n";
+  for (const RangeZ6& z : r.range_z) {
+    out << "### RX/RY/RZ = " << fmt(z.euler_deg[0], 0) << "/" << fmt(z.euler_deg[1], 0) << "/"
+        << fmt(z.euler_deg[2], 0) << "°: " << interval(z.min_z_m, z.max_z_m, 100, 0, " cm")
+        << "\n\nBelow: " << (z.below_min.empty() ? "not reached" : z.below_min)
+        << ". Above: " << (z.above_max.empty() ? "not reached" : z.above_max) << ".\n\n"
+        << "| Z | tracked | position error mm | angle error ° | Z jitter std raw / filtered mm "
+           "| faintest LED DN | |\n|---|---|---|---|---|---|---|\n";
+    for (const DepthPoint6& p : z.points) {
+      const PoseCheck6& c = p.check;
+      out << "| " << fmt(p.z_m * 100, 0) << " cm | " << c.tracked << "/" << c.frames << " | "
+          << mm(c.position_m.worst, 3) << " (" << mm(c.position_m.rms, 3) << ") | "
+          << fmt(c.angle_deg.worst, 3) << " (" << fmt(c.angle_deg.rms, 3) << ") | "
+          << mm(c.z_raw.std, 4) << " / " << mm(c.z_filtered.std, 4) << " | "
+          << fmt(c.min_led_flux_dn, 0) << " | " << (c.holds() ? "holds" : c.failure) << " |\n";
+    }
+    out << "\n";
+  }
+
+  out << "## Orientation range\n\nEach Euler angle swept alone (the others 0) at 30 cm on the "
+         "axis, "
+      << r.angle_frames << " frames per angle, same rule as the Z range.\n\n"
+      << "| angle | holds over | fails below because | fails above because |\n"
+         "|---|---|---|---|\n";
+  for (const AngleRange6& a : r.angles)
+    out << "| " << axis_name(a.axis) << " | " << interval(a.min_deg, a.max_deg, 1, 0, "°")
+        << " | " << (a.below_min.empty() ? "not reached" : a.below_min) << " | "
+        << (a.above_max.empty() ? "not reached" : a.above_max) << " |\n";
+  out << "\n| angle | value | position error mm | angle error ° | faintest LED DN |\n"
+         "|---|---|---|---|---|\n";
+  for (const AngleRange6& a : r.angles)
+    for (const auto& [angle, c] : a.points)
+      out << "| " << axis_name(a.axis) << " | " << fmt(angle, 0) << "° | "
+          << mm(c.position_m.worst, 3) << " | " << fmt(c.angle_deg.worst, 3) << " | "
+          << fmt(c.min_led_flux_dn, 0) << " |\n";
+}
+
+}  // namespace vg::protocol
