@@ -45,18 +45,26 @@ SampleSubscriber::SampleSubscriber(SampleSubscriber&&) noexcept = default;
 SampleSubscriber& SampleSubscriber::operator=(SampleSubscriber&&) noexcept = default;
 
 std::vector<record::Sample> SampleSubscriber::take_all() {
+  std::vector<DeviceGone> ignored;
+  return take_all(ignored);
+}
+
+std::vector<record::Sample> SampleSubscriber::take_all(std::vector<DeviceGone>& gone) {
   std::vector<record::Sample> out;
+  std::vector<std::string> gone_here;
   std::apply(
       [&](auto&... slot) {
         const auto drain = [&](auto& s) {
           if (!s) return;
-          for (const auto& wire : s->take_all()) {
+          gone_here.clear();
+          for (const auto& wire : s->take_all(gone_here)) {
             try {
               out.emplace_back(from_wire(wire));
             } catch (const record::InvalidSample&) {
               readers_->rejected.fetch_add(1, std::memory_order_relaxed);
             }
           }
+          for (auto& device : gone_here) gone.push_back({s->kind, std::move(device)});
         };
         (drain(slot), ...);
       },

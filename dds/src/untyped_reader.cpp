@@ -118,35 +118,41 @@ UntypedReader& UntypedReader::operator=(UntypedReader&& other) noexcept {
   return *this;
 }
 
-std::size_t UntypedReader::take(const Visitor& visit) {
+template <class TakeFn>
+std::size_t UntypedReader::take_with(TakeFn take_fn, const Visitor& visit,
+                                     const GoneVisitor& gone) {
   std::size_t valid = 0;
   for (;;) {
     LoanGuard loan(reader_.get());
-    check(loan.take(), "dds_take(" + topic_name_ + ")");
+    const dds_return_t n = take_fn(loan);
+    if (n < 0) return valid;  // nothing to take (take_fn throws on real errors)
     for (std::int32_t i = 0; i < loan.count(); ++i) {
-      if (!loan.info(i).valid_data) continue;
-      ++valid;
-      visit(loan.sample(i), loan.info(i));
+      const dds_sample_info_t& info = loan.info(i);
+      if (info.valid_data) {
+        ++valid;
+        visit(loan.sample(i), info);
+      }
+      if (gone && info.instance_state != DDS_IST_ALIVE) gone(loan.sample(i), info);
     }
     if (loan.count() < LoanGuard::kMaxSamples) return valid;
   }
 }
 
+std::size_t UntypedReader::take(const Visitor& visit, const GoneVisitor& gone) {
+  return take_with(
+      [&](LoanGuard& loan) { return check(loan.take(), "dds_take(" + topic_name_ + ")"); }, visit,
+      gone);
+}
+
 std::size_t UntypedReader::take_instance(dds_instance_handle_t instance, const Visitor& visit) {
-  std::size_t valid = 0;
-  for (;;) {
-    LoanGuard loan(reader_.get());
-    const dds_return_t n = loan.take_instance(instance);
-    // The instance may vanish between lookup and take (e.g. all its writers left).
-    if (n == DDS_RETCODE_PRECONDITION_NOT_MET || n == DDS_RETCODE_BAD_PARAMETER) return valid;
-    check(n, "dds_take_instance(" + topic_name_ + ")");
-    for (std::int32_t i = 0; i < loan.count(); ++i) {
-      if (!loan.info(i).valid_data) continue;
-      ++valid;
-      visit(loan.sample(i), loan.info(i));
-    }
-    if (loan.count() < LoanGuard::kMaxSamples) return valid;
-  }
+  return take_with(
+      [&](LoanGuard& loan) -> dds_return_t {
+        const dds_return_t n = loan.take_instance(instance);
+        // The instance may vanish between lookup and take (e.g. all its writers left).
+        if (n == DDS_RETCODE_PRECONDITION_NOT_MET || n == DDS_RETCODE_BAD_PARAMETER) return -1;
+        return check(n, "dds_take_instance(" + topic_name_ + ")");
+      },
+      visit, {});
 }
 
 dds_instance_handle_t UntypedReader::lookup_instance(const void* key_sample) const {

@@ -70,5 +70,52 @@ TEST(SampleBus, WakeEndsASubscriberWait) {
   EXPECT_LT(std::chrono::steady_clock::now() - t0, 5s);
 }
 
+record::Pose4Sample pose4(const std::string& device, std::int64_t frame) {
+  record::Pose4Sample s;
+  s.header = {device, frame, monotonic_now_ns(), 0};
+  s.state = TrackingState::Tracking;
+  s.position_m = std::array<double, 3>{0, 0, 1};
+  s.roll_deg = 5;
+  s.leds = 2;
+  return s;
+}
+
+TEST(SampleBus, AClosedWriterReportsItsDevicesGoneAndNoOthers) {
+  Participant p(test::test_domain());
+  SampleSubscriber sub(p, {TopicKind::Pose4, TopicKind::Trigger});
+  std::vector<SampleSubscriber::DeviceGone> gone;
+  SamplePublisher stays(p);
+  std::size_t got = 0;
+  {
+    SamplePublisher leaves(p);  // a second tracker: its own writers
+    ASSERT_TRUE(stays.wait_for_readers(TopicKind::Pose4, 1, 5s));
+    ASSERT_TRUE(leaves.wait_for_readers(TopicKind::Pose4, 1, 5s));
+    stays.publish(pose4("stays", 1));
+    leaves.publish(pose4("leaves", 1));
+    const auto deadline = std::chrono::steady_clock::now() + 5s;
+    while (got < 2 && std::chrono::steady_clock::now() < deadline) {
+      sub.wait(50ms);
+      got += sub.take_all(gone).size();
+    }
+    ASSERT_EQ(got, 2u);
+    EXPECT_TRUE(gone.empty());
+  }  // `leaves` deletes its writer: its instance is disposed
+  const auto deadline = std::chrono::steady_clock::now() + 5s;
+  while (gone.empty() && std::chrono::steady_clock::now() < deadline) {
+    sub.wait(50ms);
+    EXPECT_TRUE(sub.take_all(gone).empty());
+  }
+  ASSERT_EQ(gone.size(), 1u);
+  EXPECT_EQ(gone[0].device, "leaves");
+  EXPECT_EQ(gone[0].topic, TopicKind::Pose4);
+  // The device that stays is still alive: a new sample, no notice.
+  stays.publish(pose4("stays", 2));
+  const auto again = receive(sub, 1);
+  ASSERT_EQ(again.size(), 1u);
+  EXPECT_EQ(std::get<record::Pose4Sample>(again[0]).header.device, "stays");
+  sub.take_all(gone);
+  EXPECT_EQ(gone.size(), 1u);
+}
+
 }  // namespace
 }  // namespace vg::dds

@@ -1,6 +1,8 @@
 // DDS between two processes on loopback: this test and vg_dds_test_peer (spawned).
 #include <chrono>
 #include <cstring>
+#include <set>
+#include <string>
 #include <thread>
 
 #include <gtest/gtest.h>
@@ -9,6 +11,7 @@
 #include "test_domain.hpp"
 #include "vg/dds/convert.hpp"
 #include "vg/dds/reader.hpp"
+#include "vg/dds/sample_subscriber.hpp"
 #include "vg/dds/writer.hpp"
 
 namespace vg::dds {
@@ -113,6 +116,52 @@ TEST(TwoProcesses, LivelinessLossIsReportedSoonAfterTheWriterIsKilled) {
   std::printf("liveliness loss noticed %.0f ms after SIGKILL (lease %lld ms)\n",
               std::chrono::duration<double, std::milli>(noticed_after).count(),
               static_cast<long long>(kStreamLivelinessLease.count()));
+}
+
+TEST(TwoProcesses, AKilledWriterMarksOnlyItsOwnDevicesGone) {
+  auto left = spawn_peer({"publish", "left"});
+  auto right = spawn_peer({"publish", "right"});
+  Participant p(test::test_domain());
+  SampleSubscriber sub(p, {TopicKind::Pose6});
+  std::vector<SampleSubscriber::DeviceGone> gone;
+  std::set<std::string> seen;
+  auto deadline = Clock::now() + 10s;
+  while (seen.size() < 2 && Clock::now() < deadline) {
+    sub.wait(50ms);
+    for (const auto& s : sub.take_all(gone))
+      seen.insert(std::get<record::Pose6Sample>(s).header.device);
+  }
+  ASSERT_EQ(seen, (std::set<std::string>{"left", "right"}));
+  EXPECT_TRUE(gone.empty());
+
+  right.kill(SIGKILL);  // no goodbye: only its lease can tell
+  const auto killed_at = Clock::now();
+  EXPECT_EQ(right.wait(), 128 + SIGKILL);
+  std::size_t left_after_kill = 0;
+  deadline = killed_at + 5s;
+  while (gone.empty() && Clock::now() < deadline) {
+    sub.wait(50ms);
+    for (const auto& s : sub.take_all(gone)) {
+      left_after_kill += std::get<record::Pose6Sample>(s).header.device == "left";
+    }
+  }
+  const auto noticed_after = Clock::now() - killed_at;
+  ASSERT_EQ(gone.size(), 1u) << "the killed writer's device was not reported gone";
+  EXPECT_EQ(gone[0].device, "right");
+  EXPECT_EQ(gone[0].topic, TopicKind::Pose6);
+  EXPECT_LT(noticed_after, 2s);
+  // The other tracker goes on and is never reported gone.
+  const auto until = Clock::now() + 300ms;
+  while (Clock::now() < until) {
+    sub.wait(20ms);
+    for (const auto& s : sub.take_all(gone)) {
+      left_after_kill += std::get<record::Pose6Sample>(s).header.device == "left";
+    }
+  }
+  EXPECT_EQ(gone.size(), 1u);
+  EXPECT_GT(left_after_kill, 5u);
+  std::printf("device 'right' reported gone %.0f ms after SIGKILL; 'left' kept publishing\n",
+              std::chrono::duration<double, std::milli>(noticed_after).count());
 }
 
 TEST(TwoProcesses, LateReaderGetsTheTransientLocalScreenCalibration) {

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cstring>
 #include <optional>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -16,6 +17,8 @@ namespace vg::dds {
 template <WireType T>
 class Reader {
  public:
+  static constexpr TopicKind kind = TopicTraits<T>::kind;
+
   explicit Reader(const Participant& participant, std::optional<QosProfile> qos = std::nullopt,
                   ReaderEvents events = {})
       : Reader(participant, topic_name(TopicTraits<T>::kind), std::move(qos), std::move(events)) {}
@@ -31,6 +34,22 @@ class Reader {
     std::vector<T> out;
     reader_.take(
         [&](const void* s, const dds_sample_info_t&) { out.push_back(*static_cast<const T*>(s)); });
+    return out;
+  }
+
+  // take_all(), and the device ids of the instances that have no live writer any more (their
+  // last writer's lease expired, or it left or disposed them): the samples come first.
+  std::vector<T> take_all(std::vector<std::string>& gone_devices) {
+    std::vector<T> out;
+    reader_.take(
+        [&](const void* s, const dds_sample_info_t&) { out.push_back(*static_cast<const T*>(s)); },
+        [&](const void* s, const dds_sample_info_t&) {
+          const auto& id = static_cast<const T*>(s)->device_id;
+          std::string device(id, strnlen(id, sizeof id));
+          if (std::find(gone_devices.begin(), gone_devices.end(), device) == gone_devices.end()) {
+            gone_devices.push_back(std::move(device));
+          }
+        });
     return out;
   }
 

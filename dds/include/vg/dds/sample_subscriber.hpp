@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <initializer_list>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "vg/dds/participant.hpp"
@@ -27,6 +28,17 @@ class SampleSubscriber {
 
   // Everything received since the last call, topic by topic.
   std::vector<record::Sample> take_all();
+
+  // A device whose instance on one topic has no live writer any more.
+  struct DeviceGone {
+    TopicKind topic;
+    std::string device;
+  };
+  // take_all(), and in `gone` the devices whose last writer on a subscribed topic went away
+  // since the last call: its lease expired (the tracker was killed) or it left (the tracker
+  // closed). Per device: the other devices on the topic are not affected. A device comes
+  // back with its next sample.
+  std::vector<record::Sample> take_all(std::vector<DeviceGone>& gone);
   // Blocks until some topic holds data, wake() is called, or the timeout passes.
   // Returns true when data is there.
   bool wait(std::chrono::nanoseconds timeout);

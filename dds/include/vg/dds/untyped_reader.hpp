@@ -20,6 +20,10 @@ class UntypedReader {
  public:
   // Called once per valid sample (invalid ones, e.g. "no writers left" notices, are skipped).
   using Visitor = std::function<void(const void* sample, const dds_sample_info_t& info)>;
+  // Called for every sample taken whose instance is no longer alive (DDS_IST_NOT_ALIVE_*: its
+  // last writer lost liveliness or left, or disposed it), valid or not, after `Visitor` saw
+  // it. Only the key fields of `sample` are meaningful.
+  using GoneVisitor = std::function<void(const void* sample, const dds_sample_info_t& info)>;
 
   UntypedReader(dds_entity_t participant, dds_entity_t topic, std::string topic_name,
                 const QosProfile& qos, ReaderEvents events);
@@ -28,7 +32,7 @@ class UntypedReader {
   UntypedReader& operator=(UntypedReader&&) noexcept;
 
   // Takes everything the reader holds (or only `instance`); returns the valid samples seen.
-  std::size_t take(const Visitor& visit);
+  std::size_t take(const Visitor& visit, const GoneVisitor& gone = {});
   std::size_t take_instance(dds_instance_handle_t instance, const Visitor& visit);
   // DDS_HANDLE_NIL when the key of `key_sample` has never been seen.
   dds_instance_handle_t lookup_instance(const void* key_sample) const;
@@ -52,6 +56,8 @@ class UntypedReader {
 
  private:
   void delete_reader() noexcept;
+  template <class TakeFn>
+  std::size_t take_with(TakeFn take_fn, const Visitor& visit, const GoneVisitor& gone);
   std::string topic_name_;
   // Listener arguments: they outlive reader_.
   std::unique_ptr<ReaderEvents> events_;
