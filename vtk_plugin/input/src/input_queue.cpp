@@ -10,6 +10,17 @@ const record::SampleHeader& header_of(const record::Sample& sample) {
   return std::visit([](const auto& s) -> const record::SampleHeader& { return s.header; }, sample);
 }
 
+namespace {
+
+// The samples a tracker sends continuously: the ones whose writers are watched for going away.
+bool is_stream(const record::Sample& s) {
+  return std::holds_alternative<record::Pose6Sample>(s) ||
+         std::holds_alternative<record::Pose4Sample>(s) ||
+         std::holds_alternative<record::CursorSample>(s);
+}
+
+}  // namespace
+
 InputQueue::InputQueue(SampleFilter filter, std::size_t edge_capacity)
     : filter_(std::move(filter)), edge_capacity_(std::max<std::size_t>(edge_capacity, 1)) {}
 
@@ -27,6 +38,7 @@ void InputQueue::push(record::Sample sample) {
     return;
   }
   ++counters_.accepted;
+  if (is_stream(sample)) gone_.erase(header_of(sample).device);
   if (std::holds_alternative<record::TriggerSample>(sample)) {
     if (edges_.size() >= edge_capacity_) {
       edges_.pop_front();
@@ -62,6 +74,19 @@ std::vector<record::Sample> InputQueue::drain() {
     if (fa != fb) return fa < fb;
     return !is_edge(a) && is_edge(b);
   });
+  return out;
+}
+
+void InputQueue::mark_gone(const std::string& device) {
+  std::lock_guard lock(mutex_);
+  ++counters_.devices_gone;
+  gone_.insert(device);
+}
+
+std::vector<std::string> InputQueue::take_gone() {
+  std::lock_guard lock(mutex_);
+  std::vector<std::string> out(gone_.begin(), gone_.end());
+  gone_.clear();
   return out;
 }
 

@@ -2,7 +2,9 @@
 
 #include <atomic>
 #include <limits>
+#include <string>
 #include <thread>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -49,6 +51,24 @@ TEST(InputQueue, EdgeQueueIsBoundedAndCountsOverflow) {
   ASSERT_EQ(out.size(), 4u);
   EXPECT_EQ(header_of(out.front()).frame, 6);  // the oldest were dropped
   EXPECT_EQ(q.counters().edges_overflowed, 6u);
+}
+
+TEST(InputQueue, GoneDevicesWaitUntilTakenOrUntilTheyComeBack) {
+  InputQueue q;
+  q.push(pose6("a", 1, 0.1));
+  q.push(pose6("b", 1, 0.2));
+  q.mark_gone("b");
+  EXPECT_EQ(q.drain().size(), 2u);  // the last samples still arrive
+  EXPECT_EQ(q.take_gone(), std::vector<std::string>{"b"});
+  EXPECT_TRUE(q.take_gone().empty());
+
+  q.mark_gone("a");
+  q.push(trigger("a", 2, true));  // an edge is not the stream: still gone
+  EXPECT_EQ(q.take_gone(), std::vector<std::string>{"a"});
+  q.mark_gone("a");
+  q.push(pose6("a", 3, 0.1));  // a new tracker for "a": back before the render thread looked
+  EXPECT_TRUE(q.take_gone().empty());
+  EXPECT_EQ(q.counters().devices_gone, 3u);
 }
 
 TEST(InputQueue, DropsAndCountsInvalidSamples) {

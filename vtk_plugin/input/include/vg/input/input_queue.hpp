@@ -3,11 +3,14 @@
 // plugin does it): the newest pose, cursor, screen and status sample per device wait in a
 // latest-value slot, so a slow frame never builds a backlog; trigger edges go into a small
 // bounded queue, because a press or release must not be lost. Invalid samples are dropped
-// and counted here, before they can reach the scene.
+// and counted here, before they can reach the scene. Devices whose tracker went away (DDS:
+// their last writer's lease expired, or it left) wait in a set until the render thread takes
+// them, unless a new pose or cursor of the device arrives first.
 #include <cstdint>
 #include <deque>
 #include <map>
 #include <mutex>
+#include <set>
 #include <string>
 #include <utility>
 #include <vector>
@@ -23,6 +26,7 @@ struct InputCounters {
   std::uint64_t dropped{0};           // failed the filter
   std::uint64_t coalesced{0};         // overwritten in their slot before the render thread saw them
   std::uint64_t edges_overflowed{0};  // trigger edges lost to a full edge queue (oldest first)
+  std::uint64_t devices_gone{0};      // mark_gone() calls
   std::string last_drop_reason;
 };
 
@@ -36,6 +40,11 @@ class InputQueue {
   // frames, poses and cursors come before trigger edges, so an edge acts at its pose).
   std::vector<record::Sample> drain();
 
+  // Any thread: the tracker of `device` is gone (after the samples pushed so far).
+  void mark_gone(const std::string& device);
+  // Render thread, after drain(): the devices gone since the last call and not back since.
+  std::vector<std::string> take_gone();
+
   InputCounters counters() const;
   void set_filter(SampleFilter filter);
 
@@ -45,6 +54,7 @@ class InputQueue {
   std::size_t edge_capacity_;
   std::map<std::pair<std::size_t, std::string>, record::Sample> latest_;  // (topic, device)
   std::deque<record::Sample> edges_;
+  std::set<std::string> gone_;
   InputCounters counters_;
 };
 

@@ -1,0 +1,63 @@
+#include "vg/input/tracker_listener.hpp"
+
+#include <chrono>
+#include <optional>
+#include <vector>
+
+#include "vg/dds/participant.hpp"
+#include "vg/dds/sample_subscriber.hpp"
+
+namespace vg::input {
+
+struct TrackerListener::Dds {
+  explicit Dds(int domain)
+      : participant(static_cast<dds_domainid_t>(domain)),
+        subscriber(participant,
+                   {dds::TopicKind::Pose6, dds::TopicKind::Pose4, dds::TopicKind::Trigger,
+                    dds::TopicKind::Cursor, dds::TopicKind::Screen, dds::TopicKind::Status}) {}
+  dds::Participant participant;
+  dds::SampleSubscriber subscriber;
+  std::uint64_t rejected_before{0};  // of earlier runs
+};
+
+TrackerListener::TrackerListener(InputQueue& queue) : queue_(queue) {}
+
+TrackerListener::~TrackerListener() { stop(); }
+
+void TrackerListener::start(int domain) {
+  if (running_.load()) return;
+  auto dds = std::make_unique<Dds>(domain);  // throws before anything changes
+  dds->rejected_before = rejected_.load();
+  dds_ = std::move(dds);
+  running_ = true;
+  thread_ = std::thread([this] { listen(); });
+}
+
+void TrackerListener::stop() {
+  if (running_.exchange(false)) {
+    dds_->subscriber.wake();
+    thread_.join();
+  }
+  dds_.reset();
+}
+
+void TrackerListener::listen() {
+  using namespace std::chrono_literals;
+  std::vector<dds::SampleSubscriber::DeviceGone> gone;
+  while (running_.load()) {
+    dds_->subscriber.wait(20ms);
+    gone.clear();
+    for (auto& s : dds_->subscriber.take_all(gone)) queue_.push(std::move(s));
+    // Status, trigger and screen writers leave with the same tracker; its pose or cursor
+    // stream is what the scene follows.
+    for (const auto& g : gone) {
+      if (g.topic == dds::TopicKind::Pose6 || g.topic == dds::TopicKind::Pose4 ||
+          g.topic == dds::TopicKind::Cursor) {
+        queue_.mark_gone(g.device);
+      }
+    }
+    rejected_.store(dds_->rejected_before + dds_->subscriber.rejected());
+  }
+}
+
+}  // namespace vg::input
