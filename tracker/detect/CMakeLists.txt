@@ -12,6 +12,15 @@ vg_add_library(vg_detect
     src/run_image.cpp
   PUBLIC_LIBS vg_core opencv_core
   PRIVATE_LIBS opencv_imgproc)
+# The row scan is built for SSE2 (baseline), AVX2 and AVX-512BW, chosen at run time by
+# RunImage (run_scan.hpp); only the two ISA files get the wider instruction sets.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+  target_sources(vg_detect PRIVATE src/run_image_avx2.cpp src/run_image_avx512.cpp)
+  set_source_files_properties(src/run_image_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2")
+  set_source_files_properties(src/run_image_avx512.cpp PROPERTIES
+    COMPILE_OPTIONS "-mavx512f;-mavx512bw")
+  target_compile_definitions(vg_detect PRIVATE VG_DETECT_X86)
+endif()
 
 if(VG_BUILD_TESTS)
   add_subdirectory(test)

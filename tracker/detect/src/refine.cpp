@@ -218,8 +218,8 @@ std::optional<cv::Point2d> centroid_from(const WindowSums& s, const cv::Mat& ima
 }
 
 std::optional<cv::Point2d> weighted_centroid_impl(const cv::Mat& image, const cv::Rect& box,
-                                                  const cv::Rect& limit,
-                                                  const DetectParams& params, bool allow_simd) {
+                                                  const cv::Rect& limit, const DetectParams& params,
+                                                  bool allow_simd) {
   const int m = std::max(params.refine_margin, 0);
   const cv::Rect w = cv::Rect(box.x - m, box.y - m, box.width + 2 * m, box.height + 2 * m) & limit;
   if (w.empty()) return std::nullopt;

@@ -1,68 +1,84 @@
 #pragma once
-// Row scanning of the run encoder (internal header), generic over the block test so that a
-// wider instruction set can be added as another Test. (An AVX2 Test was measured: no gain on
-// a 640x480 frame, the scan is bound by the L2 cache bandwidth, so only SSE2 is built.)
-#include <bit>
+// Row scanning of the run encoder (internal header). The scan is written once, generic over
+// the block test, and compiled once per instruction set: each ISA's source file includes
+// this header and instantiates scan_rows with its own Test. Everything here has internal
+// linkage (anonymous namespace), so no copy compiled for AVX2 can be picked by the linker
+// for the SSE2 path: the AVX2/AVX-512 files use no other inline code.
+#include <cstddef>
 #include <cstdint>
-#include <cstring>
-#include <vector>
 
-#include "vg/detect/run_image.hpp"
+#include "vg/detect/run.hpp"
 
 namespace vg::detect::detail {
 
-constexpr int kBlock = 64;  // pixels tested per early-out
-
-// Turns the bright masks of consecutive blocks of one row into runs.
-class RowRuns {
- public:
-  RowRuns(std::vector<Run>& out, int x_offset, int y) : out_(out), x_offset_(x_offset), y_(y) {}
-
-  [[nodiscard]] bool in_run() const noexcept { return in_run_; }
-
-  // Bits at and above `bits` must be 0 (they end an open run there).
-  void add(std::uint64_t m, int base, int bits) {
-    int pos = 0;
-    while (pos < bits) {
-      if (!in_run_) {
-        const std::uint64_t s = m >> pos;
-        if (s == 0) return;
-        pos += std::countr_zero(s);
-        start_ = base + pos;
-        in_run_ = true;
-      } else {
-        const std::uint64_t z = ~m >> pos;
-        if (z == 0) return;
-        pos += std::countr_zero(z);
-        emit(base + pos - 1);
-      }
-    }
-  }
-  void finish(int last) {
-    if (in_run_) emit(last);
-  }
-
- private:
-  void emit(int last) {
-    out_.push_back(Run{start_ + x_offset_, last + x_offset_, y_});
-    in_run_ = false;
-  }
-  std::vector<Run>& out_;
-  int x_offset_;
-  int y_;
-  int start_{0};
-  bool in_run_{false};
+// One encode call: `rows` rows of `width` pixels from `first` (pixel (x_offset, y0)).
+struct ScanJob {
+  const std::uint8_t* first;
+  std::size_t stride;
+  int width;
+  int readable;  // bytes that may be read from the start of each row (to the image row end)
+  int rows;
+  int x_offset;
+  int y0;
+  std::uint8_t level;  // a pixel is bright when >= level (1..255)
 };
 
-// `readable`: bytes that may be read from p on (to the end of the image row), >= width.
-// Scans p[0, width) of one row (`readable` bytes may be read from p, >= width). A Test has
-// any(p) (some of p[0, 64) is bright), any2(p) (some of p[0, 128)), all(p) and mask(p)
-// (bit i set when p[i] is bright).
+// Scans rows [row, job.rows) into out[count, capacity) and sets row_begin[r] for each. Stops
+// before a row whose runs might not fit ((width + 1) / 2 of them); returns the next row.
+using ScanFn = int (*)(const ScanJob& job, int row, Run* out, int& count, int capacity,
+                       int* row_begin);
+
+int scan_rows_portable(const ScanJob& job, int row, Run* out, int& count, int capacity,
+                       int* row_begin);
+#if defined(VG_DETECT_X86)
+int scan_rows_sse2(const ScanJob& job, int row, Run* out, int& count, int capacity, int* row_begin);
+int scan_rows_avx2(const ScanJob& job, int row, Run* out, int& count, int capacity, int* row_begin);
+int scan_rows_avx512(const ScanJob& job, int row, Run* out, int& count, int capacity,
+                     int* row_begin);
+#endif
+
+namespace {
+
+constexpr int kBlock = 64;  // pixels per mask
+
+// Turns the bright masks of consecutive 64-pixel blocks of one row into runs: the set bits
+// of m ^ (m << 1 | carry) are where runs start and (one past where they) end, alternately.
+struct RowRuns {
+  Run* out;
+  int count;
+  int x_offset;
+  int y;
+  int start{0};
+  bool in_run{false};
+
+  // Bits at and above `bits` must be 0 (they end an open run there).
+  inline void add(std::uint64_t m, int base) {
+    std::uint64_t edges = m ^ ((m << 1) | (in_run ? 1u : 0u));
+    while (edges != 0) {
+      const int pos = __builtin_ctzll(edges);
+      edges &= edges - 1;
+      if (!in_run) {
+        start = base + pos;
+      } else {
+        out[count++] = Run{start + x_offset, base + pos - 1 + x_offset, y};
+      }
+      in_run = !in_run;
+    }
+  }
+  inline void finish(int last) {
+    if (in_run) out[count++] = Run{start + x_offset, last + x_offset, y};
+    in_run = false;
+  }
+};
+
+// A Test has any2(p) (some of p[0, 128) is bright), any(p) (of p[0, 64)), all(p) (all of
+// p[0, 64)) and mask(p) (bit i set when p[i] is bright).
 template <class Test>
-void scan_row(const std::uint8_t* p, int width, int readable, const Test& test, RowRuns& row) {
+inline int scan_row(const std::uint8_t* p, int width, int readable, const Test& test,
+                    RowRuns& row) {
   int i = 0;
   while (i + kBlock <= width) {
-    if (!row.in_run()) {
+    if (!row.in_run) {
       // Dark stretches go two blocks per test: most of a frame of LEDs is dark.
       while (i + 2 * kBlock <= width && !test.any2(p + i)) i += 2 * kBlock;
       if (i + kBlock > width) break;
@@ -74,21 +90,37 @@ void scan_row(const std::uint8_t* p, int width, int readable, const Test& test, 
       i += kBlock;
       continue;
     }
-    row.add(test.mask(p + i), i, kBlock);
+    row.add(test.mask(p + i), i);
     i += kBlock;
   }
   const int rest = width - i;
   if (rest > 0) {
-    const std::uint64_t keep = (1ull << rest) - 1;  // rest < 64
-    if (readable - i >= kBlock) {                   // a narrow window: read the block in place
-      row.add(test.mask(p + i) & keep, i, rest);
+    const std::uint64_t keep = (std::uint64_t{1} << rest) - 1;  // rest < 64
+    if (readable - i >= kBlock) {  // a narrow window: read the block in place
+      row.add(test.mask(p + i) & keep, i);
     } else {
-      alignas(16) std::uint8_t tail[kBlock] = {};
-      std::memcpy(tail, p + i, static_cast<std::size_t>(rest));
-      row.add(test.mask(tail) & keep, i, rest);
+      alignas(64) std::uint8_t tail[kBlock] = {};
+      for (int k = 0; k < rest; ++k) tail[k] = p[i + k];
+      row.add(test.mask(tail) & keep, i);
     }
   }
   row.finish(width - 1);
+  return row.count;
 }
 
+template <class Test>
+inline int scan_rows(const ScanJob& job, int r, Run* out, int& count, int capacity, int* row_begin,
+                     const Test& test) {
+  const int max_row_runs = (job.width + 1) / 2;
+  for (; r < job.rows; ++r) {
+    if (capacity - count < max_row_runs) break;
+    row_begin[r] = count;
+    RowRuns row{out, count, job.x_offset, job.y0 + r};
+    count = scan_row(job.first + static_cast<std::size_t>(r) * job.stride, job.width, job.readable,
+                     test, row);
+  }
+  return r;
+}
+
+}  // namespace
 }  // namespace vg::detect::detail

@@ -1,5 +1,7 @@
 #include "vg/detect/run_image.hpp"
 
+#include <string>
+
 #include <gtest/gtest.h>
 
 #include "draw.hpp"
@@ -34,34 +36,78 @@ TEST(RunImage, FindsRunsAcrossBlockBoundariesAndRowEnds) {
   EXPECT_EQ(runs.find(5, 0), -1);
 }
 
-TEST(RunImage, MatchesAPlainPixelLoopOnNoise) {
-  cv::Mat img(37, 301, CV_8UC1);
+// Every row scan this CPU has (portable, SSE2, AVX2, AVX-512BW), on uniform noise (runs
+// everywhere) and on sparse bright pixels (long dark stretches skipped in blocks).
+class RunImageIsa : public ::testing::TestWithParam<ScanIsa> {};
+
+TEST_P(RunImageIsa, MatchesAPlainPixelLoop) {
+  if (!RunImage::supported(GetParam())) {
+    GTEST_SKIP() << RunImage::name(GetParam()) << " not supported by this CPU or build";
+  }
+  cv::Mat noise(37, 301, CV_8UC1);
   cv::RNG rng(7);
-  rng.fill(img, cv::RNG::UNIFORM, 0, 256);
-  // A wide area (full blocks and a copied tail) and a narrow window (read in place).
-  for (const cv::Rect area : {cv::Rect(3, 2, 290, 33), cv::Rect(40, 5, 23, 20)}) {
-    for (const int t : {0, 100, 128, 200, 254}) {
-      RunImage runs;
-      runs.encode(img, area, t);
-      std::size_t k = 0;
-      for (int y = area.y; y < area.y + area.height; ++y) {
-        for (int x = area.x; x < area.x + area.width;) {
-          if (img.at<std::uint8_t>(y, x) <= t) {
-            ++x;
-            continue;
+  rng.fill(noise, cv::RNG::UNIFORM, 0, 256);
+  cv::Mat sparse(40, 700, CV_8UC1, cv::Scalar(5));
+  for (int k = 0; k < 300; ++k) {
+    sparse.at<std::uint8_t>(rng.uniform(0, sparse.rows), rng.uniform(0, sparse.cols)) = 250;
+  }
+  box(sparse, 100, 10, 400, 3, 240);  // whole bright blocks inside a run
+  box(sparse, 0, 20, 700, 1, 240);    // a whole row
+  for (const cv::Mat& img : {noise, sparse}) {
+    // A wide area (full blocks and a copied tail) and a narrow window (read in place).
+    for (const cv::Rect area :
+         {cv::Rect(3, 2, 290, 33), cv::Rect(40, 5, 23, 20), cv::Rect(0, 0, img.cols, img.rows)}) {
+      for (const int t : {0, 100, 128, 200, 254}) {
+        RunImage runs;
+        ASSERT_TRUE(runs.set_isa(GetParam()));
+        runs.encode(img, area, t);
+        std::size_t k = 0;
+        for (int y = area.y; y < area.y + area.height; ++y) {
+          for (int x = area.x; x < area.x + area.width;) {
+            if (img.at<std::uint8_t>(y, x) <= t) {
+              ++x;
+              continue;
+            }
+            const int x0 = x;
+            while (x < area.x + area.width && img.at<std::uint8_t>(y, x) > t) ++x;
+            ASSERT_LT(k, runs.size());
+            EXPECT_EQ(runs[k].x0, x0);
+            EXPECT_EQ(runs[k].x1, x - 1);
+            EXPECT_EQ(runs[k].y, y);
+            ++k;
           }
-          const int x0 = x;
-          while (x < area.x + area.width && img.at<std::uint8_t>(y, x) > t) ++x;
-          ASSERT_LT(k, runs.size());
-          EXPECT_EQ(runs[k].x0, x0);
-          EXPECT_EQ(runs[k].x1, x - 1);
-          EXPECT_EQ(runs[k].y, y);
-          ++k;
         }
+        EXPECT_EQ(k, runs.size()) << "threshold " << t;
       }
-      EXPECT_EQ(k, runs.size()) << "threshold " << t;
     }
   }
+}
+
+INSTANTIATE_TEST_SUITE_P(AllScans, RunImageIsa,
+                         ::testing::Values(ScanIsa::portable, ScanIsa::sse2, ScanIsa::avx2,
+                                           ScanIsa::avx512),
+                         [](const ::testing::TestParamInfo<ScanIsa>& p) {
+                           return std::string(RunImage::name(p.param));
+                         });
+
+TEST(RunImage, BestIsaIsSupportedAndDefault) {
+  EXPECT_TRUE(RunImage::supported(RunImage::best_isa()));
+  RunImage runs;
+  EXPECT_EQ(runs.isa(), RunImage::default_isa());
+  EXPECT_TRUE(runs.set_isa(ScanIsa::portable));
+  EXPECT_EQ(runs.isa(), ScanIsa::portable);
+}
+
+TEST(RunImage, GrowsItsBufferForAFrameFullOfRuns) {
+  cv::Mat img = blank(64, 300);
+  for (int y = 0; y < img.rows; ++y) {
+    for (int x = y % 2; x < img.cols; x += 2) img.at<std::uint8_t>(y, x) = 200;
+  }
+  RunImage runs;
+  runs.encode(img, cv::Rect(0, 0, img.cols, img.rows), 100);
+  EXPECT_EQ(runs.size(), 32u * 300u);
+  EXPECT_EQ(runs.row_begin(299), 32 * 299);
+  EXPECT_EQ(runs[32 * 299 + 31].x0, 63);
 }
 
 TEST(RunImage, ThresholdsOutsideTheByteRange) {

@@ -1,27 +1,41 @@
 #pragma once
 // Run-length encoding of the bright pixels (value > threshold) of an image area: the building
-// block of both detectors. Rows are scanned with SIMD blocks of 64 pixels that are skipped in
-// one test when dark, so the cost is one read of the area plus work per run.
+// block of both detectors. Rows are scanned in SIMD blocks of 64 pixels that are skipped in
+// one test when dark, so the cost is one read of the area plus work per run. The widest
+// instruction set the CPU has is chosen at run time (AVX-512BW, AVX2, else SSE2).
 #include <cstddef>
 #include <span>
+#include <string_view>
 #include <vector>
 
 #include <opencv2/core/mat.hpp>
 
+#include "vg/detect/run.hpp"
+
 namespace vg::detect {
 
-struct Run {
-  int x0;  // first bright pixel (full-image column)
-  int x1;  // last bright pixel, inclusive
-  int y;   // full-image row
-};
+// The row scan's instruction set. `best` is the widest one this CPU supports.
+enum class ScanIsa { best, portable, sse2, avx2, avx512 };
 
 class RunImage {
  public:
   // Encodes `area` of a CV_8UC1 image (the caller has validated both). Buffers are reused.
   void encode(const cv::Mat& image, const cv::Rect& area, int threshold);
 
-  [[nodiscard]] std::size_t size() const noexcept { return runs_.size(); }
+  // Chooses the scan (for tests and benchmarks); false, and no change, when this CPU or build
+  // lacks it.
+  bool set_isa(ScanIsa isa);
+  [[nodiscard]] ScanIsa isa() const noexcept { return isa_; }
+  [[nodiscard]] static bool supported(ScanIsa isa);
+  [[nodiscard]] static ScanIsa best_isa();
+  [[nodiscard]] static std::string_view name(ScanIsa isa);
+  // The ISA of RunImages created from now on (and so of detectors constructed later): `best`
+  // unless changed here or by the environment variable VG_DETECT_ISA
+  // (portable|sse2|avx2|avx512bw). False, and no change, when unsupported.
+  static bool set_default_isa(ScanIsa isa);
+  [[nodiscard]] static ScanIsa default_isa();
+
+  [[nodiscard]] std::size_t size() const noexcept { return count_; }
   [[nodiscard]] const Run& operator[](std::size_t i) const noexcept { return runs_[i]; }
   // Index range [row_begin(y), row_begin(y + 1)) of the runs of full-image row y.
   [[nodiscard]] int row_begin(int y) const noexcept {
@@ -37,10 +51,12 @@ class RunImage {
   [[nodiscard]] int find_overlap(int y, int x0, int x1) const noexcept;
 
  private:
-  std::vector<Run> runs_;
+  std::vector<Run> runs_;  // capacity: only the first count_ are this frame's runs
+  std::size_t count_{0};
   std::vector<int> row_begin_;
   int y0_{0};
   int rows_{0};
+  ScanIsa isa_{default_isa()};
 };
 
 }  // namespace vg::detect
