@@ -10,6 +10,7 @@ vg_add_library(vg_detect
     src/refine.cpp
     src/roi_tracker.cpp
     src/run_image.cpp
+    src/spot_fit.cpp
   PUBLIC_LIBS vg_core opencv_core
   PRIVATE_LIBS opencv_imgproc)
 # The row scan is built for SSE2 (baseline), AVX2 and AVX-512BW, chosen at run time by

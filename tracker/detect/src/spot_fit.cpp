@@ -127,15 +127,18 @@ std::optional<SpotFit> fit_spot(const cv::Mat& image, cv::Point2d start, double 
       if (lambda > 1e6) break;
     }
   }
-  if (!finite(p) || !(p[A] > 0)) return std::nullopt;
+  // A spot must stand out of the pixel noise (a flat patch fits any small disc).
+  const double noise = std::sqrt(s.read_noise_dn * s.read_noise_dn + 1.0 / 12);
+  if (!finite(p) || !(p[A] > 5 * noise)) return std::nullopt;
   if (std::hypot(p[U] - start.x, p[V] - start.y) > p[R] + 2) return std::nullopt;
 
-  // Covariance of the parameters: (J^T W J)^-1 scaled by the reduced chi^2 (so a wrong noise
-  // model or a profile the disc model does not fit widens the errors instead of hiding them).
+  // Covariance of the parameters: (J^T W J)^-1 scaled by the reduced chi^2 when above 1 (so a
+  // noise model that is too optimistic, or a profile the disc model does not fit, widens the
+  // errors instead of hiding them).
   Mat6 cov;
   if (!(cv::invert(n.jtj, cov, cv::DECOMP_CHOLESKY) > 0)) return std::nullopt;
   const double dof = static_cast<double>(px.size()) - 6;
-  const double scale = std::max(n.chi2 / dof, 1e-12);
+  const double scale = std::max(n.chi2 / dof, 1.0);
   fit.centre = {p[U], p[V]};
   fit.sigma_u_px = std::sqrt(cov(U, U) * scale);
   fit.sigma_v_px = std::sqrt(cov(V, V) * scale);

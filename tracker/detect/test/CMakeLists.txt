@@ -9,3 +9,9 @@ vg_add_gtest(vg_detect_test
     run_image_test.cpp
   LIBS vg_detect opencv_imgproc
   TIMEOUT 60)
+
+# The spot-profile fit (detect::fit_spot, used by the 6-DOF accuracy protocol).
+vg_add_gtest(vg_detect_spot_fit_test
+  SOURCES spot_fit_test.cpp
+  LIBS vg_detect
+  TIMEOUT 60)

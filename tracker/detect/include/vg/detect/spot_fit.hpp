@@ -30,15 +30,15 @@ struct SpotFit {
   double radius_px{0}, blur_px{0};
   double amplitude_dn{0}, background_dn{0};
   double rms_residual_dn{0};
-  int pixels{0};     // pixels in the fit
+  int pixels{0};        // pixels in the fit
   bool clipped{false};  // the window was cut by the image border
   int iterations{0};
 };
 
 // `start`: a detector's centre; `area_px`: its pixel count above threshold (for the initial
 // radius). nullopt when the image is not CV_8UC1, the start is not finite or outside the
-// image, too few pixels remain, or the fit diverges (centre more than R + 2 px from the start,
-// non-positive amplitude, non-finite values).
+// image, too few pixels remain, the amplitude is below 5 noise sigmas, or the fit diverges (centre
+// more than R + 2 px from the start, non-positive amplitude, non-finite values).
 std::optional<SpotFit> fit_spot(const cv::Mat& image, cv::Point2d start, double area_px,
                                 const SpotFitParams& params = {});
 
