@@ -214,6 +214,39 @@ TEST(Manipulation, TrackerLossHoldsAndResumesWithoutAJump) {
   EXPECT_EQ(rig.style->GetLostEpisodes("manipulate"), 1u);
 }
 
+TEST(Manipulation, AGoneTrackerMarksOnlyTheRolesOfItsDevice) {
+  Rig rig("lab-bench.json");  // manipulate: mouse6d, navigate: mouse4d
+  const auto start = rig.Position("blue-sphere");
+  vg::record::Pose4Sample nav;
+  nav.header = rig.Header("mouse4d");
+  nav.state = TrackingState::Tracking;
+  nav.position_m = std::array<double, 3>{0, 0, 1};
+  nav.roll_deg = 0;
+  nav.leds = 2;
+  rig.Push(nav);
+  rig.Hand("mouse6d", start);
+  rig.Trigger("mouse6d", true);
+  ASSERT_EQ(rig.style->GetRoleState("navigate"), "tracking");
+  ASSERT_EQ(rig.style->GetRoleState("manipulate"), "tracking");
+
+  rig.style->GetInputSource()->MarkGone("mouse4d");  // what DDS reports for a killed tracker
+  rig.style->ProcessInput();
+  EXPECT_EQ(rig.style->GetRoleState("navigate"), "lost");
+  EXPECT_EQ(rig.style->GetRoleState("manipulate"), "tracking");
+  EXPECT_EQ(rig.style->GetInputSource()->GetStats().devices_gone, 1u);
+  EXPECT_NE(rig.style->GetStatusText().find("navigate (mouse4d): lost"), std::string::npos)
+      << rig.style->GetStatusText();
+  // The other tracker's hand still moves the grabbed sphere.
+  rig.Hand("mouse6d", {start[0] + 0.04, start[1], start[2]});
+  EXPECT_NEAR(rig.Position("blue-sphere")[0], start[0] + 0.04, 1e-9);
+
+  nav.header = rig.Header("mouse4d");  // a new tracker for mouse4d
+  rig.Push(nav);
+  EXPECT_EQ(rig.style->GetRoleState("navigate"), "tracking");
+  EXPECT_EQ(rig.style->GetLostEpisodes("navigate"), 1u);
+  EXPECT_EQ(rig.style->GetLostEpisodes("manipulate"), 0u);
+}
+
 TEST(Manipulation, BadSamplesAreDroppedAndCounted) {
   Rig rig("lab-bench.json");
   const auto start = rig.Position("red-cube");

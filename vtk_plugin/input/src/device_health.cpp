@@ -22,7 +22,7 @@ void DeviceHealth::on_sample(record::TrackingState state, Clock::time_point now)
     ++episodes_;
   }
   last_sample_ = now;
-  liveliness_lost_ = false;
+  tracker_gone_ = false;
   switch (state) {
     case record::TrackingState::Tracking:
       reported_ = DeviceState::Tracking;
@@ -39,16 +39,16 @@ void DeviceHealth::on_sample(record::TrackingState state, Clock::time_point now)
   }
 }
 
-void DeviceHealth::on_liveliness_lost() {
+void DeviceHealth::on_tracker_gone() {
   if (reported_ == DeviceState::NeverSeen) return;
   if (!in_lost_) ++episodes_;
   in_lost_ = true;
-  liveliness_lost_ = true;
+  tracker_gone_ = true;
 }
 
 DeviceState DeviceHealth::state(Clock::time_point now) const {
   if (reported_ == DeviceState::NeverSeen) return reported_;
-  if (liveliness_lost_ || in_lost_) return DeviceState::Lost;
+  if (tracker_gone_ || in_lost_) return DeviceState::Lost;
   if (now - last_sample_ > lost_after_) return DeviceState::Lost;
   return reported_;
 }

@@ -34,13 +34,13 @@ TEST(DeviceHealth, SilenceCountsAsLost) {
   EXPECT_EQ(h.lost_episodes(t0 + 700ms), 1u);
 }
 
-TEST(DeviceHealth, LivelinessLossIsLostUntilTheNextSample) {
+TEST(DeviceHealth, TrackerGoneIsLostUntilTheNextSample) {
   DeviceHealth h(500ms);
   const auto t0 = Clock::time_point{} + 10s;
-  h.on_liveliness_lost();  // never seen: nothing to lose
+  h.on_tracker_gone();  // never seen: nothing to lose
   EXPECT_EQ(h.state(t0), DeviceState::NeverSeen);
   h.on_sample(record::TrackingState::Tracking, t0);
-  h.on_liveliness_lost();
+  h.on_tracker_gone();
   EXPECT_EQ(h.state(t0 + 1ms), DeviceState::Lost);
   h.on_sample(record::TrackingState::Tracking, t0 + 2ms);
   EXPECT_EQ(h.state(t0 + 2ms), DeviceState::Tracking);

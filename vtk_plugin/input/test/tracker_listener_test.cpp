@@ -49,7 +49,7 @@ struct Roles {
     }
     for (const auto& device : queue.take_gone()) {
       for (auto& [role, bound] : device_of) {
-        if (bound == device) health.at(role).on_liveliness_lost();
+        if (bound == device) health.at(role).on_tracker_gone();
       }
     }
   }

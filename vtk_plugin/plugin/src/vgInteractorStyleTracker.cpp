@@ -211,9 +211,6 @@ int vgInteractorStyleTracker::ProcessInput() {
   const auto& roles = this->Interaction.roles;
   const auto& t2w = this->Interaction.tracker_to_world;
   int applied = 0;
-  if (in.source->TakeLivelinessLost() > 0) {
-    for (auto& [role, h] : in.health) h.on_liveliness_lost();
-  }
   for (const auto& sample : in.source->Drain()) {
     ++applied;
     if (const auto* p6 = std::get_if<vg::record::Pose6Sample>(&sample)) {
@@ -299,6 +296,13 @@ int vgInteractorStyleTracker::ProcessInput() {
         msg << ", " << static_cast<int>(st->algorithm_rate_hz) << " Hz";
       if (!st->message.empty()) msg << ", " << st->message;
       in.statusMessages[st->header.device] = msg.str();
+    }
+  }
+  // A tracker gone (its DDS writers' lease expired, or they left): only the roles of its
+  // devices are lost.
+  for (const auto& gone : in.source->TakeGoneDevices()) {
+    for (const char* role : kRoles) {
+      if (in.device(this->Interaction, role) == gone) in.health.at(role).on_tracker_gone();
     }
   }
   // Lost and resumed: hold the last state, show it.

@@ -1,47 +1,15 @@
 #include "vg/vtk/vgTrackerInputSource.h"
 
-#include <atomic>
-#include <chrono>
-#include <mutex>
-#include <optional>
-#include <thread>
-
 #include <vtkObjectFactory.h>
 
-#include "vg/dds/participant.hpp"
-#include "vg/dds/sample_subscriber.hpp"
 #include "vg/input/input_queue.hpp"
+#include "vg/input/tracker_listener.hpp"
 
 vtkStandardNewMacro(vgTrackerInputSource)
 
 struct vgTrackerInputSource::Internals {
   vg::input::InputQueue queue;
-  std::optional<vg::dds::Participant> participant;
-  std::optional<vg::dds::SampleSubscriber> subscriber;
-  std::thread listener;
-  std::atomic<bool> running{false};
-  std::atomic<std::uint64_t> dds_rejected{0};
-  std::atomic<std::uint64_t> liveliness_lost{0};
-  std::atomic<std::uint64_t> liveliness_taken{0};
-
-  void Listen() {
-    using namespace std::chrono_literals;
-    constexpr vg::dds::TopicKind kStreams[] = {vg::dds::TopicKind::Pose6, vg::dds::TopicKind::Pose4,
-                                               vg::dds::TopicKind::Cursor};
-    while (running.load()) {
-      subscriber->wait(20ms);
-      for (auto& s : subscriber->take_all()) queue.push(std::move(s));
-      dds_rejected.store(subscriber->rejected());
-      for (auto kind : kStreams) {
-        // A writer whose lease expired (process killed) or the last writer gone (tracker
-        // closed): either way the devices on that topic are no longer tracked.
-        const auto l = subscriber->liveliness(kind);
-        if (l.not_alive_count_change > 0 || (l.alive_count == 0 && l.alive_count_change < 0)) {
-          ++liveliness_lost;
-        }
-      }
-    }
-  }
+  vg::input::TrackerListener listener{queue};
 };
 
 vgTrackerInputSource::vgTrackerInputSource() : Internal(std::make_unique<Internals>()) {}
@@ -49,37 +17,18 @@ vgTrackerInputSource::vgTrackerInputSource() : Internal(std::make_unique<Interna
 vgTrackerInputSource::~vgTrackerInputSource() { this->Stop(); }
 
 bool vgTrackerInputSource::Start(int domain) {
-  if (this->IsRunning()) return true;
   try {
-    auto& in = *this->Internal;
-    in.participant.emplace(static_cast<dds_domainid_t>(domain));
-    in.subscriber.emplace(
-        *in.participant,
-        std::initializer_list<vg::dds::TopicKind>{
-            vg::dds::TopicKind::Pose6, vg::dds::TopicKind::Pose4, vg::dds::TopicKind::Trigger,
-            vg::dds::TopicKind::Cursor, vg::dds::TopicKind::Screen, vg::dds::TopicKind::Status});
-    in.running = true;
-    in.listener = std::thread([&in] { in.Listen(); });
+    this->Internal->listener.start(domain);
   } catch (const std::exception& e) {
     this->LastError = std::string("DDS subscription failed: ") + e.what();
-    this->Internal->subscriber.reset();
-    this->Internal->participant.reset();
     return false;
   }
   return true;
 }
 
-void vgTrackerInputSource::Stop() {
-  auto& in = *this->Internal;
-  if (in.running.exchange(false)) {
-    in.subscriber->wake();
-    in.listener.join();
-  }
-  in.subscriber.reset();
-  in.participant.reset();
-}
+void vgTrackerInputSource::Stop() { this->Internal->listener.stop(); }
 
-bool vgTrackerInputSource::IsRunning() const { return this->Internal->running.load(); }
+bool vgTrackerInputSource::IsRunning() const { return this->Internal->listener.running(); }
 
 void vgTrackerInputSource::SetLimits(const vg::input::Limits& limits) {
   this->Internal->queue.set_filter(vg::input::SampleFilter(limits));
@@ -93,30 +42,31 @@ std::vector<vg::record::Sample> vgTrackerInputSource::Drain() {
   return this->Internal->queue.drain();
 }
 
-std::uint64_t vgTrackerInputSource::TakeLivelinessLost() {
-  const std::uint64_t total = this->Internal->liveliness_lost.load();
-  const std::uint64_t fresh = total - this->Internal->liveliness_taken;
-  this->Internal->liveliness_taken = total;
-  return fresh;
+std::vector<std::string> vgTrackerInputSource::TakeGoneDevices() {
+  return this->Internal->queue.take_gone();
+}
+
+void vgTrackerInputSource::MarkGone(const std::string& device) {
+  this->Internal->queue.mark_gone(device);
 }
 
 vgTrackerInputStats vgTrackerInputSource::GetStats() const {
   const auto c = this->Internal->queue.counters();
   vgTrackerInputStats s;
-  const std::uint64_t rejected = this->Internal->dds_rejected.load();
+  const std::uint64_t rejected = this->Internal->listener.rejected();
   s.received = c.received + rejected;
   s.accepted = c.accepted;
   s.dropped = c.dropped + rejected;
   s.coalesced = c.coalesced;
   s.edges_overflowed = c.edges_overflowed;
-  s.liveliness_lost = this->Internal->liveliness_lost.load();
+  s.devices_gone = c.devices_gone;
   s.last_drop_reason = c.last_drop_reason;
   if (rejected > 0 && s.last_drop_reason.empty()) s.last_drop_reason = "rejected by the DDS layer";
   return s;
 }
 
 std::uint64_t vgTrackerInputSource::GetSeenCount() const {
-  return this->Internal->queue.counters().received + this->Internal->dds_rejected.load();
+  return this->Internal->queue.counters().received + this->Internal->listener.rejected();
 }
 
 void vgTrackerInputSource::PrintSelf(ostream& os, vtkIndent indent) {

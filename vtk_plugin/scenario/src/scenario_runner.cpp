@@ -332,10 +332,10 @@ RunReport run_scenario(const Scenario& scenario, const RunOptions& options) {
           return report;
         }
       } else if (std::holds_alternative<DisconnectStep>(step)) {
-        const auto before = player.style->GetInputSource()->GetStats().liveliness_lost;
+        const auto before = player.style->GetInputSource()->GetStats().devices_gone;
         writers.reset();
         const auto deadline = Clock::now() + std::chrono::seconds(3);
-        while (player.style->GetInputSource()->GetStats().liveliness_lost == before) {
+        while (player.style->GetInputSource()->GetStats().devices_gone == before) {
           if (Clock::now() > deadline) {
             report.fatal = "DDS did not report the tracker's writers gone within 3 s";
             return report;

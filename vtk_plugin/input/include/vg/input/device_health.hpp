@@ -1,7 +1,8 @@
 #pragma once
 // Whether a device's samples can be trusted now. A device is lost when its last sample says
-// "lost", when no sample came for `lost_after`, or when DDS reports its writer's liveliness
-// lost. While lost the scene holds its last state; the first tracking sample resumes.
+// "lost", when no sample came for `lost_after`, or when DDS reports its tracker gone (the
+// device's instance has no live writer: lease expired or writer closed). While lost the scene
+// holds its last state; the first tracking sample resumes.
 #include <chrono>
 #include <cstdint>
 
@@ -20,7 +21,7 @@ class DeviceHealth {
       : lost_after_(lost_after) {}
 
   void on_sample(record::TrackingState state, Clock::time_point now);
-  void on_liveliness_lost();
+  void on_tracker_gone();
   DeviceState state(Clock::time_point now) const;
   // Times the device went from usable to lost (a timeout counts once).
   std::uint64_t lost_episodes(Clock::time_point now) const;
@@ -29,7 +30,7 @@ class DeviceHealth {
   Clock::duration lost_after_;
   DeviceState reported_{DeviceState::NeverSeen};
   Clock::time_point last_sample_{};
-  bool liveliness_lost_{false};
+  bool tracker_gone_{false};
   std::uint64_t episodes_{0};  // completed by explicit loss; a pending timeout adds one
   bool in_lost_{false};
 };

@@ -1,8 +1,9 @@
 #pragma once
 // The DDS listener of the plugin: a thread subscribed to the Vision Graph topics that puts
 // every sample into the input queue (latest value per topic and device, trigger edges kept),
-// which the render thread drains. Samples can also be pushed directly (replay without DDS).
-// Internal to the plugin and its tools: it exposes vg::record types.
+// which the render thread drains, and notes each device whose tracker went away (its DDS
+// writers' lease expired, or they left). Samples can also be pushed directly (replay without
+// DDS). Internal to the plugin and its tools: it exposes vg::record types.
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -22,7 +23,7 @@ struct vgTrackerInputStats {
   std::uint64_t dropped{0};    // rejected by the plugin's filter or by the DDS layer
   std::uint64_t coalesced{0};  // replaced by a newer sample before the render thread ran
   std::uint64_t edges_overflowed{0};
-  std::uint64_t liveliness_lost{0};  // writer liveliness losses reported by DDS
+  std::uint64_t devices_gone{0};  // "tracker gone" notices, per device (DDS instance state)
   std::string last_drop_reason;
 };
 
@@ -44,8 +45,11 @@ class vgTrackerInputSource : public vtkObject {
   void Push(const vg::record::Sample& sample);
   // Render thread: everything new since the last call, in frame order.
   std::vector<vg::record::Sample> Drain();
-  // Liveliness losses since the last call (render thread).
-  std::uint64_t TakeLivelinessLost();
+  // Render thread, after Drain(): the devices whose tracker went away since the last call
+  // and has not come back (a pose or cursor of the device would have cleared it).
+  std::vector<std::string> TakeGoneDevices();
+  // Any thread: as if DDS had reported the tracker of `device` gone.
+  void MarkGone(const std::string& device);
 
   vgTrackerInputStats GetStats() const;
   // Samples the listener has seen (accepted, dropped by the filter, or rejected by DDS).
