@@ -251,7 +251,23 @@ int main(int argc, char** argv) {
     const int domain = domain_from_env();
     std::printf("CYCLONEDDS_URI=%s, our domain %d, ddsperf domain %d\n",
                 std::getenv("CYCLONEDDS_URI"), domain, domain + 1);
-    std::vector<double> lis_med, lis_p99, ws_med, ws_p99, perf_med, perf_p99;
+    // The per-round medians and p99s of one way of measuring.
+    struct Series {
+      std::vector<double> med, p99;
+      void add(const Figures& f) {
+        med.push_back(f.median_us);
+        p99.push_back(f.p99_us);
+      }
+    };
+    Series lis, ws, perf;
+    const auto ours = [&](int round, bool listener) {
+      const Figures f = run_ours(argv[0], listener, samples, warmup);
+      std::printf(
+          "round %d vg_dds pose6 %s (%zu B): median %.2f us, p99 %.2f us, %zu samples, %zu %s\n",
+          round, listener ? "listener" : "waitset ", sizeof(vg_msg_Pose6), f.median_us, f.p99_us,
+          f.count, f.lost, listener ? "resent" : "lost");
+      (listener ? lis : ws).add(f);
+    };
     for (int r = 0; r < rounds; ++r) {
       if (!no_ddsperf) {
         const Figures f = run_ddsperf(domain + 1, ddsperf_seconds);
@@ -259,42 +275,27 @@ int main(int argc, char** argv) {
             "round %d ddsperf -u ping/pong (listener, KS 12 B): median %.2f us, p99 %.2f us, "
             "%zu round trips\n",
             r + 1, f.median_us, f.p99_us, f.count);
-        perf_med.push_back(f.median_us);
-        perf_p99.push_back(f.p99_us);
+        perf.add(f);
       }
-      const Figures l = run_ours(argv[0], true, samples, warmup);
-      std::printf(
-          "round %d vg_dds pose6 listener (%zu B): median %.2f us, p99 %.2f us, %zu samples, "
-          "%zu resent\n",
-          r + 1, sizeof(vg_msg_Pose6), l.median_us, l.p99_us, l.count, l.lost);
-      lis_med.push_back(l.median_us);
-      lis_p99.push_back(l.p99_us);
-      if (with_waitset) {
-        const Figures w = run_ours(argv[0], false, samples, warmup);
-        std::printf(
-            "round %d vg_dds pose6 waitset  (%zu B): median %.2f us, p99 %.2f us, %zu samples, "
-            "%zu lost\n",
-            r + 1, sizeof(vg_msg_Pose6), w.median_us, w.p99_us, w.count, w.lost);
-        ws_med.push_back(w.median_us);
-        ws_p99.push_back(w.p99_us);
-      }
+      ours(r + 1, true);
+      if (with_waitset) ours(r + 1, false);
     }
-    const double lm = percentile(lis_med, 0.5);
+    const double lm = percentile(lis.med, 0.5);
     std::printf("\none-way latency to another process, median over %d round(s):\n", rounds);
-    std::printf("  vg_dds listener  median %8.2f us  p99 %8.2f us\n", lm, percentile(lis_p99, 0.5));
+    std::printf("  vg_dds listener  median %8.2f us  p99 %8.2f us\n", lm, percentile(lis.p99, 0.5));
     if (with_waitset) {
-      std::printf("  vg_dds waitset   median %8.2f us  p99 %8.2f us\n", percentile(ws_med, 0.5),
-                  percentile(ws_p99, 0.5));
+      std::printf("  vg_dds waitset   median %8.2f us  p99 %8.2f us\n", percentile(ws.med, 0.5),
+                  percentile(ws.p99, 0.5));
     }
     if (!no_ddsperf) {
-      const double pm = percentile(perf_med, 0.5);
+      const double pm = percentile(perf.med, 0.5);
       std::printf("  ddsperf          median %8.2f us  p99 %8.2f us\n", pm,
-                  percentile(perf_p99, 0.5));
+                  percentile(perf.p99, 0.5));
       std::printf("  ratio vg_dds listener / ddsperf (median) %.2f  (target <= 1.50: %s)\n",
                   lm / pm, lm / pm <= 1.5 ? "met" : "NOT met");
       if (with_waitset) {
         std::printf("  ratio vg_dds waitset  / ddsperf (median) %.2f\n",
-                    percentile(ws_med, 0.5) / pm);
+                    percentile(ws.med, 0.5) / pm);
       }
     }
     return 0;
