@@ -12,6 +12,7 @@ vg_add_library(vg_synth
     src/screen_painter.cpp
     src/sensor_noise.cpp
     src/signal_image.cpp
+    src/spot_crb.cpp
     src/spot_renderer.cpp
     src/synthetic_camera.cpp
   PUBLIC_LIBS vg_core opencv_core Eigen3::Eigen nlohmann_json::nlohmann_json
@@ -22,6 +23,7 @@ if(VG_BUILD_TESTS)
     SOURCES
       test/camera_model_test.cpp
       test/motion_test.cpp
+      test/spot_crb_test.cpp
       test/spot_renderer_test.cpp
       test/synthetic_camera_test.cpp
     LIBS vg_synth opencv_imgproc opencv_calib3d

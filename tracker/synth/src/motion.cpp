@@ -24,10 +24,12 @@ Pose grid_pose(const GridSpec& spec, std::int64_t index) {
   const double col = static_cast<double>(within % spec.points);
   const double row = static_cast<double>(within / spec.points);
   const double step = spec.points > 1 ? 2.0 / (spec.points - 1) : 0.0;
-  const double x = spec.points > 1 ? spec.half_extent_x_m * (-1.0 + step * col) : 0.0;
-  const double y = spec.points > 1 ? spec.half_extent_y_m * (-1.0 + step * row) : 0.0;
-  return Pose::from_euler_deg(spec.rx_deg, spec.ry_deg, spec.rz_deg,
-                              {x, y, spec.depths_m.at(depth)});
+  const double z = spec.depths_m.at(depth);
+  const double scale =
+      spec.extent_reference_depth_m > 0.0 ? z / spec.extent_reference_depth_m : 1.0;
+  const double x = spec.points > 1 ? scale * spec.half_extent_x_m * (-1.0 + step * col) : 0.0;
+  const double y = spec.points > 1 ? scale * spec.half_extent_y_m * (-1.0 + step * row) : 0.0;
+  return Pose::from_euler_deg(spec.rx_deg, spec.ry_deg, spec.rz_deg, {x, y, z});
 }
 
 Motion grid_motion(const GridSpec& spec) {
@@ -37,6 +39,8 @@ Motion grid_motion(const GridSpec& spec) {
   for (double z : spec.depths_m)
     if (!(z > 0.0) || !std::isfinite(z)) throw std::invalid_argument("grid: depths must be > 0");
   if (spec.frames_per_point < 1) throw std::invalid_argument("grid: frames_per_point must be >= 1");
+  if (!(spec.extent_reference_depth_m >= 0.0) || !std::isfinite(spec.extent_reference_depth_m))
+    throw std::invalid_argument("grid: extent_reference_depth_m must be >= 0");
   const std::int64_t points = static_cast<std::int64_t>(spec.points) * spec.points *
                               static_cast<std::int64_t>(spec.depths_m.size());
   const std::int64_t frames = points * spec.frames_per_point;

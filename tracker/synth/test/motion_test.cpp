@@ -41,6 +41,20 @@ TEST(Motion, GridVisitsTwentyFivePointsAtThreeDepths) {
   EXPECT_NEAR(grid_pose(g, 12).t.x(), 0.0, 1e-12);
 }
 
+TEST(Motion, GridExtentScalesWithDepthFromAReferenceDepth) {
+  GridSpec g;
+  g.half_extent_x_m = 0.03;
+  g.half_extent_y_m = 0.02;
+  g.depths_m = {0.25, 0.30, 0.35};
+  g.extent_reference_depth_m = 0.30;
+  EXPECT_NEAR(grid_pose(g, 0).t.x(), -0.025, 1e-12);  // 25 cm: 5/6 of the extent
+  EXPECT_NEAR(grid_pose(g, 24).t.y(), 0.02 * 25 / 30, 1e-12);
+  EXPECT_NEAR(grid_pose(g, 29).t.x(), 0.03, 1e-12);   // 30 cm: as given
+  EXPECT_NEAR(grid_pose(g, 74).t.x(), 0.035, 1e-12);  // 35 cm
+  g.extent_reference_depth_m = -1;
+  EXPECT_THROW(grid_motion(g), std::invalid_argument);
+}
+
 TEST(Motion, LissajousIsSmoothPeriodicAndHasTheStatedSpeed) {
   LissajousSpec l;
   l.period_frames = 300.0;

@@ -47,6 +47,9 @@ struct GridSpec {
   std::vector<double> depths_m{0.3, 0.5, 0.7};
   double rx_deg{0.0}, ry_deg{0.0}, rz_deg{0.0};
   int frames_per_point{1};
+  // > 0: the half extents are those at this depth and scale with depth (the same field of
+  // view at every depth, so a grid that keeps the device in view at one depth does at all).
+  double extent_reference_depth_m{0.0};
 };
 Motion grid_motion(const GridSpec& spec);
 // Position of grid point `index` (0-based, index < points^2 * depths).
