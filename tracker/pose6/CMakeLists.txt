@@ -14,6 +14,7 @@ vg_add_library(vg_pose6
     src/autocal_pose_solver.cpp
     src/camera_model.cpp
     src/calibrated_pose_solver.cpp
+    src/ippe.cpp
     src/pose_refinement.cpp
   PUBLIC_LIBS vg_core Eigen3::Eigen opencv_core opencv_calib3d
   PRIVATE_LIBS nlohmann_json::nlohmann_json)
@@ -27,6 +28,7 @@ vg_add_gtest(vg_pose6_unit_test
     test/calibrated_pose_test.cpp
     test/autocal_pose_test.cpp
     test/robustness_test.cpp
+    test/ippe_test.cpp
     test/synthetic_views.cpp
   LIBS vg_pose6
   TIMEOUT 60)

@@ -1,7 +1,9 @@
 #include "vg/pose6/calibrated_pose_solver.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <utility>
 #include <limits>
 #include <vector>
 
@@ -9,6 +11,7 @@
 
 #include "vg/pose6/homography.hpp"
 #include "vg/pose6/homography_pose.hpp"
+#include "vg/pose6/ippe.hpp"
 #include "vg/pose6/point_set_checks.hpp"
 #include "vg/pose6/pose_refinement.hpp"
 #include "vg/pose6/rotation.hpp"
@@ -39,52 +42,57 @@ Expected<Pose6> CalibratedPoseSolver::solve(const Correspondences& points) {
   if (points.model.size() < 4) return Failure{"planar pose needs at least 4 points"};
   if (auto problem = find_point_set_problem(points.model, "model")) return Failure{*problem};
   if (auto problem = find_point_set_problem(points.image, "image")) return Failure{*problem};
-  const std::vector<Eigen::Vector2d> ideal = camera_.undistort_normalised(points.image);
+  ideal_.resize(points.image.size());
+  camera_.undistort_normalised(points.image, ideal_);
+  const std::vector<Eigen::Vector2d>& ideal = ideal_;
   if (auto problem = find_point_set_problem(ideal, "undistorted image")) {
     return Failure{*problem};
   }
 
-  std::vector<cv::Point3d> object;
-  std::vector<cv::Point2d> ideal_cv, distorted_cv;
-  for (std::size_t i = 0; i < points.model.size(); ++i) {
-    object.emplace_back(points.model[i].x(), points.model[i].y(), 0.0);
-    ideal_cv.emplace_back(ideal[i].x(), ideal[i].y());
-    const Eigen::Vector2d d = camera_.distorted_normalised(points.image[i]);
-    distorted_cv.emplace_back(d.x(), d.y());
-  }
-  const cv::Mat identity = cv::Mat::eye(3, 3, CV_64F);
-
-  std::vector<Candidate> candidates;
+  std::array<Candidate, 2> candidates_store;
+  std::size_t count = 0;
+  auto add_candidate = [&](const Eigen::Matrix3d& r, const Eigen::Vector3d& t) {
+    if (count == candidates_store.size() || !(t.z() > 0.0) || !r.allFinite() || !t.allFinite())
+      return;
+    Candidate c{r, t, reprojection_rms_px(camera_, points.model, points.image, r, t)};
+    if (std::isfinite(c.rms_px)) candidates_store[count++] = c;
+  };
+  auto& candidates = candidates_store;
   try {
-    std::vector<cv::Vec3d> rvecs, tvecs;
     if (options_.init == PlanarInit::Ippe) {
-      cv::solvePnPGeneric(object, ideal_cv, identity, cv::noArray(), rvecs, tvecs, false,
-                          cv::SOLVEPNP_IPPE);
+      const auto found = ippe_planar_pose(points.model, ideal);
+      if (!found) return Failure{found.error()};
+      for (int k = 0; k < found->count; ++k)
+        add_candidate(found->pose[static_cast<std::size_t>(k)].rotation,
+                      found->pose[static_cast<std::size_t>(k)].translation);
+    } else if (options_.init == PlanarInit::OpenCvIppe) {
+      std::vector<cv::Point3d> object;
+      std::vector<cv::Point2d> ideal_cv;
+      for (std::size_t i = 0; i < points.model.size(); ++i) {
+        object.emplace_back(points.model[i].x(), points.model[i].y(), 0.0);
+        ideal_cv.emplace_back(ideal[i].x(), ideal[i].y());
+      }
+      std::vector<cv::Vec3d> rvecs, tvecs;
+      cv::solvePnPGeneric(object, ideal_cv, cv::Mat::eye(3, 3, CV_64F), cv::noArray(), rvecs,
+                          tvecs, false, cv::SOLVEPNP_IPPE);
+      for (std::size_t i = 0; i < rvecs.size(); ++i)
+        add_candidate(rotation_from_rotation_vector(to_eigen(rvecs[i])), to_eigen(tvecs[i]));
     } else {
       const auto h = homography_dlt(points.model, ideal);
       if (!h) return Failure{h.error()};
       const auto p = pose_from_homography(*h, Eigen::Matrix3d::Identity());
       if (!p) return Failure{p.error()};
-      rvecs.push_back(to_cv(rotation_vector_from_rotation(p->rotation)));
-      tvecs.push_back(to_cv(p->position_m));
+      add_candidate(p->rotation, p->position_m);
     }
-    for (std::size_t i = 0; i < rvecs.size(); ++i) {
-      if (!(tvecs[i][2] > 0.0)) continue;
-      Candidate c{rotation_from_rotation_vector(to_eigen(rvecs[i])), to_eigen(tvecs[i]), 0.0};
-      if (!c.rotation.allFinite() || !c.translation.allFinite()) continue;
-      c.rms_px =
-          reprojection_rms_px(camera_, points.model, points.image, c.rotation, c.translation);
-      if (std::isfinite(c.rms_px)) candidates.push_back(c);
-    }
-    std::sort(candidates.begin(), candidates.end(),
-              [](const Candidate& a, const Candidate& b) { return a.rms_px < b.rms_px; });
+    if (count == 2 && candidates[1].rms_px < candidates[0].rms_px)
+      std::swap(candidates[0], candidates[1]);
     // A second solution far worse than the first before refinement stays far worse after
     // (IPPE saw undistorted points): not worth refining.
-    const double contender_limit = candidates.empty()
-                                       ? 0.0
-                                       : 2.0 * (options_.ambiguity_ratio * candidates[0].rms_px +
-                                                options_.ambiguity_margin_px);
-    for (std::size_t i = 0; i < candidates.size(); ++i) {
+    const double contender_limit =
+        count == 0 ? 0.0
+                   : 2.0 * (options_.ambiguity_ratio * candidates[0].rms_px +
+                            options_.ambiguity_margin_px);
+    for (std::size_t i = 0; i < count; ++i) {
       Candidate& c = candidates[i];
       if (i > 0 && c.rms_px > contender_limit) continue;
       if (options_.refinement == Refinement::Own) {
@@ -92,9 +100,17 @@ Expected<Pose6> CalibratedPoseSolver::solve(const Correspondences& points) {
             refine_pose_lm(camera_, points.model, points.image, c.rotation, c.translation);
         if (r.rms_px <= c.rms_px) c = {r.rotation, r.translation, r.rms_px};
       } else if (options_.refinement == Refinement::OpenCv) {
+        std::vector<cv::Point3d> object;
+        std::vector<cv::Point2d> distorted_cv;
+        for (std::size_t k = 0; k < points.model.size(); ++k) {
+          object.emplace_back(points.model[k].x(), points.model[k].y(), 0.0);
+          const Eigen::Vector2d d = camera_.distorted_normalised(points.image[k]);
+          distorted_cv.emplace_back(d.x(), d.y());
+        }
         cv::Vec3d rvec = to_cv(rotation_vector_from_rotation(c.rotation));
         cv::Vec3d tvec = to_cv(c.translation);
-        cv::solvePnPRefineLM(object, distorted_cv, identity, camera_.dist_coeffs(), rvec, tvec);
+        cv::solvePnPRefineLM(object, distorted_cv, cv::Mat::eye(3, 3, CV_64F),
+                             camera_.dist_coeffs(), rvec, tvec);
         const Eigen::Matrix3d r = rotation_from_rotation_vector(to_eigen(rvec));
         const double rms =
             reprojection_rms_px(camera_, points.model, points.image, r, to_eigen(tvec));
@@ -104,14 +120,14 @@ Expected<Pose6> CalibratedPoseSolver::solve(const Correspondences& points) {
   } catch (const cv::Exception& e) {
     return Failure{std::string("planar pose solver failed: ") + e.what()};
   }
-  if (candidates.empty()) return Failure{"no planar pose in front of the camera"};
-  std::sort(candidates.begin(), candidates.end(),
-            [](const Candidate& a, const Candidate& b) { return a.rms_px < b.rms_px; });
+  if (count == 0) return Failure{"no planar pose in front of the camera"};
+  if (count == 2 && candidates[1].rms_px < candidates[0].rms_px)
+    std::swap(candidates[0], candidates[1]);
 
-  diag_.candidates = static_cast<int>(candidates.size());
+  diag_.candidates = static_cast<int>(count);
   diag_.best_rms_px = candidates[0].rms_px;
   std::size_t chosen = 0;
-  if (candidates.size() > 1) {
+  if (count > 1) {
     diag_.other_rms_px = candidates[1].rms_px;
     diag_.ambiguous = candidates[1].rms_px <= options_.ambiguity_ratio * candidates[0].rms_px +
                                                   options_.ambiguity_margin_px;
@@ -122,7 +138,7 @@ Expected<Pose6> CalibratedPoseSolver::solve(const Correspondences& points) {
       diag_.chosen_by_continuity = true;
     }
   }
-  if (candidates.size() > 1) diag_.other_rotation = candidates[1 - chosen].rotation;
+  if (count > 1) diag_.other_rotation = candidates[1 - chosen].rotation;
   const Candidate& c = candidates[chosen];
   if (!(c.rms_px <= options_.max_rms_px)) {
     return Failure{"reprojection error " + std::to_string(c.rms_px) + " px is too large"};

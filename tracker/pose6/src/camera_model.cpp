@@ -54,35 +54,91 @@ Eigen::Vector2d CameraModel::distorted_normalised(const Eigen::Vector2d& px) con
 
 std::vector<Eigen::Vector2d> CameraModel::undistort_normalised(
     std::span<const Eigen::Vector2d> px) const {
-  std::vector<Eigen::Vector2d> out;
-  out.reserve(px.size());
-  for (const auto& p : px) out.push_back(distorted_normalised(p));
-  if (dist_.empty() || out.empty()) return out;
-  std::vector<cv::Point2d> in_cv, out_cv;
-  in_cv.reserve(out.size());
-  for (const auto& p : out) in_cv.emplace_back(p.x(), p.y());
-  cv::undistortPoints(
-      in_cv, out_cv, cv::Mat::eye(3, 3, CV_64F), dist_, cv::noArray(), cv::noArray(),
-      cv::TermCriteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 100, 1e-14));
-  for (std::size_t i = 0; i < out.size(); ++i) out[i] = {out_cv[i].x, out_cv[i].y};
+  std::vector<Eigen::Vector2d> out(px.size());
+  undistort_normalised(px, out);
   return out;
+}
+
+void CameraModel::undistort_normalised(std::span<const Eigen::Vector2d> px,
+                                       std::span<Eigen::Vector2d> out) const {
+  for (std::size_t i = 0; i < px.size(); ++i) {
+    const Eigen::Vector2d d = distorted_normalised(px[i]);
+    if (dist_.empty()) {
+      out[i] = d;
+      continue;
+    }
+    if (undistort_newton(d, out[i])) continue;
+    const std::vector<cv::Point2d> in_cv{{d.x(), d.y()}};
+    std::vector<cv::Point2d> out_cv;
+    cv::undistortPoints(
+        in_cv, out_cv, cv::Mat::eye(3, 3, CV_64F), dist_, cv::noArray(), cv::noArray(),
+        cv::TermCriteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 100, 1e-14));
+    out[i] = {out_cv[0].x, out_cv[0].y};
+  }
+}
+
+// Newton's method on distort_normalised(x) = distorted, from x = distorted.
+bool CameraModel::undistort_newton(const Eigen::Vector2d& distorted, Eigen::Vector2d& ideal) const {
+  Eigen::Vector2d x = distorted;
+  Eigen::Matrix2d j;
+  for (int iteration = 0; iteration < 20; ++iteration) {
+    const Eigen::Vector2d f = distort_normalised(x, &j) - distorted;
+    const double det = j.determinant();
+    if (!(det > 1e-12) || !f.allFinite()) return false;  // folded or non-finite model here
+    const Eigen::Vector2d step = j.inverse() * f;
+    x -= step;
+    // Quadratic convergence: after a step below 1e-13 the error is far below double precision.
+    if (step.squaredNorm() <= 1e-26 * (1.0 + x.squaredNorm())) {
+      ideal = x;
+      return x.allFinite() && (distort_normalised(x, nullptr) - distorted).norm() < 1e-12;
+    }
+  }
+  return false;
 }
 
 // OpenCV's model: radial (1 + k1 r2 + k2 r4 + k3 r6) / (1 + k4 r2 + k5 r4 + k6 r6) and
 // tangential p1, p2.
-Eigen::Vector2d CameraModel::distort(const Eigen::Vector2d& ideal) const {
+Eigen::Vector2d CameraModel::distort_normalised(const Eigen::Vector2d& ideal,
+                                                Eigen::Matrix2d* jacobian) const {
   const double x = ideal.x(), y = ideal.y();
   const double r2 = x * x + y * y, r4 = r2 * r2, r6 = r4 * r2;
   const auto& d = d_;
-  const double radial =
-      (1 + d[0] * r2 + d[1] * r4 + d[4] * r6) / (1 + d[5] * r2 + d[6] * r4 + d[7] * r6);
-  const double xd = x * radial + 2 * d[2] * x * y + d[3] * (r2 + 2 * x * x);
-  const double yd = y * radial + d[2] * (r2 + 2 * y * y) + 2 * d[3] * x * y;
-  return (k_ * Eigen::Vector3d(xd, yd, 1.0)).hnormalized();
+  const double num = 1 + d[0] * r2 + d[1] * r4 + d[4] * r6;
+  const double den = 1 + d[5] * r2 + d[6] * r4 + d[7] * r6;
+  const double radial = num / den;
+  const Eigen::Vector2d out(x * radial + 2 * d[2] * x * y + d[3] * (r2 + 2 * x * x),
+                            y * radial + d[2] * (r2 + 2 * y * y) + 2 * d[3] * x * y);
+  if (jacobian) {
+    // d radial / d r2, then the chain through r2 = x^2 + y^2.
+    const double dnum = d[0] + 2 * d[1] * r2 + 3 * d[4] * r4;
+    const double dden = d[5] + 2 * d[6] * r2 + 3 * d[7] * r4;
+    const double dradial = (dnum * den - num * dden) / (den * den);
+    const double cross = 2 * x * y * dradial + 2 * d[2] * x + 2 * d[3] * y;
+    (*jacobian) << radial + 2 * x * x * dradial + 2 * d[2] * y + 6 * d[3] * x, cross, cross,
+        radial + 2 * y * y * dradial + 6 * d[2] * y + 2 * d[3] * x;
+  }
+  return out;
+}
+
+Eigen::Vector2d CameraModel::distort(const Eigen::Vector2d& ideal) const {
+  return (k_ * distort_normalised(ideal, nullptr).homogeneous()).hnormalized();
 }
 
 Eigen::Vector2d CameraModel::project(const Eigen::Vector3d& p_cam) const {
   return distort(p_cam.hnormalized());
+}
+
+Eigen::Vector2d CameraModel::project(const Eigen::Vector3d& p_cam,
+                                     Eigen::Matrix<double, 2, 3>& jacobian) const {
+  const double iz = 1.0 / p_cam.z();
+  const Eigen::Vector2d ideal(p_cam.x() * iz, p_cam.y() * iz);
+  Eigen::Matrix2d dd;
+  const Eigen::Vector2d distorted = distort_normalised(ideal, &dd);
+  // d ideal / d p_cam = [1/z 0 -x/z^2; 0 1/z -y/z^2]; pixels = K(0:2, 0:2) distorted + K(0:2, 2).
+  Eigen::Matrix<double, 2, 3> dideal;
+  dideal << iz, 0, -ideal.x() * iz, 0, iz, -ideal.y() * iz;
+  jacobian = k_.topLeftCorner<2, 2>() * dd * dideal;
+  return k_.topLeftCorner<2, 2>() * distorted + k_.topRightCorner<2, 1>();
 }
 
 }  // namespace vg::pose6

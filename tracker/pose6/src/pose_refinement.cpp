@@ -4,6 +4,7 @@
 #include <limits>
 
 #include <Eigen/Cholesky>
+#include <Eigen/Geometry>
 
 #include "vg/pose6/rotation.hpp"
 
@@ -11,16 +12,45 @@ namespace vg::pose6 {
 
 namespace {
 
-// Sum of squared pixel residuals; false when a point is behind the camera.
-bool residuals(const CameraModel& camera, std::span<const Eigen::Vector2d> model,
+using Matrix6 = Eigen::Matrix<double, 6, 6>;
+using Vector6 = Eigen::Matrix<double, 6, 1>;
+
+// Sum of squared pixel residuals; infinity when a point is behind the camera.
+double cost_of(const CameraModel& camera, std::span<const Eigen::Vector2d> model,
                std::span<const Eigen::Vector2d> image, const Eigen::Matrix3d& r,
-               const Eigen::Vector3d& t, Eigen::VectorXd& out) {
+               const Eigen::Vector3d& t) {
+  double sum = 0.0;
   for (std::size_t i = 0; i < model.size(); ++i) {
     const Eigen::Vector3d p = r.col(0) * model[i].x() + r.col(1) * model[i].y() + t;
-    if (!(p.z() > 0.0)) return false;
-    out.segment<2>(static_cast<Eigen::Index>(2 * i)) = camera.project(p) - image[i];
+    if (!(p.z() > 0.0)) return std::numeric_limits<double>::infinity();
+    sum += (camera.project(p) - image[i]).squaredNorm();
   }
-  return out.allFinite();
+  return std::isfinite(sum) ? sum : std::numeric_limits<double>::infinity();
+}
+
+// Normal equations J'J and gradient J'r at (r, t), accumulated point by point (no storage of
+// J). Parameters: a left rotation increment w (R <- exp([w]x) R, so dp/dw = -[R m]x) and t.
+bool normal_equations(const CameraModel& camera, std::span<const Eigen::Vector2d> model,
+                      std::span<const Eigen::Vector2d> image, const Eigen::Matrix3d& r,
+                      const Eigen::Vector3d& t, Matrix6& jtj, Vector6& jtr) {
+  jtj.setZero();
+  jtr.setZero();
+  Eigen::Matrix<double, 2, 3> dpix;
+  Eigen::Matrix<double, 2, 6> j;
+  for (std::size_t i = 0; i < model.size(); ++i) {
+    const Eigen::Vector3d q = r.col(0) * model[i].x() + r.col(1) * model[i].y();
+    const Eigen::Vector3d p = q + t;
+    if (!(p.z() > 0.0)) return false;
+    const Eigen::Vector2d res = camera.project(p, dpix) - image[i];
+    Eigen::Matrix3d minus_skew_q;
+    minus_skew_q << 0, q.z(), -q.y(), -q.z(), 0, q.x(), q.y(), -q.x(), 0;
+    j.leftCols<3>() = dpix * minus_skew_q;
+    j.rightCols<3>() = dpix;
+    // Plain fixed-size products: Eigen's rankUpdate takes its general (blocked) path here.
+    jtj.noalias() += j.transpose() * j;
+    jtr.noalias() += j.transpose() * res;
+  }
+  return jtj.allFinite() && jtr.allFinite();
 }
 
 }  // namespace
@@ -28,72 +58,55 @@ bool residuals(const CameraModel& camera, std::span<const Eigen::Vector2d> model
 double reprojection_rms_px(const CameraModel& camera, std::span<const Eigen::Vector2d> model,
                            std::span<const Eigen::Vector2d> image, const Eigen::Matrix3d& rotation,
                            const Eigen::Vector3d& translation) {
-  Eigen::VectorXd r(2 * static_cast<Eigen::Index>(model.size()));
-  if (model.empty() || !residuals(camera, model, image, rotation, translation, r)) {
-    return std::numeric_limits<double>::infinity();
-  }
-  return std::sqrt(r.squaredNorm() / static_cast<double>(model.size()));
+  if (model.empty()) return std::numeric_limits<double>::infinity();
+  return std::sqrt(cost_of(camera, model, image, rotation, translation) /
+                   static_cast<double>(model.size()));
 }
 
 RefinedPose refine_pose_lm(const CameraModel& camera, std::span<const Eigen::Vector2d> model,
                            std::span<const Eigen::Vector2d> image, const Eigen::Matrix3d& rotation,
                            const Eigen::Vector3d& translation, int max_iterations) {
-  const auto m = 2 * static_cast<Eigen::Index>(model.size());
   RefinedPose best{rotation, translation, std::numeric_limits<double>::infinity(), 0};
-  Eigen::VectorXd r(m), r_try(m), r_step(m);
-  if (model.empty() || !residuals(camera, model, image, rotation, translation, r)) return best;
-  double cost = r.squaredNorm();
-  Eigen::Matrix<double, Eigen::Dynamic, 6> j(m, 6);
+  if (model.empty() || model.size() != image.size()) return best;
+  double cost = cost_of(camera, model, image, rotation, translation);
+  if (!std::isfinite(cost)) return best;
+  Matrix6 jtj;
+  Vector6 g;
   double mu = 1e-3;
-  for (int iteration = 0; iteration < max_iterations; ++iteration) {
+  bool fresh = normal_equations(camera, model, image, best.rotation, best.translation, jtj, g);
+  for (int iteration = 0; fresh && iteration < max_iterations; ++iteration) {
     best.iterations = iteration + 1;
-    const double h_rot = 1e-7;
-    const double h_t = 1e-7 * std::max(best.translation.norm(), 1e-3);
-    for (int k = 0; k < 6; ++k) {
-      Eigen::Matrix3d rk = best.rotation;
-      Eigen::Vector3d tk = best.translation;
-      const double h = k < 3 ? h_rot : h_t;
-      if (k < 3) {
-        rk = rotation_from_rotation_vector(h * Eigen::Vector3d::Unit(k)) * best.rotation;
-      } else {
-        tk(k - 3) += h;
-      }
-      if (!residuals(camera, model, image, rk, tk, r_step)) {
-        iteration = max_iterations;  // at the edge of validity: keep what we have
-        break;
-      }
-      j.col(k) = (r_step - r) / h;
-    }
-    if (iteration >= max_iterations) break;
-    const Eigen::Matrix<double, 6, 6> jtj = j.transpose() * j;
-    const Eigen::Matrix<double, 6, 1> g = j.transpose() * r;
     bool improved = false;
+    bool converged = false;
     for (int attempt = 0; attempt < 8 && !improved; ++attempt) {
-      Eigen::Matrix<double, 6, 6> a = jtj;
+      Matrix6 a = jtj;
       a.diagonal() *= 1.0 + mu;
-      const Eigen::Matrix<double, 6, 1> delta = a.ldlt().solve(-g);
+      const Vector6 delta = a.ldlt().solve(-g);
       if (!delta.allFinite()) break;
+      // A step this small changes no pixel measurably (1e-10 rad, 1e-10 of the distance).
+      if (delta.head<3>().norm() < 1e-10 && delta.tail<3>().norm() < 1e-10 * best.translation.norm())
+        break;
       const Eigen::Matrix3d r_new = rotation_from_rotation_vector(delta.head<3>()) * best.rotation;
       const Eigen::Vector3d t_new = best.translation + delta.tail<3>();
-      if (residuals(camera, model, image, r_new, t_new, r_try) && r_try.squaredNorm() < cost) {
-        const double decrease = cost - r_try.squaredNorm();
+      const double cost_new = cost_of(camera, model, image, r_new, t_new);
+      if (cost_new < cost) {
+        const double decrease = cost - cost_new;
         best.rotation = r_new;
         best.translation = t_new;
-        r = r_try;
-        cost = r_try.squaredNorm();
+        cost = cost_new;
         mu = std::max(mu * 0.1, 1e-12);
         improved = true;
-        if (delta.head<3>().norm() < 1e-12 && delta.tail<3>().norm() < 1e-12 * t_new.norm()) {
-          iteration = max_iterations;
-        }
-        if (decrease < 1e-14 * (cost + 1e-30)) iteration = max_iterations;
+        // At the fixed point when the decrease is negligible (far below any noise's effect).
+        converged = decrease < 1e-12 * (cost + 1e-30);
       } else {
         mu *= 10.0;
       }
     }
-    if (!improved) break;
+    if (!improved || converged) break;
+    fresh = normal_equations(camera, model, image, best.rotation, best.translation, jtj, g);
   }
-  best.rotation = nearest_rotation(best.rotation);
+  // Products of exact rotations drift by round-off only: renormalise through the quaternion.
+  best.rotation = Eigen::Quaterniond(best.rotation).normalized().toRotationMatrix();
   best.rms_px = std::sqrt(cost / static_cast<double>(model.size()));
   return best;
 }

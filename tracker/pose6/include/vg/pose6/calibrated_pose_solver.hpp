@@ -1,13 +1,14 @@
 #pragma once
 // Planar pose with a calibrated camera: undistort the image points, solve the planar pose
-// (IPPE, cv::solvePnPGeneric(SOLVEPNP_IPPE), which returns both solutions of the planar
-// two-fold ambiguity; or our homography decomposition), refine the candidates by
+// (IPPE, our closed form ippe_planar_pose or cv::solvePnPGeneric(SOLVEPNP_IPPE), both of which
+// return both solutions of the planar two-fold ambiguity; or our homography decomposition), refine the candidates by
 // Levenberg-Marquardt on the reprojection error in pixels (refine_pose_lm; the second IPPE
 // solution only when it could be a contender), then pick one: the best reprojection, unless the
 // other candidate reprojects as well (within ambiguity_ratio x + ambiguity_margin_px), in which
 // case the one nearest the previous pose is kept, so that the choice does not flip from frame to
 // frame.
 #include <optional>
+#include <vector>
 
 #include "vg/pose6/camera_model.hpp"
 #include "vg/pose6/expected.hpp"
@@ -16,7 +17,9 @@
 
 namespace vg::pose6 {
 
-enum class PlanarInit { Ippe, Homography };
+// Ippe: ippe_planar_pose (closed form, no allocation); OpenCvIppe: cv::solvePnPGeneric with
+// SOLVEPNP_IPPE (for comparison); Homography: our DLT + decomposition (one candidate).
+enum class PlanarInit { Ippe, OpenCvIppe, Homography };
 // Own: refine_pose_lm (pixels, full camera model); OpenCv: cv::solvePnPRefineLM (in
 // distorted normalised coordinates, for comparison).
 enum class Refinement { None, Own, OpenCv };
@@ -53,6 +56,7 @@ class CalibratedPoseSolver {
   CalibratedPoseOptions options_;
   std::optional<Pose6> previous_;
   CalibratedPoseDiagnostics diag_;
+  std::vector<Eigen::Vector2d> ideal_;  // per-frame scratch, reused (no allocation per frame)
 };
 
 }  // namespace vg::pose6
