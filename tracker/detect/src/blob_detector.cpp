@@ -1,102 +1,112 @@
 #include "vg/detect/blob_detector.hpp"
 
 #include <algorithm>
-#include <numeric>
+#include <cstdint>
 
 #include "refine.hpp"
+#include "run_peak.hpp"
 
 namespace vg::detect {
 
+// Sums of one component (or of a part that was merged into another: parent != itself).
+struct BlobDetector::Blob {
+  std::int64_t sum_x2;  // sum over pixels of 2x (integer run centres)
+  std::int64_t sum_y;
+  int area;
+  int x0, y0, x1, y1;
+  int parent;
+  detail::PeakAcc peak;
+};
+
 BlobDetector::BlobDetector(const DetectParams& params) : Detector(params) {}
+BlobDetector::~BlobDetector() = default;
 
-namespace {
-
-int find_root(std::vector<int>& parent, int i) {
-  while (parent[static_cast<std::size_t>(i)] != i) {
-    auto& p = parent[static_cast<std::size_t>(i)];
-    p = parent[static_cast<std::size_t>(p)];  // path halving
-    i = p;
+int BlobDetector::root(int b) {
+  while (blobs_[static_cast<std::size_t>(b)].parent != b) {
+    int& p = blobs_[static_cast<std::size_t>(b)].parent;
+    p = blobs_[static_cast<std::size_t>(p)].parent;  // path halving
+    b = p;
   }
-  return i;
+  return b;
 }
 
-// The smaller index becomes the root, so every root is the first run (raster order) of its
-// component and labels can be given in one forward pass.
-void unite(std::vector<int>& parent, int a, int b) {
-  const int ra = find_root(parent, a);
-  const int rb = find_root(parent, b);
-  if (ra < rb) {
-    parent[static_cast<std::size_t>(rb)] = ra;
-  } else if (rb < ra) {
-    parent[static_cast<std::size_t>(ra)] = rb;
-  }
+// Joins two roots; the smaller index (the component that started first in raster order)
+// stays the root and takes the other's sums.
+int BlobDetector::merge(int a, int b) {
+  if (a == b) return a;
+  if (b < a) std::swap(a, b);
+  Blob& to = blobs_[static_cast<std::size_t>(a)];
+  Blob& from = blobs_[static_cast<std::size_t>(b)];
+  from.parent = a;
+  to.sum_x2 += from.sum_x2;
+  to.sum_y += from.sum_y;
+  to.area += from.area;
+  to.x0 = std::min(to.x0, from.x0);
+  to.y0 = std::min(to.y0, from.y0);
+  to.x1 = std::max(to.x1, from.x1);
+  to.y1 = std::max(to.y1, from.y1);
+  to.peak.merge(from.peak);
+  return a;
 }
-
-}  // namespace
 
 void BlobDetector::find(const cv::Mat& image, const cv::Rect& area) {
   const DetectParams& p = params();
   runs_.encode(image, area, p.threshold);
-  const auto n = runs_.size();
-  parent_.resize(n);
-  std::iota(parent_.begin(), parent_.end(), 0);
+  const std::size_t n = runs_.size();
+  if (label_.size() < n) label_.resize(n);
+  blobs_.clear();
 
   // Runs of adjacent rows touch when their column ranges overlap (4-connectivity) or overlap
-  // after growing by one pixel (8-connectivity: diagonal neighbours).
+  // after growing by one pixel (8-connectivity: diagonal neighbours). Each run joins the
+  // component of the runs above it that it touches (merging them when there are several) or
+  // starts a new one; its pixels are added to the component's sums at once.
   const int grow = p.connectivity == Connectivity::eight ? 1 : 0;
-  for (int y = runs_.first_row() + 1; y < runs_.end_row(); ++y) {
-    int i = runs_.row_begin(y - 1);
-    const int i_end = runs_.row_begin(y);
-    int j = i_end;
-    const int j_end = runs_.row_begin(y + 1);
-    while (i < i_end && j < j_end) {
-      const Run& a = runs_[static_cast<std::size_t>(i)];
-      const Run& b = runs_[static_cast<std::size_t>(j)];
-      if (a.x0 <= b.x1 + grow && b.x0 <= a.x1 + grow) unite(parent_, i, j);
-      if (a.x1 < b.x1) {
-        ++i;
-      } else {
-        ++j;
-      }
+  // The runs are visited in raster order; rows without runs cost nothing.
+  int y = runs_.first_row() - 2;  // row of the current run
+  int row_start = 0;              // its first run
+  int i = 0;                      // first run of the row above that may touch it
+  int prev_end = 0;               // end of the runs of the row above (i == prev_end: none)
+  const std::uint8_t* row = nullptr;
+  for (int j = 0; j < static_cast<int>(n); ++j) {
+    const Run& run = runs_[static_cast<std::size_t>(j)];
+    if (run.y != y) {
+      i = run.y == y + 1 ? row_start : j;
+      prev_end = j;
+      row_start = j;
+      y = run.y;
+      row = image.ptr<std::uint8_t>(y);
     }
-  }
-
-  label_.resize(n);
-  blobs_.clear();
-  peaks_.clear();
-  // Every parent has a smaller index than its child (roots are minima, path halving only
-  // moves links downwards), so the parent's label is known when the child is reached: the
-  // label of a run is its parent's, no root search needed.
-  for (std::size_t r = 0; r < n; ++r) {
-    const int up = parent_[r];
-    const Run& run = runs_[r];
-    if (up == static_cast<int>(r)) {
-      label_[r] = static_cast<int>(blobs_.size());
-      blobs_.push_back(Blob{0, 0, 0, run.x0, run.y, run.x1, run.y});
-      peaks_.push_back(0);
-    } else {
-      label_[r] = label_[static_cast<std::size_t>(up)];
+    while (i < prev_end && runs_[static_cast<std::size_t>(i)].x1 + grow < run.x0) ++i;
+    int label = -1;
+    for (int k = i; k < prev_end && runs_[static_cast<std::size_t>(k)].x0 <= run.x1 + grow; ++k) {
+      const int r = root(label_[static_cast<std::size_t>(k)]);
+      label = label < 0 ? r : merge(label, r);
     }
-    const auto l = static_cast<std::size_t>(label_[r]);
-    Blob& b = blobs_[l];
     const int len = run.x1 - run.x0 + 1;
+    if (label < 0) {
+      label = static_cast<int>(blobs_.size());
+      blobs_.push_back(Blob{0, 0, 0, run.x0, run.y, run.x1, run.y, label, {}});
+    }
+    label_[static_cast<std::size_t>(j)] = label;
+    Blob& b = blobs_[static_cast<std::size_t>(label)];
     b.area += len;
     b.sum_x2 += static_cast<std::int64_t>(len) * (run.x0 + run.x1);
     b.sum_y += static_cast<std::int64_t>(len) * run.y;
     b.x0 = std::min(b.x0, run.x0);
     b.x1 = std::max(b.x1, run.x1);
     b.y1 = run.y;
-    peaks_[l] = std::max(peaks_[l], detail::run_peak(image, run));
+    b.peak.add(row, run.x0, run.x1, image.cols);
   }
 
   for (std::size_t l = 0; l < blobs_.size(); ++l) {
     const Blob& b = blobs_[l];
+    if (b.parent != static_cast<int>(l)) continue;
     const cv::Rect box(b.x0, b.y0, b.x1 - b.x0 + 1, b.y1 - b.y0 + 1);
     if (!admit(b.area, box, area)) continue;
     Target t;
     t.area = b.area;
     t.bbox = box;
-    t.peak = peaks_[l];
+    t.peak = b.peak.value();
     t.centre = cv::Point2d(static_cast<double>(b.sum_x2) / (2.0 * b.area),
                            static_cast<double>(b.sum_y) / b.area);
     if (p.refinement == Refinement::weighted) {
