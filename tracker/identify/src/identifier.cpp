@@ -44,6 +44,14 @@ bool convex_order(std::array<int, 4>& idx, std::span<const Blob> blobs, double m
   return true;
 }
 
+// How much centroid noise inflates the rigidity violation of a pattern `size_px` across
+// (see IdentifyRules::rigidity_reference_px).
+double rigidity_noise_scale(double size_px, double reference_px) {
+  if (!(size_px > 0) || size_px >= reference_px) return 1.0;
+  const double r = reference_px / size_px;
+  return (r * r) * (r * r);
+}
+
 // The blobs to search: finite ones, at most max_blobs, preferring the most typical size.
 std::vector<int> working_set(std::span<const Blob> blobs, const IdentifyRules& rules) {
   const int max_blobs = rules.max_blobs;
@@ -117,6 +125,8 @@ Identifier::Identifier(Pattern pattern, IdentifyRules rules, std::optional<Camer
     throw std::invalid_argument("Identifier: max_blobs must be in [4, 32]");
   if (!(rules_.match_tolerance > 0 && rules_.match_tolerance < 1))
     throw std::invalid_argument("Identifier: match_tolerance must be in (0, 1)");
+  if (!(rules_.rigidity_reference_px >= 0))
+    throw std::invalid_argument("Identifier: rigidity_reference_px must be >= 0 (0: off)");
   tolerance_m_ = rules_.match_tolerance * pattern_.size_m();
   const auto& c = pattern_.corners();
   for (int mirror = 0; mirror < (rules_.allow_mirrored ? 2 : 1); ++mirror)
@@ -170,6 +180,10 @@ Identification Identifier::identify(std::span<const Blob> blobs) const {
           const auto q = square_to_quad(img);
           if (!q) continue;
           const cv::Matx33d to_square = adjugate(*q);
+          const double noise_scale = rigidity_noise_scale(
+              std::sqrt(std::abs(cross(img[0], img[1], img[2])) / 2 +
+                        std::abs(cross(img[0], img[2], img[3])) / 2),
+              rules_.rigidity_reference_px);
           other.clear();
           square_pt.clear();
           int inside = 0;
@@ -186,7 +200,7 @@ Identification Identifier::identify(std::span<const Blob> blobs) const {
             double score = 0;
             double rigidity = 0;
             if (camera_) {
-              rigidity = rigidity_violation(*q * pattern_to_square_[h], *camera_);
+              rigidity = rigidity_violation(*q * pattern_to_square_[h], *camera_) / noise_scale;
               if (!(rigidity <= rules_.max_rigidity)) continue;
               const double e = rigidity / rules_.rigidity_tolerance;
               score += e * e;

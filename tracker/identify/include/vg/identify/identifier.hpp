@@ -28,6 +28,12 @@ struct IdentifyRules {
   bool allow_mirrored{false};       // a front-facing pattern never appears mirrored
   double rigidity_tolerance{0.05};  // see CameraHint; scale of the rigidity score term
   double max_rigidity{0.3};         // hypotheses less rigid than this are rejected outright
+  // The rigidity constraints read the pattern's perspective, which fades as its image shrinks
+  // while the centroid noise does not: the right labelling's violation grows about as
+  // size^-4 (measured, 3 mm LEDs, 0.6 px blur: 0.02 at 60 px, 0.2-0.5 at 31 px). Below this
+  // image size (square root of the corner quadrilateral's area) the violation is divided by
+  // (rigidity_reference_px / size)^4, so far away the interior LEDs decide.
+  double rigidity_reference_px{60};
 };
 
 // What identification may assume of the camera, to test each corner hypothesis for rigidity:
