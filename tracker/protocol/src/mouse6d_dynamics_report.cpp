@@ -173,22 +173,24 @@ void write_dynamics_markdown(const Mouse6dDynamicsReport& r, std::ostream& out,
       << " frames per depth, swept from 30 cm down and up until the first depth that fails. "
          "Holds: every frame tracked and no false pose (position error > max(2 mm, 2 % Z) or "
          "orientation error > 5°). Errors: |position error| (3-D) and the rotation angle of "
-         "the orientation error, worst (RMS); Z jitter std raw / filtered; faintest visible "
-         "LED's total signal.\n\n";
+         "the orientation error, worst (RMS); Z jitter std raw / filtered; of the LEDs in view, "
+         "the faintest's total signal and the lowest brightest pixel (the detector's threshold "
+         "is 25 DN).\n\n";
   for (const RangeZ6& z : r.range_z) {
     out << "### RX/RY/RZ = " << fmt(z.euler_deg[0], 0) << "/" << fmt(z.euler_deg[1], 0) << "/"
         << fmt(z.euler_deg[2], 0) << "°: " << interval(z.min_z_m, z.max_z_m, 100, 0, " cm")
         << "\n\nBelow: " << (z.below_min.empty() ? "not reached" : z.below_min)
         << ". Above: " << (z.above_max.empty() ? "not reached" : z.above_max) << ".\n\n"
         << "| Z | tracked | position error mm | angle error ° | Z jitter std raw / filtered mm "
-           "| faintest LED DN | |\n|---|---|---|---|---|---|---|\n";
+           "| faintest LED: flux / peak DN | |\n|---|---|---|---|---|---|---|\n";
     for (const DepthPoint6& p : z.points) {
       const PoseCheck6& c = p.check;
       out << "| " << fmt(p.z_m * 100, 0) << " cm | " << c.tracked << "/" << c.frames << " | "
           << mm(c.position_m.worst, 3) << " (" << mm(c.position_m.rms, 3) << ") | "
           << fmt(c.angle_deg.worst, 3) << " (" << fmt(c.angle_deg.rms, 3) << ") | "
           << mm(c.z_raw.std, 4) << " / " << mm(c.z_filtered.std, 4) << " | "
-          << fmt(c.min_led_flux_dn, 0) << " | " << (c.holds() ? "holds" : c.failure) << " |\n";
+          << fmt(c.min_led_flux_dn, 0) << " / " << fmt(c.min_led_peak_dn, 0) << " | "
+          << (c.holds() ? "holds" : c.failure) << " |\n";
     }
     out << "\n";
   }
@@ -202,13 +204,14 @@ void write_dynamics_markdown(const Mouse6dDynamicsReport& r, std::ostream& out,
     out << "| " << axis_name(a.axis) << " | " << interval(a.min_deg, a.max_deg, 1, 0, "°")
         << " | " << (a.below_min.empty() ? "not reached" : a.below_min) << " | "
         << (a.above_max.empty() ? "not reached" : a.above_max) << " |\n";
-  out << "\n| angle | value | position error mm | angle error ° | faintest LED DN |\n"
-         "|---|---|---|---|---|\n";
+  out << "\n| angle | value | position error mm | angle error ° | faintest LED: flux / peak DN "
+         "| |\n|---|---|---|---|---|---|\n";
   for (const AngleRange6& a : r.angles)
     for (const auto& [angle, c] : a.points)
       out << "| " << axis_name(a.axis) << " | " << fmt(angle, 0) << "° | "
           << mm(c.position_m.worst, 3) << " | " << fmt(c.angle_deg.worst, 3) << " | "
-          << fmt(c.min_led_flux_dn, 0) << " |\n";
+          << fmt(c.min_led_flux_dn, 0) << " / " << fmt(c.min_led_peak_dn, 0) << " | "
+          << (c.holds() ? "holds" : c.failure) << " |\n";
 }
 
 }  // namespace vg::protocol

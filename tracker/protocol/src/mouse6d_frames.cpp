@@ -1,10 +1,13 @@
 #include "vg/protocol/mouse6d_frames.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <iomanip>
 #include <limits>
 #include <numbers>
 #include <ostream>
+
+#include <opencv2/core.hpp>
 
 #include "vg/pose6/rotation.hpp"
 #include "vg/synth/synthetic_camera.hpp"
@@ -17,6 +20,19 @@ constexpr double kDeg = std::numbers::pi / 180;
 std::array<double, 6> pose_fields(const pose6::Pose6& p) {
   return {p.position_m.x(),  p.position_m.y(),  p.position_m.z(),
           p.euler_deg.x(), p.euler_deg.y(), p.euler_deg.z()};
+}
+
+// Brightest pixel within the LED's spot (its face plus the blur), for "why is it lost".
+double peak_near(const cv::Mat& image, const synth::LedTruth& led) {
+  const int r = static_cast<int>(std::ceil(led.diameter_px / 2 + 2));
+  const cv::Rect window = cv::Rect(static_cast<int>(std::lround(led.uv.x)) - r,
+                                   static_cast<int>(std::lround(led.uv.y)) - r, 2 * r + 1,
+                                   2 * r + 1) &
+                          cv::Rect(0, 0, image.cols, image.rows);
+  if (window.empty()) return 0;
+  double hi = 0;
+  cv::minMaxLoc(image(window), nullptr, &hi);
+  return hi;
 }
 
 }  // namespace
@@ -32,13 +48,14 @@ void run_mouse6d_frames(const Mouse6dSetup& setup, synth::Motion motion,
     Mouse6dOutput o = processor.process(f.image);
     Frame6 out;
     out.truth = &f.truth;
-    out.min_led_flux_dn = std::numeric_limits<double>::infinity();
+    out.min_led_flux_dn = out.min_led_peak_dn = std::numeric_limits<double>::infinity();
     for (const synth::LedTruth& l : f.truth.leds)
       if (l.visible) {
         ++out.visible_leds;
         out.min_led_flux_dn = std::min(out.min_led_flux_dn, l.flux_dn);
+        out.min_led_peak_dn = std::min(out.min_led_peak_dn, peak_near(f.image, l));
       }
-    if (out.visible_leds == 0) out.min_led_flux_dn = 0;
+    if (out.visible_leds == 0) out.min_led_flux_dn = out.min_led_peak_dn = 0;
     if (o.pose) {
       out.raw = o.pose;
       const filter::PoseSample s = pose_filter.apply(

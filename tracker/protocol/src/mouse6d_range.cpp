@@ -11,7 +11,7 @@ PoseCheck6 check_pose6(const Mouse6dSetup& setup, const synth::Pose& pose, int f
                        const HoldRule6& rule, const std::string& case_name,
                        std::vector<Record6>* records) {
   PoseCheck6 c;
-  c.min_led_flux_dn = std::numeric_limits<double>::infinity();
+  c.min_led_flux_dn = c.min_led_peak_dn = std::numeric_limits<double>::infinity();
   c.visible_leds = std::numeric_limits<int>::max();
   std::vector<double> z_raw, z_filtered;
   const double tolerance_m =
@@ -20,7 +20,10 @@ PoseCheck6 check_pose6(const Mouse6dSetup& setup, const synth::Pose& pose, int f
     if (records) records->push_back(make_record("range", case_name, f));
     ++c.frames;
     c.visible_leds = std::min(c.visible_leds, f.visible_leds);
-    if (f.visible_leds > 0) c.min_led_flux_dn = std::min(c.min_led_flux_dn, f.min_led_flux_dn);
+    if (f.visible_leds > 0) {
+      c.min_led_flux_dn = std::min(c.min_led_flux_dn, f.min_led_flux_dn);
+      c.min_led_peak_dn = std::min(c.min_led_peak_dn, f.min_led_peak_dn);
+    }
     if (!f.raw) {
       if (c.failure.empty()) c.failure = f.failure;
       return;
@@ -44,6 +47,7 @@ PoseCheck6 check_pose6(const Mouse6dSetup& setup, const synth::Pose& pose, int f
   });
   if (c.visible_leds == std::numeric_limits<int>::max()) c.visible_leds = 0;
   if (!std::isfinite(c.min_led_flux_dn)) c.min_led_flux_dn = 0;
+  if (!std::isfinite(c.min_led_peak_dn)) c.min_led_peak_dn = 0;
   c.z_raw = spread(z_raw);
   c.z_filtered = spread(z_filtered);
   return c;
@@ -134,8 +138,8 @@ std::string describe_failure(const PoseCheck6& c) {
   else
     os << c.failure;
   os << " (" << c.tracked << "/" << c.frames << " tracked; " << c.visible_leds
-     << " LEDs visible, faintest " << std::fixed << std::setprecision(0) << c.min_led_flux_dn
-     << " DN)";
+     << " LEDs in view, faintest " << std::fixed << std::setprecision(0) << c.min_led_flux_dn
+     << " DN in all, peak " << c.min_led_peak_dn << " DN)";
   return os.str();
 }
 

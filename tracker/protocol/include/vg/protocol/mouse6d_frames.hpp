@@ -25,6 +25,7 @@ struct Frame6 {
   std::optional<pose6::Pose6> filtered;  // through the filter (absent when raw is)
   std::string failure;                   // why lost
   double min_led_flux_dn{0};             // faintest visible LED's total signal (truth)
+  double min_led_peak_dn{0};  // of the visible LEDs, the lowest brightest pixel at its spot
   int visible_leds{0};                   // LEDs the truth says show in the image
 };
 

@@ -27,6 +27,7 @@ struct PoseCheck6 {
   ErrorStats angle_deg;   // rotation angle of the error
   Spread z_raw, z_filtered;  // jitter of Z (the noisiest axis)
   double min_led_flux_dn{0};  // faintest visible LED (truth), for the "why"
+  double min_led_peak_dn{0};  // its brightest pixel, against the detection threshold
   int visible_leds{0};        // fewest LEDs showing in a frame (truth)
   std::string failure;        // first failure seen
   bool holds() const { return frames > 0 && tracked == frames && false_poses == 0; }
