@@ -3,6 +3,7 @@
 vg_add_library(vg_detect
   SOURCES
     src/blob_detector.cpp
+    src/components.cpp
     src/detector.cpp
     src/input.cpp
     src/preprocess.cpp

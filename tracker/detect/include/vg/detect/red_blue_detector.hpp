@@ -3,38 +3,52 @@
 // bright run on a horizontal scan line is marked red, the centre of every bright run on a
 // vertical scan line blue; a pixel marked both red and blue is a target centre. Run centres
 // fall on half pixels, so the unrefined centre has half-pixel resolution on each axis.
-// Implementation: one pass over the rows finds the horizontal runs with SIMD early-outs; the
+// Implementation: the horizontal runs come from one SIMD pass over the rows (RunImage); the
 // vertical runs are followed from the differences between the runs of consecutive rows, so
-// the cost is one read of the image plus work per run and per column where a run starts or
-// ends. Area, box and peak come from the
-// chain of horizontal runs through the centre, one per row, exact for convex targets.
+// only columns where a vertical run starts or ends are visited. Each column keeps 64-row
+// bit masks of its red marks, so a closing vertical run finds the red mark at its centre in
+// one test. The target's pixels (area, box, peak, refinement) are the 8-connected component
+// of the junction's run; a component reports its first junction once.
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "vg/detect/detector.hpp"
 #include "vg/detect/run_image.hpp"
 
 namespace vg::detect {
+namespace detail {
+class Components;
+}
 
 class RedBlueDetector final : public Detector {
  public:
   explicit RedBlueDetector(const DetectParams& params = {});
+  ~RedBlueDetector() override;  // out of line: Components is defined in the source
   [[nodiscard]] std::string_view name() const override { return "red-blue"; }
 
  private:
   void find(const cv::Mat& image, const cv::Rect& area) override;
-  void close_column(const cv::Mat& image, const cv::Rect& area, int x, int y_top, int y_bottom);
 
-  void set_red(const Run& run, std::uint8_t value);
-  [[nodiscard]] bool is_red(int y, int x) const;
+  // One column's open vertical run: where it started and the red marks on it, bit (row % 64)
+  // of `exact` (a run centred on this column), `left` / `right` (a run centred half a pixel
+  // to the right / left of it).
+  struct Column {
+    int start;
+    std::uint64_t exact, left, right;
+  };
+  void mark_red(const Run& run);
+  void open_columns(int x0, int x1, int y);
+  void close_column(int x, int bottom, std::size_t run);
 
-  std::vector<std::uint8_t> red_;  // red marks of the searched area (all 0 between frames)
-  int red_stride_{0};
-  int red_x0_{0};
-  int red_y0_{0};
-  std::vector<int> column_start_;      // row where the open vertical run of each column began
-  std::vector<int> column_last_;       // last row where each column was bright
-  std::vector<std::uint8_t> claimed_;  // per run: already part of a target
+  struct Junction {
+    int x2{-1};  // twice the centre (half pixels); -1: none yet
+    int y2{-1};
+  };
+  std::vector<Column> columns_;
+  std::vector<Junction> junctions_;  // per component
+  int x0_{0};                        // first column of the searched area
+  std::unique_ptr<detail::Components> components_;
   RunImage runs_;
 };
 
