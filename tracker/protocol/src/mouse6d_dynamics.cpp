@@ -42,19 +42,18 @@ Jitter6 measure_jitter6(const Mouse6dSetup& setup, const StaticCase6& pose, int 
   Jitter6 j;
   j.pose = pose;
   std::vector<std::array<double, 6>> raw, filtered;
-  run_mouse6d_frames(
-      setup, synth::static_motion(static_pose(pose), settle_frames + frames), params,
-      [&](const Frame6& f) {
-        if (records) records->push_back(make_record("jitter", pose.name, f));
-        if (f.truth->frame < settle_frames) return;
-        ++j.frames;
-        if (!f.raw || !f.filtered) {
-          ++j.lost;
-          return;
-        }
-        raw.push_back(outputs(*f.raw));
-        filtered.push_back(outputs(*f.filtered));
-      });
+  run_mouse6d_frames(setup, synth::static_motion(static_pose(pose), settle_frames + frames), params,
+                     [&](const Frame6& f) {
+                       if (records) records->push_back(make_record("jitter", pose.name, f));
+                       if (f.truth->frame < settle_frames) return;
+                       ++j.frames;
+                       if (!f.raw || !f.filtered) {
+                         ++j.lost;
+                         return;
+                       }
+                       raw.push_back(outputs(*f.raw));
+                       filtered.push_back(outputs(*f.filtered));
+                     });
   j.raw = spread6(raw);
   j.filtered = spread6(filtered);
   return j;
@@ -64,8 +63,8 @@ Lag6 measure_lag6(const Mouse6dSetup& setup, const LagSpec6& spec,
                   const filter::OneEuroPoseParams& params, std::vector<Record6>* records) {
   const double fps = 60.0;  // the synthetic camera's rate (Scene::fps)
   const Eigen::Vector3d direction = spec.velocity_mps.normalized();
-  const synth::Pose rest = pose_deg(spec.euler_deg[0], spec.euler_deg[1], spec.euler_deg[2],
-                                    spec.start_m);
+  const synth::Pose rest =
+      pose_deg(spec.euler_deg[0], spec.euler_deg[1], spec.euler_deg[2], spec.start_m);
   const synth::Motion motion(
       "lag", spec.rest_frames + spec.moving_frames, [rest, spec, fps](double frame_time) {
         synth::MotionSample s;
@@ -122,8 +121,8 @@ Resolution6 measure_resolution6(const Mouse6dSetup& setup, const StaticCase6& po
   after.seed = setup.seed + 1000;  // noise independent of the frames before the step
   const std::vector<double> position_steps{1e-6, 2e-6, 5e-6, 1e-5, 2e-5, 5e-5, 1e-4,
                                            2e-4, 5e-4, 1e-3, 2e-3, 5e-3, 1e-2};
-  const std::vector<double> angle_steps{0.001, 0.002, 0.005, 0.01, 0.02, 0.05, 0.1,
-                                        0.2,   0.5,   1.0,   2.0,  5.0};
+  const std::vector<double> angle_steps{0.001, 0.002, 0.005, 0.01, 0.02, 0.05,
+                                        0.1,   0.2,   0.5,   1.0,  2.0,  5.0};
   for (std::size_t a = 0; a < 6; ++a) {
     for (double step : a < 3 ? position_steps : angle_steps) {
       StaticCase6 moved = pose;

@@ -19,8 +19,8 @@ std::string mm(double m, int digits = 4) { return fmt(m * 1e3, digits); }
 
 std::string case_label(const StaticCase6& c) {
   std::ostringstream os;
-  os << c.name << " (" << fmt(c.position_m.z() * 100, 0) << " cm, " << fmt(c.euler_deg[0], 0)
-     << "/" << fmt(c.euler_deg[1], 0) << "/" << fmt(c.euler_deg[2], 0) << "°)";
+  os << c.name << " (" << fmt(c.position_m.z() * 100, 0) << " cm, " << fmt(c.euler_deg[0], 0) << "/"
+     << fmt(c.euler_deg[1], 0) << "/" << fmt(c.euler_deg[2], 0) << "°)";
   return os.str();
 }
 
@@ -38,12 +38,9 @@ const char* axis_name(int a) {
 
 std::vector<StaticCase6> default_jitter_cases() {
   return {
-      {"reference", {0.0, 0.0, 0.30}, {20, 20, 20}},
-      {"frontal", {0.0, 0.0, 0.30}, {0, 0, 0}},
-      {"tilted", {0.0, 0.0, 0.30}, {40, 0, 0}},
-      {"near", {0.0, 0.0, 0.15}, {20, 20, 20}},
-      {"mid", {0.0, 0.0, 0.50}, {20, 20, 20}},
-      {"far", {0.0, 0.0, 1.00}, {20, 20, 20}},
+      {"reference", {0.0, 0.0, 0.30}, {20, 20, 20}}, {"frontal", {0.0, 0.0, 0.30}, {0, 0, 0}},
+      {"tilted", {0.0, 0.0, 0.30}, {40, 0, 0}},      {"near", {0.0, 0.0, 0.15}, {0, 0, 0}},
+      {"mid", {0.0, 0.0, 0.50}, {20, 20, 20}},       {"far", {0.0, 0.0, 1.00}, {20, 20, 20}},
       {"farthest", {0.0, 0.0, 2.00}, {20, 20, 20}},
   };
 }
@@ -54,27 +51,25 @@ Mouse6dDynamicsReport run_mouse6d_dynamics(const Mouse6dDynamicsOptions& o) {
   r.jitter_frames = o.quick ? 300 : 1500;
   r.jitter_settle_frames = o.quick ? 120 : 300;
   for (const StaticCase6& c : default_jitter_cases())
-    r.jitter.push_back(measure_jitter6(r.setup, c, r.jitter_frames, r.jitter_settle_frames,
-                                       r.filter, &r.records));
+    r.jitter.push_back(
+        measure_jitter6(r.setup, c, r.jitter_frames, r.jitter_settle_frames, r.filter, &r.records));
   for (double prediction_s : {0.0, 0.002, 1.0 / 60}) {
     filter::OneEuroPoseParams p = r.filter;
     p.prediction_s = prediction_s;
     r.lag.push_back(measure_lag6(r.setup, r.lag_spec, p, &r.records));
   }
   r.resolution_frames_per_side = o.quick ? 8 : 20;
-  r.resolution = measure_resolution6(r.setup, default_jitter_cases().front(),
-                                     r.resolution_frames_per_side);
+  r.resolution =
+      measure_resolution6(r.setup, default_jitter_cases().front(), r.resolution_frames_per_side);
   r.range_frames = o.quick ? 6 : 30;
   const std::vector<double> near{0.25, 0.20, 0.18, 0.16, 0.15, 0.14, 0.13, 0.12, 0.11, 0.10};
   const std::vector<double> far{0.4, 0.5, 0.75, 1.0, 1.25, 1.5, 1.75, 2.0, 2.5, 3.0, 3.5, 4.0};
   for (const std::array<double, 3> e : {std::array<double, 3>{20, 20, 20}, {0, 0, 0}})
-    r.range_z.push_back(
-        measure_range_z6(r.setup, e, 0.30, near, far, r.range_frames, &r.records));
+    r.range_z.push_back(measure_range_z6(r.setup, e, 0.30, near, far, r.range_frames, &r.records));
   r.angle_frames = o.quick ? 4 : 10;
   for (int axis = 0; axis < 3; ++axis)
     r.angles.push_back(measure_angle_range6(r.setup, axis, 0.30, o.quick ? 10.0 : 5.0,
-                                            axis == 2 ? 180.0 : 90.0, r.angle_frames,
-                                            &r.records));
+                                            axis == 2 ? 180.0 : 90.0, r.angle_frames, &r.records));
   return r;
 }
 
@@ -88,15 +83,15 @@ void write_dynamics_markdown(const Mouse6dDynamicsReport& r, std::ostream& out,
   out << "# 6-DOF mouse: jitter, filter lag, resolution and range on rendered frames\n\n"
       << "Reproduce with `" << command << "`; raw data (one row per frame) in "
       << "`mouse6d-dynamics-raw.csv`.\n\n"
-      << "Camera: 640x480, 37° FOV, lens k1 = " << r.setup.k1
-      << ", read noise σ " << r.setup.read_noise_dn
+      << "Camera: 640x480, 37° FOV, lens k1 = " << r.setup.k1 << ", read noise σ "
+      << r.setup.read_noise_dn
       << " DN, shot noise, PSF σ 0.6 px, 60 Hz. Device: the default pattern (3 mm LEDs, "
          "emission cos⁴). Processing: the tracker's 6-DOF processing (vg::detect blobs, "
          "windowed centroid, vg::identify, vg::pose6 calibrated pose given the true "
          "intrinsics and distortion), then the One Euro filter with its defaults (position "
-      << pos.min_cutoff_hz << " Hz / beta " << pos.beta << " s/m, orientation "
-      << rot.min_cutoff_hz << " Hz / beta " << rot.beta << " s/rad, d_cutoff "
-      << pos.d_cutoff_hz << " Hz). Seed " << r.setup.seed << ".\n\n";
+      << pos.min_cutoff_hz << " Hz / beta " << pos.beta << " s/m, orientation " << rot.min_cutoff_hz
+      << " Hz / beta " << rot.beta << " s/rad, d_cutoff " << pos.d_cutoff_hz << " Hz). Seed "
+      << r.setup.seed << ".\n\n";
 
   const Lag6& lag0 = r.lag.front();
   out << "## Summary beside the thesis\n\n"
@@ -117,10 +112,10 @@ void write_dynamics_markdown(const Mouse6dDynamicsReport& r, std::ostream& out,
   for (const AngleRange6& a : r.angles)
     out << axis_name(a.axis) << " " << interval(a.min_deg, a.max_deg, 1, 0, "°") << "; ";
   out << "|\n"
-      << "| Resolution at 30 cm, X / Y / Z, RX / RY / RZ | | "
-      << mm(r.resolution.step[0], 3) << " / " << mm(r.resolution.step[1], 3) << " / "
-      << mm(r.resolution.step[2], 3) << " mm, " << fmt(r.resolution.step[3], 3) << " / "
-      << fmt(r.resolution.step[4], 3) << " / " << fmt(r.resolution.step[5], 3) << "° |\n\n";
+      << "| Resolution at 30 cm, X / Y / Z, RX / RY / RZ | | " << mm(r.resolution.step[0], 3)
+      << " / " << mm(r.resolution.step[1], 3) << " / " << mm(r.resolution.step[2], 3) << " mm, "
+      << fmt(r.resolution.step[3], 3) << " / " << fmt(r.resolution.step[4], 3) << " / "
+      << fmt(r.resolution.step[5], 3) << "° |\n\n";
 
   out << "## Jitter of a static device\n\n"
       << r.jitter_frames << " frames (" << fmt(r.jitter_frames / 60.0, 0) << " s) after "
@@ -135,8 +130,8 @@ void write_dynamics_markdown(const Mouse6dDynamicsReport& r, std::ostream& out,
           << (filtered ? "filtered" : "raw") << " |";
       for (int a = 0; a < 6; ++a) {
         const double scale = a < 3 ? 1e3 : 1.0;
-        out << " " << fmt(s.axis[a].std * scale, 4) << " (" << fmt(s.axis[a].peak_to_peak * scale, 3)
-            << ") |";
+        out << " " << fmt(s.axis[a].std * scale, 4) << " ("
+            << fmt(s.axis[a].peak_to_peak * scale, 3) << ") |";
       }
       out << " " << (filtered ? "" : std::to_string(j.lost) + "/" + std::to_string(j.frames))
           << " |\n";
@@ -145,8 +140,9 @@ void write_dynamics_markdown(const Mouse6dDynamicsReport& r, std::ostream& out,
   const LagSpec6& ls = r.lag_spec;
   out << "\n## Lag in motion\n\n"
       << "At rest " << ls.rest_frames << " frames, then " << fmt(ls.velocity_mps.norm(), 2)
-      << " m/s along X for " << ls.moving_frames << " frames (" << mm(ls.velocity_mps.norm() *
-      ls.moving_frames / 60.0, 0) << " mm) at Z = " << fmt(ls.start_m.z() * 100, 0)
+      << " m/s along X for " << ls.moving_frames << " frames ("
+      << mm(ls.velocity_mps.norm() * ls.moving_frames / 60.0, 0)
+      << " mm) at Z = " << fmt(ls.start_m.z() * 100, 0)
       << " cm, RX = RY = RZ = " << fmt(ls.euler_deg[0], 0)
       << "°. Along the motion, over the moving frames (mean / worst, mm; positive = behind the "
          "truth). The static jitter column is the worst-axis position std of the filtered "
@@ -155,16 +151,16 @@ void write_dynamics_markdown(const Mouse6dDynamicsReport& r, std::ostream& out,
          "added, last frame | static jitter std | lost |\n|---|---|---|---|---|---|---|\n";
   for (const Lag6& l : r.lag)
     out << "| " << fmt(l.prediction_s * 1e3, 1) << " ms | " << mm(l.filtered_behind_m.mean, 2)
-        << " / " << mm(l.filtered_behind_m.worst, 2) << " | " << mm(l.raw_behind_m.mean, 2)
-        << " / " << mm(l.raw_behind_m.worst, 2) << " | " << mm(l.added_m.mean, 2) << " / "
+        << " / " << mm(l.filtered_behind_m.worst, 2) << " | " << mm(l.raw_behind_m.mean, 2) << " / "
+        << mm(l.raw_behind_m.worst, 2) << " | " << mm(l.added_m.mean, 2) << " / "
         << mm(l.added_m.worst, 2) << " | " << mm(l.added_end_m, 2) << " | "
         << mm(l.static_jitter_std_m, 4) << " mm | " << l.lost << " |\n";
 
   out << "\n## Resolution\n\n"
       << "Smallest step (tried 1 µm … 10 mm and 0.001° … 5°) after which all "
-      << r.resolution_frames_per_side << " raw outputs lie beyond all " << r.resolution_frames_per_side
-      << " before it, at " << case_label(r.resolution.pose) << ": X "
-      << mm(r.resolution.step[0], 3) << ", Y " << mm(r.resolution.step[1], 3) << ", Z "
+      << r.resolution_frames_per_side << " raw outputs lie beyond all "
+      << r.resolution_frames_per_side << " before it, at " << case_label(r.resolution.pose)
+      << ": X " << mm(r.resolution.step[0], 3) << ", Y " << mm(r.resolution.step[1], 3) << ", Z "
       << mm(r.resolution.step[2], 3) << " mm; RX " << fmt(r.resolution.step[3], 3) << ", RY "
       << fmt(r.resolution.step[4], 3) << ", RZ " << fmt(r.resolution.step[5], 3) << "°.\n";
 
@@ -201,8 +197,8 @@ void write_dynamics_markdown(const Mouse6dDynamicsReport& r, std::ostream& out,
       << "| angle | holds over | fails below because | fails above because |\n"
          "|---|---|---|---|\n";
   for (const AngleRange6& a : r.angles)
-    out << "| " << axis_name(a.axis) << " | " << interval(a.min_deg, a.max_deg, 1, 0, "°")
-        << " | " << (a.below_min.empty() ? "not reached" : a.below_min) << " | "
+    out << "| " << axis_name(a.axis) << " | " << interval(a.min_deg, a.max_deg, 1, 0, "°") << " | "
+        << (a.below_min.empty() ? "not reached" : a.below_min) << " | "
         << (a.above_max.empty() ? "not reached" : a.above_max) << " |\n";
   out << "\n| angle | value | position error mm | angle error ° | faintest LED: flux / peak DN "
          "| |\n|---|---|---|---|---|---|\n";

@@ -62,8 +62,9 @@ RangeZ6 measure_range_z6(const Mouse6dSetup& setup, const std::array<double, 3>&
   auto at = [&](double z) {
     std::ostringstream name;
     name << "z " << z << " m";
-    DepthPoint6 p{z, check_pose6(setup, pose_deg(euler_deg[0], euler_deg[1], euler_deg[2], {0, 0, z}),
-                                 frames_per_depth, {}, name.str(), records)};
+    DepthPoint6 p{z,
+                  check_pose6(setup, pose_deg(euler_deg[0], euler_deg[1], euler_deg[2], {0, 0, z}),
+                              frames_per_depth, {}, name.str(), records)};
     r.points.push_back(p);
     return p;
   };
@@ -93,8 +94,8 @@ RangeZ6 measure_range_z6(const Mouse6dSetup& setup, const std::array<double, 3>&
   return r;
 }
 
-AngleRange6 measure_angle_range6(const Mouse6dSetup& setup, int axis, double z_m,
-                                 double step_deg, double limit_deg, int frames_per_angle,
+AngleRange6 measure_angle_range6(const Mouse6dSetup& setup, int axis, double z_m, double step_deg,
+                                 double limit_deg, int frames_per_angle,
                                  std::vector<Record6>* records) {
   AngleRange6 r;
   r.axis = axis;

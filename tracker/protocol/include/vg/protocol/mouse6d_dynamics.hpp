@@ -51,7 +51,7 @@ struct Lag6 {
   // Along the motion, over the moving frames: truth - filtered (what the user sees), the raw
   // pose's own error, and raw - filtered (what the filter adds). Positive = behind.
   ErrorStats filtered_behind_m, raw_behind_m, added_m;
-  double added_end_m{0};  // at the last moving frame (steadiest)
+  double added_end_m{0};          // at the last moving frame (steadiest)
   double static_jitter_std_m{0};  // worst-axis position std at rest, with this prediction
   int lost{0};
 };

@@ -34,7 +34,7 @@ struct Mouse6dDynamicsReport {
 };
 
 // The default jitter cases: 30 cm at the protocol's 20/20/20 degrees (the reference), 30 cm
-// frontal and tilted, and 15 cm, 50 cm, 1 m, 2 m.
+// frontal and tilted, 15 cm frontal (tilted, the pattern leaves the view), 50 cm, 1 m, 2 m.
 std::vector<StaticCase6> default_jitter_cases();
 
 Mouse6dDynamicsReport run_mouse6d_dynamics(const Mouse6dDynamicsOptions& options);

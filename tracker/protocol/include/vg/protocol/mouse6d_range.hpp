@@ -23,9 +23,9 @@ struct PoseCheck6 {
   int frames{0};
   int tracked{0};
   int false_poses{0};
-  ErrorStats position_m;  // |position error| (3-D)
-  ErrorStats angle_deg;   // rotation angle of the error
-  Spread z_raw, z_filtered;  // jitter of Z (the noisiest axis)
+  ErrorStats position_m;      // |position error| (3-D)
+  ErrorStats angle_deg;       // rotation angle of the error
+  Spread z_raw, z_filtered;   // jitter of Z (the noisiest axis)
   double min_led_flux_dn{0};  // faintest visible LED (truth), for the "why"
   double min_led_peak_dn{0};  // its brightest pixel, against the detection threshold
   int visible_leds{0};        // fewest LEDs showing in a frame (truth)
@@ -44,9 +44,9 @@ struct DepthPoint6 {
 
 struct RangeZ6 {
   std::array<double, 3> euler_deg{20, 20, 20};
-  std::vector<DepthPoint6> points;  // in the order swept
+  std::vector<DepthPoint6> points;      // in the order swept
   double min_z_m{kNaN}, max_z_m{kNaN};  // the contiguous interval around the start that holds
-  std::string below_min, above_max;  // why the first depth outside fails
+  std::string below_min, above_max;     // why the first depth outside fails
 };
 
 // Sweeps Z on the optical axis from `start_z_m` down through `near_z_m` and up through
@@ -66,8 +66,8 @@ struct AngleRange6 {
 
 // Sweeps one Euler angle (the others 0) at Z on the optical axis, by step_deg from 0 each
 // way up to limit_deg, stopping each way at the first angle that fails.
-AngleRange6 measure_angle_range6(const Mouse6dSetup& setup, int axis, double z_m,
-                                 double step_deg, double limit_deg, int frames_per_angle,
+AngleRange6 measure_angle_range6(const Mouse6dSetup& setup, int axis, double z_m, double step_deg,
+                                 double limit_deg, int frames_per_angle,
                                  std::vector<Record6>* records = nullptr);
 
 // "lost: too few blobs (3 LEDs visible, faintest 40 DN)" and the like.
