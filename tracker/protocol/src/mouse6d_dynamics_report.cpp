@@ -58,6 +58,15 @@ Mouse6dDynamicsReport run_mouse6d_dynamics(const Mouse6dDynamicsOptions& o) {
     p.prediction_s = prediction_s;
     r.lag.push_back(measure_lag6(r.setup, r.lag_spec, p, &r.records));
   }
+  r.far_filter.position.beta = r.filter.position.beta / 10;
+  r.far_filter.orientation.beta = r.filter.orientation.beta / 10;
+  for (const Jitter6& j : r.jitter)
+    if (j.pose.position_m.z() >= 1.0) {
+      r.far_jitter_default.push_back(j);
+      r.far_jitter_tuned.push_back(
+          measure_jitter6(r.setup, j.pose, r.jitter_frames, r.jitter_settle_frames, r.far_filter));
+    }
+  r.far_lag_tuned = measure_lag6(r.setup, r.lag_spec, r.far_filter);
   r.resolution_frames_per_side = o.quick ? 8 : 20;
   r.resolution =
       measure_resolution6(r.setup, default_jitter_cases().front(), r.resolution_frames_per_side);
@@ -155,6 +164,29 @@ void write_dynamics_markdown(const Mouse6dDynamicsReport& r, std::ostream& out,
         << mm(l.raw_behind_m.worst, 2) << " | " << mm(l.added_m.mean, 2) << " / "
         << mm(l.added_m.worst, 2) << " | " << mm(l.added_end_m, 2) << " | "
         << mm(l.static_jitter_std_m, 4) << " mm | " << l.lost << " |\n";
+
+  if (!r.far_jitter_tuned.empty()) {
+    out << "\nFar away the raw noise is large enough to raise the filter's cutoff (its speed "
+           "estimate is mostly noise): a smoother tuning, beta / 10 (position "
+        << r.far_filter.position.beta << " s/m, orientation " << r.far_filter.orientation.beta
+        << " s/rad), trades lag for jitter:\n\n"
+        << "| case | Z std raw | default filter | beta / 10 | RX std raw | default | beta / 10 "
+           "|\n|---|---|---|---|---|---|---|\n";
+    for (std::size_t i = 0; i < r.far_jitter_tuned.size(); ++i) {
+      const Jitter6& d = r.far_jitter_default[i];
+      const Jitter6& t = r.far_jitter_tuned[i];
+      out << "| " << case_label(d.pose) << " | " << mm(d.raw.axis[2].std) << " mm | "
+          << mm(d.filtered.axis[2].std) << " mm | " << mm(t.filtered.axis[2].std) << " mm | "
+          << fmt(d.raw.axis[3].std, 4) << "° | " << fmt(d.filtered.axis[3].std, 4) << "° | "
+          << fmt(t.filtered.axis[3].std, 4) << "° |\n";
+    }
+    out << "\nLag it adds at 0.5 m/s (as above): mean " << mm(r.far_lag_tuned.added_m.mean, 2)
+        << " mm, worst " << mm(r.far_lag_tuned.added_m.worst, 2) << " mm, last frame "
+        << mm(r.far_lag_tuned.added_end_m, 2)
+        << " mm (default: " << mm(r.lag.front().added_m.mean, 2) << " / "
+        << mm(r.lag.front().added_m.worst, 2) << " / " << mm(r.lag.front().added_end_m, 2)
+        << " mm).\n";
+  }
 
   out << "\n## Resolution\n\n"
       << "Smallest step (tried 1 µm … 10 mm and 0.001° … 5°) after which all "

@@ -24,6 +24,10 @@ struct Mouse6dDynamicsReport {
   std::vector<Jitter6> jitter;
   LagSpec6 lag_spec;
   std::vector<Lag6> lag;  // one per prediction horizon
+  // A smoother tuning for far work (beta / 10): jitter at 1 m and 2 m, and its lag.
+  filter::OneEuroPoseParams far_filter;
+  std::vector<Jitter6> far_jitter_default, far_jitter_tuned;
+  Lag6 far_lag_tuned;
   Resolution6 resolution;
   int resolution_frames_per_side{0};
   std::vector<RangeZ6> range_z;
