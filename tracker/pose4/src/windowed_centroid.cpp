@@ -4,14 +4,16 @@
 #include <array>
 #include <cmath>
 #include <numbers>
-#include <vector>
+#include <cstdint>
 
 namespace vg::pose4 {
 namespace {
 
 constexpr int kMaxSide = 129;  // window side limit (sigma up to 16 px)
 
-// Median of the pixels in the ring [r0, r1] around c (0 when the ring is empty).
+// Median of the pixels in the ring [r0, r1] around c (0 when the ring is empty). Each row is
+// visited only over the columns that can be in the ring (bounds from sqrt, one pixel wider),
+// and every candidate is tested exactly.
 double ring_median(const cv::Mat& image, cv::Point2d c, double r0, double r1) {
   std::array<int, 256> hist{};
   int n = 0;
@@ -19,18 +21,48 @@ double ring_median(const cv::Mat& image, cv::Point2d c, double r0, double r1) {
   const int x1 = std::min(image.cols - 1, static_cast<int>(std::ceil(c.x + r1)));
   const int y0 = std::max(0, static_cast<int>(std::floor(c.y - r1)));
   const int y1 = std::min(image.rows - 1, static_cast<int>(std::ceil(c.y + r1)));
-  for (int y = y0; y <= y1; ++y) {
-    const std::uint8_t* row = image.ptr<std::uint8_t>(y);
-    for (int x = x0; x <= x1; ++x) {
-      const double d2 = (x - c.x) * (x - c.x) + (y - c.y) * (y - c.y);
-      if (d2 >= r0 * r0 && d2 <= r1 * r1) ++hist[row[x]], ++n;
+  const double r0s = r0 * r0, r1s = r1 * r1;
+  auto add = [&](const std::uint8_t* row, int xa, int xb, double dy2) {
+    for (int x = std::max(xa, x0); x <= std::min(xb, x1); ++x) {
+      const double d2 = (x - c.x) * (x - c.x) + dy2;
+      if (d2 >= r0s && d2 <= r1s) ++hist[row[x]], ++n;
     }
+  };
+  for (int y = y0; y <= y1; ++y) {
+    const double dy2 = (y - c.y) * (y - c.y);
+    if (dy2 > r1s) continue;
+    const std::uint8_t* row = image.ptr<std::uint8_t>(y);
+    const double outer = std::sqrt(r1s - dy2);
+    const int xa = static_cast<int>(std::floor(c.x - outer)) - 1;
+    const int xb = static_cast<int>(std::ceil(c.x + outer)) + 1;
+    if (dy2 >= r0s) {
+      add(row, xa, xb, dy2);
+      continue;
+    }
+    const double inner = std::sqrt(r0s - dy2);  // |x - c.x| < inner is inside the hole
+    add(row, xa, static_cast<int>(std::ceil(c.x - inner)) + 1, dy2);
+    add(row, std::max(static_cast<int>(std::floor(c.x + inner)) - 1,
+                      static_cast<int>(std::ceil(c.x - inner)) + 2),
+        xb, dy2);
   }
   if (n == 0) return 0;
   int acc = 0;
   for (int v = 0; v < 256; ++v)
     if ((acc += hist[v]) * 2 >= n) return v;
   return 255;
+}
+
+// w[i] = exp(-(i - c)^2 k) for i in [i0, i1], by the recurrence w[i + 1] = w[i] r[i],
+// r[i + 1] = r[i] exp(-2k): three exp() per axis instead of one per pixel.
+void gaussian_weights(double* w, int i0, int i1, double c, double k) {
+  double wi = std::exp(-(i0 - c) * (i0 - c) * k);
+  double ri = std::exp(-(2 * (i0 - c) + 1) * k);
+  const double q = std::exp(-2 * k);
+  for (int i = i0; i <= i1; ++i) {
+    w[i] = wi;
+    wi *= ri;
+    ri *= q;
+  }
 }
 
 }  // namespace
@@ -43,8 +75,8 @@ std::optional<cv::Point2d> windowed_centroid(const cv::Mat& image, cv::Point2d s
   const double diameter = 2 * std::sqrt(std::max(area_px, 0.0) / std::numbers::pi);
   const double s = std::max(p.min_sigma_px, p.sigma_per_diameter * diameter);
   const double reach = 4 * s;
-  // The iteration may wander up to s + 1 px from the start: cut one patch that covers every
-  // window it can use, background subtracted, once.
+  // The iteration may wander up to s + 1 px from the start: the patch of side `side` covers
+  // every window it can use, and must lie inside the image.
   const int half = static_cast<int>(std::ceil(reach + s + 1));
   const int side = 2 * half + 1;
   if (side > kMaxSide) return std::nullopt;
@@ -52,40 +84,51 @@ std::optional<cv::Point2d> windowed_centroid(const cv::Mat& image, cv::Point2d s
   const int py0 = static_cast<int>(std::lround(start.y)) - half;
   if (px0 < 0 || py0 < 0 || px0 + side > image.cols || py0 + side > image.rows) return std::nullopt;
   const double b = ring_median(image, start, reach, reach + 2);
-  std::vector<float> patch(static_cast<std::size_t>(side) * side);
-  for (int j = 0; j < side; ++j) {
-    const std::uint8_t* row = image.ptr<std::uint8_t>(py0 + j) + px0;
-    for (int i = 0; i < side; ++i) patch[j * side + i] = static_cast<float>(row[i] - b);
-  }
   const double inv2s2 = 1 / (2 * s * s);
   cv::Point2d c = start;
-  std::array<double, kMaxSide> wx{}, wy{};
+  std::array<double, kMaxSide> wx{}, wy{}, col_w{}, col_wy{}, col_wy2{};
   for (int it = 0; it < p.iterations; ++it) {
     // The gaussian window is separable: one row and one column of weights per iteration,
-    // cut at `reach` (its weight there is exp(-8)).
+    // cut at `reach` (its weight there is exp(-8)). Coordinates relative to the patch corner.
     const double cx = c.x - px0, cy = c.y - py0;
     const int i0 = std::max(0, static_cast<int>(std::floor(cx - reach)));
     const int i1 = std::min(side - 1, static_cast<int>(std::ceil(cx + reach)));
     const int j0 = std::max(0, static_cast<int>(std::floor(cy - reach)));
     const int j1 = std::min(side - 1, static_cast<int>(std::ceil(cy + reach)));
-    for (int i = i0; i <= i1; ++i) wx[i] = std::exp(-(i - cx) * (i - cx) * inv2s2);
-    for (int j = j0; j <= j1; ++j) wy[j] = std::exp(-(j - cy) * (j - cy) * inv2s2);
-    double sw = 0, swx = 0, swy = 0, swr2 = 0;
+    gaussian_weights(wx.data(), i0, i1, cx, inv2s2);
+    gaussian_weights(wy.data(), j0, j1, cy, inv2s2);
+    // Column sums first (over the rows, of wy, wy dy and wy dy^2 times the image): the inner
+    // loop has no reduction chain. The background b comes off afterwards, as b times the
+    // sums of the weights alone.
+    std::fill(col_w.begin() + i0, col_w.begin() + i1 + 1, 0.0);
+    std::fill(col_wy.begin() + i0, col_wy.begin() + i1 + 1, 0.0);
+    std::fill(col_wy2.begin() + i0, col_wy2.begin() + i1 + 1, 0.0);
+    double sum_wy = 0, sum_wydy = 0, sum_wydy2 = 0;
     for (int j = j0; j <= j1; ++j) {
-      const float* row = &patch[j * side];
-      double rw = 0, rwx = 0, rwx2 = 0;
-      for (int i = i0; i <= i1; ++i) {
-        const double w = wx[i] * row[i];
-        const double dx = i - cx;
-        rw += w;
-        rwx += w * dx;
-        rwx2 += w * dx * dx;
-      }
+      const std::uint8_t* row = image.ptr<std::uint8_t>(py0 + j) + px0;
       const double dy = j - cy;
-      sw += wy[j] * rw;
-      swx += wy[j] * rwx;
-      swy += wy[j] * rw * dy;
-      swr2 += wy[j] * (rwx2 + rw * dy * dy);
+      const double w = wy[j], wdy = w * dy, wdy2 = wdy * dy;
+      sum_wy += w, sum_wydy += wdy, sum_wydy2 += wdy2;
+      for (int i = i0; i <= i1; ++i) {
+        const double v = row[i];
+        col_w[i] += w * v;
+        col_wy[i] += wdy * v;
+        col_wy2[i] += wdy2 * v;
+      }
+    }
+    for (int i = i0; i <= i1; ++i) {
+      col_w[i] -= b * sum_wy;
+      col_wy[i] -= b * sum_wydy;
+      col_wy2[i] -= b * sum_wydy2;
+    }
+    double sw = 0, swx = 0, swy = 0, swr2 = 0;
+    for (int i = i0; i <= i1; ++i) {
+      const double dx = i - cx;
+      const double w = wx[i];
+      sw += w * col_w[i];
+      swx += w * dx * col_w[i];
+      swy += w * col_wy[i];
+      swr2 += w * (dx * dx * col_w[i] + col_wy2[i]);
     }
     if (!(sw > 0)) return std::nullopt;
     // Gain of the step: for a gaussian spot of sigma p under the window of sigma s the

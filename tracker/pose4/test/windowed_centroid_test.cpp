@@ -1,4 +1,8 @@
+#include <array>
 #include <cmath>
+#include <numbers>
+#include <random>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
@@ -52,6 +56,81 @@ TEST(WindowedCentroid, RefusesWhatItCannotMeasure) {
   EXPECT_FALSE(windowed_centroid(im, {std::nan(""), 20}, 12));
   const cv::Mat dark(40, 40, CV_8UC1, cv::Scalar(6));
   EXPECT_FALSE(windowed_centroid(dark, {20, 20}, 12));  // nothing above the background
+}
+
+// The straightforward form of the same iteration (one exp per window row and column, a square
+// scan for the ring median): the reference the optimised loops must reproduce.
+std::optional<cv::Point2d> reference_windowed_centroid(const cv::Mat& image, cv::Point2d start,
+                                                       double area_px) {
+  const WindowedCentroidParams p;
+  const double diameter = 2 * std::sqrt(std::max(area_px, 0.0) / std::numbers::pi);
+  const double s = std::max(p.min_sigma_px, p.sigma_per_diameter * diameter);
+  const double reach = 4 * s;
+  const int half = static_cast<int>(std::ceil(reach + s + 1));
+  const int side = 2 * half + 1;
+  const int px0 = static_cast<int>(std::lround(start.x)) - half;
+  const int py0 = static_cast<int>(std::lround(start.y)) - half;
+  if (px0 < 0 || py0 < 0 || px0 + side > image.cols || py0 + side > image.rows) return std::nullopt;
+  std::array<int, 256> hist{};
+  int n = 0;
+  const double r0 = reach, r1 = reach + 2;
+  for (int y = 0; y < image.rows; ++y)
+    for (int x = 0; x < image.cols; ++x) {
+      const double d2 = (x - start.x) * (x - start.x) + (y - start.y) * (y - start.y);
+      if (d2 >= r0 * r0 && d2 <= r1 * r1) ++hist[image.at<std::uint8_t>(y, x)], ++n;
+    }
+  double b = 0;
+  for (int v = 0, acc = 0; v < 256 && n > 0; ++v)
+    if ((acc += hist[v]) * 2 >= n) {
+      b = v;
+      break;
+    }
+  cv::Point2d c = start;
+  for (int it = 0; it < p.iterations; ++it) {
+    double sw = 0, swx = 0, swy = 0, swr2 = 0;
+    for (int j = 0; j < side; ++j)
+      for (int i = 0; i < side; ++i) {
+        const double dx = px0 + i - c.x, dy = py0 + j - c.y;
+        if (std::abs(dx) > reach + 1 || std::abs(dy) > reach + 1) continue;
+        // The window is cut at the whole pixels within `reach` of the centre on each axis.
+        const double cx = c.x - px0, cy = c.y - py0;
+        if (i < std::floor(cx - reach) || i > std::ceil(cx + reach) || j < std::floor(cy - reach) ||
+            j > std::ceil(cy + reach))
+          continue;
+        const double w = std::exp(-(dx * dx + dy * dy) / (2 * s * s)) *
+                         (image.at<std::uint8_t>(py0 + j, px0 + i) - b);
+        sw += w, swx += w * dx, swy += w * dy, swr2 += w * (dx * dx + dy * dy);
+      }
+    if (!(sw > 0)) return std::nullopt;
+    const double q = std::clamp(swr2 / sw / 2 / (s * s), 0.0, 0.5);
+    const cv::Point2d step(swx / sw / (1 - q), swy / sw / (1 - q));
+    c += step;
+    if (cv::norm(c - start) > s + 1) return std::nullopt;
+    if (std::abs(step.x) < p.tolerance_px && std::abs(step.y) < p.tolerance_px) break;
+  }
+  return c;
+}
+
+TEST(WindowedCentroid, MatchesTheStraightforwardIteration) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> frac(0, 1), radius(1.0, 4.5);
+  std::normal_distribution<double> noise(0, 2);
+  for (int trial = 0; trial < 40; ++trial) {
+    const double u = 19 + frac(rng), v = 19 + frac(rng), r = radius(rng);
+    cv::Mat im = spot_image(u, v, r);
+    for (int y = 0; y < im.rows; ++y)
+      for (int x = 0; x < im.cols; ++x)
+        im.at<std::uint8_t>(y, x) =
+            cv::saturate_cast<std::uint8_t>(im.at<std::uint8_t>(y, x) + noise(rng));
+    const double area = std::numbers::pi * r * r;
+    const cv::Point2d start(u + 0.6 * (frac(rng) - 0.5), v + 0.6 * (frac(rng) - 0.5));
+    const auto fast = windowed_centroid(im, start, area);
+    const auto ref = reference_windowed_centroid(im, start, area);
+    ASSERT_EQ(fast.has_value(), ref.has_value()) << trial;
+    if (fast) {
+      EXPECT_LT(cv::norm(*fast - *ref), 1e-9) << trial;
+    }
+  }
 }
 
 }  // namespace
