@@ -33,7 +33,13 @@ int Components::merge(int a, int b) {
 void Components::label(const cv::Mat& image, const RunImage& runs, int grow) {
   const std::size_t n = runs.size();
   if (label_.size() < n) label_.resize(n);
-  parts_.clear();
+  if (parts_.size() < n) parts_.resize(n);  // at most one component per run; kept across frames
+  count_ = 0;
+  if (n == 0) return;
+  const Run* run_at = &runs[0];
+  int* label_of = label_.data();
+  Component* parts = parts_.data();
+  const int cols = image.cols;
   // The runs are visited in raster order; rows without runs cost nothing.
   int y = runs.first_row() - 2;  // row of the current run
   int row_start = 0;             // its first run
@@ -41,7 +47,7 @@ void Components::label(const cv::Mat& image, const RunImage& runs, int grow) {
   int prev_end = 0;              // end of the runs of the row above (i == prev_end: none)
   const std::uint8_t* row = nullptr;
   for (int j = 0; j < static_cast<int>(n); ++j) {
-    const Run& run = runs[static_cast<std::size_t>(j)];
+    const Run run = run_at[j];
     if (run.y != y) {
       i = run.y == y + 1 ? row_start : j;
       prev_end = j;
@@ -49,18 +55,18 @@ void Components::label(const cv::Mat& image, const RunImage& runs, int grow) {
       y = run.y;
       row = image.ptr<std::uint8_t>(y);
     }
-    while (i < prev_end && runs[static_cast<std::size_t>(i)].x1 + grow < run.x0) ++i;
+    while (i < prev_end && run_at[i].x1 + grow < run.x0) ++i;
     int c = -1;
-    for (int k = i; k < prev_end && runs[static_cast<std::size_t>(k)].x0 <= run.x1 + grow; ++k) {
-      const int r = root(label_[static_cast<std::size_t>(k)]);
+    for (int k = i; k < prev_end && run_at[k].x0 <= run.x1 + grow; ++k) {
+      const int r = root(label_of[k]);
       c = c < 0 ? r : merge(c, r);
     }
     if (c < 0) {
-      c = static_cast<int>(parts_.size());
-      parts_.push_back(Component{0, 0, 0, run.x0, run.y, run.x1, run.y, c, {}});
+      c = static_cast<int>(count_++);
+      parts[c] = Component{0, 0, 0, run.x0, run.y, run.x1, run.y, c, {}};
     }
-    label_[static_cast<std::size_t>(j)] = c;
-    Component& p = parts_[static_cast<std::size_t>(c)];
+    label_of[j] = c;
+    Component& p = parts[c];
     const int len = run.x1 - run.x0 + 1;
     p.area += len;
     p.sum_x2 += static_cast<std::int64_t>(len) * (run.x0 + run.x1);
@@ -68,7 +74,7 @@ void Components::label(const cv::Mat& image, const RunImage& runs, int grow) {
     p.x0 = std::min(p.x0, run.x0);
     p.x1 = std::max(p.x1, run.x1);
     p.y1 = run.y;
-    p.peak.add(row, run.x0, run.x1, image.cols);
+    p.peak.add(row, run.x0, run.x1, cols);
   }
 }
 

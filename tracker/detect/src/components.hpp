@@ -35,7 +35,7 @@ class Components {
   // grow: 0 joins runs whose columns overlap (4-connectivity), 1 also diagonal ones (8).
   void label(const cv::Mat& image, const RunImage& runs, int grow);
 
-  [[nodiscard]] std::size_t size() const noexcept { return parts_.size(); }
+  [[nodiscard]] std::size_t size() const noexcept { return count_; }
   [[nodiscard]] bool is_root(std::size_t c) const noexcept {
     return parts_[c].parent == static_cast<int>(c);
   }
@@ -47,7 +47,8 @@ class Components {
   int root(int c);
   int merge(int a, int b);
 
-  std::vector<Component> parts_;
+  std::vector<Component> parts_;  // the first count_ are this frame's
+  std::size_t count_{0};
   std::vector<int> label_;  // per run
 };
 

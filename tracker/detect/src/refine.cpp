@@ -197,7 +197,14 @@ std::optional<cv::Point2d> centroid_from(const WindowSums& s, const cv::Mat& ima
     if (m == 0) {
       b = ring_background(image, w, t);
     } else if (s.margin_n > 0) {
-      b = (s.margin_v + s.margin_n / 2) / s.margin_n;
+      // 32-bit division when the sums allow (the usual case: a small window), same result.
+      if (s.margin_v <= INT32_MAX / 2 && s.margin_n <= INT32_MAX / 2) {
+        const auto mv = static_cast<std::uint32_t>(s.margin_v);
+        const auto mn = static_cast<std::uint32_t>(s.margin_n);
+        b = (mv + mn / 2) / mn;
+      } else {
+        b = (s.margin_v + s.margin_n / 2) / s.margin_n;
+      }
     } else {
       b = std::clamp(t, 0, 255);
     }

@@ -112,6 +112,23 @@ template <class Test>
 inline int scan_rows(const ScanJob& job, int r, Run* out, int& count, int capacity, int* row_begin,
                      const Test& test) {
   const int max_row_runs = (job.width + 1) / 2;
+  if (job.width <= kBlock && job.readable >= kBlock) {
+    // A narrow window (ROI tracking): one mask per row, read in place; dark rows cost a test.
+    const std::uint64_t keep =
+        job.width == kBlock ? ~std::uint64_t{0} : (std::uint64_t{1} << job.width) - 1;
+    for (; r < job.rows; ++r) {
+      if (capacity - count < max_row_runs) break;
+      row_begin[r] = count;
+      const std::uint64_t m =
+          test.mask(job.first + static_cast<std::size_t>(r) * job.stride) & keep;
+      if (m == 0) continue;
+      RowRuns row{out, count, job.x_offset, job.y0 + r};
+      row.add(m, 0);
+      row.finish(job.width - 1);
+      count = row.count;
+    }
+    return r;
+  }
   for (; r < job.rows; ++r) {
     if (capacity - count < max_row_runs) break;
     row_begin[r] = count;
