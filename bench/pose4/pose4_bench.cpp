@@ -57,7 +57,7 @@ void process(benchmark::State& state, protocol::Pose4ModelKind model, bool roi) 
   protocol::Mouse4dSetup s;
   s.model = model;
   s.processing.roi_tracking = roi;
-  protocol::Mouse4dProcessor p(protocol::make_model(s), s.processing);
+  device::Mouse4dProcessor p(protocol::make_model(s), s.processing);
   const auto& f = frames();
   std::size_t k = 0;
   int lost = 0;

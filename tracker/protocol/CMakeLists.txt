@@ -3,11 +3,14 @@
 # No DDS, no VTK.
 vg_add_library(vg_protocol
   SOURCES
-    src/mouse4d_processor.cpp
     src/mouse4d_protocol.cpp
     src/mouse4d_report.cpp
     src/mouse6d_protocol.cpp
-  PUBLIC_LIBS vg_pose4 vg_identify vg_pose6 vg_detect vg_synth opencv_core
+    src/mouse6d_frames.cpp
+    src/mouse6d_dynamics.cpp
+    src/mouse6d_range.cpp
+    src/mouse6d_dynamics_report.cpp
+  PUBLIC_LIBS vg_device vg_pose4 vg_identify vg_pose6 vg_detect vg_synth vg_filter opencv_core
   PRIVATE_LIBS opencv_calib3d)
 
 add_executable(vg-measure tools/vg_measure.cpp)

@@ -38,12 +38,12 @@ void run_pipeline(benchmark::State& state, app::Mode mode, const std::string& sc
   const auto frames = frames_of(scene, 0, warm + 30);
   auto pipeline = app::make_pipeline(d);
   for (int i = 0; i < warm; ++i) {
-    app::Overlay o;
+    device::Overlay o;
     pipeline->process(frames[static_cast<std::size_t>(i)], o);
   }
   std::size_t k = static_cast<std::size_t>(warm);
   for (auto _ : state) {
-    app::Overlay o;
+    device::Overlay o;
     auto batch = pipeline->process(frames[k], o);
     benchmark::DoNotOptimize(batch);
     if (++k == frames.size()) k = static_cast<std::size_t>(warm);

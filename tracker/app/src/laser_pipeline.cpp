@@ -1,162 +1,47 @@
 #include "laser_pipeline.hpp"
 
-#include <algorithm>
-
-#include <opencv2/imgproc.hpp>
-
 namespace vg::app {
 namespace {
 
-detect::DetectParams spot_params(const DeviceOptions& d, const LaserOptions& o) {
-  detect::DetectParams p;
-  p.threshold = d.threshold >= 0 ? d.threshold : o.spot_threshold;
-  p.min_area = 1;
-  p.max_targets = 32;
+device::LaserProcessing processing_for(const DeviceOptions& d) {
+  device::LaserProcessing p;
+  if (d.threshold >= 0) p.spot_threshold = d.threshold;
+  p.screen_width = d.screen_width;
+  p.screen_height = d.screen_height;
   return p;
 }
 
 }  // namespace
 
-std::optional<std::array<cv::Point2d, 4>> find_screen_corners(const cv::Mat& bright) {
-  if (bright.empty() || bright.type() != CV_8UC1) return std::nullopt;
-  cv::Mat mask;
-  cv::threshold(bright, mask, 0, 255, cv::THRESH_BINARY | cv::THRESH_OTSU);
-  std::vector<std::vector<cv::Point>> contours;
-  cv::findContours(mask, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
-  if (contours.empty()) return std::nullopt;
-  const auto& largest = *std::max_element(contours.begin(), contours.end(), [](auto& a, auto& b) {
-    return cv::contourArea(a) < cv::contourArea(b);
-  });
-  const double area = cv::contourArea(largest);
-  if (area < 0.02 * bright.total()) return std::nullopt;
-  std::vector<cv::Point> quad;
-  cv::approxPolyDP(largest, quad, 0.02 * cv::arcLength(largest, true), true);
-  if (quad.size() != 4 || !cv::isContourConvex(quad)) return std::nullopt;
-  // Sub-pixel corners: fit a line to each side's contour points and intersect neighbours.
-  std::vector<cv::Point> dense;
-  cv::findContours(mask, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
-  dense = *std::max_element(contours.begin(), contours.end(), [](auto& a, auto& b) {
-    return cv::contourArea(a) < cv::contourArea(b);
-  });
-  std::array<cv::Vec4f, 4> lines;
-  for (int k = 0; k < 4; ++k) {
-    const cv::Point2d a = quad[static_cast<std::size_t>(k)],
-                      b = quad[static_cast<std::size_t>((k + 1) % 4)];
-    const cv::Point2d ab = b - a;
-    const double len = std::hypot(ab.x, ab.y);
-    std::vector<cv::Point2f> side;
-    for (const auto& p : dense) {
-      const cv::Point2d ap = cv::Point2d(p) - a;
-      const double along = (ap.x * ab.x + ap.y * ab.y) / (len * len);
-      const double off = std::abs(ap.x * ab.y - ap.y * ab.x) / len;
-      if (along > 0.1 && along < 0.9 && off < 3.0)
-        side.emplace_back(static_cast<float>(p.x), static_cast<float>(p.y));
-    }
-    if (side.size() < 5) return std::nullopt;
-    cv::fitLine(side, lines[static_cast<std::size_t>(k)], cv::DIST_HUBER, 0, 0.01, 0.01);
-  }
-  std::array<cv::Point2d, 4> corners;
-  for (int k = 0; k < 4; ++k) {
-    // Corner k is where side k-1 (ending at it) meets side k (starting at it).
-    const cv::Vec4f& l1 = lines[static_cast<std::size_t>((k + 3) % 4)];
-    const cv::Vec4f& l2 = lines[static_cast<std::size_t>(k)];
-    const double det = l1[0] * (-l2[1]) - l1[1] * (-l2[0]);
-    if (std::abs(det) < 1e-9) return std::nullopt;
-    const double dx = l2[2] - l1[2], dy = l2[3] - l1[3];
-    const double s = (dx * (-l2[1]) - dy * (-l2[0])) / det;
-    corners[static_cast<std::size_t>(k)] = {l1[2] + s * l1[0], l1[3] + s * l1[1]};
-  }
-  // The mask's outer boundary runs through the outermost bright pixel centres; the screen's
-  // edge lies half a pixel further out. Order: TL, TR, BR, BL by the sums and differences.
-  const cv::Point2d c = (corners[0] + corners[1] + corners[2] + corners[3]) * 0.25;
-  std::array<cv::Point2d, 4> ordered{};
-  for (const auto& p : corners) {
-    const int idx = p.x < c.x ? (p.y < c.y ? 0 : 3) : (p.y < c.y ? 1 : 2);
-    cv::Point2d d = p - c;
-    const double n = std::hypot(d.x, d.y);
-    ordered[static_cast<std::size_t>(idx)] = p + d * (0.5 * std::sqrt(2.0) / std::max(n, 1e-9));
-  }
-  for (int i = 0; i < 4; ++i)
-    for (int j = i + 1; j < 4; ++j)
-      if (cv::norm(ordered[static_cast<std::size_t>(i)] - ordered[static_cast<std::size_t>(j)]) < 1)
-        return std::nullopt;  // two corners fell in the same quadrant
-  return ordered;
-}
+LaserPipeline::LaserPipeline(const DeviceOptions& device)
+    : options_(device), processor_(processing_for(device)) {}
 
-LaserPipeline::LaserPipeline(const DeviceOptions& device, std::optional<calib::CameraModel>,
-                             LaserOptions options)
-    : device_(device), options_(options), detector_(spot_params(device, options)) {}
-
-publish::SampleBatch LaserPipeline::process(const Frame& frame, Overlay& overlay) {
+publish::SampleBatch LaserPipeline::process(const Frame& frame, device::Overlay& overlay) {
+  device::LaserResult r = processor_.process(frame);
+  overlay = std::move(r.overlay);
   publish::SampleBatch batch;
-  record::SampleHeader header;
-  header.device = device_.device_id;
-  header.frame = frame.index;
-  header.capture_ns = frame.capture_ns;
-
-  if (!have_homography_) {
-    if (accumulated_.empty() || accumulated_.size() != frame.image.size())
-      accumulated_ = cv::Mat::zeros(frame.image.size(), CV_32F), accumulated_frames_ = 0;
-    cv::accumulate(frame.image, accumulated_);
-    overlay.state = "initialising: screen calibration";
-    if (++accumulated_frames_ < options_.calibration_frames) return batch;
-    cv::Mat mean;
-    accumulated_.convertTo(mean, CV_8U, 1.0 / accumulated_frames_);
-    accumulated_.release();
-    const auto corners = find_screen_corners(mean);
-    if (!corners) {
-      overlay.state = "initialising: screen not found, retrying";
-      return batch;
-    }
-    corners_ = *corners;
-    const double w = device_.screen_width, h = device_.screen_height;
-    const std::vector<cv::Point2f> src{corners_[0], corners_[1], corners_[2], corners_[3]};
-    const std::vector<cv::Point2f> dst{{0, 0},
-                                       {static_cast<float>(w), 0},
-                                       {static_cast<float>(w), static_cast<float>(h)},
-                                       {0, static_cast<float>(h)}};
-    const cv::Mat hm = cv::getPerspectiveTransform(src, dst);
-    homography_ = cv::Matx33d(hm);
-    have_homography_ = true;
-    screen_polygon_.clear();
-    for (const auto& p : corners_) screen_polygon_.emplace_back(cv::Point(p));
+  const record::SampleHeader header = header_of(options_, r.frame, r.capture_ns);
+  if (r.screen) {
     record::ScreenSample screen;
     screen.header = header;
-    for (int i = 0; i < 4; ++i)
-      screen.corners_px[static_cast<std::size_t>(i)] = {corners_[static_cast<std::size_t>(i)].x,
-                                                        corners_[static_cast<std::size_t>(i)].y};
-    for (int i = 0; i < 9; ++i) screen.homography[static_cast<std::size_t>(i)] = homography_.val[i];
-    screen.camera_width = frame.image.cols;
-    screen.camera_height = frame.image.rows;
-    screen.screen_width = device_.screen_width;
-    screen.screen_height = device_.screen_height;
+    for (std::size_t i = 0; i < 4; ++i)
+      screen.corners_px[i] = {r.screen->corners_px[i].x, r.screen->corners_px[i].y};
+    for (std::size_t i = 0; i < 9; ++i) screen.homography[i] = r.screen->homography.val[i];
+    screen.camera_width = r.screen->camera_width;
+    screen.camera_height = r.screen->camera_height;
+    screen.screen_width = r.screen->screen_width;
+    screen.screen_height = r.screen->screen_height;
     batch.push_back(screen);
-    overlay.screen = corners_;
-    return batch;  // a calibration frame shows the white screen, never the laser
   }
-  overlay.screen = corners_;
-
-  const detect::Detections found = detector_.detect(frame.image);
-  const detect::Target* best = nullptr;
-  for (const auto& t : found.targets) {
-    overlay.targets.push_back(t.centre);
-    if (t.area > options_.max_spot_area_px) continue;
-    if (cv::pointPolygonTest(screen_polygon_, cv::Point2f(t.centre), false) < 0) continue;
-    if (!best || t.peak > best->peak || (t.peak == best->peak && t.area > best->area)) best = &t;
-  }
+  if (r.calibration_frame()) return batch;
   record::CursorSample c;
   c.header = header;
-  if (best) {
-    const cv::Vec3d p = homography_ * cv::Vec3d(best->centre.x, best->centre.y, 1.0);
-    if (std::abs(p[2]) > 1e-12) {
-      const double x = p[0] / p[2], y = p[1] / p[2];
-      c.visible = true;
-      c.screen_px = std::array<double, 2>{x, y};
-      c.normalised = std::array<double, 2>{x / device_.screen_width, y / device_.screen_height};
-      overlay.cursor = best->centre;
-    }
+  if (r.cursor_px) {
+    c.visible = true;
+    c.screen_px = std::array<double, 2>{r.cursor_px->x, r.cursor_px->y};
+    c.normalised = std::array<double, 2>{r.cursor_px->x / options_.screen_width,
+                                         r.cursor_px->y / options_.screen_height};
   }
-  overlay.state = c.visible ? "tracking" : "lost: no laser spot";
   batch.push_back(c);
   return batch;
 }

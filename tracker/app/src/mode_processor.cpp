@@ -8,7 +8,7 @@ ModeProcessor::ModeProcessor(std::string name, std::unique_ptr<ModePipeline> pip
 bool ModeProcessor::process() {
   graph::Item<Frame> frame = input.next();
   if (!frame) return false;
-  Overlay overlay;
+  device::Overlay overlay;
   publish::SampleBatch batch = pipeline_->process(*frame, overlay);
   if (view.connected()) view.push(TrackedFrame{*frame, overlay, batch});
   if (batch.empty()) return true;

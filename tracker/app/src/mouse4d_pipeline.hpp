@@ -1,13 +1,10 @@
 #pragma once
-// 4-DOF mouse (thesis chapter 4): blobs -> the LED pair -> X, Y, Z and roll.
-#include <memory>
-#include <optional>
+// 4-DOF mouse (thesis chapter 4): device::Mouse4dProcessor's result as a pose4 sample.
+#include <string>
 
 #include "mode_pipeline.hpp"
-#include "vg/detect/blob_detector.hpp"
-#include "vg/filter/pose_filter.hpp"
+#include "vg/device/mouse4d_processor.hpp"
 #include "vg/pose4/device.hpp"
-#include "vg/pose4/pose4_estimator.hpp"
 
 namespace vg::app {
 
@@ -17,19 +14,13 @@ pose4::Device4 load_device4(const std::string& path);
 
 class Mouse4dPipeline final : public ModePipeline {
  public:
-  Mouse4dPipeline(const DeviceOptions& device, std::optional<calib::CameraModel> camera);
-  publish::SampleBatch process(const Frame& frame, Overlay& overlay) override;
+  // Reads the camera and device files now: throws InputError naming them.
+  explicit Mouse4dPipeline(const DeviceOptions& device);
+  publish::SampleBatch process(const Frame& frame, device::Overlay& overlay) override;
 
  private:
-  void init(int width, int height);
-
   DeviceOptions options_;
-  std::optional<calib::CameraModel> camera_file_;
-  pose4::Device4 device_;
-  detect::BlobDetector detector_;
-  std::unique_ptr<pose4::Pose4Estimator> estimator_;
-  std::unique_ptr<filter::PoseFilter> filter_;
-  int width_{0}, height_{0};
+  device::Mouse4dProcessor processor_;
 };
 
 }  // namespace vg::app

@@ -1,39 +1,20 @@
 #pragma once
-// 6-DOF mouse (thesis chapter 5): blobs -> which LED is which (L1..L5, Lt) -> planar pose ->
-// pose sample, and a trigger sample on every press/release edge of Lt.
-#include <memory>
-#include <optional>
-
+// 6-DOF mouse (thesis chapter 5): device::Mouse6dProcessor's result as a pose6 sample, and a
+// trigger sample on every debounced press/release edge of Lt.
 #include "mode_pipeline.hpp"
-#include "vg/detect/blob_detector.hpp"
-#include "vg/filter/pose_filter.hpp"
-#include "vg/identify/identifier.hpp"
-#include "vg/identify/trigger_debouncer.hpp"
-#include "vg/pose6/autocal_pose_solver.hpp"
-#include "vg/pose6/calibrated_pose_solver.hpp"
+#include "vg/device/mouse6d_processor.hpp"
 
 namespace vg::app {
 
 class Mouse6dPipeline final : public ModePipeline {
  public:
-  // Reads the device file (pattern) now: throws InputError naming it.
-  Mouse6dPipeline(const DeviceOptions& device, std::optional<calib::CameraModel> camera);
-  publish::SampleBatch process(const Frame& frame, Overlay& overlay) override;
+  // Reads the camera and device (pattern) files now: throws InputError naming them.
+  explicit Mouse6dPipeline(const DeviceOptions& device);
+  publish::SampleBatch process(const Frame& frame, device::Overlay& overlay) override;
 
  private:
-  void init(int width, int height);
-
   DeviceOptions options_;
-  std::optional<calib::CameraModel> camera_file_;
-  identify::Pattern pattern_;
-  detect::BlobDetector detector_;
-  std::unique_ptr<identify::Identifier> identifier_;
-  std::unique_ptr<pose6::CalibratedPoseSolver> solver_;
-  std::unique_ptr<pose6::AutocalPoseSolver> autocal_;  // --autocal
-  identify::TriggerDebouncer trigger_{2};
-  std::unique_ptr<filter::PoseFilter> filter_;
-  calib::CameraModel camera_;
-  int width_{0}, height_{0};
+  device::Mouse6dProcessor processor_;
 };
 
 }  // namespace vg::app

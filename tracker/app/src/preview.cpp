@@ -35,7 +35,7 @@ const char* state_text(const record::Sample& s) {
 cv::Mat draw_preview(const TrackedFrame& t, const std::string& title) {
   cv::Mat bgr;
   cv::cvtColor(t.frame.image, bgr, cv::COLOR_GRAY2BGR);
-  const Overlay& o = t.overlay;
+  const device::Overlay& o = t.overlay;
   const auto pt = [](const cv::Point2d& p) { return cv::Point(cvRound(p.x), cvRound(p.y)); };
   for (const auto& p : o.targets) cv::circle(bgr, pt(p), 6, {0, 200, 255}, 1, cv::LINE_AA);
   for (const auto& [name, p] : o.labels)

@@ -1,6 +1,6 @@
 #pragma once
 // What a mode processor hands to the preview: the frame, what was found in it, and the samples.
-#include "overlay.hpp"
+#include "vg/device/overlay.hpp"
 #include "vg/core/frame.hpp"
 #include "vg/publish/sample_batch.hpp"
 
@@ -8,7 +8,7 @@ namespace vg::app {
 
 struct TrackedFrame {
   Frame frame;
-  Overlay overlay;
+  device::Overlay overlay;
   publish::SampleBatch samples;
 };
 

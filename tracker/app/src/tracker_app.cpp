@@ -17,6 +17,7 @@
 #include "vg/dds/error.hpp"
 #include "vg/dds/participant.hpp"
 #include "vg/dds/sample_publisher.hpp"
+#include "vg/device/device_error.hpp"
 #include "vg/graph/graph.hpp"
 #include "vg/io/source_error.hpp"
 #include "vg/publish/dds_writer_node.hpp"
@@ -182,6 +183,8 @@ int exit_code_for(const graph::GraphResult& r) {
   try {
     r.rethrow_if_failed();
   } catch (const InputError&) {
+    return kExitInput;
+  } catch (const device::DeviceError&) {
     return kExitInput;
   } catch (const io::SourceError&) {
     return kExitInput;

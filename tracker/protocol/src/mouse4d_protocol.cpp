@@ -35,7 +35,7 @@ struct Processed {
 template <class Visit>
 void run_scene(const Mouse4dSetup& setup, synth::Motion motion, Visit visit) {
   const synth::SyntheticCamera camera(mouse4d_scene(setup, std::move(motion)));
-  Mouse4dProcessor processor(make_model(setup), setup.processing);
+  device::Mouse4dProcessor processor(make_model(setup), setup.processing);
   for (std::int64_t k = 0; k < camera.scene().frame_count(); ++k) {
     synth::SyntheticFrame f = camera.render(k);
     visit(Processed{std::move(f.truth), processor.process(f.image)});
@@ -64,6 +64,12 @@ bool full_range(const Mouse4dSetup& s) {
 }
 
 }  // namespace
+
+device::Mouse4dProcessing protocol_mouse4d_processing() {
+  device::Mouse4dProcessing p = device::default_mouse4d_processing();
+  p.device.led_diameter_m = 0.003;
+  return p;
+}
 
 std::string Mouse4dSetup::label() const {
   std::ostringstream os;
@@ -256,7 +262,7 @@ Rate measure_rate(const Mouse4dSetup& setup, int frames) {
   const synth::SyntheticCamera camera(mouse4d_scene(setup, synth::lissajous_motion(path, frames)));
   std::vector<cv::Mat> images;
   for (int k = 0; k < frames; ++k) images.push_back(camera.render(k).image);
-  Mouse4dProcessor processor(make_model(setup), setup.processing);
+  device::Mouse4dProcessor processor(make_model(setup), setup.processing);
   // CPU time of this thread: the figure for one core, whatever else the machine is running.
   auto cpu_now = [] {
     timespec ts{};
@@ -302,7 +308,7 @@ std::vector<Susceptibility> measure_susceptibility(const Mouse4dSetup& base) {
     for (int i = 0; i < c.lamps; ++i) scene.distractors.push_back({u(rng), v(rng), 20.0, 250.0});
     for (int i = 0; i < c.led_like; ++i) scene.distractors.push_back({u(rng), v(rng), 3.0, 230.0});
     const synth::SyntheticCamera camera(scene);
-    Mouse4dProcessor processor(make_model(setup), setup.processing);
+    device::Mouse4dProcessor processor(make_model(setup), setup.processing);
     Susceptibility s;
     s.condition = c.name;
     for (std::int64_t k = 0; k < camera.scene().frame_count(); ++k) {

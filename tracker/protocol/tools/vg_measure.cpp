@@ -22,7 +22,7 @@
 #include "vg/pose4/pinhole_model.hpp"
 #include "vg/pose4/thesis_model.hpp"
 #include "vg/pose4/tilt.hpp"
-#include "vg/protocol/mouse4d_processor.hpp"
+#include "vg/device/mouse4d_processor.hpp"
 #include "vg/protocol/mouse4d_report.hpp"
 #include "vg/protocol/mouse6d_protocol.hpp"
 
@@ -40,12 +40,12 @@ std::string command_line(int argc, char** argv) {
 double baseline_from_image(const std::string& path) {
   const cv::Mat im = cv::imread(path, cv::IMREAD_GRAYSCALE);
   if (im.empty()) throw std::runtime_error("cannot read image " + path);
-  vg::protocol::Mouse4dProcessing p = vg::protocol::default_mouse4d_processing();
+  vg::device::Mouse4dProcessing p = vg::protocol::protocol_mouse4d_processing();
   p.adaptive_threshold = true;
   p.rules.min_depth_m = 1e-3;
   p.rules.max_depth_m = 1e3;
   auto model = std::make_shared<vg::pose4::ThesisModel>(im.cols, im.rows, 37 * kDeg, 0.1);
-  vg::protocol::Mouse4dProcessor proc(model, p);
+  vg::device::Mouse4dProcessor proc(model, p);
   const auto r = proc.process(im);
   if (!r.tracking())
     throw std::runtime_error(path + ": the two LEDs were not found (" +
@@ -95,7 +95,7 @@ int run_fov(const std::vector<std::string>& samples, const std::string& csv,
     for (double d : {0.4, 0.6, 0.8, 1.0, 1.2, 1.5}) {
       const vg::synth::SyntheticCamera cam(vg::protocol::mouse4d_scene(
           setup, vg::synth::static_motion(vg::synth::Pose::from_euler(0, 0, 0, {0, 0, d}), 1)));
-      vg::protocol::Mouse4dProcessor proc(vg::protocol::make_model(setup), setup.processing);
+      vg::device::Mouse4dProcessor proc(vg::protocol::make_model(setup), setup.processing);
       const auto r = proc.process(cam.render(0).image);
       if (!r.tracking())
         throw std::runtime_error("synthetic frame at " + std::to_string(d) + " m lost");

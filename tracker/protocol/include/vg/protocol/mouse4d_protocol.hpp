@@ -1,7 +1,8 @@
 #pragma once
 // The measurement protocol (DESIGN.md 7, thesis 1.4) for the 4-DOF mouse, on the synthetic
-// camera: the scene is rendered by vg::synth, processed by Mouse4dProcessor (vg::detect +
-// vg::pose4) and compared with the renderer's ground truth.
+// camera: the scene is rendered by vg::synth, processed by the tracker's own
+// device::Mouse4dProcessor (vg::detect + vg::pose4) and compared with the renderer's ground
+// truth.
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -10,13 +11,17 @@
 #include <opencv2/core/matx.hpp>
 
 #include "vg/pose4/pose4_model.hpp"
-#include "vg/protocol/mouse4d_processor.hpp"
+#include "vg/device/mouse4d_processor.hpp"
 #include "vg/protocol/stats.hpp"
 #include "vg/synth/synthetic_camera.hpp"
 
 namespace vg::protocol {
 
 enum class Lens { Ideal, Distorted };
+
+// The tracker's processing (device::default_mouse4d_processing) told the synthetic device's
+// LED size (vg::synth::mouse4d_device: 3 mm), as a device file would.
+device::Mouse4dProcessing protocol_mouse4d_processing();
 enum class Pose4ModelKind { Thesis, Calibrated };
 
 // One camera + model combination. The calibrated model is given the renderer's true camera
@@ -30,7 +35,7 @@ struct Mouse4dSetup {
   double k1{-0.2};  // the distorted lens
   double read_noise_dn{2.0};
   std::uint64_t seed{1};
-  Mouse4dProcessing processing{default_mouse4d_processing()};
+  device::Mouse4dProcessing processing{protocol_mouse4d_processing()};
 
   std::string label() const;  // e.g. "calibrated, k1=-0.2"
 };

@@ -1,14 +1,16 @@
 #pragma once
 // What the preview draws over a frame: the detected targets, the LED labels, the pose axes,
-// the screen outline and the cursor. Filled by the mode pipelines, drawn by preview.cpp.
+// the screen outline and the cursor. Filled by the device processors, drawn by the tracker's
+// preview.
 #include <array>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <opencv2/core/types.hpp>
 
-namespace vg::app {
+namespace vg::device {
 
 struct Overlay {
   std::vector<cv::Point2d> targets;
@@ -20,4 +22,4 @@ struct Overlay {
   std::string state;                                 // "tracking", "lost: too few LEDs", ...
 };
 
-}  // namespace vg::app
+}  // namespace vg::device

@@ -1,11 +1,18 @@
-#include "vg/protocol/mouse4d_processor.hpp"
+#include "vg/device/mouse4d_processor.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include <Eigen/Geometry>
 
 #include "vg/detect/preprocess.hpp"
+#include "vg/filter/pose_filter_factory.hpp"
+#include "vg/pose4/pinhole_model.hpp"
+#include "vg/pose4/thesis_model.hpp"
 #include "vg/pose4/windowed_centroid.hpp"
 
-namespace vg::protocol {
+namespace vg::device {
 
 Mouse4dProcessing default_mouse4d_processing() {
   Mouse4dProcessing p;
@@ -14,7 +21,6 @@ Mouse4dProcessing default_mouse4d_processing() {
   p.detect.max_area = 5000;
   p.detect.max_targets = 64;
   p.detect.refinement = detect::Refinement::weighted;
-  p.device.led_diameter_m = 0.003;  // vg::synth::mouse4d_device: 3 mm LEDs
   p.rules.min_depth_m = 0.10;
   p.rules.max_depth_m = 5.0;
   return p;
@@ -24,7 +30,37 @@ Mouse4dProcessor::Mouse4dProcessor(std::shared_ptr<const pose4::Pose4Model> mode
                                    Mouse4dProcessing config)
     : config_(config),
       detector_(config.detect),
-      estimator_(std::move(model), config.device, config.rules) {}
+      estimator_(std::make_unique<pose4::Pose4Estimator>(std::move(model), config.device,
+                                                         config.rules)),
+      filter_(filter::make_pose_filter(config.filter)) {}
+
+Mouse4dProcessor::Mouse4dProcessor(CameraSource camera, Mouse4dProcessing config)
+    : config_(config),
+      camera_(std::move(camera)),
+      detector_(config.detect),
+      filter_(filter::make_pose_filter(config.filter)) {}
+
+void Mouse4dProcessor::ensure_model(int width, int height) {
+  if (!camera_ || width <= 0 || height <= 0 || (estimator_ && width == width_ && height == height_)) return;
+  const calib::CameraModel cam = camera_for_frame(*camera_, width, height);
+  std::shared_ptr<const pose4::Pose4Model> model;
+  if (camera_->calibrated) {
+    pose4::CameraModel pc;
+    pc.width = width;
+    pc.height = height;
+    pc.camera_matrix = cam.camera_matrix;
+    pc.distortion = cam.distortion;
+    model = std::make_shared<pose4::PinholeModel>(pc, config_.device.baseline_m);
+  } else {
+    // Thesis eq. 4.1.1-4.1.3: only the horizontal FOV is known.
+    model = std::make_shared<pose4::ThesisModel>(
+        width, height, camera_->fov_deg * std::numbers::pi / 180.0, config_.device.baseline_m);
+  }
+  estimator_ = std::make_unique<pose4::Pose4Estimator>(model, config_.device, config_.rules);
+  width_ = width;
+  height_ = height;
+  have_track_ = false;
+}
 
 void Mouse4dProcessor::add_spot(const cv::Mat& image, const detect::Target& t) {
   pose4::Spot s = pose4::spot_from(t);
@@ -75,15 +111,53 @@ bool Mouse4dProcessor::detect_windows(const cv::Mat& image) {
 }
 
 pose4::Result Mouse4dProcessor::process(const cv::Mat& image) {
+  ensure_model(image.cols, image.rows);
+  return estimate(image);
+}
+
+Mouse4dResult Mouse4dProcessor::process(const Frame& frame) {
+  ensure_model(frame.image.cols, frame.image.rows);
+  Mouse4dResult out;
+  out.frame = frame.index;
+  out.capture_ns = frame.capture_ns;
+  out.raw = estimate(frame.image);
+  for (const pose4::Spot& s : spots_) out.overlay.targets.push_back(s.centroid);
+  if (!out.raw.pose) {
+    filter_->reset();
+    out.overlay.state = "lost: " + std::string(pose4::to_string(out.raw.reason));
+    return out;
+  }
+  // --filter: position as is, roll as a rotation about the camera's z axis.
+  pose4::Pose4 p = *out.raw.pose;
+  filter::PoseSample raw{frame.capture_ns,
+                         {p.position_m[0], p.position_m[1], p.position_m[2]},
+                         Eigen::Quaterniond(Eigen::AngleAxisd(p.roll_rad, Eigen::Vector3d::UnitZ()))};
+  const filter::PoseSample smooth = filter_->apply(raw);
+  p.position_m = {smooth.position_m.x(), smooth.position_m.y(), smooth.position_m.z()};
+  const Eigen::Matrix3d r = smooth.orientation.normalized().toRotationMatrix();
+  p.roll_rad = std::atan2(r(1, 0), r(0, 0));
+  out.pose = p;
+  out.overlay.state = "tracking";
+  const auto& idx = out.raw.spot_index;
+  if (idx[0] >= 0) out.overlay.labels.emplace_back("A", spots_[static_cast<std::size_t>(idx[0])].centroid);
+  if (idx[1] >= 0) out.overlay.labels.emplace_back("B", spots_[static_cast<std::size_t>(idx[1])].centroid);
+  return out;
+}
+
+pose4::Result Mouse4dProcessor::estimate(const cv::Mat& image) {
   pose4::Result r;
+  if (!estimator_) {  // an empty image before any model: nothing to estimate with
+    r.reason = pose4::LostReason::TooFewLeds;
+    return r;
+  }
   bool done = false;
   if (config_.roi_tracking && have_track_ && detect_windows(image)) {
-    r = estimator_.estimate(spots_);
+    r = estimator_->estimate(spots_);
     done = r.tracking();
   }
   if (!done) {
     detect_full(image);
-    r = estimator_.estimate(spots_);
+    r = estimator_->estimate(spots_);
     if (capped_) {  // more targets than we looked at: we cannot know the pair is unique
       r.pose.reset();
       r.reason = pose4::LostReason::TooManyLeds;
@@ -109,4 +183,4 @@ pose4::Result Mouse4dProcessor::process(const cv::Mat& image) {
   return r;
 }
 
-}  // namespace vg::protocol
+}  // namespace vg::device

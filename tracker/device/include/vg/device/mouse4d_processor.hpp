@@ -1,0 +1,98 @@
+#pragma once
+// The 4-DOF mouse (thesis chapter 4), frame by frame: detect the bright targets (vg::detect),
+// re-centre them, find the LED pair and its pose (vg::pose4), then the pose filter. The tracker
+// publishes what this returns and the measurement protocol measures it.
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <opencv2/core/mat.hpp>
+
+#include "vg/core/frame.hpp"
+#include "vg/detect/blob_detector.hpp"
+#include "vg/device/camera_source.hpp"
+#include "vg/device/overlay.hpp"
+#include "vg/filter/pose_filter.hpp"
+#include "vg/pose4/pose4_estimator.hpp"
+#include "vg/pose4/windowed_centroid.hpp"
+
+namespace vg::device {
+
+struct Mouse4dProcessing {
+  detect::DetectParams detect{};  // threshold etc. (see default_mouse4d_processing)
+  // Per-frame threshold: histogram median + k robust sigmas, never below detect.threshold
+  // (for scenes with ambient light). Off: the fixed threshold, cheapest.
+  bool adaptive_threshold{false};
+  double adaptive_k{8.0};
+  // Re-centre each spot with pose4::windowed_centroid (unbiased for symmetric spots).
+  bool windowed_centroid{true};
+  pose4::WindowedCentroidParams centroid{};
+  // ROI tracking (thesis 3.3): once both LEDs are found, search only a window around each
+  // predicted LED position; when a window does not hold exactly one target, the same frame
+  // is searched whole again, so ROI tracking never loses a frame that full search would keep.
+  bool roi_tracking{false};
+  double roi_margin_px{6.0};
+  pose4::Device4 device{};
+  pose4::PlausibilityRules rules{};
+  std::string filter{"none"};  // pose filter (vg::filter::make_pose_filter): none | oneeuro
+};
+
+// The tracker's defaults: threshold 25 DN, weighted refinement, windowed centroid, depth
+// 0.1-5 m; the device is the built-in one (LED size unknown).
+Mouse4dProcessing default_mouse4d_processing();
+
+struct Mouse4dResult {
+  std::int64_t frame{0};
+  Nanos capture_ns{0};
+  pose4::Result raw;                // the estimator's result, before the filter
+  std::optional<pose4::Pose4> pose;  // what to publish: filtered, present only when tracking
+  Overlay overlay;
+  bool tracking() const { return pose.has_value(); }
+};
+
+class Mouse4dProcessor {
+ public:
+  // A fixed pose model (the protocol: the model of its setup).
+  Mouse4dProcessor(std::shared_ptr<const pose4::Pose4Model> model, Mouse4dProcessing config);
+  // The tracker: the model is built on the first frame from the camera, the full pinhole model
+  // with a calibrated camera, else the thesis's FOV model (eq. 4.1.1-4.1.3). Throws
+  // std::invalid_argument for a filter name it does not know.
+  Mouse4dProcessor(CameraSource camera, Mouse4dProcessing config);
+
+  // Bad images (empty, not 8-bit grey) give a lost result, never an exception; a frame whose
+  // size a calibrated camera was not made for throws DeviceError.
+  Mouse4dResult process(const Frame& frame);
+  // The estimator's result only (no filter state is kept for it): the protocol's entry.
+  pose4::Result process(const cv::Mat& image);
+
+  const std::vector<pose4::Spot>& last_spots() const { return spots_; }
+  // Frames searched whole (acquisitions) so far; with ROI tracking, the rest used windows.
+  std::int64_t full_searches() const { return full_searches_; }
+  const Mouse4dProcessing& config() const { return config_; }
+
+ private:
+  void ensure_model(int width, int height);
+  pose4::Result estimate(const cv::Mat& image);
+  bool detect_full(const cv::Mat& image);
+  bool detect_windows(const cv::Mat& image);
+  void add_spot(const cv::Mat& image, const detect::Target& t);
+
+  Mouse4dProcessing config_;
+  std::optional<CameraSource> camera_;  // set: the model follows the frame size
+  detect::BlobDetector detector_;
+  std::unique_ptr<pose4::Pose4Estimator> estimator_;
+  std::unique_ptr<filter::PoseFilter> filter_;
+  int width_{0}, height_{0};
+  std::vector<pose4::Spot> spots_;
+  bool capped_{false};
+  std::int64_t full_searches_{0};
+  // ROI state: the last LED spots and their motion (px per frame).
+  bool have_track_{false};
+  std::array<pose4::Spot, 2> track_{};
+  std::array<cv::Point2d, 2> velocity_{};
+};
+
+}  // namespace vg::device

@@ -1,0 +1,145 @@
+#pragma once
+// The 6-DOF mouse (thesis chapter 5), frame by frame: detect the LEDs (vg::detect), re-centre
+// them (windowed centroid), identify L1..L5 and Lt (vg::identify, on undistorted points), the
+// planar pose (vg::pose6: calibrated, or the thesis's auto-calibration with --autocal), the
+// pose filter, and the debounced trigger edges. The tracker publishes what this returns and
+// the measurement protocol measures it.
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <opencv2/core/mat.hpp>
+
+#include "vg/core/frame.hpp"
+#include "vg/detect/blob_detector.hpp"
+#include "vg/detect/spot_fit.hpp"
+#include "vg/device/camera_source.hpp"
+#include "vg/device/overlay.hpp"
+#include "vg/device/tracking_state.hpp"
+#include "vg/filter/pose_filter.hpp"
+#include "vg/identify/identifier.hpp"
+#include "vg/identify/trigger_debouncer.hpp"
+#include "vg/pose6/autocal_pose_solver.hpp"
+#include "vg/pose6/calibrated_pose_solver.hpp"
+
+namespace vg::device {
+
+// How each blob's centre is refined after detection: the detector's own centre, the windowed
+// centroid (pose4::windowed_centroid, the default), or a least-squares spot fit
+// (detect::fit_spot: more precise and unbiased at the image border, ~20-40 us per spot; falls
+// back to the windowed centroid when the fit fails).
+enum class CentreRefinement { Detector, Windowed, SpotFit };
+
+// ROI tracking (thesis 3.3). After a frame with a pose, the next one is searched only in a
+// window around each LED's predicted position: its last centre plus its velocity times the
+// frame interval; an LED not seen last frame (the trigger LED while the button is up) is
+// predicted by projecting it through the last pose. Half-size = |v| dt + the spot's radius +
+// margin. Whenever the windows fail (a corner or identification LED not found or cut by its
+// window, two windows on one spot, identification or calibrated pose refused) the same frame
+// is searched whole, so ROI tracking never loses a frame that the full search would keep.
+struct RoiTracking {
+  bool enabled{false};
+  double margin_px{4.0};
+  double max_speed_px_s{3000.0};      // predicted velocities are clamped to this
+  double frame_period_s{1.0 / 60.0};  // the interval when frames carry no capture stamps
+};
+
+struct Mouse6dProcessing {
+  detect::DetectParams detect{};  // see default_mouse6d_processing
+  CentreRefinement centre{CentreRefinement::Windowed};
+  detect::SpotFitParams spot_fit{};
+  identify::Pattern pattern{identify::default_pattern()};  // or identify::load_pattern(file)
+  identify::IdentifyRules identify{};
+  // Identification's focal range for its rigidity test, as factors of the camera's focal.
+  double min_focal_factor{0.5}, max_focal_factor{2.0};
+  // The thesis's focal auto-calibration (no camera file): 'initialising' until estimated.
+  bool autocal{false};
+  std::optional<pose6::AutocalPoseOptions> autocal_options;  // nullopt: options_for_image
+  pose6::CalibratedPoseOptions calibrated{};
+  bool trigger_in_pose{true};  // Lt (on the pattern plane) adds a point to the pose
+  int trigger_confirm_frames{2};
+  std::string filter{"none"};  // pose filter (vg::filter::make_pose_filter): none | oneeuro
+  double axes_length_m{0.03};  // the preview's pose axes
+  RoiTracking roi{};
+};
+
+// The tracker's defaults: threshold 25 DN, min area 2, max area 5000, 64 targets at most.
+Mouse6dProcessing default_mouse6d_processing();
+
+struct Mouse6dResult {
+  std::int64_t frame{0};
+  Nanos capture_ns{0};
+  TrackingState state{TrackingState::Lost};
+  std::vector<identify::Blob> blobs;  // image pixels (re-centred), as identified
+  identify::Identification identification;
+  std::optional<pose6::Pose6> raw_pose;  // the solver's pose, before the filter
+  std::optional<pose6::Pose6> pose;      // what to publish: filtered, only when tracking
+  std::string failure;                   // why there is no pose
+  int leds{0};                           // LEDs identified (blobs seen when not identified)
+  std::optional<identify::TriggerEdge> trigger;  // a debounced press/release edge
+  Overlay overlay;
+  bool from_roi{false};  // the blobs came from the ROI windows (not the whole frame)
+  bool tracking() const { return state == TrackingState::Tracking; }
+};
+
+class Mouse6dProcessor {
+ public:
+  // Throws std::invalid_argument for a filter name it does not know or bad trigger or
+  // identification rules.
+  Mouse6dProcessor(CameraSource camera, Mouse6dProcessing config);
+
+  // Bad images (empty, not 8-bit grey) give a lost result, never an exception; a frame whose
+  // size a calibrated camera was not made for throws DeviceError.
+  Mouse6dResult process(const Frame& frame);
+
+  const Mouse6dProcessing& config() const { return config_; }
+  // The camera model in use (after the first frame).
+  const std::optional<calib::CameraModel>& camera() const { return camera_; }
+  // The auto-calibration's solver (nullptr unless autocal, or before the first frame).
+  const pose6::AutocalPoseSolver* autocal() const { return autocal_.get(); }
+  pose6::AutocalPoseSolver* autocal() { return autocal_.get(); }
+
+ private:
+  void ensure_camera(int width, int height);
+  // Blobs for identification (image px). ROI tracking would go here: search windows around
+  // the last pose's projected LEDs, and fall back to the whole frame when they fail.
+  std::vector<identify::Blob> find_blobs(const cv::Mat& image);
+  void refine_centre(const cv::Mat& image, identify::Blob& b) const;
+  // ROI tracking: the blobs of the tracked LEDs from their windows; false when a window fails.
+  bool find_blobs_roi(const cv::Mat& image, double dt_s, std::vector<identify::Blob>& blobs);
+  void update_tracks(const Mouse6dResult& out, double dt_s);
+  // Identification, pose, filter and overlay of one frame's blobs.
+  void analyse(const Frame& frame, Mouse6dResult& out);
+  identify::Identification identify_blobs(const std::vector<identify::Blob>& blobs);
+  pose6::Correspondences correspondences(const identify::Identification& id,
+                                         const std::vector<identify::Blob>& blobs,
+                                         Overlay& overlay) const;
+  void solve(const Frame& frame, Mouse6dResult& out);
+  std::array<cv::Point2d, 4> project_axes(const pose6::Pose6& pose) const;
+
+  Mouse6dProcessing config_;
+  CameraSource camera_source_;
+  detect::BlobDetector detector_;
+  identify::TriggerDebouncer trigger_;
+  std::unique_ptr<filter::PoseFilter> filter_;
+  std::optional<calib::CameraModel> camera_;
+  cv::Mat k_, dist_;  // the camera as OpenCV wants it (dist_ empty: no distortion)
+  std::unique_ptr<identify::Identifier> identifier_;
+  std::unique_ptr<pose6::CalibratedPoseSolver> solver_;
+  std::unique_ptr<pose6::AutocalPoseSolver> autocal_;
+  std::vector<Eigen::Vector2d> px_scratch_, ideal_scratch_;  // reused per frame
+  std::vector<identify::Blob> undistorted_scratch_;
+  struct LedTrack {
+    cv::Point2d position;  // last centre (or the last pose's projection when not seen)
+    cv::Point2d velocity;  // px/s
+    double radius_px{0};
+    bool seen{false};
+  };
+  std::vector<LedTrack> tracks_;  // per pattern LED; empty: search the whole frame
+  Nanos last_capture_ns_{0};
+};
+
+}  // namespace vg::device

@@ -1,0 +1,329 @@
+#include "vg/device/mouse6d_processor.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include <Eigen/Geometry>
+
+#include "vg/device/device_error.hpp"
+#include "vg/filter/pose_filter_factory.hpp"
+#include "vg/identify/quad_homography.hpp"
+#include "vg/pose4/windowed_centroid.hpp"
+#include "vg/pose6/rotation.hpp"
+
+namespace vg::device {
+
+Mouse6dProcessing default_mouse6d_processing() {
+  Mouse6dProcessing p;
+  p.detect.threshold = 25;
+  p.detect.min_area = 2;
+  p.detect.max_area = 5000;
+  p.detect.max_targets = 64;
+  return p;
+}
+
+Mouse6dProcessor::Mouse6dProcessor(CameraSource camera, Mouse6dProcessing config)
+    : config_(std::move(config)),
+      camera_source_(std::move(camera)),
+      detector_(config_.detect),
+      trigger_(config_.trigger_confirm_frames),
+      filter_(filter::make_pose_filter(config_.filter)) {
+  // Checks the pattern and rules now rather than on the first frame.
+  identifier_ = std::make_unique<identify::Identifier>(config_.pattern, config_.identify);
+}
+
+void Mouse6dProcessor::ensure_camera(int width, int height) {
+  if (width <= 0 || height <= 0) return;
+  if (camera_ && camera_->image_width == width && camera_->image_height == height) return;
+  calib::CameraModel cam = camera_for_frame(camera_source_, width, height);
+  cam.image_width = width;
+  cam.image_height = height;
+  identify::CameraHint hint;
+  hint.principal_point = {cam.cx(), cam.cy()};
+  const double f = 0.5 * (cam.fx() + cam.fy());
+  hint.min_focal_px = config_.min_focal_factor * f;
+  hint.max_focal_px = config_.max_focal_factor * f;
+  identifier_ = std::make_unique<identify::Identifier>(config_.pattern, config_.identify, hint);
+  k_ = cv::Mat(cam.camera_matrix, true);
+  dist_ = cam.distortion.empty() ? cv::Mat() : cv::Mat(cam.distortion, true).reshape(1, 1);
+  auto model = pose6::CameraModel::create(k_, dist_);
+  if (!model) throw DeviceError("camera model: " + model.error());
+  solver_ = std::make_unique<pose6::CalibratedPoseSolver>(model.value(), config_.calibrated);
+  if (config_.autocal)
+    autocal_ = std::make_unique<pose6::AutocalPoseSolver>(
+        config_.autocal_options ? *config_.autocal_options
+                                : pose6::AutocalPoseSolver::options_for_image(width, height));
+  camera_ = cam;
+}
+
+void Mouse6dProcessor::refine_centre(const cv::Mat& image, identify::Blob& b) const {
+  if (config_.centre == CentreRefinement::SpotFit) {
+    if (const auto fit = detect::fit_spot(image, b.centroid, b.area, config_.spot_fit)) {
+      b.centroid = fit->centre;
+      return;
+    }
+  }
+  if (config_.centre != CentreRefinement::Detector)
+    if (const auto c = pose4::windowed_centroid(image, b.centroid, b.area)) b.centroid = *c;
+}
+
+std::vector<identify::Blob> Mouse6dProcessor::find_blobs(const cv::Mat& image) {
+  std::vector<identify::Blob> blobs;
+  const detect::Detections found = detector_.detect(image);
+  blobs.reserve(found.targets.size());
+  for (const detect::Target& t : found.targets) {
+    identify::Blob b = identify::blob_from(t);
+    refine_centre(image, b);
+    blobs.push_back(b);
+  }
+  return blobs;
+}
+
+namespace {
+
+double norm(cv::Point2d p) { return std::sqrt(p.x * p.x + p.y * p.y); }
+
+bool cut_by(const cv::Rect& box, const cv::Rect& window, const cv::Size& image) {
+  return (box.x <= window.x && window.x > 0) || (box.y <= window.y && window.y > 0) ||
+         (box.x + box.width >= window.x + window.width && window.x + window.width < image.width) ||
+         (box.y + box.height >= window.y + window.height &&
+          window.y + window.height < image.height);
+}
+
+}  // namespace
+
+bool Mouse6dProcessor::find_blobs_roi(const cv::Mat& image, double dt_s,
+                                      std::vector<identify::Blob>& blobs) {
+  blobs.clear();
+  if (image.empty() || image.type() != CV_8UC1) return false;
+  const cv::Size size(image.cols, image.rows);
+  const cv::Rect frame_rect(0, 0, size.width, size.height);
+  const auto& leds = config_.pattern.leds();
+  for (std::size_t i = 0; i < tracks_.size(); ++i) {
+    const LedTrack& tr = tracks_[i];
+    // A corner, or an identification LED seen last frame, must be found again; the others
+    // (the trigger, or an LED that was hidden) are looked for but may be missing.
+    const bool required = leds[i].role == identify::LedRole::Corner ||
+                          (tr.seen && leds[i].role == identify::LedRole::Identification);
+    cv::Point2d v = tr.velocity;
+    const double speed = norm(v);
+    if (speed > config_.roi.max_speed_px_s) v *= config_.roi.max_speed_px_s / speed;
+    const cv::Point2d predicted = tr.position + v * dt_s;
+    const int half = static_cast<int>(std::ceil(norm(v) * dt_s + tr.radius_px + config_.roi.margin_px));
+    const cv::Rect window =
+        cv::Rect(static_cast<int>(std::lround(predicted.x)) - half,
+                 static_cast<int>(std::lround(predicted.y)) - half, 2 * half + 1, 2 * half + 1) &
+        frame_rect;
+    if (window.empty()) {
+      if (required) return false;
+      continue;
+    }
+    const detect::Detections d = detector_.detect(image, window);
+    if (!d.ok()) return false;
+    const detect::Target* best = nullptr;
+    double best_dist = 0;
+    for (const detect::Target& t : d.targets) {
+      const double dist = norm(t.centre - predicted);
+      if (!best || dist < best_dist) best = &t, best_dist = dist;
+    }
+    if (!best) {
+      if (required) return false;
+      continue;  // e.g. the trigger LED while the button is up
+    }
+    if (cut_by(best->bbox, window, size)) return false;  // the window was too small
+    identify::Blob b = identify::blob_from(*best);
+    for (const auto& other : blobs)
+      if (norm(other.centroid - b.centroid) < 1.0) return false;  // two windows, one spot
+    refine_centre(image, b);
+    blobs.push_back(b);
+  }
+  return true;
+}
+
+void Mouse6dProcessor::update_tracks(const Mouse6dResult& out, double dt_s) {
+  if (!config_.roi.enabled) return;
+  if (!out.tracking() || !out.raw_pose) {
+    tracks_.clear();
+    return;
+  }
+  const auto& leds = config_.pattern.leds();
+  const bool had = tracks_.size() == leds.size();
+  std::vector<LedTrack> next(leds.size());
+  // Velocities of the LEDs seen in both frames; an LED seen again moves with them.
+  cv::Point2d mean_velocity(0, 0);
+  double mean_radius = 0;
+  int seen = 0, moving = 0;
+  for (std::size_t i = 0; i < leds.size(); ++i) {
+    const int b = out.identification.blob_of_led[i];
+    if (b < 0 || b >= static_cast<int>(out.blobs.size())) continue;
+    LedTrack& tr = next[i];
+    tr.seen = true;
+    tr.position = out.blobs[static_cast<std::size_t>(b)].centroid;
+    tr.radius_px = std::sqrt(out.blobs[static_cast<std::size_t>(b)].area / std::numbers::pi) + 1;
+    mean_radius += tr.radius_px;
+    ++seen;
+    if (had && tracks_[i].seen && dt_s > 0) {
+      tr.velocity = (tr.position - tracks_[i].position) / dt_s;
+      mean_velocity += tr.velocity;
+      ++moving;
+    }
+  }
+  if (seen == 0) {
+    tracks_.clear();
+    return;
+  }
+  if (moving > 0) mean_velocity /= moving;
+  mean_radius /= seen;
+  for (std::size_t i = 0; i < leds.size(); ++i)
+    if (next[i].seen && !(had && tracks_[i].seen)) next[i].velocity = mean_velocity;
+  // LEDs not seen: where the pose puts them, moving with the others.
+  const pose6::Pose6& pose = *out.raw_pose;
+  for (std::size_t i = 0; i < leds.size(); ++i) {
+    LedTrack& tr = next[i];
+    if (tr.seen) continue;
+    const Eigen::Vector3d p =
+        pose.rotation * Eigen::Vector3d(leds[i].position_m.x, leds[i].position_m.y, 0) +
+        pose.position_m;
+    if (!(p.z() > 0)) continue;
+    Eigen::Vector2d uv;
+    if (autocal_) {
+      const cv::Point2d q =
+          identify::apply(out.identification.image_from_pattern, leds[i].position_m)
+              .value_or(cv::Point2d(-1e9, -1e9));
+      uv = {q.x, q.y};
+    } else {
+      uv = solver_->camera().project(p);
+    }
+    tr.position = {uv.x(), uv.y()};
+    tr.velocity = mean_velocity;
+    tr.radius_px = mean_radius;
+  }
+  tracks_ = std::move(next);
+}
+
+identify::Identification Mouse6dProcessor::identify_blobs(
+    const std::vector<identify::Blob>& blobs) {
+  if (dist_.empty() || blobs.empty()) return identifier_->identify(blobs);
+  // Identification's rigidity test assumes a pinhole: give it undistorted pixels (as
+  // cv::undistortPoints(..., P = K) would, through the solver's camera model).
+  const pose6::CameraModel& camera = solver_->camera();
+  px_scratch_.resize(blobs.size());
+  ideal_scratch_.resize(blobs.size());
+  for (std::size_t i = 0; i < blobs.size(); ++i)
+    px_scratch_[i] = {blobs[i].centroid.x, blobs[i].centroid.y};
+  camera.undistort_normalised(px_scratch_, ideal_scratch_);
+  undistorted_scratch_ = blobs;
+  const Eigen::Matrix3d& k = camera.k();
+  for (std::size_t i = 0; i < blobs.size(); ++i) {
+    const Eigen::Vector2d px = (k * ideal_scratch_[i].homogeneous()).hnormalized();
+    undistorted_scratch_[i].centroid = {px.x(), px.y()};
+  }
+  return identifier_->identify(undistorted_scratch_);
+}
+
+pose6::Correspondences Mouse6dProcessor::correspondences(const identify::Identification& id,
+                                                         const std::vector<identify::Blob>& blobs,
+                                                         Overlay& overlay) const {
+  const auto points = identify::labelled_points(config_.pattern, id, blobs);
+  pose6::Correspondences c;
+  for (const auto& p : points) overlay.labels.emplace_back(std::string(p.name), p.image_px);
+  // Homography corners first (pose6 expects L2..L5 first), then the interior LEDs.
+  for (int pass = 0; pass < 2; ++pass)
+    for (const auto& p : points) {
+      if (p.role == identify::LedRole::Trigger && !config_.trigger_in_pose) continue;
+      if ((pass == 0) != (p.role == identify::LedRole::Corner)) continue;
+      c.model.emplace_back(p.pattern_m.x, p.pattern_m.y);
+      c.image.emplace_back(p.image_px.x, p.image_px.y);
+    }
+  return c;
+}
+
+std::array<cv::Point2d, 4> Mouse6dProcessor::project_axes(const pose6::Pose6& p) const {
+  const double len = config_.axes_length_m;
+  const pose6::CameraModel& camera = solver_->camera();  // k_ and dist_
+  std::array<cv::Point2d, 4> out;
+  const std::array<Eigen::Vector3d, 4> axes{Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(len, 0, 0),
+                                            Eigen::Vector3d(0, len, 0), Eigen::Vector3d(0, 0, len)};
+  for (std::size_t i = 0; i < axes.size(); ++i) {
+    const Eigen::Vector2d uv = camera.project(p.rotation * axes[i] + p.position_m);
+    out[i] = {uv.x(), uv.y()};
+  }
+  return out;
+}
+
+void Mouse6dProcessor::solve(const Frame& frame, Mouse6dResult& out) {
+  const pose6::Correspondences c = correspondences(out.identification, out.blobs, out.overlay);
+  auto pose = autocal_ ? autocal_->solve(c) : solver_->solve(c);
+  if (!pose) {
+    // Auto-calibration: no pose until the focal length has an estimate.
+    const bool initialising = autocal_ && !autocal_->focal().estimate();
+    out.state = initialising ? TrackingState::Initialising : TrackingState::Lost;
+    out.failure = pose.error();
+    out.overlay.state = std::string(initialising ? "initialising: " : "lost: ") + out.failure;
+    return;
+  }
+  out.raw_pose = pose.value();
+  pose6::Pose6 p = pose.value();
+  // --filter: smooth position and orientation (stamped by the frame's capture time).
+  const filter::PoseSample raw{frame.capture_ns, p.position_m, Eigen::Quaterniond(p.rotation)};
+  const filter::PoseSample smooth = filter_->apply(raw);
+  p.position_m = smooth.position_m;
+  p.rotation = smooth.orientation.normalized().toRotationMatrix();
+  p.quaternion_wxyz = pose6::quaternion_wxyz_from_rotation(p.rotation);
+  p.euler_deg = pose6::euler_xyz_from_rotation(p.rotation) * (180.0 / std::numbers::pi);
+  out.pose = p;
+  out.state = TrackingState::Tracking;
+  out.overlay.state = "tracking";
+  out.overlay.axes = project_axes(p);
+}
+
+void Mouse6dProcessor::analyse(const Frame& frame, Mouse6dResult& out) {
+  for (const auto& b : out.blobs) out.overlay.targets.push_back(b.centroid);
+  out.identification = identify_blobs(out.blobs);
+  out.leds = out.identification.identified() ? out.identification.leds_seen
+                                             : static_cast<int>(out.blobs.size());
+  if (out.identification.identified()) {
+    solve(frame, out);
+  } else {
+    out.failure = std::string(identify::to_string(out.identification.status));
+    out.overlay.state = "lost: " + out.failure;
+  }
+}
+
+Mouse6dResult Mouse6dProcessor::process(const Frame& frame) {
+  ensure_camera(frame.image.cols, frame.image.rows);
+  Mouse6dResult out;
+  out.frame = frame.index;
+  out.capture_ns = frame.capture_ns;
+  const double dt_s = frame.capture_ns > last_capture_ns_ && last_capture_ns_ > 0
+                          ? static_cast<double>(frame.capture_ns - last_capture_ns_) * 1e-9
+                          : config_.roi.frame_period_s;
+  last_capture_ns_ = frame.capture_ns;
+  bool done = false;
+  if (camera_ && config_.roi.enabled && !tracks_.empty() &&
+      find_blobs_roi(frame.image, dt_s, out.blobs)) {
+    analyse(frame, out);
+    // A refused auto-calibrated frame has fed the focal estimator: do not feed it twice.
+    done = out.tracking() || (autocal_ && out.identification.identified());
+    out.from_roi = done;
+    if (!done) {  // the whole frame, from scratch
+      const std::int64_t index = out.frame;
+      out = Mouse6dResult{};
+      out.frame = index;
+      out.capture_ns = frame.capture_ns;
+    }
+  }
+  if (!done) {
+    if (camera_) out.blobs = find_blobs(frame.image);
+    analyse(frame, out);
+  }
+  update_tracks(out, dt_s);
+  if (!out.tracking()) filter_->reset();
+  const std::optional<bool> lit = out.identification.identified()
+                                      ? std::optional<bool>(out.identification.trigger_lit)
+                                      : std::nullopt;
+  out.trigger = trigger_.update(frame.index, lit);
+  return out;
+}
+
+}  // namespace vg::device

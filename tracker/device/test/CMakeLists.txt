@@ -1,0 +1,9 @@
+# vg_device on synthetic frames with ground truth (vg_synth renders, the processors run).
+vg_add_gtest(vg_device_test
+  SOURCES
+    mouse4d_processor_test.cpp
+    mouse6d_processor_test.cpp
+    laser_processor_test.cpp
+  LIBS vg_device vg_synth
+  TIMEOUT 60)
+

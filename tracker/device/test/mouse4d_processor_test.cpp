@@ -1,0 +1,81 @@
+#include "vg/device/mouse4d_processor.hpp"
+
+#include <gtest/gtest.h>
+
+#include <numbers>
+
+#include "vg/device/device_error.hpp"
+#include "vg/synth/synthetic_camera.hpp"
+
+namespace vg::device {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180;
+
+synth::SyntheticFrame render_at(double x, double y, double z, double roll_deg) {
+  synth::Scene s = synth::make_scene("mouse4d-static");
+  s.motion = synth::static_motion(synth::Pose::from_euler_deg(0, 0, roll_deg, {x, y, z}), 1);
+  return synth::SyntheticCamera(s).render(0);
+}
+
+Frame frame_of(synth::SyntheticFrame f, std::int64_t index, Nanos stamp) {
+  Frame out;
+  out.image = std::move(f.image);
+  out.index = index;
+  out.capture_ns = stamp;
+  return out;
+}
+
+TEST(Mouse4dProcessor, FovModelGivesThePoseWithTheFramesStamp) {
+  Mouse4dProcessor p(CameraSource::from_fov(37.0), default_mouse4d_processing());
+  const Mouse4dResult r = p.process(frame_of(render_at(0.05, -0.02, 1.0, 10), 7, 12345));
+  ASSERT_TRUE(r.tracking()) << r.overlay.state;
+  EXPECT_EQ(r.frame, 7);
+  EXPECT_EQ(r.capture_ns, 12345);
+  EXPECT_NEAR(r.pose->position_m[0], 0.05, 0.003);
+  EXPECT_NEAR(r.pose->position_m[1], -0.02, 0.003);
+  EXPECT_NEAR(r.pose->position_m[2], 1.0, 0.01);
+  EXPECT_NEAR(r.pose->roll_rad, 10 * kDeg, 0.5 * kDeg);
+  EXPECT_EQ(r.overlay.state, "tracking");
+  EXPECT_EQ(r.overlay.labels.size(), 2u);
+  EXPECT_EQ(r.overlay.targets.size(), 2u);
+}
+
+TEST(Mouse4dProcessor, OneEuroFilterKeepsAStaticPoseAndResetsWhenLost) {
+  Mouse4dProcessing cfg = default_mouse4d_processing();
+  cfg.filter = "oneeuro";
+  Mouse4dProcessor p(CameraSource::from_fov(37.0), cfg);
+  for (int k = 0; k < 5; ++k) {
+    const Mouse4dResult r = p.process(frame_of(render_at(0, 0, 0.8, -20), k, k * 16'666'667));
+    ASSERT_TRUE(r.tracking());
+    EXPECT_NEAR(r.pose->roll_rad, -20 * kDeg, 0.5 * kDeg);
+    EXPECT_NEAR(r.pose->position_m[2], 0.8, 0.01);
+  }
+  const Mouse4dResult lost = p.process(frame_of({cv::Mat::zeros(480, 640, CV_8UC1), {}}, 5, 1));
+  EXPECT_FALSE(lost.tracking());
+  EXPECT_FALSE(lost.raw.tracking());
+  EXPECT_EQ(lost.overlay.state, "lost: fewer than two plausible LEDs");
+}
+
+TEST(Mouse4dProcessor, BadImagesAreLostNotErrors) {
+  Mouse4dProcessor p(CameraSource::from_fov(37.0), default_mouse4d_processing());
+  EXPECT_FALSE(p.process(Frame{}).tracking());
+  Frame colour;
+  colour.image = cv::Mat(480, 640, CV_8UC3, cv::Scalar(255, 255, 255));
+  EXPECT_FALSE(p.process(colour).tracking());
+}
+
+TEST(Mouse4dProcessor, CalibratedCameraForAnotherSizeIsADeviceError) {
+  calib::CameraModel cam = calib::camera_from_fov(37, 320, 240);
+  Mouse4dProcessor p(CameraSource::from_model(cam, "cam.yaml"), default_mouse4d_processing());
+  EXPECT_THROW(p.process(frame_of(render_at(0, 0, 1, 0), 0, 0)), DeviceError);
+}
+
+TEST(Mouse4dProcessor, UnknownFilterIsRefused) {
+  Mouse4dProcessing cfg = default_mouse4d_processing();
+  cfg.filter = "kalman";
+  EXPECT_THROW(Mouse4dProcessor(CameraSource::from_fov(37), cfg), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace vg::device

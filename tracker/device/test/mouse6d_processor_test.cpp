@@ -1,0 +1,125 @@
+#include "vg/device/mouse6d_processor.hpp"
+
+#include <gtest/gtest.h>
+
+#include "vg/device/device_error.hpp"
+#include "vg/synth/synthetic_camera.hpp"
+
+namespace vg::device {
+namespace {
+
+synth::Scene static_scene(std::vector<double> distortion, bool trigger_from = false) {
+  synth::Scene s = synth::make_scene(
+      "mouse6d-static",
+      synth::camera_from_hfov(640, 480, 37.0 * 3.14159265358979323846 / 180.0, distortion));
+  const synth::Pose pose = synth::Pose::from_euler_deg(15, -10, 20, {0.01, -0.01, 0.3});
+  if (trigger_from) {
+    // Button up for frames 0-4, pressed from frame 5 on.
+    s.motion = synth::Motion("press", 12, [pose](double t) {
+      return synth::MotionSample{pose, t >= 5};
+    });
+  } else {
+    s.motion = synth::static_motion(pose, 3);
+  }
+  return s;
+}
+
+calib::CameraModel true_camera(const synth::Scene& s) {
+  calib::CameraModel c;
+  c.camera_matrix = s.camera.camera_matrix;
+  c.distortion = s.camera.distortion;
+  c.image_width = s.camera.width;
+  c.image_height = s.camera.height;
+  return c;
+}
+
+Frame frame_of(const synth::SyntheticCamera& cam, std::int64_t k) {
+  synth::SyntheticFrame f = cam.render(k);
+  Frame out;
+  out.image = f.image;
+  out.index = k;
+  out.capture_ns = f.truth.stamp_ns;
+  return out;
+}
+
+void expect_pose_near_truth(const Mouse6dResult& r, const synth::FrameTruth& t, double mm,
+                            double deg) {
+  ASSERT_TRUE(r.tracking()) << r.overlay.state;
+  ASSERT_TRUE(r.pose && r.raw_pose);
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(r.pose->position_m[i], t.pose->t[i], mm * 1e-3);
+  const auto e = t.pose->euler_deg();
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(r.pose->euler_deg[i], e[static_cast<std::size_t>(i)], deg);
+}
+
+TEST(Mouse6dProcessor, CalibratedOnADistortedLens) {
+  const synth::Scene s = static_scene({-0.2, 0, 0, 0, 0});
+  const synth::SyntheticCamera cam(s);
+  Mouse6dProcessor p(CameraSource::from_model(true_camera(s)), default_mouse6d_processing());
+  const Mouse6dResult r = p.process(frame_of(cam, 0));
+  expect_pose_near_truth(r, cam.truth(0), 0.5, 0.5);
+  EXPECT_EQ(r.capture_ns, cam.truth(0).stamp_ns);
+  EXPECT_GE(r.leds, 5);
+  EXPECT_TRUE(r.overlay.axes.has_value());
+  EXPECT_GE(r.overlay.labels.size(), 5u);
+}
+
+TEST(Mouse6dProcessor, SpotFitCentresGiveTheSamePose) {
+  const synth::Scene s = static_scene({});
+  const synth::SyntheticCamera cam(s);
+  Mouse6dProcessing cfg = default_mouse6d_processing();
+  cfg.centre = CentreRefinement::SpotFit;
+  Mouse6dProcessor p(CameraSource::from_model(true_camera(s)), cfg);
+  expect_pose_near_truth(p.process(frame_of(cam, 0)), cam.truth(0), 0.5, 0.5);
+}
+
+TEST(Mouse6dProcessor, TriggerEdgeOneFrameAfterThePressWithDebouncing) {
+  const synth::Scene s = static_scene({}, true);
+  const synth::SyntheticCamera cam(s);
+  Mouse6dProcessor p(CameraSource::from_fov(37.0), default_mouse6d_processing());
+  std::vector<std::int64_t> edges;
+  for (std::int64_t k = 0; k < 12; ++k) {
+    const Mouse6dResult r = p.process(frame_of(cam, k));
+    ASSERT_TRUE(r.tracking()) << k << ": " << r.overlay.state;
+    if (r.trigger) {
+      EXPECT_TRUE(r.trigger->pressed);
+      edges.push_back(r.trigger->frame);
+    }
+  }
+  EXPECT_EQ(edges, std::vector<std::int64_t>{6});
+}
+
+TEST(Mouse6dProcessor, AutocalIsInitialisingOnAFrontalViewThenNeverInventsAPose) {
+  synth::Scene s = static_scene({});
+  s.motion = synth::static_motion(synth::Pose::from_euler_deg(0, 0, 0, {0, 0, 0.3}), 2);
+  const synth::SyntheticCamera cam(s);
+  Mouse6dProcessing cfg = default_mouse6d_processing();
+  cfg.autocal = true;
+  Mouse6dProcessor p(CameraSource::from_fov(37.0), cfg);
+  // Fronto-parallel: the focal length is undefined, so no estimate and no pose.
+  const Mouse6dResult r = p.process(frame_of(cam, 0));
+  EXPECT_EQ(r.state, TrackingState::Initialising) << r.overlay.state;
+  EXPECT_FALSE(r.pose.has_value());
+  ASSERT_NE(p.autocal(), nullptr);
+}
+
+TEST(Mouse6dProcessor, BadImagesAreLostNotErrors) {
+  Mouse6dProcessor p(CameraSource::from_fov(37.0), default_mouse6d_processing());
+  EXPECT_EQ(p.process(Frame{}).state, TrackingState::Lost);
+  Frame dark;
+  dark.image = cv::Mat::zeros(480, 640, CV_8UC1);
+  const Mouse6dResult r = p.process(dark);
+  EXPECT_EQ(r.state, TrackingState::Lost);
+  EXPECT_FALSE(r.pose.has_value());
+  EXPECT_FALSE(r.trigger.has_value());
+}
+
+TEST(Mouse6dProcessor, CalibratedCameraForAnotherSizeIsADeviceError) {
+  Mouse6dProcessor p(CameraSource::from_model(calib::camera_from_fov(37, 320, 240), "c.yaml"),
+                     default_mouse6d_processing());
+  Frame f;
+  f.image = cv::Mat::zeros(480, 640, CV_8UC1);
+  EXPECT_THROW(p.process(f), DeviceError);
+}
+
+}  // namespace
+}  // namespace vg::device
