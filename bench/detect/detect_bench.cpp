@@ -20,6 +20,7 @@
 #include "vg/detect/preprocess.hpp"
 #include "vg/detect/red_blue_detector.hpp"
 #include "vg/detect/roi_tracker.hpp"
+#include "vg/detect/run_image.hpp"
 #include "vg/synth/spot.hpp"
 
 namespace {
@@ -30,6 +31,17 @@ using vg::detect::DetectParams;
 using vg::detect::RedBlueDetector;
 
 double g_budget_s = 0.25;  // time spent per measurement
+
+// Figures kept for the verdicts printed at the end (computed from this run's measurements).
+struct Figures {
+  double worst_rb_us{0}, worst_blob_us{0};      // full frame, over the target counts
+  double worst_rb_mcpy{0}, worst_blob_mcpy{0};  // time / memcpy
+  double worst_rb_cont{0}, worst_blob_cont{0};  // time / findContours
+  int false_rb{0}, false_blob{0}, missed_rb{0}, missed_blob{0};
+  double roi16_us{-1};
+  double growth_px{0}, growth_rb{0}, growth_blob{0};  // 320x240 -> 1920x1080
+};
+Figures g_fig;
 
 // CPU time of this thread in seconds. The machine is shared by many processes, so wall time
 // would count the time others hold the core; thread CPU time counts only our own work.
@@ -188,9 +200,9 @@ double memcpy_us(const cv::Mat& img) {
 void figure_3_4() {
   std::printf(
       "\n== Thesis Figure 3.4: full-frame detection, 640x480, spots 6 px, read noise 2 DN\n");
-  std::printf("%7s %8s | %9s %9s %9s %11s | %7s %7s %8s | %s\n", "targets", "memcpy", "red-blue",
-              "blob", "contours", "simpleblob", "rb/mcpy", "rb/cont", "blob/cnt",
-              "false (missed): red-blue blob contours simpleblob");
+  std::printf("%7s %8s | %9s %9s %9s %11s | %7s %9s %7s %8s | %s\n", "targets", "memcpy",
+              "red-blue", "blob", "contours", "simpleblob", "rb/mcpy", "blob/mcpy", "rb/cont",
+              "blob/cnt", "false (missed): red-blue blob contours simpleblob");
   for (const int n : {1, 16, 49, 100, 165}) {
     const Scene s = make_scene(640, 480, n);
     const DetectParams p = params_for(s.image);
@@ -211,11 +223,21 @@ void figure_3_4() {
     const Errors e_cont = score(contours.run(s.image), s.truth);
     const Errors e_simple = score(simple.run(s.image), s.truth);
     std::printf(
-        "%7d %6.2fus | %7.2fus %7.2fus %7.2fus %9.0fus | %7.2f %7.2f %8.2f | %d(%d) %d(%d) %d(%d) "
-        "%d(%d)\n",
-        n, t_mem, t_rb, t_blob, t_cont, t_simple, t_rb / t_mem, t_rb / t_cont, t_blob / t_cont,
-        e_rb.false_targets, e_rb.missed, e_blob.false_targets, e_blob.missed, e_cont.false_targets,
-        e_cont.missed, e_simple.false_targets, e_simple.missed);
+        "%7d %6.2fus | %7.2fus %7.2fus %7.2fus %9.0fus | %7.2f %9.2f %7.2f %8.2f | %d(%d) %d(%d) "
+        "%d(%d) %d(%d)\n",
+        n, t_mem, t_rb, t_blob, t_cont, t_simple, t_rb / t_mem, t_blob / t_mem, t_rb / t_cont,
+        t_blob / t_cont, e_rb.false_targets, e_rb.missed, e_blob.false_targets, e_blob.missed,
+        e_cont.false_targets, e_cont.missed, e_simple.false_targets, e_simple.missed);
+    g_fig.worst_rb_us = std::max(g_fig.worst_rb_us, t_rb);
+    g_fig.worst_blob_us = std::max(g_fig.worst_blob_us, t_blob);
+    g_fig.worst_rb_mcpy = std::max(g_fig.worst_rb_mcpy, t_rb / t_mem);
+    g_fig.worst_blob_mcpy = std::max(g_fig.worst_blob_mcpy, t_blob / t_mem);
+    g_fig.worst_rb_cont = std::max(g_fig.worst_rb_cont, t_rb / t_cont);
+    g_fig.worst_blob_cont = std::max(g_fig.worst_blob_cont, t_blob / t_cont);
+    g_fig.false_rb += e_rb.false_targets;
+    g_fig.false_blob += e_blob.false_targets;
+    g_fig.missed_rb += e_rb.missed;
+    g_fig.missed_blob += e_blob.missed;
   }
 }
 
@@ -281,6 +303,7 @@ void roi_tracking() {
     });
     std::printf("%7d | %8.2fus %8.2fus | %9.1f %13lld\n", n, t_roi, t_full, t_full / t_roi,
                 static_cast<long long>(tracker.acquisitions()));
+    if (n == 16) g_fig.roi16_us = t_roi;
   }
 }
 
@@ -288,6 +311,7 @@ void scaling() {
   std::printf("\n== Scaling with the frame size, 49 targets of 6 px\n");
   std::printf("%10s %8s | %9s %9s %9s | %10s %10s %9s\n", "size", "memcpy", "red-blue", "blob",
               "contours", "rb ns/px", "rb/mcpy", "rb/cont");
+  double first_rb = 0, first_blob = 0, first_px = 0;
   for (const cv::Size sz :
        {cv::Size(320, 240), cv::Size(640, 480), cv::Size(1280, 720), cv::Size(1920, 1080)}) {
     const Scene s = make_scene(sz.width, sz.height, 49);
@@ -302,7 +326,80 @@ void scaling() {
     std::printf("%4dx%-5d %6.2fus | %7.2fus %7.2fus %7.2fus | %10.4f %10.2f %9.2f\n", sz.width,
                 sz.height, t_mem, t_rb, t_blob, t_cont, 1000.0 * t_rb / sz.area(), t_rb / t_mem,
                 t_rb / t_cont);
+    if (first_px == 0) {
+      first_rb = t_rb;
+      first_blob = t_blob;
+      first_px = sz.area();
+    }
+    g_fig.growth_px = sz.area() / first_px;
+    g_fig.growth_rb = t_rb / first_rb;
+    g_fig.growth_blob = t_blob / first_blob;
   }
+}
+
+// The row scan's instruction sets (all this CPU has), on the Figure 3.4 frames at 1 and 165
+// targets: the run-time choice against the SSE2 baseline every x86-64 has.
+void scan_isas() {
+  using vg::detect::RunImage;
+  using vg::detect::ScanIsa;
+  std::printf("\n== Row scan instruction sets (run-time choice: %s), 640x480, weighted\n",
+              std::string(RunImage::name(RunImage::best_isa())).c_str());
+  std::printf("%9s | %12s %12s | %12s %12s\n", "isa", "rb 1", "rb 165", "blob 1", "blob 165");
+  const ScanIsa chosen = RunImage::default_isa();
+  const Scene one = make_scene(640, 480, 1);
+  const Scene many = make_scene(640, 480, 165);
+  for (const ScanIsa isa : {ScanIsa::portable, ScanIsa::sse2, ScanIsa::avx2, ScanIsa::avx512}) {
+    if (!RunImage::set_default_isa(isa)) {
+      std::printf("%9s | not supported here\n", std::string(RunImage::name(isa)).c_str());
+      continue;
+    }
+    double t[4];
+    int k = 0;
+    for (const Scene* sc : {&one, &many}) {
+      RedBlueDetector rb(params_for(sc->image));
+      BlobDetector blob(params_for(sc->image));
+      t[k] = time_us([&] { benchmark::DoNotOptimize(rb.detect(sc->image)); });
+      t[k + 2] = time_us([&] { benchmark::DoNotOptimize(blob.detect(sc->image)); });
+      ++k;
+    }
+    std::printf("%9s | %10.2fus %10.2fus | %10.2fus %10.2fus\n",
+                std::string(RunImage::name(isa)).c_str(), t[0], t[1], t[2], t[3]);
+  }
+  RunImage::set_default_isa(chosen);
+}
+
+void verdict(const char* goal, const char* figure, bool met) {
+  std::printf("  %-58s %-34s %s\n", goal, figure, met ? "MET" : "NOT MET");
+}
+
+// The goals of issue 3, judged on the figures measured above in this run.
+void verdicts() {
+  const Figures& f = g_fig;
+  char buf[96];
+  std::printf("\n== Issue 3 speed goals, from the figures of this run\n");
+  std::snprintf(buf, sizeof buf, "worst %.2f us", f.worst_rb_us);
+  verdict("red-blue full frame <= 25 us at every target count", buf, f.worst_rb_us <= 25.0);
+  std::snprintf(buf, sizeof buf, "worst %.2f us", f.worst_blob_us);
+  verdict("blob full frame <= 25 us at every target count", buf, f.worst_blob_us <= 25.0);
+  std::snprintf(buf, sizeof buf, "worst %.2f x", f.worst_rb_mcpy);
+  verdict("red-blue <= 5 x memcpy at every target count", buf, f.worst_rb_mcpy <= 5.0);
+  std::snprintf(buf, sizeof buf, "worst %.2f x", f.worst_blob_mcpy);
+  verdict("blob <= 5 x memcpy at every target count", buf, f.worst_blob_mcpy <= 5.0);
+  std::snprintf(buf, sizeof buf, "worst %.2f x contours", f.worst_rb_cont);
+  verdict("red-blue >= 2 x faster than findContours at every count", buf, f.worst_rb_cont <= 0.5);
+  std::snprintf(buf, sizeof buf, "worst %.2f x contours", f.worst_blob_cont);
+  verdict("blob >= 2 x faster than findContours at every count", buf, f.worst_blob_cont <= 0.5);
+  std::snprintf(buf, sizeof buf, "%d false, %d missed (rb); %d, %d (blob)", f.false_rb, f.missed_rb,
+                f.false_blob, f.missed_blob);
+  verdict("no false detection, no miss (both detectors)", buf,
+          f.false_rb + f.missed_rb + f.false_blob + f.missed_blob == 0);
+  std::snprintf(buf, sizeof buf, "%.2f us", f.roi16_us);
+  verdict("ROI tracking <= 5 us per frame at 16 targets", buf,
+          f.roi16_us >= 0 && f.roi16_us <= 5.0);
+  std::snprintf(buf, sizeof buf, "pixels x%.1f: rb x%.1f, blob x%.1f", f.growth_px, f.growth_rb,
+                f.growth_blob);
+  verdict("cost grows no faster than the pixel count (320x240->1080p)", buf,
+          f.growth_rb <= f.growth_px && f.growth_blob <= f.growth_px);
 }
 
 // --profile red-blue|blob|roi N: loops one detector (or the ROI tracker) on N targets for
@@ -341,9 +438,13 @@ int main(int argc, char** argv) {
     return profile(argv[2], std::atoi(argv[3]));
   if (argc > 1 && std::strcmp(argv[1], "--quick") == 0) g_budget_s = 0.05;
   std::printf("vg_detect_bench: one thread, thread CPU time, median of 5 batches per figure\n");
+  std::printf("row scan: %s (VG_DETECT_ISA=portable|sse2|avx2|avx512bw to force one)\n",
+              std::string(vg::detect::RunImage::name(vg::detect::RunImage::default_isa())).c_str());
   figure_3_4();
   unrefined();
   roi_tracking();
   scaling();
+  scan_isas();
+  verdicts();
   return 0;
 }
