@@ -3,8 +3,13 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <numbers>
 #include <cstdint>
+#include <cstring>
+#include <numbers>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace vg::pose4 {
 namespace {
@@ -65,6 +70,32 @@ void gaussian_weights(double* w, int i0, int i1, double c, double k) {
   }
 }
 
+// cw[i] += a v[i], cwy[i] += b v[i], cwy2[i] += c v[i] for the pixels v of row[i0..i1].
+void accumulate_columns(const std::uint8_t* row, int i0, int i1, float a, float b, float c,
+                        float* cw, float* cwy, float* cwy2) {
+  int i = i0;
+#if defined(__SSE2__)
+  const __m128 va = _mm_set1_ps(a), vb = _mm_set1_ps(b), vc = _mm_set1_ps(c);
+  const __m128i zero = _mm_setzero_si128();
+  for (; i + 3 <= i1; i += 4) {
+    std::int32_t four;
+    std::memcpy(&four, row + i, 4);
+    const __m128i bytes = _mm_cvtsi32_si128(four);
+    const __m128 v =
+        _mm_cvtepi32_ps(_mm_unpacklo_epi16(_mm_unpacklo_epi8(bytes, zero), zero));
+    _mm_storeu_ps(cw + i, _mm_add_ps(_mm_loadu_ps(cw + i), _mm_mul_ps(va, v)));
+    _mm_storeu_ps(cwy + i, _mm_add_ps(_mm_loadu_ps(cwy + i), _mm_mul_ps(vb, v)));
+    _mm_storeu_ps(cwy2 + i, _mm_add_ps(_mm_loadu_ps(cwy2 + i), _mm_mul_ps(vc, v)));
+  }
+#endif
+  for (; i <= i1; ++i) {
+    const float v = row[i];
+    cw[i] += a * v;
+    cwy[i] += b * v;
+    cwy2[i] += c * v;
+  }
+}
+
 }  // namespace
 
 std::optional<cv::Point2d> windowed_centroid(const cv::Mat& image, cv::Point2d start,
@@ -86,7 +117,8 @@ std::optional<cv::Point2d> windowed_centroid(const cv::Mat& image, cv::Point2d s
   const double b = ring_median(image, start, reach, reach + 2);
   const double inv2s2 = 1 / (2 * s * s);
   cv::Point2d c = start;
-  std::array<double, kMaxSide> wx{}, wy{}, col_w{}, col_wy{}, col_wy2{};
+  std::array<double, kMaxSide> wx{}, wy{}, col_wd{}, col_wyd{}, col_wy2d{};
+  std::array<float, kMaxSide> col_w{}, col_wy{}, col_wy2{};
   for (int it = 0; it < p.iterations; ++it) {
     // The gaussian window is separable: one row and one column of weights per iteration,
     // cut at `reach` (its weight there is exp(-8)). Coordinates relative to the patch corner.
@@ -100,35 +132,37 @@ std::optional<cv::Point2d> windowed_centroid(const cv::Mat& image, cv::Point2d s
     // Column sums first (over the rows, of wy, wy dy and wy dy^2 times the image): the inner
     // loop has no reduction chain. The background b comes off afterwards, as b times the
     // sums of the weights alone.
-    std::fill(col_w.begin() + i0, col_w.begin() + i1 + 1, 0.0);
-    std::fill(col_wy.begin() + i0, col_wy.begin() + i1 + 1, 0.0);
-    std::fill(col_wy2.begin() + i0, col_wy2.begin() + i1 + 1, 0.0);
+    // Accumulated in float, four columns at a time (SSE2): at most 2 reach + 1 terms per
+    // column, so the relative error stays ~1e-6 (the centre moves by ~1e-5 px at most, three
+    // orders below the noise of an LED centre).
+    std::fill(col_w.begin() + i0, col_w.begin() + i1 + 1, 0.0f);
+    std::fill(col_wy.begin() + i0, col_wy.begin() + i1 + 1, 0.0f);
+    std::fill(col_wy2.begin() + i0, col_wy2.begin() + i1 + 1, 0.0f);
     double sum_wy = 0, sum_wydy = 0, sum_wydy2 = 0;
     for (int j = j0; j <= j1; ++j) {
       const std::uint8_t* row = image.ptr<std::uint8_t>(py0 + j) + px0;
       const double dy = j - cy;
       const double w = wy[j], wdy = w * dy, wdy2 = wdy * dy;
       sum_wy += w, sum_wydy += wdy, sum_wydy2 += wdy2;
-      for (int i = i0; i <= i1; ++i) {
-        const double v = row[i];
-        col_w[i] += w * v;
-        col_wy[i] += wdy * v;
-        col_wy2[i] += wdy2 * v;
-      }
+      accumulate_columns(row, i0, i1, static_cast<float>(w), static_cast<float>(wdy),
+                         static_cast<float>(wdy2), col_w.data(), col_wy.data(), col_wy2.data());
     }
+    std::array<double, kMaxSide>& cw = col_wd;
+    std::array<double, kMaxSide>& cwy = col_wyd;
+    std::array<double, kMaxSide>& cwy2 = col_wy2d;
     for (int i = i0; i <= i1; ++i) {
-      col_w[i] -= b * sum_wy;
-      col_wy[i] -= b * sum_wydy;
-      col_wy2[i] -= b * sum_wydy2;
+      cw[i] = col_w[i] - b * sum_wy;
+      cwy[i] = col_wy[i] - b * sum_wydy;
+      cwy2[i] = col_wy2[i] - b * sum_wydy2;
     }
     double sw = 0, swx = 0, swy = 0, swr2 = 0;
     for (int i = i0; i <= i1; ++i) {
       const double dx = i - cx;
       const double w = wx[i];
-      sw += w * col_w[i];
-      swx += w * dx * col_w[i];
-      swy += w * col_wy[i];
-      swr2 += w * (dx * dx * col_w[i] + col_wy2[i]);
+      sw += w * col_wd[i];
+      swx += w * dx * col_wd[i];
+      swy += w * col_wyd[i];
+      swr2 += w * (dx * dx * col_wd[i] + col_wy2d[i]);
     }
     if (!(sw > 0)) return std::nullopt;
     // Gain of the step: for a gaussian spot of sigma p under the window of sigma s the

@@ -59,7 +59,8 @@ TEST(WindowedCentroid, RefusesWhatItCannotMeasure) {
 }
 
 // The straightforward form of the same iteration (one exp per window row and column, a square
-// scan for the ring median): the reference the optimised loops must reproduce.
+// scan for the ring median, double throughout): the reference the optimised loops (float
+// column sums) must reproduce to far below the noise of a spot centre.
 std::optional<cv::Point2d> reference_windowed_centroid(const cv::Mat& image, cv::Point2d start,
                                                        double area_px) {
   const WindowedCentroidParams p;
@@ -128,7 +129,7 @@ TEST(WindowedCentroid, MatchesTheStraightforwardIteration) {
     const auto ref = reference_windowed_centroid(im, start, area);
     ASSERT_EQ(fast.has_value(), ref.has_value()) << trial;
     if (fast) {
-      EXPECT_LT(cv::norm(*fast - *ref), 1e-9) << trial;
+      EXPECT_LT(cv::norm(*fast - *ref), 1e-5) << trial;  // float column sums
     }
   }
 }
