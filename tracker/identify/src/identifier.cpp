@@ -145,7 +145,28 @@ Identifier::Identifier(Pattern pattern, IdentifyRules rules, std::optional<Camer
     }
 }
 
-Identification Identifier::identify(std::span<const Blob> blobs) const {
+std::optional<std::pair<std::array<int, 4>, int>> Identifier::tracked_hypothesis(
+    std::span<const Blob> blobs, const std::vector<int>& work,
+    std::span<const int> expected_blob_of_led) const {
+  if (expected_blob_of_led.size() != pattern_.leds().size()) return std::nullopt;
+  std::array<int, 4> quad{};
+  const auto& corners = pattern_.corners();
+  for (int k = 0; k < 4; ++k) {
+    quad[k] = expected_blob_of_led[static_cast<std::size_t>(corners[k])];
+    if (std::find(work.begin(), work.end(), quad[k]) == work.end()) return std::nullopt;
+  }
+  if (!convex_order(quad, blobs, rules_.min_quad_area_px)) return std::nullopt;
+  for (std::size_t h = 0; h < assignment_.size(); ++h) {
+    bool same = true;
+    for (int k = 0; k < 4 && same; ++k)
+      same = expected_blob_of_led[static_cast<std::size_t>(assignment_[h][k])] == quad[k];
+    if (same) return std::make_pair(quad, static_cast<int>(h));
+  }
+  return std::nullopt;  // e.g. seen mirrored: let the full search decide
+}
+
+Identification Identifier::identify(std::span<const Blob> blobs,
+                                    std::span<const int> expected_blob_of_led) const {
   Identification best;
   best.blob_of_led.assign(pattern_.leds().size(), -1);
   best.score = kInf;
@@ -169,85 +190,102 @@ Identification Identifier::identify(std::span<const Blob> blobs) const {
   std::vector<int> other;
   std::vector<int> match(interior.size());
   std::vector<double> dist(interior.size());
-  for (int i0 = 0; i0 < n; ++i0)
-    for (int i1 = i0 + 1; i1 < n; ++i1)
-      for (int i2 = i1 + 1; i2 < n; ++i2)
-        for (int i3 = i2 + 1; i3 < n; ++i3) {
-          std::array<int, 4> quad{work[i0], work[i1], work[i2], work[i3]};
-          if (!convex_order(quad, blobs, rules_.min_quad_area_px)) continue;
-          const Quad img{blobs[quad[0]].centroid, blobs[quad[1]].centroid, blobs[quad[2]].centroid,
-                         blobs[quad[3]].centroid};
-          const auto q = square_to_quad(img);
-          if (!q) continue;
-          const cv::Matx33d to_square = adjugate(*q);
-          const double noise_scale = rigidity_noise_scale(
-              std::sqrt(std::abs(cross(img[0], img[1], img[2])) / 2 +
-                        std::abs(cross(img[0], img[2], img[3])) / 2),
-              rules_.rigidity_reference_px);
-          other.clear();
-          square_pt.clear();
-          int inside = 0;
-          for (int w : work) {
-            if (w == quad[0] || w == quad[1] || w == quad[2] || w == quad[3]) continue;
-            const auto s = apply(to_square, blobs[w].centroid);
-            if (!s) continue;
-            other.push_back(w);
-            square_pt.push_back(*s);
-            if (s->x > 0 && s->x < 1 && s->y > 0 && s->y < 1) ++inside;
-          }
-          for (std::size_t h = 0; h < square_to_pattern_.size(); ++h) {
-            ++hypotheses;
-            double score = 0;
-            double rigidity = 0;
-            if (camera_) {
-              rigidity = rigidity_violation(*q * pattern_to_square_[h], *camera_) / noise_scale;
-              if (!(rigidity <= rules_.max_rigidity)) continue;
-              const double e = rigidity / rules_.rigidity_tolerance;
-              score += e * e;
-            }
-            int matched = 0, inside_matched = 0;
-            std::uint32_t used = 0;
-            for (std::size_t j = 0; j < interior.size(); ++j) {
-              const cv::Point2d target = leds[interior[j]].position_m;
-              double dmin = tolerance_m_;
-              int arg = -1;
-              for (std::size_t k = 0; k < other.size(); ++k) {
-                if (used & (1u << k)) continue;
-                const auto p = apply(square_to_pattern_[h], square_pt[k]);
-                if (!p) continue;
-                const double d = cv::norm(*p - target);
-                if (d < dmin) dmin = d, arg = static_cast<int>(k);
-              }
-              match[j] = arg;
-              dist[j] = arg >= 0 ? dmin : 0;
-              if (arg >= 0) {
-                used |= 1u << arg;
-                ++matched;
-                const cv::Point2d s = square_pt[arg];
-                inside_matched += s.x > 0 && s.x < 1 && s.y > 0 && s.y < 1;
-                const double e = dmin / tolerance_m_;
-                score += e * e;
-              } else {
-                score += leds[interior[j]].role == LedRole::Trigger ? rules_.miss_trigger
-                                                                    : rules_.miss_identification;
-              }
-            }
-            if (matched == 0) continue;  // nothing tells this labelling from its rotations
-            // Blobs inside the corner quadrilateral that no LED explains count against it.
-            score += rules_.unexplained_inside * (inside - inside_matched);
-            if (score < best.score) {
-              runner_up = best.score;
-              best.score = score;
-              best_h = static_cast<int>(h);
-              best.rigidity = rigidity;
-              best_quad = quad;
-              for (std::size_t j = 0; j < interior.size(); ++j)
-                best_match[j] = match[j] >= 0 ? other[match[j]] : -1, best_dist[j] = dist[j];
-            } else if (score < runner_up) {
-              runner_up = score;
-            }
-          }
+  // Scores the four cyclic corner assignments of one quadrilateral of blobs (only `only_h`
+  // when >= 0), keeping the best and the runner-up.
+  auto consider = [&](std::array<int, 4> quad, int only_h) {
+    if (!convex_order(quad, blobs, rules_.min_quad_area_px)) return;
+    const Quad img{blobs[quad[0]].centroid, blobs[quad[1]].centroid, blobs[quad[2]].centroid,
+                   blobs[quad[3]].centroid};
+    const auto q = square_to_quad(img);
+    if (!q) return;
+    const cv::Matx33d to_square = adjugate(*q);
+    const double noise_scale =
+        rigidity_noise_scale(std::sqrt(std::abs(cross(img[0], img[1], img[2])) / 2 +
+                                       std::abs(cross(img[0], img[2], img[3])) / 2),
+                             rules_.rigidity_reference_px);
+    other.clear();
+    square_pt.clear();
+    int inside = 0;
+    for (int w : work) {
+      if (w == quad[0] || w == quad[1] || w == quad[2] || w == quad[3]) continue;
+      const auto s = apply(to_square, blobs[w].centroid);
+      if (!s) continue;
+      other.push_back(w);
+      square_pt.push_back(*s);
+      if (s->x > 0 && s->x < 1 && s->y > 0 && s->y < 1) ++inside;
+    }
+    for (std::size_t h = 0; h < square_to_pattern_.size(); ++h) {
+      if (only_h >= 0 && h != static_cast<std::size_t>(only_h)) continue;
+      ++hypotheses;
+      double score = 0;
+      double rigidity = 0;
+      if (camera_) {
+        rigidity = rigidity_violation(*q * pattern_to_square_[h], *camera_) / noise_scale;
+        if (!(rigidity <= rules_.max_rigidity)) continue;
+        const double e = rigidity / rules_.rigidity_tolerance;
+        score += e * e;
+      }
+      int matched = 0, inside_matched = 0;
+      std::uint32_t used = 0;
+      for (std::size_t j = 0; j < interior.size(); ++j) {
+        const cv::Point2d target = leds[interior[j]].position_m;
+        double dmin = tolerance_m_;
+        int arg = -1;
+        for (std::size_t k = 0; k < other.size(); ++k) {
+          if (used & (1u << k)) continue;
+          const auto p = apply(square_to_pattern_[h], square_pt[k]);
+          if (!p) continue;
+          const double d = cv::norm(*p - target);
+          if (d < dmin) dmin = d, arg = static_cast<int>(k);
         }
+        match[j] = arg;
+        dist[j] = arg >= 0 ? dmin : 0;
+        if (arg >= 0) {
+          used |= 1u << arg;
+          ++matched;
+          const cv::Point2d s = square_pt[arg];
+          inside_matched += s.x > 0 && s.x < 1 && s.y > 0 && s.y < 1;
+          const double e = dmin / tolerance_m_;
+          score += e * e;
+        } else {
+          score += leds[interior[j]].role == LedRole::Trigger ? rules_.miss_trigger
+                                                              : rules_.miss_identification;
+        }
+      }
+      if (matched == 0) continue;  // nothing tells this labelling from its rotations
+      // Blobs inside the corner quadrilateral that no LED explains count against it.
+      score += rules_.unexplained_inside * (inside - inside_matched);
+      if (score < best.score) {
+        runner_up = best.score;
+        best.score = score;
+        best_h = static_cast<int>(h);
+        best.rigidity = rigidity;
+        best_quad = quad;
+        for (std::size_t j = 0; j < interior.size(); ++j)
+          best_match[j] = match[j] >= 0 ? other[match[j]] : -1, best_dist[j] = dist[j];
+      } else if (score < runner_up) {
+        runner_up = score;
+      }
+    }
+  };
+
+  // A tracked labelling (the LEDs where they were last frame) is scored first, alone: kept
+  // when it explains the blobs well, which spares the search over every quadrilateral.
+  if (const auto tracked = tracked_hypothesis(blobs, work, expected_blob_of_led)) {
+    consider(tracked->first, tracked->second);
+    if (best_h >= 0 && best.score <= rules_.tracked_max_score) {
+      best.tracked = true;
+      runner_up = kInf;
+    } else {
+      best_h = -1, best.score = kInf, runner_up = kInf, best.rigidity = 0;
+    }
+  }
+  if (!best.tracked)
+    for (int i0 = 0; i0 < n; ++i0)
+      for (int i1 = i0 + 1; i1 < n; ++i1)
+        for (int i2 = i1 + 1; i2 < n; ++i2)
+          for (int i3 = i2 + 1; i3 < n; ++i3)
+            consider({work[i0], work[i1], work[i2], work[i3]}, -1);
   best.hypotheses = hypotheses;
   best.runner_up_score = runner_up;
   if (best_h < 0) {
@@ -255,7 +293,7 @@ Identification Identifier::identify(std::span<const Blob> blobs) const {
     best.score = 0;
     return best;
   }
-  if (runner_up - best.score < rules_.ambiguity_margin) {
+  if (!best.tracked && runner_up - best.score < rules_.ambiguity_margin) {
     best.status = IdentifyStatus::Ambiguous;
     return best;
   }

@@ -118,6 +118,59 @@ TEST(Identifier, NeverMislabelsUnderRandomDistractors) {
               kTrials, wrong);
 }
 
+// The labelling expected from the last frame is scored first and kept when it explains the
+// blobs: the same answer as the full search, with one hypothesis instead of dozens.
+TEST(Identifier, TrackedLabellingIsKeptWhenRight) {
+  const Identifier id = thesis_identifier();
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0, 640), v(0, 480);
+  int kept = 0, cases = 0;
+  for (double rz = 0; rz < 360; rz += 15)
+    for (const std::vector<std::string>& hidden :
+         {std::vector<std::string>{}, {"Lt"}}) {
+      auto blobs = project(id.pattern(), rotation(20, -15, rz), {0.02, 0.01, 0.35}, hidden);
+      for (int k = 0; k < 3; ++k) blobs.push_back(Blob{{u(rng), v(rng)}, 12, 220});
+      const auto expect = expected_labels(id.pattern(), hidden);
+      const Identification full = id.identify(blobs);
+      const Identification tracked = id.identify(blobs, expect);
+      ASSERT_TRUE(tracked.identified()) << rz;
+      EXPECT_EQ(tracked.blob_of_led, expect) << rz;
+      if (full.identified()) {
+        EXPECT_EQ(full.blob_of_led, tracked.blob_of_led) << rz;
+      }
+      kept += tracked.tracked;
+      if (tracked.tracked) {
+        EXPECT_EQ(tracked.hypotheses, 1) << rz;
+      }
+      ++cases;
+    }
+  // Not kept (then searched in full, same answer) only when a distractor falls inside the
+  // corner quadrilateral while the trigger is off (0.25 + 0.5 + residuals > 0.75).
+  EXPECT_GE(kept * 10, cases * 9);
+}
+
+// A wrong expectation (the corners turned by one place, or a distractor as a corner) is not
+// kept: the full search runs and finds the right labelling.
+TEST(Identifier, WrongTrackedLabellingFallsBackToTheFullSearch) {
+  const Identifier id = thesis_identifier();
+  auto blobs = project(id.pattern(), rotation(20, -15, 30), {0.02, 0.01, 0.35});
+  blobs.push_back(Blob{{600, 50}, 12, 220});
+  const auto expect = expected_labels(id.pattern(), {});
+  const auto& c = id.pattern().corners();
+  std::vector<int> turned = expect;
+  for (int k = 0; k < 4; ++k) turned[c[k]] = expect[c[(k + 1) % 4]];
+  std::vector<int> with_distractor = expect;
+  with_distractor[c[2]] = static_cast<int>(blobs.size()) - 1;
+  std::vector<int> bad_index = expect;
+  bad_index[c[0]] = 99;
+  for (const auto& wrong : {turned, with_distractor, bad_index, std::vector<int>{1, 2}}) {
+    const Identification r = id.identify(blobs, wrong);
+    ASSERT_TRUE(r.identified()) << to_string(r.status);
+    EXPECT_FALSE(r.tracked);
+    EXPECT_EQ(r.blob_of_led, expect);
+  }
+}
+
 TEST(Identifier, ReflectionsNextToTheLedsDoNotConfuseIt) {
   const Identifier id = thesis_identifier();
   auto blobs = project(id.pattern(), rotation(20, 10, 100), {0.02, 0.01, 0.3});

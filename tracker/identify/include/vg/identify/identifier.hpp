@@ -3,9 +3,11 @@
 // each of its four cyclic corner assignments, is a hypothesis; its corner homography maps the
 // other blobs into pattern space, where they are matched to the identification and trigger
 // LEDs. The labelling that best explains the blobs wins, if it wins clearly.
+#include <array>
 #include <optional>
 #include <span>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include <opencv2/core/matx.hpp>
@@ -28,6 +30,9 @@ struct IdentifyRules {
   bool allow_mirrored{false};       // a front-facing pattern never appears mirrored
   double rigidity_tolerance{0.05};  // see CameraHint; scale of the rigidity score term
   double max_rigidity{0.3};         // hypotheses less rigid than this are rejected outright
+  // A tracked labelling (see Identifier::identify) is kept without the full search when it
+  // scores at most this: all interior LEDs matched closely, at most the trigger missing.
+  double tracked_max_score{0.75};
   // The rigidity constraints read the pattern's perspective, which fades as its image shrinks
   // while the centroid noise does not: the right labelling's violation grows about as
   // size^-4 (measured, 3 mm LEDs, 0.6 px blur: 0.02 at 60 px, 0.2-0.5 at 31 px). Below this
@@ -67,6 +72,7 @@ struct Identification {
   int hypotheses{0};               // labellings scored
   int leds_seen{0};
   bool trigger_lit{false};  // the trigger LED was found
+  bool tracked{false};      // the expected (tracked) labelling was kept, no full search
 
   bool identified() const { return status == IdentifyStatus::Identified; }
 };
@@ -78,12 +84,23 @@ class Identifier {
   explicit Identifier(Pattern pattern, IdentifyRules rules = {},
                       std::optional<CameraHint> camera = std::nullopt);
 
-  Identification identify(std::span<const Blob> blobs) const;
+  // expected_blob_of_led (optional, one entry per pattern LED, -1 unknown): where the LEDs
+  // are expected among `blobs`, e.g. the blobs nearest their positions in the last frame.
+  // That labelling is scored first, alone, and kept if it scores at most
+  // rules.tracked_max_score (then `tracked` is set and no runner-up is computed); otherwise,
+  // or without it, every quadrilateral is searched as described above.
+  Identification identify(std::span<const Blob> blobs,
+                          std::span<const int> expected_blob_of_led = {}) const;
 
   const Pattern& pattern() const { return pattern_; }
   const IdentifyRules& rules() const { return rules_; }
 
  private:
+  // The quadrilateral (convex order) and corner assignment of an expected labelling.
+  std::optional<std::pair<std::array<int, 4>, int>> tracked_hypothesis(
+      std::span<const Blob> blobs, const std::vector<int>& work,
+      std::span<const int> expected_blob_of_led) const;
+
   Pattern pattern_;
   IdentifyRules rules_;
   std::optional<CameraHint> camera_;
