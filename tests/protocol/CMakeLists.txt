@@ -6,3 +6,11 @@ if(TARGET vg_protocol)
     LIBS vg_protocol
     TIMEOUT 120)
 endif()
+
+# Jitter, filter lag, resolution, Z and orientation range on rendered frames (reduced sweeps).
+if(TARGET vg_protocol)
+  vg_add_gtest(vg_protocol_mouse6d_dynamics_test
+    SOURCES mouse6d_dynamics_test.cpp
+    LIBS vg_protocol
+    TIMEOUT 60)
+endif()

@@ -87,6 +87,12 @@ TEST(Mouse6dDynamics, RangeInZFrom14cmTo2m) {
   ASSERT_NEAR(at2m.z_m, 2.0, 1e-9);
   EXPECT_LT(at2m.check.position_m.worst, 0.02);  // measured ~5 mm worst, 2.3 mm RMS
   EXPECT_LT(at2m.check.angle_deg.worst, 2.0);    // measured ~0.5 deg
+  // What ends it is the LEDs' brightness against the threshold: at 15 DN, 3 m holds.
+  device::Mouse6dProcessing low = device::default_mouse6d_processing();
+  low.detect.threshold = 15;
+  const PoseCheck6 at3m =
+      check_pose6(s, pose_deg(20, 20, 20, {0, 0, 3.0}), 4, {}, "", nullptr, low);
+  EXPECT_TRUE(at3m.holds()) << describe_failure(at3m);
 }
 
 TEST(Mouse6dDynamics, OrientationRange) {

@@ -79,6 +79,13 @@ Mouse6dDynamicsReport run_mouse6d_dynamics(const Mouse6dDynamicsOptions& o) {
   for (int axis = 0; axis < 3; ++axis)
     r.angles.push_back(measure_angle_range6(r.setup, axis, 0.30, o.quick ? 10.0 : 5.0,
                                             axis == 2 ? 180.0 : 90.0, r.angle_frames, &r.records));
+  device::Mouse6dProcessing low = device::default_mouse6d_processing();
+  low.detect.threshold = static_cast<int>(r.low_threshold_dn);
+  r.range_z_low_threshold = measure_range_z6(
+      r.setup, {20, 20, 20}, 2.0, {}, {2.5, 3.0, 3.5, 4.0, 4.5, 5.0}, r.range_frames, nullptr, low);
+  for (int axis = 0; axis < 2; ++axis)
+    r.angles_low_threshold.push_back(measure_angle_range6(r.setup, axis, 0.30, o.quick ? 10.0 : 5.0,
+                                                          90.0, r.angle_frames, nullptr, low));
   return r;
 }
 
@@ -232,6 +239,24 @@ void write_dynamics_markdown(const Mouse6dDynamicsReport& r, std::ostream& out,
     out << "| " << axis_name(a.axis) << " | " << interval(a.min_deg, a.max_deg, 1, 0, "°") << " | "
         << (a.below_min.empty() ? "not reached" : a.below_min) << " | "
         << (a.above_max.empty() ? "not reached" : a.above_max) << " |\n";
+  if (!r.angles_low_threshold.empty()) {
+    const RangeZ6& z = r.range_z_low_threshold;
+    out << "\nWhat ends the far range and the tilt is the LEDs' brightness against the "
+           "detector's threshold (25 DN). With it lowered to "
+        << fmt(r.low_threshold_dn, 0) << " DN (ambient 6 DN, read noise 2 DN): Z at 20/20/20° "
+        << interval(z.min_z_m, z.max_z_m, 100, 0, " cm")
+        << " (swept from 2 m; beyond: " << (z.above_max.empty() ? "not reached" : z.above_max)
+        << ")";
+    for (const DepthPoint6& p : z.points)
+      if (p.check.holds() && p.z_m > 2.0)
+        out << "; at " << fmt(p.z_m * 100, 0) << " cm " << mm(p.check.position_m.worst, 1)
+            << " mm, " << fmt(p.check.angle_deg.worst, 2) << "° worst";
+    out << ".";
+    for (const AngleRange6& a : r.angles_low_threshold)
+      out << " " << axis_name(a.axis) << " " << interval(a.min_deg, a.max_deg, 1, 0, "°")
+          << " (beyond: " << (a.above_max.empty() ? "not reached" : a.above_max) << ").";
+    out << "\n";
+  }
   out << "\n| angle | value | position error mm | angle error ° | faintest LED: flux / peak DN "
          "| |\n|---|---|---|---|---|---|\n";
   for (const AngleRange6& a : r.angles)

@@ -9,6 +9,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "vg/device/mouse6d_processor.hpp"
 #include "vg/pose6/rotation.hpp"
 #include "vg/synth/synthetic_camera.hpp"
 
@@ -18,17 +19,17 @@ namespace {
 constexpr double kDeg = std::numbers::pi / 180;
 
 std::array<double, 6> pose_fields(const pose6::Pose6& p) {
-  return {p.position_m.x(),  p.position_m.y(),  p.position_m.z(),
-          p.euler_deg.x(), p.euler_deg.y(), p.euler_deg.z()};
+  return {p.position_m.x(), p.position_m.y(), p.position_m.z(),
+          p.euler_deg.x(),  p.euler_deg.y(),  p.euler_deg.z()};
 }
 
 // Brightest pixel within the LED's spot (its face plus the blur), for "why is it lost".
 double peak_near(const cv::Mat& image, const synth::LedTruth& led) {
   const int r = static_cast<int>(std::ceil(led.diameter_px / 2 + 2));
-  const cv::Rect window = cv::Rect(static_cast<int>(std::lround(led.uv.x)) - r,
-                                   static_cast<int>(std::lround(led.uv.y)) - r, 2 * r + 1,
-                                   2 * r + 1) &
-                          cv::Rect(0, 0, image.cols, image.rows);
+  const cv::Rect window =
+      cv::Rect(static_cast<int>(std::lround(led.uv.x)) - r,
+               static_cast<int>(std::lround(led.uv.y)) - r, 2 * r + 1, 2 * r + 1) &
+      cv::Rect(0, 0, image.cols, image.rows);
   if (window.empty()) return 0;
   double hi = 0;
   cv::minMaxLoc(image(window), nullptr, &hi);
@@ -39,13 +40,25 @@ double peak_near(const cv::Mat& image, const synth::LedTruth& led) {
 
 void run_mouse6d_frames(const Mouse6dSetup& setup, synth::Motion motion,
                         const filter::OneEuroPoseParams& filter_params,
-                        const std::function<void(const Frame6&)>& on_frame) {
+                        const std::function<void(const Frame6&)>& on_frame,
+                        const device::Mouse6dProcessing& processing) {
   const synth::SyntheticCamera camera(mouse6d_scene(setup, std::move(motion)));
-  Mouse6dProcessor processor(setup);
+  const synth::CameraModel& cam = camera.scene().camera;
+  // The tracker's processor with its defaults (what vg-tracker --mode mouse6d runs), given the
+  // true intrinsics and distortion; its filter off, so the filter under test (the same
+  // OneEuroPoseFilter, fed the same stamps, reset when lost) can take any parameters.
+  device::Mouse6dProcessing config = processing;
+  config.filter = "none";
+  device::Mouse6dProcessor processor(
+      device::CameraSource::from_model(
+          calib::CameraModel{cam.camera_matrix, cam.distortion, cam.width, cam.height},
+          "synthetic"),
+      config);
   filter::OneEuroPoseFilter pose_filter(filter_params);
   for (std::int64_t k = 0; k < camera.scene().frame_count(); ++k) {
     const synth::SyntheticFrame f = camera.render(k);
-    Mouse6dOutput o = processor.process(f.image);
+    const device::Mouse6dResult o =
+        processor.process(Frame{f.image, k, f.truth.stamp_ns, "synthetic"});
     Frame6 out;
     out.truth = &f.truth;
     out.min_led_flux_dn = out.min_led_peak_dn = std::numeric_limits<double>::infinity();
@@ -56,10 +69,10 @@ void run_mouse6d_frames(const Mouse6dSetup& setup, synth::Motion motion,
         out.min_led_peak_dn = std::min(out.min_led_peak_dn, peak_near(f.image, l));
       }
     if (out.visible_leds == 0) out.min_led_flux_dn = out.min_led_peak_dn = 0;
-    if (o.pose) {
-      out.raw = o.pose;
+    if (o.tracking() && o.raw_pose) {
+      out.raw = o.raw_pose;
       const filter::PoseSample s = pose_filter.apply(
-          {f.truth.stamp_ns, o.pose->position_m, Eigen::Quaterniond(o.pose->rotation)});
+          {f.truth.stamp_ns, o.raw_pose->position_m, Eigen::Quaterniond(o.raw_pose->rotation)});
       auto filtered = pose6::make_pose(s.orientation.toRotationMatrix(), s.position_m);
       if (filtered) out.filtered = filtered.value();
     } else {

@@ -9,42 +9,45 @@ namespace vg::protocol {
 
 PoseCheck6 check_pose6(const Mouse6dSetup& setup, const synth::Pose& pose, int frames,
                        const HoldRule6& rule, const std::string& case_name,
-                       std::vector<Record6>* records) {
+                       std::vector<Record6>* records, const device::Mouse6dProcessing& processing) {
   PoseCheck6 c;
   c.min_led_flux_dn = c.min_led_peak_dn = std::numeric_limits<double>::infinity();
   c.visible_leds = std::numeric_limits<int>::max();
   std::vector<double> z_raw, z_filtered;
   const double tolerance_m =
       std::max(rule.min_position_tolerance_m, rule.position_tolerance_of_z * pose.t.z());
-  run_mouse6d_frames(setup, synth::static_motion(pose, frames), {}, [&](const Frame6& f) {
-    if (records) records->push_back(make_record("range", case_name, f));
-    ++c.frames;
-    c.visible_leds = std::min(c.visible_leds, f.visible_leds);
-    if (f.visible_leds > 0) {
-      c.min_led_flux_dn = std::min(c.min_led_flux_dn, f.min_led_flux_dn);
-      c.min_led_peak_dn = std::min(c.min_led_peak_dn, f.min_led_peak_dn);
-    }
-    if (!f.raw) {
-      if (c.failure.empty()) c.failure = f.failure;
-      return;
-    }
-    ++c.tracked;
-    const double e_pos = (f.raw->position_m - pose.t).norm();
-    const double e_ang = angle_error_deg(*f.raw, pose);
-    c.position_m.add(e_pos);
-    c.angle_deg.add(e_ang);
-    if (e_pos > tolerance_m || e_ang > rule.angle_tolerance_deg) {
-      ++c.false_poses;
-      if (c.failure.empty()) {
-        std::ostringstream os;
-        os << std::fixed << std::setprecision(1) << "false pose (" << e_pos * 1e3 << " mm, "
-           << e_ang << " deg off)";
-        c.failure = os.str();
-      }
-    }
-    z_raw.push_back(f.raw->position_m.z());
-    if (f.filtered) z_filtered.push_back(f.filtered->position_m.z());
-  });
+  run_mouse6d_frames(
+      setup, synth::static_motion(pose, frames), {},
+      [&](const Frame6& f) {
+        if (records) records->push_back(make_record("range", case_name, f));
+        ++c.frames;
+        c.visible_leds = std::min(c.visible_leds, f.visible_leds);
+        if (f.visible_leds > 0) {
+          c.min_led_flux_dn = std::min(c.min_led_flux_dn, f.min_led_flux_dn);
+          c.min_led_peak_dn = std::min(c.min_led_peak_dn, f.min_led_peak_dn);
+        }
+        if (!f.raw) {
+          if (c.failure.empty()) c.failure = f.failure;
+          return;
+        }
+        ++c.tracked;
+        const double e_pos = (f.raw->position_m - pose.t).norm();
+        const double e_ang = angle_error_deg(*f.raw, pose);
+        c.position_m.add(e_pos);
+        c.angle_deg.add(e_ang);
+        if (e_pos > tolerance_m || e_ang > rule.angle_tolerance_deg) {
+          ++c.false_poses;
+          if (c.failure.empty()) {
+            std::ostringstream os;
+            os << std::fixed << std::setprecision(1) << "false pose (" << e_pos * 1e3 << " mm, "
+               << e_ang << " deg off)";
+            c.failure = os.str();
+          }
+        }
+        z_raw.push_back(f.raw->position_m.z());
+        if (f.filtered) z_filtered.push_back(f.filtered->position_m.z());
+      },
+      processing);
   if (c.visible_leds == std::numeric_limits<int>::max()) c.visible_leds = 0;
   if (!std::isfinite(c.min_led_flux_dn)) c.min_led_flux_dn = 0;
   if (!std::isfinite(c.min_led_peak_dn)) c.min_led_peak_dn = 0;
@@ -56,7 +59,8 @@ PoseCheck6 check_pose6(const Mouse6dSetup& setup, const synth::Pose& pose, int f
 RangeZ6 measure_range_z6(const Mouse6dSetup& setup, const std::array<double, 3>& euler_deg,
                          double start_z_m, const std::vector<double>& near_z_m,
                          const std::vector<double>& far_z_m, int frames_per_depth,
-                         std::vector<Record6>* records) {
+                         std::vector<Record6>* records,
+                         const device::Mouse6dProcessing& processing) {
   RangeZ6 r;
   r.euler_deg = euler_deg;
   auto at = [&](double z) {
@@ -64,7 +68,7 @@ RangeZ6 measure_range_z6(const Mouse6dSetup& setup, const std::array<double, 3>&
     name << "z " << z << " m";
     DepthPoint6 p{z,
                   check_pose6(setup, pose_deg(euler_deg[0], euler_deg[1], euler_deg[2], {0, 0, z}),
-                              frames_per_depth, {}, name.str(), records)};
+                              frames_per_depth, {}, name.str(), records, processing)};
     r.points.push_back(p);
     return p;
   };
@@ -96,7 +100,8 @@ RangeZ6 measure_range_z6(const Mouse6dSetup& setup, const std::array<double, 3>&
 
 AngleRange6 measure_angle_range6(const Mouse6dSetup& setup, int axis, double z_m, double step_deg,
                                  double limit_deg, int frames_per_angle,
-                                 std::vector<Record6>* records) {
+                                 std::vector<Record6>* records,
+                                 const device::Mouse6dProcessing& processing) {
   AngleRange6 r;
   r.axis = axis;
   r.z_m = z_m;
@@ -106,8 +111,9 @@ AngleRange6 measure_angle_range6(const Mouse6dSetup& setup, int axis, double z_m
     e[static_cast<std::size_t>(axis)] = angle;
     std::ostringstream name;
     name << kAxis[axis] << " " << angle << " deg";
-    r.points.emplace_back(angle, check_pose6(setup, pose_deg(e[0], e[1], e[2], {0, 0, z_m}),
-                                             frames_per_angle, {}, name.str(), records));
+    r.points.emplace_back(
+        angle, check_pose6(setup, pose_deg(e[0], e[1], e[2], {0, 0, z_m}), frames_per_angle, {},
+                           name.str(), records, processing));
     return r.points.back().second;
   };
   if (!at(0).holds()) {

@@ -34,6 +34,10 @@ struct Mouse6dDynamicsReport {
   int range_frames{0};
   std::vector<AngleRange6> angles;
   int angle_frames{0};
+  // The same far and tilt sweeps with the detector's threshold lowered (what limits them).
+  double low_threshold_dn{15};
+  RangeZ6 range_z_low_threshold;
+  std::vector<AngleRange6> angles_low_threshold;  // RX, RY
   std::vector<Record6> records;
 };
 

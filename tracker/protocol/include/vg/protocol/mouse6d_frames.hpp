@@ -1,7 +1,7 @@
 #pragma once
 // Runs a scripted motion of the 6-DOF mouse through the synthetic camera and the tracker's
-// processing (Mouse6dProcessor) and, beside it, the pose filter the tracker would apply; hands
-// each frame's truth, raw and filtered pose to a callback. The building block of the jitter,
+// processing (vg::device::Mouse6dProcessor, defaults) and the pose filter the tracker applies;
+// hands each frame's truth, raw and filtered pose to a callback. The building block of the jitter,
 // lag, resolution and range measurements (DESIGN.md 7, issue 7).
 #include <cstdint>
 #include <functional>
@@ -11,6 +11,7 @@
 
 #include <Eigen/Core>
 
+#include "vg/device/mouse6d_processor.hpp"
 #include "vg/filter/one_euro_pose_filter.hpp"
 #include "vg/pose6/pose.hpp"
 #include "vg/protocol/mouse6d_protocol.hpp"
@@ -26,14 +27,16 @@ struct Frame6 {
   std::string failure;                   // why lost
   double min_led_flux_dn{0};             // faintest visible LED's total signal (truth)
   double min_led_peak_dn{0};  // of the visible LEDs, the lowest brightest pixel at its spot
-  int visible_leds{0};                   // LEDs the truth says show in the image
+  int visible_leds{0};        // LEDs the truth says show in the image
 };
 
 // Renders every frame of `motion`, processes it, filters the pose (reset when lost, as the
 // tracker does) and calls `on_frame`. The filter sees the frames' capture stamps.
-void run_mouse6d_frames(const Mouse6dSetup& setup, synth::Motion motion,
-                        const filter::OneEuroPoseParams& filter_params,
-                        const std::function<void(const Frame6&)>& on_frame);
+// `processing` configures the processor (its `filter` is ignored: `filter_params` is used).
+void run_mouse6d_frames(
+    const Mouse6dSetup& setup, synth::Motion motion, const filter::OneEuroPoseParams& filter_params,
+    const std::function<void(const Frame6&)>& on_frame,
+    const device::Mouse6dProcessing& processing = device::default_mouse6d_processing());
 
 // Angle (deg) of the rotation between the estimate and the truth.
 double angle_error_deg(const pose6::Pose6& estimate, const synth::Pose& truth);

@@ -33,9 +33,10 @@ struct PoseCheck6 {
   bool holds() const { return frames > 0 && tracked == frames && false_poses == 0; }
 };
 
-PoseCheck6 check_pose6(const Mouse6dSetup& setup, const synth::Pose& pose, int frames,
-                       const HoldRule6& rule = {}, const std::string& case_name = "",
-                       std::vector<Record6>* records = nullptr);
+PoseCheck6 check_pose6(
+    const Mouse6dSetup& setup, const synth::Pose& pose, int frames, const HoldRule6& rule = {},
+    const std::string& case_name = "", std::vector<Record6>* records = nullptr,
+    const device::Mouse6dProcessing& processing = device::default_mouse6d_processing());
 
 struct DepthPoint6 {
   double z_m{0};
@@ -51,10 +52,11 @@ struct RangeZ6 {
 
 // Sweeps Z on the optical axis from `start_z_m` down through `near_z_m` and up through
 // `far_z_m`; stops each way at the first depth that fails.
-RangeZ6 measure_range_z6(const Mouse6dSetup& setup, const std::array<double, 3>& euler_deg,
-                         double start_z_m, const std::vector<double>& near_z_m,
-                         const std::vector<double>& far_z_m, int frames_per_depth,
-                         std::vector<Record6>* records = nullptr);
+RangeZ6 measure_range_z6(
+    const Mouse6dSetup& setup, const std::array<double, 3>& euler_deg, double start_z_m,
+    const std::vector<double>& near_z_m, const std::vector<double>& far_z_m, int frames_per_depth,
+    std::vector<Record6>* records = nullptr,
+    const device::Mouse6dProcessing& processing = device::default_mouse6d_processing());
 
 struct AngleRange6 {
   int axis{0};  // 0 RX, 1 RY, 2 RZ
@@ -66,9 +68,10 @@ struct AngleRange6 {
 
 // Sweeps one Euler angle (the others 0) at Z on the optical axis, by step_deg from 0 each
 // way up to limit_deg, stopping each way at the first angle that fails.
-AngleRange6 measure_angle_range6(const Mouse6dSetup& setup, int axis, double z_m, double step_deg,
-                                 double limit_deg, int frames_per_angle,
-                                 std::vector<Record6>* records = nullptr);
+AngleRange6 measure_angle_range6(
+    const Mouse6dSetup& setup, int axis, double z_m, double step_deg, double limit_deg,
+    int frames_per_angle, std::vector<Record6>* records = nullptr,
+    const device::Mouse6dProcessing& processing = device::default_mouse6d_processing());
 
 // "lost: too few blobs (3 LEDs visible, faintest 40 DN)" and the like.
 std::string describe_failure(const PoseCheck6& c);
