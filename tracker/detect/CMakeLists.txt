@@ -14,12 +14,13 @@ vg_add_library(vg_detect
     src/spot_fit.cpp
   PUBLIC_LIBS vg_core opencv_core
   PRIVATE_LIBS opencv_imgproc)
-# The row scan is built for SSE2 (baseline), AVX2 and AVX-512BW, chosen at run time by
-# RunImage (run_scan.hpp); only the two ISA files get the wider instruction sets.
+# The row scan (SSE2 baseline, AVX2, AVX-512BW) and the refinement sums (SSE2, AVX-512BW)
+# are chosen at run time (run_scan.hpp); only these ISA files get the wider instruction sets.
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
-  target_sources(vg_detect PRIVATE src/run_image_avx2.cpp src/run_image_avx512.cpp)
+  target_sources(vg_detect PRIVATE src/run_image_avx2.cpp src/run_image_avx512.cpp
+                                   src/refine_avx512.cpp)
   set_source_files_properties(src/run_image_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2")
-  set_source_files_properties(src/run_image_avx512.cpp PROPERTIES
+  set_source_files_properties(src/run_image_avx512.cpp src/refine_avx512.cpp PROPERTIES
     COMPILE_OPTIONS "-mavx512f;-mavx512bw")
   target_compile_definitions(vg_detect PRIVATE VG_DETECT_X86)
 endif()

@@ -12,6 +12,7 @@ BlobDetector::~BlobDetector() = default;
 void BlobDetector::find(const cv::Mat& image, const cv::Rect& area) {
   const DetectParams& p = params();
   runs_.encode(image, area, p.threshold);
+  const detail::RefineIsa isa = detail::resolve_refine_isa();
   detail::Components& parts = *components_;
   parts.label(image, runs_, p.connectivity == Connectivity::eight ? 1 : 0);
   for (std::size_t c = 0; c < parts.size(); ++c) {
@@ -25,7 +26,8 @@ void BlobDetector::find(const cv::Mat& image, const cv::Rect& area) {
     t.peak = part.peak.value();
     t.centre = part.centroid();
     if (p.refinement == Refinement::weighted) {
-      if (const auto centre = detail::weighted_centroid(image, box, area, p)) t.centre = *centre;
+      if (const auto centre = detail::weighted_centroid(image, box, area, p, isa))
+        t.centre = *centre;
     }
     targets_.push_back(t);
   }

@@ -86,6 +86,7 @@ void RedBlueDetector::close_column(int x, int bottom, std::size_t run) {
 void RedBlueDetector::find(const cv::Mat& image, const cv::Rect& area) {
   const DetectParams& p = params();
   runs_.encode(image, area, p.threshold);
+  const detail::RefineIsa isa = detail::resolve_refine_isa();
   detail::Components& parts = *components_;
   parts.label(image, runs_, 1);
   junctions_.assign(parts.size(), Junction{});
@@ -146,7 +147,8 @@ void RedBlueDetector::find(const cv::Mat& image, const cv::Rect& area) {
     if (p.refinement == Refinement::binary) {
       t.centre = part.centroid();
     } else if (p.refinement == Refinement::weighted) {
-      if (const auto centre = detail::weighted_centroid(image, box, area, p)) t.centre = *centre;
+      if (const auto centre = detail::weighted_centroid(image, box, area, p, isa))
+        t.centre = *centre;
     }
     targets_.push_back(t);
   }

@@ -1,5 +1,8 @@
 #include "refine.hpp"
 
+#include "vg/detect/run_image.hpp"
+#include "window_sums.hpp"
+
 #include <algorithm>
 
 #if defined(__SSE2__)
@@ -77,19 +80,6 @@ inline __attribute__((always_inline)) void add_row(const std::uint8_t* row, int 
   m.sum_vx += svx;
   m.sum_x += sx;
 }
-
-// Raw sums over the window: the weights v - b enter afterwards, since
-// sum (v - b) = sum v - n b, sum (v - b) x = sum v x - b sum x (and likewise for y).
-struct WindowSums {
-  std::int64_t margin_n{0};  // pixels outside the box at or below the threshold
-  std::int64_t margin_v{0};
-  std::int64_t n{0};  // every pixel that carries a weight: the box, and the dim margin pixels
-  std::int64_t sum_v{0};
-  std::int64_t sum_vx{0};
-  std::int64_t sum_x{0};
-  std::int64_t sum_vy{0};
-  std::int64_t sum_ny{0};
-};
 
 WindowSums sums_scalar(const cv::Mat& image, const cv::Rect& w, const cv::Rect& inner, int t) {
   WindowSums s;
@@ -226,18 +216,35 @@ std::optional<cv::Point2d> centroid_from(const WindowSums& s, const cv::Mat& ima
 
 std::optional<cv::Point2d> weighted_centroid_impl(const cv::Mat& image, const cv::Rect& box,
                                                   const cv::Rect& limit, const DetectParams& params,
-                                                  bool allow_simd) {
+                                                  RefineIsa isa) {
   const int m = std::max(params.refine_margin, 0);
   const cv::Rect w = cv::Rect(box.x - m, box.y - m, box.width + 2 * m, box.height + 2 * m) & limit;
   if (w.empty()) return std::nullopt;
   const int t = params.threshold;
   const cv::Rect inner = box & w;
+  // The SIMD sums: windows up to 16 x 4096 with 16 readable bytes per row, thresholds in 0..254.
+  const bool simd_fits =
+      w.width <= 16 && w.height <= 4096 && w.x + 16 <= image.cols && t >= 0 && t <= 254;
+#if defined(VG_DETECT_X86)
+  if (isa == RefineIsa::avx512 && simd_fits) {
+    const WindowJob job{image.ptr<std::uint8_t>(w.y) + w.x,
+                        image.step[0],
+                        w.x,
+                        w.y,
+                        w.width,
+                        w.height,
+                        inner.x - w.x,
+                        inner.x + inner.width - w.x,
+                        inner.y,
+                        inner.y + inner.height,
+                        t};
+    return centroid_from(window_sums_avx512(job), image, w, box, params, m);
+  }
+#endif
 #if defined(__SSE2__)
-  if (allow_simd && w.width <= 16 && w.x + 16 <= image.cols && t >= 0 && t <= 254) {
+  if (isa != RefineIsa::scalar && simd_fits) {
     return centroid_from(sums_sse2(image, w, inner, t), image, w, box, params, m);
   }
-#else
-  (void)allow_simd;
 #endif
   return centroid_from(sums_scalar(image, w, inner, t), image, w, box, params, m);
 }
@@ -245,21 +252,40 @@ std::optional<cv::Point2d> weighted_centroid_impl(const cv::Mat& image, const cv
 }  // namespace
 
 std::optional<cv::Point2d> weighted_centroid(const cv::Mat& image, const cv::Rect& box,
-                                             const cv::Rect& limit, const DetectParams& params) {
-  return weighted_centroid_impl(image, box, limit, params, true);
+                                             const cv::Rect& limit, const DetectParams& params,
+                                             RefineIsa isa) {
+  if (isa == RefineIsa::best) isa = resolve_refine_isa();
+  if (!refine_supported(isa)) isa = RefineIsa::scalar;
+  return weighted_centroid_impl(image, box, limit, params, isa);
 }
 
-std::optional<cv::Point2d> weighted_centroid_scalar(const cv::Mat& image, const cv::Rect& box,
-                                                    const cv::Rect& limit,
-                                                    const DetectParams& params) {
-  return weighted_centroid_impl(image, box, limit, params, false);
+RefineIsa resolve_refine_isa() {
+  // Follows the row scan's choice (RunImage::default_isa), so one switch selects both.
+  switch (RunImage::default_isa()) {
+    case ScanIsa::portable:
+      return RefineIsa::scalar;
+    case ScanIsa::avx512:
+      return RefineIsa::avx512;
+    default:
+      return refine_supported(RefineIsa::sse2) ? RefineIsa::sse2 : RefineIsa::scalar;
+  }
 }
 
-std::uint8_t run_peak(const cv::Mat& image, const Run& run) {
-  const std::uint8_t* row = image.ptr<std::uint8_t>(run.y);
-  std::uint8_t peak = 0;
-  for (int x = run.x0; x <= run.x1; ++x) peak = std::max(peak, row[x]);
-  return peak;
+bool refine_supported(RefineIsa isa) {
+  switch (isa) {
+    case RefineIsa::best:
+    case RefineIsa::scalar:
+      return true;
+    case RefineIsa::sse2:
+#if defined(__SSE2__)
+      return true;
+#else
+      return false;
+#endif
+    case RefineIsa::avx512:
+      return RunImage::supported(ScanIsa::avx512);
+  }
+  return false;
 }
 
 }  // namespace vg::detect::detail

@@ -15,17 +15,17 @@ namespace vg::detect::detail {
 // are above the threshold belong to other targets and are left out. b is params.background,
 // or the mean of the margin pixels at or below the threshold (with a margin of 0: of the
 // box's outer ring). Weights are not clipped at 0, so background noise averages out instead
-// of pulling the centre towards the window's middle. Returns nothing when the total weight is not positive or the centre falls
-// outside the box.
+// of pulling the centre towards the window's middle. Returns nothing when the total weight is not
+// positive or the centre falls outside the box. The instruction set of the sums: `best` follows
+// RunImage::default_isa() (AVX-512BW when the row scan uses it, else SSE2; portable: the plain
+// loop). All give the same integer sums, hence the same centre to the last bit; `scalar` is the
+// reference the others are tested with.
+enum class RefineIsa { best, scalar, sse2, avx512 };
 std::optional<cv::Point2d> weighted_centroid(const cv::Mat& image, const cv::Rect& box,
-                                             const cv::Rect& limit, const DetectParams& params);
-// The same, always with the plain per-pixel loop (the reference the SIMD path is tested
-// against; weighted_centroid uses SSE2 for windows up to 16 pixels wide).
-std::optional<cv::Point2d> weighted_centroid_scalar(const cv::Mat& image, const cv::Rect& box,
-                                                    const cv::Rect& limit,
-                                                    const DetectParams& params);
-
-// Brightest pixel of one run.
-std::uint8_t run_peak(const cv::Mat& image, const Run& run);
+                                             const cv::Rect& limit, const DetectParams& params,
+                                             RefineIsa isa = RefineIsa::best);
+[[nodiscard]] bool refine_supported(RefineIsa isa);
+// What `best` means now (the detectors resolve it once per frame).
+[[nodiscard]] RefineIsa resolve_refine_isa();
 
 }  // namespace vg::detect::detail

@@ -1,6 +1,8 @@
-// The SIMD weighted centroid against the per-pixel reference loop: the same integer sums, so
-// the same centres to the last bit.
+// The SIMD weighted centroids (SSE2, AVX-512BW) against the per-pixel reference loop: the
+// same integer sums, so the same centres to the last bit.
 #include "../src/refine.hpp"
+
+#include <string>
 
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
@@ -9,7 +11,14 @@
 namespace vg::detect::detail {
 namespace {
 
-TEST(WeightedCentroid, SimdEqualsTheReferenceLoopOnRandomWindows) {
+class WeightedCentroidIsa : public ::testing::TestWithParam<RefineIsa> {
+ protected:
+  void SetUp() override {
+    if (!refine_supported(GetParam())) GTEST_SKIP() << "instruction set not supported here";
+  }
+};
+
+TEST_P(WeightedCentroidIsa, EqualsTheReferenceLoopOnRandomWindows) {
   cv::Mat img(60, 90, CV_8UC1);
   cv::RNG rng(11);
   rng.fill(img, cv::RNG::UNIFORM, 0, 256);
@@ -23,8 +32,8 @@ TEST(WeightedCentroid, SimdEqualsTheReferenceLoopOnRandomWindows) {
     const cv::Rect box(rng.uniform(0, img.cols - 1), rng.uniform(0, img.rows - 1),
                        rng.uniform(1, 16), rng.uniform(1, 20));
     const cv::Rect clipped = box & limit;
-    const auto fast = weighted_centroid(img, clipped, limit, p);
-    const auto ref = weighted_centroid_scalar(img, clipped, limit, p);
+    const auto fast = weighted_centroid(img, clipped, limit, p, GetParam());
+    const auto ref = weighted_centroid(img, clipped, limit, p, RefineIsa::scalar);
     ASSERT_EQ(fast.has_value(), ref.has_value()) << k;
     if (!ref) continue;
     ++refined;
@@ -34,7 +43,7 @@ TEST(WeightedCentroid, SimdEqualsTheReferenceLoopOnRandomWindows) {
   EXPECT_GT(refined, 500);  // the comparison saw real centres, not only rejections
 }
 
-TEST(WeightedCentroid, SimdEqualsTheReferenceOnASpotInsideAnRoiView) {
+TEST_P(WeightedCentroidIsa, EqualsTheReferenceOnASpotInsideAnRoiView) {
   cv::Mat big(40, 64, CV_8UC1, cv::Scalar(12));
   cv::circle(big, cv::Point(30, 20), 3, cv::Scalar(180), cv::FILLED);
   big.at<std::uint8_t>(19, 31) = 230;
@@ -43,14 +52,22 @@ TEST(WeightedCentroid, SimdEqualsTheReferenceOnASpotInsideAnRoiView) {
   p.threshold = 40;
   const cv::Rect box(22, 14, 7, 7);  // view coordinates of the disc
   const cv::Rect limit(0, 0, view.cols, view.rows);
-  const auto fast = weighted_centroid(view, box, limit, p);
-  const auto ref = weighted_centroid_scalar(view, box, limit, p);
+  const auto fast = weighted_centroid(view, box, limit, p, GetParam());
+  const auto ref = weighted_centroid(view, box, limit, p, RefineIsa::scalar);
   ASSERT_TRUE(fast && ref);
   EXPECT_EQ(fast->x, ref->x);
   EXPECT_EQ(fast->y, ref->y);
   EXPECT_NEAR(fast->x, 25.0, 0.3);
   EXPECT_NEAR(fast->y, 17.0, 0.3);
 }
+
+INSTANTIATE_TEST_SUITE_P(Simd, WeightedCentroidIsa,
+                         ::testing::Values(RefineIsa::sse2, RefineIsa::avx512, RefineIsa::best),
+                         [](const ::testing::TestParamInfo<RefineIsa>& p) {
+                           return p.param == RefineIsa::sse2     ? std::string("sse2")
+                                  : p.param == RefineIsa::avx512 ? std::string("avx512bw")
+                                                                 : std::string("best");
+                         });
 
 }  // namespace
 }  // namespace vg::detect::detail
