@@ -1,5 +1,6 @@
 #include "vg/protocol/mouse6d_dynamics_report.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
@@ -27,6 +28,12 @@ std::string case_label(const StaticCase6& c) {
 std::string interval(double lo, double hi, double scale, int digits, const char* unit) {
   if (!std::isfinite(lo) || !std::isfinite(hi)) return "does not hold";
   return fmt(lo * scale, digits) + unit + " … " + fmt(hi * scale, digits) + unit;
+}
+
+// Largest peak-to-peak of the three position (first = 0) or angle (first = 3) outputs.
+double worst_peak_to_peak(const Spread6& s, int first) {
+  return std::max(
+      {s.axis[first].peak_to_peak, s.axis[first + 1].peak_to_peak, s.axis[first + 2].peak_to_peak});
 }
 
 const char* axis_name(int a) {
@@ -102,9 +109,10 @@ void write_dynamics_markdown(const Mouse6dDynamicsReport& r, std::ostream& out,
       << "Camera: 640x480, 37° FOV, lens k1 = " << r.setup.k1 << ", read noise σ "
       << r.setup.read_noise_dn
       << " DN, shot noise, PSF σ 0.6 px, 60 Hz. Device: the default pattern (3 mm LEDs, "
-         "emission cos⁴). Processing: the tracker's 6-DOF processing (vg::detect blobs, "
-         "windowed centroid, vg::identify, vg::pose6 calibrated pose given the true "
-         "intrinsics and distortion), then the One Euro filter with its defaults (position "
+         "emission cos⁴). Processing: the tracker's vg::device::Mouse6dProcessor with its "
+         "defaults (blobs over 25 DN, windowed centroid, identification on undistorted "
+         "points, calibrated IPPE + LM given the true intrinsics and distortion), then the "
+         "One Euro filter with its defaults (position "
       << pos.min_cutoff_hz << " Hz / beta " << pos.beta << " s/m, orientation " << rot.min_cutoff_hz
       << " Hz / beta " << rot.beta << " s/rad, d_cutoff " << pos.d_cutoff_hz << " Hz). Seed "
       << r.setup.seed << ".\n\n";
@@ -114,10 +122,13 @@ void write_dynamics_markdown(const Mouse6dDynamicsReport& r, std::ostream& out,
       << "| | Thesis (Table 5.1) | ours |\n|---|---|---|\n"
       << "| Jitter, static at 30 cm (RX = RY = RZ = 20°), raw | 0.2 mm, 3° (1-3 Hz) | std ≤ "
       << mm(ref.raw.worst_position_std_m()) << " mm, ≤ " << fmt(ref.raw.worst_angle_std_deg(), 4)
-      << "° (worst axis) |\n"
+      << "° (worst axis; peak-to-peak ≤ " << mm(worst_peak_to_peak(ref.raw, 0), 3) << " mm, ≤ "
+      << fmt(worst_peak_to_peak(ref.raw, 3), 3) << "°) |\n"
       << "| same, One Euro filtered (target < 0.01 mm, < 0.01°) | | std ≤ "
       << mm(ref.filtered.worst_position_std_m()) << " mm, ≤ "
-      << fmt(ref.filtered.worst_angle_std_deg(), 4) << "° |\n"
+      << fmt(ref.filtered.worst_angle_std_deg(), 4) << "° (peak-to-peak ≤ "
+      << mm(worst_peak_to_peak(ref.filtered, 0), 3) << " mm, ≤ "
+      << fmt(worst_peak_to_peak(ref.filtered, 3), 3) << "°) |\n"
       << "| Lag the filter adds at 0.5 m/s (mean over the motion, from rest) | | "
       << mm(lag0.added_m.mean, 2) << " mm (last frame " << mm(lag0.added_end_m, 2) << " mm) |\n";
   for (const RangeZ6& z : r.range_z)
@@ -125,9 +136,10 @@ void write_dynamics_markdown(const Mouse6dDynamicsReport& r, std::ostream& out,
         << fmt(z.euler_deg[1], 0) << "/" << fmt(z.euler_deg[2], 0) << "° | 14 cm - 1.0 m | "
         << interval(z.min_z_m, z.max_z_m, 100, 0, " cm") << " |\n";
   out << "| Range, orientation (each angle alone, 30 cm) | pitch ±180°, roll/heading ±45° | ";
-  for (const AngleRange6& a : r.angles)
-    out << axis_name(a.axis) << " " << interval(a.min_deg, a.max_deg, 1, 0, "°") << "; ";
-  out << "|\n"
+  for (std::size_t i = 0; i < r.angles.size(); ++i)
+    out << (i ? "; " : "") << axis_name(r.angles[i].axis) << " "
+        << interval(r.angles[i].min_deg, r.angles[i].max_deg, 1, 0, "°");
+  out << " |\n"
       << "| Resolution at 30 cm, X / Y / Z, RX / RY / RZ | | " << mm(r.resolution.step[0], 3)
       << " / " << mm(r.resolution.step[1], 3) << " / " << mm(r.resolution.step[2], 3) << " mm, "
       << fmt(r.resolution.step[3], 3) << " / " << fmt(r.resolution.step[4], 3) << " / "
