@@ -1,5 +1,6 @@
 // Time per pose: homography (eq. 2.5.3 LU, normalised DLT), auto-calibrated pose, calibrated
-// pose (IPPE + LM refinement, and our homography decomposition + LM), against OpenCV's
+// pose (our IPPE + LM refinement, OpenCV's IPPE + our LM, our homography decomposition + LM),
+// against OpenCV's
 // solvePnP(IPPE) alone and solvePnP(IPPE) + solvePnPRefineLM on the same frames, in the same
 // run; prints each one's ratio to solvePnP(IPPE) at the end (CPU time: the machine is
 // shared, wall time is not the solver's).
@@ -106,8 +107,12 @@ void BM_CalibratedHomographyRefine6(benchmark::State& s) {
 void BM_CalibratedIppeCvRefine6(benchmark::State& s) {
   calibrated(s, PlanarInit::Ippe, Refinement::OpenCv);
 }
+void BM_CalibratedCvIppeRefine6(benchmark::State& s) {
+  calibrated(s, PlanarInit::OpenCvIppe, Refinement::Own);
+}
 BENCHMARK(BM_CalibratedIppeRefine6);
 BENCHMARK(BM_CalibratedIppeCvRefine6);
+BENCHMARK(BM_CalibratedCvIppeRefine6);
 BENCHMARK(BM_CalibratedIppeOnly6);
 BENCHMARK(BM_CalibratedHomographyRefine6);
 

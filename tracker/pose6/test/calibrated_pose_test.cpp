@@ -33,7 +33,7 @@ Errors errors(const Pose6& pose, const Eigen::Matrix3d& r, const Eigen::Vector3d
 TEST(CalibratedPose, ExactOnNoiseFreePointsWithBothInitialisations) {
   const auto synth = testing::SyntheticCamera::thesis(-0.2);
   std::mt19937 rng(1);
-  for (PlanarInit init : {PlanarInit::Ippe, PlanarInit::Homography}) {
+  for (PlanarInit init : {PlanarInit::Ippe, PlanarInit::OpenCvIppe, PlanarInit::Homography}) {
     auto solver = make_solver(synth, {.init = init});
     for (const auto& p : testing::protocol_poses(synth, 0.3, 20)) {
       const auto pose =
