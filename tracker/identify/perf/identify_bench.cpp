@@ -42,6 +42,22 @@ void BM_Identify(benchmark::State& state) {
 }
 BENCHMARK(BM_Identify)->Arg(0)->Arg(2)->Arg(6)->Unit(benchmark::kMicrosecond);
 
+// The same frames with the labelling of the previous frame expected (tracking): one
+// hypothesis scored instead of every quadrilateral.
+void BM_IdentifyTracked(benchmark::State& state) {
+  const Identifier id(default_pattern(), {}, CameraHint{{319.5, 239.5}, 300, 5000});
+  const auto blobs = scene_blobs(static_cast<int>(state.range(0)));
+  const Identification first = id.identify(blobs);
+  int kept = 0;
+  for (auto _ : state) kept += id.identify(blobs, first.blob_of_led).tracked;
+  state.counters["blobs"] = static_cast<double>(blobs.size());
+  state.counters["tracked_share"] =
+      static_cast<double>(kept) / static_cast<double>(state.iterations());
+  state.counters["frames_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_IdentifyTracked)->Arg(0)->Arg(2)->Arg(6)->Unit(benchmark::kMicrosecond);
+
 }  // namespace
 
 BENCHMARK_MAIN();
