@@ -1,7 +1,10 @@
 // vg-measure: the measurement protocol (DESIGN.md 7) and the camera FOV measurement (thesis
 // 4.5.3).
 //   vg-measure mouse4d --out DIR [--quick]          Markdown report + raw CSV
-//   vg-measure mouse6d --out DIR                    Table 5.1, calibrated mode, + trigger
+//   vg-measure mouse6d --out DIR                    Table 5.1 (calibrated, auto-calibrated),
+//                                                   Figure 5.3 (SVG), trigger
+//   vg-measure mouse6d-dynamics --out DIR [--quick] 6-DOF jitter, lag, resolution, range
+//   vg-measure laser --out DIR [--quick]            Table 6.1 (laser pointer): report + CSV
 //   vg-measure fov --sample D:PX ... | --csv FILE | --image D=PATH ... | --synthetic
 //   vg-measure tilt [--z 1.0]                       error of the 4-DOF pose against yaw
 #include <cmath>
@@ -23,7 +26,9 @@
 #include "vg/pose4/thesis_model.hpp"
 #include "vg/pose4/tilt.hpp"
 #include "vg/device/mouse4d_processor.hpp"
+#include "vg/protocol/laser_report.hpp"
 #include "vg/protocol/mouse4d_report.hpp"
+#include "vg/protocol/mouse6d_dynamics_report.hpp"
 #include "vg/protocol/mouse6d_protocol.hpp"
 
 namespace {
@@ -144,30 +149,51 @@ int run_mouse4d(const std::string& out_dir, bool quick, int frames_per_point, st
   return 0;
 }
 
+int run_laser(const std::string& out_dir, bool quick, std::uint64_t seed,
+              const std::string& command) {
+  vg::protocol::LaserRunOptions o;
+  o.quick = quick;
+  o.seed = seed;
+  const auto report = vg::protocol::run_laser_protocol(o);
+  std::filesystem::create_directories(out_dir);
+  const auto md = std::filesystem::path(out_dir) / "laser-report.md";
+  const auto csv = std::filesystem::path(out_dir) / "laser-raw.csv";
+  std::ofstream m(md), c(csv);
+  if (!m || !c) throw std::runtime_error("cannot write into " + out_dir);
+  vg::protocol::write_laser_markdown(report, m, command);
+  vg::protocol::write_laser_csv(report.records, c);
+  std::cout << "wrote " << md.string() << " and " << csv.string() << " (" << report.records.size()
+            << " frames)\n";
+  return 0;
+}
+
 int run_mouse6d(const std::string& out_dir, int frames_per_point, std::uint64_t seed,
                 const std::string& command) {
-  const vg::synth::GridSpec grid =
-      vg::protocol::mouse6d_grid({0.25, 0.30, 0.35}, 20.0, frames_per_point);
-  std::vector<std::pair<vg::protocol::Mouse6dSetup, vg::protocol::Accuracy6>> results;
-  for (auto lens : {vg::protocol::Lens::Distorted, vg::protocol::Lens::Ideal}) {
-    vg::protocol::Mouse6dSetup s;
-    s.lens = lens;
-    s.seed = seed;
-    results.emplace_back(s, vg::protocol::measure_accuracy6(s, grid));
-  }
   std::filesystem::create_directories(out_dir);
   const auto md = std::filesystem::path(out_dir) / "mouse6d-report.md";
-  std::ofstream m(md);
-  if (!m) throw std::runtime_error("cannot write into " + out_dir);
-  vg::protocol::write_mouse6d_markdown(results, grid, m, command);
-  for (int confirm : {1, 2}) {
-    const auto t = vg::protocol::measure_trigger(results.front().first, 360, confirm);
-    m << "\nTrigger (moving device, button held 30 of every 120 frames, 360 frames, confirm "
-      << confirm << "): presses " << t.presses << "/" << t.true_presses << ", releases "
-      << t.releases << "/" << t.true_releases << ", worst delay " << t.worst_delay_frames
-      << " frame(s) after the frame showing the change, spurious edges " << t.spurious << ".\n";
-  }
-  std::cout << "wrote " << md.string() << "\n";
+  const auto svg = std::filesystem::path(out_dir) / "mouse6d-error-along-x.svg";
+  std::ofstream m(md), g(svg);
+  if (!m || !g) throw std::runtime_error("cannot write into " + out_dir);
+  vg::protocol::write_mouse6d_report({frames_per_point, seed}, m, g, command);
+  std::cout << "wrote " << md.string() << " and " << svg.string() << "\n";
+  return 0;
+}
+
+int run_mouse6d_dynamics(const std::string& out_dir, bool quick, std::uint64_t seed,
+                         const std::string& command) {
+  vg::protocol::Mouse6dDynamicsOptions o;
+  o.quick = quick;
+  o.seed = seed;
+  const auto report = vg::protocol::run_mouse6d_dynamics(o);
+  std::filesystem::create_directories(out_dir);
+  const auto md = std::filesystem::path(out_dir) / "mouse6d-dynamics-report.md";
+  const auto csv = std::filesystem::path(out_dir) / "mouse6d-dynamics-raw.csv";
+  std::ofstream m(md), c(csv);
+  if (!m || !c) throw std::runtime_error("cannot write into " + out_dir);
+  vg::protocol::write_dynamics_markdown(report, m, command);
+  vg::protocol::write_records_csv(report.records, c);
+  std::cout << "wrote " << md.string() << " and " << csv.string() << " ("
+            << report.records.size() << " frames)\n";
   return 0;
 }
 
@@ -189,14 +215,30 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   m4->add_option("--seed", seed, "noise seed")->capture_default_str();
 
-  auto* m6 = app.add_subcommand("mouse6d", "6-DOF protocol (Table 5.1, calibrated mode): report");
+  auto* laser = app.add_subcommand("laser", "laser-pointer protocol (Table 6.1): report + CSV");
+  std::string out_laser = "measure-out";
+  bool quick_laser = false;
+  laser->add_option("--out", out_laser, "output directory")->capture_default_str();
+  laser->add_flag("--quick", quick_laser, "fewer frames (a smoke run)");
+  laser->add_option("--seed", seed, "noise seed")->capture_default_str();
+
+  auto* m6 = app.add_subcommand(
+      "mouse6d", "6-DOF protocol (Table 5.1 calibrated and auto-calibrated, Figure 5.3): report");
   std::string out6 = "measure-out";
-  int fpp6 = 1;
+  int fpp6 = 4;
   m6->add_option("--out", out6, "output directory")->capture_default_str();
   m6->add_option("--frames-per-point", fpp6, "frames at each grid position")
       ->check(CLI::Range(1, 100))
       ->capture_default_str();
   m6->add_option("--seed", seed, "noise seed")->capture_default_str();
+
+  auto* m6d = app.add_subcommand(
+      "mouse6d-dynamics", "6-DOF jitter, filter lag, resolution, Z and orientation range");
+  std::string out6d = "measure-out";
+  bool quick6d = false;
+  m6d->add_option("--out", out6d, "output directory")->capture_default_str();
+  m6d->add_flag("--quick", quick6d, "fewer frames, coarser sweeps (a smoke run)");
+  m6d->add_option("--seed", seed, "noise seed")->capture_default_str();
 
   auto* fov =
       app.add_subcommand("fov", "horizontal FOV from the device at known distances (4.5.3)");
@@ -221,7 +263,9 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   try {
     if (*m4) return run_mouse4d(out_dir, quick, fpp, seed, command_line(argc, argv));
+    if (*laser) return run_laser(out_laser, quick_laser, seed, command_line(argc, argv));
     if (*m6) return run_mouse6d(out6, fpp6, seed, command_line(argc, argv));
+    if (*m6d) return run_mouse6d_dynamics(out6d, quick6d, seed, command_line(argc, argv));
     if (*fov) return run_fov(samples, csv, images, synthetic, width, baseline, through_origin);
     if (*tilt) return run_tilt(tilt_z);
   } catch (const std::exception& e) {
