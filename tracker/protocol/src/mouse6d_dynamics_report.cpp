@@ -77,6 +77,8 @@ Mouse6dDynamicsReport run_mouse6d_dynamics(const Mouse6dDynamicsOptions& o) {
   r.resolution_frames_per_side = o.quick ? 8 : 20;
   r.resolution =
       measure_resolution6(r.setup, default_jitter_cases().front(), r.resolution_frames_per_side);
+  r.resolution_far = measure_resolution6(r.setup, {"far", {0.0, 0.0, 1.0}, {20, 20, 20}},
+                                         r.resolution_frames_per_side);
   r.range_frames = o.quick ? 6 : 30;
   const std::vector<double> near{0.25, 0.20, 0.18, 0.16, 0.15, 0.14, 0.13, 0.12, 0.11, 0.10};
   const std::vector<double> far{0.4, 0.5, 0.75, 1.0, 1.25, 1.5, 1.75, 2.0, 2.5, 3.0, 3.5, 4.0};
@@ -210,10 +212,14 @@ void write_dynamics_markdown(const Mouse6dDynamicsReport& r, std::ostream& out,
   out << "\n## Resolution\n\n"
       << "Smallest step (tried 1 µm … 10 mm and 0.001° … 5°) after which all "
       << r.resolution_frames_per_side << " raw outputs lie beyond all "
-      << r.resolution_frames_per_side << " before it, at " << case_label(r.resolution.pose)
-      << ": X " << mm(r.resolution.step[0], 3) << ", Y " << mm(r.resolution.step[1], 3) << ", Z "
-      << mm(r.resolution.step[2], 3) << " mm; RX " << fmt(r.resolution.step[3], 3) << ", RY "
-      << fmt(r.resolution.step[4], 3) << ", RZ " << fmt(r.resolution.step[5], 3) << "°.\n";
+      << r.resolution_frames_per_side
+      << " before it (the frames after the step have their own "
+         "noise):\n\n| case | X | Y | Z | RX | RY | RZ |\n|---|---|---|---|---|---|---|\n";
+  for (const Resolution6* res : {&r.resolution, &r.resolution_far})
+    out << "| " << case_label(res->pose) << " | " << mm(res->step[0], 3) << " mm | "
+        << mm(res->step[1], 3) << " mm | " << mm(res->step[2], 3) << " mm | "
+        << fmt(res->step[3], 3) << "° | " << fmt(res->step[4], 3) << "° | " << fmt(res->step[5], 3)
+        << "° |\n";
 
   out << "\n## Range in Z\n\n"
       << "On the optical axis, " << r.range_frames

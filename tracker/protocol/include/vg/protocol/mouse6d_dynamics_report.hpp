@@ -28,7 +28,8 @@ struct Mouse6dDynamicsReport {
   filter::OneEuroPoseParams far_filter;
   std::vector<Jitter6> far_jitter_default, far_jitter_tuned;
   Lag6 far_lag_tuned;
-  Resolution6 resolution;
+  Resolution6 resolution;      // at 30 cm (the reference case)
+  Resolution6 resolution_far;  // at 1 m
   int resolution_frames_per_side{0};
   std::vector<RangeZ6> range_z;
   int range_frames{0};
