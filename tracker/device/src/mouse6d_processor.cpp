@@ -95,6 +95,7 @@ bool cut_by(const cv::Rect& box, const cv::Rect& window, const cv::Size& image) 
 bool Mouse6dProcessor::find_blobs_roi(const cv::Mat& image, double dt_s,
                                       std::vector<identify::Blob>& blobs) {
   blobs.clear();
+  expected_.assign(config_.pattern.leds().size(), -1);
   if (image.empty() || image.type() != CV_8UC1) return false;
   const cv::Size size(image.cols, image.rows);
   const cv::Rect frame_rect(0, 0, size.width, size.height);
@@ -135,13 +136,27 @@ bool Mouse6dProcessor::find_blobs_roi(const cv::Mat& image, double dt_s,
     for (const auto& other : blobs)
       if (norm(other.centroid - b.centroid) < 1.0) return false;  // two windows, one spot
     refine_centre(image, b);
+    expected_[i] = static_cast<int>(blobs.size());
     blobs.push_back(b);
   }
   return true;
 }
 
+void Mouse6dProcessor::expect_from_tracks(const std::vector<identify::Blob>& blobs, double dt_s) {
+  expected_.assign(config_.pattern.leds().size(), -1);
+  if (tracks_.size() != expected_.size()) return;
+  for (std::size_t i = 0; i < tracks_.size(); ++i) {
+    const LedTrack& tr = tracks_[i];
+    const cv::Point2d predicted = tr.position + tr.velocity * dt_s;
+    double best = norm(tr.velocity) * dt_s + tr.radius_px + config_.roi.margin_px;
+    for (std::size_t b = 0; b < blobs.size(); ++b) {
+      const double d = norm(blobs[b].centroid - predicted);
+      if (d < best) best = d, expected_[i] = static_cast<int>(b);
+    }
+  }
+}
+
 void Mouse6dProcessor::update_tracks(const Mouse6dResult& out, double dt_s) {
-  if (!config_.roi.enabled) return;
   if (!out.tracking() || !out.raw_pose) {
     tracks_.clear();
     return;
@@ -203,7 +218,7 @@ void Mouse6dProcessor::update_tracks(const Mouse6dResult& out, double dt_s) {
 
 identify::Identification Mouse6dProcessor::identify_blobs(
     const std::vector<identify::Blob>& blobs) {
-  if (dist_.empty() || blobs.empty()) return identifier_->identify(blobs);
+  if (dist_.empty() || blobs.empty()) return identifier_->identify(blobs, expected_);
   // Identification's rigidity test assumes a pinhole: give it undistorted pixels (as
   // cv::undistortPoints(..., P = K) would, through the solver's camera model).
   const pose6::CameraModel& camera = solver_->camera();
@@ -218,7 +233,7 @@ identify::Identification Mouse6dProcessor::identify_blobs(
     const Eigen::Vector2d px = (k * ideal_scratch_[i].homogeneous()).hnormalized();
     undistorted_scratch_[i].centroid = {px.x(), px.y()};
   }
-  return identifier_->identify(undistorted_scratch_);
+  return identifier_->identify(undistorted_scratch_, expected_);
 }
 
 pose6::Correspondences Mouse6dProcessor::correspondences(const identify::Identification& id,
@@ -315,6 +330,7 @@ Mouse6dResult Mouse6dProcessor::process(const Frame& frame) {
   }
   if (!done) {
     if (camera_) out.blobs = find_blobs(frame.image);
+    expect_from_tracks(out.blobs, dt_s);
     analyse(frame, out);
   }
   update_tracks(out, dt_s);

@@ -7,3 +7,8 @@ vg_add_gtest(vg_device_test
   LIBS vg_device vg_synth
   TIMEOUT 60)
 
+# ROI tracking of the 6-DOF mouse against the full search on the same frames.
+vg_add_gtest(vg_device_roi_test
+  SOURCES mouse6d_roi_test.cpp
+  LIBS vg_device vg_synth
+  TIMEOUT 60)

@@ -114,6 +114,9 @@ class Mouse6dProcessor {
   // Identification, pose, filter and overlay of one frame's blobs.
   void analyse(const Frame& frame, Mouse6dResult& out);
   identify::Identification identify_blobs(const std::vector<identify::Blob>& blobs);
+  // Per LED, the blob nearest its predicted position (within its window), -1 if none: the
+  // labelling the identification tries first (identify::Identifier::identify).
+  void expect_from_tracks(const std::vector<identify::Blob>& blobs, double dt_s);
   pose6::Correspondences correspondences(const identify::Identification& id,
                                          const std::vector<identify::Blob>& blobs,
                                          Overlay& overlay) const;
@@ -138,7 +141,8 @@ class Mouse6dProcessor {
     double radius_px{0};
     bool seen{false};
   };
-  std::vector<LedTrack> tracks_;  // per pattern LED; empty: search the whole frame
+  std::vector<LedTrack> tracks_;  // per pattern LED; empty: no track (whole frame, full search)
+  std::vector<int> expected_;     // per pattern LED: the blob expected to be it, -1 unknown
   Nanos last_capture_ns_{0};
 };
 
