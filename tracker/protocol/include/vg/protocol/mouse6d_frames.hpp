@@ -32,7 +32,9 @@ struct Frame6 {
 
 // Renders every frame of `motion`, processes it, filters the pose (reset when lost, as the
 // tracker does) and calls `on_frame`. The filter sees the frames' capture stamps.
-// `processing` configures the processor (its `filter` is ignored: `filter_params` is used).
+// `processing` configures the processor (its `filter` is ignored: `filter_params` is used);
+// of `setup` only the camera, lens, sensor noise and seed are used (not `setup.centre`: the
+// centre refinement is `processing.centre`, the tracker's default unless set).
 void run_mouse6d_frames(
     const Mouse6dSetup& setup, synth::Motion motion, const filter::OneEuroPoseParams& filter_params,
     const std::function<void(const Frame6&)>& on_frame,
