@@ -4,15 +4,6 @@
 
 namespace vg::detect::detail {
 
-int Components::root(int c) {
-  while (parts_[static_cast<std::size_t>(c)].parent != c) {
-    int& p = parts_[static_cast<std::size_t>(c)].parent;
-    p = parts_[static_cast<std::size_t>(p)].parent;  // path halving
-    c = p;
-  }
-  return c;
-}
-
 int Components::merge(int a, int b) {
   if (a == b) return a;
   if (b < a) std::swap(a, b);

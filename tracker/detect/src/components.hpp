@@ -44,7 +44,14 @@ class Components {
   [[nodiscard]] int of_run(std::size_t r) { return root(label_[r]); }
 
  private:
-  int root(int c);
+  int root(int c) {
+    while (parts_[static_cast<std::size_t>(c)].parent != c) {
+      int& p = parts_[static_cast<std::size_t>(c)].parent;
+      p = parts_[static_cast<std::size_t>(p)].parent;  // path halving
+      c = p;
+    }
+    return c;
+  }
   int merge(int a, int b);
 
   std::vector<Component> parts_;  // the first count_ are this frame's

@@ -36,7 +36,7 @@ void for_each_uncovered(const Run* a, const Run* a_end, const Run* b, const Run*
 
 }  // namespace
 
-void RedBlueDetector::mark_red(const Run& run) {
+inline void RedBlueDetector::mark_red(const Run& run) {
   const int red2 = run.x0 + run.x1;
   const std::uint64_t bit = row_bit(run.y);
   if (red2 % 2 == 0) {
@@ -47,7 +47,7 @@ void RedBlueDetector::mark_red(const Run& run) {
   }
 }
 
-void RedBlueDetector::open_columns(int x0, int x1, int y) {
+inline void RedBlueDetector::open_columns(int x0, int x1, int y) {
   for (int x = x0; x <= x1; ++x) columns_[static_cast<std::size_t>(x - x0_)] = Column{y, 0, 0, 0};
 }
 
@@ -108,7 +108,7 @@ void RedBlueDetector::find(const cv::Mat& image, const cv::Rect& area) {
   const auto close = [&](const Run* from, const Run* to, int bottom) {
     for (const Run* r = from; r != to; ++r) {
       for (int x = r->x0; x <= r->x1; ++x) {
-        close_column(x, bottom, static_cast<std::size_t>(r - all));
+        if (has_red(x)) close_column(x, bottom, static_cast<std::size_t>(r - all));
       }
     }
   };
@@ -125,7 +125,9 @@ void RedBlueDetector::find(const cv::Mat& image, const cv::Rect& area) {
                        [&](int x0, int x1, const Run*) { open_columns(x0, x1, y); });
     for (const Run* r = cur; r != cur_end; ++r) mark_red(*r);
     for_each_uncovered(prev, prev_end, cur, cur_end, [&](int x0, int x1, const Run* r) {
-      for (int x = x0; x <= x1; ++x) close_column(x, y - 1, static_cast<std::size_t>(r - all));
+      for (int x = x0; x <= x1; ++x) {
+        if (has_red(x)) close_column(x, y - 1, static_cast<std::size_t>(r - all));
+      }
     });
     prev = cur;
     prev_end = cur_end;

@@ -24,6 +24,9 @@ class PortableTest {
     for (int i = 0; i < kBlock; ++i) m |= static_cast<std::uint64_t>(p[i] >= level_) << i;
     return m;
   }
+  [[nodiscard]] std::uint64_t mask_narrow(const std::uint8_t* p, std::uint64_t keep) const {
+    return mask(p) & keep;
+  }
   [[nodiscard]] bool any(const std::uint8_t* p) const {
     std::uint8_t hi = 0;
     for (int i = 0; i < kBlock; ++i) hi = std::max(hi, p[i]);
@@ -65,6 +68,9 @@ class Sse2Test {
            static_cast<std::uint64_t>(ge16(load(p, 1))) << 16 |
            static_cast<std::uint64_t>(ge16(load(p, 2))) << 32 |
            static_cast<std::uint64_t>(ge16(load(p, 3))) << 48;
+  }
+  [[nodiscard]] std::uint64_t mask_narrow(const std::uint8_t* p, std::uint64_t keep) const {
+    return mask(p) & keep;
   }
 
  private:

@@ -38,6 +38,9 @@ class Avx2Test {
     return static_cast<std::uint64_t>(ge32(load(p, 0))) |
            static_cast<std::uint64_t>(ge32(load(p, 1))) << 32;
   }
+  [[nodiscard]] std::uint64_t mask_narrow(const std::uint8_t* p, std::uint64_t keep) const {
+    return mask(p) & keep;
+  }
 
  private:
   __m256i level_;

@@ -72,7 +72,8 @@ struct RowRuns {
 };
 
 // A Test has any2(p) (some of p[0, 128) is bright), any(p) (of p[0, 64)), all(p) (all of
-// p[0, 64)) and mask(p) (bit i set when p[i] is bright).
+// p[0, 64)), mask(p) (bit i set when p[i] is bright) and mask_narrow(p, keep) (the same for
+// the pixels of `keep`, a mask of the first pixels; may read only those).
 template <class Test>
 inline int scan_row(const std::uint8_t* p, int width, int readable, const Test& test,
                     RowRuns& row) {
@@ -120,7 +121,7 @@ inline int scan_rows(const ScanJob& job, int r, Run* out, int& count, int capaci
       if (capacity - count < max_row_runs) break;
       row_begin[r] = count;
       const std::uint64_t m =
-          test.mask(job.first + static_cast<std::size_t>(r) * job.stride) & keep;
+          test.mask_narrow(job.first + static_cast<std::size_t>(r) * job.stride, keep);
       if (m == 0) continue;
       RowRuns row{out, count, job.x_offset, job.y0 + r};
       row.add(m, 0);

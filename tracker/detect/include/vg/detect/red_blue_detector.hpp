@@ -40,6 +40,11 @@ class RedBlueDetector final : public Detector {
   void mark_red(const Run& run);
   void open_columns(int x0, int x1, int y);
   void close_column(int x, int bottom, std::size_t run);
+  // Most closing columns carry no red mark at all (only a target's centre columns do).
+  [[nodiscard]] bool has_red(int x) const {
+    const Column& c = columns_[static_cast<std::size_t>(x - x0_)];
+    return (c.exact | c.left | c.right) != 0;
+  }
 
   struct Junction {
     int x2{-1};  // twice the centre (half pixels); -1: none yet
