@@ -20,7 +20,7 @@ struct SpotFitParams {
   double read_noise_dn{2.0};
   double electrons_per_dn{0.0};
   int max_iterations{12};
-  double tolerance_px{1e-4};
+  double tolerance_px{1e-3};     // centre step to stop at (10x below the noise of a bright LED)
   double window_margin_px{2.0};  // window half side = R + 3 w + margin
 };
 
