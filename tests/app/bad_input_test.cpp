@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "run_command.hpp"
 
@@ -71,7 +72,8 @@ TEST_F(BadInput, CameraFileWithMissingKeys) {
 }
 
 TEST_F(BadInput, CameraFileForAnotherImageSize) {
-  // Found on the first frame: the record may then exist but holds no sample.
+  // Found on the first frame: the record may then exist but holds no sample (only the
+  // tracker's final status report).
   const auto r = testing::run_command(
       std::string(VG_TRACKER_EXE) + " --mode mouse6d --source 'synthetic:mouse6d-static?fps=0' " +
           "--no-dds --quiet --camera " + quote(write("cam.yaml", kCamera)) + " --record " +
@@ -80,7 +82,12 @@ TEST_F(BadInput, CameraFileForAnotherImageSize) {
   EXPECT_EQ(r.code, 3) << r.err;
   EXPECT_NE(r.err.find("calibrated for 1280x720 but the source gives 640x480"), std::string::npos)
       << r.err;
-  EXPECT_TRUE(!std::filesystem::exists(record_) || std::filesystem::file_size(record_) == 0);
+  if (std::filesystem::exists(record_)) {
+    std::ifstream in(record_);
+    for (std::string line; std::getline(in, line);) {
+      EXPECT_NE(line.find(R"("topic":"status")"), std::string::npos) << line;
+    }
+  }
 }
 
 TEST_F(BadInput, CameraFileThatDoesNotExist) {
@@ -143,9 +150,22 @@ TEST_F(BadInput, CorruptFrameInAnImageSequence) {
                                       dir_);
   EXPECT_NE(r.code, 0);
   EXPECT_NE(r.err.find("000002.png"), std::string::npos) << r.err;
-  // The record holds the two good frames, complete lines only.
+  // The record holds the two good frames, complete lines only, then the tracker's final
+  // status report.
   const std::string text = testing::slurp(record_);
-  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 2) << text;
+  ASSERT_FALSE(text.empty());
+  std::istringstream lines(text);
+  int samples = 0;
+  std::string line, last_status;
+  while (std::getline(lines, line)) {
+    if (line.find(R"("topic":"status")") != std::string::npos)
+      last_status = line;
+    else
+      ++samples;
+  }
+  EXPECT_EQ(samples, 2) << text;
+  EXPECT_NE(last_status.find(R"("message":"stopped: failed")"), std::string::npos) << text;
+  EXPECT_EQ(text.back(), '\n');
 }
 
 }  // namespace

@@ -141,7 +141,12 @@ TEST_F(TrackerE2E, Mouse4dPosesMatchGroundTruth) {
   const synth::SyntheticCamera camera(synth::make_scene(scene));
   int tracked = 0, both_visible = 0, samples = 0;
   double worst_xy = 0, worst_z = 0, worst_roll = 0;
+  int status_lines = 0;
   for (const auto& j : read_record(rec)) {
+    if (j["topic"] == "status") {  // the tracker's status reports, the final one at least
+      ++status_lines;
+      continue;
+    }
     ASSERT_EQ(j["topic"], "pose4");
     ++samples;
     const synth::FrameTruth truth = camera.truth(j["frame"].get<std::int64_t>());
@@ -166,6 +171,7 @@ TEST_F(TrackerE2E, Mouse4dPosesMatchGroundTruth) {
       scene.c_str(), tracked, static_cast<long long>(n), both_visible, 1000 * worst_xy,
       1000 * worst_z, worst_roll);
   EXPECT_EQ(samples, n);
+  EXPECT_GE(status_lines, 1);
   // Measured 75/75, X/Y 0.19 mm, Z 4.4 mm (thesis FOV model), roll 0.27 deg; thesis Table 4.1:
   // +-1 mm X/Y, +-3..5 mm Z, roll +-2 deg at 1 m.
   EXPECT_GE(tracked, both_visible * 95 / 100);
@@ -245,7 +251,13 @@ TEST_F(TrackerE2E, RecordedFramesReplayToTheSamePoses) {
   r = tracker("--mode mouse6d --source " + quote((frames / "%06d.png").string()) +
               " --no-dds --quiet --record " + quote(rec2.string()));
   ASSERT_EQ(r.code, 0) << r.err;
-  const auto a = read_record(rec1), b = read_record(rec2);
+  // Status reports come by the clock, not by the frame: compare the samples of the frames.
+  const auto without_status = [](std::vector<json> lines) {
+    const auto n = std::erase_if(lines, [](const json& j) { return j["topic"] == "status"; });
+    EXPECT_GE(n, 1u) << "no status line in the record";
+    return lines;
+  };
+  const auto a = without_status(read_record(rec1)), b = without_status(read_record(rec2));
   ASSERT_EQ(a.size(), b.size());
   for (std::size_t i = 0; i < a.size(); ++i) {
     EXPECT_EQ(a[i]["frame"], b[i]["frame"]);

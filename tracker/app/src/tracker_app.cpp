@@ -122,12 +122,13 @@ record::StatusSample status_of(DeviceRun& run, const std::string& extra, TapSnap
   return s;
 }
 
-// Reports every device once per interval until stopped: stderr line and vg/status sample.
+// Reports every device once per interval until stopped: stderr line, vg/status sample and
+// a "status" line in the record (DESIGN.md 6: one record line per published sample).
 class StatusReporter {
  public:
   StatusReporter(std::vector<DeviceRun>& runs, const TrackerOptions& o,
-                 const dds::Participant* participant)
-      : runs_(runs), options_(o) {
+                 const dds::Participant* participant, publish::JsonlBatchRecorderNode* recorder)
+      : runs_(runs), options_(o), recorder_(recorder) {
     if (participant) publisher_.emplace(*participant);
   }
   void start() {
@@ -154,6 +155,13 @@ class StatusReporter {
           std::cerr << "vg-tracker: status not published: " << e.what() << '\n';
         }
       }
+      if (recorder_) {
+        try {
+          recorder_->append(s);  // thread-safe; also after the graph has stopped
+        } catch (const std::exception& e) {
+          std::cerr << "vg-tracker: status not recorded: " << e.what() << '\n';
+        }
+      }
     }
   }
 
@@ -175,6 +183,7 @@ class StatusReporter {
   std::vector<DeviceRun>& runs_;
   const TrackerOptions& options_;
   std::optional<dds::SamplePublisher> publisher_;
+  publish::JsonlBatchRecorderNode* recorder_;
   std::condition_variable_any cv_;
   std::jthread thread_;
 };
@@ -202,6 +211,7 @@ int run_tracker(const TrackerOptions& o) {
   std::vector<DeviceRun> runs;
   std::optional<dds::Participant> participant;
   graph::NodeManager manager;
+  publish::JsonlBatchRecorderNode* recorder = nullptr;  // owned by the manager
   try {
     // 1. Inputs: nothing is created on disk or on the network before they all open.
     open_inputs(o, runs);
@@ -219,11 +229,11 @@ int run_tracker(const TrackerOptions& o) {
     graph::QueueBuffer<SampleBatch>* record_queue = nullptr;
     if (!o.record.empty()) {
       try {
-        auto& recorder = manager.make<publish::JsonlBatchRecorderNode>("record", o.record);
+        recorder = &manager.make<publish::JsonlBatchRecorderNode>("record", o.record);
         record_queue = &manager.make<graph::QueueBuffer<SampleBatch>>(
             "record-queue", graph::QueueOptions{graph::QueueMode::PopEachRequest, 256,
                                                 graph::FullPolicy::BlockProducer});
-        graph::connect(*record_queue, recorder.input);
+        graph::connect(*record_queue, recorder->input);
       } catch (const std::exception& e) {
         throw Failure(kExitOutput, std::string("--record: ") + e.what());
       }
@@ -299,7 +309,7 @@ int run_tracker(const TrackerOptions& o) {
   }
 
   // 4. Run.
-  StatusReporter status(runs, o, participant ? &*participant : nullptr);
+  StatusReporter status(runs, o, participant ? &*participant : nullptr, recorder);
   manager.stop_on_signals();
   manager.start();
   status.start();
