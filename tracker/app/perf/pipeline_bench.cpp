@@ -7,7 +7,6 @@
 #include <vector>
 
 #include "mode_pipeline.hpp"
-#include "synthetic_grabber.hpp"
 #include "vg/detect/blob_detector.hpp"
 #include "vg/synth/synthetic_camera.hpp"
 
@@ -68,9 +67,9 @@ void run_detector(benchmark::State& state, const std::string& scene, int thresho
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
-BENCHMARK_CAPTURE(run_detector, mouse6d_detect_only, "mouse6d-lissajous", 50);
+BENCHMARK_CAPTURE(run_detector, mouse6d_detect_only, "mouse6d-lissajous", 25);
 BENCHMARK_CAPTURE(run_pipeline, mouse6d, app::Mode::Mouse6d, "mouse6d-lissajous", 14.0);
-BENCHMARK_CAPTURE(run_detector, mouse4d_detect_only, "mouse4d-grid", 50);
+BENCHMARK_CAPTURE(run_detector, mouse4d_detect_only, "mouse4d-grid", 25);
 BENCHMARK_CAPTURE(run_pipeline, mouse4d, app::Mode::Mouse4d, "mouse4d-grid", 20.0);
 BENCHMARK_CAPTURE(run_detector, laser_detect_only, "laser", 200);
 BENCHMARK_CAPTURE(run_pipeline, laser, app::Mode::Laser, "laser", 605.0);

@@ -14,6 +14,7 @@ device::Mouse6dProcessing processing_for(const DeviceOptions& d) {
     }
   }
   p.autocal = d.autocal;
+  p.roi.enabled = d.roi;
   p.filter = d.filter == FilterKind::OneEuro ? "oneeuro" : "none";
   return p;
 }

@@ -1,55 +1,10 @@
 #include "sources.hpp"
 
-#include <charconv>
-
-#include "synthetic_grabber.hpp"
 #include "vg/capture/v4l2_grabber.hpp"
 #include "vg/io/source_error.hpp"
+#include "vg/synth/synthetic_camera_grabber.hpp"
 
 namespace vg::app {
-namespace {
-
-template <class Number>
-Number number(const io::SourceSpec& spec, const std::string& key, const std::string& text) {
-  Number value{};
-  const char* end = text.data() + text.size();
-  const auto [ptr, ec] = std::from_chars(text.data(), end, value);
-  if (ec != std::errc{} || ptr != end || text.empty())
-    throw io::SourceError("source '" + spec.uri + "': parameter " + key + "='" + text +
-                          "' is not a valid number");
-  return value;
-}
-
-io::OpenedSource open_synthetic(const io::SourceSpec& spec) {
-  SyntheticOptions o;
-  o.scene = spec.target;
-  for (const auto& [key, value] : spec.params) {
-    if (key == "frames")
-      o.frames = number<std::int64_t>(spec, key, value);
-    else if (key == "fps")
-      o.fps = number<double>(spec, key, value);
-    else if (key == "loop")
-      o.loop = number<int>(spec, key, value) != 0;
-    else if (key == "seed")
-      o.seed = number<std::uint64_t>(spec, key, value);
-    else
-      throw io::SourceError("source '" + spec.uri + "': unknown parameter '" + key +
-                            "' (known: frames, fps, loop, seed)");
-  }
-  std::unique_ptr<SyntheticGrabber> g;
-  try {
-    g = std::make_unique<SyntheticGrabber>(o);
-  } catch (const std::invalid_argument& e) {
-    throw io::SourceError("source '" + spec.uri + "': " + e.what());
-  }
-  io::OpenedSource out;
-  out.live = g->paced();
-  out.description = g->describe();
-  out.grabber = std::move(g);
-  return out;
-}
-
-}  // namespace
 
 std::string default_source(Mode mode) {
   switch (mode) {
@@ -65,7 +20,7 @@ std::string default_source(Mode mode) {
 
 io::SourceRegistry make_source_registry(const DeviceOptions& device, LinkListener link) {
   io::SourceRegistry registry = io::SourceRegistry::with_builtins();
-  registry.add("synthetic", open_synthetic);
+  synth::register_synthetic_sources(registry);
   registry.add("v4l2", [device, link](const io::SourceSpec& spec) {
     capture::CaptureSettings s;
     s.device = spec.target;

@@ -35,7 +35,7 @@ Mode parse_mode_or_throw(const std::string& text) {
 const std::set<std::string> kDeviceKeys = {
     "mode",   "source",       "camera",    "fov",          "device",       "screen",
     "filter", "device_id",    "threshold", "record_video", "width",        "height",
-    "fps",    "pixel_format", "exposure",  "gain",         "auto_controls"};
+    "fps",    "pixel_format", "exposure",  "gain",         "auto_controls", "roi"};
 const std::set<std::string> kGlobalKeys = {"domain",          "dds",   "record",  "duration",
                                            "status_interval", "quiet", "preview", "preview_dump",
                                            "devices"};
@@ -97,6 +97,8 @@ void load_device(const YAML::Node& node, DeviceOptions& d, const std::string& wh
       d.gain = as<int>(v, key, where);
     else if (key == "auto_controls")
       d.auto_controls = as<bool>(v, key, where);
+    else if (key == "roi")
+      d.roi = as<bool>(v, key, where);
   }
 }
 
@@ -265,6 +267,10 @@ std::optional<TrackerOptions> parse_command_line(int argc, char** argv) {
       app.add_flag("--autocal", d.autocal, "mouse6d: auto-calibrate the focal length (thesis 5.1)"),
       [&](DeviceOptions& x) { x.autocal = d.autocal; });
   autocal->excludes(camera);
+  device_opt(app.add_flag("--roi", d.roi,
+                          "mouse6d: ROI tracking (search windows around the last LEDs, the whole "
+                          "frame when they fail)"),
+             [&](DeviceOptions& x) { x.roi = d.roi; });
   device_opt(app.add_option("--threshold", d.threshold, "detector threshold 0..255"),
              [&](DeviceOptions& x) { x.threshold = d.threshold; });
   device_opt(app.add_option("--record-video", d.record_video,

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <chrono>
+#include <sstream>
 #include <stdexcept>
 #include <thread>
 
@@ -27,65 +28,97 @@ Number parse_number(const io::SourceSpec& spec, const std::string& key, const st
 }
 
 io::OpenedSource open_scene(const io::SourceSpec& spec, const std::string& scene_name) {
-  Scene scene = make_scene(scene_name);
-  std::int64_t frames = -1;
-  double fps = 0.0;
-  for (const auto& [key, value] : spec.params) {
-    if (key == "frames")
-      frames = parse_number<std::int64_t>(spec, key, value);
-    else if (key == "seed")
-      scene.seed = parse_number<std::uint64_t>(spec, key, value);
-    else if (key == "fps")
-      fps = parse_number<double>(spec, key, value);
-    else if (key == "noise")
-      scene.sensor.noise = parse_number<int>(spec, key, value) != 0;
-    else if (key == "read_noise")
-      scene.sensor.read_noise_dn = parse_number<double>(spec, key, value);
-    else if (key == "ambient")
-      scene.sensor.ambient_dn = parse_number<double>(spec, key, value);
-    else if (key == "blur")
-      scene.motion_blur_samples = parse_number<int>(spec, key, value);
-    else
-      throw io::SourceError("source '" + spec.uri + "': unknown parameter '" + key +
-                            "' (known: frames, seed, fps, noise, read_noise, ambient, blur)");
-  }
-  if (fps < 0.0) throw io::SourceError("source '" + spec.uri + "': fps must be >= 0");
   io::OpenedSource out;
   try {
-    auto g = std::make_unique<SyntheticCameraGrabber>(std::move(scene), frames, fps);
-    out.description = "synthetic camera, scene " + scene_name + ", " +
-                      (g->frames() >= 0 ? std::to_string(g->frames()) + " frames" : "endless") +
-                      (fps > 0.0 ? ", paced at " + std::to_string(fps) + " fps" : ", unpaced");
+    Scene scene = make_scene(scene_name);
+    SyntheticSourceOptions o;
+    o.fps = scene.fps;  // a camera runs at its rate unless told otherwise
+    for (const auto& [key, value] : spec.params) {
+      if (key == "frames")
+        o.frames = parse_number<std::int64_t>(spec, key, value);
+      else if (key == "fps")
+        o.fps = parse_number<double>(spec, key, value);
+      else if (key == "loop")
+        o.loop = parse_number<int>(spec, key, value) != 0;
+      else if (key == "seed")
+        scene.seed = parse_number<std::uint64_t>(spec, key, value);
+      else if (key == "noise")
+        scene.sensor.noise = parse_number<int>(spec, key, value) != 0;
+      else if (key == "read_noise")
+        scene.sensor.read_noise_dn = parse_number<double>(spec, key, value);
+      else if (key == "ambient")
+        scene.sensor.ambient_dn = parse_number<double>(spec, key, value);
+      else if (key == "blur")
+        scene.motion_blur_samples = parse_number<int>(spec, key, value);
+      else
+        throw io::SourceError("source '" + spec.uri + "': unknown parameter '" + key +
+                              "' (known: frames, fps, loop, seed, noise, read_noise, ambient, "
+                              "blur)");
+    }
+    auto g = std::make_unique<SyntheticCameraGrabber>(std::move(scene), o,
+                                                      "synthetic-" + scene_name);
+    out.description = g->describe();
+    out.live = g->paced();
     out.grabber = std::move(g);
   } catch (const std::invalid_argument& e) {
     throw io::SourceError("source '" + spec.uri + "': " + e.what());
   }
-  out.live = fps > 0.0;
   return out;
 }
 
 }  // namespace
 
-SyntheticCameraGrabber::SyntheticCameraGrabber(Scene scene, std::int64_t frames, double pace_fps,
+SyntheticCameraGrabber::SyntheticCameraGrabber(Scene scene, SyntheticSourceOptions options,
                                                std::string node_name)
     : graph::Grabber<Frame>(std::move(node_name)),
       camera_(std::move(scene)),
-      frames_(frames >= 0 ? frames : camera_.scene().frame_count()),
-      pace_fps_(pace_fps),
+      options_(options),
+      scene_frames_(camera_.scene().frame_count()),
       source_("synthetic:" + camera_.scene().name) {
-  if (!(pace_fps_ >= 0.0)) throw std::invalid_argument("synthetic camera: pace fps must be >= 0");
+  if (options_.frames == 0 || options_.frames < -1)
+    throw std::invalid_argument("synthetic camera: frames must be positive");
+  if (!(options_.fps >= 0.0 && options_.fps <= 10000.0))
+    throw std::invalid_argument("synthetic camera: fps must be 0..10000");
+  if (options_.frames > 0)
+    limit_ = options_.loop || scene_frames_ < 0 ? options_.frames
+                                                : std::min(options_.frames, scene_frames_);
+  else
+    limit_ = options_.loop ? -1 : scene_frames_;
+}
+
+std::int64_t SyntheticCameraGrabber::scene_frame(std::int64_t index) const {
+  return options_.loop && scene_frames_ > 0 ? index % scene_frames_ : index;
+}
+
+std::string SyntheticCameraGrabber::describe() const {
+  std::ostringstream out;
+  const auto& cam = camera_.scene().camera;
+  out << "built-in synthetic camera, scene " << camera_.scene().name << " (" << cam.width << 'x'
+      << cam.height << ", ";
+  if (limit_ < 0)
+    out << "endless";
+  else
+    out << limit_ << " frames";
+  if (options_.loop) out << ", looped";
+  if (options_.fps > 0)
+    out << " at " << options_.fps << " fps)";
+  else
+    out << ", unpaced)";
+  return out.str();
 }
 
 std::optional<Frame> SyntheticCameraGrabber::grab() {
-  if (frames_ >= 0 && next_ >= frames_) return std::nullopt;
+  if (limit_ >= 0 && next_ >= limit_) return std::nullopt;
   if (next_ == 0) start_ns_ = monotonic_now_ns();
-  if (pace_fps_ > 0.0) {
-    const Nanos due = start_ns_ + static_cast<Nanos>(static_cast<double>(next_) * 1e9 / pace_fps_);
+  if (options_.fps > 0.0) {
+    // A live camera delivers frame k at start + k / fps.
+    const Nanos due =
+        start_ns_ + static_cast<Nanos>(static_cast<double>(next_) * 1e9 / options_.fps);
     for (Nanos now = monotonic_now_ns(); now < due && !stop_requested(); now = monotonic_now_ns())
       std::this_thread::sleep_for(std::chrono::nanoseconds(std::min(due - now, kMaxSleepSliceNs)));
     if (stop_requested()) return std::nullopt;
   }
-  SyntheticFrame rendered = camera_.render(next_);
+  SyntheticFrame rendered = camera_.render(scene_frame(next_));
   Frame f;
   f.image = std::move(rendered.image);
   f.index = next_++;
@@ -100,6 +133,9 @@ void register_synthetic_sources(io::SourceRegistry& registry) {
                  [name](const io::SourceSpec& spec) { return open_scene(spec, name); });
   registry.add("synthetic:camera",
                [](const io::SourceSpec& spec) { return open_scene(spec, "mouse6d-static"); });
+  // Any other name: make_scene names the known scenes.
+  registry.add("synthetic",
+               [](const io::SourceSpec& spec) { return open_scene(spec, spec.target); });
 }
 
 }  // namespace vg::synth

@@ -33,7 +33,7 @@ TEST(SyntheticCameraGrabber, EveryNamedSceneIsASource) {
 
 TEST(SyntheticCameraGrabber, DeliversEveryFrameOfAGridInOrderWithItsTruth) {
   graph::NodeManager m;
-  io::OpenedSource src = registry().open("synthetic:mouse6d-grid?seed=5");
+  io::OpenedSource src = registry().open("synthetic:mouse6d-grid?seed=5&fps=0");
   EXPECT_FALSE(src.live);
   auto* grabber = dynamic_cast<SyntheticCameraGrabber*>(src.grabber.get());
   ASSERT_NE(grabber, nullptr);
@@ -68,6 +68,56 @@ TEST(SyntheticCameraGrabber, ParametersAndErrors) {
   EXPECT_THROW(r.open("synthetic:mouse6d-grid?bogus=1"), io::SourceError);
   EXPECT_THROW(r.open("synthetic:mouse6d-grid?frames=abc"), io::SourceError);
   EXPECT_THROW(r.open("synthetic:mouse6d-grid?blur=0"), io::SourceError);
+}
+
+TEST(SyntheticCameraGrabber, DefaultsToTheScenesRateAsALiveCamera) {
+  io::OpenedSource src = registry().open("synthetic:laser");
+  EXPECT_TRUE(src.live);
+  auto* g = dynamic_cast<SyntheticCameraGrabber*>(src.grabber.get());
+  ASSERT_NE(g, nullptr);
+  EXPECT_TRUE(g->paced());
+  EXPECT_EQ(g->frames(), g->camera().scene().frame_count());
+  EXPECT_EQ(src.description, "built-in synthetic camera, scene laser (640x480, 310 frames at 60 fps)");
+}
+
+TEST(SyntheticCameraGrabber, LoopRepeatsTheSceneWithIndicesCounting) {
+  graph::NodeManager m;
+  io::OpenedSource src = registry().open("synthetic:mouse4d-static?frames=7&fps=0&loop=1");
+  auto* g = dynamic_cast<SyntheticCameraGrabber*>(src.grabber.get());
+  ASSERT_NE(g, nullptr);
+  EXPECT_EQ(g->frames(), 7);
+  EXPECT_NE(src.description.find("looped"), std::string::npos);
+  // A 300-frame scene looped: frame 305 shows scene frame 5.
+  EXPECT_EQ(g->truth(305).frame, 5);
+  io::SourceNodes s = io::add_source(m, std::move(src));
+  auto& sink = m.make<FrameSink>("sink");
+  graph::connect(s.frames, sink.input);
+  EXPECT_EQ(m.run().outcome, graph::GraphOutcome::Finished);
+  ASSERT_EQ(sink.frames.size(), 7u);
+  EXPECT_EQ(sink.frames.back().index, 6);
+  // Without loop, frames beyond the scene are cut to its length; endless with loop alone.
+  auto* cut = dynamic_cast<SyntheticCameraGrabber*>(
+      registry().open("synthetic:laser-calibration?frames=50&fps=0").grabber.get());
+  ASSERT_NE(cut, nullptr);
+  EXPECT_EQ(cut->frames(), 10);
+  EXPECT_EQ(dynamic_cast<SyntheticCameraGrabber*>(
+                registry().open("synthetic:laser?loop=1").grabber.get())
+                ->frames(),
+            -1);
+}
+
+TEST(SyntheticCameraGrabber, UnknownSceneAndBadCountsAreClearErrors) {
+  const auto r = registry();
+  try {
+    r.open("synthetic:nope");
+    FAIL() << "no error";
+  } catch (const io::SourceError& e) {
+    EXPECT_NE(std::string(e.what()).find("unknown synthetic scene 'nope'"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(r.open("synthetic:laser?frames=0"), io::SourceError);
+  EXPECT_THROW(r.open("synthetic:laser?fps=-1"), io::SourceError);
+  EXPECT_THROW(r.open("synthetic:laser?fps=20000"), io::SourceError);
 }
 
 TEST(SyntheticCameraGrabber, PacedSourceRunsAsALiveCamera) {

@@ -1,10 +1,11 @@
 #pragma once
 // The synthetic camera as a Vision Graph frame source (library vg_synth_source; the renderer,
 // vg_synth, knows nothing of the graph). Registered in a SourceRegistry as "synthetic:NAME" for
-// every named scene:
-//   synthetic:mouse6d-grid[?frames=N&seed=S&fps=F&noise=0|1&read_noise=DN&ambient=DN&blur=K]
-// fps=0 (the default) is file-like: every frame, as fast as the graph takes them, then the end;
-// fps>0 paces the frames like a live camera. frames defaults to the scene's count.
+// every named scene (the tracker's --source synthetic:NAME):
+//   synthetic:NAME[?frames=N&fps=F&loop=1&seed=S&noise=0|1&read_noise=DN&ambient=DN&blur=K]
+// fps defaults to the scene's rate: a live camera, paced, dropping to the newest frame; fps=0 is
+// file-like: every frame, as fast as the graph takes them, then the end. frames defaults to the
+// scene's count; loop=1 repeats the scene endlessly (frame indices keep counting).
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -19,32 +20,44 @@ class SourceRegistry;
 
 namespace vg::synth {
 
+struct SyntheticSourceOptions {
+  std::int64_t frames{-1};  // -1: the scene's count (endless with loop or an endless scene)
+  double fps{0.0};          // 0: unpaced (file-like); > 0: paced like a live camera
+  bool loop{false};         // repeat the scene; with frames, stop after that many in total
+};
+
 class SyntheticCameraGrabber final : public graph::Grabber<Frame> {
  public:
-  // frames < 0: the scene's count (a scene without one runs until stopped). pace_fps 0: no
-  // pacing. Throws std::invalid_argument for a bad scene.
-  SyntheticCameraGrabber(Scene scene, std::int64_t frames = -1, double pace_fps = 0.0,
+  // Throws std::invalid_argument for a bad scene, frames == 0 or < -1, fps outside 0..10000.
+  SyntheticCameraGrabber(Scene scene, SyntheticSourceOptions options = {},
                          std::string node_name = "synthetic-camera");
 
   const SyntheticCamera& camera() const noexcept { return camera_; }
-  std::int64_t frames() const noexcept { return frames_; }
-  // Ground truth of frame `index` (the frame's Frame::index).
-  FrameTruth truth(std::int64_t index) const { return camera_.truth(index); }
+  // Frames it delivers in all (-1: endless).
+  std::int64_t frames() const noexcept { return limit_; }
+  bool paced() const noexcept { return options_.fps > 0; }
+  // E.g. "built-in synthetic camera, scene laser (640x480, 310 frames at 60 fps)".
+  std::string describe() const;
+  // Ground truth of the frame whose Frame::index is `index` (the scene frame, with loop).
+  FrameTruth truth(std::int64_t index) const { return camera_.truth(scene_frame(index)); }
 
  protected:
   std::optional<Frame> grab() override;
 
  private:
+  std::int64_t scene_frame(std::int64_t index) const;
+
   SyntheticCamera camera_;
-  std::int64_t frames_;
-  double pace_fps_;
+  SyntheticSourceOptions options_;
+  std::int64_t scene_frames_;
+  std::int64_t limit_;
   std::string source_;
   std::int64_t next_{0};
   Nanos start_ns_{0};
 };
 
-// Adds "synthetic:NAME" for every name in scene_names() (and "synthetic:camera", an alias of
-// mouse6d-static) to the registry.
+// Adds "synthetic:NAME" for every name in scene_names(), "synthetic:camera" (an alias of
+// mouse6d-static), and "synthetic" for any other name (a clear unknown-scene error).
 void register_synthetic_sources(io::SourceRegistry& registry);
 
 }  // namespace vg::synth
