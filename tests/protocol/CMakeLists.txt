@@ -13,4 +13,8 @@ if(TARGET vg_protocol)
     SOURCES mouse6d_dynamics_test.cpp
     LIBS vg_protocol
     TIMEOUT 60)
+  vg_add_gtest(vg_protocol_laser_test
+    SOURCES laser_protocol_test.cpp
+    LIBS vg_protocol
+    TIMEOUT 60)
 endif()

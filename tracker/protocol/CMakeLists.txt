@@ -5,6 +5,8 @@ vg_add_library(vg_protocol
   SOURCES
     src/mouse4d_protocol.cpp
     src/mouse4d_report.cpp
+    src/laser_protocol.cpp
+    src/laser_report.cpp
     src/mouse6d_protocol.cpp
     src/mouse6d_frames.cpp
     src/mouse6d_dynamics.cpp

@@ -5,7 +5,10 @@ namespace {
 
 device::LaserProcessing processing_for(const DeviceOptions& d) {
   device::LaserProcessing p;
-  if (d.threshold >= 0) p.spot_threshold = d.threshold;
+  if (d.threshold >= 0) {  // --threshold: exactly that threshold
+    p.spot_threshold = d.threshold;
+    p.adaptive_threshold = false;
+  }
   p.screen_width = d.screen_width;
   p.screen_height = d.screen_height;
   return p;

@@ -4,6 +4,7 @@
 //   vg-measure mouse6d --out DIR                    Table 5.1 (calibrated, auto-calibrated),
 //                                                   Figure 5.3 (SVG), trigger
 //   vg-measure mouse6d-dynamics --out DIR [--quick] 6-DOF jitter, lag, resolution, range
+//   vg-measure laser --out DIR [--quick]            Table 6.1 (laser pointer): report + CSV
 //   vg-measure fov --sample D:PX ... | --csv FILE | --image D=PATH ... | --synthetic
 //   vg-measure tilt [--z 1.0]                       error of the 4-DOF pose against yaw
 #include <cmath>
@@ -25,6 +26,7 @@
 #include "vg/pose4/thesis_model.hpp"
 #include "vg/pose4/tilt.hpp"
 #include "vg/device/mouse4d_processor.hpp"
+#include "vg/protocol/laser_report.hpp"
 #include "vg/protocol/mouse4d_report.hpp"
 #include "vg/protocol/mouse6d_dynamics_report.hpp"
 #include "vg/protocol/mouse6d_protocol.hpp"
@@ -147,6 +149,24 @@ int run_mouse4d(const std::string& out_dir, bool quick, int frames_per_point, st
   return 0;
 }
 
+int run_laser(const std::string& out_dir, bool quick, std::uint64_t seed,
+              const std::string& command) {
+  vg::protocol::LaserRunOptions o;
+  o.quick = quick;
+  o.seed = seed;
+  const auto report = vg::protocol::run_laser_protocol(o);
+  std::filesystem::create_directories(out_dir);
+  const auto md = std::filesystem::path(out_dir) / "laser-report.md";
+  const auto csv = std::filesystem::path(out_dir) / "laser-raw.csv";
+  std::ofstream m(md), c(csv);
+  if (!m || !c) throw std::runtime_error("cannot write into " + out_dir);
+  vg::protocol::write_laser_markdown(report, m, command);
+  vg::protocol::write_laser_csv(report.records, c);
+  std::cout << "wrote " << md.string() << " and " << csv.string() << " (" << report.records.size()
+            << " frames)\n";
+  return 0;
+}
+
 int run_mouse6d(const std::string& out_dir, int frames_per_point, std::uint64_t seed,
                 const std::string& command) {
   std::filesystem::create_directories(out_dir);
@@ -195,6 +215,13 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   m4->add_option("--seed", seed, "noise seed")->capture_default_str();
 
+  auto* laser = app.add_subcommand("laser", "laser-pointer protocol (Table 6.1): report + CSV");
+  std::string out_laser = "measure-out";
+  bool quick_laser = false;
+  laser->add_option("--out", out_laser, "output directory")->capture_default_str();
+  laser->add_flag("--quick", quick_laser, "fewer frames (a smoke run)");
+  laser->add_option("--seed", seed, "noise seed")->capture_default_str();
+
   auto* m6 = app.add_subcommand(
       "mouse6d", "6-DOF protocol (Table 5.1 calibrated and auto-calibrated, Figure 5.3): report");
   std::string out6 = "measure-out";
@@ -236,6 +263,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   try {
     if (*m4) return run_mouse4d(out_dir, quick, fpp, seed, command_line(argc, argv));
+    if (*laser) return run_laser(out_laser, quick_laser, seed, command_line(argc, argv));
     if (*m6) return run_mouse6d(out6, fpp6, seed, command_line(argc, argv));
     if (*m6d) return run_mouse6d_dynamics(out6d, quick6d, seed, command_line(argc, argv));
     if (*fov) return run_fov(samples, csv, images, synthetic, width, baseline, through_origin);

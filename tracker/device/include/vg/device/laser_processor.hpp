@@ -21,7 +21,15 @@ namespace vg::device {
 struct LaserProcessing {
   int calibration_frames{10};
   int spot_threshold{200};  // the laser spot saturates the sensor; the screen image does not
+  // Raise the spot threshold to the white screen's level + spot_noise_k temporal noise sigmas
+  // (both measured on the calibration frames), at most max_spot_threshold: the sensor noise on
+  // a bright screen then never passes for a laser spot. Off: spot_threshold as given.
+  bool adaptive_threshold{true};
+  double spot_noise_k{6.0};
+  int max_spot_threshold{250};
+  double min_spot_area_px{3};  // smaller blobs are noise, not the laser
   double max_spot_area_px{400};
+  bool windowed_centroid{true};  // re-centre the spot (pose4::windowed_centroid)
   int screen_width{1024};
   int screen_height{768};
 };
@@ -29,6 +37,12 @@ struct LaserProcessing {
 struct ScreenCalibration {
   std::array<cv::Point2d, 4> corners_px{};  // TL, TR, BR, BL in the camera image
   cv::Matx33d homography{};                 // camera px -> screen px
+  double white_dn{0};                       // mean level of the white screen (camera DN)
+  double noise_dn{0};                       // its temporal noise sigma (DN)
+  int spot_threshold{0};                    // the threshold used from then on
+  // False when the white screen is so bright (ambient light) that a saturating spot cannot
+  // stand out from it: no cursor is given then, rather than a guess.
+  bool spot_detectable{true};
   int camera_width{0}, camera_height{0};
   int screen_width{0}, screen_height{0};
 };
@@ -64,6 +78,7 @@ class LaserProcessor {
   LaserProcessing config_;
   detect::BlobDetector detector_;
   cv::Mat accumulated_;  // CV_32F sum of the calibration frames
+  cv::Mat accumulated_sq_;  // ... and of their squares
   int accumulated_frames_{0};
   std::optional<ScreenCalibration> screen_;
   std::vector<cv::Point> screen_polygon_;

@@ -1,0 +1,147 @@
+#include "vg/protocol/laser_report.hpp"
+
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+namespace vg::protocol {
+namespace {
+
+std::string fmt(double v, int digits) {
+  if (!std::isfinite(v)) return "n/a";
+  std::ostringstream os;
+  os << std::fixed << std::setprecision(digits) << v;
+  return os.str();
+}
+
+std::string worst_rms(const ErrorStats& e, int digits = 2) {
+  if (e.count == 0) return "n/a";
+  return "±" + fmt(e.worst, digits) + " (" + fmt(e.rms, digits) + ")";
+}
+
+// Widest off-axis angle up to which every row calibrated the screen and kept every cursor within
+// `limit_px` (Euclidean, screen px).
+double off_axis_limit(const std::vector<OffAxisRow>& rows, double limit_px) {
+  double ok = kNaN;
+  for (const auto& r : rows) {
+    const auto& a = r.accuracy;
+    if (!a.screen.found || a.missed > 0 || a.frames == 0 || a.dist.worst > limit_px) break;
+    ok = r.off_axis_deg;
+  }
+  return ok;
+}
+
+}  // namespace
+
+LaserReport run_laser_protocol(const LaserRunOptions& options) {
+  LaserReport r;
+  r.options = options;
+  r.setup.seed = options.seed;
+  const int fpp = options.quick ? 1 : options.frames_per_point;
+  r.accuracy = measure_laser_accuracy(r.setup, fpp, &r.records);
+  LaserSetup at30 = r.setup;
+  at30.off_axis_deg = 30;
+  r.accuracy_30 = measure_laser_accuracy(at30, fpp, &r.records);
+  r.jitter = measure_laser_jitter(r.setup, options.quick ? 60 : options.jitter_frames, &r.records);
+  r.rate = measure_laser_rate(r.setup, options.quick ? 30 : options.rate_frames,
+                              options.quick ? 2 : options.rate_repeats);
+  r.off_axis = measure_off_axis(r.setup, 70, 10);
+  r.susceptibility = measure_laser_susceptibility(r.setup);
+  return r;
+}
+
+void write_laser_markdown(const LaserReport& r, std::ostream& out, const std::string& command) {
+  const LaserSetup& s = r.setup;
+  out << "# Laser pointer: measurement protocol on the synthetic camera (thesis Table 6.1)\n\n"
+      << "Reproduce with `" << command << "`.\n\n"
+      << "Camera: " << s.width << "x" << s.height << ", " << fmt(s.hfov_deg, 0)
+      << "° FOV, read noise σ " << fmt(s.read_noise_dn, 0)
+      << " DN, shot noise, PSF σ 0.6 px, ambient " << fmt(s.ambient_dn, 0)
+      << " DN. Screen: " << fmt(s.screen_width_m, 2) << " x " << fmt(s.screen_height_m, 2)
+      << " m showing " << s.processing.screen_width << "x" << s.processing.screen_height
+      << " px (a checkerboard at 30 % contrast), its centre " << fmt(s.distance_m, 1)
+      << " m from the camera, seen " << fmt(s.off_axis_deg, 0)
+      << "° off its normal (thesis: camera and projector ~2 m away, optical axes 15° apart). "
+         "Laser spot 4 px across in the camera, saturating. Processing: the tracker's own "
+         "device::LaserProcessor (the first "
+      << s.processing.calibration_frames
+      << " frames white -> screen corners -> homography; then per frame the brightest small "
+         "blob above "
+      << s.processing.spot_threshold
+      << " DN inside the screen -> cursor). Errors are cursor - truth in screen pixels: worst "
+         "|error| (RMS).\n\n";
+  out << "| | Thesis (Table 6.1) | ours, " << fmt(s.off_axis_deg, 0) << "° off-axis | ours, 30° "
+      << "off-axis |\n|---|---|---|---|\n";
+  out << "| X accuracy (25 points) | ±2 screen px average | " << worst_rms(r.accuracy.x) << " | "
+      << worst_rms(r.accuracy_30.x) << " |\n";
+  out << "| Y accuracy (25 points) | ±3 screen px average | " << worst_rms(r.accuracy.y) << " | "
+      << worst_rms(r.accuracy_30.y) << " |\n";
+  out << "| distance to the true spot | | " << worst_rms(r.accuracy.dist) << " | "
+      << worst_rms(r.accuracy_30.dist) << " |\n";
+  out << "| mean error (bias) X, Y | | " << fmt(r.accuracy.x.mean, 2) << ", "
+      << fmt(r.accuracy.y.mean, 2) << " | " << fmt(r.accuracy_30.x.mean, 2) << ", "
+      << fmt(r.accuracy_30.y.mean, 2) << " |\n";
+  out << "| frames without a cursor | | " << r.accuracy.missed << "/" << r.accuracy.frames << " | "
+      << r.accuracy_30.missed << "/" << r.accuracy_30.frames << " |\n";
+  out << "| screen calibration, worst corner error (camera px) | | "
+      << fmt(r.accuracy.screen.worst_px, 3) << " | " << fmt(r.accuracy_30.screen.worst_px, 3)
+      << " |\n";
+  out << "| jitter, static spot (std / peak-to-peak, screen px) | ±1 screen px | X "
+      << fmt(r.jitter.x.std, 3) << " / " << fmt(r.jitter.x.peak_to_peak, 2) << ", Y "
+      << fmt(r.jitter.y.std, 3) << " / " << fmt(r.jitter.y.peak_to_peak, 2) << " (" << r.jitter.frames
+      << " frames, " << r.jitter.missed << " without cursor) | |\n";
+  out << "| update rate, algorithm only (one core, CPU time) | 605 Hz | "
+      << fmt(r.rate.frames_per_s, 0) << " Hz (" << fmt(r.rate.cpu_us_per_frame, 1)
+      << " µs/frame, full frame; the processor has no ROI mode) | |\n";
+  out << "| update rate, overall | 60 Hz (camera) | camera-bound: the synthetic camera's 60 fps "
+         "(vg-tracker --mode laser) | |\n";
+  out << "| range | line of sight; works up to 30° off-axis | screen found and every cursor "
+         "within 3 px up to "
+      << fmt(off_axis_limit(r.off_axis, 3.0), 0) << "° off-axis (table below) | |\n\n";
+
+  out << "## Off-axis range (3 x 3 grid, 1 frame per point)\n\n"
+      << "| off-axis | screen found | worst corner error (camera px) | worst |error| (screen "
+         "px) | RMS | missed |\n|---|---|---|---|---|---|\n";
+  for (const auto& row : r.off_axis) {
+    const auto& a = row.accuracy;
+    out << "| " << fmt(row.off_axis_deg, 0) << "° | " << (a.screen.found ? "yes" : "no") << " | "
+        << fmt(a.screen.worst_px, 3) << " | " << (a.dist.count ? fmt(a.dist.worst, 2) : "n/a")
+        << " | " << (a.dist.count ? fmt(a.dist.rms, 2) : "n/a") << " | " << a.missed << "/"
+        << a.frames << " |\n";
+  }
+  out << "\nA wider angle compresses the far side of the screen into fewer camera pixels (the "
+         "thesis: \"one pixel in the camera will map to several pixels on the screen\").\n\n";
+
+  out << "## Susceptibility: ambient light and distractors (5 x 5 grid, 1 frame per point; then "
+         "30 frames with the laser off)\n\n"
+      << "| condition | screen found | worst |error| (screen px) | missed | false cursors "
+         "(laser off) |\n|---|---|---|---|---|\n";
+  for (const auto& row : r.susceptibility) {
+    const auto& a = row.accuracy;
+    out << "| " << row.condition << " | " << (a.screen.found ? "yes" : "no") << " | "
+        << (a.dist.count ? fmt(a.dist.worst, 2) : "n/a") << " | " << a.missed << "/" << a.frames
+        << " | " << row.false_cursors << "/" << row.laser_off_frames << " |\n";
+  }
+  out << "\nThe thesis: works in a dark and a normal indoor room; in direct sunlight the screen "
+         "was not found (too little contrast).\n";
+}
+
+void write_laser_csv(const LaserRecords& records, std::ostream& out) {
+  out << "measure,setup,frame,laser_on,true_x_px,true_y_px,cursor,cursor_x_px,cursor_y_px\n";
+  out << std::setprecision(6) << std::fixed;
+  for (const auto& r : records) {
+    out << r.measure << ",\"" << r.setup << "\"," << r.frame << "," << r.laser_on << ",";
+    if (r.laser_on)
+      out << r.true_px.x << "," << r.true_px.y;
+    else
+      out << ",";
+    out << "," << r.cursor << ",";
+    if (r.cursor)
+      out << r.cursor_px.x << "," << r.cursor_px.y;
+    else
+      out << ",";
+    out << "\n";
+  }
+}
+
+}  // namespace vg::protocol
