@@ -193,6 +193,9 @@ void RunImage::encode(const cv::Mat& image, const cv::Rect& area, int threshold)
   const auto max_row_runs = static_cast<std::size_t>(area.width + 1) / 2;
   if (runs_.size() < 2 * max_row_runs) runs_.resize(2 * max_row_runs);
   if (threshold >= 255 || threshold < 0) {  // nothing is above 255; everything is above -1
+    if (threshold < 0 && runs_.size() < static_cast<std::size_t>(rows_)) {
+      runs_.resize(static_cast<std::size_t>(rows_));  // one run per row
+    }
     for (int r = 0; r < rows_; ++r) {
       row_begin_[static_cast<std::size_t>(r)] = static_cast<int>(count_);
       if (threshold < 0) runs_[count_++] = Run{area.x, area.x + area.width - 1, area.y + r};

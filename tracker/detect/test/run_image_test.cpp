@@ -117,6 +117,12 @@ TEST(RunImage, ThresholdsOutsideTheByteRange) {
   EXPECT_EQ(runs.size(), 0u);
   runs.encode(img, cv::Rect(0, 0, 10, 4), -1);
   EXPECT_EQ(runs.size(), 4u);
+  // A narrow, tall area: one run per row, more rows than a row's worth of runs (fuzz case).
+  const cv::Mat tall = blank(1, 40, 0);
+  RunImage narrow;
+  narrow.encode(tall, cv::Rect(0, 0, 1, 40), -1);
+  ASSERT_EQ(narrow.size(), 40u);
+  EXPECT_EQ(narrow[39].y, 39);
 }
 
 }  // namespace
