@@ -35,7 +35,7 @@ Mode parse_mode_or_throw(const std::string& text) {
 const std::set<std::string> kDeviceKeys = {
     "mode",   "source",       "camera",    "fov",          "device",       "screen",
     "filter", "device_id",    "threshold", "record_video", "width",        "height",
-    "fps",    "pixel_format", "exposure",  "gain",         "auto_controls", "roi"};
+    "fps",    "pixel_format", "exposure",  "gain",         "auto_controls", "autocal", "roi"};
 const std::set<std::string> kGlobalKeys = {"domain",          "dds",   "record",  "duration",
                                            "status_interval", "quiet", "preview", "preview_dump",
                                            "devices"};
@@ -97,6 +97,8 @@ void load_device(const YAML::Node& node, DeviceOptions& d, const std::string& wh
       d.gain = as<int>(v, key, where);
     else if (key == "auto_controls")
       d.auto_controls = as<bool>(v, key, where);
+    else if (key == "autocal")
+      d.autocal = as<bool>(v, key, where);
     else if (key == "roi")
       d.roi = as<bool>(v, key, where);
   }
