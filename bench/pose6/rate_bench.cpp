@@ -12,7 +12,9 @@
 // baseline measured in the same run, and a verdict per goal: >= 25,000 frames/s full frame and
 // >= 100,000 with ROI tracking, both faster than the baseline (thesis: 14 Hz).
 //
-// Usage: vg_pose6_rate_bench [--frames N] [--seconds S]   (defaults 240 frames, 0.3 s per run)
+// Usage: vg_pose6_rate_bench [--frames N] [--seconds S]   (defaults 240 frames, 0.3 s per run;
+//        240 frames are 74 MB: every frame comes cold from memory, as from a live camera; a
+//        clip of a few frames stays in the caches, but moves too fast for the ROI windows)
 //        --only roi|full: time that one alone (for a profiler);
 //        --paced N: wall and CPU time per frame, back to back and one frame per 16.7 ms.
 #include <time.h>
@@ -366,7 +368,7 @@ int main(int argc, char** argv) {
   int paced_frames = 0;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string a = argv[i];
-    if (a == "--frames") frames = std::max(60, std::atoi(argv[i + 1]));
+    if (a == "--frames") frames = std::max(8, std::atoi(argv[i + 1]));
     else if (a == "--seconds") seconds = std::max(0.01, std::atof(argv[i + 1]));
     else if (a == "--only") only = argv[i + 1];
     else if (a == "--paced") paced_frames = std::max(1, std::atoi(argv[i + 1]));
