@@ -26,10 +26,17 @@ printf '\040\030\000\144\000\000\010\001\020\020' >"$CORPUS/seed-empty-payload"
   head -c 64 /dev/zero | tr '\000' '\377'; } >"$CORPUS/seed-grey"
 { printf '\020\020\004\100\000\013\004\002\010\010'; head -c 600 /dev/urandom; } >"$CORPUS/seed-16bit"
 
-echo "fuzz-smoke: running vg_detect_fuzz for ${SECONDS_TO_RUN}s"
-"$BUILD_DIR/tracker/detect/vg_detect_fuzz" -max_total_time="$SECONDS_TO_RUN" -max_len=4096 \
-  -timeout=10 -rss_limit_mb=1024 -print_final_stats=1 -artifact_prefix="$BUILD_DIR/" \
-  "$CORPUS" 2>"$BUILD_DIR/fuzz.log" ||
-  { tail -60 "$BUILD_DIR/fuzz.log"; echo "fuzz-smoke: FAILED (see $BUILD_DIR/fuzz.log)"; exit 1; }
-grep -E "stat::number_of_executed_units|stat::peak_rss_mb" "$BUILD_DIR/fuzz.log" || true
+# Half the time on the row scan this CPU's widest instruction set picks, half on SSE2 (the
+# x86-64 baseline every machine has), so the fallback path is fuzzed too (VG_DETECT_ISA).
+HALF=$(( (SECONDS_TO_RUN + 1) / 2 ))
+for isa in auto sse2; do
+  echo "fuzz-smoke: running vg_detect_fuzz for ${HALF}s, row scan: $isa"
+  if [ "$isa" = auto ]; then unset VG_DETECT_ISA; else export VG_DETECT_ISA="$isa"; fi
+  "$BUILD_DIR/tracker/detect/vg_detect_fuzz" -max_total_time="$HALF" -max_len=4096 \
+    -timeout=10 -rss_limit_mb=1024 -print_final_stats=1 -artifact_prefix="$BUILD_DIR/" \
+    "$CORPUS" 2>"$BUILD_DIR/fuzz-$isa.log" ||
+    { tail -60 "$BUILD_DIR/fuzz-$isa.log"; echo "fuzz-smoke: FAILED (see $BUILD_DIR/fuzz-$isa.log)"; exit 1; }
+  grep -E "stat::number_of_executed_units|stat::peak_rss_mb" "$BUILD_DIR/fuzz-$isa.log" || true
+done
+unset VG_DETECT_ISA
 echo "fuzz-smoke: no crash found"
