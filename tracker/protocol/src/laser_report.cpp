@@ -1,4 +1,5 @@
 #include "vg/protocol/laser_report.hpp"
+#include "report_format.hpp"
 
 #include <cmath>
 #include <iomanip>
@@ -7,12 +8,7 @@
 namespace vg::protocol {
 namespace {
 
-std::string fmt(double v, int digits) {
-  if (!std::isfinite(v)) return "n/a";
-  std::ostringstream os;
-  os << std::fixed << std::setprecision(digits) << v;
-  return os.str();
-}
+using report::fmt;
 
 std::string worst_rms(const ErrorStats& e, int digits = 2) {
   if (e.count == 0) return "n/a";

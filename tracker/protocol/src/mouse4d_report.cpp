@@ -1,4 +1,5 @@
 #include "vg/protocol/mouse4d_report.hpp"
+#include "report_format.hpp"
 
 #include <cmath>
 #include <iomanip>
@@ -12,12 +13,7 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180;
 
-std::string fmt(double v, int digits) {
-  if (!std::isfinite(v)) return "n/a";
-  std::ostringstream os;
-  os << std::fixed << std::setprecision(digits) << v;
-  return os.str();
-}
+using report::fmt;
 
 std::string mm(double m, int digits = 3) { return fmt(m * 1e3, digits); }
 

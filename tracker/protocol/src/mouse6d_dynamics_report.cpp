@@ -1,4 +1,5 @@
 #include "vg/protocol/mouse6d_dynamics_report.hpp"
+#include "report_format.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,12 +10,7 @@
 namespace vg::protocol {
 namespace {
 
-std::string fmt(double v, int digits) {
-  if (!std::isfinite(v)) return "n/a";
-  std::ostringstream os;
-  os << std::fixed << std::setprecision(digits) << v;
-  return os.str();
-}
+using report::fmt;
 
 std::string mm(double m, int digits = 4) { return fmt(m * 1e3, digits); }
 

@@ -1,4 +1,5 @@
 #include "vg/protocol/mouse6d_protocol.hpp"
+#include "report_format.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -23,12 +24,7 @@ double wrap_deg(double d) {
   return d;
 }
 
-std::string fmt(double v, int digits) {
-  if (!std::isfinite(v)) return "n/a";
-  std::ostringstream os;
-  os << std::fixed << std::setprecision(digits) << v;
-  return os.str();
-}
+using report::fmt;
 
 }  // namespace
 
