@@ -64,6 +64,19 @@ VIEWER_RC=0
 for pid in $VIEWER_PIDS; do wait "$pid" || VIEWER_RC=1; done
 
 count() { grep -c "\"topic\":\"$1\"" "$2" || true; }
+# Capture -> received by vg-echo in another process (received_ns - stamp_ns; one monotonic clock
+# on this host): median, 90th percentile and maximum in milliseconds.
+latency() {
+  grep "\"topic\":\"$1\"" "$OUT/echo.jsonl" | awk '
+    { r = s = ""
+      if (match($0, /"received_ns":[0-9]+/)) r = substr($0, RSTART + 14, RLENGTH - 14)
+      if (match($0, /"stamp_ns":[0-9]+/)) s = substr($0, RSTART + 11, RLENGTH - 11)
+      if (r != "" && s != "") printf "%.3f\n", (r - s) / 1e6 }' | sort -n | awk '
+    { v[NR] = $1 }
+    END { if (NR == 0) { print "no samples"; exit }
+          printf "median %.2f ms, p90 %.2f ms, max %.2f ms (%d samples)\n",
+                 v[int((NR + 1) / 2)], v[int(NR * 0.9 + 0.999)], v[NR], NR }'
+}
 {
   echo "Vision Graph demo, $(date -u +%Y-%m-%dT%H:%M:%SZ), ${SECONDS_TO_RUN}s, DDS domain $DOMAIN"
   echo "vg-tracker exit code: $TRACKER_RC"
@@ -71,9 +84,14 @@ count() { grep -c "\"topic\":\"$1\"" "$2" || true; }
   for t in pose6 pose4 trigger cursor screen status; do
     printf '%-8s %10s %10s\n' "$t" "$(count "$t" "$OUT/record.jsonl")" "$(count "$t" "$OUT/echo.jsonl")"
   done
+  echo "(pose6, pose4, cursor: best effort, keep last 1 per device (DESIGN.md 3): a sample the"
+  echo " next one replaces before the reader takes it is not delivered, by design; trigger, screen"
+  echo " and status are reliable)"
   echo "tracking samples: pose6 $(grep '"topic":"pose6"' "$OUT/record.jsonl" | grep -c '"state":"tracking"' || true)," \
        "pose4 $(grep '"topic":"pose4"' "$OUT/record.jsonl" | grep -c '"state":"tracking"' || true)," \
        "visible cursor $(grep '"topic":"cursor"' "$OUT/record.jsonl" | grep -c '"visible":true' || true)"
+  echo "capture -> received by vg-echo (another process, loopback DDS):"
+  for t in pose6 pose4 cursor; do printf '  %-7s %s\n' "$t" "$(latency "$t")"; done
   for v in lab-bench presentation; do
     [ -f "$OUT/viewer-$v.log" ] && echo "viewer $v: $(tail -n 1 "$OUT/viewer-$v.log")"
   done
