@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <atomic>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
+#include <string>
 
 #if defined(VG_DETECT_X86)
 #include <emmintrin.h>
@@ -158,10 +160,10 @@ namespace {
 ScanIsa isa_from_environment() {
   const char* v = std::getenv("VG_DETECT_ISA");
   if (v == nullptr) return RunImage::best_isa();
-  for (const ScanIsa isa : {ScanIsa::portable, ScanIsa::sse2, ScanIsa::avx2, ScanIsa::avx512}) {
-    if (RunImage::name(isa) == v && RunImage::supported(isa)) return isa;
-  }
-  return RunImage::best_isa();
+  std::string why;
+  const ScanIsa isa = RunImage::isa_from_setting(v, &why);
+  if (!why.empty()) std::fprintf(stderr, "vg_detect: %s\n", why.c_str());
+  return isa;
 }
 
 std::atomic<ScanIsa>& default_isa_slot() {
@@ -170,6 +172,27 @@ std::atomic<ScanIsa>& default_isa_slot() {
 }
 
 }  // namespace
+
+ScanIsa RunImage::isa_from_setting(std::string_view value, std::string* why) {
+  const std::string best(name(best_isa()));
+  for (const ScanIsa isa : {ScanIsa::portable, ScanIsa::sse2, ScanIsa::avx2, ScanIsa::avx512}) {
+    if (name(isa) != value) continue;
+    if (supported(isa)) {
+      if (why != nullptr) why->clear();
+      return isa;
+    }
+    if (why != nullptr) {
+      *why = "VG_DETECT_ISA=" + std::string(value) +
+             ": not supported by this CPU or build; using " + best;
+    }
+    return best_isa();
+  }
+  if (why != nullptr) {
+    *why = "VG_DETECT_ISA=" + std::string(value) +
+           ": unknown (portable, sse2, avx2 or avx512bw); using " + best;
+  }
+  return best_isa();
+}
 
 bool RunImage::set_default_isa(ScanIsa isa) {
   if (!supported(isa)) return false;

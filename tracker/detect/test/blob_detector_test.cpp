@@ -13,39 +13,19 @@ namespace {
 
 using testing::blank;
 using testing::box;
-
-DetectParams binary_params() {
-  DetectParams p;
-  p.threshold = 100;
-  p.refinement = Refinement::none;
-  return p;
-}
+using testing::expect_rectangle_targets;
+using testing::unrefined_params;
 
 TEST(BlobDetector, ReportsCentroidAreaBoxAndPeakOfRectangles) {
-  cv::Mat img = blank();
-  box(img, 5, 6, 4, 3);    // centre (6.5, 7)
-  box(img, 30, 20, 7, 9);  // centre (33, 24)
-  img.at<std::uint8_t>(22, 31) = 250;
-  BlobDetector det(binary_params());
-  const Detections d = det.detect(img);
-  ASSERT_TRUE(d.ok());
-  ASSERT_EQ(d.targets.size(), 2u);
-  EXPECT_DOUBLE_EQ(d.targets[0].centre.x, 6.5);
-  EXPECT_DOUBLE_EQ(d.targets[0].centre.y, 7.0);
-  EXPECT_EQ(d.targets[0].area, 12);
-  EXPECT_EQ(d.targets[0].bbox, cv::Rect(5, 6, 4, 3));
-  EXPECT_EQ(d.targets[0].peak, 200);
-  EXPECT_DOUBLE_EQ(d.targets[1].centre.x, 33.0);
-  EXPECT_DOUBLE_EQ(d.targets[1].centre.y, 24.0);
-  EXPECT_EQ(d.targets[1].area, 63);
-  EXPECT_EQ(d.targets[1].peak, 250);
+  BlobDetector det(unrefined_params());
+  expect_rectangle_targets(det);
 }
 
 TEST(BlobDetector, DiagonalNeighboursJoinOnlyWithEightConnectivity) {
   cv::Mat img = blank();
   box(img, 10, 10, 3, 3);
   box(img, 13, 13, 3, 3);  // touches the first at one corner
-  DetectParams p = binary_params();
+  DetectParams p = unrefined_params();
   p.connectivity = Connectivity::eight;
   BlobDetector eight(p);
   EXPECT_EQ(eight.detect(img).targets.size(), 1u);
@@ -59,7 +39,7 @@ TEST(BlobDetector, JoinsUShapesThatMeetBelow) {
   box(img, 10, 10, 2, 10);  // left arm
   box(img, 20, 10, 2, 10);  // right arm
   box(img, 10, 20, 12, 2);  // the bottom joins them
-  BlobDetector det(binary_params());
+  BlobDetector det(unrefined_params());
   const Detections d = det.detect(img);
   ASSERT_EQ(d.targets.size(), 1u);
   EXPECT_EQ(d.targets[0].area, 20 + 20 + 24);
@@ -71,7 +51,7 @@ TEST(BlobDetector, AreaFiltersBorderRejectionAndRoi) {
   box(img, 0, 0, 3, 3);    // touches the image border
   box(img, 20, 20, 1, 1);  // single pixel
   box(img, 40, 30, 5, 5);
-  DetectParams p = binary_params();
+  DetectParams p = unrefined_params();
   p.min_area = 2;
   BlobDetector det(p);
   EXPECT_EQ(det.detect(img).targets.size(), 2u);
@@ -108,7 +88,7 @@ TEST(BlobDetector, AgreesWithOpenCvConnectedComponentsOnNoise) {
   cv::RNG rng(11);
   rng.fill(img, cv::RNG::UNIFORM, 0, 256);
   for (const auto conn : {Connectivity::four, Connectivity::eight}) {
-    DetectParams p = binary_params();
+    DetectParams p = unrefined_params();
     p.threshold = 150;  // ~40 % bright: large, tangled components
     p.connectivity = conn;
     p.max_targets = 100000;
@@ -136,7 +116,7 @@ TEST(BlobDetector, CapsTheTargetCountAndReportsIt) {
   for (int y = 1; y < 200; y += 3) {
     for (int x = 1; x < 200; x += 3) img.at<std::uint8_t>(y, x) = 255;
   }
-  DetectParams p = binary_params();
+  DetectParams p = unrefined_params();
   p.max_targets = 100;
   BlobDetector det(p);
   const Detections d = det.detect(img);

@@ -12,34 +12,16 @@ namespace {
 
 using testing::blank;
 using testing::box;
-
-DetectParams binary_params() {
-  DetectParams p;
-  p.threshold = 100;
-  p.refinement = Refinement::none;
-  return p;
-}
+using testing::expect_rectangle_targets;
+using testing::unrefined_params;
 
 TEST(RedBlueDetector, FindsRectangleCentresOnHalfPixels) {
-  cv::Mat img = blank();
-  box(img, 5, 6, 4, 3);    // centre (6.5, 7)
-  box(img, 30, 20, 7, 8);  // centre (33, 23.5)
-  RedBlueDetector det(binary_params());
-  const Detections d = det.detect(img);
-  ASSERT_TRUE(d.ok());
-  ASSERT_EQ(d.targets.size(), 2u);
-  EXPECT_DOUBLE_EQ(d.targets[0].centre.x, 6.5);
-  EXPECT_DOUBLE_EQ(d.targets[0].centre.y, 7.0);
-  EXPECT_EQ(d.targets[0].area, 12);
-  EXPECT_EQ(d.targets[0].bbox, cv::Rect(5, 6, 4, 3));
-  EXPECT_EQ(d.targets[0].peak, 200);
-  EXPECT_DOUBLE_EQ(d.targets[1].centre.x, 33.0);
-  EXPECT_DOUBLE_EQ(d.targets[1].centre.y, 23.5);
-  EXPECT_EQ(d.targets[1].area, 56);
+  RedBlueDetector det(unrefined_params());
+  expect_rectangle_targets(det);
 }
 
 TEST(RedBlueDetector, OneTargetPerDiscAtManySubPixelCentres) {
-  RedBlueDetector det(binary_params());
+  RedBlueDetector det(unrefined_params());
   for (int i = 0; i < 16; ++i) {
     const double cx = 20.0 + i / 16.0;
     const double cy = 24.0 + ((i * 5) % 16) / 16.0;
@@ -65,7 +47,7 @@ TEST(RedBlueDetector, BinaryRefinementIsTheCentroidOfTheTargetPixels) {
   cv::Mat img = blank();
   cv::circle(img, cv::Point(20 * 16 + 5, 21 * 16 + 11), 5 * 16, cv::Scalar(220), cv::FILLED,
              cv::LINE_8, 4);
-  DetectParams p = binary_params();
+  DetectParams p = unrefined_params();
   p.refinement = Refinement::binary;
   RedBlueDetector det(p);
   const Detections d = det.detect(img);
@@ -84,7 +66,7 @@ TEST(RedBlueDetector, CountsEveryTargetOfAGrid) {
       ++drawn;
     }
   }
-  RedBlueDetector det(binary_params());
+  RedBlueDetector det(unrefined_params());
   const Detections d = det.detect(img);
   EXPECT_EQ(static_cast<int>(d.targets.size()), drawn);
 }

@@ -98,6 +98,34 @@ TEST(RunImage, BestIsaIsSupportedAndDefault) {
   EXPECT_EQ(runs.isa(), ScanIsa::portable);
 }
 
+// VG_DETECT_ISA: a name this CPU has is used silently; an unknown or unsupported one falls
+// back to the best ISA and says why (the message goes to stderr once at start-up).
+TEST(RunImage, IsaSettingUsesTheNamedIsaOrSaysWhyNot) {
+  std::string why = "stale";
+  EXPECT_EQ(RunImage::isa_from_setting("sse2", &why),
+            RunImage::supported(ScanIsa::sse2) ? ScanIsa::sse2 : RunImage::best_isa());
+  if (RunImage::supported(ScanIsa::sse2)) {
+    EXPECT_TRUE(why.empty()) << why;
+  }
+  EXPECT_EQ(RunImage::isa_from_setting("portable", &why), ScanIsa::portable);
+  EXPECT_TRUE(why.empty()) << why;
+
+  const std::string best(RunImage::name(RunImage::best_isa()));
+  EXPECT_EQ(RunImage::isa_from_setting("avx9000", &why), RunImage::best_isa());
+  EXPECT_NE(why.find("VG_DETECT_ISA=avx9000: unknown"), std::string::npos) << why;
+  EXPECT_NE(why.find("using " + best), std::string::npos) << why;
+  EXPECT_EQ(RunImage::isa_from_setting("", &why), RunImage::best_isa());
+  EXPECT_NE(why.find("unknown"), std::string::npos) << why;
+  EXPECT_EQ(RunImage::isa_from_setting("best", &why), RunImage::best_isa());  // not a setting
+  EXPECT_NE(why.find("unknown"), std::string::npos) << why;
+
+  for (const ScanIsa isa : {ScanIsa::avx2, ScanIsa::avx512}) {
+    if (RunImage::supported(isa)) continue;
+    EXPECT_EQ(RunImage::isa_from_setting(RunImage::name(isa), &why), RunImage::best_isa());
+    EXPECT_NE(why.find("not supported"), std::string::npos) << why;
+  }
+}
+
 TEST(RunImage, GrowsItsBufferForAFrameFullOfRuns) {
   cv::Mat img = blank(64, 300);
   for (int y = 0; y < img.rows; ++y) {

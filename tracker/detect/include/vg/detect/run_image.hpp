@@ -5,6 +5,7 @@
 // instruction set the CPU has is chosen at run time (AVX-512BW, AVX2, else SSE2).
 #include <cstddef>
 #include <span>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -33,6 +34,11 @@ class RunImage {
   // unless changed here or by the environment variable VG_DETECT_ISA
   // (portable|sse2|avx2|avx512bw). False, and no change, when unsupported.
   static bool set_default_isa(ScanIsa isa);
+  // The ISA a VG_DETECT_ISA value asks for: the named one when this CPU has it, else the best
+  // one, with `why` saying what was refused (unknown name, or unsupported here); empty when
+  // the value was used as given. The environment variable goes through this once, and a
+  // refused value is reported on stderr.
+  [[nodiscard]] static ScanIsa isa_from_setting(std::string_view value, std::string* why);
   [[nodiscard]] static ScanIsa default_isa();
 
   [[nodiscard]] std::size_t size() const noexcept { return count_; }
