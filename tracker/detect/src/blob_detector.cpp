@@ -20,11 +20,7 @@ void BlobDetector::find(const cv::Mat& image, const cv::Rect& area) {
     const detail::Component& part = parts[c];
     const cv::Rect box = part.box();
     if (!admit(part.area, box, area)) continue;
-    Target t;
-    t.area = part.area;
-    t.bbox = box;
-    t.peak = part.peak.value();
-    t.centre = part.centroid();
+    Target t = detail::target_of(part);
     if (p.refinement == Refinement::weighted) {
       if (const auto centre = detail::weighted_centroid(image, box, area, p, isa))
         t.centre = *centre;

@@ -30,6 +30,16 @@ struct Component {
   }
 };
 
+// The target a component makes: its area, box and peak, centred on its binary centroid.
+inline Target target_of(const Component& part) {
+  Target t;
+  t.area = part.area;
+  t.bbox = part.box();
+  t.peak = part.peak.value();
+  t.centre = part.centroid();
+  return t;
+}
+
 class Components {
  public:
   // grow: 0 joins runs whose columns overlap (4-connectivity), 1 also diagonal ones (8).

@@ -42,9 +42,13 @@ Detections Detector::detect(const cv::Mat& image, const cv::Rect& roi) {
   return d;
 }
 
-bool Detector::admit(int area, const cv::Rect& bbox, const cv::Rect& search) {
+bool Detector::passes(int area, const cv::Rect& bbox, const cv::Rect& search) const {
   if (area < params_.min_area || area > params_.max_area) return false;
-  if (params_.reject_border && touches_edge(bbox, search)) return false;
+  return !params_.reject_border || !touches_edge(bbox, search);
+}
+
+bool Detector::admit(int area, const cv::Rect& bbox, const cv::Rect& search) {
+  if (!passes(area, bbox, search)) return false;
   ++found_;
   return targets_.size() < params_.max_targets;
 }

@@ -83,18 +83,43 @@ void RedBlueDetector::close_column(int x, int bottom, std::size_t run) {
   }
 }
 
-void RedBlueDetector::find(const cv::Mat& image, const cv::Rect& area) {
-  const DetectParams& p = params();
-  runs_.encode(image, area, p.threshold);
-  const detail::RefineIsa isa = detail::resolve_refine_isa();
-  detail::Components& parts = *components_;
-  parts.label(image, runs_, 1);
-  junctions_.assign(parts.size(), Junction{});
-  x0_ = area.x;
-  if (columns_.size() < static_cast<std::size_t>(area.width)) {
-    columns_.resize(static_cast<std::size_t>(area.width));
+RedBlueDetector::Junction RedBlueDetector::middle_junction(const cv::Mat& image, int c,
+                                                           const cv::Rect& box) {
+  const int t = params().threshold;
+  const int top = box.y;
+  const int bottom = box.y + box.height - 1;
+  const std::size_t step = image.step[0];
+  // The bright vertical run of column x through row y: a column's bright pixels next to the
+  // component are the component's, so the run stays inside its box.
+  const auto blue2_of = [&](int x, int y) {
+    const std::uint8_t* col = image.ptr<std::uint8_t>(0) + x;
+    int s = y;
+    while (s > top && col[static_cast<std::size_t>(s - 1) * step] > t) --s;
+    int e = y;
+    while (e < bottom && col[static_cast<std::size_t>(e + 1) * step] > t) ++e;
+    return s + e;
+  };
+  const int mid2 = top + bottom;  // twice the middle row: one row, or two when odd
+  for (int y = mid2 / 2; y <= (mid2 + 1) / 2; ++y) {
+    const int first = runs_.find_overlap(y, box.x, box.x + box.width - 1);
+    if (first < 0) continue;
+    const int end = runs_.row_begin(y + 1);
+    for (int k = first; k < end; ++k) {
+      const Run& r = runs_[static_cast<std::size_t>(k)];
+      if (r.x0 >= box.x + box.width) break;
+      if (components_->of_run(static_cast<std::size_t>(k)) != c) continue;
+      // The red mark's column(s): the centre column, or the two beside a half-pixel centre.
+      const int red2 = r.x0 + r.x1;
+      for (int x = red2 / 2; x <= (red2 + 1) / 2; ++x) {
+        const int blue2 = blue2_of(x, y);
+        if (y == blue2 / 2 || y == (blue2 + 1) / 2) return Junction{red2, blue2};
+      }
+    }
   }
+  return Junction{};
+}
 
+void RedBlueDetector::sweep_junctions() {
   // Vertical scan lines, followed row by row from the horizontal runs: a column's vertical
   // run opens on the row where the column turns bright (the parts of this row's runs not
   // covered by the previous row's) and closes on the first row where it is dark again (the
@@ -134,17 +159,36 @@ void RedBlueDetector::find(const cv::Mat& image, const cv::Rect& area) {
     prev_y = y;
   }
   close(prev, prev_end, prev_y);
+}
 
+void RedBlueDetector::find(const cv::Mat& image, const cv::Rect& area) {
+  const DetectParams& p = params();
+  runs_.encode(image, area, p.threshold);
+  const detail::RefineIsa isa = detail::resolve_refine_isa();
+  detail::Components& parts = *components_;
+  parts.label(image, runs_, 1);
+  x0_ = area.x;
+  bool swept = false;
   for (std::size_t c = 0; c < parts.size(); ++c) {
-    const Junction& j = junctions_[c];
-    if (!parts.is_root(c) || j.x2 < 0) continue;
+    if (!parts.is_root(c)) continue;
     const detail::Component& part = parts[c];
     const cv::Rect box = part.box();
+    if (!passes(part.area, box, area)) continue;
+    Junction j = middle_junction(image, static_cast<int>(c), box);
+    if (j.x2 < 0) {  // not on the middle row: the first junction of the sweep, if any
+      if (!swept) {
+        junctions_.assign(parts.size(), Junction{});
+        if (columns_.size() < static_cast<std::size_t>(area.width)) {
+          columns_.resize(static_cast<std::size_t>(area.width));
+        }
+        sweep_junctions();
+        swept = true;
+      }
+      j = junctions_[c];
+      if (j.x2 < 0) continue;
+    }
     if (!admit(part.area, box, area)) continue;
-    Target t;
-    t.area = part.area;
-    t.bbox = box;
-    t.peak = part.peak.value();
+    Target t = detail::target_of(part);
     t.centre = cv::Point2d(j.x2 / 2.0, j.y2 / 2.0);  // the junction (half pixels)
     if (p.refinement == Refinement::binary) {
       t.centre = part.centroid();

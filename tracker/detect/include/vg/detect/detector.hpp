@@ -34,6 +34,8 @@ class Detector {
   // Counts a candidate that passes the area and border filters; true when there is still
   // room for it under max_targets (the caller then refines it and appends it to targets_).
   bool admit(int area, const cv::Rect& bbox, const cv::Rect& search);
+  // The area and border filters alone (admit() applies them too, then counts).
+  [[nodiscard]] bool passes(int area, const cv::Rect& bbox, const cv::Rect& search) const;
 
   std::vector<Target> targets_;
   std::size_t found_{0};

@@ -3,12 +3,15 @@
 // bright run on a horizontal scan line is marked red, the centre of every bright run on a
 // vertical scan line blue; a pixel marked both red and blue is a target centre. Run centres
 // fall on half pixels, so the unrefined centre has half-pixel resolution on each axis.
-// Implementation: the horizontal runs come from one SIMD pass over the rows (RunImage); the
-// vertical runs are followed from the differences between the runs of consecutive rows, so
-// only columns where a vertical run starts or ends are visited. Each column keeps 64-row
-// bit masks of its red marks, so a closing vertical run finds the red mark at its centre in
-// one test. The target's pixels (area, box, peak, refinement) are the 8-connected component
-// of the junction's run; a component reports its first junction once.
+// Implementation: the horizontal runs come from one SIMD pass over the rows (RunImage) and
+// are joined into 8-connected components. A component's junction is looked for first on its
+// middle row(s): the run there marks its centre column(s) red, and the column's vertical run
+// (read from the pixels, up and down) is blue on that row or not; compact targets are settled
+// by this one test. Only when no component's middle row holds a junction is the whole frame
+// swept for the vertical runs (followed from the differences between the runs of consecutive
+// rows, each column keeping 64-row bit masks of its red marks), and the component gets the
+// first junction in the order its vertical runs end. A component without a junction is not a
+// Red-Blue target. The target's pixels (area, box, peak, refinement) are the component's.
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -50,6 +53,10 @@ class RedBlueDetector final : public Detector {
     int x2{-1};  // twice the centre (half pixels); -1: none yet
     int y2{-1};
   };
+  // A junction on the middle row(s) of component c (box `box`), or none (x2 < 0).
+  [[nodiscard]] Junction middle_junction(const cv::Mat& image, int c, const cv::Rect& box);
+  // The sweep over the whole area: junctions_[c] = the first junction of every component c.
+  void sweep_junctions();
   std::vector<Column> columns_;
   std::vector<Junction> junctions_;  // per component
   int x0_{0};                        // first column of the searched area
