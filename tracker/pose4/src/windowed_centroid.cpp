@@ -7,8 +7,9 @@
 #include <cstring>
 #include <numbers>
 
-#if defined(__SSE2__)
-#include <emmintrin.h>
+#if defined(__x86_64__) || defined(__i386__)
+#include <immintrin.h>
+#define VG_POSE4_X86 1
 #endif
 
 namespace vg::pose4 {
@@ -16,53 +17,88 @@ namespace {
 
 constexpr int kMaxSide = 129;  // window side limit (sigma up to 16 px)
 
-// Median of the pixels in the ring [r0, r1] around c (0 when the ring is empty). Each row is
-// visited only over the columns that can be in the ring (bounds from sqrt, one pixel wider),
-// and every candidate is tested exactly.
+// The integers x with (x - cx)^2 + dy2 <= r2 (< r2 when strict): an interval [lo, hi], empty
+// when lo > hi, from sqrt. `origin` is an integer left of every end, so that truncation is
+// floor. A pixel within rounding of the circle (|d2 - r2| ~ 1e-13 px^2) may fall on either
+// side, as it may in any evaluation of the test.
+struct Span {
+  int lo, hi;
+};
+inline Span disc_span(double cx, double dy2, double r2, bool strict, int origin) {
+  const double half = std::sqrt(std::max(r2 - dy2, 0.0));
+  const double a = cx - half - origin, b = cx + half - origin;
+  const int fa = static_cast<int>(a), fb = static_cast<int>(b);
+  // lo = ceil(a) (strict: floor(a) + 1), hi = floor(b) (strict: ceil(b) - 1).
+  const bool a_int = static_cast<double>(fa) == a, b_int = static_cast<double>(fb) == b;
+  const int lo = origin + fa + static_cast<int>(strict || !a_int);
+  const int hi = origin + fb - static_cast<int>(strict && b_int);
+  return {r2 - dy2 >= 0 ? lo : 1, r2 - dy2 >= 0 ? hi : 0};
+}
+
+// Median of the pixels in the ring r0 <= |x - c| <= r1 (0 when the ring is empty): per row the
+// outer disc's span less the hole's, so no per-pixel test. The spans of all rows first (no
+// dependency between rows, so their latencies overlap), then the histogram, four interleaved
+// ones so that runs of equal background values do not wait on each other's increments.
 double ring_median(const cv::Mat& image, cv::Point2d c, double r0, double r1) {
-  std::array<int, 256> hist{};
-  int n = 0;
-  const int x0 = std::max(0, static_cast<int>(std::floor(c.x - r1)));
-  const int x1 = std::min(image.cols - 1, static_cast<int>(std::ceil(c.x + r1)));
   const int y0 = std::max(0, static_cast<int>(std::floor(c.y - r1)));
   const int y1 = std::min(image.rows - 1, static_cast<int>(std::ceil(c.y + r1)));
+  const int origin = static_cast<int>(std::floor(c.x - r1)) - 2;
   const double r0s = r0 * r0, r1s = r1 * r1;
-  auto add = [&](const std::uint8_t* row, int xa, int xb, double dy2) {
-    for (int x = std::max(xa, x0); x <= std::min(xb, x1); ++x) {
-      const double d2 = (x - c.x) * (x - c.x) + dy2;
-      if (d2 >= r0s && d2 <= r1s) ++hist[row[x]], ++n;
-    }
-  };
-  for (int y = y0; y <= y1; ++y) {
+  std::array<Span, kMaxSide + 8> outer, hole;  // rows: 2 r1 + 2 at most
+  const int rows = std::min(y1 - y0 + 1, static_cast<int>(outer.size()));
+  for (int k = 0; k < rows; ++k) {
+    const int y = y0 + k;
     const double dy2 = (y - c.y) * (y - c.y);
-    if (dy2 > r1s) continue;
-    const std::uint8_t* row = image.ptr<std::uint8_t>(y);
-    const double outer = std::sqrt(r1s - dy2);
-    const int xa = static_cast<int>(std::floor(c.x - outer)) - 1;
-    const int xb = static_cast<int>(std::ceil(c.x + outer)) + 1;
-    if (dy2 >= r0s) {
-      add(row, xa, xb, dy2);
-      continue;
-    }
-    const double inner = std::sqrt(r0s - dy2);  // |x - c.x| < inner is inside the hole
-    add(row, xa, static_cast<int>(std::ceil(c.x - inner)) + 1, dy2);
-    add(row, std::max(static_cast<int>(std::floor(c.x + inner)) - 1,
-                      static_cast<int>(std::ceil(c.x - inner)) + 2),
-        xb, dy2);
+    outer[static_cast<std::size_t>(k)] = disc_span(c.x, dy2, r1s, false, origin);
+    hole[static_cast<std::size_t>(k)] = disc_span(c.x, dy2, r0s, true, origin);
   }
+  // The ring's pixels gathered row span by row span (32-byte copies where the image buffer
+  // allows, the span's length kept), then counted.
+  std::array<std::uint8_t, 8 * (kMaxSide + 8) * 4 + 64> ring;  // NOLINT: written before read
+  int n = 0;
+  auto gather = [&](const std::uint8_t* row, int xa, int xb) {
+    xa = std::max(xa, 0), xb = std::min(xb, image.cols - 1);
+    const int len = xb - xa + 1;
+    if (len <= 0) return;
+    if (len <= 32 && row + xa + 32 <= image.datalimit) {
+      std::memcpy(ring.data() + n, row + xa, 32);
+    } else {
+      std::memcpy(ring.data() + n, row + xa, static_cast<std::size_t>(len));
+    }
+    n += len;
+  };
+  for (int k = 0; k < rows; ++k) {
+    const Span o = outer[static_cast<std::size_t>(k)], h = hole[static_cast<std::size_t>(k)];
+    const std::uint8_t* row = image.ptr<std::uint8_t>(y0 + k);
+    if (h.lo > h.hi) {
+      gather(row, o.lo, o.hi);
+    } else {
+      gather(row, o.lo, std::min(o.hi, h.lo - 1));
+      gather(row, std::max(o.lo, h.hi + 1), o.hi);
+    }
+  }
+  std::array<std::array<std::uint16_t, 256>, 4> hist;
+  std::memset(hist.data(), 0, sizeof hist);
+  int i = 0;
+  for (; i + 3 < n; i += 4) {
+    ++hist[0][ring[static_cast<std::size_t>(i)]];
+    ++hist[1][ring[static_cast<std::size_t>(i + 1)]];
+    ++hist[2][ring[static_cast<std::size_t>(i + 2)]];
+    ++hist[3][ring[static_cast<std::size_t>(i + 3)]];
+  }
+  for (; i < n; ++i) ++hist[0][ring[static_cast<std::size_t>(i)]];
   if (n == 0) return 0;
   int acc = 0;
   for (int v = 0; v < 256; ++v)
-    if ((acc += hist[v]) * 2 >= n) return v;
+    if ((acc += hist[0][v] + hist[1][v] + hist[2][v] + hist[3][v]) * 2 >= n) return v;
   return 255;
 }
 
 // w[i] = exp(-(i - c)^2 k) for i in [i0, i1], by the recurrence w[i + 1] = w[i] r[i],
-// r[i + 1] = r[i] exp(-2k): three exp() per axis instead of one per pixel.
-void gaussian_weights(double* w, int i0, int i1, double c, double k) {
+// r[i + 1] = r[i] q with q = exp(-2k): two exp() per axis instead of one per pixel.
+void gaussian_weights(double* w, int i0, int i1, double c, double k, double q) {
   double wi = std::exp(-(i0 - c) * (i0 - c) * k);
   double ri = std::exp(-(2 * (i0 - c) + 1) * k);
-  const double q = std::exp(-2 * k);
   for (int i = i0; i <= i1; ++i) {
     w[i] = wi;
     wi *= ri;
@@ -70,36 +106,100 @@ void gaussian_weights(double* w, int i0, int i1, double c, double k) {
   }
 }
 
-// cw[i] += a v[i], cwy[i] += b v[i], cwy2[i] += c v[i] for the pixels v of row[i0..i1].
-void accumulate_columns(const std::uint8_t* row, int i0, int i1, float a, float b, float c,
-                        float* cw, float* cwy, float* cwy2) {
-  int i = i0;
-#if defined(__SSE2__)
-  const __m128 va = _mm_set1_ps(a), vb = _mm_set1_ps(b), vc = _mm_set1_ps(c);
-  const __m128i zero = _mm_setzero_si128();
-  for (; i + 3 <= i1; i += 4) {
-    std::int32_t four;
-    std::memcpy(&four, row + i, 4);
-    const __m128i bytes = _mm_cvtsi32_si128(four);
-    const __m128 v =
-        _mm_cvtepi32_ps(_mm_unpacklo_epi16(_mm_unpacklo_epi8(bytes, zero), zero));
-    _mm_storeu_ps(cw + i, _mm_add_ps(_mm_loadu_ps(cw + i), _mm_mul_ps(va, v)));
-    _mm_storeu_ps(cwy + i, _mm_add_ps(_mm_loadu_ps(cwy + i), _mm_mul_ps(vb, v)));
-    _mm_storeu_ps(cwy2 + i, _mm_add_ps(_mm_loadu_ps(cwy2 + i), _mm_mul_ps(vc, v)));
-  }
-#endif
+// The window's column sums, in float: for each column i in [i0, i1] of the rows
+// top[0], top[step], ... (n rows), s0[i] = sum_j a[j] v(j, i), s1 with b[j], s2 with c[j],
+// accumulated row by row from 0 (mul, then add: every path below gives the same bits).
+struct ColumnSums {
+  const std::uint8_t* top;
+  std::size_t step;
+  int first;  // the first column wanted
+  int rows;
+  const float *a, *b, *c;
+  float *s0, *s1, *s2;
+};
+
+void column_sums_scalar(const ColumnSums& k, int i, int i1) {
   for (; i <= i1; ++i) {
-    const float v = row[i];
-    cw[i] += a * v;
-    cwy[i] += b * v;
-    cwy2[i] += c * v;
+    float x0 = 0, x1 = 0, x2 = 0;
+    const std::uint8_t* p = k.top + i;
+    for (int j = 0; j < k.rows; ++j, p += k.step) {
+      const float v = *p;
+      x0 += k.a[j] * v;
+      x1 += k.b[j] * v;
+      x2 += k.c[j] * v;
+    }
+    k.s0[i] = x0, k.s1[i] = x1, k.s2[i] = x2;
   }
+}
+
+#if VG_POSE4_X86
+// Four columns at a time, the three sums in registers over all rows.
+int column_sums_sse2(const ColumnSums& k, int i, int i1) {
+  for (; i + 3 <= i1 || (i <= i1 && i1 - 3 >= k.first); i += 4) {
+    i = std::min(i, i1 - 3);  // the last block overlaps the one before: same bits, no tail
+    __m128 x0 = _mm_setzero_ps(), x1 = _mm_setzero_ps(), x2 = _mm_setzero_ps();
+    const __m128i zero = _mm_setzero_si128();
+    const std::uint8_t* p = k.top + i;
+    for (int j = 0; j < k.rows; ++j, p += k.step) {
+      std::int32_t four;
+      std::memcpy(&four, p, 4);
+      const __m128 v = _mm_cvtepi32_ps(
+          _mm_unpacklo_epi16(_mm_unpacklo_epi8(_mm_cvtsi32_si128(four), zero), zero));
+      x0 = _mm_add_ps(x0, _mm_mul_ps(_mm_set1_ps(k.a[j]), v));
+      x1 = _mm_add_ps(x1, _mm_mul_ps(_mm_set1_ps(k.b[j]), v));
+      x2 = _mm_add_ps(x2, _mm_mul_ps(_mm_set1_ps(k.c[j]), v));
+    }
+    _mm_storeu_ps(k.s0 + i, x0);
+    _mm_storeu_ps(k.s1 + i, x1);
+    _mm_storeu_ps(k.s2 + i, x2);
+  }
+  return i;
+}
+
+// Eight columns at a time (AVX2, no FMA: the same rounding as the paths above).
+__attribute__((target("avx2"))) int column_sums_avx2(const ColumnSums& k, int i, int i1) {
+  for (; i + 7 <= i1 || (i <= i1 && i1 - 7 >= k.first); i += 8) {
+    i = std::min(i, i1 - 7);  // the last block overlaps the one before: same bits, no tail
+    __m256 x0 = _mm256_setzero_ps(), x1 = _mm256_setzero_ps(), x2 = _mm256_setzero_ps();
+    const std::uint8_t* p = k.top + i;
+    for (int j = 0; j < k.rows; ++j, p += k.step) {
+      const __m256 v = _mm256_cvtepi32_ps(
+          _mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(p))));
+      x0 = _mm256_add_ps(x0, _mm256_mul_ps(_mm256_set1_ps(k.a[j]), v));
+      x1 = _mm256_add_ps(x1, _mm256_mul_ps(_mm256_set1_ps(k.b[j]), v));
+      x2 = _mm256_add_ps(x2, _mm256_mul_ps(_mm256_set1_ps(k.c[j]), v));
+    }
+    _mm256_storeu_ps(k.s0 + i, x0);
+    _mm256_storeu_ps(k.s1 + i, x1);
+    _mm256_storeu_ps(k.s2 + i, x2);
+  }
+  return i;
+}
+
+bool has_avx2() {
+  static const bool yes = __builtin_cpu_supports("avx2");
+  return yes;
+}
+#endif
+
+void column_sums(const ColumnSums& k, int i0, int i1, detail::ColumnIsa isa) {
+  int i = i0;
+#if VG_POSE4_X86
+  if (isa == detail::ColumnIsa::Best && has_avx2()) i = column_sums_avx2(k, i, i1);
+  if (isa != detail::ColumnIsa::Scalar) i = column_sums_sse2(k, i, i1);
+#else
+  (void)isa;
+#endif
+  column_sums_scalar(k, i, i1);
 }
 
 }  // namespace
 
+namespace detail {
+
 std::optional<cv::Point2d> windowed_centroid(const cv::Mat& image, cv::Point2d start,
-                                             double area_px, const WindowedCentroidParams& p) {
+                                             double area_px, const WindowedCentroidParams& p,
+                                             ColumnIsa isa) {
   if (image.empty() || image.type() != CV_8UC1 || !std::isfinite(start.x) ||
       !std::isfinite(start.y))
     return std::nullopt;
@@ -116,9 +216,10 @@ std::optional<cv::Point2d> windowed_centroid(const cv::Mat& image, cv::Point2d s
   if (px0 < 0 || py0 < 0 || px0 + side > image.cols || py0 + side > image.rows) return std::nullopt;
   const double b = ring_median(image, start, reach, reach + 2);
   const double inv2s2 = 1 / (2 * s * s);
+  const double q = std::exp(-2 * inv2s2);
   cv::Point2d c = start;
-  std::array<double, kMaxSide> wx{}, wy{}, col_wd{}, col_wyd{}, col_wy2d{};
-  std::array<float, kMaxSide> col_w{}, col_wy{}, col_wy2{};
+  std::array<double, kMaxSide> wx, wy;  // written before read
+  std::array<float, kMaxSide> fw, fwdy, fwdy2, col_w, col_wy, col_wy2;
   for (int it = 0; it < p.iterations; ++it) {
     // The gaussian window is separable: one row and one column of weights per iteration,
     // cut at `reach` (its weight there is exp(-8)). Coordinates relative to the patch corner.
@@ -127,56 +228,65 @@ std::optional<cv::Point2d> windowed_centroid(const cv::Mat& image, cv::Point2d s
     const int i1 = std::min(side - 1, static_cast<int>(std::ceil(cx + reach)));
     const int j0 = std::max(0, static_cast<int>(std::floor(cy - reach)));
     const int j1 = std::min(side - 1, static_cast<int>(std::ceil(cy + reach)));
-    gaussian_weights(wx.data(), i0, i1, cx, inv2s2);
-    gaussian_weights(wy.data(), j0, j1, cy, inv2s2);
-    // Column sums first (over the rows, of wy, wy dy and wy dy^2 times the image): the inner
-    // loop has no reduction chain. The background b comes off afterwards, as b times the
-    // sums of the weights alone.
-    // Accumulated in float, four columns at a time (SSE2): at most 2 reach + 1 terms per
-    // column, so the relative error stays ~1e-6 (the centre moves by ~1e-5 px at most, three
-    // orders below the noise of an LED centre).
-    std::fill(col_w.begin() + i0, col_w.begin() + i1 + 1, 0.0f);
-    std::fill(col_wy.begin() + i0, col_wy.begin() + i1 + 1, 0.0f);
-    std::fill(col_wy2.begin() + i0, col_wy2.begin() + i1 + 1, 0.0f);
+    gaussian_weights(wx.data(), i0, i1, cx, inv2s2, q);
+    gaussian_weights(wy.data(), j0, j1, cy, inv2s2, q);
+    // Column sums first (over the rows, of wy, wy dy and wy dy^2 times the image): no
+    // reduction chain across columns. The background b comes off afterwards, as b times the
+    // sums of the weights alone. In float, at most 2 reach + 1 terms per column, so the
+    // relative error stays ~1e-6 (the centre moves by ~1e-5 px at most, three orders below
+    // the noise of an LED centre).
     double sum_wy = 0, sum_wydy = 0, sum_wydy2 = 0;
     for (int j = j0; j <= j1; ++j) {
-      const std::uint8_t* row = image.ptr<std::uint8_t>(py0 + j) + px0;
       const double dy = j - cy;
       const double w = wy[j], wdy = w * dy, wdy2 = wdy * dy;
       sum_wy += w, sum_wydy += wdy, sum_wydy2 += wdy2;
-      accumulate_columns(row, i0, i1, static_cast<float>(w), static_cast<float>(wdy),
-                         static_cast<float>(wdy2), col_w.data(), col_wy.data(), col_wy2.data());
+      fw[j - j0] = static_cast<float>(w);
+      fwdy[j - j0] = static_cast<float>(wdy);
+      fwdy2[j - j0] = static_cast<float>(wdy2);
     }
-    std::array<double, kMaxSide>& cw = col_wd;
-    std::array<double, kMaxSide>& cwy = col_wyd;
-    std::array<double, kMaxSide>& cwy2 = col_wy2d;
-    for (int i = i0; i <= i1; ++i) {
-      cw[i] = col_w[i] - b * sum_wy;
-      cwy[i] = col_wy[i] - b * sum_wydy;
-      cwy2[i] = col_wy2[i] - b * sum_wydy2;
-    }
+    const ColumnSums sums{image.ptr<std::uint8_t>(py0 + j0) + px0,
+                          image.step[0],
+                          i0,
+                          j1 - j0 + 1,
+                          fw.data(),
+                          fwdy.data(),
+                          fwdy2.data(),
+                          col_w.data(),
+                          col_wy.data(),
+                          col_wy2.data()};
+    column_sums(sums, i0, i1, isa);
     double sw = 0, swx = 0, swy = 0, swr2 = 0;
     for (int i = i0; i <= i1; ++i) {
       const double dx = i - cx;
       const double w = wx[i];
-      sw += w * col_wd[i];
-      swx += w * dx * col_wd[i];
-      swy += w * col_wyd[i];
-      swr2 += w * (dx * dx * col_wd[i] + col_wy2d[i]);
+      const double cw = col_w[i] - b * sum_wy;
+      const double cwy = col_wy[i] - b * sum_wydy;
+      const double cwy2 = col_wy2[i] - b * sum_wydy2;
+      sw += w * cw;
+      swx += w * dx * cw;
+      swy += w * cwy;
+      swr2 += w * (dx * dx * cw + cwy2);
     }
     if (!(sw > 0)) return std::nullopt;
     // Gain of the step: for a gaussian spot of sigma p under the window of sigma s the
     // windowed centroid moves by s^2 / (s^2 + p^2) of the offset; q = (windowed second
     // moment) / s^2 = p^2 / (s^2 + p^2) gives the gain 1 / (1 - q) that cancels it in one
     // step (2 for a matched window). The fixed point, the spot's centre, does not depend on it.
-    const double q = std::clamp(swr2 / sw / 2 / (s * s), 0.0, 0.5);
-    const double gain = 1 / (1 - q);
+    const double moment = std::clamp(swr2 / sw / 2 / (s * s), 0.0, 0.5);
+    const double gain = 1 / (1 - moment);
     const cv::Point2d step(gain * swx / sw, gain * swy / sw);
     c += step;
     if (cv::norm(c - start) > s + 1) return std::nullopt;
     if (std::abs(step.x) < p.tolerance_px && std::abs(step.y) < p.tolerance_px) break;
   }
   return c;
+}
+
+}  // namespace detail
+
+std::optional<cv::Point2d> windowed_centroid(const cv::Mat& image, cv::Point2d start,
+                                             double area_px, const WindowedCentroidParams& p) {
+  return detail::windowed_centroid(image, start, area_px, p, detail::ColumnIsa::Best);
 }
 
 }  // namespace vg::pose4

@@ -134,5 +134,47 @@ TEST(WindowedCentroid, MatchesTheStraightforwardIteration) {
   }
 }
 
+// The column sums on AVX2, SSE2 and in plain C++ give the same centre to the last bit, so a
+// figure measured on one machine holds on another.
+TEST(WindowedCentroid, EveryInstructionSetGivesTheSameBits) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> frac(0, 1), radius(0.6, 6.0);
+  std::normal_distribution<double> noise(0, 2);
+  for (int trial = 0; trial < 60; ++trial) {
+    const double u = 19 + frac(rng), v = 19 + frac(rng), r = radius(rng);
+    cv::Mat im = spot_image(u, v, r);
+    for (int y = 0; y < im.rows; ++y)
+      for (int x = 0; x < im.cols; ++x)
+        im.at<std::uint8_t>(y, x) =
+            cv::saturate_cast<std::uint8_t>(im.at<std::uint8_t>(y, x) + noise(rng));
+    const cv::Point2d start(u + 0.6 * (frac(rng) - 0.5), v + 0.6 * (frac(rng) - 0.5));
+    const double area = std::numbers::pi * r * r;
+    const auto best = detail::windowed_centroid(im, start, area, {}, detail::ColumnIsa::Best);
+    for (const auto isa : {detail::ColumnIsa::Sse2, detail::ColumnIsa::Scalar}) {
+      const auto other = detail::windowed_centroid(im, start, area, {}, isa);
+      ASSERT_EQ(best.has_value(), other.has_value()) << trial;
+      if (best) {
+        EXPECT_EQ(best->x, other->x) << trial;
+        EXPECT_EQ(best->y, other->y) << trial;
+      }
+    }
+  }
+}
+
+// A spot in a window of a larger image (a non-continuous cv::Mat, as an ROI view is) gives the
+// same centre as in its own image: the row step is honoured and nothing past the view is read.
+TEST(WindowedCentroid, HonoursTheRowStepOfAView) {
+  const cv::Mat im = spot_image(20.3, 19.6, 2.5);
+  cv::Mat big(80, 90, CV_8UC1, cv::Scalar(6));
+  im.copyTo(big(cv::Rect(30, 25, 40, 40)));
+  const cv::Mat view = big(cv::Rect(30, 25, 40, 40));
+  ASSERT_FALSE(view.isContinuous());
+  const auto a = windowed_centroid(im, {20.5, 19.5}, 20);
+  const auto b = windowed_centroid(view, {20.5, 19.5}, 20);
+  ASSERT_TRUE(a && b);
+  EXPECT_EQ(a->x, b->x);
+  EXPECT_EQ(a->y, b->y);
+}
+
 }  // namespace
 }  // namespace vg::pose4
