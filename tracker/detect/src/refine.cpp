@@ -203,15 +203,16 @@ std::optional<cv::Point2d> centroid_from(const WindowSums& s, const cv::Mat& ima
   const std::int64_t swx = s.sum_vx - b * s.sum_x;
   const std::int64_t swy = s.sum_vy - b * s.sum_ny;
   if (sw <= 0) return std::nullopt;
-  const cv::Point2d c(static_cast<double>(swx) / static_cast<double>(sw),
-                      static_cast<double>(swy) / static_cast<double>(sw));
   // Signed weights can put the centre of a ragged, faint target anywhere: a centre outside
-  // the target's own box is not a refinement, keep the detector's centre then.
-  if (c.x < box.x - 0.5 || c.x > box.x + box.width - 0.5 || c.y < box.y - 0.5 ||
-      c.y > box.y + box.height - 0.5) {
+  // the target's own box (to its pixels' outer edges) is not a refinement, keep the
+  // detector's centre then. Decided in integers, 2 swx / sw against 2 box.x - 1 and so on:
+  // exactly the comparison of the quotient, without waiting for the division.
+  if (2 * swx < (2 * box.x - 1) * sw || 2 * swx > (2 * (box.x + box.width) - 1) * sw ||
+      2 * swy < (2 * box.y - 1) * sw || 2 * swy > (2 * (box.y + box.height) - 1) * sw) {
     return std::nullopt;
   }
-  return c;
+  return cv::Point2d(static_cast<double>(swx) / static_cast<double>(sw),
+                     static_cast<double>(swy) / static_cast<double>(sw));
 }
 
 std::optional<cv::Point2d> weighted_centroid_impl(const cv::Mat& image, const cv::Rect& box,

@@ -13,8 +13,83 @@
 #endif
 
 namespace vg::detect::detail {
+namespace {
+
+// Rows y.. y + 3 of the window (16 bytes each) in one register; rows past the window's n
+// rows are read again from row y and masked out by the caller.
+inline __m512i load4(const std::uint8_t* p, int n, std::size_t stride) {
+  const std::size_t s1 = n > 1 ? stride : 0;
+  const std::size_t s2 = n > 2 ? 2 * stride : 0;
+  const std::size_t s3 = n > 3 ? 3 * stride : 0;
+  __m512i v = _mm512_castsi128_si512(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p)));
+  v = _mm512_inserti32x4(v, _mm_loadu_si128(reinterpret_cast<const __m128i*>(p + s1)), 1);
+  v = _mm512_inserti32x4(v, _mm_loadu_si128(reinterpret_cast<const __m128i*>(p + s2)), 2);
+  return _mm512_inserti32x4(v, _mm_loadu_si128(reinterpret_cast<const __m128i*>(p + s3)), 3);
+}
+
+// The bits of the box's pixels among rows y.. y + 3 (box4: the box's columns, four times).
+inline std::uint64_t box_bits(const WindowJob& j, int y, std::uint64_t box4) {
+  const int b0 = j.box_y0 - y < 0 ? 0 : (j.box_y0 - y > 4 ? 4 : j.box_y0 - y);
+  const int b1 = j.box_y1 - y < 0 ? 0 : (j.box_y1 - y > 4 ? 4 : j.box_y1 - y);
+  return b1 > b0 ? (box4 >> (16 * (4 - (b1 - b0)))) << (16 * b0) : 0;
+}
+
+// The usual case: no pixel of the window outside the box is above the threshold (an isolated
+// target), so every pixel of the window carries a weight and the counts and coordinate sums
+// are those of the rectangle. Only the pixel sums remain: v over the window and over its
+// margin, v x and v y. False (s untouched) when some margin pixel is bright.
+bool isolated_window_sums(const WindowJob& j, WindowSums& s) {
+  alignas(64) static constexpr std::uint8_t kLane[64] = {
+      0,  1,  2,  3,  4,  5,  6,  7,  8,  9,  10, 11, 12, 13, 14, 15, 0,  1,  2,  3, 4,  5,
+      6,  7,  8,  9,  10, 11, 12, 13, 14, 15, 0,  1,  2,  3,  4,  5,  6,  7,  8,  9, 10, 11,
+      12, 13, 14, 15, 0,  1,  2,  3,  4,  5,  6,  7,  8,  9,  10, 11, 12, 13, 14, 15};
+  const __m512i xrel = _mm512_load_si512(static_cast<const void*>(kLane));
+  const __m512i zero = _mm512_setzero_si512();
+  const __m512i ones16 = _mm512_set1_epi16(1);
+  const __m512i level = _mm512_set1_epi8(static_cast<char>(j.threshold + 1));
+  const __m512i row_of_lane = _mm512_set_epi64(3, 3, 2, 2, 1, 1, 0, 0);
+  const std::uint64_t cols4 = ((std::uint64_t{1} << j.width) - 1) * 0x0001000100010001ull;
+  const std::uint64_t box4 =
+      (((std::uint64_t{1} << j.box_x1) - 1) & ~((std::uint64_t{1} << j.box_x0) - 1)) *
+      0x0001000100010001ull;
+  __m512i acc_v = zero, acc_mv = zero, acc_vy = zero, acc_vx = zero;
+  std::uint64_t bright_margin = 0;
+  const int y_end = j.y + j.height;
+  for (int y = j.y; y < y_end; y += 4) {
+    const int n = y_end - y < 4 ? y_end - y : 4;
+    const __m512i v = load4(j.first + static_cast<std::size_t>(y - j.y) * j.stride, n, j.stride);
+    const std::uint64_t cols = cols4 >> (16 * (4 - n));
+    const std::uint64_t margin = cols & ~box_bits(j, y, box4);
+    bright_margin |= _mm512_mask_cmpge_epu8_mask(margin, v, level);
+    const __m512i kv = _mm512_maskz_mov_epi8(cols, v);
+    const __m512i row_v = _mm512_sad_epu8(kv, zero);
+    acc_v = _mm512_add_epi64(acc_v, row_v);
+    acc_vy = _mm512_add_epi64(
+        acc_vy, _mm512_mul_epu32(row_v, _mm512_add_epi64(row_of_lane, _mm512_set1_epi64(y))));
+    acc_mv = _mm512_add_epi64(acc_mv, _mm512_sad_epu8(_mm512_maskz_mov_epi8(margin, v), zero));
+    acc_vx = _mm512_add_epi32(acc_vx, _mm512_madd_epi16(_mm512_maddubs_epi16(kv, xrel), ones16));
+  }
+  if (bright_margin != 0) return false;
+  const std::int64_t w = j.width;
+  const std::int64_t h = j.height;
+  const std::int64_t box_pixels =
+      static_cast<std::int64_t>(j.box_x1 - j.box_x0) * (j.box_y1 - j.box_y0);
+  s.n = w * h;
+  s.margin_n = s.n - box_pixels;
+  s.sum_v = _mm512_reduce_add_epi64(acc_v);
+  s.margin_v = _mm512_reduce_add_epi64(acc_mv);
+  s.sum_vx = _mm512_reduce_add_epi32(acc_vx) + s.sum_v * j.x;
+  s.sum_vy = _mm512_reduce_add_epi64(acc_vy);
+  s.sum_x = h * (w * (2 * static_cast<std::int64_t>(j.x) + w - 1) / 2);  // h x (x + .. + x+w-1)
+  s.sum_ny = w * (h * (2 * static_cast<std::int64_t>(j.y) + h - 1) / 2);
+  return true;
+}
+
+}  // namespace
 
 WindowSums window_sums_avx512(const WindowJob& j) {
+  WindowSums s;
+  if (isolated_window_sums(j, s)) return s;
   alignas(64) static constexpr std::uint8_t kLane[64] = {
       0,  1,  2,  3,  4,  5,  6,  7,  8,  9,  10, 11, 12, 13, 14, 15, 0,  1,  2,  3, 4,  5,
       6,  7,  8,  9,  10, 11, 12, 13, 14, 15, 0,  1,  2,  3,  4,  5,  6,  7,  8,  9, 10, 11,
@@ -38,19 +113,9 @@ WindowSums window_sums_avx512(const WindowJob& j) {
   for (int y = j.y; y < y_end; y += 4) {
     // Rows past the window are read again from row y and masked out.
     const int n = y_end - y < 4 ? y_end - y : 4;
-    const std::uint8_t* p = j.first + static_cast<std::size_t>(y - j.y) * j.stride;
-    const std::size_t s1 = n > 1 ? j.stride : 0;
-    const std::size_t s2 = n > 2 ? 2 * j.stride : 0;
-    const std::size_t s3 = n > 3 ? 3 * j.stride : 0;
-    __m512i v = _mm512_castsi128_si512(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p)));
-    v = _mm512_inserti32x4(v, _mm_loadu_si128(reinterpret_cast<const __m128i*>(p + s1)), 1);
-    v = _mm512_inserti32x4(v, _mm_loadu_si128(reinterpret_cast<const __m128i*>(p + s2)), 2);
-    v = _mm512_inserti32x4(v, _mm_loadu_si128(reinterpret_cast<const __m128i*>(p + s3)), 3);
+    const __m512i v = load4(j.first + static_cast<std::size_t>(y - j.y) * j.stride, n, j.stride);
     const std::uint64_t cols = cols4 >> (16 * (4 - n));
-    // Box rows among the four: [b0, b1) relative to y.
-    const int b0 = j.box_y0 - y < 0 ? 0 : (j.box_y0 - y > 4 ? 4 : j.box_y0 - y);
-    const int b1 = j.box_y1 - y < 0 ? 0 : (j.box_y1 - y > 4 ? 4 : j.box_y1 - y);
-    const std::uint64_t in_box = b1 > b0 ? (box4 >> (16 * (4 - (b1 - b0)))) << (16 * b0) : 0;
+    const std::uint64_t in_box = box_bits(j, y, box4);
     const std::uint64_t bright = _mm512_cmpge_epu8_mask(v, level);
     const std::uint64_t keep = cols & ~(bright & ~in_box);
     const std::uint64_t margin = keep & ~in_box;
@@ -68,15 +133,35 @@ WindowSums window_sums_avx512(const WindowJob& j) {
     // v * x (x < 16) in 16-bit pairs, then 32-bit sums.
     acc_vx = _mm512_add_epi32(acc_vx, _mm512_madd_epi16(_mm512_maddubs_epi16(kv, xrel), ones16));
   }
-  WindowSums s;
+  // The seven sums in one reduction tree: pairs of accumulators interleaved per 128-bit lane,
+  // then the four 128-bit lanes folded, leaving {v, n, x, vy, ny, mv, vx, 0}.
+  const __m512i vx64 = _mm512_add_epi64(_mm512_srli_epi64(acc_vx, 32),
+                                        _mm512_and_si512(acc_vx, _mm512_set1_epi64(0xFFFFFFFF)));
+  const auto pair = [](__m512i a, __m512i b) {
+    return _mm512_add_epi64(_mm512_unpacklo_epi64(a, b), _mm512_unpackhi_epi64(a, b));
+  };
+  const __m512i vn = pair(acc_v, acc_n);
+  const __m512i xvy = pair(acc_x, acc_vy);
+  const __m512i nymv = pair(acc_ny, acc_mv);
+  const __m512i vx0 = pair(vx64, zero);
+  // 128-bit lanes [A0 A1 A2 A3] of a and [B0 B1 B2 B3] of b -> [A0+A2 A1+A3 B0+B2 B1+B3].
+  const auto fold = [](__m512i a, __m512i b) {
+    return _mm512_add_epi64(_mm512_shuffle_i64x2(a, b, 0x44), _mm512_shuffle_i64x2(a, b, 0xEE));
+  };
+  const __m512i ab = fold(vn, xvy);
+  const __m512i cd = fold(nymv, vx0);
+  const __m512i all =
+      _mm512_add_epi64(_mm512_shuffle_i64x2(ab, cd, 0x88), _mm512_shuffle_i64x2(ab, cd, 0xDD));
+  alignas(64) std::int64_t sum[8];
+  _mm512_store_si512(static_cast<void*>(sum), all);
   s.margin_n = margin_n;
-  s.margin_v = _mm512_reduce_add_epi64(acc_mv);
-  s.n = _mm512_reduce_add_epi64(acc_n);
-  s.sum_v = _mm512_reduce_add_epi64(acc_v);
-  s.sum_vx = _mm512_reduce_add_epi32(acc_vx) + s.sum_v * j.x;
-  s.sum_x = _mm512_reduce_add_epi64(acc_x) + s.n * j.x;
-  s.sum_vy = _mm512_reduce_add_epi64(acc_vy);
-  s.sum_ny = _mm512_reduce_add_epi64(acc_ny);
+  s.margin_v = sum[5];
+  s.n = sum[1];
+  s.sum_v = sum[0];
+  s.sum_vx = sum[6] + s.sum_v * j.x;
+  s.sum_x = sum[2] + s.n * j.x;
+  s.sum_vy = sum[3];
+  s.sum_ny = sum[4];
   return s;
 }
 

@@ -14,14 +14,21 @@ bool touches_inner_edge(const cv::Rect& box, const cv::Rect& window, const cv::S
           window.y + window.height < image.height);
 }
 
+// std::lround (halves away from zero) without the library call: 0.5 - 2^-54 added with the
+// sign of x, then truncated, rounds exactly as lround does for |x| < 2^52.
+int round_half_away(double x) {
+  return static_cast<int>(std::trunc(x + std::copysign(0.49999999999999994, x)));
+}
+
 cv::Rect window_around(cv::Point2d c, double half, const cv::Size& image) {
   const int h = static_cast<int>(std::ceil(half));
-  const int cx = static_cast<int>(std::lround(c.x));
-  const int cy = static_cast<int>(std::lround(c.y));
+  const int cx = round_half_away(c.x);
+  const int cy = round_half_away(c.y);
   return cv::Rect(cx - h, cy - h, 2 * h + 1, 2 * h + 1) & cv::Rect(cv::Point(0, 0), image);
 }
 
 double norm(cv::Point2d p) { return std::sqrt(p.x * p.x + p.y * p.y); }
+double norm2(cv::Point2d p) { return p.x * p.x + p.y * p.y; }
 
 }  // namespace
 
@@ -106,7 +113,7 @@ bool RoiTracker::follow(const cv::Mat& image, double dt) {
       const Target* best = nullptr;
       double best_dist = std::numeric_limits<double>::infinity();
       for (const Target& t : d.targets) {
-        const double dist = norm(t.centre - predicted);
+        const double dist = norm2(t.centre - predicted);
         if (dist < best_dist) {
           best_dist = dist;
           best = &t;
@@ -124,7 +131,7 @@ bool RoiTracker::follow(const cv::Mat& image, double dt) {
   // Two tracks on one target means one target was lost.
   for (std::size_t i = 0; i < tracks_.size(); ++i) {
     for (std::size_t j = i + 1; j < tracks_.size(); ++j) {
-      if (norm(tracks_[i].position - tracks_[j].position) < 1.0) return false;
+      if (norm2(tracks_[i].position - tracks_[j].position) < 1.0) return false;
     }
   }
   return true;

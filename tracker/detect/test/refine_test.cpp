@@ -3,6 +3,7 @@
 #include "../src/refine.hpp"
 
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
@@ -41,6 +42,40 @@ TEST_P(WeightedCentroidIsa, EqualsTheReferenceLoopOnRandomWindows) {
     EXPECT_EQ(fast->y, ref->y) << k;
   }
   EXPECT_GT(refined, 500);  // the comparison saw real centres, not only rejections
+}
+
+// Spots on a dark frame: most windows have no bright pixel outside the box (the SIMD paths'
+// shortcut for isolated targets), some do (spots close together), some are cut by the image.
+TEST_P(WeightedCentroidIsa, EqualsTheReferenceOnIsolatedAndCrowdedSpots) {
+  cv::Mat img(120, 160, CV_8UC1);
+  cv::RNG rng(23);
+  rng.fill(img, cv::RNG::UNIFORM, 0, 30);
+  std::vector<cv::Rect> boxes;
+  for (int k = 0; k < 150; ++k) {
+    const cv::Point c(rng.uniform(-2, img.cols + 2), rng.uniform(-2, img.rows + 2));
+    const int r = rng.uniform(1, 7);
+    cv::circle(img, c, r, cv::Scalar(rng.uniform(60, 256)), cv::FILLED);
+    boxes.emplace_back(c.x - r, c.y - r, 2 * r + 1, 2 * r + 1);
+  }
+  const cv::Rect limit(0, 0, img.cols, img.rows);
+  int refined = 0;
+  for (const int margin : {0, 1, 2}) {
+    for (const cv::Rect& b : boxes) {
+      DetectParams p;
+      p.threshold = 45;
+      p.refine_margin = margin;
+      const cv::Rect clipped = b & limit;
+      if (clipped.empty()) continue;
+      const auto fast = weighted_centroid(img, clipped, limit, p, GetParam());
+      const auto ref = weighted_centroid(img, clipped, limit, p, RefineIsa::scalar);
+      ASSERT_EQ(fast.has_value(), ref.has_value()) << b;
+      if (!ref) continue;
+      ++refined;
+      EXPECT_EQ(fast->x, ref->x) << b << " margin " << margin;
+      EXPECT_EQ(fast->y, ref->y) << b << " margin " << margin;
+    }
+  }
+  EXPECT_GT(refined, 300);
 }
 
 TEST_P(WeightedCentroidIsa, EqualsTheReferenceOnASpotInsideAnRoiView) {
