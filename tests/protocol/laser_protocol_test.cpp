@@ -76,6 +76,46 @@ TEST(LaserProtocol, AmbientLightAndDistractorsNeverGiveAFalseCursor) {
   }
 }
 
+TEST(LaserProtocol, TheRoomChangingAfterCalibrationNeverGivesAFalseCursor) {
+  const auto rows = measure_room_changes(LaserSetup{});
+  ASSERT_EQ(rows.size(), 7u);
+  for (const auto& r : rows) {
+    SCOPED_TRACE(r.change.name);
+    ASSERT_TRUE(r.screen_found);
+    EXPECT_EQ(r.before.missed, 0);
+    EXPECT_EQ(r.laser_off_frames, 30);
+    EXPECT_EQ(r.false_cursors, 0);
+    if (r.change.usable_after) {
+      // Lights on or off, a dark slide then a white one: every spot found, within the thesis's
+      // +-2 / +-3 screen px (measured worst 2.08, RMS < 1).
+      EXPECT_EQ(r.washed_out_frames, 0);
+      EXPECT_EQ(r.after.missed, 0);
+      EXPECT_LT(r.after.x.worst, 2.5);
+      EXPECT_LT(r.after.y.worst, 2.5);
+      EXPECT_LT(r.after.x.rms, 1.2);
+      EXPECT_LT(r.after.y.rms, 1.2);
+    } else {
+      // Too bright to tell the spot from the screen: said so, and no cursor at all.
+      EXPECT_EQ(r.after.missed, r.after.frames);
+      EXPECT_EQ(r.washed_out_frames, r.laser_off_frames + r.after.frames);
+    }
+  }
+  // The lights switched on: the threshold follows them up; switched off, down.
+  EXPECT_GT(rows[0].threshold_after, rows[0].threshold_before + 15);
+  EXPECT_LT(rows[4].threshold_after, rows[4].threshold_before - 15);
+}
+
+TEST(LaserProtocol, AThresholdFixedAtCalibrationFailsWhenTheLightsGoOn) {
+  // What following the background fixes (docs/protocol.md): the blinds opened after
+  // calibration, and the calibration's threshold gives a cursor on the laser-off screen.
+  LaserSetup fixed;
+  fixed.processing.follow_background = false;
+  const auto changes = default_room_changes();
+  EXPECT_GT(measure_room_change(fixed, changes[5]).false_cursors, 10);
+  // The lights on: the spot is lost in the noise above the old threshold.
+  EXPECT_GT(measure_room_change(fixed, changes[0]).after.missed, 10);
+}
+
 TEST(LaserProtocol, ReportHasTheThesisColumnAndTheCsvEveryFrame) {
   LaserReport r;
   r.accuracy = measure_laser_accuracy(r.setup, 1, &r.records);

@@ -1,8 +1,12 @@
 #include "vg/device/laser_processor.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
+#include <numbers>
 #include <stdexcept>
+#include <string>
 
 #include <opencv2/imgproc.hpp>
 
@@ -20,6 +24,25 @@ detect::DetectParams spot_params(const LaserProcessing& o) {
   return p;
 }
 
+// The standard normal deviate z with P(N(0, 1) <= z) = q (bisection on erfc).
+double normal_deviate(double q) {
+  double lo = -8, hi = 8;
+  for (int i = 0; i < 60; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (0.5 * std::erfc(-mid / std::sqrt(2.0)) < q ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+double norm(cv::Point2d p) { return std::sqrt(p.x * p.x + p.y * p.y); }
+
+bool cut_by(const cv::Rect& box, const cv::Rect& window, const cv::Size& image) {
+  return (box.x <= window.x && window.x > 0) || (box.y <= window.y && window.y > 0) ||
+         (box.x + box.width >= window.x + window.width && window.x + window.width < image.width) ||
+         (box.y + box.height >= window.y + window.height &&
+          window.y + window.height < image.height);
+}
+
 }  // namespace
 
 LaserProcessor::LaserProcessor(LaserProcessing config)
@@ -28,6 +51,37 @@ LaserProcessor::LaserProcessor(LaserProcessing config)
     throw std::invalid_argument("laser: the screen size must be positive");
   if (config_.calibration_frames < 1)
     throw std::invalid_argument("laser: at least one calibration frame is needed");
+  if (!(config_.background_quantile > 0.5 && config_.background_quantile < 1.0) ||
+      config_.background_samples < 16 ||
+      !(config_.background_release > 0.0 && config_.background_release <= 1.0))
+    throw std::invalid_argument(
+        "laser: background quantile must be in (0.5, 1), samples >= 16, release in (0, 1]");
+  background_z_ = normal_deviate(config_.background_quantile);
+}
+
+void LaserProcessor::prepare_background(const cv::Mat& inside) {
+  // Each row's span inside the (eroded, convex) screen. A frame samples every
+  // background_row_step-th of these rows (a different set each frame) at every
+  // kBackgroundColumnStep-th pixel: whole cache lines, which a sparse 2-D grid of a frame
+  // fresh from the camera is not (one miss per sample doubled the laser's time per frame).
+  background_rows_.clear();
+  int area = 0;
+  for (int r = 0; r < inside.rows; ++r) {
+    const auto* row = inside.ptr<std::uint8_t>(r);
+    int c0 = 0;
+    while (c0 < inside.cols && row[c0] == 0) ++c0;
+    int c1 = c0;
+    while (c1 < inside.cols && row[c1] != 0) ++c1;
+    if (c1 > c0) {
+      background_rows_.push_back({r, c0, c1});
+      area += c1 - c0;
+    }
+  }
+  background_row_step_ = std::max(
+      1, static_cast<int>(std::lround(static_cast<double>(area) /
+                                      (kBackgroundColumnStep * config_.background_samples))));
+  background_phase_ = 0;
+  background_.reset();
 }
 
 void LaserProcessor::accumulate(const Frame& frame, LaserResult& out) {
@@ -74,6 +128,10 @@ void LaserProcessor::accumulate(const Frame& frame, LaserResult& out) {
   cv::erode(inside, inside, cv::getStructuringElement(cv::MORPH_RECT, {7, 7}));
   s.white_dn = cv::mean(mean_f, inside)[0];
   s.noise_dn = std::sqrt(std::max(0.0, cv::mean(var_f, inside)[0]) * n / std::max(1.0, n - 1));
+  prepare_background(inside);
+  const cv::Rect image_rect(0, 0, frame.image.cols, frame.image.rows);
+  screen_box_ = cv::boundingRect(screen_polygon_) & image_rect;
+  track_.reset();
   s.spot_threshold = config_.spot_threshold;
   if (config_.adaptive_threshold) {
     const double t = std::ceil(s.white_dn + config_.spot_noise_k * s.noise_dn);
@@ -90,33 +148,140 @@ void LaserProcessor::accumulate(const Frame& frame, LaserResult& out) {
   // A calibration frame shows the white screen, never the laser: no cursor from it.
 }
 
-void LaserProcessor::track(const Frame& frame, LaserResult& out) {
-  out.overlay.screen = screen_->corners_px;
-  out.state = TrackingState::Lost;
-  if (!screen_->spot_detectable) {
-    out.overlay.state = "lost: the screen is too bright to tell the laser spot from it";
-    return;
+void LaserProcessor::follow_background(const cv::Mat& image, LaserResult& out) {
+  const int floor_t = config_.spot_threshold;
+  const int max_t = std::max(config_.spot_threshold, config_.max_spot_threshold);
+  int t = screen_->spot_threshold;
+  out.washed_out = !screen_->spot_detectable;
+  out.background_dn = screen_->white_dn;
+  if (config_.adaptive_threshold && config_.follow_background && !background_rows_.empty()) {
+    std::array<int, 256> histogram{};
+    int samples = 0;
+    for (std::size_t i = static_cast<std::size_t>(background_phase_); i < background_rows_.size();
+         i += static_cast<std::size_t>(background_row_step_)) {
+      const RowSpan& span = background_rows_[i];
+      const auto* row = image.ptr<std::uint8_t>(span.row);
+      for (int c = span.begin; c < span.end; c += kBackgroundColumnStep) ++histogram[row[c]];
+      samples += (span.end - span.begin + kBackgroundColumnStep - 1) / kBackgroundColumnStep;
+    }
+    background_phase_ = (background_phase_ + 1) % background_row_step_;
+    const auto tail = static_cast<int>(
+        std::ceil((1.0 - config_.background_quantile) * static_cast<double>(samples)));
+    int level = 255;
+    for (int count = 0; level > 0; --level)
+      if ((count += histogram[static_cast<std::size_t>(level)]) >= tail) break;
+    const double q = level;
+    if (!background_ || q >= *background_)
+      background_ = q;
+    else
+      *background_ += config_.background_release * (q - *background_);
+    // Shot noise: the variance grows with the level (never taken below the calibrated one).
+    const double white = std::max(screen_->white_dn, 1.0);
+    const double sigma = screen_->noise_dn * std::sqrt(std::max(*background_, white) / white);
+    const double needed = std::ceil(*background_ + (config_.spot_noise_k - background_z_) * sigma);
+    out.background_dn = *background_;
+    out.washed_out = needed > max_t;
+    t = std::clamp(static_cast<int>(needed), floor_t, max_t);
   }
-  const detect::Detections found = detector_.detect(frame.image);
+  out.spot_threshold = t;
+  if (detector_.params().threshold != t) {
+    detect::DetectParams p = detector_.params();
+    p.threshold = t;
+    detector_.set_params(p);
+  }
+}
+
+const detect::Target* LaserProcessor::best_spot(const cv::Mat& image, const cv::Rect& area,
+                                                LaserResult& out) {
+  last_detections_ = detector_.detect(image, area);
   const detect::Target* best = nullptr;
-  for (const auto& t : found.targets) {
+  for (const auto& t : last_detections_.targets) {
     out.overlay.targets.push_back(t.centre);
     if (t.area > config_.max_spot_area_px || t.area < config_.min_spot_area_px) continue;
     if (cv::pointPolygonTest(screen_polygon_, cv::Point2f(t.centre), false) < 0) continue;
     if (!best || t.peak > best->peak || (t.peak == best->peak && t.area > best->area)) best = &t;
   }
-  if (best) {
-    cv::Point2d spot(best->centre);
-    if (config_.windowed_centroid)
-      if (const auto c = pose4::windowed_centroid(frame.image, spot, best->area)) spot = *c;
-    const cv::Vec3d p = screen_->homography * cv::Vec3d(spot.x, spot.y, 1.0);
-    if (std::abs(p[2]) > 1e-12) {
-      out.cursor_px = cv::Point2d(p[0] / p[2], p[1] / p[2]);
-      out.spot_px = spot;
-      out.overlay.cursor = out.spot_px;
-      out.state = TrackingState::Tracking;
-    }
+  return best;
+}
+
+void LaserProcessor::set_cursor(const cv::Mat& image, const detect::Target& best,
+                                LaserResult& out) {
+  spot_area_px_ = best.area;
+  cv::Point2d spot(best.centre);
+  if (config_.windowed_centroid)
+    if (const auto c = pose4::windowed_centroid(image, spot, best.area)) spot = *c;
+  const cv::Vec3d p = screen_->homography * cv::Vec3d(spot.x, spot.y, 1.0);
+  if (std::abs(p[2]) > 1e-12) {
+    out.cursor_px = cv::Point2d(p[0] / p[2], p[1] / p[2]);
+    out.spot_px = spot;
+    out.overlay.cursor = out.spot_px;
+    out.state = TrackingState::Tracking;
   }
+}
+
+bool LaserProcessor::spot_in_window(const cv::Mat& image, double dt_s, LaserResult& out) {
+  cv::Point2d v = track_->velocity;
+  const double speed = norm(v);
+  if (speed > config_.roi.max_speed_px_s) v *= config_.roi.max_speed_px_s / speed;
+  const cv::Point2d predicted = track_->position + v * dt_s;
+  const int half =
+      static_cast<int>(std::ceil(norm(v) * dt_s + track_->radius_px + config_.roi.margin_px));
+  const cv::Rect window =
+      cv::Rect(static_cast<int>(std::lround(predicted.x)) - half,
+               static_cast<int>(std::lround(predicted.y)) - half, 2 * half + 1, 2 * half + 1) &
+      screen_box_;
+  if (window.empty()) return false;
+  const detect::Target* best = best_spot(image, window, out);
+  if (!best || cut_by(best->bbox, window, image.size())) return false;
+  set_cursor(image, *best, out);
+  return out.cursor_px.has_value();
+}
+
+void LaserProcessor::update_track(const LaserResult& out, double dt_s) {
+  if (!out.spot_px || !out.cursor_px) {
+    track_.reset();
+    return;
+  }
+  SpotTrack next;
+  next.position = *out.spot_px;
+  next.velocity = track_ && dt_s > 0 ? (next.position - track_->position) / dt_s : cv::Point2d();
+  next.radius_px = std::sqrt(std::max(1.0, spot_area_px_) / std::numbers::pi) + 1;
+  track_ = next;
+}
+
+void LaserProcessor::track(const Frame& frame, LaserResult& out) {
+  out.overlay.screen = screen_->corners_px;
+  out.state = TrackingState::Lost;
+  const cv::Mat& image = frame.image;
+  if (image.empty() || image.type() != CV_8UC1 || image.cols != screen_->camera_width ||
+      image.rows != screen_->camera_height) {
+    out.overlay.state = "lost: not an 8-bit grey frame of the calibrated size";
+    track_.reset();
+    return;
+  }
+  const double dt_s = frame.capture_ns > last_capture_ns_ && last_capture_ns_ > 0
+                          ? static_cast<double>(frame.capture_ns - last_capture_ns_) * 1e-9
+                          : config_.roi.frame_period_s;
+  last_capture_ns_ = frame.capture_ns;
+  follow_background(image, out);
+  if (out.washed_out) {
+    out.overlay.state = "lost: screen washed out (background " +
+                        std::to_string(static_cast<int>(std::lround(out.background_dn))) +
+                        " DN), no cursor";
+    track_.reset();
+    return;
+  }
+  if (config_.roi.enabled && track_ && spot_in_window(image, dt_s, out)) {
+    out.from_roi = true;
+  } else {
+    out.overlay.targets.clear();
+    out.cursor_px.reset();
+    out.spot_px.reset();
+    out.state = TrackingState::Lost;
+    if (const detect::Target* best = best_spot(image, screen_box_, out))
+      set_cursor(image, *best, out);
+  }
+  update_track(out, dt_s);
   out.overlay.state = out.cursor_px ? "tracking" : "lost: no laser spot";
 }
 

@@ -7,8 +7,9 @@ vg_add_gtest(vg_device_test
   LIBS vg_device vg_synth
   TIMEOUT 60)
 
-# ROI tracking of the 6-DOF mouse against the full search on the same frames.
+# ROI tracking of the 6-DOF mouse and of the laser spot against the full search on the same
+# frames.
 vg_add_gtest(vg_device_roi_test
-  SOURCES mouse6d_roi_test.cpp
+  SOURCES mouse6d_roi_test.cpp laser_roi_test.cpp
   LIBS vg_device vg_synth
   TIMEOUT 60)

@@ -2,6 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <optional>
+#include <vector>
+
+#include <opencv2/imgproc.hpp>
+
 #include "vg/device/screen_corners.hpp"
 #include "vg/synth/synthetic_camera.hpp"
 
@@ -53,10 +58,108 @@ TEST(LaserProcessor, NoScreenMeansStillInitialisingAndBadImagesNeverCrash) {
   EXPECT_FALSE(find_screen_corners(cv::Mat()).has_value());
 }
 
+// A processor calibrated on the "laser" scene (indoor light), and the same screen seen later
+// with `ambient_dn` of room light and the laser at `laser` (nullopt: off).
+struct Room {
+  synth::Scene scene = synth::make_scene("laser");
+  LaserProcessor processor;
+  Room() {
+    const synth::SyntheticCamera cam(scene);
+    for (std::int64_t k = 0; k < 10; ++k) processor.process(frame_of(cam, k));
+  }
+  synth::SyntheticCamera later(double ambient_dn, std::optional<cv::Point2d> laser,
+                               double contrast = 0.3) const {
+    synth::Scene s = scene;
+    s.sensor.ambient_dn = ambient_dn;
+    s.screen->content_contrast = contrast;
+    s.laser_path = [laser](std::int64_t) { return laser; };
+    return synth::SyntheticCamera(s);
+  }
+};
+
+TEST(LaserProcessor, LightsSwitchedOnRaiseTheSpotThresholdWithoutAFalseCursor) {
+  Room room;
+  ASSERT_TRUE(room.processor.calibrated());
+  const int calibrated = room.processor.screen()->spot_threshold;
+  // The lights go on (ambient 6 -> 30 DN) on a white slide: with the calibration's threshold
+  // the screen's noise passes it; followed, no cursor appears while the laser is off ...
+  const auto off = room.later(30, std::nullopt, 0.0);
+  for (std::int64_t k = 10; k < 25; ++k) {
+    const LaserResult r = room.processor.process(frame_of(off, k));
+    EXPECT_FALSE(r.cursor_px.has_value()) << k;
+    EXPECT_FALSE(r.washed_out) << k;
+    EXPECT_GT(r.spot_threshold, calibrated + 15) << k;
+    EXPECT_NEAR(r.background_dn, 200 + 2.6 * 7.4, 6) << k;  // white 170 + 30, its 99.5 %
+  }
+  // ... and the spot is still found where it is.
+  const cv::Point2d at(300, 500);
+  const auto on = room.later(30, at, 0.0);
+  for (std::int64_t k = 25; k < 35; ++k) {
+    const LaserResult r = room.processor.process(frame_of(on, k));
+    ASSERT_TRUE(r.cursor_px) << k;
+    EXPECT_LT(cv::norm(*r.cursor_px - at), 2.0) << k;
+  }
+}
+
+TEST(LaserProcessor, NeitherTheSpotNorAHandDragTheBackground) {
+  Room room;
+  const auto off = room.later(6, std::nullopt);
+  const auto on = room.later(6, cv::Point2d(512, 384));
+  LaserResult plain, spot, hand;
+  for (std::int64_t k = 10; k < 20; ++k) plain = room.processor.process(frame_of(off, k));
+  for (std::int64_t k = 20; k < 30; ++k) spot = room.processor.process(frame_of(on, k));
+  ASSERT_TRUE(spot.cursor_px);
+  EXPECT_NEAR(spot.background_dn, plain.background_dn, 3);
+  EXPECT_NEAR(spot.spot_threshold, plain.spot_threshold, 3);
+  // A hand (dark, 40 % of the screen) in front of it, the spot beside it.
+  const auto box = cv::boundingRect(std::vector<cv::Point2f>(
+      room.processor.screen()->corners_px.begin(), room.processor.screen()->corners_px.end()));
+  for (std::int64_t k = 30; k < 40; ++k) {
+    Frame f = frame_of(on, k);
+    f.image(cv::Rect(box.x, box.y, box.width * 4 / 10, box.height)).setTo(40);
+    hand = room.processor.process(f);
+  }
+  ASSERT_TRUE(hand.cursor_px);
+  EXPECT_NEAR(hand.background_dn, plain.background_dn, 3);
+  EXPECT_NEAR(hand.spot_threshold, plain.spot_threshold, 3);
+}
+
+TEST(LaserProcessor, AWashedOutScreenSaysSoAndGivesNoCursor) {
+  Room room;
+  const auto sunlit = room.later(60, cv::Point2d(512, 384));
+  for (std::int64_t k = 10; k < 20; ++k) {
+    const LaserResult r = room.processor.process(frame_of(sunlit, k));
+    EXPECT_TRUE(r.washed_out) << k;
+    EXPECT_EQ(r.state, TrackingState::Lost);
+    EXPECT_FALSE(r.cursor_px.has_value());
+    EXPECT_NE(r.overlay.state.find("screen washed out"), std::string::npos) << r.overlay.state;
+  }
+  // The lights go down again: the cursor comes back within a few frames (the level falls
+  // gradually, so the threshold does too).
+  const auto indoor = room.later(6, cv::Point2d(512, 384));
+  int found = 0;
+  for (std::int64_t k = 20; k < 50; ++k)
+    found += room.processor.process(frame_of(indoor, k)).cursor_px.has_value();
+  EXPECT_GE(found, 25);
+}
+
+TEST(LaserProcessor, AFrameOfAnotherSizeAfterCalibrationIsLostNotACursor) {
+  Room room;
+  Frame f;
+  f.image = cv::Mat(240, 320, CV_8UC1, cv::Scalar(255));
+  const LaserResult r = room.processor.process(f);
+  EXPECT_EQ(r.state, TrackingState::Lost);
+  EXPECT_FALSE(r.cursor_px.has_value());
+  EXPECT_NE(r.overlay.state.find("calibrated size"), std::string::npos);
+}
+
 TEST(LaserProcessor, RefusesABadConfiguration) {
   LaserProcessing cfg;
   cfg.screen_width = 0;
   EXPECT_THROW(LaserProcessor{cfg}, std::invalid_argument);
+  LaserProcessing quantile;
+  quantile.background_quantile = 1.0;
+  EXPECT_THROW(LaserProcessor{quantile}, std::invalid_argument);
 }
 
 }  // namespace

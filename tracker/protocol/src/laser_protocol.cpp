@@ -57,6 +57,11 @@ ScreenCalibrationError run_scene(const LaserSetup& setup, LaserPath laser, std::
   return corner_error(camera.scene(), processor);
 }
 
+LaserSetup setup_with_level(LaserSetup s, double level_dn) {
+  s.screen_level_dn = level_dn;
+  return s;
+}
+
 void record(LaserRecords* records, const std::string& measure, const LaserSetup& setup,
             const synth::FrameTruth& t, const device::LaserResult& r) {
   if (!records) return;
@@ -113,8 +118,10 @@ synth::Scene laser_scene(const LaserSetup& setup, LaserPath laser, std::int64_t 
   // The screen turned about its vertical axis: the camera sees it off_axis_deg from its normal.
   const synth::Pose pose =
       synth::Pose::from_euler_deg(0.0, setup.off_axis_deg, 0.0, {0.0, 0.0, setup.distance_m});
-  s.screen = synth::screen_from_rectangle(s.camera, pose, setup.screen_width_m,
-                                          setup.screen_height_m);
+  s.screen =
+      synth::screen_from_rectangle(s.camera, pose, setup.screen_width_m, setup.screen_height_m);
+  s.screen->level_dn = setup.screen_level_dn;
+  s.screen->content_contrast = setup.content_contrast;
   s.screen->screen_width = setup.processing.screen_width;
   s.screen->screen_height = setup.processing.screen_height;
   s.screen_white_frames = setup.processing.calibration_frames;
@@ -160,9 +167,8 @@ LaserRate measure_laser_rate(const LaserSetup& setup, int frames, int repeats) {
       setup,
       [w, h](std::int64_t k) {
         const double phase = 2.0 * std::numbers::pi * static_cast<double>(k) / 120.0;
-        return std::optional<cv::Point2d>(
-            cv::Point2d(w * (0.5 + 0.4 * std::sin(3.0 * phase + 0.5)),
-                        h * (0.5 + 0.4 * std::sin(2.0 * phase))));
+        return std::optional<cv::Point2d>(cv::Point2d(w * (0.5 + 0.4 * std::sin(3.0 * phase + 0.5)),
+                                                      h * (0.5 + 0.4 * std::sin(2.0 * phase))));
       },
       calib + frames));
   device::LaserProcessor processor(setup.processing);
@@ -187,8 +193,7 @@ LaserRate measure_laser_rate(const LaserSetup& setup, int frames, int repeats) {
   return r;
 }
 
-std::vector<OffAxisRow> measure_off_axis(const LaserSetup& setup, double max_deg,
-                                         double step_deg) {
+std::vector<OffAxisRow> measure_off_axis(const LaserSetup& setup, double max_deg, double step_deg) {
   std::vector<OffAxisRow> rows;
   for (double a = 0; a <= max_deg + 1e-9; a += step_deg) {
     LaserSetup s = setup;
@@ -222,12 +227,12 @@ std::vector<SusceptibilityRow> measure_laser_susceptibility(const LaserSetup& se
         });
     rows.push_back(row);
   };
-  for (const auto& [name, dn] : std::vector<std::pair<std::string, double>>{
-           {"dark room (ambient 0 DN)", 0.0},
-           {"indoor (ambient 6 DN)", 6.0},
-           {"bright room (ambient 30 DN)", 30.0},
-           {"very bright (ambient 60 DN)", 60.0},
-           {"sunlit (ambient 120 DN)", 120.0}}) {
+  for (const auto& [name, dn] :
+       std::vector<std::pair<std::string, double>>{{"dark room (ambient 0 DN)", 0.0},
+                                                   {"indoor (ambient 6 DN)", 6.0},
+                                                   {"bright room (ambient 30 DN)", 30.0},
+                                                   {"very bright (ambient 60 DN)", 60.0},
+                                                   {"sunlit (ambient 120 DN)", 120.0}}) {
     LaserSetup s = setup;
     s.ambient_dn = dn;
     run(name, s);
@@ -247,6 +252,95 @@ std::vector<SusceptibilityRow> measure_laser_susceptibility(const LaserSetup& se
   const cv::Point2d g = scene.screen->to_camera({0.62 * w, 0.38 * h});
   glint.distractors.push_back({g.x, g.y, 3.0, 40.0, 0.0, 0.0});
   run("a dim reflection on the screen (+40 DN)", glint);
+  return rows;
+}
+
+std::vector<RoomChange> default_room_changes() {
+  std::vector<RoomChange> c(7);
+  c[0].name = "lights switched on (ambient 6 -> 30 DN)";
+  c[0].ambient_after_dn = 30;
+  c[1].name = "lights on, then a white slide (6 -> 30 DN)";
+  c[1].ambient_after_dn = 30;
+  c[1].contrast_after = 0;
+  c[2].name = "dark slide -> white slide (indoor)";
+  c[2].level_before_dn = 40;
+  c[2].contrast_after = 0;
+  c[3].name = "dark slide -> white slide, lights on (6 -> 30 DN)";
+  c[3].level_before_dn = 40;
+  c[3].ambient_after_dn = 30;
+  c[3].contrast_after = 0;
+  c[4].name = "lights switched off (ambient 30 -> 0 DN)";
+  c[4].ambient_before_dn = 30;
+  c[4].ambient_after_dn = 0;
+  c[5].name = "blinds opened (ambient 6 -> 45 DN)";
+  c[5].ambient_after_dn = 45;
+  c[5].usable_after = false;
+  c[6].name = "sunlight (ambient 6 -> 60 DN)";
+  c[6].ambient_after_dn = 60;
+  c[6].usable_after = false;
+  return c;
+}
+
+RoomChangeRow measure_room_change(const LaserSetup& setup, const RoomChange& change) {
+  const int calib = setup.processing.calibration_frames;
+  const std::int64_t at = calib + 10, on_after = at + 30, end = on_after + 25;
+  const LaserPath path = [&setup, calib, at, on_after](std::int64_t k) {
+    if (k < at)
+      return std::optional<cv::Point2d>(grid_point(setup, 5, static_cast<int>(k - calib)));
+    if (k < on_after) return std::optional<cv::Point2d>();
+    return std::optional<cv::Point2d>(grid_point(setup, 5, static_cast<int>(k - on_after)));
+  };
+  LaserSetup before = setup, after = setup;
+  before.ambient_dn = change.ambient_before_dn;
+  before.screen_level_dn = change.level_before_dn;
+  before.content_contrast = change.contrast_before;
+  after.ambient_dn = change.ambient_after_dn;
+  after.screen_level_dn = change.level_after_dn;
+  after.content_contrast = change.contrast_after;
+  // The calibration image is the projector's full white whatever the slide: level 170.
+  const synth::SyntheticCamera calibration(laser_scene(setup_with_level(before, 170.0), path, end));
+  const synth::SyntheticCamera cam_before(laser_scene(before, path, end));
+  const synth::SyntheticCamera cam_after(laser_scene(after, path, end));
+  device::LaserProcessor processor(setup.processing);
+  RoomChangeRow row;
+  row.change = change;
+  auto score = [](LaserAccuracy& a, const synth::FrameTruth& t, const device::LaserResult& r) {
+    ++a.frames;
+    if (!r.cursor_px) {
+      ++a.missed;
+      return;
+    }
+    const cv::Point2d e = *r.cursor_px - t.cursor->screen_px;
+    a.x.add(e.x);
+    a.y.add(e.y);
+    a.dist.add(std::hypot(e.x, e.y));
+  };
+  for (std::int64_t k = 0; k < end; ++k) {
+    const synth::SyntheticCamera& cam = k < calib ? calibration : k < at ? cam_before : cam_after;
+    const synth::SyntheticFrame f = cam.render(k);
+    const device::LaserResult r = processor.process(Frame{f.image, k, f.truth.stamp_ns, {}});
+    if (k < calib) continue;
+    if (k < at) {
+      score(row.before, f.truth, r);
+      row.threshold_before = r.spot_threshold;
+      continue;
+    }
+    row.washed_out_frames += r.washed_out;
+    row.threshold_after = r.spot_threshold;
+    if (k < on_after) {
+      ++row.laser_off_frames;
+      row.false_cursors += r.cursor_px.has_value();
+    } else {
+      score(row.after, f.truth, r);
+    }
+  }
+  row.screen_found = processor.calibrated();
+  return row;
+}
+
+std::vector<RoomChangeRow> measure_room_changes(const LaserSetup& setup) {
+  std::vector<RoomChangeRow> rows;
+  for (const RoomChange& c : default_room_changes()) rows.push_back(measure_room_change(setup, c));
   return rows;
 }
 

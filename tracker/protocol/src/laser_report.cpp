@@ -43,6 +43,10 @@ LaserReport run_laser_protocol(const LaserRunOptions& options) {
                               options.quick ? 2 : options.rate_repeats);
   r.off_axis = measure_off_axis(r.setup, 70, 10);
   r.susceptibility = measure_laser_susceptibility(r.setup);
+  r.room_changes = measure_room_changes(r.setup);
+  LaserSetup fixed = r.setup;
+  fixed.processing.follow_background = false;
+  r.room_changes_fixed = measure_room_changes(fixed);
   return r;
 }
 
@@ -84,8 +88,8 @@ void write_laser_markdown(const LaserReport& r, std::ostream& out, const std::st
       << " |\n";
   out << "| jitter, static spot (std / peak-to-peak, screen px) | ±1 screen px | X "
       << fmt(r.jitter.x.std, 3) << " / " << fmt(r.jitter.x.peak_to_peak, 2) << ", Y "
-      << fmt(r.jitter.y.std, 3) << " / " << fmt(r.jitter.y.peak_to_peak, 2) << " (" << r.jitter.frames
-      << " frames, " << r.jitter.missed << " without cursor) | |\n";
+      << fmt(r.jitter.y.std, 3) << " / " << fmt(r.jitter.y.peak_to_peak, 2) << " ("
+      << r.jitter.frames << " frames, " << r.jitter.missed << " without cursor) | |\n";
   out << "| update rate, algorithm only (one core, CPU time) | 605 Hz | "
       << fmt(r.rate.frames_per_s, 0) << " Hz (" << fmt(r.rate.cpu_us_per_frame, 1)
       << " µs/frame, full frame; the processor has no ROI mode) | |\n";
@@ -120,6 +124,35 @@ void write_laser_markdown(const LaserReport& r, std::ostream& out, const std::st
   }
   out << "\nThe thesis: works in a dark and a normal indoor room; in direct sunlight the screen "
          "was not found (too little contrast).\n";
+  if (r.room_changes.empty()) return;
+
+  out << "\n## The room changes after calibration (calibrated in the light before; 10 grid "
+         "points, the change, 30 frames with the laser off, then the 5 x 5 grid)\n\n"
+      << "| change | worst |error| before / after (screen px) | missed after | false cursors "
+         "(laser off) | washed-out frames | spot threshold before -> after (DN) | fixed "
+         "threshold: false cursors, missed after |\n|---|---|---|---|---|---|---|\n";
+  for (std::size_t i = 0; i < r.room_changes.size(); ++i) {
+    const auto& row = r.room_changes[i];
+    const auto dist = [](const LaserAccuracy& a) {
+      return a.dist.count ? fmt(a.dist.worst, 2) : std::string("n/a");
+    };
+    out << "| " << row.change.name << " | " << dist(row.before) << " / " << dist(row.after) << " | "
+        << row.after.missed << "/" << row.after.frames << " | " << row.false_cursors << "/"
+        << row.laser_off_frames << " | " << row.washed_out_frames << "/"
+        << row.laser_off_frames + row.after.frames << " | " << row.threshold_before << " -> "
+        << row.threshold_after << " |";
+    if (i < r.room_changes_fixed.size())
+      out << " " << r.room_changes_fixed[i].false_cursors << "/"
+          << r.room_changes_fixed[i].laser_off_frames << ", "
+          << r.room_changes_fixed[i].after.missed << "/" << r.room_changes_fixed[i].after.frames;
+    out << " |\n";
+  }
+  out << "\nThe processor follows the screen's brightest background level per frame (a high "
+         "quantile of ~1000 pixels on rows across the screen) and re-derives the spot threshold "
+         "from "
+         "it; when the threshold would pass the sensor's reach the screen is washed out and no "
+         "cursor is given (never a guessed one). The last column is the threshold fixed at "
+         "calibration.\n";
 }
 
 void write_laser_csv(const LaserRecords& records, std::ostream& out) {

@@ -18,6 +18,19 @@
 
 namespace vg::device {
 
+// ROI tracking of the spot (thesis 3.3): after a frame with a cursor the next one is searched
+// in a window around the predicted spot (last centre + velocity x frame interval; half-size
+// |v| dt + the spot's radius + margin). When the window holds no valid spot, or the spot
+// touches the window's edge, the same frame is searched over the whole screen, so ROI never
+// loses a frame the full search keeps. It follows the spot it tracks: a second, brighter spot
+// appearing elsewhere on the screen is not looked for while the first one is seen.
+struct LaserRoi {
+  bool enabled{false};
+  double margin_px{6.0};
+  double max_speed_px_s{4000.0};      // predicted velocities are clamped to this
+  double frame_period_s{1.0 / 60.0};  // the interval when frames carry no capture stamps
+};
+
 struct LaserProcessing {
   int calibration_frames{10};
   int spot_threshold{200};  // the laser spot saturates the sensor; the screen image does not
@@ -32,6 +45,20 @@ struct LaserProcessing {
   bool windowed_centroid{true};  // re-centre the spot (pose4::windowed_centroid)
   int screen_width{1024};
   int screen_height{768};
+  // The room's light after calibration (lights switched on, blinds, a dark slide followed by
+  // a white one), with adaptive_threshold: per frame, the background_quantile of about
+  // background_samples pixels spread over the screen gives the brightest background level B
+  // (a spot or a hand covers too few of them to move it); a rise is taken at once, a fall
+  // followed by background_release per frame. The threshold is then
+  // B + (spot_noise_k - z) sigma(B), z the quantile's normal deviate (so that a plain white
+  // screen gets the calibration's white + spot_noise_k sigma) and sigma(B) the calibrated
+  // noise grown with the level as shot noise does. Above max_spot_threshold the screen is
+  // washed out: no cursor until the light falls again.
+  bool follow_background{true};
+  int background_samples{1024};
+  double background_quantile{0.995};
+  double background_release{0.1};
+  LaserRoi roi{};
 };
 
 struct ScreenCalibration {
@@ -55,6 +82,10 @@ struct LaserResult {
   std::optional<ScreenCalibration> screen;
   std::optional<cv::Point2d> cursor_px;  // screen pixels, when the spot is seen
   std::optional<cv::Point2d> spot_px;    // the spot in the camera image
+  int spot_threshold{0};                 // the threshold this frame was searched with (DN)
+  double background_dn{0};               // the screen's background level followed (DN)
+  bool washed_out{false};                // the spot cannot be told from the screen: no cursor
+  bool from_roi{false};                  // the spot was found in the ROI window
   Overlay overlay;
   bool calibration_frame() const { return state == TrackingState::Initialising || screen; }
 };
@@ -74,10 +105,36 @@ class LaserProcessor {
  private:
   void accumulate(const Frame& frame, LaserResult& out);
   void track(const Frame& frame, LaserResult& out);
+  void prepare_background(const cv::Mat& inside);  // the screen mask, eroded
+  // The threshold for this frame from the followed background level (or the calibration's).
+  void follow_background(const cv::Mat& image, LaserResult& out);
+  // The brightest valid spot among the targets found in `area`, nullptr if none.
+  const detect::Target* best_spot(const cv::Mat& image, const cv::Rect& area, LaserResult& out);
+  bool spot_in_window(const cv::Mat& image, double dt_s, LaserResult& out);
+  void update_track(const LaserResult& out, double dt_s);
+  void set_cursor(const cv::Mat& image, const detect::Target& spot, LaserResult& out);
 
   LaserProcessing config_;
   detect::BlobDetector detector_;
-  cv::Mat accumulated_;  // CV_32F sum of the calibration frames
+  static constexpr int kBackgroundColumnStep = 4;
+  struct RowSpan {
+    int row, begin, end;  // columns [begin, end) of the row are inside the screen
+  };
+  std::vector<RowSpan> background_rows_;
+  int background_row_step_{1};
+  int background_phase_{0};
+  double background_z_{0};  // normal deviate of background_quantile
+  std::optional<double> background_;
+  cv::Rect screen_box_;  // the full search area: the screen's bounding box in the image
+  struct SpotTrack {
+    cv::Point2d position, velocity;  // camera px, px/s
+    double radius_px{0};
+  };
+  std::optional<SpotTrack> track_;
+  detect::Detections last_detections_;  // best_spot's targets
+  double spot_area_px_{0};              // the last cursor's spot
+  Nanos last_capture_ns_{0};
+  cv::Mat accumulated_;     // CV_32F sum of the calibration frames
   cv::Mat accumulated_sq_;  // ... and of their squares
   int accumulated_frames_{0};
   std::optional<ScreenCalibration> screen_;

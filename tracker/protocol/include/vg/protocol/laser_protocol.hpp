@@ -27,6 +27,8 @@ struct LaserSetup {
   double distance_m{2.0};     // camera to screen centre
   double off_axis_deg{15.0};  // angle between the camera's axis and the screen's normal
   double screen_width_m{1.0}, screen_height_m{0.75};
+  double screen_level_dn{170.0};         // a white slide pixel in the camera (DN)
+  double content_contrast{0.3};          // the slide's checkerboard; 0: plain white
   std::vector<synth::Spot> distractors;  // extra lights (camera pixels)
   std::uint64_t seed{1};
   device::LaserProcessing processing{};
@@ -60,10 +62,10 @@ struct ScreenCalibrationError {
 
 struct LaserAccuracy {
   ScreenCalibrationError screen;
-  ErrorStats x, y;   // screen px
-  ErrorStats dist;   // Euclidean, screen px
+  ErrorStats x, y;  // screen px
+  ErrorStats dist;  // Euclidean, screen px
   int frames{0};
-  int missed{0};     // laser on the screen, no cursor
+  int missed{0};  // laser on the screen, no cursor
 };
 
 // 5 x 5 laser positions uniformly over the screen (cell centres of a 5 x 5 split),
@@ -106,5 +108,31 @@ struct SusceptibilityRow {
 // Ambient light (dark room, indoor, brighter, sunlit) and distractor lights (lamps outside and
 // reflections on the screen) against the same grid, and frames with the laser off.
 std::vector<SusceptibilityRow> measure_laser_susceptibility(const LaserSetup& setup);
+
+// The room's light or the slide changing after the screen calibration (a real presentation:
+// lights switched on or off, a dark slide followed by a white one).
+struct RoomChange {
+  std::string name;
+  double ambient_before_dn{6.0}, ambient_after_dn{6.0};
+  double level_before_dn{170.0}, level_after_dn{170.0};  // the slide's white (a dark slide: dim)
+  double contrast_before{0.3}, contrast_after{0.3};      // 0: plain white
+  bool usable_after{true};  // false: the spot cannot be told from the screen any more
+};
+std::vector<RoomChange> default_room_changes();
+
+struct RoomChangeRow {
+  RoomChange change;
+  bool screen_found{false};
+  LaserAccuracy before;      // 10 grid points between the calibration and the change
+  int laser_off_frames{0};   // right after the change, laser off
+  int false_cursors{0};      // cursors in those frames
+  LaserAccuracy after;       // then the 5 x 5 grid, 1 frame per point
+  int washed_out_frames{0};  // frames after the change the processor called washed out
+  int threshold_before{0}, threshold_after{0};  // the spot threshold used (last frame of each)
+};
+// Calibration (white, the light before), 10 grid points, the change, 30 frames with the laser
+// off, then the 5 x 5 grid.
+RoomChangeRow measure_room_change(const LaserSetup& setup, const RoomChange& change);
+std::vector<RoomChangeRow> measure_room_changes(const LaserSetup& setup);
 
 }  // namespace vg::protocol

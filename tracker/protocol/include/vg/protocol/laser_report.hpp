@@ -28,6 +28,9 @@ struct LaserReport {
   LaserRate rate;
   std::vector<OffAxisRow> off_axis;
   std::vector<SusceptibilityRow> susceptibility;
+  std::vector<RoomChangeRow> room_changes;
+  // The same changes with the threshold fixed at calibration (follow_background off).
+  std::vector<RoomChangeRow> room_changes_fixed;
   LaserRecords records;
 };
 
