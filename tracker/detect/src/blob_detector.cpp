@@ -6,7 +6,9 @@
 namespace vg::detect {
 
 BlobDetector::BlobDetector(const DetectParams& params)
-    : Detector(params), components_(std::make_unique<detail::Components>()) {}
+    : Detector(params),
+      components_(std::make_unique<detail::Components>()),
+      refine_(std::make_unique<detail::WeightedCentroids>()) {}
 BlobDetector::~BlobDetector() = default;
 
 void BlobDetector::find(const cv::Mat& image, const cv::Rect& area) {
@@ -20,13 +22,9 @@ void BlobDetector::find(const cv::Mat& image, const cv::Rect& area) {
     const detail::Component& part = parts[c];
     const cv::Rect box = part.box();
     if (!admit(part.area, box, area)) continue;
-    Target t = detail::target_of(part);
-    if (p.refinement == Refinement::weighted) {
-      if (const auto centre = detail::weighted_centroid(image, box, area, p, isa))
-        t.centre = *centre;
-    }
-    targets_.push_back(t);
+    targets_.push_back(detail::target_of(part));
   }
+  if (p.refinement == Refinement::weighted) refine_->refine(image, targets_, area, p, isa);
 }
 
 }  // namespace vg::detect

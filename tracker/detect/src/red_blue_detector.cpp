@@ -9,7 +9,9 @@
 namespace vg::detect {
 
 RedBlueDetector::RedBlueDetector(const DetectParams& params)
-    : Detector(params), components_(std::make_unique<detail::Components>()) {}
+    : Detector(params),
+      components_(std::make_unique<detail::Components>()),
+      refine_(std::make_unique<detail::WeightedCentroids>()) {}
 RedBlueDetector::~RedBlueDetector() = default;
 
 namespace {
@@ -192,12 +194,10 @@ void RedBlueDetector::find(const cv::Mat& image, const cv::Rect& area) {
     t.centre = cv::Point2d(j.x2 / 2.0, j.y2 / 2.0);  // the junction (half pixels)
     if (p.refinement == Refinement::binary) {
       t.centre = part.centroid();
-    } else if (p.refinement == Refinement::weighted) {
-      if (const auto centre = detail::weighted_centroid(image, box, area, p, isa))
-        t.centre = *centre;
     }
     targets_.push_back(t);
   }
+  if (p.refinement == Refinement::weighted) refine_->refine(image, targets_, area, p, isa);
 }
 
 }  // namespace vg::detect

@@ -215,12 +215,12 @@ std::optional<cv::Point2d> centroid_from(const WindowSums& s, const cv::Mat& ima
                      static_cast<double>(swy) / static_cast<double>(sw));
 }
 
-std::optional<cv::Point2d> weighted_centroid_impl(const cv::Mat& image, const cv::Rect& box,
-                                                  const cv::Rect& limit, const DetectParams& params,
-                                                  RefineIsa isa) {
+bool window_sums(const cv::Mat& image, const cv::Rect& box, const cv::Rect& limit,
+                 const DetectParams& params, RefineIsa isa, WindowOf& out) {
   const int m = std::max(params.refine_margin, 0);
   const cv::Rect w = cv::Rect(box.x - m, box.y - m, box.width + 2 * m, box.height + 2 * m) & limit;
-  if (w.empty()) return std::nullopt;
+  out.w = w;
+  if (w.empty()) return false;
   const int t = params.threshold;
   const cv::Rect inner = box & w;
   // The SIMD sums: windows up to 16 x 4096 with 16 readable bytes per row, thresholds in 0..254.
@@ -239,15 +239,18 @@ std::optional<cv::Point2d> weighted_centroid_impl(const cv::Mat& image, const cv
                         inner.y,
                         inner.y + inner.height,
                         t};
-    return centroid_from(window_sums_avx512(job), image, w, box, params, m);
+    window_sums_avx512(job, out.sums);
+    return true;
   }
 #endif
 #if defined(__SSE2__)
   if (isa != RefineIsa::scalar && simd_fits) {
-    return centroid_from(sums_sse2(image, w, inner, t), image, w, box, params, m);
+    out.sums = sums_sse2(image, w, inner, t);
+    return true;
   }
 #endif
-  return centroid_from(sums_scalar(image, w, inner, t), image, w, box, params, m);
+  out.sums = sums_scalar(image, w, inner, t);
+  return true;
 }
 
 }  // namespace
@@ -257,7 +260,30 @@ std::optional<cv::Point2d> weighted_centroid(const cv::Mat& image, const cv::Rec
                                              RefineIsa isa) {
   if (isa == RefineIsa::best) isa = resolve_refine_isa();
   if (!refine_supported(isa)) isa = RefineIsa::scalar;
-  return weighted_centroid_impl(image, box, limit, params, isa);
+  WindowOf win;
+  if (!window_sums(image, box, limit, params, isa, win)) return std::nullopt;
+  return centroid_from(win.sums, image, win.w, box, params, std::max(params.refine_margin, 0));
+}
+
+void WeightedCentroids::refine(const cv::Mat& image, std::span<Target> targets,
+                               const cv::Rect& limit, const DetectParams& params, RefineIsa isa) {
+  if (isa == RefineIsa::best) isa = resolve_refine_isa();
+  if (!refine_supported(isa)) isa = RefineIsa::scalar;
+  // All the sums first, then all the centres: the targets' dependency chains (sums ->
+  // background -> divisions) then overlap instead of following one another.
+  windows_.resize(targets.size());
+  valid_.resize(targets.size());
+  for (std::size_t i = 0; i < targets.size(); ++i) {
+    valid_[i] = window_sums(image, targets[i].bbox, limit, params, isa, windows_[i]) ? 1 : 0;
+  }
+  const int m = std::max(params.refine_margin, 0);
+  for (std::size_t i = 0; i < targets.size(); ++i) {
+    if (valid_[i] == 0) continue;
+    if (const auto c =
+            centroid_from(windows_[i].sums, image, windows_[i].w, targets[i].bbox, params, m)) {
+      targets[i].centre = *c;
+    }
+  }
 }
 
 RefineIsa resolve_refine_isa() {

@@ -2,11 +2,15 @@
 // Sub-pixel refinement shared by the detectors (internal header).
 #include <cstdint>
 #include <optional>
+#include <span>
+#include <vector>
 
 #include <opencv2/core/mat.hpp>
 
 #include "vg/detect/detect_params.hpp"
 #include "vg/detect/run_image.hpp"
+#include "vg/detect/target.hpp"
+#include "window_sums.hpp"
 
 namespace vg::detect::detail {
 
@@ -25,6 +29,25 @@ std::optional<cv::Point2d> weighted_centroid(const cv::Mat& image, const cv::Rec
                                              const cv::Rect& limit, const DetectParams& params,
                                              RefineIsa isa = RefineIsa::best);
 [[nodiscard]] bool refine_supported(RefineIsa isa);
+
+// A target's window (its box grown by the margin, clipped) and the raw sums over it.
+struct WindowOf {
+  cv::Rect w;
+  WindowSums sums;
+};
+
+// The same for the targets of one frame at once: each target's centre becomes its weighted
+// centroid where there is one (same results as weighted_centroid on its box). Buffers are
+// kept across frames.
+class WeightedCentroids {
+ public:
+  void refine(const cv::Mat& image, std::span<Target> targets, const cv::Rect& limit,
+              const DetectParams& params, RefineIsa isa = RefineIsa::best);
+
+ private:
+  std::vector<WindowOf> windows_;
+  std::vector<unsigned char> valid_;
+};
 // What `best` means now (the detectors resolve it once per frame).
 [[nodiscard]] RefineIsa resolve_refine_isa();
 

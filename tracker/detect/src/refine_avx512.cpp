@@ -87,9 +87,8 @@ bool isolated_window_sums(const WindowJob& j, WindowSums& s) {
 
 }  // namespace
 
-WindowSums window_sums_avx512(const WindowJob& j) {
-  WindowSums s;
-  if (isolated_window_sums(j, s)) return s;
+void window_sums_avx512(const WindowJob& j, WindowSums& s) {
+  if (isolated_window_sums(j, s)) return;
   alignas(64) static constexpr std::uint8_t kLane[64] = {
       0,  1,  2,  3,  4,  5,  6,  7,  8,  9,  10, 11, 12, 13, 14, 15, 0,  1,  2,  3, 4,  5,
       6,  7,  8,  9,  10, 11, 12, 13, 14, 15, 0,  1,  2,  3,  4,  5,  6,  7,  8,  9, 10, 11,
@@ -162,7 +161,6 @@ WindowSums window_sums_avx512(const WindowJob& j) {
   s.sum_x = sum[2] + s.n * j.x;
   s.sum_vy = sum[3];
   s.sum_ny = sum[4];
-  return s;
 }
 
 }  // namespace vg::detect::detail

@@ -30,6 +30,8 @@ struct WindowJob {
 };
 
 // Four rows per 512-bit register (compiled with AVX-512BW; call only when the CPU has it).
-WindowSums window_sums_avx512(const WindowJob& job);
+// Writes into `out` (a returned copy would be read back in 16-byte pieces of 8-byte stores,
+// which store forwarding cannot serve).
+void window_sums_avx512(const WindowJob& job, WindowSums& out);
 
 }  // namespace vg::detect::detail

@@ -11,18 +11,20 @@
 namespace vg::detect {
 namespace detail {
 class Components;
-}
+class WeightedCentroids;
+}  // namespace detail
 
 class BlobDetector final : public Detector {
  public:
   explicit BlobDetector(const DetectParams& params = {});
-  ~BlobDetector() override;  // out of line: Components is defined in the source
+  ~BlobDetector() override;  // out of line: Components, WeightedCentroids are defined in the source
   [[nodiscard]] std::string_view name() const override { return "blob"; }
 
  private:
   void find(const cv::Mat& image, const cv::Rect& area) override;
 
   std::unique_ptr<detail::Components> components_;
+  std::unique_ptr<detail::WeightedCentroids> refine_;
   RunImage runs_;
 };
 

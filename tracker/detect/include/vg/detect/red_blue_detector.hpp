@@ -22,12 +22,14 @@
 namespace vg::detect {
 namespace detail {
 class Components;
-}
+class WeightedCentroids;
+}  // namespace detail
 
 class RedBlueDetector final : public Detector {
  public:
   explicit RedBlueDetector(const DetectParams& params = {});
-  ~RedBlueDetector() override;  // out of line: Components is defined in the source
+  ~RedBlueDetector()
+      override;  // out of line: Components, WeightedCentroids are defined in the source
   [[nodiscard]] std::string_view name() const override { return "red-blue"; }
 
  private:
@@ -61,6 +63,7 @@ class RedBlueDetector final : public Detector {
   std::vector<Junction> junctions_;  // per component
   int x0_{0};                        // first column of the searched area
   std::unique_ptr<detail::Components> components_;
+  std::unique_ptr<detail::WeightedCentroids> refine_;
   RunImage runs_;
 };
 
