@@ -15,7 +15,8 @@
 // Usage: vg_pose6_rate_bench [--frames N] [--seconds S]   (defaults 240 frames, 0.3 s per run;
 //        240 frames are 74 MB: every frame comes cold from memory, as from a live camera; a
 //        clip of a few frames stays in the caches, but moves too fast for the ROI windows)
-//        --only roi|full: time that one alone (for a profiler);
+//        --only roi|full: time that one alone (for a profiler); roi-warm|full-warm: the same
+//        on one frame repeated (warm caches: not the verdict's figure);
 //        --paced N: wall and CPU time per frame, back to back and one frame per 16.7 ms.
 #include <time.h>
 
@@ -165,6 +166,25 @@ Result run_ours(const Clip& clip, bool roi, double seconds,
   res.ns = time_per_frame([&](std::size_t k) { (void)p.process(clip.frames[k]); },
                           clip.frames.size(), seconds);
   return res;
+}
+
+// Ours on one frame processed again and again: the image, the code and the tables stay in the
+// caches (a live camera's frame is new each time, so this is NOT the verdict's figure; it
+// tells the memory traffic apart from the computation). With ROI tracking the tracks see the
+// device at rest, so the windows are the smallest.
+double warm_ns(const Clip& clip, bool roi, double seconds) {
+  device::Mouse6dProcessing cfg = device::default_mouse6d_processing();
+  cfg.roi.enabled = roi;
+  device::Mouse6dProcessor p(device::CameraSource::from_model(clip.camera, "synthetic"), cfg);
+  const Frame& frame = clip.frames.front();
+  Frame next = frame;
+  auto step = [&](std::size_t) {
+    next.index += 1;
+    next.capture_ns += 16'666'667;  // the stamps move on as a camera's would
+    (void)p.process(next);
+  };
+  for (int k = 0; k < 3; ++k) step(0);
+  return time_per_frame(step, 64, seconds);
 }
 
 // The stages of (a), each alone over the stored output of the one before.
@@ -373,7 +393,7 @@ int main(int argc, char** argv) {
     else if (a == "--only") only = argv[i + 1];
     else if (a == "--paced") paced_frames = std::max(1, std::atoi(argv[i + 1]));
     else {
-      std::fprintf(stderr, "usage: %s [--frames N] [--seconds S] [--only roi|full] [--paced N]\n",
+      std::fprintf(stderr, "usage: %s [--frames N] [--seconds S] [--only roi|full|roi-warm|full-warm] [--paced N]\n",
                    argv[0]);
       return 2;
     }
@@ -381,6 +401,11 @@ int main(int argc, char** argv) {
   const Clip clip = render_clip(frames);
   if (paced_frames > 0) {
     paced(clip, paced_frames);
+    return 0;
+  }
+  if (only == "roi-warm" || only == "full-warm") {
+    std::printf("%s: %.2f us per frame (one frame repeated, warm caches)\n", only.c_str(),
+                warm_ns(clip, only == "roi-warm", seconds) / 1e3);
     return 0;
   }
   if (!only.empty()) {

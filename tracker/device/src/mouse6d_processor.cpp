@@ -142,6 +142,31 @@ bool Mouse6dProcessor::find_blobs_roi(const cv::Mat& image, double dt_s,
   return true;
 }
 
+void Mouse6dProcessor::prefetch_windows(const cv::Mat& image, double dt_s) const {
+  if (image.empty() || image.type() != CV_8UC1) return;
+  for (const LedTrack& tr : tracks_) {
+    cv::Point2d v = tr.velocity;
+    const double speed = norm(v);
+    if (speed > config_.roi.max_speed_px_s) v *= config_.roi.max_speed_px_s / speed;
+    const cv::Point2d predicted = tr.position + v * dt_s;
+    // The window (as find_blobs_roi makes it) and the windowed centroid's patch around a spot
+    // of this radius (pose4::windowed_centroid's default window: 0.35 x the diameter).
+    const double window = norm(v) * dt_s + tr.radius_px + config_.roi.margin_px;
+    const double sigma = std::max(0.8, 0.7 * std::max(tr.radius_px - 1, 0.0));
+    const double reach = std::max(window, 5 * sigma + 2);
+    if (!std::isfinite(predicted.x) || !std::isfinite(predicted.y) || !(reach < 200)) continue;
+    const int x0 = std::max(0, static_cast<int>(predicted.x - reach));
+    const int x1 = std::min(image.cols - 1, static_cast<int>(predicted.x + reach) + 1);
+    const int y0 = std::max(0, static_cast<int>(predicted.y - reach));
+    const int y1 = std::min(image.rows - 1, static_cast<int>(predicted.y + reach) + 1);
+    for (int y = y0; y <= y1 && x0 <= x1; ++y) {
+      const std::uint8_t* row = image.ptr<std::uint8_t>(y);
+      for (int x = x0; x <= x1; x += 64) __builtin_prefetch(row + x);
+      __builtin_prefetch(row + x1);
+    }
+  }
+}
+
 void Mouse6dProcessor::expect_from_tracks(const std::vector<identify::Blob>& blobs, double dt_s) {
   expected_.assign(config_.pattern.leds().size(), -1);
   if (tracks_.size() != expected_.size()) return;
@@ -218,15 +243,17 @@ void Mouse6dProcessor::update_tracks(const Mouse6dResult& out, double dt_s) {
 
 identify::Identification Mouse6dProcessor::identify_blobs(
     const std::vector<identify::Blob>& blobs) {
-  if (dist_.empty() || blobs.empty()) return identifier_->identify(blobs, expected_);
-  // Identification's rigidity test assumes a pinhole: give it undistorted pixels (as
-  // cv::undistortPoints(..., P = K) would, through the solver's camera model).
-  const pose6::CameraModel& camera = solver_->camera();
+  // Each blob undistorted once: for identification, and again by the calibrated pose.
   px_scratch_.resize(blobs.size());
   ideal_scratch_.resize(blobs.size());
+  if (!solver_) return identifier_->identify(blobs, expected_);
+  const pose6::CameraModel& camera = solver_->camera();
   for (std::size_t i = 0; i < blobs.size(); ++i)
     px_scratch_[i] = {blobs[i].centroid.x, blobs[i].centroid.y};
   camera.undistort_normalised(px_scratch_, ideal_scratch_);
+  if (dist_.empty() || blobs.empty()) return identifier_->identify(blobs, expected_);
+  // Identification's rigidity test assumes a pinhole: give it undistorted pixels (as
+  // cv::undistortPoints(..., P = K) would, through the solver's camera model).
   undistorted_scratch_ = blobs;
   const Eigen::Matrix3d& k = camera.k();
   for (std::size_t i = 0; i < blobs.size(); ++i) {
@@ -238,9 +265,10 @@ identify::Identification Mouse6dProcessor::identify_blobs(
 
 pose6::Correspondences Mouse6dProcessor::correspondences(const identify::Identification& id,
                                                          const std::vector<identify::Blob>& blobs,
-                                                         Overlay& overlay) const {
+                                                         Overlay& overlay) {
   const auto points = identify::labelled_points(config_.pattern, id, blobs);
   pose6::Correspondences c;
+  ideal_points_.clear();
   for (const auto& p : points) overlay.labels.emplace_back(std::string(p.name), p.image_px);
   // Homography corners first (pose6 expects L2..L5 first), then the interior LEDs.
   for (int pass = 0; pass < 2; ++pass)
@@ -249,6 +277,9 @@ pose6::Correspondences Mouse6dProcessor::correspondences(const identify::Identif
       if ((pass == 0) != (p.role == identify::LedRole::Corner)) continue;
       c.model.emplace_back(p.pattern_m.x, p.pattern_m.y);
       c.image.emplace_back(p.image_px.x, p.image_px.y);
+      const int b = id.blob_of_led[static_cast<std::size_t>(p.led)];
+      if (b >= 0 && static_cast<std::size_t>(b) < ideal_scratch_.size())
+        ideal_points_.push_back(ideal_scratch_[static_cast<std::size_t>(b)]);
     }
   return c;
 }
@@ -266,9 +297,31 @@ std::array<cv::Point2d, 4> Mouse6dProcessor::project_axes(const pose6::Pose6& p)
   return out;
 }
 
+pose6::Expected<pose6::Pose6> Mouse6dProcessor::solve_calibrated(
+    const Frame& frame, const Mouse6dResult& out, const pose6::Correspondences& c) {
+  if (ideal_points_.size() != c.image.size()) return solver_->solve(c);
+  if (!out.identification.tracked || !last_pose_) return solver_->solve(c, ideal_points_);
+  // The pose predicted at this frame's time: the last one moved on by the last frame-to-frame
+  // motion (constant velocity), or the last one itself.
+  Eigen::Matrix3d r = last_pose_->rotation;
+  Eigen::Vector3d t = last_pose_->position_m;
+  if (before_last_pose_ && last_pose_->capture_ns > before_last_pose_->capture_ns &&
+      frame.capture_ns > last_pose_->capture_ns) {
+    const double f = static_cast<double>(frame.capture_ns - last_pose_->capture_ns) /
+                     static_cast<double>(last_pose_->capture_ns - before_last_pose_->capture_ns);
+    if (f <= 4) {
+      t += f * (last_pose_->position_m - before_last_pose_->position_m);
+      const Eigen::Vector3d w = pose6::rotation_vector_from_rotation(
+          last_pose_->rotation * before_last_pose_->rotation.transpose());
+      r = pose6::rotation_from_rotation_vector(f * w) * last_pose_->rotation;
+    }
+  }
+  return solver_->track(c, ideal_points_, r, t);
+}
+
 void Mouse6dProcessor::solve(const Frame& frame, Mouse6dResult& out) {
   const pose6::Correspondences c = correspondences(out.identification, out.blobs, out.overlay);
-  auto pose = autocal_ ? autocal_->solve(c) : solver_->solve(c);
+  auto pose = autocal_ ? autocal_->solve(c) : solve_calibrated(frame, out, c);
   if (!pose) {
     // Auto-calibration: no pose until the focal length has an estimate.
     const bool initialising = autocal_ && !autocal_->focal().estimate();
@@ -315,6 +368,7 @@ Mouse6dResult Mouse6dProcessor::process(const Frame& frame) {
                           : config_.roi.frame_period_s;
   last_capture_ns_ = frame.capture_ns;
   bool done = false;
+  if (camera_ && config_.roi.enabled && !tracks_.empty()) prefetch_windows(frame.image, dt_s);
   if (camera_ && config_.roi.enabled && !tracks_.empty() &&
       find_blobs_roi(frame.image, dt_s, out.blobs)) {
     analyse(frame, out);
@@ -334,6 +388,12 @@ Mouse6dResult Mouse6dProcessor::process(const Frame& frame) {
     analyse(frame, out);
   }
   update_tracks(out, dt_s);
+  if (out.tracking() && out.raw_pose) {
+    before_last_pose_ = last_pose_;
+    last_pose_ = PastPose{out.raw_pose->rotation, out.raw_pose->position_m, frame.capture_ns};
+  } else {
+    last_pose_.reset(), before_last_pose_.reset();
+  }
   if (!out.tracking()) filter_->reset();
   const std::optional<bool> lit = out.identification.identified()
                                       ? std::optional<bool>(out.identification.trigger_lit)

@@ -5,6 +5,9 @@
 #include <cmath>
 #include <utility>
 #include <limits>
+#include <optional>
+#include <span>
+#include <string>
 #include <vector>
 
 #include <opencv2/calib3d.hpp>
@@ -34,8 +37,24 @@ Eigen::Vector3d to_eigen(const cv::Vec3d& v) { return {v[0], v[1], v[2]}; }
 CalibratedPoseSolver::CalibratedPoseSolver(CameraModel camera, CalibratedPoseOptions options)
     : camera_(std::move(camera)), options_(options) {}
 
+namespace {
+
+// Why the points cannot give a planar pose, if they cannot.
+std::optional<std::string> find_problem(const Correspondences& points,
+                                        std::span<const Eigen::Vector2d> ideal) {
+  if (points.model.size() != points.image.size() || ideal.size() != points.image.size())
+    return "model and image point counts differ";
+  if (points.model.size() < 4) return "planar pose needs at least 4 points";
+  if (auto problem = find_point_set_problem(points.model, "model")) return problem;
+  if (auto problem = find_point_set_problem(points.image, "image")) return problem;
+  return find_point_set_problem(ideal, "undistorted image");
+}
+
+}  // namespace
+
 Expected<Pose6> CalibratedPoseSolver::solve(const Correspondences& points) {
   diag_ = {};
+  // The image points are checked before they are undistorted (no NaN into the inversion).
   if (points.model.size() != points.image.size()) {
     return Failure{"model and image point counts differ"};
   }
@@ -44,10 +63,41 @@ Expected<Pose6> CalibratedPoseSolver::solve(const Correspondences& points) {
   if (auto problem = find_point_set_problem(points.image, "image")) return Failure{*problem};
   ideal_.resize(points.image.size());
   camera_.undistort_normalised(points.image, ideal_);
-  const std::vector<Eigen::Vector2d>& ideal = ideal_;
-  if (auto problem = find_point_set_problem(ideal, "undistorted image")) {
-    return Failure{*problem};
+  return solve(points, ideal_);
+}
+
+Expected<Pose6> CalibratedPoseSolver::track(const Correspondences& points,
+                                            std::span<const Eigen::Vector2d> ideal,
+                                            const Eigen::Matrix3d& rotation,
+                                            const Eigen::Vector3d& translation) {
+  diag_ = {};
+  if (auto problem = find_problem(points, ideal)) return Failure{*problem};
+  const RefinedPose r =
+      refine_pose_lm(camera_, points.model, points.image, rotation, translation);
+  // Kept only when it reprojects within the ambiguity margin: then it is the best minimum, or
+  // the other one reprojects within the margin too, which makes the frame ambiguous, where
+  // the continuity rule of solve() keeps the minimum nearest the previous pose, the one LM
+  // from it has reached. Anything else is solved from scratch.
+  if (r.rms_px <= options_.ambiguity_margin_px) {
+    auto pose = make_pose(r.rotation, r.translation);
+    if (pose) {
+      Pose6 out = *pose;
+      out.reprojection_rms_px = r.rms_px;
+      out.points_used = static_cast<int>(points.model.size());
+      diag_.candidates = 1;
+      diag_.tracked = true;
+      diag_.best_rms_px = r.rms_px;
+      previous_ = out;
+      return out;
+    }
   }
+  return solve(points, ideal);
+}
+
+Expected<Pose6> CalibratedPoseSolver::solve(const Correspondences& points,
+                                            std::span<const Eigen::Vector2d> ideal) {
+  diag_ = {};
+  if (auto problem = find_problem(points, ideal)) return Failure{*problem};
 
   std::array<Candidate, 2> candidates_store;
   std::size_t count = 0;

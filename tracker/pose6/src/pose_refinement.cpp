@@ -29,19 +29,24 @@ double cost_of(const CameraModel& camera, std::span<const Eigen::Vector2d> model
 }
 
 // Normal equations J'J and gradient J'r at (r, t), accumulated point by point (no storage of
-// J). Parameters: a left rotation increment w (R <- exp([w]x) R, so dp/dw = -[R m]x) and t.
-bool normal_equations(const CameraModel& camera, std::span<const Eigen::Vector2d> model,
-                      std::span<const Eigen::Vector2d> image, const Eigen::Matrix3d& r,
-                      const Eigen::Vector3d& t, Matrix6& jtj, Vector6& jtr) {
+// J), and the sum of squared pixel residuals there (infinity when a point is behind the
+// camera or a value is not finite: then J'J and J'r mean nothing). Parameters: a left rotation
+// increment w (R <- exp([w]x) R, so dp/dw = -[R m]x) and t.
+double normal_equations(const CameraModel& camera, std::span<const Eigen::Vector2d> model,
+                        std::span<const Eigen::Vector2d> image, const Eigen::Matrix3d& r,
+                        const Eigen::Vector3d& t, Matrix6& jtj, Vector6& jtr) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
   jtj.setZero();
   jtr.setZero();
+  double cost = 0.0;
   Eigen::Matrix<double, 2, 3> dpix;
   Eigen::Matrix<double, 2, 6> j;
   for (std::size_t i = 0; i < model.size(); ++i) {
     const Eigen::Vector3d q = r.col(0) * model[i].x() + r.col(1) * model[i].y();
     const Eigen::Vector3d p = q + t;
-    if (!(p.z() > 0.0)) return false;
+    if (!(p.z() > 0.0)) return kInf;
     const Eigen::Vector2d res = camera.project(p, dpix) - image[i];
+    cost += res.squaredNorm();
     Eigen::Matrix3d minus_skew_q;
     minus_skew_q << 0, q.z(), -q.y(), -q.z(), 0, q.x(), q.y(), -q.x(), 0;
     j.leftCols<3>() = dpix * minus_skew_q;
@@ -50,7 +55,7 @@ bool normal_equations(const CameraModel& camera, std::span<const Eigen::Vector2d
     jtj.noalias() += j.transpose() * j;
     jtr.noalias() += j.transpose() * res;
   }
-  return jtj.allFinite() && jtr.allFinite();
+  return std::isfinite(cost) && jtj.allFinite() && jtr.allFinite() ? cost : kInf;
 }
 
 }  // namespace
@@ -68,13 +73,18 @@ RefinedPose refine_pose_lm(const CameraModel& camera, std::span<const Eigen::Vec
                            const Eigen::Vector3d& translation, int max_iterations) {
   RefinedPose best{rotation, translation, std::numeric_limits<double>::infinity(), 0};
   if (model.empty() || model.size() != image.size()) return best;
-  double cost = cost_of(camera, model, image, rotation, translation);
-  if (!std::isfinite(cost)) return best;
-  Matrix6 jtj;
-  Vector6 g;
+  // Each trial pose is evaluated once, with its normal equations: if the step is taken they
+  // are the next iteration's.
+  Matrix6 jtj, trial_jtj;
+  Vector6 g, trial_g;
+  double cost = normal_equations(camera, model, image, rotation, translation, jtj, g);
+  if (!std::isfinite(cost)) {
+    best.rms_px = std::sqrt(cost_of(camera, model, image, rotation, translation) /
+                            static_cast<double>(model.size()));
+    return best;
+  }
   double mu = 1e-3;
-  bool fresh = normal_equations(camera, model, image, best.rotation, best.translation, jtj, g);
-  for (int iteration = 0; fresh && iteration < max_iterations; ++iteration) {
+  for (int iteration = 0; iteration < max_iterations; ++iteration) {
     best.iterations = iteration + 1;
     bool improved = false;
     bool converged = false;
@@ -88,22 +98,28 @@ RefinedPose refine_pose_lm(const CameraModel& camera, std::span<const Eigen::Vec
         break;
       const Eigen::Matrix3d r_new = rotation_from_rotation_vector(delta.head<3>()) * best.rotation;
       const Eigen::Vector3d t_new = best.translation + delta.tail<3>();
-      const double cost_new = cost_of(camera, model, image, r_new, t_new);
+      const double cost_new = normal_equations(camera, model, image, r_new, t_new, trial_jtj, trial_g);
       if (cost_new < cost) {
         const double decrease = cost - cost_new;
         best.rotation = r_new;
         best.translation = t_new;
         cost = cost_new;
+        jtj = trial_jtj;
+        g = trial_g;
         mu = std::max(mu * 0.1, 1e-12);
         improved = true;
-        // At the fixed point when the decrease is negligible (far below any noise's effect).
-        converged = decrease < 1e-12 * (cost + 1e-30);
+        // At the fixed point when the decrease is negligible (far below any noise's effect),
+        // or after a step this small: near the minimum the (Gauss-Newton) steps shrink about
+        // quadratically, so what is left is ~1e-14 rad / 1e-14 of the distance, and another
+        // round would only confirm it.
+        converged = decrease < 1e-12 * (cost + 1e-30) ||
+                    (delta.head<3>().norm() < 1e-7 &&
+                     delta.tail<3>().norm() < 1e-7 * best.translation.norm());
       } else {
         mu *= 10.0;
       }
     }
     if (!improved || converged) break;
-    fresh = normal_equations(camera, model, image, best.rotation, best.translation, jtj, g);
   }
   // Products of exact rotations drift by round-off only: renormalise through the quaternion.
   best.rotation = Eigen::Quaterniond(best.rotation).normalized().toRotationMatrix();

@@ -113,13 +113,21 @@ class Mouse6dProcessor {
   void update_tracks(const Mouse6dResult& out, double dt_s);
   // Identification, pose, filter and overlay of one frame's blobs.
   void analyse(const Frame& frame, Mouse6dResult& out);
+  // ROI tracking: asks the memory for the rows the windows and their centroids will read, all
+  // at once at the start of the frame, so the misses overlap instead of coming one by one.
+  void prefetch_windows(const cv::Mat& image, double dt_s) const;
+  // The calibrated pose: Levenberg-Marquardt from the predicted pose when the labelling held
+  // (pose6::CalibratedPoseSolver::track), else from the planar initialisation.
+  pose6::Expected<pose6::Pose6> solve_calibrated(const Frame& frame, const Mouse6dResult& out,
+                                                  const pose6::Correspondences& c);
   identify::Identification identify_blobs(const std::vector<identify::Blob>& blobs);
   // Per LED, the blob nearest its predicted position (within its window), -1 if none: the
   // labelling the identification tries first (identify::Identifier::identify).
   void expect_from_tracks(const std::vector<identify::Blob>& blobs, double dt_s);
+  // Also the undistorted points of the same LEDs, in the same order, into ideal_points_.
   pose6::Correspondences correspondences(const identify::Identification& id,
                                          const std::vector<identify::Blob>& blobs,
-                                         Overlay& overlay) const;
+                                         Overlay& overlay);
   void solve(const Frame& frame, Mouse6dResult& out);
   std::array<cv::Point2d, 4> project_axes(const pose6::Pose6& pose) const;
 
@@ -133,7 +141,8 @@ class Mouse6dProcessor {
   std::unique_ptr<identify::Identifier> identifier_;
   std::unique_ptr<pose6::CalibratedPoseSolver> solver_;
   std::unique_ptr<pose6::AutocalPoseSolver> autocal_;
-  std::vector<Eigen::Vector2d> px_scratch_, ideal_scratch_;  // reused per frame
+  std::vector<Eigen::Vector2d> px_scratch_, ideal_scratch_;  // reused per frame (per blob)
+  std::vector<Eigen::Vector2d> ideal_points_;                 // per correspondence
   std::vector<identify::Blob> undistorted_scratch_;
   struct LedTrack {
     cv::Point2d position;  // last centre (or the last pose's projection when not seen)
@@ -144,6 +153,12 @@ class Mouse6dProcessor {
   std::vector<LedTrack> tracks_;  // per pattern LED; empty: no track (whole frame, full search)
   std::vector<int> expected_;     // per pattern LED: the blob expected to be it, -1 unknown
   Nanos last_capture_ns_{0};
+  struct PastPose {
+    Eigen::Matrix3d rotation;
+    Eigen::Vector3d position_m;
+    Nanos capture_ns{0};
+  };
+  std::optional<PastPose> last_pose_, before_last_pose_;  // the raw poses of the last frames
 };
 
 }  // namespace vg::device

@@ -8,6 +8,7 @@
 // case the one nearest the previous pose is kept, so that the choice does not flip from frame to
 // frame.
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "vg/pose6/camera_model.hpp"
@@ -36,6 +37,7 @@ struct CalibratedPoseDiagnostics {
   int candidates{0};
   bool ambiguous{false};             // the second candidate reprojected as well as the first
   bool chosen_by_continuity{false};  // ... and the previous pose decided
+  bool tracked{false};               // track() kept its own minimum (one candidate)
   double best_rms_px{0.0};
   double other_rms_px{0.0};
   std::optional<Eigen::Matrix3d> other_rotation;  // the candidate not chosen, if any
@@ -46,6 +48,15 @@ class CalibratedPoseSolver {
   explicit CalibratedPoseSolver(CameraModel camera, CalibratedPoseOptions options = {});
 
   Expected<Pose6> solve(const Correspondences& points);
+  // The same with the image points already undistorted (`ideal`: one per points.image, ideal
+  // normalised coordinates as CameraModel::undistort_normalised gives them), not again.
+  Expected<Pose6> solve(const Correspondences& points, std::span<const Eigen::Vector2d> ideal);
+  // Tracking: Levenberg-Marquardt from a pose near this frame's (the last one, or a prediction
+  // of it) instead of the planar initialisation and its two candidates. Kept when it
+  // reprojects within ambiguity_margin_px RMS (the same pose solve() gives: see the source),
+  // otherwise this is solve(points, ideal).
+  Expected<Pose6> track(const Correspondences& points, std::span<const Eigen::Vector2d> ideal,
+                        const Eigen::Matrix3d& rotation, const Eigen::Vector3d& translation);
   void reset() { previous_.reset(); }
 
   [[nodiscard]] const CalibratedPoseDiagnostics& last_diagnostics() const { return diag_; }
