@@ -250,13 +250,19 @@ int RunImage::find(int y, int x) const noexcept { return find_overlap(y, x, x); 
 
 int RunImage::find_overlap(int y, int x0, int x1) const noexcept {
   if (y < y0_ || y >= y0_ + rows_) return -1;
-  const auto first = runs_.begin() + row_begin(y);
-  const auto last = runs_.begin() + row_begin(y + 1);
-  // The first run that ends at or after x0; it overlaps when it also starts at or before x1.
-  const auto it =
-      std::lower_bound(first, last, x0, [](const Run& r, int col) { return r.x1 < col; });
-  if (it == last || it->x0 > x1) return -1;
-  return static_cast<int>(it - runs_.begin());
+  const Run* it = runs_.data() + row_begin(y);
+  std::size_t n = static_cast<std::size_t>(row_begin(y + 1) - row_begin(y));
+  if (n == 0) return -1;
+  // The first run that ends at or after x0 (a lower bound without branches: the answer stays
+  // in [it, it + n]); it overlaps when it also starts at or before x1.
+  while (n > 1) {
+    const std::size_t half = n / 2;
+    it = it[half - 1].x1 < x0 ? it + half : it;
+    n -= half;
+  }
+  if (it->x1 < x0) ++it;
+  if (it == runs_.data() + row_begin(y + 1) || it->x0 > x1) return -1;
+  return static_cast<int>(it - runs_.data());
 }
 
 }  // namespace vg::detect

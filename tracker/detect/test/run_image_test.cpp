@@ -98,6 +98,35 @@ TEST(RunImage, BestIsaIsSupportedAndDefault) {
   EXPECT_EQ(runs.isa(), ScanIsa::portable);
 }
 
+// find_overlap / find against a linear search of the row, on rows of 0 to ~60 runs.
+TEST(RunImage, FindOverlapIsTheFirstOverlappingRunOfTheRow) {
+  cv::Mat img(40, 250, CV_8UC1);
+  cv::RNG rng(3);
+  rng.fill(img, cv::RNG::UNIFORM, 0, 256);
+  for (int y = 0; y < img.rows; y += 7) img.row(y).setTo(0);  // rows without runs
+  RunImage runs;
+  runs.encode(img, cv::Rect(0, 0, img.cols, img.rows), 150);
+  for (int k = 0; k < 5000; ++k) {
+    const int y = rng.uniform(-1, img.rows + 1);
+    const int x0 = rng.uniform(-3, img.cols + 3);
+    const int x1 = x0 + rng.uniform(0, 9);
+    int want = -1;
+    if (y >= 0 && y < img.rows) {
+      for (int r = runs.row_begin(y); r < runs.row_begin(y + 1); ++r) {
+        if (runs[static_cast<std::size_t>(r)].x1 >= x0 &&
+            runs[static_cast<std::size_t>(r)].x0 <= x1) {
+          want = r;
+          break;
+        }
+      }
+    }
+    ASSERT_EQ(runs.find_overlap(y, x0, x1), want) << y << " " << x0 << ".." << x1;
+    if (want >= 0 && x0 == x1) {
+      EXPECT_EQ(runs.find(y, x0), want);
+    }
+  }
+}
+
 // VG_DETECT_ISA: a name this CPU has is used silently; an unknown or unsupported one falls
 // back to the best ISA and says why (the message goes to stderr once at start-up).
 TEST(RunImage, IsaSettingUsesTheNamedIsaOrSaysWhyNot) {
