@@ -122,11 +122,16 @@ TEST(LaserProtocol, ReportHasTheThesisColumnAndTheCsvEveryFrame) {
   r.rate = measure_laser_rate(r.setup, 10, 1);
   EXPECT_TRUE(std::isfinite(r.rate.frames_per_s));
   EXPECT_GT(r.rate.frames_per_s, 0.0);
+  LaserSetup roi;
+  roi.processing.roi.enabled = true;
+  r.rate_roi = measure_laser_rate(roi, 10, 1);
+  EXPECT_TRUE(std::isfinite(r.rate_roi.frames_per_s));  // every frame tracked with ROI too
   std::ostringstream md, csv;
   write_laser_markdown(r, md, "vg-measure laser");
   write_laser_csv(r.records, csv);
   EXPECT_NE(md.str().find("| X accuracy (25 points) | ±2 screen px average |"), std::string::npos);
   EXPECT_NE(md.str().find("605 Hz"), std::string::npos);
+  EXPECT_NE(md.str().find("ROI: "), std::string::npos);
   std::size_t lines = 0;
   for (char c : csv.str()) lines += c == '\n';
   EXPECT_EQ(lines, 1 + r.records.size());

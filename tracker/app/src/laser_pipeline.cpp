@@ -9,6 +9,7 @@ device::LaserProcessing processing_for(const DeviceOptions& d) {
     p.spot_threshold = d.threshold;
     p.adaptive_threshold = false;
   }
+  p.roi.enabled = d.roi;  // --roi: search a window around the predicted spot
   p.screen_width = d.screen_width;
   p.screen_height = d.screen_height;
   return p;

@@ -1,9 +1,11 @@
 #include "vg/protocol/laser_report.hpp"
 #include "report_format.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
+#include <utility>
 
 namespace vg::protocol {
 namespace {
@@ -39,8 +41,25 @@ LaserReport run_laser_protocol(const LaserRunOptions& options) {
   at30.off_axis_deg = 30;
   r.accuracy_30 = measure_laser_accuracy(at30, fpp, &r.records);
   r.jitter = measure_laser_jitter(r.setup, options.quick ? 60 : options.jitter_frames, &r.records);
-  r.rate = measure_laser_rate(r.setup, options.quick ? 30 : options.rate_frames,
-                              options.quick ? 2 : options.rate_repeats);
+  LaserSetup roi = r.setup;
+  roi.processing.roi.enabled = true;
+  // Full and ROI alternately, so that both see the same load on a shared machine.
+  const int rate_frames = options.quick ? 30 : options.rate_frames;
+  const int rounds = options.quick ? 1 : 3;
+  const int repeats = std::max(1, (options.quick ? 2 : options.rate_repeats) / rounds);
+  double full_cpu = 0, roi_cpu = 0;
+  for (int i = 0; i < rounds; ++i) {
+    const LaserRate a = measure_laser_rate(r.setup, rate_frames, repeats);
+    const LaserRate b = measure_laser_rate(roi, rate_frames, repeats);
+    full_cpu += a.cpu_us_per_frame * a.frames, r.rate.frames += a.frames;
+    roi_cpu += b.cpu_us_per_frame * b.frames, r.rate_roi.frames += b.frames;
+    if (!std::isfinite(a.frames_per_s)) r.rate.frames_per_s = kNaN;
+    if (!std::isfinite(b.frames_per_s)) r.rate_roi.frames_per_s = kNaN;
+  }
+  for (auto [rate, cpu] : {std::pair{&r.rate, full_cpu}, std::pair{&r.rate_roi, roi_cpu}}) {
+    rate->cpu_us_per_frame = cpu / rate->frames;
+    if (rate->frames_per_s == 0) rate->frames_per_s = 1e6 / rate->cpu_us_per_frame;
+  }
   r.off_axis = measure_off_axis(r.setup, 70, 10);
   r.susceptibility = measure_laser_susceptibility(r.setup);
   r.room_changes = measure_room_changes(r.setup);
@@ -66,9 +85,10 @@ void write_laser_markdown(const LaserReport& r, std::ostream& out, const std::st
          "device::LaserProcessor (the first "
       << s.processing.calibration_frames
       << " frames white -> screen corners -> homography; then per frame the brightest small "
-         "blob above "
+         "blob inside the screen above the spot threshold (at least "
       << s.processing.spot_threshold
-      << " DN inside the screen -> cursor). Errors are cursor - truth in screen pixels: worst "
+      << " DN, raised with the screen's background level and noise) -> cursor). Errors are cursor "
+         "- truth in screen pixels: worst "
          "|error| (RMS).\n\n";
   out << "| | Thesis (Table 6.1) | ours, " << fmt(s.off_axis_deg, 0) << "° off-axis | ours, 30° "
       << "off-axis |\n|---|---|---|---|\n";
@@ -92,7 +112,10 @@ void write_laser_markdown(const LaserReport& r, std::ostream& out, const std::st
       << r.jitter.frames << " frames, " << r.jitter.missed << " without cursor) | |\n";
   out << "| update rate, algorithm only (one core, CPU time) | 605 Hz | "
       << fmt(r.rate.frames_per_s, 0) << " Hz (" << fmt(r.rate.cpu_us_per_frame, 1)
-      << " µs/frame, full frame; the processor has no ROI mode) | |\n";
+      << " µs/frame, whole screen); ROI: " << fmt(r.rate_roi.frames_per_s, 0) << " Hz ("
+      << fmt(r.rate_roi.cpu_us_per_frame, 1) << " µs/frame, "
+      << fmt(r.rate_roi.cpu_us_per_frame / r.rate.cpu_us_per_frame, 2)
+      << "x the whole screen's time in the same run) | |\n";
   out << "| update rate, overall | 60 Hz (camera) | camera-bound: the synthetic camera's 60 fps "
          "(vg-tracker --mode laser) | |\n";
   out << "| range | line of sight; works up to 30° off-axis | screen found and every cursor "

@@ -25,7 +25,8 @@ struct LaserReport {
   LaserAccuracy accuracy;     // 5 x 5 grid at 15°
   LaserAccuracy accuracy_30;  // the same at 30° off-axis (the thesis's informal limit)
   LaserJitter jitter;
-  LaserRate rate;
+  LaserRate rate;      // full search (the screen's box) every frame
+  LaserRate rate_roi;  // the same frames with ROI tracking (vg-tracker --roi)
   std::vector<OffAxisRow> off_axis;
   std::vector<SusceptibilityRow> susceptibility;
   std::vector<RoomChangeRow> room_changes;
