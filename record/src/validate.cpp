@@ -132,25 +132,6 @@ void validate(const Sample& sample) {
   std::visit([](const auto& s) { validate(s); }, sample);
 }
 
-const char* to_string(TrackingState state) noexcept {
-  switch (state) {
-    case TrackingState::Tracking:
-      return "tracking";
-    case TrackingState::Lost:
-      return "lost";
-    case TrackingState::Initialising:
-      return "initialising";
-  }
-  return "lost";
-}
-
-std::optional<TrackingState> tracking_state_from_string(std::string_view text) noexcept {
-  if (text == "tracking") return TrackingState::Tracking;
-  if (text == "lost") return TrackingState::Lost;
-  if (text == "initialising") return TrackingState::Initialising;
-  return std::nullopt;
-}
-
 const char* topic_of(const Sample& sample) noexcept {
   static constexpr const char* kNames[] = {"pose6",  "pose4",  "trigger",
                                            "cursor", "screen", "status"};

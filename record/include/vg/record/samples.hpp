@@ -8,9 +8,11 @@
 #include <string>
 #include <variant>
 
+#include "vg/core/tracking_state.hpp"
+
 namespace vg::record {
 
-enum class TrackingState { Tracking, Lost, Initialising };
+using vg::TrackingState;  // one enum for processors and samples (tracker/core)
 
 // Fields every sample carries (Monado: every pose carries its timestamp).
 struct SampleHeader {

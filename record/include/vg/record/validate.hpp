@@ -44,8 +44,8 @@ void validate(const ScreenSample& s);
 void validate(const StatusSample& s);
 
 // "tracking" / "lost" / "initialising" (the JSONL spelling), and back (nullopt if unknown).
-const char* to_string(TrackingState state) noexcept;
-std::optional<TrackingState> tracking_state_from_string(std::string_view text) noexcept;
+using vg::to_string;
+using vg::tracking_state_from_string;
 
 // The topic of a sample without the "vg/" prefix: "pose6", "pose4", "trigger", ...
 const char* topic_of(const Sample& sample) noexcept;

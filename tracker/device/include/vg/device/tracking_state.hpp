@@ -1,22 +1,10 @@
 #pragma once
-// Whether a device processor has a pose for a frame (DESIGN.md 5: tracking / lost /
-// initialising, e.g. while the focal length or the screen is being calibrated).
-#include <string_view>
+// The device processors report the tracker-wide tracking state (vg/core/tracking_state.hpp).
+#include "vg/core/tracking_state.hpp"
 
 namespace vg::device {
 
-enum class TrackingState { Tracking, Lost, Initialising };
-
-constexpr std::string_view to_string(TrackingState s) {
-  switch (s) {
-    case TrackingState::Tracking:
-      return "tracking";
-    case TrackingState::Lost:
-      return "lost";
-    case TrackingState::Initialising:
-      return "initialising";
-  }
-  return "lost";
-}
+using vg::to_string;
+using vg::TrackingState;
 
 }  // namespace vg::device
