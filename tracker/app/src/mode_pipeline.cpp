@@ -3,6 +3,7 @@
 #include "laser_pipeline.hpp"
 #include "mouse4d_pipeline.hpp"
 #include "mouse6d_pipeline.hpp"
+#include "processor_pipeline.hpp"
 #include "vg/calib/camera_file.hpp"
 
 namespace vg::app {
@@ -17,8 +18,7 @@ device::CameraSource camera_source(const DeviceOptions& device) {
   }
 }
 
-record::SampleHeader header_of(const DeviceOptions& device, std::int64_t frame,
-                               Nanos capture_ns) {
+record::SampleHeader header_of(const DeviceOptions& device, std::int64_t frame, Nanos capture_ns) {
   record::SampleHeader h;
   h.device = device.device_id;
   h.frame = frame;
@@ -29,9 +29,11 @@ record::SampleHeader header_of(const DeviceOptions& device, std::int64_t frame,
 std::unique_ptr<ModePipeline> make_pipeline(const DeviceOptions& device) {
   switch (device.mode) {
     case Mode::Mouse4d:
-      return std::make_unique<Mouse4dPipeline>(device);
+      return std::make_unique<ProcessorPipeline<device::Mouse4dProcessor>>(
+          device, mouse4d_processing(device));
     case Mode::Mouse6d:
-      return std::make_unique<Mouse6dPipeline>(device);
+      return std::make_unique<ProcessorPipeline<device::Mouse6dProcessor>>(
+          device, mouse6d_processing(device));
     case Mode::Laser:
       return std::make_unique<LaserPipeline>(device);
   }

@@ -4,19 +4,17 @@
 
 #include <cmath>
 #include <numbers>
+#include <set>
 
 namespace vg::app {
-namespace {
 
-device::Mouse4dProcessing processing_for(const DeviceOptions& d) {
+device::Mouse4dProcessing mouse4d_processing(const DeviceOptions& d) {
   device::Mouse4dProcessing p = device::default_mouse4d_processing();
   if (d.threshold >= 0) p.detect.threshold = d.threshold;
   if (!d.device_file.empty()) p.device = load_device4(d.device_file);
   p.filter = d.filter == FilterKind::OneEuro ? "oneeuro" : "none";
   return p;
 }
-
-}  // namespace
 
 pose4::Device4 load_device4(const std::string& path) {
   pose4::Device4 d;
@@ -27,11 +25,21 @@ pose4::Device4 load_device4(const std::string& path) {
     throw InputError("device file " + path + " cannot be read");
   } catch (const YAML::Exception& e) {
     throw InputError("device file " + path + ": not valid YAML (" + e.msg + ")");
+  } catch (const std::exception& e) {  // e.g. a directory: the stream fails as it reads
+    throw InputError("device file " + path + " cannot be read (" + e.what() + ")");
   }
   if (!root.IsMap()) throw InputError("device file " + path + ": must be a YAML map");
+  std::set<std::string> seen;
+  YAML::Mark at;
   try {
     for (const auto& kv : root) {
-      const auto key = kv.first.as<std::string>();
+      at = kv.first.Mark();
+      if (!kv.first.IsScalar()) throw YAML::Exception(at, "a key must be a plain name");
+      const auto key = kv.first.Scalar();
+      if (!seen.insert(key).second)
+        throw InputError("device file " + path + ": key '" + key + "' is given twice (line " +
+                         std::to_string(at.line + 1) + ")");
+      at = kv.second.Mark();
       if (key == "baseline_mm") {
         d.baseline_m = kv.second.as<double>() / 1000.0;
       } else if (key == "marked") {
@@ -60,29 +68,28 @@ pose4::Device4 load_device4(const std::string& path) {
       }
     }
   } catch (const YAML::Exception&) {
-    throw InputError("device file " + path + ": a value has the wrong type");
+    throw InputError("device file " + path + ": a value has the wrong type (line " +
+                     std::to_string(at.line + 1) + ")");
   }
-  if (!(d.baseline_m > 0) || !std::isfinite(d.baseline_m))
-    throw InputError("device file " + path + ": baseline_mm must be positive");
+  // A hand-held pair: beyond 10 m apart no hand holds it (and the pose is not a number).
+  if (!(d.baseline_m > 0 && d.baseline_m <= 10.0))
+    throw InputError("device file " + path + ": baseline_mm must be positive (at most 10000)");
+  if (!(d.led_diameter_m >= 0 && d.led_diameter_m <= 0.1))
+    throw InputError("device file " + path + ": led_diameter_mm must be 0 (unknown) to 100");
   return d;
 }
 
-Mouse4dPipeline::Mouse4dPipeline(const DeviceOptions& device)
-    : options_(device), processor_(camera_source(device), processing_for(device)) {}
-
-publish::SampleBatch Mouse4dPipeline::process(const Frame& frame, device::Overlay& overlay) {
-  device::Mouse4dResult r = processor_.process(frame);
-  overlay = std::move(r.overlay);
+publish::SampleBatch samples_of(const DeviceOptions& device, const device::Mouse4dResult& r) {
   record::Pose4Sample s;
-  s.header = header_of(options_, r.frame, r.capture_ns);
+  s.header = header_of(device, r.frame, r.capture_ns);
   s.leds = r.raw.quality.plausible_leds;
   if (r.pose) {
-    s.state = record::TrackingState::Tracking;
-    s.position_m = std::array<double, 3>{r.pose->position_m[0], r.pose->position_m[1],
-                                         r.pose->position_m[2]};
+    s.state = TrackingState::Tracking;
+    s.position_m =
+        std::array<double, 3>{r.pose->position_m[0], r.pose->position_m[1], r.pose->position_m[2]};
     s.roll_deg = r.pose->roll_rad * 180.0 / std::numbers::pi;
   } else {
-    s.state = record::TrackingState::Lost;
+    s.state = TrackingState::Lost;
   }
   return {s};
 }

@@ -12,15 +12,10 @@ namespace vg::app {
 // led_diameter_mm (0 = unknown). Throws InputError naming the file and key.
 pose4::Device4 load_device4(const std::string& path);
 
-class Mouse4dPipeline final : public ModePipeline {
- public:
-  // Reads the camera and device files now: throws InputError naming them.
-  explicit Mouse4dPipeline(const DeviceOptions& device);
-  publish::SampleBatch process(const Frame& frame, device::Overlay& overlay) override;
+// The processing of a device's options: reads its device file now (throws InputError naming
+// it).
+device::Mouse4dProcessing mouse4d_processing(const DeviceOptions& device);
 
- private:
-  DeviceOptions options_;
-  device::Mouse4dProcessor processor_;
-};
+publish::SampleBatch samples_of(const DeviceOptions& device, const device::Mouse4dResult& r);
 
 }  // namespace vg::app

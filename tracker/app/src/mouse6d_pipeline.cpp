@@ -1,9 +1,26 @@
 #include "mouse6d_pipeline.hpp"
 
+#include <string>
+
 namespace vg::app {
 namespace {
 
-device::Mouse6dProcessing processing_for(const DeviceOptions& d) {
+// Two LEDs closer than this make one blob in the image: such a pattern can never be identified
+// (every frame would be lost), so it is refused up front.
+constexpr double kMinLedSeparationM = 0.5e-3;
+
+void check_led_separation(const identify::Pattern& pattern, const std::string& file) {
+  const auto& leds = pattern.leds();
+  for (std::size_t i = 0; i < leds.size(); ++i)
+    for (std::size_t j = i + 1; j < leds.size(); ++j)
+      if (cv::norm(leds[i].position_m - leds[j].position_m) < kMinLedSeparationM)
+        throw InputError("device file " + file + ": LEDs '" + leds[i].name + "' and '" +
+                         leds[j].name + "' are less than 0.5 mm apart");
+}
+
+}  // namespace
+
+device::Mouse6dProcessing mouse6d_processing(const DeviceOptions& d) {
   device::Mouse6dProcessing p = device::default_mouse6d_processing();
   if (d.threshold >= 0) p.detect.threshold = d.threshold;
   if (!d.device_file.empty()) {
@@ -12,6 +29,7 @@ device::Mouse6dProcessing processing_for(const DeviceOptions& d) {
     } catch (const std::exception& e) {
       throw InputError(e.what());
     }
+    check_led_separation(p.pattern, d.device_file);
   }
   p.autocal = d.autocal;
   p.roi.enabled = d.roi;
@@ -19,29 +37,10 @@ device::Mouse6dProcessing processing_for(const DeviceOptions& d) {
   return p;
 }
 
-record::TrackingState state_of(device::TrackingState s) {
-  switch (s) {
-    case device::TrackingState::Tracking:
-      return record::TrackingState::Tracking;
-    case device::TrackingState::Initialising:
-      return record::TrackingState::Initialising;
-    case device::TrackingState::Lost:
-      break;
-  }
-  return record::TrackingState::Lost;
-}
-
-}  // namespace
-
-Mouse6dPipeline::Mouse6dPipeline(const DeviceOptions& device)
-    : options_(device), processor_(camera_source(device), processing_for(device)) {}
-
-publish::SampleBatch Mouse6dPipeline::process(const Frame& frame, device::Overlay& overlay) {
-  device::Mouse6dResult r = processor_.process(frame);
-  overlay = std::move(r.overlay);
+publish::SampleBatch samples_of(const DeviceOptions& device, const device::Mouse6dResult& r) {
   record::Pose6Sample s;
-  s.header = header_of(options_, r.frame, r.capture_ns);
-  s.state = state_of(r.state);
+  s.header = header_of(device, r.frame, r.capture_ns);
+  s.state = r.state;
   s.leds = r.leds;
   if (r.pose) {
     const pose6::Pose6& p = *r.pose;

@@ -6,15 +6,10 @@
 
 namespace vg::app {
 
-class Mouse6dPipeline final : public ModePipeline {
- public:
-  // Reads the camera and device (pattern) files now: throws InputError naming them.
-  explicit Mouse6dPipeline(const DeviceOptions& device);
-  publish::SampleBatch process(const Frame& frame, device::Overlay& overlay) override;
+// The processing of a device's options: reads its device file now (throws InputError naming
+// it).
+device::Mouse6dProcessing mouse6d_processing(const DeviceOptions& device);
 
- private:
-  DeviceOptions options_;
-  device::Mouse6dProcessor processor_;
-};
+publish::SampleBatch samples_of(const DeviceOptions& device, const device::Mouse6dResult& r);
 
 }  // namespace vg::app

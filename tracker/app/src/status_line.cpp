@@ -3,22 +3,6 @@
 #include <cstdio>
 
 namespace vg::app {
-namespace {
-
-const char* state_name(record::TrackingState s) {
-  switch (s) {
-    case record::TrackingState::Tracking:
-      return "tracking";
-    case record::TrackingState::Lost:
-      return "lost";
-    case record::TrackingState::Initialising:
-      return "initialising";
-  }
-  return "?";
-}
-
-}  // namespace
-
 std::string format_status_line(const record::StatusSample& s, double latency_max_us,
                                std::uint64_t tracking, std::uint64_t lost) {
   char buf[512];
@@ -28,7 +12,7 @@ std::string format_status_line(const record::StatusSample& s, double latency_max
                 s.header.device.c_str(), static_cast<unsigned long long>(s.frames_in),
                 s.capture_rate_hz, static_cast<unsigned long long>(s.frames_processed),
                 s.algorithm_rate_hz, s.processing_us / 1000.0, s.latency_us / 1000.0,
-                latency_max_us / 1000.0, state_name(s.state),
+                latency_max_us / 1000.0, to_string(s.state),
                 static_cast<unsigned long long>(tracking), static_cast<unsigned long long>(lost),
                 s.message.empty() ? "" : " | ", s.message.c_str());
   return buf;
