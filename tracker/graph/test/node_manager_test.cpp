@@ -125,6 +125,38 @@ class Collect final : public Writer<Tracked> {
   std::chrono::microseconds delay_;
 };
 
+// The chain most tests run, made in this order: grab -> q1 -> scale -> q2 -> collect.
+struct ScaleChainOptions {
+  int count{-1};  // items the grabber makes (< 0: endless)
+  std::string scale_name{"scale"};
+  int factor{1};
+  std::chrono::microseconds work{};
+  int throw_at{-1};
+  QueueOptions q1{};
+  QueueOptions q2{};
+};
+
+struct ScaleChain {
+  CountGrabber& g;
+  QueueBuffer<Tracked>& q1;
+  Scale& p;
+  QueueBuffer<Tracked>& q2;
+  Collect& w;
+};
+
+ScaleChain make_scale_chain(NodeManager& m, const ScaleChainOptions& o) {
+  auto& g = m.make<CountGrabber>("grab", o.count);
+  auto& q1 = m.make<QueueBuffer<Tracked>>("q1", o.q1);
+  auto& p = m.make<Scale>(o.scale_name, o.factor, nullptr, o.work, o.throw_at);
+  auto& q2 = m.make<QueueBuffer<Tracked>>("q2", o.q2);
+  auto& w = m.make<Collect>("collect");
+  connect(g.output, q1);
+  connect(q1, p.input);
+  connect(p.output, q2);
+  connect(q2, w.input);
+  return {g, q1, p, q2, w};
+}
+
 // Two inputs, two outputs: sums and differences of paired items.
 class SumAndDifference final : public Processor {
  public:
@@ -145,15 +177,8 @@ class SumAndDifference final : public Processor {
 
 TEST(NodeManager, EndOfStreamPropagatesAndTheGraphFinishes) {
   NodeManager m;
-  auto& g = m.make<CountGrabber>("grab", 1000);
-  auto& q1 = m.make<QueueBuffer<Tracked>>("q1", QueueOptions{.capacity = 4});
-  auto& p = m.make<Scale>("scale", 3);
-  auto& q2 = m.make<QueueBuffer<Tracked>>("q2", QueueOptions{.capacity = 4});
-  auto& w = m.make<Collect>("collect");
-  connect(g.output, q1);
-  connect(q1, p.input);
-  connect(p.output, q2);
-  connect(q2, w.input);
+  auto [g, q1, p, q2, w] = make_scale_chain(
+      m, {.count = 1000, .factor = 3, .q1 = {.capacity = 4}, .q2 = {.capacity = 4}});
 
   const GraphResult r = m.run();
   EXPECT_EQ(r.outcome, GraphOutcome::Finished);
@@ -223,15 +248,8 @@ TEST(NodeManager, StopsCleanlyWithFramesInFlightAndLeaksNothing) {
 
 TEST(NodeManager, AnExceptionInANodeStopsTheGraphAndIsReported) {
   NodeManager m;
-  auto& g = m.make<CountGrabber>("grab", -1);
-  auto& q1 = m.make<QueueBuffer<Tracked>>("q1", QueueOptions{.capacity = 4});
-  auto& p = m.make<Scale>("fragile", 1, nullptr, std::chrono::microseconds{}, 17);
-  auto& q2 = m.make<QueueBuffer<Tracked>>("q2");
-  auto& w = m.make<Collect>("collect");
-  connect(g.output, q1);
-  connect(q1, p.input);
-  connect(p.output, q2);
-  connect(q2, w.input);
+  auto [g, q1, p, q2, w] =
+      make_scale_chain(m, {.scale_name = "fragile", .throw_at = 17, .q1 = {.capacity = 4}});
   const GraphResult r = m.run();
   EXPECT_EQ(r.outcome, GraphOutcome::Failed);
   EXPECT_FALSE(r.ok());
@@ -412,15 +430,7 @@ TEST(NodeManager, SynchronizedGrabbersRunInLockStep) {
 
 TEST(NodeManager, TimersMeasureProcessingButNotWaiting) {
   NodeManager m;
-  auto& g = m.make<CountGrabber>("grab", 40);
-  auto& q1 = m.make<QueueBuffer<Tracked>>("q1");
-  auto& p = m.make<Scale>("busy", 1, nullptr, 2000us);
-  auto& q2 = m.make<QueueBuffer<Tracked>>("q2");
-  auto& w = m.make<Collect>("collect");
-  connect(g.output, q1);
-  connect(q1, p.input);
-  connect(p.output, q2);
-  connect(q2, w.input);
+  auto [g, q1, p, q2, w] = make_scale_chain(m, {.count = 40, .scale_name = "busy", .work = 2000us});
   EXPECT_EQ(m.run().outcome, GraphOutcome::Finished);
   const NodeStats ps = p.stats();
   const NodeStats ws = w.stats();
@@ -464,15 +474,8 @@ TEST(NodeManager, StatsAreReadableWhileTheGraphRuns) {
 
 TEST(NodeManager, MapProcessorCountsFilteredItemsAsDropped) {
   NodeManager m;
-  auto& g = m.make<CountGrabber>("grab", 25);
-  auto& q1 = m.make<QueueBuffer<Tracked>>("q1");
-  auto& p = m.make<Scale>("filter-all", 0);
-  auto& q2 = m.make<QueueBuffer<Tracked>>("q2");
-  auto& w = m.make<Collect>("collect");
-  connect(g.output, q1);
-  connect(q1, p.input);
-  connect(p.output, q2);
-  connect(q2, w.input);
+  auto [g, q1, p, q2, w] =
+      make_scale_chain(m, {.count = 25, .scale_name = "filter-all", .factor = 0});
   EXPECT_EQ(m.run().outcome, GraphOutcome::Finished);
   EXPECT_EQ(p.stats().dropped, 25u);
   EXPECT_TRUE(w.values.empty());
@@ -567,21 +570,28 @@ class GatedGrabber final : public Grabber<Tracked> {
   int next_{1000};
 };
 
+// a -> qa and b -> qb into the merge's two inputs, merge -> q -> the returned writer.
+Collect& merge_into_collect(NodeManager& m, Grabber<Tracked>& a, Grabber<Tracked>& b, Merge& p,
+                            QueueOptions inputs = {}) {
+  auto& qa = m.make<QueueBuffer<Tracked>>("qa", inputs);
+  auto& qb = m.make<QueueBuffer<Tracked>>("qb", inputs);
+  auto& q = m.make<QueueBuffer<Tracked>>("q");
+  auto& w = m.make<Collect>("collect");
+  connect(a.output, qa);
+  connect(b.output, qb);
+  connect(qa, p.a);
+  connect(qb, p.b);
+  connect(p.out, q);
+  connect(q, w.input);
+  return w;
+}
+
 TEST(NodeManager, AProcessorServesSeveralInputsAsItemsArrive) {
   NodeManager m;
   auto& p = m.make<Merge>("merge");
   auto& fast = m.make<CountGrabber>("fast", 200, 0);
   auto& slow = m.make<GatedGrabber>("slow", p, 200);
-  auto& qa = m.make<QueueBuffer<Tracked>>("qa", QueueOptions{.capacity = 2});
-  auto& qb = m.make<QueueBuffer<Tracked>>("qb", QueueOptions{.capacity = 2});
-  auto& q = m.make<QueueBuffer<Tracked>>("q");
-  auto& w = m.make<Collect>("collect");
-  connect(fast.output, qa);
-  connect(slow.output, qb);
-  connect(qa, p.a);
-  connect(qb, p.b);
-  connect(p.out, q);
-  connect(q, w.input);
+  Collect& w = merge_into_collect(m, fast, slow, p, QueueOptions{.capacity = 2});
   m.start();
   const auto r = m.wait_for(10s);  // a lock-step merge would hang here
   ASSERT_TRUE(r.has_value()) << "merge waited on the idle input";
@@ -595,17 +605,8 @@ TEST(NodeManager, WaitAnyReturnsOnStop) {
   NodeManager m;
   auto& ga = m.make<CountGrabber>("idle-a", 0);  // ends at once
   auto& gb = m.make<CountGrabber>("slow-b", -1, 1000, nullptr, 50000us);
-  auto& qa = m.make<QueueBuffer<Tracked>>("qa");
-  auto& qb = m.make<QueueBuffer<Tracked>>("qb");
   auto& p = m.make<Merge>("merge");
-  auto& q = m.make<QueueBuffer<Tracked>>("q");
-  auto& w = m.make<Collect>("collect");
-  connect(ga.output, qa);
-  connect(gb.output, qb);
-  connect(qa, p.a);
-  connect(qb, p.b);
-  connect(p.out, q);
-  connect(q, w.input);
+  merge_into_collect(m, ga, gb, p);
   m.start();
   std::this_thread::sleep_for(20ms);
   const auto t0 = std::chrono::steady_clock::now();

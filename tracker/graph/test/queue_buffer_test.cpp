@@ -191,28 +191,37 @@ TEST(QueueBuffer, RejectsZeroCapacity) {
   EXPECT_THROW(QueueBuffer<int>("q", {.capacity = 0}), std::invalid_argument);
 }
 
+// producers threads push per_producer items each, then close; consumers threads read until
+// the queue is closed and drained. Returns what each consumer got, in the order it got it.
+std::vector<std::vector<Tagged>> run_producers_and_consumers(QueueBuffer<Tagged>& q, int producers,
+                                                             int consumers, int per_producer) {
+  std::vector<std::unique_ptr<Reader<Tagged>>> readers;
+  for (int c = 0; c < consumers; ++c) readers.push_back(q.connect_reader());
+  for (int p = 0; p < producers; ++p) q.add_producer();
+
+  std::vector<std::vector<Tagged>> got(static_cast<std::size_t>(consumers));
+  {
+    std::vector<std::jthread> threads;
+    for (int c = 0; c < consumers; ++c)
+      threads.emplace_back([&, c] {
+        while (Item<Tagged> t = readers[c]->next()) got[c].push_back(*t);
+      });
+    for (int p = 0; p < producers; ++p)
+      threads.emplace_back([&, p] {
+        for (int i = 0; i < per_producer; ++i) EXPECT_TRUE(q.push(Tagged{p, i}));
+        q.close_producer();
+      });
+  }
+  return got;
+}
+
 // Several producers, several competing consumers (pop mode): nothing lost, nothing duplicated,
 // and each consumer sees every producer's items in that producer's order.
 TEST(QueueBufferConcurrent, PopModeLosesAndDuplicatesNothingAndKeepsOrder) {
   constexpr int kProducers = 4, kConsumers = 3, kPerProducer = 5000;
   QueueBuffer<Tagged> q("q", {.capacity = 16});
-  std::vector<std::unique_ptr<Reader<Tagged>>> readers;
-  for (int c = 0; c < kConsumers; ++c) readers.push_back(q.connect_reader());
-  for (int p = 0; p < kProducers; ++p) q.add_producer();
-
-  std::vector<std::vector<Tagged>> got(kConsumers);
-  {
-    std::vector<std::jthread> threads;
-    for (int c = 0; c < kConsumers; ++c)
-      threads.emplace_back([&, c] {
-        while (Item<Tagged> t = readers[c]->next()) got[c].push_back(*t);
-      });
-    for (int p = 0; p < kProducers; ++p)
-      threads.emplace_back([&, p] {
-        for (int i = 0; i < kPerProducer; ++i) ASSERT_TRUE(q.push(Tagged{p, i}));
-        q.close_producer();
-      });
-  }
+  const std::vector<std::vector<Tagged>> got =
+      run_producers_and_consumers(q, kProducers, kConsumers, kPerProducer);
   std::set<std::pair<int, int>> seen;
   std::size_t total = 0;
   for (const auto& items : got) {
@@ -234,23 +243,8 @@ TEST(QueueBufferConcurrent, PopModeLosesAndDuplicatesNothingAndKeepsOrder) {
 TEST(QueueBufferConcurrent, HoldModeDeliversEverythingToEveryConsumerInOrder) {
   constexpr int kProducers = 2, kConsumers = 3, kPerProducer = 4000;
   QueueBuffer<Tagged> q("q", {.mode = QueueMode::HoldUntilAllTaken, .capacity = 8});
-  std::vector<std::unique_ptr<Reader<Tagged>>> readers;
-  for (int c = 0; c < kConsumers; ++c) readers.push_back(q.connect_reader());
-  for (int p = 0; p < kProducers; ++p) q.add_producer();
-
-  std::vector<std::vector<Tagged>> got(kConsumers);
-  {
-    std::vector<std::jthread> threads;
-    for (int c = 0; c < kConsumers; ++c)
-      threads.emplace_back([&, c] {
-        while (Item<Tagged> t = readers[c]->next()) got[c].push_back(*t);
-      });
-    for (int p = 0; p < kProducers; ++p)
-      threads.emplace_back([&, p] {
-        for (int i = 0; i < kPerProducer; ++i) ASSERT_TRUE(q.push(Tagged{p, i}));
-        q.close_producer();
-      });
-  }
+  const std::vector<std::vector<Tagged>> got =
+      run_producers_and_consumers(q, kProducers, kConsumers, kPerProducer);
   for (int c = 0; c < kConsumers; ++c) {
     ASSERT_EQ(got[c].size(), static_cast<std::size_t>(kProducers * kPerProducer));
     std::vector<int> next(kProducers, 0);

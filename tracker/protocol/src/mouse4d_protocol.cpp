@@ -1,4 +1,5 @@
 #include "vg/protocol/mouse4d_protocol.hpp"
+#include "setup_scene.hpp"
 
 #include <cmath>
 #include <ctime>
@@ -74,23 +75,13 @@ device::Mouse4dProcessing protocol_mouse4d_processing() {
 std::string Mouse4dSetup::label() const {
   std::ostringstream os;
   os << (model == Pose4ModelKind::Thesis ? "thesis model" : "calibrated") << ", ";
-  if (lens == Lens::Ideal)
-    os << "ideal lens";
-  else
-    os << "k1=" << k1;
+  write_lens_label(os, lens, k1);
   return os.str();
 }
 
 synth::Scene mouse4d_scene(const Mouse4dSetup& setup, synth::Motion motion) {
-  synth::Scene s;
-  s.name = "protocol-mouse4d";
-  std::vector<double> dist;
-  if (setup.lens == Lens::Distorted) dist = {setup.k1, 0, 0, 0, 0};
-  s.camera = synth::camera_from_hfov(setup.width, setup.height, setup.hfov_deg * kDeg, dist);
-  s.sensor.read_noise_dn = setup.read_noise_dn;
+  synth::Scene s = setup_scene("protocol-mouse4d", setup, std::move(motion));
   s.device = synth::mouse4d_device(setup.processing.device.marked == pose4::MarkedLed::B);
-  s.motion = std::move(motion);
-  s.seed = setup.seed;
   return s;
 }
 

@@ -1,5 +1,6 @@
 #include "vg/protocol/mouse6d_protocol.hpp"
 #include "report_format.hpp"
+#include "setup_scene.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -31,26 +32,16 @@ using report::fmt;
 std::string Mouse6dSetup::label() const {
   std::ostringstream os;
   os << (mode == PoseMode::Autocal ? "auto-calibrated, " : "calibrated, ");
-  if (lens == Lens::Ideal)
-    os << "ideal lens";
-  else
-    os << "k1=" << k1;
+  write_lens_label(os, lens, k1);
   if (centre == CentreMethod::SpotFit) os << ", spot fit";
   if (!noise) os << ", noise-free";
   return os.str();
 }
 
 synth::Scene mouse6d_scene(const Mouse6dSetup& setup, synth::Motion motion) {
-  synth::Scene s;
-  s.name = "protocol-mouse6d";
-  std::vector<double> dist;
-  if (setup.lens == Lens::Distorted) dist = {setup.k1, 0, 0, 0, 0};
-  s.camera = synth::camera_from_hfov(setup.width, setup.height, setup.hfov_deg * kDeg, dist);
-  s.sensor.read_noise_dn = setup.read_noise_dn;
+  synth::Scene s = setup_scene("protocol-mouse6d", setup, std::move(motion));
   s.sensor.noise = setup.noise;
   s.device = synth::mouse6d_device();
-  s.motion = std::move(motion);
-  s.seed = setup.seed;
   return s;
 }
 

@@ -75,17 +75,28 @@ TEST(SpotRenderer, SameSeedSameBytesOtherSeedOtherBytes) {
   EXPECT_GT(cv::norm(a.image, c.image, cv::NORM_L1), 0.0);
 }
 
+struct LevelStats {
+  double mean;
+  double stddev;
+};
+
+// The grey level of a 320x240 frame without spots: its mean and standard deviation.
+LevelStats blank_frame_stats(const SensorModel& sensor, std::uint64_t seed) {
+  const auto out = render_spots(320, 240, {}, sensor, seed);
+  cv::Scalar mean, stddev;
+  cv::meanStdDev(out.image, mean, stddev);
+  return {mean[0], stddev[0]};
+}
+
 TEST(SpotRenderer, DarkFrameShowsReadNoise) {
   SensorModel sensor;
   sensor.ambient_dn = 0.0;
   sensor.black_level_dn = 40.0;
   sensor.read_noise_dn = 2.0;
-  const auto out = render_spots(320, 240, {}, sensor, 3);
-  cv::Scalar mean, stddev;
-  cv::meanStdDev(out.image, mean, stddev);
-  EXPECT_NEAR(mean[0], 40.0, 0.05);
+  const LevelStats dark = blank_frame_stats(sensor, 3);
+  EXPECT_NEAR(dark.mean, 40.0, 0.05);
   // Rounding to integers adds 1/12 DN^2 of variance.
-  EXPECT_NEAR(stddev[0], std::sqrt(4.0 + 1.0 / 12.0), 0.05);
+  EXPECT_NEAR(dark.stddev, std::sqrt(4.0 + 1.0 / 12.0), 0.05);
 }
 
 TEST(SpotRenderer, ShotNoiseVarianceFollowsSignal) {
@@ -93,26 +104,22 @@ TEST(SpotRenderer, ShotNoiseVarianceFollowsSignal) {
   sensor.ambient_dn = 100.0;
   sensor.read_noise_dn = 0.5;
   sensor.electrons_per_dn = 2.0;
-  const auto out = render_spots(320, 240, {}, sensor, 5);
-  cv::Scalar mean, stddev;
-  cv::meanStdDev(out.image, mean, stddev);
-  EXPECT_NEAR(mean[0], 100.0, 0.1);
-  EXPECT_NEAR(stddev[0] * stddev[0], 100.0 / 2.0 + 0.25 + 1.0 / 12.0, 1.5);
+  const LevelStats bright = blank_frame_stats(sensor, 5);
+  EXPECT_NEAR(bright.mean, 100.0, 0.1);
+  EXPECT_NEAR(bright.stddev * bright.stddev, 100.0 / 2.0 + 0.25 + 1.0 / 12.0, 1.5);
   // Low light: the exact Poisson branch (mean 10 electrons = 10 DN at 1 e-/DN).
   sensor.ambient_dn = 10.0;
   sensor.electrons_per_dn = 1.0;
   sensor.read_noise_dn = 0.0;
-  const auto dim = render_spots(320, 240, {}, sensor, 5);
-  cv::meanStdDev(dim.image, mean, stddev);
-  EXPECT_NEAR(mean[0], 10.0, 0.05);
-  EXPECT_NEAR(stddev[0] * stddev[0], 10.0, 0.3);
+  const LevelStats dim = blank_frame_stats(sensor, 5);
+  EXPECT_NEAR(dim.mean, 10.0, 0.05);
+  EXPECT_NEAR(dim.stddev * dim.stddev, 10.0, 0.3);
   // The same statistics where the level is not uniform (the per-pixel path): a gentle
   // gradient makes every pixel's level different.
   sensor.ambient_gradient_u = 1e-4;
-  const auto ramp = render_spots(320, 240, {}, sensor, 5);
-  cv::meanStdDev(ramp.image, mean, stddev);
-  EXPECT_NEAR(mean[0], 10.0, 0.05);
-  EXPECT_NEAR(stddev[0] * stddev[0], 10.0, 0.3);
+  const LevelStats ramp = blank_frame_stats(sensor, 5);
+  EXPECT_NEAR(ramp.mean, 10.0, 0.05);
+  EXPECT_NEAR(ramp.stddev * ramp.stddev, 10.0, 0.3);
 }
 
 TEST(SpotRenderer, BadInputIsRefusedClearly) {
