@@ -122,6 +122,113 @@ TEST_F(BadInput, BadConfigFile) {
   expect_failure("--config /nonexistent/c.yaml", 2, "cannot be read");
 }
 
+// Values in a config file are checked where they are read: the message names the file, the
+// key and its line (they used to be reported as the command-line flag, or not at all).
+TEST_F(BadInput, ConfigValuesOutOfRangeNameTheFileKeyAndLine) {
+  const std::string c = write("c.yaml", "mode: mouse6d\nfov: 200\n");
+  expect_failure("--config " + quote(c), 2,
+                 c + ": 'fov' must be in (0, 180) degrees, got 200 (line 2)");
+  expect_failure("--config " + quote(write("w.yaml", "mode: mouse6d\nwidth: -640\n")), 2,
+                 "w.yaml: 'width' must be 1..16384, got -640 (line 2)");
+  expect_failure("--config " + quote(write("t.yaml", "mode: mouse6d\n\nthreshold: -7\n")), 2,
+                 "t.yaml: 'threshold' must be 0..255, got -7 (line 3)");
+  expect_failure("--config " + quote(write("f.yaml", "mode: mouse6d\nfps: 0\n")), 2,
+                 "f.yaml: 'fps' must be in (0, 1000], got 0 (line 2)");
+  expect_failure("--config " + quote(write("d.yaml", "domain: 999\nmode: mouse6d\n")), 2,
+                 "d.yaml: 'domain' must be 0..232, got 999 (line 1)");
+  expect_failure("--config " + quote(write("m.yaml", "mode: mouse9d\n")), 2,
+                 "m.yaml: 'mode': unknown mode 'mouse9d' (mouse4d, mouse6d, laser) (line 1)");
+  expect_failure("--config " + quote(write("x.yaml", "mode: mouse6d\nfilter: ~\n")), 2,
+                 "x.yaml: 'filter': unknown filter");
+}
+
+TEST_F(BadInput, ConfigKeyGivenTwiceOrNotAName) {
+  // YAML parsers keep repeated keys; the later one used to win silently (here: laser).
+  expect_failure("--config " + quote(write("c.yaml", "mode: mouse6d\nmode: laser\n")), 2,
+                 "c.yaml: key 'mode' is given twice (line 2)");
+  expect_failure(
+      "--config " + quote(write("l.yaml", "devices:\n  - mode: laser\n    fov: 40\n    fov: 50\n")),
+      2, "l.yaml: devices[0]: key 'fov' is given twice (line 4)");
+  // A key that is a list used to end in an uncaught yaml-cpp exception (abort).
+  expect_failure("--config " + quote(write("k.yaml", "? [a, b]\n: 1\n")), 2,
+                 "k.yaml: a key must be a plain name (line 1)");
+}
+
+TEST_F(BadInput, ConfigThatIsADirectory) {
+  // Used to abort with an uncaught std::ios_base::failure.
+  std::filesystem::create_directories(dir_ / "conf.d");
+  expect_failure("--config " + quote((dir_ / "conf.d").string()), 2, "conf.d cannot be read");
+}
+
+TEST_F(BadInput, ConfigDeviceIdUsedTwiceNamesBothSections) {
+  const std::string c = write("c.yaml",
+                              "devices:\n  - mode: mouse6d\n    device_id: a\n"
+                              "  - mode: mouse4d\n    device_id: a\n");
+  expect_failure("--config " + quote(c), 2,
+                 c + ": devices[1]: device_id 'a' is also devices[0]'s (line 5)");
+}
+
+// Out-of-range flag values are refused; a negative threshold or domain used to mean "the
+// default" silently, a NaN duration ran to the end of the source.
+TEST_F(BadInput, OutOfRangeFlagValues) {
+  const std::string src = " --source 'synthetic:mouse6d-static?frames=2&fps=0'";
+  expect_failure("--mode mouse6d --threshold -5" + src, 2, "--threshold");
+  expect_failure("--mode mouse6d --threshold 256" + src, 2, "--threshold");
+  expect_failure("--mode mouse6d --domain -5" + src, 2, "--domain");
+  expect_failure("--mode mouse6d --duration nan" + src, 2, "--duration must be");
+  expect_failure("--mode mouse6d --duration 1e300" + src, 2, "--duration must be");
+  expect_failure("--mode mouse6d --status-interval inf" + src, 2, "--status-interval must be");
+  expect_failure("--mode mouse6d --fps 0" + src, 2, "--fps must be in (0, 1000], got 0");
+  expect_failure("--mode mouse6d --width 100000" + src, 2, "--width and --height must be 1..16384");
+  expect_failure("--mode mouse6d --exposure -5" + src, 2, "--exposure must be positive");
+}
+
+TEST_F(BadInput, FourDofDeviceFileFaults) {
+  const std::string src = " --source 'synthetic:mouse4d-static?frames=2&fps=0'";
+  // Each of these used to run and give either a wrong model or no pose at all, exit 0.
+  expect_failure("--mode mouse4d --device " +
+                     quote(write("a.yaml", "baseline_mm: 100\nbaseline_mm: 50\n")) + src,
+                 3, "a.yaml: key 'baseline_mm' is given twice (line 2)");
+  expect_failure("--mode mouse4d --device " + quote(write("b.yaml", "led_diameter_mm: -3\n")) + src,
+                 3, "b.yaml: led_diameter_mm must be 0 (unknown) to 100");
+  expect_failure("--mode mouse4d --device " + quote(write("c.yaml", "baseline_mm: 1e308\n")) + src,
+                 3, "c.yaml: baseline_mm must be positive (at most 10000)");
+  expect_failure(
+      "--mode mouse4d --device " + quote(write("d.yaml", "cue: peak\nmarked: [A]\n")) + src, 3,
+      "d.yaml: a value has the wrong type (line 2)");
+  // A directory used to give "basic_filebuf::underflow error ..." without the file's name.
+  std::filesystem::create_directories(dir_ / "dev.d");
+  expect_failure("--mode mouse4d --device " + quote((dir_ / "dev.d").string()) + src, 3,
+                 "device file " + (dir_ / "dev.d").string() + " cannot be read");
+}
+
+TEST_F(BadInput, SixDofPatternWithCoincidentLeds) {
+  // Accepted before, and then every frame was lost (the two LEDs make one blob), exit 0.
+  const std::string corners =
+      "leds:\n  - {name: L2, x: -40, y: -30, role: corner}\n"
+      "  - {name: L3, x: 40, y: -30, role: corner}\n  - {name: L4, x: 40, y: 30, role: corner}\n"
+      "  - {name: L5, x: -40, y: 30, role: corner}\n";
+  const std::string src = " --source 'synthetic:mouse6d-static?frames=2&fps=0'";
+  expect_failure(
+      "--mode mouse6d --device " +
+          quote(write("p.yaml", corners + "  - {name: L1, x: 18, y: 0, role: id}\n"
+                                          "  - {name: Lt, x: 18, y: 0, role: trigger}\n")) +
+          src,
+      3, "p.yaml: LEDs 'L1' and 'Lt' are less than 0.5 mm apart");
+  expect_failure(
+      "--mode mouse6d --device " +
+          quote(write("q.yaml", corners + "  - {name: L1, x: -40, y: -30, role: id}\n")) + src,
+      3, "q.yaml: LEDs 'L2' and 'L1' are less than 0.5 mm apart");
+}
+
+TEST_F(BadInput, CameraFileWithAFocalLengthBelowOnePixel) {
+  // fx = 0.001 (a focal length in metres?) used to be accepted: every frame lost, exit 0.
+  std::string text = kCamera;
+  text.replace(text.find("900., 0., 640., 0., 900."), 24, "0.001, 0., 640., 0., 0.001");
+  expect_failure("--mode mouse6d --camera " + quote(write("cam.yaml", text)), 3,
+                 "focal length below 1 px");
+}
+
 TEST_F(BadInput, RecordThatCannotBeWritten) {
   const auto r = testing::run_command(
       std::string(VG_TRACKER_EXE) +

@@ -2,7 +2,9 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
 #include <functional>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -33,68 +35,114 @@ Mode parse_mode_or_throw(const std::string& text) {
 }
 
 const std::set<std::string> kDeviceKeys = {
-    "mode",   "source",       "camera",    "fov",          "device",       "screen",
-    "filter", "device_id",    "threshold", "record_video", "width",        "height",
-    "fps",    "pixel_format", "exposure",  "gain",         "auto_controls", "autocal", "roi"};
+    "mode",      "source",    "camera",        "fov",     "device", "screen", "filter",
+    "device_id", "threshold", "record_video",  "width",   "height", "fps",    "pixel_format",
+    "exposure",  "gain",      "auto_controls", "autocal", "roi"};
 const std::set<std::string> kGlobalKeys = {"domain",          "dds",   "record",  "duration",
                                            "status_interval", "quiet", "preview", "preview_dump",
                                            "devices"};
+
+std::string line_of(const YAML::Node& node) {
+  return " (line " + std::to_string(node.Mark().line + 1) + ")";
+}
 
 template <class T>
 T as(const YAML::Node& node, const std::string& key, const std::string& where) {
   try {
     return node.as<T>();
   } catch (const YAML::Exception&) {
-    throw UsageError(where + ": '" + key + "' has a wrong type (line " +
-                     std::to_string(node.Mark().line + 1) + ")");
+    throw UsageError(where + ": '" + key + "' has a wrong type" + line_of(node));
   }
 }
 
+// A number of the file that must satisfy `ok`; `range` says what it must be.
+template <class T, class Ok>
+T checked(const YAML::Node& node, const std::string& key, const std::string& where, Ok ok,
+          const char* range) {
+  const T v = as<T>(node, key, where);
+  if (!ok(v))
+    throw UsageError(where + ": '" + key + "' must be " + range + ", got " + node.Scalar() +
+                     line_of(node));
+  return v;
+}
+
+// The name of a map entry; each name at most once in a map (YAML allows repeats, and a
+// repeated key would silently win or lose).
+std::string key_of(const YAML::Node& key, const std::string& where, std::set<std::string>& seen) {
+  if (!key.IsScalar()) throw UsageError(where + ": a key must be a plain name" + line_of(key));
+  std::string name = key.Scalar();
+  if (!seen.insert(name).second)
+    throw UsageError(where + ": key '" + name + "' is given twice" + line_of(key));
+  return name;
+}
+
+// Runs `parse` on a value, naming the file, key and line when it throws UsageError.
+template <class Parse>
+auto parsed(const YAML::Node& node, const std::string& key, const std::string& where, Parse parse) {
+  const auto text = as<std::string>(node, key, where);
+  try {
+    return parse(text);
+  } catch (const UsageError& e) {
+    throw UsageError(where + ": '" + key + "': " + e.what() + line_of(node));
+  }
+}
+
+bool valid_fov(double v) { return v > 0 && v < 180; }
+bool valid_threshold(int v) { return v >= 0 && v <= 255; }
+bool valid_frame_side(int v) { return v > 0 && v <= 16384; }
+bool valid_fps(double v) { return v > 0 && v <= 1000; }
+bool valid_domain(int v) { return v >= 0 && v <= 232; }
+bool valid_duration(double v) { return std::isfinite(v) && v >= 0 && v <= 1e8; }
+bool valid_interval(double v) { return std::isfinite(v) && v > 0 && v <= 1e6; }
+
 void load_device(const YAML::Node& node, DeviceOptions& d, const std::string& where,
                  bool allow_globals) {
-  if (!node.IsMap()) throw UsageError(where + ": a device section must be a map");
+  if (!node.IsMap()) throw UsageError(where + ": a device section must be a map" + line_of(node));
+  std::set<std::string> seen;
   for (const auto& kv : node) {
-    const auto key = kv.first.as<std::string>();
+    const auto key = key_of(kv.first, where, seen);
     const YAML::Node& v = kv.second;
     if (!kDeviceKeys.count(key)) {
       if (allow_globals && kGlobalKeys.count(key)) continue;
-      throw UsageError(where + ": unknown key '" + key + "' (line " +
-                       std::to_string(kv.first.Mark().line + 1) + ")");
+      throw UsageError(where + ": unknown key '" + key + "'" + line_of(kv.first));
     }
     if (key == "mode")
-      d.mode = parse_mode_or_throw(as<std::string>(v, key, where));
+      d.mode = parsed(v, key, where, parse_mode_or_throw);
     else if (key == "source")
       d.source = as<std::string>(v, key, where);
     else if (key == "camera")
       d.camera_file = as<std::string>(v, key, where);
     else if (key == "fov")
-      d.fov_deg = as<double>(v, key, where);
+      d.fov_deg = checked<double>(v, key, where, valid_fov, "in (0, 180) degrees");
     else if (key == "device")
       d.device_file = as<std::string>(v, key, where);
     else if (key == "screen") {
-      auto [w, h] = parse_size(as<std::string>(v, key, where), where + ": screen");
+      auto [w, h] =
+          parsed(v, key, where, [](const std::string& t) { return parse_size(t, "screen"); });
       d.screen_width = w;
       d.screen_height = h;
     } else if (key == "filter")
-      d.filter = parse_filter(as<std::string>(v, key, where));
+      d.filter = parsed(v, key, where, parse_filter);
     else if (key == "device_id")
       d.device_id = as<std::string>(v, key, where);
     else if (key == "threshold")
-      d.threshold = as<int>(v, key, where);
+      d.threshold = checked<int>(v, key, where, valid_threshold, "0..255");
     else if (key == "record_video")
       d.record_video = as<std::string>(v, key, where);
     else if (key == "width")
-      d.width = as<int>(v, key, where);
+      d.width = checked<int>(v, key, where, valid_frame_side, "1..16384");
     else if (key == "height")
-      d.height = as<int>(v, key, where);
+      d.height = checked<int>(v, key, where, valid_frame_side, "1..16384");
     else if (key == "fps")
-      d.fps = as<double>(v, key, where);
+      d.fps = checked<double>(v, key, where, valid_fps, "in (0, 1000]");
     else if (key == "pixel_format")
       d.pixel_format = as<std::string>(v, key, where);
     else if (key == "exposure")
-      d.exposure = as<int>(v, key, where);
+      d.exposure = checked<int>(
+          v, key, where, [](int x) { return x > 0; }, "positive");
     else if (key == "gain")
-      d.gain = as<int>(v, key, where);
+      d.gain = checked<int>(
+          v, key, where, [](int x) { return x >= 0; }, "0 or more");
     else if (key == "auto_controls")
       d.auto_controls = as<bool>(v, key, where);
     else if (key == "autocal")
@@ -110,18 +158,27 @@ void validate(const TrackerOptions& o) {
   for (const auto& d : o.devices) {
     if (!(d.fov_deg > 0 && d.fov_deg < 180))
       throw UsageError("--fov must be in (0, 180) degrees, got " + std::to_string(d.fov_deg));
-    if (d.threshold > 255) throw UsageError("--threshold must be 0..255");
-    if (d.width <= 0 || d.height <= 0 || !(d.fps > 0))
-      throw UsageError("--width, --height and --fps must be positive");
+    if (d.threshold != -1 && !valid_threshold(d.threshold))
+      throw UsageError("--threshold must be 0..255, got " + std::to_string(d.threshold));
+    if (!valid_frame_side(d.width) || !valid_frame_side(d.height))
+      throw UsageError("--width and --height must be 1..16384, got " + std::to_string(d.width) +
+                       "x" + std::to_string(d.height));
+    if (!valid_fps(d.fps))
+      throw UsageError("--fps must be in (0, 1000], got " + std::to_string(d.fps));
+    if ((d.exposure && *d.exposure <= 0) || (d.gain && *d.gain < 0))
+      throw UsageError("--exposure must be positive and --gain 0 or more");
     if (!d.pixel_format.empty() && d.pixel_format != "grey" && d.pixel_format != "yuyv" &&
         d.pixel_format != "mjpeg")
       throw UsageError("unknown pixel format '" + d.pixel_format + "' (grey, yuyv, mjpeg)");
     if (!ids.insert(d.device_id).second)
       throw UsageError("two devices share the device id '" + d.device_id + "'");
   }
-  if (o.domain > 232) throw UsageError("--domain must be 0..232");
-  if (o.duration_s < 0) throw UsageError("--duration must not be negative");
-  if (!(o.status_interval_s > 0)) throw UsageError("--status-interval must be positive");
+  if (o.domain != -1 && !valid_domain(o.domain))
+    throw UsageError("--domain must be 0..232, got " + std::to_string(o.domain));
+  if (!valid_duration(o.duration_s))
+    throw UsageError("--duration must be 0 (until the source ends) to 1e8 seconds");
+  if (!valid_interval(o.status_interval_s))
+    throw UsageError("--status-interval must be a positive number of seconds");
 }
 
 void assign_device_ids(TrackerOptions& o) {
@@ -165,22 +222,26 @@ void load_config_file(const std::string& path, TrackerOptions& o) {
   } catch (const YAML::Exception& e) {
     throw UsageError("config file " + path + ": not valid YAML (line " +
                      std::to_string(e.mark.line + 1) + ": " + e.msg + ")");
+  } catch (const std::exception& e) {  // e.g. a directory: the stream fails as it reads
+    throw UsageError("config file " + path + " cannot be read (" + e.what() + ")");
   }
   const std::string where = "config file " + path;
   if (!root.IsMap()) throw UsageError(where + ": must be a YAML map");
+  std::set<std::string> seen;
   for (const auto& kv : root) {
-    const auto key = kv.first.as<std::string>();
+    const auto key = key_of(kv.first, where, seen);
     const YAML::Node& v = kv.second;
     if (key == "domain")
-      o.domain = as<int>(v, key, where);
+      o.domain = checked<int>(v, key, where, valid_domain, "0..232");
     else if (key == "dds")
       o.dds = as<bool>(v, key, where);
     else if (key == "record")
       o.record = as<std::string>(v, key, where);
     else if (key == "duration")
-      o.duration_s = as<double>(v, key, where);
+      o.duration_s = checked<double>(v, key, where, valid_duration, "0 to 1e8 seconds");
     else if (key == "status_interval")
-      o.status_interval_s = as<double>(v, key, where);
+      o.status_interval_s =
+          checked<double>(v, key, where, valid_interval, "a positive number of seconds");
     else if (key == "quiet")
       o.quiet = as<bool>(v, key, where);
     else if (key == "preview")
@@ -188,8 +249,7 @@ void load_config_file(const std::string& path, TrackerOptions& o) {
     else if (key == "preview_dump")
       o.preview_dump = as<std::string>(v, key, where);
     else if (key != "devices" && !kDeviceKeys.count(key))
-      throw UsageError(where + ": unknown key '" + key + "' (line " +
-                       std::to_string(kv.first.Mark().line + 1) + ")");
+      throw UsageError(where + ": unknown key '" + key + "'" + line_of(kv.first));
   }
   bool top_level_device = false;
   for (const auto& key : kDeviceKeys) top_level_device = top_level_device || root[key];
@@ -200,9 +260,14 @@ void load_config_file(const std::string& path, TrackerOptions& o) {
     if (!list.IsSequence() || list.size() == 0)
       throw UsageError(where + ": 'devices' must be a non-empty list of device sections");
     o.devices.clear();
+    std::map<std::string, std::size_t> ids;  // explicit device ids -> their section
     for (std::size_t i = 0; i < list.size(); ++i) {
       DeviceOptions d;
-      load_device(list[i], d, where + ": devices[" + std::to_string(i) + "]", false);
+      const std::string at = where + ": devices[" + std::to_string(i) + "]";
+      load_device(list[i], d, at, false);
+      if (!d.device_id.empty() && !ids.emplace(d.device_id, i).second)
+        throw UsageError(at + ": device_id '" + d.device_id + "' is also devices[" +
+                         std::to_string(ids[d.device_id]) + "]'s" + line_of(list[i]["device_id"]));
       o.devices.push_back(d);
     }
   } else if (top_level_device) {
@@ -273,7 +338,8 @@ std::optional<TrackerOptions> parse_command_line(int argc, char** argv) {
                           "mouse6d: ROI tracking (search windows around the last LEDs, the whole "
                           "frame when they fail)"),
              [&](DeviceOptions& x) { x.roi = d.roi; });
-  device_opt(app.add_option("--threshold", d.threshold, "detector threshold 0..255"),
+  device_opt(app.add_option("--threshold", d.threshold, "detector threshold 0..255")
+                 ->check(CLI::Range(0, 255)),
              [&](DeviceOptions& x) { x.threshold = d.threshold; });
   device_opt(app.add_option("--record-video", d.record_video,
                             "save raw frames to DIR (replay: --source 'DIR/%06d.png')"),
@@ -299,7 +365,8 @@ std::optional<TrackerOptions> parse_command_line(int argc, char** argv) {
   bool no_dds = false;
   auto* record = app.add_option("--record", cli.record, "JSONL record of every published sample");
   auto* nodds = app.add_flag("--no-dds", no_dds, "do not publish on DDS");
-  auto* domain = app.add_option("--domain", cli.domain, "DDS domain id (default VG_DOMAIN or 0)");
+  auto* domain = app.add_option("--domain", cli.domain, "DDS domain id (default VG_DOMAIN or 0)")
+                     ->check(CLI::Range(0, 232));
   auto* duration = app.add_option("--duration", cli.duration_s, "stop after this many seconds");
   auto* interval =
       app.add_option("--status-interval", cli.status_interval_s, "seconds between status lines");

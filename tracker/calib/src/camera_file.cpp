@@ -92,6 +92,10 @@ CameraModel read_camera_file(const std::string& path) {
   if (rows != 3 || cols != 3) fail(path, "'camera_matrix' must be 3x3");
   m.camera_matrix = cv::Matx33d(k.data());
   if (!(m.fx() > 0 && m.fy() > 0)) fail(path, "'camera_matrix' has a non-positive focal length");
+  // Below one pixel the view would be wider than 179 degrees: a unit mix-up (metres, mm).
+  if (m.fx() < 1 || m.fy() < 1)
+    fail(path, "'camera_matrix' has a focal length below 1 px (fx " + std::to_string(m.fx()) +
+                   ", fy " + std::to_string(m.fy()) + ")");
   if (m.camera_matrix(1, 0) != 0 || m.camera_matrix(2, 0) != 0 || m.camera_matrix(2, 1) != 0 ||
       m.camera_matrix(2, 2) != 1)
     fail(path, "'camera_matrix' is not an intrinsic matrix [fx s cx; 0 fy cy; 0 0 1]");
