@@ -1,6 +1,13 @@
 #include "vg/capture/v4l2_grabber.hpp"
 
+#include <fcntl.h>
+#include <poll.h>
+#include <unistd.h>
+
 #include <gtest/gtest.h>
+
+#include <atomic>
+#include <cerrno>
 
 #include "fake_v4l2_device.hpp"
 #include "vg/graph/graph.hpp"
@@ -65,6 +72,131 @@ TEST(V4l2Grabber, MissingDeviceFailsAtConstruction) {
   CaptureSettings s;
   s.device = "/dev/video9";
   EXPECT_THROW(V4l2Grabber(dev, s), CaptureError);
+}
+
+// What the real system calls give when a camera's descriptor goes bad (no camera here: real
+// kernel descriptors that are not cameras). system_device_io() turns poll's POLLNVAL / POLLHUP
+// / POLLERR into -1 with ENODEV, which the capture code treats as "disconnected".
+TEST(SystemDeviceIo, ABadOrHungUpDescriptorPollsAsDisconnected) {
+  auto io = system_device_io();
+  int fds[2];
+  ASSERT_EQ(::pipe(fds), 0);
+  ::close(fds[1]);  // writer gone: POLLHUP
+  errno = 0;
+  EXPECT_EQ(io->poll(fds[0], 100), -1);
+  EXPECT_EQ(errno, ENODEV);
+  ::close(fds[0]);  // now a closed descriptor: POLLNVAL
+  errno = 0;
+  EXPECT_EQ(io->poll(fds[0], 100), -1);
+  EXPECT_EQ(errno, ENODEV);
+  // A regular file is no camera: the V4L2 ioctls fail with ENOTTY.
+  const int file = ::open("/proc/self/stat", O_RDONLY);
+  ASSERT_GE(file, 0);
+  v4l2_buffer buf{};
+  EXPECT_EQ(io->ioctl(file, VIDIOC_DQBUF, &buf), -1);
+  EXPECT_EQ(errno, ENOTTY);
+  ::close(file);
+}
+
+// The FAKE camera (test only) until `good_frames` frames have been dequeued; then its
+// descriptor "goes bad": `failing` (poll or VIDIOC_DQBUF) fails with `err`, and reopening the
+// device fails with ENOENT (it does not come back).
+class DescriptorGoesBad final : public DeviceIo {
+ public:
+  enum class Failing { Poll, Dequeue };
+  DescriptorGoesBad(int good_frames, Failing failing, int err)
+      : dev_(std::make_shared<testing::FakeV4l2Device>(testing::FakeDeviceSpec{})),
+        good_frames_(good_frames),
+        failing_(failing),
+        err_(err) {}
+
+  int open(const std::string& path, int flags) override {
+    if (bad()) return fail(ENOENT);
+    return dev_->open(path, flags);
+  }
+  int close(int fd) override { return dev_->close(fd); }
+  int ioctl(int fd, unsigned long request, void* arg) override {
+    if (request == VIDIOC_DQBUF) {
+      if (bad() && failing_ == Failing::Dequeue) return fail(err_);
+      const int r = dev_->ioctl(fd, request, arg);
+      if (r == 0) ++dequeued_;
+      return r;
+    }
+    return dev_->ioctl(fd, request, arg);
+  }
+  void* mmap(std::size_t length, int prot, int flags, int fd, off_t offset) override {
+    return dev_->mmap(length, prot, flags, fd, offset);
+  }
+  int munmap(void* addr, std::size_t length) override { return dev_->munmap(addr, length); }
+  int poll(int fd, int timeout_ms) override {
+    if (bad() && failing_ == Failing::Poll) return fail(err_);
+    return dev_->poll(fd, timeout_ms);
+  }
+
+ private:
+  bool bad() const { return dequeued_ >= good_frames_; }
+  static int fail(int err) {
+    errno = err;
+    return -1;
+  }
+  std::shared_ptr<testing::FakeV4l2Device> dev_;
+  int good_frames_;
+  Failing failing_;
+  int err_;
+  std::atomic<int> dequeued_{0};
+};
+
+TEST(V4l2Grabber, ADescriptorThatGoesBadStopsTheGraphNamingTheDevice) {
+  // EBADF is no unplug: retrying cannot help, so the graph fails with the device's error
+  // (vg-tracker: exit 1 with that line) instead of spinning.
+  auto io = std::make_shared<DescriptorGoesBad>(3, DescriptorGoesBad::Failing::Dequeue, EBADF);
+  graph::NodeManager manager;
+  auto& grabber = manager.make<V4l2Grabber>(io, CaptureSettings{}, BackoffPolicy{1ms, 4ms, 2.0});
+  auto& queue = manager.make<graph::QueueBuffer<Frame>>("frames");
+  auto& sink = manager.make<Collect>(manager, 100);
+  graph::connect(grabber.output, queue);
+  graph::connect(queue, sink.input);
+  manager.start();
+  const auto result = manager.wait_for(5s);
+  ASSERT_TRUE(result) << "graph did not stop";
+  EXPECT_EQ(result->outcome, graph::GraphOutcome::Failed);
+  EXPECT_NE(result->message.find("/dev/video0: VIDIOC_DQBUF failed: Bad file descriptor"),
+            std::string::npos)
+      << result->message;
+  EXPECT_EQ(sink.indices.size(), 3u);
+}
+
+TEST(V4l2Grabber, ACameraThatVanishesIsRetriedAndStopsPromptly) {
+  // Poll fails as after an unplug (POLLERR / POLLHUP -> ENODEV) and the device file is gone:
+  // the grabber reports the loss, retries with back-off, and a stop request ends it at once.
+  auto io = std::make_shared<DescriptorGoesBad>(3, DescriptorGoesBad::Failing::Poll, ENODEV);
+  graph::NodeManager manager;
+  auto& grabber = manager.make<V4l2Grabber>(io, CaptureSettings{}, BackoffPolicy{1ms, 4ms, 2.0});
+  std::atomic<int> losses{0};
+  std::mutex m;
+  std::string last_message;
+  grabber.on_link_event([&](const LinkEvent& e) {
+    if (e.state != LinkState::Lost) return;
+    std::lock_guard l(m);
+    last_message = e.message;
+    ++losses;
+  });
+  auto& queue = manager.make<graph::QueueBuffer<Frame>>("frames");
+  auto& sink = manager.make<Collect>(manager, 100);
+  graph::connect(grabber.output, queue);
+  graph::connect(queue, sink.input);
+  manager.start();
+  const auto deadline = std::chrono::steady_clock::now() + 5s;
+  while (losses < 3 && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(1ms);
+  EXPECT_GE(losses.load(), 3) << "the loss was not reported, or not retried";
+  manager.request_stop();
+  const auto result = manager.wait_for(5s);
+  ASSERT_TRUE(result) << "graph did not stop";
+  EXPECT_EQ(result->outcome, graph::GraphOutcome::Stopped) << result->message;
+  EXPECT_EQ(sink.indices.size(), 3u);
+  std::lock_guard l(m);
+  EXPECT_NE(last_message.find("/dev/video0"), std::string::npos) << last_message;
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 #include "vg/io/video_file_grabber.hpp"
 
 #include <filesystem>
+#include <string>
 
 #include "vg/io/grey.hpp"
 #include "vg/io/source_error.hpp"
@@ -24,13 +25,23 @@ VideoFileGrabber::VideoFileGrabber(std::string path, std::string node_name)
   if (!capture_.grab()) throw SourceError("video file '" + path_ + "' has no decodable frame");
 }
 
+std::optional<Frame> VideoFileGrabber::end_of_file() const {
+  // The decoder skips a corrupt packet and stops at a truncated end without an error: the
+  // container's frame count is the only sign (frame indices after a skipped frame are off).
+  if (count_hint_ > 0 && next_index_ < count_hint_)
+    throw SourceError("video file '" + path_ + "': only " + std::to_string(next_index_) +
+                      " of the " + std::to_string(count_hint_) +
+                      " frames its header announces could be decoded (truncated or corrupt)");
+  return std::nullopt;
+}
+
 std::optional<Frame> VideoFileGrabber::grab() {
-  if (next_index_ > 0 && !capture_.grab()) return std::nullopt;  // end of the file
+  if (next_index_ > 0 && !capture_.grab()) return end_of_file();
   cv::Mat raw;
   if (!capture_.retrieve(raw) || raw.empty()) {
     if (next_index_ == 0)
       throw SourceError("video file '" + path_ + "': frame 0 could not be decoded");
-    return std::nullopt;
+    return end_of_file();
   }
   Frame f;
   f.capture_ns = monotonic_now_ns();

@@ -1,7 +1,9 @@
 // Video file and image sequence grabbers on files written by the test itself.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
+#include <sstream>
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -76,6 +78,41 @@ TEST(VideoFileGrabber, DeliversEveryFrameInGreyThenEnds) {
     cv::Point peak;
     cv::minMaxLoc(frames[i].image, nullptr, nullptr, nullptr, &peak);
     EXPECT_NEAR(peak.x, 8 + 4 * static_cast<int>(i), 6);  // the spot moves as written
+  }
+}
+
+// A video that ends early used to end the stream quietly, as if it were complete: a truncated
+// file gave half its frames, a corrupt frame in the middle was skipped and every later frame
+// carried the wrong index, exit 0 both times.
+TEST(VideoFileGrabber, AFileShorterThanItsHeaderSaysIsAnErrorAfterItsGoodFrames) {
+  test::TempDir dir;
+  const std::string path = dir.file("clip.avi");
+  {
+    cv::VideoWriter vw(path, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 30.0, cv::Size(64, 48));
+    ASSERT_TRUE(vw.isOpened());
+    for (int i = 0; i < 40; ++i) vw.write(colour_frame(i));
+  }
+  std::ostringstream read;
+  read << std::ifstream(path, std::ios::binary).rdbuf();
+  const std::string bytes = read.str();
+  ASSERT_GT(bytes.size(), 4000u);
+  const std::string truncated = dir.file("truncated.avi");
+  std::ofstream(truncated, std::ios::binary) << bytes.substr(0, bytes.size() / 2);
+  std::string damaged_bytes = bytes;
+  std::fill_n(damaged_bytes.begin() + static_cast<std::ptrdiff_t>(bytes.size() / 2), 600, '\0');
+  const std::string damaged = dir.file("damaged.avi");
+  std::ofstream(damaged, std::ios::binary) << damaged_bytes;
+
+  for (const std::string& file : {truncated, damaged}) {
+    std::vector<Frame> frames;
+    const auto r = drain(std::make_unique<VideoFileGrabber>(file), frames);
+    EXPECT_EQ(r.outcome, GraphOutcome::Failed) << file;
+    EXPECT_NE(r.message.find("video file '" + file + "': only " + std::to_string(frames.size()) +
+                             " of the 40 frames its header announces could be decoded"),
+              std::string::npos)
+        << r.message;
+    EXPECT_GT(frames.size(), 0u) << file;
+    EXPECT_LT(frames.size(), 40u) << file;
   }
 }
 

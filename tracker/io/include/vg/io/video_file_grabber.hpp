@@ -1,7 +1,9 @@
 #pragma once
 // Frames of a video file (OpenCV VideoCapture, FFmpeg backend), converted to 8-bit grey. File
 // semantics: every frame is delivered, in order, indexed from 0; end of stream at the end of the
-// file. capture_ns is the monotonic time at which the frame was decoded.
+// file. A file that ends before the frame count its container announces (truncated, or a
+// corrupt frame the decoder skipped) throws SourceError there, after the frames it could decode.
+// capture_ns is the monotonic time at which the frame was decoded.
 #include <memory>
 #include <optional>
 #include <string>
@@ -27,6 +29,8 @@ class VideoFileGrabber final : public graph::Grabber<Frame> {
   std::optional<Frame> grab() override;
 
  private:
+  std::optional<Frame> end_of_file() const;
+
   std::string path_;
   cv::VideoCapture capture_;
   std::int64_t next_index_{0};
