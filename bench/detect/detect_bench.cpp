@@ -413,10 +413,11 @@ int profile(const std::string& which, int n) {
     rp.expected_targets = static_cast<std::size_t>(n);
     vg::detect::RoiTracker tracker(det, rp);
     std::size_t f = 0;
-    std::printf("roi, %d targets: %.2f us per frame, %lld acquisitions\n", n, time_us([&] {
-                  benchmark::DoNotOptimize(tracker.update(seq[f], 1.0 / 60.0));
-                  f = (f + 1) % seq.size();
-                }),
+    const double us = time_us([&] {  // before acquisitions() is read
+      benchmark::DoNotOptimize(tracker.update(seq[f], 1.0 / 60.0));
+      f = (f + 1) % seq.size();
+    });
+    std::printf("roi, %d targets: %.2f us per frame, %lld acquisitions\n", n, us,
                 static_cast<long long>(tracker.acquisitions()));
     return 0;
   }
