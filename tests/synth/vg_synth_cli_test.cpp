@@ -158,6 +158,16 @@ TEST_F(VgSynthCli, BadFlagsFailWithAClearMessage) {
   EXPECT_NE(r.err.find("--pose"), std::string::npos) << r.err;
   r = run("--scene laser --motion grid" + out, dir_);
   EXPECT_EQ(r.exit_code, 2);
+  // Non-finite or behind-the-camera values used to be written as a NaN ("null") truth.
+  r = run("--pose nan,0,0.3,0,0,0" + out, dir_);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--pose: values must be finite"), std::string::npos) << r.err;
+  r = run("--device mouse6d --motion grid --depths 0.3,-1" + out, dir_);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--depths: must be positive"), std::string::npos) << r.err;
+  r = run("--scene mouse6d-static --fps 1e308" + out, dir_);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--fps: must be at most 10000"), std::string::npos) << r.err;
   r = run("--scene mouse6d-static", dir_);  // --out is required
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--out"), std::string::npos) << r.err;

@@ -21,6 +21,12 @@ void need(bool ok, const std::string& message) {
   if (!ok) throw std::invalid_argument(message);
 }
 
+bool all_finite(const std::vector<double>& v) {
+  for (double x : v)
+    if (!std::isfinite(x)) return false;
+  return true;
+}
+
 std::vector<double> parse_numbers(const std::string& text, const std::string& option) {
   std::vector<double> out;
   std::stringstream ss(text);
@@ -137,6 +143,7 @@ Scene scene_from_options(const SynthOptions& o) {
     Pose pose = start;
     if (!o.pose.empty()) {
       need(o.pose.size() == 6, "--pose: expected x,y,z,rx,ry,rz (m, deg)");
+      need(all_finite(o.pose), "--pose: values must be finite numbers");
       pose =
           Pose::from_euler_deg(o.pose[3], o.pose[4], o.pose[5], {o.pose[0], o.pose[1], o.pose[2]});
     }
@@ -154,12 +161,16 @@ Scene scene_from_options(const SynthOptions& o) {
         g.rx_deg = 15.0, g.ry_deg = 15.0;
       }
       if (!o.depths.empty()) g.depths_m = o.depths;
+      for (double z : g.depths_m)
+        need(std::isfinite(z) && z > 0, "--depths: must be positive distances in front (m)");
       if (!o.grid_extent.empty()) {
         need(o.grid_extent.size() == 2, "--grid-extent: expected X,Y half extents (m)");
+        need(all_finite(o.grid_extent), "--grid-extent: values must be finite numbers");
         g.half_extent_x_m = o.grid_extent[0], g.half_extent_y_m = o.grid_extent[1];
       }
       if (!o.grid_angles.empty()) {
         need(o.grid_angles.size() == 3, "--grid-angles: expected rx,ry,rz (deg)");
+        need(all_finite(o.grid_angles), "--grid-angles: values must be finite numbers");
         g.rx_deg = o.grid_angles[0], g.ry_deg = o.grid_angles[1], g.rz_deg = o.grid_angles[2];
       }
       s.motion = grid_motion(g);
@@ -211,7 +222,10 @@ Scene scene_from_options(const SynthOptions& o) {
   }
   s.motion_blur_samples = o.blur_samples;
   if (o.exposure_fraction) s.exposure_fraction = *o.exposure_fraction;
-  if (o.fps) s.fps = *o.fps;
+  if (o.fps) {
+    need(std::isfinite(*o.fps) && *o.fps <= 10000, "--fps: must be at most 10000");
+    s.fps = *o.fps;
+  }
   if (o.frames >= 0) {
     const Motion m = s.motion;
     s.motion = Motion(m.name(), o.frames, [m](double t) { return m.at(t); });
