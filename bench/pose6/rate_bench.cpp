@@ -141,7 +141,7 @@ struct Result {
 // ---- (a), (b): ours ---------------------------------------------------------------------
 
 Result run_ours(const Clip& clip, bool roi, double seconds,
-               device::CentreRefinement centre = device::CentreRefinement::Windowed) {
+                device::CentreRefinement centre = device::CentreRefinement::Windowed) {
   device::Mouse6dProcessing cfg = device::default_mouse6d_processing();
   cfg.roi.enabled = roi;
   cfg.centre = centre;
@@ -158,7 +158,8 @@ Result run_ours(const Clip& clip, bool roi, double seconds,
         if (pass == 0) continue;
         ++res.accuracy.frames;
         from_roi += r.from_roi;
-        if (r.raw_pose) res.accuracy.add(r.raw_pose->rotation, r.raw_pose->position_m, *clip.truth[k].pose);
+        if (r.raw_pose)
+          res.accuracy.add(r.raw_pose->rotation, r.raw_pose->position_m, *clip.truth[k].pose);
       }
     if (roi) res.roi_share = static_cast<double>(from_roi) / res.accuracy.frames;
   }
@@ -209,20 +210,23 @@ std::vector<Stage> ours_stages(const Clip& clip, double seconds) {
                 time_per_frame(
                     [&](std::size_t k) {
                       for (auto& b : refined[k])
-                        if (auto c = pose4::windowed_centroid(clip.frames[k].image, b.centroid, b.area))
+                        if (auto c =
+                                pose4::windowed_centroid(clip.frames[k].image, b.centroid, b.area))
                           b.centroid = *c;
                     },
                     n, seconds)});
   const cv::Mat kmat(clip.camera.camera_matrix), dist(clip.camera.distortion, true);
   const pose6::CameraModel cam = pose6::CameraModel::create(kmat, dist.reshape(1, 1)).value();
-  identify::CameraHint hint{{clip.camera.cx(), clip.camera.cy()}, 0.5 * clip.camera.fx(), 2.0 * clip.camera.fx()};
+  identify::CameraHint hint{
+      {clip.camera.cx(), clip.camera.cy()}, 0.5 * clip.camera.fx(), 2.0 * clip.camera.fx()};
   const identify::Identifier identifier(cfg.pattern, cfg.identify, hint);
   std::vector<identify::Identification> ids(n);
   std::vector<Eigen::Vector2d> px, ideal;
   auto identify_frame = [&](std::size_t k) {
     px.resize(refined[k].size());
     ideal.resize(refined[k].size());
-    for (std::size_t i = 0; i < px.size(); ++i) px[i] = {refined[k][i].centroid.x, refined[k][i].centroid.y};
+    for (std::size_t i = 0; i < px.size(); ++i)
+      px[i] = {refined[k][i].centroid.x, refined[k][i].centroid.y};
     cam.undistort_normalised(px, ideal);
     std::vector<identify::Blob> u = refined[k];
     for (std::size_t i = 0; i < px.size(); ++i) {
@@ -244,12 +248,12 @@ std::vector<Stage> ours_stages(const Clip& clip, double seconds) {
         }
   }
   pose6::CalibratedPoseSolver solver(cam);
-  st.push_back({"calibrated pose (IPPE + LM)",
-                time_per_frame(
-                    [&](std::size_t k) {
-                      if (!corr[k].model.empty()) (void)solver.solve(corr[k]);
-                    },
-                    n, seconds)});
+  st.push_back({"calibrated pose (IPPE + LM)", time_per_frame(
+                                                   [&](std::size_t k) {
+                                                     if (!corr[k].model.empty())
+                                                       (void)solver.solve(corr[k]);
+                                                   },
+                                                   n, seconds)});
   return st;
 }
 
@@ -268,8 +272,8 @@ struct Baseline {
         kmat(cv::Mat(c.camera.camera_matrix)),
         dist(cv::Mat(c.camera.distortion, true).reshape(1, 1)),
         identifier(cfg.pattern, cfg.identify,
-                   identify::CameraHint{{c.camera.cx(), c.camera.cy()}, 0.5 * c.camera.fx(),
-                                        2.0 * c.camera.fx()}) {}
+                   identify::CameraHint{
+                       {c.camera.cx(), c.camera.cy()}, 0.5 * c.camera.fx(), 2.0 * c.camera.fx()}) {}
 
   std::vector<identify::Blob> blobs(const cv::Mat& image) {
     cv::threshold(image, binary, cfg.detect.threshold, 255, cv::THRESH_BINARY);
@@ -330,22 +334,25 @@ Result run_baseline(const Clip& clip, double seconds) {
     ++res.accuracy.frames;
     base.frame(k, &res.accuracy);
   }
-  res.ns = time_per_frame([&](std::size_t k) { base.frame(k, nullptr); }, clip.frames.size(), seconds);
+  res.ns =
+      time_per_frame([&](std::size_t k) { base.frame(k, nullptr); }, clip.frames.size(), seconds);
   const std::size_t n = clip.frames.size();
   std::vector<std::vector<identify::Blob>> blobs(n);
   std::vector<identify::Identification> ids(n);
-  res.stages.push_back({"threshold + findContours + moments",
-                        time_per_frame([&](std::size_t k) { blobs[k] = base.blobs(clip.frames[k].image); },
-                                       n, seconds)});
-  res.stages.push_back({"undistortPoints + identification",
-                        time_per_frame([&](std::size_t k) { ids[k] = base.identify_blobs(blobs[k]); },
-                                       n, seconds)});
-  res.stages.push_back({"undistortPoints + solvePnP(IPPE)",
-                        time_per_frame(
-                            [&](std::size_t k) {
-                              if (ids[k].identified()) (void)base.pose(ids[k], blobs[k]);
-                            },
-                            n, seconds)});
+  res.stages.push_back(
+      {"threshold + findContours + moments",
+       time_per_frame([&](std::size_t k) { blobs[k] = base.blobs(clip.frames[k].image); }, n,
+                      seconds)});
+  res.stages.push_back(
+      {"undistortPoints + identification",
+       time_per_frame([&](std::size_t k) { ids[k] = base.identify_blobs(blobs[k]); }, n, seconds)});
+  res.stages.push_back({"undistortPoints + solvePnP(IPPE)", time_per_frame(
+                                                                [&](std::size_t k) {
+                                                                  if (ids[k].identified())
+                                                                    (void)base.pose(ids[k],
+                                                                                    blobs[k]);
+                                                                },
+                                                                n, seconds)});
   return res;
 }
 
@@ -388,13 +395,19 @@ int main(int argc, char** argv) {
   int paced_frames = 0;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string a = argv[i];
-    if (a == "--frames") frames = std::max(8, std::atoi(argv[i + 1]));
-    else if (a == "--seconds") seconds = std::max(0.01, std::atof(argv[i + 1]));
-    else if (a == "--only") only = argv[i + 1];
-    else if (a == "--paced") paced_frames = std::max(1, std::atoi(argv[i + 1]));
+    if (a == "--frames")
+      frames = std::max(8, std::atoi(argv[i + 1]));
+    else if (a == "--seconds")
+      seconds = std::max(0.01, std::atof(argv[i + 1]));
+    else if (a == "--only")
+      only = argv[i + 1];
+    else if (a == "--paced")
+      paced_frames = std::max(1, std::atoi(argv[i + 1]));
     else {
-      std::fprintf(stderr, "usage: %s [--frames N] [--seconds S] [--only roi|full|roi-warm|full-warm] [--paced N]\n",
-                   argv[0]);
+      std::fprintf(
+          stderr,
+          "usage: %s [--frames N] [--seconds S] [--only roi|full|roi-warm|full-warm] [--paced N]\n",
+          argv[0]);
       return 2;
     }
   }
@@ -414,24 +427,28 @@ int main(int argc, char** argv) {
     return 0;
   }
   std::printf("6-DOF algorithm-only rate, CPU time per frame on one thread (best of 3 runs)\n");
-  std::printf("%d frames 640x480 rendered first: k1 = -0.2, 37 deg, read noise 2 DN, device at "
-              "30-40 cm, peak speed %.2f m/s, trigger 20 of 60 frames\n\n",
-              frames, clip.peak_speed_m_s);
+  std::printf(
+      "%d frames 640x480 rendered first: k1 = -0.2, 37 deg, read noise 2 DN, device at "
+      "30-40 cm, peak speed %.2f m/s, trigger 20 of 60 frames\n\n",
+      frames, clip.peak_speed_m_s);
   Result full = run_ours(clip, false, seconds);
   full.stages = ours_stages(clip, seconds);
   const Result roi = run_ours(clip, true, seconds);
   const Result base = run_baseline(clip, seconds);
   const Result full_det = run_ours(clip, false, seconds, device::CentreRefinement::Detector);
 
-  std::printf("| pipeline | us per frame | frames/s | time / baseline | tracked | position error "
-              "RMS / worst (mm) | angle error RMS / worst (deg) |\n|---|---|---|---|---|---|---|\n");
+  std::printf(
+      "| pipeline | us per frame | frames/s | time / baseline | tracked | position error "
+      "RMS / worst (mm) | angle error RMS / worst (deg) |\n|---|---|---|---|---|---|---|\n");
   print(full, base.ns);
   print(roi, base.ns);
   print(base, base.ns);
   print(full_det, base.ns);
   std::printf("\n| stage (timed alone) | us per frame |\n|---|---|\n");
-  for (const auto& s : full.stages) std::printf("| ours: %s | %.2f |\n", s.name.c_str(), s.ns / 1e3);
-  for (const auto& s : base.stages) std::printf("| baseline: %s | %.2f |\n", s.name.c_str(), s.ns / 1e3);
+  for (const auto& s : full.stages)
+    std::printf("| ours: %s | %.2f |\n", s.name.c_str(), s.ns / 1e3);
+  for (const auto& s : base.stages)
+    std::printf("| baseline: %s | %.2f |\n", s.name.c_str(), s.ns / 1e3);
 
   const double full_fps = 1e9 / full.ns, roi_fps = 1e9 / roi.ns;
   const bool full_ok = full_fps >= 25000 && full.ns < base.ns;
@@ -440,15 +457,18 @@ int main(int argc, char** argv) {
                         roi.accuracy.tracked >= full.accuracy.tracked &&
                         full.accuracy.rms_p() <= base.accuracy.rms_p() &&
                         roi.accuracy.rms_p() <= 1.05 * full.accuracy.rms_p();
-  std::printf("\nverdict: full frame %.0f frames/s (goal >= 25,000 and faster than the baseline, "
-              "%.2fx its time): %s\n",
-              full_fps, full.ns / base.ns, full_ok ? "MET" : "NOT MET");
-  std::printf("verdict: ROI tracking %.0f frames/s (goal >= 100,000 and faster than the baseline, "
-              "%.2fx its time): %s\n",
-              roi_fps, roi.ns / base.ns, roi_ok ? "MET" : "NOT MET");
-  std::printf("verdict: accuracy kept (ours track at least the baseline's frames, ROI all of full "
-              "frame's, ours' position RMS not worse): %s\n",
-              accurate ? "YES" : "NO");
+  std::printf(
+      "\nverdict: full frame %.0f frames/s (goal >= 25,000 and faster than the baseline, "
+      "%.2fx its time): %s\n",
+      full_fps, full.ns / base.ns, full_ok ? "MET" : "NOT MET");
+  std::printf(
+      "verdict: ROI tracking %.0f frames/s (goal >= 100,000 and faster than the baseline, "
+      "%.2fx its time): %s\n",
+      roi_fps, roi.ns / base.ns, roi_ok ? "MET" : "NOT MET");
+  std::printf(
+      "verdict: accuracy kept (ours track at least the baseline's frames, ROI all of full "
+      "frame's, ours' position RMS not worse): %s\n",
+      accurate ? "YES" : "NO");
   std::printf("(thesis, algorithm only: 14 Hz)\n");
   return 0;
 }

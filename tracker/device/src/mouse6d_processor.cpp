@@ -110,7 +110,8 @@ bool Mouse6dProcessor::find_blobs_roi(const cv::Mat& image, double dt_s,
     const double speed = norm(v);
     if (speed > config_.roi.max_speed_px_s) v *= config_.roi.max_speed_px_s / speed;
     const cv::Point2d predicted = tr.position + v * dt_s;
-    const int half = static_cast<int>(std::ceil(norm(v) * dt_s + tr.radius_px + config_.roi.margin_px));
+    const int half =
+        static_cast<int>(std::ceil(norm(v) * dt_s + tr.radius_px + config_.roi.margin_px));
     const cv::Rect window =
         cv::Rect(static_cast<int>(std::lround(predicted.x)) - half,
                  static_cast<int>(std::lround(predicted.y)) - half, 2 * half + 1, 2 * half + 1) &
@@ -297,8 +298,9 @@ std::array<cv::Point2d, 4> Mouse6dProcessor::project_axes(const pose6::Pose6& p)
   return out;
 }
 
-pose6::Expected<pose6::Pose6> Mouse6dProcessor::solve_calibrated(
-    const Frame& frame, const Mouse6dResult& out, const pose6::Correspondences& c) {
+pose6::Expected<pose6::Pose6> Mouse6dProcessor::solve_calibrated(const Frame& frame,
+                                                                 const Mouse6dResult& out,
+                                                                 const pose6::Correspondences& c) {
   if (ideal_points_.size() != c.image.size()) return solver_->solve(c);
   if (!out.identification.tracked || !last_pose_) return solver_->solve(c, ideal_points_);
   // The pose predicted at this frame's time: the last one moved on by the last frame-to-frame

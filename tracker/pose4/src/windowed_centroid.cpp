@@ -35,6 +35,29 @@ inline Span disc_span(double cx, double dy2, double r2, bool strict, int origin)
   return {r2 - dy2 >= 0 ? lo : 1, r2 - dy2 >= 0 ? hi : 0};
 }
 
+// How many of values[0, n) are <= v; values[n, n + 16) must be 255 and v < 255.
+int count_at_most(const std::uint8_t* values, int n, std::uint8_t v) {
+#if VG_POSE4_X86
+  const __m128i limit = _mm_set1_epi8(static_cast<char>(v)), zero = _mm_setzero_si128();
+  int count = 0;
+  for (int i = 0; i < n;) {
+    // Per-byte counters (0xFF per hit subtracted), summed before they can overflow.
+    __m128i hits = zero;
+    for (int k = 0; k < 255 && i < n; ++k, i += 16) {
+      const __m128i x = _mm_loadu_si128(reinterpret_cast<const __m128i*>(values + i));
+      hits = _mm_sub_epi8(hits, _mm_cmpeq_epi8(_mm_min_epu8(x, limit), x));
+    }
+    const __m128i sums = _mm_sad_epu8(hits, zero);
+    count += _mm_cvtsi128_si32(sums) + _mm_cvtsi128_si32(_mm_srli_si128(sums, 8));
+  }
+  return count;
+#else
+  int count = 0;
+  for (int i = 0; i < n; ++i) count += values[i] <= v;
+  return count;
+#endif
+}
+
 // Median of the pixels in the ring r0 <= |x - c| <= r1 (0 when the ring is empty): per row the
 // outer disc's span less the hole's, so no per-pixel test. The spans of all rows first (no
 // dependency between rows, so their latencies overlap), then the histogram, four interleaved
@@ -77,21 +100,21 @@ double ring_median(const cv::Mat& image, cv::Point2d c, double r0, double r1) {
       gather(row, std::max(o.lo, h.hi + 1), o.hi);
     }
   }
-  std::array<std::array<std::uint16_t, 256>, 4> hist;
-  std::memset(hist.data(), 0, sizeof hist);
-  int i = 0;
-  for (; i + 3 < n; i += 4) {
-    ++hist[0][ring[static_cast<std::size_t>(i)]];
-    ++hist[1][ring[static_cast<std::size_t>(i + 1)]];
-    ++hist[2][ring[static_cast<std::size_t>(i + 2)]];
-    ++hist[3][ring[static_cast<std::size_t>(i + 3)]];
-  }
-  for (; i < n; ++i) ++hist[0][ring[static_cast<std::size_t>(i)]];
   if (n == 0) return 0;
-  int acc = 0;
-  for (int v = 0; v < 256; ++v)
-    if ((acc += hist[0][v] + hist[1][v] + hist[2][v] + hist[3][v]) * 2 >= n) return v;
-  return 255;
+  // The median: the smallest v with at least half the values <= v, by bisection on v, each
+  // step a count over the buffer (16 values at a time; the padding of 255 never counts, as
+  // v < 255 in every step).
+  std::memset(ring.data() + n, 255, 16);
+  int lo = 0, hi = 255;
+  while (lo < hi) {
+    const int mid = (lo + hi) / 2;
+    if (2 * count_at_most(ring.data(), n, static_cast<std::uint8_t>(mid)) >= n) {
+      hi = mid;
+    } else {
+      lo = mid + 1;
+    }
+  }
+  return lo;
 }
 
 // w[i] = exp(-(i - c)^2 k) for i in [i0, i1], by the recurrence w[i + 1] = w[i] r[i],

@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <utility>
 #include <limits>
 #include <optional>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <opencv2/calib3d.hpp>
@@ -72,8 +72,7 @@ Expected<Pose6> CalibratedPoseSolver::track(const Correspondences& points,
                                             const Eigen::Vector3d& translation) {
   diag_ = {};
   if (auto problem = find_problem(points, ideal)) return Failure{*problem};
-  const RefinedPose r =
-      refine_pose_lm(camera_, points.model, points.image, rotation, translation);
+  const RefinedPose r = refine_pose_lm(camera_, points.model, points.image, rotation, translation);
   // Kept only when it reprojects within the ambiguity margin: then it is the best minimum, or
   // the other one reprojects within the margin too, which makes the frame ambiguous, where
   // the continuity rule of solve() keeps the minimum nearest the previous pose, the one LM
@@ -123,8 +122,8 @@ Expected<Pose6> CalibratedPoseSolver::solve(const Correspondences& points,
         ideal_cv.emplace_back(ideal[i].x(), ideal[i].y());
       }
       std::vector<cv::Vec3d> rvecs, tvecs;
-      cv::solvePnPGeneric(object, ideal_cv, cv::Mat::eye(3, 3, CV_64F), cv::noArray(), rvecs,
-                          tvecs, false, cv::SOLVEPNP_IPPE);
+      cv::solvePnPGeneric(object, ideal_cv, cv::Mat::eye(3, 3, CV_64F), cv::noArray(), rvecs, tvecs,
+                          false, cv::SOLVEPNP_IPPE);
       for (std::size_t i = 0; i < rvecs.size(); ++i)
         add_candidate(rotation_from_rotation_vector(to_eigen(rvecs[i])), to_eigen(tvecs[i]));
     } else {
@@ -138,10 +137,10 @@ Expected<Pose6> CalibratedPoseSolver::solve(const Correspondences& points,
       std::swap(candidates[0], candidates[1]);
     // A second solution far worse than the first before refinement stays far worse after
     // (IPPE saw undistorted points): not worth refining.
-    const double contender_limit =
-        count == 0 ? 0.0
-                   : 2.0 * (options_.ambiguity_ratio * candidates[0].rms_px +
-                            options_.ambiguity_margin_px);
+    const double contender_limit = count == 0
+                                       ? 0.0
+                                       : 2.0 * (options_.ambiguity_ratio * candidates[0].rms_px +
+                                                options_.ambiguity_margin_px);
     for (std::size_t i = 0; i < count; ++i) {
       Candidate& c = candidates[i];
       if (i > 0 && c.rms_px > contender_limit) continue;

@@ -94,11 +94,13 @@ RefinedPose refine_pose_lm(const CameraModel& camera, std::span<const Eigen::Vec
       const Vector6 delta = a.ldlt().solve(-g);
       if (!delta.allFinite()) break;
       // A step this small changes no pixel measurably (1e-10 rad, 1e-10 of the distance).
-      if (delta.head<3>().norm() < 1e-10 && delta.tail<3>().norm() < 1e-10 * best.translation.norm())
+      if (delta.head<3>().norm() < 1e-10 &&
+          delta.tail<3>().norm() < 1e-10 * best.translation.norm())
         break;
       const Eigen::Matrix3d r_new = rotation_from_rotation_vector(delta.head<3>()) * best.rotation;
       const Eigen::Vector3d t_new = best.translation + delta.tail<3>();
-      const double cost_new = normal_equations(camera, model, image, r_new, t_new, trial_jtj, trial_g);
+      const double cost_new =
+          normal_equations(camera, model, image, r_new, t_new, trial_jtj, trial_g);
       if (cost_new < cost) {
         const double decrease = cost - cost_new;
         best.rotation = r_new;
@@ -109,12 +111,12 @@ RefinedPose refine_pose_lm(const CameraModel& camera, std::span<const Eigen::Vec
         mu = std::max(mu * 0.1, 1e-12);
         improved = true;
         // At the fixed point when the decrease is negligible (far below any noise's effect),
-        // or after a step this small: near the minimum the (Gauss-Newton) steps shrink about
-        // quadratically, so what is left is ~1e-14 rad / 1e-14 of the distance, and another
+        // or after a step below 1e-6: near the minimum the (Gauss-Newton) steps shrink about
+        // quadratically, so what is left is ~1e-12 rad / 1e-12 of the distance, and another
         // round would only confirm it.
         converged = decrease < 1e-12 * (cost + 1e-30) ||
-                    (delta.head<3>().norm() < 1e-7 &&
-                     delta.tail<3>().norm() < 1e-7 * best.translation.norm());
+                    (delta.head<3>().norm() < 1e-6 &&
+                     delta.tail<3>().norm() < 1e-6 * best.translation.norm());
       } else {
         mu *= 10.0;
       }

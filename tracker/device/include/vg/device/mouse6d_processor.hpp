@@ -75,10 +75,10 @@ struct Mouse6dResult {
   TrackingState state{TrackingState::Lost};
   std::vector<identify::Blob> blobs;  // image pixels (re-centred), as identified
   identify::Identification identification;
-  std::optional<pose6::Pose6> raw_pose;  // the solver's pose, before the filter
-  std::optional<pose6::Pose6> pose;      // what to publish: filtered, only when tracking
-  std::string failure;                   // why there is no pose
-  int leds{0};                           // LEDs identified (blobs seen when not identified)
+  std::optional<pose6::Pose6> raw_pose;          // the solver's pose, before the filter
+  std::optional<pose6::Pose6> pose;              // what to publish: filtered, only when tracking
+  std::string failure;                           // why there is no pose
+  int leds{0};                                   // LEDs identified (blobs seen when not identified)
   std::optional<identify::TriggerEdge> trigger;  // a debounced press/release edge
   Overlay overlay;
   bool from_roi{false};  // the blobs came from the ROI windows (not the whole frame)
@@ -119,7 +119,7 @@ class Mouse6dProcessor {
   // The calibrated pose: Levenberg-Marquardt from the predicted pose when the labelling held
   // (pose6::CalibratedPoseSolver::track), else from the planar initialisation.
   pose6::Expected<pose6::Pose6> solve_calibrated(const Frame& frame, const Mouse6dResult& out,
-                                                  const pose6::Correspondences& c);
+                                                 const pose6::Correspondences& c);
   identify::Identification identify_blobs(const std::vector<identify::Blob>& blobs);
   // Per LED, the blob nearest its predicted position (within its window), -1 if none: the
   // labelling the identification tries first (identify::Identifier::identify).
@@ -142,7 +142,7 @@ class Mouse6dProcessor {
   std::unique_ptr<pose6::CalibratedPoseSolver> solver_;
   std::unique_ptr<pose6::AutocalPoseSolver> autocal_;
   std::vector<Eigen::Vector2d> px_scratch_, ideal_scratch_;  // reused per frame (per blob)
-  std::vector<Eigen::Vector2d> ideal_points_;                 // per correspondence
+  std::vector<Eigen::Vector2d> ideal_points_;                // per correspondence
   std::vector<identify::Blob> undistorted_scratch_;
   struct LedTrack {
     cv::Point2d position;  // last centre (or the last pose's projection when not seen)

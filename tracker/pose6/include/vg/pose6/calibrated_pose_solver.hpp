@@ -1,12 +1,12 @@
 #pragma once
 // Planar pose with a calibrated camera: undistort the image points, solve the planar pose
 // (IPPE, our closed form ippe_planar_pose or cv::solvePnPGeneric(SOLVEPNP_IPPE), both of which
-// return both solutions of the planar two-fold ambiguity; or our homography decomposition), refine the candidates by
-// Levenberg-Marquardt on the reprojection error in pixels (refine_pose_lm; the second IPPE
-// solution only when it could be a contender), then pick one: the best reprojection, unless the
-// other candidate reprojects as well (within ambiguity_ratio x + ambiguity_margin_px), in which
-// case the one nearest the previous pose is kept, so that the choice does not flip from frame to
-// frame.
+// return both solutions of the planar two-fold ambiguity; or our homography decomposition), refine
+// the candidates by Levenberg-Marquardt on the reprojection error in pixels (refine_pose_lm; the
+// second IPPE solution only when it could be a contender), then pick one: the best reprojection,
+// unless the other candidate reprojects as well (within ambiguity_ratio x + ambiguity_margin_px),
+// in which case the one nearest the previous pose is kept, so that the choice does not flip from
+// frame to frame.
 #include <optional>
 #include <span>
 #include <vector>
