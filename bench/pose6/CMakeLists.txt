@@ -13,5 +13,8 @@ if(VG_BUILD_BENCH AND TARGET vg_device)
   add_executable(vg_pose6_rate_bench rate_bench.cpp)
   target_link_libraries(vg_pose6_rate_bench PRIVATE vg_device vg_synth vg_pose4 opencv_imgproc
                                                     opencv_calib3d)
+  # The scenes it shares with the 6-DOF device tests.
+  target_include_directories(vg_pose6_rate_bench
+                             PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../tracker/device/test)
   vg_set_warnings(vg_pose6_rate_bench)
 endif()

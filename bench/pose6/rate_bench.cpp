@@ -37,6 +37,7 @@
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "mouse6d_test_scenes.hpp"
 #include "vg/device/mouse6d_processor.hpp"
 #include "vg/pose4/windowed_centroid.hpp"
 #include "vg/pose6/calibrated_pose_solver.hpp"
@@ -63,26 +64,14 @@ struct Clip {
 // A hand-held device around 35 cm, tilted, turning; the button pressed 20 of every 60 frames.
 // The motion is periodic over the clip, so replaying it loops without a jump.
 Clip render_clip(int frames) {
-  synth::Scene s;
+  synth::Scene s = device::test_scenes::thesis_camera_scene();
   s.name = "rate-bench";
-  s.camera = synth::camera_from_hfov(640, 480, 37.0 * kDeg, {-0.2, 0, 0, 0, 0});
-  s.sensor.read_noise_dn = 2.0;
-  s.device = synth::mouse6d_device();
-  synth::LissajousSpec l;
-  l.centre = synth::Pose::from_euler_deg(15.0, -10.0, 0.0, {0.0, 0.0, 0.35});
-  l.amplitude_m = {0.04, 0.03, 0.05};
-  l.angle_amplitude_deg = {15.0, 15.0, 30.0};
-  l.period_frames = frames;
-  l.trigger_period = 60;
-  l.trigger_on = 20;
+  const synth::LissajousSpec l = device::test_scenes::hand_held_motion(frames, 0.04);
   s.motion = synth::lissajous_motion(l, frames);
   const synth::SyntheticCamera camera(s);
   Clip clip;
   clip.peak_speed_m_s = synth::lissajous_peak_speed(l, s.fps);
-  clip.camera.camera_matrix = s.camera.camera_matrix;
-  clip.camera.distortion = s.camera.distortion;
-  clip.camera.image_width = s.camera.width;
-  clip.camera.image_height = s.camera.height;
+  clip.camera = device::test_scenes::true_camera(s);
   for (int k = 0; k < frames; ++k) {
     synth::SyntheticFrame f = camera.render(k);
     clip.frames.push_back(Frame{f.image, k, f.truth.stamp_ns, "synthetic"});

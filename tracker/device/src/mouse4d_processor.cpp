@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 
 #include "vg/detect/preprocess.hpp"
+#include "vg/device/led_detect_params.hpp"
 #include "vg/filter/pose_filter_factory.hpp"
 #include "vg/pose4/pinhole_model.hpp"
 #include "vg/pose4/thesis_model.hpp"
@@ -16,11 +17,7 @@ namespace vg::device {
 
 Mouse4dProcessing default_mouse4d_processing() {
   Mouse4dProcessing p;
-  p.detect.threshold = 25;
-  p.detect.min_area = 2;
-  p.detect.max_area = 5000;
-  p.detect.max_targets = 64;
-  p.detect.refinement = detect::Refinement::weighted;
+  p.detect = default_led_detect_params();
   p.rules.min_depth_m = 0.10;
   p.rules.max_depth_m = 5.0;
   return p;

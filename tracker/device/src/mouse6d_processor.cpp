@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 
 #include "vg/device/device_error.hpp"
+#include "vg/device/led_detect_params.hpp"
 #include "vg/filter/pose_filter_factory.hpp"
 #include "vg/identify/quad_homography.hpp"
 #include "vg/pose4/windowed_centroid.hpp"
@@ -15,10 +16,7 @@ namespace vg::device {
 
 Mouse6dProcessing default_mouse6d_processing() {
   Mouse6dProcessing p;
-  p.detect.threshold = 25;
-  p.detect.min_area = 2;
-  p.detect.max_area = 5000;
-  p.detect.max_targets = 64;
+  p.detect = default_led_detect_params();
   return p;
 }
 

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "mouse6d_test_scenes.hpp"
 #include "vg/device/device_error.hpp"
 #include "vg/synth/synthetic_camera.hpp"
 
@@ -24,23 +25,8 @@ synth::Scene static_scene(std::vector<double> distortion, bool trigger_from = fa
   return s;
 }
 
-calib::CameraModel true_camera(const synth::Scene& s) {
-  calib::CameraModel c;
-  c.camera_matrix = s.camera.camera_matrix;
-  c.distortion = s.camera.distortion;
-  c.image_width = s.camera.width;
-  c.image_height = s.camera.height;
-  return c;
-}
-
-Frame frame_of(const synth::SyntheticCamera& cam, std::int64_t k) {
-  synth::SyntheticFrame f = cam.render(k);
-  Frame out;
-  out.image = f.image;
-  out.index = k;
-  out.capture_ns = f.truth.stamp_ns;
-  return out;
-}
+using test_scenes::frame_of;
+using test_scenes::true_camera;
 
 void expect_pose_near_truth(const Mouse6dResult& r, const synth::FrameTruth& t, double mm,
                             double deg) {
@@ -48,7 +34,8 @@ void expect_pose_near_truth(const Mouse6dResult& r, const synth::FrameTruth& t, 
   ASSERT_TRUE(r.pose && r.raw_pose);
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(r.pose->position_m[i], t.pose->t[i], mm * 1e-3);
   const auto e = t.pose->euler_deg();
-  for (int i = 0; i < 3; ++i) EXPECT_NEAR(r.pose->euler_deg[i], e[static_cast<std::size_t>(i)], deg);
+  for (int i = 0; i < 3; ++i)
+    EXPECT_NEAR(r.pose->euler_deg[i], e[static_cast<std::size_t>(i)], deg);
 }
 
 TEST(Mouse6dProcessor, CalibratedOnADistortedLens) {

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "mouse6d_test_scenes.hpp"
 #include "vg/device/mouse6d_processor.hpp"
 #include "vg/pose6/rotation.hpp"
 #include "vg/synth/synthetic_camera.hpp"
@@ -13,24 +14,13 @@
 namespace vg::device {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
-
 // A moving device (k1 = -0.2 lens, read noise 2 DN), the button pressed 20 of every 60
 // frames, two LED-like distractor lights; at frame 50 the device jumps 2.5 cm (70 px: a window
 // search cannot follow) and from frame 80 to 84 it is out of the view (lost, then reacquired).
 synth::Scene moving_scene() {
-  synth::Scene s;
-  s.camera = synth::camera_from_hfov(640, 480, 37.0 * kDeg, {-0.2, 0, 0, 0, 0});
-  s.sensor.read_noise_dn = 2.0;
-  s.device = synth::mouse6d_device();
-  synth::LissajousSpec l;
-  l.centre = synth::Pose::from_euler_deg(15.0, -10.0, 0.0, {0.0, 0.0, 0.35});
-  l.amplitude_m = {0.02, 0.03, 0.05};
-  l.angle_amplitude_deg = {15.0, 15.0, 30.0};
-  l.period_frames = 120;
-  l.trigger_period = 60;
-  l.trigger_on = 20;
-  const synth::Motion smooth = synth::lissajous_motion(l, 120);
+  synth::Scene s = test_scenes::thesis_camera_scene();
+  const synth::Motion smooth =
+      synth::lissajous_motion(test_scenes::hand_held_motion(120, 0.02), 120);
   s.motion = synth::Motion("roi-test", 120, [smooth](double t) {
     synth::MotionSample m = smooth.at(t);
     if (t >= 50) m.pose.t.x() += 0.025;
@@ -42,34 +32,24 @@ synth::Scene moving_scene() {
   return s;
 }
 
-calib::CameraModel true_camera(const synth::Scene& s) {
-  calib::CameraModel c;
-  c.camera_matrix = s.camera.camera_matrix;
-  c.distortion = s.camera.distortion;
-  c.image_width = s.camera.width;
-  c.image_height = s.camera.height;
-  return c;
-}
-
 TEST(Mouse6dRoi, NeverLosesAFrameTheFullSearchKeepsAndGivesTheSamePose) {
   const synth::Scene scene = moving_scene();
   const synth::SyntheticCamera camera(scene);
   Mouse6dProcessing full_cfg = default_mouse6d_processing();
   Mouse6dProcessing roi_cfg = full_cfg;
   roi_cfg.roi.enabled = true;
-  Mouse6dProcessor full(CameraSource::from_model(true_camera(scene)), full_cfg);
-  Mouse6dProcessor roi(CameraSource::from_model(true_camera(scene)), roi_cfg);
+  Mouse6dProcessor full(CameraSource::from_model(test_scenes::true_camera(scene)), full_cfg);
+  Mouse6dProcessor roi(CameraSource::from_model(test_scenes::true_camera(scene)), roi_cfg);
   int tracked = 0, from_roi = 0, edges = 0;
   for (std::int64_t k = 0; k < scene.frame_count(); ++k) {
-    const synth::SyntheticFrame f = camera.render(k);
-    const Frame frame{f.image, k, f.truth.stamp_ns, "synthetic"};
+    const Frame frame = test_scenes::frame_of(camera, k);
     const Mouse6dResult a = full.process(frame);
     const Mouse6dResult b = roi.process(frame);
     EXPECT_FALSE(b.from_roi && !b.tracking()) << k;
     if (a.tracking()) {
       ++tracked;
-      ASSERT_TRUE(b.tracking()) << "frame " << k << ": ROI lost what the full search kept: "
-                                << b.failure;
+      ASSERT_TRUE(b.tracking()) << "frame " << k
+                                << ": ROI lost what the full search kept: " << b.failure;
       EXPECT_LT((a.raw_pose->position_m - b.raw_pose->position_m).norm(), 1e-6) << k;
       EXPECT_LT(pose6::rotation_angle_between(a.raw_pose->rotation, b.raw_pose->rotation), 1e-6)
           << k;
@@ -97,9 +77,7 @@ TEST(Mouse6dRoi, NeverLosesAFrameTheFullSearchKeepsAndGivesTheSamePose) {
   EXPECT_GE(from_roi, 100) << "the windows served too few frames";
 }
 
-TEST(Mouse6dRoi, OffByDefault) {
-  EXPECT_FALSE(default_mouse6d_processing().roi.enabled);
-}
+TEST(Mouse6dRoi, OffByDefault) { EXPECT_FALSE(default_mouse6d_processing().roi.enabled); }
 
 }  // namespace
 }  // namespace vg::device

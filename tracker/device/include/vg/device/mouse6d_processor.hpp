@@ -66,7 +66,8 @@ struct Mouse6dProcessing {
   RoiTracking roi{};
 };
 
-// The tracker's defaults: threshold 25 DN, min area 2, max area 5000, 64 targets at most.
+// The tracker's defaults: default_led_detect_params() (threshold 25 DN, min area 2, max area
+// 5000, 64 targets at most, weighted centres), windowed centroid, no ROI tracking.
 Mouse6dProcessing default_mouse6d_processing();
 
 struct Mouse6dResult {
