@@ -1,8 +1,10 @@
-# End-to-end tests of the tracker commands (vg-tracker, vg-echo, vg-calibrate) as processes.
+# End-to-end tests of the tracker commands (vg-tracker, vg-echo, vg-calibrate, vg-measure) as
+# processes.
 set(_vg_app_exes
   VG_TRACKER_EXE="$<TARGET_FILE:vg-tracker>"
   VG_ECHO_EXE="$<TARGET_FILE:vg-echo>"
-  VG_CALIBRATE_EXE="$<TARGET_FILE:vg-calibrate>")
+  VG_CALIBRATE_EXE="$<TARGET_FILE:vg-calibrate>"
+  VG_MEASURE_EXE="$<TARGET_FILE:vg-measure>")
 
 vg_add_gtest(vg_tracker_e2e_test
   SOURCES tracker_e2e_test.cpp
@@ -28,6 +30,6 @@ vg_add_gtest(vg_calibrate_e2e_test
 if(VG_BUILD_TESTS)
   foreach(t vg_tracker_e2e_test vg_tracker_bad_input_test vg_tracker_dds_e2e_test vg_tracker_preview_test vg_calibrate_e2e_test)
     target_compile_definitions(${t} PRIVATE ${_vg_app_exes})
-    add_dependencies(${t} vg-tracker vg-echo vg-calibrate)
+    add_dependencies(${t} vg-tracker vg-echo vg-calibrate vg-measure)
   endforeach()
 endif()

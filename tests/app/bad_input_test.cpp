@@ -229,6 +229,25 @@ TEST_F(BadInput, CameraFileWithAFocalLengthBelowOnePixel) {
                  "focal length below 1 px");
 }
 
+// vg-measure's own inputs: a number that is not one used to be reported as "stod", a
+// negative depth printed a curve for a camera looking backwards, exit 0.
+TEST_F(BadInput, MeasureToolNamesTheBadNumber) {
+  auto measure = [&](const std::string& args) {
+    return testing::run_command(std::string(VG_MEASURE_EXE) + " " + args, dir_);
+  };
+  auto r = measure("fov --sample 1:abc --sample 2:50");
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_NE(r.err.find("--sample 1:abc: 'abc' is not a number"), std::string::npos) << r.err;
+  const std::string csv = write("f.csv", "1,100\n2,x50\n");
+  r = measure("fov --csv " + quote(csv));
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_NE(r.err.find(csv + ":2: 'x50' is not a number"), std::string::npos) << r.err;
+  r = measure("tilt --z -1");
+  EXPECT_NE(r.code, 0) << r.out;
+  EXPECT_NE(r.err.find("--z"), std::string::npos) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+}
+
 TEST_F(BadInput, RecordThatCannotBeWritten) {
   const auto r = testing::run_command(
       std::string(VG_TRACKER_EXE) +

@@ -58,6 +58,20 @@ double baseline_from_image(const std::string& path) {
   return r.quality.baseline_px;
 }
 
+// A number of an input (`where` names it); std::stod alone says only "stod".
+double number(const std::string& text, const std::string& where) {
+  std::size_t used = 0;
+  double v = 0;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size() || !std::isfinite(v))
+    throw std::runtime_error(where + ": '" + text + "' is not a number");
+  return v;
+}
+
 int run_fov(const std::vector<std::string>& samples, const std::string& csv,
             const std::vector<std::string>& images, bool synthetic, int width, double baseline,
             bool through_origin) {
@@ -65,7 +79,8 @@ int run_fov(const std::vector<std::string>& samples, const std::string& csv,
   for (const std::string& t : samples) {
     const auto colon = t.find(':');
     if (colon == std::string::npos) throw std::runtime_error("--sample wants D:PX, got " + t);
-    s.push_back({std::stod(t.substr(0, colon)), std::stod(t.substr(colon + 1))});
+    s.push_back({number(t.substr(0, colon), "--sample " + t),
+                 number(t.substr(colon + 1), "--sample " + t)});
   }
   if (!csv.empty()) {
     std::ifstream in(csv);
@@ -78,7 +93,8 @@ int run_fov(const std::vector<std::string>& samples, const std::string& csv,
         continue;
       std::vector<double> v;
       std::stringstream ls(line);
-      for (std::string cell; std::getline(ls, cell, ',');) v.push_back(std::stod(cell));
+      for (std::string cell; std::getline(ls, cell, ',');)
+        v.push_back(number(cell, csv + ":" + std::to_string(n)));
       if (v.size() == 2)
         s.push_back({v[0], v[1]});
       else if (v.size() == 5)
@@ -91,7 +107,7 @@ int run_fov(const std::vector<std::string>& samples, const std::string& csv,
   for (const std::string& t : images) {
     const auto eq = t.find('=');
     if (eq == std::string::npos) throw std::runtime_error("--image wants D=PATH, got " + t);
-    s.push_back({std::stod(t.substr(0, eq)), baseline_from_image(t.substr(eq + 1))});
+    s.push_back({number(t.substr(0, eq), "--image " + t), baseline_from_image(t.substr(eq + 1))});
   }
   if (synthetic) {
     // The device straight ahead at known distances on the thesis camera (37 degrees).
@@ -258,7 +274,9 @@ int main(int argc, char** argv) {
 
   auto* tilt = app.add_subcommand("tilt", "4-DOF pose error against yaw (CSV on stdout)");
   double tilt_z = 1.0;
-  tilt->add_option("--z", tilt_z, "depth (m)")->capture_default_str();
+  tilt->add_option("--z", tilt_z, "depth (m)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.01, 100.0));
 
   CLI11_PARSE(app, argc, argv);
   try {
