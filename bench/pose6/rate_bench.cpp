@@ -425,6 +425,8 @@ int main(int argc, char** argv) {
   const Result roi = run_ours(clip, true, seconds);
   const Result base = run_baseline(clip, seconds);
   const Result full_det = run_ours(clip, false, seconds, device::CentreRefinement::Detector);
+  const double warm_full = warm_ns(clip, false, seconds);
+  const double warm_roi = warm_ns(clip, true, seconds);
 
   std::printf(
       "| pipeline | us per frame | frames/s | time / baseline | tracked | position error "
@@ -438,6 +440,13 @@ int main(int argc, char** argv) {
     std::printf("| ours: %s | %.2f |\n", s.name.c_str(), s.ns / 1e3);
   for (const auto& s : base.stages)
     std::printf("| baseline: %s | %.2f |\n", s.name.c_str(), s.ns / 1e3);
+
+  std::printf(
+      "\n| warm caches: one frame processed again and again (NOT the verdicts' basis: a live "
+      "camera's frame is new each time) | us per frame | frames/s |\n|---|---|---|\n");
+  std::printf("| ours, full frame, warm | %.2f | %.0f |\n", warm_full / 1e3, 1e9 / warm_full);
+  std::printf("| ours, ROI tracking, warm (device at rest) | %.2f | %.0f |\n", warm_roi / 1e3,
+              1e9 / warm_roi);
 
   const double full_fps = 1e9 / full.ns, roi_fps = 1e9 / roi.ns;
   const bool full_ok = full_fps >= 25000 && full.ns < base.ns;

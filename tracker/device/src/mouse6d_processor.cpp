@@ -152,7 +152,7 @@ void Mouse6dProcessor::prefetch_windows(const cv::Mat& image, double dt_s) const
     // of this radius (pose4::windowed_centroid's default window: 0.35 x the diameter).
     const double window = norm(v) * dt_s + tr.radius_px + config_.roi.margin_px;
     const double sigma = std::max(0.8, 0.7 * std::max(tr.radius_px - 1, 0.0));
-    const double reach = std::max(window, 5 * sigma + 2);
+    const double reach = std::max(window, 4 * sigma + 3);  // its ring: 4 sigma + 2
     if (!std::isfinite(predicted.x) || !std::isfinite(predicted.y) || !(reach < 200)) continue;
     const int x0 = std::max(0, static_cast<int>(predicted.x - reach));
     const int x1 = std::min(image.cols - 1, static_cast<int>(predicted.x + reach) + 1);
