@@ -92,17 +92,19 @@ void LaserProcessor::accumulate(const Frame& frame, LaserResult& out) {
     accumulated_ = cv::Mat::zeros(frame.image.size(), CV_32F);
     accumulated_sq_ = cv::Mat::zeros(frame.image.size(), CV_32F);
     accumulated_frames_ = 0;
+  } else if (accumulated_frames_ == 0) {  // a retry: the same buffers, no fresh pages
+    accumulated_.setTo(0);
+    accumulated_sq_.setTo(0);
   }
   cv::accumulate(frame.image, accumulated_);
   cv::accumulateSquare(frame.image, accumulated_sq_);
   if (++accumulated_frames_ < config_.calibration_frames) return;
   const double n = accumulated_frames_;
-  cv::Mat mean_f = accumulated_ / n;
-  cv::Mat var_f = accumulated_sq_ / n - mean_f.mul(mean_f);
+  accumulated_frames_ = 0;
+  // No full-size float temporaries: each was a megabyte of fresh pages (page faults cost
+  // more than the arithmetic, docs/device.md).
   cv::Mat mean;
-  mean_f.convertTo(mean, CV_8U);
-  accumulated_.release();
-  accumulated_sq_.release();
+  accumulated_.convertTo(mean, CV_8U, 1.0 / n);
   const auto corners = find_screen_corners(mean);
   if (!corners) {
     out.overlay.state = "initialising: screen not found, retrying";
@@ -126,8 +128,25 @@ void LaserProcessor::accumulate(const Frame& frame, LaserResult& out) {
   cv::Mat inside = cv::Mat::zeros(mean.size(), CV_8U);
   cv::fillConvexPoly(inside, screen_polygon_, cv::Scalar(255));
   cv::erode(inside, inside, cv::getStructuringElement(cv::MORPH_RECT, {7, 7}));
-  s.white_dn = cv::mean(mean_f, inside)[0];
-  s.noise_dn = std::sqrt(std::max(0.0, cv::mean(var_f, inside)[0]) * n / std::max(1.0, n - 1));
+  double level_sum = 0, variance_sum = 0;
+  std::int64_t count = 0;
+  for (int r = 0; r < inside.rows; ++r) {
+    const auto* m = inside.ptr<std::uint8_t>(r);
+    const auto* sum = accumulated_.ptr<float>(r);
+    const auto* sq = accumulated_sq_.ptr<float>(r);
+    for (int c = 0; c < inside.cols; ++c) {
+      if (m[c] == 0) continue;
+      const double mu = sum[c] / n;
+      level_sum += mu;
+      variance_sum += sq[c] / n - mu * mu;
+      ++count;
+    }
+  }
+  accumulated_.release();
+  accumulated_sq_.release();
+  const double pixels = static_cast<double>(std::max<std::int64_t>(count, 1));
+  s.white_dn = level_sum / pixels;
+  s.noise_dn = std::sqrt(std::max(0.0, variance_sum / pixels) * n / std::max(1.0, n - 1));
   prepare_background(inside);
   const cv::Rect image_rect(0, 0, frame.image.cols, frame.image.rows);
   screen_box_ = cv::boundingRect(screen_polygon_) & image_rect;

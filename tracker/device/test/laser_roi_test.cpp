@@ -44,9 +44,9 @@ TEST(LaserRoi, NeverLosesAFrameTheFullSearchKeepsAndGivesTheSameCursor) {
     EXPECT_NEAR(a.cursor_px->y, b.cursor_px->y, 1e-6) << k;
   }
   EXPECT_EQ(tracked, 300 - 10);  // every frame with the laser on
-  // The window serves every frame but the first after calibration, the gap and the jumps.
-  EXPECT_GT(from_roi, tracked - 10);
-  EXPECT_LT(from_roi, tracked);
+  // The window serves every frame but the first after calibration, after the gap and after
+  // each of the three jumps (frames 10, 110, 150, 160, 170).
+  EXPECT_EQ(from_roi, tracked - 5);
 }
 
 }  // namespace
