@@ -248,6 +248,27 @@ TEST_F(BadInput, MeasureToolNamesTheBadNumber) {
   EXPECT_TRUE(r.out.empty()) << r.out;
 }
 
+// vg-calibrate's numbers: NaN passed CLI11's PositiveNumber check (the board pitch scales
+// every object point), and the range messages printed DBL_MAX in full.
+TEST_F(BadInput, CalibrateRefusesNonFiniteOrTooSmallBoards) {
+  auto calibrate = [&](const std::string& args) {
+    return testing::run_command(std::string(VG_CALIBRATE_EXE) + " --images " +
+                                    quote(dir_.string()) + " -o " +
+                                    quote((dir_ / "cam.yaml").string()) + " " + args,
+                                dir_);
+  };
+  auto r = calibrate("--cols 9 --rows 6 --pitch-mm nan");
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("--pitch-mm: must be a size in (0, 10000] mm"), std::string::npos) << r.err;
+  r = calibrate("--cols 9 --rows 6 --interval -1");
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("--interval"), std::string::npos) << r.err;
+  r = calibrate("--cols 0 --rows 6");
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("--cols: Value 0 not in range 2 to 100"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "cam.yaml"));
+}
+
 TEST_F(BadInput, RecordThatCannotBeWritten) {
   const auto r = testing::run_command(
       std::string(VG_TRACKER_EXE) +

@@ -3,6 +3,7 @@
 // 3 unreadable input (image, folder, camera), 4 calibration failed, 5 output not writable.
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -76,12 +77,11 @@ failed, 5 output not writable.)");
   app.add_option("--board", board_name, "chessboard | circles | acircles")
       ->check(CLI::IsMember({"chessboard", "circles", "acircles"}));
   app.add_option("--cols", board.cols, "inner corners (or circles) per row")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(2, 100));
   app.add_option("--rows", board.rows, "inner corners (or circles) per column")
-      ->check(CLI::PositiveNumber);
-  app.add_option("--pitch-mm", pitch_mm, "square size or circle spacing, mm")
-      ->check(CLI::PositiveNumber);
-  app.add_option("--views", views, "views to collect from the camera")->check(CLI::PositiveNumber);
+      ->check(CLI::Range(2, 100));
+  app.add_option("--pitch-mm", pitch_mm, "square size or circle spacing, mm");
+  app.add_option("--views", views, "views to collect from the camera")->check(CLI::Range(3, 1000));
   app.add_option("--interval", interval_s, "seconds between camera views");
   app.add_option("-o,--output", output, "camera file to write")->required();
   app.add_flag("--k3", k3, "also estimate k3 (wide-angle lenses)");
@@ -90,6 +90,11 @@ failed, 5 output not writable.)");
   try {
     app.parse(argc, argv);
     if (images.empty() && device.empty()) throw CLI::RequiredError("--images or --device");
+    // CLI11's number checks let NaN through.
+    if (!(std::isfinite(pitch_mm) && pitch_mm > 0 && pitch_mm <= 10000))
+      throw CLI::ValidationError("--pitch-mm", "must be a size in (0, 10000] mm");
+    if (!(std::isfinite(interval_s) && interval_s >= 0 && interval_s <= 3600))
+      throw CLI::ValidationError("--interval", "must be 0 to 3600 seconds");
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     return code == 0 ? kOk : kUsage;
