@@ -181,6 +181,8 @@ TEST_F(BadInput, OutOfRangeFlagValues) {
   expect_failure("--mode mouse6d --fps 0" + src, 2, "--fps must be in (0, 1000], got 0");
   expect_failure("--mode mouse6d --width 100000" + src, 2, "--width and --height must be 1..16384");
   expect_failure("--mode mouse6d --exposure -5" + src, 2, "--exposure must be positive");
+  // A screen this large used to run and publish nothing at all (no screen, no cursor), exit 0.
+  expect_failure("--mode laser --screen 2147483647x2147483647", 2, "at most 65536 a side");
 }
 
 TEST_F(BadInput, FourDofDeviceFileFaults) {

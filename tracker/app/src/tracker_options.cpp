@@ -17,8 +17,11 @@ std::pair<int, int> parse_size(const std::string& text, const std::string& what)
   int w = 0, h = 0;
   char x = 0;
   std::istringstream in(text);
-  if (!(in >> w >> x >> h) || (x != 'x' && x != 'X') || w <= 0 || h <= 0 || !in.eof())
-    throw UsageError(what + " must be WIDTHxHEIGHT (e.g. 1024x768), got '" + text + "'");
+  // Beyond 65536 px a side the published coordinates leave what the record accepts.
+  if (!(in >> w >> x >> h) || (x != 'x' && x != 'X') || w <= 0 || h <= 0 || w > 65536 ||
+      h > 65536 || !in.eof())
+    throw UsageError(what + " must be WIDTHxHEIGHT (e.g. 1024x768, at most 65536 a side), got '" +
+                     text + "'");
   return {w, h};
 }
 
