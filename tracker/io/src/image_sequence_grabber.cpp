@@ -89,6 +89,13 @@ ImageSequenceGrabber::ImageSequenceGrabber(std::string pattern, CorruptFrame on_
                       std::to_string(kMaxFirstNumber) + ", e.g. '" + format_number(p, 0) + "')");
   first_ = first;
   while (is_file(format_number(p, first_ + static_cast<int>(length_)))) ++length_;
+  // A missing number would end the sequence there and drop every later frame unsaid.
+  const int end = first_ + static_cast<int>(length_);
+  for (int n = end + 1; n <= end + kMaxFirstNumber; ++n)
+    if (is_file(format_number(p, n)))
+      throw SourceError("image sequence '" + pattern_ + "': '" + format_number(p, end) +
+                        "' is missing but '" + format_number(p, n) +
+                        "' exists (a gap in the numbering)");
 }
 
 std::string ImageSequenceGrabber::file_for(int number) const {

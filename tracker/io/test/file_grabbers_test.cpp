@@ -234,6 +234,17 @@ TEST_F(ImageSequence, SkipPolicyDropsTheCorruptFrameAndKeepsIndices) {
   EXPECT_EQ(seq.stats().dropped, 1u);
 }
 
+TEST_F(ImageSequence, AGapInTheNumberingIsAnErrorNotAnEarlyEnd) {
+  // 00000-00001, then 00003-00004: the sequence used to end quietly after two frames.
+  write_frames(0, 2);
+  write_frames(3, 2);
+  const std::string e = error_of([&] { ImageSequenceGrabber g(pattern()); });
+  EXPECT_NE(e.find("'" + dir.file("00002.png") + "' is missing but '" + dir.file("00003.png") +
+                   "' exists"),
+            std::string::npos)
+      << e;
+}
+
 TEST_F(ImageSequence, BadPatternsAndEmptySequencesAreClearErrors) {
   std::string e = error_of([&] { ImageSequenceGrabber g(dir.file("frame.png")); });
   EXPECT_NE(e.find("has no %d field"), std::string::npos) << e;

@@ -1,8 +1,9 @@
 #pragma once
 // Frames of an image sequence given as a printf pattern, e.g. "dir/%05d.png", read with
 // cv::imread and converted to 8-bit grey. The sequence starts at the first existing number in
-// 0..1000 and ends before the first missing number after it. Frame index = position in the
-// sequence (0-based); Frame::source = the file's path.
+// 0..1000 and ends before the first missing number after it; a later file within 1000 numbers
+// of that end (a gap) makes the constructor throw SourceError naming the missing one. Frame
+// index = position in the sequence (0-based); Frame::source = the file's path.
 //
 // A file that exists but does not decode (corrupt) is, by default, an error: grab() throws
 // SourceError naming the file and the frame index, and the graph stops with that message,
