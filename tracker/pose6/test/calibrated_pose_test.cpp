@@ -173,5 +173,69 @@ TEST(CalibratedPose, RefusesDegenerateFrames) {
   EXPECT_FALSE(bad.error().empty());
 }
 
+// Tracking: LM from a nearby pose (a prediction) gives the pose solve() gives, and
+// solve(points, ideal) with the points undistorted by the caller gives solve(points)'s.
+TEST(CalibratedPose, TrackFromANearbyPoseGivesTheFullSolution) {
+  const auto synth = testing::SyntheticCamera::thesis(-0.2);
+  std::mt19937 rng(3);
+  auto full = make_solver(synth);
+  auto tracked = make_solver(synth);
+  int kept = 0;
+  const auto poses = testing::protocol_poses(synth, 0.3, 20);
+  for (const auto& p : poses) {
+    const Correspondences c = testing::pattern_view(synth, p.rotation, p.translation, 0.05, rng);
+    const auto a = full.solve(c);
+    ASSERT_TRUE(a.ok()) << a.error();
+    std::vector<Eigen::Vector2d> ideal(c.image.size());
+    tracked.camera().undistort_normalised(c.image, ideal);
+    const auto b = tracked.solve(c, ideal);
+    ASSERT_TRUE(b.ok()) << b.error();
+    EXPECT_LT((a->position_m - b->position_m).norm(), 1e-12);
+    // A prediction off by 2 degrees and 3 mm, as from one frame of fast hand motion.
+    const Eigen::Matrix3d r0 =
+        rotation_from_rotation_vector(Eigen::Vector3d(0.02, -0.025, 0.015)) * p.rotation;
+    const Eigen::Vector3d t0 = p.translation + Eigen::Vector3d(0.003, -0.002, 0.003);
+    const auto t = tracked.track(c, ideal, r0, t0);
+    ASSERT_TRUE(t.ok()) << t.error();
+    kept += tracked.last_diagnostics().tracked;
+    EXPECT_LT((a->position_m - t->position_m).norm(), 1e-8);
+    EXPECT_LT(rotation_angle_between(a->rotation, t->rotation), 1e-8);
+  }
+  // LM from the prediction kept, no planar initialisation, on every pose.
+  EXPECT_EQ(kept, static_cast<int>(poses.size()));
+}
+
+// A start in the other planar minimum (the pose mirrored about the line of sight) or far away
+// is not kept blindly: the result is still the full solution.
+TEST(CalibratedPose, TrackFromAWrongStartFallsBackToTheFullSolve) {
+  const auto synth = testing::SyntheticCamera::thesis(-0.2);
+  std::mt19937 rng(4);
+  auto full = make_solver(synth);
+  auto tracked = make_solver(synth);
+  for (const auto& p : testing::protocol_poses(synth, 0.3, 20)) {
+    const Correspondences c = testing::pattern_view(synth, p.rotation, p.translation, 0.05, rng);
+    const auto a = full.solve(c);
+    ASSERT_TRUE(a.ok()) << a.error();
+    std::vector<Eigen::Vector2d> ideal(c.image.size());
+    tracked.camera().undistort_normalised(c.image, ideal);
+    // 40 degrees the other way round and 5 cm off.
+    const Eigen::Matrix3d r0 =
+        rotation_from_rotation_vector(Eigen::Vector3d(-0.7, 0.0, 0.0)) * p.rotation;
+    const auto t = tracked.track(c, ideal, r0, p.translation + Eigen::Vector3d(0.05, 0, 0));
+    ASSERT_TRUE(t.ok()) << t.error();
+    EXPECT_LT((a->position_m - t->position_m).norm(), 1e-8);
+    EXPECT_LT(rotation_angle_between(a->rotation, t->rotation), 1e-8);
+  }
+  // Bad points are refused as by solve(), whatever the start.
+  Correspondences bad;
+  bad.model = {{0, 0}, {1, 0}, {2, 0}, {3, 0}};
+  bad.image = {{0, 0}, {1, 1}, {2, 2}, {3, 3}};
+  std::vector<Eigen::Vector2d> ideal(4);
+  EXPECT_FALSE(tracked.track(bad, ideal, Eigen::Matrix3d::Identity(), {0, 0, 0.3}).ok());
+  EXPECT_FALSE(
+      tracked.track(bad, std::vector<Eigen::Vector2d>(3), Eigen::Matrix3d::Identity(), {0, 0, 0.3})
+          .ok());
+}
+
 }  // namespace
 }  // namespace vg::pose6
