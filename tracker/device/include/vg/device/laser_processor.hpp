@@ -66,9 +66,12 @@ struct ScreenCalibration {
   cv::Matx33d homography{};                 // camera px -> screen px
   double white_dn{0};                       // mean level of the white screen (camera DN)
   double noise_dn{0};                       // its temporal noise sigma (DN)
-  int spot_threshold{0};                    // the threshold used from then on
+  // The calibration's threshold: used from then on without follow_background; with it, each
+  // frame's own is LaserResult::spot_threshold.
+  int spot_threshold{0};
   // False when the white screen is so bright (ambient light) that a saturating spot cannot
-  // stand out from it: no cursor is given then, rather than a guess.
+  // stand out from it: no cursor is given then, rather than a guess. With follow_background
+  // this is the calibration's verdict; each frame's is LaserResult::washed_out.
   bool spot_detectable{true};
   int camera_width{0}, camera_height{0};
   int screen_width{0}, screen_height{0};
