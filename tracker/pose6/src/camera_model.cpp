@@ -37,6 +37,7 @@ Expected<CameraModel> CameraModel::create(const cv::Mat& camera_matrix,
       if (!std::isfinite(v)) return Failure{"distortion coefficient is not finite"};
       m.d_[static_cast<std::size_t>(i)] = v;
     }
+    m.rational_ = m.d_[5] != 0.0 || m.d_[6] != 0.0 || m.d_[7] != 0.0;
   }
   return m;
 }
@@ -104,15 +105,16 @@ Eigen::Vector2d CameraModel::distort_normalised(const Eigen::Vector2d& ideal,
   const double r2 = x * x + y * y, r4 = r2 * r2, r6 = r4 * r2;
   const auto& d = d_;
   const double num = 1 + d[0] * r2 + d[1] * r4 + d[4] * r6;
-  const double den = 1 + d[5] * r2 + d[6] * r4 + d[7] * r6;
-  const double radial = num / den;
+  // Without k4..k6 the denominator is exactly 1: the divisions below would change no bit.
+  const double den = rational_ ? 1 + d[5] * r2 + d[6] * r4 + d[7] * r6 : 1.0;
+  const double radial = rational_ ? num / den : num;
   const Eigen::Vector2d out(x * radial + 2 * d[2] * x * y + d[3] * (r2 + 2 * x * x),
                             y * radial + d[2] * (r2 + 2 * y * y) + 2 * d[3] * x * y);
   if (jacobian) {
     // d radial / d r2, then the chain through r2 = x^2 + y^2.
     const double dnum = d[0] + 2 * d[1] * r2 + 3 * d[4] * r4;
     const double dden = d[5] + 2 * d[6] * r2 + 3 * d[7] * r4;
-    const double dradial = (dnum * den - num * dden) / (den * den);
+    const double dradial = rational_ ? (dnum * den - num * dden) / (den * den) : dnum;
     const double cross = 2 * x * y * dradial + 2 * d[2] * x + 2 * d[3] * y;
     (*jacobian) << radial + 2 * x * x * dradial + 2 * d[2] * y + 6 * d[3] * x, cross, cross,
         radial + 2 * y * y * dradial + 6 * d[2] * y + 2 * d[3] * x;

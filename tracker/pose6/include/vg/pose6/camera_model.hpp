@@ -52,6 +52,7 @@ class CameraModel {
   Eigen::Matrix3d k_inv_{Eigen::Matrix3d::Identity()};
   cv::Mat dist_;
   std::array<double, 8> d_{};  // k1 k2 p1 p2 k3 k4 k5 k6 (zeros when absent)
+  bool rational_{false};       // k4, k5 or k6 non-zero (OpenCV's rational model)
 };
 
 }  // namespace vg::pose6
