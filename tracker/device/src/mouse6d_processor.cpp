@@ -93,6 +93,7 @@ bool cut_by(const cv::Rect& box, const cv::Rect& window, const cv::Size& image) 
 bool Mouse6dProcessor::find_blobs_roi(const cv::Mat& image, double dt_s,
                                       std::vector<identify::Blob>& blobs) {
   blobs.clear();
+  blobs.reserve(tracks_.size());
   expected_.assign(config_.pattern.leds().size(), -1);
   if (image.empty() || image.type() != CV_8UC1) return false;
   const cv::Size size(image.cols, image.rows);
@@ -267,6 +268,9 @@ pose6::Correspondences Mouse6dProcessor::correspondences(const identify::Identif
                                                          Overlay& overlay) {
   const auto points = identify::labelled_points(config_.pattern, id, blobs);
   pose6::Correspondences c;
+  c.model.reserve(points.size());
+  c.image.reserve(points.size());
+  overlay.labels.reserve(overlay.labels.size() + points.size());
   ideal_points_.clear();
   for (const auto& p : points) overlay.labels.emplace_back(std::string(p.name), p.image_px);
   // Homography corners first (pose6 expects L2..L5 first), then the interior LEDs.
@@ -346,6 +350,7 @@ void Mouse6dProcessor::solve(const Frame& frame, Mouse6dResult& out) {
 }
 
 void Mouse6dProcessor::analyse(const Frame& frame, Mouse6dResult& out) {
+  out.overlay.targets.reserve(out.blobs.size());
   for (const auto& b : out.blobs) out.overlay.targets.push_back(b.centroid);
   out.identification = identify_blobs(out.blobs);
   out.leds = out.identification.identified() ? out.identification.leds_seen
