@@ -15,6 +15,18 @@
 namespace vg::detect::detail {
 namespace {
 
+// Each pixel's column in its window row (x relative to the window), four rows of 16.
+alignas(64) constexpr std::uint8_t kLane[64] = {
+    0,  1,  2,  3,  4,  5,  6,  7,  8,  9,  10, 11, 12, 13, 14, 15, 0,  1,  2,  3, 4,  5,
+    6,  7,  8,  9,  10, 11, 12, 13, 14, 15, 0,  1,  2,  3,  4,  5,  6,  7,  8,  9, 10, 11,
+    12, 13, 14, 15, 0,  1,  2,  3,  4,  5,  6,  7,  8,  9,  10, 11, 12, 13, 14, 15};
+
+// The bits of columns [x0, x1) of a 16-pixel row, repeated for the four rows of a register.
+inline std::uint64_t four_rows_of(int x0, int x1) {
+  const std::uint64_t row = ((std::uint64_t{1} << x1) - 1) & ~((std::uint64_t{1} << x0) - 1);
+  return row * 0x0001000100010001ull;
+}
+
 // Rows y.. y + 3 of the window (16 bytes each) in one register; rows past the window's n
 // rows are read again from row y and masked out by the caller.
 inline __m512i load4(const std::uint8_t* p, int n, std::size_t stride) {
@@ -34,32 +46,34 @@ inline std::uint64_t box_bits(const WindowJob& j, int y, std::uint64_t box4) {
   return b1 > b0 ? (box4 >> (16 * (4 - (b1 - b0)))) << (16 * b0) : 0;
 }
 
+// Calls f(y, v, cols, in_box) for each group of four window rows from y: v the pixels, cols
+// the bits of the window's pixels among them, in_box those of the box's.
+template <class F>
+inline void for_each_four_rows(const WindowJob& j, F&& f) {
+  const std::uint64_t cols4 = four_rows_of(0, j.width);
+  const std::uint64_t box4 = four_rows_of(j.box_x0, j.box_x1);
+  const int y_end = j.y + j.height;
+  for (int y = j.y; y < y_end; y += 4) {
+    const int n = y_end - y < 4 ? y_end - y : 4;  // rows past the window are masked out
+    const __m512i v = load4(j.first + static_cast<std::size_t>(y - j.y) * j.stride, n, j.stride);
+    f(y, v, cols4 >> (16 * (4 - n)), box_bits(j, y, box4));
+  }
+}
+
 // The usual case: no pixel of the window outside the box is above the threshold (an isolated
 // target), so every pixel of the window carries a weight and the counts and coordinate sums
 // are those of the rectangle. Only the pixel sums remain: v over the window and over its
 // margin, v x and v y. False (s untouched) when some margin pixel is bright.
 bool isolated_window_sums(const WindowJob& j, WindowSums& s) {
-  alignas(64) static constexpr std::uint8_t kLane[64] = {
-      0,  1,  2,  3,  4,  5,  6,  7,  8,  9,  10, 11, 12, 13, 14, 15, 0,  1,  2,  3, 4,  5,
-      6,  7,  8,  9,  10, 11, 12, 13, 14, 15, 0,  1,  2,  3,  4,  5,  6,  7,  8,  9, 10, 11,
-      12, 13, 14, 15, 0,  1,  2,  3,  4,  5,  6,  7,  8,  9,  10, 11, 12, 13, 14, 15};
   const __m512i xrel = _mm512_load_si512(static_cast<const void*>(kLane));
   const __m512i zero = _mm512_setzero_si512();
   const __m512i ones16 = _mm512_set1_epi16(1);
   const __m512i level = _mm512_set1_epi8(static_cast<char>(j.threshold + 1));
   const __m512i row_of_lane = _mm512_set_epi64(3, 3, 2, 2, 1, 1, 0, 0);
-  const std::uint64_t cols4 = ((std::uint64_t{1} << j.width) - 1) * 0x0001000100010001ull;
-  const std::uint64_t box4 =
-      (((std::uint64_t{1} << j.box_x1) - 1) & ~((std::uint64_t{1} << j.box_x0) - 1)) *
-      0x0001000100010001ull;
   __m512i acc_v = zero, acc_mv = zero, acc_vy = zero, acc_vx = zero;
   std::uint64_t bright_margin = 0;
-  const int y_end = j.y + j.height;
-  for (int y = j.y; y < y_end; y += 4) {
-    const int n = y_end - y < 4 ? y_end - y : 4;
-    const __m512i v = load4(j.first + static_cast<std::size_t>(y - j.y) * j.stride, n, j.stride);
-    const std::uint64_t cols = cols4 >> (16 * (4 - n));
-    const std::uint64_t margin = cols & ~box_bits(j, y, box4);
+  for_each_four_rows(j, [&](int y, __m512i v, std::uint64_t cols, std::uint64_t in_box) {
+    const std::uint64_t margin = cols & ~in_box;
     bright_margin |= _mm512_mask_cmpge_epu8_mask(margin, v, level);
     const __m512i kv = _mm512_maskz_mov_epi8(cols, v);
     const __m512i row_v = _mm512_sad_epu8(kv, zero);
@@ -68,7 +82,7 @@ bool isolated_window_sums(const WindowJob& j, WindowSums& s) {
         acc_vy, _mm512_mul_epu32(row_v, _mm512_add_epi64(row_of_lane, _mm512_set1_epi64(y))));
     acc_mv = _mm512_add_epi64(acc_mv, _mm512_sad_epu8(_mm512_maskz_mov_epi8(margin, v), zero));
     acc_vx = _mm512_add_epi32(acc_vx, _mm512_madd_epi16(_mm512_maddubs_epi16(kv, xrel), ones16));
-  }
+  });
   if (bright_margin != 0) return false;
   const std::int64_t w = j.width;
   const std::int64_t h = j.height;
@@ -89,10 +103,6 @@ bool isolated_window_sums(const WindowJob& j, WindowSums& s) {
 
 void window_sums_avx512(const WindowJob& j, WindowSums& s) {
   if (isolated_window_sums(j, s)) return;
-  alignas(64) static constexpr std::uint8_t kLane[64] = {
-      0,  1,  2,  3,  4,  5,  6,  7,  8,  9,  10, 11, 12, 13, 14, 15, 0,  1,  2,  3, 4,  5,
-      6,  7,  8,  9,  10, 11, 12, 13, 14, 15, 0,  1,  2,  3,  4,  5,  6,  7,  8,  9, 10, 11,
-      12, 13, 14, 15, 0,  1,  2,  3,  4,  5,  6,  7,  8,  9,  10, 11, 12, 13, 14, 15};
   const __m512i xrel = _mm512_load_si512(static_cast<const void*>(kLane));
   const __m512i zero = _mm512_setzero_si512();
   const __m512i ones8 = _mm512_set1_epi8(1);
@@ -100,21 +110,10 @@ void window_sums_avx512(const WindowJob& j, WindowSums& s) {
   const __m512i level = _mm512_set1_epi8(static_cast<char>(j.threshold + 1));
   // 64-bit lanes 2k and 2k + 1 hold the sums of row k of the four.
   const __m512i row_of_lane = _mm512_set_epi64(3, 3, 2, 2, 1, 1, 0, 0);
-  const std::uint64_t cols16 = (std::uint64_t{1} << j.width) - 1;
-  const std::uint64_t box16 =
-      ((std::uint64_t{1} << j.box_x1) - 1) & ~((std::uint64_t{1} << j.box_x0) - 1);
-  const std::uint64_t cols4 = cols16 * 0x0001000100010001ull;  // the row mask, four times
-  const std::uint64_t box4 = box16 * 0x0001000100010001ull;
   __m512i acc_v = zero, acc_n = zero, acc_x = zero, acc_vy = zero, acc_ny = zero;
   __m512i acc_mv = zero, acc_vx = zero;
   std::int64_t margin_n = 0;
-  const int y_end = j.y + j.height;
-  for (int y = j.y; y < y_end; y += 4) {
-    // Rows past the window are read again from row y and masked out.
-    const int n = y_end - y < 4 ? y_end - y : 4;
-    const __m512i v = load4(j.first + static_cast<std::size_t>(y - j.y) * j.stride, n, j.stride);
-    const std::uint64_t cols = cols4 >> (16 * (4 - n));
-    const std::uint64_t in_box = box_bits(j, y, box4);
+  for_each_four_rows(j, [&](int y, __m512i v, std::uint64_t cols, std::uint64_t in_box) {
     const std::uint64_t bright = _mm512_cmpge_epu8_mask(v, level);
     const std::uint64_t keep = cols & ~(bright & ~in_box);
     const std::uint64_t margin = keep & ~in_box;
@@ -131,7 +130,7 @@ void window_sums_avx512(const WindowJob& j, WindowSums& s) {
     margin_n += __builtin_popcountll(margin);
     // v * x (x < 16) in 16-bit pairs, then 32-bit sums.
     acc_vx = _mm512_add_epi32(acc_vx, _mm512_madd_epi16(_mm512_maddubs_epi16(kv, xrel), ones16));
-  }
+  });
   // The seven sums in one reduction tree: pairs of accumulators interleaved per 128-bit lane,
   // then the four 128-bit lanes folded, leaving {v, n, x, vy, ny, mv, vx, 0}.
   const __m512i vx64 = _mm512_add_epi64(_mm512_srli_epi64(acc_vx, 32),
