@@ -125,21 +125,20 @@ TEST_F(BadInput, BadConfigFile) {
 // Values in a config file are checked where they are read: the message names the file, the
 // key and its line (they used to be reported as the command-line flag, or not at all).
 TEST_F(BadInput, ConfigValuesOutOfRangeNameTheFileKeyAndLine) {
-  const std::string c = write("c.yaml", "mode: mouse6d\nfov: 200\n");
-  expect_failure("--config " + quote(c), 2,
-                 c + ": 'fov' must be in (0, 180) degrees, got 200 (line 2)");
-  expect_failure("--config " + quote(write("w.yaml", "mode: mouse6d\nwidth: -640\n")), 2,
-                 "w.yaml: 'width' must be 1..16384, got -640 (line 2)");
-  expect_failure("--config " + quote(write("t.yaml", "mode: mouse6d\n\nthreshold: -7\n")), 2,
-                 "t.yaml: 'threshold' must be 0..255, got -7 (line 3)");
-  expect_failure("--config " + quote(write("f.yaml", "mode: mouse6d\nfps: 0\n")), 2,
-                 "f.yaml: 'fps' must be in (0, 1000], got 0 (line 2)");
-  expect_failure("--config " + quote(write("d.yaml", "domain: 999\nmode: mouse6d\n")), 2,
-                 "d.yaml: 'domain' must be 0..232, got 999 (line 1)");
-  expect_failure("--config " + quote(write("m.yaml", "mode: mouse9d\n")), 2,
-                 "m.yaml: 'mode': unknown mode 'mouse9d' (mouse4d, mouse6d, laser) (line 1)");
-  expect_failure("--config " + quote(write("x.yaml", "mode: mouse6d\nfilter: ~\n")), 2,
-                 "x.yaml: 'filter': unknown filter");
+  const std::string c = (dir_ / "c.yaml").string();
+  const std::pair<const char*, std::string> cases[] = {
+      {"mode: mouse6d\nfov: 200\n", "'fov' must be in (0, 180) degrees, got 200 (line 2)"},
+      {"mode: mouse6d\nwidth: -640\n", "'width' must be 1..16384, got -640 (line 2)"},
+      {"mode: mouse6d\n\nthreshold: -7\n", "'threshold' must be 0..255, got -7 (line 3)"},
+      {"mode: mouse6d\nfps: 0\n", "'fps' must be in (0, 1000], got 0 (line 2)"},
+      {"domain: 999\nmode: mouse6d\n", "'domain' must be 0..232, got 999 (line 1)"},
+      {"mode: mouse9d\n", "'mode': unknown mode 'mouse9d' (mouse4d, mouse6d, laser) (line 1)"},
+      {"mode: mouse6d\nfilter: ~\n", "'filter': unknown filter"},
+  };
+  for (const auto& [text, expected] : cases) {
+    write("c.yaml", text);
+    expect_failure("--config " + quote(c), 2, "config file " + c + ": " + expected);
+  }
 }
 
 TEST_F(BadInput, ConfigKeyGivenTwiceOrNotAName) {

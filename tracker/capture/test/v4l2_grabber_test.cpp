@@ -8,6 +8,7 @@
 
 #include <atomic>
 #include <cerrno>
+#include <functional>
 
 #include "fake_v4l2_device.hpp"
 #include "vg/graph/graph.hpp"
@@ -38,24 +39,40 @@ class Collect final : public graph::Writer<Frame> {
   std::size_t limit_;
 };
 
+// grabber -> queue -> a Collect of `limit` frames, started.
+struct CaptureGraph {
+  graph::NodeManager manager;
+  V4l2Grabber* grabber{nullptr};
+  Collect* sink{nullptr};
+
+  CaptureGraph(std::shared_ptr<DeviceIo> io, std::size_t limit,
+               const std::function<void(V4l2Grabber&)>& before_start = {}) {
+    grabber =
+        &manager.make<V4l2Grabber>(std::move(io), CaptureSettings{}, BackoffPolicy{1ms, 4ms, 2.0});
+    if (before_start) before_start(*grabber);
+    auto& queue = manager.make<graph::QueueBuffer<Frame>>("frames");
+    sink = &manager.make<Collect>(manager, limit);
+    graph::connect(grabber->output, queue);
+    graph::connect(queue, sink->input);
+    manager.start();
+  }
+};
+
 TEST(V4l2Grabber, RunsInAGraphAndSurvivesAnUnplug) {
   auto dev = std::make_shared<testing::FakeV4l2Device>(testing::FakeDeviceSpec{});
   dev->unplug_after(5);
-  graph::NodeManager manager;
-  auto& grabber = manager.make<V4l2Grabber>(dev, CaptureSettings{}, BackoffPolicy{1ms, 4ms, 2.0});
   std::vector<LinkState> states;
   std::mutex m;
-  grabber.on_link_event([&](const LinkEvent& e) {
-    std::lock_guard l(m);
-    states.push_back(e.state);
-    if (e.state == LinkState::Lost) dev->replug();  // comes back on the first retry
+  CaptureGraph g(dev, 12, [&](V4l2Grabber& grabber) {
+    grabber.on_link_event([&](const LinkEvent& e) {
+      std::lock_guard l(m);
+      states.push_back(e.state);
+      if (e.state == LinkState::Lost) dev->replug();  // comes back on the first retry
+    });
   });
-  auto& queue = manager.make<graph::QueueBuffer<Frame>>("frames");
-  auto& sink = manager.make<Collect>(manager, 12);
-  graph::connect(grabber.output, queue);
-  graph::connect(queue, sink.input);
-  manager.start();
-  const auto result = manager.wait_for(5s);
+  V4l2Grabber& grabber = *g.grabber;
+  Collect& sink = *g.sink;
+  const auto result = g.manager.wait_for(5s);
   ASSERT_TRUE(result) << "graph did not stop";
   EXPECT_TRUE(result->ok()) << result->message;
   ASSERT_EQ(sink.indices.size(), 12u);
@@ -149,52 +166,41 @@ class DescriptorGoesBad final : public DeviceIo {
 TEST(V4l2Grabber, ADescriptorThatGoesBadStopsTheGraphNamingTheDevice) {
   // EBADF is no unplug: retrying cannot help, so the graph fails with the device's error
   // (vg-tracker: exit 1 with that line) instead of spinning.
-  auto io = std::make_shared<DescriptorGoesBad>(3, DescriptorGoesBad::Failing::Dequeue, EBADF);
-  graph::NodeManager manager;
-  auto& grabber = manager.make<V4l2Grabber>(io, CaptureSettings{}, BackoffPolicy{1ms, 4ms, 2.0});
-  auto& queue = manager.make<graph::QueueBuffer<Frame>>("frames");
-  auto& sink = manager.make<Collect>(manager, 100);
-  graph::connect(grabber.output, queue);
-  graph::connect(queue, sink.input);
-  manager.start();
-  const auto result = manager.wait_for(5s);
+  CaptureGraph g(std::make_shared<DescriptorGoesBad>(3, DescriptorGoesBad::Failing::Dequeue, EBADF),
+                 100);
+  const auto result = g.manager.wait_for(5s);
   ASSERT_TRUE(result) << "graph did not stop";
   EXPECT_EQ(result->outcome, graph::GraphOutcome::Failed);
   EXPECT_NE(result->message.find("/dev/video0: VIDIOC_DQBUF failed: Bad file descriptor"),
             std::string::npos)
       << result->message;
-  EXPECT_EQ(sink.indices.size(), 3u);
+  EXPECT_EQ(g.sink->indices.size(), 3u);
 }
 
 TEST(V4l2Grabber, ACameraThatVanishesIsRetriedAndStopsPromptly) {
   // Poll fails as after an unplug (POLLERR / POLLHUP -> ENODEV) and the device file is gone:
   // the grabber reports the loss, retries with back-off, and a stop request ends it at once.
-  auto io = std::make_shared<DescriptorGoesBad>(3, DescriptorGoesBad::Failing::Poll, ENODEV);
-  graph::NodeManager manager;
-  auto& grabber = manager.make<V4l2Grabber>(io, CaptureSettings{}, BackoffPolicy{1ms, 4ms, 2.0});
   std::atomic<int> losses{0};
   std::mutex m;
   std::string last_message;
-  grabber.on_link_event([&](const LinkEvent& e) {
-    if (e.state != LinkState::Lost) return;
-    std::lock_guard l(m);
-    last_message = e.message;
-    ++losses;
-  });
-  auto& queue = manager.make<graph::QueueBuffer<Frame>>("frames");
-  auto& sink = manager.make<Collect>(manager, 100);
-  graph::connect(grabber.output, queue);
-  graph::connect(queue, sink.input);
-  manager.start();
+  CaptureGraph g(std::make_shared<DescriptorGoesBad>(3, DescriptorGoesBad::Failing::Poll, ENODEV),
+                 100, [&](V4l2Grabber& grabber) {
+                   grabber.on_link_event([&](const LinkEvent& e) {
+                     if (e.state != LinkState::Lost) return;
+                     std::lock_guard l(m);
+                     last_message = e.message;
+                     ++losses;
+                   });
+                 });
   const auto deadline = std::chrono::steady_clock::now() + 5s;
   while (losses < 3 && std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(1ms);
   EXPECT_GE(losses.load(), 3) << "the loss was not reported, or not retried";
-  manager.request_stop();
-  const auto result = manager.wait_for(5s);
+  g.manager.request_stop();
+  const auto result = g.manager.wait_for(5s);
   ASSERT_TRUE(result) << "graph did not stop";
   EXPECT_EQ(result->outcome, graph::GraphOutcome::Stopped) << result->message;
-  EXPECT_EQ(sink.indices.size(), 3u);
+  EXPECT_EQ(g.sink->indices.size(), 3u);
   std::lock_guard l(m);
   EXPECT_NE(last_message.find("/dev/video0"), std::string::npos) << last_message;
 }

@@ -57,14 +57,18 @@ std::string error_of(F&& f) {
   return "";
 }
 
+// An MJPEG AVI of `count` 64x48 colour_frame()s at 30 fps.
+bool write_clip(const std::string& path, int count) {
+  cv::VideoWriter vw(path, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 30.0, cv::Size(64, 48));
+  if (!vw.isOpened()) return false;
+  for (int i = 0; i < count; ++i) vw.write(colour_frame(i));
+  return true;
+}
+
 TEST(VideoFileGrabber, DeliversEveryFrameInGreyThenEnds) {
   test::TempDir dir;
   const std::string path = dir.file("clip.avi");
-  {
-    cv::VideoWriter vw(path, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 30.0, cv::Size(64, 48));
-    ASSERT_TRUE(vw.isOpened());
-    for (int i = 0; i < 10; ++i) vw.write(colour_frame(i));
-  }
+  ASSERT_TRUE(write_clip(path, 10));
   std::vector<Frame> frames;
   const auto r = drain(std::make_unique<VideoFileGrabber>(path), frames);
   EXPECT_EQ(r.outcome, GraphOutcome::Finished);
@@ -87,11 +91,7 @@ TEST(VideoFileGrabber, DeliversEveryFrameInGreyThenEnds) {
 TEST(VideoFileGrabber, AFileShorterThanItsHeaderSaysIsAnErrorAfterItsGoodFrames) {
   test::TempDir dir;
   const std::string path = dir.file("clip.avi");
-  {
-    cv::VideoWriter vw(path, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 30.0, cv::Size(64, 48));
-    ASSERT_TRUE(vw.isOpened());
-    for (int i = 0; i < 40; ++i) vw.write(colour_frame(i));
-  }
+  ASSERT_TRUE(write_clip(path, 40));
   std::ostringstream read;
   read << std::ifstream(path, std::ios::binary).rdbuf();
   const std::string bytes = read.str();
