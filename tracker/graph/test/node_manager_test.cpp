@@ -157,6 +157,26 @@ ScaleChain make_scale_chain(NodeManager& m, const ScaleChainOptions& o) {
   return {g, q1, p, q2, w};
 }
 
+// The smallest graph: grab (count, period) -> a buffer B named `buffer` -> collect (delay).
+template <class B>
+struct DirectChain {
+  CountGrabber& g;
+  B& q;
+  Collect& w;
+};
+
+template <class B, class... BufferOptions>
+DirectChain<B> make_direct_chain(NodeManager& m, int count, std::chrono::microseconds period,
+                                 std::chrono::microseconds write_delay, const std::string& buffer,
+                                 BufferOptions... options) {
+  auto& g = m.make<CountGrabber>("grab", count, 0, nullptr, period);
+  auto& q = m.make<B>(buffer, options...);
+  auto& w = m.make<Collect>("collect", nullptr, write_delay);
+  connect(g.output, q);
+  connect(q, w.input);
+  return {g, q, w};
+}
+
 // Two inputs, two outputs: sums and differences of paired items.
 class SumAndDifference final : public Processor {
  public:
@@ -268,11 +288,7 @@ TEST(NodeManager, AnExceptionInANodeStopsTheGraphAndIsReported) {
 
 TEST(NodeManager, SigintStopsTheGraph) {
   NodeManager m;
-  auto& g = m.make<CountGrabber>("grab", -1, 0, nullptr, 100us);
-  auto& q = m.make<QuickBuffer<Tracked>>("quick");
-  auto& w = m.make<Collect>("collect");
-  connect(g.output, q);
-  connect(q, w.input);
+  auto [g, q, w] = make_direct_chain<QuickBuffer<Tracked>>(m, -1, 100us, {}, "quick");
   m.stop_on_signals();
   m.start();
   std::jthread killer([] {
@@ -453,11 +469,7 @@ TEST(NodeManager, TimersMeasureProcessingButNotWaiting) {
 
 TEST(NodeManager, StatsAreReadableWhileTheGraphRuns) {
   NodeManager m;
-  auto& g = m.make<CountGrabber>("grab", -1, 0, nullptr, 50us);
-  auto& q = m.make<QuickBuffer<Tracked>>("quick");
-  auto& w = m.make<Collect>("collect");
-  connect(g.output, q);
-  connect(q, w.input);
+  auto [g, q, w] = make_direct_chain<QuickBuffer<Tracked>>(m, -1, 50us, {}, "quick");
   m.start();
   std::uint64_t last = 0;
   for (int i = 0; i < 20; ++i) {
@@ -483,11 +495,7 @@ TEST(NodeManager, MapProcessorCountsFilteredItemsAsDropped) {
 
 TEST(NodeManager, MisuseIsAnError) {
   NodeManager m;
-  auto& g = m.make<CountGrabber>("grab", 1);
-  auto& q = m.make<QueueBuffer<Tracked>>("q");
-  auto& w = m.make<Collect>("collect");
-  connect(g.output, q);
-  connect(q, w.input);
+  auto [g, q, w] = make_direct_chain<QueueBuffer<Tracked>>(m, 1, {}, {}, "q");
   EXPECT_THROW(connect(q, w.input), std::logic_error);  // an input reads one buffer
   EXPECT_THROW(m.wait(), std::logic_error);
   m.start();
@@ -513,11 +521,7 @@ TEST(NodeManager, AnUnconnectedInputIsAnErrorAtStart) {
 TEST(NodeManager, DestroyingARunningGraphStopsIt) {
   {
     NodeManager m;
-    auto& g = m.make<CountGrabber>("grab", -1);
-    auto& q = m.make<QueueBuffer<Tracked>>("q", QueueOptions{.capacity = 2});
-    auto& w = m.make<Collect>("collect", nullptr, 500us);
-    connect(g.output, q);
-    connect(q, w.input);
+    make_direct_chain<QueueBuffer<Tracked>>(m, -1, {}, 500us, "q", QueueOptions{.capacity = 2});
     m.start();
     std::this_thread::sleep_for(10ms);
   }  // no wait(): the destructor stops and joins
