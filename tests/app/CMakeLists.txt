@@ -13,6 +13,10 @@ vg_add_gtest(vg_tracker_e2e_test
 vg_add_gtest(vg_tracker_bad_input_test
   SOURCES bad_input_test.cpp
   TIMEOUT 120)
+vg_add_gtest(vg_tracker_status_line_test
+  SOURCES status_line_test.cpp
+  LIBS vg_tracker_app
+  TIMEOUT 30)
 vg_add_gtest(vg_tracker_dds_e2e_test
   SOURCES dds_e2e_test.cpp
   LIBS nlohmann_json::nlohmann_json

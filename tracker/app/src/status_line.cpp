@@ -4,18 +4,31 @@
 
 namespace vg::app {
 std::string format_status_line(const record::StatusSample& s, double latency_max_us,
-                               std::uint64_t tracking, std::uint64_t lost) {
+                               std::uint64_t tracking, std::uint64_t lost,
+                               std::uint64_t processed_in_window) {
+  char timing[160];
+  if (processed_in_window == 0)
+    std::snprintf(timing, sizeof timing, "algorithm n/a | latency n/a");
+  else
+    std::snprintf(timing, sizeof timing,
+                  "algorithm %.0f Hz, %.2f ms/frame | latency %.2f ms (max %.2f)",
+                  s.algorithm_rate_hz, s.processing_us / 1000.0, s.latency_us / 1000.0,
+                  latency_max_us / 1000.0);
   char buf[512];
   std::snprintf(buf, sizeof buf,
-                "[%s] frames in %llu (%.1f/s) processed %llu | algorithm %.0f Hz, %.2f ms/frame | "
-                "latency %.2f ms (max %.2f) | %s (tracked %llu, lost %llu)%s%s",
+                "[%s] frames in %llu (%.1f/s) processed %llu | %s | %s (tracked %llu, lost "
+                "%llu)%s%s",
                 s.header.device.c_str(), static_cast<unsigned long long>(s.frames_in),
-                s.capture_rate_hz, static_cast<unsigned long long>(s.frames_processed),
-                s.algorithm_rate_hz, s.processing_us / 1000.0, s.latency_us / 1000.0,
-                latency_max_us / 1000.0, to_string(s.state),
-                static_cast<unsigned long long>(tracking), static_cast<unsigned long long>(lost),
-                s.message.empty() ? "" : " | ", s.message.c_str());
+                s.capture_rate_hz, static_cast<unsigned long long>(s.frames_processed), timing,
+                to_string(s.state), static_cast<unsigned long long>(tracking),
+                static_cast<unsigned long long>(lost), s.message.empty() ? "" : " | ",
+                s.message.c_str());
   return buf;
+}
+
+std::optional<double> window_mean_ns(const ProcessingTotals& before, const ProcessingTotals& now) {
+  if (now.iterations <= before.iterations) return std::nullopt;
+  return (now.total_ns - before.total_ns) / static_cast<double>(now.iterations - before.iterations);
 }
 
 }  // namespace vg::app

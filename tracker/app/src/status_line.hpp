@@ -1,5 +1,7 @@
 #pragma once
 // The once-a-second status of one device: one line on stderr and a sample on vg/status.
+#include <cstdint>
+#include <optional>
 #include <string>
 
 #include "vg/record/samples.hpp"
@@ -8,7 +10,20 @@ namespace vg::app {
 
 // "[mouse6d] in 60 (60.0/s) processed 60 | algo 910 Hz, 1.10 ms | latency 1.4 ms (max 2.0) |
 // tracking 58 lost 2"
+// With processed_in_window == 0 (no frame since the previous line) the algorithm rate, the
+// processing time and the latency read "n/a": there is nothing to measure, not zero.
 std::string format_status_line(const record::StatusSample& s, double latency_max_us,
-                               std::uint64_t tracking, std::uint64_t lost);
+                               std::uint64_t tracking, std::uint64_t lost,
+                               std::uint64_t processed_in_window);
+
+// A processor's lifetime statistics at one report: iterations and their total time.
+struct ProcessingTotals {
+  std::uint64_t iterations{0};
+  double total_ns{0};
+};
+
+// The mean processing time of the iterations between two reports; nullopt when there were
+// none. (The lifetime mean keeps the first, cold frames in every later figure.)
+std::optional<double> window_mean_ns(const ProcessingTotals& before, const ProcessingTotals& now);
 
 }  // namespace vg::app

@@ -46,6 +46,8 @@ struct DeviceRun {
   StatusTap* tap{nullptr};
   std::uint64_t last_frames_in{0};
   Nanos last_report_ns{0};
+  ProcessingTotals last_processing;  // at the previous report
+  std::uint64_t processed_in_window{0};
 };
 
 class Failure : public std::runtime_error {
@@ -110,8 +112,14 @@ record::StatusSample status_of(DeviceRun& run, const std::string& extra, TapSnap
       elapsed_s > 0 ? static_cast<double>(s.frames_in - run.last_frames_in) / elapsed_s : 0;
   run.last_frames_in = s.frames_in;
   run.last_report_ns = now;
-  s.processing_us = p.proc_mean_ns / 1000.0;
-  s.algorithm_rate_hz = p.proc_mean_ns > 0 ? 1e9 / p.proc_mean_ns : 0;
+  // Over the frames since the previous report (the lifetime mean would keep the cold first
+  // frames, e.g. the laser's calibration, in every later figure); 0 when there were none.
+  const ProcessingTotals totals{p.iterations, p.proc_mean_ns * static_cast<double>(p.iterations)};
+  const std::optional<double> mean_ns = window_mean_ns(run.last_processing, totals);
+  run.processed_in_window = p.iterations - run.last_processing.iterations;
+  run.last_processing = totals;
+  s.processing_us = mean_ns ? *mean_ns / 1000.0 : 0;
+  s.algorithm_rate_hz = mean_ns && *mean_ns > 0 ? 1e9 / *mean_ns : 0;
   s.latency_us = tap.latency_mean_us;
   s.state = tap.batches == 0 ? record::TrackingState::Initialising : tap.state;
   {
@@ -147,7 +155,9 @@ class StatusReporter {
       TapSnapshot tap;
       record::StatusSample s = status_of(run, extra, tap);
       if (!options_.quiet)
-        std::cerr << format_status_line(s, tap.latency_max_us, tap.tracking, tap.lost) << '\n';
+        std::cerr << format_status_line(s, tap.latency_max_us, tap.tracking, tap.lost,
+                                        run.processed_in_window)
+                  << '\n';
       if (publisher_) {
         try {
           publisher_->publish(s);

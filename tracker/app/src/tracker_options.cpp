@@ -338,8 +338,8 @@ std::optional<TrackerOptions> parse_command_line(int argc, char** argv) {
       [&](DeviceOptions& x) { x.autocal = d.autocal; });
   autocal->excludes(camera);
   device_opt(app.add_flag("--roi", d.roi,
-                          "mouse6d: ROI tracking (search windows around the last LEDs, the whole "
-                          "frame when they fail)"),
+                          "mouse6d and laser: ROI tracking (search windows around the last LEDs "
+                          "or spot, the whole frame when they fail)"),
              [&](DeviceOptions& x) { x.roi = d.roi; });
   device_opt(app.add_option("--threshold", d.threshold, "detector threshold 0..255")
                  ->check(CLI::Range(0, 255)),

@@ -24,10 +24,10 @@ struct DeviceOptions {
   int screen_width{1024};
   int screen_height{768};
   FilterKind filter{FilterKind::None};
-  std::string device_id;     // DDS key; empty: the mode name (+ index when several)
-  int threshold{-1};         // detector threshold, -1: the mode's default
-  bool autocal{false};       // mouse6d: the thesis's focal auto-calibration (no camera file)
-  bool roi{false};           // mouse6d: ROI tracking (device::Mouse6dProcessing::roi)
+  std::string device_id;  // DDS key; empty: the mode name (+ index when several)
+  int threshold{-1};      // detector threshold, -1: the mode's default
+  bool autocal{false};    // mouse6d: the thesis's focal auto-calibration (no camera file)
+  bool roi{false};  // mouse6d and laser: ROI tracking (device::Mouse6dProcessing::roi, LaserRoi)
   std::string record_video;  // folder for the raw frames (replay with --source DIR/%06d.png)
   // V4L2 only.
   int width{640}, height{480};

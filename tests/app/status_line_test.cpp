@@ -1,0 +1,39 @@
+// The status line's timing figures: over the frames since the previous line, "n/a" without any.
+#include "status_line.hpp"
+
+#include <gtest/gtest.h>
+
+namespace vg::app {
+namespace {
+
+TEST(StatusLine, ProcessingTimeIsTheMeanOfTheWindowNotOfTheLifetime) {
+  // 10 cold frames at 6 ms (the laser's calibration), then 90 at 50 us: the lifetime mean
+  // (0.645 ms) is what the line used to show; the window's is 50 us.
+  const ProcessingTotals first{10, 10 * 6e6};
+  const ProcessingTotals second{100, 10 * 6e6 + 90 * 5e4};
+  EXPECT_DOUBLE_EQ(*window_mean_ns({}, first), 6e6);
+  EXPECT_DOUBLE_EQ(*window_mean_ns(first, second), 5e4);
+  EXPECT_FALSE(window_mean_ns(second, second));  // no frame since the previous report
+}
+
+TEST(StatusLine, NoFrameInTheWindowReadsNotAvailable) {
+  record::StatusSample s;
+  s.header.device = "laser";
+  s.frames_in = 241;
+  s.frames_processed = 241;
+  s.state = TrackingState::Tracking;
+  const std::string idle = format_status_line(s, 0, 0, 0, 0);
+  EXPECT_NE(idle.find("algorithm n/a | latency n/a"), std::string::npos) << idle;
+  EXPECT_EQ(idle.find("0.00"), std::string::npos) << idle;
+  s.algorithm_rate_hz = 20000;
+  s.processing_us = 50;
+  s.latency_us = 800;
+  const std::string busy = format_status_line(s, 2000, 30, 0, 30);
+  EXPECT_NE(busy.find("algorithm 20000 Hz, 0.05 ms/frame | latency 0.80 ms (max 2.00)"),
+            std::string::npos)
+      << busy;
+  EXPECT_NE(busy.find("| tracking (tracked 30, lost 0)"), std::string::npos) << busy;
+}
+
+}  // namespace
+}  // namespace vg::app
