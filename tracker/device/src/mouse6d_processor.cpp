@@ -304,15 +304,19 @@ pose6::Expected<pose6::Pose6> Mouse6dProcessor::solve_calibrated(const Frame& fr
                                                                  const Mouse6dResult& out,
                                                                  const pose6::Correspondences& c) {
   if (ideal_points_.size() != c.image.size()) return solver_->solve(c);
-  if (!out.identification.tracked || !last_pose_) return solver_->solve(c, ideal_points_);
+  // Only on blobs from the ROI windows: a full-frame result stays the planar initialisation's,
+  // whatever the stamps say about which labelling was expected (a replay gives the same poses).
+  if (!roi_blobs_ || !out.identification.tracked || !last_pose_)
+    return solver_->solve(c, ideal_points_);
   // The pose predicted at this frame's time: the last one moved on by the last frame-to-frame
   // motion (constant velocity), or the last one itself.
   Eigen::Matrix3d r = last_pose_->rotation;
   Eigen::Vector3d t = last_pose_->position_m;
-  if (before_last_pose_ && last_pose_->capture_ns > before_last_pose_->capture_ns &&
-      frame.capture_ns > last_pose_->capture_ns) {
-    const double f = static_cast<double>(frame.capture_ns - last_pose_->capture_ns) /
-                     static_cast<double>(last_pose_->capture_ns - before_last_pose_->capture_ns);
+  // By frame index, not by stamp: a recording replayed with other stamps gives the same poses.
+  if (before_last_pose_ && last_pose_->frame > before_last_pose_->frame &&
+      frame.index > last_pose_->frame) {
+    const double f = static_cast<double>(frame.index - last_pose_->frame) /
+                     static_cast<double>(last_pose_->frame - before_last_pose_->frame);
     if (f <= 4) {
       t += f * (last_pose_->position_m - before_last_pose_->position_m);
       const Eigen::Vector3d w = pose6::rotation_vector_from_rotation(
@@ -376,7 +380,9 @@ Mouse6dResult Mouse6dProcessor::process(const Frame& frame) {
   if (camera_ && config_.roi.enabled && !tracks_.empty()) prefetch_windows(frame.image, dt_s);
   if (camera_ && config_.roi.enabled && !tracks_.empty() &&
       find_blobs_roi(frame.image, dt_s, out.blobs)) {
+    roi_blobs_ = true;
     analyse(frame, out);
+    roi_blobs_ = false;
     // A refused auto-calibrated frame has fed the focal estimator: do not feed it twice.
     done = out.tracking() || (autocal_ && out.identification.identified());
     out.from_roi = done;
@@ -395,7 +401,7 @@ Mouse6dResult Mouse6dProcessor::process(const Frame& frame) {
   update_tracks(out, dt_s);
   if (out.tracking() && out.raw_pose) {
     before_last_pose_ = last_pose_;
-    last_pose_ = PastPose{out.raw_pose->rotation, out.raw_pose->position_m, frame.capture_ns};
+    last_pose_ = PastPose{out.raw_pose->rotation, out.raw_pose->position_m, frame.index};
   } else {
     last_pose_.reset(), before_last_pose_.reset();
   }

@@ -117,8 +117,9 @@ class Mouse6dProcessor {
   // ROI tracking: asks the memory for the rows the windows and their centroids will read, all
   // at once at the start of the frame, so the misses overlap instead of coming one by one.
   void prefetch_windows(const cv::Mat& image, double dt_s) const;
-  // The calibrated pose: Levenberg-Marquardt from the predicted pose when the labelling held
-  // (pose6::CalibratedPoseSolver::track), else from the planar initialisation.
+  // The calibrated pose: on the ROI windows' blobs with the labelling held, Levenberg-Marquardt
+  // from the predicted pose (pose6::CalibratedPoseSolver::track), else from the planar
+  // initialisation.
   pose6::Expected<pose6::Pose6> solve_calibrated(const Frame& frame, const Mouse6dResult& out,
                                                  const pose6::Correspondences& c);
   identify::Identification identify_blobs(const std::vector<identify::Blob>& blobs);
@@ -157,9 +158,10 @@ class Mouse6dProcessor {
   struct PastPose {
     Eigen::Matrix3d rotation;
     Eigen::Vector3d position_m;
-    Nanos capture_ns{0};
+    std::int64_t frame{0};
   };
   std::optional<PastPose> last_pose_, before_last_pose_;  // the raw poses of the last frames
+  bool roi_blobs_{false};                                 // analyse() is on the ROI windows' blobs
 };
 
 }  // namespace vg::device
