@@ -27,8 +27,8 @@ Mouse4dProcessor::Mouse4dProcessor(std::shared_ptr<const pose4::Pose4Model> mode
                                    Mouse4dProcessing config)
     : config_(config),
       detector_(config.detect),
-      estimator_(std::make_unique<pose4::Pose4Estimator>(std::move(model), config.device,
-                                                         config.rules)),
+      estimator_(
+          std::make_unique<pose4::Pose4Estimator>(std::move(model), config.device, config.rules)),
       filter_(filter::make_pose_filter(config.filter)) {}
 
 Mouse4dProcessor::Mouse4dProcessor(CameraSource camera, Mouse4dProcessing config)
@@ -38,7 +38,8 @@ Mouse4dProcessor::Mouse4dProcessor(CameraSource camera, Mouse4dProcessing config
       filter_(filter::make_pose_filter(config.filter)) {}
 
 void Mouse4dProcessor::ensure_model(int width, int height) {
-  if (!camera_ || width <= 0 || height <= 0 || (estimator_ && width == width_ && height == height_)) return;
+  if (!camera_ || width <= 0 || height <= 0 || (estimator_ && width == width_ && height == height_))
+    return;
   const calib::CameraModel cam = camera_for_frame(*camera_, width, height);
   std::shared_ptr<const pose4::Pose4Model> model;
   if (camera_->calibrated) {
@@ -126,9 +127,10 @@ Mouse4dResult Mouse4dProcessor::process(const Frame& frame) {
   }
   // --filter: position as is, roll as a rotation about the camera's z axis.
   pose4::Pose4 p = *out.raw.pose;
-  filter::PoseSample raw{frame.capture_ns,
-                         {p.position_m[0], p.position_m[1], p.position_m[2]},
-                         Eigen::Quaterniond(Eigen::AngleAxisd(p.roll_rad, Eigen::Vector3d::UnitZ()))};
+  filter::PoseSample raw{
+      frame.capture_ns,
+      {p.position_m[0], p.position_m[1], p.position_m[2]},
+      Eigen::Quaterniond(Eigen::AngleAxisd(p.roll_rad, Eigen::Vector3d::UnitZ()))};
   const filter::PoseSample smooth = filter_->apply(raw);
   p.position_m = {smooth.position_m.x(), smooth.position_m.y(), smooth.position_m.z()};
   const Eigen::Matrix3d r = smooth.orientation.normalized().toRotationMatrix();
@@ -136,8 +138,10 @@ Mouse4dResult Mouse4dProcessor::process(const Frame& frame) {
   out.pose = p;
   out.overlay.state = "tracking";
   const auto& idx = out.raw.spot_index;
-  if (idx[0] >= 0) out.overlay.labels.emplace_back("A", spots_[static_cast<std::size_t>(idx[0])].centroid);
-  if (idx[1] >= 0) out.overlay.labels.emplace_back("B", spots_[static_cast<std::size_t>(idx[1])].centroid);
+  if (idx[0] >= 0)
+    out.overlay.labels.emplace_back("A", spots_[static_cast<std::size_t>(idx[0])].centroid);
+  if (idx[1] >= 0)
+    out.overlay.labels.emplace_back("B", spots_[static_cast<std::size_t>(idx[1])].centroid);
   return out;
 }
 
