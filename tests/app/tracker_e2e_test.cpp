@@ -262,16 +262,7 @@ TEST_F(TrackerE2E, RecordedFramesReplayToTheSamePoses) {
   for (std::size_t i = 0; i < a.size(); ++i) {
     EXPECT_EQ(a[i]["frame"], b[i]["frame"]);
     EXPECT_EQ(a[i]["state"], b[i]["state"]);
-    // Not bit-equal: the 6-DOF processor starts LM from a prediction made with the frames'
-    // stamps, which the replayed files do not carry, and LM stops within ~1e-11 m of the
-    // minimum. One nanometre is still six orders below the tracker's accuracy.
-    const auto pa = a[i].value("position_m", json()), pb = b[i].value("position_m", json());
-    ASSERT_EQ(pa.is_array(), pb.is_array()) << "frame " << a[i]["frame"];
-    if (!pa.is_array()) continue;
-    ASSERT_EQ(pa.size(), 3u);
-    ASSERT_EQ(pb.size(), 3u);
-    for (std::size_t k = 0; k < 3; ++k)
-      EXPECT_NEAR(pa[k].get<double>(), pb[k].get<double>(), 1e-9) << "frame " << a[i]["frame"];
+    EXPECT_EQ(a[i].value("position_m", json()), b[i].value("position_m", json()));
   }
 }
 
