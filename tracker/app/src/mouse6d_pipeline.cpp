@@ -3,23 +3,6 @@
 #include <string>
 
 namespace vg::app {
-namespace {
-
-// Two LEDs closer than this make one blob in the image: such a pattern can never be identified
-// (every frame would be lost), so it is refused up front.
-constexpr double kMinLedSeparationM = 0.5e-3;
-
-void check_led_separation(const identify::Pattern& pattern, const std::string& file) {
-  const auto& leds = pattern.leds();
-  for (std::size_t i = 0; i < leds.size(); ++i)
-    for (std::size_t j = i + 1; j < leds.size(); ++j)
-      if (cv::norm(leds[i].position_m - leds[j].position_m) < kMinLedSeparationM)
-        throw InputError("device file " + file + ": LEDs '" + leds[i].name + "' and '" +
-                         leds[j].name + "' are less than 0.5 mm apart");
-}
-
-}  // namespace
-
 device::Mouse6dProcessing mouse6d_processing(const DeviceOptions& d) {
   device::Mouse6dProcessing p = device::default_mouse6d_processing();
   if (d.threshold >= 0) p.detect.threshold = d.threshold;
@@ -29,7 +12,6 @@ device::Mouse6dProcessing mouse6d_processing(const DeviceOptions& d) {
     } catch (const std::exception& e) {
       throw InputError(e.what());
     }
-    check_led_separation(p.pattern, d.device_file);
   }
   p.autocal = d.autocal;
   p.roi.enabled = d.roi;

@@ -38,44 +38,61 @@ std::string_view to_string(LedRole role) {
   return "unknown";
 }
 
-Pattern::Pattern(std::string name, std::vector<PatternLed> leds)
+Pattern::Pattern(std::string name, std::vector<PatternLed> leds, std::string_view origin)
     : name_(std::move(name)), leds_(std::move(leds)) {
+  const std::string where(origin);
+  const auto fail = [&](const std::string& problem) {
+    throw std::invalid_argument(where + ": " + problem);
+  };
   std::set<std::string> names;
   std::vector<int> corners;
   for (int i = 0; i < static_cast<int>(leds_.size()); ++i) {
     const PatternLed& l = leds_[i];
-    if (l.name.empty()) throw std::invalid_argument("pattern: an LED has no name");
-    if (!names.insert(l.name).second)
-      throw std::invalid_argument("pattern: LED name '" + l.name + "' is used twice");
+    if (l.name.empty()) fail("an LED has no name");
+    if (!names.insert(l.name).second) fail("LED name '" + l.name + "' is used twice");
     if (!std::isfinite(l.position_m.x) || !std::isfinite(l.position_m.y))
-      throw std::invalid_argument("pattern: LED '" + l.name + "' has a non-finite position");
+      fail("LED '" + l.name + "' has a non-finite position");
+    if (!(std::abs(l.position_m.x) <= kMaxLedOffsetM && std::abs(l.position_m.y) <= kMaxLedOffsetM))
+      fail("LED '" + l.name + "' is more than 10 m from the device origin");
     if (l.role == LedRole::Corner) {
       corners.push_back(i);
     } else {
       interior_.push_back(i);
       if (l.role == LedRole::Trigger) {
-        if (trigger_) throw std::invalid_argument("pattern: more than one trigger LED");
+        if (trigger_) fail("more than one trigger LED");
         trigger_ = i;
       }
     }
   }
+  for (std::size_t i = 0; i < leds_.size(); ++i)
+    for (std::size_t j = i + 1; j < leds_.size(); ++j)
+      if (cv::norm(leds_[i].position_m - leds_[j].position_m) < kMinLedSeparationM)
+        fail("LEDs '" + leds_[i].name + "' and '" + leds_[j].name +
+             "' are less than 0.5 mm apart (one blob in the image)");
   if (corners.size() != 4)
-    throw std::invalid_argument("pattern: needs exactly 4 corner LEDs, has " +
-                                std::to_string(corners.size()));
+    fail("needs exactly 4 corner LEDs, has " + std::to_string(corners.size()));
   cv::Point2d c(0, 0);
   for (int i : corners) c += leds_[i].position_m * 0.25;
   std::sort(corners.begin(), corners.end(), [&](int a, int b) {
     const cv::Point2d pa = leds_[a].position_m - c, pb = leds_[b].position_m - c;
     return std::atan2(pa.y, pa.x) < std::atan2(pb.y, pb.x);
   });
+  const auto corner = [&](int k) -> const PatternLed& { return leds_[corners[(k + 4) % 4]]; };
   double area2 = 0;
   for (int k = 0; k < 4; ++k) {
-    const cv::Point2d p0 = leds_[corners[k]].position_m;
-    const cv::Point2d p1 = leds_[corners[(k + 1) % 4]].position_m;
-    const cv::Point2d p2 = leds_[corners[(k + 2) % 4]].position_m;
-    if (!(cross(p0, p1, p2) > 0))
-      throw std::invalid_argument("pattern: the 4 corners do not form a convex quadrilateral");
-    area2 += p0.x * p1.y - p1.x * p0.y;
+    if (!(cross(corner(k - 1).position_m, corner(k).position_m, corner(k + 1).position_m) > 0))
+      fail("the 4 corners do not form a convex quadrilateral");
+    area2 += corner(k).position_m.x * corner(k + 1).position_m.y -
+             corner(k + 1).position_m.x * corner(k).position_m.y;
+  }
+  // Nearly collinear corners leave the homography (thesis 5.2) without a well-defined solution.
+  for (int k = 0; k < 4; ++k) {
+    const PatternLed &prev = corner(k - 1), &here = corner(k), &next = corner(k + 1);
+    const double distance = cross(prev.position_m, here.position_m, next.position_m) /
+                            cv::norm(next.position_m - prev.position_m);
+    if (distance < kMinLedSeparationM)
+      fail("corner '" + here.name + "' is less than 0.5 mm from the line through '" + prev.name +
+           "' and '" + next.name + "' (the corners are nearly collinear)");
   }
   std::copy(corners.begin(), corners.end(), corners_.begin());
   size_m_ = std::sqrt(area2 / 2);
@@ -128,11 +145,7 @@ Pattern parse_pattern(std::string_view text, std::string_view origin) {
                      parse_role(l["role"].as<std::string>(), at)});
     }
     const std::string name = root["name"] ? root["name"].as<std::string>() : where;
-    try {
-      return Pattern(name, std::move(out));
-    } catch (const std::invalid_argument& e) {
-      throw std::invalid_argument(where + ": " + e.what());
-    }
+    return Pattern(name, std::move(out), where);
   } catch (const YAML::Exception& e) {
     throw std::invalid_argument(where + ": " + e.what());
   }

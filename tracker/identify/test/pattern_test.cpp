@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "vg/identify/pattern.hpp"
 
 namespace vg::identify {
@@ -68,6 +70,89 @@ TEST(Pattern, ClearErrors) {
       "convex");
   expect_error("leds: [{name: a, x: zero, y: 0, role: corner}]", "dev.yaml");
   EXPECT_THROW(load_pattern("/nonexistent/device.yaml"), std::invalid_argument);
+}
+
+constexpr double mm = 1e-3;
+
+// The default pattern's four corners (L2..L5) and what is added to them.
+std::vector<PatternLed> corners_and(std::vector<PatternLed> more) {
+  std::vector<PatternLed> leds = {{"L2", {-40 * mm, -30 * mm}, LedRole::Corner},
+                                  {"L3", {40 * mm, -30 * mm}, LedRole::Corner},
+                                  {"L4", {40 * mm, 30 * mm}, LedRole::Corner},
+                                  {"L5", {-40 * mm, 30 * mm}, LedRole::Corner}};
+  leds.insert(leds.end(), more.begin(), more.end());
+  return leds;
+}
+
+std::string error_of(std::vector<PatternLed> leds) {
+  try {
+    Pattern("p", std::move(leds));
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "accepted";
+}
+
+TEST(Pattern, CoincidentLedsAreRefusedNamingBoth) {
+  EXPECT_EQ(error_of(corners_and({{"L1", {18 * mm, 0}, LedRole::Identification},
+                                  {"Lt", {18 * mm, 0.3 * mm}, LedRole::Trigger}})),
+            "pattern: LEDs 'L1' and 'Lt' are less than 0.5 mm apart (one blob in the image)");
+  EXPECT_EQ(error_of(corners_and({{"L1", {-40 * mm, -30 * mm}, LedRole::Identification}})),
+            "pattern: LEDs 'L2' and 'L1' are less than 0.5 mm apart (one blob in the image)");
+  std::vector<PatternLed> repeated_corner = corners_and({});
+  repeated_corner[2].position_m = repeated_corner[1].position_m;
+  EXPECT_NE(error_of(repeated_corner).find("LEDs 'L3' and 'L4' are less than 0.5 mm apart"),
+            std::string::npos);
+  // 0.6 mm apart: two blobs a camera can still tell apart close up.
+  EXPECT_EQ(error_of(corners_and({{"L1", {18 * mm, 0}, LedRole::Identification},
+                                  {"Lt", {18.6 * mm, 0}, LedRole::Trigger}})),
+            "accepted");
+}
+
+TEST(Pattern, CollinearOrNearlyCollinearCornersAreRefused) {
+  std::vector<PatternLed> collinear = corners_and({});
+  collinear[2].position_m = {40 * mm, 0};
+  collinear[3].position_m = {40 * mm, 30 * mm};  // L3, L4, L5 on x = 40 mm
+  EXPECT_EQ(error_of(collinear), "pattern: the 4 corners do not form a convex quadrilateral");
+  std::vector<PatternLed> nearly = corners_and({});
+  nearly[2].position_m = {0, 0.3 * mm};  // 0.24 mm off the line L3-L5, on the convex side
+  const std::string e = error_of(nearly);
+  EXPECT_NE(e.find("corner 'L4' is less than 0.5 mm from the line through 'L3' and 'L5'"),
+            std::string::npos)
+      << e;
+}
+
+TEST(Pattern, NonFiniteFarOrTooFewCornersAreRefused) {
+  std::vector<PatternLed> nan = corners_and({});
+  nan[0].position_m.x = std::nan("");
+  EXPECT_EQ(error_of(nan), "pattern: LED 'L2' has a non-finite position");
+  std::vector<PatternLed> inf = corners_and({});
+  inf[3].position_m.y = -INFINITY;
+  EXPECT_EQ(error_of(inf), "pattern: LED 'L5' has a non-finite position");
+  std::vector<PatternLed> far = corners_and({});
+  far[1].position_m.x = 1e305;
+  EXPECT_EQ(error_of(far), "pattern: LED 'L3' is more than 10 m from the device origin");
+  std::vector<PatternLed> three = corners_and({});
+  three.pop_back();
+  EXPECT_EQ(error_of(three), "pattern: needs exactly 4 corner LEDs, has 3");
+  EXPECT_EQ(error_of({}), "pattern: needs exactly 4 corner LEDs, has 0");
+  EXPECT_EQ(error_of(corners_and({{"L6", {0, 40 * mm}, LedRole::Corner}})),
+            "pattern: needs exactly 4 corner LEDs, has 5");
+}
+
+TEST(Pattern, DeviceFileErrorsNameTheFileOnce) {
+  // parse_pattern runs the same rules, the file in place of "pattern".
+  expect_error(
+      "leds: [{name: a, x: 0, y: 0, role: corner}, {name: b, x: 50, y: 0, role: corner},"
+      " {name: c, x: 50, y: 50, role: corner}, {name: d, x: 0, y: 50, role: corner},"
+      " {name: i, x: 50.2, y: 50, role: id}]",
+      "dev.yaml: LEDs 'c' and 'i' are less than 0.5 mm apart");
+  expect_error(
+      "leds: [{name: a, x: 0, y: 0, role: corner}, {name: b, x: 50, y: 0, role: corner},"
+      " {name: c, x: 50, y: 50, role: corner}, {name: d, x: 0, y: 1e308, role: corner}]",
+      "dev.yaml: LED 'd' is more than 10 m");
+  expect_error("leds: [{name: a, x: .nan, y: 0, role: corner}]",
+               "dev.yaml: LED 'a' has a non-finite");
 }
 
 }  // namespace

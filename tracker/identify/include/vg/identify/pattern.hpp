@@ -22,9 +22,16 @@ struct PatternLed {
 
 class Pattern {
  public:
-  // Validates: unique names, exactly four corners forming a convex quadrilateral, at most one
-  // trigger, finite coordinates. Throws std::invalid_argument naming the problem.
-  Pattern(std::string name, std::vector<PatternLed> leds);
+  // Validates: named LEDs with unique names, finite coordinates within kMaxLedOffsetM of the
+  // origin, no two LEDs closer than kMinLedSeparationM, exactly four corners forming a convex
+  // quadrilateral with no corner within kMinLedSeparationM of the line through its two
+  // neighbours, at most one trigger. Throws std::invalid_argument "<origin>: <the problem>".
+  Pattern(std::string name, std::vector<PatternLed> leds, std::string_view origin = "pattern");
+
+  // Two LEDs closer than this make one blob in the image: the pattern could never be identified.
+  static constexpr double kMinLedSeparationM = 0.5e-3;
+  // No hand-held device is larger (and 1e300 would overflow the corner area).
+  static constexpr double kMaxLedOffsetM = 10.0;
 
   const std::string& name() const { return name_; }
   const std::vector<PatternLed>& leds() const { return leds_; }
