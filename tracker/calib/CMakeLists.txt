@@ -6,6 +6,7 @@ vg_add_library(vg_calib
   SOURCES
     src/camera_model.cpp
     src/camera_file.cpp
+    src/distortion_check.cpp
     src/calibration_board.cpp
     src/calibrator.cpp
   PUBLIC_LIBS vg_core opencv_core

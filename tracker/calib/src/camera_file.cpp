@@ -14,6 +14,8 @@
 
 #include <opencv2/core.hpp>
 
+#include "vg/calib/distortion_check.hpp"
+
 namespace vg::calib {
 namespace {
 
@@ -115,6 +117,7 @@ CameraModel read_camera_file(const std::string& path) {
       fail(path,
            "distortion_model '" + model + "' is not supported (plumb_bob, rational_polynomial)");
   }
+  if (const auto problem = distortion_problem(m)) fail(path, *problem);
   return m;
 }
 

@@ -1,4 +1,5 @@
 #include "vg/calib/camera_file.hpp"
+#include "vg/calib/distortion_check.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -181,6 +182,82 @@ TEST(CameraModelFov, ThesisModelFromFieldOfView) {
   EXPECT_TRUE(m.distortion.empty());
   EXPECT_THROW(camera_from_fov(0, 640, 480), std::invalid_argument);
   EXPECT_THROW(camera_from_fov(200, 640, 480), std::invalid_argument);
+}
+
+CameraModel lens(double fx, double fy, double cx, double cy, std::vector<double> distortion,
+                 double skew = 0) {
+  CameraModel m;
+  m.camera_matrix = cv::Matx33d(fx, skew, cx, 0, fy, cy, 0, 0, 1);
+  m.distortion = std::move(distortion);
+  m.image_width = 640;
+  m.image_height = 480;
+  return m;
+}
+
+TEST(DistortionCheck, RealAndShippedLensesAreAccepted) {
+  // Zhang's published camera (../shared/data/zhang/README.md).
+  EXPECT_EQ(distortion_problem(
+                lens(832.5, 832.53, 303.959, 206.585, {-0.228601, 0.190353, 0, 0}, 0.204494)),
+            std::nullopt);
+  // The synthetic camera of the tests and the protocol: 37 deg, k1 = -0.2.
+  const double f = 320 / std::tan(18.5 * M_PI / 180);
+  EXPECT_EQ(distortion_problem(lens(f, f, 319.5, 239.5, {-0.2, 0, 0, 0, 0})), std::nullopt);
+  // A rational-model fit with numerator and denominator terms that largely cancel.
+  EXPECT_EQ(
+      distortion_problem(lens(400, 400, 319.5, 239.5, {25, -10, 0.001, -0.002, 3, 25.5, -9, 4})),
+      std::nullopt);
+  EXPECT_EQ(distortion_problem(lens(650, 640, 319.5, 239.5, {})), std::nullopt);
+}
+
+TEST(DistortionCheck, CoefficientsBeyondAnyLensAreNamed) {
+  const auto p = distortion_problem(lens(650, 640, 319.5, 239.5, {1e30, 0, 0, 0, 0}));
+  ASSERT_TRUE(p);
+  EXPECT_EQ(*p,
+            "'distortion_coefficients' k1 = 1e+30 is beyond +-1000 (no real lens; a unit or "
+            "file mix-up?)");
+  const auto tangential = distortion_problem(lens(650, 640, 319.5, 239.5, {-0.2, 0, 0.5, 0}));
+  ASSERT_TRUE(tangential);
+  EXPECT_NE(tangential->find("p1 = 0.5 is beyond +-0.1"), std::string::npos) << *tangential;
+  std::vector<double> tilted(14, 0.0);
+  tilted[13] = -0.8;
+  const auto tilt = distortion_problem(lens(650, 640, 319.5, 239.5, tilted));
+  ASSERT_TRUE(tilt);
+  EXPECT_NE(tilt->find("ty = -0.8 is beyond +-0.5"), std::string::npos) << *tilt;
+}
+
+TEST(DistortionCheck, RadialModelMustGrowOutToTheImageCorners) {
+  // k1 = -2: the radius turns back at 0.27, well inside the corner at 0.62.
+  const auto fold = distortion_problem(lens(650, 640, 319.5, 239.5, {-2, 0, 0, 0, 0}));
+  ASSERT_TRUE(fold);
+  EXPECT_NE(fold->find("(k1 -2): the distorted radius stops growing at 0.272"), std::string::npos)
+      << *fold;
+  // k1 = -0.2 is fine at 37 deg but folds back before the corners of a 90 deg view.
+  EXPECT_TRUE(distortion_problem(lens(320, 320, 319.5, 239.5, {-0.2, 0, 0, 0})));
+  const auto pole = distortion_problem(lens(650, 640, 319.5, 239.5, {-10, 0, 0, 0, 0, -10, 0, 0}));
+  ASSERT_TRUE(pole);
+  EXPECT_NE(pole->find("(k1 -10, k4 -10): the rational model's denominator reaches 0"),
+            std::string::npos)
+      << *pole;
+  // k1 = 1000 on a 200 px focal length: the corner's radius 16 times its undistorted one.
+  const auto stretch = distortion_problem(lens(200, 200, 319.5, 239.5, {1000, 0, 0, 0}));
+  ASSERT_TRUE(stretch);
+  EXPECT_NE(stretch->find("(k1 1000): the image corner is stretched 16"), std::string::npos)
+      << *stretch;
+}
+
+TEST_F(CameraFile, UnusableDistortionNamesTheFileAndTheCoefficient) {
+  std::string text = kOpenCvFile;
+  text.replace(text.find("-0.21, 0.05"), 11, "1e30, 0.05");
+  const std::string path = write("k1.yaml", text);
+  EXPECT_EQ(error_of(path), "camera file " + path +
+                                ": 'distortion_coefficients' k1 = 1e+30 is beyond +-1000 (no "
+                                "real lens; a unit or file mix-up?)");
+  text = kOpenCvFile;
+  text.replace(text.find("-0.21, 0.05"), 11, "-2.0, 0.0");
+  const std::string folded = error_of(write("fold.yaml", text));
+  EXPECT_NE(folded.find("fold.yaml: 'distortion_coefficients' (k1 -2): the distorted radius stops"),
+            std::string::npos)
+      << folded;
 }
 
 }  // namespace

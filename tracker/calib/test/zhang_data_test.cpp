@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "vg/calib/calibrator.hpp"
+#include "vg/calib/distortion_check.hpp"
 
 namespace vg::calib {
 namespace {
@@ -47,6 +48,8 @@ TEST(ZhangData, OpenCvCalibrationMatchesThePublishedIntrinsics) {
   EXPECT_NEAR(r.model.cy(), 206.585, 3.0);
   EXPECT_NEAR(r.model.distortion[0], -0.228601, 0.02);
   EXPECT_LT(r.rms_px, 0.5);  // README: the published values reproduce the data to ~0.34 px
+  // A real lens as OpenCV fits it passes the camera file's distortion checks.
+  EXPECT_EQ(distortion_problem(r.model), std::nullopt);
 }
 
 }  // namespace

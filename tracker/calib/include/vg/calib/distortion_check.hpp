@@ -1,0 +1,28 @@
+#pragma once
+// Sanity of a camera model's distortion coefficients (OpenCV's model: k1 k2 p1 p2 [k3 [k4 k5 k6
+// [s1..s4 [tx ty]]]]): bounds that real lenses and OpenCV's calibration stay well inside, and a
+// radial model that grows monotonically out to the image corners, so that undistortion is well
+// defined over the whole image (docs/tracker.md, "Camera file: distortion bounds").
+#include <optional>
+#include <string>
+
+#include "vg/calib/camera_model.hpp"
+
+namespace vg::calib {
+
+// |k1..k6| above this is garbage, not a lens: OpenCV's rational fits reach tens to hundreds,
+// with numerator and denominator cancelling; plumb_bob fits of real lenses stay below ~10.
+inline constexpr double kMaxRadialCoefficient = 1000;
+// Decentring (p1, p2) and thin-prism (s1..s4) terms of real lenses are ~1e-3.
+inline constexpr double kMaxTangentialCoefficient = 0.1;
+// Sensor tilt (tx, ty), radians: Scheimpflug adapters tilt by a few degrees.
+inline constexpr double kMaxTiltRad = 0.5;
+// The distorted corner radius over the undistorted one: beyond these no lens a pinhole-plus-
+// polynomial model can describe.
+inline constexpr double kMaxCornerStretch = 10;
+
+// The problem, naming the coefficient(s), or nullopt when the distortion is usable. Expects a
+// model with a valid camera matrix and image size (read_camera_file checks those first).
+std::optional<std::string> distortion_problem(const CameraModel& model);
+
+}  // namespace vg::calib
