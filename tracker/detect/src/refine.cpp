@@ -218,11 +218,27 @@ std::optional<cv::Point2d> centroid_from(const WindowSums& s, const cv::Mat& ima
 bool window_sums(const cv::Mat& image, const cv::Rect& box, const cv::Rect& limit,
                  const DetectParams& params, RefineIsa isa, WindowOf& out) {
   const int m = std::max(params.refine_margin, 0);
-  const cv::Rect w = cv::Rect(box.x - m, box.y - m, box.width + 2 * m, box.height + 2 * m) & limit;
+  // The window (the box grown by m, clipped to the limit) and the box inside it: what
+  // cv::Rect's operator& gives, in plain integers (its general form cost ~4 ns per target).
+  const int wx0 = std::max(box.x - m, limit.x);
+  const int wy0 = std::max(box.y - m, limit.y);
+  const int wx1 = std::min(box.x + box.width + m, limit.x + limit.width);
+  const int wy1 = std::min(box.y + box.height + m, limit.y + limit.height);
+  if (box.width + 2 * m <= 0 || box.height + 2 * m <= 0 || limit.empty() || wx1 <= wx0 ||
+      wy1 <= wy0) {
+    out.w = cv::Rect();
+    return false;
+  }
+  const cv::Rect w(wx0, wy0, wx1 - wx0, wy1 - wy0);
   out.w = w;
-  if (w.empty()) return false;
   const int t = params.threshold;
-  const cv::Rect inner = box & w;
+  const int ix0 = std::max(box.x, wx0);
+  const int iy0 = std::max(box.y, wy0);
+  const int ix1 = std::min(box.x + box.width, wx1);
+  const int iy1 = std::min(box.y + box.height, wy1);
+  const cv::Rect inner = !box.empty() && ix1 > ix0 && iy1 > iy0
+                             ? cv::Rect(ix0, iy0, ix1 - ix0, iy1 - iy0)
+                             : cv::Rect();
   // The SIMD sums: windows up to 16 x 4096 with 16 readable bytes per row, thresholds in 0..254.
   const bool simd_fits =
       w.width <= 16 && w.height <= 4096 && w.x + 16 <= image.cols && t >= 0 && t <= 254;
