@@ -54,24 +54,34 @@ void Mouse6dProcessor::ensure_camera(int width, int height) {
   camera_ = cam;
 }
 
-void Mouse6dProcessor::refine_centre(const cv::Mat& image, identify::Blob& b) const {
+int Mouse6dProcessor::refine_centre(const cv::Mat& image, identify::Blob& b,
+                                    int background_hint) const {
   if (config_.centre == CentreRefinement::SpotFit) {
     if (const auto fit = detect::fit_spot(image, b.centroid, b.area, config_.spot_fit)) {
       b.centroid = fit->centre;
-      return;
+      return -1;
     }
   }
   if (config_.centre != CentreRefinement::Detector)
-    if (const auto c = pose4::windowed_centroid(image, b.centroid, b.area)) b.centroid = *c;
+    if (const auto c =
+            pose4::windowed_centroid_with_background(image, b.centroid, b.area, background_hint)) {
+      b.centroid = c->centre;
+      return c->background;
+    }
+  return -1;
 }
 
 std::vector<identify::Blob> Mouse6dProcessor::find_blobs(const cv::Mat& image) {
   std::vector<identify::Blob> blobs;
   const detect::Detections found = detector_.detect(image);
   blobs.reserve(found.targets.size());
+  blob_background_.clear();
+  int hint = -1;  // the LEDs of one frame mostly share their background
   for (const detect::Target& t : found.targets) {
     identify::Blob b = identify::blob_from(t);
-    refine_centre(image, b);
+    const int background = refine_centre(image, b, hint);
+    if (background >= 0) hint = background;
+    blob_background_.push_back(background);
     blobs.push_back(b);
   }
   return blobs;
@@ -94,6 +104,7 @@ bool Mouse6dProcessor::find_blobs_roi(const cv::Mat& image, double dt_s,
                                       std::vector<identify::Blob>& blobs) {
   blobs.clear();
   blobs.reserve(tracks_.size());
+  blob_background_.clear();
   expected_.assign(config_.pattern.leds().size(), -1);
   if (image.empty() || image.type() != CV_8UC1) return false;
   const cv::Size size(image.cols, image.rows);
@@ -135,7 +146,7 @@ bool Mouse6dProcessor::find_blobs_roi(const cv::Mat& image, double dt_s,
     identify::Blob b = identify::blob_from(*best);
     for (const auto& other : blobs)
       if (norm(other.centroid - b.centroid) < 1.0) return false;  // two windows, one spot
-    refine_centre(image, b);
+    blob_background_.push_back(refine_centre(image, b, tr.background));
     expected_[i] = static_cast<int>(blobs.size());
     blobs.push_back(b);
   }
@@ -200,6 +211,8 @@ void Mouse6dProcessor::update_tracks(const Mouse6dResult& out, double dt_s) {
     tr.seen = true;
     tr.position = out.blobs[static_cast<std::size_t>(b)].centroid;
     tr.radius_px = std::sqrt(out.blobs[static_cast<std::size_t>(b)].area / std::numbers::pi) + 1;
+    if (blob_background_.size() == out.blobs.size())
+      tr.background = blob_background_[static_cast<std::size_t>(b)];
     mean_radius += tr.radius_px;
     ++seen;
     if (had && tracks_[i].seen && dt_s > 0) {

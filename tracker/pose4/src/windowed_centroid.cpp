@@ -60,9 +60,10 @@ int count_at_most(const std::uint8_t* values, int n, std::uint8_t v) {
 
 // Median of the pixels in the ring r0 <= |x - c| <= r1 (0 when the ring is empty): per row the
 // outer disc's span less the hole's, so no per-pixel test. The spans of all rows first (no
-// dependency between rows, so their latencies overlap), then the histogram, four interleaved
-// ones so that runs of equal background values do not wait on each other's increments.
-double ring_median(const cv::Mat& image, cv::Point2d c, double r0, double r1) {
+// dependency between rows, so their latencies overlap), then the pixels gathered, then the
+// median searched from `hint` (any value; the result does not depend on it, only the number of
+// counts: two when the hint is the median, eight by bisection from nothing).
+int ring_median(const cv::Mat& image, cv::Point2d c, double r0, double r1, int hint) {
   const int y0 = std::max(0, static_cast<int>(std::floor(c.y - r1)));
   const int y1 = std::min(image.rows - 1, static_cast<int>(std::ceil(c.y + r1)));
   const int origin = static_cast<int>(std::floor(c.x - r1)) - 2;
@@ -101,14 +102,42 @@ double ring_median(const cv::Mat& image, cv::Point2d c, double r0, double r1) {
     }
   }
   if (n == 0) return 0;
-  // The median: the smallest v with at least half the values <= v, by bisection on v, each
-  // step a count over the buffer (16 values at a time; the padding of 255 never counts, as
-  // v < 255 in every step).
+  // The median: the smallest v with at least half the values <= v. Each test a count over the
+  // buffer (16 values at a time; the padding of 255 never counts, as v < 255 is counted).
   std::memset(ring.data() + n, 255, 16);
+  const auto half_at_most = [&](int v) {
+    return v >= 255 || 2 * count_at_most(ring.data(), n, static_cast<std::uint8_t>(v)) >= n;
+  };
+  // [lo, hi] brackets the median: galloping from the hint, then bisection.
   int lo = 0, hi = 255;
+  if (hint >= 0 && hint < 255) {
+    if (half_at_most(hint)) {
+      hi = hint;
+      for (int step = 1;; step *= 2) {
+        const int probe = hi - step;
+        if (probe < 0) break;
+        if (!half_at_most(probe)) {
+          lo = probe + 1;
+          break;
+        }
+        hi = probe;
+      }
+    } else {
+      lo = hint + 1;
+      for (int step = 1;; step *= 2) {
+        const int probe = lo + step - 1;
+        if (probe >= 255) break;
+        if (half_at_most(probe)) {
+          hi = probe;
+          break;
+        }
+        lo = probe + 1;
+      }
+    }
+  }
   while (lo < hi) {
     const int mid = (lo + hi) / 2;
-    if (2 * count_at_most(ring.data(), n, static_cast<std::uint8_t>(mid)) >= n) {
+    if (half_at_most(mid)) {
       hi = mid;
     } else {
       lo = mid + 1;
@@ -220,9 +249,9 @@ void column_sums(const ColumnSums& k, int i0, int i1, detail::ColumnIsa isa) {
 
 namespace detail {
 
-std::optional<cv::Point2d> windowed_centroid(const cv::Mat& image, cv::Point2d start,
-                                             double area_px, const WindowedCentroidParams& p,
-                                             ColumnIsa isa) {
+std::optional<WindowedCentroid> windowed_centroid(const cv::Mat& image, cv::Point2d start,
+                                                  double area_px, const WindowedCentroidParams& p,
+                                                  ColumnIsa isa, int background_hint) {
   if (image.empty() || image.type() != CV_8UC1 || !std::isfinite(start.x) ||
       !std::isfinite(start.y))
     return std::nullopt;
@@ -237,7 +266,8 @@ std::optional<cv::Point2d> windowed_centroid(const cv::Mat& image, cv::Point2d s
   const int px0 = static_cast<int>(std::lround(start.x)) - half;
   const int py0 = static_cast<int>(std::lround(start.y)) - half;
   if (px0 < 0 || py0 < 0 || px0 + side > image.cols || py0 + side > image.rows) return std::nullopt;
-  const double b = ring_median(image, start, reach, reach + 2);
+  const int background = ring_median(image, start, reach, reach + 2, background_hint);
+  const double b = background;
   const double inv2s2 = 1 / (2 * s * s);
   const double q = std::exp(-2 * inv2s2);
   cv::Point2d c = start;
@@ -302,7 +332,14 @@ std::optional<cv::Point2d> windowed_centroid(const cv::Mat& image, cv::Point2d s
     if (cv::norm(c - start) > s + 1) return std::nullopt;
     if (std::abs(step.x) < p.tolerance_px && std::abs(step.y) < p.tolerance_px) break;
   }
-  return c;
+  return WindowedCentroid{c, background};
+}
+
+std::optional<cv::Point2d> windowed_centroid(const cv::Mat& image, cv::Point2d start,
+                                             double area_px, const WindowedCentroidParams& p,
+                                             ColumnIsa isa) {
+  if (const auto w = windowed_centroid(image, start, area_px, p, isa, -1)) return w->centre;
+  return std::nullopt;
 }
 
 }  // namespace detail
@@ -310,6 +347,14 @@ std::optional<cv::Point2d> windowed_centroid(const cv::Mat& image, cv::Point2d s
 std::optional<cv::Point2d> windowed_centroid(const cv::Mat& image, cv::Point2d start,
                                              double area_px, const WindowedCentroidParams& p) {
   return detail::windowed_centroid(image, start, area_px, p, detail::ColumnIsa::Best);
+}
+
+std::optional<WindowedCentroid> windowed_centroid_with_background(const cv::Mat& image,
+                                                                  cv::Point2d start, double area_px,
+                                                                  int background_hint,
+                                                                  const WindowedCentroidParams& p) {
+  return detail::windowed_centroid(image, start, area_px, p, detail::ColumnIsa::Best,
+                                   background_hint);
 }
 
 }  // namespace vg::pose4

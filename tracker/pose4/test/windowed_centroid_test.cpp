@@ -161,6 +161,41 @@ TEST(WindowedCentroid, EveryInstructionSetGivesTheSameBits) {
   }
 }
 
+// The background hint changes only the cost of the ring median: any hint (none, far below,
+// right, far above, out of range) gives the same centre to the last bit and the same median,
+// the image's background within the noise.
+TEST(WindowedCentroid, BackgroundHintChangesNoBit) {
+  std::mt19937 rng(13);
+  std::uniform_real_distribution<double> frac(0, 1), radius(0.8, 5.0);
+  std::normal_distribution<double> noise(0, 2);
+  for (int trial = 0; trial < 40; ++trial) {
+    const double u = 19 + frac(rng), v = 19 + frac(rng), r = radius(rng);
+    cv::Mat im = spot_image(u, v, r);
+    const int offset = trial % 4 == 0 ? 100 : 0;  // some brighter backgrounds too
+    for (int y = 0; y < im.rows; ++y)
+      for (int x = 0; x < im.cols; ++x)
+        im.at<std::uint8_t>(y, x) =
+            cv::saturate_cast<std::uint8_t>(im.at<std::uint8_t>(y, x) + offset + noise(rng));
+    const cv::Point2d start(u + 0.6 * (frac(rng) - 0.5), v + 0.6 * (frac(rng) - 0.5));
+    const double area = std::numbers::pi * r * r;
+    const auto plain = windowed_centroid(im, start, area);
+    const auto unhinted = windowed_centroid_with_background(im, start, area, -1);
+    ASSERT_EQ(plain.has_value(), unhinted.has_value()) << trial;
+    if (!plain) continue;
+    EXPECT_EQ(plain->x, unhinted->centre.x) << trial;
+    EXPECT_EQ(plain->y, unhinted->centre.y) << trial;
+    EXPECT_NEAR(unhinted->background, 6 + offset, 3) << trial;
+    for (const int hint : {0, 1, unhinted->background - 1, unhinted->background,
+                           unhinted->background + 1, 200, 254, 255, 1000}) {
+      const auto hinted = windowed_centroid_with_background(im, start, area, hint);
+      ASSERT_TRUE(hinted.has_value()) << trial << " hint " << hint;
+      EXPECT_EQ(hinted->background, unhinted->background) << trial << " hint " << hint;
+      EXPECT_EQ(hinted->centre.x, plain->x) << trial << " hint " << hint;
+      EXPECT_EQ(hinted->centre.y, plain->y) << trial << " hint " << hint;
+    }
+  }
+}
+
 // A spot in a window of a larger image (a non-continuous cv::Mat, as an ROI view is) gives the
 // same centre as in its own image: the row step is honoured and nothing past the view is read.
 TEST(WindowedCentroid, HonoursTheRowStepOfAView) {

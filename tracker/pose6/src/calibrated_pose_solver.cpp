@@ -72,7 +72,8 @@ Expected<Pose6> CalibratedPoseSolver::track(const Correspondences& points,
                                             const Eigen::Vector3d& translation) {
   diag_ = {};
   if (auto problem = find_problem(points, ideal)) return Failure{*problem};
-  const RefinedPose r = refine_pose_lm(camera_, points.model, points.image, rotation, translation);
+  const RefinedPose r = refine_pose_lm(camera_, points.model, points.image, rotation, translation,
+                                       20, options_.track_step_tolerance);
   // Kept only when it reprojects within the ambiguity margin: then it is the best minimum, or
   // the other one reprojects within the margin too, which makes the frame ambiguous, where
   // the continuity rule of solve() keeps the minimum nearest the previous pose, the one LM

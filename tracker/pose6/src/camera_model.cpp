@@ -143,4 +143,11 @@ Eigen::Vector2d CameraModel::project(const Eigen::Vector3d& p_cam,
   return k_.topLeftCorner<2, 2>() * distorted + k_.topRightCorner<2, 1>();
 }
 
+Eigen::Vector2d CameraModel::project_no_jacobian(const Eigen::Vector3d& p_cam) const {
+  const double iz = 1.0 / p_cam.z();
+  const Eigen::Vector2d ideal(p_cam.x() * iz, p_cam.y() * iz);
+  const Eigen::Vector2d distorted = distort_normalised(ideal, nullptr);
+  return k_.topLeftCorner<2, 2>() * distorted + k_.topRightCorner<2, 1>();
+}
+
 }  // namespace vg::pose6

@@ -28,6 +28,22 @@ double cost_of(const CameraModel& camera, std::span<const Eigen::Vector2d> model
   return std::isfinite(sum) ? sum : std::numeric_limits<double>::infinity();
 }
 
+// The sum of squared pixel residuals as normal_equations computes it (the same bits), without
+// the Jacobian: for a trial pose whose step already says the iteration ends there.
+double cost_as_normal_equations(const CameraModel& camera, std::span<const Eigen::Vector2d> model,
+                                std::span<const Eigen::Vector2d> image, const Eigen::Matrix3d& r,
+                                const Eigen::Vector3d& t) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  double cost = 0.0;
+  for (std::size_t i = 0; i < model.size(); ++i) {
+    const Eigen::Vector3d q = r.col(0) * model[i].x() + r.col(1) * model[i].y();
+    const Eigen::Vector3d p = q + t;
+    if (!(p.z() > 0.0)) return kInf;
+    cost += (camera.project_no_jacobian(p) - image[i]).squaredNorm();
+  }
+  return std::isfinite(cost) ? cost : kInf;
+}
+
 // Normal equations J'J and gradient J'r at (r, t), accumulated point by point (no storage of
 // J), and the sum of squared pixel residuals there (infinity when a point is behind the
 // camera or a value is not finite: then J'J and J'r mean nothing). Parameters: a left rotation
@@ -70,7 +86,8 @@ double reprojection_rms_px(const CameraModel& camera, std::span<const Eigen::Vec
 
 RefinedPose refine_pose_lm(const CameraModel& camera, std::span<const Eigen::Vector2d> model,
                            std::span<const Eigen::Vector2d> image, const Eigen::Matrix3d& rotation,
-                           const Eigen::Vector3d& translation, int max_iterations) {
+                           const Eigen::Vector3d& translation, int max_iterations,
+                           double step_tolerance) {
   RefinedPose best{rotation, translation, std::numeric_limits<double>::infinity(), 0};
   if (model.empty() || model.size() != image.size()) return best;
   // Each trial pose is evaluated once, with its normal equations: if the step is taken they
@@ -99,24 +116,25 @@ RefinedPose refine_pose_lm(const CameraModel& camera, std::span<const Eigen::Vec
         break;
       const Eigen::Matrix3d r_new = rotation_from_rotation_vector(delta.head<3>()) * best.rotation;
       const Eigen::Vector3d t_new = best.translation + delta.tail<3>();
+      // After a step this small the iteration ends if the step is taken (what is left is a
+      // small fraction of it), and the trial's normal equations would not be used: only its
+      // cost is evaluated.
+      const bool last_step = delta.head<3>().norm() < step_tolerance &&
+                             delta.tail<3>().norm() < step_tolerance * t_new.norm();
       const double cost_new =
-          normal_equations(camera, model, image, r_new, t_new, trial_jtj, trial_g);
+          last_step ? cost_as_normal_equations(camera, model, image, r_new, t_new)
+                    : normal_equations(camera, model, image, r_new, t_new, trial_jtj, trial_g);
       if (cost_new < cost) {
         const double decrease = cost - cost_new;
         best.rotation = r_new;
         best.translation = t_new;
         cost = cost_new;
-        jtj = trial_jtj;
-        g = trial_g;
+        if (!last_step) jtj = trial_jtj, g = trial_g;
         mu = std::max(mu * 0.1, 1e-12);
         improved = true;
         // At the fixed point when the decrease is negligible (far below any noise's effect),
-        // or after a step below 1e-6: near the minimum the (Gauss-Newton) steps shrink about
-        // quadratically, so what is left is ~1e-12 rad / 1e-12 of the distance, and another
-        // round would only confirm it.
-        converged = decrease < 1e-12 * (cost + 1e-30) ||
-                    (delta.head<3>().norm() < 1e-6 &&
-                     delta.tail<3>().norm() < 1e-6 * best.translation.norm());
+        // or after the last step.
+        converged = decrease < 1e-12 * (cost + 1e-30) || last_step;
       } else {
         mu *= 10.0;
       }

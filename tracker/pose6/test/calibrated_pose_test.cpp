@@ -180,6 +180,7 @@ TEST(CalibratedPose, TrackFromANearbyPoseGivesTheFullSolution) {
   std::mt19937 rng(3);
   auto full = make_solver(synth);
   auto tracked = make_solver(synth);
+  auto tight_tracked = make_solver(synth, {.track_step_tolerance = 1e-6});
   int kept = 0;
   const auto poses = testing::protocol_poses(synth, 0.3, 20);
   for (const auto& p : poses) {
@@ -198,8 +199,14 @@ TEST(CalibratedPose, TrackFromANearbyPoseGivesTheFullSolution) {
     const auto t = tracked.track(c, ideal, r0, t0);
     ASSERT_TRUE(t.ok()) << t.error();
     kept += tracked.last_diagnostics().tracked;
-    EXPECT_LT((a->position_m - t->position_m).norm(), 1e-8);
-    EXPECT_LT(rotation_angle_between(a->rotation, t->rotation), 1e-8);
+    // track() stops after a step below 1e-4 (track_step_tolerance): ~1e-3 of it is left.
+    EXPECT_LT((a->position_m - t->position_m).norm(), 1e-7);
+    EXPECT_LT(rotation_angle_between(a->rotation, t->rotation), 1e-6);
+    // With solve()'s 1e-6 stop, the full solution to 1e-8.
+    const auto tight = tight_tracked.track(c, ideal, r0, t0);
+    ASSERT_TRUE(tight.ok()) << tight.error();
+    EXPECT_LT((a->position_m - tight->position_m).norm(), 1e-8);
+    EXPECT_LT(rotation_angle_between(a->rotation, tight->rotation), 1e-8);
   }
   // LM from the prediction kept, no planar initialisation, on every pose.
   EXPECT_EQ(kept, static_cast<int>(poses.size()));
@@ -223,8 +230,8 @@ TEST(CalibratedPose, TrackFromAWrongStartFallsBackToTheFullSolve) {
         rotation_from_rotation_vector(Eigen::Vector3d(-0.7, 0.0, 0.0)) * p.rotation;
     const auto t = tracked.track(c, ideal, r0, p.translation + Eigen::Vector3d(0.05, 0, 0));
     ASSERT_TRUE(t.ok()) << t.error();
-    EXPECT_LT((a->position_m - t->position_m).norm(), 1e-8);
-    EXPECT_LT(rotation_angle_between(a->rotation, t->rotation), 1e-8);
+    EXPECT_LT((a->position_m - t->position_m).norm(), 1e-7);  // track_step_tolerance 1e-4
+    EXPECT_LT(rotation_angle_between(a->rotation, t->rotation), 1e-6);
   }
   // Bad points are refused as by solve(), whatever the start.
   Correspondences bad;

@@ -108,7 +108,9 @@ class Mouse6dProcessor {
   // Blobs for identification (image px). ROI tracking would go here: search windows around
   // the last pose's projected LEDs, and fall back to the whole frame when they fail.
   std::vector<identify::Blob> find_blobs(const cv::Mat& image);
-  void refine_centre(const cv::Mat& image, identify::Blob& b) const;
+  // The centre refined in place; returns the windowed centroid's background (-1: none), which
+  // is also the hint for the same spot next frame (a hint changes the cost, never the centre).
+  int refine_centre(const cv::Mat& image, identify::Blob& b, int background_hint) const;
   // ROI tracking: the blobs of the tracked LEDs from their windows; false when a window fails.
   bool find_blobs_roi(const cv::Mat& image, double dt_s, std::vector<identify::Blob>& blobs);
   void update_tracks(const Mouse6dResult& out, double dt_s);
@@ -146,11 +148,13 @@ class Mouse6dProcessor {
   std::vector<Eigen::Vector2d> px_scratch_, ideal_scratch_;  // reused per frame (per blob)
   std::vector<Eigen::Vector2d> ideal_points_;                // per correspondence
   std::vector<identify::Blob> undistorted_scratch_;
+  std::vector<int> blob_background_;  // per blob of this frame: refine_centre's background
   struct LedTrack {
     cv::Point2d position;  // last centre (or the last pose's projection when not seen)
     cv::Point2d velocity;  // px/s
     double radius_px{0};
     bool seen{false};
+    int background{-1};  // its windowed centroid's background last frame (-1: unknown)
   };
   std::vector<LedTrack> tracks_;  // per pattern LED; empty: no track (whole frame, full search)
   std::vector<int> expected_;     // per pattern LED: the blob expected to be it, -1 unknown

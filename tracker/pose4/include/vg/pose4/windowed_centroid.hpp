@@ -26,6 +26,18 @@ std::optional<cv::Point2d> windowed_centroid(const cv::Mat& image, cv::Point2d s
                                              double area_px,
                                              const WindowedCentroidParams& params = {});
 
+// The same centre (to the last bit) and the ring's median background b (DN). The median is
+// searched from `background_hint` (e.g. this spot's b in the last frame; -1: none), which
+// changes its cost, never its value: two counts of the ring instead of eight when the hint is
+// right.
+struct WindowedCentroid {
+  cv::Point2d centre;
+  int background{0};
+};
+std::optional<WindowedCentroid> windowed_centroid_with_background(
+    const cv::Mat& image, cv::Point2d start, double area_px, int background_hint,
+    const WindowedCentroidParams& params = {});
+
 namespace detail {
 // The window's column sums on the widest instruction set the CPU has (AVX2, else SSE2), on
 // SSE2, or plain C++: the same result to the last bit (tested), so figures do not depend on
@@ -34,6 +46,10 @@ enum class ColumnIsa { Best, Sse2, Scalar };
 std::optional<cv::Point2d> windowed_centroid(const cv::Mat& image, cv::Point2d start,
                                              double area_px, const WindowedCentroidParams& params,
                                              ColumnIsa isa);
+std::optional<WindowedCentroid> windowed_centroid(const cv::Mat& image, cv::Point2d start,
+                                                  double area_px,
+                                                  const WindowedCentroidParams& params,
+                                                  ColumnIsa isa, int background_hint);
 }  // namespace detail
 
 }  // namespace vg::pose4

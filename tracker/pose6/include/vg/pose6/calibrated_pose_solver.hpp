@@ -31,6 +31,11 @@ struct CalibratedPoseOptions {
   double ambiguity_ratio{2.0};
   double ambiguity_margin_px{0.1};
   double max_rms_px{3.0};  // a pose reprojecting worse than this is refused
+  // track()'s LM stops after a step below this (rad, and of the distance). Near the minimum
+  // each step is ~1e-3 of the one before on the bench's clip (noise residual, damping), so what
+  // is left is ~1e-7 at most; from a prediction the second step is ~1e-5, so LM stops there.
+  // solve() keeps 1e-6.
+  double track_step_tolerance{1e-4};
 };
 
 struct CalibratedPoseDiagnostics {

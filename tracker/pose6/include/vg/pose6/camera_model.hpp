@@ -36,6 +36,9 @@ class CameraModel {
   // The pixel and its Jacobian d(pixel) / d(p_cam) (analytic, distortion included).
   [[nodiscard]] Eigen::Vector2d project(const Eigen::Vector3d& p_cam,
                                         Eigen::Matrix<double, 2, 3>& jacobian) const;
+  // The pixel of project(p_cam, jacobian) to the same bits, without the Jacobian (project(p_cam)
+  // divides where this multiplies by 1 / z: the last bit may differ).
+  [[nodiscard]] Eigen::Vector2d project_no_jacobian(const Eigen::Vector3d& p_cam) const;
 
   [[nodiscard]] const Eigen::Matrix3d& k() const { return k_; }
   [[nodiscard]] const cv::Mat& dist_coeffs() const { return dist_; }  // CV_64F, 1 x n

@@ -21,10 +21,14 @@ struct RefinedPose {
 };
 
 // model: points on the device plane (z = 0); image: their pixels. Returns the start pose
-// unchanged (with its RMS) when no step lowers the error.
+// unchanged (with its RMS) when no step lowers the error. Stops after a step below
+// `step_tolerance` rad and `step_tolerance` of the distance: near the minimum the steps shrink
+// fast (quadratically, down to ~1e-3 of the step before with noisy points), so what is left
+// after a step of s is ~1e-3 s or less. That last trial's cost alone is evaluated.
 RefinedPose refine_pose_lm(const CameraModel& camera, std::span<const Eigen::Vector2d> model,
                            std::span<const Eigen::Vector2d> image, const Eigen::Matrix3d& rotation,
-                           const Eigen::Vector3d& translation, int max_iterations = 20);
+                           const Eigen::Vector3d& translation, int max_iterations = 20,
+                           double step_tolerance = 1e-6);
 
 // RMS reprojection error in pixels (infinity when a point is not in front of the camera).
 double reprojection_rms_px(const CameraModel& camera, std::span<const Eigen::Vector2d> model,
