@@ -17,6 +17,7 @@
 
 #include "vg/calib/calibrator.hpp"
 #include "vg/calib/camera_file.hpp"
+#include "vg/calib/distortion_check.hpp"
 #include "vg/capture/v4l2_camera.hpp"
 
 namespace {
@@ -154,6 +155,12 @@ failed, 5 output not writable.)");
   for (double d : m.distortion) std::printf(" %.5f", d);
   std::printf("\nRMS reprojection error %.3f px over %zu views\n", result.rms_px,
               result.per_view_rms_px.size());
+  // vg-tracker would refuse such a file; too few views or none near the corners give one.
+  if (const auto problem = vg::calib::distortion_problem(m)) {
+    std::cerr << "vg-calibrate: the fit is no real lens, nothing written: " << *problem
+              << " (take more views, with the board also near the image corners)\n";
+    return kCalibration;
+  }
   try {
     vg::calib::write_camera_file(
         output, m,
