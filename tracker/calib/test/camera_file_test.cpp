@@ -5,8 +5,10 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <random>
 
 namespace vg::calib {
 namespace {
@@ -258,6 +260,47 @@ TEST_F(CameraFile, UnusableDistortionNamesTheFileAndTheCoefficient) {
   EXPECT_NE(folded.find("fold.yaml: 'distortion_coefficients' (k1 -2): the distorted radius stops"),
             std::string::npos)
       << folded;
+}
+
+// Random edits of OpenCV's and ROS's files (fixed seed): each is read to a model that passes
+// every check or refused with a CameraFileError naming the file; never another exception.
+TEST_F(CameraFile, MutatedFilesAreReadOrRefusedCleanly) {
+  const std::string alphabet = "-+.0123456789e:{}[], \n#'\"!%abdmrs";
+  std::mt19937 rng(11);
+  int read = 0, refused = 0;
+  for (int trial = 0; trial < 600; ++trial) {
+    std::string text = trial % 2 ? kOpenCvFile : kRosFile;
+    for (int edit = 0, edits = 1 + static_cast<int>(rng() % 4); edit < edits; ++edit) {
+      const std::size_t at = rng() % text.size();
+      const char c = alphabet[rng() % alphabet.size()];
+      switch (rng() % 3) {
+        case 0:
+          text[at] = c;
+          break;
+        case 1:
+          text.insert(at, 1, c);
+          break;
+        default:
+          text.erase(at, 1);
+          break;
+      }
+    }
+    const std::string path = write("m.yaml", text);
+    try {
+      const CameraModel m = read_camera_file(path);
+      ++read;
+      EXPECT_GE(m.fx(), 1) << text;
+      EXPECT_EQ(distortion_problem(m), std::nullopt) << text;
+    } catch (const CameraFileError& e) {
+      ++refused;
+      EXPECT_EQ(std::string(e.what()).rfind("camera file " + path, 0), 0u) << e.what();
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << "unexpected " << e.what() << " for:\n" << text;
+    }
+  }
+  std::printf("mutated camera files: %d read, %d refused\n", read, refused);
+  EXPECT_GT(read, 50);
+  EXPECT_GT(refused, 50);
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "vg/identify/pattern.hpp"
 
@@ -153,6 +154,50 @@ TEST(Pattern, DeviceFileErrorsNameTheFileOnce) {
       "dev.yaml: LED 'd' is more than 10 m");
   expect_error("leds: [{name: a, x: .nan, y: 0, role: corner}]",
                "dev.yaml: LED 'a' has a non-finite");
+}
+
+// Random edits of a valid device file (fixed seed): each either parses to a pattern that passes
+// the rules or is refused with std::invalid_argument; never another exception, never a crash.
+TEST(Pattern, MutatedDeviceFilesParseOrAreRefusedCleanly) {
+  const std::string valid =
+      "name: m\nunits: mm\nleds:\n  - {name: L2, x: -40, y: -30, role: corner}\n"
+      "  - {name: L3, x: 40, y: -30, role: corner}\n  - {name: L4, x: 40, y: 30, role: corner}\n"
+      "  - {name: L5, x: -40, y: 30, role: corner}\n  - {name: L1, x: -25, y: -18, role: id}\n";
+  const std::string alphabet = "-.0123456789e:{}[], \n#'\"abcmnxy";
+  std::mt19937 rng(7);
+  int parsed = 0, refused = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    std::string text = valid;
+    for (int edit = 0, edits = 1 + static_cast<int>(rng() % 4); edit < edits; ++edit) {
+      const std::size_t at = rng() % text.size();
+      const char c = alphabet[rng() % alphabet.size()];
+      switch (rng() % 3) {
+        case 0:
+          text[at] = c;
+          break;
+        case 1:
+          text.insert(at, 1, c);
+          break;
+        default:
+          text.erase(at, 1);
+          break;
+      }
+    }
+    try {
+      const Pattern p = parse_pattern(text, "m.yaml");
+      ++parsed;
+      EXPECT_EQ(p.corners().size(), 4u);
+      for (const PatternLed& l : p.leds()) EXPECT_TRUE(std::isfinite(l.position_m.x)) << text;
+      EXPECT_GT(p.size_m(), 0) << text;
+    } catch (const std::invalid_argument& e) {
+      ++refused;
+      EXPECT_EQ(std::string(e.what()).rfind("m.yaml", 0), 0u) << e.what();
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << "unexpected " << e.what() << " for:\n" << text;
+    }
+  }
+  EXPECT_GT(parsed, 100);
+  EXPECT_GT(refused, 100);
 }
 
 }  // namespace
