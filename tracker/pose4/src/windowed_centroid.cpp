@@ -245,6 +245,62 @@ void column_sums(const ColumnSums& k, int i0, int i1, detail::ColumnIsa isa) {
   column_sums_scalar(k, i, i1);
 }
 
+// The window's moments over the columns [i0, i1] from the column sums, less the background
+// (b times the sums of the row weights: bw, bwy, bwy2). Two accumulators per moment, for the
+// columns at even and odd offsets from i0, added at the end: two columns per SSE2 instruction,
+// and the plain C++ path the same operations in the same order (the same bits).
+struct Moments {
+  double sw, swx, swy, swr2;
+};
+struct MomentInputs {
+  const double* wx;
+  const float *col_w, *col_wy, *col_wy2;
+  double cx, bw, bwy, bwy2;
+};
+Moments window_moments(const MomentInputs& in, int i0, int i1, bool simd) {
+  double acc[4][2] = {};
+  int i = i0;
+#if VG_POSE4_X86
+  const int pairs_end = simd ? i1 : i0;  // without: every column to the plain loop
+  __m128d s0 = _mm_setzero_pd(), s1 = s0, s2 = s0, s3 = s0;
+  const __m128d bw = _mm_set1_pd(in.bw), bwy = _mm_set1_pd(in.bwy), bwy2 = _mm_set1_pd(in.bwy2);
+  for (; i + 1 <= pairs_end; i += 2) {
+    const __m128d dx = _mm_sub_pd(_mm_set_pd(i + 1, i), _mm_set1_pd(in.cx));
+    const __m128d w = _mm_loadu_pd(in.wx + i);
+    auto two = [i](const float* f) {
+      return _mm_cvtps_pd(_mm_castpd_ps(_mm_load_sd(reinterpret_cast<const double*>(f + i))));
+    };
+    const __m128d cw = _mm_sub_pd(two(in.col_w), bw);
+    const __m128d cwy = _mm_sub_pd(two(in.col_wy), bwy);
+    const __m128d cwy2 = _mm_sub_pd(two(in.col_wy2), bwy2);
+    s0 = _mm_add_pd(s0, _mm_mul_pd(w, cw));
+    s1 = _mm_add_pd(s1, _mm_mul_pd(_mm_mul_pd(w, dx), cw));
+    s2 = _mm_add_pd(s2, _mm_mul_pd(w, cwy));
+    s3 = _mm_add_pd(s3, _mm_mul_pd(w, _mm_add_pd(_mm_mul_pd(_mm_mul_pd(dx, dx), cw), cwy2)));
+  }
+  _mm_storeu_pd(acc[0], s0);
+  _mm_storeu_pd(acc[1], s1);
+  _mm_storeu_pd(acc[2], s2);
+  _mm_storeu_pd(acc[3], s3);
+#else
+  (void)simd;
+#endif
+  for (; i <= i1; ++i) {
+    const int lane = (i - i0) & 1;
+    const double dx = i - in.cx;
+    const double w = in.wx[i];
+    const double cw = static_cast<double>(in.col_w[i]) - in.bw;
+    const double cwy = static_cast<double>(in.col_wy[i]) - in.bwy;
+    const double cwy2 = static_cast<double>(in.col_wy2[i]) - in.bwy2;
+    acc[0][lane] += w * cw;
+    acc[1][lane] += w * dx * cw;
+    acc[2][lane] += w * cwy;
+    acc[3][lane] += w * (dx * dx * cw + cwy2);
+  }
+  return {acc[0][0] + acc[0][1], acc[1][0] + acc[1][1], acc[2][0] + acc[2][1],
+          acc[3][0] + acc[3][1]};
+}
+
 }  // namespace
 
 namespace detail {
@@ -308,18 +364,10 @@ std::optional<WindowedCentroid> windowed_centroid(const cv::Mat& image, cv::Poin
                           col_wy.data(),
                           col_wy2.data()};
     column_sums(sums, i0, i1, isa);
-    double sw = 0, swx = 0, swy = 0, swr2 = 0;
-    for (int i = i0; i <= i1; ++i) {
-      const double dx = i - cx;
-      const double w = wx[i];
-      const double cw = col_w[i] - b * sum_wy;
-      const double cwy = col_wy[i] - b * sum_wydy;
-      const double cwy2 = col_wy2[i] - b * sum_wydy2;
-      sw += w * cw;
-      swx += w * dx * cw;
-      swy += w * cwy;
-      swr2 += w * (dx * dx * cw + cwy2);
-    }
+    const Moments m = window_moments({wx.data(), col_w.data(), col_wy.data(), col_wy2.data(), cx,
+                                      b * sum_wy, b * sum_wydy, b * sum_wydy2},
+                                     i0, i1, isa != detail::ColumnIsa::Scalar);
+    const double sw = m.sw, swx = m.swx, swy = m.swy, swr2 = m.swr2;
     if (!(sw > 0)) return std::nullopt;
     // Gain of the step: for a gaussian spot of sigma p under the window of sigma s the
     // windowed centroid moves by s^2 / (s^2 + p^2) of the offset; q = (windowed second

@@ -134,8 +134,8 @@ TEST(WindowedCentroid, MatchesTheStraightforwardIteration) {
   }
 }
 
-// The column sums on AVX2, SSE2 and in plain C++ give the same centre to the last bit, so a
-// figure measured on one machine holds on another.
+// The column sums (AVX2, SSE2, plain C++) and the moments (SSE2, plain C++) give the same
+// centre to the last bit, so a figure measured on one machine holds on another.
 TEST(WindowedCentroid, EveryInstructionSetGivesTheSameBits) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> frac(0, 1), radius(0.6, 6.0);
