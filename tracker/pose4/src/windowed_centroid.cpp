@@ -147,15 +147,20 @@ int ring_median(const cv::Mat& image, cv::Point2d c, double r0, double r1, int h
 }
 
 // w[i] = exp(-(i - c)^2 k) for i in [i0, i1], by the recurrence w[i + 1] = w[i] r[i],
-// r[i + 1] = r[i] q with q = exp(-2k): two exp() per axis instead of one per pixel.
-void gaussian_weights(double* w, int i0, int i1, double c, double k, double q) {
-  double wi = std::exp(-(i0 - c) * (i0 - c) * k);
-  double ri = std::exp(-(2 * (i0 - c) + 1) * k);
-  for (int i = i0; i <= i1; ++i) {
-    w[i] = wi;
-    wi *= ri;
-    ri *= q;
+// r[i + 1] = r[i] q with q = exp(-2k): two exp() per axis instead of one per pixel. Both axes
+// in one loop, so that the two recurrences' multiplication latencies overlap.
+void gaussian_weights_xy(double* wx, int i0, int i1, double cx, double* wy, int j0, int j1,
+                         double cy, double k, double q) {
+  double xi = std::exp(-(i0 - cx) * (i0 - cx) * k), rx = std::exp(-(2 * (i0 - cx) + 1) * k);
+  double yj = std::exp(-(j0 - cy) * (j0 - cy) * k), ry = std::exp(-(2 * (j0 - cy) + 1) * k);
+  const int n = std::min(i1 - i0, j1 - j0);
+  for (int m = 0; m <= n; ++m) {
+    wx[i0 + m] = xi, wy[j0 + m] = yj;
+    xi *= rx, yj *= ry;
+    rx *= q, ry *= q;
   }
+  for (int i = i0 + n + 1; i <= i1; ++i) wx[i] = xi, xi *= rx, rx *= q;
+  for (int j = j0 + n + 1; j <= j1; ++j) wy[j] = yj, yj *= ry, ry *= q;
 }
 
 // The window's column sums, in float: for each column i in [i0, i1] of the rows
@@ -337,8 +342,7 @@ std::optional<WindowedCentroid> windowed_centroid(const cv::Mat& image, cv::Poin
     const int i1 = std::min(side - 1, static_cast<int>(std::ceil(cx + reach)));
     const int j0 = std::max(0, static_cast<int>(std::floor(cy - reach)));
     const int j1 = std::min(side - 1, static_cast<int>(std::ceil(cy + reach)));
-    gaussian_weights(wx.data(), i0, i1, cx, inv2s2, q);
-    gaussian_weights(wy.data(), j0, j1, cy, inv2s2, q);
+    gaussian_weights_xy(wx.data(), i0, i1, cx, wy.data(), j0, j1, cy, inv2s2, q);
     // Column sums first (over the rows, of wy, wy dy and wy dy^2 times the image): no
     // reduction chain across columns. The background b comes off afterwards, as b times the
     // sums of the weights alone. In float, at most 2 reach + 1 terms per column, so the
