@@ -168,6 +168,15 @@ TEST_F(VgSynthCli, BadFlagsFailWithAClearMessage) {
   r = run("--scene mouse6d-static --fps 1e308" + out, dir_);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--fps: must be at most 10000"), std::string::npos) << r.err;
+  // A lens vg-tracker would refuse in the camera.yaml written beside the frames: barrel
+  // distortion that folds back inside a 90 degree view (the same rule as read_camera_file).
+  r = run("--scene mouse6d-static --fov 90 --k1 -0.2 --truth-only" + out, dir_);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("lens"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("k1"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / "bad" / "camera.yaml"));
+  r = run("--scene mouse6d-static --fov 37 --k1 -0.2 --truth-only --frames 1" + out, dir_);
+  EXPECT_EQ(r.exit_code, 0) << r.err;       // the thesis camera's lens stays accepted
   r = run("--scene mouse6d-static", dir_);  // --out is required
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--out"), std::string::npos) << r.err;

@@ -41,6 +41,10 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/../identify/CMakeLists.txt)
   target_link_libraries(vg-synth PRIVATE vg_identify)  # --device-file
   target_compile_definitions(vg-synth PRIVATE VG_SYNTH_HAS_IDENTIFY)
 endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/../calib/CMakeLists.txt)
+  target_link_libraries(vg-synth PRIVATE vg_calib)  # the camera.yaml it writes is one vg-tracker reads
+  target_compile_definitions(vg-synth PRIVATE VG_SYNTH_HAS_CALIB)
+endif()
 
 # vg_synth_source: the synthetic camera as a graph frame source ("synthetic:NAME"); separate so
 # that the renderer itself has no graph dependency.

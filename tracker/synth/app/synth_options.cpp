@@ -10,6 +10,9 @@
 #ifdef VG_SYNTH_HAS_IDENTIFY
 #include "vg/identify/pattern.hpp"
 #endif
+#ifdef VG_SYNTH_HAS_CALIB
+#include "vg/calib/distortion_check.hpp"
+#endif
 
 namespace vg::synth::app {
 
@@ -19,6 +22,22 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 
 void need(bool ok, const std::string& message) {
   if (!ok) throw std::invalid_argument(message);
+}
+
+// The camera.yaml vg-synth writes must be one vg-tracker reads: the same distortion rule
+// (vg::calib::distortion_problem, docs/tracker.md "Camera file: distortion bounds").
+CameraModel usable_lens(CameraModel c) {
+#ifdef VG_SYNTH_HAS_CALIB
+  calib::CameraModel m;
+  m.camera_matrix = c.camera_matrix;
+  m.distortion = c.distortion;
+  m.image_width = c.width;
+  m.image_height = c.height;
+  if (const auto problem = calib::distortion_problem(m))
+    throw std::invalid_argument("lens (--k1 --k2 --p1 --p2 --k3 with --fov/--camera-matrix): " +
+                                *problem);
+#endif
+  return c;
 }
 
 bool all_finite(const std::vector<double>& v) {
@@ -78,11 +97,11 @@ CameraModel camera_from_options(const SynthOptions& o) {
                                   o.camera_matrix[3], 0, 0, 1);
     c.distortion = distortion;
     c.validate();
-    return c;
+    return usable_lens(c);
   }
   const double fov = o.fov_deg.value_or(37.0);
   need(fov > 0.0 && fov < 180.0, "--fov: must be in (0, 180) degrees");
-  return camera_from_hfov(width, height, fov * kDeg, distortion);
+  return usable_lens(camera_from_hfov(width, height, fov * kDeg, distortion));
 }
 
 std::string default_scene_for_device(const std::string& device) {
