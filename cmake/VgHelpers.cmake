@@ -42,6 +42,8 @@ function(vg_add_gtest name)
   endif()
   add_executable(${name} ${A_SOURCES})
   target_link_libraries(${name} PRIVATE ${A_LIBS} GTest::gtest GTest::gtest_main GTest::gmock)
+  # Helpers every test may use (vg/testing/*.hpp), header-only.
+  target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/tests/support)
   vg_set_warnings(${name})
   get_property(domain GLOBAL PROPERTY VG_NEXT_TEST_DOMAIN)
   math(EXPR next "${domain} + 1")

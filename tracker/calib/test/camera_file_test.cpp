@@ -1,5 +1,6 @@
 #include "vg/calib/camera_file.hpp"
 #include "vg/calib/distortion_check.hpp"
+#include "vg/testing/mutate_text.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -269,22 +270,8 @@ TEST_F(CameraFile, MutatedFilesAreReadOrRefusedCleanly) {
   std::mt19937 rng(11);
   int read = 0, refused = 0;
   for (int trial = 0; trial < 600; ++trial) {
-    std::string text = trial % 2 ? kOpenCvFile : kRosFile;
-    for (int edit = 0, edits = 1 + static_cast<int>(rng() % 4); edit < edits; ++edit) {
-      const std::size_t at = rng() % text.size();
-      const char c = alphabet[rng() % alphabet.size()];
-      switch (rng() % 3) {
-        case 0:
-          text[at] = c;
-          break;
-        case 1:
-          text.insert(at, 1, c);
-          break;
-        default:
-          text.erase(at, 1);
-          break;
-      }
-    }
+    const std::string text =
+        vg::testing::mutate_text(trial % 2 ? kOpenCvFile : kRosFile, alphabet, rng);
     const std::string path = write("m.yaml", text);
     try {
       const CameraModel m = read_camera_file(path);

@@ -4,6 +4,7 @@
 #include <random>
 
 #include "vg/identify/pattern.hpp"
+#include "vg/testing/mutate_text.hpp"
 
 namespace vg::identify {
 namespace {
@@ -167,22 +168,7 @@ TEST(Pattern, MutatedDeviceFilesParseOrAreRefusedCleanly) {
   std::mt19937 rng(7);
   int parsed = 0, refused = 0;
   for (int trial = 0; trial < 3000; ++trial) {
-    std::string text = valid;
-    for (int edit = 0, edits = 1 + static_cast<int>(rng() % 4); edit < edits; ++edit) {
-      const std::size_t at = rng() % text.size();
-      const char c = alphabet[rng() % alphabet.size()];
-      switch (rng() % 3) {
-        case 0:
-          text[at] = c;
-          break;
-        case 1:
-          text.insert(at, 1, c);
-          break;
-        default:
-          text.erase(at, 1);
-          break;
-      }
-    }
+    const std::string text = vg::testing::mutate_text(valid, alphabet, rng);
     try {
       const Pattern p = parse_pattern(text, "m.yaml");
       ++parsed;
