@@ -13,6 +13,8 @@
 #include "vg/device/screen_corners.hpp"
 #include "vg/pose4/windowed_centroid.hpp"
 
+#include "roi_window.hpp"
+
 namespace vg::device {
 namespace {
 
@@ -34,14 +36,8 @@ double normal_deviate(double q) {
   return 0.5 * (lo + hi);
 }
 
-double norm(cv::Point2d p) { return std::sqrt(p.x * p.x + p.y * p.y); }
-
-bool cut_by(const cv::Rect& box, const cv::Rect& window, const cv::Size& image) {
-  return (box.x <= window.x && window.x > 0) || (box.y <= window.y && window.y > 0) ||
-         (box.x + box.width >= window.x + window.width && window.x + window.width < image.width) ||
-         (box.y + box.height >= window.y + window.height &&
-          window.y + window.height < image.height);
-}
+using detail::cut_by;
+using detail::norm;
 
 }  // namespace
 

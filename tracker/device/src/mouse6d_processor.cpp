@@ -12,6 +12,8 @@
 #include "vg/pose4/windowed_centroid.hpp"
 #include "vg/pose6/rotation.hpp"
 
+#include "roi_window.hpp"
+
 namespace vg::device {
 
 Mouse6dProcessing default_mouse6d_processing() {
@@ -89,14 +91,8 @@ std::vector<identify::Blob> Mouse6dProcessor::find_blobs(const cv::Mat& image) {
 
 namespace {
 
-double norm(cv::Point2d p) { return std::sqrt(p.x * p.x + p.y * p.y); }
-
-bool cut_by(const cv::Rect& box, const cv::Rect& window, const cv::Size& image) {
-  return (box.x <= window.x && window.x > 0) || (box.y <= window.y && window.y > 0) ||
-         (box.x + box.width >= window.x + window.width && window.x + window.width < image.width) ||
-         (box.y + box.height >= window.y + window.height &&
-          window.y + window.height < image.height);
-}
+using detail::cut_by;
+using detail::norm;
 
 }  // namespace
 

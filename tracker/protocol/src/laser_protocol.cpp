@@ -76,6 +76,19 @@ void record(LaserRecords* records, const std::string& measure, const LaserSetup&
   records->push_back(rec);
 }
 
+// One frame with the laser on the screen: its cursor's error, or a miss.
+void score(LaserAccuracy& a, const synth::FrameTruth& t, const device::LaserResult& r) {
+  ++a.frames;
+  if (!r.cursor_px) {
+    ++a.missed;
+    return;
+  }
+  const cv::Point2d e = *r.cursor_px - t.cursor->screen_px;
+  a.x.add(e.x);
+  a.y.add(e.y);
+  a.dist.add(std::hypot(e.x, e.y));
+}
+
 LaserAccuracy grid_accuracy(const LaserSetup& setup, int n, int frames_per_point,
                             LaserRecords* records, const std::string& measure) {
   const int calib = setup.processing.calibration_frames;
@@ -87,15 +100,7 @@ LaserAccuracy grid_accuracy(const LaserSetup& setup, int n, int frames_per_point
   a.screen = run_scene(setup, path, calib + static_cast<std::int64_t>(n) * n * frames_per_point,
                        [&](const synth::FrameTruth& t, const device::LaserResult& r) {
                          record(records, measure, setup, t, r);
-                         ++a.frames;
-                         if (!r.cursor_px) {
-                           ++a.missed;
-                           return;
-                         }
-                         const cv::Point2d e = *r.cursor_px - t.cursor->screen_px;
-                         a.x.add(e.x);
-                         a.y.add(e.y);
-                         a.dist.add(std::hypot(e.x, e.y));
+                         score(a, t, r);
                        });
   return a;
 }
@@ -304,17 +309,6 @@ RoomChangeRow measure_room_change(const LaserSetup& setup, const RoomChange& cha
   device::LaserProcessor processor(setup.processing);
   RoomChangeRow row;
   row.change = change;
-  auto score = [](LaserAccuracy& a, const synth::FrameTruth& t, const device::LaserResult& r) {
-    ++a.frames;
-    if (!r.cursor_px) {
-      ++a.missed;
-      return;
-    }
-    const cv::Point2d e = *r.cursor_px - t.cursor->screen_px;
-    a.x.add(e.x);
-    a.y.add(e.y);
-    a.dist.add(std::hypot(e.x, e.y));
-  };
   for (std::int64_t k = 0; k < end; ++k) {
     const synth::SyntheticCamera& cam = k < calib ? calibration : k < at ? cam_before : cam_after;
     const synth::SyntheticFrame f = cam.render(k);
