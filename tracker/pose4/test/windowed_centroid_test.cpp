@@ -112,6 +112,15 @@ std::optional<cv::Point2d> reference_windowed_centroid(const cv::Mat& image, cv:
   return c;
 }
 
+// Read noise (and an optional background offset), row by row, saturated to 8 bits.
+void add_noise(cv::Mat& im, int offset, std::normal_distribution<double>& noise,
+               std::mt19937& rng) {
+  for (int y = 0; y < im.rows; ++y)
+    for (int x = 0; x < im.cols; ++x)
+      im.at<std::uint8_t>(y, x) =
+          cv::saturate_cast<std::uint8_t>(im.at<std::uint8_t>(y, x) + offset + noise(rng));
+}
+
 TEST(WindowedCentroid, MatchesTheStraightforwardIteration) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> frac(0, 1), radius(1.0, 4.5);
@@ -119,10 +128,7 @@ TEST(WindowedCentroid, MatchesTheStraightforwardIteration) {
   for (int trial = 0; trial < 40; ++trial) {
     const double u = 19 + frac(rng), v = 19 + frac(rng), r = radius(rng);
     cv::Mat im = spot_image(u, v, r);
-    for (int y = 0; y < im.rows; ++y)
-      for (int x = 0; x < im.cols; ++x)
-        im.at<std::uint8_t>(y, x) =
-            cv::saturate_cast<std::uint8_t>(im.at<std::uint8_t>(y, x) + noise(rng));
+    add_noise(im, 0, noise, rng);
     const double area = std::numbers::pi * r * r;
     const cv::Point2d start(u + 0.6 * (frac(rng) - 0.5), v + 0.6 * (frac(rng) - 0.5));
     const auto fast = windowed_centroid(im, start, area);
@@ -143,10 +149,7 @@ TEST(WindowedCentroid, EveryInstructionSetGivesTheSameBits) {
   for (int trial = 0; trial < 60; ++trial) {
     const double u = 19 + frac(rng), v = 19 + frac(rng), r = radius(rng);
     cv::Mat im = spot_image(u, v, r);
-    for (int y = 0; y < im.rows; ++y)
-      for (int x = 0; x < im.cols; ++x)
-        im.at<std::uint8_t>(y, x) =
-            cv::saturate_cast<std::uint8_t>(im.at<std::uint8_t>(y, x) + noise(rng));
+    add_noise(im, 0, noise, rng);
     const cv::Point2d start(u + 0.6 * (frac(rng) - 0.5), v + 0.6 * (frac(rng) - 0.5));
     const double area = std::numbers::pi * r * r;
     const auto best = detail::windowed_centroid(im, start, area, {}, detail::ColumnIsa::Best);
@@ -172,10 +175,7 @@ TEST(WindowedCentroid, BackgroundHintChangesNoBit) {
     const double u = 19 + frac(rng), v = 19 + frac(rng), r = radius(rng);
     cv::Mat im = spot_image(u, v, r);
     const int offset = trial % 4 == 0 ? 100 : 0;  // some brighter backgrounds too
-    for (int y = 0; y < im.rows; ++y)
-      for (int x = 0; x < im.cols; ++x)
-        im.at<std::uint8_t>(y, x) =
-            cv::saturate_cast<std::uint8_t>(im.at<std::uint8_t>(y, x) + offset + noise(rng));
+    add_noise(im, offset, noise, rng);
     const cv::Point2d start(u + 0.6 * (frac(rng) - 0.5), v + 0.6 * (frac(rng) - 0.5));
     const double area = std::numbers::pi * r * r;
     const auto plain = windowed_centroid(im, start, area);
