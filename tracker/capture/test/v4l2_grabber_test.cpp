@@ -152,6 +152,11 @@ class DescriptorGoesBad final : public DeviceIo {
 
  private:
   bool bad() const { return dequeued_ >= good_frames_; }
+
+ public:
+  int dequeued() const { return dequeued_; }
+
+ private:
   static int fail(int err) {
     errno = err;
     return -1;
@@ -166,15 +171,22 @@ class DescriptorGoesBad final : public DeviceIo {
 TEST(V4l2Grabber, ADescriptorThatGoesBadStopsTheGraphNamingTheDevice) {
   // EBADF is no unplug: retrying cannot help, so the graph fails with the device's error
   // (vg-tracker: exit 1 with that line) instead of spinning.
-  CaptureGraph g(std::make_shared<DescriptorGoesBad>(3, DescriptorGoesBad::Failing::Dequeue, EBADF),
-                 100);
+  const auto io =
+      std::make_shared<DescriptorGoesBad>(3, DescriptorGoesBad::Failing::Dequeue, EBADF);
+  CaptureGraph g(io, 100);
   const auto result = g.manager.wait_for(5s);
   ASSERT_TRUE(result) << "graph did not stop";
   EXPECT_EQ(result->outcome, graph::GraphOutcome::Failed);
   EXPECT_NE(result->message.find("/dev/video0: VIDIOC_DQBUF failed: Bad file descriptor"),
             std::string::npos)
       << result->message;
-  EXPECT_EQ(g.sink->indices.size(), 3u);
+  // The three good frames were read; the failure stops the graph at once, so the sink may not
+  // have taken all of them from the queue yet (a race, not a loss to assert on), but what it
+  // took are those frames, in order, and nothing after the descriptor went bad.
+  EXPECT_EQ(io->dequeued(), 3);
+  ASSERT_LE(g.sink->indices.size(), 3u);
+  for (std::size_t i = 1; i < g.sink->indices.size(); ++i)
+    EXPECT_GT(g.sink->indices[i], g.sink->indices[i - 1]);
 }
 
 TEST(V4l2Grabber, ACameraThatVanishesIsRetriedAndStopsPromptly) {
