@@ -195,12 +195,14 @@ std::vector<Stage> ours_stages(const Clip& clip, double seconds) {
                 time_per_frame([&](std::size_t k) { (void)detector.detect(clip.frames[k].image); },
                                n, seconds)});
   auto refined = blobs;
+  const pose4::WindowedCentroidParams centroid_params =
+      device::default_mouse6d_processing().centroid;  // the processor's
   st.push_back({"centre refinement (windowed centroid)",
                 time_per_frame(
                     [&](std::size_t k) {
                       for (auto& b : refined[k])
-                        if (auto c =
-                                pose4::windowed_centroid(clip.frames[k].image, b.centroid, b.area))
+                        if (auto c = pose4::windowed_centroid(clip.frames[k].image, b.centroid,
+                                                              b.area, centroid_params))
                           b.centroid = *c;
                     },
                     n, seconds)});

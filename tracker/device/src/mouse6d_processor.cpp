@@ -65,8 +65,8 @@ int Mouse6dProcessor::refine_centre(const cv::Mat& image, identify::Blob& b,
     }
   }
   if (config_.centre != CentreRefinement::Detector)
-    if (const auto c =
-            pose4::windowed_centroid_with_background(image, b.centroid, b.area, background_hint)) {
+    if (const auto c = pose4::windowed_centroid_with_background(
+            image, b.centroid, b.area, background_hint, config_.centroid)) {
       b.centroid = c->centre;
       return c->background;
     }

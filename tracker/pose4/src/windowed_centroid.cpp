@@ -16,6 +16,12 @@ namespace vg::pose4 {
 namespace {
 
 constexpr int kMaxSide = 129;  // window side limit (sigma up to 16 px)
+// After a Newton step of h px, the centre is within kNewtonBound h^2 / s of the fixed point
+// (s: the window's sigma). Measured (error x s / h^2, steps of 0.02-0.3 px): at most 0.24 on
+// noisy discs of radius 0.6-1 px (s = 0.8), 0.07 at radius 3-4, 0.13 on the 6-DOF rate
+// bench's LEDs with the float sums' ~1e-5 px included; twice that as the bound, asserted by
+// windowed_centroid_test.cpp (NewtonStepErrorIsQuadraticAndBounded).
+constexpr double kNewtonBound = 0.5;
 
 // The integers x with (x - cx)^2 + dy2 <= r2 (< r2 when strict): an interval [lo, hi], empty
 // when lo > hi, from sqrt. `origin` is an integer left of every end, so that truncation is
@@ -256,6 +262,7 @@ void column_sums(const ColumnSums& k, int i0, int i1, detail::ColumnIsa isa) {
 // and the plain C++ path the same operations in the same order (the same bits).
 struct Moments {
   double sw, swx, swy, swr2;
+  double swxx, swxy, swyy;  // the second moments apart (for Newton's step)
 };
 struct MomentInputs {
   const double* wx;
@@ -263,11 +270,11 @@ struct MomentInputs {
   double cx, bw, bwy, bwy2;
 };
 Moments window_moments(const MomentInputs& in, int i0, int i1, bool simd) {
-  double acc[4][2] = {};
+  double acc[7][2] = {};
   int i = i0;
 #if VG_POSE4_X86
   const int pairs_end = simd ? i1 : i0;  // without: every column to the plain loop
-  __m128d s0 = _mm_setzero_pd(), s1 = s0, s2 = s0, s3 = s0;
+  __m128d s0 = _mm_setzero_pd(), s1 = s0, s2 = s0, s3 = s0, s4 = s0, s5 = s0, s6 = s0;
   const __m128d bw = _mm_set1_pd(in.bw), bwy = _mm_set1_pd(in.bwy), bwy2 = _mm_set1_pd(in.bwy2);
   for (; i + 1 <= pairs_end; i += 2) {
     const __m128d dx = _mm_sub_pd(_mm_set_pd(i + 1, i), _mm_set1_pd(in.cx));
@@ -278,15 +285,22 @@ Moments window_moments(const MomentInputs& in, int i0, int i1, bool simd) {
     const __m128d cw = _mm_sub_pd(two(in.col_w), bw);
     const __m128d cwy = _mm_sub_pd(two(in.col_wy), bwy);
     const __m128d cwy2 = _mm_sub_pd(two(in.col_wy2), bwy2);
+    const __m128d wdx = _mm_mul_pd(w, dx), dx2cw = _mm_mul_pd(_mm_mul_pd(dx, dx), cw);
     s0 = _mm_add_pd(s0, _mm_mul_pd(w, cw));
-    s1 = _mm_add_pd(s1, _mm_mul_pd(_mm_mul_pd(w, dx), cw));
+    s1 = _mm_add_pd(s1, _mm_mul_pd(wdx, cw));
     s2 = _mm_add_pd(s2, _mm_mul_pd(w, cwy));
-    s3 = _mm_add_pd(s3, _mm_mul_pd(w, _mm_add_pd(_mm_mul_pd(_mm_mul_pd(dx, dx), cw), cwy2)));
+    s3 = _mm_add_pd(s3, _mm_mul_pd(w, _mm_add_pd(dx2cw, cwy2)));
+    s4 = _mm_add_pd(s4, _mm_mul_pd(w, dx2cw));
+    s5 = _mm_add_pd(s5, _mm_mul_pd(wdx, cwy));
+    s6 = _mm_add_pd(s6, _mm_mul_pd(w, cwy2));
   }
   _mm_storeu_pd(acc[0], s0);
   _mm_storeu_pd(acc[1], s1);
   _mm_storeu_pd(acc[2], s2);
   _mm_storeu_pd(acc[3], s3);
+  _mm_storeu_pd(acc[4], s4);
+  _mm_storeu_pd(acc[5], s5);
+  _mm_storeu_pd(acc[6], s6);
 #else
   (void)simd;
 #endif
@@ -297,13 +311,18 @@ Moments window_moments(const MomentInputs& in, int i0, int i1, bool simd) {
     const double cw = static_cast<double>(in.col_w[i]) - in.bw;
     const double cwy = static_cast<double>(in.col_wy[i]) - in.bwy;
     const double cwy2 = static_cast<double>(in.col_wy2[i]) - in.bwy2;
+    const double wdx = w * dx, dx2cw = dx * dx * cw;
     acc[0][lane] += w * cw;
-    acc[1][lane] += w * dx * cw;
+    acc[1][lane] += wdx * cw;
     acc[2][lane] += w * cwy;
-    acc[3][lane] += w * (dx * dx * cw + cwy2);
+    acc[3][lane] += w * (dx2cw + cwy2);
+    acc[4][lane] += w * dx2cw;
+    acc[5][lane] += wdx * cwy;
+    acc[6][lane] += w * cwy2;
   }
   return {acc[0][0] + acc[0][1], acc[1][0] + acc[1][1], acc[2][0] + acc[2][1],
-          acc[3][0] + acc[3][1]};
+          acc[3][0] + acc[3][1], acc[4][0] + acc[4][1], acc[5][0] + acc[5][1],
+          acc[6][0] + acc[6][1]};
 }
 
 }  // namespace
@@ -379,10 +398,26 @@ std::optional<WindowedCentroid> windowed_centroid(const cv::Mat& image, cv::Poin
     // step (2 for a matched window). The fixed point, the spot's centre, does not depend on it.
     const double moment = std::clamp(swr2 / sw / 2 / (s * s), 0.0, 0.5);
     const double gain = 1 / (1 - moment);
-    const cv::Point2d step(gain * swx / sw, gain * swy / sw);
+    cv::Point2d step(gain * swx / sw, gain * swy / sw);
+    // Newton's step on the window's first moments (they vanish at the fixed point): their
+    // derivatives in c are the second moments, d(swx)/dcx = swxx / s^2 - sw and so on, so the
+    // 2x2 Jacobian J costs no pixel more. The gain step above is J's value for a round
+    // gaussian spot; J itself also has the spot's ellipticity and tilt, and the error after
+    // the step is quadratic in its size h: at most newton_bound h^2 / s (measured).
+    bool newton = false;
+    if (p.newton_stop_px > 0) {
+      const double inv_s2 = 1 / (s * s);
+      const double jxx = m.swxx * inv_s2 - sw, jyy = m.swyy * inv_s2 - sw, jxy = m.swxy * inv_s2;
+      const double det = jxx * jyy - jxy * jxy;
+      if (jxx < 0 && det > 0) {  // negative definite: the moments' zero is a true centre
+        step = {-(jyy * swx - jxy * swy) / det, -(jxx * swy - jxy * swx) / det};
+        newton = true;
+      }
+    }
     c += step;
     if (cv::norm(c - start) > s + 1) return std::nullopt;
     if (std::abs(step.x) < p.tolerance_px && std::abs(step.y) < p.tolerance_px) break;
+    if (newton && kNewtonBound * (step.x * step.x + step.y * step.y) / s <= p.newton_stop_px) break;
   }
   return WindowedCentroid{c, background};
 }

@@ -152,16 +152,68 @@ TEST(WindowedCentroid, EveryInstructionSetGivesTheSameBits) {
     add_noise(im, 0, noise, rng);
     const cv::Point2d start(u + 0.6 * (frac(rng) - 0.5), v + 0.6 * (frac(rng) - 0.5));
     const double area = std::numbers::pi * r * r;
-    const auto best = detail::windowed_centroid(im, start, area, {}, detail::ColumnIsa::Best);
-    for (const auto isa : {detail::ColumnIsa::Sse2, detail::ColumnIsa::Scalar}) {
-      const auto other = detail::windowed_centroid(im, start, area, {}, isa);
-      ASSERT_EQ(best.has_value(), other.has_value()) << trial;
-      if (best) {
-        EXPECT_EQ(best->x, other->x) << trial;
-        EXPECT_EQ(best->y, other->y) << trial;
+    WindowedCentroidParams newton;
+    newton.newton_stop_px = 2e-4;
+    for (const WindowedCentroidParams& p : {WindowedCentroidParams{}, newton}) {
+      const auto best = detail::windowed_centroid(im, start, area, p, detail::ColumnIsa::Best);
+      for (const auto isa : {detail::ColumnIsa::Sse2, detail::ColumnIsa::Scalar}) {
+        const auto other = detail::windowed_centroid(im, start, area, p, isa);
+        ASSERT_EQ(best.has_value(), other.has_value()) << trial;
+        if (best) {
+          EXPECT_EQ(best->x, other->x) << trial;
+          EXPECT_EQ(best->y, other->y) << trial;
+        }
       }
     }
   }
+}
+
+// Newton's step (newton_stop_px > 0): the error left after one step of h px is within
+// 0.5 h^2 / sigma of the fixed point (the bound the stop relies on; plus the float sums'
+// ~1e-5 px), the iteration ends within newton_stop_px of it, and from a start as near as a
+// detector's centroid usually is (<= 0.015 px; sigma >= 1.4 px) it ends after that one step.
+TEST(WindowedCentroid, NewtonStepErrorIsQuadraticAndBounded) {
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> frac(0, 1), radius(0.6, 4.0),
+      angle(0, 2 * std::numbers::pi);
+  std::normal_distribution<double> noise(0, 2);
+  WindowedCentroidParams converged;  // the gain steps to the last bit
+  converged.iterations = 60;
+  converged.tolerance_px = 0;
+  WindowedCentroidParams newton;
+  newton.newton_stop_px = 2e-4;
+  WindowedCentroidParams one_step = newton;
+  one_step.iterations = 1;
+  int checked = 0, near_starts = 0, one_step_ends = 0;
+  for (int trial = 0; trial < 120; ++trial) {
+    const double u = 19 + frac(rng), v = 19 + frac(rng), r = radius(rng);
+    cv::Mat im = spot_image(u, v, r);
+    add_noise(im, 0, noise, rng);
+    const double area = std::numbers::pi * r * r;
+    const double s = std::max(0.8, 0.35 * 2 * r);  // the window's sigma (default params)
+    for (const double offset : {0.002, 0.01, 0.02, 0.05, 0.1, 0.2, 0.3}) {
+      const double a = angle(rng);
+      const cv::Point2d start(u + offset * std::cos(a), v + offset * std::sin(a));
+      const auto fixed = windowed_centroid(im, start, area, converged);
+      const auto first = windowed_centroid(im, start, area, one_step);
+      const auto full = windowed_centroid(im, start, area, newton);
+      ASSERT_EQ(fixed.has_value(), full.has_value()) << trial;
+      if (!fixed) continue;
+      ASSERT_TRUE(first) << trial;
+      ++checked;
+      const double h = cv::norm(*first - start);
+      EXPECT_LT(cv::norm(*first - *fixed), 0.5 * h * h / s + 2e-5)
+          << trial << " r " << r << " step " << h;
+      EXPECT_LT(cv::norm(*full - *fixed), newton.newton_stop_px + 2e-5) << trial << " r " << r;
+      if (cv::norm(start - *fixed) <= 0.015 && r >= 2) {
+        ++near_starts;
+        one_step_ends += *full == *first;
+      }
+    }
+  }
+  EXPECT_GT(checked, 500);
+  EXPECT_GT(near_starts, 50);
+  EXPECT_EQ(one_step_ends, near_starts);
 }
 
 // The background hint changes only the cost of the ring median: any hint (none, far below,

@@ -22,6 +22,7 @@
 #include "vg/filter/pose_filter.hpp"
 #include "vg/identify/identifier.hpp"
 #include "vg/identify/trigger_debouncer.hpp"
+#include "vg/pose4/windowed_centroid.hpp"
 #include "vg/pose6/autocal_pose_solver.hpp"
 #include "vg/pose6/calibrated_pose_solver.hpp"
 
@@ -50,6 +51,10 @@ struct RoiTracking {
 struct Mouse6dProcessing {
   detect::DetectParams detect{};  // see default_mouse6d_processing
   CentreRefinement centre{CentreRefinement::Windowed};
+  // The windowed centroid: Newton's steps, stopped once the error they leave is bounded below
+  // 2e-4 px (pose4::WindowedCentroidParams::newton_stop_px): one step from the detector's
+  // centroid for ~95% of the LEDs, where the plain gain steps took two.
+  pose4::WindowedCentroidParams centroid{.newton_stop_px = 2e-4};
   detect::SpotFitParams spot_fit{};
   identify::Pattern pattern{identify::default_pattern()};  // or identify::load_pattern(file)
   identify::IdentifyRules identify{};

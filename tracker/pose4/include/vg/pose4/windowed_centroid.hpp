@@ -16,7 +16,13 @@ struct WindowedCentroidParams {
   double min_sigma_px{0.8};  // window sigma: max(min, sigma_per_diameter x equivalent diameter)
   double sigma_per_diameter{0.35};
   int iterations{8};
-  double tolerance_px{1e-3};
+  double tolerance_px{1e-3};  // stop after a step below this on both axes
+  // > 0: each step is Newton's on the window's first moments (from the second moments the
+  // step computes anyway), and the iteration also stops when the error left after a step,
+  // bounded by its size h (0.5 h^2 / sigma: quadratic convergence, the constant measured with
+  // a factor 2 of margin), is below this: one step instead of two from a detector's centroid
+  // (h ~ 0.01-0.07 px). 0: the gain step alone (the same bits as before the option existed).
+  double newton_stop_px{0};
 };
 
 // Refines `start` (e.g. a detector's centroid) for a spot of `area_px` pixels in an 8-bit
