@@ -37,3 +37,9 @@ if(VG_BUILD_TESTS)
     add_dependencies(${t} vg-tracker vg-echo vg-calibrate vg-measure)
   endforeach()
 endif()
+
+# run_tracker in-process on the FAKE V4L2 camera of the capture tests (no camera here).
+vg_add_gtest(vg_tracker_camera_stall_test
+  SOURCES camera_stall_test.cpp
+  LIBS vg_tracker_app vg_capture_fake nlohmann_json::nlohmann_json
+  TIMEOUT 60)

@@ -134,6 +134,9 @@ TEST_F(BadInput, ConfigValuesOutOfRangeNameTheFileKeyAndLine) {
       {"domain: 999\nmode: mouse6d\n", "'domain' must be 0..232, got 999 (line 1)"},
       {"mode: mouse9d\n", "'mode': unknown mode 'mouse9d' (mouse4d, mouse6d, laser) (line 1)"},
       {"mode: mouse6d\nfilter: ~\n", "'filter': unknown filter"},
+      {"mode: mouse6d\nstall_timeout: 0.001\n",
+       "'stall_timeout' must be 0 (from the frame rate) or 0.01 to 3600 seconds, got 0.001 (line "
+       "2)"},
   };
   for (const auto& [text, expected] : cases) {
     write("c.yaml", text);
@@ -180,6 +183,8 @@ TEST_F(BadInput, OutOfRangeFlagValues) {
   expect_failure("--mode mouse6d --fps 0" + src, 2, "--fps must be in (0, 1000], got 0");
   expect_failure("--mode mouse6d --width 100000" + src, 2, "--width and --height must be 1..16384");
   expect_failure("--mode mouse6d --exposure -5" + src, 2, "--exposure must be positive");
+  expect_failure("--mode mouse6d --stall-timeout -1" + src, 2, "--stall-timeout must be 0");
+  expect_failure("--mode mouse6d --stall-timeout nan" + src, 2, "--stall-timeout must be 0");
   // A screen this large used to run and publish nothing at all (no screen, no cursor), exit 0.
   expect_failure("--mode laser --screen 2147483647x2147483647", 2, "at most 65536 a side");
 }

@@ -18,10 +18,12 @@ std::string default_source(Mode mode) {
   return {};
 }
 
-io::SourceRegistry make_source_registry(const DeviceOptions& device, LinkListener link) {
+io::SourceRegistry make_source_registry(const DeviceOptions& device, LinkListener link,
+                                        std::shared_ptr<capture::DeviceIo> device_io) {
   io::SourceRegistry registry = io::SourceRegistry::with_builtins();
   synth::register_synthetic_sources(registry);
-  registry.add("v4l2", [device, link](const io::SourceSpec& spec) {
+  if (!device_io) device_io = capture::system_device_io();
+  registry.add("v4l2", [device, link, device_io](const io::SourceSpec& spec) {
     capture::CaptureSettings s;
     s.device = spec.target;
     s.width = device.width;
@@ -32,9 +34,10 @@ io::SourceRegistry make_source_registry(const DeviceOptions& device, LinkListene
     s.manual_controls = !device.auto_controls;
     s.exposure = device.exposure;
     s.gain = device.gain;
+    s.stall_timeout_ms = static_cast<int>(device.stall_timeout_s * 1000.0 + 0.5);
     std::unique_ptr<capture::V4l2Grabber> g;
     try {
-      g = std::make_unique<capture::V4l2Grabber>(capture::system_device_io(), s);
+      g = std::make_unique<capture::V4l2Grabber>(device_io, s);
     } catch (const capture::CaptureError& e) {
       throw io::SourceError(e.what());
     }

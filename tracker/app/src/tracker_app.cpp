@@ -29,11 +29,14 @@ namespace {
 
 using publish::SampleBatch;
 
-// The camera link state of one device, written by the grabber's thread.
+// The camera link state of one device, written by the grabber's thread: lost (unplugged) or
+// stalled (open but silent) with the camera's message, and the recovery, which the next
+// status report carries once.
 struct LinkStatus {
   std::mutex m;
   std::string message;
   bool lost{false};
+  std::string recovered;
 };
 
 struct DeviceRun {
@@ -59,7 +62,8 @@ class Failure : public std::runtime_error {
   int code_;
 };
 
-void open_inputs(const TrackerOptions& o, std::vector<DeviceRun>& runs) {
+void open_inputs(const TrackerOptions& o, std::vector<DeviceRun>& runs,
+                 const std::shared_ptr<capture::DeviceIo>& device_io) {
   for (const auto& d : o.devices) {
     DeviceRun run;
     run.options = d;
@@ -67,18 +71,22 @@ void open_inputs(const TrackerOptions& o, std::vector<DeviceRun>& runs) {
     const bool synthetic_default = d.source.empty();
     const std::string src = synthetic_default ? default_source(d.mode) : d.source;
     try {
-      const io::SourceRegistry registry =
-          make_source_registry(d, [link](const capture::LinkEvent& e) {
+      const io::SourceRegistry registry = make_source_registry(
+          d,
+          [link](const capture::LinkEvent& e) {
+            // One line per event: a stall is one event however many restarts it takes.
             std::lock_guard l(link->m);
-            link->lost = e.state != capture::LinkState::Streaming;
-            link->message =
-                e.state == capture::LinkState::Streaming ? "camera streaming" : e.message;
+            const bool streaming = e.state == capture::LinkState::Streaming;
+            if (streaming && link->lost) link->recovered = e.message;
+            link->lost = !streaming;
+            link->message = streaming ? "camera streaming" : e.message;
             std::cerr << "vg-tracker: " << e.message
                       << (e.retry_in.count()
                               ? ", retrying in " + std::to_string(e.retry_in.count()) + " ms"
                               : "")
                       << '\n';
-          });
+          },
+          device_io);
       run.source = registry.open(src);
     } catch (const std::exception& e) {
       throw Failure(kExitInput, std::string("source: ") + e.what());
@@ -123,9 +131,15 @@ record::StatusSample status_of(DeviceRun& run, const std::string& extra, TapSnap
   s.latency_us = tap.latency_mean_us;
   s.state = tap.batches == 0 ? record::TrackingState::Initialising : tap.state;
   {
+    // A lost or stalled camera: the device is lost (no pose is published while no frame
+    // comes), whatever its last pose said.
     std::lock_guard l(run.link->m);
     s.message = run.link->lost ? run.link->message : extra;
     if (run.link->lost) s.state = record::TrackingState::Lost;
+    if (!run.link->lost && !run.link->recovered.empty()) {
+      s.message = run.link->recovered + (extra.empty() ? "" : "; " + extra);
+      run.link->recovered.clear();
+    }
   }
   return s;
 }
@@ -217,14 +231,14 @@ int exit_code_for(const graph::GraphResult& r) {
 
 }  // namespace
 
-int run_tracker(const TrackerOptions& o) {
+int run_tracker(const TrackerOptions& o, std::shared_ptr<capture::DeviceIo> device_io) {
   std::vector<DeviceRun> runs;
   std::optional<dds::Participant> participant;
   graph::NodeManager manager;
   publish::JsonlBatchRecorderNode* recorder = nullptr;  // owned by the manager
   try {
     // 1. Inputs: nothing is created on disk or on the network before they all open.
-    open_inputs(o, runs);
+    open_inputs(o, runs, device_io);
     // 2. DDS.
     if (o.dds) {
       try {

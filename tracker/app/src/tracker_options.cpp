@@ -38,9 +38,9 @@ Mode parse_mode_or_throw(const std::string& text) {
 }
 
 const std::set<std::string> kDeviceKeys = {
-    "mode",      "source",    "camera",        "fov",     "device", "screen", "filter",
-    "device_id", "threshold", "record_video",  "width",   "height", "fps",    "pixel_format",
-    "exposure",  "gain",      "auto_controls", "autocal", "roi"};
+    "mode",      "source",    "camera",        "fov",     "device", "screen",       "filter",
+    "device_id", "threshold", "record_video",  "width",   "height", "fps",          "pixel_format",
+    "exposure",  "gain",      "auto_controls", "autocal", "roi",    "stall_timeout"};
 const std::set<std::string> kGlobalKeys = {"domain",          "dds",   "record",  "duration",
                                            "status_interval", "quiet", "preview", "preview_dump",
                                            "devices"};
@@ -97,6 +97,7 @@ bool valid_fps(double v) { return v > 0 && v <= 1000; }
 bool valid_domain(int v) { return v >= 0 && v <= 232; }
 bool valid_duration(double v) { return std::isfinite(v) && v >= 0 && v <= 1e8; }
 bool valid_interval(double v) { return std::isfinite(v) && v > 0 && v <= 1e6; }
+bool valid_stall_timeout(double v) { return v == 0 || (v >= 0.01 && v <= 3600); }
 
 void load_device(const YAML::Node& node, DeviceOptions& d, const std::string& where,
                  bool allow_globals) {
@@ -152,6 +153,9 @@ void load_device(const YAML::Node& node, DeviceOptions& d, const std::string& wh
       d.autocal = as<bool>(v, key, where);
     else if (key == "roi")
       d.roi = as<bool>(v, key, where);
+    else if (key == "stall_timeout")
+      d.stall_timeout_s = checked<double>(v, key, where, valid_stall_timeout,
+                                          "0 (from the frame rate) or 0.01 to 3600 seconds");
   }
 }
 
@@ -173,6 +177,8 @@ void validate(const TrackerOptions& o) {
     if (!d.pixel_format.empty() && d.pixel_format != "grey" && d.pixel_format != "yuyv" &&
         d.pixel_format != "mjpeg")
       throw UsageError("unknown pixel format '" + d.pixel_format + "' (grey, yuyv, mjpeg)");
+    if (!valid_stall_timeout(d.stall_timeout_s))
+      throw UsageError("--stall-timeout must be 0 (from the frame rate) or 0.01 to 3600 seconds");
     if (!ids.insert(d.device_id).second)
       throw UsageError("two devices share the device id '" + d.device_id + "'");
   }
@@ -363,6 +369,10 @@ std::optional<TrackerOptions> parse_command_line(int argc, char** argv) {
   device_opt(app.add_flag("--auto-controls", d.auto_controls,
                           "V4L2: leave auto exposure/gain/white balance on"),
              [&](DeviceOptions& x) { x.auto_controls = d.auto_controls; });
+  device_opt(app.add_option("--stall-timeout", d.stall_timeout_s,
+                            "V4L2: seconds without a frame before the camera is reported stalled "
+                            "and restarted (default 0: max(1 s, 10 frame periods))"),
+             [&](DeviceOptions& x) { x.stall_timeout_s = d.stall_timeout_s; });
 
   TrackerOptions cli;
   bool no_dds = false;

@@ -35,6 +35,9 @@ struct DeviceOptions {
   std::string pixel_format;  // grey | yuyv | mjpeg; empty: first the camera offers
   std::optional<int> exposure, gain;
   bool auto_controls{false};  // leave the camera's auto exposure / gain / white balance on
+  // No frame for this long: the camera is reported stalled and its stream restarted.
+  // 0: max(1 s, 10 frame periods) of the rate the camera gives.
+  double stall_timeout_s{0};
 };
 
 struct TrackerOptions {

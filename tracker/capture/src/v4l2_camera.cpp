@@ -198,10 +198,10 @@ void V4l2Camera::close() noexcept {
   fd_ = -1;
 }
 
-std::optional<Frame> V4l2Camera::grab() {
+std::optional<Frame> V4l2Camera::grab(int timeout_ms) {
   if (!is_open())
     throw CaptureError(CaptureErrorKind::Io, settings_.device + ": grab on a closed camera");
-  const int ready = io_->poll(fd_, settings_.poll_timeout_ms);
+  const int ready = io_->poll(fd_, timeout_ms);
   if (ready == -1) throw errno_error(settings_.device, "poll", errno);
   if (ready == 0) return std::nullopt;
 

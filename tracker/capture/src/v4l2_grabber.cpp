@@ -18,9 +18,11 @@ V4l2Grabber::V4l2Grabber(std::shared_ptr<DeviceIo> io, CaptureSettings settings,
       std::make_unique<ReconnectingCamera>(std::move(io), std::move(settings), policy, sleeper);
   camera_->on_event([this](const LinkEvent& e) {
     std::lock_guard l(listener_m_);
+    last_event_ = e;
     if (listener_) listener_(e);
   });
-  // The first grab opens the device; a missing device or a refused format throws here.
+  // The first grab opens the device; a missing device or a refused format throws here. A
+  // camera that opens but stays silent ends this loop after the stall timeout (Stalled).
   while (!first_) {
     first_ = camera_->grab();
     if (!first_ && camera_->state() != LinkState::Streaming) break;
@@ -31,6 +33,8 @@ V4l2Grabber::V4l2Grabber(std::shared_ptr<DeviceIo> io, CaptureSettings settings,
 void V4l2Grabber::on_link_event(std::function<void(const LinkEvent&)> listener) {
   std::lock_guard l(listener_m_);
   listener_ = std::move(listener);
+  if (listener_ && last_event_ && last_event_->state != LinkState::Streaming)
+    listener_(*last_event_);
 }
 
 std::string V4l2Grabber::describe() const {

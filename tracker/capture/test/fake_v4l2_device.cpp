@@ -4,9 +4,13 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <chrono>
 #include <cstring>
+#include <thread>
 
 #include <opencv2/imgcodecs.hpp>
+
+#include "vg/core/clock.hpp"
 
 namespace vg::capture::testing {
 namespace {
@@ -26,11 +30,40 @@ int FakeV4l2Device::fail(int err) {
 }
 
 cv::Mat FakeV4l2Device::scene(std::int64_t n) const {
+  if (spec_.image.rows == static_cast<int>(fmt_.height) &&
+      spec_.image.cols == static_cast<int>(fmt_.width) && spec_.image.type() == CV_8UC1)
+    return spec_.image;
   cv::Mat img(static_cast<int>(fmt_.height), static_cast<int>(fmt_.width), CV_8UC1);
   for (int y = 0; y < img.rows; ++y)
     for (int x = 0; x < img.cols; ++x)
       img.at<std::uint8_t>(y, x) = static_cast<std::uint8_t>((x / 8 + y / 8 + n * 16) % 200 + 20);
   return img;
+}
+
+std::int64_t FakeV4l2Device::now_ns() const {
+  return spec_.real_time ? monotonic_now_ns() : virtual_ns_;
+}
+
+void FakeV4l2Device::go_silent(int after_frames, std::int64_t for_ms, int restarts) {
+  silent_after_ = after_frames;
+  silent_for_ns_ = for_ms < 0 ? -1 : for_ms * 1'000'000;
+  silent_restarts_ = restarts;
+  if (after_frames == 0) start_silence();
+}
+
+void FakeV4l2Device::start_silence() {
+  silent_after_ = -1;
+  silent_ = true;
+  silent_since_ns_ = now_ns();
+  streamons_at_silence_ = streamons_;
+}
+
+void FakeV4l2Device::update_silence() {
+  if (!silent_) return;
+  const bool timed_out = silent_for_ns_ >= 0 && now_ns() - silent_since_ns_ >= silent_for_ns_;
+  const bool restarted =
+      silent_restarts_ >= 0 && streamons_ - streamons_at_silence_ >= silent_restarts_;
+  if (timed_out || restarted) silent_ = false;
 }
 
 int FakeV4l2Device::open(const std::string& path, int /*flags*/) {
@@ -179,7 +212,8 @@ int FakeV4l2Device::ioctl(int fd, unsigned long request, void* arg) {
     }
     case VIDIOC_DQBUF: {
       auto* b = static_cast<v4l2_buffer*>(arg);
-      if (!streaming_ || queued_.empty()) return fail(EAGAIN);
+      update_silence();
+      if (!streaming_ || queued_.empty() || silent_) return fail(EAGAIN);
       if (unplug_after_ >= 0 && since_plug_ >= unplug_after_) {
         plugged_ = false;
         unplug_after_ = -1;
@@ -192,21 +226,25 @@ int FakeV4l2Device::ioctl(int fd, unsigned long request, void* arg) {
       b->index = index;
       b->bytesused = bytesused_[index];
       b->flags = spec_.timestamp_flags;
-      if (corrupt_next_) {
+      if (corrupt_next_ || corrupt_all_) {
         b->flags |= V4L2_BUF_FLAG_ERROR;
         corrupt_next_ = false;
       }
-      const std::int64_t ns = stamp_ns(sent_);
+      if (!spec_.real_time) virtual_ns_ += spec_.frame_period_ns;
+      last_frame_ns_ = now_ns();
+      const std::int64_t ns = spec_.real_time ? last_frame_ns_ : stamp_ns(sent_);
       b->timestamp.tv_sec = static_cast<time_t>(ns / 1'000'000'000);
       b->timestamp.tv_usec = static_cast<suseconds_t>((ns % 1'000'000'000) / 1000);
       b->sequence = static_cast<std::uint32_t>(sent_);
       ++sent_;
       ++since_plug_;
+      if (silent_after_ > 0 && --silent_after_ == 0) start_silence();
       return 0;
     }
     case VIDIOC_STREAMON:
       if (buffers_.empty()) return fail(EINVAL);
       streaming_ = true;
+      ++streamons_;
       return 0;
     case VIDIOC_STREAMOFF:
       streaming_ = false;
@@ -237,10 +275,32 @@ int FakeV4l2Device::munmap(void* /*addr*/, std::size_t /*length*/) {
   return 0;
 }
 
-int FakeV4l2Device::poll(int fd, int /*timeout_ms*/) {
+int FakeV4l2Device::poll(int fd, int timeout_ms) {
   if (!open_fds_.count(fd)) return fail(EBADF);
   if (!plugged_) return fail(ENODEV);
-  return streaming_ && !queued_.empty() ? 1 : 0;
+  update_silence();
+  const bool ready = streaming_ && !queued_.empty() && !silent_;
+  if (!spec_.real_time) {
+    if (ready) return 1;
+    // Waits out the timeout, or until a silence that ends by time ends within it.
+    const std::int64_t timeout_end =
+        virtual_ns_ + static_cast<std::int64_t>(timeout_ms) * 1'000'000;
+    const std::int64_t silence_end =
+        silent_ && silent_for_ns_ >= 0 ? silent_since_ns_ + silent_for_ns_ : timeout_end;
+    virtual_ns_ = std::min(timeout_end, std::max(virtual_ns_, silence_end));
+    update_silence();
+    return streaming_ && !queued_.empty() && !silent_ ? 1 : 0;
+  }
+  if (!ready) {
+    // Like poll(2) timing out, in slices so that the end of a silence is seen (a caller
+    // polls again after 0).
+    std::this_thread::sleep_for(std::chrono::milliseconds(std::clamp(timeout_ms, 0, 10)));
+    return 0;
+  }
+  const std::int64_t due = last_frame_ns_ + spec_.frame_period_ns;
+  const std::int64_t wait = due - monotonic_now_ns();
+  if (wait > 0) std::this_thread::sleep_for(std::chrono::nanoseconds(wait));
+  return 1;
 }
 
 }  // namespace vg::capture::testing

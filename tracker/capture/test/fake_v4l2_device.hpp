@@ -1,10 +1,16 @@
 #pragma once
 // A FAKE V4L2 device for tests: these machines have no camera. It answers the ioctls the
 // capture code uses the way a UVC webcam driver does (format negotiation, frame intervals,
-// controls, mmap streaming with monotonic buffer stamps) and can be unplugged and replugged.
-// Single-threaded: the test drives it from the capturing thread.
+// controls, mmap streaming with monotonic buffer stamps), can be unplugged and replugged, and
+// can go silent (open and streaming, but no frame). It keeps its own clock (now_ns()): a
+// virtual one by default (a frame dequeued advances it by the frame period, a poll that finds
+// nothing by its timeout, so nothing waits), or the real monotonic clock with
+// FakeDeviceSpec::real_time (polls then sleep and frames come at the frame period).
+// Single-threaded: the test sets it up, then only the capturing thread uses it (stream_starts()
+// may be read from another thread).
 #include <linux/videodev2.h>
 
+#include <atomic>
 #include <cstdint>
 #include <deque>
 #include <map>
@@ -34,6 +40,12 @@ struct FakeDeviceSpec {
                                    V4L2_CID_WHITE_BALANCE_TEMPERATURE};
   std::int64_t first_stamp_ns{5'000'000'000};
   std::int64_t frame_period_ns{16'666'000};
+  // Real time: poll sleeps (its timeout, in slices of at most 10 ms, when nothing comes; until
+  // the next frame is due otherwise) and buffers carry the real dequeue time as stamp.
+  bool real_time{false};
+  // When set (CV_8UC1 of the negotiated size): what every frame shows, instead of the
+  // moving test pattern of scene(n).
+  cv::Mat image;
 };
 
 class FakeV4l2Device final : public DeviceIo {
@@ -52,6 +64,16 @@ class FakeV4l2Device final : public DeviceIo {
   // Unplug on its own once this many frames have been dequeued since the last (re)plug.
   void unplug_after(int frames) { unplug_after_ = frames; }
   void mark_next_frame_corrupt() { corrupt_next_ = true; }
+  // Goes silent after `after_frames` more frames are dequeued: still open and streaming, but
+  // no buffer is filled (poll times out). Silent until `for_ms` of the fake's clock have passed
+  // (-1: no end by time) or the stream was started `restarts` more times (-1: a restart does
+  // not help); with both -1, silent for good.
+  void go_silent(int after_frames, std::int64_t for_ms = -1, int restarts = -1);
+  // Every buffer from now on carries the error flag (a camera sending only broken frames).
+  void corrupt_every_frame(bool on) { corrupt_all_ = on; }
+  bool silent() const { return silent_; }
+  std::int64_t now_ns() const;
+  int stream_starts() const { return streamons_; }
 
   const std::map<std::uint32_t, int>& control_values() const { return control_values_; }
   int open_count() const { return opens_; }
@@ -71,6 +93,8 @@ class FakeV4l2Device final : public DeviceIo {
  private:
   int fail(int err);
   void fill(std::uint32_t index);
+  void start_silence();
+  void update_silence();
 
   FakeDeviceSpec spec_;
   bool plugged_{true};
@@ -89,6 +113,17 @@ class FakeV4l2Device final : public DeviceIo {
   std::size_t mapped_{0};
   bool streaming_{false};
   std::int64_t sent_{0};
+  bool corrupt_all_{false};
+  // Silence: counting down, then silent since silent_since_ns_ until its end.
+  int silent_after_{-1};
+  std::int64_t silent_for_ns_{-1};
+  int silent_restarts_{-1};
+  bool silent_{false};
+  std::int64_t silent_since_ns_{0};
+  std::atomic<int> streamons_{0};  // read by a test while a grabber thread streams
+  int streamons_at_silence_{0};
+  std::int64_t virtual_ns_{0};
+  std::int64_t last_frame_ns_{0};  // real time: when the last buffer was dequeued
 };
 
 }  // namespace vg::capture::testing

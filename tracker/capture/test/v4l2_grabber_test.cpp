@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <functional>
@@ -46,9 +47,10 @@ struct CaptureGraph {
   Collect* sink{nullptr};
 
   CaptureGraph(std::shared_ptr<DeviceIo> io, std::size_t limit,
-               const std::function<void(V4l2Grabber&)>& before_start = {}) {
-    grabber =
-        &manager.make<V4l2Grabber>(std::move(io), CaptureSettings{}, BackoffPolicy{1ms, 4ms, 2.0});
+               const std::function<void(V4l2Grabber&)>& before_start = {},
+               CaptureSettings settings = {}) {
+    grabber = &manager.make<V4l2Grabber>(std::move(io), std::move(settings),
+                                         BackoffPolicy{1ms, 4ms, 2.0});
     if (before_start) before_start(*grabber);
     auto& queue = manager.make<graph::QueueBuffer<Frame>>("frames");
     sink = &manager.make<Collect>(manager, limit);
@@ -215,6 +217,90 @@ TEST(V4l2Grabber, ACameraThatVanishesIsRetriedAndStopsPromptly) {
   EXPECT_EQ(g.sink->indices.size(), 3u);
   std::lock_guard l(m);
   EXPECT_NE(last_message.find("/dev/video0"), std::string::npos) << last_message;
+}
+
+// The FAKE camera (test only) in real time (its polls sleep, frames come at its period), going
+// silent; a 100 ms stall timeout keeps these short.
+CaptureSettings short_stall() {
+  CaptureSettings s;
+  s.stall_timeout_ms = 100;
+  return s;
+}
+
+std::shared_ptr<testing::FakeV4l2Device> real_time_camera() {
+  testing::FakeDeviceSpec spec;
+  spec.real_time = true;
+  spec.frame_period_ns = 5'000'000;
+  return std::make_shared<testing::FakeV4l2Device>(spec);
+}
+
+// Link events as the tracker's listener sees them (on the grabber's thread).
+struct EventLog {
+  std::mutex m;
+  std::vector<LinkEvent> events;
+  void add(const LinkEvent& e) {
+    std::lock_guard l(m);
+    events.push_back(e);
+  }
+  int count(LinkState s) {
+    std::lock_guard l(m);
+    return static_cast<int>(std::count_if(events.begin(), events.end(),
+                                          [&](const LinkEvent& e) { return e.state == s; }));
+  }
+};
+
+TEST(V4l2Grabber, ACameraThatGoesSilentIsReportedRestartedAndResumes) {
+  auto dev = real_time_camera();
+  dev->go_silent(5, -1, 1);  // a driver hang that a stream restart cures
+  EventLog log;
+  CaptureGraph g(
+      dev, 12,
+      [&](V4l2Grabber& grabber) { grabber.on_link_event([&](const LinkEvent& e) { log.add(e); }); },
+      short_stall());
+  const auto result = g.manager.wait_for(5s);
+  ASSERT_TRUE(result) << "graph did not stop";
+  EXPECT_TRUE(result->ok()) << result->message;
+  ASSERT_EQ(g.sink->indices.size(), 12u);
+  for (std::size_t i = 0; i < g.sink->indices.size(); ++i)
+    EXPECT_EQ(g.sink->indices[i], static_cast<std::int64_t>(i));  // counting on, none made up
+  EXPECT_EQ(dev->stream_starts(), 2);
+  EXPECT_EQ(log.count(LinkState::Stalled), 1);
+  std::lock_guard l(log.m);
+  ASSERT_FALSE(log.events.empty());
+  EXPECT_EQ(log.events.back().state, LinkState::Streaming);
+  EXPECT_NE(log.events.back().message.find("frames again after"), std::string::npos)
+      << log.events.back().message;
+}
+
+TEST(V4l2Grabber, ACameraSilentFromTheStartIsReportedAndStopsPromptly) {
+  // Opens, streams, never sends a frame. Before: the grabber's constructor waited for the
+  // first frame for ever. Now it gives up after the stall timeout, and the stall reaches a
+  // listener set afterwards (the tracker sets it once the source is open).
+  auto dev = real_time_camera();
+  dev->go_silent(0);
+  EventLog log;
+  const auto opened = std::chrono::steady_clock::now();
+  CaptureGraph g(
+      dev, 100,
+      [&](V4l2Grabber& grabber) {
+        EXPECT_LT(std::chrono::steady_clock::now() - opened, 2s);
+        grabber.on_link_event([&](const LinkEvent& e) { log.add(e); });
+      },
+      short_stall());
+  EXPECT_EQ(log.count(LinkState::Stalled), 1);
+  const auto deadline = std::chrono::steady_clock::now() + 3s;
+  while (dev->stream_starts() < 4 && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(5ms);
+  EXPECT_GE(dev->stream_starts(), 4) << "the stream is not restarted while silent";
+  const auto stop_asked = std::chrono::steady_clock::now();
+  g.manager.request_stop();
+  const auto result = g.manager.wait_for(5s);
+  ASSERT_TRUE(result) << "graph did not stop";
+  EXPECT_EQ(result->outcome, graph::GraphOutcome::Stopped) << result->message;
+  EXPECT_LT(std::chrono::steady_clock::now() - stop_asked, 1s);
+  EXPECT_TRUE(g.sink->indices.empty());
+  EXPECT_EQ(log.count(LinkState::Stalled), 1);  // reported once, not per restart
+  EXPECT_EQ(log.count(LinkState::Streaming), 0);
 }
 
 }  // namespace

@@ -23,6 +23,13 @@ struct CaptureSettings {
   std::optional<int> gain;             // V4L2_CID_GAIN, driver units
   std::optional<int> white_balance_k;  // V4L2_CID_WHITE_BALANCE_TEMPERATURE, kelvin
   int poll_timeout_ms{1000};
+  // A camera that stays open but sends no usable frame for this long is reported as stalled
+  // and restarted (ReconnectingCamera). 0: max(1 s, 10 frame periods) of the negotiated rate.
+  int stall_timeout_ms{0};
 };
+
+// The stall timeout in force: settings.stall_timeout_ms, or max(1 s, 10 frame periods) of
+// `negotiated_fps` (the driver's rate; the requested one when the driver reports none).
+int effective_stall_timeout_ms(const CaptureSettings& settings, double negotiated_fps);
 
 }  // namespace vg::capture

@@ -47,9 +47,11 @@ class V4l2Camera {
   void close() noexcept;
   bool is_open() const noexcept { return fd_ >= 0; }
 
-  // Waits up to settings.poll_timeout_ms for the next frame. nullopt on timeout or a corrupt
-  // frame (counted). Throws CaptureError (Disconnected when the device disappears).
-  std::optional<Frame> grab();
+  // Waits up to settings.poll_timeout_ms (or timeout_ms) for the next frame. nullopt on
+  // timeout or a corrupt frame (counted). Throws CaptureError (Disconnected when the device
+  // disappears).
+  std::optional<Frame> grab() { return grab(settings_.poll_timeout_ms); }
+  std::optional<Frame> grab(int timeout_ms);
 
   const NegotiatedFormat& format() const noexcept { return format_; }
   const std::vector<ControlResult>& controls() const noexcept { return controls_; }

@@ -1,7 +1,7 @@
 #pragma once
 // The V4L2 camera as a Vision Graph grabber (a live source: feed it into a QuickBuffer). It
-// survives unplugging (ReconnectingCamera) and reports the link state to a listener, which the
-// tracker forwards to its status line and status topic.
+// survives unplugging and stalls (ReconnectingCamera) and reports the link state to a
+// listener, which the tracker forwards to stderr, its status line and status topic.
 #include <atomic>
 #include <functional>
 #include <memory>
@@ -22,6 +22,8 @@ class V4l2Grabber final : public graph::Grabber<Frame> {
   V4l2Grabber(std::shared_ptr<DeviceIo> io, CaptureSettings settings, BackoffPolicy policy = {},
               std::string node_name = "v4l2");
 
+  // A loss or stall that happened while the constructor opened the camera (a camera silent
+  // from the start) is passed to the new listener at once.
   void on_link_event(std::function<void(const LinkEvent&)> listener);
   const NegotiatedFormat& format() const noexcept { return format_; }
   std::string describe() const;
@@ -35,6 +37,7 @@ class V4l2Grabber final : public graph::Grabber<Frame> {
   std::optional<Frame> first_;
   std::mutex listener_m_;
   std::function<void(const LinkEvent&)> listener_;
+  std::optional<LinkEvent> last_event_;
 };
 
 }  // namespace vg::capture
