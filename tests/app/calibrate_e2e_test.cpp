@@ -9,6 +9,7 @@
 #include "board_renderer.hpp"
 #include "run_command.hpp"
 #include "vg/calib/camera_file.hpp"
+#include "vg/calib/distortion_check.hpp"
 
 namespace vg::app {
 namespace {
@@ -68,6 +69,57 @@ TEST(CalibrateE2E, FolderOfBoardImagesToCameraFileToTracker) {
                                         dir);
   EXPECT_EQ(bad.code, 4) << bad.err;
   EXPECT_FALSE(std::filesystem::exists(dir / "none.yaml"));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(CalibrateE2E, AFitThatIsNoUsableLensIsRefusedAndNothingWritten) {
+  // A 90 degree lens (fx = fy = 320 px at 640x480) with barrel distortion k1 = -0.2: its
+  // radial model r (1 - 0.2 r^2) stops growing at r = 1.29 (distorted radius 0.86, normalised)
+  // while the image corner is at 1.25, so rays beyond fold back inside the picture. Boards in
+  // the part of the view it images well fit that lens closely, and that fit is one vg-tracker
+  // would refuse ('distortion_coefficients' ... stops growing ... inside the image corner's):
+  // vg-calibrate must refuse it too, exit 4, and write nothing.
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("vg-calib-e2e-fold-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir / "shots");
+  calib::CameraModel wide;
+  wide.camera_matrix = cv::Matx33d(320, 0, 320, 0, 320, 240, 0, 0, 1);
+  wide.distortion = {-0.2, 0, 0, 0, 0};
+  wide.image_width = 640;
+  wide.image_height = 480;
+  ASSERT_TRUE(calib::distortion_problem(wide));  // the lens itself fails the check
+  const calib::BoardSpec board{calib::BoardKind::Chessboard, 9, 6, 0.025};
+  const double views[][6] = {{0, 0, 0.3, 0, 0, 0},           {-0.12, -0.08, 0.3, 25, -20, 5},
+                             {0.12, -0.08, 0.3, 20, 25, -8}, {-0.12, 0.08, 0.3, -25, -20, 10},
+                             {0.12, 0.08, 0.3, -20, 25, -5}, {0, 0, 0.35, 0, 35, 90},
+                             {-0.16, 0, 0.3, 0, -30, 0},     {0.16, 0, 0.3, 0, 30, 0}};
+  int n = 0;
+  for (const auto& v : views) {
+    cv::Vec3d rvec, tvec;
+    calib::testing::board_pose(board, {v[0], v[1], v[2]}, v[3], v[4], v[5], rvec, tvec);
+    cv::imwrite((dir / "shots" / ("view" + std::to_string(n++) + ".png")).string(),
+                calib::testing::render_chessboard(wide, board, rvec, tvec));
+  }
+  const auto cam = dir / "camera.yaml";
+  const auto r = testing::run_command(
+      std::string(VG_CALIBRATE_EXE) + " --images " + quote((dir / "shots").string()) +
+          " --cols 9 --rows 6 --pitch-mm 25 -o " + quote(cam.string()),
+      dir);
+  EXPECT_EQ(r.code, 4) << r.out << r.err;
+  EXPECT_NE(r.err.find("vg-calibrate: the fit is no real lens, nothing written: "
+                       "'distortion_coefficients' (k1 -0.19"),
+            std::string::npos)
+      << r.out << r.err;
+  // The fitted lens folds back where the true one does (0.86), well inside the corner (1.25).
+  EXPECT_NE(r.err.find("the distorted radius stops growing at 0.8"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("inside the image corner's 1.2"), std::string::npos) << r.err;
+  EXPECT_NE(r.out.find("RMS reprojection error"), std::string::npos) << r.out;  // it did fit
+  EXPECT_FALSE(std::filesystem::exists(cam));
+  // Nor a temporary file left beside it.
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    EXPECT_TRUE(e.path().filename() == "shots" ||
+                e.path().filename().string().rfind("cmd.", 0) == 0)
+        << e.path();
   std::filesystem::remove_all(dir);
 }
 
