@@ -30,6 +30,7 @@ constexpr double kNewtonBound = 0.5;
 struct Span {
   int lo, hi;
 };
+static_assert(sizeof(Span) == 2 * sizeof(int));  // stored two at a time by disc_spans_avx2
 inline Span disc_span(double cx, double dy2, double r2, bool strict, int origin) {
   const double half = std::sqrt(std::max(r2 - dy2, 0.0));
   const double a = cx - half - origin, b = cx + half - origin;
@@ -40,6 +41,57 @@ inline Span disc_span(double cx, double dy2, double r2, bool strict, int origin)
   const int hi = origin + fb - static_cast<int>(strict && b_int);
   return {r2 - dy2 >= 0 ? lo : 1, r2 - dy2 >= 0 ? hi : 0};
 }
+
+#if VG_POSE4_X86
+bool has_avx2() {
+  static const bool yes = __builtin_cpu_supports("avx2");
+  return yes;
+}
+
+// The four 64-bit lanes of a comparison's mask as four 32-bit lanes.
+__attribute__((target("avx2"))) inline __m128i mask_lanes32(__m256d m) {
+  return _mm_castps_si128(_mm_shuffle_ps(_mm_castpd_ps(_mm256_castpd256_pd128(m)),
+                                         _mm_castpd_ps(_mm256_extractf128_pd(m, 1)),
+                                         _MM_SHUFFLE(2, 0, 2, 0)));
+}
+
+// disc_span of the rows k = 0, 4, 8, ... (row k: y = y0 + k, dy2 = (y - cy)^2) four rows per
+// instruction: on each lane the same operations in the same order (IEEE sqrt, truncation, the
+// same comparisons), so the same integers. Returns the first row left to the scalar loop.
+__attribute__((target("avx2"))) int disc_spans_avx2(Span* out, int rows, int y0, double cx,
+                                                    double cy, double r2, bool strict, int origin) {
+  const __m256d vcx = _mm256_set1_pd(cx), vcy = _mm256_set1_pd(cy), vr2 = _mm256_set1_pd(r2);
+  const __m256d vorigin = _mm256_set1_pd(origin), zero = _mm256_setzero_pd();
+  const __m128i vo = _mm_set1_epi32(origin), one = _mm_set1_epi32(1);
+  const __m128i vstrict = _mm_set1_epi32(strict ? -1 : 0), all = _mm_set1_epi32(-1);
+  int k = 0;
+  for (; k + 3 < rows; k += 4) {
+    const __m256d y =
+        _mm256_cvtepi32_pd(_mm_add_epi32(_mm_set1_epi32(y0 + k), _mm_setr_epi32(0, 1, 2, 3)));
+    const __m256d dy = _mm256_sub_pd(y, vcy);
+    const __m256d rest = _mm256_sub_pd(vr2, _mm256_mul_pd(dy, dy));
+    const __m256d half = _mm256_sqrt_pd(_mm256_max_pd(rest, zero));
+    const __m256d a = _mm256_sub_pd(_mm256_sub_pd(vcx, half), vorigin);
+    const __m256d b = _mm256_sub_pd(_mm256_add_pd(vcx, half), vorigin);
+    const __m128i fa = _mm256_cvttpd_epi32(a), fb = _mm256_cvttpd_epi32(b);
+    const __m128i a_int = mask_lanes32(_mm256_cmp_pd(_mm256_cvtepi32_pd(fa), a, _CMP_EQ_OQ));
+    const __m128i b_int = mask_lanes32(_mm256_cmp_pd(_mm256_cvtepi32_pd(fb), b, _CMP_EQ_OQ));
+    const __m128i in = mask_lanes32(_mm256_cmp_pd(rest, zero, _CMP_GE_OQ));
+    // lo = origin + fa + (strict || !a_int), hi = origin + fb - (strict && b_int); empty: 1, 0.
+    const __m128i lo_add = _mm_and_si128(_mm_or_si128(vstrict, _mm_xor_si128(a_int, all)), one);
+    const __m128i hi_sub = _mm_and_si128(_mm_and_si128(vstrict, b_int), one);
+    const __m128i lo = _mm_add_epi32(_mm_add_epi32(vo, fa), lo_add);
+    const __m128i hi = _mm_sub_epi32(_mm_add_epi32(vo, fb), hi_sub);
+    const __m128i lo_or_empty = _mm_or_si128(_mm_and_si128(in, lo), _mm_andnot_si128(in, one));
+    const __m128i hi_or_empty = _mm_and_si128(in, hi);
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(out + k),
+                     _mm_unpacklo_epi32(lo_or_empty, hi_or_empty));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(out + k + 2),
+                     _mm_unpackhi_epi32(lo_or_empty, hi_or_empty));
+  }
+  return k;
+}
+#endif
 
 // How many of values[0, n) are <= v; values[n, n + 16) must be 255 and v < 255.
 int count_at_most(const std::uint8_t* values, int n, std::uint8_t v) {
@@ -69,14 +121,24 @@ int count_at_most(const std::uint8_t* values, int n, std::uint8_t v) {
 // dependency between rows, so their latencies overlap), then the pixels gathered, then the
 // median searched from `hint` (any value; the result does not depend on it, only the number of
 // counts: two when the hint is the median, eight by bisection from nothing).
-int ring_median(const cv::Mat& image, cv::Point2d c, double r0, double r1, int hint) {
+int ring_median(const cv::Mat& image, cv::Point2d c, double r0, double r1, int hint,
+                bool avx2_spans) {
   const int y0 = std::max(0, static_cast<int>(std::floor(c.y - r1)));
   const int y1 = std::min(image.rows - 1, static_cast<int>(std::ceil(c.y + r1)));
   const int origin = static_cast<int>(std::floor(c.x - r1)) - 2;
   const double r0s = r0 * r0, r1s = r1 * r1;
   std::array<Span, kMaxSide + 8> outer, hole;  // rows: 2 r1 + 2 at most
   const int rows = std::min(y1 - y0 + 1, static_cast<int>(outer.size()));
-  for (int k = 0; k < rows; ++k) {
+  int first = 0;
+#if !VG_POSE4_X86
+  (void)avx2_spans;
+#else
+  if (avx2_spans && has_avx2()) {
+    first = disc_spans_avx2(outer.data(), rows, y0, c.x, c.y, r1s, false, origin);
+    disc_spans_avx2(hole.data(), rows, y0, c.x, c.y, r0s, true, origin);
+  }
+#endif
+  for (int k = first; k < rows; ++k) {
     const int y = y0 + k;
     const double dy2 = (y - c.y) * (y - c.y);
     outer[static_cast<std::size_t>(k)] = disc_span(c.x, dy2, r1s, false, origin);
@@ -239,10 +301,6 @@ __attribute__((target("avx2"))) int column_sums_avx2(const ColumnSums& k, int i,
   return i;
 }
 
-bool has_avx2() {
-  static const bool yes = __builtin_cpu_supports("avx2");
-  return yes;
-}
 #endif
 
 void column_sums(const ColumnSums& k, int i0, int i1, detail::ColumnIsa isa) {
@@ -346,7 +404,8 @@ std::optional<WindowedCentroid> windowed_centroid(const cv::Mat& image, cv::Poin
   const int px0 = static_cast<int>(std::lround(start.x)) - half;
   const int py0 = static_cast<int>(std::lround(start.y)) - half;
   if (px0 < 0 || py0 < 0 || px0 + side > image.cols || py0 + side > image.rows) return std::nullopt;
-  const int background = ring_median(image, start, reach, reach + 2, background_hint);
+  const int background =
+      ring_median(image, start, reach, reach + 2, background_hint, isa == detail::ColumnIsa::Best);
   const double b = background;
   const double inv2s2 = 1 / (2 * s * s);
   const double q = std::exp(-2 * inv2s2);

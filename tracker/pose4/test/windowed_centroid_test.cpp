@@ -2,6 +2,7 @@
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <set>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -155,17 +156,49 @@ TEST(WindowedCentroid, EveryInstructionSetGivesTheSameBits) {
     WindowedCentroidParams newton;
     newton.newton_stop_px = 2e-4;
     for (const WindowedCentroidParams& p : {WindowedCentroidParams{}, newton}) {
-      const auto best = detail::windowed_centroid(im, start, area, p, detail::ColumnIsa::Best);
+      const auto best = detail::windowed_centroid(im, start, area, p, detail::ColumnIsa::Best, -1);
       for (const auto isa : {detail::ColumnIsa::Sse2, detail::ColumnIsa::Scalar}) {
-        const auto other = detail::windowed_centroid(im, start, area, p, isa);
+        const auto other = detail::windowed_centroid(im, start, area, p, isa, -1);
         ASSERT_EQ(best.has_value(), other.has_value()) << trial;
         if (best) {
-          EXPECT_EQ(best->x, other->x) << trial;
-          EXPECT_EQ(best->y, other->y) << trial;
+          EXPECT_EQ(best->centre.x, other->centre.x) << trial;
+          EXPECT_EQ(best->centre.y, other->centre.y) << trial;
+          EXPECT_EQ(best->background, other->background) << trial;  // the ring's spans too
         }
       }
     }
   }
+}
+
+// The ring's row spans (four rows per AVX2 instruction on Best, scalar otherwise) select the
+// same pixels: on uniform noise, where one pixel more or less in the ring often moves the
+// median, every start and size gives the same median on every path.
+TEST(WindowedCentroid, RingSpansAreTheSameOnEveryPath) {
+  std::mt19937 rng(19);
+  std::uniform_int_distribution<int> level(0, 120);
+  std::uniform_real_distribution<double> pos(19.5, 20.5), radius(1.0, 3.0);
+  std::set<int> medians;
+  int checked = 0;
+  for (int trial = 0; trial < 100; ++trial) {
+    const double r = radius(rng);
+    cv::Mat im = spot_image(pos(rng), pos(rng), r);  // a spot the iteration converges on
+    for (int y = 0; y < im.rows; ++y)
+      for (int x = 0; x < im.cols; ++x)
+        im.at<std::uint8_t>(y, x) =
+            cv::saturate_cast<std::uint8_t>(im.at<std::uint8_t>(y, x) + level(rng));
+    const cv::Point2d start(pos(rng), pos(rng));
+    const double area = std::numbers::pi * r * r;
+    const auto best = detail::windowed_centroid(im, start, area, {}, detail::ColumnIsa::Best, -1);
+    const auto plain =
+        detail::windowed_centroid(im, start, area, {}, detail::ColumnIsa::Scalar, -1);
+    ASSERT_EQ(best.has_value(), plain.has_value()) << trial;
+    if (!best) continue;
+    ++checked;
+    EXPECT_EQ(best->background, plain->background) << trial;
+    medians.insert(best->background);
+  }
+  EXPECT_GT(checked, 60);
+  EXPECT_GT(medians.size(), 10u);  // the medians do depend on the ring's pixels
 }
 
 // Newton's step (newton_stop_px > 0): the error left after one step of h px is within

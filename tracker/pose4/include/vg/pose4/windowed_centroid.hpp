@@ -45,9 +45,9 @@ std::optional<WindowedCentroid> windowed_centroid_with_background(
     const WindowedCentroidParams& params = {});
 
 namespace detail {
-// The window's column sums on the widest instruction set the CPU has (AVX2, else SSE2), on
-// SSE2, or plain C++: the same result to the last bit (tested), so figures do not depend on
-// the machine.
+// The window's column sums (and the ring's row spans) on the widest instruction set the CPU
+// has (AVX2, else SSE2), on SSE2, or plain C++: the same result to the last bit (tested), so
+// figures do not depend on the machine.
 enum class ColumnIsa { Best, Sse2, Scalar };
 std::optional<cv::Point2d> windowed_centroid(const cv::Mat& image, cv::Point2d start,
                                              double area_px, const WindowedCentroidParams& params,
