@@ -2,6 +2,7 @@
 // synthetic frames; time and false detections of each detector and of the OpenCV baselines,
 // with the plain memcpy of the frame measured in the same run; ROI tracking per frame; and
 // the scaling from 320x240 to 1920x1080. One thread. Usage: vg_detect_bench [--quick]
+// (also --profile red-blue|blob|roi N, --parts N [rounds]: see profile() and parts())
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -432,11 +433,58 @@ int profile(const std::string& which, int n) {
   return 0;
 }
 
+// --parts N [rounds]: where a detection's time goes on the Figure 3.4 frame with N targets,
+// each part timed inside the same loop as the others (a part timed alone, on the same runs
+// again and again, can look faster than it is inside a detection): the row scan alone
+// (RunImage::encode), then each detector without and with weighted refinement. Labelling and
+// the component pass are a detection without refinement minus the scan; the refinement is the
+// difference of the two detections. The rounds (default 3) alternate the five figures, and the
+// smallest of each is printed: the machine is shared, and others' work only ever adds time.
+int parts(int n, int rounds) {
+  g_budget_s = 0.5;
+  const Scene s = make_scene(640, 480, n);
+  DetectParams p = params_for(s.image);
+  DetectParams none = p;
+  none.refinement = vg::detect::Refinement::none;
+  BlobDetector blob(p), blob_none(none);
+  RedBlueDetector rb(p), rb_none(none);
+  vg::detect::RunImage runs;
+  const cv::Rect all(0, 0, s.image.cols, s.image.rows);
+  runs.encode(s.image, all, p.threshold);
+  const std::size_t run_count = runs.size();
+  double t_mem = 1e30, t_scan = 1e30, t_bn = 1e30, t_b = 1e30, t_rn = 1e30, t_r = 1e30;
+  for (int r = 0; r < rounds; ++r) {
+    t_mem = std::min(t_mem, memcpy_us(s.image));
+    t_scan = std::min(t_scan, time_us([&] {
+                        runs.encode(s.image, all, p.threshold);
+                        benchmark::DoNotOptimize(runs.size());
+                      }));
+    t_bn = std::min(t_bn, time_us([&] { benchmark::DoNotOptimize(blob_none.detect(s.image)); }));
+    t_b = std::min(t_b, time_us([&] { benchmark::DoNotOptimize(blob.detect(s.image)); }));
+    t_rn = std::min(t_rn, time_us([&] { benchmark::DoNotOptimize(rb_none.detect(s.image)); }));
+    t_r = std::min(t_r, time_us([&] { benchmark::DoNotOptimize(rb.detect(s.image)); }));
+  }
+  std::printf("%d targets, %zu runs, 640x480, best of %d rounds (thread CPU time)\n", n, run_count,
+              rounds);
+  std::printf("  memcpy %.2f us | row scan %.2f us\n", t_mem, t_scan);
+  std::printf(
+      "  blob:     %.2f us = scan %.2f + labelling and components %.2f + refinement %.2f "
+      "(%.2f x memcpy)\n",
+      t_b, t_scan, t_bn - t_scan, t_b - t_bn, t_b / t_mem);
+  std::printf(
+      "  red-blue: %.2f us = scan %.2f + labelling, components, junctions %.2f + refinement "
+      "%.2f (%.2f x memcpy)\n",
+      t_r, t_scan, t_rn - t_scan, t_r - t_rn, t_r / t_mem);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   if (argc > 3 && std::strcmp(argv[1], "--profile") == 0)
     return profile(argv[2], std::atoi(argv[3]));
+  if (argc > 2 && std::strcmp(argv[1], "--parts") == 0)
+    return parts(std::atoi(argv[2]), argc > 3 ? std::max(1, std::atoi(argv[3])) : 3);
   if (argc > 1 && std::strcmp(argv[1], "--quick") == 0) g_budget_s = 0.05;
   std::printf("vg_detect_bench: one thread, thread CPU time, median of 5 batches per figure\n");
   std::printf("row scan: %s (VG_DETECT_ISA=portable|sse2|avx2|avx512bw to force one)\n",
