@@ -182,13 +182,11 @@ TEST(V4l2Grabber, ADescriptorThatGoesBadStopsTheGraphNamingTheDevice) {
   EXPECT_NE(result->message.find("/dev/video0: VIDIOC_DQBUF failed: Bad file descriptor"),
             std::string::npos)
       << result->message;
-  // The three good frames were read; the failure stops the graph at once, so the sink may not
-  // have taken all of them from the queue yet (a race, not a loss to assert on), but what it
-  // took are those frames, in order, and nothing after the descriptor went bad.
+  // The three good frames were read, and all three reach the sink: a failing source lets the
+  // graph drain what it queued before it stops (NodeManager; before session 4 the stop was
+  // immediate and the sink got 0-3 of them).
   EXPECT_EQ(io->dequeued(), 3);
-  ASSERT_LE(g.sink->indices.size(), 3u);
-  for (std::size_t i = 1; i < g.sink->indices.size(); ++i)
-    EXPECT_GT(g.sink->indices[i], g.sink->indices[i - 1]);
+  EXPECT_EQ(g.sink->indices, (std::vector<std::int64_t>{0, 1, 2}));
 }
 
 TEST(V4l2Grabber, ACameraThatVanishesIsRetriedAndStopsPromptly) {

@@ -85,6 +85,11 @@ void NodeManager::start() {
   std::vector<ActiveNode*> order = flow_order(active);
   std::reverse(order.begin(), order.end());  // consumers first
   start_order_ = order;
+  {
+    std::lock_guard l(m_);
+    for (ActiveNode* node : active)
+      if (node->upstream_buffers().empty()) sources_.push_back(node);
+  }
   for (ActiveNode* node : start_order_) {
     node->set_exit_callback([this](ActiveNode& n) { on_node_exit(n); });
     node->start();
@@ -99,17 +104,57 @@ void NodeManager::request_stop() noexcept {
   cv_.notify_all();
 }
 
+void NodeManager::set_drain_timeout(std::chrono::milliseconds timeout) {
+  std::lock_guard l(m_);
+  drain_timeout_ = timeout;
+}
+
 void NodeManager::on_node_exit(ActiveNode& node) {
   {
     std::lock_guard l(m_);
     ++exited_;
-    if (node.state() == NodeState::Failed && !first_failed_) first_failed_ = &node;
+    if (node.state() == NodeState::Failed) {
+      ++failures_;
+      if (!first_failed_) {
+        first_failed_ = &node;
+        // Its outputs are closed already (the node released its ports): downstream drains.
+        draining_ = std::find(sources_.begin(), sources_.end(), &node) != sources_.end();
+      }
+    }
   }
   cv_.notify_all();
 }
 
 bool NodeManager::ended_locked() const {
-  return exited_ >= active_count_ || stop_requested_ || first_failed_ != nullptr;
+  if (exited_ >= active_count_ || stop_requested_) return true;
+  if (!first_failed_) return false;
+  if (!draining_ || failures_ > 1) return true;
+  return sources_stopped_ && std::chrono::steady_clock::now() >= drain_deadline_;
+}
+
+bool NodeManager::wait_locked(std::unique_lock<std::mutex>& l,
+                              std::optional<std::chrono::steady_clock::time_point> deadline) {
+  for (;;) {
+    if (ended_locked()) return true;
+    if (draining_ && !sources_stopped_) {
+      // The other sources end like at the end of a file: what they queued drains too.
+      sources_stopped_ = true;
+      drain_deadline_ = std::chrono::steady_clock::now() + drain_timeout_;
+      const std::vector<ActiveNode*> sources = sources_;
+      l.unlock();
+      for (ActiveNode* source : sources) source->request_stop();
+      l.lock();
+      continue;
+    }
+    std::optional<std::chrono::steady_clock::time_point> until = deadline;
+    if (draining_) until = until ? std::min(*until, drain_deadline_) : drain_deadline_;
+    if (!until) {
+      cv_.wait(l);
+      continue;
+    }
+    cv_.wait_until(l, *until);
+    if (deadline && std::chrono::steady_clock::now() >= *deadline && !ended_locked()) return false;
+  }
 }
 
 GraphResult NodeManager::result_locked() const {
@@ -130,7 +175,7 @@ GraphResult NodeManager::wait() {
   {
     std::unique_lock l(m_);
     if (!started_) throw std::logic_error("NodeManager: wait() before start()");
-    cv_.wait(l, [&] { return ended_locked(); });
+    wait_locked(l, std::nullopt);
   }
   stop();
   std::lock_guard l(m_);
@@ -141,7 +186,7 @@ std::optional<GraphResult> NodeManager::wait_for(std::chrono::milliseconds timeo
   {
     std::unique_lock l(m_);
     if (!started_) throw std::logic_error("NodeManager: wait_for() before start()");
-    if (!cv_.wait_for(l, timeout, [&] { return ended_locked(); })) return std::nullopt;
+    if (!wait_locked(l, std::chrono::steady_clock::now() + timeout)) return std::nullopt;
   }
   stop();
   std::lock_guard l(m_);

@@ -621,5 +621,121 @@ TEST(NodeManager, WaitAnyReturnsOnStop) {
   EXPECT_LT(std::chrono::steady_clock::now() - t0, 5s);
 }
 
+// A source that fails after `good` items (a camera that vanished, a corrupt file).
+class FailingGrabber final : public Grabber<Tracked> {
+ public:
+  FailingGrabber(std::string name, int good) : Grabber(std::move(name)), good_(good) {}
+
+ protected:
+  std::optional<Tracked> grab() override {
+    if (next_ == good_) throw std::runtime_error("source gone after " + std::to_string(good_));
+    return Tracked(next_++);
+  }
+
+ private:
+  int good_;
+  int next_{0};
+};
+
+// A writer whose write() only returns when the node is asked to stop.
+class StuckWriter final : public Writer<Tracked> {
+ public:
+  using Writer::Writer;
+
+ protected:
+  void write(const Tracked&) override {
+    while (!stop_requested()) std::this_thread::sleep_for(1ms);
+  }
+};
+
+TEST(NodeManager, ASourceThatFailsLetsWhatItQueuedReachTheSinks) {
+  // Before: the failure stopped every node at once and the slow writer got ~1 of the 5.
+  NodeManager m;
+  auto& g = m.make<FailingGrabber>("camera", 5);
+  auto& q1 = m.make<QueueBuffer<Tracked>>("q1", QueueOptions{.capacity = 16});
+  auto& p = m.make<Scale>("scale", 1);
+  auto& q2 = m.make<QueueBuffer<Tracked>>("q2", QueueOptions{.capacity = 16});
+  auto& w = m.make<Collect>("slow-writer", nullptr, 20000us);
+  connect(g.output, q1);
+  connect(q1, p.input);
+  connect(p.output, q2);
+  connect(q2, w.input);
+  const GraphResult r = m.run();
+  EXPECT_EQ(r.outcome, GraphOutcome::Failed);
+  EXPECT_EQ(r.failed_node, "camera");
+  EXPECT_NE(r.message.find("source gone after 5"), std::string::npos) << r.message;
+  EXPECT_EQ(w.values, (std::vector<int>{0, 1, 2, 3, 4}));
+  EXPECT_TRUE(w.flushed);
+  // Downstream ended by end of stream, not by a stop.
+  EXPECT_EQ(p.state(), NodeState::Finished);
+  EXPECT_EQ(w.state(), NodeState::Finished);
+}
+
+TEST(NodeManager, ASourceFailureStopsTheOtherSourcesAndDrainsTheirItemsToo) {
+  NodeManager m;
+  auto& bad = m.make<FailingGrabber>("camera-a", 3);
+  auto& qa = m.make<QueueBuffer<Tracked>>("qa", QueueOptions{.capacity = 8});
+  auto& wa = m.make<Collect>("writer-a", nullptr, 10000us);
+  connect(bad.output, qa);
+  connect(qa, wa.input);
+  auto& good = m.make<CountGrabber>("camera-b", -1, 0, nullptr, 1000us);  // endless
+  auto& qb = m.make<QueueBuffer<Tracked>>("qb", QueueOptions{.capacity = 1024});
+  auto& wb = m.make<Collect>("writer-b");
+  connect(good.output, qb);
+  connect(qb, wb.input);
+  const auto t0 = std::chrono::steady_clock::now();
+  m.start();
+  const auto r = m.wait_for(10s);
+  ASSERT_TRUE(r) << "the graph did not stop: the other source was not stopped";
+  EXPECT_LT(std::chrono::steady_clock::now() - t0, 1500ms);  // well inside the drain timeout
+  EXPECT_EQ(r->outcome, GraphOutcome::Failed);
+  EXPECT_EQ(r->failed_node, "camera-a");
+  EXPECT_EQ(wa.values, (std::vector<int>{0, 1, 2}));
+  EXPECT_EQ(good.state(), NodeState::Stopped);
+  // Every item the endless source made reached its writer, in order.
+  ASSERT_EQ(wb.values.size(), static_cast<std::size_t>(good.produced.load()));
+  for (std::size_t i = 0; i < wb.values.size(); ++i) EXPECT_EQ(wb.values[i], static_cast<int>(i));
+  EXPECT_EQ(wb.state(), NodeState::Finished);
+}
+
+TEST(NodeManager, TheDrainAfterASourceFailureIsBounded) {
+  NodeManager m;
+  m.set_drain_timeout(200ms);
+  auto& g = m.make<FailingGrabber>("camera", 2);
+  auto& q = m.make<QueueBuffer<Tracked>>("q", QueueOptions{.capacity = 8});
+  auto& w = m.make<StuckWriter>("stuck");
+  connect(g.output, q);
+  connect(q, w.input);
+  const auto t0 = std::chrono::steady_clock::now();
+  m.start();
+  const auto r = m.wait_for(10s);
+  const auto took = std::chrono::steady_clock::now() - t0;
+  ASSERT_TRUE(r) << "the drain is not bounded";
+  EXPECT_EQ(r->outcome, GraphOutcome::Failed);
+  EXPECT_GE(took, 200ms);
+  EXPECT_LT(took, 2s);
+  EXPECT_EQ(w.state(), NodeState::Stopped);
+}
+
+TEST(NodeManager, AFailingProcessingNodeStillStopsTheGraphAtOnce) {
+  // The 5 items before the failing one are queued for a writer taking 200 ms each: a drain
+  // would deliver all 5 in ~1 s; the stop at once leaves it with the one it is writing.
+  NodeManager m;
+  auto& g = m.make<CountGrabber>("grab", 10);
+  auto& q1 = m.make<QueueBuffer<Tracked>>("q1", QueueOptions{.capacity = 16});
+  auto& p = m.make<Scale>("fragile", 1, nullptr, std::chrono::microseconds{}, 5);
+  auto& q2 = m.make<QueueBuffer<Tracked>>("q2", QueueOptions{.capacity = 16});
+  auto& w = m.make<Collect>("slow-writer", nullptr, 200000us);
+  connect(g.output, q1);
+  connect(q1, p.input);
+  connect(p.output, q2);
+  connect(q2, w.input);
+  const GraphResult r = m.run();
+  EXPECT_EQ(r.outcome, GraphOutcome::Failed);
+  EXPECT_EQ(r.failed_node, "fragile");
+  EXPECT_LT(w.values.size(), 5u);
+  EXPECT_EQ(w.state(), NodeState::Stopped);
+}
+
 }  // namespace
 }  // namespace vg::graph

@@ -6,8 +6,15 @@
 // Order: from the connections, node A comes before node B when A writes a buffer B reads
 // (registration order breaks ties and cycles). wait() returns when every active node has ended
 // (end of stream propagated through the graph), when stop was requested (request_stop(), or
-// SIGINT/SIGTERM after stop_on_signals()), or as soon as one node fails: the rest are then
-// stopped and joined, and the failure is in the result, not thrown on the node's thread.
+// SIGINT/SIGTERM after stop_on_signals()), or when a node fails: the rest are then stopped and
+// joined, and the failure is in the result, not thrown on the node's thread.
+//
+// A failing processing node (one with inputs) stops the graph at once. A failing source (no
+// inputs: a camera that vanished, a corrupt file) first lets the graph drain: its outputs are
+// closed like at end of stream, every other source is asked to stop, and what is already queued
+// flows on to the sinks; the graph stops when every node has ended, at a second failure, at a
+// stop request, or after the drain timeout (a node that does not end by end of stream, e.g. in
+// a cycle), whichever comes first.
 #include <chrono>
 #include <condition_variable>
 #include <exception>
@@ -74,6 +81,9 @@ class NodeManager {
   // Stops the active nodes in reverse start order and joins each. Idempotent.
   void stop();
 
+  // How long a failing source lets the graph drain (see above). Default 2 s.
+  void set_drain_timeout(std::chrono::milliseconds timeout);
+
   // SIGINT/SIGTERM request a stop (the handler only writes to a self-pipe).
   void stop_on_signals();
 
@@ -85,6 +95,10 @@ class NodeManager {
   void add(std::unique_ptr<Node> node);
   void on_node_exit(ActiveNode& node);
   bool ended_locked() const;
+  // Waits with m_ held until the graph has ended (true) or `deadline` passed (false); stops
+  // the other sources when a source has failed.
+  bool wait_locked(std::unique_lock<std::mutex>& l,
+                   std::optional<std::chrono::steady_clock::time_point> deadline);
   GraphResult result_locked() const;
 
   std::vector<std::unique_ptr<Node>> nodes_;
@@ -98,6 +112,14 @@ class NodeManager {
   bool stop_requested_{false};
   int signal_{0};
   ActiveNode* first_failed_{nullptr};
+  // Draining after a source failed: the nodes without inputs, whether they were asked to stop,
+  // failures so far, and when the drain gives up.
+  std::vector<ActiveNode*> sources_;
+  bool draining_{false};
+  bool sources_stopped_{false};
+  int failures_{0};
+  std::chrono::milliseconds drain_timeout_{2000};
+  std::chrono::steady_clock::time_point drain_deadline_{};
 };
 
 }  // namespace vg::graph
