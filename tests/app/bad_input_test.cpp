@@ -16,10 +16,7 @@ using testing::quote;
 class BadInput : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() /
-           ("vg-tracker-bad-" + std::to_string(::getpid()) + "-" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    std::filesystem::create_directories(dir_);
+    dir_ = testing::scratch_dir_for_test("vg-tracker-bad");
     record_ = dir_ / "r.jsonl";
   }
   void TearDown() override { std::filesystem::remove_all(dir_); }

@@ -16,26 +16,39 @@ namespace {
 
 using testing::quote;
 
+// A 640x480 pinhole camera with radial distortion k1 (fx = fy = f, centred).
+calib::CameraModel camera_640x480(double f, double k1) {
+  calib::CameraModel m;
+  m.camera_matrix = cv::Matx33d(f, 0, 320, 0, f, 240, 0, 0, 1);
+  m.distortion = {k1, 0, 0, 0, 0};
+  m.image_width = 640;
+  m.image_height = 480;
+  return m;
+}
+
+// One rendered 9x6 (25 mm) chessboard per pose {x, y, z (m), rx, ry, rz (deg)}, written to
+// dir/shots/view<N>.png.
+template <std::size_t N>
+void write_board_views(const calib::CameraModel& camera, const double (&poses)[N][6],
+                       const std::filesystem::path& dir) {
+  const calib::BoardSpec board{calib::BoardKind::Chessboard, 9, 6, 0.025};
+  std::filesystem::create_directories(dir / "shots");
+  for (std::size_t n = 0; n < N; ++n) {
+    const auto& v = poses[n];
+    cv::Vec3d rvec, tvec;
+    calib::testing::board_pose(board, {v[0], v[1], v[2]}, v[3], v[4], v[5], rvec, tvec);
+    cv::imwrite((dir / "shots" / ("view" + std::to_string(n) + ".png")).string(),
+                calib::testing::render_chessboard(camera, board, rvec, tvec));
+  }
+}
+
 TEST(CalibrateE2E, FolderOfBoardImagesToCameraFileToTracker) {
   const auto dir =
       std::filesystem::temp_directory_path() / ("vg-calib-e2e-" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir / "shots");
-  calib::CameraModel truth;
-  truth.camera_matrix = cv::Matx33d(600, 0, 320, 0, 600, 240, 0, 0, 1);
-  truth.distortion = {-0.2, 0, 0, 0, 0};
-  truth.image_width = 640;
-  truth.image_height = 480;
-  const calib::BoardSpec board{calib::BoardKind::Chessboard, 9, 6, 0.025};
   const double views[][6] = {{0, 0, 0.5, 0, 0, 0},           {-0.09, -0.06, 0.5, 25, -20, 5},
                              {0.09, -0.06, 0.5, 20, 25, -8}, {-0.09, 0.06, 0.5, -25, -20, 10},
                              {0.09, 0.06, 0.5, -20, 25, -5}, {0, 0, 0.6, 0, 35, 90}};
-  int n = 0;
-  for (const auto& v : views) {
-    cv::Vec3d rvec, tvec;
-    calib::testing::board_pose(board, {v[0], v[1], v[2]}, v[3], v[4], v[5], rvec, tvec);
-    cv::imwrite((dir / "shots" / ("view" + std::to_string(n++) + ".png")).string(),
-                calib::testing::render_chessboard(truth, board, rvec, tvec));
-  }
+  write_board_views(camera_640x480(600, -0.2), views, dir);
   cv::imwrite((dir / "shots" / "zz-blank.png").string(),
               cv::Mat(480, 640, CV_8UC1, cv::Scalar(90)));
   const auto cam = dir / "camera.yaml";
@@ -81,25 +94,13 @@ TEST(CalibrateE2E, AFitThatIsNoUsableLensIsRefusedAndNothingWritten) {
   // vg-calibrate must refuse it too, exit 4, and write nothing.
   const auto dir =
       std::filesystem::temp_directory_path() / ("vg-calib-e2e-fold-" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir / "shots");
-  calib::CameraModel wide;
-  wide.camera_matrix = cv::Matx33d(320, 0, 320, 0, 320, 240, 0, 0, 1);
-  wide.distortion = {-0.2, 0, 0, 0, 0};
-  wide.image_width = 640;
-  wide.image_height = 480;
+  const calib::CameraModel wide = camera_640x480(320, -0.2);
   ASSERT_TRUE(calib::distortion_problem(wide));  // the lens itself fails the check
-  const calib::BoardSpec board{calib::BoardKind::Chessboard, 9, 6, 0.025};
   const double views[][6] = {{0, 0, 0.3, 0, 0, 0},           {-0.12, -0.08, 0.3, 25, -20, 5},
                              {0.12, -0.08, 0.3, 20, 25, -8}, {-0.12, 0.08, 0.3, -25, -20, 10},
                              {0.12, 0.08, 0.3, -20, 25, -5}, {0, 0, 0.35, 0, 35, 90},
                              {-0.16, 0, 0.3, 0, -30, 0},     {0.16, 0, 0.3, 0, 30, 0}};
-  int n = 0;
-  for (const auto& v : views) {
-    cv::Vec3d rvec, tvec;
-    calib::testing::board_pose(board, {v[0], v[1], v[2]}, v[3], v[4], v[5], rvec, tvec);
-    cv::imwrite((dir / "shots" / ("view" + std::to_string(n++) + ".png")).string(),
-                calib::testing::render_chessboard(wide, board, rvec, tvec));
-  }
+  write_board_views(wide, views, dir);
   const auto cam = dir / "camera.yaml";
   const auto r = testing::run_command(
       std::string(VG_CALIBRATE_EXE) + " --images " + quote((dir / "shots").string()) +

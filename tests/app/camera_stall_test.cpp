@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "fake_v4l2_device.hpp"
+#include "run_command.hpp"
 #include "tracker_app.hpp"
 #include "vg/synth/synthetic_camera.hpp"
 
@@ -39,10 +40,7 @@ std::size_t count_of(const std::string& text, const std::string& pattern) {
 class CameraStall : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() /
-           ("vg-camera-stall-" + std::to_string(::getpid()) + "-" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    std::filesystem::create_directories(dir_);
+    dir_ = testing::scratch_dir_for_test("vg-camera-stall");
     capture::testing::FakeDeviceSpec spec;
     spec.real_time = true;
     spec.frame_period_ns = 10'000'000;  // 100 fps

@@ -22,12 +22,7 @@ using testing::run_command;
 
 class TrackerE2E : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() /
-           ("vg-tracker-e2e-" + std::to_string(::getpid()) + "-" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    std::filesystem::create_directories(dir_);
-  }
+  void SetUp() override { dir_ = testing::scratch_dir_for_test("vg-tracker-e2e"); }
   void TearDown() override { std::filesystem::remove_all(dir_); }
 
   testing::CommandResult tracker(const std::string& args) {

@@ -134,27 +134,35 @@ struct ScaleChainOptions {
   int throw_at{-1};
   QueueOptions q1{};
   QueueOptions q2{};
+  std::chrono::microseconds write_delay{};
 };
 
-struct ScaleChain {
-  CountGrabber& g;
+template <class G>
+struct ScaleChainFrom {
+  G& g;
   QueueBuffer<Tracked>& q1;
   Scale& p;
   QueueBuffer<Tracked>& q2;
   Collect& w;
 };
+using ScaleChain = ScaleChainFrom<CountGrabber>;
 
-ScaleChain make_scale_chain(NodeManager& m, const ScaleChainOptions& o) {
-  auto& g = m.make<CountGrabber>("grab", o.count);
+// The chain behind a given source g: g -> q1 -> scale -> q2 -> collect.
+template <class G>
+ScaleChainFrom<G> make_scale_chain_from(NodeManager& m, G& g, const ScaleChainOptions& o) {
   auto& q1 = m.make<QueueBuffer<Tracked>>("q1", o.q1);
   auto& p = m.make<Scale>(o.scale_name, o.factor, nullptr, o.work, o.throw_at);
   auto& q2 = m.make<QueueBuffer<Tracked>>("q2", o.q2);
-  auto& w = m.make<Collect>("collect");
+  auto& w = m.make<Collect>("collect", nullptr, o.write_delay);
   connect(g.output, q1);
   connect(q1, p.input);
   connect(p.output, q2);
   connect(q2, w.input);
   return {g, q1, p, q2, w};
+}
+
+ScaleChain make_scale_chain(NodeManager& m, const ScaleChainOptions& o) {
+  return make_scale_chain_from(m, m.make<CountGrabber>("grab", o.count), o);
 }
 
 // The smallest graph: grab (count, period) -> a buffer B named `buffer` -> collect (delay).
@@ -648,18 +656,22 @@ class StuckWriter final : public Writer<Tracked> {
   }
 };
 
+// source -> a queue of `capacity` -> writer, in m.
+template <class W, class G>
+W& queue_into(NodeManager& m, G& source, std::size_t capacity, W& writer) {
+  auto& q =
+      m.make<QueueBuffer<Tracked>>(source.name() + "-queue", QueueOptions{.capacity = capacity});
+  connect(source.output, q);
+  connect(q, writer.input);
+  return writer;
+}
+
 TEST(NodeManager, ASourceThatFailsLetsWhatItQueuedReachTheSinks) {
   // Before: the failure stopped every node at once and the slow writer got ~1 of the 5.
   NodeManager m;
-  auto& g = m.make<FailingGrabber>("camera", 5);
-  auto& q1 = m.make<QueueBuffer<Tracked>>("q1", QueueOptions{.capacity = 16});
-  auto& p = m.make<Scale>("scale", 1);
-  auto& q2 = m.make<QueueBuffer<Tracked>>("q2", QueueOptions{.capacity = 16});
-  auto& w = m.make<Collect>("slow-writer", nullptr, 20000us);
-  connect(g.output, q1);
-  connect(q1, p.input);
-  connect(p.output, q2);
-  connect(q2, w.input);
+  auto [g, q1, p, q2, w] =
+      make_scale_chain_from(m, m.make<FailingGrabber>("camera", 5),
+                            {.q1 = {.capacity = 16}, .q2 = {.capacity = 16}, .write_delay = 20ms});
   const GraphResult r = m.run();
   EXPECT_EQ(r.outcome, GraphOutcome::Failed);
   EXPECT_EQ(r.failed_node, "camera");
@@ -673,16 +685,10 @@ TEST(NodeManager, ASourceThatFailsLetsWhatItQueuedReachTheSinks) {
 
 TEST(NodeManager, ASourceFailureStopsTheOtherSourcesAndDrainsTheirItemsToo) {
   NodeManager m;
-  auto& bad = m.make<FailingGrabber>("camera-a", 3);
-  auto& qa = m.make<QueueBuffer<Tracked>>("qa", QueueOptions{.capacity = 8});
-  auto& wa = m.make<Collect>("writer-a", nullptr, 10000us);
-  connect(bad.output, qa);
-  connect(qa, wa.input);
+  Collect& wa = queue_into(m, m.make<FailingGrabber>("camera-a", 3), 8,
+                           m.make<Collect>("writer-a", nullptr, 10000us));
   auto& good = m.make<CountGrabber>("camera-b", -1, 0, nullptr, 1000us);  // endless
-  auto& qb = m.make<QueueBuffer<Tracked>>("qb", QueueOptions{.capacity = 1024});
-  auto& wb = m.make<Collect>("writer-b");
-  connect(good.output, qb);
-  connect(qb, wb.input);
+  Collect& wb = queue_into(m, good, 1024, m.make<Collect>("writer-b"));
   const auto t0 = std::chrono::steady_clock::now();
   m.start();
   const auto r = m.wait_for(10s);
@@ -701,11 +707,8 @@ TEST(NodeManager, ASourceFailureStopsTheOtherSourcesAndDrainsTheirItemsToo) {
 TEST(NodeManager, TheDrainAfterASourceFailureIsBounded) {
   NodeManager m;
   m.set_drain_timeout(200ms);
-  auto& g = m.make<FailingGrabber>("camera", 2);
-  auto& q = m.make<QueueBuffer<Tracked>>("q", QueueOptions{.capacity = 8});
-  auto& w = m.make<StuckWriter>("stuck");
-  connect(g.output, q);
-  connect(q, w.input);
+  StuckWriter& w =
+      queue_into(m, m.make<FailingGrabber>("camera", 2), 8, m.make<StuckWriter>("stuck"));
   const auto t0 = std::chrono::steady_clock::now();
   m.start();
   const auto r = m.wait_for(10s);
@@ -721,15 +724,12 @@ TEST(NodeManager, AFailingProcessingNodeStillStopsTheGraphAtOnce) {
   // The 5 items before the failing one are queued for a writer taking 200 ms each: a drain
   // would deliver all 5 in ~1 s; the stop at once leaves it with the one it is writing.
   NodeManager m;
-  auto& g = m.make<CountGrabber>("grab", 10);
-  auto& q1 = m.make<QueueBuffer<Tracked>>("q1", QueueOptions{.capacity = 16});
-  auto& p = m.make<Scale>("fragile", 1, nullptr, std::chrono::microseconds{}, 5);
-  auto& q2 = m.make<QueueBuffer<Tracked>>("q2", QueueOptions{.capacity = 16});
-  auto& w = m.make<Collect>("slow-writer", nullptr, 200000us);
-  connect(g.output, q1);
-  connect(q1, p.input);
-  connect(p.output, q2);
-  connect(q2, w.input);
+  auto [g, q1, p, q2, w] = make_scale_chain(m, {.count = 10,
+                                                .scale_name = "fragile",
+                                                .throw_at = 5,
+                                                .q1 = {.capacity = 16},
+                                                .q2 = {.capacity = 16},
+                                                .write_delay = 200ms});
   const GraphResult r = m.run();
   EXPECT_EQ(r.outcome, GraphOutcome::Failed);
   EXPECT_EQ(r.failed_node, "fragile");
