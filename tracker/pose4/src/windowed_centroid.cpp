@@ -55,19 +55,20 @@ __attribute__((target("avx2"))) inline __m128i mask_lanes32(__m256d m) {
                                          _MM_SHUFFLE(2, 0, 2, 0)));
 }
 
-// disc_span of the rows k = 0, 4, 8, ... (row k: y = y0 + k, dy2 = (y - cy)^2) four rows per
-// instruction: on each lane the same operations in the same order (IEEE sqrt, truncation, the
+// disc_span of the rows k = 0, 4, 8, ... (row k: y = y0 + ystep k, dy2 = (y - cy)^2) four rows
+// per instruction: on each lane the same operations in the same order (IEEE sqrt, truncation, the
 // same comparisons), so the same integers. Returns the first row left to the scalar loop.
-__attribute__((target("avx2"))) int disc_spans_avx2(Span* out, int rows, int y0, double cx,
-                                                    double cy, double r2, bool strict, int origin) {
+__attribute__((target("avx2"))) int disc_spans_avx2(Span* out, int rows, int y0, int ystep,
+                                                    double cx, double cy, double r2, bool strict,
+                                                    int origin) {
   const __m256d vcx = _mm256_set1_pd(cx), vcy = _mm256_set1_pd(cy), vr2 = _mm256_set1_pd(r2);
   const __m256d vorigin = _mm256_set1_pd(origin), zero = _mm256_setzero_pd();
   const __m128i vo = _mm_set1_epi32(origin), one = _mm_set1_epi32(1);
   const __m128i vstrict = _mm_set1_epi32(strict ? -1 : 0), all = _mm_set1_epi32(-1);
+  const __m128i lanes = _mm_setr_epi32(0, ystep, 2 * ystep, 3 * ystep);
   int k = 0;
   for (; k + 3 < rows; k += 4) {
-    const __m256d y =
-        _mm256_cvtepi32_pd(_mm_add_epi32(_mm_set1_epi32(y0 + k), _mm_setr_epi32(0, 1, 2, 3)));
+    const __m256d y = _mm256_cvtepi32_pd(_mm_add_epi32(_mm_set1_epi32(y0 + ystep * k), lanes));
     const __m256d dy = _mm256_sub_pd(y, vcy);
     const __m256d rest = _mm256_sub_pd(vr2, _mm256_mul_pd(dy, dy));
     const __m256d half = _mm256_sqrt_pd(_mm256_max_pd(rest, zero));
@@ -116,30 +117,31 @@ int count_at_most(const std::uint8_t* values, int n, std::uint8_t v) {
 #endif
 }
 
-// Median of the pixels in the ring r0 <= |x - c| <= r1 (0 when the ring is empty): per row the
-// outer disc's span less the hole's, so no per-pixel test. The spans of all rows first (no
+// Median of the pixels in the ring r0 <= |x - c| <= r1 (0 when the ring is empty) on every
+// ystep-th row from the top one: per row the outer disc's span less the hole's, so no
+// per-pixel test. The spans of all rows first (no
 // dependency between rows, so their latencies overlap), then the pixels gathered, then the
 // median searched from `hint` (any value; the result does not depend on it, only the number of
 // counts: two when the hint is the median, eight by bisection from nothing).
 int ring_median(const cv::Mat& image, cv::Point2d c, double r0, double r1, int hint,
-                bool avx2_spans) {
+                bool avx2_spans, int ystep) {
   const int y0 = std::max(0, static_cast<int>(std::floor(c.y - r1)));
   const int y1 = std::min(image.rows - 1, static_cast<int>(std::ceil(c.y + r1)));
   const int origin = static_cast<int>(std::floor(c.x - r1)) - 2;
   const double r0s = r0 * r0, r1s = r1 * r1;
   std::array<Span, kMaxSide + 8> outer, hole;  // rows: 2 r1 + 2 at most
-  const int rows = std::min(y1 - y0 + 1, static_cast<int>(outer.size()));
+  const int rows = std::min((y1 - y0) / ystep + 1, static_cast<int>(outer.size()));
   int first = 0;
 #if !VG_POSE4_X86
   (void)avx2_spans;
 #else
   if (avx2_spans && has_avx2()) {
-    first = disc_spans_avx2(outer.data(), rows, y0, c.x, c.y, r1s, false, origin);
-    disc_spans_avx2(hole.data(), rows, y0, c.x, c.y, r0s, true, origin);
+    first = disc_spans_avx2(outer.data(), rows, y0, ystep, c.x, c.y, r1s, false, origin);
+    disc_spans_avx2(hole.data(), rows, y0, ystep, c.x, c.y, r0s, true, origin);
   }
 #endif
   for (int k = first; k < rows; ++k) {
-    const int y = y0 + k;
+    const int y = y0 + ystep * k;
     const double dy2 = (y - c.y) * (y - c.y);
     outer[static_cast<std::size_t>(k)] = disc_span(c.x, dy2, r1s, false, origin);
     hole[static_cast<std::size_t>(k)] = disc_span(c.x, dy2, r0s, true, origin);
@@ -161,7 +163,7 @@ int ring_median(const cv::Mat& image, cv::Point2d c, double r0, double r1, int h
   };
   for (int k = 0; k < rows; ++k) {
     const Span o = outer[static_cast<std::size_t>(k)], h = hole[static_cast<std::size_t>(k)];
-    const std::uint8_t* row = image.ptr<std::uint8_t>(y0 + k);
+    const std::uint8_t* row = image.ptr<std::uint8_t>(y0 + ystep * k);
     if (h.lo > h.hi) {
       gather(row, o.lo, o.hi);
     } else {
@@ -404,8 +406,8 @@ std::optional<WindowedCentroid> windowed_centroid(const cv::Mat& image, cv::Poin
   const int px0 = static_cast<int>(std::lround(start.x)) - half;
   const int py0 = static_cast<int>(std::lround(start.y)) - half;
   if (px0 < 0 || py0 < 0 || px0 + side > image.cols || py0 + side > image.rows) return std::nullopt;
-  const int background =
-      ring_median(image, start, reach, reach + 2, background_hint, isa == detail::ColumnIsa::Best);
+  const int background = ring_median(image, start, reach, reach + 2, background_hint,
+                                     isa == detail::ColumnIsa::Best, std::max(1, p.ring_row_step));
   const double b = background;
   const double inv2s2 = 1 / (2 * s * s);
   const double q = std::exp(-2 * inv2s2);

@@ -153,8 +153,9 @@ TEST(WindowedCentroid, EveryInstructionSetGivesTheSameBits) {
     add_noise(im, 0, noise, rng);
     const cv::Point2d start(u + 0.6 * (frac(rng) - 0.5), v + 0.6 * (frac(rng) - 0.5));
     const double area = std::numbers::pi * r * r;
-    WindowedCentroidParams newton;
+    WindowedCentroidParams newton;  // the 6-DOF mouse's
     newton.newton_stop_px = 2e-4;
+    newton.ring_row_step = 2;
     for (const WindowedCentroidParams& p : {WindowedCentroidParams{}, newton}) {
       const auto best = detail::windowed_centroid(im, start, area, p, detail::ColumnIsa::Best, -1);
       for (const auto isa : {detail::ColumnIsa::Sse2, detail::ColumnIsa::Scalar}) {
@@ -188,9 +189,10 @@ TEST(WindowedCentroid, RingSpansAreTheSameOnEveryPath) {
             cv::saturate_cast<std::uint8_t>(im.at<std::uint8_t>(y, x) + level(rng));
     const cv::Point2d start(pos(rng), pos(rng));
     const double area = std::numbers::pi * r * r;
-    const auto best = detail::windowed_centroid(im, start, area, {}, detail::ColumnIsa::Best, -1);
-    const auto plain =
-        detail::windowed_centroid(im, start, area, {}, detail::ColumnIsa::Scalar, -1);
+    WindowedCentroidParams p;
+    p.ring_row_step = 1 + trial % 2;  // every row, every other row
+    const auto best = detail::windowed_centroid(im, start, area, p, detail::ColumnIsa::Best, -1);
+    const auto plain = detail::windowed_centroid(im, start, area, p, detail::ColumnIsa::Scalar, -1);
     ASSERT_EQ(best.has_value(), plain.has_value()) << trial;
     if (!best) continue;
     ++checked;
@@ -247,6 +249,36 @@ TEST(WindowedCentroid, NewtonStepErrorIsQuadraticAndBounded) {
   EXPECT_GT(checked, 500);
   EXPECT_GT(near_starts, 50);
   EXPECT_EQ(one_step_ends, near_starts);
+}
+
+// The ring on every other row (ring_row_step = 2, the 6-DOF mouse's): half the pixels, the
+// median within 1 DN of the whole ring's and the centre within 1e-4 px, on spots with read
+// noise over a dark and a bright background.
+TEST(WindowedCentroid, RingOnEveryOtherRowKeepsTheBackgroundAndTheCentre) {
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> frac(0, 1), radius(1.0, 4.0);
+  std::normal_distribution<double> noise(0, 2);
+  WindowedCentroidParams sparse;
+  sparse.ring_row_step = 2;
+  int checked = 0, moved = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    const double u = 19 + frac(rng), v = 19 + frac(rng), r = radius(rng);
+    cv::Mat im = spot_image(u, v, r);
+    const int offset = trial % 3 == 0 ? 100 : 0;
+    add_noise(im, offset, noise, rng);
+    const cv::Point2d start(u + 0.1 * (frac(rng) - 0.5), v + 0.1 * (frac(rng) - 0.5));
+    const double area = std::numbers::pi * r * r;
+    const auto whole = windowed_centroid_with_background(im, start, area, -1);
+    const auto half = windowed_centroid_with_background(im, start, area, -1, sparse);
+    ASSERT_EQ(whole.has_value(), half.has_value()) << trial;
+    if (!whole) continue;
+    ++checked;
+    EXPECT_LE(std::abs(half->background - whole->background), 1) << trial;
+    moved += half->background != whole->background;
+    EXPECT_LT(cv::norm(half->centre - whole->centre), 1e-4) << trial << " r " << r;
+  }
+  EXPECT_GT(checked, 50);
+  EXPECT_GT(moved, 0);  // the sparse ring is a different sample, not the same pixels
 }
 
 // The background hint changes only the cost of the ring median: any hint (none, far below,

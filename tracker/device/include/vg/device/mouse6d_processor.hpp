@@ -53,8 +53,9 @@ struct Mouse6dProcessing {
   CentreRefinement centre{CentreRefinement::Windowed};
   // The windowed centroid: Newton's steps, stopped once the error they leave is bounded below
   // 2e-4 px (pose4::WindowedCentroidParams::newton_stop_px): one step from the detector's
-  // centroid for ~95% of the LEDs, where the plain gain steps took two.
-  pose4::WindowedCentroidParams centroid{.newton_stop_px = 2e-4};
+  // centroid for ~95% of the LEDs, where the plain gain steps took two; the ring's background
+  // from every other row (ring_row_step).
+  pose4::WindowedCentroidParams centroid{.newton_stop_px = 2e-4, .ring_row_step = 2};
   detect::SpotFitParams spot_fit{};
   identify::Pattern pattern{identify::default_pattern()};  // or identify::load_pattern(file)
   identify::IdentifyRules identify{};

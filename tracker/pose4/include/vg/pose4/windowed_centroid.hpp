@@ -23,6 +23,11 @@ struct WindowedCentroidParams {
   // a factor 2 of margin), is below this: one step instead of two from a detector's centroid
   // (h ~ 0.01-0.07 px). 0: the gain step alone (the same bits as before the option existed).
   double newton_stop_px{0};
+  // The background is the median of the ring 4 sigma .. 4 sigma + 2 px around the start on
+  // every ring_row_step-th row: 2 reads half the ring (~80 pixels of ~160 for a 6-DOF LED),
+  // which moves the median by at most 1 DN (on 12% of the rate bench's LEDs) and the centre by
+  // < 5e-6 px there: a uniform background offset nearly cancels under the symmetric window.
+  int ring_row_step{1};
 };
 
 // Refines `start` (e.g. a detector's centroid) for a spot of `area_px` pixels in an 8-bit
