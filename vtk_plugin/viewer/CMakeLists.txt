@@ -25,4 +25,10 @@ if(VG_BUILD_TESTS)
             --replay ${CMAKE_CURRENT_SOURCE_DIR}/../scenario/scenarios/recorded-session.jsonl)
   set_tests_properties(vg_viewer_replay PROPERTIES TIMEOUT 60 LABELS vtk
     PASS_REGULAR_EXPRESSION "manipulate \\(mouse6d\\): lost - holding last state \\[tracker: tracking, 71 Hz, replayed\\].*samples 13, dropped 0")
+  # A bad command line (a DDS domain Cyclone cannot use) is refused before any window: exit 2.
+  add_test(NAME vg_viewer_bad_domain
+    COMMAND sh -c "\"$@\" 2>&1; echo \"exit status $?\"" sh $<TARGET_FILE:vg-viewer>
+            ${CMAKE_CURRENT_SOURCE_DIR}/../../scenes/lab-bench.json --domain 300)
+  set_tests_properties(vg_viewer_bad_domain PROPERTIES TIMEOUT 30 LABELS vtk
+    PASS_REGULAR_EXPRESSION "--domain: Value 300 not in range 0 to 232.*exit status 2")
 endif()

@@ -93,16 +93,23 @@ int main(int argc, char** argv) {
   double duration = 2.0;
   app.add_option("scene", sceneFile, "scene JSON file")->required()->check(CLI::ExistingFile);
   app.add_flag("--offscreen", offscreen, "render off screen (still needs an X server)");
-  app.add_option("--size", size, "window size WxH");
-  app.add_option("--domain", domain, "DDS domain (default: VG_DOMAIN, VG_TEST_DOMAIN or 0)");
+  app.add_option("--size", size, "window size WxH")->capture_default_str();
+  app.add_option("--domain", domain, "DDS domain 0..232 (default: VG_DOMAIN, VG_TEST_DOMAIN or 0)")
+      ->check(CLI::Range(0, 232));
   app.add_option("--interaction", interactionFile, "interaction JSON overriding the scene's");
   app.add_option("--screenshot", screenshot, "PNG written at the end (off screen) or on 's'");
-  app.add_option("--duration", duration, "seconds to run off screen");
+  app.add_option("--duration", duration, "seconds to run off screen (a --replay included)")
+      ->capture_default_str();
   app.add_flag("--no-dds", noDds, "do not subscribe (just show the scene)");
   std::string replayFile;
   app.add_option("--replay", replayFile, "feed a recorded JSONL session (no DDS needed)")
       ->check(CLI::ExistingFile);
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // app.exit prints the help (0) or the message; a bad command line exits 2, as vg-tracker's.
+    return app.exit(e) == 0 ? 0 : 2;
+  }
 
   int width = 0, height = 0;
   if (std::sscanf(size.c_str(), "%dx%d", &width, &height) != 2 || width < 64 || height < 64) {

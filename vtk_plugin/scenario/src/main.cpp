@@ -22,11 +22,18 @@ int main(int argc, char** argv) {
   vg::scenario::RunOptions options;
   std::string out;
   app.add_option("scenarios", files, "scenario JSON files")->required()->check(CLI::ExistingFile);
-  app.add_option("--domain", domain, "DDS domain id (default: VG_DOMAIN, VG_TEST_DOMAIN or 0)");
+  app.add_option("--domain", domain,
+                 "DDS domain id 0..232 (default: VG_DOMAIN, VG_TEST_DOMAIN or 0)")
+      ->check(CLI::Range(0, 232));
   app.add_flag("--update-references", options.update_references,
                "write the screenshots as the new reference images");
   app.add_option("--out", out, "directory for the screenshots of failing image checks");
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // app.exit prints the help (0) or the message; a bad command line exits 2, as vg-tracker's.
+    return app.exit(e) == 0 ? 0 : 2;
+  }
   try {
     options.domain = domain >= 0 ? domain : static_cast<int>(vg::dds::domain_from_env(0));
   } catch (const std::exception& e) {
