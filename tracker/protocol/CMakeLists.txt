@@ -20,6 +20,14 @@ target_link_libraries(vg-measure PRIVATE vg_protocol opencv_imgcodecs CLI11::CLI
 vg_set_warnings(vg-measure)
 # GCC 12 reports a false null dereference inside CLI11::detail::split (inlined std::string).
 target_compile_options(vg-measure PRIVATE -Wno-null-dereference)
+if(VG_BUILD_TESTS)
+  # A bad command line exits 2 with CLI11's message (it used to exit with CLI11's 104-106).
+  add_test(NAME vg_measure_bad_command_line
+    COMMAND sh -c "\"$@\" 2>&1; echo \"exit status $?\"" sh $<TARGET_FILE:vg-measure>
+            mouse4d --frames-per-point 0)
+  set_tests_properties(vg_measure_bad_command_line PROPERTIES TIMEOUT 30
+    PASS_REGULAR_EXPRESSION "--frames-per-point: Value 0 not in range 1 to 100.*exit status 2")
+endif()
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test/CMakeLists.txt)
   add_subdirectory(test)

@@ -20,12 +20,12 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "vg/detect/blob_detector.hpp"
+#include "vg/device/mouse4d_processor.hpp"
 #include "vg/pose4/camera.hpp"
 #include "vg/pose4/fov.hpp"
 #include "vg/pose4/pinhole_model.hpp"
 #include "vg/pose4/thesis_model.hpp"
 #include "vg/pose4/tilt.hpp"
-#include "vg/device/mouse4d_processor.hpp"
 #include "vg/protocol/laser_report.hpp"
 #include "vg/protocol/mouse4d_report.hpp"
 #include "vg/protocol/mouse6d_dynamics_report.hpp"
@@ -208,8 +208,8 @@ int run_mouse6d_dynamics(const std::string& out_dir, bool quick, std::uint64_t s
   if (!m || !c) throw std::runtime_error("cannot write into " + out_dir);
   vg::protocol::write_dynamics_markdown(report, m, command);
   vg::protocol::write_records_csv(report.records, c);
-  std::cout << "wrote " << md.string() << " and " << csv.string() << " ("
-            << report.records.size() << " frames)\n";
+  std::cout << "wrote " << md.string() << " and " << csv.string() << " (" << report.records.size()
+            << " frames)\n";
   return 0;
 }
 
@@ -217,6 +217,9 @@ int run_mouse6d_dynamics(const std::string& out_dir, bool quick, std::uint64_t s
 
 int main(int argc, char** argv) {
   CLI::App app{"vg-measure: the Vision Graph measurement protocol (DESIGN.md 7)"};
+  app.footer(
+      "Exit codes: 0 done, 1 the run or an input failed (message on stderr), 2 bad command\nline. "
+      "Reports: docs/protocol.md; fov: docs/pose4.md.");
   app.require_subcommand(1);
 
   auto* m4 = app.add_subcommand("mouse4d", "4-DOF protocol on the synthetic camera: report + CSV");
@@ -248,8 +251,8 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   m6->add_option("--seed", seed, "noise seed")->capture_default_str();
 
-  auto* m6d = app.add_subcommand(
-      "mouse6d-dynamics", "6-DOF jitter, filter lag, resolution, Z and orientation range");
+  auto* m6d = app.add_subcommand("mouse6d-dynamics",
+                                 "6-DOF jitter, filter lag, resolution, Z and orientation range");
   std::string out6d = "measure-out";
   bool quick6d = false;
   m6d->add_option("--out", out6d, "output directory")->capture_default_str();
@@ -278,7 +281,11 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::Range(0.01, 100.0));
 
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;  // help: 0; a bad command line: 2 (not CLI11's 104-106)
+  }
   try {
     if (*m4) return run_mouse4d(out_dir, quick, fpp, seed, command_line(argc, argv));
     if (*laser) return run_laser(out_laser, quick_laser, seed, command_line(argc, argv));
