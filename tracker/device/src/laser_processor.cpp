@@ -8,6 +8,10 @@
 #include <stdexcept>
 #include <string>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include <opencv2/imgproc.hpp>
 
 #include "vg/device/screen_corners.hpp"
@@ -36,6 +40,21 @@ double normal_deviate(double q) {
   return 0.5 * (lo + hi);
 }
 
+// Whether one of the n bytes at p is above t (t < 255).
+bool any_above(const std::uint8_t* p, int n, int t) {
+  int i = 0;
+#if defined(__SSE2__)
+  const __m128i above = _mm_set1_epi8(static_cast<char>(t + 1));
+  __m128i m = _mm_setzero_si128();
+  for (; i + 16 <= n; i += 16)
+    m = _mm_max_epu8(m, _mm_loadu_si128(reinterpret_cast<const __m128i*>(p + i)));
+  if (_mm_movemask_epi8(_mm_cmpeq_epi8(_mm_max_epu8(m, above), m)) != 0) return true;
+#endif
+  for (; i < n; ++i)
+    if (p[i] > t) return true;
+  return false;
+}
+
 using detail::cut_by;
 using detail::norm;
 
@@ -55,24 +74,28 @@ LaserProcessor::LaserProcessor(LaserProcessing config)
   background_z_ = normal_deviate(config_.background_quantile);
 }
 
+// Each row's span [begin, end) inside a convex mask, for rows 0, step, 2 step, ...
+std::vector<LaserProcessor::RowSpan> LaserProcessor::row_spans(const cv::Mat& mask, int step) {
+  std::vector<RowSpan> spans;
+  for (int r = 0; r < mask.rows; r += step) {
+    const auto* row = mask.ptr<std::uint8_t>(r);
+    int c0 = 0;
+    while (c0 < mask.cols && row[c0] == 0) ++c0;
+    int c1 = c0;
+    while (c1 < mask.cols && row[c1] != 0) ++c1;
+    if (c1 > c0) spans.push_back({r, c0, c1});
+  }
+  return spans;
+}
+
 void LaserProcessor::prepare_background(const cv::Mat& inside) {
   // Each row's span inside the (eroded, convex) screen. A frame samples every
   // background_row_step-th of these rows (a different set each frame) at every
   // kBackgroundColumnStep-th pixel: whole cache lines, which a sparse 2-D grid of a frame
   // fresh from the camera is not (one miss per sample doubled the laser's time per frame).
-  background_rows_.clear();
+  background_rows_ = row_spans(inside, 1);
   int area = 0;
-  for (int r = 0; r < inside.rows; ++r) {
-    const auto* row = inside.ptr<std::uint8_t>(r);
-    int c0 = 0;
-    while (c0 < inside.cols && row[c0] == 0) ++c0;
-    int c1 = c0;
-    while (c1 < inside.cols && row[c1] != 0) ++c1;
-    if (c1 > c0) {
-      background_rows_.push_back({r, c0, c1});
-      area += c1 - c0;
-    }
-  }
+  for (const RowSpan& span : background_rows_) area += span.end - span.begin;
   background_row_step_ = std::max(
       1, static_cast<int>(std::lround(static_cast<double>(area) /
                                       (kBackgroundColumnStep * config_.background_samples))));
@@ -123,6 +146,7 @@ void LaserProcessor::accumulate(const Frame& frame, LaserResult& out) {
   // The white level and its noise inside the screen (its border left out: the edge blur).
   cv::Mat inside = cv::Mat::zeros(mean.size(), CV_8U);
   cv::fillConvexPoly(inside, screen_polygon_, cv::Scalar(255));
+  screen_rows_ = row_spans(inside, 2);
   cv::erode(inside, inside, cv::getStructuringElement(cv::MORPH_RECT, {7, 7}));
   double level_sum = 0, variance_sum = 0;
   std::int64_t count = 0;
@@ -209,14 +233,26 @@ void LaserProcessor::follow_background(const cv::Mat& image, LaserResult& out) {
 const detect::Target* LaserProcessor::best_spot(const cv::Mat& image, const cv::Rect& area,
                                                 LaserResult& out) {
   last_detections_ = detector_.detect(image, area);
-  const detect::Target* best = nullptr;
+  const detect::Target* best = nullptr;     // the brightest peak, then the larger area
+  const detect::Target* tracked = nullptr;  // the one nearest the tracked spot's prediction
+  cv::Point2d at;
+  int half = 0;
+  if (track_) at = predicted(dt_s_, &half);
+  double tracked_d = 0;
   for (const auto& t : last_detections_.targets) {
     out.overlay.targets.push_back(t.centre);
     if (t.area > config_.max_spot_area_px || t.area < config_.min_spot_area_px) continue;
     if (cv::pointPolygonTest(screen_polygon_, cv::Point2f(t.centre), false) < 0) continue;
     if (!best || t.peak > best->peak || (t.peak == best->peak && t.area > best->area)) best = &t;
+    if (!track_) continue;
+    const double d = std::max(std::abs(t.centre.x - at.x), std::abs(t.centre.y - at.y));
+    if (d <= half + 0.5 && (!tracked || d < tracked_d)) tracked = &t, tracked_d = d;
   }
-  return best;
+  if (!tracked || tracked == best) return best;
+  const bool clearly_better =
+      best->peak >= tracked->peak + config_.handover_peak_dn ||
+      (best->peak >= tracked->peak && best->area >= config_.handover_area_ratio * tracked->area);
+  return clearly_better ? best : tracked;
 }
 
 void LaserProcessor::set_cursor(const cv::Mat& image, const detect::Target& best,
@@ -234,22 +270,69 @@ void LaserProcessor::set_cursor(const cv::Mat& image, const detect::Target& best
   }
 }
 
-bool LaserProcessor::spot_in_window(const cv::Mat& image, double dt_s, LaserResult& out) {
+cv::Point2d LaserProcessor::predicted(double dt_s, int* half) const {
   cv::Point2d v = track_->velocity;
   const double speed = norm(v);
   if (speed > config_.roi.max_speed_px_s) v *= config_.roi.max_speed_px_s / speed;
-  const cv::Point2d predicted = track_->position + v * dt_s;
-  const int half =
-      static_cast<int>(std::ceil(norm(v) * dt_s + track_->radius_px + config_.roi.margin_px));
-  const cv::Rect window =
-      cv::Rect(static_cast<int>(std::lround(predicted.x)) - half,
-               static_cast<int>(std::lround(predicted.y)) - half, 2 * half + 1, 2 * half + 1) &
-      screen_box_;
+  *half = static_cast<int>(std::ceil(norm(v) * dt_s + track_->radius_px + config_.roi.margin_px));
+  return track_->position + v * dt_s;
+}
+
+bool LaserProcessor::spot_in_window(const cv::Mat& image, double dt_s, cv::Rect& window,
+                                    LaserResult& out) {
+  int half = 0;
+  const cv::Point2d at = predicted(dt_s, &half);
+  window = cv::Rect(static_cast<int>(std::lround(at.x)) - half,
+                    static_cast<int>(std::lround(at.y)) - half, 2 * half + 1, 2 * half + 1) &
+           screen_box_;
   if (window.empty()) return false;
   const detect::Target* best = best_spot(image, window, out);
   if (!best || cut_by(best->bbox, window, image.size())) return false;
   set_cursor(image, *best, out);
   return out.cursor_px.has_value();
+}
+
+bool LaserProcessor::bright_outside(const cv::Mat& image, const cv::Rect& window, int threshold) {
+  ++check_phase_;
+  if (threshold >= 255) return false;
+  // A valid spot (>= 3 connected pixels above the threshold) has 3 of them within 2 px of any
+  // of its pixels: a lone noisy pixel or pair above the threshold is not worth a full search.
+  const int need = std::max(1, std::min(3, static_cast<int>(std::ceil(config_.min_spot_area_px))));
+  const auto spot_at = [&](int r, const std::uint8_t* p, int n, int c0) {
+    for (int i = 0; i < n; ++i) {
+      if (p[i] <= threshold) continue;
+      const int c = c0 + i;
+      int count = 0;
+      for (int y = std::max(0, r - 2); y <= std::min(image.rows - 1, r + 2); ++y) {
+        const auto* q = image.ptr<std::uint8_t>(y);
+        for (int x = std::max(0, c - 2); x <= std::min(image.cols - 1, c + 2); ++x)
+          count += q[x] > threshold;
+      }
+      if (count >= need) return true;
+    }
+    return false;
+  };
+  const auto check = [&](int r, const std::uint8_t* row, int begin, int end) {
+    return end > begin && any_above(row + begin, end - begin, threshold) &&
+           spot_at(r, row + begin, end - begin, begin);
+  };
+  // This frame's band of the rows: the screen is covered every screen_check_frames frames.
+  const auto n = screen_rows_.size();
+  const auto bands = static_cast<std::size_t>(std::max(1, config_.roi.screen_check_frames));
+  const std::size_t band = static_cast<std::size_t>(check_phase_) % bands;
+  const int wx1 = window.x + window.width, wy1 = window.y + window.height;
+  for (std::size_t i = band * n / bands; i < (band + 1) * n / bands; ++i) {
+    const RowSpan& span = screen_rows_[i];
+    const auto* row = image.ptr<std::uint8_t>(span.row);
+    if (span.row < window.y || span.row >= wy1) {
+      if (check(span.row, row, span.begin, span.end)) return true;
+      continue;
+    }
+    if (check(span.row, row, span.begin, std::min(span.end, window.x)) ||
+        check(span.row, row, std::max(span.begin, wx1), span.end))
+      return true;
+  }
+  return false;
 }
 
 void LaserProcessor::update_track(const LaserResult& out, double dt_s) {
@@ -286,7 +369,13 @@ void LaserProcessor::track(const Frame& frame, LaserResult& out) {
     track_.reset();
     return;
   }
-  if (config_.roi.enabled && track_ && spot_in_window(image, dt_s, out)) {
+  dt_s_ = dt_s;
+  cv::Rect window;
+  bool from_window = config_.roi.enabled && track_ && spot_in_window(image, dt_s, window, out);
+  // Another spot elsewhere on the screen: the full search and its hand-over rule decide.
+  if (from_window && config_.roi.screen_check_frames > 0)
+    from_window = !bright_outside(image, window, out.spot_threshold);
+  if (from_window) {
     out.from_roi = true;
   } else {
     out.overlay.targets.clear();

@@ -22,13 +22,20 @@ namespace vg::device {
 // in a window around the predicted spot (last centre + velocity x frame interval; half-size
 // |v| dt + the spot's radius + margin). When the window holds no valid spot, or the spot
 // touches the window's edge, the same frame is searched over the whole screen, so ROI never
-// loses a frame the full search keeps. It follows the spot it tracks: a second, brighter spot
-// appearing elsewhere on the screen is not looked for while the first one is seen.
+// loses a frame the full search keeps. A second spot elsewhere on the screen: every frame the
+// window served also has a band of the screen outside the window checked (every second row,
+// a different 1/screen_check_frames of the rows each frame) for a spot's pixels above the
+// threshold; a hit runs the full search, whose hand-over rule (LaserProcessing::handover_*)
+// decides between the tracked spot and the other one. So a spot two rows tall or more is seen
+// within screen_check_frames frames (0: never, the window alone), at ~1/screen_check_frames
+// of a scan of the whole screen per frame (the frame is cold in cache: the scan's cost is
+// memory, not arithmetic).
 struct LaserRoi {
   bool enabled{false};
   double margin_px{6.0};
   double max_speed_px_s{4000.0};      // predicted velocities are clamped to this
   double frame_period_s{1.0 / 60.0};  // the interval when frames carry no capture stamps
+  int screen_check_frames{8};
 };
 
 struct LaserProcessing {
@@ -42,6 +49,14 @@ struct LaserProcessing {
   int max_spot_threshold{250};
   double min_spot_area_px{3};  // smaller blobs are noise, not the laser
   double max_spot_area_px{400};
+  // Two valid spots (two pointers, or a reflection and the true spot): without a track the
+  // brightest peak wins (then the larger area). While a spot is tracked (the valid spot
+  // nearest its predicted position, within the ROI window's reach) it keeps the cursor unless
+  // another is clearly better: a peak handover_peak_dn brighter, or a peak as bright and
+  // handover_area_ratio times the area. Hysteresis: two equal pointers never swap the cursor
+  // frame to frame; the one tracked first keeps it until it goes.
+  int handover_peak_dn{16};
+  double handover_area_ratio{2.0};
   bool windowed_centroid{true};  // re-centre the spot (pose4::windowed_centroid)
   int screen_width{1024};
   int screen_height{768};
@@ -113,7 +128,11 @@ class LaserProcessor {
   void follow_background(const cv::Mat& image, LaserResult& out);
   // The brightest valid spot among the targets found in `area`, nullptr if none.
   const detect::Target* best_spot(const cv::Mat& image, const cv::Rect& area, LaserResult& out);
-  bool spot_in_window(const cv::Mat& image, double dt_s, LaserResult& out);
+  // ROI: a spot's pixels above `threshold` outside `window` in this frame's band of rows.
+  bool bright_outside(const cv::Mat& image, const cv::Rect& window, int threshold);
+  // The predicted spot and the window's half-size (needs track_).
+  cv::Point2d predicted(double dt_s, int* half) const;
+  bool spot_in_window(const cv::Mat& image, double dt_s, cv::Rect& window, LaserResult& out);
   void update_track(const LaserResult& out, double dt_s);
   void set_cursor(const cv::Mat& image, const detect::Target& spot, LaserResult& out);
 
@@ -123,7 +142,10 @@ class LaserProcessor {
   struct RowSpan {
     int row, begin, end;  // columns [begin, end) of the row are inside the screen
   };
+  static std::vector<RowSpan> row_spans(const cv::Mat& mask, int step);
   std::vector<RowSpan> background_rows_;
+  std::vector<RowSpan> screen_rows_;  // every second row's span inside the screen polygon
+  int check_phase_{0};                // the band of them bright_outside checks next
   int background_row_step_{1};
   int background_phase_{0};
   double background_z_{0};  // normal deviate of background_quantile
@@ -134,6 +156,7 @@ class LaserProcessor {
     double radius_px{0};
   };
   std::optional<SpotTrack> track_;
+  double dt_s_{0};  // this frame's interval (for the hand-over's predicted position)
   detect::Detections last_detections_;  // best_spot's targets
   double spot_area_px_{0};              // the last cursor's spot
   Nanos last_capture_ns_{0};
