@@ -6,8 +6,8 @@
 # the same samples: the lab bench (6-DOF manipulation, 4-DOF navigation) and the presentation
 # screen (laser selection). Outputs in out/demo/: record.jsonl (the tracker's JSONL record),
 # echo.jsonl (what vg-echo received), tracker.log (status lines), preview-*.png (the tracker's
-# preview), viewer-lab-bench.png and viewer-presentation.png (the scenes at the end, with the
-# status overlay), viewer-*.log, summary.txt.
+# preview), viewer-lab-bench.png and viewer-presentation.png (the scenes a second before the
+# tracker stops, with the status overlay), viewer-*.log, summary.txt.
 # VG_DEMO_SECONDS (default 8) sets the duration, VG_DOMAIN (default 42) the DDS domain,
 # VG_BUILD_DIR (default build) the build; VG_DEMO_NO_BUILD=1 skips install and build.
 set -eu
@@ -39,9 +39,11 @@ if [ -x "$VIEWER" ]; then
     # The 4-DOF demo device walks the thesis's grid from 0.5 to 1.5 m: as a fly-navigation
     # input it would carry the camera away from the bench, so the demo's bench leaves it off.
     [ "$scene" = lab-bench ] && extra="--interaction config/demo-lab-bench-interaction.json"
+    # The viewers start 2 s before the tracker and stop (screenshot, final state) about a
+    # second before it does, so the pictures show the devices live, not "lost" after the end.
     echo "== demo: vg-viewer rendering scenes/$scene.json off screen (Xvfb), DDS domain $DOMAIN"
     xvfb-run -a -s "-screen 0 1280x1024x24" "$VIEWER" "scenes/$scene.json" --offscreen \
-      --size 800x600 --domain "$DOMAIN" --duration $((SECONDS_TO_RUN + 3)) \
+      --size 800x600 --domain "$DOMAIN" --duration "$SECONDS_TO_RUN" \
       --screenshot "$OUT/viewer-$name.png" $extra >"$OUT/viewer-$name.log" 2>&1 &
     VIEWER_PIDS="$VIEWER_PIDS $!"
   done
@@ -84,7 +86,7 @@ latency() {
   for t in pose6 pose4 trigger cursor screen status; do
     printf '%-8s %10s %10s\n' "$t" "$(count "$t" "$OUT/record.jsonl")" "$(count "$t" "$OUT/echo.jsonl")"
   done
-  echo "(pose6, pose4, cursor: best effort, keep last 1 per device (DESIGN.md 3): a sample the"
+  echo "(pose6, pose4, cursor: best effort, keep last 1 per device (DESIGN.md 5): a sample the"
   echo " next one replaces before the reader takes it is not delivered, by design; trigger, screen"
   echo " and status are reliable)"
   echo "tracking samples: pose6 $(grep '"topic":"pose6"' "$OUT/record.jsonl" | grep -c '"state":"tracking"' || true)," \
@@ -93,7 +95,9 @@ latency() {
   echo "capture -> received by vg-echo (another process, loopback DDS):"
   for t in pose6 pose4 cursor; do printf '  %-7s %s\n' "$t" "$(latency "$t")"; done
   for v in lab-bench presentation; do
-    [ -f "$OUT/viewer-$v.log" ] && echo "viewer $v: $(tail -n 1 "$OUT/viewer-$v.log")"
+    [ -f "$OUT/viewer-$v.log" ] || continue
+    echo "viewer $v at its end (roles, then samples taken):"
+    sed -n '/^screenshot: /,$p' "$OUT/viewer-$v.log" | sed '1d; s/^/  /'
   done
   echo "last status lines:"
   grep '^\[' "$OUT/tracker.log" | tail -3
