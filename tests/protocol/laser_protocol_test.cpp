@@ -78,13 +78,18 @@ TEST(LaserProtocol, AmbientLightAndDistractorsNeverGiveAFalseCursor) {
 
 TEST(LaserProtocol, TheRoomChangingAfterCalibrationNeverGivesAFalseCursor) {
   const auto rows = measure_room_changes(LaserSetup{});
-  ASSERT_EQ(rows.size(), 7u);
+  ASSERT_EQ(rows.size(), 10u);
   for (const auto& r : rows) {
     SCOPED_TRACE(r.change.name);
     ASSERT_TRUE(r.screen_found);
     EXPECT_EQ(r.before.missed, 0);
     EXPECT_EQ(r.laser_off_frames, 30);
-    EXPECT_EQ(r.false_cursors, 0);
+    // The last row is the documented limit (docs/protocol.md): a light grey slide puts the
+    // threshold just above the floor, under a small white icon's noise (measured 1 of 30).
+    if (&r == &rows.back())
+      EXPECT_LE(r.false_cursors, 3);
+    else
+      EXPECT_EQ(r.false_cursors, 0);
     if (r.change.usable_after) {
       // Lights on or off, a dark slide then a white one: every spot found, within the thesis's
       // +-2 / +-3 screen px (measured worst 2.08, RMS < 1).
@@ -103,6 +108,9 @@ TEST(LaserProtocol, TheRoomChangingAfterCalibrationNeverGivesAFalseCursor) {
   // The lights switched on: the threshold follows them up; switched off, down.
   EXPECT_GT(rows[0].threshold_after, rows[0].threshold_before + 15);
   EXPECT_LT(rows[4].threshold_after, rows[4].threshold_before - 15);
+  // The small white icon on a dark slide: the threshold at the floor, spots must saturate.
+  EXPECT_EQ(rows[7].threshold_after, 200);
+  EXPECT_EQ(rows[8].threshold_after, 200);
 }
 
 TEST(LaserProtocol, AThresholdFixedAtCalibrationFailsWhenTheLightsGoOn) {

@@ -192,6 +192,7 @@ void LaserProcessor::follow_background(const cv::Mat& image, LaserResult& out) {
   const int max_t = std::max(config_.spot_threshold, config_.max_spot_threshold);
   int t = screen_->spot_threshold;
   out.washed_out = !screen_->spot_detectable;
+  saturated_only_ = false;
   out.background_dn = screen_->white_dn;
   if (config_.adaptive_threshold && config_.follow_background && !background_rows_.empty()) {
     std::array<int, 256> histogram{};
@@ -220,6 +221,7 @@ void LaserProcessor::follow_background(const cv::Mat& image, LaserResult& out) {
     const double needed = std::ceil(*background_ + (config_.spot_noise_k - background_z_) * sigma);
     out.background_dn = *background_;
     out.washed_out = needed > max_t;
+    saturated_only_ = config_.saturated_at_floor && needed < floor_t;
     t = std::clamp(static_cast<int>(needed), floor_t, max_t);
   }
   out.spot_threshold = t;
@@ -243,6 +245,7 @@ const detect::Target* LaserProcessor::best_spot(const cv::Mat& image, const cv::
     out.overlay.targets.push_back(t.centre);
     if (t.area > config_.max_spot_area_px || t.area < config_.min_spot_area_px) continue;
     if (cv::pointPolygonTest(screen_polygon_, cv::Point2f(t.centre), false) < 0) continue;
+    if (saturated_only_ && t.peak < config_.max_spot_threshold) continue;
     if (!best || t.peak > best->peak || (t.peak == best->peak && t.area > best->area)) best = &t;
     if (!track_) continue;
     const double d = std::max(std::abs(t.centre.x - at.x), std::abs(t.centre.y - at.y));

@@ -63,15 +63,21 @@ TEST(LaserProcessor, NoScreenMeansStillInitialisingAndBadImagesNeverCrash) {
 struct Room {
   synth::Scene scene = synth::make_scene("laser");
   LaserProcessor processor;
-  Room() {
+  explicit Room(LaserProcessing cfg = {}) : processor(cfg) {
     const synth::SyntheticCamera cam(scene);
     for (std::int64_t k = 0; k < 10; ++k) processor.process(frame_of(cam, k));
   }
   synth::SyntheticCamera later(double ambient_dn, std::optional<cv::Point2d> laser,
-                               double contrast = 0.3) const {
+                               double contrast = 0.3, double level_dn = 170,
+                               double icon_px = 0) const {
     synth::Scene s = scene;
     s.sensor.ambient_dn = ambient_dn;
     s.screen->content_contrast = contrast;
+    s.screen->level_dn = level_dn;
+    if (icon_px > 0) {  // a white disc on the slide at (0.3 W, 0.3 H)
+      const cv::Point2d c = s.screen->to_camera({0.3 * 1024, 0.3 * 768});
+      s.distractors.push_back({c.x, c.y, icon_px, 170 - level_dn, 0.0, 0.0});
+    }
     s.laser_path = [laser](std::int64_t) { return laser; };
     return synth::SyntheticCamera(s);
   }
@@ -99,6 +105,39 @@ TEST(LaserProcessor, LightsSwitchedOnRaiseTheSpotThresholdWithoutAFalseCursor) {
     ASSERT_TRUE(r.cursor_px) << k;
     EXPECT_LT(cv::norm(*r.cursor_px - at), 2.0) << k;
   }
+}
+
+// A dark slide (40 DN) whose only bright part is a small white icon (24 px across, ~0.3 % of
+// the screen), the lights raised after calibration (6 -> 30 DN): the background's quantile sees
+// the dark slide, the threshold sits at the 200 DN floor and the icon (~200 DN) passes it in
+// noisy fragments. Spots must then saturate: no false cursor, and the laser on the icon found.
+TEST(LaserProcessor, ASmallWhiteIconOnADarkSlideUnderRaisedLightIsNoCursor) {
+  const auto icon_frames = [](LaserProcessing cfg, std::optional<cv::Point2d> laser) {
+    Room room(cfg);
+    const auto later = room.later(30, laser, 0.3, 40, 24);
+    std::vector<LaserResult> out;
+    for (std::int64_t k = 10; k < 40; ++k)
+      out.push_back(room.processor.process(frame_of(later, k)));
+    return out;
+  };
+  int false_cursors = 0;
+  for (const LaserResult& r : icon_frames({}, std::nullopt)) {
+    EXPECT_EQ(r.spot_threshold, 200);  // the floor
+    false_cursors += r.cursor_px.has_value();
+  }
+  EXPECT_EQ(false_cursors, 0);
+  const cv::Point2d on_icon(0.3 * 1024, 0.3 * 768);
+  for (const LaserResult& r : icon_frames({}, on_icon)) {
+    ASSERT_TRUE(r.cursor_px) << r.frame;
+    EXPECT_LT(cv::norm(*r.cursor_px - on_icon), 2.0) << r.frame;
+  }
+  // Without the saturation demand the icon's fragments give false cursors.
+  LaserProcessing unsaturated;
+  unsaturated.saturated_at_floor = false;
+  int fragments = 0;
+  for (const LaserResult& r : icon_frames(unsaturated, std::nullopt))
+    fragments += r.cursor_px.has_value();
+  EXPECT_GT(fragments, 0);
 }
 
 TEST(LaserProcessor, NeitherTheSpotNorAHandDragTheBackground) {

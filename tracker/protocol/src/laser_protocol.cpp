@@ -261,7 +261,7 @@ std::vector<SusceptibilityRow> measure_laser_susceptibility(const LaserSetup& se
 }
 
 std::vector<RoomChange> default_room_changes() {
-  std::vector<RoomChange> c(7);
+  std::vector<RoomChange> c(10);
   c[0].name = "lights switched on (ambient 6 -> 30 DN)";
   c[0].ambient_after_dn = 30;
   c[1].name = "lights on, then a white slide (6 -> 30 DN)";
@@ -283,6 +283,21 @@ std::vector<RoomChange> default_room_changes() {
   c[6].name = "sunlight (ambient 6 -> 60 DN)";
   c[6].ambient_after_dn = 60;
   c[6].usable_after = false;
+  // A dark slide whose only bright part is a small white icon (0.3 % of the screen): the
+  // background quantile does not see it.
+  for (std::size_t i : {7U, 8U}) {
+    c[i].level_after_dn = 40;
+    c[i].icon_after_px = 24;
+  }
+  c[7].name = "dark slide with a small white icon (indoor)";
+  c[8].name = "dark slide with a small white icon, lights on (6 -> 30 DN)";
+  c[8].ambient_after_dn = 30;
+  // The same icon on a light grey slide (the quantile sees the grey, not the icon).
+  c[9].name = "grey slide (140 DN) with a small white icon, lights on (6 -> 30 DN)";
+  c[9].level_after_dn = 140;
+  c[9].contrast_after = 0;
+  c[9].icon_after_px = 24;
+  c[9].ambient_after_dn = 30;
   return c;
 }
 
@@ -302,6 +317,11 @@ RoomChangeRow measure_room_change(const LaserSetup& setup, const RoomChange& cha
   after.ambient_dn = change.ambient_after_dn;
   after.screen_level_dn = change.level_after_dn;
   after.content_contrast = change.contrast_after;
+  if (change.icon_after_px > 0) {
+    const cv::Point2d icon = laser_scene(setup, {}, 1).screen->to_camera(grid_point(setup, 5, 6));
+    after.distractors.push_back(
+        {icon.x, icon.y, change.icon_after_px, 170.0 - change.level_after_dn, 0.0, 0.0});
+  }
   // The calibration image is the projector's full white whatever the slide: level 170.
   const synth::SyntheticCamera calibration(laser_scene(setup_with_level(before, 170.0), path, end));
   const synth::SyntheticCamera cam_before(laser_scene(before, path, end));

@@ -68,8 +68,13 @@ struct LaserProcessing {
   // B + (spot_noise_k - z) sigma(B), z the quantile's normal deviate (so that a plain white
   // screen gets the calibration's white + spot_noise_k sigma) and sigma(B) the calibrated
   // noise grown with the level as shot noise does. Above max_spot_threshold the screen is
-  // washed out: no cursor until the light falls again.
+  // washed out: no cursor until the light falls again. Below spot_threshold (the floor
+  // holds: a dark slide) the quantile no longer vouches for the screen's brightest parts (a
+  // white icon under 0.5 % of the screen is not among its samples, and the room light may have
+  // lifted it to the floor): with saturated_at_floor a spot must then also reach
+  // max_spot_threshold, as a laser does.
   bool follow_background{true};
+  bool saturated_at_floor{true};
   int background_samples{1024};
   double background_quantile{0.995};
   double background_release{0.1};
@@ -145,6 +150,7 @@ class LaserProcessor {
   static std::vector<RowSpan> row_spans(const cv::Mat& mask, int step);
   std::vector<RowSpan> background_rows_;
   std::vector<RowSpan> screen_rows_;  // every second row's span inside the screen polygon
+  bool saturated_only_{false};        // this frame's spots must reach max_spot_threshold
   int check_phase_{0};                // the band of them bright_outside checks next
   int background_row_step_{1};
   int background_phase_{0};

@@ -117,6 +117,10 @@ struct RoomChange {
   double level_before_dn{170.0}, level_after_dn{170.0};  // the slide's white (a dark slide: dim)
   double contrast_before{0.3}, contrast_after{0.3};      // 0: plain white
   bool usable_after{true};  // false: the spot cannot be told from the screen any more
+  // After the change the slide shows a white icon: a disc of this diameter (camera px) at the
+  // projector's white (170 DN before the room light) centred on grid point (0.3 W, 0.3 H),
+  // where the 7th laser position of the grid falls. 0: none.
+  double icon_after_px{0};
 };
 std::vector<RoomChange> default_room_changes();
 
