@@ -25,6 +25,7 @@
 #include <vtkRenderer.h>
 
 #include "image_compare.hpp"
+#include "scene_changes.hpp"
 #include "vg/dds/participant.hpp"
 #include "vg/record/jsonl_reader.hpp"
 #include "vg/scene/scene_loader.hpp"
@@ -138,6 +139,7 @@ int main(int argc, char** argv) {
     std::cerr << "vg-viewer: " << scene.file.string() << ": " << e.what() << "\n";
     return 2;
   }
+  const SceneChanges changes(view);  // the objects' places before any input
   vtkNew<vgInteractorStyleTracker> style;
   style->SetInteraction(scene.interaction);
   if (!interactionFile.empty() && !style->LoadInteractionFile(interactionFile.c_str())) return 2;
@@ -178,6 +180,7 @@ int main(int argc, char** argv) {
       std::cout << "screenshot: " << screenshot << std::endl;
     }
     std::cout << style->GetStatusText() << std::endl;
+    std::cout << changes.Report() << std::endl;
     style->StopListening();
     return 0;
   }
