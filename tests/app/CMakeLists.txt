@@ -13,6 +13,9 @@ vg_add_gtest(vg_tracker_e2e_test
 vg_add_gtest(vg_tracker_bad_input_test
   SOURCES bad_input_test.cpp
   TIMEOUT 120)
+vg_add_gtest(vg_tracker_help_test
+  SOURCES help_test.cpp
+  TIMEOUT 30)
 vg_add_gtest(vg_tracker_status_line_test
   SOURCES status_line_test.cpp
   LIBS vg_tracker_app
@@ -32,7 +35,7 @@ vg_add_gtest(vg_calibrate_e2e_test
   TIMEOUT 60)
 
 if(VG_BUILD_TESTS)
-  foreach(t vg_tracker_e2e_test vg_tracker_bad_input_test vg_tracker_dds_e2e_test vg_tracker_preview_test vg_calibrate_e2e_test)
+  foreach(t vg_tracker_e2e_test vg_tracker_help_test vg_tracker_bad_input_test vg_tracker_dds_e2e_test vg_tracker_preview_test vg_calibrate_e2e_test)
     target_compile_definitions(${t} PRIVATE ${_vg_app_exes})
     add_dependencies(${t} vg-tracker vg-echo vg-calibrate vg-measure)
   endforeach()

@@ -113,6 +113,20 @@ TEST_F(BadInput, BadFlagValues) {
   expect_failure("--mode mouse6d --bogus", 2, "--bogus");
 }
 
+// An option the mode does not use would do nothing: refused (exit 2), naming it and the modes
+// it is for, on the command line and in a config file.
+TEST_F(BadInput, OptionsTheModeDoesNotUseAreRefused) {
+  expect_failure("--mode mouse4d --roi", 2, "--roi (config key roi) does nothing in mouse4d");
+  expect_failure("--mode mouse4d --autocal", 2, "--autocal (config key autocal) does nothing");
+  expect_failure("--mode laser --autocal", 2, "it is for mouse6d");
+  expect_failure("--mode laser --filter oneeuro", 2, "--filter (config key filter) does nothing");
+  expect_failure("--mode laser --device " + quote(write("d.yaml", "x: 1\n")), 2,
+                 "--device (config key device) does nothing in laser");
+  expect_failure(
+      "--config " + quote(write("c.yaml", "devices:\n  - mode: mouse4d\n    roi: true\n")), 2,
+      "does nothing in mouse4d (device 'mouse4d'): it is for mouse6d and laser");
+}
+
 TEST_F(BadInput, BadConfigFile) {
   expect_failure("--config " + quote(write("c.yaml", "mode: mouse6d\nsorce: x\n")), 2,
                  "unknown key 'sorce'");
@@ -314,7 +328,9 @@ TEST_F(BadInput, CorruptFrameInAnImageSequence) {
       ++samples;
   }
   EXPECT_EQ(samples, 2) << text;
-  EXPECT_NE(last_status.find(R"("message":"stopped: failed")"), std::string::npos) << text;
+  EXPECT_NE(last_status.find(R"("message":"failed; figures over the whole run")"),
+            std::string::npos)
+      << text;
   EXPECT_EQ(text.back(), '\n');
 }
 

@@ -179,6 +179,18 @@ void validate(const TrackerOptions& o) {
       throw UsageError("unknown pixel format '" + d.pixel_format + "' (grey, yuyv, mjpeg)");
     if (!valid_stall_timeout(d.stall_timeout_s))
       throw UsageError("--stall-timeout must be 0 (from the frame rate) or 0.01 to 3600 seconds");
+    // An option the device's mode does not use is refused, not ignored: it would do nothing.
+    const auto unused = [&](const char* flag, const char* key, const char* for_modes) {
+      return UsageError(std::string(flag) + " (config key " + key + ") does nothing in " +
+                        to_string(d.mode) + " (device '" + d.device_id + "'): it is for " +
+                        for_modes);
+    };
+    if (d.roi && d.mode == Mode::Mouse4d) throw unused("--roi", "roi", "mouse6d and laser");
+    if (d.autocal && d.mode != Mode::Mouse6d) throw unused("--autocal", "autocal", "mouse6d");
+    if (d.filter != FilterKind::None && d.mode == Mode::Laser)
+      throw unused("--filter", "filter", "mouse4d and mouse6d");
+    if (!d.device_file.empty() && d.mode == Mode::Laser)
+      throw unused("--device", "device", "mouse4d and mouse6d");
     if (!ids.insert(d.device_id).second)
       throw UsageError("two devices share the device id '" + d.device_id + "'");
   }
@@ -292,10 +304,11 @@ std::string help_footer() {
   vg-tracker --mode mouse6d --source v4l2:/dev/video0 --camera camera.yaml --preview
   vg-tracker --mode mouse4d --source 'shots/%05d.png' --fov 37 --record out.jsonl --no-dds
   vg-tracker --mode laser --source v4l2:/dev/video1 --screen 1280x1024
-  vg-tracker --config config/two-devices.yaml    several devices, one graph each
+  vg-tracker --config config/demo.yaml           the demo: three devices, one graph each
   vg-tracker --list-devices
 
-SRC = v4l2:/dev/videoN | path/to/video | 'dir/%05d.png' | synthetic:NAME[?frames=N&fps=F]
+SRC = v4l2:/dev/videoN | path/to/video | 'dir/%05d.png' | synthetic:NAME[?KEY=VALUE&...]
+  synthetic keys: frames=N fps=F loop=1 seed=S noise=0|1 read_noise=DN ambient=DN blur=K
 A file or image-sequence source is processed frame by frame and the tracker exits at its end;
 a live source (V4L2, paced synthetic) drops to the newest frame. DDS uses CYCLONEDDS_URI
 (the project ships config/cyclonedds-loopback.xml).
@@ -317,7 +330,8 @@ std::optional<TrackerOptions> parse_command_line(int argc, char** argv) {
     per_device.emplace_back(opt, std::move(apply));
     return opt;
   };
-  device_opt(app.add_option("--mode", mode, "mouse4d | mouse6d | laser"),
+  device_opt(app.add_option("--mode", mode,
+                            "mouse4d | mouse6d | laser (required, unless --config gives it)"),
              [&](DeviceOptions& x) { x.mode = parse_mode_or_throw(mode); });
   device_opt(app.add_option("--source", d.source, "SRC (default: built-in synthetic camera)"),
              [&](DeviceOptions& x) { x.source = d.source; });
@@ -327,7 +341,8 @@ std::optional<TrackerOptions> parse_command_line(int argc, char** argv) {
   auto* fov = device_opt(app.add_option("--fov", d.fov_deg, "horizontal FOV, degrees (default 37)"),
                          [&](DeviceOptions& x) { x.fov_deg = d.fov_deg; });
   camera->excludes(fov);
-  device_opt(app.add_option("--device", d.device_file, "device file: LED geometry (YAML)"),
+  device_opt(app.add_option("--device", d.device_file,
+                            "mouse4d, mouse6d: device file, LED geometry (YAML)"),
              [&](DeviceOptions& x) { x.device_file = d.device_file; });
   device_opt(app.add_option("--screen", screen, "laser: screen size WxH (default 1024x768)"),
              [&](DeviceOptions& x) {
@@ -335,19 +350,23 @@ std::optional<TrackerOptions> parse_command_line(int argc, char** argv) {
                x.screen_width = w;
                x.screen_height = h;
              });
-  device_opt(app.add_option("--filter", filter, "none | oneeuro"),
-             [&](DeviceOptions& x) { x.filter = parse_filter(filter); });
+  device_opt(
+      app.add_option("--filter", filter, "none | oneeuro (default none; mouse4d and mouse6d)"),
+      [&](DeviceOptions& x) { x.filter = parse_filter(filter); });
   device_opt(app.add_option("--device-id", d.device_id, "DDS key of the device (default: mode)"),
              [&](DeviceOptions& x) { x.device_id = d.device_id; });
-  auto* autocal = device_opt(
-      app.add_flag("--autocal", d.autocal, "mouse6d: auto-calibrate the focal length (thesis 5.1)"),
-      [&](DeviceOptions& x) { x.autocal = d.autocal; });
+  auto* autocal =
+      device_opt(app.add_flag("--autocal", d.autocal,
+                              "mouse6d only: auto-calibrate the focal length (thesis 5.1)"),
+                 [&](DeviceOptions& x) { x.autocal = d.autocal; });
   autocal->excludes(camera);
-  device_opt(app.add_flag("--roi", d.roi,
-                          "mouse6d and laser: ROI tracking (search windows around the last LEDs "
-                          "or spot, the whole frame when they fail)"),
-             [&](DeviceOptions& x) { x.roi = d.roi; });
-  device_opt(app.add_option("--threshold", d.threshold, "detector threshold 0..255")
+  device_opt(
+      app.add_flag("--roi", d.roi,
+                   "mouse6d and laser only: ROI tracking (search windows around the last LEDs "
+                   "or spot, the whole frame when they fail)"),
+      [&](DeviceOptions& x) { x.roi = d.roi; });
+  device_opt(app.add_option("--threshold", d.threshold,
+                            "detector threshold 0..255 (default: the mode's own)")
                  ->check(CLI::Range(0, 255)),
              [&](DeviceOptions& x) { x.threshold = d.threshold; });
   device_opt(app.add_option("--record-video", d.record_video,
@@ -380,14 +399,17 @@ std::optional<TrackerOptions> parse_command_line(int argc, char** argv) {
   auto* nodds = app.add_flag("--no-dds", no_dds, "do not publish on DDS");
   auto* domain = app.add_option("--domain", cli.domain, "DDS domain id (default VG_DOMAIN or 0)")
                      ->check(CLI::Range(0, 232));
-  auto* duration = app.add_option("--duration", cli.duration_s, "stop after this many seconds");
-  auto* interval =
-      app.add_option("--status-interval", cli.status_interval_s, "seconds between status lines");
+  auto* duration =
+      app.add_option("--duration", cli.duration_s,
+                     "stop after this many seconds (default 0: at the end of the source)");
+  auto* interval = app.add_option("--status-interval", cli.status_interval_s,
+                                  "seconds between status lines (default 1)");
   auto* quiet = app.add_flag("--quiet", cli.quiet, "no status line on stderr");
   auto* preview =
       app.add_flag("--preview", cli.preview, "show the image with targets and pose (X display)");
-  auto* dump =
-      app.add_option("--preview-dump", cli.preview_dump, "save the last preview image to FILE.png");
+  auto* dump = app.add_option(
+      "--preview-dump", cli.preview_dump,
+      "save the last preview image to FILE.png (several devices: FILE-<device>.png)");
   app.add_option("--config", config,
                  "YAML config file mirroring these flags, with device sections");
   app.add_flag("--list-devices", cli.list_devices, "list V4L2 cameras and exit");

@@ -76,14 +76,20 @@ failed, 5 output not writable.)");
   auto* device_opt = app.add_option("--device", device, "V4L2 camera to take the views from");
   images_opt->excludes(device_opt);
   app.add_option("--board", board_name, "chessboard | circles | acircles")
+      ->capture_default_str()
       ->check(CLI::IsMember({"chessboard", "circles", "acircles"}));
   app.add_option("--cols", board.cols, "inner corners (or circles) per row")
+      ->capture_default_str()
       ->check(CLI::Range(2, 100));
   app.add_option("--rows", board.rows, "inner corners (or circles) per column")
+      ->capture_default_str()
       ->check(CLI::Range(2, 100));
-  app.add_option("--pitch-mm", pitch_mm, "square size or circle spacing, mm");
-  app.add_option("--views", views, "views to collect from the camera")->check(CLI::Range(3, 1000));
-  app.add_option("--interval", interval_s, "seconds between camera views");
+  app.add_option("--pitch-mm", pitch_mm, "square size or circle spacing, mm")
+      ->capture_default_str();
+  app.add_option("--views", views, "views to collect from the camera")
+      ->capture_default_str()
+      ->check(CLI::Range(3, 1000));
+  app.add_option("--interval", interval_s, "seconds between camera views")->capture_default_str();
   app.add_option("-o,--output", output, "camera file to write")->required();
   app.add_flag("--k3", k3, "also estimate k3 (wide-angle lenses)");
   app.add_flag("--zero-tangent", options.zero_tangential, "assume no tangential distortion");
