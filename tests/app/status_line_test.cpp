@@ -35,5 +35,16 @@ TEST(StatusLine, NoFrameInTheWindowReadsNotAvailable) {
   EXPECT_NE(busy.find("| tracking (tracked 30, lost 0)"), std::string::npos) << busy;
 }
 
+TEST(StatusLine, FinalMessageSaysWhyTheRunEndedOnce) {
+  graph::GraphResult r;
+  EXPECT_EQ(final_status_message(r, 0), "end of source; figures over the whole run");
+  r.outcome = graph::GraphOutcome::Stopped;
+  EXPECT_EQ(final_status_message(r, 5), "stopped after --duration; figures over the whole run");
+  r.signal = 2;
+  EXPECT_EQ(final_status_message(r, 5), "stopped by signal 2; figures over the whole run");
+  r.outcome = graph::GraphOutcome::Failed;
+  EXPECT_EQ(final_status_message(r, 0), "failed; figures over the whole run");
+}
+
 }  // namespace
 }  // namespace vg::app

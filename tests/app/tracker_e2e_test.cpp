@@ -273,6 +273,36 @@ TEST_F(TrackerE2E, WithoutSourceItSaysItUsesTheSyntheticCamera) {
   EXPECT_NE(r.err.find("latency "), std::string::npos);
 }
 
+// The last status line after a stop reports the whole run (it used to report the last partial
+// interval: "latency 0.00 ms (max 0.00)" when no frame came in it) and why the run ended.
+TEST_F(TrackerE2E, FinalStatusLineSummarisesTheWholeRun) {
+  const auto rec = dir_ / "r.jsonl";
+  const auto r =
+      tracker("--mode mouse4d --source " + quote("synthetic:mouse4d-static?frames=20&fps=20") +
+              " --no-dds --status-interval 0.25 --record " + quote(rec.string()));
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string last = r.err.substr(r.err.rfind('[', r.err.size() - 2));
+  EXPECT_NE(last.find("[mouse4d] frames in 20 ("), std::string::npos) << last;
+  EXPECT_NE(last.find("processed 20 | algorithm "), std::string::npos) << last;
+  EXPECT_NE(last.find("(tracked 20, lost 0) | end of source; figures over the whole run"),
+            std::string::npos)
+      << last;
+  EXPECT_EQ(last.find("0.00 ms"), std::string::npos) << last;
+  EXPECT_EQ(r.err.find("stopped: stopped"), std::string::npos) << r.err;
+  std::vector<json> status;
+  for (const auto& j : read_record(rec))
+    if (j["topic"] == "status") status.push_back(j);
+  ASSERT_GE(status.size(), 2u);
+  const json& final = status.back();
+  EXPECT_EQ(final["frames_processed"], 20);
+  EXPECT_GT(final["latency_us"].get<double>(), 0);
+  EXPECT_GT(final["processing_us"].get<double>(), 0);
+  // 20 frames paced at 20/s over the run: the whole run's rate (a later window's would be of
+  // the frames since the previous line only).
+  EXPECT_GT(final["capture_rate_hz"].get<double>(), 5);
+  EXPECT_LT(final["capture_rate_hz"].get<double>(), 25);
+}
+
 TEST_F(TrackerE2E, SigintStopsCleanlyAndTheRecordIsComplete) {
   const auto rec = dir_ / "r.jsonl";
   const std::string cmd = std::string(VG_TRACKER_EXE) +

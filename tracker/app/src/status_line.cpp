@@ -31,4 +31,19 @@ std::optional<double> window_mean_ns(const ProcessingTotals& before, const Proce
   return (now.total_ns - before.total_ns) / static_cast<double>(now.iterations - before.iterations);
 }
 
+std::string final_status_message(const graph::GraphResult& r, double duration_s) {
+  std::string why;
+  if (r.outcome == graph::GraphOutcome::Failed)
+    why = "failed";
+  else if (r.signal)
+    why = "stopped by signal " + std::to_string(r.signal);
+  else if (r.outcome == graph::GraphOutcome::Stopped && duration_s > 0)
+    why = "stopped after --duration";
+  else if (r.outcome == graph::GraphOutcome::Finished)
+    why = "end of source";
+  else
+    why = "stopped";
+  return why + "; figures over the whole run";
+}
+
 }  // namespace vg::app

@@ -4,12 +4,13 @@
 #include <optional>
 #include <string>
 
+#include "vg/graph/node_manager.hpp"
 #include "vg/record/samples.hpp"
 
 namespace vg::app {
 
-// "[mouse6d] in 60 (60.0/s) processed 60 | algo 910 Hz, 1.10 ms | latency 1.4 ms (max 2.0) |
-// tracking 58 lost 2"
+// "[mouse6d] frames in 60 (60.0/s) processed 60 | algorithm 9100 Hz, 0.11 ms/frame | latency
+// 1.40 ms (max 2.00) | tracking (tracked 58, lost 2)", then " | message" if there is one.
 // With processed_in_window == 0 (no frame since the previous line) the algorithm rate, the
 // processing time and the latency read "n/a": there is nothing to measure, not zero.
 std::string format_status_line(const record::StatusSample& s, double latency_max_us,
@@ -25,5 +26,10 @@ struct ProcessingTotals {
 // The mean processing time of the iterations between two reports; nullopt when there were
 // none. (The lifetime mean keeps the first, cold frames in every later figure.)
 std::optional<double> window_mean_ns(const ProcessingTotals& before, const ProcessingTotals& now);
+
+// The message of the final status line after a stop: why the run ended ("end of source",
+// "stopped after --duration", "stopped by signal 2", "failed") and that the line's figures are
+// the whole run's (the final line reports the whole run, not its last partial interval).
+std::string final_status_message(const graph::GraphResult& result, double duration_s);
 
 }  // namespace vg::app

@@ -48,6 +48,9 @@ void StatusTap::write(const publish::SampleBatch& batch) {
     latency_sum_us_ += us;
     ++latency_n_;
     s_.latency_max_us = std::max(s_.latency_max_us, us);
+    latency_run_sum_us_ += us;
+    ++s_.latency_run_n;
+    s_.latency_run_max_us = std::max(s_.latency_run_max_us, us);
     s_.state = m.state;
     s_.last_frame = m.frame;
     if (m.state == record::TrackingState::Tracking)
@@ -61,6 +64,8 @@ TapSnapshot StatusTap::snapshot() {
   std::lock_guard l(m_);
   TapSnapshot out = s_;
   out.latency_mean_us = latency_n_ ? latency_sum_us_ / static_cast<double>(latency_n_) : 0;
+  out.latency_run_mean_us =
+      s_.latency_run_n ? latency_run_sum_us_ / static_cast<double>(s_.latency_run_n) : 0;
   latency_sum_us_ = 0;
   latency_n_ = 0;
   s_.latency_max_us = 0;

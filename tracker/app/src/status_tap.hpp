@@ -18,6 +18,9 @@ struct TapSnapshot {
   std::uint64_t lost{0};
   double latency_mean_us{0};  // since the previous snapshot
   double latency_max_us{0};
+  double latency_run_mean_us{0};  // over the whole run (the final summary)
+  double latency_run_max_us{0};
+  std::uint64_t latency_run_n{0};
   record::TrackingState state{record::TrackingState::Initialising};
   std::int64_t last_frame{-1};
 };
@@ -25,7 +28,7 @@ struct TapSnapshot {
 class StatusTap final : public graph::Writer<publish::SampleBatch> {
  public:
   using graph::Writer<publish::SampleBatch>::Writer;
-  // Resets the latency window.
+  // Resets the latency window (not the whole run's figures).
   TapSnapshot snapshot();
 
  protected:
@@ -36,6 +39,7 @@ class StatusTap final : public graph::Writer<publish::SampleBatch> {
   TapSnapshot s_;
   double latency_sum_us_{0};
   std::uint64_t latency_n_{0};
+  double latency_run_sum_us_{0};
 };
 
 }  // namespace vg::app

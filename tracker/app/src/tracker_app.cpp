@@ -48,6 +48,7 @@ struct DeviceRun {
   ModeProcessor* processor{nullptr};
   StatusTap* tap{nullptr};
   std::uint64_t last_frames_in{0};
+  Nanos start_ns{0};  // when the status reporter started
   Nanos last_report_ns{0};
   ProcessingTotals last_processing;  // at the previous report
   std::uint64_t processed_in_window{0};
@@ -104,7 +105,10 @@ void open_inputs(const TrackerOptions& o, std::vector<DeviceRun>& runs,
   }
 }
 
-record::StatusSample status_of(DeviceRun& run, const std::string& extra, TapSnapshot& tap) {
+// The figures since the previous report, or with `whole_run` over the whole run (the final
+// summary after a stop: the last partial interval alone says little).
+record::StatusSample status_of(DeviceRun& run, const std::string& extra, TapSnapshot& tap,
+                               bool whole_run) {
   record::StatusSample s;
   s.header.device = run.options.device_id;
   s.header.capture_ns = monotonic_now_ns();
@@ -115,6 +119,11 @@ record::StatusSample status_of(DeviceRun& run, const std::string& extra, TapSnap
   s.frames_processed = p.iterations;
   s.header.frame = static_cast<std::int64_t>(p.iterations);
   const Nanos now = s.header.capture_ns;
+  if (whole_run) {
+    run.last_frames_in = 0;
+    run.last_report_ns = run.start_ns;
+    run.last_processing = {};
+  }
   const double elapsed_s = static_cast<double>(now - run.last_report_ns) * 1e-9;
   s.capture_rate_hz =
       elapsed_s > 0 ? static_cast<double>(s.frames_in - run.last_frames_in) / elapsed_s : 0;
@@ -128,7 +137,8 @@ record::StatusSample status_of(DeviceRun& run, const std::string& extra, TapSnap
   run.last_processing = totals;
   s.processing_us = mean_ns ? *mean_ns / 1000.0 : 0;
   s.algorithm_rate_hz = mean_ns && *mean_ns > 0 ? 1e9 / *mean_ns : 0;
-  s.latency_us = tap.latency_mean_us;
+  s.latency_us = whole_run ? tap.latency_run_mean_us : tap.latency_mean_us;
+  if (whole_run) tap.latency_max_us = tap.latency_run_max_us;
   s.state = tap.batches == 0 ? record::TrackingState::Initialising : tap.state;
   {
     // A lost or stalled camera: the device is lost (no pose is published while no frame
@@ -154,7 +164,7 @@ class StatusReporter {
     if (participant) publisher_.emplace(*participant);
   }
   void start() {
-    for (auto& run : runs_) run.last_report_ns = monotonic_now_ns();
+    for (auto& run : runs_) run.start_ns = run.last_report_ns = monotonic_now_ns();
     thread_ = std::jthread([this](std::stop_token st) { loop(st); });
   }
   void stop() {
@@ -164,10 +174,10 @@ class StatusReporter {
       thread_.join();
     }
   }
-  void report(const std::string& extra) {
+  void report(const std::string& extra, bool whole_run = false) {
     for (auto& run : runs_) {
       TapSnapshot tap;
-      record::StatusSample s = status_of(run, extra, tap);
+      record::StatusSample s = status_of(run, extra, tap, whole_run);
       if (!options_.quiet)
         std::cerr << format_status_line(s, tap.latency_max_us, tap.tracking, tap.lost,
                                         run.processed_in_window)
@@ -349,7 +359,7 @@ int run_tracker(const TrackerOptions& o, std::shared_ptr<capture::DeviceIo> devi
     result = manager.wait();
   }
   status.stop();
-  status.report(std::string("stopped: ") + graph::to_string(result->outcome));
+  status.report(final_status_message(*result, o.duration_s), true);
 
   if (!result->ok()) {
     std::cerr << "vg-tracker: " << result->failed_node << " failed: " << result->message << '\n';
