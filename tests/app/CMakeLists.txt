@@ -4,7 +4,8 @@ set(_vg_app_exes
   VG_TRACKER_EXE="$<TARGET_FILE:vg-tracker>"
   VG_ECHO_EXE="$<TARGET_FILE:vg-echo>"
   VG_CALIBRATE_EXE="$<TARGET_FILE:vg-calibrate>"
-  VG_MEASURE_EXE="$<TARGET_FILE:vg-measure>")
+  VG_MEASURE_EXE="$<TARGET_FILE:vg-measure>"
+  VG_SYNTH_EXE="$<TARGET_FILE:vg-synth>")
 
 vg_add_gtest(vg_tracker_e2e_test
   SOURCES tracker_e2e_test.cpp
@@ -37,7 +38,7 @@ vg_add_gtest(vg_calibrate_e2e_test
 if(VG_BUILD_TESTS)
   foreach(t vg_tracker_e2e_test vg_tracker_help_test vg_tracker_bad_input_test vg_tracker_dds_e2e_test vg_tracker_preview_test vg_calibrate_e2e_test)
     target_compile_definitions(${t} PRIVATE ${_vg_app_exes})
-    add_dependencies(${t} vg-tracker vg-echo vg-calibrate vg-measure)
+    add_dependencies(${t} vg-tracker vg-echo vg-calibrate vg-measure vg-synth)
   endforeach()
 endif()
 

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -173,6 +174,41 @@ TEST_F(TrackerE2E, Mouse4dPosesMatchGroundTruth) {
   EXPECT_LT(worst_xy, 0.001);
   EXPECT_LT(worst_z, 0.008);
   EXPECT_LT(worst_roll, 1.0);
+}
+
+// The shipped marked 4-DOF device file on vg-synth's marked device (LED B brighter and
+// larger): every frame tracked, and the mark read, i.e. a roll of 170 degrees reads 170, not the
+// -10 that identical LEDs would give. (With cue: peak the file tracked 1 of 10 frames: the
+// marked LED saturates.)
+TEST_F(TrackerE2E, ShippedMarkedDeviceFileTracksTheSyntheticMarkedDevice) {
+  const char* src = std::getenv("VG_SOURCE_DIR");
+  ASSERT_NE(src, nullptr);
+  const std::string device = (std::filesystem::path(src) / "config/device-4dof-marked.yaml");
+  for (const double roll : {10.0, 170.0, -100.0}) {
+    const auto frames = dir_ / ("frames" + std::to_string(static_cast<int>(roll)));
+    const auto synth = run_command(std::string(VG_SYNTH_EXE) +
+                                       " --scene mouse4d-static --mark-b --frames 10 -q --pose "
+                                       "0.02,0.01,1,0,0," +
+                                       std::to_string(roll) + " --out " + quote(frames.string()),
+                                   dir_);
+    ASSERT_EQ(synth.code, 0) << synth.err;
+    const auto rec = dir_ / "r.jsonl";
+    const auto r = tracker("--mode mouse4d --device " + quote(device) + " --source " +
+                           quote((frames / "%05d.png").string()) + " --no-dds --quiet --record " +
+                           quote(rec.string()));
+    ASSERT_EQ(r.code, 0) << r.err;
+    int tracked = 0;
+    double worst_roll = 0;
+    for (const auto& j : read_record(rec)) {
+      if (j["topic"] != "pose4" || j["state"] != "tracking") continue;
+      ++tracked;
+      double d = j["roll_deg"].get<double>() - roll;
+      d -= 360 * std::round(d / 360);
+      worst_roll = std::max(worst_roll, std::abs(d));
+    }
+    EXPECT_EQ(tracked, 10) << "roll " << roll;
+    EXPECT_LT(worst_roll, 1.0) << "roll " << roll;
+  }
 }
 
 TEST_F(TrackerE2E, LaserScreenAndCursorMatchGroundTruth) {
