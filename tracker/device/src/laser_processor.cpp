@@ -245,7 +245,8 @@ const detect::Target* LaserProcessor::best_spot(const cv::Mat& image, const cv::
     out.overlay.targets.push_back(t.centre);
     if (t.area > config_.max_spot_area_px || t.area < config_.min_spot_area_px) continue;
     if (cv::pointPolygonTest(screen_polygon_, cv::Point2f(t.centre), false) < 0) continue;
-    if (saturated_only_ && t.peak < config_.max_spot_threshold) continue;
+    if (saturated_only_ && t.peak < std::max(config_.spot_threshold, config_.max_spot_threshold))
+      continue;
     if (!best || t.peak > best->peak || (t.peak == best->peak && t.area > best->area)) best = &t;
     if (!track_) continue;
     const double d = std::max(std::abs(t.centre.x - at.x), std::abs(t.centre.y - at.y));
