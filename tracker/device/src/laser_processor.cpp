@@ -66,6 +66,11 @@ LaserProcessor::LaserProcessor(LaserProcessing config)
     throw std::invalid_argument("laser: the screen size must be positive");
   if (config_.calibration_frames < 1)
     throw std::invalid_argument("laser: at least one calibration frame is needed");
+  if (config_.min_calibration_frames < 1)
+    throw std::invalid_argument("laser: min_calibration_frames must be at least 1");
+  if (config_.calibration_change_dn < 1 || !(config_.calibration_change_fraction >= 0.0))
+    throw std::invalid_argument(
+        "laser: calibration_change_dn must be >= 1 and calibration_change_fraction >= 0");
   if (!(config_.background_quantile > 0.5 && config_.background_quantile < 1.0) ||
       config_.background_samples < 16 ||
       !(config_.background_release > 0.0 && config_.background_release <= 1.0))
@@ -111,13 +116,37 @@ void LaserProcessor::accumulate(const Frame& frame, LaserResult& out) {
     accumulated_ = cv::Mat::zeros(frame.image.size(), CV_32F);
     accumulated_sq_ = cv::Mat::zeros(frame.image.size(), CV_32F);
     accumulated_frames_ = 0;
-  } else if (accumulated_frames_ == 0) {  // a retry: the same buffers, no fresh pages
-    accumulated_.setTo(0);
-    accumulated_sq_.setTo(0);
+  } else if (accumulated_frames_ > 0 && differs_from_first_calibration_frame(frame.image)) {
+    if (accumulated_frames_ >=
+        std::min(config_.min_calibration_frames, config_.calibration_frames)) {
+      finish_calibration(frame, out);  // on the frames before this one, which is not used
+      return;
+    }
+    accumulated_frames_ = 0;
+    out.overlay.state = "initialising: the screen changed during calibration, restarting";
+  }
+  if (accumulated_frames_ == 0) {
+    if (!calibration_first_.empty()) {  // a retry: the same buffers, no fresh pages
+      accumulated_.setTo(0);
+      accumulated_sq_.setTo(0);
+    }
+    frame.image.copyTo(calibration_first_);
   }
   cv::accumulate(frame.image, accumulated_);
   cv::accumulateSquare(frame.image, accumulated_sq_);
   if (++accumulated_frames_ < config_.calibration_frames) return;
+  finish_calibration(frame, out);
+}
+
+bool LaserProcessor::differs_from_first_calibration_frame(const cv::Mat& image) {
+  cv::absdiff(image, calibration_first_, calibration_diff_);
+  cv::threshold(calibration_diff_, calibration_diff_, config_.calibration_change_dn, 255,
+                cv::THRESH_BINARY);
+  return cv::countNonZero(calibration_diff_) >
+         config_.calibration_change_fraction * static_cast<double>(image.total());
+}
+
+void LaserProcessor::finish_calibration(const Frame& frame, LaserResult& out) {
   const double n = accumulated_frames_;
   accumulated_frames_ = 0;
   // No full-size float temporaries: each was a megabyte of fresh pages (page faults cost
@@ -164,6 +193,8 @@ void LaserProcessor::accumulate(const Frame& frame, LaserResult& out) {
   }
   accumulated_.release();
   accumulated_sq_.release();
+  calibration_first_.release();
+  calibration_diff_.release();
   const double pixels = static_cast<double>(std::max<std::int64_t>(count, 1));
   s.white_dn = level_sum / pixels;
   s.noise_dn = std::sqrt(std::max(0.0, variance_sum / pixels) * n / std::max(1.0, n - 1));

@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include <opencv2/imgproc.hpp>
@@ -44,6 +47,55 @@ TEST(LaserProcessor, CalibratesFromTheWhiteFramesThenFollowsTheSpot) {
     worst = std::max(worst, cv::norm(*r.cursor_px - cam.truth(k).cursor->screen_px));
   }
   EXPECT_LT(worst, 3.0);
+}
+
+// A live source may drop frames: with the first two of the scene's ten white frames lost, the
+// calibration ends on the eight it has when the slide appears, with the white level of all ten.
+TEST(LaserProcessor, DroppedCalibrationFramesKeepTheSlideOutOfTheWhiteLevel) {
+  const synth::SyntheticCamera cam(synth::make_scene("laser"));
+  LaserProcessor clean;
+  for (std::int64_t k = 0; k < 10; ++k) (void)clean.process(frame_of(cam, k));
+  ASSERT_TRUE(clean.calibrated());
+
+  LaserProcessor p;
+  for (std::int64_t k = 2; k < 10; ++k) EXPECT_FALSE(p.process(frame_of(cam, k)).screen) << k;
+  const LaserResult at_slide = p.process(frame_of(cam, 10));
+  ASSERT_TRUE(at_slide.screen) << "calibrated on the 8 white frames when the slide appears";
+  EXPECT_FALSE(at_slide.cursor_px);
+  EXPECT_NEAR(p.screen()->white_dn, clean.screen()->white_dn, 1.0);
+  EXPECT_NEAR(p.screen()->noise_dn, clean.screen()->noise_dn, 0.5);
+  EXPECT_EQ(p.screen()->spot_threshold, clean.screen()->spot_threshold);
+  for (std::size_t i = 0; i < 4; ++i)
+    EXPECT_LT(cv::norm(p.screen()->corners_px[i] - clean.screen()->corners_px[i]), 0.1) << i;
+  double worst = 0;
+  for (std::int64_t k = 11; k < 40; ++k) {
+    const LaserResult r = p.process(frame_of(cam, k));
+    ASSERT_TRUE(r.cursor_px) << k;
+    worst = std::max(worst, cv::norm(*r.cursor_px - cam.truth(k).cursor->screen_px));
+  }
+  EXPECT_LT(worst, 3.0);
+
+  // Without the change test the slide's frames join the average: another white level.
+  LaserProcessing blind;
+  blind.calibration_change_fraction = 1.0;
+  LaserProcessor q(blind);
+  for (std::int64_t k = 2; k < 12; ++k) (void)q.process(frame_of(cam, k));
+  ASSERT_TRUE(q.calibrated());
+  EXPECT_GT(std::abs(q.screen()->noise_dn - clean.screen()->noise_dn), 0.5);
+}
+
+// Fewer than min_calibration_frames white frames before the slide: the calibration restarts
+// from the slide: no screen yet, no cursor, and the overlay says why.
+TEST(LaserProcessor, TooFewWhiteFramesBeforeTheSlideRestartTheCalibration) {
+  const synth::SyntheticCamera cam(synth::make_scene("laser"));
+  LaserProcessor p;
+  (void)p.process(frame_of(cam, 8));
+  (void)p.process(frame_of(cam, 9));
+  const LaserResult r = p.process(frame_of(cam, 10));
+  EXPECT_FALSE(r.screen);
+  EXPECT_NE(r.overlay.state.find("changed during calibration"), std::string::npos)
+      << r.overlay.state;
+  EXPECT_FALSE(p.calibrated());
 }
 
 TEST(LaserProcessor, NoScreenMeansStillInitialisingAndBadImagesNeverCrash) {
@@ -199,6 +251,12 @@ TEST(LaserProcessor, RefusesABadConfiguration) {
   LaserProcessing quantile;
   quantile.background_quantile = 1.0;
   EXPECT_THROW(LaserProcessor{quantile}, std::invalid_argument);
+  LaserProcessing no_minimum;
+  no_minimum.min_calibration_frames = 0;
+  EXPECT_THROW(LaserProcessor{no_minimum}, std::invalid_argument);
+  LaserProcessing nan_change;
+  nan_change.calibration_change_fraction = std::nan("");
+  EXPECT_THROW(LaserProcessor{nan_change}, std::invalid_argument);
 }
 
 }  // namespace

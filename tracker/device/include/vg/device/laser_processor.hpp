@@ -40,6 +40,17 @@ struct LaserRoi {
 
 struct LaserProcessing {
   int calibration_frames{10};
+  // The calibration frames must show the same (white) screen: a frame with more than
+  // calibration_change_fraction of its pixels over calibration_change_dn away from the first
+  // one (a new slide: ~24 % of the frame in the synthetic scene; sensor noise on a bright
+  // screen: < 0.03 %; a laser spot of ~50 px: 0.02 %, too small to matter) ends the
+  // calibration on the frames before it when there are at least min_calibration_frames (at
+  // most calibration_frames) of them, else restarts it from that frame (a live source may drop
+  // frames: a screen shown white for just the calibration's frames must not let the slide
+  // after it into the white level).
+  int min_calibration_frames{3};
+  int calibration_change_dn{40};
+  double calibration_change_fraction{0.01};
   int spot_threshold{200};  // the laser spot saturates the sensor; the screen image does not
   // Raise the spot threshold to the white screen's level + spot_noise_k temporal noise sigmas
   // (both measured on the calibration frames), at most max_spot_threshold: the sensor noise on
@@ -127,6 +138,8 @@ class LaserProcessor {
 
  private:
   void accumulate(const Frame& frame, LaserResult& out);
+  [[nodiscard]] bool differs_from_first_calibration_frame(const cv::Mat& image);
+  void finish_calibration(const Frame& frame, LaserResult& out);
   void track(const Frame& frame, LaserResult& out);
   void prepare_background(const cv::Mat& inside);  // the screen mask, eroded
   // The threshold for this frame from the followed background level (or the calibration's).
@@ -169,6 +182,8 @@ class LaserProcessor {
   cv::Mat accumulated_;     // CV_32F sum of the calibration frames
   cv::Mat accumulated_sq_;  // ... and of their squares
   int accumulated_frames_{0};
+  cv::Mat calibration_first_;  // the first frame of this calibration attempt
+  cv::Mat calibration_diff_;   // work buffer of the change test
   std::optional<ScreenCalibration> screen_;
   std::vector<cv::Point> screen_polygon_;
 };
