@@ -2,6 +2,7 @@
 # ROI tracking (thesis chapter 3). Image code only: OpenCV and vg_core, no DDS, no VTK.
 vg_add_library(vg_detect
   SOURCES
+    src/bit_plane.cpp
     src/blob_detector.cpp
     src/components.cpp
     src/detector.cpp
@@ -18,10 +19,12 @@ vg_add_library(vg_detect
 # are chosen at run time (run_scan.hpp); only these ISA files get the wider instruction sets.
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
   target_sources(vg_detect PRIVATE src/run_image_avx2.cpp src/run_image_avx512.cpp
-                                   src/refine_avx512.cpp)
+                                   src/refine_avx512.cpp src/bit_plane_labels_avx512.cpp)
   set_source_files_properties(src/run_image_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2")
   set_source_files_properties(src/run_image_avx512.cpp src/refine_avx512.cpp PROPERTIES
     COMPILE_OPTIONS "-mavx512f;-mavx512bw")
+  set_source_files_properties(src/bit_plane_labels_avx512.cpp PROPERTIES
+    COMPILE_OPTIONS "-mavx512f;-mavx512bw;-mavx512cd;-mavx512vpopcntdq;-mbmi;-mbmi2;-mlzcnt")
   target_compile_definitions(vg_detect PRIVATE VG_DETECT_X86)
 endif()
 

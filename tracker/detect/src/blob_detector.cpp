@@ -1,5 +1,6 @@
 #include "vg/detect/blob_detector.hpp"
 
+#include "bit_plane.hpp"
 #include "components.hpp"
 #include "refine.hpp"
 
@@ -7,22 +8,30 @@ namespace vg::detect {
 
 BlobDetector::BlobDetector(const DetectParams& params)
     : Detector(params),
+      plane_(std::make_unique<detail::BitPlane>()),
       components_(std::make_unique<detail::Components>()),
       refine_(std::make_unique<detail::WeightedCentroids>()) {}
 BlobDetector::~BlobDetector() = default;
 
 void BlobDetector::find(const cv::Mat& image, const cv::Rect& area) {
   const DetectParams& p = params();
-  runs_.encode(image, area, p.threshold);
+  const int grow = p.connectivity == Connectivity::eight ? 1 : 0;
   const detail::RefineIsa isa = detail::resolve_refine_isa();
-  detail::Components& parts = *components_;
-  parts.label(image, runs_, p.connectivity == Connectivity::eight ? 1 : 0);
-  for (std::size_t c = 0; c < parts.size(); ++c) {
-    if (!parts.is_root(c)) continue;
-    const detail::Component& part = parts[c];
-    const cv::Rect box = part.box();
-    if (!admit(part.area, box, area)) continue;
-    targets_.push_back(detail::target_of(part));
+  if (plane_->label(image, area, p.threshold, grow, false, runs_.isa())) {
+    for (const detail::PlaneComponent& part : plane_->components()) {
+      if (!admit(part.area, detail::box_of(part), area)) continue;
+      targets_.push_back(detail::target_of(part));
+    }
+  } else {
+    runs_.encode(image, area, p.threshold);
+    detail::Components& parts = *components_;
+    parts.label(image, runs_, grow);
+    for (std::size_t c = 0; c < parts.size(); ++c) {
+      if (!parts.is_root(c)) continue;
+      const detail::Component& part = parts[c];
+      if (!admit(part.area, part.box(), area)) continue;
+      targets_.push_back(detail::target_of(part));
+    }
   }
   if (p.refinement == Refinement::weighted) refine_->refine(image, targets_, area, p, isa);
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdlib>
 
+#include "bit_plane.hpp"
 #include "components.hpp"
 #include "refine.hpp"
 
@@ -10,6 +11,7 @@ namespace vg::detect {
 
 RedBlueDetector::RedBlueDetector(const DetectParams& params)
     : Detector(params),
+      plane_(std::make_unique<detail::BitPlane>()),
       components_(std::make_unique<detail::Components>()),
       refine_(std::make_unique<detail::WeightedCentroids>()) {}
 RedBlueDetector::~RedBlueDetector() = default;
@@ -163,10 +165,32 @@ void RedBlueDetector::sweep_junctions() {
   close(prev, prev_end, prev_y);
 }
 
+bool RedBlueDetector::find_on_plane(const cv::Mat& image, const cv::Rect& area) {
+  const DetectParams& p = params();
+  if (!plane_->label(image, area, p.threshold, 1, true, runs_.isa())) return false;
+  const auto parts = plane_->components();
+  for (const detail::PlaneComponent& part : parts) {
+    if (part.junction_x2 < 0 && passes(part.area, detail::box_of(part), area)) return false;
+  }
+  for (const detail::PlaneComponent& part : parts) {
+    if (part.junction_x2 < 0 || !admit(part.area, detail::box_of(part), area)) continue;
+    Target t = detail::target_of(part);
+    if (p.refinement != Refinement::binary) {
+      t.centre = cv::Point2d(part.junction_x2 / 2.0, part.junction_y2 / 2.0);
+    }
+    targets_.push_back(t);
+  }
+  return true;
+}
+
 void RedBlueDetector::find(const cv::Mat& image, const cv::Rect& area) {
   const DetectParams& p = params();
-  runs_.encode(image, area, p.threshold);
   const detail::RefineIsa isa = detail::resolve_refine_isa();
+  if (find_on_plane(image, area)) {
+    if (p.refinement == Refinement::weighted) refine_->refine(image, targets_, area, p, isa);
+    return;
+  }
+  runs_.encode(image, area, p.threshold);
   detail::Components& parts = *components_;
   parts.label(image, runs_, 1);
   x0_ = area.x;

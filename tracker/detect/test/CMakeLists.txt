@@ -3,6 +3,7 @@ vg_add_gtest(vg_detect_test
     blob_detector_test.cpp
     red_blue_detector_test.cpp
     bad_input_test.cpp
+    bit_plane_test.cpp
     isa_test.cpp
     preprocess_test.cpp
     refine_test.cpp

@@ -1,8 +1,11 @@
 #pragma once
-// Connected-components blob detector: bright runs of each row joined by union-find with the
-// overlapping runs of the row above (4- or 8-connectivity), in one pass that also sums each
-// component's area, box, moments and peak. Returns every component's centroid (binary, or
-// refined by intensity), area, box and peak, in raster order of the component's top run.
+// Connected-components blob detector (4- or 8-connectivity). With AVX-512 each component is
+// flooded on a bit plane of the bright pixels (bit_plane_labels.hpp); otherwise, and for
+// frames the flood cannot settle, the bright runs of each row are joined by union-find with
+// the overlapping runs of the row above in one pass. Either way each component's area, box,
+// moments and peak are summed as it is found, with the same results. Returns every component's
+// centroid (binary, or refined by intensity), area, box and peak, in raster order of the
+// component's top run.
 #include <memory>
 
 #include "vg/detect/detector.hpp"
@@ -10,6 +13,7 @@
 
 namespace vg::detect {
 namespace detail {
+class BitPlane;
 class Components;
 class WeightedCentroids;
 }  // namespace detail
@@ -23,6 +27,7 @@ class BlobDetector final : public Detector {
  private:
   void find(const cv::Mat& image, const cv::Rect& area) override;
 
+  std::unique_ptr<detail::BitPlane> plane_;
   std::unique_ptr<detail::Components> components_;
   std::unique_ptr<detail::WeightedCentroids> refine_;
   RunImage runs_;

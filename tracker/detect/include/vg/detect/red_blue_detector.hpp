@@ -21,6 +21,7 @@
 
 namespace vg::detect {
 namespace detail {
+class BitPlane;
 class Components;
 class WeightedCentroids;
 }  // namespace detail
@@ -62,6 +63,10 @@ class RedBlueDetector final : public Detector {
   std::vector<Column> columns_;
   std::vector<Junction> junctions_;  // per component
   int x0_{0};                        // first column of the searched area
+  // The fast path: components and middle junctions from the bit plane; false when the frame
+  // needs the run labelling (or a component has no middle junction).
+  bool find_on_plane(const cv::Mat& image, const cv::Rect& area);
+  std::unique_ptr<detail::BitPlane> plane_;
   std::unique_ptr<detail::Components> components_;
   std::unique_ptr<detail::WeightedCentroids> refine_;
   RunImage runs_;

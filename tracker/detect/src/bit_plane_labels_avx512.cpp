@@ -1,0 +1,453 @@
+// The bit-plane labelling (bit_plane_labels.hpp) with AVX-512 (BW for the plane and the
+// peaks, F/CD/VPOPCNTDQ for eight rows of a lane at once) and BMI2 for the run selection.
+// Nothing else lives here (see run_scan.hpp about inline code): no standard-library
+// templates, only this file's own functions.
+#include <immintrin.h>
+
+#include "bit_plane_labels.hpp"
+
+#if defined(__GNUC__) && !defined(__clang__)
+// GCC 12 warns inside its own AVX-512 headers (see refine_avx512.cpp).
+#pragma GCC diagnostic ignored "-Wuninitialized"
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
+
+namespace vg::detect::detail {
+namespace {
+
+constexpr int kSpareRows = kPlaneSpareRows;
+constexpr int kMaxPasses = 8;  // up-and-down passes of one flood before giving up
+
+inline int lowest(std::uint64_t m) { return __builtin_ctzll(m); }
+inline int highest(std::uint64_t m) { return 63 - __builtin_clzll(m); }
+inline int count(std::uint64_t m) { return __builtin_popcountll(m); }
+
+// True when the set bits of b (not 0) are one run: adding the lowest carries through it.
+inline bool one_run(std::uint64_t b) { return (b & (b + (b & (0 - b)))) == 0; }
+
+// The runs (maximal stretches of set bits) of `b` that hold a bit of `seeds`. Each run's
+// upper part comes from adding its lowest seed (the carry clears the run from there up);
+// the runs so reached are then selected whole from their starts: the i-th top bit of b
+// belongs to the same run as its i-th start bit (pext / pdep).
+inline std::uint64_t fill(std::uint64_t seeds, std::uint64_t b) {
+  const std::uint64_t x = seeds & b;
+  if (x == 0) return 0;
+  const std::uint64_t up = (b & ~(b + x)) | x;
+  const std::uint64_t tops = b & ~(b >> 1);
+  const std::uint64_t starts = b & ~(b << 1);
+  const std::uint64_t first = _pdep_u64(_pext_u64(up, tops), starts);
+  return (b & ~(b + first)) | first;
+}
+
+template <int Grow>
+inline std::uint64_t reach(std::uint64_t m) {
+  if constexpr (Grow == 1) {
+    return m | (m << 1) | (m >> 1);
+  } else {
+    return m;
+  }
+}
+
+template <int Grow>
+inline __m512i reach8(__m512i m) {
+  if constexpr (Grow == 1) {
+    return _mm512_or_si512(m, _mm512_or_si512(_mm512_slli_epi64(m, 1), _mm512_srli_epi64(m, 1)));
+  } else {
+    return m;
+  }
+}
+
+// Twice the sum of the positions of the set bits.
+inline std::int64_t twice_bit_positions(std::uint64_t m) {
+  const int lo = lowest(m);
+  const int hi = highest(m);
+  const int n = count(m);
+  if (hi - lo + 1 == n) return static_cast<std::int64_t>(n) * (lo + hi);  // one run
+  std::int64_t s = 0;
+  s += count(m & 0xAAAAAAAAAAAAAAAAull);
+  s += 2 * count(m & 0xCCCCCCCCCCCCCCCCull);
+  s += 4 * count(m & 0xF0F0F0F0F0F0F0F0ull);
+  s += 8 * count(m & 0xFF00FF00FF00FF00ull);
+  s += 16 * count(m & 0xFFFF0000FFFF0000ull);
+  s += 32 * count(m & 0xFFFFFFFF00000000ull);
+  return 2 * s;
+}
+
+inline std::uint8_t max_byte(__m512i v) {
+  const __m256i a = _mm256_max_epu8(_mm512_castsi512_si256(v), _mm512_extracti64x4_epi64(v, 1));
+  __m128i b = _mm_max_epu8(_mm256_castsi256_si128(a), _mm256_extracti128_si256(a, 1));
+  b = _mm_max_epu8(b, _mm_srli_si128(b, 8));
+  b = _mm_max_epu8(b, _mm_srli_si128(b, 4));
+  b = _mm_max_epu8(b, _mm_srli_si128(b, 2));
+  b = _mm_max_epu8(b, _mm_srli_si128(b, 1));
+  return static_cast<std::uint8_t>(_mm_cvtsi128_si32(b) & 0xFF);
+}
+
+// The plane is stored in strips: strip k holds the words of columns [64k, 64k + 64) of every
+// row one after the other, so that eight rows of a lane are one vector load.
+class Plane {
+ public:
+  explicit Plane(const PlaneJob& j)
+      : first_(j.first),
+        stride_(j.stride),
+        width_(j.width),
+        height_(j.height),
+        readable_(j.readable),
+        x_offset_(j.x_offset),
+        y0_(j.y0),
+        level_byte_(j.level),
+        strip_(j.height + kSpareRows),
+        blocks_(j.strips - 1),
+        bits_(j.bits),
+        rows_(j.rows),
+        level_(_mm512_set1_epi8(static_cast<char>(j.level))) {}
+
+  // Writes the bright words of every row (the plane is zero, so dark words need no write)
+  // and the list of rows with a bright pixel; returns how many.
+  int scan() {
+    const int full = width_ / 64;
+    const int tail = width_ % 64;
+    const __mmask64 keep = tail == 0 ? 0 : (__mmask64{1} << tail) - 1;
+    int n = 0;
+    for (int r = 0; r < height_; ++r) {
+      const std::uint8_t* p = first_ + static_cast<std::size_t>(r) * stride_;
+      std::uint64_t any = 0;
+      int k = 0;
+      for (; k + 2 <= full; k += 2) {
+        const __m512i a = _mm512_loadu_si512(static_cast<const void*>(p + 64 * k));
+        const __m512i b = _mm512_loadu_si512(static_cast<const void*>(p + 64 * k + 64));
+        if (_mm512_cmpge_epu8_mask(_mm512_max_epu8(a, b), level_) == 0) continue;
+        const std::uint64_t ma = _mm512_cmpge_epu8_mask(a, level_);
+        const std::uint64_t mb = _mm512_cmpge_epu8_mask(b, level_);
+        *word(k, r) = ma;
+        *word(k + 1, r) = mb;
+        any |= ma | mb;
+      }
+      if (k < full) {
+        const std::uint64_t m = _mm512_cmpge_epu8_mask(
+            _mm512_loadu_si512(static_cast<const void*>(p + 64 * k)), level_);
+        *word(k, r) = m;
+        any |= m;
+      }
+      if (tail != 0) {
+        const std::uint64_t m =
+            _mm512_mask_cmpge_epu8_mask(keep, _mm512_maskz_loadu_epi8(keep, p + 64 * full), level_);
+        *word(full, r) = m;
+        any |= m;
+      }
+      if (any != 0) rows_[n++] = r;
+    }
+    return n;
+  }
+
+  // Zeroes the words of the listed rows (giving up on the frame).
+  void clear(int listed) {
+    for (int i = 0; i < listed; ++i) {
+      for (int k = 0; k < blocks_; ++k) *word(k, rows_[i]) = 0;
+    }
+  }
+
+  [[nodiscard]] std::uint64_t* word(int k, int r) const {
+    return bits_ + static_cast<std::size_t>(k) * static_cast<std::size_t>(strip_) +
+           static_cast<std::size_t>(r);
+  }
+  [[nodiscard]] int blocks() const { return blocks_; }
+
+  // Floods the component whose first pixel (raster order) is column c of row r into `out`
+  // and clears it from the plane; false (plane unchanged) when a lane cannot hold it.
+  template <int Grow>
+  bool flood(int r, int c, PlaneComponent& out, bool junction) {
+    int lane_x = c - 31;
+    const int last_lane_x = 64 * blocks_ - 64;
+    if (lane_x > last_lane_x) lane_x = last_lane_x;
+    if (lane_x < 0) lane_x = 0;
+    const Lane lane(*this, lane_x);
+    alignas(64) std::uint64_t mine[kMaxRows];  // kMaxRows >= 16
+    const int column = column_of_runs<Grow>(r, lane, mine);
+    if (column > 0) return take(r, column, mine, true, lane, out, junction);
+    std::uint64_t bright[kMaxRows];
+    const int n = settle<Grow>(r, c - lane_x, lane, bright, mine);
+    return n > 0 && take(r, n, mine, false, lane, out, junction);
+  }
+
+ private:
+  // The 64 columns from lane_x: row words shifted out of two strips.
+  class Lane {
+   public:
+    Lane(const Plane& plane, int lane_x)
+        : x(lane_x),
+          lo_(plane.word(lane_x >> 6, 0)),
+          hi_(plane.word((lane_x >> 6) + 1, 0)),
+          s_(lane_x & 63) {}
+    // Shifts written as two so that s == 0 needs no branch (x >> 64 is undefined).
+    [[nodiscard]] std::uint64_t row(int r) const {
+      return (lo_[r] >> s_) | ((hi_[r] << 1) << (63 - s_));
+    }
+    [[nodiscard]] __m512i rows8(int r) const {
+      const __m512i lo = _mm512_loadu_si512(static_cast<const void*>(lo_ + r));
+      const __m512i hi = _mm512_loadu_si512(static_cast<const void*>(hi_ + r));
+      return _mm512_or_si512(
+          _mm512_srl_epi64(lo, _mm_cvtsi32_si128(s_)),
+          _mm512_sll_epi64(_mm512_slli_epi64(hi, 1), _mm_cvtsi32_si128(63 - s_)));
+    }
+    // Clears the bits of `m` from rows r.. r + 7.
+    void clear8(int r, __m512i m) const {
+      const __m512i lo = _mm512_loadu_si512(static_cast<const void*>(lo_ + r));
+      const __m512i hi = _mm512_loadu_si512(static_cast<const void*>(hi_ + r));
+      _mm512_storeu_si512(static_cast<void*>(lo_ + r),
+                          _mm512_andnot_si512(_mm512_sll_epi64(m, _mm_cvtsi32_si128(s_)), lo));
+      _mm512_storeu_si512(
+          static_cast<void*>(hi_ + r),
+          _mm512_andnot_si512(_mm512_srl_epi64(_mm512_srli_epi64(m, 1), _mm_cvtsi32_si128(63 - s_)),
+                              hi));
+    }
+    void clear(int r, std::uint64_t m) const {
+      lo_[r] &= ~(m << s_);
+      hi_[r] &= ~((m >> 1) >> (63 - s_));
+    }
+    int x;  // the lane's first column (area coordinates)
+
+   private:
+    std::uint64_t* lo_;
+    std::uint64_t* hi_;
+    int s_;
+  };
+
+  // The usual target: at most 15 rows, each of them within the lane one run touching the
+  // one above, so the component is those rows' bright words as they are. Sixteen rows are
+  // tested at once, eight per vector (no flood). Returns the rows so found, written to
+  // `mine`, or 0 when some row holds more than one run or the target is taller: then
+  // settle() floods.
+  template <int Grow>
+  int column_of_runs(int r, const Lane& lane, std::uint64_t* mine) const {
+    const __m512i zero = _mm512_setzero_si512();
+    const __m512i b0 = lane.rows8(r);  // rows past the area are zero (spare rows)
+    const __m512i b1 = lane.rows8(r + 8);
+    const auto one_run8 = [zero](__m512i b) {
+      const __m512i lowest_bit = _mm512_and_si512(b, _mm512_sub_epi64(zero, b));
+      return static_cast<unsigned>(_mm512_testn_epi64_mask(b, _mm512_add_epi64(b, lowest_bit)));
+    };
+    const unsigned bright = static_cast<unsigned>(_mm512_test_epi64_mask(b0, b0)) |
+                            static_cast<unsigned>(_mm512_test_epi64_mask(b1, b1)) << 8;
+    const unsigned one = one_run8(b0) | one_run8(b1) << 8;
+    // Row i - 1 in lane i.
+    const __m512i above0 = _mm512_alignr_epi64(b0, zero, 7);
+    const __m512i above1 = _mm512_alignr_epi64(b1, b0, 7);
+    const unsigned touch = static_cast<unsigned>(_mm512_test_epi64_mask(reach8<Grow>(above0), b0)) |
+                           static_cast<unsigned>(_mm512_test_epi64_mask(reach8<Grow>(above1), b1))
+                               << 8;
+    if ((one & 1) == 0) return 0;
+    // Rows 1..15: the first dark row, or lone run not touching the one above, ends the target
+    // (no part of it reaches that row); a row of several runs needs the flood.
+    const unsigned several = bright & ~one & 0xFFFEu;
+    const unsigned ends = (~bright | (one & ~touch)) & 0xFFFEu;
+    const unsigned stop = several | ends;
+    if (stop == 0) return 0;
+    const int n = lowest(stop);
+    if (((several >> n) & 1) != 0) return 0;
+    _mm512_store_si512(static_cast<void*>(mine), b0);
+    _mm512_store_si512(static_cast<void*>(mine + 8), b1);
+    return n;
+  }
+
+  // The flood: the seed's run, the rows below while the component reaches them, then passes
+  // up and down until nothing more joins. Returns the rows, or 0 when the lane cannot hold
+  // them (taller than kMaxRows, or not settled in kMaxPasses).
+  template <int Grow>
+  int settle(int r, int seed, const Lane& lane, std::uint64_t* bright, std::uint64_t* mine) const {
+    bright[0] = lane.row(r);
+    mine[0] = fill(std::uint64_t{1} << seed, bright[0]);
+    int n = 1;
+    const auto extend = [&]() {  // 1: grew, 0: did not, -1: too tall
+      int grew = 0;
+      while (r + n < height_) {
+        const std::uint64_t b = lane.row(r + n);
+        const std::uint64_t m = fill(reach<Grow>(mine[n - 1]), b);
+        if (m == 0) break;
+        if (n == kMaxRows) return -1;
+        bright[n] = b;
+        mine[n] = m;
+        ++n;
+        grew = 1;
+      }
+      return grew;
+    };
+    if (extend() < 0) return 0;
+    for (int pass = 0;; ++pass) {
+      // Nothing to gain going up when no row's other bright pixels touch the row below's
+      // part (tested on all rows at once, without following the chain).
+      std::uint64_t more = 0;
+      for (int i = 0; i + 1 < n; ++i) more |= reach<Grow>(mine[i + 1]) & bright[i] & ~mine[i];
+      if (more == 0) break;
+      if (pass == kMaxPasses) return 0;
+      for (int i = n - 2; i >= 0; --i) {
+        mine[i] = fill(mine[i] | reach<Grow>(mine[i + 1]), bright[i]);
+      }
+      for (int i = 1; i < n; ++i) mine[i] = fill(mine[i] | reach<Grow>(mine[i - 1]), bright[i]);
+      if (extend() < 0) return 0;
+    }
+    return n;
+  }
+
+  // Sums rows r.. r + n - 1 of the component (`mine`, in the lane) into `out` and clears
+  // them from the plane; false (nothing cleared) when it reaches a lane edge: a pixel there
+  // may have neighbours outside the lane (unless the area ends there). `short_column`: at
+  // most eight rows (summed as one vector), else row by row.
+  bool take(int r, int n, const std::uint64_t* mine, bool short_column, const Lane& lane,
+            PlaneComponent& out, bool junction) const {
+    std::uint64_t all = 0;
+    std::int64_t area = 0, sum_x2 = 0, sum_iy = 0;
+    if (short_column) {
+      const unsigned rows = (1u << n) - 1;
+      const __m512i m0 =
+          _mm512_maskz_load_epi64(static_cast<__mmask8>(rows), static_cast<const void*>(mine));
+      const __m512i m1 = _mm512_maskz_load_epi64(static_cast<__mmask8>(rows >> 8),
+                                                 static_cast<const void*>(mine + 8));
+      all = static_cast<std::uint64_t>(_mm512_reduce_or_epi64(_mm512_or_si512(m0, m1)));
+      if (at_lane_edge(all, lane.x)) return false;
+      // Each row is one run: twice its positions' sum is pixels x (lowest + highest); a row
+      // of 0 adds nothing.
+      const __m512i one = _mm512_set1_epi64(1);
+      const __m512i top = _mm512_set1_epi64(63);
+      const auto sums = [&](__m512i m, __m512i row, __m512i& pixels, __m512i& x2, __m512i& iy) {
+        const __m512i p = _mm512_popcnt_epi64(m);
+        const __m512i lo = _mm512_popcnt_epi64(_mm512_andnot_si512(m, _mm512_sub_epi64(m, one)));
+        const __m512i hi = _mm512_sub_epi64(top, _mm512_lzcnt_epi64(m));
+        pixels = _mm512_add_epi64(pixels, p);
+        x2 = _mm512_add_epi64(x2, _mm512_mul_epu32(p, _mm512_add_epi64(lo, hi)));
+        iy = _mm512_add_epi64(iy, _mm512_mul_epu32(p, row));
+      };
+      const __m512i row0 = _mm512_set_epi64(7, 6, 5, 4, 3, 2, 1, 0);
+      __m512i pixels = _mm512_setzero_si512(), x2 = pixels, iy = pixels;
+      sums(m0, row0, pixels, x2, iy);
+      sums(m1, _mm512_add_epi64(row0, _mm512_set1_epi64(8)), pixels, x2, iy);
+      area = _mm512_reduce_add_epi64(pixels);
+      sum_x2 = _mm512_reduce_add_epi64(x2);
+      sum_iy = _mm512_reduce_add_epi64(iy);
+      lane.clear8(r, m0);
+      if (n > 8) lane.clear8(r + 8, m1);
+    } else {
+      for (int i = 0; i < n; ++i) all |= mine[i];
+      if (at_lane_edge(all, lane.x)) return false;
+      for (int i = 0; i < n; ++i) {
+        const std::uint64_t m = mine[i];
+        const int pixels = count(m);
+        area += pixels;
+        sum_x2 += twice_bit_positions(m);
+        sum_iy += static_cast<std::int64_t>(pixels) * i;
+        lane.clear(r + i, m);
+      }
+    }
+    // Whole 64-byte loads where the image row has them, else loads of the set pixels only.
+    const std::uint8_t* row = first_ + static_cast<std::size_t>(r) * stride_ + lane.x;
+    __m512i peak = _mm512_setzero_si512();
+    if (lane.x + 64 <= readable_) {
+      for (int i = 0; i < n; ++i, row += stride_) {
+        peak = _mm512_mask_max_epu8(peak, mine[i], peak,
+                                    _mm512_loadu_si512(static_cast<const void*>(row)));
+      }
+    } else {
+      for (int i = 0; i < n; ++i, row += stride_) {
+        peak = _mm512_max_epu8(peak, _mm512_maskz_loadu_epi8(mine[i], row));
+      }
+    }
+    const int x = x_offset_ + lane.x;  // full-image column of lane bit 0
+    const int y = y0_ + r;
+    out.area = static_cast<int>(area);
+    out.sum_x2 = sum_x2 + 2 * area * x;
+    out.sum_y = sum_iy + area * y;
+    out.x0 = x + lowest(all);
+    out.x1 = x + highest(all);
+    out.y0 = y;
+    out.y1 = y + n - 1;
+    out.peak = max_byte(peak);
+    out.junction_x2 = -1;
+    out.junction_y2 = -1;
+    if (junction) middle_junction(r, n, mine, lane.x, out);
+    return true;
+  }
+
+  [[nodiscard]] bool at_lane_edge(std::uint64_t all, int lane_x) const {
+    return (lane_x > 0 && (all & 1) != 0) || (lane_x + 64 < width_ && (all >> 63) != 0);
+  }
+
+  // The Red-Blue junction on the component's middle row(s), as RedBlueDetector's
+  // middle_junction finds it: each run of the component there (left to right) marks its
+  // centre column(s) red; the bright vertical run of such a column through that row, read
+  // from the pixels inside the box, is blue on the row or not.
+  void middle_junction(int top, int n, const std::uint64_t* mine, int lane_x,
+                       PlaneComponent& out) const {
+    const int bottom = top + n - 1;
+    const int mid2 = top + bottom;
+    const std::uint8_t t = level_byte_ - 1;
+    for (int y = mid2 / 2; y <= (mid2 + 1) / 2; ++y) {
+      std::uint64_t m = mine[y - top];
+      while (m != 0) {
+        const int lo = lowest(m);
+        const std::uint64_t above = ~(m >> lo);
+        const int len = above == 0 ? 64 - lo : lowest(above);
+        m = len + lo >= 64 ? 0 : m & ~(((std::uint64_t{1} << len) - 1) << lo);
+        const int x0 = lane_x + lo;  // area columns
+        const int red2 = x0 + x0 + len - 1;
+        for (int cx = red2 / 2; cx <= (red2 + 1) / 2; ++cx) {
+          const std::uint8_t* col = first_ + cx;
+          int s = y;
+          while (s > top && col[static_cast<std::size_t>(s - 1) * stride_] > t) --s;
+          int e = y;
+          while (e < bottom && col[static_cast<std::size_t>(e + 1) * stride_] > t) ++e;
+          const int blue2 = s + e;
+          if (y == blue2 / 2 || y == (blue2 + 1) / 2) {
+            out.junction_x2 = red2 + 2 * x_offset_;
+            out.junction_y2 = blue2 + 2 * y0_;
+            return;
+          }
+        }
+      }
+    }
+  }
+
+ private:
+  const std::uint8_t* first_;
+  std::size_t stride_;
+  int width_, height_, readable_;
+  int x_offset_, y0_;        // full-image position of the area
+  std::uint8_t level_byte_;  // a pixel is bright when >= this
+  int strip_;                // words per strip
+  int blocks_;               // strips holding the area's columns (one more, zero, follows them)
+  std::uint64_t* bits_;
+  int* rows_;
+  __m512i level_;
+};
+
+template <int Grow>
+int label(const PlaneJob& job) {
+  Plane plane(job);
+  const int listed = plane.scan();
+  int n = 0;
+  for (int i = 0; i < listed; ++i) {
+    const int r = job.rows[i];
+    for (int k = 0; k < plane.blocks(); ++k) {
+      const std::uint64_t* w = plane.word(k, r);
+      while (*w != 0) {
+        if (n == job.capacity) {
+          plane.clear(listed);
+          return kNoRoom;
+        }
+        if (!plane.template flood<Grow>(r, 64 * k + lowest(*w), job.out[n], job.junctions)) {
+          plane.clear(listed);
+          return kNeedsRuns;
+        }
+        ++n;
+      }
+    }
+  }
+  return n;
+}
+
+}  // namespace
+
+int label_bit_plane_avx512(const PlaneJob& job) {
+  return job.grow == 1 ? label<1>(job) : label<0>(job);
+}
+
+}  // namespace vg::detect::detail
