@@ -95,7 +95,6 @@ class Plane {
         readable_(j.readable),
         x_offset_(j.x_offset),
         y0_(j.y0),
-        level_byte_(j.level),
         strip_(j.height + kSpareRows),
         blocks_(j.strips - 1),
         bits_(j.bits),
@@ -163,11 +162,13 @@ class Plane {
     if (lane_x < 0) lane_x = 0;
     const Lane lane(*this, lane_x);
     alignas(64) std::uint64_t mine[kMaxRows];  // kMaxRows >= 16
-    const int column = column_of_runs<Grow>(r, lane, mine);
-    if (column > 0) return take(r, column, mine, true, lane, out, junction);
+    Column column;
+    if (column_of_runs<Grow>(r, lane, mine, column)) {
+      return take(r, column.n, mine, &column, lane, out, junction);
+    }
     std::uint64_t bright[kMaxRows];
     const int n = settle<Grow>(r, c - lane_x, lane, bright, mine);
-    return n > 0 && take(r, n, mine, false, lane, out, junction);
+    return n > 0 && take(r, n, mine, nullptr, lane, out, junction);
   }
 
  private:
@@ -216,10 +217,14 @@ class Plane {
   // The usual target: at most 15 rows, each of them within the lane one run touching the
   // one above, so the component is those rows' bright words as they are. Sixteen rows are
   // tested at once, eight per vector (no flood). Returns the rows so found, written to
-  // `mine`, or 0 when some row holds more than one run or the target is taller: then
-  // settle() floods.
+  // `mine` and kept in `column`; false when some row holds more than one run or the target
+  // is taller: then settle() floods.
+  struct Column {
+    __m512i b0, b1;  // rows r.. r + 7, r + 8.. r + 15 of the lane
+    int n;           // the target's rows
+  };
   template <int Grow>
-  int column_of_runs(int r, const Lane& lane, std::uint64_t* mine) const {
+  bool column_of_runs(int r, const Lane& lane, std::uint64_t* mine, Column& column) const {
     const __m512i zero = _mm512_setzero_si512();
     const __m512i b0 = lane.rows8(r);  // rows past the area are zero (spare rows)
     const __m512i b1 = lane.rows8(r + 8);
@@ -236,18 +241,19 @@ class Plane {
     const unsigned touch = static_cast<unsigned>(_mm512_test_epi64_mask(reach8<Grow>(above0), b0)) |
                            static_cast<unsigned>(_mm512_test_epi64_mask(reach8<Grow>(above1), b1))
                                << 8;
-    if ((one & 1) == 0) return 0;
+    if ((one & 1) == 0) return false;
     // Rows 1..15: the first dark row, or lone run not touching the one above, ends the target
     // (no part of it reaches that row); a row of several runs needs the flood.
     const unsigned several = bright & ~one & 0xFFFEu;
     const unsigned ends = (~bright | (one & ~touch)) & 0xFFFEu;
     const unsigned stop = several | ends;
-    if (stop == 0) return 0;
+    if (stop == 0) return false;
     const int n = lowest(stop);
-    if (((several >> n) & 1) != 0) return 0;
+    if (((several >> n) & 1) != 0) return false;
     _mm512_store_si512(static_cast<void*>(mine), b0);
     _mm512_store_si512(static_cast<void*>(mine + 8), b1);
-    return n;
+    column = Column{b0, b1, n};
+    return true;
   }
 
   // The flood: the seed's run, the rows below while the component reaches them, then passes
@@ -291,39 +297,40 @@ class Plane {
 
   // Sums rows r.. r + n - 1 of the component (`mine`, in the lane) into `out` and clears
   // them from the plane; false (nothing cleared) when it reaches a lane edge: a pixel there
-  // may have neighbours outside the lane (unless the area ends there). `short_column`: at
-  // most eight rows (summed as one vector), else row by row.
-  bool take(int r, int n, const std::uint64_t* mine, bool short_column, const Lane& lane,
+  // may have neighbours outside the lane (unless the area ends there). With `column` (a
+  // target of one-run rows, column_of_runs) the sums are taken as vectors, else row by row.
+  bool take(int r, int n, const std::uint64_t* mine, const Column* column, const Lane& lane,
             PlaneComponent& out, bool junction) const {
     std::uint64_t all = 0;
     std::int64_t area = 0, sum_x2 = 0, sum_iy = 0;
-    if (short_column) {
+    if (column != nullptr) {
       const unsigned rows = (1u << n) - 1;
-      const __m512i m0 =
-          _mm512_maskz_load_epi64(static_cast<__mmask8>(rows), static_cast<const void*>(mine));
-      const __m512i m1 = _mm512_maskz_load_epi64(static_cast<__mmask8>(rows >> 8),
-                                                 static_cast<const void*>(mine + 8));
+      const __m512i m0 = _mm512_maskz_mov_epi64(static_cast<__mmask8>(rows), column->b0);
+      const __m512i m1 = _mm512_maskz_mov_epi64(static_cast<__mmask8>(rows >> 8), column->b1);
       all = static_cast<std::uint64_t>(_mm512_reduce_or_epi64(_mm512_or_si512(m0, m1)));
       if (at_lane_edge(all, lane.x)) return false;
       // Each row is one run: twice its positions' sum is pixels x (lowest + highest); a row
       // of 0 adds nothing.
       const __m512i one = _mm512_set1_epi64(1);
       const __m512i top = _mm512_set1_epi64(63);
-      const auto sums = [&](__m512i m, __m512i row, __m512i& pixels, __m512i& x2, __m512i& iy) {
+      // The three sums share one reduction: pixels in bits 0-19, pixels x row in bits
+      // 20-39, twice the positions in bits 40-63 (at most 960, 14,400 and 120,960 for 15
+      // rows of 64 pixels).
+      const auto sums = [&](__m512i m, __m512i row) {
         const __m512i p = _mm512_popcnt_epi64(m);
         const __m512i lo = _mm512_popcnt_epi64(_mm512_andnot_si512(m, _mm512_sub_epi64(m, one)));
         const __m512i hi = _mm512_sub_epi64(top, _mm512_lzcnt_epi64(m));
-        pixels = _mm512_add_epi64(pixels, p);
-        x2 = _mm512_add_epi64(x2, _mm512_mul_epu32(p, _mm512_add_epi64(lo, hi)));
-        iy = _mm512_add_epi64(iy, _mm512_mul_epu32(p, row));
+        const __m512i x2 = _mm512_mul_epu32(p, _mm512_add_epi64(lo, hi));
+        const __m512i iy = _mm512_mul_epu32(p, row);
+        return _mm512_add_epi64(
+            p, _mm512_add_epi64(_mm512_slli_epi64(iy, 20), _mm512_slli_epi64(x2, 40)));
       };
       const __m512i row0 = _mm512_set_epi64(7, 6, 5, 4, 3, 2, 1, 0);
-      __m512i pixels = _mm512_setzero_si512(), x2 = pixels, iy = pixels;
-      sums(m0, row0, pixels, x2, iy);
-      sums(m1, _mm512_add_epi64(row0, _mm512_set1_epi64(8)), pixels, x2, iy);
-      area = _mm512_reduce_add_epi64(pixels);
-      sum_x2 = _mm512_reduce_add_epi64(x2);
-      sum_iy = _mm512_reduce_add_epi64(iy);
+      const auto packed = static_cast<std::uint64_t>(_mm512_reduce_add_epi64(_mm512_add_epi64(
+          sums(m0, row0), sums(m1, _mm512_add_epi64(row0, _mm512_set1_epi64(8))))));
+      area = static_cast<std::int64_t>(packed & 0xFFFFF);
+      sum_iy = static_cast<std::int64_t>((packed >> 20) & 0xFFFFF);
+      sum_x2 = static_cast<std::int64_t>(packed >> 40);
       lane.clear8(r, m0);
       if (n > 8) lane.clear8(r + 8, m1);
     } else {
@@ -373,32 +380,30 @@ class Plane {
 
   // The Red-Blue junction on the component's middle row(s), as RedBlueDetector's
   // middle_junction finds it: each run of the component there (left to right) marks its
-  // centre column(s) red; the bright vertical run of such a column through that row, read
-  // from the pixels inside the box, is blue on the row or not.
+  // centre column(s) red; the bright vertical run of such a column through that row, inside
+  // the box, is blue on the row or not. That vertical run is 4-connected to the row's run, so
+  // all of it is the component's own: it is read from the component's words, not the image.
   void middle_junction(int top, int n, const std::uint64_t* mine, int lane_x,
                        PlaneComponent& out) const {
-    const int bottom = top + n - 1;
-    const int mid2 = top + bottom;
-    const std::uint8_t t = level_byte_ - 1;
+    const int mid2 = 2 * top + n - 1;  // top + bottom
     for (int y = mid2 / 2; y <= (mid2 + 1) / 2; ++y) {
-      std::uint64_t m = mine[y - top];
+      const int i = y - top;
+      std::uint64_t m = mine[i];
       while (m != 0) {
         const int lo = lowest(m);
         const std::uint64_t above = ~(m >> lo);
         const int len = above == 0 ? 64 - lo : lowest(above);
         m = len + lo >= 64 ? 0 : m & ~(((std::uint64_t{1} << len) - 1) << lo);
-        const int x0 = lane_x + lo;  // area columns
-        const int red2 = x0 + x0 + len - 1;
-        for (int cx = red2 / 2; cx <= (red2 + 1) / 2; ++cx) {
-          const std::uint8_t* col = first_ + cx;
-          int s = y;
-          while (s > top && col[static_cast<std::size_t>(s - 1) * stride_] > t) --s;
-          int e = y;
-          while (e < bottom && col[static_cast<std::size_t>(e + 1) * stride_] > t) ++e;
-          const int blue2 = s + e;
-          if (y == blue2 / 2 || y == (blue2 + 1) / 2) {
-            out.junction_x2 = red2 + 2 * x_offset_;
-            out.junction_y2 = blue2 + 2 * y0_;
+        const int red2 = 2 * lo + len - 1;  // lane columns
+        for (int bit = red2 / 2; bit <= (red2 + 1) / 2; ++bit) {
+          int s = i;
+          while (s > 0 && ((mine[s - 1] >> bit) & 1) != 0) --s;
+          int e = i;
+          while (e < n - 1 && ((mine[e + 1] >> bit) & 1) != 0) ++e;
+          const int blue2 = s + e;  // rows from the top
+          if (i == blue2 / 2 || i == (blue2 + 1) / 2) {
+            out.junction_x2 = red2 + 2 * (x_offset_ + lane_x);
+            out.junction_y2 = blue2 + 2 * (y0_ + top);
             return;
           }
         }
@@ -410,10 +415,9 @@ class Plane {
   const std::uint8_t* first_;
   std::size_t stride_;
   int width_, height_, readable_;
-  int x_offset_, y0_;        // full-image position of the area
-  std::uint8_t level_byte_;  // a pixel is bright when >= this
-  int strip_;                // words per strip
-  int blocks_;               // strips holding the area's columns (one more, zero, follows them)
+  int x_offset_, y0_;  // full-image position of the area
+  int strip_;          // words per strip
+  int blocks_;         // strips holding the area's columns (one more, zero, follows them)
   std::uint64_t* bits_;
   int* rows_;
   __m512i level_;
