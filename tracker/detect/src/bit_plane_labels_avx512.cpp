@@ -299,8 +299,9 @@ class Plane {
   // them from the plane; false (nothing cleared) when it reaches a lane edge: a pixel there
   // may have neighbours outside the lane (unless the area ends there). With `column` (a
   // target of one-run rows, column_of_runs) the sums are taken as vectors, else row by row.
-  bool take(int r, int n, const std::uint64_t* mine, const Column* column, const Lane& lane,
-            PlaneComponent& out, bool junction) const {
+  // (Inlined: as a call it cost ~3 ns per target in spills and vzeroupper.)
+  [[gnu::always_inline]] bool take(int r, int n, const std::uint64_t* mine, const Column* column,
+                                   const Lane& lane, PlaneComponent& out, bool junction) const {
     std::uint64_t all = 0;
     std::int64_t area = 0, sum_x2 = 0, sum_iy = 0;
     if (column != nullptr) {
@@ -427,17 +428,21 @@ template <int Grow>
 int label(const PlaneJob& job) {
   Plane plane(job);
   const int listed = plane.scan();
+  const int blocks = plane.blocks();
+  const int capacity = job.capacity;
+  const bool junctions = job.junctions;
+  PlaneComponent* out = job.out;
   int n = 0;
   for (int i = 0; i < listed; ++i) {
     const int r = job.rows[i];
-    for (int k = 0; k < plane.blocks(); ++k) {
+    for (int k = 0; k < blocks; ++k) {
       const std::uint64_t* w = plane.word(k, r);
       while (*w != 0) {
-        if (n == job.capacity) {
+        if (n == capacity) {
           plane.clear(listed);
           return kNoRoom;
         }
-        if (!plane.template flood<Grow>(r, 64 * k + lowest(*w), job.out[n], job.junctions)) {
+        if (!plane.template flood<Grow>(r, 64 * k + lowest(*w), out[n], junctions)) {
           plane.clear(listed);
           return kNeedsRuns;
         }
