@@ -18,10 +18,15 @@ void BlobDetector::find(const cv::Mat& image, const cv::Rect& area) {
   const int grow = p.connectivity == Connectivity::eight ? 1 : 0;
   const detail::RefineIsa isa = detail::resolve_refine_isa();
   if (plane_->label(image, area, p.threshold, grow, false, runs_.isa())) {
-    for (const detail::PlaneComponent& part : plane_->components()) {
-      if (!admit(part.area, detail::box_of(part), area)) continue;
-      targets_.push_back(detail::target_of(part));
+    // Written in place (a push_back per target cost ~4 ns in calls), then cut to those kept.
+    const auto parts = plane_->components();
+    std::size_t kept = targets_.size();
+    targets_.resize(kept + parts.size());
+    for (const detail::PlaneComponent& part : parts) {
+      if (admit(part.area, detail::box_of(part), area, kept))
+        targets_[kept++] = detail::target_of(part);
     }
+    targets_.resize(kept);
   } else {
     runs_.encode(image, area, p.threshold);
     detail::Components& parts = *components_;

@@ -47,10 +47,10 @@ bool Detector::passes(int area, const cv::Rect& bbox, const cv::Rect& search) co
   return !params_.reject_border || !touches_edge(bbox, search);
 }
 
-bool Detector::admit(int area, const cv::Rect& bbox, const cv::Rect& search) {
+bool Detector::admit(int area, const cv::Rect& bbox, const cv::Rect& search, std::size_t kept) {
   if (!passes(area, bbox, search)) return false;
   ++found_;
-  return targets_.size() < params_.max_targets;
+  return kept < params_.max_targets;
 }
 
 }  // namespace vg::detect

@@ -172,14 +172,17 @@ bool RedBlueDetector::find_on_plane(const cv::Mat& image, const cv::Rect& area) 
   for (const detail::PlaneComponent& part : parts) {
     if (part.junction_x2 < 0 && passes(part.area, detail::box_of(part), area)) return false;
   }
+  std::size_t kept = targets_.size();  // written in place, as in BlobDetector::find
+  targets_.resize(kept + parts.size());
   for (const detail::PlaneComponent& part : parts) {
-    if (part.junction_x2 < 0 || !admit(part.area, detail::box_of(part), area)) continue;
-    Target t = detail::target_of(part);
+    if (part.junction_x2 < 0 || !admit(part.area, detail::box_of(part), area, kept)) continue;
+    Target& t = targets_[kept++];
+    t = detail::target_of(part);
     if (p.refinement != Refinement::binary) {
       t.centre = cv::Point2d(part.junction_x2 / 2.0, part.junction_y2 / 2.0);
     }
-    targets_.push_back(t);
   }
+  targets_.resize(kept);
   return true;
 }
 

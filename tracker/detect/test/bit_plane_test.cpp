@@ -152,6 +152,11 @@ TEST(BitPlane, DetectorsGiveTheSameTargetsWithAndWithoutIt) {
           p.refinement = r;
           p.min_area = seed % 3;
           p.max_targets = seed % 4 == 0 ? 5 : 1024;
+          struct Result {
+            std::vector<Target> targets;
+            std::size_t found;
+          };
+          // The targets are copied out: they live in the detector, which goes with the call.
           const auto run = [&](ScanIsa isa) {
             EXPECT_TRUE(RunImage::set_default_isa(isa));
             std::unique_ptr<Detector> det;
@@ -160,10 +165,11 @@ TEST(BitPlane, DetectorsGiveTheSameTargetsWithAndWithoutIt) {
             } else {
               det = std::make_unique<BlobDetector>(p);
             }
-            return det->detect(img);
+            const Detections d = det->detect(img);
+            return Result{{d.targets.begin(), d.targets.end()}, d.found};
           };
-          const Detections want = run(ScanIsa::portable);
-          const Detections got = run(ScanIsa::avx512);
+          const Result want = run(ScanIsa::portable);
+          const Result got = run(ScanIsa::avx512);
           ASSERT_EQ(got.targets.size(), want.targets.size()) << kind << " " << seed;
           EXPECT_EQ(got.found, want.found);
           for (std::size_t i = 0; i < got.targets.size(); ++i) {

@@ -33,7 +33,11 @@ class Detector {
   virtual void find(const cv::Mat& image, const cv::Rect& area) = 0;
   // Counts a candidate that passes the area and border filters; true when there is still
   // room for it under max_targets (the caller then refines it and appends it to targets_).
-  bool admit(int area, const cv::Rect& bbox, const cv::Rect& search);
+  bool admit(int area, const cv::Rect& bbox, const cv::Rect& search) {
+    return admit(area, bbox, search, targets_.size());
+  }
+  // The same when targets_ is written in place: `kept` targets so far.
+  bool admit(int area, const cv::Rect& bbox, const cv::Rect& search, std::size_t kept);
   // The area and border filters alone (admit() applies them too, then counts).
   [[nodiscard]] bool passes(int area, const cv::Rect& bbox, const cv::Rect& search) const;
 
