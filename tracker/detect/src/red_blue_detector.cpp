@@ -177,10 +177,12 @@ bool RedBlueDetector::find_on_plane(const cv::Mat& image, const cv::Rect& area) 
   for (const detail::PlaneComponent& part : parts) {
     if (part.junction_x2 < 0 || !admit(part.area, detail::box_of(part), area, kept)) continue;
     Target& t = targets_[kept++];
-    t = detail::target_of(part);
-    if (p.refinement != Refinement::binary) {
-      t.centre = cv::Point2d(part.junction_x2 / 2.0, part.junction_y2 / 2.0);
-    }
+    t.area = part.area;
+    t.bbox = detail::box_of(part);
+    t.peak = part.peak;
+    t.centre = p.refinement == Refinement::binary
+                   ? detail::centroid_of(part)
+                   : cv::Point2d(part.junction_x2 / 2.0, part.junction_y2 / 2.0);
   }
   targets_.resize(kept);
   return true;

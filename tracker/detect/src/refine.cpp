@@ -298,6 +298,8 @@ void WeightedCentroids::refine(const cv::Mat& image, std::span<Target> targets,
     if (const auto c =
             centroid_from(windows_[i].sums, image, windows_[i].w, targets[i].bbox, params, m)) {
       targets[i].centre = *c;
+    } else {
+      valid_[i] = 0;
     }
   }
 }

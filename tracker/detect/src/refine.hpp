@@ -44,6 +44,9 @@ class WeightedCentroids {
   void refine(const cv::Mat& image, std::span<Target> targets, const cv::Rect& limit,
               const DetectParams& params, RefineIsa isa = RefineIsa::best);
 
+  // Whether refine() gave targets[i] its weighted centroid (else its centre is as it was).
+  [[nodiscard]] bool refined(std::size_t i) const { return valid_[i] != 0; }
+
  private:
   std::vector<WindowOf> windows_;
   std::vector<unsigned char> valid_;

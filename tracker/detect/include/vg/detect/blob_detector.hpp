@@ -7,6 +7,7 @@
 // centroid (binary, or refined by intensity), area, box and peak, in raster order of the
 // component's top run.
 #include <memory>
+#include <vector>
 
 #include "vg/detect/detector.hpp"
 #include "vg/detect/run_image.hpp"
@@ -28,6 +29,7 @@ class BlobDetector final : public Detector {
   void find(const cv::Mat& image, const cv::Rect& area) override;
 
   std::unique_ptr<detail::BitPlane> plane_;
+  std::vector<std::size_t> part_of_;  // per target: its component on the plane
   std::unique_ptr<detail::Components> components_;
   std::unique_ptr<detail::WeightedCentroids> refine_;
   RunImage runs_;
