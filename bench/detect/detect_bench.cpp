@@ -434,28 +434,36 @@ int profile(const std::string& which, int n) {
 }
 
 // --parts N [rounds]: where a detection's time goes on the Figure 3.4 frame with N targets,
-// each part timed inside the same loop as the others (a part timed alone, on the same runs
-// again and again, can look faster than it is inside a detection): the row scan alone
-// (RunImage::encode), then each detector without and with weighted refinement. Labelling and
-// the component pass are a detection without refinement minus the scan; the refinement is the
-// difference of the two detections. The rounds (default 3) alternate the five figures, and the
-// smallest of each is printed: the machine is shared, and others' work only ever adds time.
+// each part timed inside the same loop as the others (a part timed alone, on the same data
+// again and again, can look faster than it is inside a detection): reading the frame (a blob
+// detection of the same frame with threshold 254, where nothing is bright), then each
+// detector without and with weighted refinement. Labelling and the component pass are a
+// detection without refinement minus the reading; the refinement is the difference of the
+// two detections. Also the run encoder alone (RunImage::encode: the row scan of the run
+// labelling, used where the AVX-512 bit plane is not). The rounds (default 3) alternate the
+// figures, and the smallest of each is printed: the machine is shared, and others' work only
+// ever adds time.
 int parts(int n, int rounds) {
   g_budget_s = 0.5;
   const Scene s = make_scene(640, 480, n);
   DetectParams p = params_for(s.image);
   DetectParams none = p;
   none.refinement = vg::detect::Refinement::none;
-  BlobDetector blob(p), blob_none(none);
+  DetectParams dark = none;
+  dark.threshold = 254;
+  BlobDetector blob(p), blob_none(none), blob_dark(dark);
   RedBlueDetector rb(p), rb_none(none);
   vg::detect::RunImage runs;
   const cv::Rect all(0, 0, s.image.cols, s.image.rows);
   runs.encode(s.image, all, p.threshold);
   const std::size_t run_count = runs.size();
-  double t_mem = 1e30, t_scan = 1e30, t_bn = 1e30, t_b = 1e30, t_rn = 1e30, t_r = 1e30;
+  double t_mem = 1e30, t_read = 1e30, t_runs = 1e30, t_bn = 1e30, t_b = 1e30, t_rn = 1e30,
+         t_r = 1e30;
   for (int r = 0; r < rounds; ++r) {
     t_mem = std::min(t_mem, memcpy_us(s.image));
-    t_scan = std::min(t_scan, time_us([&] {
+    t_read =
+        std::min(t_read, time_us([&] { benchmark::DoNotOptimize(blob_dark.detect(s.image)); }));
+    t_runs = std::min(t_runs, time_us([&] {
                         runs.encode(s.image, all, p.threshold);
                         benchmark::DoNotOptimize(runs.size());
                       }));
@@ -464,17 +472,20 @@ int parts(int n, int rounds) {
     t_rn = std::min(t_rn, time_us([&] { benchmark::DoNotOptimize(rb_none.detect(s.image)); }));
     t_r = std::min(t_r, time_us([&] { benchmark::DoNotOptimize(rb.detect(s.image)); }));
   }
-  std::printf("%d targets, %zu runs, 640x480, best of %d rounds (thread CPU time)\n", n, run_count,
-              rounds);
-  std::printf("  memcpy %.2f us | row scan %.2f us\n", t_mem, t_scan);
+  std::printf("%d targets, %zu runs, 640x480, best of %d rounds (thread CPU time), row scan %s\n",
+              n, run_count, rounds,
+              std::string(vg::detect::RunImage::name(vg::detect::RunImage::default_isa())).c_str());
   std::printf(
-      "  blob:     %.2f us = scan %.2f + labelling and components %.2f + refinement %.2f "
+      "  memcpy %.2f us | reading the frame (nothing bright) %.2f us | run encoder %.2f us\n",
+      t_mem, t_read, t_runs);
+  std::printf(
+      "  blob:     %.2f us = reading %.2f + labelling and components %.2f + refinement %.2f "
       "(%.2f x memcpy)\n",
-      t_b, t_scan, t_bn - t_scan, t_b - t_bn, t_b / t_mem);
+      t_b, t_read, t_bn - t_read, t_b - t_bn, t_b / t_mem);
   std::printf(
-      "  red-blue: %.2f us = scan %.2f + labelling, components, junctions %.2f + refinement "
+      "  red-blue: %.2f us = reading %.2f + labelling, components, junctions %.2f + refinement "
       "%.2f (%.2f x memcpy)\n",
-      t_r, t_scan, t_rn - t_scan, t_r - t_rn, t_r / t_mem);
+      t_r, t_read, t_rn - t_read, t_r - t_rn, t_r / t_mem);
   return 0;
 }
 
