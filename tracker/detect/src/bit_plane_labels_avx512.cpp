@@ -22,9 +22,6 @@ inline int lowest(std::uint64_t m) { return __builtin_ctzll(m); }
 inline int highest(std::uint64_t m) { return 63 - __builtin_clzll(m); }
 inline int count(std::uint64_t m) { return __builtin_popcountll(m); }
 
-// True when the set bits of b (not 0) are one run: adding the lowest carries through it.
-inline bool one_run(std::uint64_t b) { return (b & (b + (b & (0 - b)))) == 0; }
-
 // The runs (maximal stretches of set bits) of `b` that hold a bit of `seeds`. Each run's
 // upper part comes from adding its lowest seed (the carry clears the run from there up);
 // the runs so reached are then selected whole from their starts: the i-th top bit of b
@@ -263,6 +260,7 @@ class Plane {
     const __m512i zero = _mm512_setzero_si512();
     const __m512i b0 = lane.rows8(r);  // rows past the area are zero (spare rows)
     const __m512i b1 = lane.rows8(r + 8);
+    // Rows whose set bits are one run: adding the lowest bit carries through all of them.
     const auto one_run8 = [zero](__m512i b) {
       const __m512i lowest_bit = _mm512_and_si512(b, _mm512_sub_epi64(zero, b));
       return static_cast<unsigned>(_mm512_testn_epi64_mask(b, _mm512_add_epi64(b, lowest_bit)));
