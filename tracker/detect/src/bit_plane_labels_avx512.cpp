@@ -187,7 +187,7 @@ class Plane {
   // Floods the component whose first pixel (raster order) is column c of row r into `out`
   // and clears it from the plane; false (plane unchanged) when a lane cannot hold it.
   template <int Grow>
-  bool flood(int r, int c, PlaneComponent& out, bool junction) {
+  [[gnu::always_inline]] bool flood(int r, int c, PlaneComponent& out, bool junction) {
     int lane_x = c - 31;
     const int last_lane_x = 64 * blocks_ - 64;
     if (lane_x > last_lane_x) lane_x = last_lane_x;
