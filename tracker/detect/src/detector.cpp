@@ -12,11 +12,6 @@ Detections refuse(std::string_view why) {
   return d;
 }
 
-bool touches_edge(const cv::Rect& box, const cv::Rect& area) {
-  return box.x <= area.x || box.y <= area.y || box.x + box.width >= area.x + area.width ||
-         box.y + box.height >= area.y + area.height;
-}
-
 }  // namespace
 
 Detections Detector::detect(const cv::Mat& image) {
@@ -40,17 +35,6 @@ Detections Detector::detect(const cv::Mat& image, const cv::Rect& roi) {
   d.found = found_;
   d.capped = found_ > targets_.size();
   return d;
-}
-
-bool Detector::passes(int area, const cv::Rect& bbox, const cv::Rect& search) const {
-  if (area < params_.min_area || area > params_.max_area) return false;
-  return !params_.reject_border || !touches_edge(bbox, search);
-}
-
-bool Detector::admit(int area, const cv::Rect& bbox, const cv::Rect& search, std::size_t kept) {
-  if (!passes(area, bbox, search)) return false;
-  ++found_;
-  return kept < params_.max_targets;
 }
 
 }  // namespace vg::detect

@@ -36,10 +36,21 @@ class Detector {
   bool admit(int area, const cv::Rect& bbox, const cv::Rect& search) {
     return admit(area, bbox, search, targets_.size());
   }
-  // The same when targets_ is written in place: `kept` targets so far.
-  bool admit(int area, const cv::Rect& bbox, const cv::Rect& search, std::size_t kept);
+  // The same when targets_ is written in place: `kept` targets so far. (Inline: called for
+  // every component of a frame.)
+  bool admit(int area, const cv::Rect& bbox, const cv::Rect& search, std::size_t kept) {
+    if (!passes(area, bbox, search)) return false;
+    ++found_;
+    return kept < params_.max_targets;
+  }
   // The area and border filters alone (admit() applies them too, then counts).
-  [[nodiscard]] bool passes(int area, const cv::Rect& bbox, const cv::Rect& search) const;
+  [[nodiscard]] bool passes(int area, const cv::Rect& bbox, const cv::Rect& search) const {
+    if (area < params_.min_area || area > params_.max_area) return false;
+    return !params_.reject_border ||
+           !(bbox.x <= search.x || bbox.y <= search.y ||
+             bbox.x + bbox.width >= search.x + search.width ||
+             bbox.y + bbox.height >= search.y + search.height);  // touches the area's edge
+  }
 
   std::vector<Target> targets_;
   std::size_t found_{0};
