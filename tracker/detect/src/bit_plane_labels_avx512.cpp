@@ -337,33 +337,53 @@ class Plane {
                                    const Lane& lane, PlaneComponent& out, bool junction) const {
     std::uint64_t all = 0;
     std::int64_t area = 0, sum_x2 = 0, sum_iy = 0;
-    int quick_junction = -1;  // red2 of the middle row's junction, when column_junction has it
+    int quick_junction = -1;  // red2 of the middle row's junction, when found without walking
     if (column != nullptr) {
       const unsigned rows = (1u << n) - 1;
       const __m512i m0 = _mm512_maskz_mov_epi64(static_cast<__mmask8>(rows), column->b0);
       const __m512i m1 = _mm512_maskz_mov_epi64(static_cast<__mmask8>(rows >> 8), column->b1);
       all = static_cast<std::uint64_t>(_mm512_reduce_or_epi64(_mm512_or_si512(m0, m1)));
       if (at_lane_edge(all, lane.x)) return false;
-      // Each row is one run: twice its positions' sum is pixels x (lowest + highest); a row
-      // of 0 adds nothing.
+      // Each row is one run: twice its positions' sum is pixels x (first + last column); a
+      // row of 0 adds nothing. The three sums share one reduction: pixels in bits 0-19,
+      // pixels x row in bits 20-39, twice the positions in bits 40-63 (at most 960, 14,400
+      // and 120,960 for 15 rows of 64 pixels).
       const __m512i one = _mm512_set1_epi64(1);
       const __m512i top = _mm512_set1_epi64(63);
-      // The three sums share one reduction: pixels in bits 0-19, pixels x row in bits
-      // 20-39, twice the positions in bits 40-63 (at most 960, 14,400 and 120,960 for 15
-      // rows of 64 pixels).
-      const auto sums = [&](__m512i m, __m512i row) {
+      const auto first = [&](__m512i m) {
+        return _mm512_popcnt_epi64(_mm512_andnot_si512(m, _mm512_sub_epi64(m, one)));
+      };
+      const auto last = [&](__m512i m) { return _mm512_sub_epi64(top, _mm512_lzcnt_epi64(m)); };
+      const __m512i lo0 = first(m0), hi0 = last(m0), lo1 = first(m1), hi1 = last(m1);
+      const __m512i red0 = _mm512_add_epi64(lo0, hi0);
+      const auto sums = [&](__m512i m, __m512i red2, __m512i row) {
         const __m512i p = _mm512_popcnt_epi64(m);
-        const __m512i lo = _mm512_popcnt_epi64(_mm512_andnot_si512(m, _mm512_sub_epi64(m, one)));
-        const __m512i hi = _mm512_sub_epi64(top, _mm512_lzcnt_epi64(m));
-        const __m512i x2 = _mm512_mul_epu32(p, _mm512_add_epi64(lo, hi));
+        const __m512i x2 = _mm512_mul_epu32(p, red2);
         const __m512i iy = _mm512_mul_epu32(p, row);
         return _mm512_add_epi64(
             p, _mm512_add_epi64(_mm512_slli_epi64(iy, 20), _mm512_slli_epi64(x2, 40)));
       };
       const __m512i row0 = _mm512_set_epi64(7, 6, 5, 4, 3, 2, 1, 0);
       const auto packed = static_cast<std::uint64_t>(_mm512_reduce_add_epi64(_mm512_add_epi64(
-          sums(m0, row0), sums(m1, _mm512_add_epi64(row0, _mm512_set1_epi64(8))))));
-      if (junction) quick_junction = column_junction(n, m0, m1, rows);
+          sums(m0, red0, row0),
+          sums(m1, _mm512_add_epi64(lo1, hi1), _mm512_add_epi64(row0, _mm512_set1_epi64(8))))));
+      if (junction) {
+        // The usual Red-Blue junction without walking: when the centre column of the (first)
+        // middle row lies inside every row's run, its vertical run spans the box and is blue
+        // on the middle row: middle_junction's first candidate holds. (n <= 15: the middle
+        // row is among rows 0..7.)
+        const long long red2 = _mm_cvtsi128_si64(
+            _mm512_castsi512_si128(_mm512_permutexvar_epi64(_mm512_set1_epi64((n - 1) / 2), red0)));
+        const __m512i centre = _mm512_set1_epi64(red2 / 2);
+        const auto r0 = static_cast<__mmask8>(rows);
+        const auto r1 = static_cast<__mmask8>(rows >> 8);
+        const unsigned outside =
+            static_cast<unsigned>(_mm512_mask_cmpgt_epi64_mask(r0, lo0, centre) |
+                                  _mm512_mask_cmplt_epi64_mask(r0, hi0, centre) |
+                                  _mm512_mask_cmpgt_epi64_mask(r1, lo1, centre) |
+                                  _mm512_mask_cmplt_epi64_mask(r1, hi1, centre));
+        quick_junction = outside == 0 ? static_cast<int>(red2) : -1;
+      }
       area = static_cast<std::int64_t>(packed & 0xFFFFF);
       sum_iy = static_cast<std::int64_t>((packed >> 20) & 0xFFFFF);
       sum_x2 = static_cast<std::int64_t>(packed >> 40);
@@ -413,33 +433,6 @@ class Plane {
       middle_junction(r, n, mine, lane.x, out);
     }
     return true;
-  }
-
-  // The usual Red-Blue junction of a target of one-run rows, without walking: when the
-  // centre column of its (first) middle row lies inside every row's run, the column's run
-  // spans the box, blue on the middle row, and that is middle_junction's first candidate.
-  // Returns its red2 in lane columns, or -1 (then middle_junction decides).
-  [[nodiscard]] static int column_junction(int n, __m512i m0, __m512i m1, unsigned rows) {
-    const __m512i one = _mm512_set1_epi64(1);
-    const __m512i top = _mm512_set1_epi64(63);
-    const auto first = [&](__m512i m) {
-      return _mm512_popcnt_epi64(_mm512_andnot_si512(m, _mm512_sub_epi64(m, one)));
-    };
-    const auto last = [&](__m512i m) { return _mm512_sub_epi64(top, _mm512_lzcnt_epi64(m)); };
-    const __m512i lo0 = first(m0);
-    const __m512i hi0 = last(m0);
-    // Rows past the target: no bound (0 for the largest first column, 63 for the smallest last).
-    const auto r0 = static_cast<__mmask8>(rows);
-    const auto r1 = static_cast<__mmask8>(rows >> 8);
-    const long long lo_max = _mm512_reduce_max_epi64(
-        _mm512_max_epi64(_mm512_maskz_mov_epi64(r0, lo0), _mm512_maskz_mov_epi64(r1, first(m1))));
-    const long long hi_min = _mm512_reduce_min_epi64(_mm512_min_epi64(
-        _mm512_mask_mov_epi64(top, r0, hi0), _mm512_mask_mov_epi64(top, r1, last(m1))));
-    const __m512i middle = _mm512_set1_epi64((n - 1) / 2);  // n <= 15: among rows 0..7
-    const long long red2 = _mm_cvtsi128_si64(
-        _mm512_castsi512_si128(_mm512_permutexvar_epi64(middle, _mm512_add_epi64(lo0, hi0))));
-    const long long centre = red2 / 2;
-    return lo_max <= centre && centre <= hi_min ? static_cast<int>(red2) : -1;
   }
 
   [[nodiscard]] bool at_lane_edge(std::uint64_t all, int lane_x) const {
