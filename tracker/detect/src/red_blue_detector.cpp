@@ -169,13 +169,19 @@ bool RedBlueDetector::find_on_plane(const cv::Mat& image, const cv::Rect& area) 
   const DetectParams& p = params();
   if (!plane_->label(image, area, p.threshold, 1, true, runs_.isa())) return false;
   const auto parts = plane_->components();
-  for (const detail::PlaneComponent& part : parts) {
-    if (part.junction_x2 < 0 && passes(part.area, detail::box_of(part), area)) return false;
-  }
-  std::size_t kept = targets_.size();  // written in place, as in BlobDetector::find
+  const std::size_t start = targets_.size();
+  const std::size_t found = found_;
+  std::size_t kept = start;  // written in place, as in BlobDetector::find
   targets_.resize(kept + parts.size());
   for (const detail::PlaneComponent& part : parts) {
-    if (part.junction_x2 < 0 || !admit(part.area, detail::box_of(part), area, kept)) continue;
+    if (part.junction_x2 < 0) {
+      if (!passes(part.area, detail::box_of(part), area)) continue;
+      // A target without a junction on its middle row: the run labelling's sweep decides.
+      targets_.resize(start);
+      found_ = found;
+      return false;
+    }
+    if (!admit(part.area, detail::box_of(part), area, kept)) continue;
     Target& t = targets_[kept++];
     t.area = part.area;
     t.bbox = detail::box_of(part);
