@@ -60,43 +60,78 @@ inline void for_each_four_rows(const WindowJob& j, F&& f) {
   }
 }
 
-// The usual case: no pixel of the window outside the box is above the threshold (an isolated
-// target), so every pixel of the window carries a weight and the counts and coordinate sums
-// are those of the rectangle. Only the pixel sums remain: v over the window and over its
-// margin, v x and v y. False (s untouched) when some margin pixel is bright.
-bool isolated_window_sums(const WindowJob& j, WindowSums& s) {
-  const __m512i xrel = _mm512_load_si512(static_cast<const void*>(kLane));
-  const __m512i zero = _mm512_setzero_si512();
-  const __m512i ones16 = _mm512_set1_epi16(1);
-  const __m512i level = _mm512_set1_epi8(static_cast<char>(j.threshold + 1));
-  const __m512i row_of_lane = _mm512_set_epi64(3, 3, 2, 2, 1, 1, 0, 0);
-  __m512i acc_v = zero, acc_mv = zero, acc_vy = zero, acc_vx = zero;
-  std::uint64_t bright_margin = 0;
-  for_each_four_rows(j, [&](int y, __m512i v, std::uint64_t cols, std::uint64_t in_box) {
+// The sums of an isolated window (no pixel outside the box above the threshold), four rows
+// at a time: every pixel of the window carries a weight, so the counts and coordinate sums
+// are those of the rectangle and only the pixel sums remain (v over the window and over its
+// margin, v x, v y).
+class IsolatedSums {
+ public:
+  explicit IsolatedSums(const WindowJob& j)
+      : level_(_mm512_set1_epi8(static_cast<char>(j.threshold + 1))) {}
+
+  // Rows y.. y + 3 (v), cols: the window's pixels among them, in_box: the box's.
+  [[gnu::always_inline]] void add(int y, __m512i v, std::uint64_t cols, std::uint64_t in_box) {
+    const __m512i zero = _mm512_setzero_si512();
+    const __m512i row_of_lane = _mm512_set_epi64(3, 3, 2, 2, 1, 1, 0, 0);
     const std::uint64_t margin = cols & ~in_box;
-    bright_margin |= _mm512_mask_cmpge_epu8_mask(margin, v, level);
+    bright_margin_ |= _mm512_mask_cmpge_epu8_mask(margin, v, level_);
     const __m512i kv = _mm512_maskz_mov_epi8(cols, v);
     const __m512i row_v = _mm512_sad_epu8(kv, zero);
-    acc_v = _mm512_add_epi64(acc_v, row_v);
-    acc_vy = _mm512_add_epi64(
-        acc_vy, _mm512_mul_epu32(row_v, _mm512_add_epi64(row_of_lane, _mm512_set1_epi64(y))));
-    acc_mv = _mm512_add_epi64(acc_mv, _mm512_sad_epu8(_mm512_maskz_mov_epi8(margin, v), zero));
-    acc_vx = _mm512_add_epi32(acc_vx, _mm512_madd_epi16(_mm512_maddubs_epi16(kv, xrel), ones16));
+    v_ = _mm512_add_epi64(v_, row_v);
+    vy_ = _mm512_add_epi64(
+        vy_, _mm512_mul_epu32(row_v, _mm512_add_epi64(row_of_lane, _mm512_set1_epi64(y))));
+    mv_ = _mm512_add_epi64(mv_, _mm512_sad_epu8(_mm512_maskz_mov_epi8(margin, v), zero));
+    vx_ = _mm512_add_epi32(
+        vx_, _mm512_madd_epi16(
+                 _mm512_maddubs_epi16(kv, _mm512_load_si512(static_cast<const void*>(kLane))),
+                 _mm512_set1_epi16(1)));
+  }
+
+  // False (s untouched) when some margin pixel was bright. The four sums in one reduction
+  // tree: {v, mv} and {vx, vy}.
+  bool finish(const WindowJob& j, WindowSums& s) const {
+    if (bright_margin_ != 0) return false;
+    const __m512i vx64 = _mm512_add_epi64(_mm512_srli_epi64(vx_, 32),
+                                          _mm512_and_si512(vx_, _mm512_set1_epi64(0xFFFFFFFF)));
+    const auto pair = [](__m512i a, __m512i b) {
+      return _mm512_add_epi64(_mm512_unpacklo_epi64(a, b), _mm512_unpackhi_epi64(a, b));
+    };
+    const __m512i p1 = pair(v_, mv_);
+    const __m512i p2 = pair(vx64, vy_);
+    const __m512i folded =
+        _mm512_add_epi64(_mm512_shuffle_i64x2(p1, p2, 0x44), _mm512_shuffle_i64x2(p1, p2, 0xEE));
+    const __m512i total = _mm512_add_epi64(folded, _mm512_shuffle_i64x2(folded, folded, 0xB1));
+    alignas(64) std::int64_t sum[8];
+    _mm512_store_si512(static_cast<void*>(sum), total);
+    const std::int64_t w = j.width;
+    const std::int64_t h = j.height;
+    const std::int64_t box_pixels =
+        static_cast<std::int64_t>(j.box_x1 - j.box_x0) * (j.box_y1 - j.box_y0);
+    s.n = w * h;
+    s.margin_n = s.n - box_pixels;
+    s.sum_v = sum[0];
+    s.margin_v = sum[1];
+    s.sum_vx = sum[4] + s.sum_v * j.x;
+    s.sum_vy = sum[5];
+    s.sum_x = h * (w * (2 * static_cast<std::int64_t>(j.x) + w - 1) / 2);  // h x (x + .. + x+w-1)
+    s.sum_ny = w * (h * (2 * static_cast<std::int64_t>(j.y) + h - 1) / 2);
+    return true;
+  }
+
+ private:
+  __m512i level_;
+  __m512i v_{_mm512_setzero_si512()}, mv_{_mm512_setzero_si512()};
+  __m512i vy_{_mm512_setzero_si512()}, vx_{_mm512_setzero_si512()};
+  std::uint64_t bright_margin_{0};
+};
+
+// Any window: the groups of four rows from for_each_four_rows.
+bool isolated_window_sums(const WindowJob& j, WindowSums& s) {
+  IsolatedSums sums(j);
+  for_each_four_rows(j, [&](int y, __m512i v, std::uint64_t cols, std::uint64_t in_box) {
+    sums.add(y, v, cols, in_box);
   });
-  if (bright_margin != 0) return false;
-  const std::int64_t w = j.width;
-  const std::int64_t h = j.height;
-  const std::int64_t box_pixels =
-      static_cast<std::int64_t>(j.box_x1 - j.box_x0) * (j.box_y1 - j.box_y0);
-  s.n = w * h;
-  s.margin_n = s.n - box_pixels;
-  s.sum_v = _mm512_reduce_add_epi64(acc_v);
-  s.margin_v = _mm512_reduce_add_epi64(acc_mv);
-  s.sum_vx = _mm512_reduce_add_epi32(acc_vx) + s.sum_v * j.x;
-  s.sum_vy = _mm512_reduce_add_epi64(acc_vy);
-  s.sum_x = h * (w * (2 * static_cast<std::int64_t>(j.x) + w - 1) / 2);  // h x (x + .. + x+w-1)
-  s.sum_ny = w * (h * (2 * static_cast<std::int64_t>(j.y) + h - 1) / 2);
-  return true;
+  return sums.finish(j, s);
 }
 
 // The sixteen bits of each of the (up to four) rows set in `rows`, in a four-row register.
@@ -110,10 +145,10 @@ alignas(64) constexpr std::uint64_t kRowBits[16] = {
     row_bits(6),  row_bits(7),  row_bits(8),  row_bits(9), row_bits(10), row_bits(11),
     row_bits(12), row_bits(13), row_bits(14), row_bits(15)};
 
-// isolated_window_sums for windows of at most 12 rows (the usual spot): the groups of four
-// rows unrolled, every row's pointer and every group's masks worked out before the loads (in
-// the loop above they are about twice the vector work), and the four sums in one reduction
-// tree. Refinement at 165 targets 5.2 -> 4.6 us.
+// Windows of at most 12 rows (the usual spot): the groups of four rows unrolled, every row's
+// pointer and every group's masks worked out before the loads (in for_each_four_rows they are
+// about twice the vector work). Refinement at 165 targets 5.2 -> 4.6 us with the one
+// reduction tree.
 bool isolated_small_window_sums(const WindowJob& j, WindowSums& s) {
   const int h = j.height;
   const std::uint64_t cols4 = four_rows_of(0, j.width);
@@ -126,61 +161,20 @@ bool isolated_small_window_sums(const WindowJob& j, WindowSums& s) {
     return reinterpret_cast<const __m128i*>(j.first +
                                             static_cast<std::size_t>(r < h ? r : 0) * j.stride);
   };
-  const __m512i xrel = _mm512_load_si512(static_cast<const void*>(kLane));
-  const __m512i zero = _mm512_setzero_si512();
-  const __m512i ones16 = _mm512_set1_epi16(1);
-  const __m512i level = _mm512_set1_epi8(static_cast<char>(j.threshold + 1));
-  const __m512i row_of_lane = _mm512_set_epi64(3, 3, 2, 2, 1, 1, 0, 0);
-  __m512i acc_v = zero, acc_mv = zero, acc_vy = zero, acc_vx = zero;
-  std::uint64_t bright_margin = 0;
+  IsolatedSums sums(j);
   // Inlined by force: as a call (GCC's choice) it cost ~0.4 us a frame at 165 targets.
   const auto group = [&](int g) __attribute__((always_inline)) {
     __m512i v = _mm512_castsi128_si512(_mm_loadu_si128(row(4 * g)));
     v = _mm512_inserti32x4(v, _mm_loadu_si128(row(4 * g + 1)), 1);
     v = _mm512_inserti32x4(v, _mm_loadu_si128(row(4 * g + 2)), 2);
     v = _mm512_inserti32x4(v, _mm_loadu_si128(row(4 * g + 3)), 3);
-    const std::uint64_t cols = cols4 & kRowBits[(live >> (4 * g)) & 15u];
-    const std::uint64_t margin = cols & ~(box4 & kRowBits[(box_rows >> (4 * g)) & 15u]);
-    bright_margin |= _mm512_mask_cmpge_epu8_mask(margin, v, level);
-    const __m512i kv = _mm512_maskz_mov_epi8(cols, v);
-    const __m512i row_v = _mm512_sad_epu8(kv, zero);
-    acc_v = _mm512_add_epi64(acc_v, row_v);
-    acc_vy = _mm512_add_epi64(
-        acc_vy,
-        _mm512_mul_epu32(row_v, _mm512_add_epi64(row_of_lane, _mm512_set1_epi64(j.y + 4 * g))));
-    acc_mv = _mm512_add_epi64(acc_mv, _mm512_sad_epu8(_mm512_maskz_mov_epi8(margin, v), zero));
-    acc_vx = _mm512_add_epi32(acc_vx, _mm512_madd_epi16(_mm512_maddubs_epi16(kv, xrel), ones16));
+    sums.add(j.y + 4 * g, v, cols4 & kRowBits[(live >> (4 * g)) & 15u],
+             box4 & kRowBits[(box_rows >> (4 * g)) & 15u]);
   };
   group(0);
   if (h > 4) group(1);
   if (h > 8) group(2);
-  if (bright_margin != 0) return false;
-  const std::int64_t w = j.width;
-  const std::int64_t hh = h;
-  const std::int64_t box_pixels =
-      static_cast<std::int64_t>(j.box_x1 - j.box_x0) * (j.box_y1 - j.box_y0);
-  s.n = w * hh;
-  s.margin_n = s.n - box_pixels;
-  // The four sums in one reduction tree (as in window_sums_avx512): {v, mv} and {vx, vy}.
-  const __m512i vx64 = _mm512_add_epi64(_mm512_srli_epi64(acc_vx, 32),
-                                        _mm512_and_si512(acc_vx, _mm512_set1_epi64(0xFFFFFFFF)));
-  const auto pair = [](__m512i a, __m512i b) {
-    return _mm512_add_epi64(_mm512_unpacklo_epi64(a, b), _mm512_unpackhi_epi64(a, b));
-  };
-  const __m512i p1 = pair(acc_v, acc_mv);
-  const __m512i p2 = pair(vx64, acc_vy);
-  const __m512i folded =
-      _mm512_add_epi64(_mm512_shuffle_i64x2(p1, p2, 0x44), _mm512_shuffle_i64x2(p1, p2, 0xEE));
-  const __m512i total = _mm512_add_epi64(folded, _mm512_shuffle_i64x2(folded, folded, 0xB1));
-  alignas(64) std::int64_t sum[8];
-  _mm512_store_si512(static_cast<void*>(sum), total);
-  s.sum_v = sum[0];
-  s.margin_v = sum[1];
-  s.sum_vx = sum[4] + s.sum_v * j.x;
-  s.sum_vy = sum[5];
-  s.sum_x = hh * (w * (2 * static_cast<std::int64_t>(j.x) + w - 1) / 2);
-  s.sum_ny = w * (hh * (2 * static_cast<std::int64_t>(j.y) + hh - 1) / 2);
-  return true;
+  return sums.finish(j, s);
 }
 
 }  // namespace
