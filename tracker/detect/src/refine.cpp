@@ -176,7 +176,7 @@ WindowSums sums_sse2(const cv::Mat& image, const cv::Rect& w, const cv::Rect& in
 }
 #endif
 
-[[gnu::always_inline]] inline std::optional<cv::Point2d> centroid_from(
+std::optional<cv::Point2d> centroid_from(
     const WindowSums& s, const cv::Mat& image, const cv::Rect& w, const cv::Rect& box,
     const DetectParams& params, int m) {
   const int t = params.threshold;
@@ -215,7 +215,7 @@ WindowSums sums_sse2(const cv::Mat& image, const cv::Rect& w, const cv::Rect& in
                      static_cast<double>(swy) / static_cast<double>(sw));
 }
 
-[[gnu::always_inline]] inline bool window_sums(const cv::Mat& image, const cv::Rect& box,
+bool window_sums(const cv::Mat& image, const cv::Rect& box,
                                                const cv::Rect& limit, const DetectParams& params,
                                                RefineIsa isa, WindowOf& out) {
   const int m = std::max(params.refine_margin, 0);
