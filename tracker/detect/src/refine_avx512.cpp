@@ -60,6 +60,17 @@ inline void for_each_four_rows(const WindowJob& j, F&& f) {
   }
 }
 
+// Pairs of 32-bit sums added into the 64-bit lanes that hold them.
+inline __m512i widen_to_64(__m512i v) {
+  return _mm512_add_epi64(_mm512_srli_epi64(v, 32),
+                          _mm512_and_si512(v, _mm512_set1_epi64(0xFFFFFFFF)));
+}
+
+// Two accumulators interleaved per 128-bit lane: {a0 + a1, b0 + b1, a2 + a3, b2 + b3, ...}.
+inline __m512i pair_sums(__m512i a, __m512i b) {
+  return _mm512_add_epi64(_mm512_unpacklo_epi64(a, b), _mm512_unpackhi_epi64(a, b));
+}
+
 // The sums of an isolated window (no pixel outside the box above the threshold), four rows
 // at a time: every pixel of the window carries a weight, so the counts and coordinate sums
 // are those of the rectangle and only the pixel sums remain (v over the window and over its
@@ -91,13 +102,8 @@ class IsolatedSums {
   // tree: {v, mv} and {vx, vy}.
   bool finish(const WindowJob& j, WindowSums& s) const {
     if (bright_margin_ != 0) return false;
-    const __m512i vx64 = _mm512_add_epi64(_mm512_srli_epi64(vx_, 32),
-                                          _mm512_and_si512(vx_, _mm512_set1_epi64(0xFFFFFFFF)));
-    const auto pair = [](__m512i a, __m512i b) {
-      return _mm512_add_epi64(_mm512_unpacklo_epi64(a, b), _mm512_unpackhi_epi64(a, b));
-    };
-    const __m512i p1 = pair(v_, mv_);
-    const __m512i p2 = pair(vx64, vy_);
+    const __m512i p1 = pair_sums(v_, mv_);
+    const __m512i p2 = pair_sums(widen_to_64(vx_), vy_);
     const __m512i folded =
         _mm512_add_epi64(_mm512_shuffle_i64x2(p1, p2, 0x44), _mm512_shuffle_i64x2(p1, p2, 0xEE));
     const __m512i total = _mm512_add_epi64(folded, _mm512_shuffle_i64x2(folded, folded, 0xB1));
@@ -211,11 +217,8 @@ void window_sums_avx512(const WindowJob& j, WindowSums& s) {
   });
   // The seven sums in one reduction tree: pairs of accumulators interleaved per 128-bit lane,
   // then the four 128-bit lanes folded, leaving {v, n, x, vy, ny, mv, vx, 0}.
-  const __m512i vx64 = _mm512_add_epi64(_mm512_srli_epi64(acc_vx, 32),
-                                        _mm512_and_si512(acc_vx, _mm512_set1_epi64(0xFFFFFFFF)));
-  const auto pair = [](__m512i a, __m512i b) {
-    return _mm512_add_epi64(_mm512_unpacklo_epi64(a, b), _mm512_unpackhi_epi64(a, b));
-  };
+  const __m512i vx64 = widen_to_64(acc_vx);
+  const auto pair = pair_sums;
   const __m512i vn = pair(acc_v, acc_n);
   const __m512i xvy = pair(acc_x, acc_vy);
   const __m512i nymv = pair(acc_ny, acc_mv);
