@@ -11,7 +11,6 @@
 
 #include "bit_plane_labels.hpp"
 #include "vg/detect/run_image.hpp"
-#include "vg/detect/target.hpp"
 
 namespace vg::detect::detail {
 
@@ -36,19 +35,10 @@ class BitPlane {
   return {part.x0, part.y0, part.x1 - part.x0 + 1, part.y1 - part.y0 + 1};
 }
 
+// The binary centroid (components.hpp's Component::centroid, the same two divisions).
 [[nodiscard]] inline cv::Point2d centroid_of(const PlaneComponent& part) {
   return {static_cast<double>(part.sum_x2) / (2.0 * part.area),
           static_cast<double>(part.sum_y) / part.area};
-}
-
-// As target_of(Component): area, box and peak, centred on the binary centroid.
-[[nodiscard]] inline Target target_of(const PlaneComponent& part) {
-  Target t;
-  t.area = part.area;
-  t.bbox = box_of(part);
-  t.peak = part.peak;
-  t.centre = centroid_of(part);
-  return t;
 }
 
 }  // namespace vg::detect::detail

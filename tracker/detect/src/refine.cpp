@@ -176,9 +176,9 @@ WindowSums sums_sse2(const cv::Mat& image, const cv::Rect& w, const cv::Rect& in
 }
 #endif
 
-std::optional<cv::Point2d> centroid_from(
-    const WindowSums& s, const cv::Mat& image, const cv::Rect& w, const cv::Rect& box,
-    const DetectParams& params, int m) {
+std::optional<cv::Point2d> centroid_from(const WindowSums& s, const cv::Mat& image,
+                                         const cv::Rect& w, const cv::Rect& box,
+                                         const DetectParams& params, int m) {
   const int t = params.threshold;
   // The background: given, else the mean of the margin (the window's outer ring when the
   // margin is 1 pixel), else (no margin) the box's own outer ring.
@@ -215,9 +215,8 @@ std::optional<cv::Point2d> centroid_from(
                      static_cast<double>(swy) / static_cast<double>(sw));
 }
 
-bool window_sums(const cv::Mat& image, const cv::Rect& box,
-                                               const cv::Rect& limit, const DetectParams& params,
-                                               RefineIsa isa, WindowOf& out) {
+bool window_sums(const cv::Mat& image, const cv::Rect& box, const cv::Rect& limit,
+                 const DetectParams& params, RefineIsa isa, WindowOf& out) {
   const int m = std::max(params.refine_margin, 0);
   // The window (the box grown by m, clipped to the limit) and the box inside it: what
   // cv::Rect's operator& gives, in plain integers (its general form cost ~4 ns per target).
