@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-# C is needed by the idlc-generated sources and by VTK's MPI link interface (DESIGN.md 3).
+# C is needed by the idlc-generated sources and by VTK's MPI link interface (docs/design.md 3).
 project(VisionGraph VERSION 0.1.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 20)
@@ -35,7 +35,7 @@ if(VG_BUILD_BENCH)
   find_package(benchmark REQUIRED)
 endif()
 
-# The loopback DDS configuration every test, benchmark and demo uses (DESIGN.md 3).
+# The loopback DDS configuration every test, benchmark and demo uses (docs/design.md 3).
 set(VG_DDS_CONFIG ${CMAKE_CURRENT_SOURCE_DIR}/config/cyclonedds-loopback.xml)
 
 # Modules, lowest layer first. Image and pose code (tracker/core, detect, synth, pose)

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8" ?>
-<!-- Vision Graph's shipped Cyclone DDS configuration (DESIGN.md section 3).
+<!-- Vision Graph's shipped Cyclone DDS configuration (docs/design.md section 3).
      Every test, benchmark and the demo use it: traffic stays on the loopback interface,
      no multicast, unicast discovery to 127.0.0.1 only. Domain id comes from the caller. -->
 <CycloneDDS xmlns="https://cdds.io/config">

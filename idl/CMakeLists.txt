@@ -1,5 +1,5 @@
 # The DDS topic types, compiled once into one static library (idlc_generate alone gives an
-# INTERFACE library that recompiles the generated C in every consumer; DESIGN.md 3).
+# INTERFACE library that recompiles the generated C in every consumer; docs/design.md 3).
 idlc_generate(TARGET vg_idl_generated FILES ${CMAKE_CURRENT_SOURCE_DIR}/vg_topics.idl)
 get_target_property(_vg_idl_sources vg_idl_generated INTERFACE_SOURCES)
 get_target_property(_vg_idl_includes vg_idl_generated INTERFACE_INCLUDE_DIRECTORIES)

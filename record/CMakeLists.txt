@@ -1,4 +1,5 @@
-# vg_record: the sample model, its validation and its JSONL codec (DESIGN.md 6). No DDS, no VTK.
+# vg_record: the sample model, its validation and its JSONL codec (docs/design.md 6).
+# No DDS, no VTK.
 vg_add_library(vg_record
   SOURCES src/validate.cpp src/jsonl_codec.cpp src/jsonl_writer.cpp src/jsonl_reader.cpp
   PUBLIC_LIBS vg_core_state nlohmann_json::nlohmann_json)

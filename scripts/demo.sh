@@ -86,7 +86,7 @@ latency() {
   for t in pose6 pose4 trigger cursor screen status; do
     printf '%-8s %10s %10s\n' "$t" "$(count "$t" "$OUT/record.jsonl")" "$(count "$t" "$OUT/echo.jsonl")"
   done
-  echo "(pose6, pose4, cursor: best effort, keep last 1 per device (DESIGN.md 5): a sample the"
+  echo "(pose6, pose4, cursor: best effort, keep last 1 per device (docs/design.md 5): a sample the"
   echo " next one replaces before the reader takes it is not delivered, by design; trigger, screen"
   echo " and status are reliable)"
   echo "tracking samples: pose6 $(grep '"topic":"pose6"' "$OUT/record.jsonl" | grep -c '"state":"tracking"' || true)," \

@@ -243,7 +243,7 @@ int main(int argc, char** argv) {
 
   try {
     if (!std::getenv("CYCLONEDDS_URI")) {
-      ::setenv("CYCLONEDDS_URI", "file://" VG_DDS_CONFIG, 1);  // loopback only (DESIGN.md 3)
+      ::setenv("CYCLONEDDS_URI", "file://" VG_DDS_CONFIG, 1);  // loopback only (docs/design.md 3)
     }
     if (!std::getenv("VG_DOMAIN")) ::setenv("VG_DOMAIN", "90", 1);
     if (pong) return run_pong(pong_listener);

@@ -14,7 +14,7 @@ vg_add_gtest(vg_pose6_filter_jitter_test
   TIMEOUT 60)
 target_include_directories(vg_pose6_filter_jitter_test PRIVATE ${_vg_pose6_test_helpers})
 
-# The accuracy protocol (DESIGN.md 7, thesis Table 5.1) on projected points: auto-calibrated
+# The accuracy protocol (docs/design.md 7, thesis Table 5.1) on projected points: auto-calibrated
 # against calibrated, on a k1 = -0.2 lens and on a perfect one.
 vg_add_gtest(vg_pose6_protocol_test
   SOURCES protocol_test.cpp ${_vg_pose6_test_helpers}/synthetic_views.cpp

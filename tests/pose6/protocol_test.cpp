@@ -1,4 +1,4 @@
-// The accuracy protocol of DESIGN.md 7 (thesis Table 5.1: 25 positions x 3 depths around
+// The accuracy protocol of docs/design.md 7 (thesis Table 5.1: 25 positions x 3 depths around
 // 30 cm, RX = RY = RZ = 20 deg) on projected LED points with 0.05 px gaussian noise, the
 // thesis camera (640x480, 37 deg): auto-calibrated (the thesis's method, improved) against
 // calibrated, on a k1 = -0.2 lens and a perfect lens — the comparison the thesis left as

@@ -1,4 +1,4 @@
-# vg_protocol: the measurement protocol (DESIGN.md 7, thesis 1.4) on the synthetic camera, and
+# vg_protocol: the measurement protocol (docs/design.md 7, thesis 1.4) on the synthetic camera, and
 # the vg-measure command. Drives vg_synth, runs vg_detect + vg_pose4 / vg_identify + vg_pose6.
 # No DDS, no VTK.
 vg_add_library(vg_protocol

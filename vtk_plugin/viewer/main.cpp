@@ -4,7 +4,7 @@
 // On screen: an interactor timer drains the input; keys: s = screenshot, r = reset camera,
 // q = quit. Off screen (needs an X server, e.g. xvfb-run): renders at ~60 Hz for --duration
 // seconds, then writes --screenshot if given. --replay feeds a recorded JSONL session
-// (DESIGN.md 6) into the plugin at its recorded pace (capture stamps), without DDS.
+// (docs/design.md 6) into the plugin at its recorded pace (capture stamps), without DDS.
 #include <chrono>
 #include <filesystem>
 #include <iostream>

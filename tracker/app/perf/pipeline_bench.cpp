@@ -1,4 +1,4 @@
-// Algorithm-only update rate of each mode's pipeline (DESIGN.md 7: "frames per second of the
+// Algorithm-only update rate of each mode's pipeline (docs/design.md 7: "frames per second of the
 // processor on one core"), on frames of the built-in synthetic camera, next to the blob
 // detector alone on the same frames (the baseline, measured in the same run). Prints the rate
 // against the thesis's Tables 4.1 / 5.1 / 6.1 (20 / 14 / 605 Hz, algorithm only).

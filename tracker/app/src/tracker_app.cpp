@@ -155,7 +155,7 @@ record::StatusSample status_of(DeviceRun& run, const std::string& extra, TapSnap
 }
 
 // Reports every device once per interval until stopped: stderr line, vg/status sample and
-// a "status" line in the record (DESIGN.md 6: one record line per published sample).
+// a "status" line in the record (docs/design.md 6: one record line per published sample).
 class StatusReporter {
  public:
   StatusReporter(std::vector<DeviceRun>& runs, const TrackerOptions& o,

@@ -1,5 +1,5 @@
 #pragma once
-// What vg-tracker was asked to do: the command line of DESIGN.md 6, or a YAML config file
+// What vg-tracker was asked to do: the command line of docs/design.md 6, or a YAML config file
 // that mirrors it with one section per device (several devices in one process).
 #include <optional>
 #include <stdexcept>

@@ -1,5 +1,5 @@
 // vg-echo: subscribes to every Vision Graph topic and prints one JSONL line per sample it
-// receives (the record format of DESIGN.md 6, with "received_ns" added), for the demo and
+// receives (the record format of docs/design.md 6, with "received_ns" added), for the demo and
 // for checking a tracker from another process. Exit codes: 0 done, 2 bad command line,
 // 5 DDS domain cannot be created.
 #include <atomic>

@@ -1,5 +1,5 @@
 // vg-calibrate: camera intrinsics from images of a chessboard or circle grid, written as the
-// camera file vg-tracker reads (DESIGN.md 6). Exit codes: 0 written, 2 bad command line,
+// camera file vg-tracker reads (docs/design.md 6). Exit codes: 0 written, 2 bad command line,
 // 3 unreadable input (image, folder, camera), 4 calibration failed, 5 output not writable.
 #include <algorithm>
 #include <chrono>

@@ -225,7 +225,7 @@ std::optional<Frame> V4l2Camera::grab(int timeout_ms) {
       f.index = next_index_++;
       f.source = "v4l2:" + settings_.device;
       // The driver stamps the buffer when its first byte arrives; only a monotonic stamp is on
-      // our clock (DESIGN.md 4). Others (unknown, copied) get the dequeue time.
+      // our clock (docs/design.md 4). Others (unknown, copied) get the dequeue time.
       if ((buf.flags & V4L2_BUF_FLAG_TIMESTAMP_MASK) == V4L2_BUF_FLAG_TIMESTAMP_MONOTONIC) {
         f.capture_ns = static_cast<Nanos>(buf.timestamp.tv_sec) * 1'000'000'000 +
                        static_cast<Nanos>(buf.timestamp.tv_usec) * 1000;

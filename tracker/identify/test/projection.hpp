@@ -18,7 +18,7 @@ inline cv::Matx33d thesis_k() {
   return {f, 0, 319.5, 0, f, 239.5, 0, 0, 1};
 }
 
-// R = Rx(rx) Ry(ry) Rz(rz) (DESIGN.md 4), angles in degrees.
+// R = Rx(rx) Ry(ry) Rz(rz) (docs/design.md 4), angles in degrees.
 inline cv::Matx33d rotation(double rx, double ry, double rz) {
   const double a = rx * kDeg, b = ry * kDeg, c = rz * kDeg;
   const cv::Matx33d X(1, 0, 0, 0, std::cos(a), -std::sin(a), 0, std::sin(a), std::cos(a));

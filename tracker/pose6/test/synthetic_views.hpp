@@ -33,7 +33,7 @@ Correspondences pattern_view(const SyntheticCamera& camera, const Eigen::Matrix3
                              const Eigen::Vector3d& t, double noise_px, std::mt19937& rng,
                              bool with_interior = true);
 
-// Poses of the accuracy protocol (DESIGN.md 7): a 5x5 grid on the plane z (spanning
+// Poses of the accuracy protocol (docs/design.md 7): a 5x5 grid on the plane z (spanning
 // +-fraction of the field of view), orientation Rx(a) Ry(a) Rz(a).
 struct ProtocolPose {
   Eigen::Matrix3d rotation;

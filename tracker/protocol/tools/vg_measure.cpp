@@ -1,4 +1,4 @@
-// vg-measure: the measurement protocol (DESIGN.md 7) and the camera FOV measurement (thesis
+// vg-measure: the measurement protocol (docs/design.md 7) and the camera FOV measurement (thesis
 // 4.5.3).
 //   vg-measure mouse4d --out DIR [--quick]          Markdown report + raw CSV
 //   vg-measure mouse6d --out DIR                    Table 5.1 (calibrated, auto-calibrated),
@@ -216,7 +216,7 @@ int run_mouse6d_dynamics(const std::string& out_dir, bool quick, std::uint64_t s
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"vg-measure: the Vision Graph measurement protocol (DESIGN.md 7)"};
+  CLI::App app{"vg-measure: the Vision Graph measurement protocol (docs/design.md 7)"};
   app.footer(
       "Exit codes: 0 done, 1 the run or an input failed (message on stderr), 2 bad command\nline. "
       "Reports: docs/protocol.md; fov: docs/pose4.md.");

@@ -1,5 +1,5 @@
 // Rendering cost of the synthetic camera, against a plain copy of a 640x480 frame measured in
-// the same run (DESIGN.md 3: about 5 us on this machine).
+// the same run (docs/design.md 3: about 5 us on this machine).
 #include <cstring>
 #include <vector>
 

@@ -38,7 +38,7 @@ GridSpec mouse4d_grid() {
 }
 
 // A 1.0 x 0.75 m screen 2 m away, turned 15 degrees about the vertical (camera and projector
-// optical axes 15 degrees apart, DESIGN.md 7).
+// optical axes 15 degrees apart, docs/design.md 7).
 ProjectedScreen laser_screen(const CameraModel& camera) {
   const Pose pose = Pose::from_euler_deg(0.0, 15.0, 0.0, {0.0, 0.0, 2.0});
   ProjectedScreen s = screen_from_rectangle(camera, pose, 1.0, 0.75);

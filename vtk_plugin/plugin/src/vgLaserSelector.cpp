@@ -115,7 +115,7 @@ std::array<double, 2> vgLaserSelector::ToDisplay(double xPx, double yPx) const {
     w = size[0];
     h = size[1];
   }
-  // Screen pixels have their origin at the top-left corner (DESIGN.md 4); VTK's display
+  // Screen pixels have their origin at the top-left corner (docs/design.md 4); VTK's display
   // coordinates at the bottom-left.
   return {xPx / this->ScreenWidthPx * w, h - yPx / this->ScreenHeightPx * h};
 }

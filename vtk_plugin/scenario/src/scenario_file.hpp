@@ -1,6 +1,6 @@
 #pragma once
 // The interaction scenario format (docs/vtk.md): a scene, a timeline of input samples in the
-// JSONL record format of DESIGN.md 6 (inline, repeated, or a whole recorded file), pauses,
+// JSONL record format of docs/design.md 6 (inline, repeated, or a whole recorded file), pauses,
 // injected wire-level bad samples, and checks on the scene state or a screenshot.
 #include <array>
 #include <filesystem>

@@ -1,5 +1,5 @@
 #pragma once
-// The QoS of every Vision Graph topic (DESIGN.md 5), in this one place, used by writers and
+// The QoS of every Vision Graph topic (docs/design.md 5), in this one place, used by writers and
 // readers alike: Cyclone matches nothing when the two sides disagree, silently.
 #include <chrono>
 #include <optional>

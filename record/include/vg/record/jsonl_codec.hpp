@@ -1,5 +1,5 @@
 #pragma once
-// The JSONL record of DESIGN.md 6: one JSON object per line, one line per published sample.
+// The JSONL record of docs/design.md 6: one JSON object per line, one line per published sample.
 //   stamp_ns   = the capture stamp of the frame (header.capture_ns);
 //   capture_ns = optional alias of stamp_ns on input;
 //   publish_ns = optional, written when non-zero.

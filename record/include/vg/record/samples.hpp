@@ -1,6 +1,6 @@
 #pragma once
 // The samples a tracker publishes, as plain C++ values (no DDS, no VTK): the one model
-// behind the JSONL record (DESIGN.md 6), the DDS topics (idl/vg_topics.idl) and the
+// behind the JSONL record (docs/design.md 6), the DDS topics (idl/vg_topics.idl) and the
 // interaction scenarios, which replay a record.
 #include <array>
 #include <cstdint>

@@ -1,6 +1,6 @@
 #pragma once
 // Checks that a sample is publishable: finite numbers, values in a physical range, and the
-// state/field contract of DESIGN.md 6 (a tracking pose has all its fields, a lost one none).
+// state/field contract of docs/design.md 6 (a tracking pose has all its fields, a lost one none).
 // Shared by the JSONL codec and the DDS conversion so both reject the same things.
 #include <optional>
 #include <stdexcept>

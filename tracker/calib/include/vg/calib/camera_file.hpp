@@ -1,5 +1,5 @@
 #pragma once
-// The camera file (DESIGN.md 6): OpenCV FileStorage YAML as OpenCV's calibration sample writes
+// The camera file (docs/design.md 6): OpenCV FileStorage YAML as OpenCV's calibration sample writes
 // it (camera_matrix, distortion_coefficients, image_width, image_height), or ROS camera_info
 // YAML. Every problem is a CameraFileError whose message names the file and the key.
 #include <optional>

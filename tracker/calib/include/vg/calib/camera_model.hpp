@@ -1,6 +1,6 @@
 #pragma once
 // Pinhole camera intrinsics with OpenCV's distortion model, in OpenCV's image convention
-// (DESIGN.md 4: pixel (u, v), origin at the centre of the top-left pixel).
+// (docs/design.md 4: pixel (u, v), origin at the centre of the top-left pixel).
 #include <string>
 #include <vector>
 

@@ -1,5 +1,5 @@
 #pragma once
-// Monotonic time: every frame and sample carries CLOCK_MONOTONIC nanoseconds (DESIGN.md 4),
+// Monotonic time: every frame and sample carries CLOCK_MONOTONIC nanoseconds (docs/design.md 4),
 // the same clock V4L2 uses for its buffer timestamps, so latency is measurable end to end.
 #include <cstdint>
 #include <ctime>

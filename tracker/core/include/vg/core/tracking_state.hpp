@@ -1,5 +1,5 @@
 #pragma once
-// Whether a device has a pose for a frame (DESIGN.md 5: tracking / lost / initialising, e.g.
+// Whether a device has a pose for a frame (docs/design.md 5: tracking / lost / initialising, e.g.
 // while the focal length or the screen is being calibrated). One enum for the device
 // processors and the published samples; header-only and free of OpenCV (target vg_core_state)
 // so that the sample model (vg_record) can use it without the image types.

@@ -3,7 +3,7 @@
 // white (the viewer's calibration image): they are accumulated and the screen's four outer
 // corners found, giving the camera -> screen homography. Then, per frame, the laser spot (the
 // brightest small blob inside the screen) is mapped through it to a cursor in continuous
-// screen pixels (DESIGN.md 4: corners (0, 0) .. (W, H)).
+// screen pixels (docs/design.md 4: corners (0, 0) .. (W, H)).
 #include <array>
 #include <cstdint>
 #include <optional>

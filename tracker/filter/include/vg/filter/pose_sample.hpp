@@ -1,5 +1,5 @@
 #pragma once
-// What a pose filter sees and gives: a stamped position and orientation (DESIGN.md 4).
+// What a pose filter sees and gives: a stamped position and orientation (docs/design.md 4).
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 

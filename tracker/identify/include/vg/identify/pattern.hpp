@@ -1,5 +1,5 @@
 #pragma once
-// An LED pattern on the 6-DOF device (DESIGN.md 4): four homography corners, LEDs that only
+// An LED pattern on the 6-DOF device (docs/design.md 4): four homography corners, LEDs that only
 // tell which corner is which, and the trigger LED. Coordinates in the device frame, metres.
 #include <array>
 #include <filesystem>
@@ -53,7 +53,7 @@ class Pattern {
   double size_m_{0};
 };
 
-// The built-in default pattern of DESIGN.md 4 (L2..L5 corners, L1 identification, Lt trigger).
+// The built-in default pattern of docs/design.md 4 (L2..L5 corners, L1 identification, Lt trigger).
 Pattern default_pattern();
 
 // A device file, YAML or JSON (JSON is read as YAML flow style):

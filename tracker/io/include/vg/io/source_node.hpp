@@ -1,5 +1,5 @@
 #pragma once
-// Puts an opened source into a graph with the buffer its kind calls for (DESIGN.md 6):
+// Puts an opened source into a graph with the buffer its kind calls for (docs/design.md 6):
 //   file-like (video file, image sequence, unpaced synthetic): a QueueBuffer that blocks the
 //     grabber when full, so no frame is dropped, and the graph ends at the end of the file;
 //   live (camera, paced synthetic): a QuickBuffer, so the processor always gets the newest

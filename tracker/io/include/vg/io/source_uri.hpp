@@ -1,5 +1,5 @@
 #pragma once
-// The --source syntax (DESIGN.md 6):
+// The --source syntax (docs/design.md 6):
 //   v4l2:/dev/videoN        -> scheme "v4l2",      target "/dev/videoN"
 //   synthetic:NAME[?k=v&..] -> scheme "synthetic", target "NAME", params {k: v}
 //   dir/%05d.png            -> scheme "images",    target the printf pattern (has a % field)

@@ -1,5 +1,5 @@
 #pragma once
-// The 4-DOF device (DESIGN.md 4): LEDs A (-50, 0, 0) mm and B (+50, 0, 0) mm, position at
+// The 4-DOF device (docs/design.md 4): LEDs A (-50, 0, 0) mm and B (+50, 0, 0) mm, position at
 // their midpoint. One LED may be marked (brighter or larger, thesis 4.5.6) so that roll covers
 // (-180, 180] instead of (-90, 90].
 

@@ -1,5 +1,5 @@
 #pragma once
-// Focal lengths from a plane's homography (thesis eq. 5.1.1, 5.1.2 with the DESIGN.md 9
+// Focal lengths from a plane's homography (thesis eq. 5.1.1, 5.1.2 with the docs/design.md 9
 // correction). With the principal point moved to the origin, H ~ K [r1 r2 t], K = diag(f_u,
 // f_v, 1). The two constraints r1.r2 = 0 and |r1| = |r2| are linear in x = s^2/f_u^2 and
 // y = s^2/f_v^2 (s: a fixed normalising length in pixels):

@@ -1,6 +1,6 @@
 #pragma once
 // Pose from a plane's homography and known focal lengths (thesis eq. 5.1.3-5.1.6 and 5.1.13,
-// corrected as in DESIGN.md 9). With M = K^-1 H = [m1 m2 m3] and K = [f_u 0 c_u; 0 f_v c_v;
+// corrected as in docs/design.md 9). With M = K^-1 H = [m1 m2 m3] and K = [f_u 0 c_u; 0 f_v c_v;
 // 0 0 1]: lambda = 2 / (|m1| + |m2|) (eq. 5.1.3 uses |m1| only and puts f_u under h21),
 // its sign chosen so that t_z > 0; t = lambda m3 (eq. 5.1.4-5.1.6); R = the rotation nearest
 // to [lambda m1, lambda m2, lambda m1 x lambda m2] (eq. 5.1.13's columns, projected by SVD

@@ -24,7 +24,7 @@ struct PatternGeometry {
   const Eigen::Vector2d& operator[](Led led) const {
     return position_m[static_cast<std::size_t>(index_of(led))];
   }
-  // The built-in default of DESIGN.md 4 (80 x 60 mm rectangle L2..L5, L1, Lt).
+  // The built-in default of docs/design.md 4 (80 x 60 mm rectangle L2..L5, L1, Lt).
   static PatternGeometry default_pattern();
 };
 

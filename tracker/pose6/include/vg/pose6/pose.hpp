@@ -1,5 +1,5 @@
 #pragma once
-// A 6-DOF pose: the device frame in the camera frame, p_cam = R p_dev + t (DESIGN.md 4).
+// A 6-DOF pose: the device frame in the camera frame, p_cam = R p_dev + t (docs/design.md 4).
 #include <array>
 
 #include <Eigen/Core>

@@ -1,7 +1,7 @@
 #pragma once
-// Rotation conventions of DESIGN.md 4: R = Rx(rx) Ry(ry) Rz(rz), standard right-handed
+// Rotation conventions of docs/design.md 4: R = Rx(rx) Ry(ry) Rz(rz), standard right-handed
 // rotations (the order of thesis eq. 5.1.7, but with the standard R_Y: the thesis's printed
-// R_Y is its transpose, DESIGN.md 9). Quaternions are (w, x, y, z) with w >= 0.
+// R_Y is its transpose, docs/design.md 9). Quaternions are (w, x, y, z) with w >= 0.
 #include <array>
 
 #include <Eigen/Core>

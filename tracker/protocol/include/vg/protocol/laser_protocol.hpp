@@ -1,5 +1,5 @@
 #pragma once
-// The measurement protocol (DESIGN.md 7, thesis 6.4-6.5) for the laser pointer, on the
+// The measurement protocol (docs/design.md 7, thesis 6.4-6.5) for the laser pointer, on the
 // synthetic camera: a projected screen (thesis: camera and projector ~2 m from the screen, the
 // optical axes 15 degrees apart), rendered by vg::synth, processed by the tracker's own
 // device::LaserProcessor (screen calibration from the first white frames, then the cursor) and

@@ -1,5 +1,5 @@
 #pragma once
-// The measurement protocol (DESIGN.md 7, thesis 1.4) for the 4-DOF mouse, on the synthetic
+// The measurement protocol (docs/design.md 7, thesis 1.4) for the 4-DOF mouse, on the synthetic
 // camera: the scene is rendered by vg::synth, processed by the tracker's own
 // device::Mouse4dProcessor (vg::detect + vg::pose4) and compared with the renderer's ground
 // truth.
@@ -10,8 +10,8 @@
 
 #include <opencv2/core/matx.hpp>
 
-#include "vg/pose4/pose4_model.hpp"
 #include "vg/device/mouse4d_processor.hpp"
+#include "vg/pose4/pose4_model.hpp"
 #include "vg/protocol/stats.hpp"
 #include "vg/synth/synthetic_camera.hpp"
 

@@ -1,5 +1,5 @@
 #pragma once
-// Error and jitter statistics of the measurement protocol (DESIGN.md 7).
+// Error and jitter statistics of the measurement protocol (docs/design.md 7).
 #include <algorithm>
 #include <cmath>
 #include <limits>

@@ -1,6 +1,6 @@
 #pragma once
 // The Vision Graph's DDS output (thesis A.3.2 Writer): publishes every sample it receives on
-// its topic (DESIGN.md 5) with the topic's QoS profile, stamping publish_ns when it is 0.
+// its topic (docs/design.md 5) with the topic's QoS profile, stamping publish_ns when it is 0.
 // An invalid sample (NaN, absurd value) is not published: it is counted (rejected()) and the
 // node goes on; a DDS failure ends the node in state Failed.
 #include <initializer_list>

@@ -1,5 +1,5 @@
 #pragma once
-// The Vision Graph's JSONL record output (DESIGN.md 6): one line per sample, each line on
+// The Vision Graph's JSONL record output (docs/design.md 6): one line per sample, each line on
 // disk when write() returns, so a crash leaves a valid record up to the last sample.
 // An invalid sample is not recorded: it is counted (rejected()) and the node goes on; an I/O
 // error (disk full, ...) ends the node in state Failed with the file's name in the message.

@@ -1,6 +1,6 @@
 #pragma once
 // The synthetic camera's optics: a pinhole with OpenCV's distortion model (k1 k2 p1 p2 [k3]),
-// in OpenCV's conventions (DESIGN.md 4): camera frame x right, y down, z forward; pixel (u, v)
+// in OpenCV's conventions (docs/design.md 4): camera frame x right, y down, z forward; pixel (u, v)
 // with the origin at the centre of the top-left pixel. Projection matches cv::projectPoints,
 // so cv::undistortPoints inverts it.
 #include <optional>

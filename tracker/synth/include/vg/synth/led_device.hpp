@@ -1,5 +1,5 @@
 #pragma once
-// A rigid device carrying LEDs (DESIGN.md 4): the 6-DOF pattern, the 4-DOF pair, or any
+// A rigid device carrying LEDs (docs/design.md 4): the 6-DOF pattern, the 4-DOF pair, or any
 // geometry. Positions in the device frame (metres); LEDs face -z (towards a camera in front).
 #include <string>
 #include <vector>

@@ -1,5 +1,5 @@
 #pragma once
-// A rigid pose: the device frame expressed in the camera frame, p_cam = R p_dev + t (DESIGN.md
+// A rigid pose: the device frame expressed in the camera frame, p_cam = R p_dev + t (docs/design.md
 // 4). Euler angles follow R = Rx(rx) Ry(ry) Rz(rz), standard right-handed rotations.
 #include <array>
 

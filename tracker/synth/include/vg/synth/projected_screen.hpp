@@ -1,7 +1,7 @@
 #pragma once
 // The projected screen of the laser pointer (thesis chapter 6): a bright quadrilateral with
-// some content and a laser spot. Screen coordinates are continuous screen pixels (DESIGN.md 4):
-// the outer corners are (0, 0), (W, 0), (W, H), (0, H).
+// some content and a laser spot. Screen coordinates are continuous screen pixels (docs/design.md
+// 4): the outer corners are (0, 0), (W, 0), (W, H), (0, H).
 #include <array>
 #include <optional>
 

@@ -31,7 +31,7 @@ struct Scene {
   // Laser spot path in screen coordinates per frame (used when screen is set); none = off.
   std::function<std::optional<cv::Point2d>(std::int64_t frame)> laser_path;
   // The first screen_white_frames frames show the screen plain white and the laser off (the
-  // viewer's calibration image, DESIGN.md 4).
+  // viewer's calibration image, docs/design.md 4).
   std::int64_t screen_white_frames{0};
   std::vector<Spot> distractors;  // extra lights, image coordinates
   // LED halo: fraction of each LED's flux in a wide gaussian around it (glare).

@@ -1,5 +1,5 @@
 #pragma once
-// Poses between the tracker (camera frame, DESIGN.md 4) and the VTK world, as 4x4 matrices.
+// Poses between the tracker (camera frame, docs/design.md 4) and the VTK world, as 4x4 matrices.
 #include <array>
 
 #include "vg/scene/scene.hpp"
@@ -10,7 +10,7 @@ namespace vg::vtk {
 
 using Vec3 = std::array<double, 3>;
 
-// R = Rx(rx) Ry(ry) Rz(rz), angles in degrees (DESIGN.md 4), row-major 3x3.
+// R = Rx(rx) Ry(ry) Rz(rz), angles in degrees (docs/design.md 4), row-major 3x3.
 void RotationFromEulerXYZ(const Vec3& deg, double r[3][3]);
 // The inverse: Euler angles (degrees) of R = Rx Ry Rz.
 Vec3 EulerXYZFromRotation(const double r[3][3]);
