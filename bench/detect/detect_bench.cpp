@@ -373,11 +373,11 @@ void verdict(const char* goal, const char* figure, bool met) {
   std::printf("  %-58s %-34s %s\n", goal, figure, met ? "MET" : "NOT MET");
 }
 
-// The goals of issue 3, judged on the figures measured above in this run.
+// The speed goals of docs/detect.md, judged on the figures measured above in this run.
 void verdicts() {
   const Figures& f = g_fig;
   char buf[96];
-  std::printf("\n== Issue 3 speed goals, from the figures of this run\n");
+  std::printf("\n== Speed goals, from the figures of this run\n");
   std::snprintf(buf, sizeof buf, "worst %.2f us", f.worst_rb_us);
   verdict("red-blue full frame <= 25 us at every target count", buf, f.worst_rb_us <= 25.0);
   std::snprintf(buf, sizeof buf, "worst %.2f us", f.worst_blob_us);
