@@ -1,6 +1,6 @@
 # Two devices in one process, one camera each (each its own graph): a 6-DOF mouse and the laser
 # pointer. Device flags on the command line are refused with several devices: set them here.
-record: session.jsonl
+record: run.jsonl
 devices:
   - mode: mouse6d
     source: v4l2:/dev/video0

@@ -12,4 +12,4 @@ exposure: 50                 # 100 us units: short, so only the LEDs remain brig
 gain: 0
 threshold: 100               # detector threshold, 0..255
 device_id: mouse6d
-record: session.jsonl
+record: run.jsonl

@@ -1,4 +1,4 @@
-// Detection speed (issue 3, thesis Figure 3.4): 1, 16, 49, 100, 165 targets on 640x480
+// Detection speed (docs/detect.md, thesis Figure 3.4): 1, 16, 49, 100, 165 targets on 640x480
 // synthetic frames; time and false detections of each detector and of the OpenCV baselines,
 // with the plain memcpy of the frame measured in the same run; ROI tracking per frame; and
 // the scaling from 320x240 to 1920x1080. One thread. Usage: vg_detect_bench [--quick]

@@ -1,4 +1,4 @@
-// Algorithm-only rate of the 4-DOF mouse (issue 4: at least 40,000 frames/s on one core;
+// Algorithm-only rate of the 4-DOF mouse (goal: at least 40,000 frames/s on one core;
 // thesis Table 4.1: 20 Hz). Frames of a hand moving at 1 m are rendered by vg::synth before
 // timing; each iteration processes one frame: detection (full frame or ROI windows), windowed
 // centroids, pose. The baseline measured in the same run is a plain copy of a 640x480 frame.

@@ -7,7 +7,7 @@ if(TARGET vg_pose6_bench)
   target_include_directories(vg_pose6_bench PRIVATE ${_vg_pose6_test_helpers})
 endif()
 
-# The 6-DOF rate goals of issue 7 on rendered frames: ours full frame and with ROI tracking
+# The 6-DOF rate goals (docs/pose6.md) on rendered frames: ours full frame and with ROI tracking
 # against OpenCV's findContours + solvePnP(IPPE) pipeline, in the same run, with accuracy.
 if(VG_BUILD_BENCH AND TARGET vg_device)
   add_executable(vg_pose6_rate_bench rate_bench.cpp)

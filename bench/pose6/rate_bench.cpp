@@ -1,5 +1,5 @@
-// Algorithm-only update rate of the 6-DOF mouse (issue 7, docs/design.md 7: "frames per second of
-// the processor on one core"): a moving device rendered by the synthetic camera (640x480,
+// Algorithm-only update rate of the 6-DOF mouse (docs/pose6.md, docs/design.md 7: "frames per
+// second of the processor on one core"): a moving device rendered by the synthetic camera (640x480,
 // 37 deg, read noise 2 DN, k1 = -0.2, calibrated), every frame rendered before any timing,
 // then CPU time per frame on one thread for
 //   (a) ours, full frame: vg::device::Mouse6dProcessor (blob detection, windowed centroid,

@@ -134,7 +134,7 @@ TEST_F(BadInput, BadConfigFile) {
 }
 
 // Values in a config file are checked where they are read: the message names the file, the
-// key and its line (they used to be reported as the command-line flag, or not at all).
+// key and its line (not the command-line flag it mirrors).
 TEST_F(BadInput, ConfigValuesOutOfRangeNameTheFileKeyAndLine) {
   const std::string c = (dir_ / "c.yaml").string();
   const std::pair<const char*, std::string> cases[] = {
@@ -156,13 +156,13 @@ TEST_F(BadInput, ConfigValuesOutOfRangeNameTheFileKeyAndLine) {
 }
 
 TEST_F(BadInput, ConfigKeyGivenTwiceOrNotAName) {
-  // YAML parsers keep repeated keys; the later one used to win silently (here: laser).
+  // YAML parsers keep repeated keys; without the check the later one would win silently.
   expect_failure("--config " + quote(write("c.yaml", "mode: mouse6d\nmode: laser\n")), 2,
                  "c.yaml: key 'mode' is given twice (line 2)");
   expect_failure(
       "--config " + quote(write("l.yaml", "devices:\n  - mode: laser\n    fov: 40\n    fov: 50\n")),
       2, "l.yaml: devices[0]: key 'fov' is given twice (line 4)");
-  // A key that is a list used to end in an uncaught yaml-cpp exception (abort).
+  // A key that is a list: a usage error, not an uncaught yaml-cpp exception.
   expect_failure("--config " + quote(write("k.yaml", "? [a, b]\n: 1\n")), 2,
                  "k.yaml: a key must be a plain name (line 1)");
 }
@@ -181,8 +181,8 @@ TEST_F(BadInput, ConfigDeviceIdUsedTwiceNamesBothSections) {
                  c + ": devices[1]: device_id 'a' is also devices[0]'s (line 5)");
 }
 
-// Out-of-range flag values are refused; a negative threshold or domain used to mean "the
-// default" silently, a NaN duration ran to the end of the source.
+// Out-of-range flag values are refused: a negative threshold or domain is not "the default",
+// a NaN duration is not "to the end of the source".
 TEST_F(BadInput, OutOfRangeFlagValues) {
   const std::string src = " --source 'synthetic:mouse6d-static?frames=2&fps=0'";
   expect_failure("--mode mouse6d --threshold -5" + src, 2, "--threshold");
@@ -196,13 +196,13 @@ TEST_F(BadInput, OutOfRangeFlagValues) {
   expect_failure("--mode mouse6d --exposure -5" + src, 2, "--exposure must be positive");
   expect_failure("--mode mouse6d --stall-timeout -1" + src, 2, "--stall-timeout must be 0");
   expect_failure("--mode mouse6d --stall-timeout nan" + src, 2, "--stall-timeout must be 0");
-  // A screen this large used to run and publish nothing at all (no screen, no cursor), exit 0.
+  // A screen this large could publish nothing the record accepts (no screen, no cursor).
   expect_failure("--mode laser --screen 2147483647x2147483647", 2, "at most 65536 a side");
 }
 
 TEST_F(BadInput, FourDofDeviceFileFaults) {
   const std::string src = " --source 'synthetic:mouse4d-static?frames=2&fps=0'";
-  // Each of these used to run and give either a wrong model or no pose at all, exit 0.
+  // Each of these would otherwise run with a wrong model or give no pose at all.
   expect_failure("--mode mouse4d --device " +
                      quote(write("a.yaml", "baseline_mm: 100\nbaseline_mm: 50\n")) + src,
                  3, "a.yaml: key 'baseline_mm' is given twice (line 2)");
@@ -213,7 +213,7 @@ TEST_F(BadInput, FourDofDeviceFileFaults) {
   expect_failure(
       "--mode mouse4d --device " + quote(write("d.yaml", "cue: peak\nmarked: [A]\n")) + src, 3,
       "d.yaml: a value has the wrong type (line 2)");
-  // A directory used to give "basic_filebuf::underflow error ..." without the file's name.
+  // A directory: the message names it (not a bare "basic_filebuf::underflow error").
   std::filesystem::create_directories(dir_ / "dev.d");
   expect_failure("--mode mouse4d --device " + quote((dir_ / "dev.d").string()) + src, 3,
                  "device file " + (dir_ / "dev.d").string() + " cannot be read");
@@ -239,15 +239,15 @@ TEST_F(BadInput, SixDofPatternWithCoincidentLeds) {
 }
 
 TEST_F(BadInput, CameraFileWithAFocalLengthBelowOnePixel) {
-  // fx = 0.001 (a focal length in metres?) used to be accepted: every frame lost, exit 0.
+  // fx = 0.001 (a focal length in metres?) would lose every frame: refused at once.
   std::string text = kCamera;
   text.replace(text.find("900., 0., 640., 0., 900."), 24, "0.001, 0., 640., 0., 0.001");
   expect_failure("--mode mouse6d --camera " + quote(write("cam.yaml", text)), 3,
                  "focal length below 1 px");
 }
 
-// vg-measure's own inputs: a number that is not one used to be reported as "stod", a
-// negative depth printed a curve for a camera looking backwards, exit 0.
+// vg-measure's own inputs: a number that is not one is named (not a bare "stod"), a negative
+// depth is refused (it would be a camera looking backwards).
 TEST_F(BadInput, MeasureToolNamesTheBadNumber) {
   auto measure = [&](const std::string& args) {
     return testing::run_command(std::string(VG_MEASURE_EXE) + " " + args, dir_);

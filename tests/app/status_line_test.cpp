@@ -8,7 +8,7 @@ namespace {
 
 TEST(StatusLine, ProcessingTimeIsTheMeanOfTheWindowNotOfTheLifetime) {
   // 10 cold frames at 6 ms (the laser's calibration), then 90 at 50 us: the lifetime mean
-  // (0.645 ms) is what the line used to show; the window's is 50 us.
+  // would be 0.645 ms; the window's is 50 us.
   const ProcessingTotals first{10, 10 * 6e6};
   const ProcessingTotals second{100, 10 * 6e6 + 90 * 5e4};
   EXPECT_DOUBLE_EQ(*window_mean_ns({}, first), 6e6);

@@ -309,8 +309,8 @@ TEST_F(TrackerE2E, WithoutSourceItSaysItUsesTheSyntheticCamera) {
   EXPECT_NE(r.err.find("latency "), std::string::npos);
 }
 
-// The last status line after a stop reports the whole run (it used to report the last partial
-// interval: "latency 0.00 ms (max 0.00)" when no frame came in it) and why the run ended.
+// The last status line after a stop reports the whole run (not the last partial interval,
+// which may hold no frame) and why the run ended.
 TEST_F(TrackerE2E, FinalStatusLineSummarisesTheWholeRun) {
   const auto rec = dir_ / "r.jsonl";
   const auto r =

@@ -1,5 +1,5 @@
-// Centroid accuracy against the synthetic camera's ground truth (issue 3): spots 3-8 px wide,
-// read noise sigma 2 DN, centres spread over the sub-pixel offsets of a 8 x 8 grid.
+// Centroid accuracy against the synthetic camera's ground truth (docs/detect.md, Accuracy): spots
+// 3-8 px wide, read noise sigma 2 DN, centres spread over the sub-pixel offsets of a 8 x 8 grid.
 #include <array>
 #include <cmath>
 #include <cstdio>

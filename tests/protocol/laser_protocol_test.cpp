@@ -120,7 +120,7 @@ TEST(LaserProtocol, AThresholdFixedAtCalibrationFailsWhenTheLightsGoOn) {
   fixed.processing.follow_background = false;
   const auto changes = default_room_changes();
   EXPECT_GT(measure_room_change(fixed, changes[5]).false_cursors, 10);
-  // The lights on: the spot is lost in the noise above the old threshold.
+  // The lights on: the spot is lost in the noise above the calibration's threshold.
   EXPECT_GT(measure_room_change(fixed, changes[0]).after.missed, 10);
 }
 

@@ -1,4 +1,4 @@
-// The 6-DOF mouse in time and space on rendered frames (issue 7), reduced sweeps of
+// The 6-DOF mouse in time and space on rendered frames (docs/protocol.md), reduced sweeps of
 // `vg-measure mouse6d-dynamics`: thesis camera (640x480, 37 deg, read noise 2 DN, k1 = -0.2,
 // calibrated), the tracker's 6-DOF processing and the default One Euro filter.
 #include <cstdio>
@@ -78,7 +78,7 @@ TEST(Mouse6dDynamics, RangeInZFrom14cmTo2m) {
   EXPECT_LE(near.min_z_m, 0.14 + 1e-9);  // thesis: 14 cm
   EXPECT_GT(near.min_z_m, 0.10);         // at 10 cm the LEDs leave the view
   EXPECT_NE(near.below_min.find("fewer than four blobs"), std::string::npos) << near.below_min;
-  // Far, at the protocol's 20/20/20 degrees: thesis 1.0 m; issue 7 aims for 2 m.
+  // Far, at the protocol's 20/20/20 degrees: thesis 1.0 m; the goal is 2 m.
   const RangeZ6 far = measure_range_z6(s, {20, 20, 20}, 0.30, {}, {1.0, 2.0, 4.0}, 8);
   print(far);
   EXPECT_GE(far.max_z_m, 2.0 - 1e-9);

@@ -1,7 +1,7 @@
-// Table 5.1 with the protocol (issue 7) on rendered frames, through the tracker's own 6-DOF
-// processing, on a reduced grid (the full one is `vg-measure mouse6d`): calibrated mode within
-// +-0.2 mm / +-0.2 degrees on the k1 = -0.2 lens and on the ideal lens, its noise at the
-// Cramer-Rao bound, no bias without noise, the grid keeps the pattern in view; auto-calibrated
+// Table 5.1 with the protocol (docs/protocol.md) on rendered frames, through the tracker's own
+// 6-DOF processing, on a reduced grid (the full one is `vg-measure mouse6d`): calibrated mode
+// within +-0.2 mm / +-0.2 degrees on the k1 = -0.2 lens and on the ideal lens, its noise at
+// the Cramer-Rao bound, no bias without noise, the grid keeps the pattern in view; auto-calibrated
 // mode better than the thesis on k1 = -0.2 and within +-2 mm / +-2 degrees on the ideal lens;
 // the error-along-X comparison (Figure 5.3); the trigger end to end.
 #include <algorithm>
@@ -83,8 +83,8 @@ TEST(Mouse6dProtocol, NoiseFreeFramesHaveNoMeasurableBias) {
 }
 
 TEST(Mouse6dProtocol, GridKeepsEveryLedInViewAtEveryDepth) {
-  // The old grid (the same +-30 x +-20 mm at 25 cm) cut LEDs at the image border: 13/25
-  // positions on the ideal lens, 5/25 on k1 = -0.2, and the cut spots biased Z by ~1 mm.
+  // A grid of a fixed extent (+-30 x +-20 mm also at 25 cm) would cut LEDs at the image
+  // border: 13/25 positions on the ideal lens, 5/25 on k1 = -0.2, the cut spots biasing Z ~1 mm.
   for (const Lens lens : {Lens::Distorted, Lens::Ideal}) {
     Mouse6dSetup s;
     s.lens = lens;

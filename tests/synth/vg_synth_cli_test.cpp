@@ -158,7 +158,7 @@ TEST_F(VgSynthCli, BadFlagsFailWithAClearMessage) {
   EXPECT_NE(r.err.find("--pose"), std::string::npos) << r.err;
   r = run("--scene laser --motion grid" + out, dir_);
   EXPECT_EQ(r.exit_code, 2);
-  // Non-finite or behind-the-camera values used to be written as a NaN ("null") truth.
+  // Non-finite or behind-the-camera values are refused, not written as a NaN ("null") truth.
   r = run("--pose nan,0,0.3,0,0,0" + out, dir_);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--pose: values must be finite"), std::string::npos) << r.err;

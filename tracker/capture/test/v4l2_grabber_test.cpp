@@ -183,8 +183,7 @@ TEST(V4l2Grabber, ADescriptorThatGoesBadStopsTheGraphNamingTheDevice) {
             std::string::npos)
       << result->message;
   // The three good frames were read, and all three reach the sink: a failing source lets the
-  // graph drain what it queued before it stops (NodeManager; before session 4 the stop was
-  // immediate and the sink got 0-3 of them).
+  // graph drain what it queued before it stops (NodeManager, docs/graph.md).
   EXPECT_EQ(io->dequeued(), 3);
   EXPECT_EQ(g.sink->indices, (std::vector<std::int64_t>{0, 1, 2}));
 }

@@ -144,9 +144,9 @@ class Plane {
   }
 
   // Calls put(i, mask) for each block i of the `count` 64-pixel blocks from p with a bright
-  // pixel, in order. Four blocks per dark test (two and one at the end): measured against two
-  // per test, a dark frame 2.37 -> 2.08 us; eight per test gained no more and cost more on
-  // frames of many targets. Bright blocks are the rare case, laid out of line.
+  // pixel, in order. Four blocks per dark test (two and one at the end): fewer per test cost
+  // more on a dark frame, more per test cost more on frames of many targets. Bright blocks are
+  // the rare case, laid out of line.
   template <class Put>
   [[gnu::always_inline]] void scan_blocks(const std::uint8_t* p, int count, Put&& put) const {
     const auto load = [p](int i) {

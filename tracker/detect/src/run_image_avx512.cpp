@@ -20,8 +20,8 @@ class Avx512Test {
   }
   [[nodiscard]] bool all(const std::uint8_t* p) const { return ~ge(load(p, 0)) == 0; }
   [[nodiscard]] std::uint64_t mask(const std::uint8_t* p) const { return ge(load(p, 0)); }
-  // A plain load: a masked one (only the window's pixels, fewer cache lines) measured no
-  // faster on a quiet machine and ~10 % slower under load (ROI tracking on fresh frames).
+  // A plain load: a masked one (only the window's pixels, fewer cache lines) is no faster on
+  // the fresh frames of ROI tracking, and slower when other work shares the cache.
   [[nodiscard]] std::uint64_t mask_narrow(const std::uint8_t* p, std::uint64_t keep) const {
     return ge(load(p, 0)) & keep;
   }

@@ -85,9 +85,9 @@ TEST(VideoFileGrabber, DeliversEveryFrameInGreyThenEnds) {
   }
 }
 
-// A video that ends early used to end the stream quietly, as if it were complete: a truncated
-// file gave half its frames, a corrupt frame in the middle was skipped and every later frame
-// carried the wrong index, exit 0 both times.
+// A video that ends early is an error after its good frames, not a quiet end of stream: a
+// truncated file would give half its frames as if complete, and a skipped corrupt frame would
+// shift every later frame's index.
 TEST(VideoFileGrabber, AFileShorterThanItsHeaderSaysIsAnErrorAfterItsGoodFrames) {
   test::TempDir dir;
   const std::string path = dir.file("clip.avi");
@@ -235,7 +235,7 @@ TEST_F(ImageSequence, SkipPolicyDropsTheCorruptFrameAndKeepsIndices) {
 }
 
 TEST_F(ImageSequence, AGapInTheNumberingIsAnErrorNotAnEarlyEnd) {
-  // 00000-00001, then 00003-00004: the sequence used to end quietly after two frames.
+  // 00000-00001, then 00003-00004: an error at open, not a quiet end after two frames.
   write_frames(0, 2);
   write_frames(3, 2);
   const std::string e = error_of([&] { ImageSequenceGrabber g(pattern()); });
