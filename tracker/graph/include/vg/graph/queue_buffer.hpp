@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "vg/graph/buffer.hpp"
+#include "vg/graph/detail/buffer_state.hpp"
 #include "vg/graph/detail/stop_wake.hpp"
 
 namespace vg::graph {
@@ -53,7 +54,6 @@ class QueueBuffer final : public Buffer<T> {
   void add_producer() override {
     std::lock_guard l(s_->m);
     ++s_->producers;
-    s_->had_producers = true;
   }
 
   bool push(Item<T> item, std::stop_token st = {}) override {
@@ -100,9 +100,7 @@ class QueueBuffer final : public Buffer<T> {
   void close_producer() override {
     {
       std::lock_guard l(s_->m);
-      if (s_->producers > 0) --s_->producers;
-      if (s_->producers == 0) s_->closed = true;
-      s_->poke_wakeups();
+      s_->producer_done();
     }
     s_->notify_everyone();
   }
@@ -110,8 +108,7 @@ class QueueBuffer final : public Buffer<T> {
   void close() override {
     {
       std::lock_guard l(s_->m);
-      s_->closed = true;
-      s_->poke_wakeups();
+      s_->close_now();
     }
     s_->notify_everyone();
   }
@@ -137,10 +134,7 @@ class QueueBuffer final : public Buffer<T> {
   NodeStats stats() const override {
     NodeStats st = Node::stats();
     std::lock_guard l(s_->m);
-    st.items_in = s_->pushed;
-    st.items_out = s_->taken;
-    st.dropped = s_->dropped;
-    st.queued = s_->q.size();
+    s_->fill(st, s_->q.size());
     return st;
   }
 
@@ -150,23 +144,14 @@ class QueueBuffer final : public Buffer<T> {
     std::uint64_t next_seq;  // sequence number of the next item this consumer takes
   };
 
-  struct Shared {
+  struct Shared : detail::BufferState {
     explicit Shared(QueueOptions o) : opt(o) {}
     QueueOptions opt;
-    mutable std::mutex m;
-    std::condition_variable readable;
     std::condition_variable writable;
     std::deque<Item<T>> q;
     std::uint64_t front_seq{0};  // sequence number of q.front()
     std::vector<Cursor> cursors;
     std::uint64_t next_reader_id{0};
-    int producers{0};
-    bool had_producers{false};
-    bool had_readers{false};
-    bool closed{false};
-    std::uint64_t pushed{0};
-    std::uint64_t taken{0};
-    std::uint64_t dropped{0};
 
     bool orphaned() const { return had_readers && cursors.empty(); }
     std::uint64_t end_seq() const { return front_seq + q.size(); }
@@ -190,10 +175,6 @@ class QueueBuffer final : public Buffer<T> {
         if (c.id == id) return c;
       throw std::logic_error("QueueBuffer: reader is not connected");
     }
-    std::vector<detail::Wakeup*> wakeups;  // of consumers waiting on several inputs
-    void poke_wakeups() {                  // with m held
-      for (detail::Wakeup* w : wakeups) w->poke();
-    }
     void notify_everyone() {
       readable.notify_all();
       writable.notify_all();
@@ -206,7 +187,7 @@ class QueueBuffer final : public Buffer<T> {
     ~QueueReader() override {
       {
         std::lock_guard l(s_->m);
-        if (wakeup_) std::erase(s_->wakeups, wakeup_);
+        s_->replace_wakeup(wakeup_, nullptr);
         std::erase_if(s_->cursors, [&](const Cursor& c) { return c.id == id_; });
         if (s_->opt.mode == QueueMode::HoldUntilAllTaken) s_->trim();
         if (s_->orphaned()) {
@@ -248,9 +229,7 @@ class QueueBuffer final : public Buffer<T> {
 
     void set_wakeup(detail::Wakeup* w) override {
       std::lock_guard l(s_->m);
-      if (wakeup_) std::erase(s_->wakeups, wakeup_);
-      wakeup_ = w;
-      if (w) s_->wakeups.push_back(w);
+      s_->replace_wakeup(wakeup_, w);
     }
 
    private:

@@ -20,6 +20,7 @@
 
 #include "vg/core/clock.hpp"
 #include "vg/graph/buffer.hpp"
+#include "vg/graph/detail/buffer_state.hpp"
 #include "vg/graph/detail/stop_wake.hpp"
 
 namespace vg::graph {
@@ -69,9 +70,7 @@ class QuickBuffer final : public Buffer<T> {
   void close_producer() override {
     {
       std::lock_guard l(s_->m);
-      if (s_->producers > 0) --s_->producers;
-      if (s_->producers == 0) s_->closed = true;
-      s_->poke_wakeups();
+      s_->producer_done();
     }
     s_->readable.notify_all();
   }
@@ -79,8 +78,7 @@ class QuickBuffer final : public Buffer<T> {
   void close() override {
     {
       std::lock_guard l(s_->m);
-      s_->closed = true;
-      s_->poke_wakeups();
+      s_->close_now();
     }
     s_->readable.notify_all();
   }
@@ -126,30 +124,16 @@ class QuickBuffer final : public Buffer<T> {
   NodeStats stats() const override {
     NodeStats st = Node::stats();
     std::lock_guard l(s_->m);
-    st.items_in = s_->pushed;
-    st.items_out = s_->taken;
-    st.dropped = s_->dropped;
-    st.queued = s_->newest.item ? 1 : 0;
+    s_->fill(st, s_->newest.item ? 1 : 0);
     return st;
   }
 
  private:
-  struct Shared {
-    std::mutex m;
-    std::condition_variable readable;
+  // dropped: items overwritten before any consumer took them.
+  struct Shared : detail::BufferState {
     Stamped<T> newest;
     bool newest_taken{false};
-    int producers{0};
     int readers{0};
-    bool had_readers{false};
-    bool closed{false};
-    std::uint64_t pushed{0};
-    std::uint64_t taken{0};
-    std::uint64_t dropped{0};              // items overwritten before any consumer took them
-    std::vector<detail::Wakeup*> wakeups;  // of consumers waiting on several inputs
-    void poke_wakeups() {                  // with m held
-      for (detail::Wakeup* w : wakeups) w->poke();
-    }
   };
 
   class QuickReader final : public Reader<T> {
@@ -158,7 +142,7 @@ class QuickBuffer final : public Buffer<T> {
     ~QuickReader() override {
       std::lock_guard l(s_->m);
       --s_->readers;
-      if (wakeup_) std::erase(s_->wakeups, wakeup_);
+      s_->replace_wakeup(wakeup_, nullptr);
     }
 
     Item<T> next(std::stop_token st = {}) override {
@@ -192,9 +176,7 @@ class QuickBuffer final : public Buffer<T> {
 
     void set_wakeup(detail::Wakeup* w) override {
       std::lock_guard l(s_->m);
-      if (wakeup_) std::erase(s_->wakeups, wakeup_);
-      wakeup_ = w;
-      if (w) s_->wakeups.push_back(w);
+      s_->replace_wakeup(wakeup_, w);
     }
 
    private:
