@@ -34,16 +34,9 @@ Examples:
   vg-synth --scene mouse6d-static --fov 50 --size 800x600 --k1 -0.2 --k2 0.05 --out /tmp/wide
 )";
 
-}  // namespace
+using vg::synth::app::SynthOptions;
 
-int main(int argc, char** argv) {
-  using vg::synth::app::SynthOptions;
-  SynthOptions o;
-  std::string out_dir;
-  bool quiet = false, truth_only = false;
-
-  CLI::App app{"vg-synth: the synthetic camera (virtual measurement table with ground truth)"};
-  app.footer(kExamples);
+void add_scene_options(CLI::App& app, SynthOptions& o, std::string& out_dir) {
   app.add_option("--out", out_dir, "Output folder (created if missing)")->required();
   app.add_option("--scene", o.scene, "Named scene to start from")
       ->capture_default_str()
@@ -55,7 +48,9 @@ int main(int argc, char** argv) {
   app.add_option("--frames", o.frames, "Number of frames (default: the scene's)")
       ->check(CLI::Range(std::int64_t{0}, std::int64_t{10'000'000}));
   app.add_option("--seed", o.seed, "Noise seed (same seed, same bytes)")->capture_default_str();
+}
 
+void add_camera_options(CLI::App& app, SynthOptions& o) {
   auto* cam = app.add_option_group("Camera");
   cam->add_option("--fov", o.fov_deg, "Horizontal field of view, degrees (default 37)");
   cam->add_option("--size", o.size, "Image size WxH (default 640x480)");
@@ -66,7 +61,9 @@ int main(int argc, char** argv) {
   cam->add_option("--p1", o.p1, "Tangential distortion p1");
   cam->add_option("--p2", o.p2, "Tangential distortion p2");
   cam->add_option("--k3", o.k3, "Radial distortion k3");
+}
 
+void add_motion_options(CLI::App& app, SynthOptions& o) {
   auto* mot = app.add_option_group("Motion");
   mot->add_option("--pose", o.pose, "x,y,z,rx,ry,rz (m, deg): static pose or trajectory centre")
       ->delimiter(',');
@@ -87,7 +84,9 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   mot->add_option("--trigger-on", o.trigger_on, "Frames pressed per trigger cycle")
       ->check(CLI::NonNegativeNumber);
+}
 
+void add_device_options(CLI::App& app, SynthOptions& o) {
   auto* dev = app.add_option_group("Device");
   dev->add_option("--device-file", o.device_file,
                   "6-DOF LED geometry file (YAML/JSON, as vg-tracker)")
@@ -99,7 +98,9 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   dev->add_option("--emission-exponent", o.emission_exponent, "cos^n emission cone (default 4)")
       ->check(CLI::NonNegativeNumber);
+}
 
+void add_sensor_options(CLI::App& app, SynthOptions& o) {
   auto* sen = app.add_option_group("Sensor");
   sen->add_flag("--no-noise", o.no_noise, "Noise-free render (rounding and saturation only)");
   sen->add_option("--read-noise", o.read_noise, "Read noise sigma, DN (default 1)")
@@ -124,12 +125,63 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.0, 1.0));
   sen->add_option("--fps", o.fps, "Frame rate (stamps, motion blur), default 60")
       ->check(CLI::PositiveNumber);
+}
 
+void add_screen_options(CLI::App& app, SynthOptions& o) {
   auto* scr = app.add_option_group("Laser screen");
   scr->add_option("--screen-contrast", o.screen_contrast, "Checkerboard content contrast 0..1")
       ->check(CLI::Range(0.0, 1.0));
   scr->add_flag("--laser-off", o.laser_off, "No laser spot");
+}
 
+// Renders (or, truth_only, only computes the truth of) every frame into dir; false after
+// reporting a file it could not write.
+bool write_frames(const vg::synth::SyntheticCamera& camera, std::int64_t frames,
+                  const std::filesystem::path& dir, std::ofstream& truth, bool truth_only,
+                  bool quiet) {
+  auto last_report = std::chrono::steady_clock::now();
+  for (std::int64_t k = 0; k < frames; ++k) {
+    if (truth_only) {
+      truth << vg::synth::to_jsonl(camera.truth(k)) << '\n';
+    } else {
+      const vg::synth::SyntheticFrame f = camera.render(k);
+      char name[32];
+      std::snprintf(name, sizeof name, "%05lld.png", static_cast<long long>(k));
+      if (!cv::imwrite((dir / name).string(), f.image)) {
+        std::cerr << "vg-synth: cannot write " << (dir / name).string() << "\n";
+        return false;
+      }
+      truth << vg::synth::to_jsonl(f.truth) << '\n';
+    }
+    const auto now = std::chrono::steady_clock::now();
+    if (!quiet && now - last_report > std::chrono::seconds(1)) {
+      std::cerr << "vg-synth: " << (k + 1) << "/" << frames << " frames\r" << std::flush;
+      last_report = now;
+    }
+  }
+  truth.flush();
+  if (!truth) {
+    std::cerr << "vg-synth: writing truth.jsonl failed\n";
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  SynthOptions o;
+  std::string out_dir;
+  bool quiet = false, truth_only = false;
+
+  CLI::App app{"vg-synth: the synthetic camera (virtual measurement table with ground truth)"};
+  app.footer(kExamples);
+  add_scene_options(app, o, out_dir);
+  add_camera_options(app, o);
+  add_motion_options(app, o);
+  add_device_options(app, o);
+  add_sensor_options(app, o);
+  add_screen_options(app, o);
   app.add_flag("--truth-only", truth_only, "Write truth.jsonl and camera.yaml, no images");
   app.add_flag("-q,--quiet", quiet, "No progress on stderr");
 
@@ -174,31 +226,7 @@ int main(int argc, char** argv) {
   }
 
   const auto start = std::chrono::steady_clock::now();
-  auto last_report = start;
-  for (std::int64_t k = 0; k < frames; ++k) {
-    if (truth_only) {
-      truth << vg::synth::to_jsonl(camera->truth(k)) << '\n';
-    } else {
-      const vg::synth::SyntheticFrame f = camera->render(k);
-      char name[32];
-      std::snprintf(name, sizeof name, "%05lld.png", static_cast<long long>(k));
-      if (!cv::imwrite((dir / name).string(), f.image)) {
-        std::cerr << "vg-synth: cannot write " << (dir / name).string() << "\n";
-        return 5;
-      }
-      truth << vg::synth::to_jsonl(f.truth) << '\n';
-    }
-    const auto now = std::chrono::steady_clock::now();
-    if (!quiet && now - last_report > std::chrono::seconds(1)) {
-      std::cerr << "vg-synth: " << (k + 1) << "/" << frames << " frames\r" << std::flush;
-      last_report = now;
-    }
-  }
-  truth.flush();
-  if (!truth) {
-    std::cerr << "vg-synth: writing truth.jsonl failed\n";
-    return 5;
-  }
+  if (!write_frames(*camera, frames, dir, truth, truth_only, quiet)) return 5;
   if (!quiet) {
     const double s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
