@@ -134,6 +134,27 @@ void add_screen_options(CLI::App& app, SynthOptions& o) {
   scr->add_flag("--laser-off", o.laser_off, "No laser spot");
 }
 
+// Creates dir, opens its truth.jsonl into truth and writes its camera.yaml; false after
+// reporting what could not be written.
+bool open_outputs(const std::filesystem::path& dir, const vg::synth::Scene& scene,
+                  std::ofstream& truth) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  truth.open(dir / "truth.jsonl");
+  if (ec || !truth) {
+    std::cerr << "vg-synth: cannot write to " << dir.string() << (ec ? ": " + ec.message() : "")
+              << "\n";
+    return false;
+  }
+  try {
+    vg::synth::app::write_camera_file(scene.camera, (dir / "camera.yaml").string());
+  } catch (const std::exception& e) {
+    std::cerr << "vg-synth: " << e.what() << "\n";
+    return false;
+  }
+  return true;
+}
+
 // Renders (or, truth_only, only computes the truth of) every frame into dir; false after
 // reporting a file it could not write.
 bool write_frames(const vg::synth::SyntheticCamera& camera, std::int64_t frames,
@@ -209,21 +230,9 @@ int main(int argc, char** argv) {
     return 2;
   }
 
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  fs::create_directories(out_dir, ec);
-  const fs::path dir(out_dir);
-  std::ofstream truth(dir / "truth.jsonl");
-  if (ec || !truth) {
-    std::cerr << "vg-synth: cannot write to " << out_dir << (ec ? ": " + ec.message() : "") << "\n";
-    return 5;
-  }
-  try {
-    vg::synth::app::write_camera_file(scene.camera, (dir / "camera.yaml").string());
-  } catch (const std::exception& e) {
-    std::cerr << "vg-synth: " << e.what() << "\n";
-    return 5;
-  }
+  const std::filesystem::path dir(out_dir);
+  std::ofstream truth;
+  if (!open_outputs(dir, scene, truth)) return 5;
 
   const auto start = std::chrono::steady_clock::now();
   if (!write_frames(*camera, frames, dir, truth, truth_only, quiet)) return 5;
