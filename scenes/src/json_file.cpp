@@ -4,6 +4,9 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <system_error>
+
+#include "vg/scene/limits.hpp"
 
 namespace vg::scene {
 
@@ -159,6 +162,19 @@ std::size_t locate_pointer(const std::string& text, const nlohmann::json::json_p
 }
 
 JsonFile JsonFile::load(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    const bool exists = std::filesystem::exists(path, ec);
+    throw JsonFileError(path.string(), 0, 0, exists ? "not a regular file" : "cannot open file");
+  }
+  const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
+  if (ec) throw JsonFileError(path.string(), 0, 0, "cannot read the file's size");
+  if (bytes > limits::kJsonFileBytes) {
+    throw JsonFileError(path.string(), 0, 0,
+                        "file is " + std::to_string(bytes) + " bytes, more than the " +
+                            std::to_string(limits::kJsonFileBytes >> 20) +
+                            " MiB a JSON input may have");
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw JsonFileError(path.string(), 0, 0, "cannot open file");
   std::ostringstream text;
@@ -183,6 +199,20 @@ JsonFile JsonFile::parse(const std::string& text, const std::string& name) {
     if (const auto colon = what.find(": "); colon != std::string::npos) {
       what = what.substr(colon + 2);
     }
+    throw JsonFileError(name, line, column, "malformed JSON: " + what);
+  } catch (const nlohmann::json::exception& e) {
+    // A number beyond double range ("number overflow parsing '1e400'") carries no offset:
+    // locate the quoted token in the text.
+    std::string what = e.what();
+    if (const auto close = what.find("] "); close != std::string::npos)
+      what = what.substr(close + 2);
+    std::size_t offset = 0;
+    if (const auto open = what.find('\''); open != std::string::npos) {
+      const auto end = what.find('\'', open + 1);
+      const auto at = text.find(what.substr(open + 1, end - open - 1));
+      if (end != std::string::npos && at != std::string::npos) offset = at;
+    }
+    const auto [line, column] = line_column(text, offset);
     throw JsonFileError(name, line, column, "malformed JSON: " + what);
   }
   return file;

@@ -1,6 +1,11 @@
 #include "vg/scene/scene_loader.hpp"
 
+#include <cmath>
 #include <set>
+#include <sstream>
+#include <system_error>
+
+#include "vg/scene/limits.hpp"
 
 namespace vg::scene {
 
@@ -12,6 +17,87 @@ const Object* Scene::find(const std::string& object_name) const {
 }
 
 namespace {
+
+std::string number_text(double x) {
+  std::ostringstream o;
+  o << x;
+  return o.str();
+}
+
+// A position in metres: three finite numbers within +-limits::kCoordinateM.
+Vec3 parse_coordinates(const JsonValue& v) {
+  const Vec3 p = v.numbers<3>();
+  for (std::size_t i = 0; i < 3; ++i) {
+    if (std::abs(p[i]) > limits::kCoordinateM) {
+      v.at(i).fail("coordinates are within +-" + number_text(limits::kCoordinateM) + " m, got " +
+                   number_text(p[i]));
+    }
+  }
+  return p;
+}
+
+Vec3 coordinates_or(const JsonValue& v, const std::string& key, const Vec3& fallback) {
+  return v.has(key) ? parse_coordinates(v[key]) : fallback;
+}
+
+// Euler angles in degrees, each within +-limits::kRotationDeg.
+Vec3 rotation_or(const JsonValue& v, const std::string& key, const Vec3& fallback) {
+  if (!v.has(key)) return fallback;
+  const JsonValue r = v[key];
+  const Vec3 a = r.numbers<3>();
+  for (std::size_t i = 0; i < 3; ++i) {
+    if (std::abs(a[i]) > limits::kRotationDeg) {
+      r.at(i).fail("angles are within +-" + number_text(limits::kRotationDeg) + " degrees, got " +
+                   number_text(a[i]));
+    }
+  }
+  return a;
+}
+
+void require_range(const JsonValue& v, double x, double low, double high, const char* what) {
+  if (x < low || x > high) {
+    v.fail(std::string(what) + " is in [" + number_text(low) + ", " + number_text(high) +
+           "], got " + number_text(x));
+  }
+}
+
+// A length in metres (size, radius, height): within [kMinLengthM, kMaxLengthM].
+double length_or(const JsonValue& v, const std::string& key, double fallback) {
+  if (!v.has(key)) return fallback;
+  const double x = v[key].positive();
+  require_range(v[key], x, limits::kMinLengthM, limits::kMaxLengthM, "a length in metres");
+  return x;
+}
+
+double scale_or(const JsonValue& v, const std::string& key, double fallback) {
+  if (!v.has(key)) return fallback;
+  const double x = v[key].positive();
+  require_range(v[key], x, limits::kMinScale, limits::kMaxScale, "a scale");
+  return x;
+}
+
+bool has_control_character(const std::string& s) {
+  for (const char c : s) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u < 0x20 || u == 0x7f) return true;
+  }
+  return false;
+}
+
+// Text shown or printed (names, labels): no control characters, at most `max` units, counted
+// in bytes or, with `code_points`, in UTF-8 code points (nlohmann has checked the encoding).
+std::string parse_text(const JsonValue& v, std::size_t max, bool code_points, const char* what) {
+  const std::string s = v.string();
+  std::size_t n = 0;
+  for (const char c : s) n += !code_points || (static_cast<unsigned char>(c) & 0xC0) != 0x80;
+  if (n > max) {
+    v.fail(std::string(what) + " has " + std::to_string(n) +
+           (code_points ? " characters" : " bytes") + ", at most " + std::to_string(max) +
+           " are allowed");
+  }
+  if (has_control_character(s)) v.fail(std::string(what) + " contains a control character");
+  return s;
+}
 
 Rgb parse_color(const JsonValue& v) {
   const auto c = v.numbers<3>();
@@ -36,7 +122,7 @@ Object parse_object(const JsonValue& v, const JsonFile& file) {
   v.allow_only({"name", "shape", "mesh", "size_m", "radius_m", "height_m", "position_m",
                 "rotation_deg", "scale", "color", "opacity", "pickable", "label"});
   Object o;
-  o.name = v["name"].string();
+  o.name = parse_text(v["name"], limits::kNameBytes, false, "an object name");
   if (o.name.empty()) v["name"].fail("an object needs a non-empty name");
   if (v.has("mesh") == v.has("shape")) v.fail("give exactly one of \"shape\" and \"mesh\"");
   if (v.has("mesh")) {
@@ -50,6 +136,13 @@ Object parse_object(const JsonValue& v, const JsonFile& file) {
     if (!std::filesystem::is_regular_file(mesh)) {
       v["mesh"].fail("mesh file does not exist: " + mesh.string());
     }
+    std::error_code ec;
+    const std::uintmax_t bytes = std::filesystem::file_size(mesh, ec);
+    if (ec || bytes > limits::kMeshFileBytes) {
+      v["mesh"].fail("mesh file " + mesh.string() + " is " + std::to_string(bytes) +
+                     " bytes, more than the " + std::to_string(limits::kMeshFileBytes >> 20) +
+                     " MiB a mesh may have");
+    }
     o.mesh = mesh;
   } else {
     o.shape = parse_shape(v["shape"]);
@@ -59,18 +152,22 @@ Object parse_object(const JsonValue& v, const JsonFile& file) {
     o.size_m = s.numbers<3>();
     for (std::size_t i = 0; i < 3; ++i) {
       if (o.size_m[i] < 0) s.at(i).fail("sizes are >= 0");
+      if (o.size_m[i] > limits::kMaxLengthM) {
+        s.at(i).fail("sizes are at most " + number_text(limits::kMaxLengthM) + " m, got " +
+                     number_text(o.size_m[i]));
+      }
     }
   }
-  o.radius_m = v.positive_or("radius_m", o.radius_m);
-  o.height_m = v.positive_or("height_m", o.height_m);
-  o.placement.position_m = v.numbers_or<3>("position_m", o.placement.position_m);
-  o.placement.rotation_deg = v.numbers_or<3>("rotation_deg", o.placement.rotation_deg);
-  o.placement.scale = v.positive_or("scale", 1.0);
+  o.radius_m = length_or(v, "radius_m", o.radius_m);
+  o.height_m = length_or(v, "height_m", o.height_m);
+  o.placement.position_m = coordinates_or(v, "position_m", o.placement.position_m);
+  o.placement.rotation_deg = rotation_or(v, "rotation_deg", o.placement.rotation_deg);
+  o.placement.scale = scale_or(v, "scale", 1.0);
   if (v.has("color")) o.color = parse_color(v["color"]);
   o.opacity = v.number_or("opacity", 1.0);
   if (o.opacity < 0 || o.opacity > 1) v["opacity"].fail("opacity is in [0, 1]");
   o.pickable = v.boolean_or("pickable", true);
-  o.label = v.string_or("label", "");
+  if (v.has("label")) o.label = parse_text(v["label"], limits::kLabelChars, true, "a label");
   return o;
 }
 
@@ -86,8 +183,8 @@ Light parse_light(const JsonValue& v) {
   } else {
     v["type"].fail("light type is \"headlight\" or \"scene\", got \"" + type + "\"");
   }
-  l.position_m = v.numbers_or<3>("position_m", l.position_m);
-  l.focal_point_m = v.numbers_or<3>("focal_point_m", l.focal_point_m);
+  l.position_m = coordinates_or(v, "position_m", l.position_m);
+  l.focal_point_m = coordinates_or(v, "focal_point_m", l.focal_point_m);
   if (v.has("color")) l.color = parse_color(v["color"]);
   l.intensity = v.number_or("intensity", 1.0);
   if (l.intensity < 0) v["intensity"].fail("intensity is >= 0");
@@ -98,9 +195,10 @@ CameraSetup parse_camera(const JsonValue& v) {
   v.require_object();
   v.allow_only({"position_m", "focal_point_m", "view_up", "view_angle_deg"});
   CameraSetup c;
-  c.position_m = v.numbers_or<3>("position_m", c.position_m);
-  c.focal_point_m = v.numbers_or<3>("focal_point_m", c.focal_point_m);
-  c.view_up = v.numbers_or<3>("view_up", c.view_up);
+  c.position_m = coordinates_or(v, "position_m", c.position_m);
+  c.focal_point_m = coordinates_or(v, "focal_point_m", c.focal_point_m);
+  c.view_up = coordinates_or(v, "view_up", c.view_up);
+  if (c.view_up == Vec3{0, 0, 0}) v["view_up"].fail("the view-up vector is not zero");
   c.view_angle_deg = v.positive_or("view_angle_deg", c.view_angle_deg);
   if (c.view_angle_deg >= 180) v["view_angle_deg"].fail("view angle is below 180 degrees");
   if (c.position_m == c.focal_point_m) v.fail("camera position equals its focal point");
@@ -119,12 +217,12 @@ WorkbenchScreen parse_screen(const JsonValue& v) {
   v.require_object();
   v.allow_only({"width_m", "height_m", "width_px", "height_px", "center_m", "rotation_deg"});
   WorkbenchScreen s;
-  s.width_m = v.positive_or("width_m", s.width_m);
-  s.height_m = v.positive_or("height_m", s.height_m);
+  s.width_m = length_or(v, "width_m", s.width_m);
+  s.height_m = length_or(v, "height_m", s.height_m);
   if (v.has("width_px")) s.width_px = parse_pixels(v["width_px"]);
   if (v.has("height_px")) s.height_px = parse_pixels(v["height_px"]);
-  s.center_m = v.numbers_or<3>("center_m", s.center_m);
-  s.rotation_deg = v.numbers_or<3>("rotation_deg", s.rotation_deg);
+  s.center_m = coordinates_or(v, "center_m", s.center_m);
+  s.rotation_deg = rotation_or(v, "rotation_deg", s.rotation_deg);
   return s;
 }
 
@@ -147,10 +245,10 @@ Interaction parse_interaction(const JsonValue& v) {
     const JsonValue t = v["tracker_to_world"];
     t.allow_only({"rotation_deg", "translation_m", "scale"});
     in.tracker_to_world.rotation_deg =
-        t.numbers_or<3>("rotation_deg", in.tracker_to_world.rotation_deg);
+        rotation_or(t, "rotation_deg", in.tracker_to_world.rotation_deg);
     in.tracker_to_world.translation_m =
-        t.numbers_or<3>("translation_m", in.tracker_to_world.translation_m);
-    in.tracker_to_world.scale = t.positive_or("scale", in.tracker_to_world.scale);
+        coordinates_or(t, "translation_m", in.tracker_to_world.translation_m);
+    in.tracker_to_world.scale = scale_or(t, "scale", in.tracker_to_world.scale);
   }
   if (v.has("navigation")) {
     const JsonValue n = v["navigation"];
@@ -163,7 +261,7 @@ Interaction parse_interaction(const JsonValue& v) {
     } else {
       n["mode"].fail("navigation mode is \"fly\" or \"grab_world\", got \"" + mode + "\"");
     }
-    in.navigation.neutral_m = n.numbers_or<3>("neutral_m", in.navigation.neutral_m);
+    in.navigation.neutral_m = coordinates_or(n, "neutral_m", in.navigation.neutral_m);
     in.navigation.dead_zone_m = n.number_or("dead_zone_m", in.navigation.dead_zone_m);
     if (in.navigation.dead_zone_m < 0) n["dead_zone_m"].fail("dead zone is >= 0");
     in.navigation.gain = n.positive_or("gain", in.navigation.gain);
@@ -204,15 +302,33 @@ Scene parse_scene(const JsonFile& file) {
   if (root.has("camera")) scene.camera = parse_camera(root["camera"]);
   if (root.has("lights")) {
     const JsonValue lights = root["lights"];
+    if (lights.size() > limits::kLights) {
+      lights.fail("a scene has at most " + std::to_string(limits::kLights) + " lights, this one " +
+                  std::to_string(lights.size()));
+    }
     for (std::size_t i = 0; i < lights.size(); ++i)
       scene.lights.push_back(parse_light(lights.at(i)));
   }
   const JsonValue objects = root["objects"];
+  if (objects.size() > limits::kObjects) {
+    objects.fail("a scene has at most " + std::to_string(limits::kObjects) + " objects, this one " +
+                 std::to_string(objects.size()));
+  }
   std::set<std::string> names;
+  std::uintmax_t mesh_bytes = 0;
   for (std::size_t i = 0; i < objects.size(); ++i) {
     Object o = parse_object(objects.at(i), file);
     if (!names.insert(o.name).second) {
       objects.at(i)["name"].fail("duplicate object name \"" + o.name + "\"");
+    }
+    if (o.shape == Shape::Mesh) {
+      mesh_bytes += std::filesystem::file_size(o.mesh);
+      if (mesh_bytes > limits::kSceneMeshBytes) {
+        objects.at(i)["mesh"].fail(
+            "the scene's meshes (each object reads its own) add up to more "
+            "than " +
+            std::to_string(limits::kSceneMeshBytes >> 20) + " MiB");
+      }
     }
     scene.objects.push_back(std::move(o));
   }

@@ -2,6 +2,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
+
+#include "vg/scene/limits.hpp"
 
 #include <gtest/gtest.h>
 
@@ -111,6 +114,159 @@ TEST(SceneLoader, InteractionBlockParses) {
   EXPECT_DOUBLE_EQ(in.tracker_to_world.scale, 2);
   const JsonFile bad = JsonFile::parse("{\"navigation\": {\"mode\": \"warp\"}}", "i.json");
   EXPECT_THROW(parse_interaction(JsonValue(bad)), JsonFileError);
+}
+
+// A fresh directory under the system temp dir, removed at the end of the test.
+class TempDir {
+ public:
+  TempDir() {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    path_ = std::filesystem::temp_directory_path() /
+            (std::string("vg_scene_") + info->test_suite_name() + "_" + info->name());
+    std::filesystem::remove_all(path_);
+    std::filesystem::create_directories(path_);
+  }
+  ~TempDir() { std::filesystem::remove_all(path_); }
+  std::filesystem::path write(const std::string& name, const std::string& text) const {
+    std::ofstream(path_ / name, std::ios::binary) << text;
+    return path_ / name;
+  }
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
+
+std::string load_error(const std::filesystem::path& path) {
+  try {
+    load_scene(path);
+  } catch (const JsonFileError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+std::string objects_scene(std::size_t n) {
+  std::ostringstream o;
+  o << "{\"objects\": [";
+  for (std::size_t i = 0; i < n; ++i) {
+    o << (i ? ",\n" : "\n") << "{\"name\": \"o" << i << "\", \"shape\": \"cube\"}";
+  }
+  o << "]}";
+  return o.str();
+}
+
+TEST(SceneLimits, ObjectCountIsBounded) {
+  EXPECT_EQ(error_of(objects_scene(limits::kObjects)), "");
+  const std::string e = error_of(objects_scene(limits::kObjects + 1));
+  EXPECT_NE(e.find("t.json:1:"), std::string::npos) << e;
+  EXPECT_NE(e.find("/objects: a scene has at most 1000 objects, this one 1001"), std::string::npos)
+      << e;
+}
+
+TEST(SceneLimits, HugeNumbersAreRefusedWhereTheyAre) {
+  const auto object = [](const std::string& keys) {
+    return "{\"objects\": [\n{\"name\": \"a\", \"shape\": \"sphere\", " + keys + "}]}";
+  };
+  std::string e = error_of(object("\"position_m\": [0, 1e300, 0]"));
+  EXPECT_NE(e.find("t.json:2:"), std::string::npos) << e;
+  EXPECT_NE(e.find("/objects/0/position_m/1: coordinates are within +-1000 m, got 1e+300"),
+            std::string::npos)
+      << e;
+  e = error_of(object("\"radius_m\": 1e300"));
+  EXPECT_NE(e.find("/objects/0/radius_m: a length in metres is in [1e-06, 1000], got 1e+300"),
+            std::string::npos)
+      << e;
+  EXPECT_NE(error_of(object("\"radius_m\": 1e-300")).find("a length in metres"), std::string::npos);
+  EXPECT_NE(error_of(object("\"height_m\": 5000")).find("/objects/0/height_m"), std::string::npos);
+  EXPECT_NE(
+      error_of(object("\"size_m\": [1, 1, 1e9]")).find("/objects/0/size_m/2: sizes are at most"),
+      std::string::npos);
+  EXPECT_NE(error_of(object("\"scale\": 1e300")).find("/objects/0/scale: a scale is in"),
+            std::string::npos);
+  EXPECT_NE(error_of(object("\"rotation_deg\": [0, 0, 1e300]")).find("angles are within +-360"),
+            std::string::npos);
+  EXPECT_NE(error_of("{\"objects\": [], \"camera\": {\"position_m\": [1e300, 0, 1]}}")
+                .find("/camera/position_m/0: coordinates are within"),
+            std::string::npos);
+  EXPECT_NE(error_of("{\"objects\": [], \"lights\": [{\"position_m\": [0, 0, -1e300]}]}")
+                .find("/lights/0/position_m/2"),
+            std::string::npos);
+  EXPECT_NE(error_of("{\"objects\": [], \"interaction\": {\"tracker_to_world\": {\"translation_m\":"
+                     " [0, 0, 1e300]}}}")
+                .find("/interaction/tracker_to_world/translation_m/2"),
+            std::string::npos);
+  // A number beyond double range is located too (nlohmann gives it no offset).
+  e = error_of("{\"objects\": [\n{\"name\": \"a\", \"shape\": \"sphere\", \"radius_m\": 1e400}]}");
+  EXPECT_NE(e.find("t.json:2:"), std::string::npos) << e;
+  EXPECT_NE(e.find("number overflow parsing '1e400'"), std::string::npos) << e;
+  // The limits themselves are accepted.
+  EXPECT_EQ(error_of(object("\"position_m\": [1000, -1000, 0], \"radius_m\": 1000, "
+                            "\"rotation_deg\": [360, -360, 0], \"scale\": 1e6")),
+            "");
+}
+
+TEST(SceneLimits, LabelsAndNamesAreBounded) {
+  const auto labelled = [](const std::string& label) {
+    return "{\"objects\": [{\"name\": \"b\", \"shape\": \"cube\", \"label\": \"" + label + "\"}]}";
+  };
+  EXPECT_EQ(error_of(labelled(std::string(64, 'x'))), "");
+  // 64 two-byte characters are 64 characters.
+  std::string accents;
+  for (int i = 0; i < 64; ++i) accents += "\xc3\xa9";
+  EXPECT_EQ(error_of(labelled(accents)), "");
+  const std::string e = error_of(labelled(std::string(1 << 20, 'x')));
+  EXPECT_NE(e.find("/objects/0/label: a label has 1048576 characters, at most 64 are allowed"),
+            std::string::npos)
+      << e.substr(0, 300);
+  EXPECT_NE(error_of(labelled("a\\u001b[31mred")).find("contains a control character"),
+            std::string::npos);
+  EXPECT_NE(error_of("{\"objects\": [{\"name\": \"" + std::string(129, 'n') +
+                     "\", \"shape\": \"cube\"}]}")
+                .find("an object name has 129 bytes, at most 128"),
+            std::string::npos);
+}
+
+TEST(SceneLimits, LightCountIsBounded) {
+  std::string lights;
+  for (int i = 0; i < 17; ++i) lights += std::string(i ? "," : "") + "{}";
+  EXPECT_NE(error_of("{\"objects\": [], \"lights\": [" + lights + "]}")
+                .find("/lights: a scene has at most 16 lights, this one 17"),
+            std::string::npos);
+}
+
+TEST(SceneLimits, JsonFilesAreRegularAndBounded) {
+  const TempDir dir;
+  std::string e = load_error("/dev/zero");
+  EXPECT_NE(e.find("/dev/zero:0:0: not a regular file"), std::string::npos) << e;
+  std::ofstream(dir.path() / "big.json", std::ios::binary)
+      << "{\"objects\": []}" << std::string(limits::kJsonFileBytes, ' ');
+  e = load_error(dir.path() / "big.json");
+  EXPECT_NE(e.find("big.json:0:0: file is 16777231 bytes, more than the 16 MiB"), std::string::npos)
+      << e;
+}
+
+TEST(SceneLimits, MeshFilesAreBounded) {
+  const TempDir dir;
+  {
+    std::ofstream big(dir.path() / "big.stl", std::ios::binary);
+    big.seekp(static_cast<std::streamoff>(limits::kMeshFileBytes));
+    big.put('\0');  // a sparse file one byte over the limit
+  }
+  std::string e = load_error(
+      dir.write("s.json", "{\"objects\": [\n{\"name\": \"m\", \"mesh\": \"big.stl\"}]}"));
+  EXPECT_NE(e.find("s.json:2:"), std::string::npos) << e;
+  EXPECT_NE(e.find("more than the 256 MiB a mesh may have"), std::string::npos) << e;
+  // Five objects reading one 255 MiB mesh each add up to more than 1 GiB.
+  std::filesystem::resize_file(dir.path() / "big.stl", limits::kMeshFileBytes - (1 << 20));
+  std::string objects;
+  for (int i = 0; i < 5; ++i) {
+    objects += std::string(i ? ",\n" : "\n") + "{\"name\": \"m" + std::to_string(i) +
+               "\", \"mesh\": \"big.stl\"}";
+  }
+  e = load_error(dir.write("five.json", "{\"objects\": [" + objects + "]}"));
+  EXPECT_NE(e.find("five.json:6:"), std::string::npos) << e;
+  EXPECT_NE(e.find("/objects/4/mesh: the scene's meshes"), std::string::npos) << e;
 }
 
 }  // namespace
