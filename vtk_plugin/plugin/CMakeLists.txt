@@ -17,6 +17,7 @@ add_library(vgTrackerStyle SHARED
   src/vgInteractorStyleTracker.cpp
   src/vgLaserSelector.cpp
   src/vgManipulator.cpp
+  src/vgMeshCheck.cpp
   src/vgMeshReader.cpp
   src/vgNavigator.cpp
   src/vgSceneView.cpp

@@ -8,8 +8,9 @@ class vtkPolyData;
 
 namespace vg::vtk {
 
-// Throws SceneError when the file has an unknown extension, cannot be parsed, or holds no
-// points or cells.
+// Throws SceneError when the file has an unknown extension, is larger than the limit, cannot
+// be parsed (what VTK reports is the message, none of it printed), holds no points or cells,
+// or fails the checks of vgMeshCheck.h (PLY before reading, every mesh after).
 vtkSmartPointer<vtkPolyData> ReadMesh(const std::filesystem::path& path);
 
 }  // namespace vg::vtk
