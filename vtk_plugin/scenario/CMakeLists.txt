@@ -11,6 +11,22 @@ vg_set_warnings(vg-scenario)
 vtk_module_autoinit(TARGETS vg-scenario MODULES ${VTK_LIBRARIES})
 
 if(VG_BUILD_TESTS)
+  # The scenario file's limits, and bad scenes, meshes and scenarios given to the built tools
+  # (files written by the tests into temporary directories; docs/reliability.md).
+  vg_add_gtest(vg_scenario_file_test
+    SOURCES test/scenario_file_test.cpp
+    LIBS vg_scenario
+    TIMEOUT 60)
+  get_property(_domain GLOBAL PROPERTY VG_NEXT_TEST_DOMAIN)
+  math(EXPR _next "${_domain} + 1")
+  set_property(GLOBAL PROPERTY VG_NEXT_TEST_DOMAIN ${_next})
+  add_test(NAME vg_scenario_bad_inputs
+    COMMAND xvfb-run -a -s "-screen 0 1280x1024x24" ${CMAKE_CURRENT_SOURCE_DIR}/test/bad_inputs_test.sh
+            $<TARGET_FILE:vg-viewer> $<TARGET_FILE:vg-scenario>
+            ${CMAKE_CURRENT_SOURCE_DIR}/../../scenes/meshes ${_domain})
+  set_tests_properties(vg_scenario_bad_inputs PROPERTIES TIMEOUT 120 LABELS "vtk;scenario"
+    PASS_REGULAR_EXPRESSION "bad inputs: 18 of 18 cases refused as expected"
+    ENVIRONMENT "CYCLONEDDS_URI=file://${VG_DDS_CONFIG}")
   # One CTest test per scenario, each on its own DDS domain (shared counter of vg_add_gtest).
   file(GLOB _vg_scenarios RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/scenarios
        ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/*.json)

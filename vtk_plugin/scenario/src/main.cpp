@@ -49,6 +49,9 @@ int main(int argc, char** argv) {
     } catch (const vg::scene::JsonFileError& e) {
       std::cerr << "vg-scenario: " << e.what() << "\n";
       return 2;
+    } catch (const std::exception& e) {  // a reader's error without a location
+      std::cerr << "vg-scenario: " << f << ": " << e.what() << "\n";
+      return 2;
     }
     const auto report = vg::scenario::run_scenario(scenario, options);
     std::cout << vg::scenario::format_report(scenario, report) << std::flush;

@@ -3,6 +3,7 @@
 // JSONL record format of docs/design.md 6 (inline, repeated, or a whole recorded file), pauses,
 // injected wire-level bad samples, and checks on the scene state or a screenshot.
 #include <array>
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -80,6 +81,16 @@ struct Scenario {
   int window_height{360};
   std::vector<Step> steps;
 };
+
+// Bounds of a scenario (docs/reliability.md gives the reasons); beyond them the file is
+// refused with a located error.
+namespace limits {
+inline constexpr double kRepeat = 1'000;                                  // copies of one line
+inline constexpr std::size_t kSamples = 10'000;                           // recorded ones too
+inline constexpr double kWaitS = 60;                                      // one wait_s
+inline constexpr double kTotalWaitS = 300;                                // all waits together
+inline constexpr std::uintmax_t kRecordBytes = std::uintmax_t{16} << 20;  // one record file
+}  // namespace limits
 
 // Throws scene::JsonFileError ("file:line:column: what") for malformed or wrong input, and
 // for bad samples in the timeline (the codec's message, located at the entry).
