@@ -1,7 +1,7 @@
 #pragma once
 // Loading the JSON scene format (docs/vtk.md describes it). Errors are JsonFileError
 // ("file:line:column: what is wrong"): malformed JSON, wrong types, unknown keys, duplicate
-// names, and mesh files that do not exist.
+// names, mesh files that do not exist, and values beyond the limits of vg/scene/limits.hpp.
 #include <filesystem>
 
 #include "vg/scene/json_file.hpp"
