@@ -7,7 +7,9 @@
 #include <string>
 
 #include <gtest/gtest.h>
+#include <vtkLogger.h>
 #include <vtkNew.h>
+#include <vtkOutputWindow.h>
 #include <vtkRenderer.h>
 
 #include "vg/scene/scene.hpp"
@@ -207,6 +209,15 @@ TEST_F(MeshFiles, StlWithALyingTriangleCountIsRefused) {
   stl += Bytes(&count, sizeof count) + std::string(50, '\0');
   const std::string e = Load(Write("count.stl", stl));
   EXPECT_HAS(e, "count.stl: mesh file does not parse");
+}
+
+TEST_F(MeshFiles, VtkOutputIsRestoredAfterAMeshIsRead) {
+  vtkOutputWindow* window = vtkOutputWindow::GetInstance();
+  const auto cutoff = vtkLogger::GetCurrentVerbosityCutoff();
+  EXPECT_NE(Load(Write("offsets.vtp", Vtp("3", "0 1 2", "300"))), "");
+  EXPECT_EQ(Load(Write("good.vtp", Vtp("3", "0 1 2", "3"))), "");
+  EXPECT_EQ(vtkOutputWindow::GetInstance(), window);
+  EXPECT_EQ(vtkLogger::GetCurrentVerbosityCutoff(), cutoff);
 }
 
 }  // namespace

@@ -157,6 +157,15 @@ int main(int argc, char** argv) {
   }
   std::unique_ptr<Replay> replay;
   if (!replayFile.empty()) {
+    // A recording is a regular file of bounded size: reading /dev/zero would never end.
+    constexpr std::uintmax_t kMaxReplayBytes = std::uintmax_t{256} << 20;
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(replayFile, ec) ||
+        std::filesystem::file_size(replayFile, ec) > kMaxReplayBytes) {
+      std::cerr << "vg-viewer: --replay " << replayFile
+                << ": not a regular file of at most 256 MiB\n";
+      return 2;
+    }
     try {
       replay = std::make_unique<Replay>(vg::record::JsonlReader::read_all(replayFile));
     } catch (const std::exception& e) {

@@ -93,6 +93,9 @@ scene radius-1e300 '{"name": "s", "shape": "sphere", "radius_m": 1e300}'
 view radius-1e300 "radius-1e300.json:2:[0-9]+: /objects/0/radius_m: a length in metres is in \[1e-06, 1000\]"
 expect scene-dev-zero "/dev/zero:0:0: not a regular file" \
   "$VIEWER" /dev/zero --offscreen --no-dds --duration 0.1
+scene good '{"name": "c", "shape": "cube"}'
+expect replay-dev-zero "vg-viewer: --replay /dev/zero: not a regular file of at most 256 MiB" \
+  "$VIEWER" good.json --offscreen --no-dds --duration 0.1 --replay /dev/zero
 
 # The scenario runner: a scenario's own limits, and a crashing mesh through its scene.
 pose='"topic": "pose4", "device": "mouse4d", "state": "tracking", "position_m": [0.01, 0, 0.6], "roll_deg": 0, "leds": 2'
