@@ -59,6 +59,24 @@ class Replay {
   std::chrono::steady_clock::time_point start_{};
 };
 
+// The --replay recording, or nullptr after printing why it cannot be read. It is a regular
+// file of bounded size: reading /dev/zero would never end.
+std::unique_ptr<Replay> LoadReplay(const std::string& file) {
+  constexpr std::uintmax_t kMaxReplayBytes = std::uintmax_t{256} << 20;
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec) ||
+      std::filesystem::file_size(file, ec) > kMaxReplayBytes) {
+    std::cerr << "vg-viewer: --replay " << file << ": not a regular file of at most 256 MiB\n";
+    return nullptr;
+  }
+  try {
+    return std::make_unique<Replay>(vg::record::JsonlReader::read_all(file));
+  } catch (const std::exception& e) {
+    std::cerr << "vg-viewer: " << e.what() << "\n";
+    return nullptr;
+  }
+}
+
 struct KeyContext {
   vtkRenderWindow* window;
   vgSceneView* view;
@@ -156,23 +174,7 @@ int main(int argc, char** argv) {
     std::cout << "vg-viewer: " << scene.name << ", listening on DDS domain " << domain << std::endl;
   }
   std::unique_ptr<Replay> replay;
-  if (!replayFile.empty()) {
-    // A recording is a regular file of bounded size: reading /dev/zero would never end.
-    constexpr std::uintmax_t kMaxReplayBytes = std::uintmax_t{256} << 20;
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(replayFile, ec) ||
-        std::filesystem::file_size(replayFile, ec) > kMaxReplayBytes) {
-      std::cerr << "vg-viewer: --replay " << replayFile
-                << ": not a regular file of at most 256 MiB\n";
-      return 2;
-    }
-    try {
-      replay = std::make_unique<Replay>(vg::record::JsonlReader::read_all(replayFile));
-    } catch (const std::exception& e) {
-      std::cerr << "vg-viewer: " << e.what() << "\n";
-      return 2;
-    }
-  }
+  if (!replayFile.empty() && !(replay = LoadReplay(replayFile))) return 2;
   style->ProcessInput();
   window->Render();
 

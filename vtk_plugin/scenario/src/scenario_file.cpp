@@ -51,6 +51,19 @@ std::string where(const JsonValue& v) {
   return v.file().name() + ":" + std::to_string(v.file().position(v.pointer()).first);
 }
 
+// "dropped": {"min": N, "max": M}, whole numbers of samples.
+void parse_dropped(const JsonValue& body, Check& c) {
+  body.allow_only({"min", "max"});
+  c.kind = Check::Kind::Dropped;
+  constexpr double kMaxCount = 9007199254740992.0;  // 2^53: every whole double below is exact
+  if (body.has("min")) {
+    c.min = static_cast<std::uint64_t>(whole_number(body["min"], 0, kMaxCount, "min"));
+  }
+  if (body.has("max")) {
+    c.max = static_cast<std::uint64_t>(whole_number(body["max"], 0, kMaxCount, "max"));
+  }
+}
+
 Check parse_check(const JsonValue& v, const JsonFile& file) {
   v.require_object();
   if (v.json().size() != 1) v.fail("a check is an object with exactly one key (its kind)");
@@ -84,15 +97,7 @@ Check parse_check(const JsonValue& v, const JsonFile& file) {
     c.role = body["role"].string();
     c.state = body["state"].string();
   } else if (kind == "dropped") {
-    body.allow_only({"min", "max"});
-    c.kind = K::Dropped;
-    constexpr double kMaxCount = 9007199254740992.0;  // 2^53: every whole double below is exact
-    if (body.has("min")) {
-      c.min = static_cast<std::uint64_t>(whole_number(body["min"], 0, kMaxCount, "min"));
-    }
-    if (body.has("max")) {
-      c.max = static_cast<std::uint64_t>(whole_number(body["max"], 0, kMaxCount, "max"));
-    }
+    parse_dropped(body, c);
   } else if (kind == "calibration_image") {
     c.kind = K::CalibrationImage;
     c.shown = body.boolean();
