@@ -1,11 +1,14 @@
 #!/bin/sh
-# Builds the detector fuzz target with clang (libFuzzer + AddressSanitizer + UBSan) in its own
-# build dir and runs it briefly. Exits 0 when no crash was found. Called by scripts/test.sh.
-# Configures like the ThreadSanitizer build (no VTK, no bench) and builds one target only.
-#   VG_FUZZ_SECONDS  run time (default 30)      VG_FUZZ_BUILD_DIR  (default build-fuzz)
+# Builds the fuzz targets with clang (libFuzzer + AddressSanitizer + UBSan) in their own build
+# dir and runs each briefly: the detectors, the scene loader and the scenario file. Exits 0 when
+# no crash was found. Called by scripts/test.sh. Configures with VTK found (the scenario file's
+# library sits in vtk_plugin/) but builds the three fuzz targets only, none of VTK's users.
+#   VG_FUZZ_SECONDS  detector run time (default 30)   VG_FUZZ_PARSER_SECONDS  each parser (20)
+#   VG_FUZZ_BUILD_DIR  (default build-fuzz)
 set -eu
 cd "$(dirname "$0")/.."
 SECONDS_TO_RUN=${VG_FUZZ_SECONDS:-30}
+PARSER_SECONDS=${VG_FUZZ_PARSER_SECONDS:-20}
 BUILD_DIR=${VG_FUZZ_BUILD_DIR:-build-fuzz}
 CC_BIN=$(command -v clang-14 || command -v clang)
 CXX_BIN=$(command -v clang++-14 || command -v clang++)
@@ -13,9 +16,9 @@ CXX_BIN=$(command -v clang++-14 || command -v clang++)
 echo "fuzz-smoke: configuring $BUILD_DIR with $CXX_BIN"
 cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_C_COMPILER="$CC_BIN" -DCMAKE_CXX_COMPILER="$CXX_BIN" \
-  -DVG_BUILD_FUZZ=ON -DVG_BUILD_TESTS=ON -DVG_BUILD_BENCH=OFF -DVG_BUILD_VTK=OFF \
+  -DVG_BUILD_FUZZ=ON -DVG_BUILD_TESTS=ON -DVG_BUILD_BENCH=OFF -DVG_BUILD_VTK=ON \
   "-DVG_SANITIZER=address;undefined" >"$BUILD_DIR.log" 2>&1 || { tail -30 "$BUILD_DIR.log"; exit 1; }
-cmake --build "$BUILD_DIR" --target vg_detect_fuzz -j "${VG_JOBS:-$(nproc)}" >>"$BUILD_DIR.log" 2>&1 ||
+cmake --build "$BUILD_DIR" --target vg_detect_fuzz vg_scene_fuzz vg_scenario_fuzz -j "${VG_JOBS:-$(nproc)}" >>"$BUILD_DIR.log" 2>&1 ||
   { tail -30 "$BUILD_DIR.log"; exit 1; }
 
 CORPUS="$BUILD_DIR/fuzz-corpus"
@@ -39,4 +42,25 @@ for isa in auto sse2; do
   grep -E "stat::number_of_executed_units|stat::peak_rss_mb" "$BUILD_DIR/fuzz-$isa.log" || true
 done
 unset VG_DETECT_ISA
+
+# The JSON parsers, seeded with the shipped scenes and scenarios, with the formats' keys as a
+# dictionary. Inputs up to 8 KiB (the shipped files are at most 4 KiB).
+fuzz_parser() {  # fuzz_parser NAME BINARY SEED_FILES...
+  name=$1
+  binary=$2
+  shift 2
+  corpus="$BUILD_DIR/fuzz-corpus-$name"
+  mkdir -p "$corpus"
+  cp "$@" "$corpus/"
+  echo "fuzz-smoke: running $(basename "$binary") for ${PARSER_SECONDS}s"
+  "$binary" -max_total_time="$PARSER_SECONDS" -max_len=8192 -timeout=10 -rss_limit_mb=1024 \
+    -dict=scenes/fuzz/json.dict -print_final_stats=1 -artifact_prefix="$BUILD_DIR/" \
+    "$corpus" 2>"$BUILD_DIR/fuzz-$name.log" ||
+    { tail -60 "$BUILD_DIR/fuzz-$name.log"; echo "fuzz-smoke: FAILED (see $BUILD_DIR/fuzz-$name.log)"; exit 1; }
+  grep -E "stat::number_of_executed_units|stat::peak_rss_mb" "$BUILD_DIR/fuzz-$name.log" || true
+  grep -E "DONE" "$BUILD_DIR/fuzz-$name.log" | tail -1 || true
+}
+fuzz_parser scene "$BUILD_DIR/scenes/vg_scene_fuzz" scenes/*.json vtk_plugin/scenario/negative/broken-scene.json
+fuzz_parser scenario "$BUILD_DIR/vtk_plugin/scenario/vg_scenario_fuzz" \
+  vtk_plugin/scenario/scenarios/*.json vtk_plugin/scenario/negative/*.json
 echo "fuzz-smoke: no crash found"

@@ -1,9 +1,24 @@
 # vg-scenario and the shipped interaction scenarios, run by CTest under Xvfb over real DDS.
-add_library(vg_scenario STATIC
-  src/scenario_file.cpp src/scenario_runner.cpp src/image_compare.cpp)
+# vg_scenario_file: the scenario format alone (no VTK, no DDS), also for the fuzz target.
+add_library(vg_scenario_file STATIC src/scenario_file.cpp)
+target_include_directories(vg_scenario_file PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(vg_scenario_file PUBLIC vg_scene vg_record)
+vg_set_warnings(vg_scenario_file)
+add_library(vg_scenario STATIC src/scenario_runner.cpp src/image_compare.cpp)
 target_include_directories(vg_scenario PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(vg_scenario PUBLIC vgTrackerStyleInternal vg_scene vg_record vg_dds vg_idl)
+target_link_libraries(vg_scenario
+  PUBLIC vg_scenario_file vgTrackerStyleInternal vg_scene vg_record vg_dds vg_idl)
 vg_set_warnings(vg_scenario)
+
+# libFuzzer target of the scenario file: only with clang, see scripts/fuzz-smoke.sh.
+if(VG_BUILD_FUZZ AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  target_compile_options(vg_scenario_file PRIVATE -fsanitize=fuzzer-no-link)
+  add_executable(vg_scenario_fuzz fuzz/scenario_fuzz.cpp)
+  target_link_libraries(vg_scenario_fuzz PRIVATE vg_scenario_file)
+  target_compile_options(vg_scenario_fuzz PRIVATE -fsanitize=fuzzer,address)
+  target_link_options(vg_scenario_fuzz PRIVATE -fsanitize=fuzzer,address)
+  vg_set_warnings(vg_scenario_fuzz)
+endif()
 
 add_executable(vg-scenario src/main.cpp)
 target_link_libraries(vg-scenario PRIVATE vg_scenario CLI11::CLI11)
@@ -15,7 +30,7 @@ if(VG_BUILD_TESTS)
   # (files written by the tests into temporary directories; docs/reliability.md).
   vg_add_gtest(vg_scenario_file_test
     SOURCES test/scenario_file_test.cpp
-    LIBS vg_scenario
+    LIBS vg_scenario_file
     TIMEOUT 60)
   get_property(_domain GLOBAL PROPERTY VG_NEXT_TEST_DOMAIN)
   math(EXPR _next "${_domain} + 1")
@@ -25,7 +40,7 @@ if(VG_BUILD_TESTS)
             $<TARGET_FILE:vg-viewer> $<TARGET_FILE:vg-scenario>
             ${CMAKE_CURRENT_SOURCE_DIR}/../../scenes/meshes ${_domain})
   set_tests_properties(vg_scenario_bad_inputs PROPERTIES TIMEOUT 120 LABELS "vtk;scenario"
-    PASS_REGULAR_EXPRESSION "bad inputs: 18 of 18 cases refused as expected"
+    PASS_REGULAR_EXPRESSION "bad inputs: 19 of 19 cases refused as expected"
     ENVIRONMENT "CYCLONEDDS_URI=file://${VG_DDS_CONFIG}")
   # One CTest test per scenario, each on its own DDS domain (shared counter of vg_add_gtest).
   file(GLOB _vg_scenarios RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/scenarios
