@@ -52,8 +52,9 @@ fuzz_parser() {  # fuzz_parser NAME BINARY SEED_FILES...
   corpus="$BUILD_DIR/fuzz-corpus-$name"
   mkdir -p "$corpus"
   cp "$@" "$corpus/"
+  mkdir -p "$BUILD_DIR/fuzz-tmp"  # the scenario target writes its inputs there
   echo "fuzz-smoke: running $(basename "$binary") for ${PARSER_SECONDS}s"
-  "$binary" -max_total_time="$PARSER_SECONDS" -max_len=8192 -timeout=10 -rss_limit_mb=1024 \
+  TMPDIR="$BUILD_DIR/fuzz-tmp" "$binary" -max_total_time="$PARSER_SECONDS" -max_len=8192 -timeout=10 -rss_limit_mb=1024 \
     -dict=scenes/fuzz/json.dict -print_final_stats=1 -artifact_prefix="$BUILD_DIR/" \
     "$corpus" 2>"$BUILD_DIR/fuzz-$name.log" ||
     { tail -60 "$BUILD_DIR/fuzz-$name.log"; echo "fuzz-smoke: FAILED (see $BUILD_DIR/fuzz-$name.log)"; exit 1; }
