@@ -5,6 +5,7 @@ vg_add_library(vg_dds
     src/error.cpp
     src/participant.cpp
     src/qos.cpp
+    src/qos_mismatch_log.cpp
     src/status.cpp
     src/untyped_writer.cpp
     src/untyped_reader.cpp

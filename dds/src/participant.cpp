@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "qos_mismatch_log.hpp"
 #include "vg/dds/error.hpp"
 
 namespace vg::dds {
@@ -17,8 +18,11 @@ std::string uri_for_messages() {
   return uri ? std::string("CYCLONEDDS_URI=") + uri : std::string("CYCLONEDDS_URI unset");
 }
 
-dds_entity_t create_participant(dds_domainid_t domain, const std::string& config_text) {
-  const dds_entity_t p = dds_create_participant(domain, nullptr, nullptr);
+dds_entity_t create_participant(dds_domainid_t domain, const std::string& config_text,
+                                detail::QosMismatchLog& mismatches) {
+  dds_listener_t* listener = mismatches.make_listener();
+  const dds_entity_t p = dds_create_participant(domain, nullptr, listener);
+  dds_delete_listener(listener);  // the participant keeps its own copy
   if (p < 0) {
     throw ConfigError("cannot create a DDS participant on domain " + std::to_string(domain) + " (" +
                           config_text + "): " + dds_strretcode(p),
@@ -46,12 +50,34 @@ dds_domainid_t domain_from_env(dds_domainid_t fallback) {
 }
 
 Participant::Participant(dds_domainid_t domain)
-    : participant_(create_participant(domain, uri_for_messages())), domain_id_(domain) {}
+    : mismatches_(std::make_unique<detail::QosMismatchLog>()),
+      participant_(create_participant(domain, uri_for_messages(), *mismatches_)),
+      domain_id_(domain) {}
 
 Participant::Participant(Entity domain, dds_domainid_t id)
-    : domain_(std::move(domain)),
-      participant_(create_participant(id, "explicit configuration")),
+    : mismatches_(std::make_unique<detail::QosMismatchLog>()),
+      domain_(std::move(domain)),
+      participant_(create_participant(id, "explicit configuration", *mismatches_)),
       domain_id_(id) {}
+
+Participant::~Participant() = default;
+Participant::Participant(Participant&&) noexcept = default;
+Participant& Participant::operator=(Participant&& other) noexcept {
+  if (this != &other) {
+    participant_.reset();  // no listener call after this: the old log can go
+    domain_.reset();
+    mismatches_ = std::move(other.mismatches_);
+    domain_ = std::move(other.domain_);
+    participant_ = std::move(other.participant_);
+    domain_id_ = other.domain_id_;
+  }
+  return *this;
+}
+
+std::vector<QosMismatch> Participant::take_qos_mismatches() {
+  if (!mismatches_) return {};  // moved from
+  return mismatches_->take(participant_.get());
+}
 
 Participant Participant::with_config_xml(dds_domainid_t domain, std::string_view xml) {
   const std::string config(xml);

@@ -23,6 +23,12 @@ QosProfile profile_for(TopicKind kind) noexcept {
   return {};
 }
 
+QosProfile reader_profile_for(TopicKind kind) noexcept {
+  QosProfile p = profile_for(kind);
+  p.liveliness_lease.reset();
+  return p;
+}
+
 std::string_view topic_name(TopicKind kind) noexcept {
   switch (kind) {
     case TopicKind::Pose6:

@@ -2,6 +2,8 @@
 // VG_TEST_DOMAIN, config from CYCLONEDDS_URI (both inherited from the test).
 //   vg_dds_test_peer echo        answer every pose6 "ping" with the same sample as "pong"
 //   vg_dds_test_peer publish D   publish tracking pose6 samples of device D every 20 ms
+//   vg_dds_test_peer publish-no-lease D   the same from a writer that offers an infinite
+//                                liveliness lease (another vendor's default)
 //   vg_dds_test_peer screen D    publish one screen calibration of device D, print
 //                                "published", then stay alive
 // Every mode ends by itself after 30 s so that a crashed test leaves no process behind.
@@ -13,6 +15,7 @@
 #include <thread>
 
 #include "vg/core/clock.hpp"
+#include "vg/dds/convert.hpp"
 #include "vg/dds/reader.hpp"
 #include "vg/dds/sample_publisher.hpp"
 #include "vg/dds/writer.hpp"
@@ -35,6 +38,27 @@ int echo(const Participant& p) {
       std::strcpy(s.device_id, "pong");
       pongs.write(s);
     }
+  }
+  return 0;
+}
+
+int publish_no_lease(const Participant& p, const std::string& device) {
+  QosProfile qos = profile_for(TopicKind::Pose6);
+  qos.liveliness_lease.reset();
+  Writer<vg_msg_Pose6> writer(p, qos);
+  vg::record::Pose6Sample s;
+  s.header.device = device;
+  s.state = vg::record::TrackingState::Tracking;
+  s.position_m = std::array<double, 3>{0, 0, 0.5};
+  s.quaternion_wxyz = std::array<double, 4>{1, 0, 0, 0};
+  s.euler_deg = std::array<double, 3>{0, 0, 0};
+  s.leds = 5;
+  const auto end = std::chrono::steady_clock::now() + kMaxLife;
+  for (std::int64_t frame = 0; std::chrono::steady_clock::now() < end; ++frame) {
+    s.header.frame = frame;
+    s.header.capture_ns = vg::monotonic_now_ns();
+    writer.write(to_wire(s));
+    std::this_thread::sleep_for(20ms);
   }
   return 0;
 }
@@ -82,8 +106,11 @@ int main(int argc, char** argv) {
     Participant p(domain_from_env());
     if (mode == "echo") return echo(p);
     if (mode == "publish") return publish(p, device);
+    if (mode == "publish-no-lease") return publish_no_lease(p, device);
     if (mode == "screen") return screen(p, device);
-    std::fprintf(stderr, "usage: %s echo | publish DEVICE | screen DEVICE\n", argv[0]);
+    std::fprintf(stderr,
+                 "usage: %s echo | publish DEVICE | publish-no-lease DEVICE | screen DEVICE\n",
+                 argv[0]);
     return 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "vg_dds_test_peer: %s\n", e.what());

@@ -1,8 +1,10 @@
 #include <atomic>
 #include <chrono>
+#include <cstring>
 #include <mutex>
 #include <thread>
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "test_domain.hpp"
@@ -13,6 +15,7 @@ namespace vg::dds {
 namespace {
 
 using namespace std::chrono_literals;
+using ::testing::HasSubstr;
 using R = QosProfile::Reliability;
 using D = QosProfile::Durability;
 
@@ -34,6 +37,83 @@ TEST(QosProfiles, FollowTheDesignTopicTable) {
   EXPECT_EQ(profile_for(TopicKind::Status).history_depth, 1);
   EXPECT_EQ(topic_name(TopicKind::Pose6), "vg/pose6");
   EXPECT_EQ(topic_name(TopicKind::Screen), "vg/screen");
+}
+
+// Readers request no liveliness lease, so any writer's lease satisfies them; the rest of the
+// profile is the writers'.
+TEST(QosProfiles, ReadersRequestWhatTheWritersOfferExceptALease) {
+  for (TopicKind k : {TopicKind::Pose6, TopicKind::Pose4, TopicKind::Trigger, TopicKind::Cursor,
+                      TopicKind::Screen, TopicKind::Status}) {
+    const QosProfile offered = profile_for(k);
+    const QosProfile requested = reader_profile_for(k);
+    EXPECT_EQ(requested.reliability, offered.reliability) << topic_name(k);
+    EXPECT_EQ(requested.durability, offered.durability) << topic_name(k);
+    EXPECT_EQ(requested.history_depth, offered.history_depth) << topic_name(k);
+    EXPECT_FALSE(requested.liveliness_lease.has_value()) << topic_name(k);
+  }
+}
+
+// What another vendor's writer offers by default (Fast DDS: reliable, transient local, keep
+// last 1, automatic liveliness with an infinite lease) satisfies every reader of the project.
+TEST(QosProfiles, ADefaultQosWriterMatchesTheProjectsReaders) {
+  Participant p(test::test_domain());
+  const QosProfile vendor_default{R::Reliable, D::TransientLocal, 1, std::nullopt};
+  Reader<vg_msg_Pose6> pose_reader(p);
+  Reader<vg_msg_Screen> screen_reader(p);
+  Writer<vg_msg_Pose6> pose_writer(p, vendor_default);
+  Writer<vg_msg_Screen> screen_writer(p, vendor_default);
+  EXPECT_TRUE(pose_writer.wait_for_readers(1, 5s));
+  EXPECT_TRUE(screen_writer.wait_for_readers(1, 5s));
+  EXPECT_EQ(pose_reader.requested_incompatible_qos().total_count, 0u);
+  EXPECT_EQ(pose_writer.offered_incompatible_qos().total_count, 0u);
+  EXPECT_TRUE(p.take_qos_mismatches().empty());
+  vg_msg_Pose6 sample{};
+  std::strcpy(sample.device_id, "foreign");
+  sample.frame = 3;
+  pose_writer.write(sample);
+  ASSERT_TRUE(pose_reader.wait_for_data(5s));
+  const auto got = pose_reader.take_latest("foreign");
+  ASSERT_TRUE(got.has_value());
+  EXPECT_EQ(got->frame, 3);
+}
+
+// The case of a foreign default writer against a reader that asks for the writers' short
+// lease: both sides are told, by the participant, with the policy, the topic and the remote.
+TEST(QosMismatch, TheParticipantNamesPolicyTopicAndRemoteOfBothSides) {
+  Participant p(test::test_domain());
+  Reader<vg_msg_Cursor> reader(p, profile_for(TopicKind::Cursor));  // requests a 500 ms lease
+  QosProfile infinite = profile_for(TopicKind::Cursor);
+  infinite.liveliness_lease.reset();
+  Writer<vg_msg_Cursor> writer(p, infinite);
+  std::vector<QosMismatch> all;
+  const auto deadline = std::chrono::steady_clock::now() + 5s;
+  while (all.size() < 2 && std::chrono::steady_clock::now() < deadline) {
+    for (auto& m : p.take_qos_mismatches()) all.push_back(std::move(m));
+    std::this_thread::sleep_for(10ms);
+  }
+  ASSERT_EQ(all.size(), 2u);
+  const auto& on_reader = all[0].side == QosMismatch::Side::Reader ? all[0] : all[1];
+  const auto& on_writer = all[0].side == QosMismatch::Side::Reader ? all[1] : all[0];
+  ASSERT_EQ(on_reader.side, QosMismatch::Side::Reader);
+  ASSERT_EQ(on_writer.side, QosMismatch::Side::Writer);
+  for (const auto* m : {&on_reader, &on_writer}) {
+    EXPECT_EQ(m->topic, "vg/cursor");
+    EXPECT_EQ(m->policy, "Liveliness");
+    EXPECT_EQ(m->total_count, 1u);
+  }
+  EXPECT_EQ(on_reader.local, "automatic liveliness, lease 500 ms");
+  EXPECT_THAT(on_reader.remote, HasSubstr("writer "));
+  EXPECT_THAT(on_reader.remote,
+              HasSubstr("this participant; offers automatic liveliness, lease infinite"));
+  EXPECT_EQ(on_writer.local, "automatic liveliness, lease infinite");
+  EXPECT_THAT(on_writer.remote, HasSubstr("reader "));
+  EXPECT_THAT(on_writer.remote, HasSubstr("requests automatic liveliness, lease 500 ms"));
+  const std::string line = describe(on_reader);
+  EXPECT_THAT(line, HasSubstr("vg/cursor: incompatible QoS Liveliness: this reader requests "
+                              "automatic liveliness, lease 500 ms; not matched: writer "));
+  EXPECT_THAT(describe(on_writer),
+              HasSubstr("this writer offers automatic liveliness, lease infinite"));
+  EXPECT_TRUE(p.take_qos_mismatches().empty());  // reported once
 }
 
 // Cyclone matches nothing when QoS disagree; both sides must say so.
@@ -87,6 +167,15 @@ TEST(QosMismatch, ReaderAskingForDurabilityTheWriterDoesNotOfferIsReported) {
     std::this_thread::sleep_for(10ms);
   }
   EXPECT_EQ(writer.offered_incompatible_qos().last_policy, "Durability");
+  std::string reported;
+  while (reported.empty() && std::chrono::steady_clock::now() < deadline + 5s) {
+    for (const auto& m : p.take_qos_mismatches())
+      if (m.side == QosMismatch::Side::Reader) reported = describe(m);
+    std::this_thread::sleep_for(10ms);
+  }
+  EXPECT_THAT(reported, HasSubstr("vg/status: incompatible QoS Durability: this reader requests "
+                                  "transient local durability; not matched: writer "));
+  EXPECT_THAT(reported, HasSubstr("offers volatile durability"));
 }
 
 TEST(Liveliness, ReaderSeesAWriterAppearAndGoAway) {

@@ -92,7 +92,10 @@ TEST(TwoProcesses, LivelinessLossIsReportedSoonAfterTheWriterIsKilled) {
   events.on_liveliness_changed = [&](const LivelinessChanged& st) {
     alive.store(static_cast<int>(st.alive_count));
   };
-  Reader<vg_msg_Pose6> reader(p, std::nullopt, events);
+  // What every reader of the project requests: no lease; the writer's 500 ms lease decides.
+  const QosProfile requested = reader_profile_for(TopicKind::Pose6);
+  ASSERT_FALSE(requested.liveliness_lease.has_value());
+  Reader<vg_msg_Pose6> reader(p, requested, events);
 
   // The peer publishes every 20 ms: wait for its data and an alive writer.
   auto deadline = Clock::now() + 10s;
@@ -161,6 +164,38 @@ TEST(TwoProcesses, AKilledWriterMarksOnlyItsOwnDevicesGone) {
   EXPECT_EQ(gone.size(), 1u);
   EXPECT_GT(left_after_kill, 5u);
   std::printf("device 'right' reported gone %.0f ms after SIGKILL; 'left' kept publishing\n",
+              std::chrono::duration<double, std::milli>(noticed_after).count());
+}
+
+// A writer that offers no lease (another vendor's default) is noticed gone when its
+// participant's lease (Discovery/LeaseDuration of the shipped configuration) runs out.
+TEST(TwoProcesses, AKilledWriterWithoutALeaseIsNoticedByTheParticipantLease) {
+  auto peer = spawn_peer({"publish-no-lease", "foreign"});
+  Participant p(test::test_domain());
+  SampleSubscriber sub(p, {TopicKind::Pose6});
+  std::vector<SampleSubscriber::DeviceGone> gone;
+  std::size_t received = 0;
+  auto deadline = Clock::now() + 10s;
+  while (received == 0 && Clock::now() < deadline) {
+    sub.wait(50ms);
+    received += sub.take_all(gone).size();
+  }
+  ASSERT_GT(received, 0u) << "the writer without a lease was not matched";
+  EXPECT_TRUE(p.take_qos_mismatches().empty());
+
+  peer.kill(SIGKILL);
+  const auto killed_at = Clock::now();
+  EXPECT_EQ(peer.wait(), 128 + SIGKILL);
+  deadline = killed_at + 5s;
+  while (gone.empty() && Clock::now() < deadline) {
+    sub.wait(20ms);
+    sub.take_all(gone);
+  }
+  const auto noticed_after = Clock::now() - killed_at;
+  ASSERT_EQ(gone.size(), 1u) << "the killed participant was not noticed within 5 s";
+  EXPECT_EQ(gone[0].device, "foreign");
+  EXPECT_LT(noticed_after, 2s);
+  std::printf("writer without a lease reported gone %.0f ms after SIGKILL (participant lease)\n",
               std::chrono::duration<double, std::milli>(noticed_after).count());
 }
 

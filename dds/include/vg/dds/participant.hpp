@@ -3,13 +3,20 @@
 // (the project's loopback config, config/cyclonedds-loopback.xml); with_config_file() and
 // with_config_xml() create the domain from an explicit configuration instead.
 #include <filesystem>
+#include <memory>
 #include <string_view>
+#include <vector>
 
 #include <dds/dds.h>
 
 #include "vg/dds/entity.hpp"
+#include "vg/dds/status.hpp"
 
 namespace vg::dds {
+
+namespace detail {
+class QosMismatchLog;
+}
 
 // The domain id from the environment: VG_DOMAIN, else VG_TEST_DOMAIN, else fallback.
 // Throws std::invalid_argument when the variable is set but not a number in [0, 232].
@@ -26,14 +33,22 @@ class Participant {
   static Participant with_config_file(dds_domainid_t domain, const std::filesystem::path& xml);
   static Participant with_config_xml(dds_domainid_t domain, std::string_view xml);
 
-  Participant(Participant&&) noexcept = default;
-  Participant& operator=(Participant&&) noexcept = default;
+  ~Participant();
+  Participant(Participant&&) noexcept;
+  Participant& operator=(Participant&&) noexcept;
+
+  // The incompatible-QoS events of this participant's readers and writers since the last call
+  // (one per endpoint, the newest), with the unmatched remote endpoints of the topic named.
+  // A reader created with its own on_requested_incompatible_qos callback reports there
+  // instead. Thread-safe.
+  std::vector<QosMismatch> take_qos_mismatches();
 
   dds_entity_t handle() const noexcept { return participant_.get(); }
   dds_domainid_t domain_id() const noexcept { return domain_id_; }
 
  private:
   Participant(Entity domain, dds_domainid_t id);
+  std::unique_ptr<detail::QosMismatchLog> mismatches_;  // the participant's listener argument
   Entity domain_;       // set only when this object created the domain
   Entity participant_;  // declared after domain_: deleted first
   dds_domainid_t domain_id_{0};

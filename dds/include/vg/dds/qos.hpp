@@ -1,6 +1,7 @@
 #pragma once
-// The QoS of every Vision Graph topic (docs/design.md 5), in this one place, used by writers and
-// readers alike: Cyclone matches nothing when the two sides disagree, silently.
+// The QoS of every Vision Graph topic (docs/design.md 5), in this one place: what the writers
+// offer and what the readers request. A reader and a writer whose QoS disagree are not matched;
+// both sides get an incompatible-QoS status (Participant::take_qos_mismatches() reports them).
 #include <chrono>
 #include <optional>
 #include <string_view>
@@ -11,7 +12,8 @@ namespace vg::dds {
 
 enum class TopicKind { Pose6, Pose4, Trigger, Cursor, Screen, Status };
 
-// The short lease of the streaming topics: a dead tracker is noticed within this time.
+// The lease the writers of the streaming topics offer: a reader notices a dead tracker within
+// this time (the reader follows the writer's lease, whatever lease it requests itself).
 inline constexpr std::chrono::milliseconds kStreamLivelinessLease{500};
 
 struct QosProfile {
@@ -24,10 +26,16 @@ struct QosProfile {
   std::optional<std::chrono::milliseconds> liveliness_lease;
 };
 
-// pose6/pose4/cursor: best effort, keep last 1, automatic liveliness, short lease;
-// trigger: reliable keep last 8; screen: reliable transient local keep last 1;
-// status: reliable keep last 1.
+// What the writers offer. pose6/pose4/cursor: best effort, keep last 1, automatic
+// liveliness, short lease; trigger: reliable keep last 8; screen: reliable transient local
+// keep last 1; status: reliable keep last 1.
 QosProfile profile_for(TopicKind kind) noexcept;
+
+// What the readers request: profile_for(kind) without a liveliness lease (the DDS default,
+// automatic and infinite). A writer offering any lease satisfies it, also another vendor's
+// default writer (Fast DDS offers an infinite lease); the loss of a writer is still noticed
+// after that writer's own lease (kStreamLivelinessLease for the project's writers).
+QosProfile reader_profile_for(TopicKind kind) noexcept;
 
 // "vg/pose6", "vg/pose4", "vg/trigger", "vg/cursor", "vg/screen", "vg/status".
 std::string_view topic_name(TopicKind kind) noexcept;

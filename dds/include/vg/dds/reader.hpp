@@ -1,6 +1,6 @@
 #pragma once
-// A typed DDS reader. It owns its topic and takes its QoS from profile_for(kind) unless told
-// otherwise. Move-only. Samples are copied out of loans, which are always returned.
+// A typed DDS reader. It owns its topic and takes its QoS from reader_profile_for(kind) unless
+// told otherwise. Move-only. Samples are copied out of loans, which are always returned.
 #include <algorithm>
 #include <cstring>
 #include <optional>
@@ -27,7 +27,7 @@ class Reader {
          std::optional<QosProfile> qos = std::nullopt, ReaderEvents events = {})
       : topic_(participant, topic),
         reader_(participant.handle(), topic_.handle(), topic_.name(),
-                qos.value_or(profile_for(TopicTraits<T>::kind)), std::move(events)) {}
+                qos.value_or(reader_profile_for(TopicTraits<T>::kind)), std::move(events)) {}
 
   // Every sample held, all keys, oldest first per key.
   std::vector<T> take_all() {
