@@ -160,7 +160,7 @@ class StatusReporter {
  public:
   StatusReporter(std::vector<DeviceRun>& runs, const TrackerOptions& o,
                  const dds::Participant* participant, publish::JsonlBatchRecorderNode* recorder)
-      : runs_(runs), options_(o), recorder_(recorder) {
+      : runs_(runs), options_(o), participant_(participant), recorder_(recorder) {
     if (participant) publisher_.emplace(*participant);
   }
   void start() {
@@ -175,9 +175,11 @@ class StatusReporter {
     }
   }
   void report(const std::string& extra, bool whole_run = false) {
+    const std::string dds = dds_problems();
+    const std::string message = dds.empty() ? extra : extra.empty() ? dds : extra + "; " + dds;
     for (auto& run : runs_) {
       TapSnapshot tap;
-      record::StatusSample s = status_of(run, extra, tap, whole_run);
+      record::StatusSample s = status_of(run, message, tap, whole_run);
       if (!options_.quiet)
         std::cerr << format_status_line(s, tap.latency_max_us, tap.tracking, tap.lost,
                                         run.processed_in_window)
@@ -214,8 +216,26 @@ class StatusReporter {
     }
   }
 
+  // Incompatible QoS found since the last report: each on stderr, their names for the message.
+  std::string dds_problems() {
+    std::string note;
+    if (!participant_) return note;
+    for (const auto& m : participant_->take_qos_mismatches()) {
+      std::cerr << "vg-tracker: DDS: " << dds::describe(m) << '\n';
+      const std::string what = m.topic + " " + m.policy;
+      if (note.find(what) != std::string::npos) continue;
+      if (note.size() + what.size() > 160) {  // the status message holds 256 characters
+        if (!note.ends_with("...")) note += ", ...";
+        continue;
+      }
+      note += (note.empty() ? "incompatible QoS: " : ", ") + what;
+    }
+    return note;
+  }
+
   std::vector<DeviceRun>& runs_;
   const TrackerOptions& options_;
+  const dds::Participant* participant_;
   std::optional<dds::SamplePublisher> publisher_;
   publish::JsonlBatchRecorderNode* recorder_;
   std::condition_variable_any cv_;

@@ -1,11 +1,15 @@
 // vg-echo: subscribes to every Vision Graph topic and prints one JSONL line per sample it
 // receives (the record format of docs/design.md 6, with "received_ns" added), for the demo and
-// for checking a tracker from another process. Exit codes: 0 done, 2 bad command line,
-// 5 DDS domain cannot be created.
+// for checking a tracker from another process. A writer whose QoS no reader of it can match
+// (incompatible QoS) is named on stderr when found and in the closing summary. Exit codes: 0 done,
+// 2 bad command line, 5 DDS domain cannot be created.
+#include <algorithm>
 #include <atomic>
 #include <csignal>
 #include <cstdio>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -70,9 +74,19 @@ Exit codes: 0 done, 2 bad command line, 3 --count not reached before --duration,
   const vg::Nanos end =
       duration > 0 ? vg::monotonic_now_ns() + static_cast<vg::Nanos>(duration * 1e9) : 0;
   long long printed = 0;
+  std::vector<std::string> mismatched;  // "vg/pose6 Liveliness", once each
+  const auto report_mismatches = [&] {
+    for (const auto& m : participant->take_qos_mismatches()) {
+      std::cerr << "vg-echo: DDS: " << vg::dds::describe(m) << '\n';
+      const std::string what = m.topic + " " + m.policy;
+      if (std::find(mismatched.begin(), mismatched.end(), what) == mismatched.end())
+        mismatched.push_back(what);
+    }
+  };
   while (!g_stop.load() && (count == 0 || printed < count)) {
     if (end && vg::monotonic_now_ns() >= end) break;
     subscriber->wait(std::chrono::milliseconds(100));
+    report_mismatches();
     const vg::Nanos received = vg::monotonic_now_ns();
     for (const auto& sample : subscriber->take_all()) {
       nlohmann::json j = vg::record::to_json_object(sample);
@@ -83,8 +97,11 @@ Exit codes: 0 done, 2 bad command line, 3 --count not reached before --duration,
     }
     std::fflush(stdout);
   }
+  report_mismatches();
   std::cerr << "vg-echo: " << printed << " samples";
   if (subscriber->rejected()) std::cerr << ", " << subscriber->rejected() << " invalid dropped";
+  for (std::size_t i = 0; i < mismatched.size(); ++i)
+    std::cerr << (i == 0 ? "; incompatible QoS (writers not matched): " : ", ") << mismatched[i];
   std::cerr << '\n';
   return (count && printed < count) ? 3 : 0;
 }

@@ -1,6 +1,7 @@
 #include "vg/input/tracker_listener.hpp"
 
 #include <chrono>
+#include <iostream>
 #include <optional>
 #include <vector>
 
@@ -57,7 +58,18 @@ void TrackerListener::listen() {
       }
     }
     rejected_.store(dds_->rejected_before + dds_->subscriber.rejected());
+    for (const auto& m : dds_->participant.take_qos_mismatches()) {
+      const std::string text = dds::describe(m);
+      std::cerr << "vg-plugin: DDS: " << text << '\n';
+      std::lock_guard l(problem_m_);
+      qos_problem_ = text;
+    }
   }
+}
+
+std::string TrackerListener::qos_problem() const {
+  std::lock_guard l(problem_m_);
+  return qos_problem_;
 }
 
 }  // namespace vg::input

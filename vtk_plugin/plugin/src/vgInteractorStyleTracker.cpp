@@ -361,6 +361,7 @@ std::string vgInteractorStyleTracker::GetStatusText() const {
   const auto stats = in.source->GetStats();
   out << "samples " << stats.accepted << ", dropped " << stats.dropped;
   if (stats.dropped > 0) out << " (last: " << stats.last_drop_reason << ")";
+  if (!stats.qos_problem.empty()) out << "\nDDS: " << stats.qos_problem;
   return out.str();
 }
 

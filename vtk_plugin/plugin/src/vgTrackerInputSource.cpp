@@ -62,6 +62,7 @@ vgTrackerInputStats vgTrackerInputSource::GetStats() const {
   s.devices_gone = c.devices_gone;
   s.last_drop_reason = c.last_drop_reason;
   if (rejected > 0 && s.last_drop_reason.empty()) s.last_drop_reason = "rejected by the DDS layer";
+  s.qos_problem = this->Internal->listener.qos_problem();
   return s;
 }
 

@@ -7,6 +7,8 @@
 #include <atomic>
 #include <cstdint>
 #include <memory>
+#include <mutex>
+#include <string>
 #include <thread>
 
 #include "vg/input/input_queue.hpp"
@@ -29,6 +31,9 @@ class TrackerListener {
   bool running() const noexcept { return running_.load(); }
   // Wire samples the DDS layer refused (NaN, absurd values) since the first start.
   std::uint64_t rejected() const noexcept { return rejected_.load(); }
+  // The newest incompatible QoS of a reader (a writer it cannot match: policy, topic, remote;
+  // each is also printed on stderr when found); empty when none.
+  std::string qos_problem() const;
 
  private:
   void listen();
@@ -38,6 +43,8 @@ class TrackerListener {
   std::thread thread_;
   std::atomic<bool> running_{false};
   std::atomic<std::uint64_t> rejected_{0};
+  mutable std::mutex problem_m_;
+  std::string qos_problem_;
 };
 
 }  // namespace vg::input

@@ -25,6 +25,7 @@ struct vgTrackerInputStats {
   std::uint64_t edges_overflowed{0};
   std::uint64_t devices_gone{0};  // "tracker gone" notices, per device (DDS instance state)
   std::string last_drop_reason;
+  std::string qos_problem;  // the newest incompatible QoS of the DDS readers, if any
 };
 
 class vgTrackerInputSource : public vtkObject {
