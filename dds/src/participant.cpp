@@ -74,7 +74,7 @@ Participant& Participant::operator=(Participant&& other) noexcept {
   return *this;
 }
 
-std::vector<QosMismatch> Participant::take_qos_mismatches() {
+std::vector<QosMismatch> Participant::take_qos_mismatches() const {
   if (!mismatches_) return {};  // moved from
   return mismatches_->take(participant_.get());
 }

@@ -41,7 +41,7 @@ class Participant {
   // (one per endpoint, the newest), with the unmatched remote endpoints of the topic named.
   // A reader created with its own on_requested_incompatible_qos callback reports there
   // instead. Thread-safe.
-  std::vector<QosMismatch> take_qos_mismatches();
+  std::vector<QosMismatch> take_qos_mismatches() const;
 
   dds_entity_t handle() const noexcept { return participant_.get(); }
   dds_domainid_t domain_id() const noexcept { return domain_id_; }
