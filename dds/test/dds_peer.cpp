@@ -4,6 +4,11 @@
 //   vg_dds_test_peer publish D   publish tracking pose6 samples of device D every 20 ms
 //   vg_dds_test_peer publish-no-lease D   the same from a writer that offers an infinite
 //                                liveliness lease (another vendor's default)
+//   vg_dds_test_peer screen-volatile D   a screen writer offering volatile durability (which
+//                                the project's transient-local screen readers cannot match),
+//                                writing every 100 ms
+//   vg_dds_test_peer read-reliable   a pose6 reader requesting reliability, which the
+//                                project's best-effort pose writers do not offer
 //   vg_dds_test_peer screen D    publish one screen calibration of device D, print
 //                                "published", then stay alive
 // Every mode ends by itself after 30 s so that a crashed test leaves no process behind.
@@ -82,6 +87,28 @@ int publish(const Participant& p, const std::string& device) {
   return 0;
 }
 
+int screen_volatile(const Participant& p, const std::string& device) {
+  QosProfile qos = profile_for(TopicKind::Screen);
+  qos.durability = QosProfile::Durability::Volatile;
+  Writer<vg_msg_Screen> writer(p, qos);
+  vg_msg_Screen s{};
+  std::strncpy(s.device_id, device.c_str(), sizeof s.device_id - 1);
+  const auto end = std::chrono::steady_clock::now() + kMaxLife;
+  while (std::chrono::steady_clock::now() < end) {
+    writer.write(s);
+    std::this_thread::sleep_for(100ms);
+  }
+  return 0;
+}
+
+int read_reliable(const Participant& p) {
+  QosProfile qos = reader_profile_for(TopicKind::Pose6);
+  qos.reliability = QosProfile::Reliability::Reliable;
+  Reader<vg_msg_Pose6> reader(p, qos);
+  std::this_thread::sleep_for(kMaxLife);
+  return 0;
+}
+
 int screen(const Participant& p, const std::string& device) {
   SamplePublisher pub(p);
   vg::record::ScreenSample s;
@@ -108,8 +135,11 @@ int main(int argc, char** argv) {
     if (mode == "publish") return publish(p, device);
     if (mode == "publish-no-lease") return publish_no_lease(p, device);
     if (mode == "screen") return screen(p, device);
+    if (mode == "screen-volatile") return screen_volatile(p, device);
+    if (mode == "read-reliable") return read_reliable(p);
     std::fprintf(stderr,
-                 "usage: %s echo | publish DEVICE | publish-no-lease DEVICE | screen DEVICE\n",
+                 "usage: %s echo | publish DEVICE | publish-no-lease DEVICE | screen DEVICE | "
+                 "screen-volatile DEVICE | read-reliable\n",
                  argv[0]);
     return 2;
   } catch (const std::exception& e) {
