@@ -6,6 +6,7 @@ set -eu
 PACKAGES="
   build-essential cmake ninja-build pkg-config git
   cyclonedds-dev cyclonedds-tools
+  libfastrtps-dev fastddsgen
   libopencv-dev libeigen3-dev
   libv4l-dev linux-libc-dev v4l-utils
   libvtk9-dev
