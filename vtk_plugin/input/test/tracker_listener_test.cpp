@@ -115,6 +115,22 @@ TEST(TrackerListener, KillingOneOfTwoTrackersMarksOnlyItsRolesLost) {
   EXPECT_EQ(listener.rejected(), 0u);
 }
 
+// A writer of another process the listener's readers cannot match is named (policy, topic).
+TEST(TrackerListener, NamesAWriterItsReadersCannotMatch) {
+  InputQueue queue;
+  TrackerListener listener(queue);
+  listener.start(test_domain());
+  EXPECT_EQ(listener.qos_problem(), "");
+  // Volatile: the listener's screen reader requests transient local.
+  dds::test::ChildProcess peer({VG_DDS_PEER_PATH, "screen-volatile", "odd"});
+  const auto deadline = Clock::now() + 10s;
+  while (listener.qos_problem().empty() && Clock::now() < deadline)
+    std::this_thread::sleep_for(20ms);
+  const std::string problem = listener.qos_problem();
+  EXPECT_NE(problem.find("vg/screen: incompatible QoS Durability"), std::string::npos) << problem;
+  EXPECT_NE(problem.find("offers volatile durability"), std::string::npos) << problem;
+}
+
 TEST(TrackerListener, StartsAgainAfterAStop) {
   InputQueue queue;
   TrackerListener listener(queue);
