@@ -46,6 +46,7 @@ set(VG_MODULES
   dds
   tracker/core
   tracker/graph
+  tracker/camera
   tracker/synth
   tracker/detect
   tracker/identify

@@ -8,7 +8,7 @@
 
 #include <benchmark/benchmark.h>
 
-#include "vg/pose4/camera.hpp"
+#include "vg/camera/camera_model.hpp"
 #include "vg/pose4/pinhole_model.hpp"
 #include "vg/pose4/thesis_model.hpp"
 #include "vg/protocol/mouse4d_protocol.hpp"
@@ -91,9 +91,8 @@ BENCHMARK(BM_ThesisRoi)->Unit(benchmark::kMicrosecond);
 
 // The pose alone, from two spot centres (no image work).
 void BM_PinholeSolveDistorted(benchmark::State& state) {
-  pose4::CameraModel c = pose4::camera_from_fov(640, 480, 0.6457718232379019);
-  c.distortion = {-0.2, 0, 0, 0, 0};
-  const pose4::PinholeModel m(c, 0.1);
+  const pose4::PinholeModel m(camera::from_fov(640, 480, 0.6457718232379019, {-0.2, 0, 0, 0, 0}),
+                              0.1);
   double u = 300;
   for (auto _ : state) {
     auto p = m.solve({u, 240}, {u + 95.6, 250});

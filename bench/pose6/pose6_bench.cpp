@@ -86,8 +86,7 @@ BENCHMARK(BM_AutocalPose4);
 
 void calibrated(benchmark::State& state, PlanarInit init, Refinement refinement) {
   const auto& f = frames();
-  CalibratedPoseSolver solver(CameraModel::create(f.camera.k, f.camera.dist).value(),
-                              {.init = init, .refinement = refinement});
+  CalibratedPoseSolver solver(f.camera.model(), {.init = init, .refinement = refinement});
   std::size_t i = 0;
   for (auto _ : state) {
     auto pose = solver.solve(f.six[i++ % f.six.size()]);

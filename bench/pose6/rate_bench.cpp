@@ -57,7 +57,7 @@ double cpu_seconds() {
 struct Clip {
   std::vector<Frame> frames;
   std::vector<synth::FrameTruth> truth;
-  calib::CameraModel camera;
+  camera::CameraModel camera;
   double peak_speed_m_s{0};
 };
 
@@ -69,9 +69,10 @@ Clip render_clip(int frames) {
   const synth::LissajousSpec l = device::test_scenes::hand_held_motion(frames, 0.04);
   s.motion = synth::lissajous_motion(l, frames);
   const synth::SyntheticCamera camera(s);
-  Clip clip;
-  clip.peak_speed_m_s = synth::lissajous_peak_speed(l, s.fps);
-  clip.camera = device::test_scenes::true_camera(s);
+  Clip clip{.frames = {},
+            .truth = {},
+            .camera = device::test_scenes::true_camera(s),
+            .peak_speed_m_s = synth::lissajous_peak_speed(l, s.fps)};
   for (int k = 0; k < frames; ++k) {
     synth::SyntheticFrame f = camera.render(k);
     clip.frames.push_back(Frame{f.image, k, f.truth.stamp_ns, "synthetic"});
@@ -206,8 +207,7 @@ std::vector<Stage> ours_stages(const Clip& clip, double seconds) {
                           b.centroid = *c;
                     },
                     n, seconds)});
-  const cv::Mat kmat(clip.camera.camera_matrix), dist(clip.camera.distortion, true);
-  const pose6::CameraModel cam = pose6::CameraModel::create(kmat, dist.reshape(1, 1)).value();
+  const camera::CameraModel& cam = clip.camera;
   identify::CameraHint hint{
       {clip.camera.cx(), clip.camera.cy()}, 0.5 * clip.camera.fx(), 2.0 * clip.camera.fx()};
   const identify::Identifier identifier(cfg.pattern, cfg.identify, hint);
@@ -260,8 +260,8 @@ struct Baseline {
 
   explicit Baseline(const Clip& c)
       : clip(c),
-        kmat(cv::Mat(c.camera.camera_matrix)),
-        dist(cv::Mat(c.camera.distortion, true).reshape(1, 1)),
+        kmat(cv::Mat(c.camera.camera_matrix())),
+        dist(c.camera.dist_coeffs()),
         identifier(cfg.pattern, cfg.identify,
                    identify::CameraHint{
                        {c.camera.cx(), c.camera.cy()}, 0.5 * c.camera.fx(), 2.0 * c.camera.fx()}) {}

@@ -8,8 +8,8 @@
 
 #include "board_renderer.hpp"
 #include "run_command.hpp"
-#include "vg/calib/camera_file.hpp"
-#include "vg/calib/distortion_check.hpp"
+#include "vg/camera/camera_file.hpp"
+#include "vg/camera/distortion_check.hpp"
 
 namespace vg::app {
 namespace {
@@ -17,19 +17,14 @@ namespace {
 using testing::quote;
 
 // A 640x480 pinhole camera with radial distortion k1 (fx = fy = f, centred).
-calib::CameraModel camera_640x480(double f, double k1) {
-  calib::CameraModel m;
-  m.camera_matrix = cv::Matx33d(f, 0, 320, 0, f, 240, 0, 0, 1);
-  m.distortion = {k1, 0, 0, 0, 0};
-  m.image_width = 640;
-  m.image_height = 480;
-  return m;
+camera::CameraModel camera_640x480(double f, double k1) {
+  return camera::CameraModel({f, f, 320, 240}, {640, 480}, {k1, 0, 0, 0, 0});
 }
 
 // One rendered 9x6 (25 mm) chessboard per pose {x, y, z (m), rx, ry, rz (deg)}, written to
 // dir/shots/view<N>.png.
 template <std::size_t N>
-void write_board_views(const calib::CameraModel& camera, const double (&poses)[N][6],
+void write_board_views(const camera::CameraModel& camera, const double (&poses)[N][6],
                        const std::filesystem::path& dir) {
   const calib::BoardSpec board{calib::BoardKind::Chessboard, 9, 6, 0.025};
   std::filesystem::create_directories(dir / "shots");
@@ -59,10 +54,10 @@ TEST(CalibrateE2E, FolderOfBoardImagesToCameraFileToTracker) {
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("RMS reprojection error"), std::string::npos) << r.out;
   EXPECT_NE(r.err.find("zz-blank.png: no board, skipped"), std::string::npos) << r.err;
-  const calib::CameraModel m = calib::read_camera_file(cam.string());
+  const camera::CameraModel m = camera::read_camera_file(cam.string());
   EXPECT_NEAR(m.fx(), 600, 3.0);
   EXPECT_NEAR(m.fy(), 600, 3.0);
-  EXPECT_NEAR(m.distortion[0], -0.2, 0.02);
+  EXPECT_NEAR(m.distortion()[0], -0.2, 0.02);
 
   // The same camera file drives the tracker (640x480 synthetic frames).
   const auto t = testing::run_command(
@@ -94,8 +89,8 @@ TEST(CalibrateE2E, AFitThatIsNoUsableLensIsRefusedAndNothingWritten) {
   // vg-calibrate must refuse it too, exit 4, and write nothing.
   const auto dir =
       std::filesystem::temp_directory_path() / ("vg-calib-e2e-fold-" + std::to_string(::getpid()));
-  const calib::CameraModel wide = camera_640x480(320, -0.2);
-  ASSERT_TRUE(calib::distortion_problem(wide));  // the lens itself fails the check
+  const camera::CameraModel wide = camera_640x480(320, -0.2);
+  ASSERT_TRUE(camera::distortion_problem(wide));  // the lens itself fails the check
   const double views[][6] = {{0, 0, 0.3, 0, 0, 0},           {-0.12, -0.08, 0.3, 25, -20, 5},
                              {0.12, -0.08, 0.3, 20, 25, -8}, {-0.12, 0.08, 0.3, -25, -20, 10},
                              {0.12, 0.08, 0.3, -20, 25, -5}, {0, 0, 0.35, 0, 35, 90},

@@ -34,7 +34,7 @@ filter::OneEuroPoseParams params_under_test() {
 }
 
 CalibratedPoseSolver solver_for(const testing::SyntheticCamera& synth) {
-  return CalibratedPoseSolver(CameraModel::create(synth.k, synth.dist).value());
+  return CalibratedPoseSolver(synth.model());
 }
 
 filter::PoseSample to_sample(const Pose6& pose, Nanos stamp) {

@@ -60,7 +60,7 @@ struct ProtocolRun {
 ProtocolRun run(Mode mode, double k1, std::uint32_t seed) {
   const auto synth = testing::SyntheticCamera::thesis(k1);
   std::mt19937 rng(seed);
-  CalibratedPoseSolver calibrated(CameraModel::create(synth.k, synth.dist).value());
+  CalibratedPoseSolver calibrated(synth.model());
   auto autocal_options = AutocalPoseSolver::options_for_image(synth.width, synth.height);
   // VG_CENTRE_R overrides the centre weighting radius of the focal estimate (0: off).
   if (const char* r = std::getenv("VG_CENTRE_R")) {

@@ -12,8 +12,8 @@
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
 
+#include "vg/camera/camera_model.hpp"
 #include "vg/pose6/calibrated_pose_solver.hpp"
-#include "vg/pose6/camera_model.hpp"
 #include "vg/pose6/focal.hpp"
 #include "vg/pose6/homography.hpp"
 #include "vg/pose6/rotation.hpp"
@@ -40,16 +40,15 @@ class Zhang : public ::testing::Test {
     if (!data_) GTEST_SKIP() << "Zhang's data set not available: " << why_;
   }
 
-  static CameraModel camera() {
+  static camera::CameraModel camera() {
     const auto& c = data_->calibration;
-    const cv::Mat k = (cv::Mat_<double>(3, 3) << c.alpha, c.gamma, c.u0, 0, c.beta, c.v0, 0, 0, 1);
-    const cv::Mat dist = (cv::Mat_<double>(1, 4) << c.k1, c.k2, 0, 0);
-    return CameraModel::create(k, dist).value();
+    return camera::CameraModel({c.alpha, c.beta, c.u0, c.v0, c.gamma}, {640, 480},
+                               {c.k1, c.k2, 0, 0});
   }
 
   // The measured corners with Zhang's distortion removed, back in (ideal) pixels.
   static std::vector<Eigen::Vector2d> undistorted_px(int view) {
-    const CameraModel cam = camera();
+    const camera::CameraModel cam = camera();
     std::vector<Eigen::Vector2d> out;
     for (const auto& n : cam.undistort_normalised(data_->image[static_cast<std::size_t>(view)])) {
       out.push_back((cam.k() * n.homogeneous()).hnormalized());

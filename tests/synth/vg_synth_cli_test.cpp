@@ -87,7 +87,7 @@ TEST_F(VgSynthCli, WritesImagesTruthAndCameraThatMatchTheLibrary) {
   cv::Mat K;
   fs_cam["camera_matrix"] >> K;
   EXPECT_EQ(static_cast<int>(fs_cam["image_width"]), 640);
-  EXPECT_NEAR(cv::norm(K, cv::Mat(scene.camera.camera_matrix)), 0.0, 1e-9);
+  EXPECT_NEAR(cv::norm(K, cv::Mat(scene.camera.camera_matrix())), 0.0, 1e-9);
 }
 
 TEST_F(VgSynthCli, FlagsChangeTheScene) {

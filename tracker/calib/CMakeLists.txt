@@ -1,16 +1,11 @@
-# vg_calib: camera model, camera file (OpenCV / ROS YAML) and OpenCV calibration;
-# vg-calibrate: the calibration command.
-find_package(yaml-cpp REQUIRED)
-
+# vg_calib: OpenCV calibration (Zhang's method) from chessboard or circle-grid views;
+# vg-calibrate: the calibration command, writing the camera file (vg_camera).
 vg_add_library(vg_calib
   SOURCES
-    src/camera_model.cpp
-    src/camera_file.cpp
-    src/distortion_check.cpp
     src/calibration_board.cpp
     src/calibrator.cpp
-  PUBLIC_LIBS vg_core opencv_core
-  PRIVATE_LIBS opencv_calib3d opencv_imgproc yaml-cpp)
+  PUBLIC_LIBS vg_core vg_camera opencv_core
+  PRIVATE_LIBS opencv_calib3d opencv_imgproc)
 
 # vg_capture is defined after this folder; CMake resolves the name at generate time.
 if(TRUE)
@@ -27,7 +22,6 @@ if(VG_BUILD_TESTS)
   vg_set_warnings(vg_calib_board_renderer)
   vg_add_gtest(vg_calib_test
     SOURCES
-      test/camera_file_test.cpp
       test/calibrator_test.cpp
       test/zhang_data_test.cpp
     LIBS vg_calib_board_renderer

@@ -12,11 +12,10 @@ vg_add_library(vg_pose6
     src/focal_estimator.cpp
     src/homography_pose.cpp
     src/autocal_pose_solver.cpp
-    src/camera_model.cpp
     src/calibrated_pose_solver.cpp
     src/ippe.cpp
     src/pose_refinement.cpp
-  PUBLIC_LIBS vg_core Eigen3::Eigen opencv_core opencv_calib3d
+  PUBLIC_LIBS vg_core vg_camera Eigen3::Eigen opencv_core opencv_calib3d
   PRIVATE_LIBS nlohmann_json::nlohmann_json)
 
 vg_add_gtest(vg_pose6_unit_test
@@ -24,7 +23,6 @@ vg_add_gtest(vg_pose6_unit_test
     test/homography_test.cpp
     test/rotation_test.cpp
     test/focal_test.cpp
-    test/camera_model_test.cpp
     test/calibrated_pose_test.cpp
     test/autocal_pose_test.cpp
     test/robustness_test.cpp

@@ -1,7 +1,6 @@
 # vg_synth: the synthetic camera (virtual measurement table and ground truth). No DDS, no VTK.
 vg_add_library(vg_synth
   SOURCES
-    src/camera_model.cpp
     src/frame_truth.cpp
     src/led_device.cpp
     src/motion.cpp
@@ -15,14 +14,14 @@ vg_add_library(vg_synth
     src/spot_crb.cpp
     src/spot_renderer.cpp
     src/synthetic_camera.cpp
-  PUBLIC_LIBS vg_core opencv_core Eigen3::Eigen nlohmann_json::nlohmann_json
+  PUBLIC_LIBS vg_core vg_camera opencv_core Eigen3::Eigen nlohmann_json::nlohmann_json
 )
 
 if(VG_BUILD_TESTS)
   vg_add_gtest(vg_synth_test
     SOURCES
-      test/camera_model_test.cpp
       test/motion_test.cpp
+      test/pose_test.cpp
       test/spot_crb_test.cpp
       test/spot_renderer_test.cpp
       test/synthetic_camera_test.cpp
@@ -40,10 +39,6 @@ vg_set_warnings(vg-synth)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/../identify/CMakeLists.txt)
   target_link_libraries(vg-synth PRIVATE vg_identify)  # --device-file
   target_compile_definitions(vg-synth PRIVATE VG_SYNTH_HAS_IDENTIFY)
-endif()
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/../calib/CMakeLists.txt)
-  target_link_libraries(vg-synth PRIVATE vg_calib)  # the camera.yaml it writes is one vg-tracker reads
-  target_compile_definitions(vg-synth PRIVATE VG_SYNTH_HAS_CALIB)
 endif()
 
 # vg_synth_source: the synthetic camera as a graph frame source ("synthetic:NAME"); separate so

@@ -4,16 +4,16 @@
 #include "mouse4d_pipeline.hpp"
 #include "mouse6d_pipeline.hpp"
 #include "processor_pipeline.hpp"
-#include "vg/calib/camera_file.hpp"
+#include "vg/camera/camera_file.hpp"
 
 namespace vg::app {
 
 device::CameraSource camera_source(const DeviceOptions& device) {
   if (device.camera_file.empty()) return device::CameraSource::from_fov(device.fov_deg);
   try {
-    return device::CameraSource::from_model(calib::read_camera_file(device.camera_file),
+    return device::CameraSource::from_model(camera::read_camera_file(device.camera_file),
                                             device.camera_file);
-  } catch (const calib::CameraFileError& e) {
+  } catch (const camera::CameraFileError& e) {
     throw InputError(e.what());
   }
 }

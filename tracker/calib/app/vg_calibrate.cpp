@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <numbers>
+#include <optional>
 
 // GCC 12 reports a false "potential null pointer dereference" inside CLI11's inline helpers.
 #pragma GCC diagnostic push
@@ -16,8 +18,8 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "vg/calib/calibrator.hpp"
-#include "vg/calib/camera_file.hpp"
-#include "vg/calib/distortion_check.hpp"
+#include "vg/camera/camera_file.hpp"
+#include "vg/camera/distortion_check.hpp"
 #include "vg/capture/v4l2_camera.hpp"
 
 namespace {
@@ -144,34 +146,35 @@ failed, 5 output not writable.)");
     return kInput;
   }
 
-  vg::calib::CalibrationResult result;
+  std::optional<vg::calib::CalibrationResult> calibrated;
   try {
-    result = calibrator.calibrate(options);
+    calibrated = calibrator.calibrate(options);
   } catch (const std::exception& e) {
     std::cerr << "vg-calibrate: " << e.what() << '\n';
     return kCalibration;
   }
+  const vg::calib::CalibrationResult& result = *calibrated;
   for (std::size_t i = 0; i < result.per_view_rms_px.size(); ++i)
     std::printf("%s: reprojection error %.3f px\n", result.view_names[i].c_str(),
                 result.per_view_rms_px[i]);
   const auto& m = result.model;
   std::printf("fx %.3f fy %.3f cx %.3f cy %.3f (horizontal FOV %.2f deg)\n", m.fx(), m.fy(), m.cx(),
-              m.cy(), m.horizontal_fov_deg());
+              m.cy(), m.horizontal_fov_rad() * 180.0 / std::numbers::pi);
   std::printf("distortion");
-  for (double d : m.distortion) std::printf(" %.5f", d);
+  for (double d : m.distortion()) std::printf(" %.5f", d);
   std::printf("\nRMS reprojection error %.3f px over %zu views\n", result.rms_px,
               result.per_view_rms_px.size());
   // vg-tracker would refuse such a file; too few views or none near the corners give one.
-  if (const auto problem = vg::calib::distortion_problem(m)) {
+  if (const auto problem = vg::camera::distortion_problem(m)) {
     std::cerr << "vg-calibrate: the fit is no real lens, nothing written: " << *problem
               << " (take more views, with the board also near the image corners)\n";
     return kCalibration;
   }
   try {
-    vg::calib::write_camera_file(
+    vg::camera::write_camera_file(
         output, m,
-        vg::calib::CalibrationInfo{result.rms_px, static_cast<int>(result.per_view_rms_px.size()),
-                                   board.describe()});
+        vg::camera::CalibrationInfo{result.rms_px, static_cast<int>(result.per_view_rms_px.size()),
+                                    board.describe()});
   } catch (const std::exception& e) {
     std::cerr << "vg-calibrate: " << e.what() << '\n';
     return kOutput;

@@ -44,17 +44,21 @@ CalibrationResult calibrate_from_points(const std::vector<std::vector<cv::Point3
   cv::Mat k = cv::Mat::eye(3, 3, CV_64F);
   cv::Mat dist;
   std::vector<cv::Mat> rvecs, tvecs;
-  CalibrationResult result;
+  double rms_px = 0;
   try {
-    result.rms_px =
+    rms_px =
         cv::calibrateCamera(object_points, image_points, image_size, k, dist, rvecs, tvecs, flags);
   } catch (const cv::Exception& e) {
     throw CalibrationError(std::string("OpenCV calibration failed: ") + e.err);
   }
-  result.model.camera_matrix = cv::Matx33d(k);
-  result.model.distortion.assign(dist.begin<double>(), dist.end<double>());
-  result.model.image_width = image_size.width;
-  result.model.image_height = image_size.height;
+  CalibrationResult result = [&] {
+    try {
+      return CalibrationResult{
+          camera::CameraModel::from_opencv(k, dist, image_size), rms_px, {}, {}};
+    } catch (const camera::CameraError& e) {
+      throw CalibrationError(std::string("OpenCV calibration gave no camera: ") + e.what());
+    }
+  }();
   for (std::size_t i = 0; i < image_points.size(); ++i) {
     std::vector<cv::Point2f> projected;
     cv::projectPoints(object_points[i], rvecs[i], tvecs[i], k, dist, projected);

@@ -33,17 +33,17 @@ std::vector<cv::Point> project_quad(const std::vector<cv::Point3d>& corners, con
 
 }  // namespace
 
-cv::Mat render_chessboard(const CameraModel& camera, const BoardSpec& board, const cv::Vec3d& rvec,
-                          const cv::Vec3d& tvec) {
+cv::Mat render_chessboard(const camera::CameraModel& camera, const BoardSpec& board,
+                          const cv::Vec3d& rvec, const cv::Vec3d& tvec) {
   // High-res pixel X maps to low-res (X + 0.5) / s - 0.5.
-  cv::Mat k(camera.camera_matrix);
+  cv::Mat k(camera.camera_matrix());
   k.at<double>(0, 0) *= kSuper;
   k.at<double>(1, 1) *= kSuper;
   k.at<double>(0, 1) *= kSuper;
   k.at<double>(0, 2) = (camera.cx() + 0.5) * kSuper - 0.5;
   k.at<double>(1, 2) = (camera.cy() + 0.5) * kSuper - 0.5;
-  const cv::Mat dist(camera.distortion, true);
-  cv::Mat hi(camera.image_height * kSuper, camera.image_width * kSuper, CV_8UC1, cv::Scalar(70));
+  const cv::Mat dist(camera.distortion(), true);
+  cv::Mat hi(camera.height() * kSuper, camera.width() * kSuper, CV_8UC1, cv::Scalar(70));
   const double p = board.pitch_m;
   auto quad = [&](double x0, double y0, double x1, double y1) {
     return std::vector<cv::Point3d>{{x0, y0, 0}, {x1, y0, 0}, {x1, y1, 0}, {x0, y1, 0}};

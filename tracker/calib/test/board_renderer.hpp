@@ -5,12 +5,12 @@
 #include <opencv2/core.hpp>
 
 #include "vg/calib/calibration_board.hpp"
-#include "vg/calib/camera_model.hpp"
+#include "vg/camera/camera_model.hpp"
 
 namespace vg::calib::testing {
 
-cv::Mat render_chessboard(const CameraModel& camera, const BoardSpec& board, const cv::Vec3d& rvec,
-                          const cv::Vec3d& tvec);
+cv::Mat render_chessboard(const camera::CameraModel& camera, const BoardSpec& board,
+                          const cv::Vec3d& rvec, const cv::Vec3d& tvec);
 
 // rvec/tvec placing the board's centre at `centre_m` with rotation Rx(rx) Ry(ry) Rz(rz), degrees.
 void board_pose(const BoardSpec& board, const cv::Vec3d& centre_m, double rx_deg, double ry_deg,

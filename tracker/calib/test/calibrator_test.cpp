@@ -7,13 +7,8 @@
 namespace vg::calib {
 namespace {
 
-CameraModel truth() {
-  CameraModel m;
-  m.camera_matrix = cv::Matx33d(620, 0, 322.5, 0, 612, 236.0, 0, 0, 1);
-  m.distortion = {-0.2, 0, 0, 0, 0};
-  m.image_width = 640;
-  m.image_height = 480;
-  return m;
+camera::CameraModel truth() {
+  return camera::CameraModel({620, 612, 322.5, 236.0}, {640, 480}, {-0.2, 0, 0, 0, 0});
 }
 
 struct View {
@@ -30,7 +25,7 @@ const View kViews[] = {
 };
 
 TEST(Calibrator, RecoversKnownIntrinsicsFromSyntheticRenders) {
-  const CameraModel camera = truth();
+  const camera::CameraModel camera = truth();
   const BoardSpec board{BoardKind::Chessboard, 9, 6, 0.03};
   Calibrator calibrator(board);
   int n = 0;
@@ -44,16 +39,16 @@ TEST(Calibrator, RecoversKnownIntrinsicsFromSyntheticRenders) {
   const CalibrationResult r = calibrator.calibrate();
   EXPECT_NEAR(r.model.fx(), camera.fx(), 0.005 * camera.fx());
   EXPECT_NEAR(r.model.fy(), camera.fy(), 0.005 * camera.fy());
-  ASSERT_GE(r.model.distortion.size(), 1u);
-  EXPECT_NEAR(r.model.distortion[0], -0.2, 0.02);
+  ASSERT_GE(r.model.distortion().size(), 1u);
+  EXPECT_NEAR(r.model.distortion()[0], -0.2, 0.02);
   EXPECT_NEAR(r.model.cx(), camera.cx(), 3.0);
   EXPECT_NEAR(r.model.cy(), camera.cy(), 3.0);
   EXPECT_LT(r.rms_px, 0.3);
   EXPECT_EQ(r.per_view_rms_px.size(), calibrator.views());
-  EXPECT_EQ(r.model.image_width, 640);
+  EXPECT_EQ(r.model.width(), 640);
   RecordProperty("fx", std::to_string(r.model.fx()));
   std::printf("recovered fx %.2f fy %.2f cx %.2f cy %.2f k1 %.4f rms %.3f px\n", r.model.fx(),
-              r.model.fy(), r.model.cx(), r.model.cy(), r.model.distortion[0], r.rms_px);
+              r.model.fy(), r.model.cx(), r.model.cy(), r.model.distortion()[0], r.rms_px);
 }
 
 TEST(Calibrator, ImageWithoutBoardIsNotUsed) {

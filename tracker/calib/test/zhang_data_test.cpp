@@ -6,7 +6,7 @@
 #include <fstream>
 
 #include "vg/calib/calibrator.hpp"
-#include "vg/calib/distortion_check.hpp"
+#include "vg/camera/distortion_check.hpp"
 
 namespace vg::calib {
 namespace {
@@ -40,13 +40,13 @@ TEST(ZhangData, OpenCvCalibrationMatchesThePublishedIntrinsics) {
   options.zero_tangential = true;
   const CalibrationResult r = calibrate_from_points(object, image, {640, 480}, options);
   std::printf("Zhang data: fx %.2f fy %.2f u0 %.2f v0 %.2f k1 %.4f k2 %.4f rms %.3f px\n",
-              r.model.fx(), r.model.fy(), r.model.cx(), r.model.cy(), r.model.distortion[0],
-              r.model.distortion[1], r.rms_px);
+              r.model.fx(), r.model.fy(), r.model.cx(), r.model.cy(), r.model.distortion()[0],
+              r.model.distortion()[1], r.rms_px);
   EXPECT_NEAR(r.model.fx(), 832.5, 0.01 * 832.5);
   EXPECT_NEAR(r.model.fy(), 832.53, 0.01 * 832.53);
   EXPECT_NEAR(r.model.cx(), 303.959, 3.0);
   EXPECT_NEAR(r.model.cy(), 206.585, 3.0);
-  EXPECT_NEAR(r.model.distortion[0], -0.228601, 0.02);
+  EXPECT_NEAR(r.model.distortion()[0], -0.228601, 0.02);
   EXPECT_LT(r.rms_px, 0.5);  // README: the published values reproduce the data to ~0.34 px
   // A real lens as OpenCV fits it passes the camera file's distortion checks.
   EXPECT_EQ(distortion_problem(r.model), std::nullopt);

@@ -40,15 +40,10 @@ Mouse4dProcessor::Mouse4dProcessor(CameraSource camera, Mouse4dProcessing config
 void Mouse4dProcessor::ensure_model(int width, int height) {
   if (!camera_ || width <= 0 || height <= 0 || (estimator_ && width == width_ && height == height_))
     return;
-  const calib::CameraModel cam = camera_for_frame(*camera_, width, height);
+  const camera::CameraModel cam = camera_for_frame(*camera_, width, height);
   std::shared_ptr<const pose4::Pose4Model> model;
   if (camera_->calibrated) {
-    pose4::CameraModel pc;
-    pc.width = width;
-    pc.height = height;
-    pc.camera_matrix = cam.camera_matrix;
-    pc.distortion = cam.distortion;
-    model = std::make_shared<pose4::PinholeModel>(pc, config_.device.baseline_m);
+    model = std::make_shared<pose4::PinholeModel>(cam, config_.device.baseline_m);
   } else {
     // Thesis eq. 4.1.1-4.1.3: only the horizontal FOV is known.
     model = std::make_shared<pose4::ThesisModel>(

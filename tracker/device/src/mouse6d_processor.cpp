@@ -34,21 +34,15 @@ Mouse6dProcessor::Mouse6dProcessor(CameraSource camera, Mouse6dProcessing config
 
 void Mouse6dProcessor::ensure_camera(int width, int height) {
   if (width <= 0 || height <= 0) return;
-  if (camera_ && camera_->image_width == width && camera_->image_height == height) return;
-  calib::CameraModel cam = camera_for_frame(camera_source_, width, height);
-  cam.image_width = width;
-  cam.image_height = height;
+  if (camera_ && camera_->width() == width && camera_->height() == height) return;
+  const camera::CameraModel cam = camera_for_frame(camera_source_, width, height);
   identify::CameraHint hint;
   hint.principal_point = {cam.cx(), cam.cy()};
   const double f = 0.5 * (cam.fx() + cam.fy());
   hint.min_focal_px = config_.min_focal_factor * f;
   hint.max_focal_px = config_.max_focal_factor * f;
   identifier_ = std::make_unique<identify::Identifier>(config_.pattern, config_.identify, hint);
-  k_ = cv::Mat(cam.camera_matrix, true);
-  dist_ = cam.distortion.empty() ? cv::Mat() : cv::Mat(cam.distortion, true).reshape(1, 1);
-  auto model = pose6::CameraModel::create(k_, dist_);
-  if (!model) throw DeviceError("camera model: " + model.error());
-  solver_ = std::make_unique<pose6::CalibratedPoseSolver>(model.value(), config_.calibrated);
+  solver_ = std::make_unique<pose6::CalibratedPoseSolver>(cam, config_.calibrated);
   if (config_.autocal)
     autocal_ = std::make_unique<pose6::AutocalPoseSolver>(
         config_.autocal_options ? *config_.autocal_options
@@ -256,11 +250,11 @@ identify::Identification Mouse6dProcessor::identify_blobs(
   px_scratch_.resize(blobs.size());
   ideal_scratch_.resize(blobs.size());
   if (!solver_) return identifier_->identify(blobs, expected_);
-  const pose6::CameraModel& camera = solver_->camera();
+  const camera::CameraModel& camera = solver_->camera();
   for (std::size_t i = 0; i < blobs.size(); ++i)
     px_scratch_[i] = {blobs[i].centroid.x, blobs[i].centroid.y};
   camera.undistort_normalised(px_scratch_, ideal_scratch_);
-  if (dist_.empty() || blobs.empty()) return identifier_->identify(blobs, expected_);
+  if (camera.distortion().empty() || blobs.empty()) return identifier_->identify(blobs, expected_);
   // Identification's rigidity test assumes a pinhole: give it undistorted pixels (as
   // cv::undistortPoints(..., P = K) would, through the solver's camera model).
   undistorted_scratch_ = blobs;
@@ -298,7 +292,7 @@ pose6::Correspondences Mouse6dProcessor::correspondences(const identify::Identif
 
 std::array<cv::Point2d, 4> Mouse6dProcessor::project_axes(const pose6::Pose6& p) const {
   const double len = config_.axes_length_m;
-  const pose6::CameraModel& camera = solver_->camera();  // k_ and dist_
+  const camera::CameraModel& camera = solver_->camera();
   std::array<cv::Point2d, 4> out;
   const std::array<Eigen::Vector3d, 4> axes{Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(len, 0, 0),
                                             Eigen::Vector3d(0, len, 0), Eigen::Vector3d(0, 0, len)};

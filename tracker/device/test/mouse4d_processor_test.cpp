@@ -66,7 +66,7 @@ TEST(Mouse4dProcessor, BadImagesAreLostNotErrors) {
 }
 
 TEST(Mouse4dProcessor, CalibratedCameraForAnotherSizeIsADeviceError) {
-  calib::CameraModel cam = calib::camera_from_fov(37, 320, 240);
+  const camera::CameraModel cam = camera::from_fov(320, 240, 37 * std::numbers::pi / 180);
   Mouse4dProcessor p(CameraSource::from_model(cam, "cam.yaml"), default_mouse4d_processing());
   EXPECT_THROW(p.process(frame_of(render_at(0, 0, 1, 0), 0, 0)), DeviceError);
 }

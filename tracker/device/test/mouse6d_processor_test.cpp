@@ -12,7 +12,7 @@ namespace {
 synth::Scene static_scene(std::vector<double> distortion, bool trigger_from = false) {
   synth::Scene s = synth::make_scene(
       "mouse6d-static",
-      synth::camera_from_hfov(640, 480, 37.0 * 3.14159265358979323846 / 180.0, distortion));
+      camera::from_fov(640, 480, 37.0 * 3.14159265358979323846 / 180.0, distortion));
   const synth::Pose pose = synth::Pose::from_euler_deg(15, -10, 20, {0.01, -0.01, 0.3});
   if (trigger_from) {
     // Button up for frames 0-4, pressed from frame 5 on.
@@ -101,8 +101,9 @@ TEST(Mouse6dProcessor, BadImagesAreLostNotErrors) {
 }
 
 TEST(Mouse6dProcessor, CalibratedCameraForAnotherSizeIsADeviceError) {
-  Mouse6dProcessor p(CameraSource::from_model(calib::camera_from_fov(37, 320, 240), "c.yaml"),
-                     default_mouse6d_processing());
+  Mouse6dProcessor p(
+      CameraSource::from_model(camera::from_fov(320, 240, 37 * std::numbers::pi / 180), "c.yaml"),
+      default_mouse6d_processing());
   Frame f;
   f.image = cv::Mat::zeros(480, 640, CV_8UC1);
   EXPECT_THROW(p.process(f), DeviceError);

@@ -6,21 +6,14 @@
 #include <numbers>
 #include <vector>
 
-#include "vg/calib/camera_model.hpp"
+#include "vg/camera/camera_model.hpp"
 #include "vg/core/frame.hpp"
 #include "vg/synth/synthetic_camera.hpp"
 
 namespace vg::device::test_scenes {
 
 // The scene's true camera, as a perfect calibration file would give it.
-inline calib::CameraModel true_camera(const synth::Scene& s) {
-  calib::CameraModel c;
-  c.camera_matrix = s.camera.camera_matrix;
-  c.distortion = s.camera.distortion;
-  c.image_width = s.camera.width;
-  c.image_height = s.camera.height;
-  return c;
-}
+inline camera::CameraModel true_camera(const synth::Scene& s) { return s.camera; }
 
 // Frame k of a synthetic camera, with its capture stamp.
 inline Frame frame_of(const synth::SyntheticCamera& camera, std::int64_t k) {
@@ -32,7 +25,7 @@ inline Frame frame_of(const synth::SyntheticCamera& camera, std::int64_t k) {
 // 6-DOF device, no motion yet.
 inline synth::Scene thesis_camera_scene() {
   synth::Scene s;
-  s.camera = synth::camera_from_hfov(640, 480, 37.0 * std::numbers::pi / 180.0, {-0.2, 0, 0, 0, 0});
+  s.camera = camera::from_fov(640, 480, 37.0 * std::numbers::pi / 180.0, {-0.2, 0, 0, 0, 0});
   s.sensor.read_noise_dn = 2.0;
   s.device = synth::mouse6d_device();
   return s;

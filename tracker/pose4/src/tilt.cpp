@@ -7,9 +7,9 @@
 
 namespace vg::pose4 {
 
-std::pair<cv::Point2d, cv::Point2d> project_device(const CameraModel& camera, double baseline_m,
-                                                   cv::Vec3d position_m, double roll_rad,
-                                                   double yaw_rad) {
+std::pair<cv::Point2d, cv::Point2d> project_device(const camera::CameraModel& camera,
+                                                   double baseline_m, cv::Vec3d position_m,
+                                                   double roll_rad, double yaw_rad) {
   const double h = baseline_m / 2;
   // R = Rz(roll) Ry(yaw) applied to (+-h, 0, 0).
   const cv::Vec3d dir(std::cos(roll_rad) * std::cos(yaw_rad),
@@ -17,12 +17,12 @@ std::pair<cv::Point2d, cv::Point2d> project_device(const CameraModel& camera, do
   std::vector<cv::Point3d> pts{cv::Point3d(position_m - h * dir),
                                cv::Point3d(position_m + h * dir)};
   std::vector<cv::Point2d> img;
-  cv::projectPoints(pts, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0), cv::Mat(camera.camera_matrix),
-                    camera.distortion.empty() ? cv::Mat() : cv::Mat(camera.distortion), img);
+  cv::projectPoints(pts, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0), cv::Mat(camera.camera_matrix()),
+                    camera.dist_coeffs(), img);
   return {img[0], img[1]};
 }
 
-std::vector<TiltError> tilt_error_curve(const Pose4Model& model, const CameraModel& camera,
+std::vector<TiltError> tilt_error_curve(const Pose4Model& model, const camera::CameraModel& camera,
                                         double baseline_m, cv::Vec3d position_m,
                                         const std::vector<double>& yaws_rad) {
   std::vector<TiltError> out;

@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "vg/pose4/camera.hpp"
+#include "vg/camera/camera_model.hpp"
 #include "vg/pose4/fov.hpp"
 #include "vg/pose4/pinhole_model.hpp"
 #include "vg/pose4/thesis_model.hpp"
@@ -50,7 +50,7 @@ TEST(Fov, RefusesUnusableSamples) {
 }
 
 TEST(Tilt, DepthErrorFollowsTheForeshortening) {
-  const CameraModel cam = camera_from_fov(640, 480, 37 * kDeg);
+  const camera::CameraModel cam = camera::from_fov(640, 480, 37 * kDeg);
   const PinholeModel model(cam, kB);
   std::vector<double> yaws;
   for (int deg = 0; deg <= 60; deg += 10) yaws.push_back(deg * kDeg);

@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "vg/pose4/camera.hpp"
+#include "vg/camera/camera_model.hpp"
 #include "vg/pose4/pinhole_model.hpp"
 #include "vg/pose4/pose4_estimator.hpp"
 #include "vg/pose4/tilt.hpp"
@@ -18,7 +18,7 @@ constexpr double kB = 0.100;
 
 class EstimatorTest : public ::testing::Test {
  protected:
-  CameraModel cam = camera_from_fov(640, 480, 37 * kDeg);
+  camera::CameraModel cam = camera::from_fov(640, 480, 37 * kDeg);
   std::shared_ptr<const Pose4Model> model = std::make_shared<PinholeModel>(cam, kB);
 
   std::vector<Spot> device_spots(cv::Vec3d pos, double roll, double area_a = 20,
@@ -156,7 +156,7 @@ TEST_F(EstimatorTest, KnownLedSizeRevealsTilt) {
 }
 
 TEST(Pose4Estimator, RejectsInconsistentConfiguration) {
-  const auto model = std::make_shared<PinholeModel>(camera_from_fov(640, 480, 0.6), kB);
+  const auto model = std::make_shared<PinholeModel>(camera::from_fov(640, 480, 0.6), kB);
   PlausibilityRules rules;
   rules.min_depth_m = 2;
   rules.max_depth_m = 1;

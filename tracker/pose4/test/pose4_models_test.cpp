@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-#include "vg/pose4/camera.hpp"
+#include "vg/camera/camera_model.hpp"
 #include "vg/pose4/pinhole_model.hpp"
 #include "vg/pose4/thesis_model.hpp"
 #include "vg/pose4/tilt.hpp"
@@ -14,14 +14,12 @@ namespace {
 constexpr double kDeg = std::numbers::pi / 180;
 constexpr double kB = 0.100;
 
-CameraModel distorted_camera() {
-  CameraModel c = camera_from_fov(640, 480, 37 * kDeg);
-  c.distortion = {-0.2, 0, 0, 0, 0};
-  return c;
+camera::CameraModel distorted_camera() {
+  return camera::from_fov(640, 480, 37 * kDeg, {-0.2, 0, 0, 0, 0});
 }
 
 TEST(ThesisModel, ExactOnAnIdealLensForAPerpendicularDevice) {
-  const CameraModel cam = camera_from_fov(640, 480, 37 * kDeg);
+  const camera::CameraModel cam = camera::from_fov(640, 480, 37 * kDeg);
   const ThesisModel model(640, 480, 37 * kDeg, kB);
   for (double x : {-0.3, 0.0, 0.25})
     for (double y : {-0.2, 0.0, 0.15})
@@ -49,7 +47,7 @@ TEST(ThesisModel, Eq413GivesTheKnownDepth) {
 }
 
 TEST(ThesisModel, IsBiasedOnADistortedLens) {
-  const CameraModel cam = distorted_camera();
+  const camera::CameraModel cam = distorted_camera();
   const ThesisModel model(640, 480, 37 * kDeg, kB);
   const auto [a, b] = project_device(cam, kB, {0.25, 0.15, 1.0}, 0.0, 0.0);
   const auto p = model.solve(a, b);
@@ -58,7 +56,7 @@ TEST(ThesisModel, IsBiasedOnADistortedLens) {
 }
 
 TEST(PinholeModel, UndistortsAndRecoversThePoseOnADistortedLens) {
-  const CameraModel cam = distorted_camera();
+  const camera::CameraModel cam = distorted_camera();
   const PinholeModel model(cam, kB);
   for (double x : {-0.3, 0.0, 0.3})
     for (double y : {-0.22, 0.0, 0.2})
@@ -84,13 +82,15 @@ TEST(Models, RejectBadParameters) {
   EXPECT_THROW(ThesisModel(0, 480, 37 * kDeg, kB), std::invalid_argument);
   EXPECT_THROW(ThesisModel(640, 480, 0.0, kB), std::invalid_argument);
   EXPECT_THROW(ThesisModel(640, 480, 37 * kDeg, -1), std::invalid_argument);
-  CameraModel bad = distorted_camera();
-  bad.camera_matrix(0, 0) = 0;
-  EXPECT_THROW(PinholeModel(bad, kB), std::invalid_argument);
-  CameraModel odd = distorted_camera();
-  odd.distortion = {0.1, 0.2, 0.3};
-  EXPECT_THROW(PinholeModel(odd, kB), std::invalid_argument);
-  EXPECT_THROW(camera_from_fov(640, 480, 4.0), std::invalid_argument);
+  // The camera itself refuses a zero focal length or a distortion vector of odd length.
+  const camera::Intrinsics k = distorted_camera().intrinsics();
+  EXPECT_THROW(
+      PinholeModel(camera::CameraModel({0, k.fy, k.cx, k.cy}, {640, 480}, {-0.2, 0, 0, 0, 0}), kB),
+      std::invalid_argument);
+  EXPECT_THROW(PinholeModel(camera::CameraModel(k, {640, 480}, {0.1, 0.2, 0.3}), kB),
+               std::invalid_argument);
+  EXPECT_THROW(PinholeModel(distorted_camera(), 0.0), std::invalid_argument);
+  EXPECT_THROW(camera::from_fov(640, 480, 4.0), std::invalid_argument);
 }
 
 }  // namespace

@@ -34,7 +34,8 @@ Eigen::Vector3d to_eigen(const cv::Vec3d& v) { return {v[0], v[1], v[2]}; }
 
 }  // namespace
 
-CalibratedPoseSolver::CalibratedPoseSolver(CameraModel camera, CalibratedPoseOptions options)
+CalibratedPoseSolver::CalibratedPoseSolver(camera::CameraModel camera,
+                                           CalibratedPoseOptions options)
     : camera_(std::move(camera)), options_(options) {}
 
 namespace {

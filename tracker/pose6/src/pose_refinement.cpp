@@ -16,7 +16,7 @@ using Matrix6 = Eigen::Matrix<double, 6, 6>;
 using Vector6 = Eigen::Matrix<double, 6, 1>;
 
 // Sum of squared pixel residuals; infinity when a point is behind the camera.
-double cost_of(const CameraModel& camera, std::span<const Eigen::Vector2d> model,
+double cost_of(const camera::CameraModel& camera, std::span<const Eigen::Vector2d> model,
                std::span<const Eigen::Vector2d> image, const Eigen::Matrix3d& r,
                const Eigen::Vector3d& t) {
   double sum = 0.0;
@@ -30,7 +30,8 @@ double cost_of(const CameraModel& camera, std::span<const Eigen::Vector2d> model
 
 // The sum of squared pixel residuals as normal_equations computes it (the same bits), without
 // the Jacobian: for a trial pose whose step already says the iteration ends there.
-double cost_as_normal_equations(const CameraModel& camera, std::span<const Eigen::Vector2d> model,
+double cost_as_normal_equations(const camera::CameraModel& camera,
+                                std::span<const Eigen::Vector2d> model,
                                 std::span<const Eigen::Vector2d> image, const Eigen::Matrix3d& r,
                                 const Eigen::Vector3d& t) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -48,7 +49,7 @@ double cost_as_normal_equations(const CameraModel& camera, std::span<const Eigen
 // J), and the sum of squared pixel residuals there (infinity when a point is behind the
 // camera or a value is not finite: then J'J and J'r mean nothing). Parameters: a left rotation
 // increment w (R <- exp([w]x) R, so dp/dw = -[R m]x) and t.
-double normal_equations(const CameraModel& camera, std::span<const Eigen::Vector2d> model,
+double normal_equations(const camera::CameraModel& camera, std::span<const Eigen::Vector2d> model,
                         std::span<const Eigen::Vector2d> image, const Eigen::Matrix3d& r,
                         const Eigen::Vector3d& t, Matrix6& jtj, Vector6& jtr) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -76,7 +77,8 @@ double normal_equations(const CameraModel& camera, std::span<const Eigen::Vector
 
 }  // namespace
 
-double reprojection_rms_px(const CameraModel& camera, std::span<const Eigen::Vector2d> model,
+double reprojection_rms_px(const camera::CameraModel& camera,
+                           std::span<const Eigen::Vector2d> model,
                            std::span<const Eigen::Vector2d> image, const Eigen::Matrix3d& rotation,
                            const Eigen::Vector3d& translation) {
   if (model.empty()) return std::numeric_limits<double>::infinity();
@@ -84,7 +86,8 @@ double reprojection_rms_px(const CameraModel& camera, std::span<const Eigen::Vec
                    static_cast<double>(model.size()));
 }
 
-RefinedPose refine_pose_lm(const CameraModel& camera, std::span<const Eigen::Vector2d> model,
+RefinedPose refine_pose_lm(const camera::CameraModel& camera,
+                           std::span<const Eigen::Vector2d> model,
                            std::span<const Eigen::Vector2d> image, const Eigen::Matrix3d& rotation,
                            const Eigen::Vector3d& translation, int max_iterations,
                            double step_tolerance) {

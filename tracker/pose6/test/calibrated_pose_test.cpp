@@ -16,9 +16,7 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 
 CalibratedPoseSolver make_solver(const testing::SyntheticCamera& synth,
                                  CalibratedPoseOptions options = {}) {
-  auto camera = CameraModel::create(synth.k, synth.dist);
-  EXPECT_TRUE(camera.ok()) << camera.error();
-  return CalibratedPoseSolver(std::move(camera).value(), options);
+  return CalibratedPoseSolver(synth.model(), options);
 }
 
 struct Errors {

@@ -1,6 +1,6 @@
-// The closed-form pieces of the calibrated pose, each against an independent reference:
-// our IPPE against cv::solvePnPGeneric(SOLVEPNP_IPPE), the analytic projection Jacobian
-// against central differences, the Newton undistortion against cv::undistortPoints.
+// IPPE, the calibrated pose's closed form, against an independent reference:
+// cv::solvePnPGeneric(SOLVEPNP_IPPE). (The camera model's Jacobian and Newton undistortion
+// are tested in tracker/camera/test.)
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -9,7 +9,6 @@
 #include <opencv2/calib3d.hpp>
 
 #include "synthetic_views.hpp"
-#include "vg/pose6/camera_model.hpp"
 #include "vg/pose6/ippe.hpp"
 #include "vg/pose6/rotation.hpp"
 
@@ -20,8 +19,7 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 
 std::vector<Eigen::Vector2d> normalised_view(const Correspondences& c,
                                              const testing::SyntheticCamera& cam) {
-  const CameraModel model = CameraModel::create(cam.k, cam.dist).value();
-  return model.undistort_normalised(c.image);
+  return cam.model().undistort_normalised(c.image);
 }
 
 TEST(Ippe, BothSolutionsMatchOpenCvs) {
@@ -88,44 +86,6 @@ TEST(Ippe, RefusesDegenerateInput) {
   const std::vector<Eigen::Vector2d> square{{0, 0}, {1, 0}, {1, 1}, {0, 1}};
   EXPECT_FALSE(ippe_planar_pose(square, same).ok());
   EXPECT_FALSE(ippe_planar_pose(std::span(square).first(3), std::span(same).first(3)).ok());
-}
-
-TEST(CameraModelJacobian, MatchesCentralDifferences) {
-  cv::Mat k = (cv::Mat_<double>(3, 3) << 900, 0.7, 321, 0, 905, 238, 0, 0, 1);
-  cv::Mat dist = (cv::Mat_<double>(1, 8) << -0.21, 0.09, 0.002, -0.001, 0.01, 0.02, 0.003, 0.001);
-  const CameraModel cam = CameraModel::create(k, dist).value();
-  for (const Eigen::Vector3d& p : {Eigen::Vector3d(0.05, -0.03, 0.3), Eigen::Vector3d(-0.1, 0.08, 0.4),
-                                  Eigen::Vector3d(0.0, 0.0, 1.0)}) {
-    Eigen::Matrix<double, 2, 3> j;
-    const Eigen::Vector2d px = cam.project(p, j);
-    EXPECT_LT((px - cam.project(p)).norm(), 1e-12);
-    for (int a = 0; a < 3; ++a) {
-      const double h = 1e-6;
-      const Eigen::Vector3d e = Eigen::Vector3d::Unit(a) * h;
-      const Eigen::Vector2d numeric = (cam.project(p + e) - cam.project(p - e)) / (2 * h);
-      EXPECT_LT((numeric - j.col(a)).norm(), 1e-5 * j.norm()) << "axis " << a;
-    }
-  }
-}
-
-TEST(CameraModelUndistort, NewtonMatchesOpenCv) {
-  const auto synth = testing::SyntheticCamera::thesis(-0.2);
-  const CameraModel cam = CameraModel::create(synth.k, synth.dist).value();
-  std::vector<Eigen::Vector2d> px;
-  for (double u = -0.5; u < 640; u += 63.7)
-    for (double v = -0.5; v < 480; v += 47.9) px.emplace_back(u, v);
-  std::vector<Eigen::Vector2d> ours(px.size());
-  cam.undistort_normalised(px, ours);
-  std::vector<cv::Point2d> in, out;
-  for (const auto& p : px) in.emplace_back(p.x(), p.y());
-  cv::undistortPoints(in, out, synth.k, synth.dist, cv::noArray(), cv::noArray(),
-                      cv::TermCriteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 100, 1e-14));
-  for (std::size_t i = 0; i < px.size(); ++i) {
-    EXPECT_NEAR(ours[i].x(), out[i].x, 1e-10);
-    EXPECT_NEAR(ours[i].y(), out[i].y, 1e-10);
-    // And it is the inverse of the forward model.
-    EXPECT_LT((cam.distort(ours[i]) - px[i]).norm(), 1e-9);
-  }
 }
 
 }  // namespace

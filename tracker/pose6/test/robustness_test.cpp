@@ -32,7 +32,7 @@ void expect_sane(const Expected<Pose6>& pose) {
 
 TEST(Robustness, RandomAndHostilePointSetsNeverGiveNanPoses) {
   const auto synth = testing::SyntheticCamera::thesis(-0.2);
-  CalibratedPoseSolver calibrated(CameraModel::create(synth.k, synth.dist).value());
+  CalibratedPoseSolver calibrated(synth.model());
   AutocalPoseSolver autocal(AutocalPoseSolver::options_for_image(640, 480));
   const auto pattern = PatternGeometry::default_pattern();
   std::mt19937 rng(9);

@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 #include <opencv2/core/mat.hpp>
 
+#include "vg/camera/camera_model.hpp"
 #include "vg/pose6/pattern.hpp"
 
 namespace vg::pose6::testing {
@@ -20,6 +21,9 @@ struct SyntheticCamera {
   // The thesis camera: 640x480, 37 deg horizontal FOV, principal point at the centre.
   static SyntheticCamera thesis(double k1 = 0.0);
   [[nodiscard]] double focal_px() const { return k.at<double>(0, 0); }
+  [[nodiscard]] camera::CameraModel model() const {
+    return camera::CameraModel::from_opencv(k, dist, {width, height});
+  }
 };
 
 // Pixels of model-plane points (z = 0) seen at pose (r, t), plus N(0, noise_px^2) noise.

@@ -117,7 +117,7 @@ std::string LaserSetup::label() const {
 synth::Scene laser_scene(const LaserSetup& setup, LaserPath laser, std::int64_t frames) {
   synth::Scene s;
   s.name = "protocol-laser";
-  s.camera = synth::camera_from_hfov(setup.width, setup.height, setup.hfov_deg * kDeg);
+  s.camera = camera::from_fov(setup.width, setup.height, setup.hfov_deg * kDeg);
   s.sensor.read_noise_dn = setup.read_noise_dn;
   s.sensor.ambient_dn = setup.ambient_dn;
   // The screen turned about its vertical axis: the camera sees it off_axis_deg from its normal.

@@ -7,7 +7,7 @@
 #include <random>
 #include <sstream>
 
-#include "vg/pose4/camera.hpp"
+#include "vg/camera/camera_model.hpp"
 #include "vg/pose4/pinhole_model.hpp"
 #include "vg/pose4/thesis_model.hpp"
 
@@ -90,13 +90,8 @@ std::shared_ptr<const pose4::Pose4Model> make_model(const Mouse4dSetup& setup) {
   if (setup.model == Pose4ModelKind::Thesis)
     return std::make_shared<pose4::ThesisModel>(setup.width, setup.height, setup.hfov_deg * kDeg,
                                                 baseline);
-  const synth::Scene scene = mouse4d_scene(setup, synth::Motion{});
-  pose4::CameraModel cam;
-  cam.width = scene.camera.width;
-  cam.height = scene.camera.height;
-  cam.camera_matrix = scene.camera.camera_matrix;
-  cam.distortion = scene.camera.distortion;
-  return std::make_shared<pose4::PinholeModel>(cam, baseline);
+  return std::make_shared<pose4::PinholeModel>(mouse4d_scene(setup, synth::Motion{}).camera,
+                                               baseline);
 }
 
 cv::Vec3d true_position(const synth::FrameTruth& truth) {

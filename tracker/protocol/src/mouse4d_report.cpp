@@ -6,7 +6,7 @@
 #include <numbers>
 #include <sstream>
 
-#include "vg/pose4/camera.hpp"
+#include "vg/camera/camera_model.hpp"
 
 namespace vg::protocol {
 namespace {
@@ -99,13 +99,8 @@ Mouse4dReport run_mouse4d_protocol(const Mouse4dRunOptions& options) {
     r.rate_roi = measure_rate(roi, rate);
     r.susceptibility = measure_susceptibility(setup);
     const synth::Scene scene = mouse4d_scene(setup, synth::Motion{});
-    pose4::CameraModel cam;
-    cam.width = scene.camera.width;
-    cam.height = scene.camera.height;
-    cam.camera_matrix = scene.camera.camera_matrix;
-    cam.distortion = scene.camera.distortion;
-    r.tilt = pose4::tilt_error_curve(*make_model(setup), cam, setup.processing.device.baseline_m,
-                                     {0, 0, 1.0}, yaws);
+    r.tilt = pose4::tilt_error_curve(*make_model(setup), scene.camera,
+                                     setup.processing.device.baseline_m, {0, 0, 1.0}, yaws);
     rep.setups.push_back(std::move(r));
   }
   rep.roll_range_marked_worst_deg = marked_roll_sweep(options.seed);

@@ -43,17 +43,13 @@ void run_mouse6d_frames(const Mouse6dSetup& setup, synth::Motion motion,
                         const std::function<void(const Frame6&)>& on_frame,
                         const device::Mouse6dProcessing& processing) {
   const synth::SyntheticCamera camera(mouse6d_scene(setup, std::move(motion)));
-  const synth::CameraModel& cam = camera.scene().camera;
   // The tracker's processor with its defaults (what vg-tracker --mode mouse6d runs), given the
   // true intrinsics and distortion; its filter off, so the filter under test (the same
   // OneEuroPoseFilter, fed the same stamps, reset when lost) can take any parameters.
   device::Mouse6dProcessing config = processing;
   config.filter = "none";
   device::Mouse6dProcessor processor(
-      device::CameraSource::from_model(
-          calib::CameraModel{cam.camera_matrix, cam.distortion, cam.width, cam.height},
-          "synthetic"),
-      config);
+      device::CameraSource::from_model(camera.scene().camera, "synthetic"), config);
   filter::OneEuroPoseFilter pose_filter(filter_params);
   for (std::int64_t k = 0; k < camera.scene().frame_count(); ++k) {
     const synth::SyntheticFrame f = camera.render(k);

@@ -8,7 +8,6 @@
 #include <numbers>
 #include <sstream>
 
-#include "vg/calib/camera_model.hpp"
 #include "vg/filter/one_euro_pose_filter.hpp"
 #include "vg/pose4/windowed_centroid.hpp"
 #include "vg/synth/spot_crb.hpp"
@@ -67,9 +66,8 @@ device::Mouse6dProcessing processing(const Mouse6dSetup& setup) {
 device::CameraSource camera_source(const Mouse6dSetup& setup) {
   // Auto-calibrated mode knows only the FOV (thesis); calibrated mode the renderer's camera.
   if (setup.mode == PoseMode::Autocal) return device::CameraSource::from_fov(setup.hfov_deg);
-  const synth::CameraModel c = mouse6d_scene(setup, synth::Motion{}).camera;
-  return device::CameraSource::from_model(
-      calib::CameraModel{c.camera_matrix, c.distortion, c.width, c.height}, "synthetic");
+  return device::CameraSource::from_model(mouse6d_scene(setup, synth::Motion{}).camera,
+                                          "synthetic");
 }
 
 }  // namespace
@@ -162,7 +160,7 @@ std::array<double, 6> pose_crb(const synth::Scene& scene, const synth::FrameTrut
   auto project = [&](const synth::Led& led, const std::array<double, 6>& d) {
     const synth::Pose q = synth::Pose::from_euler_deg(e[0] + d[3], e[1] + d[4], e[2] + d[5],
                                                       pose.t + Eigen::Vector3d(d[0], d[1], d[2]));
-    return scene.camera.project(q.apply(led.position_m));
+    return scene.camera.project_in_front(q.apply(led.position_m));
   };
   Eigen::Matrix<double, 6, 6> fisher = Eigen::Matrix<double, 6, 6>::Zero();
   int used = 0;

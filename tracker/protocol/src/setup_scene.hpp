@@ -20,8 +20,8 @@ synth::Scene setup_scene(std::string name, const Setup& setup, synth::Motion mot
   s.name = std::move(name);
   std::vector<double> dist;
   if (setup.lens == Lens::Distorted) dist = {setup.k1, 0, 0, 0, 0};
-  s.camera = synth::camera_from_hfov(setup.width, setup.height,
-                                     setup.hfov_deg * (std::numbers::pi / 180), dist);
+  s.camera =
+      camera::from_fov(setup.width, setup.height, setup.hfov_deg * (std::numbers::pi / 180), dist);
   s.sensor.read_noise_dn = setup.read_noise_dn;
   s.motion = std::move(motion);
   s.seed = setup.seed;

@@ -19,9 +19,9 @@
 #include <CLI/CLI.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include "vg/camera/camera_model.hpp"
 #include "vg/detect/blob_detector.hpp"
 #include "vg/device/mouse4d_processor.hpp"
-#include "vg/pose4/camera.hpp"
 #include "vg/pose4/fov.hpp"
 #include "vg/pose4/pinhole_model.hpp"
 #include "vg/pose4/thesis_model.hpp"
@@ -134,7 +134,7 @@ int run_fov(const std::vector<std::string>& samples, const std::string& csv,
 }
 
 int run_tilt(double z) {
-  const auto ideal = vg::pose4::camera_from_fov(640, 480, 37 * kDeg);
+  const auto ideal = vg::camera::from_fov(640, 480, 37 * kDeg);
   const vg::pose4::PinholeModel model(ideal, 0.1);
   std::vector<double> yaws;
   for (int d = 0; d <= 60; d += 5) yaws.push_back(d * kDeg);

@@ -5,14 +5,10 @@
 #include <sstream>
 #include <stdexcept>
 
-#include <opencv2/core/persistence.hpp>
-
 #ifdef VG_SYNTH_HAS_IDENTIFY
 #include "vg/identify/pattern.hpp"
 #endif
-#ifdef VG_SYNTH_HAS_CALIB
-#include "vg/calib/distortion_check.hpp"
-#endif
+#include "vg/camera/distortion_check.hpp"
 
 namespace vg::synth::app {
 
@@ -25,18 +21,11 @@ void need(bool ok, const std::string& message) {
 }
 
 // The camera.yaml vg-synth writes must be one vg-tracker reads: the same distortion rule
-// (vg::calib::distortion_problem, docs/tracker.md "Camera file: distortion bounds").
-CameraModel usable_lens(CameraModel c) {
-#ifdef VG_SYNTH_HAS_CALIB
-  calib::CameraModel m;
-  m.camera_matrix = c.camera_matrix;
-  m.distortion = c.distortion;
-  m.image_width = c.width;
-  m.image_height = c.height;
-  if (const auto problem = calib::distortion_problem(m))
+// (vg::camera::distortion_problem, docs/tracker.md "Camera file: distortion bounds").
+camera::CameraModel usable_lens(camera::CameraModel c) {
+  if (const auto problem = camera::distortion_problem(c))
     throw std::invalid_argument("lens (--k1 --k2 --p1 --p2 --k3 with --fov/--camera-matrix): " +
                                 *problem);
-#endif
   return c;
 }
 
@@ -65,7 +54,7 @@ std::vector<double> parse_numbers(const std::string& text, const std::string& op
   return out;
 }
 
-CameraModel camera_from_options(const SynthOptions& o) {
+camera::CameraModel camera_from_options(const SynthOptions& o) {
   int width = 640, height = 480;
   if (o.size) {
     const auto x = o.size->find('x');
@@ -90,18 +79,13 @@ CameraModel camera_from_options(const SynthOptions& o) {
   if (!o.camera_matrix.empty()) {
     need(!o.fov_deg, "--camera-matrix and --fov are exclusive");
     need(o.camera_matrix.size() == 4, "--camera-matrix: expected fx,fy,cx,cy");
-    CameraModel c;
-    c.width = width;
-    c.height = height;
-    c.camera_matrix = cv::Matx33d(o.camera_matrix[0], 0, o.camera_matrix[2], 0, o.camera_matrix[1],
-                                  o.camera_matrix[3], 0, 0, 1);
-    c.distortion = distortion;
-    c.validate();
-    return usable_lens(c);
+    return usable_lens(camera::CameraModel(
+        {o.camera_matrix[0], o.camera_matrix[1], o.camera_matrix[2], o.camera_matrix[3]},
+        {width, height}, distortion));
   }
   const double fov = o.fov_deg.value_or(37.0);
   need(fov > 0.0 && fov < 180.0, "--fov: must be in (0, 180) degrees");
-  return usable_lens(camera_from_hfov(width, height, fov * kDeg, distortion));
+  return usable_lens(camera::from_fov(width, height, fov * kDeg, distortion));
 }
 
 std::string default_scene_for_device(const std::string& device) {
@@ -141,7 +125,7 @@ Scene scene_from_options(const SynthOptions& o) {
     const std::string fallback = default_scene_for_device(o.device);
     if (scene_device(name) != o.device) name = fallback;
   }
-  const CameraModel camera = camera_from_options(o);
+  const camera::CameraModel camera = camera_from_options(o);
   Scene s = make_scene(name, camera);
   s.seed = o.seed;
 
@@ -250,16 +234,6 @@ Scene scene_from_options(const SynthOptions& o) {
     s.motion = Motion(m.name(), o.frames, [m](double t) { return m.at(t); });
   }
   return s;
-}
-
-void write_camera_file(const CameraModel& camera, const std::string& path) {
-  cv::FileStorage fs(path, cv::FileStorage::WRITE);
-  if (!fs.isOpened()) throw std::runtime_error("cannot write " + path);
-  fs << "image_width" << camera.width << "image_height" << camera.height;
-  fs << "camera_matrix" << cv::Mat(camera.camera_matrix);
-  std::vector<double> d = camera.distortion;
-  if (d.empty()) d = {0.0, 0.0, 0.0, 0.0, 0.0};
-  fs << "distortion_coefficients" << cv::Mat(d).reshape(1, 1);
 }
 
 }  // namespace vg::synth::app

@@ -57,9 +57,4 @@ struct SynthOptions {
 // Throws std::invalid_argument with a message naming the bad option.
 Scene scene_from_options(const SynthOptions& o);
 
-// OpenCV FileStorage YAML in the layout of docs/design.md 6 (camera_matrix,
-// distortion_coefficients, image_width, image_height), so vg-tracker --camera can read what the
-// images were made with.
-void write_camera_file(const CameraModel& camera, const std::string& path);
-
 }  // namespace vg::synth::app

@@ -14,6 +14,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "synth_options.hpp"
+#include "vg/camera/camera_file.hpp"
 
 namespace {
 
@@ -147,7 +148,8 @@ bool open_outputs(const std::filesystem::path& dir, const vg::synth::Scene& scen
     return false;
   }
   try {
-    vg::synth::app::write_camera_file(scene.camera, (dir / "camera.yaml").string());
+    // What vg-tracker --camera reads: the images were made with this camera.
+    vg::camera::write_camera_file((dir / "camera.yaml").string(), scene.camera);
   } catch (const std::exception& e) {
     std::cerr << "vg-synth: " << e.what() << "\n";
     return false;

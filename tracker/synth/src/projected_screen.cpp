@@ -55,15 +55,15 @@ cv::Point2d ProjectedScreen::to_screen(const cv::Point2d& camera_px) const {
   return apply(camera_to_screen(), camera_px);
 }
 
-ProjectedScreen screen_from_rectangle(const CameraModel& camera, const Pose& pose, double width_m,
-                                      double height_m) {
+ProjectedScreen screen_from_rectangle(const camera::CameraModel& camera, const Pose& pose,
+                                      double width_m, double height_m) {
   if (!(width_m > 0.0) || !(height_m > 0.0))
     throw std::invalid_argument("projected screen: width and height must be > 0");
   ProjectedScreen s;
   const double hw = width_m / 2.0, hh = height_m / 2.0;
   const Eigen::Vector3d corners[4] = {{-hw, -hh, 0}, {hw, -hh, 0}, {hw, hh, 0}, {-hw, hh, 0}};
   for (std::size_t i = 0; i < 4; ++i) {
-    const auto uv = camera.project(pose.apply(corners[i]));
+    const auto uv = camera.project_in_front(pose.apply(corners[i]));
     if (!uv) throw std::invalid_argument("projected screen: a corner is behind the camera");
     s.corners_px[i] = *uv;
   }

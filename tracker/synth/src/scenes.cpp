@@ -8,8 +8,7 @@ namespace vg::synth {
 
 namespace {
 
-Scene base_scene(const std::string& name, const CameraModel& camera) {
-  camera.validate();
+Scene base_scene(const std::string& name, const camera::CameraModel& camera) {
   Scene s;
   s.name = name;
   s.camera = camera;
@@ -39,7 +38,7 @@ GridSpec mouse4d_grid() {
 
 // A 1.0 x 0.75 m screen 2 m away, turned 15 degrees about the vertical (camera and projector
 // optical axes 15 degrees apart, docs/design.md 7).
-ProjectedScreen laser_screen(const CameraModel& camera) {
+ProjectedScreen laser_screen(const camera::CameraModel& camera) {
   const Pose pose = Pose::from_euler_deg(0.0, 15.0, 0.0, {0.0, 0.0, 2.0});
   ProjectedScreen s = screen_from_rectangle(camera, pose, 1.0, 0.75);
   s.laser_screen_px = cv::Point2d(512.0, 384.0);
@@ -54,10 +53,10 @@ std::vector<std::string> scene_names() {
 }
 
 Scene make_scene(const std::string& name) {
-  return make_scene(name, camera_from_hfov(640, 480, 37.0 * std::numbers::pi / 180.0));
+  return make_scene(name, camera::from_fov(640, 480, 37.0 * std::numbers::pi / 180.0));
 }
 
-Scene make_scene(const std::string& name, const CameraModel& camera) {
+Scene make_scene(const std::string& name, const camera::CameraModel& camera) {
   Scene s = base_scene(name, camera);
   if (name == "mouse6d-static") {
     s.device = mouse6d_device();

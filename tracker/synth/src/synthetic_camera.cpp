@@ -68,7 +68,7 @@ LedImage image_led(const Scene& scene, const LedDevice& device, const Led& led,
   const Eigen::Vector3d n = m.pose.R * led.normal.normalized();
   t.depth_m = p.z();
   t.on = led.on && (device.trigger_led.empty() || led.name != device.trigger_led || m.trigger);
-  const auto uv = scene.camera.project(p);
+  const auto uv = scene.camera.project_in_front(p);
   t.in_front = uv.has_value();
   const double distance = p.norm();
   const double cos_emit = distance > 0.0 ? -n.dot(p) / distance : 0.0;
@@ -101,7 +101,10 @@ std::optional<cv::Point2d> laser_at(const Scene& scene, std::int64_t frame) {
 }  // namespace
 
 SyntheticCamera::SyntheticCamera(Scene scene) : scene_(std::move(scene)) {
-  scene_.camera.validate();
+  // The camera is valid by construction; the renderer's limit on its size (signal_image.cpp).
+  if (scene_.camera.width() > 16384 || scene_.camera.height() > 16384)
+    fail("image size must be 1..16384 px per side, got " + std::to_string(scene_.camera.width()) +
+         "x" + std::to_string(scene_.camera.height()));
   detail::validate(scene_.sensor);
   if (scene_.device) validate_device(*scene_.device);
   if (scene_.screen) validate_screen(*scene_.screen);
@@ -154,8 +157,9 @@ SyntheticFrame SyntheticCamera::render(std::int64_t frame) const {
   const SensorModel& sensor = scene_.sensor;
   // One signal buffer per thread: rendering allocates nothing per frame after the first.
   thread_local std::unique_ptr<detail::SignalImage> buffer;
-  if (!buffer || buffer->width() != scene_.camera.width || buffer->height() != scene_.camera.height)
-    buffer = std::make_unique<detail::SignalImage>(scene_.camera.width, scene_.camera.height);
+  if (!buffer || buffer->width() != scene_.camera.width() ||
+      buffer->height() != scene_.camera.height())
+    buffer = std::make_unique<detail::SignalImage>(scene_.camera.width(), scene_.camera.height());
   detail::SignalImage& signal = *buffer;
   signal.fill_ambient(sensor);
   const double scale = sensor.exposure_scale;

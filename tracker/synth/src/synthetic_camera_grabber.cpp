@@ -55,8 +55,8 @@ io::OpenedSource open_scene(const io::SourceSpec& spec, const std::string& scene
                               "' (known: frames, fps, loop, seed, noise, read_noise, ambient, "
                               "blur)");
     }
-    auto g = std::make_unique<SyntheticCameraGrabber>(std::move(scene), o,
-                                                      "synthetic-" + scene_name);
+    auto g =
+        std::make_unique<SyntheticCameraGrabber>(std::move(scene), o, "synthetic-" + scene_name);
     out.description = g->describe();
     out.live = g->paced();
     out.grabber = std::move(g);
@@ -93,8 +93,8 @@ std::int64_t SyntheticCameraGrabber::scene_frame(std::int64_t index) const {
 std::string SyntheticCameraGrabber::describe() const {
   std::ostringstream out;
   const auto& cam = camera_.scene().camera;
-  out << "built-in synthetic camera, scene " << camera_.scene().name << " (" << cam.width << 'x'
-      << cam.height << ", ";
+  out << "built-in synthetic camera, scene " << camera_.scene().name << " (" << cam.width() << 'x'
+      << cam.height() << ", ";
   if (limit_ < 0)
     out << "endless";
   else

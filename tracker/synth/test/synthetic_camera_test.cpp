@@ -86,7 +86,7 @@ TEST(SyntheticCamera, LedCentroidsMatchTheirTrueImagePositions) {
   EXPECT_FALSE(f.truth.led("Lt")->on);
   // The truth positions are the projections of the pattern through the pose.
   const LedTruth* l2 = f.truth.led("L2");
-  const auto uv = scene.camera.project(f.truth.pose->apply({-0.04, -0.03, 0.0}));
+  const auto uv = scene.camera.project_in_front(f.truth.pose->apply({-0.04, -0.03, 0.0}));
   EXPECT_NEAR(l2->uv.x, uv->x, 1e-9);
   EXPECT_NEAR(l2->uv.y, uv->y, 1e-9);
 }
@@ -215,7 +215,7 @@ TEST(SyntheticCamera, ScreenCornersLandWhereProjected) {
   EXPECT_NEAR(cv::sum(white.image)[0] / (level * std::abs(area2) / 2.0), 1.0, 0.002);
   // The corners are the projections of the physical rectangle.
   const Pose pose = Pose::from_euler_deg(0.0, 15.0, 0.0, {0.0, 0.0, 2.0});
-  const auto tl = scene.camera.project(pose.apply({-0.5, -0.375, 0.0}));
+  const auto tl = scene.camera.project_in_front(pose.apply({-0.5, -0.375, 0.0}));
   EXPECT_NEAR(q[0].x, tl->x, 1e-9);
   EXPECT_NEAR(q[0].y, tl->y, 1e-9);
 }

@@ -6,7 +6,7 @@
 #include <opencv2/core/mat.hpp>
 
 #include "vg/calib/calibration_board.hpp"
-#include "vg/calib/camera_model.hpp"
+#include "vg/camera/camera_model.hpp"
 
 namespace vg::calib {
 
@@ -17,7 +17,7 @@ struct CalibrationOptions {
 };
 
 struct CalibrationResult {
-  CameraModel model;
+  camera::CameraModel model;
   double rms_px{0};  // RMS reprojection error over every point
   std::vector<double> per_view_rms_px;
   std::vector<std::string> view_names;

@@ -5,21 +5,21 @@
 #include <optional>
 #include <string>
 
-#include "vg/calib/camera_model.hpp"
+#include "vg/camera/camera_model.hpp"
 
 namespace vg::device {
 
 struct CameraSource {
-  std::optional<calib::CameraModel> calibrated;
+  std::optional<camera::CameraModel> calibrated;
   std::string name;      // for messages: the camera file's path
-  double fov_deg{37.0};  // when not calibrated
+  double fov_deg{37.0};  // when not calibrated: camera::from_fov
 
   static CameraSource from_fov(double fov_deg);
-  static CameraSource from_model(calib::CameraModel model, std::string name = "camera model");
+  static CameraSource from_model(camera::CameraModel model, std::string name = "camera model");
 };
 
 // The camera for frames of width x height. Throws DeviceError when a calibrated model was
 // made for another size.
-calib::CameraModel camera_for_frame(const CameraSource& source, int width, int height);
+camera::CameraModel camera_for_frame(const CameraSource& source, int width, int height);
 
 }  // namespace vg::device

@@ -104,7 +104,7 @@ class Mouse6dProcessor {
 
   const Mouse6dProcessing& config() const { return config_; }
   // The camera model in use (after the first frame).
-  const std::optional<calib::CameraModel>& camera() const { return camera_; }
+  const std::optional<camera::CameraModel>& camera() const { return camera_; }
   // The auto-calibration's solver (nullptr unless autocal, or before the first frame).
   const pose6::AutocalPoseSolver* autocal() const { return autocal_.get(); }
   pose6::AutocalPoseSolver* autocal() { return autocal_.get(); }
@@ -146,8 +146,7 @@ class Mouse6dProcessor {
   detect::BlobDetector detector_;
   identify::TriggerDebouncer trigger_;
   std::unique_ptr<filter::PoseFilter> filter_;
-  std::optional<calib::CameraModel> camera_;
-  cv::Mat k_, dist_;  // the camera as OpenCV wants it (dist_ empty: no distortion)
+  std::optional<camera::CameraModel> camera_;
   std::unique_ptr<identify::Identifier> identifier_;
   std::unique_ptr<pose6::CalibratedPoseSolver> solver_;
   std::unique_ptr<pose6::AutocalPoseSolver> autocal_;

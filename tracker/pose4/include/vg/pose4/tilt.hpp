@@ -8,7 +8,7 @@
 
 #include <opencv2/core/matx.hpp>
 
-#include "vg/pose4/camera.hpp"
+#include "vg/camera/camera_model.hpp"
 #include "vg/pose4/pose4_model.hpp"
 
 namespace vg::pose4 {
@@ -21,12 +21,12 @@ struct TiltError {
 
 // Image points of LEDs A and B for the device at `position` with roll about camera z, then yaw
 // about the device y axis (R = Rz(roll) Ry(yaw)), through the camera (with its distortion).
-std::pair<cv::Point2d, cv::Point2d> project_device(const CameraModel& camera, double baseline_m,
-                                                   cv::Vec3d position_m, double roll_rad,
-                                                   double yaw_rad);
+std::pair<cv::Point2d, cv::Point2d> project_device(const camera::CameraModel& camera,
+                                                   double baseline_m, cv::Vec3d position_m,
+                                                   double roll_rad, double yaw_rad);
 
 // Noise-free error of `model` for each yaw, the device at `position_m` with zero roll.
-std::vector<TiltError> tilt_error_curve(const Pose4Model& model, const CameraModel& camera,
+std::vector<TiltError> tilt_error_curve(const Pose4Model& model, const camera::CameraModel& camera,
                                         double baseline_m, cv::Vec3d position_m,
                                         const std::vector<double>& yaws_rad);
 

@@ -11,7 +11,7 @@
 #include <span>
 #include <vector>
 
-#include "vg/pose6/camera_model.hpp"
+#include "vg/camera/camera_model.hpp"
 #include "vg/pose6/expected.hpp"
 #include "vg/pose6/pattern.hpp"
 #include "vg/pose6/pose.hpp"
@@ -50,7 +50,7 @@ struct CalibratedPoseDiagnostics {
 
 class CalibratedPoseSolver {
  public:
-  explicit CalibratedPoseSolver(CameraModel camera, CalibratedPoseOptions options = {});
+  explicit CalibratedPoseSolver(camera::CameraModel camera, CalibratedPoseOptions options = {});
 
   Expected<Pose6> solve(const Correspondences& points);
   // The same with the image points already undistorted (`ideal`: one per points.image, ideal
@@ -65,10 +65,10 @@ class CalibratedPoseSolver {
   void reset() { previous_.reset(); }
 
   [[nodiscard]] const CalibratedPoseDiagnostics& last_diagnostics() const { return diag_; }
-  [[nodiscard]] const CameraModel& camera() const { return camera_; }
+  [[nodiscard]] const camera::CameraModel& camera() const { return camera_; }
 
  private:
-  CameraModel camera_;
+  camera::CameraModel camera_;
   CalibratedPoseOptions options_;
   std::optional<Pose6> previous_;
   CalibratedPoseDiagnostics diag_;

@@ -9,7 +9,7 @@
 
 #include <Eigen/Core>
 
-#include "vg/pose6/camera_model.hpp"
+#include "vg/camera/camera_model.hpp"
 
 namespace vg::pose6 {
 
@@ -25,13 +25,15 @@ struct RefinedPose {
 // `step_tolerance` rad and `step_tolerance` of the distance: near the minimum the steps shrink
 // fast (quadratically, down to ~1e-3 of the step before with noisy points), so what is left
 // after a step of s is ~1e-3 s or less. That last trial's cost alone is evaluated.
-RefinedPose refine_pose_lm(const CameraModel& camera, std::span<const Eigen::Vector2d> model,
+RefinedPose refine_pose_lm(const camera::CameraModel& camera,
+                           std::span<const Eigen::Vector2d> model,
                            std::span<const Eigen::Vector2d> image, const Eigen::Matrix3d& rotation,
                            const Eigen::Vector3d& translation, int max_iterations = 20,
                            double step_tolerance = 1e-6);
 
 // RMS reprojection error in pixels (infinity when a point is not in front of the camera).
-double reprojection_rms_px(const CameraModel& camera, std::span<const Eigen::Vector2d> model,
+double reprojection_rms_px(const camera::CameraModel& camera,
+                           std::span<const Eigen::Vector2d> model,
                            std::span<const Eigen::Vector2d> image, const Eigen::Matrix3d& rotation,
                            const Eigen::Vector3d& translation);
 

@@ -8,7 +8,7 @@
 #include <opencv2/core/matx.hpp>
 #include <opencv2/core/types.hpp>
 
-#include "vg/synth/camera_model.hpp"
+#include "vg/camera/camera_model.hpp"
 #include "vg/synth/pose.hpp"
 
 namespace vg::synth {
@@ -40,7 +40,7 @@ struct ProjectedScreen {
 // `pose` (screen x along the pose's x axis, y along its y axis), seen by `camera`: the corners
 // are the projections of the rectangle's corners (lens distortion applies to the corners;
 // edges are drawn straight). Throws std::invalid_argument when a corner is behind the camera.
-ProjectedScreen screen_from_rectangle(const CameraModel& camera, const Pose& pose, double width_m,
-                                      double height_m);
+ProjectedScreen screen_from_rectangle(const camera::CameraModel& camera, const Pose& pose,
+                                      double width_m, double height_m);
 
 }  // namespace vg::synth

@@ -11,7 +11,7 @@
 
 #include <opencv2/core/mat.hpp>
 
-#include "vg/synth/camera_model.hpp"
+#include "vg/camera/camera_model.hpp"
 #include "vg/synth/frame_truth.hpp"
 #include "vg/synth/led_device.hpp"
 #include "vg/synth/motion.hpp"
@@ -23,7 +23,7 @@ namespace vg::synth {
 
 struct Scene {
   std::string name{"custom"};
-  CameraModel camera{camera_from_hfov(640, 480, 37.0 * 3.14159265358979323846 / 180.0)};
+  camera::CameraModel camera{camera::from_fov(640, 480, 37.0 * 3.14159265358979323846 / 180.0)};
   SensorModel sensor;
   std::optional<LedDevice> device;
   Motion motion;
@@ -49,7 +49,7 @@ struct Scene {
 };
 
 struct SyntheticFrame {
-  cv::Mat image;  // CV_8UC1, camera.width x camera.height
+  cv::Mat image;  // CV_8UC1, camera.width() x camera.height()
   FrameTruth truth;
 };
 
@@ -74,6 +74,6 @@ std::vector<std::string> scene_names();
 // Throws std::invalid_argument listing the known names when `name` is unknown.
 Scene make_scene(const std::string& name);
 // The same scene seen by another camera (the laser screen is placed for that camera).
-Scene make_scene(const std::string& name, const CameraModel& camera);
+Scene make_scene(const std::string& name, const camera::CameraModel& camera);
 
 }  // namespace vg::synth

@@ -1,5 +1,5 @@
-#include "vg/calib/camera_file.hpp"
-#include "vg/calib/distortion_check.hpp"
+#include "vg/camera/camera_file.hpp"
+#include "vg/camera/distortion_check.hpp"
 #include "vg/testing/mutate_text.hpp"
 
 #include <gtest/gtest.h>
@@ -11,7 +11,7 @@
 #include <fstream>
 #include <random>
 
-namespace vg::calib {
+namespace vg::camera {
 namespace {
 
 class CameraFile : public ::testing::Test {
@@ -83,30 +83,26 @@ projection_matrix:
 
 TEST_F(CameraFile, ReadsOpenCvCalibrationSampleOutput) {
   const CameraModel m = read_camera_file(write("cam.yaml", kOpenCvFile));
-  EXPECT_EQ(m.image_width, 640);
-  EXPECT_EQ(m.image_height, 480);
+  EXPECT_EQ(m.width(), 640);
+  EXPECT_EQ(m.height(), 480);
   EXPECT_DOUBLE_EQ(m.fx(), 650);
   EXPECT_DOUBLE_EQ(m.fy(), 640);
   EXPECT_DOUBLE_EQ(m.cx(), 319.5);
-  ASSERT_EQ(m.distortion.size(), 5u);
-  EXPECT_DOUBLE_EQ(m.distortion[0], -0.21);
+  ASSERT_EQ(m.distortion().size(), 5u);
+  EXPECT_DOUBLE_EQ(m.distortion()[0], -0.21);
 }
 
 TEST_F(CameraFile, ReadsRosCameraInfo) {
   const CameraModel m = read_camera_file(write("ros.yaml", kRosFile));
-  EXPECT_EQ(m.image_width, 1280);
+  EXPECT_EQ(m.width(), 1280);
   EXPECT_DOUBLE_EQ(m.fy(), 901.5);
   EXPECT_DOUBLE_EQ(m.cy(), 360.8);
-  ASSERT_EQ(m.distortion.size(), 5u);
-  EXPECT_DOUBLE_EQ(m.distortion[4], 0.03);
+  ASSERT_EQ(m.distortion().size(), 5u);
+  EXPECT_DOUBLE_EQ(m.distortion()[4], 0.03);
 }
 
 TEST_F(CameraFile, WriteThenReadRoundTripsAndLeavesNoTemporary) {
-  CameraModel m;
-  m.camera_matrix = cv::Matx33d(612.25, 0, 321.5, 0, 611.75, 239.25, 0, 0, 1);
-  m.distortion = {-0.2, 0.04, 0.0005, -0.0007};
-  m.image_width = 640;
-  m.image_height = 480;
+  const CameraModel m({612.25, 611.75, 321.5, 239.25}, {640, 480}, {-0.2, 0.04, 0.0005, -0.0007});
   const auto path = (dir_ / "out.yaml").string();
   write_camera_file(path, m, CalibrationInfo{0.12, 7, "chessboard 9x6, 30 mm"});
   EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir_), {}), 1);
@@ -116,12 +112,13 @@ TEST_F(CameraFile, WriteThenReadRoundTripsAndLeavesNoTemporary) {
   EXPECT_EQ(first, "%YAML:1.0");  // OpenCV FileStorage format
   const CameraModel back = read_camera_file(path);
   EXPECT_EQ(back.image_size(), m.image_size());
-  for (int i = 0; i < 9; ++i) EXPECT_DOUBLE_EQ(back.camera_matrix.val[i], m.camera_matrix.val[i]);
-  EXPECT_EQ(back.distortion, m.distortion);
+  for (int i = 0; i < 9; ++i)
+    EXPECT_DOUBLE_EQ(back.camera_matrix().val[i], m.camera_matrix().val[i]);
+  EXPECT_EQ(back.distortion(), m.distortion());
 }
 
 TEST_F(CameraFile, WriteIntoAMissingFolderFailsCleanly) {
-  CameraModel m = camera_from_fov(37, 640, 480);
+  const CameraModel m = from_fov(640, 480, 37 * M_PI / 180);
   EXPECT_THROW(write_camera_file((dir_ / "no" / "such" / "cam.yaml").string(), m), CameraFileError);
 }
 
@@ -175,74 +172,56 @@ TEST_F(CameraFile, WrongImageSizeIsRefused) {
   }
 }
 
-TEST(CameraModelFov, ThesisModelFromFieldOfView) {
-  const CameraModel m = camera_from_fov(37.0, 640, 480);
-  EXPECT_NEAR(m.fx(), 320.0 / std::tan(18.5 * M_PI / 180.0), 1e-9);
-  EXPECT_DOUBLE_EQ(m.fx(), m.fy());
-  EXPECT_DOUBLE_EQ(m.cx(), 319.5);
-  EXPECT_DOUBLE_EQ(m.cy(), 239.5);
-  EXPECT_NEAR(m.horizontal_fov_deg(), 37.0, 1e-9);
-  EXPECT_TRUE(m.distortion.empty());
-  EXPECT_THROW(camera_from_fov(0, 640, 480), std::invalid_argument);
-  EXPECT_THROW(camera_from_fov(200, 640, 480), std::invalid_argument);
-}
-
-CameraModel lens(double fx, double fy, double cx, double cy, std::vector<double> distortion,
-                 double skew = 0) {
-  CameraModel m;
-  m.camera_matrix = cv::Matx33d(fx, skew, cx, 0, fy, cy, 0, 0, 1);
-  m.distortion = std::move(distortion);
-  m.image_width = 640;
-  m.image_height = 480;
-  return m;
+// distortion_problem of a 640x480 camera.
+std::optional<std::string> lens_problem(double fx, double fy, double cx, double cy,
+                                        const std::vector<double>& distortion, double skew = 0) {
+  return distortion_problem({fx, fy, cx, cy, skew}, {640, 480}, distortion);
 }
 
 TEST(DistortionCheck, RealAndShippedLensesAreAccepted) {
   // Zhang's published camera (../shared/data/zhang/README.md).
-  EXPECT_EQ(distortion_problem(
-                lens(832.5, 832.53, 303.959, 206.585, {-0.228601, 0.190353, 0, 0}, 0.204494)),
+  EXPECT_EQ(lens_problem(832.5, 832.53, 303.959, 206.585, {-0.228601, 0.190353, 0, 0}, 0.204494),
             std::nullopt);
   // The synthetic camera of the tests and the protocol: 37 deg, k1 = -0.2.
   const double f = 320 / std::tan(18.5 * M_PI / 180);
-  EXPECT_EQ(distortion_problem(lens(f, f, 319.5, 239.5, {-0.2, 0, 0, 0, 0})), std::nullopt);
+  EXPECT_EQ(lens_problem(f, f, 319.5, 239.5, {-0.2, 0, 0, 0, 0}), std::nullopt);
   // A rational-model fit with numerator and denominator terms that largely cancel.
-  EXPECT_EQ(
-      distortion_problem(lens(400, 400, 319.5, 239.5, {25, -10, 0.001, -0.002, 3, 25.5, -9, 4})),
-      std::nullopt);
-  EXPECT_EQ(distortion_problem(lens(650, 640, 319.5, 239.5, {})), std::nullopt);
+  EXPECT_EQ(lens_problem(400, 400, 319.5, 239.5, {25, -10, 0.001, -0.002, 3, 25.5, -9, 4}),
+            std::nullopt);
+  EXPECT_EQ(lens_problem(650, 640, 319.5, 239.5, {}), std::nullopt);
 }
 
 TEST(DistortionCheck, CoefficientsBeyondAnyLensAreNamed) {
-  const auto p = distortion_problem(lens(650, 640, 319.5, 239.5, {1e30, 0, 0, 0, 0}));
+  const auto p = lens_problem(650, 640, 319.5, 239.5, {1e30, 0, 0, 0, 0});
   ASSERT_TRUE(p);
   EXPECT_EQ(*p,
             "'distortion_coefficients' k1 = 1e+30 is beyond +-1000 (no real lens; a unit or "
             "file mix-up?)");
-  const auto tangential = distortion_problem(lens(650, 640, 319.5, 239.5, {-0.2, 0, 0.5, 0}));
+  const auto tangential = lens_problem(650, 640, 319.5, 239.5, {-0.2, 0, 0.5, 0});
   ASSERT_TRUE(tangential);
   EXPECT_NE(tangential->find("p1 = 0.5 is beyond +-0.1"), std::string::npos) << *tangential;
   std::vector<double> tilted(14, 0.0);
   tilted[13] = -0.8;
-  const auto tilt = distortion_problem(lens(650, 640, 319.5, 239.5, tilted));
+  const auto tilt = lens_problem(650, 640, 319.5, 239.5, tilted);
   ASSERT_TRUE(tilt);
   EXPECT_NE(tilt->find("ty = -0.8 is beyond +-0.5"), std::string::npos) << *tilt;
 }
 
 TEST(DistortionCheck, RadialModelMustGrowOutToTheImageCorners) {
   // k1 = -2: the radius turns back at 0.27, well inside the corner at 0.62.
-  const auto fold = distortion_problem(lens(650, 640, 319.5, 239.5, {-2, 0, 0, 0, 0}));
+  const auto fold = lens_problem(650, 640, 319.5, 239.5, {-2, 0, 0, 0, 0});
   ASSERT_TRUE(fold);
   EXPECT_NE(fold->find("(k1 -2): the distorted radius stops growing at 0.272"), std::string::npos)
       << *fold;
   // k1 = -0.2 is fine at 37 deg but folds back before the corners of a 90 deg view.
-  EXPECT_TRUE(distortion_problem(lens(320, 320, 319.5, 239.5, {-0.2, 0, 0, 0})));
-  const auto pole = distortion_problem(lens(650, 640, 319.5, 239.5, {-10, 0, 0, 0, 0, -10, 0, 0}));
+  EXPECT_TRUE(lens_problem(320, 320, 319.5, 239.5, {-0.2, 0, 0, 0}));
+  const auto pole = lens_problem(650, 640, 319.5, 239.5, {-10, 0, 0, 0, 0, -10, 0, 0});
   ASSERT_TRUE(pole);
   EXPECT_NE(pole->find("(k1 -10, k4 -10): the rational model's denominator reaches 0"),
             std::string::npos)
       << *pole;
   // k1 = 1000 on a 200 px focal length: the corner's radius 16 times its undistorted one.
-  const auto stretch = distortion_problem(lens(200, 200, 319.5, 239.5, {1000, 0, 0, 0}));
+  const auto stretch = lens_problem(200, 200, 319.5, 239.5, {1000, 0, 0, 0});
   ASSERT_TRUE(stretch);
   EXPECT_NE(stretch->find("(k1 1000): the image corner is stretched 16"), std::string::npos)
       << *stretch;
@@ -261,6 +240,20 @@ TEST_F(CameraFile, UnusableDistortionNamesTheFileAndTheCoefficient) {
   EXPECT_NE(folded.find("fold.yaml: 'distortion_coefficients' (k1 -2): the distorted radius stops"),
             std::string::npos)
       << folded;
+}
+
+// The model has no thin-prism or tilt terms: a file with them (12 or 14 values) is refused
+// with a message that says so, after the bounds check has had its say.
+TEST_F(CameraFile, ThinPrismAndTiltTermsAreRefused) {
+  std::string text = kRosFile;
+  const std::string five = "cols: 5\n  data: [0.1, -0.2, 0, 0, 0.03]";
+  text.replace(text.find(five), five.size(),
+               "cols: 14\n  data: [0.1, -0.2, 0, 0, 0.03, 0, 0, 0, 0.001, 0, 0, 0, 0, 0]");
+  const std::string e = error_of(write("prism.yaml", text));
+  EXPECT_NE(e.find("prism.yaml: 'distortion_coefficients' has 14 values: the thin-prism (s1..s4) "
+                   "and tilt (tx, ty) terms are not supported, use 4, 5 or 8"),
+            std::string::npos)
+      << e;
 }
 
 // Random edits of OpenCV's and ROS's files (fixed seed): each is read to a model that passes
@@ -291,4 +284,4 @@ TEST_F(CameraFile, MutatedFilesAreReadOrRefusedCleanly) {
 }
 
 }  // namespace
-}  // namespace vg::calib
+}  // namespace vg::camera

@@ -6,9 +6,11 @@
 #include <optional>
 #include <string>
 
-#include "vg/calib/camera_model.hpp"
+#include <span>
 
-namespace vg::calib {
+#include "vg/camera/camera_model.hpp"
+
+namespace vg::camera {
 
 // |k1..k6| above this is garbage, not a lens: OpenCV's rational fits reach tens to hundreds,
 // with numerator and denominator cancelling; plumb_bob fits of real lenses stay below ~10.
@@ -21,8 +23,11 @@ inline constexpr double kMaxTiltRad = 0.5;
 // polynomial model can describe.
 inline constexpr double kMaxCornerStretch = 10;
 
-// The problem, naming the coefficient(s), or nullopt when the distortion is usable. Expects a
-// model with a valid camera matrix and image size (read_camera_file checks those first).
+// The problem, naming the coefficient(s), or nullopt when the distortion is usable. Takes the
+// coefficients as a file gives them (any of OpenCV's lengths, 12 and 14 included), for a
+// camera with positive focal lengths and image size (read_camera_file checks those first).
+std::optional<std::string> distortion_problem(const Intrinsics& intrinsics, cv::Size image_size,
+                                              std::span<const double> distortion);
 std::optional<std::string> distortion_problem(const CameraModel& model);
 
-}  // namespace vg::calib
+}  // namespace vg::camera

@@ -1,4 +1,4 @@
-#include "vg/calib/camera_file.hpp"
+#include "vg/camera/camera_file.hpp"
 
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
@@ -14,9 +14,9 @@
 
 #include <opencv2/core.hpp>
 
-#include "vg/calib/distortion_check.hpp"
+#include "vg/camera/distortion_check.hpp"
 
-namespace vg::calib {
+namespace vg::camera {
 namespace {
 
 [[noreturn]] void fail(const std::string& path, const std::string& what) {
@@ -71,6 +71,42 @@ std::vector<double> read_matrix(const YAML::Node& root, const std::string& key,
   return data;
 }
 
+// The camera matrix's intrinsics, each check naming the key.
+Intrinsics read_intrinsics(const YAML::Node& root, const std::string& path, cv::Size size) {
+  int rows = 0, cols = 0;
+  const auto k = read_matrix(root, "camera_matrix", path, rows, cols);
+  if (rows != 3 || cols != 3) fail(path, "'camera_matrix' must be 3x3");
+  const Intrinsics in{k[0], k[4], k[2], k[5], k[1]};
+  if (!(in.fx > 0 && in.fy > 0)) fail(path, "'camera_matrix' has a non-positive focal length");
+  // Below one pixel the view would be wider than 179 degrees: a unit mix-up (metres, mm).
+  if (in.fx < 1 || in.fy < 1)
+    fail(path, "'camera_matrix' has a focal length below 1 px (fx " + std::to_string(in.fx) +
+                   ", fy " + std::to_string(in.fy) + ")");
+  if (k[3] != 0 || k[6] != 0 || k[7] != 0 || k[8] != 1)
+    fail(path, "'camera_matrix' is not an intrinsic matrix [fx s cx; 0 fy cy; 0 0 1]");
+  if (in.cx < 0 || in.cx > size.width || in.cy < 0 || in.cy > size.height)
+    fail(path, "principal point lies outside the " + std::to_string(size.width) + "x" +
+                   std::to_string(size.height) + " image");
+  return in;
+}
+
+std::vector<double> read_distortion(const YAML::Node& root, const std::string& path) {
+  int rows = 0, cols = 0;
+  // ROS calls the key distortion_coefficients too (and D in ROS 2 messages, not files).
+  auto d = read_matrix(root, "distortion_coefficients", path, rows, cols);
+  const std::size_t n = d.size();
+  if (n != 0 && n != 4 && n != 5 && n != 8 && n != 12 && n != 14)
+    fail(path, "'distortion_coefficients' must have 0, 4, 5, 8, 12 or 14 values, has " +
+                   std::to_string(n));
+  if (root["distortion_model"]) {
+    const auto model = root["distortion_model"].as<std::string>("");
+    if (model != "plumb_bob" && model != "rational_polynomial")
+      fail(path,
+           "distortion_model '" + model + "' is not supported (plumb_bob, rational_polynomial)");
+  }
+  return d;
+}
+
 }  // namespace
 
 CameraModel read_camera_file(const std::string& path) {
@@ -82,51 +118,30 @@ CameraModel read_camera_file(const std::string& path) {
   }
   if (!root.IsMap()) fail(path, "is not a YAML map of camera parameters");
 
-  CameraModel m;
-  m.image_width = read_int(root, "image_width", path);
-  m.image_height = read_int(root, "image_height", path);
-  if (m.image_width <= 0 || m.image_height <= 0)
-    fail(path, "image size " + std::to_string(m.image_width) + "x" +
-                   std::to_string(m.image_height) + " is not positive");
-
-  int rows = 0, cols = 0;
-  const auto k = read_matrix(root, "camera_matrix", path, rows, cols);
-  if (rows != 3 || cols != 3) fail(path, "'camera_matrix' must be 3x3");
-  m.camera_matrix = cv::Matx33d(k.data());
-  if (!(m.fx() > 0 && m.fy() > 0)) fail(path, "'camera_matrix' has a non-positive focal length");
-  // Below one pixel the view would be wider than 179 degrees: a unit mix-up (metres, mm).
-  if (m.fx() < 1 || m.fy() < 1)
-    fail(path, "'camera_matrix' has a focal length below 1 px (fx " + std::to_string(m.fx()) +
-                   ", fy " + std::to_string(m.fy()) + ")");
-  if (m.camera_matrix(1, 0) != 0 || m.camera_matrix(2, 0) != 0 || m.camera_matrix(2, 1) != 0 ||
-      m.camera_matrix(2, 2) != 1)
-    fail(path, "'camera_matrix' is not an intrinsic matrix [fx s cx; 0 fy cy; 0 0 1]");
-  if (m.cx() < 0 || m.cx() > m.image_width || m.cy() < 0 || m.cy() > m.image_height)
-    fail(path, "principal point lies outside the " + std::to_string(m.image_width) + "x" +
-                   std::to_string(m.image_height) + " image");
-
-  // ROS calls the key distortion_coefficients too (and D in ROS 2 messages, not files).
-  m.distortion = read_matrix(root, "distortion_coefficients", path, rows, cols);
-  const std::size_t n = m.distortion.size();
-  if (n != 0 && n != 4 && n != 5 && n != 8 && n != 12 && n != 14)
-    fail(path, "'distortion_coefficients' must have 0, 4, 5, 8, 12 or 14 values, has " +
-                   std::to_string(n));
-  if (root["distortion_model"]) {
-    const auto model = root["distortion_model"].as<std::string>("");
-    if (model != "plumb_bob" && model != "rational_polynomial")
-      fail(path,
-           "distortion_model '" + model + "' is not supported (plumb_bob, rational_polynomial)");
+  const cv::Size size(read_int(root, "image_width", path), read_int(root, "image_height", path));
+  if (size.width <= 0 || size.height <= 0)
+    fail(path, "image size " + std::to_string(size.width) + "x" + std::to_string(size.height) +
+                   " is not positive");
+  const Intrinsics intrinsics = read_intrinsics(root, path, size);
+  std::vector<double> distortion = read_distortion(root, path);
+  if (const auto problem = distortion_problem(intrinsics, size, distortion)) fail(path, *problem);
+  if (distortion.size() > 8)
+    fail(path, "'distortion_coefficients' has " + std::to_string(distortion.size()) +
+                   " values: the thin-prism (s1..s4) and tilt (tx, ty) terms are not supported, "
+                   "use 4, 5 or 8");
+  try {
+    return CameraModel(intrinsics, size, std::move(distortion));
+  } catch (const CameraError& e) {
+    fail(path, e.what());
   }
-  if (const auto problem = distortion_problem(m)) fail(path, *problem);
-  return m;
 }
 
 void check_image_size(const CameraModel& model, int width, int height, const std::string& path) {
-  if (model.image_width != width || model.image_height != height)
+  if (model.width() != width || model.height() != height)
     throw CameraFileError("camera file " + path + ": calibrated for " +
-                          std::to_string(model.image_width) + "x" +
-                          std::to_string(model.image_height) + " but the source gives " +
-                          std::to_string(width) + "x" + std::to_string(height));
+                          std::to_string(model.width()) + "x" + std::to_string(model.height()) +
+                          " but the source gives " + std::to_string(width) + "x" +
+                          std::to_string(height));
 }
 
 void write_camera_file(const std::string& path, const CameraModel& model,
@@ -139,15 +154,15 @@ void write_camera_file(const std::string& path, const CameraModel& model,
     char stamp[64];
     std::strftime(stamp, sizeof stamp, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
     fs << "calibration_time" << stamp;
-    fs << "image_width" << model.image_width;
-    fs << "image_height" << model.image_height;
+    fs << "image_width" << model.width();
+    fs << "image_height" << model.height();
     if (info) {
       fs << "board" << info->board;
       fs << "nr_of_frames" << info->views;
       fs << "avg_reprojection_error" << info->rms_px;
     }
-    fs << "camera_matrix" << cv::Mat(model.camera_matrix);
-    std::vector<double> dist = model.distortion;
+    fs << "camera_matrix" << cv::Mat(model.camera_matrix());
+    std::vector<double> dist = model.distortion();
     if (dist.empty()) dist.assign(5, 0.0);  // OpenCV's readers expect the matrix
     fs << "distortion_coefficients" << cv::Mat(dist, true);
     fs.release();
@@ -163,4 +178,4 @@ void write_camera_file(const std::string& path, const CameraModel& model,
   }
 }
 
-}  // namespace vg::calib
+}  // namespace vg::camera

@@ -1,52 +1,86 @@
-#include "vg/pose6/camera_model.hpp"
+#include "vg/camera/camera_model.hpp"
 
 #include <cmath>
+#include <numbers>
+#include <string>
 
 #include <Eigen/Geometry>
 #include <Eigen/LU>
 #include <opencv2/calib3d.hpp>
-#include <opencv2/core/eigen.hpp>
 
-namespace vg::pose6 {
+namespace vg::camera {
+namespace {
 
-Expected<CameraModel> CameraModel::create(const cv::Mat& camera_matrix,
-                                          const cv::Mat& dist_coeffs) {
-  if (camera_matrix.rows != 3 || camera_matrix.cols != 3 || camera_matrix.channels() != 1) {
-    return Failure{"camera matrix must be 3x3"};
-  }
-  CameraModel m;
+[[noreturn]] void fail(const std::string& what) { throw CameraError("camera model: " + what); }
+
+}  // namespace
+
+CameraModel::CameraModel(const Intrinsics& intrinsics, cv::Size image_size,
+                         std::vector<double> distortion)
+    : size_(image_size), distortion_(std::move(distortion)) {
+  k_ << intrinsics.fx, intrinsics.skew, intrinsics.cx, 0, intrinsics.fy, intrinsics.cy, 0, 0, 1;
+  check_and_finish();
+}
+
+CameraModel CameraModel::from_opencv(cv::InputArray camera_matrix, cv::InputArray distortion,
+                                     cv::Size image_size) {
+  const cv::Mat k = camera_matrix.getMat();
+  if (k.rows != 3 || k.cols != 3 || k.channels() != 1)
+    fail("camera matrix must be 3x3, got " + std::to_string(k.rows) + "x" + std::to_string(k.cols) +
+         "x" + std::to_string(k.channels()));
   cv::Mat k64;
-  camera_matrix.convertTo(k64, CV_64F);
-  cv::cv2eigen(k64, m.k_);
-  if (!m.k_.allFinite()) return Failure{"camera matrix is not finite"};
-  if (m.k_(2, 0) != 0.0 || m.k_(2, 1) != 0.0 || m.k_(2, 2) != 1.0 || m.k_(1, 0) != 0.0) {
-    return Failure{"camera matrix must be upper triangular with K33 = 1"};
+  k.convertTo(k64, CV_64F);
+  if (k64.at<double>(1, 0) != 0.0 || k64.at<double>(2, 0) != 0.0 || k64.at<double>(2, 1) != 0.0 ||
+      k64.at<double>(2, 2) != 1.0)
+    fail("camera matrix must be [fx s cx; 0 fy cy; 0 0 1]");
+  CameraModel m;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) m.k_(r, c) = k64.at<double>(r, c);
+  m.size_ = image_size;
+  const cv::Mat d = distortion.getMat();
+  if (!d.empty()) {
+    if (d.channels() != 1 || (d.rows != 1 && d.cols != 1))
+      fail("distortion must be a 1xN or Nx1 single-channel matrix");
+    cv::Mat d64;
+    d.reshape(1, 1).convertTo(d64, CV_64F);
+    m.distortion_.assign(d64.begin<double>(), d64.end<double>());
   }
-  if (!(m.k_(0, 0) > 0.0) || !(m.k_(1, 1) > 0.0)) {
-    return Failure{"camera focal lengths must be positive"};
-  }
-  m.k_inv_ = m.k_.inverse();
-  if (!dist_coeffs.empty()) {
-    const int n = static_cast<int>(dist_coeffs.total());
-    if (n != 4 && n != 5 && n != 8) {
-      return Failure{"distortion must have 4, 5 or 8 coefficients (got " + std::to_string(n) + ")"};
-    }
-    dist_coeffs.reshape(1, 1).convertTo(m.dist_, CV_64F);
-    for (int i = 0; i < n; ++i) {
-      const double v = m.dist_.at<double>(0, i);
-      if (!std::isfinite(v)) return Failure{"distortion coefficient is not finite"};
-      m.d_[static_cast<std::size_t>(i)] = v;
-    }
-    m.rational_ = m.d_[5] != 0.0 || m.d_[6] != 0.0 || m.d_[7] != 0.0;
-  }
+  m.check_and_finish();
   return m;
 }
 
-CameraModel CameraModel::pinhole(double fu, double fv, double cu, double cv) {
-  CameraModel m;
-  m.k_ << fu, 0, cu, 0, fv, cv, 0, 0, 1;
-  m.k_inv_ = m.k_.inverse();
-  return m;
+void CameraModel::check_and_finish() {
+  if (size_.width <= 0 || size_.height <= 0)
+    fail("image size must be positive, got " + std::to_string(size_.width) + "x" +
+         std::to_string(size_.height));
+  if (!k_.allFinite()) fail("camera matrix is not finite");
+  if (!(fx() > 0.0) || !(fy() > 0.0))
+    fail("focal lengths must be positive, got fx " + std::to_string(fx()) + ", fy " +
+         std::to_string(fy()));
+  const std::size_t n = distortion_.size();
+  if (n != 0 && n != 4 && n != 5 && n != 8)
+    fail("distortion must have 0, 4 (k1 k2 p1 p2), 5 (+ k3) or 8 (+ k4 k5 k6) coefficients, got " +
+         std::to_string(n));
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!std::isfinite(distortion_[i])) fail("distortion coefficient is not finite");
+    d_[i] = distortion_[i];
+    distorted_ = distorted_ || distortion_[i] != 0.0;
+  }
+  rational_ = d_[5] != 0.0 || d_[6] != 0.0 || d_[7] != 0.0;
+  if (n != 0) dist_ = cv::Mat(distortion_, true).reshape(1, 1);
+  k_inv_ = k_.inverse();
+}
+
+cv::Matx33d CameraModel::camera_matrix() const {
+  return {k_(0, 0), k_(0, 1), k_(0, 2), k_(1, 0), k_(1, 1), k_(1, 2), k_(2, 0), k_(2, 1), k_(2, 2)};
+}
+
+double CameraModel::horizontal_fov_rad() const {
+  return 2.0 * std::atan(size_.width / (2.0 * fx()));
+}
+
+bool CameraModel::in_frame(const cv::Point2d& uv) const {
+  return uv.x >= -0.5 && uv.x < size_.width - 0.5 && uv.y >= -0.5 && uv.y < size_.height - 0.5;
 }
 
 Eigen::Vector2d CameraModel::distorted_normalised(const Eigen::Vector2d& px) const {
@@ -60,11 +94,18 @@ std::vector<Eigen::Vector2d> CameraModel::undistort_normalised(
   return out;
 }
 
+Eigen::Vector2d CameraModel::undistort_normalised(const Eigen::Vector2d& px) const {
+  Eigen::Vector2d out;
+  undistort_normalised(std::span<const Eigen::Vector2d>(&px, 1),
+                       std::span<Eigen::Vector2d>(&out, 1));
+  return out;
+}
+
 void CameraModel::undistort_normalised(std::span<const Eigen::Vector2d> px,
                                        std::span<Eigen::Vector2d> out) const {
   for (std::size_t i = 0; i < px.size(); ++i) {
     const Eigen::Vector2d d = distorted_normalised(px[i]);
-    if (dist_.empty()) {
+    if (!distorted_) {
       out[i] = d;
       continue;
     }
@@ -130,6 +171,12 @@ Eigen::Vector2d CameraModel::project(const Eigen::Vector3d& p_cam) const {
   return distort(p_cam.hnormalized());
 }
 
+std::optional<cv::Point2d> CameraModel::project_in_front(const Eigen::Vector3d& p_cam) const {
+  if (!(p_cam.z() > 1e-3) || !p_cam.allFinite()) return std::nullopt;
+  const Eigen::Vector2d uv = project(p_cam);
+  return cv::Point2d(uv.x(), uv.y());
+}
+
 Eigen::Vector2d CameraModel::project(const Eigen::Vector3d& p_cam,
                                      Eigen::Matrix<double, 2, 3>& jacobian) const {
   const double iz = 1.0 / p_cam.z();
@@ -150,4 +197,13 @@ Eigen::Vector2d CameraModel::project_no_jacobian(const Eigen::Vector3d& p_cam) c
   return k_.topLeftCorner<2, 2>() * distorted + k_.topRightCorner<2, 1>();
 }
 
-}  // namespace vg::pose6
+CameraModel from_fov(int width, int height, double hfov_rad, std::vector<double> distortion) {
+  if (!(hfov_rad > 0.0 && hfov_rad < std::numbers::pi))
+    throw CameraError("camera model: horizontal FOV must be in (0, 180) degrees, got " +
+                      std::to_string(hfov_rad * 180.0 / std::numbers::pi));
+  const double f = (width / 2.0) / std::tan(hfov_rad / 2.0);
+  return CameraModel({f, f, (width - 1) / 2.0, (height - 1) / 2.0, 0.0}, {width, height},
+                     std::move(distortion));
+}
+
+}  // namespace vg::camera

@@ -2,19 +2,22 @@
 // The camera file (docs/design.md 6): OpenCV FileStorage YAML as OpenCV's calibration sample writes
 // it (camera_matrix, distortion_coefficients, image_width, image_height), or ROS camera_info
 // YAML. Every problem is a CameraFileError whose message names the file and the key.
+// The one reader and the one writer of the format: vg-tracker reads camera files here,
+// vg-calibrate and vg-synth write them here.
 #include <optional>
 #include <stdexcept>
 #include <string>
 
-#include "vg/calib/camera_model.hpp"
+#include "vg/camera/camera_model.hpp"
 
-namespace vg::calib {
+namespace vg::camera {
 
 class CameraFileError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
 
+// The model, its distortion checked by distortion_problem (distortion_check.hpp).
 CameraModel read_camera_file(const std::string& path);
 
 // Throws CameraFileError when the file was made for another image size than the source gives.
@@ -31,4 +34,4 @@ struct CalibrationInfo {
 void write_camera_file(const std::string& path, const CameraModel& model,
                        const std::optional<CalibrationInfo>& info = std::nullopt);
 
-}  // namespace vg::calib
+}  // namespace vg::camera

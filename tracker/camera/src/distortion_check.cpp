@@ -1,11 +1,11 @@
-#include "vg/calib/distortion_check.hpp"
+#include "vg/camera/distortion_check.hpp"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
 
-namespace vg::calib {
+namespace vg::camera {
 namespace {
 
 constexpr std::array<const char*, 14> kNames = {"k1", "k2", "p1", "p2", "k3", "k4", "k5",
@@ -40,12 +40,12 @@ struct Radial {
 };
 
 // Largest normalised (distorted) radius of the image: its farthest corner pixel's outer edge.
-double corner_radius(const CameraModel& m) {
+double corner_radius(const Intrinsics& k, cv::Size size) {
   double radius = 0;
-  for (double u : {-0.5, m.image_width - 0.5})
-    for (double v : {-0.5, m.image_height - 0.5}) {
-      const double y = (v - m.cy()) / m.fy();
-      const double x = (u - m.cx() - m.camera_matrix(0, 1) * y) / m.fx();
+  for (double u : {-0.5, size.width - 0.5})
+    for (double v : {-0.5, size.height - 0.5}) {
+      const double y = (v - k.cy) / k.fy;
+      const double x = (u - k.cx - k.skew * y) / k.fx;
       radius = std::max(radius, std::hypot(x, y));
     }
   return radius;
@@ -54,7 +54,11 @@ double corner_radius(const CameraModel& m) {
 }  // namespace
 
 std::optional<std::string> distortion_problem(const CameraModel& model) {
-  const auto& d = model.distortion;
+  return distortion_problem(model.intrinsics(), model.image_size(), model.distortion());
+}
+
+std::optional<std::string> distortion_problem(const Intrinsics& intrinsics, cv::Size image_size,
+                                              std::span<const double> d) {
   for (std::size_t i = 0; i < d.size() && i < kNames.size(); ++i)
     if (!(std::abs(d[i]) <= bound_of(i)))
       return "'distortion_coefficients' " + std::string(kNames[i]) + " = " + number(d[i]) +
@@ -68,7 +72,7 @@ std::optional<std::string> distortion_problem(const CameraModel& model) {
 
   // Walk out from the centre until the distorted radius reaches the image corner's: on the way
   // it must grow at every step (else two radii map to one and undistortion is ambiguous).
-  const double corner = corner_radius(model);
+  const double corner = corner_radius(intrinsics, image_size);
   const double r_end = kMaxCornerStretch * corner;
   constexpr int kSteps = 4000;
   double previous = 0;
@@ -95,4 +99,4 @@ std::optional<std::string> distortion_problem(const CameraModel& model) {
          " of its undistorted radius";
 }
 
-}  // namespace vg::calib
+}  // namespace vg::camera

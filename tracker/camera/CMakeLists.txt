@@ -1,0 +1,22 @@
+# vg_camera: the one camera model (intrinsics, OpenCV distortion, image size, the thesis's
+# FOV camera, projection and undistortion) and the camera file reader and writer. Its headers
+# need OpenCV core and Eigen only; the Newton undistortion's fallback (cv::undistortPoints)
+# uses calib3d and the file reader yaml-cpp, both private.
+find_package(yaml-cpp REQUIRED)
+
+vg_add_library(vg_camera
+  SOURCES
+    src/camera_model.cpp
+    src/distortion_check.cpp
+    src/camera_file.cpp
+  PUBLIC_LIBS opencv_core Eigen3::Eigen
+  PRIVATE_LIBS opencv_calib3d yaml-cpp)
+
+if(VG_BUILD_TESTS)
+  vg_add_gtest(vg_camera_test
+    SOURCES
+      test/camera_model_test.cpp
+      test/camera_file_test.cpp
+    LIBS vg_camera opencv_calib3d
+    TIMEOUT 60)
+endif()
