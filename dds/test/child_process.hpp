@@ -61,11 +61,18 @@ class ChildProcess {
   }
   // Next line of the child's stdout without its newline; nullopt at EOF.
   std::optional<std::string> read_line() {
+    if (!out_) return std::nullopt;
+    std::string line;
     char buf[256];
-    if (!out_ || !std::fgets(buf, sizeof buf, out_)) return std::nullopt;
-    std::string line(buf);
-    if (!line.empty() && line.back() == '\n') line.pop_back();
-    return line;
+    while (std::fgets(buf, sizeof buf, out_)) {  // a long line comes in several pieces
+      line += buf;
+      if (line.back() == '\n') {
+        line.pop_back();
+        return line;
+      }
+    }
+    if (line.empty()) return std::nullopt;
+    return line;  // the last line, without a newline
   }
 
  private:

@@ -6,8 +6,11 @@
 #include <gtest/gtest.h>
 #include <time.h>
 
+#include <array>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -99,6 +102,78 @@ TEST(FastDds, AReaderGetsTheTrackersPosesAndNoticesTheTrackerVanishWithin2s) {
       "Fast DDS reader: first pose %.0f ms after vg-tracker started (frame%s), %lld poses; "
       "tracker's SIGKILL noticed after %.0f ms\n",
       static_cast<double>(first.t - tracker_started) / 1e6, first.rest.c_str(), count, gone_ms);
+}
+
+// Every pose the Fast DDS reader gets equals, field by field and bit for bit, the line of the
+// same frame in vg-tracker's record (what vg-echo prints, docs/design.md 6): device, capture
+// stamp, state, position, quaternion, Euler angles, LEDs, reprojection error.
+TEST(FastDds, AReadersPosesAreTheTrackersRecordFieldByField) {
+  const std::string exe = probe();
+  if (exe.empty())
+    GTEST_SKIP() << "Fast DDS is not installed (apt-get install libfastrtps-dev fastddsgen): "
+                    "nothing checked";
+  const auto dir = testing::scratch_dir_for_test("vg-fastdds");
+  const auto rec = dir / "record.jsonl";
+  dds::test::ChildProcess reader({exe, "dump", "8"});
+  ASSERT_EQ(parse(reader.read_line().value_or("")).word, "start");
+  const auto r = testing::run_command(
+      std::string(VG_TRACKER_EXE) + " --mode mouse6d --domain " + domain() +
+          " --source 'synthetic:mouse6d-lissajous?frames=180' --quiet --record " +
+          testing::quote(rec.string()),
+      dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::map<long long, nlohmann::json> recorded;
+  std::ifstream in(rec);
+  for (std::string line; std::getline(in, line);) {
+    auto j = nlohmann::json::parse(line);
+    const long long frame = j["frame"].get<long long>();
+    if (j["topic"] == "pose6") recorded[frame] = std::move(j);
+  }
+  int compared = 0, lost = 0;
+  for (auto line = reader.read_line(); line && line->rfind("count", 0) != 0;
+       line = reader.read_line()) {
+    if (line->rfind("pose6 ", 0) != 0) continue;  // "matched T"
+    std::istringstream f(*line);
+    std::string topic, device;
+    long long frame = 0, capture = 0;
+    int state = -1;
+    std::array<double, 10> v{};
+    unsigned leds = 0;
+    double reproj = 0;
+    f >> topic >> device >> frame >> capture >> state;
+    for (double& x : v) f >> x;
+    f >> leds >> reproj;
+    ASSERT_TRUE(f) << *line;
+    const auto it = recorded.find(frame);
+    ASSERT_NE(it, recorded.end()) << "not in the record: " << *line;
+    const auto& j = it->second;
+    EXPECT_EQ(device, j["device"]);
+    EXPECT_EQ(capture, j["stamp_ns"].get<long long>());
+    if (state != 0) {  // not TRACKING: the record has no pose fields
+      ++lost;
+      EXPECT_NE(j["state"], "tracking") << *line;
+      continue;
+    }
+    EXPECT_EQ(j["state"], "tracking");
+    const auto p = j["position_m"].get<std::array<double, 3>>();
+    const auto q = j["quaternion_wxyz"].get<std::array<double, 4>>();
+    const auto e = j["euler_deg"].get<std::array<double, 3>>();
+    EXPECT_EQ((std::array<double, 3>{v[0], v[1], v[2]}), p) << *line;
+    EXPECT_EQ((std::array<double, 4>{v[3], v[4], v[5], v[6]}), q) << *line;
+    EXPECT_EQ((std::array<double, 3>{v[7], v[8], v[9]}), e) << *line;
+    EXPECT_EQ(leds, j["leds"].get<unsigned>());
+    if (j.contains("reproj_px")) {
+      EXPECT_EQ(reproj, j["reproj_px"].get<double>()) << *line;
+    }
+    ++compared;
+  }
+  EXPECT_GE(compared + lost, 60) << "fewer than 60 of " << recorded.size() << " poses arrived";
+  EXPECT_GT(compared, 0);
+  std::printf(
+      "Fast DDS reader: %d poses equal to the record field by field (+%d not tracking) of "
+      "%zu recorded\n",
+      compared, lost, recorded.size());
+  std::filesystem::remove_all(dir);
 }
 
 TEST(FastDds, ADefaultQosWriterReachesVgEcho) {

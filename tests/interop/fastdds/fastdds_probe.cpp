@@ -8,6 +8,9 @@
 //                                 for the first 3 samples, "unmatched T" when the writer is gone
 //                                 (its lease or its participant's ran out), "participant-gone T",
 //                                 then "count N" at the end
+//   fastdds_probe dump SECONDS    the same reader, printing every sample as "pose6 DEVICE FRAME
+//                                CAPTURE_NS STATE x y z qw qx qy qz rx ry rz LEDS REPROJ"
+//                                (doubles with 17 digits), then "count N"
 //   fastdds_probe write SECONDS   a default-QoS writer (reliable, transient local, infinite
 //                                 liveliness lease) of vg/pose6 device "fastdds", 50 Hz
 #include <fastdds/dds/domain/DomainParticipant.hpp>
@@ -39,8 +42,21 @@ long long now_ns() {
   return static_cast<long long>(ts.tv_sec) * 1000000000LL + ts.tv_nsec;
 }
 
+void dump(const vg::msg::Pose6& s) {
+  const auto& p = s.position_m();
+  const auto& q = s.quaternion_wxyz();
+  const auto& e = s.euler_deg();
+  std::printf(
+      "pose6 %s %lld %lld %d %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %u "
+      "%.17g\n",
+      s.device_id().c_str(), static_cast<long long>(s.frame()),
+      static_cast<long long>(s.capture_ns()), static_cast<int>(s.state()), p[0], p[1], p[2], q[0],
+      q[1], q[2], q[3], e[0], e[1], e[2], static_cast<unsigned>(s.leds_seen()), s.reproj_px());
+}
+
 class Listener : public DomainParticipantListener {
  public:
+  bool dump_all{false};
   std::atomic<long long> count{0};
   void on_subscription_matched(DataReader*, const SubscriptionMatchedStatus& st) override {
     std::printf("%s %lld\n", st.current_count_change > 0 ? "matched" : "unmatched", now_ns());
@@ -69,7 +85,11 @@ class Listener : public DomainParticipantListener {
     SampleInfo info;
     while (reader->take_next_sample(&s, &info) == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;
-      if (count.fetch_add(1) < 3) {
+      if (dump_all) {
+        count.fetch_add(1);
+        dump(s);
+        std::fflush(stdout);
+      } else if (count.fetch_add(1) < 3) {
         std::printf("sample %lld %lld %lld %s\n", now_ns(), static_cast<long long>(s.frame()),
                     static_cast<long long>(s.capture_ns()), s.device_id().c_str());
         std::fflush(stdout);
@@ -78,11 +98,13 @@ class Listener : public DomainParticipantListener {
   }
 };
 
-int run(bool write, double seconds) {
+int run(const std::string& mode, double seconds) {
+  const bool write = mode == "write";
   const char* d = std::getenv("VG_DOMAIN");
   if (!d) d = std::getenv("VG_TEST_DOMAIN");
   const int domain = d ? std::atoi(d) : 0;
   Listener listener;
+  listener.dump_all = mode == "dump";
   auto* factory = DomainParticipantFactory::get_instance();
   // Without data_on_readers, which would take the place of the reader's on_data_available.
   DomainParticipant* p =
@@ -128,9 +150,9 @@ int run(bool write, double seconds) {
 int main(int argc, char** argv) {
   const std::string mode = argc > 1 ? argv[1] : "";
   const double seconds = argc > 2 ? std::atof(argv[2]) : 5;
-  if (mode != "read" && mode != "write") {
-    std::fprintf(stderr, "usage: %s read|write SECONDS\n", argv[0]);
+  if (mode != "read" && mode != "dump" && mode != "write") {
+    std::fprintf(stderr, "usage: %s read|dump|write SECONDS\n", argv[0]);
     return 2;
   }
-  return run(mode == "write", seconds);
+  return run(mode, seconds);
 }
