@@ -1,4 +1,4 @@
-# vg-tracker (the tracker command: sources, mode pipelines, DDS/JSONL outputs, status, preview)
+# vg-tracker (the tracker command: sources, device nodes, DDS/JSONL outputs, status, preview)
 # and vg-echo (prints every sample it receives over DDS as JSONL).
 find_package(yaml-cpp REQUIRED)
 
@@ -6,12 +6,11 @@ vg_add_library(vg_tracker_app
   SOURCES
     src/tracker_options.cpp
     src/sources.cpp
-    src/mode_pipeline.cpp
-    src/mouse4d_pipeline.cpp
-    src/mouse6d_pipeline.cpp
-    src/laser_pipeline.cpp
-    src/mode_processor.cpp
-    src/status_tap.cpp
+    src/device_node.cpp
+    src/mouse4d_node.cpp
+    src/mouse6d_node.cpp
+    src/laser_node.cpp
+    src/status_node.cpp
     src/status_line.cpp
     src/video_recorder.cpp
     src/preview.cpp

@@ -1,12 +1,13 @@
-// Algorithm-only update rate of each mode's pipeline (docs/design.md 7: "frames per second of the
-// processor on one core"), on frames of the built-in synthetic camera, next to the blob
-// detector alone on the same frames (the baseline, measured in the same run). Prints the rate
-// against the thesis's Tables 4.1 / 5.1 / 6.1 (20 / 14 / 605 Hz, algorithm only).
+// Algorithm-only update rate of each mode's device node (DeviceNode::track, outside a graph)
+// (docs/design.md 7: "frames per second of the processor on one core"), on frames of the built-in
+// synthetic camera, next to the blob detector alone on the same frames (the baseline, measured in
+// the same run). Prints the rate against the thesis's Tables 4.1 / 5.1 / 6.1 (20 / 14 / 605 Hz,
+// algorithm only).
 #include <benchmark/benchmark.h>
 
 #include <vector>
 
-#include "mode_pipeline.hpp"
+#include "device_node.hpp"
 #include "vg/detect/blob_detector.hpp"
 #include "vg/synth/synthetic_camera.hpp"
 
@@ -35,15 +36,15 @@ void run_pipeline(benchmark::State& state, app::Mode mode, const std::string& sc
   // Laser: 10 calibration frames first, then the cursor frames are what is measured.
   const int warm = mode == app::Mode::Laser ? 10 : 0;
   const auto frames = frames_of(scene, 0, warm + 30);
-  auto pipeline = app::make_pipeline(d);
+  auto node = app::make_device_node(d.device_id, d);
   for (int i = 0; i < warm; ++i) {
     device::Overlay o;
-    pipeline->process(frames[static_cast<std::size_t>(i)], o);
+    node->track(frames[static_cast<std::size_t>(i)], o);
   }
   std::size_t k = static_cast<std::size_t>(warm);
   for (auto _ : state) {
     device::Overlay o;
-    auto batch = pipeline->process(frames[k], o);
+    auto batch = node->track(frames[k], o);
     benchmark::DoNotOptimize(batch);
     if (++k == frames.size()) k = static_cast<std::size_t>(warm);
   }

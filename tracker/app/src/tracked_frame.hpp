@@ -1,7 +1,7 @@
 #pragma once
-// What a mode processor hands to the preview: the frame, what was found in it, and the samples.
-#include "vg/device/overlay.hpp"
+// What a device node hands to the preview: the frame, what was found in it, and the samples.
 #include "vg/core/frame.hpp"
+#include "vg/device/overlay.hpp"
 #include "vg/publish/sample_batch.hpp"
 
 namespace vg::app {

@@ -1,5 +1,5 @@
 #pragma once
-// vg-tracker's body: opens every device's source and pipeline, then the outputs (DDS, record,
+// vg-tracker's body: opens every device's source and device node, then the outputs (DDS, record,
 // video), builds one graph per device under one NodeManager, runs it with a status line, and
 // returns the exit code. Inputs are checked before any output is created, so a bad input
 // leaves nothing behind.

@@ -25,10 +25,12 @@ std::pair<int, int> parse_size(const std::string& text, const std::string& what)
   return {w, h};
 }
 
-FilterKind parse_filter(const std::string& text) {
-  if (text == "none") return FilterKind::None;
-  if (text == "oneeuro") return FilterKind::OneEuro;
-  throw UsageError("unknown filter '" + text + "' (none, oneeuro)");
+filter::PoseFilterKind parse_filter(const std::string& text) {
+  try {
+    return filter::parse_pose_filter_kind(text);
+  } catch (const std::invalid_argument&) {
+    throw UsageError("unknown filter '" + text + "' (none, oneeuro)");
+  }
 }
 
 Mode parse_mode_or_throw(const std::string& text) {
@@ -187,7 +189,7 @@ void validate(const TrackerOptions& o) {
     };
     if (d.roi && d.mode == Mode::Mouse4d) throw unused("--roi", "roi", "mouse6d and laser");
     if (d.autocal && d.mode != Mode::Mouse6d) throw unused("--autocal", "autocal", "mouse6d");
-    if (d.filter != FilterKind::None && d.mode == Mode::Laser)
+    if (d.filter != filter::PoseFilterKind::None && d.mode == Mode::Laser)
       throw unused("--filter", "filter", "mouse4d and mouse6d");
     if (!d.device_file.empty() && d.mode == Mode::Laser)
       throw unused("--device", "device", "mouse4d and mouse6d");
@@ -234,10 +236,11 @@ std::optional<Mode> parse_mode(const std::string& text) {
   return std::nullopt;
 }
 
-void load_config_file(const std::string& path, TrackerOptions& o) {
-  YAML::Node root;
+namespace {
+
+YAML::Node read_config_yaml(const std::string& path) {
   try {
-    root = YAML::LoadFile(path);
+    return YAML::LoadFile(path);
   } catch (const YAML::BadFile&) {
     throw UsageError("config file " + path + " cannot be read");
   } catch (const YAML::Exception& e) {
@@ -246,8 +249,10 @@ void load_config_file(const std::string& path, TrackerOptions& o) {
   } catch (const std::exception& e) {  // e.g. a directory: the stream fails as it reads
     throw UsageError("config file " + path + " cannot be read (" + e.what() + ")");
   }
-  const std::string where = "config file " + path;
-  if (!root.IsMap()) throw UsageError(where + ": must be a YAML map");
+}
+
+// The top-level keys that are not a device's; an unknown key is refused.
+void load_globals(const YAML::Node& root, const std::string& where, TrackerOptions& o) {
   std::set<std::string> seen;
   for (const auto& kv : root) {
     const auto key = key_of(kv.first, where, seen);
@@ -272,25 +277,39 @@ void load_config_file(const std::string& path, TrackerOptions& o) {
     else if (key != "devices" && !kDeviceKeys.count(key))
       throw UsageError(where + ": unknown key '" + key + "'" + line_of(kv.first));
   }
+}
+
+// The 'devices' list: one section per device, explicit device ids distinct.
+std::vector<DeviceOptions> load_device_list(const YAML::Node& list, const std::string& where) {
+  if (!list.IsSequence() || list.size() == 0)
+    throw UsageError(where + ": 'devices' must be a non-empty list of device sections");
+  std::vector<DeviceOptions> devices;
+  std::map<std::string, std::size_t> ids;  // explicit device ids -> their section
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    DeviceOptions d;
+    const std::string at = where + ": devices[" + std::to_string(i) + "]";
+    load_device(list[i], d, at, false);
+    if (!d.device_id.empty() && !ids.emplace(d.device_id, i).second)
+      throw UsageError(at + ": device_id '" + d.device_id + "' is also devices[" +
+                       std::to_string(ids[d.device_id]) + "]'s" + line_of(list[i]["device_id"]));
+    devices.push_back(d);
+  }
+  return devices;
+}
+
+}  // namespace
+
+void load_config_file(const std::string& path, TrackerOptions& o) {
+  const YAML::Node root = read_config_yaml(path);
+  const std::string where = "config file " + path;
+  if (!root.IsMap()) throw UsageError(where + ": must be a YAML map");
+  load_globals(root, where, o);
   bool top_level_device = false;
   for (const auto& key : kDeviceKeys) top_level_device = top_level_device || root[key];
   if (root["devices"]) {
     if (top_level_device)
       throw UsageError(where + ": device keys at the top level and a 'devices' list: use one");
-    const YAML::Node list = root["devices"];
-    if (!list.IsSequence() || list.size() == 0)
-      throw UsageError(where + ": 'devices' must be a non-empty list of device sections");
-    o.devices.clear();
-    std::map<std::string, std::size_t> ids;  // explicit device ids -> their section
-    for (std::size_t i = 0; i < list.size(); ++i) {
-      DeviceOptions d;
-      const std::string at = where + ": devices[" + std::to_string(i) + "]";
-      load_device(list[i], d, at, false);
-      if (!d.device_id.empty() && !ids.emplace(d.device_id, i).second)
-        throw UsageError(at + ": device_id '" + d.device_id + "' is also devices[" +
-                         std::to_string(ids[d.device_id]) + "]'s" + line_of(list[i]["device_id"]));
-      o.devices.push_back(d);
-    }
+    o.devices = load_device_list(root["devices"], where);
   } else if (top_level_device) {
     DeviceOptions d;
     load_device(root, d, where, true);
@@ -318,102 +337,177 @@ Exit codes: 0 done (end of source, --duration, SIGINT/SIGTERM), 1 failed while r
 4 output not writable, 5 DDS domain cannot be created.)";
 }
 
+namespace {
+
+// The device flags of the command line (--mode, --source, ...): what each was given, and how
+// it sets a device's options. Applied to the one device (given by flags or a config file of
+// one device) after the config file.
+class DeviceFlags {
+ public:
+  void add_to(CLI::App& app) {
+    add_device_flags(app);
+    add_v4l2_flags(app);
+  }
+  const std::string& mode() const { return mode_; }
+  bool any_given() const {
+    for (const auto& [opt, apply] : flags_)
+      if (opt->count() > 0) return true;
+    return false;
+  }
+  void apply(DeviceOptions& x) const {
+    for (const auto& [opt, apply] : flags_)
+      if (opt->count()) apply(x);
+  }
+
+ private:
+  using Apply = std::function<void(DeviceOptions&)>;
+  CLI::Option* flag(CLI::Option* opt, Apply apply) {
+    flags_.emplace_back(opt, std::move(apply));
+    return opt;
+  }
+
+  void add_device_flags(CLI::App& app) {
+    flag(app.add_option("--mode", mode_,
+                        "mouse4d | mouse6d | laser (required, unless --config gives it)"),
+         [this](DeviceOptions& x) { x.mode = parse_mode_or_throw(mode_); });
+    flag(app.add_option("--source", d_.source, "SRC (default: built-in synthetic camera)"),
+         [this](DeviceOptions& x) { x.source = d_.source; });
+    auto* camera =
+        flag(app.add_option("--camera", d_.camera_file, "camera file (OpenCV or ROS YAML)"),
+             [this](DeviceOptions& x) { x.camera_file = d_.camera_file; });
+    auto* fov = flag(app.add_option("--fov", d_.fov_deg, "horizontal FOV, degrees (default 37)"),
+                     [this](DeviceOptions& x) { x.fov_deg = d_.fov_deg; });
+    camera->excludes(fov);
+    flag(app.add_option("--device", d_.device_file,
+                        "mouse4d, mouse6d: device file, LED geometry (YAML)"),
+         [this](DeviceOptions& x) { x.device_file = d_.device_file; });
+    flag(app.add_option("--screen", screen_, "laser: screen size WxH (default 1024x768)"),
+         [this](DeviceOptions& x) {
+           auto [w, h] = parse_size(screen_, "--screen");
+           x.screen_width = w;
+           x.screen_height = h;
+         });
+    flag(app.add_option("--filter", filter_, "none | oneeuro (default none; mouse4d and mouse6d)"),
+         [this](DeviceOptions& x) { x.filter = parse_filter(filter_); });
+    flag(app.add_option("--device-id", d_.device_id, "DDS key of the device (default: mode)"),
+         [this](DeviceOptions& x) { x.device_id = d_.device_id; });
+    auto* autocal = flag(app.add_flag("--autocal", d_.autocal,
+                                      "mouse6d only: auto-calibrate the focal length (thesis 5.1)"),
+                         [this](DeviceOptions& x) { x.autocal = d_.autocal; });
+    autocal->excludes(camera);
+    flag(app.add_flag("--roi", d_.roi,
+                      "mouse6d and laser only: ROI tracking (search windows around the last LEDs "
+                      "or spot, the whole frame when they fail)"),
+         [this](DeviceOptions& x) { x.roi = d_.roi; });
+    flag(app.add_option("--threshold", d_.threshold,
+                        "detector threshold 0..255 (default: the mode's own)")
+             ->check(CLI::Range(0, 255)),
+         [this](DeviceOptions& x) { x.threshold = d_.threshold; });
+    flag(app.add_option("--record-video", d_.record_video,
+                        "save raw frames to DIR (replay: --source 'DIR/%06d.png')"),
+         [this](DeviceOptions& x) { x.record_video = d_.record_video; });
+  }
+
+  void add_v4l2_flags(CLI::App& app) {
+    flag(app.add_option("--width", d_.width, "V4L2 frame width (default 640)"),
+         [this](DeviceOptions& x) { x.width = d_.width; });
+    flag(app.add_option("--height", d_.height, "V4L2 frame height (default 480)"),
+         [this](DeviceOptions& x) { x.height = d_.height; });
+    flag(app.add_option("--fps", d_.fps, "V4L2 frame rate (default 60)"),
+         [this](DeviceOptions& x) { x.fps = d_.fps; });
+    flag(app.add_option("--pixel-format", d_.pixel_format, "V4L2: grey | yuyv | mjpeg"),
+         [this](DeviceOptions& x) { x.pixel_format = d_.pixel_format; });
+    flag(app.add_option("--exposure", exposure_, "V4L2 manual exposure (100 us units)"),
+         [this](DeviceOptions& x) { x.exposure = exposure_; });
+    flag(app.add_option("--gain", gain_, "V4L2 manual gain"),
+         [this](DeviceOptions& x) { x.gain = gain_; });
+    flag(app.add_flag("--auto-controls", d_.auto_controls,
+                      "V4L2: leave auto exposure/gain/white balance on"),
+         [this](DeviceOptions& x) { x.auto_controls = d_.auto_controls; });
+    flag(app.add_option("--stall-timeout", d_.stall_timeout_s,
+                        "V4L2: seconds without a frame before the camera is reported stalled "
+                        "and restarted (default 0: max(1 s, 10 frame periods))"),
+         [this](DeviceOptions& x) { x.stall_timeout_s = d_.stall_timeout_s; });
+  }
+
+  DeviceOptions d_;  // the values given (each flag copies its own)
+  std::string mode_, screen_, filter_;
+  int exposure_{0}, gain_{0};
+  std::vector<std::pair<CLI::Option*, Apply>> flags_;
+};
+
+// The flags of the whole tracker (--record, --no-dds, ...): each given one overrides the
+// config file's value.
+class GlobalFlags {
+ public:
+  void add_to(CLI::App& app) {
+    record_ = app.add_option("--record", cli_.record, "JSONL record of every published sample");
+    no_dds_ = app.add_flag("--no-dds", no_dds_value_, "do not publish on DDS");
+    domain_ = app.add_option("--domain", cli_.domain, "DDS domain id (default VG_DOMAIN or 0)")
+                  ->check(CLI::Range(0, 232));
+    duration_ =
+        app.add_option("--duration", cli_.duration_s,
+                       "stop after this many seconds (default 0: at the end of the source)");
+    interval_ = app.add_option("--status-interval", cli_.status_interval_s,
+                               "seconds between status lines (default 1)");
+    quiet_ = app.add_flag("--quiet", cli_.quiet, "no status line on stderr");
+    preview_ =
+        app.add_flag("--preview", cli_.preview, "show the image with targets and pose (X display)");
+    dump_ = app.add_option(
+        "--preview-dump", cli_.preview_dump,
+        "save the last preview image to FILE.png (several devices: FILE-<device>.png)");
+    app.add_option("--config", config_,
+                   "YAML config file mirroring these flags, with device sections");
+    app.add_flag("--list-devices", cli_.list_devices, "list V4L2 cameras and exit");
+  }
+  const std::string& config() const { return config_; }
+  bool list_devices() const { return cli_.list_devices; }
+  void apply(TrackerOptions& o) const {
+    if (record_->count()) o.record = cli_.record;
+    if (no_dds_->count()) o.dds = !no_dds_value_;
+    if (domain_->count()) o.domain = cli_.domain;
+    if (duration_->count()) o.duration_s = cli_.duration_s;
+    if (interval_->count()) o.status_interval_s = cli_.status_interval_s;
+    if (quiet_->count()) o.quiet = cli_.quiet;
+    if (preview_->count()) o.preview = cli_.preview;
+    if (dump_->count()) o.preview_dump = cli_.preview_dump;
+  }
+
+ private:
+  TrackerOptions cli_;
+  bool no_dds_value_{false};
+  std::string config_;
+  CLI::Option *record_{}, *no_dds_{}, *domain_{}, *duration_{}, *interval_{}, *quiet_{},
+      *preview_{}, *dump_{};
+};
+
+// The device flags go to the one device: the command line's own, or the config file's only
+// one (a file of several devices takes no device flags).
+void apply_device_flags(const DeviceFlags& flags, bool have_config, TrackerOptions& o) {
+  const bool any_device_flag = flags.any_given();
+  if (o.devices.empty()) {
+    if (!any_device_flag && !have_config)
+      throw UsageError("--mode is required (mouse4d, mouse6d or laser); see --help");
+    if (flags.mode().empty()) throw UsageError("--mode is required (mouse4d, mouse6d or laser)");
+    o.devices.push_back(DeviceOptions{});
+  } else if (any_device_flag && o.devices.size() > 1) {
+    throw UsageError(
+        "device flags (--mode, --source, ...) with a config file of several "
+        "devices: set them in the file's device sections");
+  }
+  if (any_device_flag) flags.apply(o.devices.front());
+}
+
+}  // namespace
+
 std::optional<TrackerOptions> parse_command_line(int argc, char** argv) {
   CLI::App app{"vg-tracker: one camera as VR input devices (4-DOF mouse, 6-DOF mouse, laser)"};
   app.footer(help_footer());
   app.get_formatter()->column_width(34);
-  TrackerOptions o;
-  DeviceOptions d;
-  std::string mode, screen, filter, config;
-  std::vector<std::pair<CLI::Option*, std::function<void(DeviceOptions&)>>> per_device;
-  auto device_opt = [&](CLI::Option* opt, std::function<void(DeviceOptions&)> apply) {
-    per_device.emplace_back(opt, std::move(apply));
-    return opt;
-  };
-  device_opt(app.add_option("--mode", mode,
-                            "mouse4d | mouse6d | laser (required, unless --config gives it)"),
-             [&](DeviceOptions& x) { x.mode = parse_mode_or_throw(mode); });
-  device_opt(app.add_option("--source", d.source, "SRC (default: built-in synthetic camera)"),
-             [&](DeviceOptions& x) { x.source = d.source; });
-  auto* camera =
-      device_opt(app.add_option("--camera", d.camera_file, "camera file (OpenCV or ROS YAML)"),
-                 [&](DeviceOptions& x) { x.camera_file = d.camera_file; });
-  auto* fov = device_opt(app.add_option("--fov", d.fov_deg, "horizontal FOV, degrees (default 37)"),
-                         [&](DeviceOptions& x) { x.fov_deg = d.fov_deg; });
-  camera->excludes(fov);
-  device_opt(app.add_option("--device", d.device_file,
-                            "mouse4d, mouse6d: device file, LED geometry (YAML)"),
-             [&](DeviceOptions& x) { x.device_file = d.device_file; });
-  device_opt(app.add_option("--screen", screen, "laser: screen size WxH (default 1024x768)"),
-             [&](DeviceOptions& x) {
-               auto [w, h] = parse_size(screen, "--screen");
-               x.screen_width = w;
-               x.screen_height = h;
-             });
-  device_opt(
-      app.add_option("--filter", filter, "none | oneeuro (default none; mouse4d and mouse6d)"),
-      [&](DeviceOptions& x) { x.filter = parse_filter(filter); });
-  device_opt(app.add_option("--device-id", d.device_id, "DDS key of the device (default: mode)"),
-             [&](DeviceOptions& x) { x.device_id = d.device_id; });
-  auto* autocal =
-      device_opt(app.add_flag("--autocal", d.autocal,
-                              "mouse6d only: auto-calibrate the focal length (thesis 5.1)"),
-                 [&](DeviceOptions& x) { x.autocal = d.autocal; });
-  autocal->excludes(camera);
-  device_opt(
-      app.add_flag("--roi", d.roi,
-                   "mouse6d and laser only: ROI tracking (search windows around the last LEDs "
-                   "or spot, the whole frame when they fail)"),
-      [&](DeviceOptions& x) { x.roi = d.roi; });
-  device_opt(app.add_option("--threshold", d.threshold,
-                            "detector threshold 0..255 (default: the mode's own)")
-                 ->check(CLI::Range(0, 255)),
-             [&](DeviceOptions& x) { x.threshold = d.threshold; });
-  device_opt(app.add_option("--record-video", d.record_video,
-                            "save raw frames to DIR (replay: --source 'DIR/%06d.png')"),
-             [&](DeviceOptions& x) { x.record_video = d.record_video; });
-  device_opt(app.add_option("--width", d.width, "V4L2 frame width (default 640)"),
-             [&](DeviceOptions& x) { x.width = d.width; });
-  device_opt(app.add_option("--height", d.height, "V4L2 frame height (default 480)"),
-             [&](DeviceOptions& x) { x.height = d.height; });
-  device_opt(app.add_option("--fps", d.fps, "V4L2 frame rate (default 60)"),
-             [&](DeviceOptions& x) { x.fps = d.fps; });
-  device_opt(app.add_option("--pixel-format", d.pixel_format, "V4L2: grey | yuyv | mjpeg"),
-             [&](DeviceOptions& x) { x.pixel_format = d.pixel_format; });
-  int exposure = 0, gain = 0;
-  device_opt(app.add_option("--exposure", exposure, "V4L2 manual exposure (100 us units)"),
-             [&](DeviceOptions& x) { x.exposure = exposure; });
-  device_opt(app.add_option("--gain", gain, "V4L2 manual gain"),
-             [&](DeviceOptions& x) { x.gain = gain; });
-  device_opt(app.add_flag("--auto-controls", d.auto_controls,
-                          "V4L2: leave auto exposure/gain/white balance on"),
-             [&](DeviceOptions& x) { x.auto_controls = d.auto_controls; });
-  device_opt(app.add_option("--stall-timeout", d.stall_timeout_s,
-                            "V4L2: seconds without a frame before the camera is reported stalled "
-                            "and restarted (default 0: max(1 s, 10 frame periods))"),
-             [&](DeviceOptions& x) { x.stall_timeout_s = d.stall_timeout_s; });
-
-  TrackerOptions cli;
-  bool no_dds = false;
-  auto* record = app.add_option("--record", cli.record, "JSONL record of every published sample");
-  auto* nodds = app.add_flag("--no-dds", no_dds, "do not publish on DDS");
-  auto* domain = app.add_option("--domain", cli.domain, "DDS domain id (default VG_DOMAIN or 0)")
-                     ->check(CLI::Range(0, 232));
-  auto* duration =
-      app.add_option("--duration", cli.duration_s,
-                     "stop after this many seconds (default 0: at the end of the source)");
-  auto* interval = app.add_option("--status-interval", cli.status_interval_s,
-                                  "seconds between status lines (default 1)");
-  auto* quiet = app.add_flag("--quiet", cli.quiet, "no status line on stderr");
-  auto* preview =
-      app.add_flag("--preview", cli.preview, "show the image with targets and pose (X display)");
-  auto* dump = app.add_option(
-      "--preview-dump", cli.preview_dump,
-      "save the last preview image to FILE.png (several devices: FILE-<device>.png)");
-  app.add_option("--config", config,
-                 "YAML config file mirroring these flags, with device sections");
-  app.add_flag("--list-devices", cli.list_devices, "list V4L2 cameras and exit");
-
+  DeviceFlags device_flags;
+  GlobalFlags global_flags;
+  device_flags.add_to(app);
+  global_flags.add_to(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {
@@ -422,35 +516,14 @@ std::optional<TrackerOptions> parse_command_line(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     throw UsageError(e.what());
   }
-  if (cli.list_devices) {
+  TrackerOptions o;
+  if (global_flags.list_devices()) {
     o.list_devices = true;
     return o;
   }
-  if (!config.empty()) load_config_file(config, o);
-  if (record->count()) o.record = cli.record;
-  if (nodds->count()) o.dds = !no_dds;
-  if (domain->count()) o.domain = cli.domain;
-  if (duration->count()) o.duration_s = cli.duration_s;
-  if (interval->count()) o.status_interval_s = cli.status_interval_s;
-  if (quiet->count()) o.quiet = cli.quiet;
-  if (preview->count()) o.preview = cli.preview;
-  if (dump->count()) o.preview_dump = cli.preview_dump;
-
-  bool any_device_flag = false;
-  for (auto& [opt, apply] : per_device) any_device_flag = any_device_flag || opt->count() > 0;
-  if (o.devices.empty()) {
-    if (!any_device_flag && config.empty())
-      throw UsageError("--mode is required (mouse4d, mouse6d or laser); see --help");
-    if (mode.empty()) throw UsageError("--mode is required (mouse4d, mouse6d or laser)");
-    o.devices.push_back(DeviceOptions{});
-  } else if (any_device_flag && o.devices.size() > 1) {
-    throw UsageError(
-        "device flags (--mode, --source, ...) with a config file of several "
-        "devices: set them in the file's device sections");
-  }
-  if (any_device_flag)
-    for (auto& [opt, apply] : per_device)
-      if (opt->count()) apply(o.devices.front());
+  if (!global_flags.config().empty()) load_config_file(global_flags.config(), o);
+  global_flags.apply(o);
+  apply_device_flags(device_flags, !global_flags.config().empty(), o);
   assign_device_ids(o);
   validate(o);
   return o;

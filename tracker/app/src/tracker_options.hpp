@@ -6,13 +6,13 @@
 #include <string>
 #include <vector>
 
+#include "vg/filter/pose_filter_factory.hpp"
+
 namespace vg::app {
 
 enum class Mode { Mouse4d, Mouse6d, Laser };
 std::string to_string(Mode mode);
 std::optional<Mode> parse_mode(const std::string& text);
-
-enum class FilterKind { None, OneEuro };
 
 // One tracked device: its own camera and graph.
 struct DeviceOptions {
@@ -23,7 +23,7 @@ struct DeviceOptions {
   std::string device_file;  // LED geometry (6-DOF pattern or 4-DOF pair); empty: defaults
   int screen_width{1024};
   int screen_height{768};
-  FilterKind filter{FilterKind::None};
+  filter::PoseFilterKind filter{filter::PoseFilterKind::None};
   std::string device_id;  // DDS key; empty: the mode name (+ index when several)
   int threshold{-1};      // detector threshold, -1: the mode's default
   bool autocal{false};    // mouse6d: the thesis's focal auto-calibration (no camera file)

@@ -43,7 +43,7 @@ TEST(Mouse4dProcessor, FovModelGivesThePoseWithTheFramesStamp) {
 
 TEST(Mouse4dProcessor, OneEuroFilterKeepsAStaticPoseAndResetsWhenLost) {
   Mouse4dProcessing cfg = default_mouse4d_processing();
-  cfg.filter = "oneeuro";
+  cfg.filter = filter::PoseFilterKind::OneEuro;
   Mouse4dProcessor p(CameraSource::from_fov(37.0), cfg);
   for (int k = 0; k < 5; ++k) {
     const Mouse4dResult r = p.process(frame_of(render_at(0, 0, 0.8, -20), k, k * 16'666'667));
@@ -73,7 +73,7 @@ TEST(Mouse4dProcessor, CalibratedCameraForAnotherSizeIsADeviceError) {
 
 TEST(Mouse4dProcessor, UnknownFilterIsRefused) {
   Mouse4dProcessing cfg = default_mouse4d_processing();
-  cfg.filter = "kalman";
+  cfg.filter = static_cast<filter::PoseFilterKind>(7);  // not one of the kinds
   EXPECT_THROW(Mouse4dProcessor(CameraSource::from_fov(37), cfg), std::invalid_argument);
 }
 

@@ -30,6 +30,14 @@ TEST(PoseFilterFactory, MakesTheNamedFiltersAndRejectsOthers) {
   }
 }
 
+TEST(PoseFilterFactory, KindsByNameAndBack) {
+  for (const std::string_view name : pose_filter_names())
+    EXPECT_EQ(to_string(parse_pose_filter_kind(name)), name);
+  EXPECT_EQ(parse_pose_filter_kind("oneeuro"), PoseFilterKind::OneEuro);
+  EXPECT_EQ(make_pose_filter(PoseFilterKind::None)->name(), "none");
+  EXPECT_THROW(parse_pose_filter_kind("kalman"), std::invalid_argument);
+}
+
 TEST(NoneFilter, PassesSamplesThrough) {
   auto f = make_pose_filter("none");
   for (int i = 0; i < 10; ++i) {

@@ -47,7 +47,7 @@ void run_mouse6d_frames(const Mouse6dSetup& setup, synth::Motion motion,
   // true intrinsics and distortion; its filter off, so the filter under test (the same
   // OneEuroPoseFilter, fed the same stamps, reset when lost) can take any parameters.
   device::Mouse6dProcessing config = processing;
-  config.filter = "none";
+  config.filter = filter::PoseFilterKind::None;
   device::Mouse6dProcessor processor(
       device::CameraSource::from_model(camera.scene().camera, "synthetic"), config);
   filter::OneEuroPoseFilter pose_filter(filter_params);

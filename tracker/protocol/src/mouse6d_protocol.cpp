@@ -49,7 +49,7 @@ namespace {
 device::Mouse6dProcessing processing(const Mouse6dSetup& setup) {
   device::Mouse6dProcessing p = device::default_mouse6d_processing();
   p.autocal = setup.mode == PoseMode::Autocal;
-  p.filter = "none";
+  p.filter = filter::PoseFilterKind::None;
   if (setup.centre == CentreMethod::SpotFit) {
     p.centre = device::CentreRefinement::SpotFit;
     // The sensor's noise model (a real camera's comes from a static sequence: variance
@@ -193,6 +193,68 @@ std::array<double, 6> pose_crb(const synth::Scene& scene, const synth::FrameTrut
   return out;
 }
 
+namespace {
+
+// What measure_accuracy6 gathers over the frames of one grid position, and over the grid.
+class AccuracyTally {
+ public:
+  explicit AccuracyTally(Accuracy6& a) : a_(a) {}
+
+  // The device is set down at the next position: closes the previous one; `crb` is the new
+  // position's Cramér-Rao bound.
+  void next_position(const std::array<double, 6>& crb) {
+    close_position();
+    ++a_.positions;
+    for (std::size_t i = 0; i < 6; ++i) {
+      crb2_sum_[i] += crb[i] * crb[i];
+      a_.crb_worst[i] = std::max(a_.crb_worst[i], crb[i]);
+    }
+  }
+  void lost() {
+    ++a_.lost;
+    last_filtered_.reset();
+  }
+  // One tracked frame: its raw error and the filtered output's error.
+  void tracked(const std::array<double, 6>& e, bool centred,
+               const std::array<double, 6>& filtered_error) {
+    a_.x.add(e[0]);
+    a_.y.add(e[1]);
+    a_.z.add(e[2]);
+    if (centred) a_.z_centred.add(e[2]);
+    a_.rx.add(e[3]);
+    a_.ry.add(e[4]);
+    a_.rz.add(e[5]);
+    pos_.add(e);
+    last_filtered_ = filtered_error;
+  }
+  void finish() {
+    close_position();
+    for (std::size_t i = 0; i < 6; ++i) {
+      a_.noise_std[i] =
+          a_.bias.axis[i].count ? std::sqrt(noise_var_sum_[i] / a_.bias.axis[i].count) : 0;
+      a_.crb_rms[i] = a_.positions ? std::sqrt(crb2_sum_[i] / a_.positions) : 0;
+    }
+  }
+
+ private:
+  void close_position() {
+    if (pos_.n > 0) {
+      a_.bias.add(pos_.mean());
+      for (std::size_t i = 0; i < 6; ++i) noise_var_sum_[i] += pos_.var(i);
+    }
+    if (last_filtered_) a_.filtered.add(*last_filtered_);
+    pos_ = PositionErrors{};
+    last_filtered_.reset();
+  }
+
+  Accuracy6& a_;
+  PositionErrors pos_;
+  std::array<double, 6> noise_var_sum_{}, crb2_sum_{};
+  std::optional<std::array<double, 6>> last_filtered_;
+};
+
+}  // namespace
+
 Accuracy6 measure_accuracy6(const Mouse6dSetup& setup, const synth::GridSpec& grid,
                             int warmup_passes) {
   const synth::SyntheticCamera camera(mouse6d_scene(setup, synth::grid_motion(grid)));
@@ -200,59 +262,29 @@ Accuracy6 measure_accuracy6(const Mouse6dSetup& setup, const synth::GridSpec& gr
   warm_up(processor, camera, warmup_passes);
   filter::OneEuroPoseFilter pose_filter;
   Accuracy6 a;
+  AccuracyTally tally(a);
   const int fpp = grid.frames_per_point;
-  PositionErrors pos;
-  std::array<double, 6> noise_var_sum{}, crb2_sum{};
-  std::optional<std::array<double, 6>> last_filtered;
-  auto close_position = [&]() {
-    if (pos.n > 0) {
-      a.bias.add(pos.mean());
-      for (std::size_t i = 0; i < 6; ++i) noise_var_sum[i] += pos.var(i);
-    }
-    if (last_filtered) a.filtered.add(*last_filtered);
-    pos = PositionErrors{};
-    last_filtered.reset();
-  };
+  const std::int64_t per_plane = static_cast<std::int64_t>(grid.points) * grid.points;
   for (std::int64_t k = 0; k < camera.scene().frame_count(); ++k) {
     if (k % fpp == 0) {
-      close_position();
       pose_filter.reset();  // the device is set down at the next position
-      const auto crb = pose_crb(camera.scene(), camera.truth(k));
-      ++a.positions;
-      for (std::size_t i = 0; i < 6; ++i) {
-        crb2_sum[i] += crb[i] * crb[i];
-        a.crb_worst[i] = std::max(a.crb_worst[i], crb[i]);
-      }
+      tally.next_position(pose_crb(camera.scene(), camera.truth(k)));
     }
     const synth::SyntheticFrame f = camera.render(k);
     const Mouse6dOutput o = processor.process(f.image);
     ++a.frames;
     if (!o.pose) {
-      ++a.lost;
+      tally.lost();
       pose_filter.reset();
-      last_filtered.reset();
       continue;
     }
-    const auto e = pose_error(*o.pose, *f.truth.pose);
-    a.x.add(e[0]);
-    a.y.add(e[1]);
-    a.z.add(e[2]);
-    const std::int64_t per_plane = static_cast<std::int64_t>(grid.points) * grid.points;
-    if ((k / fpp) % per_plane == per_plane / 2) a.z_centred.add(e[2]);
-    a.rx.add(e[3]);
-    a.ry.add(e[4]);
-    a.rz.add(e[5]);
-    pos.add(e);
     const filter::PoseSample s = pose_filter.apply(
         {f.truth.stamp_ns, o.pose->position_m, Eigen::Quaterniond(o.pose->rotation)});
-    last_filtered =
-        pose_error(s.position_m, s.orientation.normalized().toRotationMatrix(), *f.truth.pose);
+    tally.tracked(
+        pose_error(*o.pose, *f.truth.pose), (k / fpp) % per_plane == per_plane / 2,
+        pose_error(s.position_m, s.orientation.normalized().toRotationMatrix(), *f.truth.pose));
   }
-  close_position();
-  for (std::size_t i = 0; i < 6; ++i) {
-    a.noise_std[i] = a.bias.axis[i].count ? std::sqrt(noise_var_sum[i] / a.bias.axis[i].count) : 0;
-    a.crb_rms[i] = a.positions ? std::sqrt(crb2_sum[i] / a.positions) : 0;
-  }
+  tally.finish();
   if (const auto* ac = processor.autocal())
     if (const auto f = ac->focal().estimate()) {
       a.focal_px = 0.5 * (f->fu + f->fv);
@@ -335,9 +367,16 @@ TriggerTiming measure_trigger(const Mouse6dSetup& setup, int frames, int confirm
   return t;
 }
 
-void write_mouse6d_markdown(const std::vector<std::pair<Mouse6dSetup, Accuracy6>>& results,
-                            const synth::GridSpec& grid, std::ostream& out,
-                            const std::string& command) {
+namespace {
+
+using Mouse6dResults = std::vector<std::pair<Mouse6dSetup, Accuracy6>>;
+
+constexpr std::array<const char*, 6> kAxis{"X", "Y", "Z", "RX", "RY", "RZ"};
+constexpr std::array<const char*, 6> kThesis{"±6 mm", "±3 mm", "±8 mm", "±11°", "±11°", "±3°"};
+double axis_scale(std::size_t i) { return i < 3 ? 1e3 : 1.0; }
+const char* axis_unit(std::size_t i) { return i < 3 ? " mm" : "°"; }
+
+void write_setup(const synth::GridSpec& grid, std::ostream& out, const std::string& command) {
   std::ostringstream depths;
   for (std::size_t i = 0; i < grid.depths_m.size(); ++i)
     depths << (i ? ", " : "") << fmt(grid.depths_m[i] * 100, 0) << " cm";
@@ -356,29 +395,37 @@ void write_mouse6d_markdown(const std::vector<std::pair<Mouse6dSetup, Accuracy6>
          "at 25 cm, so the pattern stays in view), at "
       << depths.str() << ", RX = RY = RZ = " << fmt(grid.rx_deg, 0) << "°, "
       << grid.frames_per_point << " frame(s) each.\n\n";
-  static constexpr std::array<const char*, 6> kAxis{"X", "Y", "Z", "RX", "RY", "RZ"};
-  static constexpr std::array<const char*, 6> kThesis{"±6 mm", "±3 mm", "±8 mm",
-                                                      "±11°",  "±11°",  "±3°"};
-  auto scale = [](std::size_t i) { return i < 3 ? 1e3 : 1.0; };
-  auto unit = [](std::size_t i) { return i < 3 ? " mm" : "°"; };
-  auto header = [&](const char* first) {
-    out << "| " << first << " | Thesis (Table 5.1, 30 cm) |";
-    for (const auto& r : results) out << " " << r.first.label() << " |";
-    out << "\n|---|---|";
-    for (std::size_t i = 0; i < results.size(); ++i) out << "---|";
-    out << "\n";
-  };
-  out << "## Per frame, raw (`--filter none`): worst |error| (RMS)\n\n";
-  header("");
+}
+
+// A table's header: one column per setup.
+void write_header(const Mouse6dResults& results, const char* first, std::ostream& out) {
+  out << "| " << first << " | Thesis (Table 5.1, 30 cm) |";
+  for (const auto& r : results) out << " " << r.first.label() << " |";
+  out << "\n|---|---|";
+  for (std::size_t i = 0; i < results.size(); ++i) out << "---|";
+  out << "\n";
+}
+
+// One row per axis: worst |error| (RMS) of `stats(accuracy, axis)`.
+template <class Stats>
+void write_error_rows(const Mouse6dResults& results, std::ostream& out, Stats stats) {
   for (std::size_t i = 0; i < 6; ++i) {
     out << "| " << kAxis[i] << " | " << kThesis[i] << " |";
     for (const auto& r : results) {
-      const ErrorStats& e = *r.second.raw()[i];
-      out << " ±" << fmt(e.worst * scale(i), 3) << unit(i) << " (" << fmt(e.rms * scale(i), 3)
-          << ") |";
+      const ErrorStats& e = stats(r.second, i);
+      out << " ±" << fmt(e.worst * axis_scale(i), 3) << axis_unit(i) << " ("
+          << fmt(e.rms * axis_scale(i), 3) << ") |";
     }
     out << "\n";
   }
+}
+
+void write_raw_table(const Mouse6dResults& results, std::ostream& out) {
+  out << "## Per frame, raw (`--filter none`): worst |error| (RMS)\n\n";
+  write_header(results, "", out);
+  write_error_rows(results, out, [](const Accuracy6& a, std::size_t i) -> const ErrorStats& {
+    return *a.raw()[i];
+  });
   out << "| Z, centred in the image | ±8 mm (when centred) |";
   for (const auto& r : results)
     out << " ±" << fmt(r.second.z_centred.worst * 1e3, 3) << " mm ("
@@ -392,98 +439,138 @@ void write_mouse6d_markdown(const std::vector<std::pair<Mouse6dSetup, Accuracy6>
                 ? fmt(r.second.focal_px, 1) + " px (" + fmt(100 * r.second.focal_error, 2) + "%)"
                 : std::string("calibrated"))
         << " |";
+}
+
+void write_filtered_table(const Mouse6dResults& results, std::ostream& out) {
   out << "\n\n## The tracker's default output (One Euro filter, default parameters), settled: "
          "the last frame at each static position: worst |error| (RMS)\n\n";
-  header("");
-  for (std::size_t i = 0; i < 6; ++i) {
-    out << "| " << kAxis[i] << " | " << kThesis[i] << " |";
-    for (const auto& r : results) {
-      const ErrorStats& e = r.second.filtered.axis[i];
-      out << " ±" << fmt(e.worst * scale(i), 3) << unit(i) << " (" << fmt(e.rms * scale(i), 3)
-          << ") |";
-    }
-    out << "\n";
-  }
+  write_header(results, "", out);
+  write_error_rows(results, out, [](const Accuracy6& a, std::size_t i) -> const ErrorStats& {
+    return a.filtered.axis[i];
+  });
+}
+
+void write_error_sources(const Mouse6dResults& results, std::ostream& out) {
   out << "\n## Where the error comes from: per-position bias (worst |mean error| over the "
          "positions; its own noise is std/√N), noise (RMS of the per-position std) and the "
          "Cramér-Rao bound of the calibrated pose (RMS over positions / worst)\n\n";
-  header("bias worst / noise std / CRB");
+  write_header(results, "bias worst / noise std / CRB", out);
   for (std::size_t i = 0; i < 6; ++i) {
     out << "| " << kAxis[i] << " | |";
     for (const auto& r : results) {
       const Accuracy6& a = r.second;
-      out << " " << fmt(a.bias.axis[i].worst * scale(i), 3) << " / "
-          << fmt(a.noise_std[i] * scale(i), 3) << " / " << fmt(a.crb_rms[i] * scale(i), 3) << " ("
-          << fmt(a.crb_worst[i] * scale(i), 3) << ")" << unit(i) << " |";
+      const double scale = axis_scale(i);
+      out << " " << fmt(a.bias.axis[i].worst * scale, 3) << " / " << fmt(a.noise_std[i] * scale, 3)
+          << " / " << fmt(a.crb_rms[i] * scale, 3) << " (" << fmt(a.crb_worst[i] * scale, 3) << ")"
+          << axis_unit(i) << " |";
     }
     out << "\n";
   }
 }
 
+}  // namespace
+
+void write_mouse6d_markdown(const std::vector<std::pair<Mouse6dSetup, Accuracy6>>& results,
+                            const synth::GridSpec& grid, std::ostream& out,
+                            const std::string& command) {
+  write_setup(grid, out, command);
+  write_raw_table(results, out);
+  write_filtered_table(results, out);
+  write_error_sources(results, out);
+}
+
+namespace {
+
+using ErrorSeries = std::vector<std::pair<std::string, ErrorAlongX>>;
+
+// The figure's geometry: each panel kW x kH, the plot inset by the margins.
+constexpr int kW = 720, kH = 300, kLeft = 70, kRight = 20, kTop = 30, kBottom = 45;
+constexpr std::array<const char*, 4> kColour{"#d62728", "#1f77b4", "#2ca02c", "#9467bd"};
+
+struct SvgPanel {
+  std::size_t axis;
+  double scale;
+  const char* title;
+};
+
+// Panel `p`'s mapping from X (mm) and the error to SVG coordinates.
+struct PanelFrame {
+  int y0;
+  double x_lo, x_hi, lo, hi;
+  double px(double x) const { return kLeft + (x - x_lo) / (x_hi - x_lo) * (kW - kLeft - kRight); }
+  double py(double v) const { return y0 + kTop + (hi - v) / (hi - lo) * (kH - kTop - kBottom); }
+};
+
+PanelFrame panel_frame(const ErrorSeries& series, const SvgPanel& pn, std::size_t p, double x_lo,
+                       double x_hi) {
+  double lo = 0, hi = 0;
+  for (const auto& s : series)
+    for (const auto& e : s.second.mean_error)
+      if (std::isfinite(e[pn.axis]))
+        lo = std::min(lo, e[pn.axis] * pn.scale), hi = std::max(hi, e[pn.axis] * pn.scale);
+  const double pad = 0.1 * std::max(hi - lo, 1e-3);
+  return PanelFrame{static_cast<int>(p) * kH, x_lo, x_hi, lo - pad, hi + pad};
+}
+
+void write_panel_axes(const SvgPanel& pn, const PanelFrame& f, std::ostream& out) {
+  const int y0 = f.y0;
+  out << "<text x=\"" << kLeft << "\" y=\"" << y0 + 18 << "\" font-weight=\"bold\">" << pn.title
+      << "</text>\n";
+  out << "<rect x=\"" << kLeft << "\" y=\"" << y0 + kTop << "\" width=\"" << kW - kLeft - kRight
+      << "\" height=\"" << kH - kTop - kBottom << "\" fill=\"none\" stroke=\"black\"/>\n";
+  out << "<line x1=\"" << kLeft << "\" x2=\"" << kW - kRight << "\" y1=\"" << f.py(0) << "\" y2=\""
+      << f.py(0) << "\" stroke=\"#999\" stroke-dasharray=\"4 3\"/>\n";
+  for (int t = 0; t <= 4; ++t) {
+    const double v = f.lo + (f.hi - f.lo) * t / 4, x = f.x_lo + (f.x_hi - f.x_lo) * t / 4;
+    out << "<text x=\"" << kLeft - 6 << "\" y=\"" << f.py(v) + 4 << "\" text-anchor=\"end\">"
+        << fmt(v, 2) << "</text>\n";
+    out << "<text x=\"" << f.px(x) << "\" y=\"" << y0 + kH - kBottom + 16
+        << "\" text-anchor=\"middle\">" << fmt(x, 0) << "</text>\n";
+  }
+  out << "<text x=\"" << (kLeft + kW - kRight) / 2 << "\" y=\"" << y0 + kH - 8
+      << "\" text-anchor=\"middle\">X (mm)</text>\n";
+}
+
+void write_panel_series(const ErrorSeries& series, const SvgPanel& pn, const PanelFrame& f,
+                        std::ostream& out) {
+  for (std::size_t s = 0; s < series.size(); ++s) {
+    const char* colour = kColour[s % kColour.size()];
+    out << "<polyline fill=\"none\" stroke=\"" << colour << "\" stroke-width=\"2\" points=\"";
+    const ErrorAlongX& e = series[s].second;
+    for (std::size_t i = 0; i < e.x_m.size(); ++i)
+      if (std::isfinite(e.mean_error[i][pn.axis]))
+        out << f.px(e.x_m[i] * 1e3) << "," << f.py(e.mean_error[i][pn.axis] * pn.scale) << " ";
+    out << "\"/>\n";
+    for (std::size_t i = 0; i < e.x_m.size(); ++i)
+      if (std::isfinite(e.mean_error[i][pn.axis]))
+        out << "<circle cx=\"" << f.px(e.x_m[i] * 1e3) << "\" cy=\""
+            << f.py(e.mean_error[i][pn.axis] * pn.scale) << "\" r=\"3\" fill=\"" << colour
+            << "\"/>\n";
+    out << "<text x=\"" << kLeft + 10 << "\" y=\"" << f.y0 + kTop + 16 + 15 * static_cast<int>(s)
+        << "\" fill=\"" << colour << "\">" << series[s].first << "</text>\n";
+  }
+}
+
+}  // namespace
+
 void write_error_along_x_svg(const std::vector<std::pair<std::string, ErrorAlongX>>& series,
                              std::ostream& out) {
   // Two panels (Figure 5.3 of the thesis and its orientation twin): X error (mm) and RX
   // error (deg) against X (mm).
-  constexpr int kW = 720, kH = 300, kLeft = 70, kRight = 20, kTop = 30, kBottom = 45;
-  static constexpr std::array<const char*, 4> kColour{"#d62728", "#1f77b4", "#2ca02c", "#9467bd"};
   out << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << kW << "\" height=\"" << 2 * kH
       << "\" font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"100%\" height=\"100%\" "
          "fill=\"white\"/>\n";
-  struct Panel {
-    std::size_t axis;
-    double scale;
-    const char* title;
-  };
-  const std::array<Panel, 2> panels{Panel{0, 1e3, "X error (mm) against X, Z = 30 cm, Y = 0"},
-                                    Panel{3, 1.0, "RX error (deg) against X, Z = 30 cm, Y = 0"}};
+  const std::array<SvgPanel, 2> panels{
+      SvgPanel{0, 1e3, "X error (mm) against X, Z = 30 cm, Y = 0"},
+      SvgPanel{3, 1.0, "RX error (deg) against X, Z = 30 cm, Y = 0"}};
   double x_lo = 1e9, x_hi = -1e9;
   for (const auto& s : series)
     for (double x : s.second.x_m) x_lo = std::min(x_lo, x * 1e3), x_hi = std::max(x_hi, x * 1e3);
   if (!(x_hi > x_lo)) x_lo -= 1, x_hi += 1;
   for (std::size_t p = 0; p < panels.size(); ++p) {
-    const Panel& pn = panels[p];
-    const int y0 = static_cast<int>(p) * kH;
-    double lo = 0, hi = 0;
-    for (const auto& s : series)
-      for (const auto& e : s.second.mean_error)
-        if (std::isfinite(e[pn.axis]))
-          lo = std::min(lo, e[pn.axis] * pn.scale), hi = std::max(hi, e[pn.axis] * pn.scale);
-    const double pad = 0.1 * std::max(hi - lo, 1e-3);
-    lo -= pad;
-    hi += pad;
-    auto px = [&](double x) { return kLeft + (x - x_lo) / (x_hi - x_lo) * (kW - kLeft - kRight); };
-    auto py = [&](double v) { return y0 + kTop + (hi - v) / (hi - lo) * (kH - kTop - kBottom); };
-    out << "<text x=\"" << kLeft << "\" y=\"" << y0 + 18 << "\" font-weight=\"bold\">" << pn.title
-        << "</text>\n";
-    out << "<rect x=\"" << kLeft << "\" y=\"" << y0 + kTop << "\" width=\"" << kW - kLeft - kRight
-        << "\" height=\"" << kH - kTop - kBottom << "\" fill=\"none\" stroke=\"black\"/>\n";
-    out << "<line x1=\"" << kLeft << "\" x2=\"" << kW - kRight << "\" y1=\"" << py(0) << "\" y2=\""
-        << py(0) << "\" stroke=\"#999\" stroke-dasharray=\"4 3\"/>\n";
-    for (int t = 0; t <= 4; ++t) {
-      const double v = lo + (hi - lo) * t / 4, x = x_lo + (x_hi - x_lo) * t / 4;
-      out << "<text x=\"" << kLeft - 6 << "\" y=\"" << py(v) + 4 << "\" text-anchor=\"end\">"
-          << fmt(v, 2) << "</text>\n";
-      out << "<text x=\"" << px(x) << "\" y=\"" << y0 + kH - kBottom + 16
-          << "\" text-anchor=\"middle\">" << fmt(x, 0) << "</text>\n";
-    }
-    out << "<text x=\"" << (kLeft + kW - kRight) / 2 << "\" y=\"" << y0 + kH - 8
-        << "\" text-anchor=\"middle\">X (mm)</text>\n";
-    for (std::size_t s = 0; s < series.size(); ++s) {
-      const char* colour = kColour[s % kColour.size()];
-      out << "<polyline fill=\"none\" stroke=\"" << colour << "\" stroke-width=\"2\" points=\"";
-      const ErrorAlongX& e = series[s].second;
-      for (std::size_t i = 0; i < e.x_m.size(); ++i)
-        if (std::isfinite(e.mean_error[i][pn.axis]))
-          out << px(e.x_m[i] * 1e3) << "," << py(e.mean_error[i][pn.axis] * pn.scale) << " ";
-      out << "\"/>\n";
-      for (std::size_t i = 0; i < e.x_m.size(); ++i)
-        if (std::isfinite(e.mean_error[i][pn.axis]))
-          out << "<circle cx=\"" << px(e.x_m[i] * 1e3) << "\" cy=\""
-              << py(e.mean_error[i][pn.axis] * pn.scale) << "\" r=\"3\" fill=\"" << colour
-              << "\"/>\n";
-      out << "<text x=\"" << kLeft + 10 << "\" y=\"" << y0 + kTop + 16 + 15 * static_cast<int>(s)
-          << "\" fill=\"" << colour << "\">" << series[s].first << "</text>\n";
-    }
+    const PanelFrame f = panel_frame(series, panels[p], p, x_lo, x_hi);
+    write_panel_axes(panels[p], f, out);
+    write_panel_series(series, panels[p], f, out);
   }
   out << "</svg>\n";
 }

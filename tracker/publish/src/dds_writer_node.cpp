@@ -31,6 +31,11 @@ void BasicDdsWriterNode<Item>::write(const Item& item) {
   for_each_sample(item, [this](const record::Sample& s) { publish_one(s); });
 }
 
+template <class Item>
+void BasicDdsWriterNode<Item>::flush() {
+  while (graph::Item<Item> item = this->input.try_next()) write(*item);
+}
+
 template class BasicDdsWriterNode<record::Sample>;
 template class BasicDdsWriterNode<SampleBatch>;
 

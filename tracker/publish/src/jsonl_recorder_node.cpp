@@ -28,6 +28,11 @@ void BasicJsonlRecorderNode<Item>::write(const Item& item) {
   for_each_sample(item, [this](const record::Sample& s) { append(s); });
 }
 
+template <class Item>
+void BasicJsonlRecorderNode<Item>::flush() {
+  while (graph::Item<Item> item = this->input.try_next()) write(*item);
+}
+
 template class BasicJsonlRecorderNode<record::Sample>;
 template class BasicJsonlRecorderNode<SampleBatch>;
 

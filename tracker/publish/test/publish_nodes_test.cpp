@@ -193,6 +193,20 @@ TEST_F(JsonlRecorder, StatusReportsFromAnotherThreadGoBetweenWholeLines) {
   EXPECT_EQ(std::get<record::StatusSample>(samples.back()).algorithm_rate_hz, 250);
 }
 
+TEST_F(JsonlRecorder, AStopStillRecordsWhatIsQueued) {
+  graph::QueueBuffer<Sample> in("samples");
+  JsonlRecorderNode node("jsonl", path_);
+  graph::connect(in, node.input);
+  in.add_producer();
+  for (int f = 0; f < 3; ++f) in.push(Sample{pose(f, 0.01)});
+  node.request_stop();  // before it has taken any: they go out as it finishes
+  node.start();
+  node.join();
+  EXPECT_EQ(node.state(), graph::NodeState::Stopped) << node.error_message();
+  EXPECT_EQ(node.counters().published(), 3u);
+  EXPECT_EQ(record::JsonlReader::read_all(path_).size(), 3u);
+}
+
 TEST_F(JsonlRecorder, UnwritablePathIsAClearError) {
   EXPECT_THAT([] { JsonlRecorderNode node("jsonl", "/no/such/dir/rec.jsonl"); },
               ::testing::ThrowsMessage<std::system_error>(::testing::HasSubstr("rec.jsonl")));

@@ -16,6 +16,7 @@
 #include "vg/device/camera_source.hpp"
 #include "vg/device/overlay.hpp"
 #include "vg/filter/pose_filter.hpp"
+#include "vg/filter/pose_filter_factory.hpp"
 #include "vg/pose4/pose4_estimator.hpp"
 #include "vg/pose4/windowed_centroid.hpp"
 
@@ -37,7 +38,7 @@ struct Mouse4dProcessing {
   double roi_margin_px{6.0};
   pose4::Device4 device{};
   pose4::PlausibilityRules rules{};
-  std::string filter{"none"};  // pose filter (vg::filter::make_pose_filter): none | oneeuro
+  filter::PoseFilterKind filter{filter::PoseFilterKind::None};
 };
 
 // The tracker's defaults: threshold 25 DN, weighted refinement, windowed centroid, depth
@@ -47,7 +48,7 @@ Mouse4dProcessing default_mouse4d_processing();
 struct Mouse4dResult {
   std::int64_t frame{0};
   Nanos capture_ns{0};
-  pose4::Result raw;                // the estimator's result, before the filter
+  pose4::Result raw;                 // the estimator's result, before the filter
   std::optional<pose4::Pose4> pose;  // what to publish: filtered, present only when tracking
   Overlay overlay;
   bool tracking() const { return pose.has_value(); }
@@ -59,7 +60,7 @@ class Mouse4dProcessor {
   Mouse4dProcessor(std::shared_ptr<const pose4::Pose4Model> model, Mouse4dProcessing config);
   // The tracker: the model is built on the first frame from the camera, the full pinhole model
   // with a calibrated camera, else the thesis's FOV model (eq. 4.1.1-4.1.3). Throws
-  // std::invalid_argument for a filter name it does not know.
+  // std::invalid_argument for a filter kind it does not know.
   Mouse4dProcessor(CameraSource camera, Mouse4dProcessing config);
 
   // Bad images (empty, not 8-bit grey) give a lost result, never an exception; a frame whose

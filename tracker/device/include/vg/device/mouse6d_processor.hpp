@@ -20,6 +20,7 @@
 #include "vg/device/overlay.hpp"
 #include "vg/device/tracking_state.hpp"
 #include "vg/filter/pose_filter.hpp"
+#include "vg/filter/pose_filter_factory.hpp"
 #include "vg/identify/identifier.hpp"
 #include "vg/identify/trigger_debouncer.hpp"
 #include "vg/pose4/windowed_centroid.hpp"
@@ -67,7 +68,7 @@ struct Mouse6dProcessing {
   pose6::CalibratedPoseOptions calibrated{};
   bool trigger_in_pose{true};  // Lt (on the pattern plane) adds a point to the pose
   int trigger_confirm_frames{2};
-  std::string filter{"none"};  // pose filter (vg::filter::make_pose_filter): none | oneeuro
+  filter::PoseFilterKind filter{filter::PoseFilterKind::None};
   double axes_length_m{0.03};  // the preview's pose axes
   RoiTracking roi{};
 };
@@ -94,7 +95,7 @@ struct Mouse6dResult {
 
 class Mouse6dProcessor {
  public:
-  // Throws std::invalid_argument for a filter name it does not know or bad trigger or
+  // Throws std::invalid_argument for a filter kind it does not know or bad trigger or
   // identification rules.
   Mouse6dProcessor(CameraSource camera, Mouse6dProcessing config);
 

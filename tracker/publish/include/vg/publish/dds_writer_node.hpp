@@ -2,7 +2,8 @@
 // The Vision Graph's DDS output (thesis A.3.2 Writer): publishes every sample it receives on
 // its topic (docs/design.md 5) with the topic's QoS profile, stamping publish_ns when it is 0.
 // An invalid sample (NaN, absurd value) is not published: it is counted (rejected()) and the
-// node goes on; a DDS failure ends the node in state Failed.
+// node goes on; a DDS failure ends the node in state Failed. At a stop it still publishes what
+// is already queued at its input (e.g. the tracker's final status report).
 #include <initializer_list>
 #include <string>
 
@@ -32,6 +33,7 @@ class BasicDdsWriterNode final : public graph::Writer<Item> {
 
  protected:
   void write(const Item& item) override;
+  void flush() override;
 
  private:
   void publish_one(const record::Sample& sample);

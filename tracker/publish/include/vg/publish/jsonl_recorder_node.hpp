@@ -3,8 +3,8 @@
 // disk when write() returns, so a crash leaves a valid record up to the last sample.
 // An invalid sample is not recorded: it is counted (rejected()) and the node goes on; an I/O
 // error (disk full, ...) ends the node in state Failed with the file's name in the message.
-// Samples that do not travel through the graph (the tracker's periodic vg/status reports)
-// go in with append(), from any thread, also after the graph has stopped.
+// At a stop it still records what is already queued at its input (e.g. the tracker's final
+// status report). append() adds a sample from any thread, also after the graph has stopped.
 #include <filesystem>
 #include <mutex>
 #include <string>
@@ -31,6 +31,7 @@ class BasicJsonlRecorderNode final : public graph::Writer<Item> {
 
  protected:
   void write(const Item& item) override;
+  void flush() override;
 
  private:
   std::mutex mutex_;  // append() runs on the node's thread and on others

@@ -1,4 +1,4 @@
-#include "mouse6d_pipeline.hpp"
+#include "mouse6d_node.hpp"
 
 #include <string>
 
@@ -15,7 +15,7 @@ device::Mouse6dProcessing mouse6d_processing(const DeviceOptions& d) {
   }
   p.autocal = d.autocal;
   p.roi.enabled = d.roi;
-  p.filter = d.filter == FilterKind::OneEuro ? "oneeuro" : "none";
+  p.filter = d.filter;
   return p;
 }
 

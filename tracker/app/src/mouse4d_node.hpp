@@ -2,7 +2,7 @@
 // 4-DOF mouse (thesis chapter 4): device::Mouse4dProcessor's result as a pose4 sample.
 #include <string>
 
-#include "mode_pipeline.hpp"
+#include "device_node.hpp"
 #include "vg/device/mouse4d_processor.hpp"
 #include "vg/pose4/device.hpp"
 

@@ -1,7 +1,7 @@
 #pragma once
 // 6-DOF mouse (thesis chapter 5): device::Mouse6dProcessor's result as a pose6 sample, and a
 // trigger sample on every debounced press/release edge of Lt.
-#include "mode_pipeline.hpp"
+#include "device_node.hpp"
 #include "vg/device/mouse6d_processor.hpp"
 
 namespace vg::app {

@@ -1,4 +1,4 @@
-#include "mouse4d_pipeline.hpp"
+#include "mouse4d_node.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -12,7 +12,7 @@ device::Mouse4dProcessing mouse4d_processing(const DeviceOptions& d) {
   device::Mouse4dProcessing p = device::default_mouse4d_processing();
   if (d.threshold >= 0) p.detect.threshold = d.threshold;
   if (!d.device_file.empty()) p.device = load_device4(d.device_file);
-  p.filter = d.filter == FilterKind::OneEuro ? "oneeuro" : "none";
+  p.filter = d.filter;
   return p;
 }
 

@@ -1,9 +1,8 @@
-#include "laser_pipeline.hpp"
+#include "laser_node.hpp"
 
 namespace vg::app {
-namespace {
 
-device::LaserProcessing processing_for(const DeviceOptions& d) {
+device::LaserProcessing laser_processing(const DeviceOptions& d) {
   device::LaserProcessing p;
   if (d.threshold >= 0) {  // --threshold: exactly that threshold
     p.spot_threshold = d.threshold;
@@ -15,16 +14,9 @@ device::LaserProcessing processing_for(const DeviceOptions& d) {
   return p;
 }
 
-}  // namespace
-
-LaserPipeline::LaserPipeline(const DeviceOptions& device)
-    : options_(device), processor_(processing_for(device)) {}
-
-publish::SampleBatch LaserPipeline::process(const Frame& frame, device::Overlay& overlay) {
-  device::LaserResult r = processor_.process(frame);
-  overlay = std::move(r.overlay);
+publish::SampleBatch samples_of(const DeviceOptions& device, const device::LaserResult& r) {
   publish::SampleBatch batch;
-  const record::SampleHeader header = header_of(options_, r.frame, r.capture_ns);
+  const record::SampleHeader header = header_of(device, r.frame, r.capture_ns);
   if (r.screen) {
     record::ScreenSample screen;
     screen.header = header;
@@ -43,8 +35,8 @@ publish::SampleBatch LaserPipeline::process(const Frame& frame, device::Overlay&
   if (r.cursor_px) {
     c.visible = true;
     c.screen_px = std::array<double, 2>{r.cursor_px->x, r.cursor_px->y};
-    c.normalised = std::array<double, 2>{r.cursor_px->x / options_.screen_width,
-                                         r.cursor_px->y / options_.screen_height};
+    c.normalised = std::array<double, 2>{r.cursor_px->x / device.screen_width,
+                                         r.cursor_px->y / device.screen_height};
   }
   batch.push_back(c);
   return batch;
