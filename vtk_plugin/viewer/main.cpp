@@ -47,7 +47,7 @@ class Replay {
           std::visit([](const auto& x) { return x.header.capture_ns; }, samples_[next_]);
       if (next_ == 0) first_ns_ = stamp;
       if (start_ + std::chrono::nanoseconds(stamp - first_ns_) > now) break;
-      source->Push(samples_[next_++]);
+      source->PushRead(samples_[next_++]);  // the JSONL reader has validated it
     }
   }
   bool Done() const { return next_ >= samples_.size(); }

@@ -32,11 +32,23 @@ void InputQueue::set_filter(SampleFilter filter) {
 void InputQueue::push(record::Sample sample) {
   std::lock_guard lock(mutex_);
   ++counters_.received;
-  if (auto why = filter_.check(sample)) {
-    ++counters_.dropped;
-    counters_.last_drop_reason = std::string(record::topic_of(sample)) + ": " + *why;
-    return;
-  }
+  if (auto why = filter_.check(sample)) return drop_locked(sample, *why);
+  accept_locked(std::move(sample));
+}
+
+void InputQueue::push_read(record::Sample sample) {
+  std::lock_guard lock(mutex_);
+  ++counters_.received;
+  if (auto why = filter_.check_limits(sample)) return drop_locked(sample, *why);
+  accept_locked(std::move(sample));
+}
+
+void InputQueue::drop_locked(const record::Sample& sample, const std::string& why) {
+  ++counters_.dropped;
+  counters_.last_drop_reason = std::string(record::topic_of(sample)) + ": " + why;
+}
+
+void InputQueue::accept_locked(record::Sample sample) {
   ++counters_.accepted;
   if (is_stream(sample)) gone_.erase(header_of(sample).device);
   if (std::holds_alternative<record::TriggerSample>(sample)) {

@@ -48,7 +48,7 @@ void TrackerListener::listen() {
   while (running_.load()) {
     dds_->subscriber.wait(20ms);
     gone.clear();
-    for (auto& s : dds_->subscriber.take_all(gone)) queue_.push(std::move(s));
+    for (auto& s : dds_->subscriber.take_all(gone)) queue_.push_read(std::move(s));
     // Status, trigger and screen writers leave with the same tracker; its pose or cursor
     // stream is what the scene follows.
     for (const auto& g : gone) {

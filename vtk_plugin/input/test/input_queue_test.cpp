@@ -87,6 +87,19 @@ TEST(InputQueue, DropsAndCountsInvalidSamples) {
   EXPECT_NE(c.last_drop_reason.find("position_m"), std::string::npos) << c.last_drop_reason;
 }
 
+TEST(InputQueue, SamplesARecordReaderValidatedPassTheLimitsOnly) {
+  InputQueue q(SampleFilter(Limits{.max_position_m = 5.0}));
+  q.push_read(pose6("a", 1, 50.0));  // valid, but 50 m from the camera
+  q.push_read(pose6("a", 2, 0.1));
+  const auto out = q.drain();
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(header_of(out[0]).frame, 2);
+  const auto c = q.counters();
+  EXPECT_EQ(c.received, 2u);
+  EXPECT_EQ(c.dropped, 1u);
+  EXPECT_NE(c.last_drop_reason.find("position_m"), std::string::npos) << c.last_drop_reason;
+}
+
 TEST(InputQueue, ListenerAndRenderThreadsHandOverWithoutLosingEdges) {
   InputQueue q(SampleFilter{}, 4096);
   constexpr int kSamples = 2000;

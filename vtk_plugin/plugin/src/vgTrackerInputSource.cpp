@@ -38,6 +38,10 @@ void vgTrackerInputSource::Push(const vg::record::Sample& sample) {
   this->Internal->queue.push(sample);
 }
 
+void vgTrackerInputSource::PushRead(const vg::record::Sample& sample) {
+  this->Internal->queue.push_read(sample);
+}
+
 std::vector<vg::record::Sample> vgTrackerInputSource::Drain() {
   return this->Internal->queue.drain();
 }

@@ -2,8 +2,10 @@
 // The hand-over between the DDS listener thread and the render thread (as ParaView's VR
 // plugin does it): the newest pose, cursor, screen and status sample per device wait in a
 // latest-value slot, so a slow frame never builds a backlog; trigger edges go into a small
-// bounded queue, because a press or release must not be lost. Invalid samples are dropped
-// and counted here, before they can reach the scene. Devices whose tracker went away (DDS:
+// bounded queue, because a press or release must not be lost. Samples that break the record
+// contract or the plugin's limits (SampleFilter) are dropped and counted here, before they
+// can reach the scene; what the render thread drains has passed both, and the VTK classes
+// trust it. Devices whose tracker went away (DDS:
 // their last writer's lease expired, or it left) wait in a set until the render thread takes
 // them, unless a new pose or cursor of the device arrives first.
 #include <cstdint>
@@ -34,8 +36,11 @@ class InputQueue {
  public:
   explicit InputQueue(SampleFilter filter = SampleFilter{}, std::size_t edge_capacity = 64);
 
-  // Any thread.
+  // Any thread. A sample handed over by code: the record contract and the limits are checked.
   void push(record::Sample sample);
+  // Any thread. A sample a record reader has validated (dds::SampleSubscriber, the JSONL
+  // reader): only the limits are checked.
+  void push_read(record::Sample sample);
   // Render thread: everything new since the last drain, ordered by frame index (at equal
   // frames, poses and cursors come before trigger edges, so an edge acts at its pose).
   std::vector<record::Sample> drain();
@@ -49,6 +54,9 @@ class InputQueue {
   void set_filter(SampleFilter filter);
 
  private:
+  void accept_locked(record::Sample sample);
+  void drop_locked(const record::Sample& sample, const std::string& why);
+
   mutable std::mutex mutex_;
   SampleFilter filter_;
   std::size_t edge_capacity_;

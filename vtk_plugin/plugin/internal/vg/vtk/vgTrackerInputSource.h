@@ -42,8 +42,10 @@ class vgTrackerInputSource : public vtkObject {
   const std::string& GetLastError() const { return this->LastError; }
 
   void SetLimits(const vg::input::Limits& limits);
-  // Any thread: as if the sample had arrived over DDS.
+  // Any thread: as if the sample had arrived over DDS (the record contract is checked here).
   void Push(const vg::record::Sample& sample);
+  // Any thread: a sample the JSONL reader has validated (a replayed record).
+  void PushRead(const vg::record::Sample& sample);
   // Render thread: everything new since the last call, in frame order.
   std::vector<vg::record::Sample> Drain();
   // Render thread, after Drain(): the devices whose tracker went away since the last call
