@@ -69,7 +69,9 @@ LaserReport run_laser_protocol(const LaserRunOptions& options) {
   return r;
 }
 
-void write_laser_markdown(const LaserReport& r, std::ostream& out, const std::string& command) {
+namespace {
+
+void write_setup(const LaserReport& r, std::ostream& out, const std::string& command) {
   const LaserSetup& s = r.setup;
   out << "# Laser pointer: measurement protocol on the synthetic camera (thesis Table 6.1)\n\n"
       << "Reproduce with `" << command << "`.\n\n"
@@ -90,6 +92,10 @@ void write_laser_markdown(const LaserReport& r, std::ostream& out, const std::st
       << " DN, raised with the screen's background level and noise) -> cursor). Errors are cursor "
          "- truth in screen pixels: worst "
          "|error| (RMS).\n\n";
+}
+
+void write_thesis_table(const LaserReport& r, std::ostream& out) {
+  const LaserSetup& s = r.setup;
   out << "| | Thesis (Table 6.1) | ours, " << fmt(s.off_axis_deg, 0) << "° off-axis | ours, 30° "
       << "off-axis |\n|---|---|---|---|\n";
   out << "| X accuracy (25 points) | ±2 screen px average | " << worst_rms(r.accuracy.x) << " | "
@@ -121,7 +127,9 @@ void write_laser_markdown(const LaserReport& r, std::ostream& out, const std::st
   out << "| range | line of sight; works up to 30° off-axis | screen found and every cursor "
          "within 3 px up to "
       << fmt(off_axis_limit(r.off_axis, 3.0), 0) << "° off-axis (table below) | |\n\n";
+}
 
+void write_off_axis(const LaserReport& r, std::ostream& out) {
   out << "## Off-axis range (3 x 3 grid, 1 frame per point)\n\n"
       << "| off-axis | screen found | worst corner error (camera px) | worst |error| (screen "
          "px) | RMS | missed |\n|---|---|---|---|---|---|\n";
@@ -134,7 +142,9 @@ void write_laser_markdown(const LaserReport& r, std::ostream& out, const std::st
   }
   out << "\nA wider angle compresses the far side of the screen into fewer camera pixels (the "
          "thesis: \"one pixel in the camera will map to several pixels on the screen\").\n\n";
+}
 
+void write_susceptibility(const LaserReport& r, std::ostream& out) {
   out << "## Susceptibility: ambient light and distractors (5 x 5 grid, 1 frame per point; then "
          "30 frames with the laser off)\n\n"
       << "| condition | screen found | worst |error| (screen px) | missed | false cursors "
@@ -147,8 +157,9 @@ void write_laser_markdown(const LaserReport& r, std::ostream& out, const std::st
   }
   out << "\nThe thesis: works in a dark and a normal indoor room; in direct sunlight the screen "
          "was not found (too little contrast).\n";
-  if (r.room_changes.empty()) return;
+}
 
+void write_room_changes(const LaserReport& r, std::ostream& out) {
   out << "\n## The room changes after calibration (calibrated in the light before; 10 grid "
          "points, the change, 30 frames with the laser off, then the 5 x 5 grid)\n\n"
       << "| change | worst |error| before / after (screen px) | missed after | false cursors "
@@ -176,6 +187,17 @@ void write_laser_markdown(const LaserReport& r, std::ostream& out, const std::st
          "it; when the threshold would pass the sensor's reach the screen is washed out and no "
          "cursor is given (never a guessed one). The last column is the threshold fixed at "
          "calibration.\n";
+}
+
+}  // namespace
+
+void write_laser_markdown(const LaserReport& r, std::ostream& out, const std::string& command) {
+  write_setup(r, out, command);
+  write_thesis_table(r, out);
+  write_off_axis(r, out);
+  write_susceptibility(r, out);
+  if (r.room_changes.empty()) return;
+  write_room_changes(r, out);
 }
 
 void write_laser_csv(const LaserRecords& records, std::ostream& out) {

@@ -107,7 +107,21 @@ Mouse4dReport run_mouse4d_protocol(const Mouse4dRunOptions& options) {
   return rep;
 }
 
-void write_markdown(const Mouse4dReport& rep, std::ostream& out, const std::string& command) {
+namespace {
+
+// One row of the table against the thesis: a cell per setup.
+struct ThesisRow {
+  std::ostream& out;
+  const Mouse4dReport& rep;
+  template <class Cell>
+  void operator()(const std::string& name, const std::string& thesis, Cell cell) const {
+    out << "| " << name << " | " << thesis << " |";
+    for (const auto& s : rep.setups) out << " " << cell(s) << " |";
+    out << "\n";
+  }
+};
+
+void write_setup(const Mouse4dReport& rep, std::ostream& out, const std::string& command) {
   const auto& o = rep.options;
   std::ostringstream depths;
   for (std::size_t i = 0; i < o.depths_m.size(); ++i)
@@ -125,17 +139,10 @@ void write_markdown(const Mouse4dReport& rep, std::ostream& out, const std::stri
       << " frame(s) per position, worst |error| (the thesis's figure) and RMS. "
          "Orientation: the same grid with roll set to "
       << fmt(o.orientation_deg, 0) << "°.\n\n";
+}
 
-  out << "## Against the thesis (Table 4.1)\n\n| Parameter | Thesis (Table 4.1) |";
-  for (const auto& s : rep.setups) out << " " << s.setup.label() << " |";
-  out << "\n|---|---|";
-  for (std::size_t i = 0; i < rep.setups.size(); ++i) out << "---|";
-  out << "\n";
-  auto row = [&](const std::string& name, const std::string& thesis, auto cell) {
-    out << "| " << name << " | " << thesis << " |";
-    for (const auto& s : rep.setups) out << " " << cell(s) << " |";
-    out << "\n";
-  };
+void write_accuracy_rows(const Mouse4dReport& rep, const ThesisRow& row) {
+  const auto& o = rep.options;
   std::size_t one_m = 0;
   for (std::size_t i = 0; i < o.depths_m.size(); ++i)
     if (std::abs(o.depths_m[i] - 1.0) < 1e-9) one_m = i;
@@ -153,6 +160,9 @@ void write_markdown(const Mouse4dReport& rep, std::ostream& out, const std::stri
   });
   row("Roll accuracy (set " + fmt(o.orientation_deg, 0) + "°)", "±2° at 1 m",
       [&](const auto& s) { return worst_rms_deg(s.orientation.roll); });
+}
+
+void write_jitter_rate_range_rows(const ThesisRow& row) {
   row("Jitter X / Y / Z, std (mm)", "not noticeable", [&](const auto& s) {
     return mm(s.jitter.x.std) + " / " + mm(s.jitter.y.std) + " / " + mm(s.jitter.z.std);
   });
@@ -180,6 +190,17 @@ void write_markdown(const Mouse4dReport& rep, std::ostream& out, const std::stri
     return mm(s.tilt[2].position_error_m[2], 1) + " / " + mm(s.tilt[4].position_error_m[2], 1) +
            " / " + mm(s.tilt[6].position_error_m[2], 1);
   });
+}
+
+void write_thesis_table(const Mouse4dReport& rep, std::ostream& out) {
+  out << "## Against the thesis (Table 4.1)\n\n| Parameter | Thesis (Table 4.1) |";
+  for (const auto& s : rep.setups) out << " " << s.setup.label() << " |";
+  out << "\n|---|---|";
+  for (std::size_t i = 0; i < rep.setups.size(); ++i) out << "---|";
+  out << "\n";
+  const ThesisRow row{out, rep};
+  write_accuracy_rows(rep, row);
+  write_jitter_rate_range_rows(row);
   out << "\nRange (orientation): identical LEDs give roll in (-90°, 90°] (thesis: ±90° with a B&W "
          "camera); with B marked (the synthetic marked LED is brighter and larger; compared by "
          "spot area, since its peak saturates) the full turn is tracked, worst roll error over a "
@@ -187,7 +208,10 @@ void write_markdown(const Mouse4dReport& rep, std::ostream& out, const std::stri
       << fmt(rep.roll_range_marked_worst_deg, 3) << "° (thesis: ±180° with a colour camera).\n\n";
   out << "Range: the Z interval over which every frame tracks with |Z error| <= max(2 mm, 1 % Z); "
          "at 13.5 cm the 100 mm baseline only fits the 37° view along the image diagonal.\n\n";
+}
 
+void write_accuracy_per_depth(const Mouse4dReport& rep, std::ostream& out) {
+  const auto& o = rep.options;
   out << "## Accuracy per depth\n\n| Setup | Z (m) | X worst / RMS (mm) | Y worst / RMS (mm) | "
          "Z worst / RMS / mean (mm) | roll worst (deg) | lost |\n|---|---|---|---|---|---|---|\n";
   for (const auto& s : rep.setups)
@@ -198,7 +222,9 @@ void write_markdown(const Mouse4dReport& rep, std::ostream& out, const std::stri
           << mm(a.z.worst) << " / " << mm(a.z.rms) << " / " << mm(a.z.mean) << " | "
           << fmt(a.roll.worst, 3) << " | " << a.lost << "/" << a.frames << " |\n";
     }
+}
 
+void write_susceptibility(const Mouse4dReport& rep, std::ostream& out) {
   out << "\n## Susceptibility to the environment (grid at 1 m, adaptive threshold)\n\n"
          "| Setup | Condition | tracked | false poses (> 5 mm) | worst error (mm) |\n"
          "|---|---|---|---|---|\n";
@@ -210,7 +236,9 @@ void write_markdown(const Mouse4dReport& rep, std::ostream& out, const std::stri
   }
   out << "\nA light that looks like an LED makes the pair ambiguous: the frame is reported lost "
          "(never a guessed pose).\n";
+}
 
+void write_tilt(const Mouse4dReport& rep, std::ostream& out) {
   out << "\n## Tilt: error against yaw about the device's y axis (noise-free, at (0, 0, 1 m))\n\n"
          "| yaw (deg) |";
   for (const auto& s : rep.setups) out << " " << s.setup.label() << ": dZ / dX (mm) |";
@@ -226,6 +254,16 @@ void write_markdown(const Mouse4dReport& rep, std::ostream& out, const std::stri
   }
   out << "\nThe foreshortened baseline makes Z too large by about Z (1/cos(yaw) - 1); pitch "
          "about the baseline itself changes nothing.\n";
+}
+
+}  // namespace
+
+void write_markdown(const Mouse4dReport& rep, std::ostream& out, const std::string& command) {
+  write_setup(rep, out, command);
+  write_thesis_table(rep, out);
+  write_accuracy_per_depth(rep, out);
+  write_susceptibility(rep, out);
+  write_tilt(rep, out);
 }
 
 void write_csv(const Records& records, std::ostream& out) {

@@ -94,11 +94,10 @@ Mouse6dDynamicsReport run_mouse6d_dynamics(const Mouse6dDynamicsOptions& o) {
   return r;
 }
 
-void write_dynamics_markdown(const Mouse6dDynamicsReport& r, std::ostream& out,
-                             const std::string& command) {
-  if (r.jitter.empty() || r.lag.empty())
-    throw std::invalid_argument("write_dynamics_markdown: the report has no jitter or lag run");
-  const Jitter6& ref = r.jitter.front();
+namespace {
+
+// The title, how to reproduce it, the camera, device and processing.
+void write_setup(const Mouse6dDynamicsReport& r, std::ostream& out, const std::string& command) {
   const auto& pos = r.filter.position;
   const auto& rot = r.filter.orientation;
   out << "# 6-DOF mouse: jitter, filter lag, resolution and range on rendered frames\n\n"
@@ -114,7 +113,10 @@ void write_dynamics_markdown(const Mouse6dDynamicsReport& r, std::ostream& out,
       << pos.min_cutoff_hz << " Hz / beta " << pos.beta << " s/m, orientation " << rot.min_cutoff_hz
       << " Hz / beta " << rot.beta << " s/rad, d_cutoff " << pos.d_cutoff_hz << " Hz). Seed "
       << r.setup.seed << ".\n\n";
+}
 
+void write_summary(const Mouse6dDynamicsReport& r, std::ostream& out) {
+  const Jitter6& ref = r.jitter.front();
   const Lag6& lag0 = r.lag.front();
   out << "## Summary beside the thesis\n\n"
       << "| | Thesis (Table 5.1) | ours |\n|---|---|---|\n"
@@ -142,7 +144,9 @@ void write_dynamics_markdown(const Mouse6dDynamicsReport& r, std::ostream& out,
       << " / " << mm(r.resolution.step[1], 3) << " / " << mm(r.resolution.step[2], 3) << " mm, "
       << fmt(r.resolution.step[3], 3) << " / " << fmt(r.resolution.step[4], 3) << " / "
       << fmt(r.resolution.step[5], 3) << "° |\n\n";
+}
 
+void write_jitter(const Mouse6dDynamicsReport& r, std::ostream& out) {
   out << "## Jitter of a static device\n\n"
       << r.jitter_frames << " frames (" << fmt(r.jitter_frames / 60.0, 0) << " s) after "
       << r.jitter_settle_frames
@@ -162,7 +166,9 @@ void write_dynamics_markdown(const Mouse6dDynamicsReport& r, std::ostream& out,
       out << " " << (filtered ? "" : std::to_string(j.lost) + "/" + std::to_string(j.frames))
           << " |\n";
     }
+}
 
+void write_lag(const Mouse6dDynamicsReport& r, std::ostream& out) {
   const LagSpec6& ls = r.lag_spec;
   out << "\n## Lag in motion\n\n"
       << "At rest " << ls.rest_frames << " frames, then " << fmt(ls.velocity_mps.norm(), 2)
@@ -181,30 +187,33 @@ void write_dynamics_markdown(const Mouse6dDynamicsReport& r, std::ostream& out,
         << mm(l.raw_behind_m.worst, 2) << " | " << mm(l.added_m.mean, 2) << " / "
         << mm(l.added_m.worst, 2) << " | " << mm(l.added_end_m, 2) << " | "
         << mm(l.static_jitter_std_m, 4) << " mm | " << l.lost << " |\n";
+}
 
-  if (!r.far_jitter_tuned.empty()) {
-    out << "\nFar away the raw noise is large enough to raise the filter's cutoff (its speed "
-           "estimate is mostly noise): a smoother tuning, beta / 10 (position "
-        << r.far_filter.position.beta << " s/m, orientation " << r.far_filter.orientation.beta
-        << " s/rad), trades lag for jitter:\n\n"
-        << "| case | Z std raw | default filter | beta / 10 | RX std raw | default | beta / 10 "
-           "|\n|---|---|---|---|---|---|---|\n";
-    for (std::size_t i = 0; i < r.far_jitter_tuned.size(); ++i) {
-      const Jitter6& d = r.far_jitter_default[i];
-      const Jitter6& t = r.far_jitter_tuned[i];
-      out << "| " << case_label(d.pose) << " | " << mm(d.raw.axis[2].std) << " mm | "
-          << mm(d.filtered.axis[2].std) << " mm | " << mm(t.filtered.axis[2].std) << " mm | "
-          << fmt(d.raw.axis[3].std, 4) << "° | " << fmt(d.filtered.axis[3].std, 4) << "° | "
-          << fmt(t.filtered.axis[3].std, 4) << "° |\n";
-    }
-    out << "\nLag it adds at 0.5 m/s (as above): mean " << mm(r.far_lag_tuned.added_m.mean, 2)
-        << " mm, worst " << mm(r.far_lag_tuned.added_m.worst, 2) << " mm, last frame "
-        << mm(r.far_lag_tuned.added_end_m, 2)
-        << " mm (default: " << mm(r.lag.front().added_m.mean, 2) << " / "
-        << mm(r.lag.front().added_m.worst, 2) << " / " << mm(r.lag.front().added_end_m, 2)
-        << " mm).\n";
+// The smoother tuning far away, when the report has far cases.
+void write_far_filter(const Mouse6dDynamicsReport& r, std::ostream& out) {
+  if (r.far_jitter_tuned.empty()) return;
+  out << "\nFar away the raw noise is large enough to raise the filter's cutoff (its speed "
+         "estimate is mostly noise): a smoother tuning, beta / 10 (position "
+      << r.far_filter.position.beta << " s/m, orientation " << r.far_filter.orientation.beta
+      << " s/rad), trades lag for jitter:\n\n"
+      << "| case | Z std raw | default filter | beta / 10 | RX std raw | default | beta / 10 "
+         "|\n|---|---|---|---|---|---|---|\n";
+  for (std::size_t i = 0; i < r.far_jitter_tuned.size(); ++i) {
+    const Jitter6& d = r.far_jitter_default[i];
+    const Jitter6& t = r.far_jitter_tuned[i];
+    out << "| " << case_label(d.pose) << " | " << mm(d.raw.axis[2].std) << " mm | "
+        << mm(d.filtered.axis[2].std) << " mm | " << mm(t.filtered.axis[2].std) << " mm | "
+        << fmt(d.raw.axis[3].std, 4) << "° | " << fmt(d.filtered.axis[3].std, 4) << "° | "
+        << fmt(t.filtered.axis[3].std, 4) << "° |\n";
   }
+  out << "\nLag it adds at 0.5 m/s (as above): mean " << mm(r.far_lag_tuned.added_m.mean, 2)
+      << " mm, worst " << mm(r.far_lag_tuned.added_m.worst, 2) << " mm, last frame "
+      << mm(r.far_lag_tuned.added_end_m, 2) << " mm (default: " << mm(r.lag.front().added_m.mean, 2)
+      << " / " << mm(r.lag.front().added_m.worst, 2) << " / " << mm(r.lag.front().added_end_m, 2)
+      << " mm).\n";
+}
 
+void write_resolution(const Mouse6dDynamicsReport& r, std::ostream& out) {
   out << "\n## Resolution\n\n"
       << "Smallest step (tried 1 µm … 10 mm and 0.001° … 5°) after which all "
       << r.resolution_frames_per_side << " raw outputs lie beyond all "
@@ -216,7 +225,9 @@ void write_dynamics_markdown(const Mouse6dDynamicsReport& r, std::ostream& out,
         << mm(res->step[1], 3) << " mm | " << mm(res->step[2], 3) << " mm | "
         << fmt(res->step[3], 3) << "° | " << fmt(res->step[4], 3) << "° | " << fmt(res->step[5], 3)
         << "° |\n";
+}
 
+void write_range_z(const Mouse6dDynamicsReport& r, std::ostream& out) {
   out << "\n## Range in Z\n\n"
       << "On the optical axis, " << r.range_frames
       << " frames per depth, swept from 30 cm down and up until the first depth that fails. "
@@ -243,7 +254,29 @@ void write_dynamics_markdown(const Mouse6dDynamicsReport& r, std::ostream& out,
     }
     out << "\n";
   }
+}
 
+// The ranges with the detector's threshold lowered, when measured.
+void write_low_threshold(const Mouse6dDynamicsReport& r, std::ostream& out) {
+  if (r.angles_low_threshold.empty()) return;
+  const RangeZ6& z = r.range_z_low_threshold;
+  out << "\nWhat ends the far range and the tilt is the LEDs' brightness against the "
+         "detector's threshold (25 DN). With it lowered to "
+      << fmt(r.low_threshold_dn, 0) << " DN (ambient 6 DN, read noise 2 DN): Z at 20/20/20° "
+      << interval(z.min_z_m, z.max_z_m, 100, 0, " cm")
+      << " (swept from 2 m; beyond: " << (z.above_max.empty() ? "not reached" : z.above_max) << ")";
+  for (const DepthPoint6& p : z.points)
+    if (p.check.holds() && p.z_m > 2.0)
+      out << "; at " << fmt(p.z_m * 100, 0) << " cm " << mm(p.check.position_m.worst, 1) << " mm, "
+          << fmt(p.check.angle_deg.worst, 2) << "° worst";
+  out << ".";
+  for (const AngleRange6& a : r.angles_low_threshold)
+    out << " " << axis_name(a.axis) << " " << interval(a.min_deg, a.max_deg, 1, 0, "°")
+        << " (beyond: " << (a.above_max.empty() ? "not reached" : a.above_max) << ").";
+  out << "\n";
+}
+
+void write_orientation_range(const Mouse6dDynamicsReport& r, std::ostream& out) {
   out << "## Orientation range\n\nEach Euler angle swept alone (the others 0) at 30 cm on the "
          "axis, "
       << r.angle_frames << " frames per angle, same rule as the Z range.\n\n"
@@ -253,24 +286,7 @@ void write_dynamics_markdown(const Mouse6dDynamicsReport& r, std::ostream& out,
     out << "| " << axis_name(a.axis) << " | " << interval(a.min_deg, a.max_deg, 1, 0, "°") << " | "
         << (a.below_min.empty() ? "not reached" : a.below_min) << " | "
         << (a.above_max.empty() ? "not reached" : a.above_max) << " |\n";
-  if (!r.angles_low_threshold.empty()) {
-    const RangeZ6& z = r.range_z_low_threshold;
-    out << "\nWhat ends the far range and the tilt is the LEDs' brightness against the "
-           "detector's threshold (25 DN). With it lowered to "
-        << fmt(r.low_threshold_dn, 0) << " DN (ambient 6 DN, read noise 2 DN): Z at 20/20/20° "
-        << interval(z.min_z_m, z.max_z_m, 100, 0, " cm")
-        << " (swept from 2 m; beyond: " << (z.above_max.empty() ? "not reached" : z.above_max)
-        << ")";
-    for (const DepthPoint6& p : z.points)
-      if (p.check.holds() && p.z_m > 2.0)
-        out << "; at " << fmt(p.z_m * 100, 0) << " cm " << mm(p.check.position_m.worst, 1)
-            << " mm, " << fmt(p.check.angle_deg.worst, 2) << "° worst";
-    out << ".";
-    for (const AngleRange6& a : r.angles_low_threshold)
-      out << " " << axis_name(a.axis) << " " << interval(a.min_deg, a.max_deg, 1, 0, "°")
-          << " (beyond: " << (a.above_max.empty() ? "not reached" : a.above_max) << ").";
-    out << "\n";
-  }
+  write_low_threshold(r, out);
   out << "\n| angle | value | position error mm | angle error ° | faintest LED: flux / peak DN "
          "| |\n|---|---|---|---|---|---|\n";
   for (const AngleRange6& a : r.angles)
@@ -279,6 +295,22 @@ void write_dynamics_markdown(const Mouse6dDynamicsReport& r, std::ostream& out,
           << mm(c.position_m.worst, 3) << " | " << fmt(c.angle_deg.worst, 3) << " | "
           << fmt(c.min_led_flux_dn, 0) << " / " << fmt(c.min_led_peak_dn, 0) << " | "
           << (c.holds() ? "holds" : c.failure) << " |\n";
+}
+
+}  // namespace
+
+void write_dynamics_markdown(const Mouse6dDynamicsReport& r, std::ostream& out,
+                             const std::string& command) {
+  if (r.jitter.empty() || r.lag.empty())
+    throw std::invalid_argument("write_dynamics_markdown: the report has no jitter or lag run");
+  write_setup(r, out, command);
+  write_summary(r, out);
+  write_jitter(r, out);
+  write_lag(r, out);
+  write_far_filter(r, out);
+  write_resolution(r, out);
+  write_range_z(r, out);
+  write_orientation_range(r, out);
 }
 
 }  // namespace vg::protocol

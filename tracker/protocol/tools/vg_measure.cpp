@@ -213,6 +213,84 @@ int run_mouse6d_dynamics(const std::string& out_dir, bool quick, std::uint64_t s
   return 0;
 }
 
+// What each subcommand was given.
+struct MeasureArgs {
+  CLI::App *m4{}, *laser{}, *m6{}, *m6d{}, *fov{}, *tilt{};
+  std::uint64_t seed{1};
+  std::string out_dir = "measure-out";  // mouse4d
+  bool quick{false};
+  int fpp{4};
+  std::string out_laser = "measure-out";
+  bool quick_laser{false};
+  std::string out6 = "measure-out";
+  int fpp6{4};
+  std::string out6d = "measure-out";
+  bool quick6d{false};
+  std::vector<std::string> samples, images;  // fov
+  std::string csv;
+  bool synthetic{false}, through_origin{false};
+  int width{640};
+  double baseline{0.1};
+  double tilt_z{1.0};
+};
+
+void add_report_commands(CLI::App& app, MeasureArgs& a) {
+  a.m4 = app.add_subcommand("mouse4d", "4-DOF protocol on the synthetic camera: report + CSV");
+  a.m4->add_option("--out", a.out_dir, "output directory")->capture_default_str();
+  a.m4->add_flag("--quick", a.quick, "fewer frames (a smoke run)");
+  a.m4->add_option("--frames-per-point", a.fpp, "frames at each grid position")
+      ->check(CLI::Range(1, 100))
+      ->capture_default_str();
+  a.m4->add_option("--seed", a.seed, "noise seed")->capture_default_str();
+
+  a.laser = app.add_subcommand("laser", "laser-pointer protocol (Table 6.1): report + CSV");
+  a.laser->add_option("--out", a.out_laser, "output directory")->capture_default_str();
+  a.laser->add_flag("--quick", a.quick_laser, "fewer frames (a smoke run)");
+  a.laser->add_option("--seed", a.seed, "noise seed")->capture_default_str();
+
+  a.m6 = app.add_subcommand(
+      "mouse6d", "6-DOF protocol (Table 5.1 calibrated and auto-calibrated, Figure 5.3): report");
+  a.m6->add_option("--out", a.out6, "output directory")->capture_default_str();
+  a.m6->add_option("--frames-per-point", a.fpp6, "frames at each grid position")
+      ->check(CLI::Range(1, 100))
+      ->capture_default_str();
+  a.m6->add_option("--seed", a.seed, "noise seed")->capture_default_str();
+
+  a.m6d = app.add_subcommand("mouse6d-dynamics",
+                             "6-DOF jitter, filter lag, resolution, Z and orientation range");
+  a.m6d->add_option("--out", a.out6d, "output directory")->capture_default_str();
+  a.m6d->add_flag("--quick", a.quick6d, "fewer frames, coarser sweeps (a smoke run)");
+  a.m6d->add_option("--seed", a.seed, "noise seed")->capture_default_str();
+}
+
+void add_camera_commands(CLI::App& app, MeasureArgs& a) {
+  a.fov = app.add_subcommand("fov", "horizontal FOV from the device at known distances (4.5.3)");
+  a.fov->add_option("--sample", a.samples, "distance_m:baseline_px (repeatable)");
+  a.fov->add_option("--csv", a.csv, "CSV rows distance_m,baseline_px or distance_m,ua,va,ub,vb");
+  a.fov->add_option("--image", a.images, "distance_m=image.png (repeatable)");
+  a.fov->add_flag("--synthetic", a.synthetic, "measure the synthetic 37-degree camera");
+  a.fov->add_option("--width", a.width, "image width (px)")->capture_default_str();
+  a.fov->add_option("--baseline", a.baseline, "LED baseline (m)")->capture_default_str();
+  a.fov->add_flag("--through-origin", a.through_origin,
+                  "distances are measured from the centre of projection (no offset fitted)");
+
+  a.tilt = app.add_subcommand("tilt", "4-DOF pose error against yaw (CSV on stdout)");
+  a.tilt->add_option("--z", a.tilt_z, "depth (m)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.01, 100.0));
+}
+
+int run(const MeasureArgs& a, const std::string& command) {
+  if (*a.m4) return run_mouse4d(a.out_dir, a.quick, a.fpp, a.seed, command);
+  if (*a.laser) return run_laser(a.out_laser, a.quick_laser, a.seed, command);
+  if (*a.m6) return run_mouse6d(a.out6, a.fpp6, a.seed, command);
+  if (*a.m6d) return run_mouse6d_dynamics(a.out6d, a.quick6d, a.seed, command);
+  if (*a.fov)
+    return run_fov(a.samples, a.csv, a.images, a.synthetic, a.width, a.baseline, a.through_origin);
+  if (*a.tilt) return run_tilt(a.tilt_z);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -221,81 +299,18 @@ int main(int argc, char** argv) {
       "Exit codes: 0 done, 1 the run or an input failed (message on stderr), 2 bad command\nline. "
       "Reports: docs/protocol.md; fov: docs/pose4.md.");
   app.require_subcommand(1);
-
-  auto* m4 = app.add_subcommand("mouse4d", "4-DOF protocol on the synthetic camera: report + CSV");
-  std::string out_dir = "measure-out";
-  bool quick = false;
-  int fpp = 4;
-  std::uint64_t seed = 1;
-  m4->add_option("--out", out_dir, "output directory")->capture_default_str();
-  m4->add_flag("--quick", quick, "fewer frames (a smoke run)");
-  m4->add_option("--frames-per-point", fpp, "frames at each grid position")
-      ->check(CLI::Range(1, 100))
-      ->capture_default_str();
-  m4->add_option("--seed", seed, "noise seed")->capture_default_str();
-
-  auto* laser = app.add_subcommand("laser", "laser-pointer protocol (Table 6.1): report + CSV");
-  std::string out_laser = "measure-out";
-  bool quick_laser = false;
-  laser->add_option("--out", out_laser, "output directory")->capture_default_str();
-  laser->add_flag("--quick", quick_laser, "fewer frames (a smoke run)");
-  laser->add_option("--seed", seed, "noise seed")->capture_default_str();
-
-  auto* m6 = app.add_subcommand(
-      "mouse6d", "6-DOF protocol (Table 5.1 calibrated and auto-calibrated, Figure 5.3): report");
-  std::string out6 = "measure-out";
-  int fpp6 = 4;
-  m6->add_option("--out", out6, "output directory")->capture_default_str();
-  m6->add_option("--frames-per-point", fpp6, "frames at each grid position")
-      ->check(CLI::Range(1, 100))
-      ->capture_default_str();
-  m6->add_option("--seed", seed, "noise seed")->capture_default_str();
-
-  auto* m6d = app.add_subcommand("mouse6d-dynamics",
-                                 "6-DOF jitter, filter lag, resolution, Z and orientation range");
-  std::string out6d = "measure-out";
-  bool quick6d = false;
-  m6d->add_option("--out", out6d, "output directory")->capture_default_str();
-  m6d->add_flag("--quick", quick6d, "fewer frames, coarser sweeps (a smoke run)");
-  m6d->add_option("--seed", seed, "noise seed")->capture_default_str();
-
-  auto* fov =
-      app.add_subcommand("fov", "horizontal FOV from the device at known distances (4.5.3)");
-  std::vector<std::string> samples, images;
-  std::string csv;
-  bool synthetic = false, through_origin = false;
-  int width = 640;
-  double baseline = 0.1;
-  fov->add_option("--sample", samples, "distance_m:baseline_px (repeatable)");
-  fov->add_option("--csv", csv, "CSV rows distance_m,baseline_px or distance_m,ua,va,ub,vb");
-  fov->add_option("--image", images, "distance_m=image.png (repeatable)");
-  fov->add_flag("--synthetic", synthetic, "measure the synthetic 37-degree camera");
-  fov->add_option("--width", width, "image width (px)")->capture_default_str();
-  fov->add_option("--baseline", baseline, "LED baseline (m)")->capture_default_str();
-  fov->add_flag("--through-origin", through_origin,
-                "distances are measured from the centre of projection (no offset fitted)");
-
-  auto* tilt = app.add_subcommand("tilt", "4-DOF pose error against yaw (CSV on stdout)");
-  double tilt_z = 1.0;
-  tilt->add_option("--z", tilt_z, "depth (m)")
-      ->capture_default_str()
-      ->check(CLI::Range(0.01, 100.0));
-
+  MeasureArgs args;
+  add_report_commands(app, args);
+  add_camera_commands(app, args);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;  // help: 0; a bad command line: 2 (not CLI11's 104-106)
   }
   try {
-    if (*m4) return run_mouse4d(out_dir, quick, fpp, seed, command_line(argc, argv));
-    if (*laser) return run_laser(out_laser, quick_laser, seed, command_line(argc, argv));
-    if (*m6) return run_mouse6d(out6, fpp6, seed, command_line(argc, argv));
-    if (*m6d) return run_mouse6d_dynamics(out6d, quick6d, seed, command_line(argc, argv));
-    if (*fov) return run_fov(samples, csv, images, synthetic, width, baseline, through_origin);
-    if (*tilt) return run_tilt(tilt_z);
+    return run(args, command_line(argc, argv));
   } catch (const std::exception& e) {
     std::cerr << "vg-measure: " << e.what() << "\n";
     return 1;
   }
-  return 0;
 }

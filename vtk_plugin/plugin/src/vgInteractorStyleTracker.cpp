@@ -17,7 +17,6 @@
 
 #include "vg/input/device_health.hpp"
 #include "vg/input/sample_filter.hpp"
-#include "vg/record/validate.hpp"
 #include "vg/scene/scene_loader.hpp"
 #include "vg/vtk/vgHeadTracker.h"
 #include "vg/vtk/vgLaserSelector.h"
@@ -55,6 +54,24 @@ struct vgInteractorStyleTracker::Internals {
     if (role == "laser") return in.roles.laser;
     return in.roles.head;
   }
+
+  // One received sample, handed to the controllers of the roles its device plays. The samples
+  // come from the input source, which has validated them (a tracking pose has its position
+  // and orientation).
+  void Apply(vgInteractorStyleTracker& style, const vg::record::Sample& sample,
+             Clock::time_point now);
+  void ApplyPose6(vgInteractorStyleTracker& style, const vg::record::Pose6Sample& p6,
+                  Clock::time_point now);
+  void ApplyPose4(const vg::scene::Roles& roles, const vg::record::Pose4Sample& p4,
+                  Clock::time_point now);
+  void ApplyTrigger(vgInteractorStyleTracker& style, const vg::record::TriggerSample& tr);
+  void ApplyCursor(const vg::scene::Roles& roles, const vg::record::CursorSample& c,
+                   Clock::time_point now);
+  void ApplyStatus(const vg::record::StatusSample& st);
+  // The roles whose devices' tracker has gone are lost.
+  void ApplyGoneTrackers(const vg::scene::Interaction& interaction);
+  // Lost and resumed roles: hold the last state, show it. Returns how many roles changed.
+  int UpdateLostRoles(const vg::scene::Interaction& interaction, Clock::time_point now);
 };
 
 vgInteractorStyleTracker::vgInteractorStyleTracker() : Internal(std::make_unique<Internals>()) {
@@ -205,122 +222,171 @@ void vgInteractorStyleTracker::SetClock(std::function<Clock::time_point()> clock
   this->Now = clock ? std::move(clock) : std::function<Clock::time_point()>(&Clock::now);
 }
 
+namespace {
+
+// The manipulating hand's pose as a Move3D event (world position, pointing direction -Z and
+// WXYZ orientation).
+void FillMove3D(const vg::scene::TrackerToWorld& trackerToWorld, const vg::record::Pose6Sample& p6,
+                vtkEventDataDevice3D* ed) {
+  vtkNew<vtkMatrix4x4> hand;
+  vg::vtk::DeviceToWorld(trackerToWorld, *p6.position_m, *p6.quaternion_wxyz, hand);
+  ed->SetType(vtkCommand::Move3DEvent);
+  ed->SetDevice(vtkEventDataDevice::RightController);
+  const double pos[3] = {hand->GetElement(0, 3), hand->GetElement(1, 3), hand->GetElement(2, 3)};
+  const double dir[3] = {-hand->GetElement(0, 2), -hand->GetElement(1, 2), -hand->GetElement(2, 2)};
+  double wxyz[4];
+  WorldOrientationWXYZ(hand, wxyz);
+  ed->SetWorldPosition(pos);
+  ed->SetWorldDirection(dir);
+  ed->SetWorldOrientation(wxyz);
+}
+
+}  // namespace
+
+void vgInteractorStyleTracker::Internals::ApplyPose6(vgInteractorStyleTracker& style,
+                                                     const vg::record::Pose6Sample& p6,
+                                                     Clock::time_point now) {
+  const auto& roles = style.Interaction.roles;
+  const std::string& dev = p6.header.device;
+  const bool tracking = p6.state == vg::record::TrackingState::Tracking;
+  if (dev == roles.manipulate) {
+    this->health.at("manipulate").on_sample(p6.state, now);
+    if (tracking) {
+      vtkNew<vtkEventDataDevice3D> ed;
+      FillMove3D(style.Interaction.tracker_to_world, p6, ed);
+      Deliver(style.Interactor, vtkCommand::Move3DEvent, ed, style.Move3DEvents,
+              [&style](vtkEventDataDevice3D* d) { style.OnMove3D(d); });
+    } else {
+      this->manipulator->Suspend();
+    }
+  }
+  if (dev == roles.navigate) {
+    this->health.at("navigate").on_sample(p6.state, now);
+    if (tracking) {
+      const double roll = p6.euler_deg ? (*p6.euler_deg)[2] : 0.0;
+      this->navigator->Update(*p6.position_m, roll, p6.header.capture_ns);
+    } else {
+      this->navigator->Suspend();
+    }
+  }
+  if (dev == roles.head) {
+    this->health.at("head").on_sample(p6.state, now);
+    if (tracking) this->head->Update(*p6.position_m);
+  }
+}
+
+void vgInteractorStyleTracker::Internals::ApplyPose4(const vg::scene::Roles& roles,
+                                                     const vg::record::Pose4Sample& p4,
+                                                     Clock::time_point now) {
+  const std::string& dev = p4.header.device;
+  const bool tracking = p4.state == vg::record::TrackingState::Tracking;
+  if (dev == roles.navigate) {
+    this->health.at("navigate").on_sample(p4.state, now);
+    if (tracking) {
+      this->navigator->Update(*p4.position_m, *p4.roll_deg, p4.header.capture_ns);
+    } else {
+      this->navigator->Suspend();
+    }
+  }
+  if (dev == roles.head) {
+    this->health.at("head").on_sample(p4.state, now);
+    if (tracking) this->head->Update(*p4.position_m);
+  }
+}
+
+void vgInteractorStyleTracker::Internals::ApplyTrigger(vgInteractorStyleTracker& style,
+                                                       const vg::record::TriggerSample& tr) {
+  const auto& roles = style.Interaction.roles;
+  if (tr.header.device == roles.manipulate) {
+    vtkNew<vtkEventDataDevice3D> ed;
+    ed->SetType(vtkCommand::Button3DEvent);
+    ed->SetDevice(vtkEventDataDevice::RightController);
+    ed->SetInput(vtkEventDataDeviceInput::Trigger);
+    ed->SetAction(tr.pressed ? vtkEventDataAction::Press : vtkEventDataAction::Release);
+    Deliver(style.Interactor, vtkCommand::Button3DEvent, ed, style.Button3DEvents,
+            [&style](vtkEventDataDevice3D* d) { style.OnButton3D(d); });
+  }
+  if (tr.header.device == roles.laser) this->laser->OnTrigger(tr.pressed);
+}
+
+void vgInteractorStyleTracker::Internals::ApplyCursor(const vg::scene::Roles& roles,
+                                                      const vg::record::CursorSample& c,
+                                                      Clock::time_point now) {
+  if (c.header.device != roles.laser) return;
+  this->health.at("laser").on_sample(vg::record::TrackingState::Tracking, now);
+  const auto px = c.screen_px.value_or(std::array<double, 2>{0, 0});
+  this->laser->OnCursor(c.visible && c.screen_px.has_value(), px[0], px[1], c.header.capture_ns);
+}
+
+void vgInteractorStyleTracker::Internals::ApplyStatus(const vg::record::StatusSample& st) {
+  std::ostringstream msg;
+  msg << vg::to_string(st.state);
+  if (st.algorithm_rate_hz > 0) msg << ", " << static_cast<int>(st.algorithm_rate_hz) << " Hz";
+  if (!st.message.empty()) msg << ", " << st.message;
+  this->statusMessages[st.header.device] = msg.str();
+}
+
+void vgInteractorStyleTracker::Internals::Apply(vgInteractorStyleTracker& style,
+                                                const vg::record::Sample& sample,
+                                                Clock::time_point now) {
+  const auto& roles = style.Interaction.roles;
+  if (const auto* p6 = std::get_if<vg::record::Pose6Sample>(&sample)) {
+    this->ApplyPose6(style, *p6, now);
+  } else if (const auto* p4 = std::get_if<vg::record::Pose4Sample>(&sample)) {
+    this->ApplyPose4(roles, *p4, now);
+  } else if (const auto* tr = std::get_if<vg::record::TriggerSample>(&sample)) {
+    this->ApplyTrigger(style, *tr);
+  } else if (const auto* c = std::get_if<vg::record::CursorSample>(&sample)) {
+    this->ApplyCursor(roles, *c, now);
+  } else if (const auto* s = std::get_if<vg::record::ScreenSample>(&sample)) {
+    if (s->header.device == roles.laser)
+      this->laser->OnScreenCalibration(s->screen_width, s->screen_height);
+  } else if (const auto* st = std::get_if<vg::record::StatusSample>(&sample)) {
+    this->ApplyStatus(*st);
+  }
+}
+
+// A tracker gone (its DDS writers' lease expired, or they left): only the roles of its
+// devices are lost.
+void vgInteractorStyleTracker::Internals::ApplyGoneTrackers(
+    const vg::scene::Interaction& interaction) {
+  for (const auto& gone : this->source->TakeGoneDevices()) {
+    for (const char* role : kRoles) {
+      if (this->device(interaction, role) == gone) this->health.at(role).on_tracker_gone();
+    }
+  }
+}
+
+int vgInteractorStyleTracker::Internals::UpdateLostRoles(const vg::scene::Interaction& interaction,
+                                                         Clock::time_point now) {
+  int changed = 0;
+  for (const char* role : kRoles) {
+    if (this->device(interaction, role).empty()) continue;
+    const bool lost = this->health.at(role).state(now) == vg::input::DeviceState::Lost;
+    bool& was = this->wasLost[role];
+    if (lost == was) continue;
+    if (std::string(role) == "manipulate") {
+      this->manipulator->SetLost(lost);
+      if (lost) this->manipulator->Suspend();
+    } else if (std::string(role) == "navigate" && lost) {
+      this->navigator->Suspend();
+    }
+    was = lost;
+    ++changed;  // the view changes (cursor colour, overlay)
+  }
+  return changed;
+}
+
 int vgInteractorStyleTracker::ProcessInput() {
   auto& in = *this->Internal;
   const auto now = this->Now();
-  const auto& roles = this->Interaction.roles;
-  const auto& t2w = this->Interaction.tracker_to_world;
   int applied = 0;
   for (const auto& sample : in.source->Drain()) {
     ++applied;
-    if (const auto* p6 = std::get_if<vg::record::Pose6Sample>(&sample)) {
-      const std::string& dev = p6->header.device;
-      const bool tracking = p6->state == vg::record::TrackingState::Tracking;
-      if (dev == roles.manipulate) {
-        in.health.at("manipulate").on_sample(p6->state, now);
-        if (tracking) {
-          vtkNew<vtkMatrix4x4> hand;
-          vg::vtk::DeviceToWorld(t2w, *p6->position_m, *p6->quaternion_wxyz, hand);
-          vtkNew<vtkEventDataDevice3D> ed;
-          ed->SetType(vtkCommand::Move3DEvent);
-          ed->SetDevice(vtkEventDataDevice::RightController);
-          const double pos[3] = {hand->GetElement(0, 3), hand->GetElement(1, 3),
-                                 hand->GetElement(2, 3)};
-          const double dir[3] = {-hand->GetElement(0, 2), -hand->GetElement(1, 2),
-                                 -hand->GetElement(2, 2)};
-          double wxyz[4];
-          WorldOrientationWXYZ(hand, wxyz);
-          ed->SetWorldPosition(pos);
-          ed->SetWorldDirection(dir);
-          ed->SetWorldOrientation(wxyz);
-          Deliver(this->Interactor, vtkCommand::Move3DEvent, ed, this->Move3DEvents,
-                  [this](vtkEventDataDevice3D* d) { this->OnMove3D(d); });
-        } else {
-          in.manipulator->Suspend();
-        }
-      }
-      if (dev == roles.navigate) {
-        in.health.at("navigate").on_sample(p6->state, now);
-        if (tracking) {
-          const double roll = p6->euler_deg ? (*p6->euler_deg)[2] : 0.0;
-          in.navigator->Update(*p6->position_m, roll, p6->header.capture_ns);
-        } else {
-          in.navigator->Suspend();
-        }
-      }
-      if (dev == roles.head) {
-        in.health.at("head").on_sample(p6->state, now);
-        if (tracking) in.head->Update(*p6->position_m);
-      }
-    } else if (const auto* p4 = std::get_if<vg::record::Pose4Sample>(&sample)) {
-      const std::string& dev = p4->header.device;
-      const bool tracking = p4->state == vg::record::TrackingState::Tracking;
-      if (dev == roles.navigate) {
-        in.health.at("navigate").on_sample(p4->state, now);
-        if (tracking) {
-          in.navigator->Update(*p4->position_m, *p4->roll_deg, p4->header.capture_ns);
-        } else {
-          in.navigator->Suspend();
-        }
-      }
-      if (dev == roles.head) {
-        in.health.at("head").on_sample(p4->state, now);
-        if (tracking) in.head->Update(*p4->position_m);
-      }
-    } else if (const auto* tr = std::get_if<vg::record::TriggerSample>(&sample)) {
-      if (tr->header.device == roles.manipulate) {
-        vtkNew<vtkEventDataDevice3D> ed;
-        ed->SetType(vtkCommand::Button3DEvent);
-        ed->SetDevice(vtkEventDataDevice::RightController);
-        ed->SetInput(vtkEventDataDeviceInput::Trigger);
-        ed->SetAction(tr->pressed ? vtkEventDataAction::Press : vtkEventDataAction::Release);
-        Deliver(this->Interactor, vtkCommand::Button3DEvent, ed, this->Button3DEvents,
-                [this](vtkEventDataDevice3D* d) { this->OnButton3D(d); });
-      }
-      if (tr->header.device == roles.laser) in.laser->OnTrigger(tr->pressed);
-    } else if (const auto* c = std::get_if<vg::record::CursorSample>(&sample)) {
-      if (c->header.device == roles.laser) {
-        in.health.at("laser").on_sample(vg::record::TrackingState::Tracking, now);
-        const auto px = c->screen_px.value_or(std::array<double, 2>{0, 0});
-        in.laser->OnCursor(c->visible && c->screen_px.has_value(), px[0], px[1],
-                           c->header.capture_ns);
-      }
-    } else if (const auto* s = std::get_if<vg::record::ScreenSample>(&sample)) {
-      if (s->header.device == roles.laser) {
-        in.laser->OnScreenCalibration(s->screen_width, s->screen_height);
-      }
-    } else if (const auto* st = std::get_if<vg::record::StatusSample>(&sample)) {
-      std::ostringstream msg;
-      msg << vg::record::to_string(st->state);
-      if (st->algorithm_rate_hz > 0)
-        msg << ", " << static_cast<int>(st->algorithm_rate_hz) << " Hz";
-      if (!st->message.empty()) msg << ", " << st->message;
-      in.statusMessages[st->header.device] = msg.str();
-    }
+    in.Apply(*this, sample, now);
   }
-  // A tracker gone (its DDS writers' lease expired, or they left): only the roles of its
-  // devices are lost.
-  for (const auto& gone : in.source->TakeGoneDevices()) {
-    for (const char* role : kRoles) {
-      if (in.device(this->Interaction, role) == gone) in.health.at(role).on_tracker_gone();
-    }
-  }
-  // Lost and resumed: hold the last state, show it.
-  for (const char* role : kRoles) {
-    if (in.device(this->Interaction, role).empty()) continue;
-    const bool lost = in.health.at(role).state(now) == vg::input::DeviceState::Lost;
-    bool& was = in.wasLost[role];
-    if (lost != was) {
-      if (std::string(role) == "manipulate") {
-        in.manipulator->SetLost(lost);
-        if (lost) in.manipulator->Suspend();
-      } else if (std::string(role) == "navigate" && lost) {
-        in.navigator->Suspend();
-      }
-      was = lost;
-      ++applied;  // the view changes (cursor colour, overlay)
-    }
-  }
+  in.ApplyGoneTrackers(this->Interaction);
+  applied += in.UpdateLostRoles(this->Interaction, now);
   in.overlay->SetText(this->GetStatusText());
   this->Applied += static_cast<std::uint64_t>(applied);
   return applied;

@@ -108,46 +108,39 @@ struct vgSceneView::Internals {
 vgSceneView::vgSceneView() : Internal(std::make_unique<Internals>()) {}
 vgSceneView::~vgSceneView() = default;
 
-void vgSceneView::Build(const vg::scene::Scene& scene, vtkRenderer* renderer) {
-  this->Scene = scene;
-  this->Internal->renderer = renderer;
-  this->Internal->entries.clear();
-  this->Internal->index.clear();
-  std::vector<Entry> entries;
-  for (const auto& o : scene.objects) {
-    Entry e;
-    e.name = o.name;
-    e.color = o.color;
-    e.pickable = o.pickable;
-    vtkNew<vtkPolyDataMapper> mapper;
-    mapper->SetInputData(Geometry(o));
-    e.actor = vtkSmartPointer<vtkActor>::New();
-    e.actor->SetMapper(mapper);
-    e.actor->GetProperty()->SetColor(o.color[0], o.color[1], o.color[2]);
-    e.actor->GetProperty()->SetOpacity(o.opacity);
-    e.actor->GetProperty()->SetSpecular(0.2);
-    e.actor->SetPickable(o.pickable);
-    vtkNew<vtkMatrix4x4> pose;
-    vg::vtk::PlacementMatrix(o.placement, pose);
-    e.actor->SetUserMatrix(pose);
-    if (!o.label.empty()) {
-      e.label = vtkSmartPointer<vtkBillboardTextActor3D>::New();
-      e.label->SetInput(o.label.c_str());
-      e.label->GetTextProperty()->SetFontSize(18);
-      e.label->GetTextProperty()->SetJustificationToCentered();
-      e.label->GetTextProperty()->SetVerticalJustificationToCentered();
-      e.label->GetTextProperty()->SetColor(1, 1, 1);
-      e.label->SetPickable(false);
-      e.label_offset[2] = o.shape == vg::scene::Shape::Cube ? o.size_m[2] / 2 + 0.01 : 0.0;
-    }
-    entries.push_back(std::move(e));
+namespace {
+
+// The actor (and label) of one scene object.
+Entry EntryOf(const vg::scene::Object& o) {
+  Entry e;
+  e.name = o.name;
+  e.color = o.color;
+  e.pickable = o.pickable;
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputData(Geometry(o));
+  e.actor = vtkSmartPointer<vtkActor>::New();
+  e.actor->SetMapper(mapper);
+  e.actor->GetProperty()->SetColor(o.color[0], o.color[1], o.color[2]);
+  e.actor->GetProperty()->SetOpacity(o.opacity);
+  e.actor->GetProperty()->SetSpecular(0.2);
+  e.actor->SetPickable(o.pickable);
+  vtkNew<vtkMatrix4x4> pose;
+  vg::vtk::PlacementMatrix(o.placement, pose);
+  e.actor->SetUserMatrix(pose);
+  if (!o.label.empty()) {
+    e.label = vtkSmartPointer<vtkBillboardTextActor3D>::New();
+    e.label->SetInput(o.label.c_str());
+    e.label->GetTextProperty()->SetFontSize(18);
+    e.label->GetTextProperty()->SetJustificationToCentered();
+    e.label->GetTextProperty()->SetVerticalJustificationToCentered();
+    e.label->GetTextProperty()->SetColor(1, 1, 1);
+    e.label->SetPickable(false);
+    e.label_offset[2] = o.shape == vg::scene::Shape::Cube ? o.size_m[2] / 2 + 0.01 : 0.0;
   }
-  for (auto& e : entries) {
-    renderer->AddActor(e.actor);
-    if (e.label) renderer->AddActor(e.label);
-    this->Internal->index[e.actor] = this->Internal->entries.size();
-    this->Internal->entries.push_back(std::move(e));
-  }
+  return e;
+}
+
+void SetBackground(const vg::scene::Scene& scene, vtkRenderer* renderer) {
   auto bottom = scene.background;
   renderer->SetBackground(bottom.data());
   if (scene.background_top) {
@@ -155,26 +148,48 @@ void vgSceneView::Build(const vg::scene::Scene& scene, vtkRenderer* renderer) {
     renderer->GradientBackgroundOn();
     renderer->SetBackground2(top.data());
   }
-  if (!scene.lights.empty()) {
-    renderer->AutomaticLightCreationOff();
-    renderer->RemoveAllLights();
-    for (const auto& l : scene.lights) {
-      vtkNew<vtkLight> light;
-      if (l.kind == vg::scene::LightKind::Headlight) {
-        light->SetLightTypeToHeadlight();
-      } else {
-        light->SetLightTypeToSceneLight();
-        auto position = l.position_m;
-        auto focal = l.focal_point_m;
-        light->SetPosition(position.data());
-        light->SetFocalPoint(focal.data());
-      }
-      auto colour = l.color;
-      light->SetColor(colour.data());
-      light->SetIntensity(l.intensity);
-      renderer->AddLight(light);
+}
+
+// The scene's lights replace VTK's automatic light, when it has any.
+void SetLights(const vg::scene::Scene& scene, vtkRenderer* renderer) {
+  if (scene.lights.empty()) return;
+  renderer->AutomaticLightCreationOff();
+  renderer->RemoveAllLights();
+  for (const auto& l : scene.lights) {
+    vtkNew<vtkLight> light;
+    if (l.kind == vg::scene::LightKind::Headlight) {
+      light->SetLightTypeToHeadlight();
+    } else {
+      light->SetLightTypeToSceneLight();
+      auto position = l.position_m;
+      auto focal = l.focal_point_m;
+      light->SetPosition(position.data());
+      light->SetFocalPoint(focal.data());
     }
+    auto colour = l.color;
+    light->SetColor(colour.data());
+    light->SetIntensity(l.intensity);
+    renderer->AddLight(light);
   }
+}
+
+}  // namespace
+
+void vgSceneView::Build(const vg::scene::Scene& scene, vtkRenderer* renderer) {
+  this->Scene = scene;
+  this->Internal->renderer = renderer;
+  this->Internal->entries.clear();
+  this->Internal->index.clear();
+  std::vector<Entry> entries;
+  for (const auto& o : scene.objects) entries.push_back(EntryOf(o));
+  for (auto& e : entries) {
+    renderer->AddActor(e.actor);
+    if (e.label) renderer->AddActor(e.label);
+    this->Internal->index[e.actor] = this->Internal->entries.size();
+    this->Internal->entries.push_back(std::move(e));
+  }
+  SetBackground(scene, renderer);
+  SetLights(scene, renderer);
   this->SyncLabels();
   this->ResetCamera();
 }
