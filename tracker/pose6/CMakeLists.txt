@@ -7,7 +7,6 @@ vg_add_library(vg_pose6
     src/point_set_checks.cpp
     src/rotation.cpp
     src/pose.cpp
-    src/pattern.cpp
     src/focal.cpp
     src/focal_estimator.cpp
     src/homography_pose.cpp
@@ -28,5 +27,5 @@ vg_add_gtest(vg_pose6_unit_test
     test/robustness_test.cpp
     test/ippe_test.cpp
     test/synthetic_views.cpp
-  LIBS vg_pose6
+  LIBS vg_pose6 vg_identify
   TIMEOUT 60)

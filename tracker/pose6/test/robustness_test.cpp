@@ -34,7 +34,6 @@ TEST(Robustness, RandomAndHostilePointSetsNeverGiveNanPoses) {
   const auto synth = testing::SyntheticCamera::thesis(-0.2);
   CalibratedPoseSolver calibrated(synth.model());
   AutocalPoseSolver autocal(AutocalPoseSolver::options_for_image(640, 480));
-  const auto pattern = PatternGeometry::default_pattern();
   std::mt19937 rng(9);
   std::uniform_real_distribution<double> px(-200.0, 840.0);
   std::uniform_int_distribution<int> hostile(0, 9);
@@ -42,8 +41,8 @@ TEST(Robustness, RandomAndHostilePointSetsNeverGiveNanPoses) {
   int poses = 0;
   for (int trial = 0; trial < 2000; ++trial) {
     Correspondences c;
-    for (Led led : {Led::L2, Led::L3, Led::L4, Led::L5, Led::L1, Led::Lt}) {
-      c.model.push_back(pattern[led]);
+    for (const char* led : {"L2", "L3", "L4", "L5", "L1", "Lt"}) {
+      c.model.push_back(testing::led_position(led));
       Eigen::Vector2d p(px(rng), px(rng));
       switch (hostile(rng)) {
         case 0:

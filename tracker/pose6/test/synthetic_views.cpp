@@ -5,6 +5,7 @@
 
 #include <opencv2/calib3d.hpp>
 
+#include "vg/identify/pattern.hpp"
 #include "vg/pose6/rotation.hpp"
 
 namespace vg::pose6::testing {
@@ -36,15 +37,21 @@ std::vector<Eigen::Vector2d> project(const SyntheticCamera& camera,
   return out;
 }
 
+Eigen::Vector2d led_position(std::string_view name) {
+  static const identify::Pattern pattern = identify::default_pattern();
+  const cv::Point2d p =
+      pattern.leds().at(static_cast<std::size_t>(pattern.index_of(name).value())).position_m;
+  return {p.x, p.y};
+}
+
 Correspondences pattern_view(const SyntheticCamera& camera, const Eigen::Matrix3d& r,
                              const Eigen::Vector3d& t, double noise_px, std::mt19937& rng,
                              bool with_interior) {
-  const auto pattern = PatternGeometry::default_pattern();
   Correspondences c;
-  for (Led led : kCornerLeds) c.model.push_back(pattern[led]);
+  for (const char* led : {"L2", "L3", "L4", "L5"}) c.model.push_back(led_position(led));
   if (with_interior) {
-    c.model.push_back(pattern[Led::L1]);
-    c.model.push_back(pattern[Led::Lt]);
+    c.model.push_back(led_position("L1"));
+    c.model.push_back(led_position("Lt"));
   }
   c.image = project(camera, c.model, r, t, noise_px, rng);
   return c;

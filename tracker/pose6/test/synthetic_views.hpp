@@ -3,13 +3,14 @@
 // cv::projectPoints (an implementation independent of the solvers under test), plus
 // gaussian pixel noise.
 #include <random>
+#include <string_view>
 #include <vector>
 
 #include <Eigen/Core>
 #include <opencv2/core/mat.hpp>
 
 #include "vg/camera/camera_model.hpp"
-#include "vg/pose6/pattern.hpp"
+#include "vg/pose6/correspondences.hpp"
 
 namespace vg::pose6::testing {
 
@@ -25,6 +26,10 @@ struct SyntheticCamera {
     return camera::CameraModel::from_opencv(k, dist, {width, height});
   }
 };
+
+// The position (device plane, metres) of the default 6-DOF pattern's LED `name` (L1..L5, Lt;
+// identify::default_pattern, docs/design.md 4).
+Eigen::Vector2d led_position(std::string_view name);
 
 // Pixels of model-plane points (z = 0) seen at pose (r, t), plus N(0, noise_px^2) noise.
 std::vector<Eigen::Vector2d> project(const SyntheticCamera& camera,

@@ -6,7 +6,7 @@
 // given. No lens distortion model: that is the calibrated solver's job.
 #include "vg/pose6/expected.hpp"
 #include "vg/pose6/focal_estimator.hpp"
-#include "vg/pose6/pattern.hpp"
+#include "vg/pose6/correspondences.hpp"
 #include "vg/pose6/pose.hpp"
 
 namespace vg::pose6 {

@@ -13,7 +13,7 @@
 
 #include "vg/camera/camera_model.hpp"
 #include "vg/pose6/expected.hpp"
-#include "vg/pose6/pattern.hpp"
+#include "vg/pose6/correspondences.hpp"
 #include "vg/pose6/pose.hpp"
 
 namespace vg::pose6 {
