@@ -1,8 +1,8 @@
 // Detection speed (docs/detect.md, thesis Figure 3.4): 1, 16, 49, 100, 165 targets on 640x480
 // synthetic frames; time and false detections of each detector and of the OpenCV baselines,
-// with the plain memcpy of the frame measured in the same run; ROI tracking per frame; and
-// the scaling from 320x240 to 1920x1080. One thread. Usage: vg_detect_bench [--quick]
-// (also --profile red-blue|blob|roi N, --parts N [rounds]: see profile() and parts())
+// with the plain memcpy of the frame measured in the same run; and the scaling from 320x240
+// to 1920x1080. One thread. Usage: vg_detect_bench [--quick]
+// (also --profile red-blue|blob N, --parts N [rounds]: see profile() and parts())
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -20,7 +20,6 @@
 #include "vg/detect/blob_detector.hpp"
 #include "vg/detect/preprocess.hpp"
 #include "vg/detect/red_blue_detector.hpp"
-#include "vg/detect/roi_tracker.hpp"
 #include "vg/detect/run_image.hpp"
 #include "vg/synth/spot.hpp"
 
@@ -39,7 +38,6 @@ struct Figures {
   double worst_rb_mcpy{0}, worst_blob_mcpy{0};  // time / memcpy
   double worst_rb_cont{0}, worst_blob_cont{0};  // time / findContours
   int false_rb{0}, false_blob{0}, missed_rb{0}, missed_blob{0};
-  double roi16_us{-1};
   double growth_px{0}, growth_rb{0}, growth_blob{0};  // 320x240 -> 1920x1080
 };
 Figures g_fig;
@@ -261,53 +259,6 @@ void unrefined() {
   }
 }
 
-// Targets moving on closed ellipses (the sequence loops without a jump).
-std::vector<cv::Mat> moving_sequence(int n, int frames, double speed_px_per_frame) {
-  std::vector<cv::Mat> seq;
-  for (int f = 0; f < frames; ++f) {
-    std::vector<vg::synth::Spot> spots;
-    for (int k = 0; k < n; ++k) {
-      const double a = 2.0 * M_PI * f / frames + k;
-      const double r = speed_px_per_frame * frames / (2.0 * M_PI);
-      vg::synth::Spot s;
-      s.u = 80.0 + (k % 4) * 150.0 + r * std::cos(a);
-      s.v = 80.0 + (k / 4) * 110.0 + r * std::sin(a);
-      s.diameter_px = 6.0;
-      s.peak_dn = 200.0;
-      spots.push_back(s);
-    }
-    seq.push_back(vg::synth::render_spots(640, 480, spots, sensor(), 7 + f).image);
-  }
-  return seq;
-}
-
-void roi_tracking() {
-  std::printf("\n== ROI tracking (thesis 3.3), 640x480, targets moving 3 px/frame at 60 Hz\n");
-  std::printf("%7s | %10s %10s | %9s %13s\n", "targets", "roi/frame", "full/frame", "full/roi",
-              "acquisitions");
-  for (const int n : {1, 2, 6, 16}) {
-    const auto seq = moving_sequence(n, 64, 3.0);
-    const DetectParams p = params_for(seq[0]);
-    BlobDetector det(p);
-    vg::detect::RoiTrackerParams rp;
-    rp.expected_targets = static_cast<std::size_t>(n);
-    vg::detect::RoiTracker tracker(det, rp);
-    std::size_t f = 0;
-    const double t_roi = time_us([&] {
-      benchmark::DoNotOptimize(tracker.update(seq[f], 1.0 / 60.0));
-      f = (f + 1) % seq.size();
-    });
-    BlobDetector full(p);
-    const double t_full = time_us([&] {
-      benchmark::DoNotOptimize(full.detect(seq[f]));
-      f = (f + 1) % seq.size();
-    });
-    std::printf("%7d | %8.2fus %8.2fus | %9.1f %13lld\n", n, t_roi, t_full, t_full / t_roi,
-                static_cast<long long>(tracker.acquisitions()));
-    if (n == 16) g_fig.roi16_us = t_roi;
-  }
-}
-
 void scaling() {
   std::printf("\n== Scaling with the frame size, 49 targets of 6 px\n");
   std::printf("%10s %8s | %9s %9s %9s | %10s %10s %9s\n", "size", "memcpy", "red-blue", "blob",
@@ -394,34 +345,15 @@ void verdicts() {
                 f.false_blob, f.missed_blob);
   verdict("no false detection, no miss (both detectors)", buf,
           f.false_rb + f.missed_rb + f.false_blob + f.missed_blob == 0);
-  std::snprintf(buf, sizeof buf, "%.2f us", f.roi16_us);
-  verdict("ROI tracking <= 5 us per frame at 16 targets", buf,
-          f.roi16_us >= 0 && f.roi16_us <= 5.0);
   std::snprintf(buf, sizeof buf, "pixels x%.1f: rb x%.1f, blob x%.1f", f.growth_px, f.growth_rb,
                 f.growth_blob);
   verdict("cost grows no faster than the pixel count (320x240->1080p)", buf,
           f.growth_rb <= f.growth_px && f.growth_blob <= f.growth_px);
 }
 
-// --profile red-blue|blob|roi N: loops one detector (or the ROI tracker) on N targets for
-// about 3 s, for perf.
+// --profile red-blue|blob N: loops one detector on N targets for about 3 s, for perf.
 int profile(const std::string& which, int n) {
   g_budget_s = 3.0;
-  if (which == "roi") {
-    const auto seq = moving_sequence(n, 64, 3.0);
-    BlobDetector det(params_for(seq[0]));
-    vg::detect::RoiTrackerParams rp;
-    rp.expected_targets = static_cast<std::size_t>(n);
-    vg::detect::RoiTracker tracker(det, rp);
-    std::size_t f = 0;
-    const double us = time_us([&] {  // before acquisitions() is read
-      benchmark::DoNotOptimize(tracker.update(seq[f], 1.0 / 60.0));
-      f = (f + 1) % seq.size();
-    });
-    std::printf("roi, %d targets: %.2f us per frame, %lld acquisitions\n", n, us,
-                static_cast<long long>(tracker.acquisitions()));
-    return 0;
-  }
   const Scene s = make_scene(640, 480, n);
   DetectParams p = params_for(s.image);
   if (std::getenv("VG_BENCH_UNREFINED") != nullptr) p.refinement = vg::detect::Refinement::none;
@@ -502,7 +434,6 @@ int main(int argc, char** argv) {
               std::string(vg::detect::RunImage::name(vg::detect::RunImage::default_isa())).c_str());
   figure_3_4();
   unrefined();
-  roi_tracking();
   scaling();
   scan_isas();
   verdicts();

@@ -38,8 +38,8 @@
 #include <opencv2/imgproc.hpp>
 
 #include "mouse6d_test_scenes.hpp"
+#include "vg/detect/windowed_centroid.hpp"
 #include "vg/device/mouse6d_processor.hpp"
-#include "vg/pose4/windowed_centroid.hpp"
 #include "vg/pose6/calibrated_pose_solver.hpp"
 #include "vg/synth/synthetic_camera.hpp"
 
@@ -183,10 +183,9 @@ std::vector<Stage> ours_stages(const Clip& clip, double seconds) {
   const device::Mouse6dProcessing cfg = device::default_mouse6d_processing();
   const std::size_t n = clip.frames.size();
   detect::BlobDetector detector(cfg.detect);
-  std::vector<std::vector<identify::Blob>> blobs(n);
+  std::vector<std::vector<detect::Target>> blobs(n);
   for (std::size_t k = 0; k < n; ++k)
-    for (const auto& t : detector.detect(clip.frames[k].image).targets)
-      blobs[k].push_back(identify::blob_from(t));
+    for (const auto& t : detector.detect(clip.frames[k].image).targets) blobs[k].push_back(t);
   std::vector<Stage> st;
   std::size_t total = 0;
   for (const auto& b : blobs) total += b.size();
@@ -196,15 +195,15 @@ std::vector<Stage> ours_stages(const Clip& clip, double seconds) {
                 time_per_frame([&](std::size_t k) { (void)detector.detect(clip.frames[k].image); },
                                n, seconds)});
   auto refined = blobs;
-  const pose4::WindowedCentroidParams centroid_params =
+  const detect::WindowedCentroidParams centroid_params =
       device::default_mouse6d_processing().centroid;  // the processor's
   st.push_back({"centre refinement (windowed centroid)",
                 time_per_frame(
                     [&](std::size_t k) {
                       for (auto& b : refined[k])
-                        if (auto c = pose4::windowed_centroid(clip.frames[k].image, b.centroid,
-                                                              b.area, centroid_params))
-                          b.centroid = *c;
+                        if (auto c = detect::windowed_centroid(clip.frames[k].image, b.centre,
+                                                               b.area, centroid_params))
+                          b.centre = *c;
                     },
                     n, seconds)});
   const camera::CameraModel& cam = clip.camera;
@@ -217,12 +216,12 @@ std::vector<Stage> ours_stages(const Clip& clip, double seconds) {
     px.resize(refined[k].size());
     ideal.resize(refined[k].size());
     for (std::size_t i = 0; i < px.size(); ++i)
-      px[i] = {refined[k][i].centroid.x, refined[k][i].centroid.y};
+      px[i] = {refined[k][i].centre.x, refined[k][i].centre.y};
     cam.undistort_normalised(px, ideal);
-    std::vector<identify::Blob> u = refined[k];
+    std::vector<detect::Target> u = refined[k];
     for (std::size_t i = 0; i < px.size(); ++i) {
       const Eigen::Vector2d q = (cam.k() * ideal[i].homogeneous()).hnormalized();
-      u[i].centroid = {q.x(), q.y()};
+      u[i].centre = {q.x(), q.y()};
     }
     ids[k] = identifier.identify(u);
   };
@@ -266,29 +265,30 @@ struct Baseline {
                    identify::CameraHint{
                        {c.camera.cx(), c.camera.cy()}, 0.5 * c.camera.fx(), 2.0 * c.camera.fx()}) {}
 
-  std::vector<identify::Blob> blobs(const cv::Mat& image) {
+  std::vector<detect::Target> blobs(const cv::Mat& image) {
     cv::threshold(image, binary, cfg.detect.threshold, 255, cv::THRESH_BINARY);
     cv::findContours(binary, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
-    std::vector<identify::Blob> out;
+    std::vector<detect::Target> out;
     for (const auto& c : contours) {
       const cv::Moments m = cv::moments(c);
       if (m.m00 < cfg.detect.min_area || m.m00 > cfg.detect.max_area) continue;
-      out.push_back({{m.m10 / m.m00, m.m01 / m.m00}, m.m00, 255});
+      out.push_back(
+          {{m.m10 / m.m00, m.m01 / m.m00}, static_cast<int>(std::lround(m.m00)), 255, {}});
     }
     return out;
   }
-  identify::Identification identify_blobs(const std::vector<identify::Blob>& b) {
+  identify::Identification identify_blobs(const std::vector<detect::Target>& b) {
     if (b.empty()) return identifier.identify(b);
     std::vector<cv::Point2d> in, out;
-    for (const auto& x : b) in.push_back(x.centroid);
+    for (const auto& x : b) in.push_back(x.centre);
     cv::undistortPoints(in, out, kmat, dist, cv::noArray(), kmat);
-    std::vector<identify::Blob> u = b;
-    for (std::size_t i = 0; i < b.size(); ++i) u[i].centroid = out[i];
+    std::vector<detect::Target> u = b;
+    for (std::size_t i = 0; i < b.size(); ++i) u[i].centre = out[i];
     return identifier.identify(u);
   }
   // solvePnP(IPPE) on the undistorted labelled points (corners and L1, Lt when seen).
   std::optional<std::pair<Eigen::Matrix3d, Eigen::Vector3d>> pose(
-      const identify::Identification& id, const std::vector<identify::Blob>& b) {
+      const identify::Identification& id, const std::vector<detect::Target>& b) {
     std::vector<cv::Point3d> object;
     std::vector<cv::Point2d> image, ideal;
     for (const auto& p : identify::labelled_points(cfg.pattern, id, b)) {
@@ -328,7 +328,7 @@ Result run_baseline(const Clip& clip, double seconds) {
   res.ns =
       time_per_frame([&](std::size_t k) { base.frame(k, nullptr); }, clip.frames.size(), seconds);
   const std::size_t n = clip.frames.size();
-  std::vector<std::vector<identify::Blob>> blobs(n);
+  std::vector<std::vector<detect::Target>> blobs(n);
   std::vector<identify::Identification> ids(n);
   res.stages.push_back(
       {"threshold + findContours + moments",

@@ -1,5 +1,6 @@
-# vg_detect: preprocessing, target detectors (Red-Blue scanline, connected components) and
-# ROI tracking (thesis chapter 3). Image code only: OpenCV and vg_core, no DDS, no VTK.
+# vg_detect: preprocessing, target detectors (Red-Blue scanline, connected components) and the
+# sub-pixel refinements of their centres: weighted centroids, the windowed centroid, the spot
+# fit (thesis chapter 3). Image code only: OpenCV and vg_core, no DDS, no VTK.
 vg_add_library(vg_detect
   SOURCES
     src/bit_plane.cpp
@@ -10,9 +11,9 @@ vg_add_library(vg_detect
     src/preprocess.cpp
     src/red_blue_detector.cpp
     src/refine.cpp
-    src/roi_tracker.cpp
     src/run_image.cpp
     src/spot_fit.cpp
+    src/windowed_centroid.cpp
   PUBLIC_LIBS vg_core opencv_core
   PRIVATE_LIBS opencv_imgproc)
 # The row scan (SSE2 baseline, AVX2, AVX-512BW) and the refinement sums (SSE2, AVX-512BW)

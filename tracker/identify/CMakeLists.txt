@@ -8,7 +8,7 @@ vg_add_library(vg_identify
     src/pattern.cpp
     src/quad_homography.cpp
     src/trigger_debouncer.cpp
-  PUBLIC_LIBS opencv_core
+  PUBLIC_LIBS vg_detect opencv_core
   PRIVATE_LIBS yaml-cpp)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test/CMakeLists.txt)

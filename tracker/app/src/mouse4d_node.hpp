@@ -8,10 +8,6 @@
 
 namespace vg::app {
 
-// A 4-DOF device file (YAML): baseline_mm (100), marked (none | A | B), cue (peak | area),
-// led_diameter_mm (0 = unknown). Throws InputError naming the file and key.
-pose4::Device4 load_device4(const std::string& path);
-
 // The processing of a device's options: reads its device file now (throws InputError naming
 // it).
 device::Mouse4dProcessing mouse4d_processing(const DeviceOptions& device);

@@ -1,4 +1,4 @@
-// libFuzzer target for the detectors, the input conversion and the ROI tracker: any bytes
+// libFuzzer target for the detectors and the input conversion: any bytes
 // become a frame (size, type, settings and search area from the first bytes), which must
 // give a status and targets inside the image, never a crash or a sanitizer report.
 #include <cstddef>
@@ -11,7 +11,6 @@
 #include "vg/detect/blob_detector.hpp"
 #include "vg/detect/input.hpp"
 #include "vg/detect/red_blue_detector.hpp"
-#include "vg/detect/roi_tracker.hpp"
 
 namespace {
 
@@ -75,9 +74,5 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     check(full, grey);
     check(det->detect(grey, roi), grey);
   }
-  vg::detect::RoiTrackerParams rp;
-  rp.expected_targets = 1 + data[6] % 3;
-  vg::detect::RoiTracker tracker(blob, rp);
-  for (int f = 0; f < 3; ++f) (void)tracker.update(grey);
   return 0;
 }

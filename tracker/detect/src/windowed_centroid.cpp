@@ -1,4 +1,4 @@
-#include "vg/pose4/windowed_centroid.hpp"
+#include "vg/detect/windowed_centroid.hpp"
 
 #include <algorithm>
 #include <array>
@@ -9,10 +9,10 @@
 
 #if defined(__x86_64__) || defined(__i386__)
 #include <immintrin.h>
-#define VG_POSE4_X86 1
+#define VG_WINDOWED_CENTROID_X86 1
 #endif
 
-namespace vg::pose4 {
+namespace vg::detect {
 namespace {
 
 constexpr int kMaxSide = 129;  // window side limit (sigma up to 16 px)
@@ -42,7 +42,7 @@ inline Span disc_span(double cx, double dy2, double r2, bool strict, int origin)
   return {r2 - dy2 >= 0 ? lo : 1, r2 - dy2 >= 0 ? hi : 0};
 }
 
-#if VG_POSE4_X86
+#if VG_WINDOWED_CENTROID_X86
 bool has_avx2() {
   static const bool yes = __builtin_cpu_supports("avx2");
   return yes;
@@ -96,7 +96,7 @@ __attribute__((target("avx2"))) int disc_spans_avx2(Span* out, int rows, int y0,
 
 // How many of values[0, n) are <= v; values[n, n + 16) must be 255 and v < 255.
 int count_at_most(const std::uint8_t* values, int n, std::uint8_t v) {
-#if VG_POSE4_X86
+#if VG_WINDOWED_CENTROID_X86
   const __m128i limit = _mm_set1_epi8(static_cast<char>(v)), zero = _mm_setzero_si128();
   int count = 0;
   for (int i = 0; i < n;) {
@@ -132,7 +132,7 @@ int ring_median(const cv::Mat& image, cv::Point2d c, double r0, double r1, int h
   std::array<Span, kMaxSide + 8> outer, hole;  // rows: 2 r1 + 2 at most
   const int rows = std::min((y1 - y0) / ystep + 1, static_cast<int>(outer.size()));
   int first = 0;
-#if !VG_POSE4_X86
+#if !VG_WINDOWED_CENTROID_X86
   (void)avx2_spans;
 #else
   if (avx2_spans && has_avx2()) {
@@ -259,7 +259,7 @@ void column_sums_scalar(const ColumnSums& k, int i, int i1) {
   }
 }
 
-#if VG_POSE4_X86
+#if VG_WINDOWED_CENTROID_X86
 // Four columns at a time, the three sums in registers over all rows.
 int column_sums_sse2(const ColumnSums& k, int i, int i1) {
   for (; i + 3 <= i1 || (i <= i1 && i1 - 3 >= k.first); i += 4) {
@@ -307,7 +307,7 @@ __attribute__((target("avx2"))) int column_sums_avx2(const ColumnSums& k, int i,
 
 void column_sums(const ColumnSums& k, int i0, int i1, detail::ColumnIsa isa) {
   int i = i0;
-#if VG_POSE4_X86
+#if VG_WINDOWED_CENTROID_X86
   if (isa == detail::ColumnIsa::Best && has_avx2()) i = column_sums_avx2(k, i, i1);
   if (isa != detail::ColumnIsa::Scalar) i = column_sums_sse2(k, i, i1);
 #else
@@ -332,7 +332,7 @@ struct MomentInputs {
 Moments window_moments(const MomentInputs& in, int i0, int i1, bool simd) {
   double acc[7][2] = {};
   int i = i0;
-#if VG_POSE4_X86
+#if VG_WINDOWED_CENTROID_X86
   const int pairs_end = simd ? i1 : i0;  // without: every column to the plain loop
   __m128d s0 = _mm_setzero_pd(), s1 = s0, s2 = s0, s3 = s0, s4 = s0, s5 = s0, s6 = s0;
   const __m128d bw = _mm_set1_pd(in.bw), bwy = _mm_set1_pd(in.bwy), bwy2 = _mm_set1_pd(in.bwy2);
@@ -505,4 +505,4 @@ std::optional<WindowedCentroid> windowed_centroid_with_background(const cv::Mat&
                                    background_hint);
 }
 
-}  // namespace vg::pose4
+}  // namespace vg::detect

@@ -7,8 +7,8 @@ vg_add_gtest(vg_detect_test
     isa_test.cpp
     preprocess_test.cpp
     refine_test.cpp
-    roi_tracker_test.cpp
     run_image_test.cpp
+    windowed_centroid_test.cpp
   LIBS vg_detect opencv_imgproc
   TIMEOUT 60)
 

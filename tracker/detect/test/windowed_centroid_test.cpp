@@ -8,9 +8,9 @@
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
 
-#include "vg/pose4/windowed_centroid.hpp"
+#include "vg/detect/windowed_centroid.hpp"
 
-namespace vg::pose4 {
+namespace vg::detect {
 namespace {
 
 // A disc of `radius` px at (u, v) with a gaussian blur and a wide dim halo, integrated over
@@ -329,4 +329,4 @@ TEST(WindowedCentroid, HonoursTheRowStepOfAView) {
 }
 
 }  // namespace
-}  // namespace vg::pose4
+}  // namespace vg::detect

@@ -14,8 +14,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "vg/detect/windowed_centroid.hpp"
 #include "vg/device/screen_corners.hpp"
-#include "vg/pose4/windowed_centroid.hpp"
 
 #include "roi_window.hpp"
 
@@ -295,7 +295,7 @@ void LaserProcessor::set_cursor(const cv::Mat& image, const detect::Target& best
   spot_area_px_ = best.area;
   cv::Point2d spot(best.centre);
   if (config_.windowed_centroid)
-    if (const auto c = pose4::windowed_centroid(image, spot, best.area)) spot = *c;
+    if (const auto c = detect::windowed_centroid(image, spot, best.area)) spot = *c;
   const cv::Vec3d p = screen_->homography * cv::Vec3d(spot.x, spot.y, 1.0);
   if (std::abs(p[2]) > 1e-12) {
     out.cursor_px = cv::Point2d(p[0] / p[2], p[1] / p[2]);
@@ -306,20 +306,18 @@ void LaserProcessor::set_cursor(const cv::Mat& image, const detect::Target& best
 }
 
 cv::Point2d LaserProcessor::predicted(double dt_s, int* half) const {
-  cv::Point2d v = track_->velocity;
-  const double speed = norm(v);
-  if (speed > config_.roi.max_speed_px_s) v *= config_.roi.max_speed_px_s / speed;
-  *half = static_cast<int>(std::ceil(norm(v) * dt_s + track_->radius_px + config_.roi.margin_px));
-  return track_->position + v * dt_s;
+  const detail::Prediction p =
+      detail::predict(track_->position, track_->velocity, track_->radius_px, dt_s,
+                      config_.roi.margin_px, config_.roi.max_speed_px_s);
+  *half = detail::half_size(p.reach_px);
+  return p.centre;
 }
 
 bool LaserProcessor::spot_in_window(const cv::Mat& image, double dt_s, cv::Rect& window,
                                     LaserResult& out) {
   int half = 0;
   const cv::Point2d at = predicted(dt_s, &half);
-  window = cv::Rect(static_cast<int>(std::lround(at.x)) - half,
-                    static_cast<int>(std::lround(at.y)) - half, 2 * half + 1, 2 * half + 1) &
-           screen_box_;
+  window = detail::window_around(at, half) & screen_box_;
   if (window.empty()) return false;
   const detect::Target* best = best_spot(image, window, out);
   if (!best || cut_by(best->bbox, window, image.size())) return false;

@@ -2,16 +2,19 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include <Eigen/Geometry>
 
 #include "vg/detect/preprocess.hpp"
+#include "vg/detect/windowed_centroid.hpp"
 #include "vg/device/led_detect_params.hpp"
 #include "vg/filter/pose_filter_factory.hpp"
 #include "vg/pose4/pinhole_model.hpp"
 #include "vg/pose4/thesis_model.hpp"
-#include "vg/pose4/windowed_centroid.hpp"
+
+#include "roi_window.hpp"
 
 namespace vg::device {
 
@@ -56,10 +59,10 @@ void Mouse4dProcessor::ensure_model(int width, int height) {
 }
 
 void Mouse4dProcessor::add_spot(const cv::Mat& image, const detect::Target& t) {
-  pose4::Spot s = pose4::spot_from(t);
+  detect::Target s = t;
   if (config_.windowed_centroid)
-    if (const auto c = pose4::windowed_centroid(image, s.centroid, s.area, config_.centroid))
-      s.centroid = *c;
+    if (const auto c = detect::windowed_centroid(image, s.centre, s.area, config_.centroid))
+      s.centre = *c;
   spots_.push_back(s);
 }
 
@@ -82,21 +85,17 @@ bool Mouse4dProcessor::detect_windows(const cv::Mat& image) {
   spots_.clear();
   capped_ = false;
   for (int k = 0; k < 2; ++k) {
-    const pose4::Spot& s = track_[k];
-    const cv::Point2d predicted = s.centroid + velocity_[k];
-    const double half =
-        2 * std::sqrt(std::max(s.area, 1.0)) + cv::norm(velocity_[k]) + config_.roi_margin_px;
-    const cv::Rect roi(static_cast<int>(std::floor(predicted.x - half)),
-                       static_cast<int>(std::floor(predicted.y - half)),
-                       static_cast<int>(std::ceil(2 * half)) + 1,
-                       static_cast<int>(std::ceil(2 * half)) + 1);
+    const detect::Target& s = track_[k];
+    // One frame on (velocity in px per frame, not clamped), reach 2 sqrt(area) + |v| + margin.
+    const double radius = 2 * std::sqrt(std::max(static_cast<double>(s.area), 1.0));
+    const detail::Prediction p =
+        detail::predict(s.centre, velocity_[k], radius, 1.0, config_.roi_margin_px,
+                        std::numeric_limits<double>::infinity());
+    const cv::Rect roi = detail::window_from_corner(p.centre, p.reach_px);
     const detect::Detections d = detector_.detect(image, roi);
     if (!d.ok() || d.targets.size() != 1) return false;
     // A target cut by the window's edge may be a neighbour entering it: search whole.
-    const cv::Rect b = d.targets[0].bbox;
-    const cv::Rect clipped = roi & cv::Rect(0, 0, image.cols, image.rows);
-    if (b.x <= clipped.x || b.y <= clipped.y || b.x + b.width >= clipped.x + clipped.width ||
-        b.y + b.height >= clipped.y + clipped.height)
+    if (detail::touches_edge(d.targets[0].bbox, roi & cv::Rect(0, 0, image.cols, image.rows)))
       return false;
     add_spot(image, d.targets[0]);
   }
@@ -114,7 +113,7 @@ Mouse4dResult Mouse4dProcessor::process(const Frame& frame) {
   out.frame = frame.index;
   out.capture_ns = frame.capture_ns;
   out.raw = estimate(frame.image);
-  for (const pose4::Spot& s : spots_) out.overlay.targets.push_back(s.centroid);
+  for (const detect::Target& s : spots_) out.overlay.targets.push_back(s.centre);
   if (!out.raw.pose) {
     filter_->reset();
     out.overlay.state = "lost: " + std::string(pose4::to_string(out.raw.reason));
@@ -134,9 +133,9 @@ Mouse4dResult Mouse4dProcessor::process(const Frame& frame) {
   out.overlay.state = "tracking";
   const auto& idx = out.raw.spot_index;
   if (idx[0] >= 0)
-    out.overlay.labels.emplace_back("A", spots_[static_cast<std::size_t>(idx[0])].centroid);
+    out.overlay.labels.emplace_back("A", spots_[static_cast<std::size_t>(idx[0])].centre);
   if (idx[1] >= 0)
-    out.overlay.labels.emplace_back("B", spots_[static_cast<std::size_t>(idx[1])].centroid);
+    out.overlay.labels.emplace_back("B", spots_[static_cast<std::size_t>(idx[1])].centre);
   return out;
 }
 
@@ -162,14 +161,14 @@ pose4::Result Mouse4dProcessor::estimate(const cv::Mat& image) {
   if (config_.roi_tracking) {
     if (r.tracking()) {
       // Keep A and B in a fixed order so that each window follows the same LED.
-      std::array<pose4::Spot, 2> now{spots_[r.spot_index[0]], spots_[r.spot_index[1]]};
-      if (have_track_ && cv::norm(now[0].centroid - track_[1].centroid) +
-                                 cv::norm(now[1].centroid - track_[0].centroid) <
-                             cv::norm(now[0].centroid - track_[0].centroid) +
-                                 cv::norm(now[1].centroid - track_[1].centroid))
+      std::array<detect::Target, 2> now{spots_[r.spot_index[0]], spots_[r.spot_index[1]]};
+      if (have_track_ &&
+          cv::norm(now[0].centre - track_[1].centre) + cv::norm(now[1].centre - track_[0].centre) <
+              cv::norm(now[0].centre - track_[0].centre) +
+                  cv::norm(now[1].centre - track_[1].centre))
         std::swap(now[0], now[1]);
       for (int k = 0; k < 2; ++k)
-        velocity_[k] = have_track_ ? now[k].centroid - track_[k].centroid : cv::Point2d(0, 0);
+        velocity_[k] = have_track_ ? now[k].centre - track_[k].centre : cv::Point2d(0, 0);
       track_ = now;
       have_track_ = true;
     } else {

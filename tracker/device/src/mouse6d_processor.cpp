@@ -5,11 +5,11 @@
 
 #include <Eigen/Geometry>
 
+#include "vg/detect/windowed_centroid.hpp"
 #include "vg/device/device_error.hpp"
 #include "vg/device/led_detect_params.hpp"
 #include "vg/filter/pose_filter_factory.hpp"
 #include "vg/identify/quad_homography.hpp"
-#include "vg/pose4/windowed_centroid.hpp"
 #include "vg/pose6/rotation.hpp"
 
 #include "roi_window.hpp"
@@ -50,31 +50,31 @@ void Mouse6dProcessor::ensure_camera(int width, int height) {
   camera_ = cam;
 }
 
-int Mouse6dProcessor::refine_centre(const cv::Mat& image, identify::Blob& b,
+int Mouse6dProcessor::refine_centre(const cv::Mat& image, detect::Target& b,
                                     int background_hint) const {
   if (config_.centre == CentreRefinement::SpotFit) {
-    if (const auto fit = detect::fit_spot(image, b.centroid, b.area, config_.spot_fit)) {
-      b.centroid = fit->centre;
+    if (const auto fit = detect::fit_spot(image, b.centre, b.area, config_.spot_fit)) {
+      b.centre = fit->centre;
       return -1;
     }
   }
   if (config_.centre != CentreRefinement::Detector)
-    if (const auto c = pose4::windowed_centroid_with_background(
-            image, b.centroid, b.area, background_hint, config_.centroid)) {
-      b.centroid = c->centre;
+    if (const auto c = detect::windowed_centroid_with_background(
+            image, b.centre, b.area, background_hint, config_.centroid)) {
+      b.centre = c->centre;
       return c->background;
     }
   return -1;
 }
 
-std::vector<identify::Blob> Mouse6dProcessor::find_blobs(const cv::Mat& image) {
-  std::vector<identify::Blob> blobs;
+std::vector<detect::Target> Mouse6dProcessor::find_blobs(const cv::Mat& image) {
+  std::vector<detect::Target> blobs;
   const detect::Detections found = detector_.detect(image);
   blobs.reserve(found.targets.size());
   blob_background_.clear();
   int hint = -1;  // the LEDs of one frame mostly share their background
   for (const detect::Target& t : found.targets) {
-    identify::Blob b = identify::blob_from(t);
+    detect::Target b = t;
     const int background = refine_centre(image, b, hint);
     if (background >= 0) hint = background;
     blob_background_.push_back(background);
@@ -87,11 +87,12 @@ namespace {
 
 using detail::cut_by;
 using detail::norm;
+using detail::predict;
 
 }  // namespace
 
 bool Mouse6dProcessor::find_blobs_roi(const cv::Mat& image, double dt_s,
-                                      std::vector<identify::Blob>& blobs) {
+                                      std::vector<detect::Target>& blobs) {
   blobs.clear();
   blobs.reserve(tracks_.size());
   blob_background_.clear();
@@ -106,16 +107,11 @@ bool Mouse6dProcessor::find_blobs_roi(const cv::Mat& image, double dt_s,
     // (the trigger, or an LED that was hidden) are looked for but may be missing.
     const bool required = leds[i].role == identify::LedRole::Corner ||
                           (tr.seen && leds[i].role == identify::LedRole::Identification);
-    cv::Point2d v = tr.velocity;
-    const double speed = norm(v);
-    if (speed > config_.roi.max_speed_px_s) v *= config_.roi.max_speed_px_s / speed;
-    const cv::Point2d predicted = tr.position + v * dt_s;
-    const int half =
-        static_cast<int>(std::ceil(norm(v) * dt_s + tr.radius_px + config_.roi.margin_px));
+    const detail::Prediction p = predict(tr.position, tr.velocity, tr.radius_px, dt_s,
+                                         config_.roi.margin_px, config_.roi.max_speed_px_s);
+    const cv::Point2d predicted = p.centre;
     const cv::Rect window =
-        cv::Rect(static_cast<int>(std::lround(predicted.x)) - half,
-                 static_cast<int>(std::lround(predicted.y)) - half, 2 * half + 1, 2 * half + 1) &
-        frame_rect;
+        detail::window_around(predicted, detail::half_size(p.reach_px)) & frame_rect;
     if (window.empty()) {
       if (required) return false;
       continue;
@@ -133,9 +129,9 @@ bool Mouse6dProcessor::find_blobs_roi(const cv::Mat& image, double dt_s,
       continue;  // e.g. the trigger LED while the button is up
     }
     if (cut_by(best->bbox, window, size)) return false;  // the window was too small
-    identify::Blob b = identify::blob_from(*best);
+    detect::Target b = *best;
     for (const auto& other : blobs)
-      if (norm(other.centroid - b.centroid) < 1.0) return false;  // two windows, one spot
+      if (norm(other.centre - b.centre) < 1.0) return false;  // two windows, one spot
     blob_background_.push_back(refine_centre(image, b, tr.background));
     expected_[i] = static_cast<int>(blobs.size());
     blobs.push_back(b);
@@ -146,13 +142,12 @@ bool Mouse6dProcessor::find_blobs_roi(const cv::Mat& image, double dt_s,
 void Mouse6dProcessor::prefetch_windows(const cv::Mat& image, double dt_s) const {
   if (image.empty() || image.type() != CV_8UC1) return;
   for (const LedTrack& tr : tracks_) {
-    cv::Point2d v = tr.velocity;
-    const double speed = norm(v);
-    if (speed > config_.roi.max_speed_px_s) v *= config_.roi.max_speed_px_s / speed;
-    const cv::Point2d predicted = tr.position + v * dt_s;
+    const detail::Prediction p = predict(tr.position, tr.velocity, tr.radius_px, dt_s,
+                                         config_.roi.margin_px, config_.roi.max_speed_px_s);
+    const cv::Point2d predicted = p.centre;
     // The window (as find_blobs_roi makes it) and the windowed centroid's patch around a spot
-    // of this radius (pose4::windowed_centroid's default window: 0.35 x the diameter).
-    const double window = norm(v) * dt_s + tr.radius_px + config_.roi.margin_px;
+    // of this radius (detect::windowed_centroid's default window: 0.35 x the diameter).
+    const double window = p.reach_px;
     const double sigma = std::max(0.8, 0.7 * std::max(tr.radius_px - 1, 0.0));
     const double reach = std::max(window, 4 * sigma + 3);  // its ring: 4 sigma + 2
     if (!std::isfinite(predicted.x) || !std::isfinite(predicted.y) || !(reach < 200)) continue;
@@ -168,7 +163,7 @@ void Mouse6dProcessor::prefetch_windows(const cv::Mat& image, double dt_s) const
   }
 }
 
-void Mouse6dProcessor::expect_from_tracks(const std::vector<identify::Blob>& blobs, double dt_s) {
+void Mouse6dProcessor::expect_from_tracks(const std::vector<detect::Target>& blobs, double dt_s) {
   expected_.assign(config_.pattern.leds().size(), -1);
   if (tracks_.size() != expected_.size()) return;
   for (std::size_t i = 0; i < tracks_.size(); ++i) {
@@ -176,7 +171,7 @@ void Mouse6dProcessor::expect_from_tracks(const std::vector<identify::Blob>& blo
     const cv::Point2d predicted = tr.position + tr.velocity * dt_s;
     double best = norm(tr.velocity) * dt_s + tr.radius_px + config_.roi.margin_px;
     for (std::size_t b = 0; b < blobs.size(); ++b) {
-      const double d = norm(blobs[b].centroid - predicted);
+      const double d = norm(blobs[b].centre - predicted);
       if (d < best) best = d, expected_[i] = static_cast<int>(b);
     }
   }
@@ -199,7 +194,7 @@ void Mouse6dProcessor::update_tracks(const Mouse6dResult& out, double dt_s) {
     if (b < 0 || b >= static_cast<int>(out.blobs.size())) continue;
     LedTrack& tr = next[i];
     tr.seen = true;
-    tr.position = out.blobs[static_cast<std::size_t>(b)].centroid;
+    tr.position = out.blobs[static_cast<std::size_t>(b)].centre;
     tr.radius_px = std::sqrt(out.blobs[static_cast<std::size_t>(b)].area / std::numbers::pi) + 1;
     if (blob_background_.size() == out.blobs.size())
       tr.background = blob_background_[static_cast<std::size_t>(b)];
@@ -245,14 +240,14 @@ void Mouse6dProcessor::update_tracks(const Mouse6dResult& out, double dt_s) {
 }
 
 identify::Identification Mouse6dProcessor::identify_blobs(
-    const std::vector<identify::Blob>& blobs) {
+    const std::vector<detect::Target>& blobs) {
   // Each blob undistorted once: for identification, and again by the calibrated pose.
   px_scratch_.resize(blobs.size());
   ideal_scratch_.resize(blobs.size());
   if (!solver_) return identifier_->identify(blobs, expected_);
   const camera::CameraModel& camera = solver_->camera();
   for (std::size_t i = 0; i < blobs.size(); ++i)
-    px_scratch_[i] = {blobs[i].centroid.x, blobs[i].centroid.y};
+    px_scratch_[i] = {blobs[i].centre.x, blobs[i].centre.y};
   camera.undistort_normalised(px_scratch_, ideal_scratch_);
   if (camera.distortion().empty() || blobs.empty()) return identifier_->identify(blobs, expected_);
   // Identification's rigidity test assumes a pinhole: give it undistorted pixels (as
@@ -261,13 +256,13 @@ identify::Identification Mouse6dProcessor::identify_blobs(
   const Eigen::Matrix3d& k = camera.k();
   for (std::size_t i = 0; i < blobs.size(); ++i) {
     const Eigen::Vector2d px = (k * ideal_scratch_[i].homogeneous()).hnormalized();
-    undistorted_scratch_[i].centroid = {px.x(), px.y()};
+    undistorted_scratch_[i].centre = {px.x(), px.y()};
   }
   return identifier_->identify(undistorted_scratch_, expected_);
 }
 
 pose6::Correspondences Mouse6dProcessor::correspondences(const identify::Identification& id,
-                                                         const std::vector<identify::Blob>& blobs,
+                                                         const std::vector<detect::Target>& blobs,
                                                          Overlay& overlay) {
   const auto points = identify::labelled_points(config_.pattern, id, blobs);
   pose6::Correspondences c;
@@ -358,7 +353,7 @@ void Mouse6dProcessor::solve(const Frame& frame, Mouse6dResult& out) {
 
 void Mouse6dProcessor::analyse(const Frame& frame, Mouse6dResult& out) {
   out.overlay.targets.reserve(out.blobs.size());
-  for (const auto& b : out.blobs) out.overlay.targets.push_back(b.centroid);
+  for (const auto& b : out.blobs) out.overlay.targets.push_back(b.centre);
   out.identification = identify_blobs(out.blobs);
   out.leds = out.identification.identified() ? out.identification.leds_seen
                                              : static_cast<int>(out.blobs.size());

@@ -14,11 +14,12 @@ namespace {
 
 using namespace vg::identify;
 
-std::vector<Blob> scene_blobs(int distractors) {
+std::vector<vg::detect::Target> scene_blobs(int distractors) {
   auto blobs = test::project(default_pattern(), test::rotation(20, -15, 70), {0.02, 0.01, 0.3});
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> u(0, 640), v(0, 480);
-  for (int k = 0; k < distractors; ++k) blobs.push_back(Blob{{u(rng), v(rng)}, 12, 220});
+  for (int k = 0; k < distractors; ++k)
+    blobs.push_back(vg::detect::Target{{u(rng), v(rng)}, 12, 220, {}});
   return blobs;
 }
 

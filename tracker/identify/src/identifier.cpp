@@ -19,12 +19,12 @@ double cross(cv::Point2d o, cv::Point2d a, cv::Point2d b) {
 
 // Orders four points by angle about their centroid (the pattern's turning sense) and checks
 // that they form a strictly convex quadrilateral of at least min_area.
-bool convex_order(std::array<int, 4>& idx, std::span<const Blob> blobs, double min_area) {
+bool convex_order(std::array<int, 4>& idx, std::span<const detect::Target> blobs, double min_area) {
   cv::Point2d c(0, 0);
-  for (int i : idx) c += blobs[i].centroid * 0.25;
+  for (int i : idx) c += blobs[i].centre * 0.25;
   std::array<double, 4> ang{};
   for (int k = 0; k < 4; ++k) {
-    const cv::Point2d d = blobs[idx[k]].centroid - c;
+    const cv::Point2d d = blobs[idx[k]].centre - c;
     ang[k] = std::atan2(d.y, d.x);
   }
   std::array<int, 4> order{0, 1, 2, 3};
@@ -33,9 +33,9 @@ bool convex_order(std::array<int, 4>& idx, std::span<const Blob> blobs, double m
   for (int k = 0; k < 4; ++k) sorted[k] = idx[order[k]];
   double area2 = 0;
   for (int k = 0; k < 4; ++k) {
-    const cv::Point2d p0 = blobs[sorted[k]].centroid;
-    const cv::Point2d p1 = blobs[sorted[(k + 1) % 4]].centroid;
-    const cv::Point2d p2 = blobs[sorted[(k + 2) % 4]].centroid;
+    const cv::Point2d p0 = blobs[sorted[k]].centre;
+    const cv::Point2d p1 = blobs[sorted[(k + 1) % 4]].centre;
+    const cv::Point2d p2 = blobs[sorted[(k + 2) % 4]].centre;
     if (!(cross(p0, p1, p2) > 0)) return false;
     area2 += p0.x * p1.y - p1.x * p0.y;
   }
@@ -53,16 +53,16 @@ double rigidity_noise_scale(double size_px, double reference_px) {
 }
 
 // The blobs to search: finite ones, at most max_blobs, preferring the most typical size.
-std::vector<int> working_set(std::span<const Blob> blobs, const IdentifyRules& rules) {
+std::vector<int> working_set(std::span<const detect::Target> blobs, const IdentifyRules& rules) {
   const int max_blobs = rules.max_blobs;
   std::vector<int> idx;
   for (int i = 0; i < static_cast<int>(blobs.size()); ++i)
-    if (std::isfinite(blobs[i].centroid.x) && std::isfinite(blobs[i].centroid.y) &&
+    if (std::isfinite(blobs[i].centre.x) && std::isfinite(blobs[i].centre.y) &&
         blobs[i].area >= rules.min_area_px && blobs[i].area <= rules.max_area_px)
       idx.push_back(i);
   if (static_cast<int>(idx.size()) <= max_blobs) return idx;
   std::vector<double> logs;
-  for (int i : idx) logs.push_back(std::log(std::max(blobs[i].area, 1e-3)));
+  for (int i : idx) logs.push_back(std::log(std::max(static_cast<double>(blobs[i].area), 1e-3)));
   std::vector<double> sorted = logs;
   std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
   const double median = sorted[sorted.size() / 2];
@@ -146,7 +146,7 @@ Identifier::Identifier(Pattern pattern, IdentifyRules rules, std::optional<Camer
 }
 
 std::optional<std::pair<std::array<int, 4>, int>> Identifier::tracked_hypothesis(
-    std::span<const Blob> blobs, const std::vector<int>& work,
+    std::span<const detect::Target> blobs, const std::vector<int>& work,
     std::span<const int> expected_blob_of_led) const {
   if (expected_blob_of_led.size() != pattern_.leds().size()) return std::nullopt;
   std::array<int, 4> quad{};
@@ -165,171 +165,244 @@ std::optional<std::pair<std::array<int, 4>, int>> Identifier::tracked_hypothesis
   return std::nullopt;  // e.g. seen mirrored: let the full search decide
 }
 
-Identification Identifier::identify(std::span<const Blob> blobs,
-                                    std::span<const int> expected_blob_of_led) const {
-  Identification best;
-  best.blob_of_led.assign(pattern_.leds().size(), -1);
-  best.score = kInf;
-  best.runner_up_score = kInf;
-  const std::vector<int> work = working_set(blobs, rules_);
-  const int n = static_cast<int>(work.size());
-  if (n < 4) {
-    best.status = IdentifyStatus::TooFewBlobs;
-    return best;
-  }
-  const auto& leds = pattern_.leds();
-  const auto& interior = pattern_.interior();
-  int best_h = -1;
-  std::array<int, 4> best_quad{};
-  std::vector<int> best_match(interior.size(), -1);
-  std::vector<double> best_dist(interior.size(), 0);
-  double runner_up = kInf;
-  int hypotheses = 0;
+// The best labelling a search has found so far, and the runner-up's score.
+struct Identifier::Best {
+  double score{kInf};
+  double runner_up{kInf};
+  double rigidity{0};
+  int h{-1};                  // corner assignment (index into assignment_), -1: none
+  std::array<int, 4> quad{};  // the blob at each image corner
+  std::vector<int> match;     // per interior LED: its blob, -1 if not matched
+  std::vector<double> dist;   // per interior LED: its match distance (pattern metres)
+};
 
-  std::vector<cv::Point2d> square_pt;  // other blobs in the quad's unit-square coordinates
-  std::vector<int> other;
-  std::vector<int> match(interior.size());
-  std::vector<double> dist(interior.size());
-  // Scores the four cyclic corner assignments of one quadrilateral of blobs (only `only_h`
-  // when >= 0), keeping the best and the runner-up.
-  auto consider = [&](std::array<int, 4> quad, int only_h) {
-    if (!convex_order(quad, blobs, rules_.min_quad_area_px)) return;
-    const Quad img{blobs[quad[0]].centroid, blobs[quad[1]].centroid, blobs[quad[2]].centroid,
-                   blobs[quad[3]].centroid};
-    const auto q = square_to_quad(img);
-    if (!q) return;
-    const cv::Matx33d to_square = adjugate(*q);
-    const double noise_scale =
-        rigidity_noise_scale(std::sqrt(std::abs(cross(img[0], img[1], img[2])) / 2 +
-                                       std::abs(cross(img[0], img[2], img[3])) / 2),
-                             rules_.rigidity_reference_px);
-    other.clear();
-    square_pt.clear();
-    int inside = 0;
-    for (int w : work) {
-      if (w == quad[0] || w == quad[1] || w == quad[2] || w == quad[3]) continue;
-      const auto s = apply(to_square, blobs[w].centroid);
-      if (!s) continue;
-      other.push_back(w);
-      square_pt.push_back(*s);
-      if (s->x > 0 && s->x < 1 && s->y > 0 && s->y < 1) ++inside;
-    }
-    for (std::size_t h = 0; h < square_to_pattern_.size(); ++h) {
-      if (only_h >= 0 && h != static_cast<std::size_t>(only_h)) continue;
-      ++hypotheses;
-      double score = 0;
-      double rigidity = 0;
-      if (camera_) {
-        rigidity = rigidity_violation(*q * pattern_to_square_[h], *camera_) / noise_scale;
-        if (!(rigidity <= rules_.max_rigidity)) continue;
-        const double e = rigidity / rules_.rigidity_tolerance;
-        score += e * e;
-      }
-      int matched = 0, inside_matched = 0;
-      std::uint32_t used = 0;
-      for (std::size_t j = 0; j < interior.size(); ++j) {
-        const cv::Point2d target = leds[interior[j]].position_m;
-        double dmin = tolerance_m_;
-        int arg = -1;
-        for (std::size_t k = 0; k < other.size(); ++k) {
-          if (used & (1u << k)) continue;
-          const auto p = apply(square_to_pattern_[h], square_pt[k]);
-          if (!p) continue;
-          const double d = cv::norm(*p - target);
-          if (d < dmin) dmin = d, arg = static_cast<int>(k);
-        }
-        match[j] = arg;
-        dist[j] = arg >= 0 ? dmin : 0;
-        if (arg >= 0) {
-          used |= 1u << arg;
-          ++matched;
-          const cv::Point2d s = square_pt[arg];
-          inside_matched += s.x > 0 && s.x < 1 && s.y > 0 && s.y < 1;
-          const double e = dmin / tolerance_m_;
-          score += e * e;
-        } else {
-          score += leds[interior[j]].role == LedRole::Trigger ? rules_.miss_trigger
-                                                              : rules_.miss_identification;
-        }
-      }
-      if (matched == 0) continue;  // nothing tells this labelling from its rotations
-      // Blobs inside the corner quadrilateral that no LED explains count against it.
-      score += rules_.unexplained_inside * (inside - inside_matched);
-      if (score < best.score) {
-        runner_up = best.score;
-        best.score = score;
-        best_h = static_cast<int>(h);
-        best.rigidity = rigidity;
-        best_quad = quad;
-        for (std::size_t j = 0; j < interior.size(); ++j)
-          best_match[j] = match[j] >= 0 ? other[match[j]] : -1, best_dist[j] = dist[j];
-      } else if (score < runner_up) {
-        runner_up = score;
-      }
-    }
-  };
-
-  // A tracked labelling (the LEDs where they were last frame) is scored first, alone: kept
-  // when it explains the blobs well, which spares the search over every quadrilateral.
-  if (const auto tracked = tracked_hypothesis(blobs, work, expected_blob_of_led)) {
-    consider(tracked->first, tracked->second);
-    if (best_h >= 0 && best.score <= rules_.tracked_max_score) {
-      best.tracked = true;
-      runner_up = kInf;
-    } else {
-      best_h = -1, best.score = kInf, runner_up = kInf, best.rigidity = 0;
-    }
+// Scores corner hypotheses on one frame's blobs (the `work` set among them), keeping the best
+// labelling and the runner-up's score.
+class Identifier::Search {
+ public:
+  Search(const Identifier& id, std::span<const detect::Target> blobs, const std::vector<int>& work)
+      : id_(id), blobs_(blobs), work_(work) {
+    const std::size_t interior = id.pattern_.interior().size();
+    match_.resize(interior);
+    dist_.resize(interior);
+    best_.match.assign(interior, -1);
+    best_.dist.assign(interior, 0);
   }
-  if (!best.tracked)
+
+  // The tracked labelling alone: kept (true) when it scores at most max_score, else forgotten.
+  bool keep_tracked(const std::array<int, 4>& quad, int h, double max_score) {
+    consider(quad, h);
+    if (best_.h >= 0 && best_.score <= max_score) {
+      best_.runner_up = kInf;
+      return true;
+    }
+    best_.h = -1, best_.score = kInf, best_.runner_up = kInf, best_.rigidity = 0;
+    return false;
+  }
+
+  void all_quadrilaterals() {
+    const int n = static_cast<int>(work_.size());
     for (int i0 = 0; i0 < n; ++i0)
       for (int i1 = i0 + 1; i1 < n; ++i1)
         for (int i2 = i1 + 1; i2 < n; ++i2)
           for (int i3 = i2 + 1; i3 < n; ++i3)
-            consider({work[i0], work[i1], work[i2], work[i3]}, -1);
-  best.hypotheses = hypotheses;
-  best.runner_up_score = runner_up;
-  if (best_h < 0) {
-    best.status = IdentifyStatus::NoPattern;
-    best.score = 0;
-    return best;
+            consider({work_[i0], work_[i1], work_[i2], work_[i3]}, -1);
   }
-  if (!best.tracked && runner_up - best.score < rules_.ambiguity_margin) {
-    best.status = IdentifyStatus::Ambiguous;
-    return best;
+
+  const Best& best() const { return best_; }
+  int hypotheses() const { return hypotheses_; }
+
+ private:
+  // The four cyclic corner assignments of one quadrilateral of blobs (only `only_h` when >= 0).
+  void consider(std::array<int, 4> quad, int only_h) {
+    if (!convex_order(quad, blobs_, id_.rules_.min_quad_area_px)) return;
+    const Quad img{blobs_[quad[0]].centre, blobs_[quad[1]].centre, blobs_[quad[2]].centre,
+                   blobs_[quad[3]].centre};
+    const auto q = square_to_quad(img);
+    if (!q) return;
+    const double noise_scale =
+        rigidity_noise_scale(std::sqrt(std::abs(cross(img[0], img[1], img[2])) / 2 +
+                                       std::abs(cross(img[0], img[2], img[3])) / 2),
+                             id_.rules_.rigidity_reference_px);
+    const int inside = map_others(quad, adjugate(*q));
+    for (std::size_t h = 0; h < id_.square_to_pattern_.size(); ++h) {
+      if (only_h >= 0 && h != static_cast<std::size_t>(only_h)) continue;
+      ++hypotheses_;
+      double rigidity = 0;
+      if (const auto score = score_of(h, *q, noise_scale, inside, rigidity))
+        keep(*score, rigidity, h, quad);
+    }
   }
-  const auto& a = assignment_[best_h];
+
+  // The other blobs of the work set in the quadrilateral's unit-square coordinates (into
+  // other_ and square_pt_); returns how many lie inside the square.
+  int map_others(const std::array<int, 4>& quad, const cv::Matx33d& to_square) {
+    other_.clear();
+    square_pt_.clear();
+    int inside = 0;
+    for (int w : work_) {
+      if (w == quad[0] || w == quad[1] || w == quad[2] || w == quad[3]) continue;
+      const auto s = apply(to_square, blobs_[w].centre);
+      if (!s) continue;
+      other_.push_back(w);
+      square_pt_.push_back(*s);
+      if (s->x > 0 && s->x < 1 && s->y > 0 && s->y < 1) ++inside;
+    }
+    return inside;
+  }
+
+  // The score of corner assignment h (lower is better; rigidity set when there is a camera),
+  // nullopt when it is rejected: too far from rigid, or no interior LED matched.
+  std::optional<double> score_of(std::size_t h, const cv::Matx33d& image_from_square,
+                                 double noise_scale, int inside, double& rigidity) {
+    const IdentifyRules& rules = id_.rules_;
+    double score = 0;
+    if (id_.camera_) {
+      rigidity = rigidity_violation(image_from_square * id_.pattern_to_square_[h], *id_.camera_) /
+                 noise_scale;
+      if (!(rigidity <= rules.max_rigidity)) return std::nullopt;
+      const double e = rigidity / rules.rigidity_tolerance;
+      score += e * e;
+    }
+    const std::optional<int> inside_matched = match_interior(h, score);
+    if (!inside_matched) return std::nullopt;  // nothing tells this labelling from its rotations
+    // Blobs inside the corner quadrilateral that no LED explains count against it.
+    score += rules.unexplained_inside * (inside - *inside_matched);
+    return score;
+  }
+
+  // Matches each interior LED to the nearest unused other blob in pattern space (into match_
+  // and dist_), adding each match's (or miss's) term to `score`. Returns how many matched
+  // blobs lie inside the corner quadrilateral, nullopt when none matched.
+  std::optional<int> match_interior(std::size_t h, double& score) {
+    const auto& leds = id_.pattern_.leds();
+    const auto& interior = id_.pattern_.interior();
+    int matched = 0, inside_matched = 0;
+    std::uint32_t used = 0;
+    for (std::size_t j = 0; j < interior.size(); ++j) {
+      const cv::Point2d target = leds[interior[j]].position_m;
+      double dmin = id_.tolerance_m_;
+      int arg = -1;
+      for (std::size_t k = 0; k < other_.size(); ++k) {
+        if (used & (1u << k)) continue;
+        const auto p = apply(id_.square_to_pattern_[h], square_pt_[k]);
+        if (!p) continue;
+        const double d = cv::norm(*p - target);
+        if (d < dmin) dmin = d, arg = static_cast<int>(k);
+      }
+      match_[j] = arg;
+      dist_[j] = arg >= 0 ? dmin : 0;
+      if (arg >= 0) {
+        used |= 1u << arg;
+        ++matched;
+        const cv::Point2d s = square_pt_[arg];
+        inside_matched += s.x > 0 && s.x < 1 && s.y > 0 && s.y < 1;
+        const double e = dmin / id_.tolerance_m_;
+        score += e * e;
+      } else {
+        score += leds[interior[j]].role == LedRole::Trigger ? id_.rules_.miss_trigger
+                                                            : id_.rules_.miss_identification;
+      }
+    }
+    if (matched == 0) return std::nullopt;
+    return inside_matched;
+  }
+
+  void keep(double score, double rigidity, std::size_t h, const std::array<int, 4>& quad) {
+    if (score < best_.score) {
+      best_.runner_up = best_.score;
+      best_.score = score;
+      best_.h = static_cast<int>(h);
+      best_.rigidity = rigidity;
+      best_.quad = quad;
+      for (std::size_t j = 0; j < match_.size(); ++j)
+        best_.match[j] = match_[j] >= 0 ? other_[match_[j]] : -1, best_.dist[j] = dist_[j];
+    } else if (score < best_.runner_up) {
+      best_.runner_up = score;
+    }
+  }
+
+  const Identifier& id_;
+  std::span<const detect::Target> blobs_;
+  const std::vector<int>& work_;
+  std::vector<cv::Point2d> square_pt_;  // other_ in the quad's unit-square coordinates
+  std::vector<int> other_;              // the work set's blobs that are not corners
+  std::vector<int> match_;              // per interior LED: index into other_, -1 if none
+  std::vector<double> dist_;            // per interior LED: match distance (pattern metres)
+  Best best_;
+  int hypotheses_{0};
+};
+
+Identification Identifier::identify(std::span<const detect::Target> blobs,
+                                    std::span<const int> expected_blob_of_led) const {
+  Identification out;
+  out.blob_of_led.assign(pattern_.leds().size(), -1);
+  out.score = kInf;
+  out.runner_up_score = kInf;
+  const std::vector<int> work = working_set(blobs, rules_);
+  if (work.size() < 4) {
+    out.status = IdentifyStatus::TooFewBlobs;
+    return out;
+  }
+  Search search(*this, blobs, work);
+  // A tracked labelling (the LEDs where they were last frame) is scored first, alone: kept
+  // when it explains the blobs well, which spares the search over every quadrilateral.
+  if (const auto tracked = tracked_hypothesis(blobs, work, expected_blob_of_led))
+    out.tracked = search.keep_tracked(tracked->first, tracked->second, rules_.tracked_max_score);
+  if (!out.tracked) search.all_quadrilaterals();
+  out.hypotheses = search.hypotheses();
+  return labelling(search.best(), blobs, std::move(out));
+}
+
+Identification Identifier::labelling(const Best& best, std::span<const detect::Target> blobs,
+                                     Identification out) const {
+  out.runner_up_score = best.runner_up;
+  out.rigidity = best.rigidity;
+  out.score = best.score;
+  if (best.h < 0) {
+    out.status = IdentifyStatus::NoPattern;
+    out.score = 0;
+    return out;
+  }
+  if (!out.tracked && best.runner_up - best.score < rules_.ambiguity_margin) {
+    out.status = IdentifyStatus::Ambiguous;
+    return out;
+  }
+  const auto& leds = pattern_.leds();
+  const auto& interior = pattern_.interior();
+  const auto& a = assignment_[best.h];
   Quad pat, img;
   for (int k = 0; k < 4; ++k) {
-    best.blob_of_led[a[k]] = best_quad[k];
+    out.blob_of_led[a[k]] = best.quad[k];
     pat[k] = leds[a[k]].position_m;
-    img[k] = blobs[best_quad[k]].centroid;
+    img[k] = blobs[best.quad[k]].centre;
   }
   for (std::size_t j = 0; j < interior.size(); ++j) {
-    best.blob_of_led[interior[j]] = best_match[j];
-    if (best_match[j] >= 0) best.worst_residual_m = std::max(best.worst_residual_m, best_dist[j]);
+    out.blob_of_led[interior[j]] = best.match[j];
+    if (best.match[j] >= 0) out.worst_residual_m = std::max(out.worst_residual_m, best.dist[j]);
   }
   const auto hpi = homography_4pt(pat, img);
   if (!hpi) {
-    best.status = IdentifyStatus::NoPattern;
-    return best;
+    out.status = IdentifyStatus::NoPattern;
+    return out;
   }
-  best.image_from_pattern = *hpi;
-  best.leds_seen = static_cast<int>(std::count_if(best.blob_of_led.begin(), best.blob_of_led.end(),
-                                                  [](int b) { return b >= 0; }));
-  if (const auto t = pattern_.trigger()) best.trigger_lit = best.blob_of_led[*t] >= 0;
-  best.status = IdentifyStatus::Identified;
-  return best;
+  out.image_from_pattern = *hpi;
+  out.leds_seen = static_cast<int>(
+      std::count_if(out.blob_of_led.begin(), out.blob_of_led.end(), [](int b) { return b >= 0; }));
+  if (const auto t = pattern_.trigger()) out.trigger_lit = out.blob_of_led[*t] >= 0;
+  out.status = IdentifyStatus::Identified;
+  return out;
 }
 
 std::vector<LabelledPoint> labelled_points(const Pattern& pattern, const Identification& id,
-                                           std::span<const Blob> blobs) {
+                                           std::span<const detect::Target> blobs) {
   std::vector<LabelledPoint> out;
   if (!id.identified()) return out;
   for (int i = 0; i < static_cast<int>(pattern.leds().size()); ++i) {
     const int b = id.blob_of_led[i];
     if (b < 0 || b >= static_cast<int>(blobs.size())) continue;
     const PatternLed& l = pattern.leds()[i];
-    out.push_back({i, l.name, l.role, l.position_m, blobs[b].centroid});
+    out.push_back({i, l.name, l.role, l.position_m, blobs[b].centre});
   }
   return out;
 }

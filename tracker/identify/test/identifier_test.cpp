@@ -16,7 +16,7 @@ Identifier thesis_identifier(Pattern p = default_pattern(), IdentifyRules rules 
   return Identifier(std::move(p), rules, CameraHint{{319.5, 239.5}, 300, 5000});
 }
 
-// Blob index (into `blobs`) that each visible LED should get, given the same hidden list.
+// detect::Target index (into `blobs`) that each visible LED should get, given the same hidden list.
 std::vector<int> expected_labels(const Pattern& p, const std::vector<std::string>& hidden) {
   std::vector<int> e(p.leds().size(), -1);
   int next = 0;
@@ -87,7 +87,7 @@ TEST(Identifier, LostWhenACornerIsMissing) {
     const auto blobs = project(id.pattern(), rotation(10, -15, 70), {0, 0, 0.3}, {corner});
     EXPECT_FALSE(id.identify(blobs).identified()) << corner;
   }
-  EXPECT_EQ(id.identify(std::vector<Blob>(3)).status, IdentifyStatus::TooFewBlobs);
+  EXPECT_EQ(id.identify(std::vector<detect::Target>(3)).status, IdentifyStatus::TooFewBlobs);
 }
 
 TEST(Identifier, NeverMislabelsUnderRandomDistractors) {
@@ -105,7 +105,8 @@ TEST(Identifier, NeverMislabelsUnderRandomDistractors) {
     auto blobs = project(id.pattern(), rotation(tilt(rng), tilt(rng), angle(rng)),
                          {x(rng), x(rng), z(rng)}, hidden);
     const auto expect = expected_labels(id.pattern(), hidden);
-    for (int k = extra(rng); k > 0; --k) blobs.push_back(Blob{{u(rng), v(rng)}, 12, 220});
+    for (int k = extra(rng); k > 0; --k)
+      blobs.push_back(detect::Target{{u(rng), v(rng)}, 12, 220, {}});
     const Identification r = id.identify(blobs);
     if (r.identified()) {
       ++identified;
@@ -126,10 +127,9 @@ TEST(Identifier, TrackedLabellingIsKeptWhenRight) {
   std::uniform_real_distribution<double> u(0, 640), v(0, 480);
   int kept = 0, cases = 0;
   for (double rz = 0; rz < 360; rz += 15)
-    for (const std::vector<std::string>& hidden :
-         {std::vector<std::string>{}, {"Lt"}}) {
+    for (const std::vector<std::string>& hidden : {std::vector<std::string>{}, {"Lt"}}) {
       auto blobs = project(id.pattern(), rotation(20, -15, rz), {0.02, 0.01, 0.35}, hidden);
-      for (int k = 0; k < 3; ++k) blobs.push_back(Blob{{u(rng), v(rng)}, 12, 220});
+      for (int k = 0; k < 3; ++k) blobs.push_back(detect::Target{{u(rng), v(rng)}, 12, 220, {}});
       const auto expect = expected_labels(id.pattern(), hidden);
       const Identification full = id.identify(blobs);
       const Identification tracked = id.identify(blobs, expect);
@@ -154,7 +154,7 @@ TEST(Identifier, TrackedLabellingIsKeptWhenRight) {
 TEST(Identifier, WrongTrackedLabellingFallsBackToTheFullSearch) {
   const Identifier id = thesis_identifier();
   auto blobs = project(id.pattern(), rotation(20, -15, 30), {0.02, 0.01, 0.35});
-  blobs.push_back(Blob{{600, 50}, 12, 220});
+  blobs.push_back(detect::Target{{600, 50}, 12, 220, {}});
   const auto expect = expected_labels(id.pattern(), {});
   const auto& c = id.pattern().corners();
   std::vector<int> turned = expect;
@@ -177,7 +177,8 @@ TEST(Identifier, ReflectionsNextToTheLedsDoNotConfuseIt) {
   const auto expect = expected_labels(id.pattern(), {});
   // Dim reflections of L4 and L5 a little below them, as off a glossy table.
   for (const char* led : {"L4", "L5"})
-    blobs.push_back(Blob{blobs[*id.pattern().index_of(led)].centroid + cv::Point2d(0, 25), 6, 90});
+    blobs.push_back(
+        detect::Target{blobs[*id.pattern().index_of(led)].centre + cv::Point2d(0, 25), 6, 90, {}});
   const Identification r = id.identify(blobs);
   ASSERT_TRUE(r.identified()) << to_string(r.status);
   EXPECT_EQ(r.blob_of_led, expect);
@@ -189,7 +190,7 @@ TEST(Identifier, CapsTheSearch) {
   const Identifier id = thesis_identifier(default_pattern(), rules);
   auto blobs = project(id.pattern(), rotation(0, 0, 45), {0, 0, 0.3});
   // 40 lamps, too large to be LEDs: kept out of the search, the pattern is still found.
-  for (int k = 0; k < 40; ++k) blobs.push_back(Blob{{10.0 + 15 * k, 470}, 900, 255});
+  for (int k = 0; k < 40; ++k) blobs.push_back(detect::Target{{10.0 + 15 * k, 470}, 900, 255, {}});
   Identification r = id.identify(blobs);
   ASSERT_TRUE(r.identified());
   EXPECT_EQ(r.blob_of_led, expected_labels(id.pattern(), {}));
@@ -204,7 +205,8 @@ TEST(Identifier, CapsTheSearch) {
 }
 
 // Blobs of the pattern through a lens with k1 = -0.2 (cv::projectPoints), raw or undistorted.
-std::vector<Blob> distorted_blobs(const Pattern& p, double x, double y, double rz, bool undistort) {
+std::vector<detect::Target> distorted_blobs(const Pattern& p, double x, double y, double rz,
+                                            bool undistort) {
   const std::vector<double> dist{-0.2, 0, 0, 0, 0};
   std::vector<cv::Point3d> obj;
   for (const PatternLed& l : p.leds()) obj.emplace_back(l.position_m.x, l.position_m.y, 0);
@@ -214,8 +216,8 @@ std::vector<Blob> distorted_blobs(const Pattern& p, double x, double y, double r
   const cv::Mat k(test::thesis_k());
   cv::projectPoints(obj, rvec, cv::Vec3d(x, y, 0.3), k, dist, img);
   if (undistort) cv::undistortPoints(std::vector<cv::Point2d>(img), img, k, dist, cv::noArray(), k);
-  std::vector<Blob> blobs;
-  for (const auto& pt : img) blobs.push_back(Blob{pt, 12, 220});
+  std::vector<detect::Target> blobs;
+  for (const auto& pt : img) blobs.push_back(detect::Target{pt, 12, 220, {}});
   return blobs;
 }
 
@@ -283,7 +285,7 @@ TEST(Identifier, LabelledPointsPairPatternAndImage) {
   ASSERT_EQ(pts.size(), 5u);
   for (const LabelledPoint& lp : pts) {
     EXPECT_EQ(id.pattern().leds()[lp.led].name, lp.name);
-    EXPECT_EQ(lp.image_px, blobs[id.identify(blobs).blob_of_led[lp.led]].centroid);
+    EXPECT_EQ(lp.image_px, blobs[id.identify(blobs).blob_of_led[lp.led]].centre);
   }
 }
 

@@ -6,7 +6,7 @@
 
 #include <opencv2/calib3d.hpp>
 
-#include "vg/identify/blob.hpp"
+#include "vg/detect/target.hpp"
 #include "vg/identify/pattern.hpp"
 
 namespace vg::identify::test {
@@ -28,16 +28,16 @@ inline cv::Matx33d rotation(double rx, double ry, double rz) {
 }
 
 // One blob per LED, in pattern order, skipping the LEDs whose names are in `hidden`.
-inline std::vector<Blob> project(const Pattern& p, const cv::Matx33d& r, cv::Vec3d t,
-                                 const std::vector<std::string>& hidden = {}) {
-  std::vector<Blob> out;
+inline std::vector<detect::Target> project(const Pattern& p, const cv::Matx33d& r, cv::Vec3d t,
+                                           const std::vector<std::string>& hidden = {}) {
+  std::vector<detect::Target> out;
   for (const PatternLed& l : p.leds()) {
     bool skip = false;
     for (const auto& h : hidden) skip = skip || h == l.name;
     if (skip) continue;
     const cv::Vec3d pc = r * cv::Vec3d(l.position_m.x, l.position_m.y, 0) + t;
     const cv::Vec3d uv = thesis_k() * pc;
-    out.push_back(Blob{{uv[0] / uv[2], uv[1] / uv[2]}, 12, 220});
+    out.push_back(detect::Target{{uv[0] / uv[2], uv[1] / uv[2]}, 12, 220, {}});
   }
   return out;
 }

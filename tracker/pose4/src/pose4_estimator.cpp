@@ -17,7 +17,9 @@ double ratio(double x, double y) {
   return hi / lo;
 }
 
-double cue_of(const Spot& s, MarkCue cue) { return cue == MarkCue::Peak ? s.peak : s.area; }
+double cue_of(const detect::Target& s, MarkCue cue) {
+  return cue == MarkCue::Peak ? static_cast<double>(s.peak) : static_cast<double>(s.area);
+}
 
 }  // namespace
 
@@ -49,28 +51,29 @@ Pose4Estimator::Pose4Estimator(std::shared_ptr<const Pose4Model> model, Device4 
   if (rules_.max_spots < 2) throw std::invalid_argument("Pose4Estimator: max_spots < 2");
 }
 
-bool Pose4Estimator::plausible_spot(const Spot& s) const {
-  return std::isfinite(s.centroid.x) && std::isfinite(s.centroid.y) &&
-         s.area >= rules_.min_area_px && s.area <= rules_.max_area_px && s.peak >= rules_.min_peak;
+bool Pose4Estimator::plausible_spot(const detect::Target& s) const {
+  return std::isfinite(s.centre.x) && std::isfinite(s.centre.y) && s.area >= rules_.min_area_px &&
+         s.area <= rules_.max_area_px && s.peak >= rules_.min_peak;
 }
 
-std::optional<Pose4> Pose4Estimator::plausible_pair(const Spot& a, const Spot& b) const {
+std::optional<Pose4> Pose4Estimator::plausible_pair(const detect::Target& a,
+                                                    const detect::Target& b) const {
   if (ratio(a.area, b.area) > rules_.max_area_ratio) return std::nullopt;
   if (ratio(a.peak, b.peak) > rules_.max_peak_ratio) return std::nullopt;
-  auto pose = model_->solve(a.centroid, b.centroid);
+  auto pose = model_->solve(a.centre, b.centre);
   if (!pose) return std::nullopt;
   const double z = pose->position_m[2];
   if (!(z >= rules_.min_depth_m && z <= rules_.max_depth_m)) return std::nullopt;
   if (device_.led_diameter_m > 0) {
     const double limit = rules_.max_size_ratio * model_->focal_px() * device_.led_diameter_m / z +
                          rules_.size_allowance_px;
-    for (const Spot* s : {&a, &b})
+    for (const detect::Target* s : {&a, &b})
       if (2 * std::sqrt(s->area / std::numbers::pi) > limit) return std::nullopt;
   }
   return pose;
 }
 
-Result Pose4Estimator::estimate(std::span<const Spot> spots) const {
+Result Pose4Estimator::estimate(std::span<const detect::Target> spots) const {
   Result r;
   r.quality.spots_in = static_cast<int>(spots.size());
   std::vector<int> cand;
@@ -106,9 +109,9 @@ Result Pose4Estimator::estimate(std::span<const Spot> spots) const {
     return r;
   }
 
-  const Spot& s0 = spots[first];
-  const Spot& s1 = spots[second];
-  r.quality.baseline_px = cv::norm(s1.centroid - s0.centroid);
+  const detect::Target& s0 = spots[first];
+  const detect::Target& s1 = spots[second];
+  r.quality.baseline_px = cv::norm(s1.centre - s0.centre);
   r.quality.area_ratio = ratio(s0.area, s1.area);
   r.quality.peak_ratio = ratio(s0.peak, s1.peak);
 
@@ -139,7 +142,7 @@ Result Pose4Estimator::estimate(std::span<const Spot> spots) const {
   }
 
   if (device_.led_diameter_m > 0) {
-    const double mean_area = (s0.area + s1.area) / 2;
+    const double mean_area = (static_cast<double>(s0.area) + s1.area) / 2;
     const double diameter_px = 2 * std::sqrt(mean_area / std::numbers::pi);
     if (diameter_px > 0) {
       const double z_size = model_->focal_px() * device_.led_diameter_m / diameter_px;

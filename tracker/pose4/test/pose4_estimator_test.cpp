@@ -1,4 +1,5 @@
 #include <cmath>
+#include <cstdint>
 #include <memory>
 #include <numbers>
 #include <vector>
@@ -21,10 +22,11 @@ class EstimatorTest : public ::testing::Test {
   camera::CameraModel cam = camera::from_fov(640, 480, 37 * kDeg);
   std::shared_ptr<const Pose4Model> model = std::make_shared<PinholeModel>(cam, kB);
 
-  std::vector<Spot> device_spots(cv::Vec3d pos, double roll, double area_a = 20,
-                                 double peak_a = 200, double area_b = 20, double peak_b = 200) {
+  std::vector<detect::Target> device_spots(cv::Vec3d pos, double roll, int area_a = 20,
+                                           std::uint8_t peak_a = 200, int area_b = 20,
+                                           std::uint8_t peak_b = 200) {
     const auto [a, b] = project_device(cam, kB, pos, roll, 0.0);
-    return {Spot{a, area_a, peak_a}, Spot{b, area_b, peak_b}};
+    return {detect::Target{a, area_a, peak_a, {}}, detect::Target{b, area_b, peak_b, {}}};
   }
 };
 
@@ -43,7 +45,7 @@ TEST_F(EstimatorTest, IdenticalLedsGiveRollInMinus90To90) {
     EXPECT_FALSE(r.quality.full_roll_range);
     EXPECT_NEAR(r.pose->position_m[0], 0.05, 1e-9);
     // The reported A->B order matches the roll.
-    const cv::Point2d d = spots[r.spot_index[1]].centroid - spots[r.spot_index[0]].centroid;
+    const cv::Point2d d = spots[r.spot_index[1]].centre - spots[r.spot_index[0]].centre;
     EXPECT_NEAR(std::atan2(d.y, d.x), r.pose->roll_rad, 1e-9);
   }
 }
@@ -99,7 +101,7 @@ TEST_F(EstimatorTest, LostWithFewerThanTwoLeds) {
 TEST_F(EstimatorTest, LostWithAThirdLookAlikeLed) {
   const Pose4Estimator est(model, Device4{});
   auto spots = device_spots({0, 0, 1}, 0);
-  spots.push_back(Spot{spots[1].centroid + cv::Point2d(0, 60), 20, 200});
+  spots.push_back(detect::Target{spots[1].centre + cv::Point2d(0, 60), 20, 200, {}});
   const Result r = est.estimate(spots);
   EXPECT_FALSE(r.tracking());
   EXPECT_EQ(r.reason, LostReason::TooManyLeds);
@@ -109,8 +111,8 @@ TEST_F(EstimatorTest, LostWithAThirdLookAlikeLed) {
 TEST_F(EstimatorTest, IgnoresADistractorThatCannotBeAnLed) {
   const Pose4Estimator est(model, Device4{});
   auto spots = device_spots({0.1, 0.05, 1}, 0.2);
-  spots.push_back(Spot{{500, 400}, 900, 255});  // a lamp: 45x the LEDs' area
-  spots.push_back(Spot{{20, 20}, 20, 40});      // a dim reflection: 5x dimmer
+  spots.push_back(detect::Target{{500, 400}, 900, 255, {}});  // a lamp: 45x the LEDs' area
+  spots.push_back(detect::Target{{20, 20}, 20, 40, {}});      // a dim reflection: 5x dimmer
   const Result r = est.estimate(spots);
   ASSERT_TRUE(r.tracking());
   EXPECT_EQ(r.quality.plausible_leds, 2);
@@ -125,28 +127,28 @@ TEST_F(EstimatorTest, PairOutsideTheDepthRangeIsNotTheDevice) {
   EXPECT_TRUE(est.estimate(device_spots({0, 0, 2.9}, 0)).tracking());
   EXPECT_EQ(est.estimate(device_spots({0, 0, 3.2}, 0)).reason, LostReason::TooFewLeds);
   // Two spots 600 px apart would put the device at 16 cm; 5 px apart at 19 m.
-  const std::vector<Spot> far{{{300, 200}, 20, 200}, {{305, 200}, 20, 200}};
+  const std::vector<detect::Target> far{{{300, 200}, 20, 200, {}}, {{305, 200}, 20, 200, {}}};
   EXPECT_FALSE(est.estimate(far).tracking());
 }
 
 TEST_F(EstimatorTest, NonFiniteSpotsAreRejected) {
   const Pose4Estimator est(model, Device4{});
   auto spots = device_spots({0, 0, 1}, 0);
-  spots[0].centroid.x = std::nan("");
+  spots[0].centre.x = std::nan("");
   EXPECT_FALSE(est.estimate(spots).tracking());
 }
 
 TEST_F(EstimatorTest, KnownLedSizeRevealsTilt) {
-  Device4 dev;
-  dev.led_diameter_m = 0.005;
-  const Pose4Estimator est(model, dev);
+  // Resolved LED discs of 18 pixels (about 5 mm at 1 m): the LED's diameter is the one whose
+  // image at 1 m covers that many pixels. Their area follows the depth, not the yaw.
+  constexpr int kArea = 18;
   const double f = model->focal_px();
+  Device4 dev;
+  dev.led_diameter_m = 2 * std::sqrt(kArea / std::numbers::pi) * 1.0 / f;
+  const Pose4Estimator est(model, dev);
   for (double yaw_deg : {0.0, 30.0, 50.0}) {
     const auto [a, b] = project_device(cam, kB, {0, 0, 1.0}, 0.0, yaw_deg * kDeg);
-    // Resolved LED discs of 5 mm at ~1 m: their area in pixels follows the depth, not the yaw.
-    const double d_px = f * 0.005 / 1.0;
-    const double area = std::numbers::pi * d_px * d_px / 4;
-    const std::vector<Spot> spots{{a, area, 200}, {b, area, 200}};
+    const std::vector<detect::Target> spots{{a, kArea, 200, {}}, {b, kArea, 200, {}}};
     const Result r = est.estimate(spots);
     ASSERT_TRUE(r.tracking());
     ASSERT_TRUE(r.quality.tilt_from_size_rad);

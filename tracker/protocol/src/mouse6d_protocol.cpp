@@ -8,8 +8,8 @@
 #include <numbers>
 #include <sstream>
 
+#include "vg/detect/windowed_centroid.hpp"
 #include "vg/filter/one_euro_pose_filter.hpp"
-#include "vg/pose4/windowed_centroid.hpp"
 #include "vg/synth/spot_crb.hpp"
 
 namespace vg::protocol {
@@ -385,7 +385,7 @@ void write_setup(const synth::GridSpec& grid, std::ostream& out, const std::stri
       << "Camera: 640x480, 37° FOV, read noise σ 2 DN, shot noise 4 e-/DN, PSF σ 0.6 px. "
          "Device: the default pattern (vg::synth::mouse6d_device, 3 mm LEDs). Processing: "
          "the tracker's device::Mouse6dProcessor: vg::detect blobs, spot centre "
-         "(pose4::windowed_centroid, the tracker's default, or detect::fit_spot where marked "
+         "(detect::windowed_centroid, the tracker's default, or detect::fit_spot where marked "
          "'spot fit'), vg::identify, vg::pose6: "
          "calibrated (IPPE + LM on every LED seen, the true intrinsics and distortion) or "
          "auto-calibrated (the thesis's method, no camera file: homography of the LEDs seen, "

@@ -10,7 +10,7 @@
 #include <opencv2/core/mat.hpp>
 #include <opencv2/core/types.hpp>
 
-namespace vg::pose4 {
+namespace vg::detect {
 
 struct WindowedCentroidParams {
   double min_sigma_px{0.8};  // window sigma: max(min, sigma_per_diameter x equivalent diameter)
@@ -63,4 +63,4 @@ std::optional<WindowedCentroid> windowed_centroid(const cv::Mat& image, cv::Poin
                                                   ColumnIsa isa, int background_hint);
 }  // namespace detail
 
-}  // namespace vg::pose4
+}  // namespace vg::detect

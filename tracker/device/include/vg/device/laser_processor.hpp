@@ -68,7 +68,7 @@ struct LaserProcessing {
   // frame to frame; the one tracked first keeps it until it goes.
   int handover_peak_dn{16};
   double handover_area_ratio{2.0};
-  bool windowed_centroid{true};  // re-centre the spot (pose4::windowed_centroid)
+  bool windowed_centroid{true};  // re-centre the spot (detect::windowed_centroid)
   int screen_width{1024};
   int screen_height{768};
   // The room's light after calibration (lights switched on, blinds, a dark slide followed by

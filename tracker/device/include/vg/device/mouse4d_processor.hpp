@@ -13,12 +13,12 @@
 
 #include "vg/core/frame.hpp"
 #include "vg/detect/blob_detector.hpp"
+#include "vg/detect/windowed_centroid.hpp"
 #include "vg/device/camera_source.hpp"
 #include "vg/device/overlay.hpp"
 #include "vg/filter/pose_filter.hpp"
 #include "vg/filter/pose_filter_factory.hpp"
 #include "vg/pose4/pose4_estimator.hpp"
-#include "vg/pose4/windowed_centroid.hpp"
 
 namespace vg::device {
 
@@ -28,9 +28,9 @@ struct Mouse4dProcessing {
   // (for scenes with ambient light). Off: the fixed threshold, cheapest.
   bool adaptive_threshold{false};
   double adaptive_k{8.0};
-  // Re-centre each spot with pose4::windowed_centroid (unbiased for symmetric spots).
+  // Re-centre each spot with detect::windowed_centroid (unbiased for symmetric spots).
   bool windowed_centroid{true};
-  pose4::WindowedCentroidParams centroid{};
+  detect::WindowedCentroidParams centroid{};
   // ROI tracking (thesis 3.3): once both LEDs are found, search only a window around each
   // predicted LED position; when a window does not hold exactly one target, the same frame
   // is searched whole again, so ROI tracking never loses a frame that full search would keep.
@@ -69,7 +69,7 @@ class Mouse4dProcessor {
   // The estimator's result only (no filter state is kept for it): the protocol's entry.
   pose4::Result process(const cv::Mat& image);
 
-  const std::vector<pose4::Spot>& last_spots() const { return spots_; }
+  const std::vector<detect::Target>& last_spots() const { return spots_; }
   // Frames searched whole (acquisitions) so far; with ROI tracking, the rest used windows.
   std::int64_t full_searches() const { return full_searches_; }
   const Mouse4dProcessing& config() const { return config_; }
@@ -87,12 +87,12 @@ class Mouse4dProcessor {
   std::unique_ptr<pose4::Pose4Estimator> estimator_;
   std::unique_ptr<filter::PoseFilter> filter_;
   int width_{0}, height_{0};
-  std::vector<pose4::Spot> spots_;
+  std::vector<detect::Target> spots_;
   bool capped_{false};
   std::int64_t full_searches_{0};
   // ROI state: the last LED spots and their motion (px per frame).
   bool have_track_{false};
-  std::array<pose4::Spot, 2> track_{};
+  std::array<detect::Target, 2> track_{};
   std::array<cv::Point2d, 2> velocity_{};
 };
 

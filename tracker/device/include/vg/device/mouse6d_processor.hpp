@@ -16,6 +16,7 @@
 #include "vg/core/frame.hpp"
 #include "vg/detect/blob_detector.hpp"
 #include "vg/detect/spot_fit.hpp"
+#include "vg/detect/windowed_centroid.hpp"
 #include "vg/device/camera_source.hpp"
 #include "vg/device/overlay.hpp"
 #include "vg/device/tracking_state.hpp"
@@ -23,14 +24,13 @@
 #include "vg/filter/pose_filter_factory.hpp"
 #include "vg/identify/identifier.hpp"
 #include "vg/identify/trigger_debouncer.hpp"
-#include "vg/pose4/windowed_centroid.hpp"
 #include "vg/pose6/autocal_pose_solver.hpp"
 #include "vg/pose6/calibrated_pose_solver.hpp"
 
 namespace vg::device {
 
 // How each blob's centre is refined after detection: the detector's own centre, the windowed
-// centroid (pose4::windowed_centroid, the default), or a least-squares spot fit
+// centroid (detect::windowed_centroid, the default), or a least-squares spot fit
 // (detect::fit_spot: more precise and unbiased at the image border, ~20-40 us per spot; falls
 // back to the windowed centroid when the fit fails).
 enum class CentreRefinement { Detector, Windowed, SpotFit };
@@ -53,10 +53,10 @@ struct Mouse6dProcessing {
   detect::DetectParams detect{};  // see default_mouse6d_processing
   CentreRefinement centre{CentreRefinement::Windowed};
   // The windowed centroid: Newton's steps, stopped once the error they leave is bounded below
-  // 2e-4 px (pose4::WindowedCentroidParams::newton_stop_px): one step from the detector's
+  // 2e-4 px (detect::WindowedCentroidParams::newton_stop_px): one step from the detector's
   // centroid for ~95% of the LEDs, where the plain gain steps took two; the ring's background
   // from every other row (ring_row_step).
-  pose4::WindowedCentroidParams centroid{.newton_stop_px = 2e-4, .ring_row_step = 2};
+  detect::WindowedCentroidParams centroid{.newton_stop_px = 2e-4, .ring_row_step = 2};
   detect::SpotFitParams spot_fit{};
   identify::Pattern pattern{identify::default_pattern()};  // or identify::load_pattern(file)
   identify::IdentifyRules identify{};
@@ -81,7 +81,7 @@ struct Mouse6dResult {
   std::int64_t frame{0};
   Nanos capture_ns{0};
   TrackingState state{TrackingState::Lost};
-  std::vector<identify::Blob> blobs;  // image pixels (re-centred), as identified
+  std::vector<detect::Target> blobs;  // image pixels (re-centred), as identified
   identify::Identification identification;
   std::optional<pose6::Pose6> raw_pose;          // the solver's pose, before the filter
   std::optional<pose6::Pose6> pose;              // what to publish: filtered, only when tracking
@@ -114,12 +114,12 @@ class Mouse6dProcessor {
   void ensure_camera(int width, int height);
   // Blobs for identification (image px). ROI tracking would go here: search windows around
   // the last pose's projected LEDs, and fall back to the whole frame when they fail.
-  std::vector<identify::Blob> find_blobs(const cv::Mat& image);
+  std::vector<detect::Target> find_blobs(const cv::Mat& image);
   // The centre refined in place; returns the windowed centroid's background (-1: none), which
   // is also the hint for the same spot next frame (a hint changes the cost, never the centre).
-  int refine_centre(const cv::Mat& image, identify::Blob& b, int background_hint) const;
+  int refine_centre(const cv::Mat& image, detect::Target& b, int background_hint) const;
   // ROI tracking: the blobs of the tracked LEDs from their windows; false when a window fails.
-  bool find_blobs_roi(const cv::Mat& image, double dt_s, std::vector<identify::Blob>& blobs);
+  bool find_blobs_roi(const cv::Mat& image, double dt_s, std::vector<detect::Target>& blobs);
   void update_tracks(const Mouse6dResult& out, double dt_s);
   // Identification, pose, filter and overlay of one frame's blobs.
   void analyse(const Frame& frame, Mouse6dResult& out);
@@ -131,13 +131,13 @@ class Mouse6dProcessor {
   // initialisation.
   pose6::Expected<pose6::Pose6> solve_calibrated(const Frame& frame, const Mouse6dResult& out,
                                                  const pose6::Correspondences& c);
-  identify::Identification identify_blobs(const std::vector<identify::Blob>& blobs);
+  identify::Identification identify_blobs(const std::vector<detect::Target>& blobs);
   // Per LED, the blob nearest its predicted position (within its window), -1 if none: the
   // labelling the identification tries first (identify::Identifier::identify).
-  void expect_from_tracks(const std::vector<identify::Blob>& blobs, double dt_s);
+  void expect_from_tracks(const std::vector<detect::Target>& blobs, double dt_s);
   // Also the undistorted points of the same LEDs, in the same order, into ideal_points_.
   pose6::Correspondences correspondences(const identify::Identification& id,
-                                         const std::vector<identify::Blob>& blobs,
+                                         const std::vector<detect::Target>& blobs,
                                          Overlay& overlay);
   void solve(const Frame& frame, Mouse6dResult& out);
   std::array<cv::Point2d, 4> project_axes(const pose6::Pose6& pose) const;
@@ -153,7 +153,7 @@ class Mouse6dProcessor {
   std::unique_ptr<pose6::AutocalPoseSolver> autocal_;
   std::vector<Eigen::Vector2d> px_scratch_, ideal_scratch_;  // reused per frame (per blob)
   std::vector<Eigen::Vector2d> ideal_points_;                // per correspondence
-  std::vector<identify::Blob> undistorted_scratch_;
+  std::vector<detect::Target> undistorted_scratch_;
   std::vector<int> blob_background_;  // per blob of this frame: refine_centre's background
   struct LedTrack {
     cv::Point2d position;  // last centre (or the last pose's projection when not seen)

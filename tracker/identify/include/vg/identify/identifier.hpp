@@ -12,7 +12,7 @@
 
 #include <opencv2/core/matx.hpp>
 
-#include "vg/identify/blob.hpp"
+#include "vg/detect/target.hpp"
 #include "vg/identify/pattern.hpp"
 
 namespace vg::identify {
@@ -89,7 +89,7 @@ class Identifier {
   // That labelling is scored first, alone, and kept if it scores at most
   // rules.tracked_max_score (then `tracked` is set and no runner-up is computed); otherwise,
   // or without it, every quadrilateral is searched as described above.
-  Identification identify(std::span<const Blob> blobs,
+  Identification identify(std::span<const detect::Target> blobs,
                           std::span<const int> expected_blob_of_led = {}) const;
 
   const Pattern& pattern() const { return pattern_; }
@@ -98,8 +98,13 @@ class Identifier {
  private:
   // The quadrilateral (convex order) and corner assignment of an expected labelling.
   std::optional<std::pair<std::array<int, 4>, int>> tracked_hypothesis(
-      std::span<const Blob> blobs, const std::vector<int>& work,
+      std::span<const detect::Target> blobs, const std::vector<int>& work,
       std::span<const int> expected_blob_of_led) const;
+  struct Best;
+  class Search;
+  // The Identification of a search's best labelling (`out` carries the search's counts).
+  Identification labelling(const Best& best, std::span<const detect::Target> blobs,
+                           Identification out) const;
 
   Pattern pattern_;
   IdentifyRules rules_;
@@ -119,6 +124,6 @@ struct LabelledPoint {
   cv::Point2d image_px;
 };
 std::vector<LabelledPoint> labelled_points(const Pattern& pattern, const Identification& id,
-                                           std::span<const Blob> blobs);
+                                           std::span<const detect::Target> blobs);
 
 }  // namespace vg::identify

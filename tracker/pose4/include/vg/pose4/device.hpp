@@ -2,6 +2,7 @@
 // The 4-DOF device (docs/design.md 4): LEDs A (-50, 0, 0) mm and B (+50, 0, 0) mm, position at
 // their midpoint. One LED may be marked (brighter or larger, thesis 4.5.6) so that roll covers
 // (-180, 180] instead of (-90, 90].
+#include <string>
 
 namespace vg::pose4 {
 
@@ -18,5 +19,10 @@ struct Device4 {
   // reveals tilt (the thesis assumes the device perpendicular to the optical axis).
   double led_diameter_m{0};
 };
+
+// A 4-DOF device file (YAML map): name, baseline_mm (100), marked (none | A | B), cue (peak |
+// area), led_diameter_mm (0 = unknown). Throws std::invalid_argument naming the file and the
+// key (unreadable file, not YAML, unknown or repeated key, wrong type, value out of range).
+Device4 load_device4(const std::string& path);
 
 }  // namespace vg::pose4

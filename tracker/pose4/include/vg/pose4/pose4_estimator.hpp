@@ -5,10 +5,10 @@
 #include <optional>
 #include <span>
 
+#include "vg/detect/target.hpp"
 #include "vg/pose4/device.hpp"
 #include "vg/pose4/pose4.hpp"
 #include "vg/pose4/pose4_model.hpp"
-#include "vg/pose4/spot.hpp"
 
 namespace vg::pose4 {
 
@@ -34,14 +34,14 @@ class Pose4Estimator {
   Pose4Estimator(std::shared_ptr<const Pose4Model> model, Device4 device,
                  PlausibilityRules rules = {});
 
-  Result estimate(std::span<const Spot> spots) const;
+  Result estimate(std::span<const detect::Target> spots) const;
 
   const Device4& device() const { return device_; }
   const PlausibilityRules& rules() const { return rules_; }
 
  private:
-  bool plausible_spot(const Spot& s) const;
-  std::optional<Pose4> plausible_pair(const Spot& a, const Spot& b) const;
+  bool plausible_spot(const detect::Target& s) const;
+  std::optional<Pose4> plausible_pair(const detect::Target& a, const detect::Target& b) const;
 
   std::shared_ptr<const Pose4Model> model_;
   Device4 device_;

@@ -26,7 +26,7 @@ namespace vg::protocol {
 // Calibrated: the true intrinsics and distortion (a perfect calibration). Autocal: the
 // thesis's method, no camera file: focal length learnt online, principal point at the centre.
 enum class PoseMode { Calibrated, Autocal };
-// How each blob's centre is refined: the gaussian-windowed centroid (pose4::windowed_centroid,
+// How each blob's centre is refined: the gaussian-windowed centroid (detect::windowed_centroid,
 // the tracker's default) or the spot-profile fit (detect::fit_spot: at the noise floor).
 enum class CentreMethod { Windowed, SpotFit };
 
