@@ -10,7 +10,7 @@ vg_add_gtest(vg_pose6_zhang_test
 # Jitter of a static device and lag in motion, raw and through the default One Euro filter.
 vg_add_gtest(vg_pose6_filter_jitter_test
   SOURCES jitter_lag_test.cpp ${_vg_pose6_test_helpers}/synthetic_views.cpp
-  LIBS vg_pose6 vg_filter
+  LIBS vg_pose6 vg_identify vg_filter
   TIMEOUT 60)
 target_include_directories(vg_pose6_filter_jitter_test PRIVATE ${_vg_pose6_test_helpers})
 
@@ -18,6 +18,6 @@ target_include_directories(vg_pose6_filter_jitter_test PRIVATE ${_vg_pose6_test_
 # against calibrated, on a k1 = -0.2 lens and on a perfect one.
 vg_add_gtest(vg_pose6_protocol_test
   SOURCES protocol_test.cpp ${_vg_pose6_test_helpers}/synthetic_views.cpp
-  LIBS vg_pose6
+  LIBS vg_pose6 vg_identify
   TIMEOUT 60)
 target_include_directories(vg_pose6_protocol_test PRIVATE ${_vg_pose6_test_helpers})
