@@ -339,6 +339,24 @@ TEST_F(TrackerE2E, FinalStatusLineSummarisesTheWholeRun) {
   EXPECT_LT(final["capture_rate_hz"].get<double>(), 25);
 }
 
+// A run stopped by --duration says so in every device's final status line and record line
+// (three devices, as in the demo: their nodes end before the status node is asked to stop).
+TEST_F(TrackerE2E, FinalStatusAfterDurationSaysSo) {
+  const char* src = std::getenv("VG_SOURCE_DIR");
+  ASSERT_NE(src, nullptr);
+  const auto rec = dir_ / "r.jsonl";
+  const auto r =
+      tracker("--config " + quote((std::filesystem::path(src) / "config/demo.yaml").string()) +
+              " --no-dds --quiet --duration 1 --record " + quote(rec.string()));
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::map<std::string, std::string> last;  // device -> its last status message
+  for (const auto& j : read_record(rec))
+    if (j["topic"] == "status") last[j["device"]] = j["message"];
+  ASSERT_EQ(last.size(), 3u);
+  for (const auto& [device, message] : last)
+    EXPECT_EQ(message, "stopped after --duration; figures over the whole run") << device;
+}
+
 TEST_F(TrackerE2E, SigintStopsCleanlyAndTheRecordIsComplete) {
   const auto rec = dir_ / "r.jsonl";
   const std::string cmd = std::string(VG_TRACKER_EXE) +

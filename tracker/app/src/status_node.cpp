@@ -137,7 +137,7 @@ std::string StatusNode::final_message() const {
   r.signal = signal_.load();
   if (options_.graph_failed && options_.graph_failed())
     r.outcome = graph::GraphOutcome::Failed;
-  else if (stop_requested())
+  else if (stopping_.load() || stop_requested())
     r.outcome = graph::GraphOutcome::Stopped;
   return final_status_message(r, options_.duration_s);
 }

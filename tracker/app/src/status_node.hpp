@@ -110,7 +110,13 @@ class StatusNode final : public graph::Processor {
   graph::OutputPort<publish::SampleBatch> reports{*this};
 
   // The run is being stopped by this signal (its final report says so). Any thread.
-  void note_signal(int signo) noexcept { signal_.store(signo); }
+  void note_signal(int signo) noexcept {
+    signal_.store(signo);
+    stopping_.store(true);
+  }
+  // The run is being stopped (--duration): the final report says so, not "end of source",
+  // though the devices end before this node is asked to stop. Any thread.
+  void note_stop() noexcept { stopping_.store(true); }
 
  protected:
   bool process() override;
@@ -140,6 +146,7 @@ class StatusNode final : public graph::Processor {
   StatusOptions options_;
   StatusClock& clock_;
   std::atomic<int> signal_{0};
+  std::atomic<bool> stopping_{false};
 };
 
 }  // namespace vg::app

@@ -255,11 +255,13 @@ StatusNode& add_status(graph::NodeManager& manager, const TrackerOptions& o,
 }
 
 // Until the source ends, --duration or a signal.
-graph::GraphResult run_graph(graph::NodeManager& manager, const TrackerOptions& o) {
+graph::GraphResult run_graph(graph::NodeManager& manager, StatusNode& status,
+                             const TrackerOptions& o) {
   if (o.duration_s <= 0) return manager.wait();
   std::optional<graph::GraphResult> result =
       manager.wait_for(std::chrono::milliseconds(static_cast<long long>(o.duration_s * 1000)));
   if (result) return *result;
+  status.note_stop();
   manager.request_stop();
   return manager.wait();
 }
@@ -299,7 +301,7 @@ int run_tracker(const TrackerOptions& o, std::shared_ptr<capture::DeviceIo> devi
     manager.request_stop();
   });
   manager.start();
-  const graph::GraphResult result = run_graph(manager, o);
+  const graph::GraphResult result = run_graph(manager, *status, o);
 
   if (!result.ok()) {
     std::cerr << "vg-tracker: " << result.failed_node << " failed: " << result.message << '\n';
