@@ -21,7 +21,7 @@ vg_set_warnings(vg-measure)
 # GCC 12 reports a false null dereference inside CLI11::detail::split (inlined std::string).
 target_compile_options(vg-measure PRIVATE -Wno-null-dereference)
 if(VG_BUILD_TESTS)
-  # A bad command line exits 2 with CLI11's message (it used to exit with CLI11's 104-106).
+  # A bad command line exits 2 with CLI11's message (not CLI11's own codes 104-106).
   add_test(NAME vg_measure_bad_command_line
     COMMAND sh -c "\"$@\" 2>&1; echo \"exit status $?\"" sh $<TARGET_FILE:vg-measure>
             mouse4d --frames-per-point 0)

@@ -153,8 +153,7 @@ alignas(64) constexpr std::uint64_t kRowBits[16] = {
 
 // Windows of at most 12 rows (the usual spot): the groups of four rows unrolled, every row's
 // pointer and every group's masks worked out before the loads (in for_each_four_rows they are
-// about twice the vector work). Refinement at 165 targets 5.2 -> 4.6 us with the one
-// reduction tree.
+// about twice the vector work); the four sums of a group share one reduction tree.
 bool isolated_small_window_sums(const WindowJob& j, WindowSums& s) {
   const int h = j.height;
   const std::uint64_t cols4 = four_rows_of(0, j.width);

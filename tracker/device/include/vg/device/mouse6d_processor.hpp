@@ -112,8 +112,8 @@ class Mouse6dProcessor {
 
  private:
   void ensure_camera(int width, int height);
-  // Blobs for identification (image px). ROI tracking would go here: search windows around
-  // the last pose's projected LEDs, and fall back to the whole frame when they fail.
+  // Blobs for identification (image px) from the whole frame; find_blobs_roi searches the
+  // windows around the tracked LEDs instead.
   std::vector<detect::Target> find_blobs(const cv::Mat& image);
   // The centre refined in place; returns the windowed centroid's background (-1: none), which
   // is also the hint for the same spot next frame (a hint changes the cost, never the centre).

@@ -1,5 +1,5 @@
 #pragma once
-// The 6-DOF mouse in time (docs/design.md 7, issue 7) on rendered frames: jitter of a static
+// The 6-DOF mouse in time (docs/design.md 7) on rendered frames: jitter of a static
 // device raw and through the One Euro filter, the lag the filter adds in motion (with and
 // without its constant-velocity prediction), and the resolution.
 #include <array>

@@ -2,7 +2,7 @@
 // Runs a scripted motion of the 6-DOF mouse through the synthetic camera and the tracker's
 // processing (vg::device::Mouse6dProcessor, defaults) and the pose filter the tracker applies;
 // hands each frame's truth, raw and filtered pose to a callback. The building block of the jitter,
-// lag, resolution and range measurements (docs/design.md 7, issue 7).
+// lag, resolution and range measurements (docs/design.md 7).
 #include <cstdint>
 #include <functional>
 #include <optional>

@@ -1,5 +1,5 @@
 #pragma once
-// The 6-DOF mouse's working range (docs/design.md 7, issue 7) on rendered frames: the Z interval
+// The 6-DOF mouse's working range (docs/design.md 7) on rendered frames: the Z interval
 // along the optical axis where tracking holds, with the accuracy at each depth, and the
 // orientation range of each angle swept alone, with where and why it ends.
 #include <array>
