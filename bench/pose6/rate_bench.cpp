@@ -273,7 +273,7 @@ struct Baseline {
       const cv::Moments m = cv::moments(c);
       if (m.m00 < cfg.detect.min_area || m.m00 > cfg.detect.max_area) continue;
       out.push_back(
-          {{m.m10 / m.m00, m.m01 / m.m00}, static_cast<int>(std::lround(m.m00)), 255, {}});
+          {{m.m10 / m.m00, m.m01 / m.m00}, static_cast<int>(std::lround(m.m00)), {}, 255});
     }
     return out;
   }

@@ -19,7 +19,7 @@ std::vector<vg::detect::Target> scene_blobs(int distractors) {
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> u(0, 640), v(0, 480);
   for (int k = 0; k < distractors; ++k)
-    blobs.push_back(vg::detect::Target{{u(rng), v(rng)}, 12, 220, {}});
+    blobs.push_back(vg::detect::Target{{u(rng), v(rng)}, 12, {}, 220});
   return blobs;
 }
 

@@ -106,7 +106,7 @@ TEST(Identifier, NeverMislabelsUnderRandomDistractors) {
                          {x(rng), x(rng), z(rng)}, hidden);
     const auto expect = expected_labels(id.pattern(), hidden);
     for (int k = extra(rng); k > 0; --k)
-      blobs.push_back(detect::Target{{u(rng), v(rng)}, 12, 220, {}});
+      blobs.push_back(detect::Target{{u(rng), v(rng)}, 12, {}, 220});
     const Identification r = id.identify(blobs);
     if (r.identified()) {
       ++identified;
@@ -129,7 +129,7 @@ TEST(Identifier, TrackedLabellingIsKeptWhenRight) {
   for (double rz = 0; rz < 360; rz += 15)
     for (const std::vector<std::string>& hidden : {std::vector<std::string>{}, {"Lt"}}) {
       auto blobs = project(id.pattern(), rotation(20, -15, rz), {0.02, 0.01, 0.35}, hidden);
-      for (int k = 0; k < 3; ++k) blobs.push_back(detect::Target{{u(rng), v(rng)}, 12, 220, {}});
+      for (int k = 0; k < 3; ++k) blobs.push_back(detect::Target{{u(rng), v(rng)}, 12, {}, 220});
       const auto expect = expected_labels(id.pattern(), hidden);
       const Identification full = id.identify(blobs);
       const Identification tracked = id.identify(blobs, expect);
@@ -154,7 +154,7 @@ TEST(Identifier, TrackedLabellingIsKeptWhenRight) {
 TEST(Identifier, WrongTrackedLabellingFallsBackToTheFullSearch) {
   const Identifier id = thesis_identifier();
   auto blobs = project(id.pattern(), rotation(20, -15, 30), {0.02, 0.01, 0.35});
-  blobs.push_back(detect::Target{{600, 50}, 12, 220, {}});
+  blobs.push_back(detect::Target{{600, 50}, 12, {}, 220});
   const auto expect = expected_labels(id.pattern(), {});
   const auto& c = id.pattern().corners();
   std::vector<int> turned = expect;
@@ -178,7 +178,7 @@ TEST(Identifier, ReflectionsNextToTheLedsDoNotConfuseIt) {
   // Dim reflections of L4 and L5 a little below them, as off a glossy table.
   for (const char* led : {"L4", "L5"})
     blobs.push_back(
-        detect::Target{blobs[*id.pattern().index_of(led)].centre + cv::Point2d(0, 25), 6, 90, {}});
+        detect::Target{blobs[*id.pattern().index_of(led)].centre + cv::Point2d(0, 25), 6, {}, 90});
   const Identification r = id.identify(blobs);
   ASSERT_TRUE(r.identified()) << to_string(r.status);
   EXPECT_EQ(r.blob_of_led, expect);
@@ -190,7 +190,7 @@ TEST(Identifier, CapsTheSearch) {
   const Identifier id = thesis_identifier(default_pattern(), rules);
   auto blobs = project(id.pattern(), rotation(0, 0, 45), {0, 0, 0.3});
   // 40 lamps, too large to be LEDs: kept out of the search, the pattern is still found.
-  for (int k = 0; k < 40; ++k) blobs.push_back(detect::Target{{10.0 + 15 * k, 470}, 900, 255, {}});
+  for (int k = 0; k < 40; ++k) blobs.push_back(detect::Target{{10.0 + 15 * k, 470}, 900, {}, 255});
   Identification r = id.identify(blobs);
   ASSERT_TRUE(r.identified());
   EXPECT_EQ(r.blob_of_led, expected_labels(id.pattern(), {}));
@@ -217,7 +217,7 @@ std::vector<detect::Target> distorted_blobs(const Pattern& p, double x, double y
   cv::projectPoints(obj, rvec, cv::Vec3d(x, y, 0.3), k, dist, img);
   if (undistort) cv::undistortPoints(std::vector<cv::Point2d>(img), img, k, dist, cv::noArray(), k);
   std::vector<detect::Target> blobs;
-  for (const auto& pt : img) blobs.push_back(detect::Target{pt, 12, 220, {}});
+  for (const auto& pt : img) blobs.push_back(detect::Target{pt, 12, {}, 220});
   return blobs;
 }
 

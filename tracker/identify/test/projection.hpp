@@ -37,7 +37,7 @@ inline std::vector<detect::Target> project(const Pattern& p, const cv::Matx33d& 
     if (skip) continue;
     const cv::Vec3d pc = r * cv::Vec3d(l.position_m.x, l.position_m.y, 0) + t;
     const cv::Vec3d uv = thesis_k() * pc;
-    out.push_back(detect::Target{{uv[0] / uv[2], uv[1] / uv[2]}, 12, 220, {}});
+    out.push_back(detect::Target{{uv[0] / uv[2], uv[1] / uv[2]}, 12, {}, 220});
   }
   return out;
 }

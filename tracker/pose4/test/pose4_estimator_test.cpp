@@ -26,7 +26,7 @@ class EstimatorTest : public ::testing::Test {
                                            std::uint8_t peak_a = 200, int area_b = 20,
                                            std::uint8_t peak_b = 200) {
     const auto [a, b] = project_device(cam, kB, pos, roll, 0.0);
-    return {detect::Target{a, area_a, peak_a, {}}, detect::Target{b, area_b, peak_b, {}}};
+    return {detect::Target{a, area_a, {}, peak_a}, detect::Target{b, area_b, {}, peak_b}};
   }
 };
 
@@ -101,7 +101,7 @@ TEST_F(EstimatorTest, LostWithFewerThanTwoLeds) {
 TEST_F(EstimatorTest, LostWithAThirdLookAlikeLed) {
   const Pose4Estimator est(model, Device4{});
   auto spots = device_spots({0, 0, 1}, 0);
-  spots.push_back(detect::Target{spots[1].centre + cv::Point2d(0, 60), 20, 200, {}});
+  spots.push_back(detect::Target{spots[1].centre + cv::Point2d(0, 60), 20, {}, 200});
   const Result r = est.estimate(spots);
   EXPECT_FALSE(r.tracking());
   EXPECT_EQ(r.reason, LostReason::TooManyLeds);
@@ -111,8 +111,8 @@ TEST_F(EstimatorTest, LostWithAThirdLookAlikeLed) {
 TEST_F(EstimatorTest, IgnoresADistractorThatCannotBeAnLed) {
   const Pose4Estimator est(model, Device4{});
   auto spots = device_spots({0.1, 0.05, 1}, 0.2);
-  spots.push_back(detect::Target{{500, 400}, 900, 255, {}});  // a lamp: 45x the LEDs' area
-  spots.push_back(detect::Target{{20, 20}, 20, 40, {}});      // a dim reflection: 5x dimmer
+  spots.push_back(detect::Target{{500, 400}, 900, {}, 255});  // a lamp: 45x the LEDs' area
+  spots.push_back(detect::Target{{20, 20}, 20, {}, 40});      // a dim reflection: 5x dimmer
   const Result r = est.estimate(spots);
   ASSERT_TRUE(r.tracking());
   EXPECT_EQ(r.quality.plausible_leds, 2);
@@ -127,7 +127,7 @@ TEST_F(EstimatorTest, PairOutsideTheDepthRangeIsNotTheDevice) {
   EXPECT_TRUE(est.estimate(device_spots({0, 0, 2.9}, 0)).tracking());
   EXPECT_EQ(est.estimate(device_spots({0, 0, 3.2}, 0)).reason, LostReason::TooFewLeds);
   // Two spots 600 px apart would put the device at 16 cm; 5 px apart at 19 m.
-  const std::vector<detect::Target> far{{{300, 200}, 20, 200, {}}, {{305, 200}, 20, 200, {}}};
+  const std::vector<detect::Target> far{{{300, 200}, 20, {}, 200}, {{305, 200}, 20, {}, 200}};
   EXPECT_FALSE(est.estimate(far).tracking());
 }
 
@@ -148,7 +148,7 @@ TEST_F(EstimatorTest, KnownLedSizeRevealsTilt) {
   const Pose4Estimator est(model, dev);
   for (double yaw_deg : {0.0, 30.0, 50.0}) {
     const auto [a, b] = project_device(cam, kB, {0, 0, 1.0}, 0.0, yaw_deg * kDeg);
-    const std::vector<detect::Target> spots{{a, kArea, 200, {}}, {b, kArea, 200, {}}};
+    const std::vector<detect::Target> spots{{a, kArea, {}, 200}, {b, kArea, {}, 200}};
     const Result r = est.estimate(spots);
     ASSERT_TRUE(r.tracking());
     ASSERT_TRUE(r.quality.tilt_from_size_rad);

@@ -12,8 +12,8 @@ struct Target {
   // A refinement (windowed centroid, spot fit) may replace the detector's centre.
   cv::Point2d centre;
   int area{0};           // pixels above the threshold
-  std::uint8_t peak{0};  // brightest pixel value of the target (DN)
   cv::Rect bbox;         // of the pixels above the threshold, in full-image coordinates
+  std::uint8_t peak{0};  // brightest pixel value of the target (DN)
 };
 
 }  // namespace vg::detect
