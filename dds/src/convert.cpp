@@ -190,6 +190,9 @@ record::ScreenSample from_wire(const vg_msg_Screen& w) {
   s.camera_height = to_int(w.camera_height);
   s.screen_width = to_int(w.screen_width);
   s.screen_height = to_int(w.screen_height);
+  if (s.camera_width == 0 || s.camera_height == 0) {
+    throw record::InvalidSample("camera_size", "0 x 0: a tracker always sends its camera's size");
+  }
   return checked(std::move(s));
 }
 

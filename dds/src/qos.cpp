@@ -12,13 +12,13 @@ QosProfile profile_for(TopicKind kind) noexcept {
     case TopicKind::Pose6:
     case TopicKind::Pose4:
     case TopicKind::Cursor:
-      return {R::BestEffort, D::Volatile, 1, kStreamLivelinessLease};
+      return {R::BestEffort, D::Volatile, 1, kStreamLivelinessLease, std::nullopt};
     case TopicKind::Trigger:
-      return {R::Reliable, D::Volatile, 8, std::nullopt};
+      return {R::Reliable, D::Volatile, 8, std::nullopt, std::nullopt};
     case TopicKind::Screen:
-      return {R::Reliable, D::TransientLocal, 1, std::nullopt};
+      return {R::Reliable, D::TransientLocal, 1, std::nullopt, std::nullopt};
     case TopicKind::Status:
-      return {R::Reliable, D::Volatile, 1, std::nullopt};
+      return {R::Reliable, D::Volatile, 1, std::nullopt, std::nullopt};
   }
   return {};
 }
@@ -26,6 +26,7 @@ QosProfile profile_for(TopicKind kind) noexcept {
 QosProfile reader_profile_for(TopicKind kind) noexcept {
   QosProfile p = profile_for(kind);
   p.liveliness_lease.reset();
+  p.max_instances = kMaxReaderInstances;
   return p;
 }
 
@@ -62,6 +63,10 @@ Qos::Qos(const QosProfile& p) : qos_(dds_create_qos()) {
   dds_qset_history(qos_, DDS_HISTORY_KEEP_LAST, p.history_depth);
   if (p.liveliness_lease) {
     dds_qset_liveliness(qos_, DDS_LIVELINESS_AUTOMATIC, DDS_MSECS(p.liveliness_lease->count()));
+  }
+  if (p.max_instances) {
+    dds_qset_resource_limits(qos_, *p.max_instances * p.history_depth, *p.max_instances,
+                             p.history_depth);
   }
 }
 

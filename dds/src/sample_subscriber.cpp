@@ -82,6 +82,16 @@ std::uint64_t SampleSubscriber::rejected() const noexcept {
   return readers_->rejected.load(std::memory_order_relaxed);
 }
 
+std::uint64_t SampleSubscriber::refused_over_instance_limit() const {
+  std::uint64_t total = 0;
+  std::apply(
+      [&](const auto&... slot) {
+        ((total += slot ? slot->sample_rejected().total_count : 0), ...);
+      },
+      readers_->all);
+  return total;
+}
+
 LivelinessChanged SampleSubscriber::liveliness(TopicKind kind) const {
   LivelinessChanged out;
   detail::visit_slot(readers_->all, kind, [&](auto& slot) {

@@ -200,4 +200,11 @@ MatchStatus UntypedReader::subscription_matched() const {
   return {st.current_count, st.current_count_change, st.total_count};
 }
 
+SampleRejected UntypedReader::sample_rejected() const {
+  dds_sample_rejected_status_t st{};
+  check(dds_get_sample_rejected_status(reader_.get(), &st),
+        "dds_get_sample_rejected_status(" + topic_name_ + ")");
+  return {st.total_count, st.total_count_change};
+}
+
 }  // namespace vg::dds

@@ -93,6 +93,25 @@ TEST(Convert, DeviceIdMustFitTheKey) {
   EXPECT_EQ(std::strlen(to_wire(s).device_id), 64u);
 }
 
+// A tracker always knows its camera's size; a peer's screen sample without one is refused.
+TEST(Convert, AScreenSampleFromTheWireNeedsACameraSize) {
+  record::ScreenSample sc;
+  sc.header = {"laser", 9, 90, 91};
+  sc.homography = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+  sc.camera_width = 640;
+  sc.camera_height = 480;
+  vg_msg_Screen w = to_wire(sc);
+  EXPECT_NO_THROW(from_wire(w));
+  w.camera_width = 0;
+  w.camera_height = 0;
+  try {
+    from_wire(w);
+    ADD_FAILURE() << "a 0 x 0 camera was accepted";
+  } catch (const record::InvalidSample& e) {
+    EXPECT_EQ(e.field(), "camera_size");
+  }
+}
+
 TEST(Convert, OtherTopicsBothWays) {
   record::CursorSample c{
       {"laser", 5, 50, 60}, true, std::array<double, 2>{512, 384}, std::array<double, 2>{0.5, 0.5}};
@@ -107,7 +126,7 @@ TEST(Convert, OtherTopicsBothWays) {
   record::ScreenSample sc;
   sc.header = {"laser", 9, 90, 91};
   sc.corners_px = {{{1, 2}, {3, 4}, {5, 6}, {7, 8}}};
-  sc.homography = {1, 2, 3, 4, 5, 6, 7, 8, 9};
+  sc.homography = {1, 2, 3, 4, 5, 6, 7, 8, 10};
   sc.camera_width = 640;
   sc.camera_height = 480;
   const auto sw = to_wire(sc);

@@ -11,6 +11,10 @@
 //                                project's best-effort pose writers do not offer
 //   vg_dds_test_peer screen D    publish one screen calibration of device D, print
 //                                "published", then stay alive
+//   vg_dds_test_peer flood-ids N  once a pose6 reader matched, publish one tracking pose6
+//                                sample for each of N distinct device ids (flood-0, flood-1,
+//                                ...), print "flooded", then stay alive with the writer (and so
+//                                its instances) registered
 // Every mode ends by itself after 30 s so that a crashed test leaves no process behind.
 #include <chrono>
 #include <cstdio>
@@ -87,6 +91,29 @@ int publish(const Participant& p, const std::string& device) {
   return 0;
 }
 
+int flood_ids(const Participant& p, long count) {
+  SamplePublisher pub(p);
+  vg::record::Pose6Sample s;
+  s.state = vg::record::TrackingState::Tracking;
+  s.position_m = std::array<double, 3>{0, 0, 0.5};
+  s.quaternion_wxyz = std::array<double, 4>{1, 0, 0, 0};
+  s.euler_deg = std::array<double, 3>{0, 0, 0};
+  s.leds = 5;
+  if (!pub.wait_for_readers(TopicKind::Pose6, 1, 10s)) return 1;
+  for (long i = 0; i < count; ++i) {
+    s.header.device = "flood-" + std::to_string(i);
+    s.header.frame = i;
+    s.header.capture_ns = vg::monotonic_now_ns();
+    pub.publish(s);
+    // Best effort: paced so that loopback's socket buffers do not drop most of the flood.
+    if (i % 500 == 499) std::this_thread::sleep_for(2ms);
+  }
+  std::printf("flooded\n");
+  std::fflush(stdout);
+  std::this_thread::sleep_for(kMaxLife);
+  return 0;
+}
+
 int screen_volatile(const Participant& p, const std::string& device) {
   QosProfile qos = profile_for(TopicKind::Screen);
   qos.durability = QosProfile::Durability::Volatile;
@@ -137,9 +164,10 @@ int main(int argc, char** argv) {
     if (mode == "screen") return screen(p, device);
     if (mode == "screen-volatile") return screen_volatile(p, device);
     if (mode == "read-reliable") return read_reliable(p);
+    if (mode == "flood-ids") return flood_ids(p, std::stol(device));
     std::fprintf(stderr,
                  "usage: %s echo | publish DEVICE | publish-no-lease DEVICE | screen DEVICE | "
-                 "screen-volatile DEVICE | read-reliable\n",
+                 "screen-volatile DEVICE | read-reliable | flood-ids N\n",
                  argv[0]);
     return 2;
   } catch (const std::exception& e) {

@@ -57,7 +57,7 @@ TEST(QosProfiles, ReadersRequestWhatTheWritersOfferExceptALease) {
 // last 1, automatic liveliness with an infinite lease) satisfies every reader of the project.
 TEST(QosProfiles, ADefaultQosWriterMatchesTheProjectsReaders) {
   Participant p(test::test_domain());
-  const QosProfile vendor_default{R::Reliable, D::TransientLocal, 1, std::nullopt};
+  const QosProfile vendor_default{R::Reliable, D::TransientLocal, 1, std::nullopt, std::nullopt};
   Reader<vg_msg_Pose6> pose_reader(p);
   Reader<vg_msg_Screen> screen_reader(p);
   Writer<vg_msg_Pose6> pose_writer(p, vendor_default);

@@ -1,6 +1,7 @@
 // DDS between two processes on loopback: this test and vg_dds_test_peer (spawned).
 #include <chrono>
 #include <cstring>
+#include <fstream>
 #include <set>
 #include <string>
 #include <thread>
@@ -165,6 +166,61 @@ TEST(TwoProcesses, AKilledWriterMarksOnlyItsOwnDevicesGone) {
   EXPECT_GT(left_after_kill, 5u);
   std::printf("device 'right' reported gone %.0f ms after SIGKILL; 'left' kept publishing\n",
               std::chrono::duration<double, std::milli>(noticed_after).count());
+}
+
+long resident_kb() {
+  std::ifstream status("/proc/self/status");
+  std::string key;
+  while (status >> key) {
+    if (key == "VmRSS:") {
+      long kb = 0;
+      status >> kb;
+      return kb;
+    }
+    std::getline(status, key);
+  }
+  return -1;
+}
+
+// A peer that invents device ids (docs/reliability.md, DDS peers): the reader holds at most
+// kMaxReaderInstances of them, counts the samples it refuses, and frees them when the peer goes.
+TEST(TwoProcesses, APeerInventingDeviceIdsIsBoundedAndItsIdsAreFreedWhenItGoes) {
+  constexpr long kIds = 50'000;  // unbounded, the reader would grow by about 35 MB
+  Participant p(test::test_domain());
+  SampleSubscriber sub(p, {TopicKind::Pose6});
+  const long rss_before = resident_kb();
+  auto flood = spawn_peer({"flood-ids", std::to_string(kIds)});
+  std::set<std::string> seen;
+  std::vector<SampleSubscriber::DeviceGone> gone;
+  const auto take = [&] {
+    sub.wait(20ms);
+    for (const auto& s : sub.take_all(gone))
+      seen.insert(std::get<record::Pose6Sample>(s).header.device);
+  };
+  ASSERT_EQ(flood.read_line(), std::optional<std::string>("flooded"));
+  for (const auto until = Clock::now() + 500ms; Clock::now() < until;) take();
+  const long grown_kb = resident_kb() - rss_before;
+  const std::uint64_t refused = sub.refused_over_instance_limit();
+  EXPECT_LE(seen.size(), static_cast<std::size_t>(kMaxReaderInstances));
+  EXPECT_GT(seen.size(), 0u);
+  EXPECT_GE(refused + seen.size(), static_cast<std::uint64_t>(kIds) / 2)
+      << "most of the flood should have reached the reader and been counted";
+  EXPECT_LT(grown_kb, 8 * 1024);
+
+  // The peer goes: its ids are reported gone once each, and a new device gets in again.
+  flood.kill(SIGKILL);
+  flood.wait();
+  auto legit = spawn_peer({"publish", "legit"});
+  for (const auto deadline = Clock::now() + 10s; !seen.count("legit") && Clock::now() < deadline;)
+    take();
+  EXPECT_TRUE(seen.count("legit")) << "a new device after the flood never got in";
+  std::set<std::string> gone_ids;
+  for (const auto& g : gone) gone_ids.insert(g.device);
+  EXPECT_EQ(gone_ids.size(), gone.size()) << "a device reported gone twice";
+  EXPECT_GE(gone.size(), seen.size() - 1);  // every flood id the reader held (not "legit")
+  std::printf("%ld invented ids: %zu held, %llu samples refused, reader grew %ld kB; %zu gone\n",
+              kIds, seen.size() - 1, static_cast<unsigned long long>(refused), grown_kb,
+              gone.size());
 }
 
 // A writer that offers no lease (another vendor's default) is noticed gone when its

@@ -1,7 +1,11 @@
 #include "vg/record/validate.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
 #include <string>
+#include <string_view>
 #include <type_traits>
 
 namespace vg::record {
@@ -22,13 +26,46 @@ void check_finite(const std::array<double, N>& a, const char* field, double max_
   for (double v : a) check_finite(v, field, max_abs);
 }
 
+// Bytes of the UTF-8 sequence that starts with `lead`; 0 if no sequence starts with it.
+std::size_t utf8_length(unsigned char lead) {
+  if (lead < 0x80) return 1;
+  if ((lead >> 5) == 0x6) return 2;
+  if ((lead >> 4) == 0xE) return 3;
+  if ((lead >> 3) == 0x1E) return 4;
+  return 0;
+}
+
+// Text that reaches terminals, overlays and file names: UTF-8 without control characters (C0,
+// DEL and C1, which terminals take for escape sequences).
+void check_text(std::string_view text, const char* field) {
+  std::size_t i = 0;
+  while (i < text.size()) {
+    const auto lead = static_cast<unsigned char>(text[i]);
+    const std::size_t length = utf8_length(lead);
+    require(length > 0 && i + length <= text.size(), field, "not UTF-8 text");
+    std::uint32_t code = length == 1 ? lead : lead & (0x7F >> length);
+    for (std::size_t k = 1; k < length; ++k) {
+      const auto next = static_cast<unsigned char>(text[i + k]);
+      require((next & 0xC0) == 0x80, field, "not UTF-8 text");
+      code = (code << 6) | (next & 0x3F);
+    }
+    constexpr std::uint32_t kSmallest[] = {0, 0, 0x80, 0x800, 0x10000};
+    require(code >= kSmallest[length] && code <= 0x10FFFF && (code < 0xD800 || code > 0xDFFF),
+            field, "not UTF-8 text");
+    if (code < 0x20 || (code >= 0x7F && code <= 0x9F)) {
+      char name[8];
+      std::snprintf(name, sizeof name, "%04X", static_cast<unsigned>(code));
+      require(false, field, std::string("a control character (U+") + name + ") in the text");
+    }
+    i += length;
+  }
+}
+
 void check_header(const SampleHeader& h) {
   require(!h.device.empty(), "device", "empty device id");
   require(h.device.size() <= kMaxDeviceIdLength, "device",
           "device id longer than " + std::to_string(kMaxDeviceIdLength) + " characters");
-  for (char c : h.device) {
-    require(static_cast<unsigned char>(c) >= 0x20, "device", "control character in device id");
-  }
+  check_text(h.device, "device");
   require(h.frame >= 0, "frame", "negative frame index");
   require(h.capture_ns >= 0, "stamp_ns", "negative capture stamp");
   require(h.publish_ns >= 0, "publish_ns", "negative publish stamp");
@@ -107,9 +144,25 @@ void validate(const ScreenSample& s) {
     any_nonzero = any_nonzero || h != 0.0;
   }
   require(any_nonzero, "homography", "all zero");
-  require(s.camera_width >= 0 && s.camera_height >= 0 && s.camera_width <= 100000 &&
-              s.camera_height <= 100000,
-          "camera_size", "not in 0..100000");
+  const auto& h = s.homography;
+  const double det = h[0] * (h[4] * h[8] - h[5] * h[7]) - h[1] * (h[3] * h[8] - h[5] * h[6]) +
+                     h[2] * (h[3] * h[7] - h[4] * h[6]);
+  double scale = 0;
+  for (double v : h) scale = std::max(scale, std::fabs(v));
+  require(std::fabs(det) > 1e-12 * scale * scale * scale, "homography",
+          "singular (it maps the camera image onto a line or a point)");
+  // 0 x 0: not known (a JSONL record may leave camera_size out); DDS samples always carry it.
+  const bool unknown = s.camera_width == 0 && s.camera_height == 0;
+  require(unknown || (s.camera_width >= 1 && s.camera_height >= 1 && s.camera_width <= 100000 &&
+                      s.camera_height <= 100000),
+          "camera_size", "not in 1..100000 (or 0 x 0 when not known)");
+  if (!unknown) {
+    for (const auto& c : s.corners_px) {
+      require(c[0] >= -s.camera_width && c[0] <= 2.0 * s.camera_width && c[1] >= -s.camera_height &&
+                  c[1] <= 2.0 * s.camera_height,
+              "corners_px", "a corner further than one image size outside the camera image");
+    }
+  }
   require(s.screen_width > 0 && s.screen_height > 0 && s.screen_width <= 100000 &&
               s.screen_height <= 100000,
           "screen_size", "not in 1..100000");
@@ -126,6 +179,7 @@ void validate(const StatusSample& s) {
   rate(s.processing_us, "processing_us");
   rate(s.latency_us, "latency_us");
   require(s.message.size() <= 256, "message", "longer than 256 characters");
+  check_text(s.message, "message");
 }
 
 void validate(const Sample& sample) {

@@ -58,9 +58,56 @@ TEST(Validate, ScreenNeedsAHomographyAndAScreen) {
   s.header.device = "laser";
   EXPECT_EQ(field_of_failure(s), "homography");
   s.homography = {1, 0, 0, 0, 1, 0, 0, 0, 1};
-  EXPECT_EQ(field_of_failure(s), "");
+  EXPECT_EQ(field_of_failure(s), "");  // camera size 0 x 0: not known
   s.screen_width = 0;
   EXPECT_EQ(field_of_failure(s), "screen_size");
+}
+
+TEST(Validate, ScreenCameraSizeCornersAndHomographyMustMakeSense) {
+  ScreenSample s;
+  s.header.device = "laser";
+  s.homography = {1.7, 0.01, -17, 0.02, 1.6, -32, 1e-5, 2e-5, 1};
+  s.corners_px = {{{10, 20}, {600, 22}, {610, 470}, {12, 460}}};
+  s.camera_width = 640;
+  s.camera_height = 480;
+  EXPECT_EQ(field_of_failure(s), "");
+  s.camera_height = 0;  // one side known, the other not
+  EXPECT_EQ(field_of_failure(s), "camera_size");
+  s.camera_height = 480;
+  s.corners_px[2] = {1e5, 470};
+  EXPECT_EQ(field_of_failure(s), "corners_px");
+  s.corners_px[2] = {610, 470};
+  s.homography = {1, 2, 3, 2, 4, 6, 0, 0, 1};  // rank 2: the image onto a line
+  EXPECT_EQ(field_of_failure(s), "homography");
+  s.homography = {1e-9, 0, 0, 0, 1e-9, 0, 0, 0, 1e-9};  // tiny but regular: a scale
+  EXPECT_EQ(field_of_failure(s), "");
+}
+
+TEST(Validate, TextIsUtf8WithoutControlCharacters) {
+  StatusSample st;
+  st.header.device = "mouse6d";
+  st.message =
+      "camera lost: /dev/video0, r\xc3\xa9"
+      "essai";  // UTF-8 is fine
+  EXPECT_EQ(field_of_failure(st), "");
+  for (const char* bad : {"\x1b[2J\x1b[Hwiped", "bell\a", "del\x7f",
+                          "c1 \xc2\x9b"
+                          "31m",
+                          "lone \xc3", "overlong \xc0\xaf", "surrogate \xed\xa0\x80"}) {
+    st.message = bad;
+    EXPECT_EQ(field_of_failure(st), "message") << bad;
+  }
+  st.message = "\x1b[31m";
+  try {
+    validate(st);
+  } catch (const InvalidSample& e) {
+    EXPECT_EQ(e.reason(), "a control character (U+001B) in the text");
+  }
+  auto pose = tracking_pose4();
+  pose.header.device = "mouse\x1b]0;owned\x07";
+  EXPECT_EQ(field_of_failure(pose), "device");
+  pose.header.device = "souris-\xc3\xa9";
+  EXPECT_EQ(field_of_failure(pose), "");
 }
 
 TEST(Validate, NamesAndTopics) {

@@ -124,6 +124,10 @@ int main(int argc, char** argv) {
   const long long printed = echo(*subscriber, qos, o);
   std::cerr << "vg-echo: " << printed << " samples";
   if (subscriber->rejected()) std::cerr << ", " << subscriber->rejected() << " invalid dropped";
+  if (const auto over = subscriber->refused_over_instance_limit()) {
+    std::cerr << ", " << over << " of new devices refused (at most " << vg::dds::kMaxReaderInstances
+              << " devices a topic)";
+  }
   const auto& mismatched = qos.names();
   for (std::size_t i = 0; i < mismatched.size(); ++i)
     std::cerr << (i == 0 ? "; incompatible QoS (writers not matched): " : ", ") << mismatched[i];

@@ -19,6 +19,7 @@ struct TrackerListener::Dds {
   dds::Participant participant;
   dds::SampleSubscriber subscriber;
   std::uint64_t rejected_before{0};  // of earlier runs
+  std::uint64_t over_limit_before{0};
 };
 
 TrackerListener::TrackerListener(InputQueue& queue) : queue_(queue) {}
@@ -29,6 +30,7 @@ void TrackerListener::start(int domain) {
   if (running_.load()) return;
   auto dds = std::make_unique<Dds>(domain);  // throws before anything changes
   dds->rejected_before = rejected_.load();
+  dds->over_limit_before = over_limit_.load();
   dds_ = std::move(dds);
   running_ = true;
   thread_ = std::thread([this] { listen(); });
@@ -58,6 +60,7 @@ void TrackerListener::listen() {
       }
     }
     rejected_.store(dds_->rejected_before + dds_->subscriber.rejected());
+    over_limit_.store(dds_->over_limit_before + dds_->subscriber.refused_over_instance_limit());
     for (const auto& m : dds_->participant.take_qos_mismatches()) {
       const std::string text = dds::describe(m);
       std::cerr << "vg-plugin: DDS: " << text << '\n';

@@ -15,6 +15,7 @@
 #include <vtkRenderer.h>
 #include <vtkTransform.h>
 
+#include "vg/dds/qos.hpp"
 #include "vg/input/device_health.hpp"
 #include "vg/input/sample_filter.hpp"
 #include "vg/scene/scene_loader.hpp"
@@ -45,7 +46,8 @@ struct vgInteractorStyleTracker::Internals {
   vtkNew<vgStatusOverlay> overlay;
   std::map<std::string, vg::input::DeviceHealth> health;  // by role
   std::map<std::string, bool> wasLost;                    // by role
-  std::map<std::string, std::string> statusMessages;      // by device
+  // By device, only of the devices that play a role: a peer inventing device ids cannot grow it.
+  std::map<std::string, std::string> statusMessages;
   bool added{false};
 
   const std::string& device(const vg::scene::Interaction& in, const std::string& role) const {
@@ -67,7 +69,7 @@ struct vgInteractorStyleTracker::Internals {
   void ApplyTrigger(vgInteractorStyleTracker& style, const vg::record::TriggerSample& tr);
   void ApplyCursor(const vg::scene::Roles& roles, const vg::record::CursorSample& c,
                    Clock::time_point now);
-  void ApplyStatus(const vg::record::StatusSample& st);
+  void ApplyStatus(const vg::scene::Interaction& interaction, const vg::record::StatusSample& st);
   // The roles whose devices' tracker has gone are lost.
   void ApplyGoneTrackers(const vg::scene::Interaction& interaction);
   // Lost and resumed roles: hold the last state, show it. Returns how many roles changed.
@@ -318,7 +320,12 @@ void vgInteractorStyleTracker::Internals::ApplyCursor(const vg::scene::Roles& ro
   this->laser->OnCursor(c.visible && c.screen_px.has_value(), px[0], px[1], c.header.capture_ns);
 }
 
-void vgInteractorStyleTracker::Internals::ApplyStatus(const vg::record::StatusSample& st) {
+void vgInteractorStyleTracker::Internals::ApplyStatus(const vg::scene::Interaction& interaction,
+                                                      const vg::record::StatusSample& st) {
+  bool plays_a_role = false;
+  for (const char* role : kRoles)
+    plays_a_role |= this->device(interaction, role) == st.header.device;
+  if (!plays_a_role) return;
   std::ostringstream msg;
   msg << vg::to_string(st.state);
   if (st.algorithm_rate_hz > 0) msg << ", " << static_cast<int>(st.algorithm_rate_hz) << " Hz";
@@ -342,7 +349,7 @@ void vgInteractorStyleTracker::Internals::Apply(vgInteractorStyleTracker& style,
     if (s->header.device == roles.laser)
       this->laser->OnScreenCalibration(s->screen_width, s->screen_height);
   } else if (const auto* st = std::get_if<vg::record::StatusSample>(&sample)) {
-    this->ApplyStatus(*st);
+    this->ApplyStatus(style.Interaction, *st);
   }
 }
 
@@ -428,6 +435,10 @@ std::string vgInteractorStyleTracker::GetStatusText() const {
   out << "samples " << stats.accepted << ", dropped " << stats.dropped;
   if (stats.dropped > 0) out << " (last: " << stats.last_drop_reason << ")";
   if (!stats.qos_problem.empty()) out << "\nDDS: " << stats.qos_problem;
+  if (stats.over_device_limit > 0) {
+    out << "\nDDS: " << stats.over_device_limit << " samples of new devices refused (at most "
+        << vg::dds::kMaxReaderInstances << " devices a topic)";
+  }
   return out.str();
 }
 

@@ -67,6 +67,7 @@ vgTrackerInputStats vgTrackerInputSource::GetStats() const {
   s.last_drop_reason = c.last_drop_reason;
   if (rejected > 0 && s.last_drop_reason.empty()) s.last_drop_reason = "rejected by the DDS layer";
   s.qos_problem = this->Internal->listener.qos_problem();
+  s.over_device_limit = this->Internal->listener.over_device_limit();
   return s;
 }
 

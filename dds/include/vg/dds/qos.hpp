@@ -16,6 +16,13 @@ enum class TopicKind { Pose6, Pose4, Trigger, Cursor, Screen, Status };
 // this time (the reader follows the writer's lease, whatever lease it requests itself).
 inline constexpr std::chrono::milliseconds kStreamLivelinessLease{500};
 
+// The device ids (DDS instances) one reader holds at a time, per topic. A room has a few
+// trackers of a few devices each; the bound keeps a reader's memory at a few hundred kB against
+// a peer that invents ids (each instance costs the reader about 700 bytes). Samples of a new id
+// beyond it are refused by DDS and counted (UntypedReader::sample_rejected()); the ids of a
+// writer that leaves or loses its lease are freed once taken.
+inline constexpr int kMaxReaderInstances = 256;
+
 struct QosProfile {
   enum class Reliability { BestEffort, Reliable };
   enum class Durability { Volatile, TransientLocal };
@@ -24,6 +31,9 @@ struct QosProfile {
   int history_depth{1};  // keep last N
   // Automatic liveliness with this lease; nullopt = the DDS default (infinite).
   std::optional<std::chrono::milliseconds> liveliness_lease;
+  // Resource limits: at most this many instances, history_depth samples each; nullopt =
+  // unlimited (the DDS default).
+  std::optional<int> max_instances;
 };
 
 // What the writers offer. pose6/pose4/cursor: best effort, keep last 1, automatic
@@ -32,9 +42,10 @@ struct QosProfile {
 QosProfile profile_for(TopicKind kind) noexcept;
 
 // What the readers request: profile_for(kind) without a liveliness lease (the DDS default,
-// automatic and infinite). A writer offering any lease satisfies it, also another vendor's
-// default writer (Fast DDS offers an infinite lease); the loss of a writer is still noticed
-// after that writer's own lease (kStreamLivelinessLease for the project's writers).
+// automatic and infinite), holding at most kMaxReaderInstances device ids. A writer offering any
+// lease satisfies it, also another vendor's default writer (Fast DDS offers an infinite lease); the
+// loss of a writer is still noticed after that writer's own lease (kStreamLivelinessLease for the
+// project's writers).
 QosProfile reader_profile_for(TopicKind kind) noexcept;
 
 // "vg/pose6", "vg/pose4", "vg/trigger", "vg/cursor", "vg/screen", "vg/status".

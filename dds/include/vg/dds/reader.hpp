@@ -45,11 +45,12 @@ class Reader {
         [&](const void* s, const dds_sample_info_t&) { out.push_back(*static_cast<const T*>(s)); },
         [&](const void* s, const dds_sample_info_t&) {
           const auto& id = static_cast<const T*>(s)->device_id;
-          std::string device(id, strnlen(id, sizeof id));
-          if (std::find(gone_devices.begin(), gone_devices.end(), device) == gone_devices.end()) {
-            gone_devices.push_back(std::move(device));
-          }
+          gone_devices.emplace_back(id, strnlen(id, sizeof id));
         });
+    // One entry per device (a device may have several samples taken): sorted, so that a
+    // writer leaving with thousands of instances costs n log n, not n squared.
+    std::sort(gone_devices.begin(), gone_devices.end());
+    gone_devices.erase(std::unique(gone_devices.begin(), gone_devices.end()), gone_devices.end());
     return out;
   }
 
@@ -94,6 +95,7 @@ class Reader {
     return reader_.requested_incompatible_qos();
   }
   MatchStatus subscription_matched() const { return reader_.subscription_matched(); }
+  SampleRejected sample_rejected() const { return reader_.sample_rejected(); }
   dds_entity_t handle() const noexcept { return reader_.handle(); }
 
  private:

@@ -47,6 +47,9 @@ class SampleSubscriber {
 
   // Wire samples dropped because they failed validation.
   std::uint64_t rejected() const noexcept;
+  // Samples DDS refused because a reader already held kMaxReaderInstances device ids (polled,
+  // all topics together).
+  std::uint64_t refused_over_instance_limit() const;
   // Liveliness of the writers of one subscribed topic (polled; resets the change counts).
   LivelinessChanged liveliness(TopicKind kind) const;
 

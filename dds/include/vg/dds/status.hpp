@@ -27,6 +27,13 @@ struct MatchStatus {
   std::uint32_t total_count{0};
 };
 
+// Samples a reader refused because its resource limits were reached (for the project's
+// readers: a new device id beyond kMaxReaderInstances).
+struct SampleRejected {
+  std::uint32_t total_count{0};
+  std::int32_t total_count_change{0};
+};
+
 // A reader or writer of this process that found a remote endpoint it cannot match because
 // their QoS disagree (Cyclone's requested / offered incompatible QoS status).
 struct QosMismatch {

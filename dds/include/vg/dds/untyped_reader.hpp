@@ -50,6 +50,7 @@ class UntypedReader {
   LivelinessChanged liveliness_changed() const;
   IncompatibleQos requested_incompatible_qos() const;
   MatchStatus subscription_matched() const;
+  SampleRejected sample_rejected() const;
 
   dds_entity_t handle() const noexcept { return reader_.get(); }
   const std::string& topic_name() const noexcept { return topic_name_; }

@@ -31,6 +31,9 @@ class TrackerListener {
   bool running() const noexcept { return running_.load(); }
   // Wire samples the DDS layer refused (NaN, absurd values) since the first start.
   std::uint64_t rejected() const noexcept { return rejected_.load(); }
+  // Samples of new device ids DDS refused since the first start because a topic's reader
+  // already held vg::dds::kMaxReaderInstances ids (a peer inventing ids).
+  std::uint64_t over_device_limit() const noexcept { return over_limit_.load(); }
   // The newest incompatible QoS of a reader (a writer it cannot match: policy, topic, remote;
   // each is also printed on stderr when found); empty when none.
   std::string qos_problem() const;
@@ -43,6 +46,7 @@ class TrackerListener {
   std::thread thread_;
   std::atomic<bool> running_{false};
   std::atomic<std::uint64_t> rejected_{0};
+  std::atomic<std::uint64_t> over_limit_{0};
   mutable std::mutex problem_m_;
   std::string qos_problem_;
 };

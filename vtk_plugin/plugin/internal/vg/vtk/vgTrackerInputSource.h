@@ -26,6 +26,8 @@ struct vgTrackerInputStats {
   std::uint64_t devices_gone{0};  // "tracker gone" notices, per device (DDS instance state)
   std::string last_drop_reason;
   std::string qos_problem;  // the newest incompatible QoS of the DDS readers, if any
+  // Samples of new device ids DDS refused: a reader already held vg::dds::kMaxReaderInstances.
+  std::uint64_t over_device_limit{0};
 };
 
 class vgTrackerInputSource : public vtkObject {
