@@ -1,6 +1,7 @@
 #include "vg/dds/sample_subscriber.hpp"
 
 #include <atomic>
+#include <memory>
 #include <optional>
 #include <tuple>
 
@@ -77,6 +78,15 @@ bool SampleSubscriber::wait(std::chrono::nanoseconds timeout) {
 }
 
 void SampleSubscriber::wake() { readers_->waitset.wake(); }
+
+void SampleSubscriber::on_data_available(std::function<void()> callback) {
+  auto shared = std::make_shared<std::function<void()>>(std::move(callback));
+  std::apply(
+      [&](auto&... slot) {
+        ((slot ? slot->on_data_available([shared] { (*shared)(); }) : void()), ...);
+      },
+      readers_->all);
+}
 
 std::uint64_t SampleSubscriber::rejected() const noexcept {
   return readers_->rejected.load(std::memory_order_relaxed);

@@ -21,6 +21,7 @@
 #include "vg/graph/stop_signals.hpp"
 #include "vg/io/source_error.hpp"
 #include "vg/publish/dds_writer_node.hpp"
+#include "vg/publish/inline_dds_writer.hpp"
 #include "vg/publish/jsonl_recorder_node.hpp"
 #include "video_recorder.hpp"
 
@@ -144,19 +145,18 @@ void add_recorder(graph::NodeManager& manager, const TrackerOptions& o, SharedOu
 const graph::QueueOptions kSamplesQueue{graph::QueueMode::PopEachRequest, 64,
                                         graph::FullPolicy::BlockProducer};
 
-// Where a device's samples go: the DDS writer, the recorder, the status node.
+// Where a device's samples go: DDS (published on the device node's own thread, so a pose
+// leaves without waking another thread), the recorder, the status node.
 void add_sample_outputs(graph::NodeManager& manager, DeviceRun& run, const SharedOutputs& out) {
   const std::string& id = run.options.device_id;
   DeviceNodeBase& node = *run.node;
   if (out.participant) {
-    auto& q = manager.make<graph::QueueBuffer<SampleBatch>>(id + "-dds-queue", kSamplesQueue);
-    auto& writer = manager.make<publish::DdsBatchWriterNode>(
+    auto& writer = manager.make<publish::InlineDdsBatchWriter>(
         id + "-dds", *out.participant,
         std::initializer_list<dds::TopicKind>{dds::TopicKind::Pose6, dds::TopicKind::Pose4,
                                               dds::TopicKind::Trigger, dds::TopicKind::Cursor,
                                               dds::TopicKind::Screen});
-    graph::connect(node.samples, q);
-    graph::connect(q, writer.input);
+    graph::connect(node.samples, writer);
   }
   if (out.record_queue) graph::connect(node.samples, *out.record_queue);
   graph::connect(node.samples, *out.status_queue);

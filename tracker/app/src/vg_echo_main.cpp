@@ -5,10 +5,14 @@
 // 2 bad command line, 5 DDS domain cannot be created.
 #include <algorithm>
 #include <atomic>
+#include <chrono>
+#include <condition_variable>
 #include <csignal>
 #include <cstdio>
 #include <iostream>
+#include <mutex>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -75,19 +79,49 @@ class QosMismatches {
   std::vector<std::string> names_;
 };
 
+// The samples Cyclone's receive thread took, each stamped when it arrived: taken in the
+// DATA_AVAILABLE callback, so received_ns does not include waking the printing thread.
+class Arrivals {
+ public:
+  explicit Arrivals(vg::dds::SampleSubscriber& subscriber) : subscriber_(subscriber) {
+    subscriber_.on_data_available([this] { take(); });
+  }
+  struct Arrival {
+    vg::record::Sample sample;
+    vg::Nanos received_ns;
+  };
+  // Waits up to `timeout` for samples; returns what arrived since the last call, in order.
+  std::vector<Arrival> wait(std::chrono::milliseconds timeout) {
+    std::unique_lock l(m_);
+    cv_.wait_for(l, timeout, [this] { return !pending_.empty(); });
+    return std::exchange(pending_, {});
+  }
+
+ private:
+  void take() {
+    std::lock_guard l(m_);
+    const vg::Nanos received = vg::monotonic_now_ns();
+    for (auto& s : subscriber_.take_all()) pending_.push_back({std::move(s), received});
+    if (!pending_.empty()) cv_.notify_one();
+  }
+  vg::dds::SampleSubscriber& subscriber_;
+  std::mutex m_;
+  std::condition_variable cv_;
+  std::vector<Arrival> pending_;
+};
+
 // Prints what arrives until a signal, --count or --duration; returns the samples printed.
-long long echo(vg::dds::SampleSubscriber& subscriber, QosMismatches& qos, const EchoOptions& o) {
+long long echo(Arrivals& arrivals, QosMismatches& qos, const EchoOptions& o) {
   const vg::Nanos end =
       o.duration > 0 ? vg::monotonic_now_ns() + static_cast<vg::Nanos>(o.duration * 1e9) : 0;
   long long printed = 0;
   while (!g_stop.load() && (o.count == 0 || printed < o.count)) {
     if (end && vg::monotonic_now_ns() >= end) break;
-    subscriber.wait(std::chrono::milliseconds(100));
+    auto got = arrivals.wait(std::chrono::milliseconds(100));
     qos.report();
-    const vg::Nanos received = vg::monotonic_now_ns();
-    for (const auto& sample : subscriber.take_all()) {
-      nlohmann::json j = vg::record::to_json_object(sample);
-      j["received_ns"] = received;
+    for (const auto& a : got) {
+      nlohmann::json j = vg::record::to_json_object(a.sample);
+      j["received_ns"] = a.received_ns;
       std::fputs((j.dump() + "\n").c_str(), stdout);
       ++printed;
       if (o.count && printed >= o.count) break;
@@ -121,7 +155,8 @@ int main(int argc, char** argv) {
   std::cerr << "vg-echo: listening on domain " << participant->domain_id() << " (" << topic_list()
             << ")\n";
   QosMismatches qos(*participant);
-  const long long printed = echo(*subscriber, qos, o);
+  Arrivals arrivals(*subscriber);
+  const long long printed = echo(arrivals, qos, o);
   std::cerr << "vg-echo: " << printed << " samples";
   if (subscriber->rejected()) std::cerr << ", " << subscriber->rejected() << " invalid dropped";
   if (const auto over = subscriber->refused_over_instance_limit()) {
@@ -132,5 +167,6 @@ int main(int argc, char** argv) {
   for (std::size_t i = 0; i < mismatched.size(); ++i)
     std::cerr << (i == 0 ? "; incompatible QoS (writers not matched): " : ", ") << mismatched[i];
   std::cerr << '\n';
+  subscriber.reset();  // no more callbacks into `arrivals` from here
   return (o.count && printed < o.count) ? 3 : 0;
 }

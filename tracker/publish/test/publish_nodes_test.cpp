@@ -11,6 +11,7 @@
 #include "vg/dds/sample_subscriber.hpp"
 #include "vg/graph/queue_buffer.hpp"
 #include "vg/publish/dds_writer_node.hpp"
+#include "vg/publish/inline_dds_writer.hpp"
 #include "vg/publish/jsonl_recorder_node.hpp"
 #include "vg/record/jsonl_reader.hpp"
 
@@ -46,6 +47,34 @@ std::vector<Sample> receive(dds::SampleSubscriber& sub, std::size_t count) {
     for (auto& s : sub.take_all()) got.push_back(std::move(s));
   }
   return got;
+}
+
+// The inline writer publishes inside push(), on the producer's thread: the sample is on the wire
+// when push() returns, with no node thread of its own.
+TEST(InlineDdsWriter, PublishesOnTheProducersThreadAndRefusesNaN) {
+  dds::Participant p(test_domain());
+  dds::SampleSubscriber sub(p, {dds::TopicKind::Trigger, dds::TopicKind::Pose6});
+  InlineDdsBatchWriter writer("dds", p, {dds::TopicKind::Trigger, dds::TopicKind::Pose6});
+  EXPECT_THROW(writer.connect_reader(), std::logic_error);
+  const auto deadline = std::chrono::steady_clock::now() + 5s;
+  while ((writer.matched(dds::TopicKind::Trigger).current_count == 0 ||
+          writer.matched(dds::TopicKind::Pose6).current_count == 0) &&
+         std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(5ms);
+  }
+  writer.add_producer();
+  EXPECT_TRUE(writer.push(SampleBatch{Sample{trigger(1, true)}, Sample{pose(1, 0.1)}}));
+  EXPECT_EQ(writer.counters().published(), 2u);  // already out, before any other thread ran
+  EXPECT_TRUE(writer.push(SampleBatch{Sample{pose(2, NAN)}}));
+  EXPECT_EQ(writer.counters().rejected(), 1u);
+  EXPECT_THAT(writer.counters().last_rejection(), ::testing::HasSubstr("position_m"));
+  writer.close_producer();
+  EXPECT_TRUE(writer.closed());
+  EXPECT_FALSE(writer.push(SampleBatch{Sample{trigger(3, false)}}));  // closed: refused
+  EXPECT_EQ(writer.counters().published(), 2u);
+  const auto got = receive(sub, 2);
+  ASSERT_EQ(got.size(), 2u);
+  EXPECT_TRUE(sub.take_all().empty());  // neither the NaN pose nor the late trigger was sent
 }
 
 TEST(DdsWriterNode, PublishesWhatTheGraphFeedsItAndRefusesNaN) {

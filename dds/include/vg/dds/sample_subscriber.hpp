@@ -3,6 +3,7 @@
 // that fail validation (NaN, absurd values) are dropped and counted, never passed on.
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <initializer_list>
 #include <memory>
 #include <string>
@@ -44,6 +45,12 @@ class SampleSubscriber {
   bool wait(std::chrono::nanoseconds timeout);
   // Thread-safe: makes wait() return now.
   void wake();
+  // Calls `callback` on Cyclone's receive thread whenever a subscribed topic has data (a
+  // DATA_AVAILABLE listener on every reader, UntypedReader::on_data_available): taking there
+  // hands a sample over without waking a waiting thread. It may call take_all() (serialise
+  // concurrent calls: Cyclone may run it on more than one receive thread); it must not throw or
+  // block. Set it once, before data is expected; it stays until the subscriber is destroyed.
+  void on_data_available(std::function<void()> callback);
 
   // Wire samples dropped because they failed validation.
   std::uint64_t rejected() const noexcept;

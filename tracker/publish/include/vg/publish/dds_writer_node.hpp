@@ -1,17 +1,14 @@
 #pragma once
-// The Vision Graph's DDS output (thesis A.3.2 Writer): publishes every sample it receives on
-// its topic (docs/design.md 5) with the topic's QoS profile, stamping publish_ns when it is 0.
-// An invalid sample (NaN, absurd value) is not published: it is counted (rejected()) and the
-// node goes on; a DDS failure ends the node in state Failed. At a stop it still publishes what
-// is already queued at its input (e.g. the tracker's final status report).
+// The Vision Graph's DDS output (thesis A.3.2 Writer), on its own thread: publishes every
+// sample it receives through a DdsSampleOutput (topic, QoS, publish_ns, invalid samples counted
+// in rejected()); a DDS failure ends the node in state Failed. At a stop it still publishes what
+// is already queued at its input (e.g. the tracker's final status report). InlineDdsWriter does
+// the same on its producer's thread.
 #include <initializer_list>
 #include <string>
 
-#include "vg/dds/participant.hpp"
-#include "vg/dds/qos.hpp"
-#include "vg/dds/sample_publisher.hpp"
 #include "vg/graph/writer.hpp"
-#include "vg/publish/publish_counters.hpp"
+#include "vg/publish/dds_sample_output.hpp"
 #include "vg/publish/sample_batch.hpp"
 
 namespace vg::publish {
@@ -25,20 +22,16 @@ class BasicDdsWriterNode final : public graph::Writer<Item> {
   BasicDdsWriterNode(std::string name, const dds::Participant& participant,
                      std::initializer_list<dds::TopicKind> announce = {});
 
-  const PublishCounters& counters() const noexcept { return counters_; }
+  const PublishCounters& counters() const noexcept { return output_.counters(); }
   // Subscribers matched on one topic (0 for a topic not written yet).
-  dds::MatchStatus matched(dds::TopicKind kind) const {
-    return publisher_.publication_matched(kind);
-  }
+  dds::MatchStatus matched(dds::TopicKind kind) const { return output_.matched(kind); }
 
  protected:
   void write(const Item& item) override;
   void flush() override;
 
  private:
-  void publish_one(const record::Sample& sample);
-  dds::SamplePublisher publisher_;
-  PublishCounters counters_;
+  DdsSampleOutput output_;
 };
 
 using DdsWriterNode = BasicDdsWriterNode<record::Sample>;
