@@ -73,3 +73,27 @@ function(vg_add_bench name)
   target_link_libraries(${name} PRIVATE ${A_LIBS} benchmark::benchmark)
   vg_set_warnings(${name})
 endfunction()
+
+# vg_add_fuzz(name SOURCES ... LIBS ... [COVER targets...]): a libFuzzer target, built only
+# with VG_BUILD_FUZZ and clang (scripts/fuzz-smoke.sh). COVER: the project libraries whose own
+# code libFuzzer should see the coverage of (compiled with -fsanitize=fuzzer-no-link).
+function(vg_add_fuzz name)
+  cmake_parse_arguments(A "" "" "SOURCES;LIBS;COVER" ${ARGN})
+  if(NOT VG_BUILD_FUZZ)
+    return()
+  endif()
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(STATUS "${name}: VG_BUILD_FUZZ needs clang; skipped with ${CMAKE_CXX_COMPILER_ID}")
+    return()
+  endif()
+  foreach(lib ${A_COVER})
+    target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link)
+  endforeach()
+  add_executable(${name} ${A_SOURCES})
+  target_link_libraries(${name} PRIVATE ${A_LIBS})
+  # Helpers every fuzz target may use (vg/fuzzing/*.hpp), header-only.
+  target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/tests/fuzz_support)
+  target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer,address)
+  vg_set_warnings(${name})
+endfunction()

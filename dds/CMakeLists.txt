@@ -20,3 +20,6 @@ if(VG_BUILD_TESTS)
   add_subdirectory(test)
 endif()
 
+
+# libFuzzer target of from_wire and validate on CDR bodies (scripts/fuzz-smoke.sh).
+vg_add_fuzz(vg_dds_wire_fuzz SOURCES fuzz/wire_fuzz.cpp LIBS vg_dds vg_record COVER vg_dds)

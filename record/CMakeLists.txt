@@ -6,3 +6,6 @@ vg_add_library(vg_record
 if(VG_BUILD_TESTS)
   add_subdirectory(test)
 endif()
+
+# libFuzzer target of the JSONL reader and codec (scripts/fuzz-smoke.sh, docs/reliability.md).
+vg_add_fuzz(vg_jsonl_fuzz SOURCES fuzz/jsonl_fuzz.cpp LIBS vg_record COVER vg_record)

@@ -1,14 +1,19 @@
 #!/bin/sh
 # Builds the fuzz targets with clang (libFuzzer + AddressSanitizer + UBSan) in their own build
-# dir and runs each briefly: the detectors, the scene loader and the scenario file. Exits 0 when
-# no crash was found. Called by scripts/test.sh. Configures with VTK found (the scenario file's
-# library sits in vtk_plugin/) but builds the three fuzz targets only, none of VTK's users.
-#   VG_FUZZ_SECONDS  detector run time (default 30)   VG_FUZZ_PARSER_SECONDS  each parser (20)
-#   VG_FUZZ_BUILD_DIR  (default build-fuzz)
+# dir and runs each briefly: the detectors, then every parser (scene, scenario, JSONL record,
+# DDS samples, camera file, 4-DOF and 6-DOF device files, config file, image decoding, meshes).
+# Exits 0 when no target found anything. Called by scripts/test.sh. Configures with VTK found
+# (the scenario file's library and the mesh reader sit in vtk_plugin/) but builds the fuzz
+# targets only, none of VTK's users. Seeds are copied from where they lie in the repository
+# (shipped files, and each target's fuzz/seeds/ of test files); docs/reliability.md, "Fuzzing".
+#   VG_FUZZ_SECONDS  detector run time (default 20)   VG_FUZZ_PARSER_SECONDS  each parser (8)
+#   VG_FUZZ_BUILD_DIR  (default build-fuzz)   VG_FUZZ_ONLY  run only the target of this name
+#   VG_FUZZ_RUNS  stop each parser after this many executions instead (the long run)
 set -eu
 cd "$(dirname "$0")/.."
-SECONDS_TO_RUN=${VG_FUZZ_SECONDS:-30}
-PARSER_SECONDS=${VG_FUZZ_PARSER_SECONDS:-20}
+SECONDS_TO_RUN=${VG_FUZZ_SECONDS:-20}
+PARSER_SECONDS=${VG_FUZZ_PARSER_SECONDS:-8}
+ONLY=${VG_FUZZ_ONLY:-}
 BUILD_DIR=${VG_FUZZ_BUILD_DIR:-build-fuzz}
 CC_BIN=$(command -v clang-14 || command -v clang)
 CXX_BIN=$(command -v clang++-14 || command -v clang++)
@@ -18,7 +23,11 @@ cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_C_COMPILER="$CC_BIN" -DCMAKE_CXX_COMPILER="$CXX_BIN" \
   -DVG_BUILD_FUZZ=ON -DVG_BUILD_TESTS=ON -DVG_BUILD_BENCH=OFF -DVG_BUILD_VTK=ON \
   "-DVG_SANITIZER=address;undefined" >"$BUILD_DIR.log" 2>&1 || { tail -30 "$BUILD_DIR.log"; exit 1; }
-cmake --build "$BUILD_DIR" --target vg_detect_fuzz vg_scene_fuzz vg_scenario_fuzz -j "${VG_JOBS:-$(nproc)}" >>"$BUILD_DIR.log" 2>&1 ||
+TARGETS="vg_detect_fuzz vg_scene_fuzz vg_scenario_fuzz vg_jsonl_fuzz vg_dds_wire_fuzz \
+  vg_camera_file_fuzz vg_device4_fuzz vg_pattern_fuzz vg_config_fuzz vg_image_fuzz vg_mesh_fuzz"
+[ -z "$ONLY" ] || TARGETS=$ONLY
+# shellcheck disable=SC2086
+cmake --build "$BUILD_DIR" --target $TARGETS -j "${VG_JOBS:-$(nproc)}" >>"$BUILD_DIR.log" 2>&1 ||
   { tail -30 "$BUILD_DIR.log"; exit 1; }
 
 CORPUS="$BUILD_DIR/fuzz-corpus"
@@ -33,6 +42,7 @@ printf '\040\030\000\144\000\000\010\001\020\020' >"$CORPUS/seed-empty-payload"
 # x86-64 baseline every machine has), so the fallback path is fuzzed too (VG_DETECT_ISA).
 HALF=$(( (SECONDS_TO_RUN + 1) / 2 ))
 for isa in auto sse2; do
+  [ -z "$ONLY" ] || [ "$ONLY" = vg_detect_fuzz ] || break
   echo "fuzz-smoke: running vg_detect_fuzz for ${HALF}s, row scan: $isa"
   if [ "$isa" = auto ]; then unset VG_DETECT_ISA; else export VG_DETECT_ISA="$isa"; fi
   "$BUILD_DIR/tracker/detect/vg_detect_fuzz" -max_total_time="$HALF" -max_len=4096 \
@@ -43,25 +53,88 @@ for isa in auto sse2; do
 done
 unset VG_DETECT_ISA
 
-# The JSON parsers, seeded with the shipped scenes and scenarios, with the formats' keys as a
-# dictionary. Inputs up to 8 KiB (the shipped files are at most 4 KiB).
-fuzz_parser() {  # fuzz_parser NAME BINARY SEED_FILES...
+# The parsers. Inputs that name files are written to a scratch file under TMPDIR: a tmpfs when
+# there is one (rewriting a file on disk costs a flush per input on ext4).
+SCRATCH="$BUILD_DIR/fuzz-tmp"
+[ -d /dev/shm ] && [ -w /dev/shm ] && SCRATCH=/dev/shm/vg-fuzz-$$
+mkdir -p "$SCRATCH"
+trap 'rm -rf "$SCRATCH"' EXIT
+
+# fuzz_parser NAME DICT MAX_LEN [FLAG]: runs $BUILD_DIR/.../NAME on $BUILD_DIR/fuzz-corpus-NAME, which
+# the caller has filled with seeds (DICT "-": none). VG_FUZZ_RUNS given: that many executions,
+# else the time.
+fuzz_parser() {
   name=$1
-  binary=$2
-  shift 2
-  corpus="$BUILD_DIR/fuzz-corpus-$name"
-  mkdir -p "$corpus"
-  cp "$@" "$corpus/"
-  mkdir -p "$BUILD_DIR/fuzz-tmp"  # the scenario target writes its inputs there
-  echo "fuzz-smoke: running $(basename "$binary") for ${PARSER_SECONDS}s"
-  TMPDIR="$BUILD_DIR/fuzz-tmp" "$binary" -max_total_time="$PARSER_SECONDS" -max_len=8192 -timeout=10 -rss_limit_mb=1024 \
-    -dict=scenes/fuzz/json.dict -print_final_stats=1 -artifact_prefix="$BUILD_DIR/" \
-    "$corpus" 2>"$BUILD_DIR/fuzz-$name.log" ||
+  dict=$2
+  max_len=$3
+  extra=${4:--print_final_stats=1}
+  [ -z "$ONLY" ] || [ "$ONLY" = "$name" ] || return 0
+  binary=$(find "$BUILD_DIR" -name "$name" -type f -perm -u+x | head -1)
+  dict_flag=-dict="$dict"
+  [ "$dict" != - ] || dict_flag=-print_final_stats=1
+  limit="-max_total_time=$PARSER_SECONDS"
+  [ -z "${VG_FUZZ_RUNS:-}" ] || limit="-runs=$VG_FUZZ_RUNS"
+  echo "fuzz-smoke: running $name ($limit)"
+  leaks=1
+  [ "$extra" != -detect_leaks=0 ] || leaks=0
+  ASAN_OPTIONS="detect_leaks=$leaks" TMPDIR="$SCRATCH" "$binary" "$limit" -max_len="$max_len" -timeout=10 -rss_limit_mb=1024 \
+    "$dict_flag" "$extra" -print_final_stats=1 -artifact_prefix="$BUILD_DIR/$name-" \
+    "$BUILD_DIR/fuzz-corpus-$name" 2>"$BUILD_DIR/fuzz-$name.log" ||
     { tail -60 "$BUILD_DIR/fuzz-$name.log"; echo "fuzz-smoke: FAILED (see $BUILD_DIR/fuzz-$name.log)"; exit 1; }
   grep -E "stat::number_of_executed_units|stat::peak_rss_mb" "$BUILD_DIR/fuzz-$name.log" || true
-  grep -E "DONE" "$BUILD_DIR/fuzz-$name.log" | tail -1 || true
+  grep -E "DONE|Done" "$BUILD_DIR/fuzz-$name.log" | tail -1 || true
+  grep -E "cov: " "$BUILD_DIR/fuzz-$name.log" | tail -1 || true
 }
-fuzz_parser scene "$BUILD_DIR/scenes/vg_scene_fuzz" scenes/*.json vtk_plugin/scenario/negative/broken-scene.json
-fuzz_parser scenario "$BUILD_DIR/vtk_plugin/scenario/vg_scenario_fuzz" \
-  vtk_plugin/scenario/scenarios/*.json vtk_plugin/scenario/negative/*.json
+
+# seeds NAME FILES...: copies the files into NAME's corpus.
+seeds() {
+  corpus="$BUILD_DIR/fuzz-corpus-$1"
+  shift
+  mkdir -p "$corpus"
+  cp "$@" "$corpus/"
+}
+
+# mesh_seed BYTE FILE: the mesh target's input, a byte that picks the extension, then the file.
+mesh_seed() {
+  corpus="$BUILD_DIR/fuzz-corpus-vg_mesh_fuzz"
+  mkdir -p "$corpus"
+  { printf '%b' "\\0$1"; cat "$2"; } >"$corpus/$(basename "$2")"
+}
+
+JSON_DICT=scenes/fuzz/json.dict
+YAML_DICT=tests/fuzz_support/yaml.dict
+seeds vg_scene_fuzz scenes/*.json vtk_plugin/scenario/negative/broken-scene.json
+fuzz_parser vg_scene_fuzz "$JSON_DICT" 8192
+seeds vg_scenario_fuzz vtk_plugin/scenario/scenarios/*.json vtk_plugin/scenario/negative/*.json
+fuzz_parser vg_scenario_fuzz "$JSON_DICT" 8192
+RECORDS=$(find . -name '*.jsonl' -not -path './build*' -not -path './.git/*')
+# shellcheck disable=SC2086
+seeds vg_jsonl_fuzz $RECORDS
+fuzz_parser vg_jsonl_fuzz record/fuzz/jsonl.dict 4096
+# The DDS target writes its own seeds: the records' samples as CDR bodies (wire_fuzz.cpp);
+# dds/fuzz/seeds/ adds the bodies of findings (a device id not UTF-8, a short XCDR2 body).
+seeds vg_dds_wire_fuzz dds/fuzz/seeds/*
+for record in $RECORDS; do
+  VG_FUZZ_SEEDS_FROM=$record VG_FUZZ_SEEDS_TO="$BUILD_DIR/fuzz-corpus-vg_dds_wire_fuzz" \
+    "$BUILD_DIR/dds/vg_dds_wire_fuzz" -runs=0 "$BUILD_DIR/fuzz-corpus-vg_dds_wire_fuzz" \
+    2>/dev/null || { echo "fuzz-smoke: DDS seeds from $record failed"; exit 1; }
+done
+fuzz_parser vg_dds_wire_fuzz - 1024
+seeds vg_camera_file_fuzz tracker/camera/fuzz/seeds/*
+fuzz_parser vg_camera_file_fuzz "$YAML_DICT" 4096
+seeds vg_device4_fuzz config/device-4dof-marked.yaml tracker/pose4/fuzz/seeds/*
+fuzz_parser vg_device4_fuzz "$YAML_DICT" 4096
+seeds vg_pattern_fuzz tracker/identify/fuzz/seeds/*
+fuzz_parser vg_pattern_fuzz "$YAML_DICT" 4096
+seeds vg_config_fuzz config/*.yaml
+fuzz_parser vg_config_fuzz "$YAML_DICT" 4096
+seeds vg_image_fuzz tracker/io/fuzz/seeds/* vtk_plugin/scenario/references/laser-calibration.png
+fuzz_parser vg_image_fuzz - 16384
+for f in scenes/meshes/*.ply vtk_plugin/plugin/fuzz/seeds/*.ply; do mesh_seed 000 "$f"; done
+for f in scenes/meshes/*.obj vtk_plugin/plugin/fuzz/seeds/*.obj; do mesh_seed 001 "$f"; done
+for f in scenes/meshes/*.stl vtk_plugin/plugin/fuzz/seeds/*.stl; do mesh_seed 002 "$f"; done
+for f in vtk_plugin/plugin/fuzz/seeds/*.vtp; do mesh_seed 003 "$f"; done
+# VTK 9.1's XML reader leaks ~100-500 bytes on some broken files: not a finding here (the memory
+# limit still is).
+fuzz_parser vg_mesh_fuzz vtk_plugin/plugin/fuzz/mesh.dict 8192 -detect_leaks=0
 echo "fuzz-smoke: no crash found"

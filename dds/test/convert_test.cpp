@@ -112,6 +112,21 @@ TEST(Convert, AScreenSampleFromTheWireNeedsACameraSize) {
   }
 }
 
+// A foreign writer's device id or status text that is not UTF-8 is refused on arrival: a sample
+// from_wire accepts can always be written as a JSONL line (vg-echo, the scenario recorder).
+TEST(Convert, TextThatIsNotUtf8IsRejectedOnArrival) {
+  vg_msg_Pose6 w = to_wire(tracking_pose6());
+  std::strcpy(w.device_id, "mo\x9ase6d");
+  EXPECT_THROW(from_wire(w), record::InvalidSample);
+  record::StatusSample status;
+  status.header.device = "mouse6d";
+  vg_msg_Status ws = to_wire(status);
+  std::strcpy(ws.message, "cut \xe2\x9c");
+  EXPECT_THROW(from_wire(ws), record::InvalidSample);
+  std::strcpy(ws.message, "ok \xe2\x9c\x93");
+  EXPECT_EQ(from_wire(ws).message, "ok \xe2\x9c\x93");
+}
+
 TEST(Convert, OtherTopicsBothWays) {
   record::CursorSample c{
       {"laser", 5, 50, 60}, true, std::array<double, 2>{512, 384}, std::array<double, 2>{0.5, 0.5}};

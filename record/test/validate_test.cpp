@@ -53,6 +53,27 @@ TEST(Validate, DeviceIdMustFitTheDdsKey) {
   EXPECT_EQ(field_of_failure(s), "device");
 }
 
+// A DDS peer's device id or status text that is not UTF-8 could not be written as a JSONL
+// line (nlohmann::json refuses to dump it): it is refused as invalid, not thrown later.
+TEST(Validate, TextMustBeUtf8) {
+  auto s = tracking_pose4();
+  for (const char* good : {"mouse", "m\xc3\xa4us", "\xe2\x82\xac", "\xf0\x9f\x96\xb1"}) {
+    s.header.device = good;
+    EXPECT_EQ(field_of_failure(s), "") << good;
+  }
+  for (const char* bad : {"mo\x9ase", "\xc3", "\xc0\xaf", "\xe0\x80\xaf", "\xed\xa0\x80",
+                          "\xf4\x90\x80\x80", "\xf8\x88\x80\x80\x80", "a\xe2\x82"}) {
+    s.header.device = bad;
+    EXPECT_EQ(field_of_failure(s), "device") << bad;
+  }
+  StatusSample status;
+  status.header.device = "mouse";
+  status.message = "ok \xe2\x9c\x93";
+  EXPECT_EQ(field_of_failure(status), "");
+  status.message = "cut \xe2\x9c";
+  EXPECT_EQ(field_of_failure(status), "message");
+}
+
 TEST(Validate, ScreenNeedsAHomographyAndAScreen) {
   ScreenSample s;
   s.header.device = "laser";

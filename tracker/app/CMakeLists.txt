@@ -29,3 +29,11 @@ target_link_libraries(vg-echo PRIVATE vg_dds vg_record vg_core CLI11::CLI11 nloh
 vg_set_warnings(vg-echo)
 
 vg_add_bench(vg_tracker_pipeline_bench SOURCES perf/pipeline_bench.cpp LIBS vg_tracker_app)
+
+# libFuzzer target of the config file (scripts/fuzz-smoke.sh, docs/reliability.md): the options
+# file alone, not the whole tracker library, so that the fuzz build stays small.
+vg_add_fuzz(vg_config_fuzz SOURCES fuzz/config_fuzz.cpp src/tracker_options.cpp
+  LIBS vg_filter yaml-cpp CLI11::CLI11)
+if(TARGET vg_config_fuzz)
+  target_include_directories(vg_config_fuzz PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+endif()

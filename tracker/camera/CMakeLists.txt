@@ -20,3 +20,6 @@ if(VG_BUILD_TESTS)
     LIBS vg_camera opencv_calib3d
     TIMEOUT 60)
 endif()
+
+# libFuzzer target of the camera file reader (scripts/fuzz-smoke.sh, docs/reliability.md).
+vg_add_fuzz(vg_camera_file_fuzz SOURCES fuzz/camera_file_fuzz.cpp LIBS vg_camera COVER vg_camera)

@@ -16,3 +16,6 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test/CMakeLists.txt)
 endif()
 
 vg_add_bench(vg_identify_bench SOURCES perf/identify_bench.cpp LIBS vg_identify opencv_imgproc opencv_calib3d)
+
+# libFuzzer target of the 6-DOF device file (scripts/fuzz-smoke.sh, docs/reliability.md).
+vg_add_fuzz(vg_pattern_fuzz SOURCES fuzz/pattern_fuzz.cpp LIBS vg_identify COVER vg_identify)

@@ -15,3 +15,6 @@ vg_add_library(vg_io
 if(VG_BUILD_TESTS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test/CMakeLists.txt)
   add_subdirectory(test)
 endif()
+
+# libFuzzer target of image decoding as the image-sequence source does it (scripts/fuzz-smoke.sh).
+vg_add_fuzz(vg_image_fuzz SOURCES fuzz/image_fuzz.cpp LIBS vg_io COVER vg_io)

@@ -15,3 +15,6 @@ vg_add_library(vg_pose4
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test/CMakeLists.txt)
   add_subdirectory(test)
 endif()
+
+# libFuzzer target of the 4-DOF device file (scripts/fuzz-smoke.sh, docs/reliability.md).
+vg_add_fuzz(vg_device4_fuzz SOURCES fuzz/device4_fuzz.cpp LIBS vg_pose4 COVER vg_pose4)

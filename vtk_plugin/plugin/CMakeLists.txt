@@ -64,3 +64,13 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/VisionGraphVtkConfi
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/VisionGraphVtkConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/VisionGraphVtkConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/VisionGraphVtk COMPONENT VisionGraphVtk)
+
+# libFuzzer target of the mesh files (scripts/fuzz-smoke.sh, docs/reliability.md): the mesh
+# reader and its checks compiled into the target, not the whole plugin.
+vg_add_fuzz(vg_mesh_fuzz
+  SOURCES fuzz/mesh_fuzz.cpp src/vgMeshReader.cpp src/vgMeshCheck.cpp
+  LIBS vg_scene ${VTK_LIBRARIES})
+if(TARGET vg_mesh_fuzz)
+  target_include_directories(vg_mesh_fuzz PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include
+    ${CMAKE_CURRENT_SOURCE_DIR}/src)
+endif()

@@ -81,6 +81,24 @@ TEST_F(MeshFiles, ObjIndicesOutOfRangeAreRefused) {
   EXPECT_EQ(Load(Write("relative.obj", kTriangle + "f -3 -2 -1\n")), "");
 }
 
+// Texture coordinate and normal references VTK 9.1's OBJ reader follows unchecked (SIGSEGV in
+// vtkOBJReader::RequestData): refused with the line before VTK reads the file.
+TEST_F(MeshFiles, ObjTextureAndNormalReferencesMustExist) {
+  const std::string uv = kTriangle + "vt 0 0\nvn 0 0 1\n";
+  EXPECT_EQ(Load(Write("uv.obj", uv + "f 1/1/1 2/1/1 3/-1/-1\n")), "");
+  EXPECT_EQ(Load(Write("normal.obj", uv + "f 1//1 2//1 3//1\n")), "");
+  std::string e = Load(Write("vt.obj", "f 1/5\n"));
+  EXPECT_HAS(e, "vt.obj: line 1: a reference to texture coordinate 5, 0 defined before it");
+  e = Load(Write("slash.obj", kTriangle + "f 1/ 2/ 3/\n"));
+  EXPECT_HAS(e, "slash.obj: line 4: \"1/\" is not a vertex reference");
+  e = Load(Write("vn.obj", uv + "f 1//2 2//1 3//1\n"));
+  EXPECT_HAS(e, "vn.obj: line 6: a reference to normal 2, 1 defined before it");
+  e = Load(Write("rel.obj", uv + "f 1/-2 2/1 3/1\n"));
+  EXPECT_HAS(e, "rel.obj: line 6: a reference to texture coordinate -2, 1 defined before it");
+  e = Load(Write("word.obj", uv + "f 1/a 2/1 3/1\n"));
+  EXPECT_HAS(e, "word.obj: line 6: \"a\" is not a texture coordinate index");
+}
+
 std::string PlyHeader(const char* format, std::uint64_t vertices, std::uint64_t faces) {
   return std::string("ply\nformat ") + format + " 1.0\nelement vertex " + std::to_string(vertices) +
          "\nproperty float x\nproperty float y\nproperty float z\nelement face " +
@@ -124,6 +142,39 @@ TEST_F(MeshFiles, PlyHeaderClaimingTwoBillionVerticesIsRefusedAtOnce) {
   EXPECT_HAS(e, "type.ply: line 4: unknown PLY type \"half\"");
   e = Load(Write("noend.ply", "ply\nformat ascii 1.0\nelement vertex 1\n"));
   EXPECT_HAS(e, "noend.ply: line 4: the file ends before end_header");
+}
+
+// Headers VTK 9.1's PLY reader crashes on (SIGSEGV in vtkPLY::find_element, ascii_get_element or
+// vtkPLYReader::RequestData): each is refused before VTK reads it.
+TEST_F(MeshFiles, PlyHeadersVtkCannotReadAreRefused) {
+  const std::string xyz = "property float x\nproperty float y\nproperty float z\n";
+  std::string e = Load(Write("novertex.ply",
+                             "ply\nformat ascii 1.0\nelement foo 1\nproperty float x\n"
+                             "end_header\n1\n"));
+  EXPECT_HAS(e, "novertex.ply: header: no \"vertex\" element");
+  e = Load(Write("noz.ply",
+                 "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
+                 "end_header\n1 2\n"));
+  EXPECT_HAS(e, "noz.ply: header: the \"vertex\" element has no property z");
+  e = Load(Write("scalarface.ply", "ply\nformat ascii 1.0\nelement vertex 3\n" + xyz +
+                                       "element face 1\nproperty int vertex_indices\nend_header\n"
+                                       "0 0 0\n1 0 0\n0 1 0\n2\n"));
+  EXPECT_HAS(e, "scalarface.ply: header: the \"face\" property \"vertex_indices\" must be a list");
+  e = Load(Write("twice.ply", "ply\nformat ascii 1.0\nelement vertex 1\n" + xyz +
+                                  "property list uchar int z\nend_header\n1 2 3 0\n"));
+  EXPECT_HAS(e, "twice.ply: header: the \"vertex\" element has two properties \"z\"");
+  e = Load(Write("listx.ply",
+                 "ply\nformat ascii 1.0\nelement vertex 1\n"
+                 "property list uchar float x\nproperty float y\nproperty float z\n"
+                 "end_header\n1 0 2 3\n"));
+  EXPECT_HAS(e, "listx.ply: header: the \"vertex\" property \"x\" must be a single value");
+  e = Load(Write("two.ply", "ply\nformat ascii 1.0\nelement vertex 1\n" + xyz +
+                                "element vertex 1\n" + xyz + "end_header\n0 0 0\n0 0 0\n"));
+  EXPECT_HAS(e, "two.ply: header: two \"vertex\" elements");
+  // VTK reads header words as C strings: "face\0x" is "face" to it.
+  e = Load(Write("nul.ply", "ply\nformat ascii 1.0\nelement vertex 1\n" + xyz +
+                                std::string("element face\0x 0\n", 17) + "end_header\n0 0 0\n"));
+  EXPECT_HAS(e, "nul.ply: line 7: a header line with a byte that is not printable ASCII");
 }
 
 std::string Bytes(const void* data, std::size_t n) {
@@ -203,12 +254,31 @@ TEST_F(MeshFiles, NonFiniteAndHugeCoordinatesAreRefused) {
   EXPECT_HAS(e, "far.obj: mesh: point 1 has the coordinate 1e+30");
 }
 
+// VTK's STL reader allocates for the count a binary header claims: 167 million triangles in a
+// 134-byte file took 6 GB. The count must fit the file and the cell limit.
 TEST_F(MeshFiles, StlWithALyingTriangleCountIsRefused) {
-  std::string stl(80, '\0');
-  const std::uint32_t count = 2000000000;
-  stl += Bytes(&count, sizeof count) + std::string(50, '\0');
-  const std::string e = Load(Write("count.stl", stl));
-  EXPECT_HAS(e, "count.stl: mesh file does not parse");
+  const auto binary = [](std::uint32_t count, std::size_t triangles) {
+    std::string stl(80, '\0');
+    return stl + Bytes(&count, sizeof count) + std::string(50 * triangles, '\0');
+  };
+  std::string e = Load(Write("count.stl", binary(2000000000, 1)));
+  EXPECT_HAS(e, "count.stl: the binary STL header claims 2000000000 triangles, the file holds 1");
+  e = Load(Write("large.stl", binary(167772160, 1)));
+  EXPECT_HAS(e, "large.stl: the binary STL header claims 167772160 triangles, the file holds 1");
+  e = Load(Write("cut.stl", std::string(80, '\0') + "ab"));
+  EXPECT_HAS(e, "cut.stl: a binary STL file shorter than its 84-byte header");
+  // A binary STL whose count fits loads; so does an ASCII one (its bytes 80..83 are text).
+  std::string one = binary(1, 0);
+  const float triangle[12] = {0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0};
+  one += Bytes(triangle, sizeof triangle) + std::string(2, '\0');
+  EXPECT_EQ(Load(Write("one.stl", one)), "");
+  std::string ascii = "solid t\n";
+  for (int i = 0; i < 3; ++i) {
+    ascii +=
+        " facet normal 0 0 1\n  outer loop\n   vertex 0 0 0\n   vertex 1 0 0\n"
+        "   vertex 0 1 0\n  endloop\n endfacet\n";
+  }
+  EXPECT_EQ(Load(Write("ascii.stl", ascii + "endsolid t\n")), "");
 }
 
 TEST_F(MeshFiles, VtkOutputIsRestoredAfterAMeshIsRead) {

@@ -2,6 +2,7 @@
 
 #include <string>
 
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "vg/io/source_error.hpp"
@@ -37,6 +38,12 @@ cv::Mat to_grey8(const cv::Mat& image) {
       throw SourceError("unsupported channel count " + std::to_string(eight.channels()));
   }
   return grey.isContinuous() ? grey : grey.clone();
+}
+
+cv::Mat read_grey8(const std::string& path) {
+  const cv::Mat raw = cv::imread(path, cv::IMREAD_UNCHANGED);
+  if (raw.empty()) throw SourceError("cannot decode");
+  return to_grey8(raw);
 }
 
 }  // namespace vg::io

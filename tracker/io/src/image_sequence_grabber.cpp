@@ -2,8 +2,9 @@
 
 #include <filesystem>
 #include <iostream>
+#include <utility>
 
-#include <opencv2/imgcodecs.hpp>
+#include <opencv2/core/mat.hpp>
 
 #include "vg/io/grey.hpp"
 #include "vg/io/source_error.hpp"
@@ -106,21 +107,17 @@ std::optional<Frame> ImageSequenceGrabber::grab() {
   while (next_ < length_) {
     const std::int64_t index = next_++;
     const std::string path = file_for(first_ + static_cast<int>(index));
-    cv::Mat raw = cv::imread(path, cv::IMREAD_UNCHANGED);
     std::string problem;
-    if (raw.empty()) {
-      problem = is_file(path) ? "cannot decode" : "file disappeared";
-    } else {
-      try {
-        Frame f;
-        f.capture_ns = monotonic_now_ns();
-        f.image = to_grey8(raw);
-        f.index = index;
-        f.source = path;
-        return f;
-      } catch (const SourceError& e) {
-        problem = e.what();
-      }
+    try {
+      cv::Mat image = read_grey8(path);
+      Frame f;
+      f.capture_ns = monotonic_now_ns();
+      f.image = std::move(image);
+      f.index = index;
+      f.source = path;
+      return f;
+    } catch (const SourceError& e) {
+      problem = is_file(path) ? e.what() : "file disappeared";
     }
     const std::string message = "image sequence '" + pattern_ + "': frame " +
                                 std::to_string(index) + " ('" + path + "'): " + problem;

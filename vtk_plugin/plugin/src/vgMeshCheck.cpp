@@ -10,7 +10,9 @@
 #include <iomanip>
 #include <map>
 #include <optional>
+#include <set>
 #include <sstream>
+#include <string_view>
 #include <vector>
 
 #include <vtkCellArray.h>
@@ -186,6 +188,43 @@ bool ParseHeaderLine(const std::vector<std::string>& w, PlyHeader& h, bool& has_
   return false;
 }
 
+// VTK's PLY reader reads the "vertex" and "face" elements by property name and trusts their
+// shape: it crashes on a header without a vertex element (or without x, y, z), on a property it
+// reads as a list given as a value or the other way round, and on a repeated property name.
+// The properties it reads as lists are a face's vertex_indices, vertex_index and texcoord.
+void CheckElementShape(const PlyElement& e, const std::string& file) {
+  std::set<std::string> names;
+  for (const auto& p : e.props) {
+    if (!names.insert(p.name).second) {
+      Fail(file, "header", "the \"" + e.name + "\" element has two properties \"" + p.name + "\"");
+    }
+    const bool list = e.name == "face" && (p.name == "vertex_indices" || p.name == "vertex_index" ||
+                                           p.name == "texcoord");
+    if (p.list != list) {
+      Fail(file, "header",
+           "the \"" + e.name + "\" property \"" + p.name + "\" must be " +
+               (list ? "a list" : "a single value"));
+    }
+  }
+}
+
+void CheckVtkElements(const PlyHeader& h, const std::string& file) {
+  std::set<std::string> seen;
+  for (const auto& e : h.elements) {
+    if (e.name != "vertex" && e.name != "face") continue;
+    // The reader takes the first of each, the checks here count the last.
+    if (!seen.insert(e.name).second) Fail(file, "header", "two \"" + e.name + "\" elements");
+    CheckElementShape(e, file);
+    if (e.name != "vertex") continue;
+    for (const char* axis : {"x", "y", "z"}) {
+      if (std::none_of(e.props.begin(), e.props.end(),
+                       [&](const PlyProperty& p) { return p.name == axis; }))
+        Fail(file, "header", std::string("the \"vertex\" element has no property ") + axis);
+    }
+  }
+  if (!seen.count("vertex")) Fail(file, "header", "no \"vertex\" element");
+}
+
 PlyHeader ReadHeader(std::streambuf& in, const std::string& file) {
   PlyHeader h;
   std::string line;
@@ -196,6 +235,10 @@ PlyHeader ReadHeader(std::streambuf& in, const std::string& file) {
     if (r == LineRead::End) Fail(file, where, "the file ends before end_header");
     if (r == LineRead::TooLong) Fail(file, where, "a header line longer than 1000 characters");
     if (++h.lines > kMaxHeaderLines) Fail(file, where, "a header longer than 1000 lines");
+    // VTK reads the header as C strings: a NUL would end a word there and not here.
+    if (std::any_of(line.begin(), line.end(),
+                    [](char c) { return (c < 0x20 || c > 0x7E) && c != '\t' && c != '\r'; }))
+      Fail(file, where, "a header line with a byte that is not printable ASCII");
     const auto w = Words(line);
     if (h.lines == 1) {
       if (w.size() != 1 || w[0] != "ply") Fail(file, where, "not a PLY file (no \"ply\" line)");
@@ -204,6 +247,7 @@ PlyHeader ReadHeader(std::streambuf& in, const std::string& file) {
     if (ParseHeaderLine(w, h, has_format, file, where)) break;
   }
   if (!has_format) Fail(file, LineAt(h.lines), "the header has no format line");
+  CheckVtkElements(h, file);
   h.body_offset = static_cast<std::uint64_t>(in.pubseekoff(0, std::ios::cur, std::ios::in));
   return h;
 }
@@ -419,6 +463,91 @@ void CheckPlyFile(const std::filesystem::path& path) {
     CheckAsciiBody(in, h, file);
   } else {
     CheckBinaryBody(in, h, file);
+  }
+}
+
+namespace {
+
+// One index of an OBJ vertex reference, against the `defined` entries so far; "" when valid.
+std::string ObjIndexProblem(const std::string& text, std::uint64_t defined, const char* what) {
+  const bool negative = !text.empty() && text[0] == '-';
+  const std::string digits = negative ? text.substr(1) : text;
+  const auto value = ParseCount(digits);
+  if (!value) return "\"" + text + "\" is not a " + std::string(what) + " index";
+  if (*value == 0 || *value > defined) {
+    return "a reference to " + std::string(what) + " " + text + ", " + std::to_string(defined) +
+           " defined before it";
+  }
+  return "";
+}
+
+// One "v", "v/vt", "v//vn" or "v/vt/vn" of a face, line or point element.
+std::string ObjReferenceProblem(const std::string& word, std::uint64_t textures,
+                                std::uint64_t normals) {
+  const auto first = word.find('/');
+  if (first == std::string::npos) return "";
+  const auto second = word.find('/', first + 1);
+  const std::string vt =
+      word.substr(first + 1, second == std::string::npos ? std::string::npos : second - first - 1);
+  // "v/" has nothing after its slash: VTK's reader then takes a texture coordinate it never read.
+  if (vt.empty() && second == std::string::npos)
+    return "\"" + word + "\" is not a vertex reference";
+  if (!vt.empty()) {
+    if (auto p = ObjIndexProblem(vt, textures, "texture coordinate"); !p.empty()) return p;
+  }
+  if (second == std::string::npos) return "";
+  const std::string vn = word.substr(second + 1);
+  if (vn.empty() || vn.find('/') != std::string::npos) {
+    return "\"" + word + "\" is not a vertex reference";
+  }
+  return ObjIndexProblem(vn, normals, "normal");
+}
+
+}  // namespace
+
+void CheckObjFile(const std::filesystem::path& path) {
+  const std::string file = path.string();
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw SceneError(file + ": cannot open the mesh file");
+  std::uint64_t textures = 0, normals = 0, line_number = 0;
+  std::string line;
+  while (std::getline(in, line)) {
+    ++line_number;
+    const auto w = Words(line);
+    if (w.empty()) continue;
+    if (w[0] == "vt") ++textures;
+    if (w[0] == "vn") ++normals;
+    if (w[0] != "f" && w[0] != "l" && w[0] != "p") continue;
+    for (std::size_t i = 1; i < w.size(); ++i) {
+      const std::string problem = ObjReferenceProblem(w[i], textures, normals);
+      if (!problem.empty()) Fail(file, LineAt(line_number), problem);
+    }
+  }
+}
+
+void CheckStlFile(const std::filesystem::path& path) {
+  const std::string file = path.string();
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw SceneError(file + ": cannot open the mesh file");
+  char head[256];
+  in.read(head, sizeof head);
+  const auto got = static_cast<std::size_t>(in.gcount());
+  const auto text = [](unsigned char c) {
+    return (c >= 0x20 && c <= 0x7E) || c == '\n' || c == '\r' || c == '\t';
+  };
+  const bool ascii = got >= 5 && std::string_view(head, 5) == "solid" &&
+                     std::all_of(head, head + got, [&](char c) { return text(c); });
+  if (ascii) return;
+  // Binary STL: an 80-byte header, a little-endian uint32 count, 50 bytes a triangle.
+  constexpr std::uint64_t kHeader = 84, kTriangle = 50;
+  if (got < kHeader) throw SceneError(file + ": a binary STL file shorter than its 84-byte header");
+  std::uint32_t count = 0;
+  for (int i = 3; i >= 0; --i) count = (count << 8) | static_cast<unsigned char>(head[80 + i]);
+  const std::uint64_t fit = (std::filesystem::file_size(path) - kHeader) / kTriangle;
+  if (count > limits::kMeshCells || count > fit) {
+    throw SceneError(file + ": the binary STL header claims " + std::to_string(count) +
+                     " triangles, the file holds " + std::to_string(fit) + " (at most " +
+                     std::to_string(limits::kMeshCells) + " are allowed)");
   }
 }
 

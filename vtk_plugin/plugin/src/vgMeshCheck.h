@@ -16,6 +16,18 @@ namespace vg::vtk {
 // (binary body).
 void CheckPlyFile(const std::filesystem::path& path);
 
+// An OBJ file before VTK's OBJ reader sees it: every texture coordinate and normal a face, line
+// or point refers to ("f v/vt/vn ...") is defined before it (1 is the first, -1 the last so far).
+// VTK's reader dereferences them unchecked; vertex ids are CheckPolyData's. Throws SceneError
+// "file: line N: ...".
+void CheckObjFile(const std::filesystem::path& path);
+
+// An STL file before VTK's STL reader sees it: unless it reads as ASCII STL (it begins with
+// "solid" and its first 256 bytes are text), it is binary, and the triangle count of its header
+// must be within the cell limit and fit the file's size (VTK allocates for the count it claims).
+// Throws SceneError "file: ...".
+void CheckStlFile(const std::filesystem::path& path);
+
 // A mesh as read: point and cell counts within the limits, finite coordinates within bounds,
 // cell arrays consistent and every point id within the point count. Throws SceneError
 // "file: ..." naming the first bad cell.

@@ -121,6 +121,10 @@ vtkSmartPointer<vtkPolyData> ReadMesh(const std::filesystem::path& path) {
                      std::to_string(vg::scene::limits::kMeshFileBytes >> 20) + " MiB");
   }
   if (ext == ".ply") CheckPlyFile(path);  // VTK's PLY reader crashes on a file that lies
+  if (ext == ".stl") CheckStlFile(path);
+  if (ext == ".obj")
+    CheckObjFile(path);  // and its OBJ reader follows texture/normal indices  // VTK's STL reader
+                         // allocates what the count claims
   ErrorCollector errors;
   vtkNew<vtkCallbackCommand> onError;
   onError->SetCallback(&ErrorCollector::OnError);

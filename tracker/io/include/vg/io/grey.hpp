@@ -1,5 +1,7 @@
 #pragma once
 // Every grabber hands out 8-bit single-channel images (vg::Frame contract).
+#include <string>
+
 #include <opencv2/core/mat.hpp>
 
 namespace vg::io {
@@ -7,5 +9,10 @@ namespace vg::io {
 // Converts 1/3/4-channel images of 8 or 16 bits to CV_8UC1 (16-bit scaled by 1/256).
 // Throws SourceError for anything else or an empty image.
 cv::Mat to_grey8(const cv::Mat& image);
+
+// An image file read as the image-sequence source reads each frame: cv::imread with
+// IMREAD_UNCHANGED, then to_grey8. Throws SourceError "cannot decode" when OpenCV reads no image
+// (missing, unreadable or corrupt file), or to_grey8's error.
+cv::Mat read_grey8(const std::string& path);
 
 }  // namespace vg::io
