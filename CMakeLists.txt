@@ -15,6 +15,16 @@ option(VG_BUILD_TESTS "Build the tests" ON)
 option(VG_BUILD_BENCH "Build the benchmarks" ON)
 option(VG_BUILD_VTK "Build the VTK plugin, viewer and scenario runner" ON)
 option(VG_BUILD_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+# Only the VTK plugin's package (vgTrackerStyle and what it links: DDS layer, IDL types, record
+# model, scene model): no tracker, tools, tests or benchmarks, so OpenCV, Eigen, CLI11,
+# GoogleTest and Google Benchmark are not needed (docs/vtk.md, "Build only the plugin").
+option(VG_PLUGIN_ONLY "Build only the VTK plugin package" OFF)
+if(VG_PLUGIN_ONLY)
+  set(VG_BUILD_TESTS OFF)
+  set(VG_BUILD_BENCH OFF)
+  set(VG_BUILD_FUZZ OFF)
+  set(VG_BUILD_VTK ON)
+endif()
 set(VG_SANITIZER "" CACHE STRING "Sanitizers: '', 'address;undefined' or 'thread'")
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
@@ -22,10 +32,12 @@ include(VgHelpers)
 
 find_package(Threads REQUIRED)
 find_package(CycloneDDS REQUIRED)
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio calib3d features2d highgui)
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
-find_package(CLI11 REQUIRED)
+if(NOT VG_PLUGIN_ONLY)
+  find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio calib3d features2d highgui)
+  find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+  find_package(CLI11 REQUIRED)
+endif()
 
 if(VG_BUILD_TESTS)
   enable_testing()
@@ -65,6 +77,9 @@ set(VG_MODULES
   tests
   bench
 )
+if(VG_PLUGIN_ONLY)
+  set(VG_MODULES idl record dds tracker/core scenes vtk_plugin)
+endif()
 foreach(m IN LISTS VG_MODULES)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${m}/CMakeLists.txt)
     if(m STREQUAL "vtk_plugin" AND NOT VG_BUILD_VTK)

@@ -14,7 +14,7 @@ vg_add_library(vg_dds
     src/sample_publisher.cpp
     src/sample_subscriber.cpp
   PUBLIC_LIBS vg_idl vg_record CycloneDDS::ddsc
-  PRIVATE_LIBS vg_core)
+  PRIVATE_LIBS vg_core_state)  # vg/core/clock.hpp; no OpenCV
 
 if(VG_BUILD_TESTS)
   add_subdirectory(test)
