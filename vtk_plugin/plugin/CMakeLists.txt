@@ -9,6 +9,7 @@ set(_vg_plugin_headers
   include/vg/vtk/vgLaserSelector.h
   include/vg/vtk/vgManipulator.h
   include/vg/vtk/vgNavigator.h
+  include/vg/vtk/vgPickLocators.h
   include/vg/vtk/vgSceneView.h
   include/vg/vtk/vgStatusOverlay.h
   include/vg/vtk/vgTrackerInputSource.h
@@ -22,6 +23,7 @@ add_library(vgTrackerStyle SHARED
   src/vgMeshCheck.cpp
   src/vgMeshReader.cpp
   src/vgNavigator.cpp
+  src/vgPickLocators.cpp
   src/vgSceneView.cpp
   src/vgStatusOverlay.cpp
   src/vgTrackerInputSource.cpp

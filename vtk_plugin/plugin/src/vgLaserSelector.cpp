@@ -86,6 +86,7 @@ void vgLaserSelector::SetSceneView(vgSceneView* view) {
   if (view) {
     for (vtkActor* a : view->GetPickableActors()) this->Picker->AddPickList(a);
   }
+  this->Locators->Track(this->Picker, view ? view->GetPickableActors() : std::vector<vtkActor*>{});
 }
 
 void vgLaserSelector::AddToRenderer(vtkRenderer* renderer) {
@@ -122,6 +123,7 @@ std::array<double, 2> vgLaserSelector::ToDisplay(double xPx, double yPx) const {
 
 vtkActor* vgLaserSelector::PickAt(double x, double y) {
   if (!this->Renderer || !this->View) return nullptr;
+  this->Locators->Refresh();
   if (!this->Picker->Pick(x, y, 0, this->Renderer)) return nullptr;
   vtkActor* actor = this->Picker->GetActor();
   return this->View->IsPickable(actor) ? actor : nullptr;

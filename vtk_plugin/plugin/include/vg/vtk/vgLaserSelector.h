@@ -14,6 +14,7 @@
 #include <vtkSmartPointer.h>
 
 #include "vg/scene/scene.hpp"
+#include "vg/vtk/vgPickLocators.h"
 
 class vtkActor;
 class vtkActor2D;
@@ -45,6 +46,10 @@ class vgLaserSelector : public vtkObject {
   std::array<double, 2> ToDisplay(double xPx, double yPx) const;
   int GetClickCount() const { return this->Clicks; }
   bool IsDragging() const { return this->Dragging; }
+  // The pickable object whose geometry is under display coordinates (x, y), or nullptr.
+  vtkActor* PickAt(double displayX, double displayY);
+  // The picker's cell locators (one per pickable mesh of at least GetMinimumCells() cells).
+  vgPickLocators* GetPickLocators() const { return this->Locators; }
 
  protected:
   vgLaserSelector();
@@ -53,7 +58,6 @@ class vgLaserSelector : public vtkObject {
  private:
   vgLaserSelector(const vgLaserSelector&) = delete;
   void operator=(const vgLaserSelector&) = delete;
-  vtkActor* PickAt(double displayX, double displayY);
   void Click();
   void DragTo(double displayX, double displayY);
 
@@ -63,6 +67,7 @@ class vgLaserSelector : public vtkObject {
   vtkSmartPointer<vgSceneView> View;
   vtkSmartPointer<vtkRenderer> Renderer;
   vtkNew<vtkCellPicker> Picker;
+  vtkNew<vgPickLocators> Locators;
   vtkNew<vtkActor2D> CalibrationImage;
   vtkNew<vtkActor2D> Marker;
   std::unique_ptr<vg::input::DwellDetector> Dwell;
