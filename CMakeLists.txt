@@ -54,6 +54,7 @@ set(VG_DDS_CONFIG ${CMAKE_CURRENT_SOURCE_DIR}/config/cyclonedds-loopback.xml)
 # depend on neither DDS nor VTK; vtk_plugin depends on idl/, dds/, record/ and scenes/ only.
 set(VG_MODULES
   idl
+  cli
   record
   dds
   tracker/core

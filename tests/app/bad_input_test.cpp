@@ -127,6 +127,25 @@ TEST_F(BadInput, OptionsTheModeDoesNotUseAreRefused) {
       "does nothing in mouse4d (device 'mouse4d'): it is for mouse6d and laser");
 }
 
+// A device id the DDS key (string<64>) or the record cannot carry would publish and record
+// nothing while the status said "tracking": refused at start.
+TEST_F(BadInput, DeviceIdsTheKeyCannotCarryAreRefused) {
+  const std::string src = " --source 'synthetic:mouse6d-static?frames=2&fps=0'";
+  expect_failure("--mode mouse6d --device-id " + std::string(65, 'a') + src, 2,
+                 "--device-id (config key device_id) has 65 characters, at most 64 are allowed");
+  expect_failure("--mode mouse6d --device-id " + quote("ab\x1b[31m") + src, 2,
+                 "has the control character 0x1b at position 3");
+  expect_failure("--config " + quote(write("c.yaml",
+                                           "devices:\n  - mode: mouse4d\n"
+                                           "    device_id: \"a\\tb\"\n")),
+                 2, "has the control character 0x09 at position 2");
+  // 64 characters are allowed.
+  const auto r = testing::run_command(std::string(VG_TRACKER_EXE) + " --mode mouse6d --device-id " +
+                                          std::string(64, 'a') + src + " --no-dds --quiet",
+                                      dir_);
+  EXPECT_EQ(r.code, 0) << r.err;
+}
+
 TEST_F(BadInput, BadConfigFile) {
   expect_failure("--config " + quote(write("c.yaml", "mode: mouse6d\nsorce: x\n")), 2,
                  "unknown key 'sorce'");
@@ -153,6 +172,56 @@ TEST_F(BadInput, ConfigValuesOutOfRangeNameTheFileKeyAndLine) {
     write("c.yaml", text);
     expect_failure("--config " + quote(c), 2, "config file " + c + ": " + expected);
   }
+}
+
+// A device section without 'mode' ran as mouse6d, whatever the user meant.
+TEST_F(BadInput, ConfigDeviceWithoutModeIsRefused) {
+  const std::string c =
+      write("c.yaml", "devices:\n  - mode: laser\n  - source: 'synthetic:mouse4d-static'\n");
+  expect_failure("--config " + quote(c), 2,
+                 c + ": devices[1]: no 'mode' (mouse4d, mouse6d or laser) (line 3)");
+  const std::string top = write("t.yaml", "source: 'synthetic:mouse4d-static'\n");
+  expect_failure("--config " + quote(top), 2,
+                 "config file " + top + ": no 'mode' (mouse4d, mouse6d or laser), and no --mode");
+}
+
+// Unknown keys in device and camera files were ignored (an LED's z: the LED flattened).
+TEST_F(BadInput, UnknownKeysInDeviceAndCameraFilesAreRefused) {
+  const std::string leds =
+      "leds:\n  - {name: L2, x: -40, y: -30, z: 50, role: corner}\n"
+      "  - {name: L3, x: 40, y: -30, role: corner}\n  - {name: L4, x: 40, y: 30, role: corner}\n"
+      "  - {name: L5, x: -40, y: 30, role: corner}\n  - {name: L1, x: -25, y: -18, role: id}\n";
+  const std::string p = write("p.yaml", leds);
+  expect_failure("--mode mouse6d --device " + quote(p), 3,
+                 p + ": leds[0]: unknown key 'z' (line 2; the keys are name, x, y, role)");
+  const std::string q = write("q.yaml", "unit: mm\n" + leds);
+  expect_failure("--mode mouse6d --device " + quote(q), 3, q + ": unknown key 'unit' (line 1;");
+  std::string text = kCamera;
+  text += "focal_mm: 4\n";
+  const std::string cam = write("cam.yaml", text);
+  expect_failure("--mode mouse6d --camera " + quote(cam), 3,
+                 "camera file " + cam + ": unknown key 'focal_mm' (line 15)");
+  text = kCamera;
+  text.replace(text.find("   dt: d\n"), 9, "   dtype: d\n");
+  const std::string m = write("m.yaml", text);
+  expect_failure("--mode mouse6d --camera " + quote(m), 3,
+                 "camera file " + m + ": 'camera_matrix': unknown key 'dtype' (line 8)");
+}
+
+// yaml-cpp reads the first document of a file; a second one was silently ignored.
+TEST_F(BadInput, ASecondYamlDocumentIsRefused) {
+  const std::string c = write("c.yaml", "mode: mouse6d\n---\nmode: laser\n");
+  expect_failure("--config " + quote(c), 2, "config file " + c + ": not valid YAML (line 3");
+  expect_failure("--config " + quote(c), 2, "a second YAML document (after ---)");
+  const std::string d4 = write("d4.yaml", "baseline_mm: 100\n---\nbaseline_mm: 50\n");
+  expect_failure("--mode mouse4d --device " + quote(d4), 3,
+                 d4 + ": not valid YAML (line 3: a second YAML document");
+  const std::string d6 =
+      write("d6.yaml", "leds: [{name: a, x: 0, y: 0, role: corner}]\n---\nleds: []\n");
+  expect_failure("--mode mouse6d --device " + quote(d6), 3, "a second YAML document");
+  const std::string cam = write("cam.yaml", std::string(kCamera) + "---\nimage_width: 640\n");
+  expect_failure("--mode mouse6d --camera " + quote(cam), 3,
+                 "camera file " + cam + ": is not valid YAML (line 16: a second YAML document");
 }
 
 TEST_F(BadInput, ConfigKeyGivenTwiceOrNotAName) {
@@ -246,6 +315,23 @@ TEST_F(BadInput, CameraFileWithAFocalLengthBelowOnePixel) {
                  "focal length below 1 px");
 }
 
+// Intrinsics no camera has were accepted and then every frame was lost: refused at start.
+TEST_F(BadInput, CameraFilesWithImplausibleIntrinsicsAreRefused) {
+  const std::pair<const char*, const char*> cases[] = {
+      {"1.5, 0., 640., 0., 1.5", "'camera_matrix' fx 1.5 px gives a field of view of 179.7"},
+      {"1e300, 0., 640., 0., 1e300", "'camera_matrix' fx 1e+300 px gives a field of view of 7.3"},
+  };
+  for (const auto& [matrix, expected] : cases) {
+    std::string text = kCamera;
+    text.replace(text.find("900., 0., 640., 0., 900."), 24, matrix);
+    expect_failure("--mode mouse6d --camera " + quote(write("cam.yaml", text)), 3, expected);
+  }
+  std::string text = kCamera;
+  text.replace(text.find("[ 0., 0., 0., 0., 0. ]"), 22, "[ 999., 0., 0., 0., 0. ]");
+  expect_failure("--mode mouse6d --camera " + quote(write("k1.yaml", text)), 3,
+                 "k1.yaml: 'distortion_coefficients' k1 = 999 is beyond +-10 for a polynomial");
+}
+
 // vg-measure's own inputs: a number that is not one is named (not a bare "stod"), a negative
 // depth is refused (it would be a camera looking backwards).
 TEST_F(BadInput, MeasureToolNamesTheBadNumber) {
@@ -332,6 +418,163 @@ TEST_F(BadInput, CorruptFrameInAnImageSequence) {
             std::string::npos)
       << text;
   EXPECT_EQ(text.back(), '\n');
+}
+
+// Outputs never replace the run's inputs (even with --overwrite); an existing output is
+// replaced only with --overwrite. Each case: exit 2, the option and path named, the input
+// unchanged.
+class OutputsAndInputs : public BadInput {
+ protected:
+  testing::CommandResult tracker(const std::string& args) {
+    return testing::run_command(std::string(VG_TRACKER_EXE) + " " + args + " --no-dds --quiet",
+                                dir_);
+  }
+  // A recording of `frames` synthetic mouse4d frames in dir_/NAME.
+  std::filesystem::path recording(const std::string& name, int frames) {
+    const auto rec = dir_ / name;
+    const auto r =
+        tracker("--mode mouse4d --overwrite --source 'synthetic:mouse4d-static?frames=" +
+                std::to_string(frames) + "&fps=0' --record-video " + quote(rec.string()));
+    EXPECT_EQ(r.code, 0) << r.err;
+    return rec;
+  }
+  void expect_refused(const std::string& args, const std::filesystem::path& input,
+                      const std::string& expected) {
+    const std::string before = testing::slurp(input);
+    const auto r = tracker(args);
+    EXPECT_EQ(r.code, 2) << args << "\n" << r.err;
+    EXPECT_NE(r.err.find(expected), std::string::npos) << args << "\n" << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_EQ(testing::slurp(input), before) << input << " was changed by " << args;
+  }
+};
+
+TEST_F(OutputsAndInputs, RecordNamingAnInputIsRefusedEvenWithOverwrite) {
+  const std::string cam = write("cam.yaml", kCamera);
+  expect_refused("--mode mouse6d --overwrite --camera " + quote(cam) + " --record " + quote(cam),
+                 cam, "--record " + cam + ": is the input --camera " + cam);
+  const std::string conf = write("c.yaml", "mode: mouse4d\nsource: 'synthetic:mouse4d-static'\n");
+  expect_refused("--config " + quote(conf) + " --overwrite --record " + quote(conf), conf,
+                 "--record " + conf + ": is the input --config");
+  const std::string dev = write("d.yaml", "baseline_mm: 100\n");
+  expect_refused(
+      "--mode mouse4d --device " + quote(dev) + " --overwrite --preview-dump " + quote(dev), dev,
+      "--preview-dump " + dev + ": is the input --device");
+  const auto seq = recording("seq", 3);
+  const std::string frame = (seq / "000001.png").string();
+  expect_refused("--mode mouse4d --overwrite --source " + quote((seq / "%06d.png").string()) +
+                     " --record " + quote(frame),
+                 frame, "--record " + frame + ": is the input --source " + frame);
+  // A hard link to the camera file is the camera file.
+  std::filesystem::create_hard_link(cam, dir_ / "link.yaml");
+  expect_refused("--mode mouse6d --overwrite --camera " + quote(cam) + " --record " +
+                     quote((dir_ / "link.yaml").string()),
+                 cam, "is the input --camera");
+}
+
+TEST_F(OutputsAndInputs, RecordVideoIntoTheSourcesFolderIsRefused) {
+  const auto seq = recording("seq", 3);
+  expect_refused(
+      "--mode mouse4d --overwrite --source " + quote((seq / "%06d.png").string()) +
+          " --record-video " + quote(seq.string()),
+      seq / "000000.png",
+      "--record-video " + seq.string() + ": would replace 000000.png, the input --source");
+}
+
+TEST_F(OutputsAndInputs, AnExistingOutputNeedsOverwrite) {
+  const std::string rec = write("old.jsonl", "old\n");
+  const std::string src = " --source 'synthetic:mouse4d-static?frames=2&fps=0'";
+  expect_refused("--mode mouse4d" + src + " --record " + quote(rec), rec,
+                 "--record " + rec + ": exists; give --overwrite to replace it");
+  const auto r = tracker("--mode mouse4d" + src + " --record " + quote(rec) + " --overwrite");
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(testing::slurp(rec).find("old"), std::string::npos);
+}
+
+// A second --record-video into a recording: refused; with --overwrite the old frames go first,
+// so the folder is the new recording alone (3 frames, frames.csv of 3 rows).
+TEST_F(OutputsAndInputs, RecordVideoIntoAnExistingRecording) {
+  const auto rec = recording("rec", 5);
+  const std::string again =
+      "--mode mouse4d --source 'synthetic:mouse4d-static?frames=3&fps=0' --record-video " +
+      quote(rec.string());
+  expect_refused(again, rec / "frames.csv",
+                 "--record-video " + rec.string() +
+                     ": holds 6 files this output writes (000000.png, ...); give --overwrite");
+  const auto r = tracker(again + " --overwrite");
+  ASSERT_EQ(r.code, 0) << r.err;
+  int pngs = 0;
+  for (const auto& e : std::filesystem::directory_iterator(rec))
+    pngs += e.path().extension() == ".png";
+  EXPECT_EQ(pngs, 3);
+  const std::string csv = testing::slurp(rec / "frames.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4) << csv;  // header + 3 frames
+}
+
+// An unwritable --preview-dump is refused before the run (not after the whole run).
+TEST_F(OutputsAndInputs, PreviewDumpThatCannotBeWrittenIsRefusedAtStart) {
+  const auto r =
+      tracker("--mode mouse4d --source 'synthetic:mouse4d-static?frames=2&fps=0' --record " +
+              quote(record_.string()) + " --preview-dump /nonexistent-vg/p.png");
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_EQ(r.err,
+            "vg-tracker: --preview-dump /nonexistent-vg/p.png: the folder /nonexistent-vg does not "
+            "exist\n");
+  EXPECT_FALSE(std::filesystem::exists(record_));
+}
+
+// The other tools' outputs follow the same rule.
+TEST_F(OutputsAndInputs, CalibrateNeverReplacesAnImageAndNeedsOverwrite) {
+  const std::string shot = write("shot.png", "not really a png");
+  auto calibrate = [&](const std::string& out, const std::string& flags) {
+    return testing::run_command(std::string(VG_CALIBRATE_EXE) + " --images " +
+                                    quote(dir_.string()) + " --cols 9 --rows 6 -o " + quote(out) +
+                                    flags,
+                                dir_);
+  };
+  auto r = calibrate(shot, " --overwrite");
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("-o " + shot + ": is the input --images"), std::string::npos) << r.err;
+  EXPECT_EQ(testing::slurp(shot), "not really a png");
+  const std::string cam = write("cam.yaml", kCamera);
+  r = calibrate(cam, "");
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("-o " + cam + ": exists; give --overwrite"), std::string::npos) << r.err;
+  r = calibrate("/nonexistent-vg/cam.yaml", "");
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("the folder /nonexistent-vg does not exist"), std::string::npos) << r.err;
+}
+
+TEST_F(OutputsAndInputs, MeasureRefusesAnEarlierReportBeforeTheRun) {
+  const std::string old = write("mouse4d-report.md", "earlier report\n");
+  const auto r = testing::run_command(
+      std::string(VG_MEASURE_EXE) + " mouse4d --quick --out " + quote(dir_.string()), dir_);
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("--out " + old + ": exists; give --overwrite"), std::string::npos) << r.err;
+  EXPECT_EQ(testing::slurp(old), "earlier report\n");
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "mouse4d-raw.csv"));
+}
+
+TEST_F(OutputsAndInputs, SynthIntoAnEarlierRunNeedsOverwriteWhichRemovesItsFrames) {
+  const auto out = dir_ / "synth";
+  auto synth = [&](int frames, const std::string& flags) {
+    return testing::run_command(std::string(VG_SYNTH_EXE) + " -q --scene mouse4d-static --frames " +
+                                    std::to_string(frames) + " --out " + quote(out.string()) +
+                                    flags,
+                                dir_);
+  };
+  ASSERT_EQ(synth(4, "").code, 0);
+  auto r = synth(2, "");
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("--out " + out.string() + ": holds 6 files this output writes"),
+            std::string::npos)
+      << r.err;
+  r = synth(2, " --overwrite");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(std::filesystem::exists(out / "00001.png"));
+  EXPECT_FALSE(std::filesystem::exists(out / "00002.png"));  // the earlier run's
+  const std::string truth = testing::slurp(out / "truth.jsonl");
+  EXPECT_EQ(std::count(truth.begin(), truth.end(), '\n'), 2);
 }
 
 }  // namespace

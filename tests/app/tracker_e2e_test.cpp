@@ -194,8 +194,8 @@ TEST_F(TrackerE2E, ShippedMarkedDeviceFileTracksTheSyntheticMarkedDevice) {
     ASSERT_EQ(synth.code, 0) << synth.err;
     const auto rec = dir_ / "r.jsonl";
     const auto r = tracker("--mode mouse4d --device " + quote(device) + " --source " +
-                           quote((frames / "%05d.png").string()) + " --no-dds --quiet --record " +
-                           quote(rec.string()));
+                           quote((frames / "%05d.png").string()) +
+                           " --no-dds --quiet --overwrite --record " + quote(rec.string()));
     ASSERT_EQ(r.code, 0) << r.err;
     int tracked = 0;
     double worst_roll = 0;

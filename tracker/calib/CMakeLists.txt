@@ -10,7 +10,7 @@ vg_add_library(vg_calib
 # vg_capture is defined after this folder; CMake resolves the name at generate time.
 if(TRUE)
   add_executable(vg-calibrate app/vg_calibrate.cpp)
-  target_link_libraries(vg-calibrate PRIVATE vg_calib vg_capture CLI11::CLI11 opencv_imgcodecs
+  target_link_libraries(vg-calibrate PRIVATE vg_calib vg_capture vg_cli CLI11::CLI11 opencv_imgcodecs
                                              opencv_imgproc opencv_calib3d)
   vg_set_warnings(vg-calibrate)
 endif()

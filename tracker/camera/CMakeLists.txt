@@ -10,7 +10,7 @@ vg_add_library(vg_camera
     src/distortion_check.cpp
     src/camera_file.cpp
   PUBLIC_LIBS opencv_core Eigen3::Eigen
-  PRIVATE_LIBS opencv_calib3d yaml-cpp)
+  PRIVATE_LIBS vg_core opencv_calib3d yaml-cpp)
 
 if(VG_BUILD_TESTS)
   vg_add_gtest(vg_camera_test

@@ -34,7 +34,7 @@ vg_add_bench(vg_synth_bench SOURCES perf/synth_bench.cpp LIBS vg_synth)
 
 # vg-synth: the command line renderer.
 add_executable(vg-synth app/vg_synth.cpp app/synth_options.cpp)
-target_link_libraries(vg-synth PRIVATE vg_synth CLI11::CLI11 opencv_imgcodecs)
+target_link_libraries(vg-synth PRIVATE vg_synth vg_cli CLI11::CLI11 opencv_imgcodecs)
 vg_set_warnings(vg-synth)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/../identify/CMakeLists.txt)
   target_link_libraries(vg-synth PRIVATE vg_identify)  # --device-file

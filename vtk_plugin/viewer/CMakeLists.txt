@@ -1,6 +1,6 @@
 # vg-viewer: a scene and the plugin, on screen or off screen, with screenshots.
 add_executable(vg-viewer main.cpp)
-target_link_libraries(vg-viewer PRIVATE vg_scenario CLI11::CLI11)
+target_link_libraries(vg-viewer PRIVATE vg_scenario vg_cli CLI11::CLI11)
 vg_set_warnings(vg-viewer)
 vtk_module_autoinit(TARGETS vg-viewer MODULES ${VTK_LIBRARIES})
 install(TARGETS vg-viewer RUNTIME DESTINATION bin)
@@ -12,7 +12,7 @@ if(VG_BUILD_TESTS)
       COMMAND xvfb-run -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:vg-viewer>
               ${CMAKE_CURRENT_SOURCE_DIR}/../../scenes/${scene}.json --offscreen --no-dds
               --size 320x240 --duration 0.1
-              --screenshot ${CMAKE_CURRENT_BINARY_DIR}/${scene}.png)
+              --overwrite --screenshot ${CMAKE_CURRENT_BINARY_DIR}/${scene}.png)
     set_tests_properties(vg_viewer_${scene} PROPERTIES TIMEOUT 60 LABELS vtk
       PASS_REGULAR_EXPRESSION "screenshot: .*${scene}.png")
   endforeach()

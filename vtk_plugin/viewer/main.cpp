@@ -26,6 +26,7 @@
 
 #include "image_compare.hpp"
 #include "scene_changes.hpp"
+#include "vg/cli/output_paths.hpp"
 #include "vg/dds/participant.hpp"
 #include "vg/record/jsonl_reader.hpp"
 #include "vg/scene/scene_loader.hpp"
@@ -94,12 +95,40 @@ void OnKey(vtkObject* caller, unsigned long, void* client, void*) {
       out.replace_filename(out.stem().string() + "-" + std::to_string(ctx->count) + ".png");
     }
     ++ctx->count;
-    vg::scenario::WritePng(vg::scenario::Capture(ctx->window), out);
-    std::cout << "screenshot: " << out.string() << std::endl;
+    try {
+      vg::scenario::WritePng(vg::scenario::Capture(ctx->window), out);
+      std::cout << "screenshot: " << out.string() << std::endl;
+    } catch (const std::exception& e) {
+      std::cerr << "vg-viewer: screenshot: " << e.what() << "\n";
+    }
   } else if (key == "r") {
     ctx->view->ResetCamera();
     ctx->window->Render();
   }
+}
+
+// Before the run: --screenshot is no input of the run (scene, interaction, replay, meshes),
+// exists only with --overwrite, and its folder is writable. False after saying why.
+bool CheckScreenshot(const std::string& screenshot, bool overwrite, const vg::scene::Scene& scene,
+                     const std::string& interactionFile, const std::string& replayFile) {
+  if (screenshot.empty()) return true;
+  vg::cli::OutputPaths paths(overwrite);
+  paths.add_input("scene", scene.file);
+  paths.add_input("--interaction", interactionFile);
+  paths.add_input("--replay", replayFile);
+  for (const auto& object : scene.objects) paths.add_input("mesh", object.mesh);
+  paths.add_output_file("--screenshot", screenshot);
+  try {
+    paths.check();
+  } catch (const vg::cli::OutputPathError& e) {
+    std::cerr << "vg-viewer: " << e.what() << "\n";
+    return false;
+  }
+  if (const auto why = vg::cli::unwritable_reason(screenshot)) {
+    std::cerr << "vg-viewer: --screenshot " << screenshot << ": " << *why << "\n";
+    return false;
+  }
+  return true;
 }
 
 }  // namespace
@@ -120,6 +149,8 @@ int main(int argc, char** argv) {
   app.add_option("--duration", duration, "seconds to run off screen (a --replay included)")
       ->capture_default_str();
   app.add_flag("--no-dds", noDds, "do not subscribe (just show the scene)");
+  bool overwrite = false;
+  app.add_flag("--overwrite", overwrite, "replace an existing --screenshot file");
   std::string replayFile;
   app.add_option("--replay", replayFile, "feed a recorded JSONL session (no DDS needed)")
       ->check(CLI::ExistingFile);
@@ -142,6 +173,7 @@ int main(int argc, char** argv) {
     std::cerr << "vg-viewer: " << e.what() << "\n";
     return 2;
   }
+  if (!CheckScreenshot(screenshot, overwrite, scene, interactionFile, replayFile)) return 2;
   vtkNew<vtkRenderer> renderer;
   vtkNew<vtkRenderWindow> window;
   window->SetOffScreenRendering(offscreen ? 1 : 0);
@@ -187,7 +219,13 @@ int main(int argc, char** argv) {
     }
     window->Render();
     if (!screenshot.empty()) {
-      vg::scenario::WritePng(vg::scenario::Capture(window), screenshot);
+      try {
+        vg::scenario::WritePng(vg::scenario::Capture(window), screenshot);
+      } catch (const std::exception& e) {
+        std::cerr << "vg-viewer: --screenshot: " << e.what() << "\n";
+        style->StopListening();
+        return 1;
+      }
       std::cout << "screenshot: " << screenshot << std::endl;
     }
     std::cout << style->GetStatusText() << std::endl;

@@ -45,6 +45,7 @@ io::SourceRegistry make_source_registry(const DeviceOptions& device, LinkListene
     io::OpenedSource out;
     out.live = true;
     out.description = g->describe();
+    out.files = {spec.target};
     out.grabber = std::move(g);
     return out;
   });

@@ -13,6 +13,8 @@
 #include "sources.hpp"
 #include "status_line.hpp"
 #include "status_node.hpp"
+#include "tracker_outputs.hpp"
+#include "vg/cli/output_paths.hpp"
 #include "vg/dds/error.hpp"
 #include "vg/dds/participant.hpp"
 #include "vg/dds/sample_publisher.hpp"
@@ -37,6 +39,7 @@ struct DeviceRun {
   std::shared_ptr<LinkStatus> link{std::make_shared<LinkStatus>()};
   graph::Grabber<Frame>* grabber{nullptr};
   DeviceNodeBase* node{nullptr};
+  std::string announce;  // what the run tracks on what, printed once the outputs are checked
 };
 
 class Failure : public std::runtime_error {
@@ -83,11 +86,23 @@ void open_inputs(const TrackerOptions& o, std::vector<DeviceRun>& runs,
       throw Failure(kExitInput, e.what());
     }
     if (synthetic_default)
-      std::cerr << "vg-tracker: no --source given: running on the built-in synthetic camera\n";
-    std::cerr << "vg-tracker: " << d.device_id << ": " << to_string(d.mode) << " on "
-              << run.source.description << '\n';
+      run.announce = "vg-tracker: no --source given: running on the built-in synthetic camera\n";
+    run.announce += "vg-tracker: " + d.device_id + ": " + to_string(d.mode) + " on " +
+                    run.source.description + '\n';
     runs.push_back(std::move(run));
   }
+}
+
+// Before anything is written: no output replaces an input, existing ones need --overwrite.
+void check_outputs(const TrackerOptions& o, const std::vector<DeviceRun>& runs) {
+  std::vector<std::vector<std::string>> source_files;
+  for (const auto& run : runs) source_files.push_back(run.source.files);
+  try {
+    prepare_tracker_outputs(o, source_files);
+  } catch (const cli::OutputPathError& e) {
+    throw Failure(kExitUsage, e.what());
+  }
+  for (const auto& run : runs) std::cerr << run.announce;
 }
 
 int exit_code_for(const graph::GraphResult& r) {
@@ -181,16 +196,10 @@ void add_video_recorder(graph::NodeManager& manager, const DeviceRun& run,
 }
 
 // --preview / --preview-dump FILE.png (several devices: FILE-<device>.png).
-void add_preview(graph::NodeManager& manager, const TrackerOptions& o, const DeviceRun& run,
-                 bool several_devices) {
+void add_preview(graph::NodeManager& manager, const TrackerOptions& o, const DeviceRun& run) {
   const std::string& id = run.options.device_id;
-  std::string dump = o.preview_dump;
-  if (!dump.empty() && several_devices) {
-    const auto dot = dump.rfind('.');
-    dump = dump.substr(0, dot) + "-" + id + (dot == std::string::npos ? "" : dump.substr(dot));
-  }
   try {
-    auto& preview = manager.make<PreviewNode>(id, o.preview, dump);
+    auto& preview = manager.make<PreviewNode>(id, o.preview, preview_dump_path(o, id));
     auto& q = manager.make<graph::QuickBuffer<TrackedFrame>>(id + "-view");
     graph::connect(run.node->view, q);
     graph::connect(q, preview.input);
@@ -217,7 +226,7 @@ void add_device_graph(graph::NodeManager& manager, const TrackerOptions& o, Devi
   graph::connect(*frames, run.node->input);
   add_sample_outputs(manager, run, out);
   if (!run.options.record_video.empty()) add_video_recorder(manager, run, grabber);
-  if (o.preview || !o.preview_dump.empty()) add_preview(manager, o, run, o.devices.size() > 1);
+  if (o.preview || !o.preview_dump.empty()) add_preview(manager, o, run);
 }
 
 // The status clock and node; the reports go to DDS and the record like the devices' samples.
@@ -277,6 +286,7 @@ int run_tracker(const TrackerOptions& o, std::shared_ptr<capture::DeviceIo> devi
   try {
     // 1. Inputs: nothing is created on disk or on the network before they all open.
     open_inputs(o, runs, device_io);
+    check_outputs(o, runs);
     // 2. DDS.
     participant = open_dds(o);
     outputs.participant = participant ? &*participant : nullptr;

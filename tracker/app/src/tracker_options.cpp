@@ -3,12 +3,15 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <map>
 #include <set>
 #include <sstream>
 
 #include "cli11.hpp"
+#include "vg/core/yaml_document.hpp"
+#include "vg/record/validate.hpp"
 
 namespace vg::app {
 namespace {
@@ -43,9 +46,9 @@ const std::set<std::string> kDeviceKeys = {
     "mode",      "source",    "camera",        "fov",     "device", "screen",       "filter",
     "device_id", "threshold", "record_video",  "width",   "height", "fps",          "pixel_format",
     "exposure",  "gain",      "auto_controls", "autocal", "roi",    "stall_timeout"};
-const std::set<std::string> kGlobalKeys = {"domain",          "dds",   "record",  "duration",
-                                           "status_interval", "quiet", "preview", "preview_dump",
-                                           "devices"};
+const std::set<std::string> kGlobalKeys = {"domain",          "dds",    "record",  "duration",
+                                           "status_interval", "quiet",  "preview", "preview_dump",
+                                           "overwrite",       "devices"};
 
 std::string line_of(const YAML::Node& node) {
   return " (line " + std::to_string(node.Mark().line + 1) + ")";
@@ -112,9 +115,10 @@ void load_device(const YAML::Node& node, DeviceOptions& d, const std::string& wh
       if (allow_globals && kGlobalKeys.count(key)) continue;
       throw UsageError(where + ": unknown key '" + key + "'" + line_of(kv.first));
     }
-    if (key == "mode")
+    if (key == "mode") {
       d.mode = parsed(v, key, where, parse_mode_or_throw);
-    else if (key == "source")
+      d.mode_given = true;
+    } else if (key == "source")
       d.source = as<std::string>(v, key, where);
     else if (key == "camera")
       d.camera_file = as<std::string>(v, key, where);
@@ -161,10 +165,31 @@ void load_device(const YAML::Node& node, DeviceOptions& d, const std::string& wh
   }
 }
 
+// The DDS key carries at most kMaxDeviceIdLength characters (string<64> in the IDL) and the
+// record refuses control characters: such an id would publish and record nothing.
+void check_device_id(const std::string& id) {
+  const std::string what = "--device-id (config key device_id) ";
+  if (id.size() > record::kMaxDeviceIdLength)
+    throw UsageError(what + "has " + std::to_string(id.size()) + " characters, at most " +
+                     std::to_string(record::kMaxDeviceIdLength) + " are allowed (the DDS key)");
+  for (std::size_t i = 0; i < id.size(); ++i) {
+    const auto c = static_cast<unsigned char>(id[i]);
+    if (c < 0x20 || c == 0x7f) {
+      char code[8];
+      std::snprintf(code, sizeof code, "0x%02x", c);
+      throw UsageError(what + "has the control character " + code + " at position " +
+                       std::to_string(i + 1) + " (not allowed in a device id)");
+    }
+  }
+}
+
 void validate(const TrackerOptions& o) {
   if (o.devices.empty()) throw UsageError("no device to track (give --mode or a config file)");
   std::set<std::string> ids;
   for (const auto& d : o.devices) {
+    if (!d.mode_given)
+      throw UsageError("config file " + o.config_file +
+                       ": no 'mode' (mouse4d, mouse6d or laser), and no --mode");
     if (!(d.fov_deg > 0 && d.fov_deg < 180))
       throw UsageError("--fov must be in (0, 180) degrees, got " + std::to_string(d.fov_deg));
     if (d.threshold != -1 && !valid_threshold(d.threshold))
@@ -193,6 +218,7 @@ void validate(const TrackerOptions& o) {
       throw unused("--filter", "filter", "mouse4d and mouse6d");
     if (!d.device_file.empty() && d.mode == Mode::Laser)
       throw unused("--device", "device", "mouse4d and mouse6d");
+    check_device_id(d.device_id);
     if (!ids.insert(d.device_id).second)
       throw UsageError("two devices share the device id '" + d.device_id + "'");
   }
@@ -240,7 +266,7 @@ namespace {
 
 YAML::Node read_config_yaml(const std::string& path) {
   try {
-    return YAML::LoadFile(path);
+    return load_one_yaml_file(path);
   } catch (const YAML::BadFile&) {
     throw UsageError("config file " + path + " cannot be read");
   } catch (const YAML::Exception& e) {
@@ -274,6 +300,8 @@ void load_globals(const YAML::Node& root, const std::string& where, TrackerOptio
       o.preview = as<bool>(v, key, where);
     else if (key == "preview_dump")
       o.preview_dump = as<std::string>(v, key, where);
+    else if (key == "overwrite")
+      o.overwrite = as<bool>(v, key, where);
     else if (key != "devices" && !kDeviceKeys.count(key))
       throw UsageError(where + ": unknown key '" + key + "'" + line_of(kv.first));
   }
@@ -289,6 +317,8 @@ std::vector<DeviceOptions> load_device_list(const YAML::Node& list, const std::s
     DeviceOptions d;
     const std::string at = where + ": devices[" + std::to_string(i) + "]";
     load_device(list[i], d, at, false);
+    if (!d.mode_given)
+      throw UsageError(at + ": no 'mode' (mouse4d, mouse6d or laser)" + line_of(list[i]));
     if (!d.device_id.empty() && !ids.emplace(d.device_id, i).second)
       throw UsageError(at + ": device_id '" + d.device_id + "' is also devices[" +
                        std::to_string(ids[d.device_id]) + "]'s" + line_of(list[i]["device_id"]));
@@ -369,7 +399,10 @@ class DeviceFlags {
   void add_device_flags(CLI::App& app) {
     flag(app.add_option("--mode", mode_,
                         "mouse4d | mouse6d | laser (required, unless --config gives it)"),
-         [this](DeviceOptions& x) { x.mode = parse_mode_or_throw(mode_); });
+         [this](DeviceOptions& x) {
+           x.mode = parse_mode_or_throw(mode_);
+           x.mode_given = true;
+         });
     flag(app.add_option("--source", d_.source, "SRC (default: built-in synthetic camera)"),
          [this](DeviceOptions& x) { x.source = d_.source; });
     auto* camera =
@@ -456,6 +489,9 @@ class GlobalFlags {
     dump_ = app.add_option(
         "--preview-dump", cli_.preview_dump,
         "save the last preview image to FILE.png (several devices: FILE-<device>.png)");
+    overwrite_ = app.add_flag("--overwrite", cli_.overwrite,
+                              "replace existing outputs (--record, --record-video, "
+                              "--preview-dump); an input of the run is never replaced");
     app.add_option("--config", config_,
                    "YAML config file mirroring these flags, with device sections");
     app.add_flag("--list-devices", cli_.list_devices, "list V4L2 cameras and exit");
@@ -471,6 +507,8 @@ class GlobalFlags {
     if (quiet_->count()) o.quiet = cli_.quiet;
     if (preview_->count()) o.preview = cli_.preview;
     if (dump_->count()) o.preview_dump = cli_.preview_dump;
+    if (overwrite_->count()) o.overwrite = cli_.overwrite;
+    o.config_file = config_;
   }
 
  private:
@@ -478,7 +516,7 @@ class GlobalFlags {
   bool no_dds_value_{false};
   std::string config_;
   CLI::Option *record_{}, *no_dds_{}, *domain_{}, *duration_{}, *interval_{}, *quiet_{},
-      *preview_{}, *dump_{};
+      *preview_{}, *dump_{}, *overwrite_{};
 };
 
 // The device flags go to the one device: the command line's own, or the config file's only

@@ -17,6 +17,7 @@ std::optional<Mode> parse_mode(const std::string& text);
 // One tracked device: its own camera and graph.
 struct DeviceOptions {
   Mode mode{Mode::Mouse6d};
+  bool mode_given{false};   // by --mode or the config key: a device without one is refused
   std::string source;       // empty: the built-in synthetic camera for the mode
   std::string camera_file;  // OpenCV / ROS camera YAML; empty: the FOV model
   double fov_deg{37.0};     // horizontal FOV when there is no camera file
@@ -50,6 +51,8 @@ struct TrackerOptions {
   bool quiet{false};  // no status line
   bool preview{false};
   std::string preview_dump;  // PNG of what the preview shows (last frame), no window
+  bool overwrite{false};     // replace existing outputs (never an input of the run)
+  std::string config_file;   // the --config file read, if any
   bool list_devices{false};
 };
 

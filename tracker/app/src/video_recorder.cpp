@@ -6,6 +6,8 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include "vg/cli/output_paths.hpp"
+
 namespace vg::app {
 
 VideoRecorder::VideoRecorder(std::string name, const std::filesystem::path& dir)
@@ -17,6 +19,11 @@ VideoRecorder::VideoRecorder(std::string name, const std::filesystem::path& dir)
   if (!index_)
     throw std::runtime_error("--record-video " + dir_.string() + ": " + std::strerror(errno));
   std::fputs("index,capture_ns\n", index_);
+}
+
+bool VideoRecorder::owns(const std::string& file_name) {
+  static const cli::OwnedName frame = cli::numbered_files(6, ".png");
+  return file_name == "frames.csv" || frame(file_name);
 }
 
 VideoRecorder::~VideoRecorder() {

@@ -16,6 +16,8 @@ class VideoRecorder final : public graph::Writer<Frame> {
   VideoRecorder(std::string name, const std::filesystem::path& dir);
   ~VideoRecorder() override;
   std::uint64_t frames_written() const noexcept { return written_; }
+  // Whether a file name is one a recording writes (NNNNNN.png, frames.csv).
+  static bool owns(const std::string& file_name);
 
  protected:
   void write(const Frame& frame) override;

@@ -21,6 +21,7 @@
 #include "vg/camera/camera_file.hpp"
 #include "vg/camera/distortion_check.hpp"
 #include "vg/capture/v4l2_camera.hpp"
+#include "vg/cli/output_paths.hpp"
 
 namespace {
 
@@ -52,6 +53,30 @@ std::vector<std::string> expand_inputs(const std::vector<std::string>& inputs) {
     }
   }
   return files;
+}
+
+// Why -o cannot be written before anything is read: it is an input, exists without
+// --overwrite, or its folder is not writable.
+std::optional<std::string> output_problem(const std::string& output,
+                                          const std::vector<std::string>& images,
+                                          const std::string& device, bool overwrite) {
+  vg::cli::OutputPaths paths(overwrite);
+  std::vector<std::string> files;
+  try {
+    files = expand_inputs(images);  // the images of a folder, not its other files
+  } catch (const std::exception&) {
+    // Reported when the images are read.
+  }
+  for (const auto& in : files) paths.add_input("--images", in);
+  paths.add_input("--device", device);
+  paths.add_output_file("-o", output);
+  try {
+    paths.check();
+  } catch (const vg::cli::OutputPathError& e) {
+    return e.what();
+  }
+  if (const auto why = vg::cli::unwritable_reason(output)) return "-o " + output + ": " + *why;
+  return std::nullopt;
 }
 
 }  // namespace
@@ -93,6 +118,9 @@ failed, 5 output not writable.)");
       ->check(CLI::Range(3, 1000));
   app.add_option("--interval", interval_s, "seconds between camera views")->capture_default_str();
   app.add_option("-o,--output", output, "camera file to write")->required();
+  bool overwrite = false;
+  app.add_flag("--overwrite", overwrite,
+               "replace an existing output (never one of the images or the device)");
   app.add_flag("--k3", k3, "also estimate k3 (wide-angle lenses)");
   app.add_flag("--zero-tangent", options.zero_tangential, "assume no tangential distortion");
   app.add_flag("--fix-aspect", options.fix_aspect, "assume square pixels (fx = fy)");
@@ -107,6 +135,10 @@ failed, 5 output not writable.)");
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     return code == 0 ? kOk : kUsage;
+  }
+  if (const auto problem = output_problem(output, images, device, overwrite)) {
+    std::cerr << "vg-calibrate: " << *problem << '\n';
+    return kUsage;
   }
   options.fix_k3 = !k3;
   board.kind = *vg::calib::parse_board_kind(board_name);

@@ -10,11 +10,13 @@
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include <opencv2/core.hpp>
 
 #include "vg/camera/distortion_check.hpp"
+#include "vg/core/yaml_document.hpp"
 
 namespace vg::camera {
 namespace {
@@ -33,9 +35,33 @@ std::string yaml_text(const std::string& path) {
   std::string text = buffer.str();
   if (text.rfind("%YAML:", 0) == 0) {
     const auto eol = text.find('\n');
-    text = eol == std::string::npos ? std::string{} : text.substr(eol + 1);
+    text = eol == std::string::npos ? std::string{} : text.substr(eol);  // lines keep their numbers
   }
   return text;
+}
+
+// The keys a camera file may have. Read: the image size, the camera matrix, the distortion
+// (and ROS's distortion_model). Accepted and not used: what vg-calibrate, OpenCV's calibration
+// samples and ROS camera_info files also write. Any other key is a typo or another format.
+const std::set<std::string, std::less<>> kCameraKeys = {
+    "image_width", "image_height", "camera_matrix", "distortion_coefficients", "distortion_model",
+    // vg-calibrate and OpenCV's calibration samples
+    "calibration_time", "board", "nr_of_frames", "nframes", "avg_reprojection_error", "board_width",
+    "board_height", "square_size", "aspectRatio", "fix_aspect_ratio", "flags", "fisheye_model",
+    "per_view_reprojection_errors", "extrinsic_parameters", "image_points", "grid_points",
+    // ROS camera_info
+    "camera_name", "rectification_matrix", "projection_matrix"};
+const std::set<std::string, std::less<>> kMatrixKeys = {"rows", "cols", "dt", "data"};
+
+// Every key of `map` is one of `known`, named with its line when not.
+void check_keys(const YAML::Node& map, const std::set<std::string, std::less<>>& known,
+                const std::string& path, const std::string& where) {
+  for (const auto& kv : map) {
+    const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : "(not a name)";
+    if (!known.count(key))
+      fail(path, where + "unknown key '" + key + "' (line " +
+                     std::to_string(kv.first.Mark().line + 1) + ")");
+  }
 }
 
 int read_int(const YAML::Node& root, const std::string& key, const std::string& path) {
@@ -54,6 +80,7 @@ std::vector<double> read_matrix(const YAML::Node& root, const std::string& key,
   if (!node) fail(path, "missing key '" + key + "'");
   if (!node.IsMap() || !node["data"] || !node["rows"] || !node["cols"])
     fail(path, "'" + key + "' must be a matrix with rows, cols and data");
+  check_keys(node, kMatrixKeys, path, "'" + key + "': ");
   std::vector<double> data;
   try {
     rows = node["rows"].as<int>();
@@ -82,6 +109,7 @@ Intrinsics read_intrinsics(const YAML::Node& root, const std::string& path, cv::
   if (in.fx < 1 || in.fy < 1)
     fail(path, "'camera_matrix' has a focal length below 1 px (fx " + std::to_string(in.fx) +
                    ", fy " + std::to_string(in.fy) + ")");
+  if (const auto problem = field_of_view_problem(in, size)) fail(path, *problem);
   if (k[3] != 0 || k[6] != 0 || k[7] != 0 || k[8] != 1)
     fail(path, "'camera_matrix' is not an intrinsic matrix [fx s cx; 0 fy cy; 0 0 1]");
   if (in.cx < 0 || in.cx > size.width || in.cy < 0 || in.cy > size.height)
@@ -112,11 +140,12 @@ std::vector<double> read_distortion(const YAML::Node& root, const std::string& p
 CameraModel read_camera_file(const std::string& path) {
   YAML::Node root;
   try {
-    root = YAML::Load(yaml_text(path));
+    root = load_one_yaml_document(yaml_text(path));
   } catch (const YAML::Exception& e) {
     fail(path, "is not valid YAML (line " + std::to_string(e.mark.line + 1) + ": " + e.msg + ")");
   }
   if (!root.IsMap()) fail(path, "is not a YAML map of camera parameters");
+  check_keys(root, kCameraKeys, path, "");
 
   const cv::Size size(read_int(root, "image_width", path), read_int(root, "image_height", path));
   if (size.width <= 0 || size.height <= 0)

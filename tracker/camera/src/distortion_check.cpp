@@ -4,6 +4,8 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
+#include <tuple>
 
 namespace vg::camera {
 namespace {
@@ -51,7 +53,32 @@ double corner_radius(const Intrinsics& k, cv::Size size) {
   return radius;
 }
 
+// Beyond the walk's checks: a polynomial model's k1 beyond any lens.
+std::optional<std::string> polynomial_problem(std::span<const double> d) {
+  for (std::size_t i = 5; i < 8 && i < d.size(); ++i)
+    if (d[i] != 0) return std::nullopt;  // rational: k1 may cancel with k4
+  if (!d.empty() && std::abs(d[0]) > kMaxPolynomialK1)
+    return "'distortion_coefficients' k1 = " + number(d[0]) + " is beyond +-" +
+           number(kMaxPolynomialK1) + " for a polynomial (plumb_bob) model: no real lens";
+  return std::nullopt;
+}
+
 }  // namespace
+
+std::optional<std::string> field_of_view_problem(const Intrinsics& k, cv::Size size) {
+  const auto fov_deg = [](double pixels, double focal) {
+    return 2 * std::atan(pixels / (2 * focal)) * 180 / std::numbers::pi;
+  };
+  const double horizontal = fov_deg(size.width, k.fx), vertical = fov_deg(size.height, k.fy);
+  for (const auto& [name, focal, fov, px] : {std::tuple{"fx", k.fx, horizontal, size.width},
+                                             std::tuple{"fy", k.fy, vertical, size.height}})
+    if (!(fov >= kMinFovDeg && fov <= kMaxFovDeg))
+      return "'camera_matrix' " + std::string(name) + " " + number(focal) +
+             " px gives a field of view of " + number(fov) + " degrees over " + std::to_string(px) +
+             " px (" + number(kMinFovDeg) + " to " + number(kMaxFovDeg) +
+             " are allowed; a focal length in another unit?)";
+  return std::nullopt;
+}
 
 std::optional<std::string> distortion_problem(const CameraModel& model) {
   return distortion_problem(model.intrinsics(), model.image_size(), model.distortion());
@@ -91,7 +118,7 @@ std::optional<std::string> distortion_problem(const Intrinsics& intrinsics, cv::
         return coefficients + ": the image corner is stretched " + number(corner / r) +
                " times its undistorted radius (a real lens: under " + number(kMaxCornerStretch) +
                ")";
-      return std::nullopt;
+      return polynomial_problem(d);
     }
     previous = rho;
   }

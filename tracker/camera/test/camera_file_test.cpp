@@ -191,6 +191,38 @@ TEST(DistortionCheck, RealAndShippedLensesAreAccepted) {
   EXPECT_EQ(lens_problem(650, 640, 319.5, 239.5, {}), std::nullopt);
 }
 
+// Focal lengths whose field of view no pinhole camera has: 1.5 px (179 degrees) and 1e300 px
+// (3e-296 degrees) over 640 and 480 px; the synthetic 37-degree camera and Zhang's pass.
+TEST(DistortionCheck, FocalLengthsGiveAFieldOfViewOfOneTo170Degrees) {
+  const auto wide = field_of_view_problem({1.5, 1.5, 319.5, 239.5, 0}, {640, 480});
+  ASSERT_TRUE(wide);
+  EXPECT_NE(wide->find("'camera_matrix' fx 1.5 px gives a field of view of 179.463 degrees over "
+                       "640 px (1 to 170 are allowed"),
+            std::string::npos)
+      << *wide;
+  const auto narrow = field_of_view_problem({900, 1e300, 319.5, 239.5, 0}, {640, 480});
+  ASSERT_TRUE(narrow);
+  EXPECT_NE(narrow->find("'camera_matrix' fy 1e+300 px gives a field of view of 2.75"),
+            std::string::npos)
+      << *narrow;
+  EXPECT_EQ(field_of_view_problem({832.5, 832.53, 303.959, 206.585, 0}, {640, 480}), std::nullopt);
+  // The limits themselves: 170 degrees over 640 px is fx 28.0, 1 degree is fx 36667.
+  EXPECT_EQ(field_of_view_problem({28.1, 28.1, 319.5, 239.5, 0}, {640, 480}), std::nullopt);
+  EXPECT_TRUE(field_of_view_problem({27.9, 27.9, 319.5, 239.5, 0}, {640, 480}));
+  EXPECT_EQ(field_of_view_problem({36000, 20000, 319.5, 239.5, 0}, {640, 480}), std::nullopt);
+  EXPECT_TRUE(field_of_view_problem({37000, 20000, 319.5, 239.5, 0}, {640, 480}));
+}
+
+// k1 = 999 on a polynomial model squeezes the corner less than 10 times, but no lens has it.
+TEST(DistortionCheck, PolynomialK1BeyondTenIsRefused) {
+  const auto p = lens_problem(900, 900, 319.5, 239.5, {999, 0, 0, 0, 0});
+  ASSERT_TRUE(p);
+  EXPECT_EQ(*p,
+            "'distortion_coefficients' k1 = 999 is beyond +-10 for a polynomial (plumb_bob) "
+            "model: no real lens");
+  EXPECT_EQ(lens_problem(900, 900, 319.5, 239.5, {9.5, 0, 0, 0, 0}), std::nullopt);
+}
+
 TEST(DistortionCheck, CoefficientsBeyondAnyLensAreNamed) {
   const auto p = lens_problem(650, 640, 319.5, 239.5, {1e30, 0, 0, 0, 0});
   ASSERT_TRUE(p);

@@ -9,6 +9,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "vg/core/yaml_document.hpp"
+
 namespace vg::identify {
 namespace {
 
@@ -114,15 +116,36 @@ Pattern default_pattern() {
                                   {"Lt", {18 * mm, 0 * mm}, LedRole::Trigger}});
 }
 
+namespace {
+
+// Every key of `map` is one of `known` (an LED's z, say, would otherwise be dropped and the LED
+// flattened onto the plane); the message names the key, its line and the keys allowed.
+void check_keys(const YAML::Node& map, std::initializer_list<const char*> known,
+                const std::string& at) {
+  for (const auto& kv : map) {
+    const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : "(not a name)";
+    if (std::none_of(known.begin(), known.end(), [&](const char* k) { return key == k; })) {
+      std::string names;
+      for (const char* k : known) names += (names.empty() ? "" : ", ") + std::string(k);
+      throw std::invalid_argument(at + ": unknown key '" + key + "' (line " +
+                                  std::to_string(kv.first.Mark().line + 1) + "; the keys are " +
+                                  names + ")");
+    }
+  }
+}
+
+}  // namespace
+
 Pattern parse_pattern(std::string_view text, std::string_view origin) {
   const std::string where(origin);
   YAML::Node root;
   try {
-    root = YAML::Load(std::string(text));
+    root = load_one_yaml_document(std::string(text));
   } catch (const YAML::Exception& e) {
     throw std::invalid_argument(where + ": not YAML/JSON: " + e.what());
   }
   if (!root.IsMap()) throw std::invalid_argument(where + ": expected a map with 'leds'");
+  check_keys(root, {"name", "units", "leds"}, where);
   try {
     const std::string units = root["units"] ? root["units"].as<std::string>() : "mm";
     double scale = 0;
@@ -140,6 +163,7 @@ Pattern parse_pattern(std::string_view text, std::string_view origin) {
       const std::string at = where + ": leds[" + std::to_string(i) + "]";
       if (!l.IsMap() || !l["name"] || !l["x"] || !l["y"] || !l["role"])
         throw std::invalid_argument(at + " needs name, x, y and role");
+      check_keys(l, {"name", "x", "y", "role"}, at);
       out.push_back({l["name"].as<std::string>(),
                      {l["x"].as<double>() * scale, l["y"].as<double>() * scale},
                      parse_role(l["role"].as<std::string>(), at)});

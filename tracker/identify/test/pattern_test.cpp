@@ -61,6 +61,11 @@ TEST(Pattern, ClearErrors) {
   expect_error(corners3, "exactly 4 corner");
   expect_error("leds: [{name: a, x: 0, y: 0, role: knob}]", "unknown role");
   expect_error("leds: [{name: a, x: 0, role: corner}]", "needs name, x, y and role");
+  // An unknown key would be dropped: a z flattened the LED onto the plane.
+  expect_error("leds: [{name: a, x: 0, y: 0, z: 5, role: corner}]",
+               "leds[0]: unknown key 'z' (line 1; the keys are name, x, y, role)");
+  expect_error("leds: []\nunit: mm\n", "unknown key 'unit' (line 2;");
+  expect_error("leds: []\n---\nleds: []\n", "a second YAML document");
   expect_error("units: inch\nleds: []", "units");
   expect_error("[1, 2]", "expected a map");
   expect_error("leds: {", "not YAML/JSON");

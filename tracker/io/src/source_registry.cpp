@@ -66,6 +66,7 @@ OpenedSource open_file(const SourceSpec& spec) {
   auto g = std::make_unique<VideoFileGrabber>(spec.target);
   OpenedSource out;
   out.description = "video file " + spec.target;
+  out.files = {spec.target};
   out.grabber = std::move(g);
   return out;
 }
@@ -75,6 +76,8 @@ OpenedSource open_images(const SourceSpec& spec) {
   OpenedSource out;
   out.description = "image sequence " + spec.target + " (" + std::to_string(g->length()) +
                     " frames from number " + std::to_string(g->first_number()) + ")";
+  for (std::int64_t i = 0; i < g->length(); ++i)
+    out.files.push_back(g->file_for(g->first_number() + static_cast<int>(i)));
   out.grabber = std::move(g);
   return out;
 }

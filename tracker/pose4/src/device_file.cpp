@@ -4,6 +4,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "vg/core/yaml_document.hpp"
 #include "vg/pose4/device.hpp"
 
 namespace vg::pose4 {
@@ -15,11 +16,11 @@ namespace {
 
 YAML::Node read_yaml(const std::string& path) {
   try {
-    return YAML::LoadFile(path);
+    return load_one_yaml_file(path);
   } catch (const YAML::BadFile&) {
     fail(path, " cannot be read");
   } catch (const YAML::Exception& e) {
-    fail(path, ": not valid YAML (" + e.msg + ")");
+    fail(path, ": not valid YAML (line " + std::to_string(e.mark.line + 1) + ": " + e.msg + ")");
   } catch (const std::exception& e) {  // e.g. a directory: the stream fails as it reads
     fail(path, " cannot be read (" + std::string(e.what()) + ")");
   }

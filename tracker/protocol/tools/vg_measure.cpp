@@ -20,6 +20,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "vg/camera/camera_model.hpp"
+#include "vg/cli/output_paths.hpp"
 #include "vg/detect/blob_detector.hpp"
 #include "vg/device/mouse4d_processor.hpp"
 #include "vg/pose4/fov.hpp"
@@ -34,6 +35,43 @@
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180;
+
+// An output the command line refuses (exit 2): it exists without --overwrite, or cannot be
+// written.
+class OutputRefused : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// The two files a report subcommand writes into --out, opened before the (long) run: an
+// existing one needs --overwrite.
+struct ReportOutputs {
+  std::filesystem::path report, data;
+  std::ofstream report_out, data_out;
+};
+
+ReportOutputs open_outputs(const std::string& out_dir, const char* report, const char* data,
+                           bool overwrite) {
+  ReportOutputs o{
+      std::filesystem::path(out_dir) / report, std::filesystem::path(out_dir) / data, {}, {}};
+  vg::cli::OutputPaths paths(overwrite);
+  paths.add_output_file("--out", o.report);
+  paths.add_output_file("--out", o.data);
+  try {
+    paths.check();
+  } catch (const vg::cli::OutputPathError& e) {
+    throw OutputRefused(e.what());
+  }
+  std::error_code ec;
+  std::filesystem::create_directories(out_dir, ec);
+  for (const auto* file : {&o.report, &o.data})
+    if (const auto why = vg::cli::unwritable_reason(*file))
+      throw OutputRefused("--out " + file->string() + ": " + *why);
+  o.report_out.open(o.report);
+  o.data_out.open(o.data);
+  if (!o.report_out || !o.data_out) throw OutputRefused("--out " + out_dir + ": cannot write");
+  return o;
+}
 
 std::string command_line(int argc, char** argv) {
   std::string s = "vg-measure";
@@ -146,70 +184,57 @@ int run_tilt(double z) {
   return 0;
 }
 
-int run_mouse4d(const std::string& out_dir, bool quick, int frames_per_point, std::uint64_t seed,
-                const std::string& command) {
+int run_mouse4d(const std::string& out_dir, bool overwrite, bool quick, int frames_per_point,
+                std::uint64_t seed, const std::string& command) {
+  ReportOutputs out = open_outputs(out_dir, "mouse4d-report.md", "mouse4d-raw.csv", overwrite);
   vg::protocol::Mouse4dRunOptions o;
   o.quick = quick;
   o.frames_per_point = frames_per_point;
   o.seed = seed;
   const auto report = vg::protocol::run_mouse4d_protocol(o);
-  std::filesystem::create_directories(out_dir);
-  const auto md = std::filesystem::path(out_dir) / "mouse4d-report.md";
-  const auto csv = std::filesystem::path(out_dir) / "mouse4d-raw.csv";
-  std::ofstream m(md), c(csv);
-  if (!m || !c) throw std::runtime_error("cannot write into " + out_dir);
-  vg::protocol::write_markdown(report, m, command);
-  vg::protocol::write_csv(report.records, c);
-  std::cout << "wrote " << md.string() << " and " << csv.string() << " (" << report.records.size()
-            << " frames)\n";
+  vg::protocol::write_markdown(report, out.report_out, command);
+  vg::protocol::write_csv(report.records, out.data_out);
+  std::cout << "wrote " << out.report.string() << " and " << out.data.string() << " ("
+            << report.records.size() << " frames)\n";
   return 0;
 }
 
-int run_laser(const std::string& out_dir, bool quick, std::uint64_t seed,
+int run_laser(const std::string& out_dir, bool overwrite, bool quick, std::uint64_t seed,
               const std::string& command) {
+  ReportOutputs out = open_outputs(out_dir, "laser-report.md", "laser-raw.csv", overwrite);
   vg::protocol::LaserRunOptions o;
   o.quick = quick;
   o.seed = seed;
   const auto report = vg::protocol::run_laser_protocol(o);
-  std::filesystem::create_directories(out_dir);
-  const auto md = std::filesystem::path(out_dir) / "laser-report.md";
-  const auto csv = std::filesystem::path(out_dir) / "laser-raw.csv";
-  std::ofstream m(md), c(csv);
-  if (!m || !c) throw std::runtime_error("cannot write into " + out_dir);
-  vg::protocol::write_laser_markdown(report, m, command);
-  vg::protocol::write_laser_csv(report.records, c);
-  std::cout << "wrote " << md.string() << " and " << csv.string() << " (" << report.records.size()
-            << " frames)\n";
+  vg::protocol::write_laser_markdown(report, out.report_out, command);
+  vg::protocol::write_laser_csv(report.records, out.data_out);
+  std::cout << "wrote " << out.report.string() << " and " << out.data.string() << " ("
+            << report.records.size() << " frames)\n";
   return 0;
 }
 
-int run_mouse6d(const std::string& out_dir, int frames_per_point, std::uint64_t seed,
-                const std::string& command) {
-  std::filesystem::create_directories(out_dir);
-  const auto md = std::filesystem::path(out_dir) / "mouse6d-report.md";
-  const auto svg = std::filesystem::path(out_dir) / "mouse6d-error-along-x.svg";
-  std::ofstream m(md), g(svg);
-  if (!m || !g) throw std::runtime_error("cannot write into " + out_dir);
-  vg::protocol::write_mouse6d_report({frames_per_point, seed}, m, g, command);
-  std::cout << "wrote " << md.string() << " and " << svg.string() << "\n";
+int run_mouse6d(const std::string& out_dir, bool overwrite, int frames_per_point,
+                std::uint64_t seed, const std::string& command) {
+  ReportOutputs out =
+      open_outputs(out_dir, "mouse6d-report.md", "mouse6d-error-along-x.svg", overwrite);
+  vg::protocol::write_mouse6d_report({frames_per_point, seed}, out.report_out, out.data_out,
+                                     command);
+  std::cout << "wrote " << out.report.string() << " and " << out.data.string() << "\n";
   return 0;
 }
 
-int run_mouse6d_dynamics(const std::string& out_dir, bool quick, std::uint64_t seed,
+int run_mouse6d_dynamics(const std::string& out_dir, bool overwrite, bool quick, std::uint64_t seed,
                          const std::string& command) {
+  ReportOutputs out =
+      open_outputs(out_dir, "mouse6d-dynamics-report.md", "mouse6d-dynamics-raw.csv", overwrite);
   vg::protocol::Mouse6dDynamicsOptions o;
   o.quick = quick;
   o.seed = seed;
   const auto report = vg::protocol::run_mouse6d_dynamics(o);
-  std::filesystem::create_directories(out_dir);
-  const auto md = std::filesystem::path(out_dir) / "mouse6d-dynamics-report.md";
-  const auto csv = std::filesystem::path(out_dir) / "mouse6d-dynamics-raw.csv";
-  std::ofstream m(md), c(csv);
-  if (!m || !c) throw std::runtime_error("cannot write into " + out_dir);
-  vg::protocol::write_dynamics_markdown(report, m, command);
-  vg::protocol::write_records_csv(report.records, c);
-  std::cout << "wrote " << md.string() << " and " << csv.string() << " (" << report.records.size()
-            << " frames)\n";
+  vg::protocol::write_dynamics_markdown(report, out.report_out, command);
+  vg::protocol::write_records_csv(report.records, out.data_out);
+  std::cout << "wrote " << out.report.string() << " and " << out.data.string() << " ("
+            << report.records.size() << " frames)\n";
   return 0;
 }
 
@@ -217,6 +242,7 @@ int run_mouse6d_dynamics(const std::string& out_dir, bool quick, std::uint64_t s
 struct MeasureArgs {
   CLI::App *m4{}, *laser{}, *m6{}, *m6d{}, *fov{}, *tilt{};
   std::uint64_t seed{1};
+  bool overwrite{false};                // the report subcommands' --overwrite
   std::string out_dir = "measure-out";  // mouse4d
   bool quick{false};
   int fpp{4};
@@ -261,6 +287,8 @@ void add_report_commands(CLI::App& app, MeasureArgs& a) {
   a.m6d->add_option("--out", a.out6d, "output directory")->capture_default_str();
   a.m6d->add_flag("--quick", a.quick6d, "fewer frames, coarser sweeps (a smoke run)");
   a.m6d->add_option("--seed", a.seed, "noise seed")->capture_default_str();
+  for (CLI::App* report : {a.m4, a.laser, a.m6, a.m6d})
+    report->add_flag("--overwrite", a.overwrite, "replace the reports of an earlier run in --out");
 }
 
 void add_camera_commands(CLI::App& app, MeasureArgs& a) {
@@ -281,10 +309,10 @@ void add_camera_commands(CLI::App& app, MeasureArgs& a) {
 }
 
 int run(const MeasureArgs& a, const std::string& command) {
-  if (*a.m4) return run_mouse4d(a.out_dir, a.quick, a.fpp, a.seed, command);
-  if (*a.laser) return run_laser(a.out_laser, a.quick_laser, a.seed, command);
-  if (*a.m6) return run_mouse6d(a.out6, a.fpp6, a.seed, command);
-  if (*a.m6d) return run_mouse6d_dynamics(a.out6d, a.quick6d, a.seed, command);
+  if (*a.m4) return run_mouse4d(a.out_dir, a.overwrite, a.quick, a.fpp, a.seed, command);
+  if (*a.laser) return run_laser(a.out_laser, a.overwrite, a.quick_laser, a.seed, command);
+  if (*a.m6) return run_mouse6d(a.out6, a.overwrite, a.fpp6, a.seed, command);
+  if (*a.m6d) return run_mouse6d_dynamics(a.out6d, a.overwrite, a.quick6d, a.seed, command);
   if (*a.fov)
     return run_fov(a.samples, a.csv, a.images, a.synthetic, a.width, a.baseline, a.through_origin);
   if (*a.tilt) return run_tilt(a.tilt_z);
@@ -296,7 +324,9 @@ int run(const MeasureArgs& a, const std::string& command) {
 int main(int argc, char** argv) {
   CLI::App app{"vg-measure: the Vision Graph measurement protocol (docs/design.md 7)"};
   app.footer(
-      "Exit codes: 0 done, 1 the run or an input failed (message on stderr), 2 bad command\nline. "
+      "Exit codes: 0 done, 1 the run or an input failed (message on stderr), 2 bad command\nline "
+      "or an "
+      "output that exists (without --overwrite) or cannot be written. "
       "Reports: docs/protocol.md; fov: docs/pose4.md.");
   app.require_subcommand(1);
   MeasureArgs args;
@@ -309,6 +339,9 @@ int main(int argc, char** argv) {
   }
   try {
     return run(args, command_line(argc, argv));
+  } catch (const OutputRefused& e) {
+    std::cerr << "vg-measure: " << e.what() << "\n";
+    return 2;
   } catch (const std::exception& e) {
     std::cerr << "vg-measure: " << e.what() << "\n";
     return 1;

@@ -1,5 +1,6 @@
 // vg-synth: renders a synthetic camera scene to an image sequence with its ground truth.
-// Exit codes: 0 written, 2 bad command line or scene, 5 output not writable.
+// Exit codes: 0 written, 2 bad command line or scene, or --out holding an earlier run (without
+// --overwrite), 5 output not writable.
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -15,6 +16,7 @@
 
 #include "synth_options.hpp"
 #include "vg/camera/camera_file.hpp"
+#include "vg/cli/output_paths.hpp"
 
 namespace {
 
@@ -135,6 +137,28 @@ void add_screen_options(CLI::App& app, SynthOptions& o) {
   scr->add_flag("--laser-off", o.laser_off, "No laser spot");
 }
 
+// The files vg-synth writes into --out: NNNNN.png, truth.jsonl, camera.yaml.
+bool synth_owns(const std::string& name) {
+  static const vg::cli::OwnedName frame = vg::cli::numbered_files(5, ".png");
+  return name == "truth.jsonl" || name == "camera.yaml" || frame(name);
+}
+
+// Before anything is written: --out holding an earlier run needs --overwrite (which removes
+// its files, so fewer frames never leave old ones behind) and never replaces --device-file.
+bool prepare_out(const std::string& out_dir, const std::string& device_file, bool overwrite) {
+  vg::cli::OutputPaths paths(overwrite);
+  paths.add_input("--device-file", device_file);
+  paths.add_output_folder("--out", out_dir, synth_owns);
+  try {
+    paths.check();
+    paths.clear_folders();
+  } catch (const vg::cli::OutputPathError& e) {
+    std::cerr << "vg-synth: " << e.what() << "\n";
+    return false;
+  }
+  return true;
+}
+
 // Creates dir, opens its truth.jsonl into truth and writes its camera.yaml; false after
 // reporting what could not be written.
 bool open_outputs(const std::filesystem::path& dir, const vg::synth::Scene& scene,
@@ -195,7 +219,7 @@ bool write_frames(const vg::synth::SyntheticCamera& camera, std::int64_t frames,
 int main(int argc, char** argv) {
   SynthOptions o;
   std::string out_dir;
-  bool quiet = false, truth_only = false;
+  bool quiet = false, truth_only = false, overwrite = false;
 
   CLI::App app{"vg-synth: the synthetic camera (virtual measurement table with ground truth)"};
   app.footer(kExamples);
@@ -207,6 +231,7 @@ int main(int argc, char** argv) {
   add_screen_options(app, o);
   app.add_flag("--truth-only", truth_only, "Write truth.jsonl and camera.yaml, no images");
   app.add_flag("-q,--quiet", quiet, "No progress on stderr");
+  app.add_flag("--overwrite", overwrite, "Replace an earlier run's files in --out");
 
   try {
     app.parse(argc, argv);
@@ -232,6 +257,7 @@ int main(int argc, char** argv) {
     return 2;
   }
 
+  if (!prepare_out(out_dir, o.device_file, overwrite)) return 2;
   const std::filesystem::path dir(out_dir);
   std::ofstream truth;
   if (!open_outputs(dir, scene, truth)) return 5;

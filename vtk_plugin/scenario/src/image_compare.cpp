@@ -3,6 +3,7 @@
 #include <cstdlib>
 #include <stdexcept>
 
+#include <vtkErrorCode.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkPNGReader.h>
@@ -30,6 +31,9 @@ void WritePng(vtkImageData* image, const std::filesystem::path& path) {
   writer->SetFileName(path.c_str());
   writer->SetInputData(image);
   writer->Write();
+  if (writer->GetErrorCode() != vtkErrorCode::NoError)
+    throw std::runtime_error("cannot write " + path.string() + ": " +
+                             vtkErrorCode::GetStringFromErrorCode(writer->GetErrorCode()));
 }
 
 vtkSmartPointer<vtkImageData> ReadPng(const std::filesystem::path& path) {

@@ -22,6 +22,7 @@ struct ImageDifference {
 inline constexpr int kBadPixelThreshold = 48;
 
 vtkSmartPointer<vtkImageData> Capture(vtkRenderWindow* window);
+// Throws std::runtime_error naming the file when it cannot be written.
 void WritePng(vtkImageData* image, const std::filesystem::path& path);
 // Throws std::runtime_error when the file is missing or not a PNG.
 vtkSmartPointer<vtkImageData> ReadPng(const std::filesystem::path& path);

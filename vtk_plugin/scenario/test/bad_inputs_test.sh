@@ -115,5 +115,34 @@ scenario record-dev-zero lab-bench.json '{"record": "/dev/zero"}' \
 scenario scene-bad-mesh obj-index-out-of-range.json "{$pose}" \
   "cannot show the scene: .*oob.obj: polygons: cell 0 refers to point 99999999"
 
+# --screenshot: checked before the run. An input of the run is never replaced (even with
+# --overwrite) and stays as it was; an existing file needs --overwrite; an unwritable path is
+# refused before anything is rendered.
+shot() {  # shot NAME PATTERN SCENE SCREENSHOT [FLAGS...]
+  name=$1 pattern=$2 scene_file=$3 out=$4
+  shift 4
+  expect "$name" "$pattern" "$VIEWER" "$scene_file" --offscreen --no-dds --size 160x120 \
+    --duration 0.1 --screenshot "$out" "$@"
+}
+scene shot-scene '{"name": "s", "shape": "sphere"}'
+cp shot-scene.json shot-scene.orig
+shot screenshot-is-the-scene "--screenshot shot-scene.json: is the input scene" \
+  shot-scene.json shot-scene.json --overwrite
+printf "${triangle}f 1 2 3\n" >tri.obj
+cp tri.obj tri.orig
+mesh_scene shot-mesh tri.obj
+shot screenshot-is-a-mesh "--screenshot tri.obj: is the input mesh .*tri.obj" shot-mesh.json tri.obj --overwrite
+for f in shot-scene.json:shot-scene.orig tri.obj:tri.orig; do
+  cases=$((cases + 1))
+  if ! cmp -s "${f%%:*}" "${f##*:}"; then
+    failures=$((failures + 1))
+    echo "FAIL ${f%%:*} was changed by --screenshot"
+  fi
+done
+echo old >old.png
+shot screenshot-exists "--screenshot old.png: exists; give --overwrite to replace it" shot-scene.json old.png
+shot screenshot-unwritable "--screenshot /nonexistent-vg/s.png: the folder /nonexistent-vg does not exist" \
+  shot-scene.json /nonexistent-vg/s.png
+
 echo "bad inputs: $((cases - failures)) of $cases cases refused as expected"
 [ "$failures" -eq 0 ]

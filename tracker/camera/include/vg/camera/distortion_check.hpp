@@ -22,6 +22,17 @@ inline constexpr double kMaxTiltRad = 0.5;
 // The distorted corner radius over the undistorted one: beyond these no lens a pinhole-plus-
 // polynomial model can describe.
 inline constexpr double kMaxCornerStretch = 10;
+// |k1| of a polynomial (plumb_bob) model, no rational terms: real lenses' fits stay below ~1
+// (Zhang's camera -0.23, wide webcams about -0.4); beyond 10 no pinhole-plus-polynomial lens.
+inline constexpr double kMaxPolynomialK1 = 10;
+// Field of view the focal length gives over the image, each axis, degrees: below 1 degree is a
+// telescope (or a focal length in the wrong unit), above 170 more than a pinhole model holds.
+inline constexpr double kMinFovDeg = 1;
+inline constexpr double kMaxFovDeg = 170;
+
+// The problem with the focal lengths (naming fx or fy and the field of view they give), or
+// nullopt. For finite, positive focal lengths.
+std::optional<std::string> field_of_view_problem(const Intrinsics& intrinsics, cv::Size image_size);
 
 // The problem, naming the coefficient(s), or nullopt when the distortion is usable. Takes the
 // coefficients as a file gives them (any of OpenCV's lengths, 12 and 14 included), for a

@@ -26,6 +26,9 @@ struct OpenedSource {
   // deliver every frame and end (feed them into a blocking QueueBuffer).
   bool live{false};
   std::string description;  // for logs, e.g. "image sequence dir/%05d.png (120 frames)"
+  // The files the source reads (a video file, every image of a sequence, a V4L2 device), so
+  // that a tool can refuse outputs that would replace them; empty for generated sources.
+  std::vector<std::string> files;
 };
 
 using SourceFactory = std::function<OpenedSource(const SourceSpec&)>;
