@@ -76,6 +76,15 @@ double scale_or(const JsonValue& v, const std::string& key, double fallback) {
   return x;
 }
 
+// A number of the interaction block within its range (limits.hpp), or the fallback.
+double ranged_or(const JsonValue& v, const std::string& key, double fallback, limits::Range range,
+                 const char* what) {
+  if (!v.has(key)) return fallback;
+  const double x = v[key].number();
+  require_range(v[key], x, range.low, range.high, what);
+  return x;
+}
+
 bool has_control_character(const std::string& s) {
   for (const char c : s) {
     const auto u = static_cast<unsigned char>(c);
@@ -262,25 +271,32 @@ Interaction parse_interaction(const JsonValue& v) {
       n["mode"].fail("navigation mode is \"fly\" or \"grab_world\", got \"" + mode + "\"");
     }
     in.navigation.neutral_m = coordinates_or(n, "neutral_m", in.navigation.neutral_m);
-    in.navigation.dead_zone_m = n.number_or("dead_zone_m", in.navigation.dead_zone_m);
-    if (in.navigation.dead_zone_m < 0) n["dead_zone_m"].fail("dead zone is >= 0");
-    in.navigation.gain = n.positive_or("gain", in.navigation.gain);
-    in.navigation.max_speed_mps = n.positive_or("max_speed_mps", in.navigation.max_speed_mps);
-    in.navigation.roll_gain = n.number_or("roll_gain", in.navigation.roll_gain);
+    in.navigation.dead_zone_m = ranged_or(n, "dead_zone_m", in.navigation.dead_zone_m,
+                                          limits::kDeadZoneM, "the dead zone (m)");
+    in.navigation.gain =
+        ranged_or(n, "gain", in.navigation.gain, limits::kNavigationGain, "the navigation gain");
+    in.navigation.max_speed_mps = ranged_or(n, "max_speed_mps", in.navigation.max_speed_mps,
+                                            limits::kMaxSpeedMps, "the speed limit (m/s)");
+    in.navigation.roll_gain =
+        ranged_or(n, "roll_gain", in.navigation.roll_gain, limits::kRollGain, "the roll gain");
   }
   if (v.has("laser")) {
     const JsonValue l = v["laser"];
     l.allow_only({"dwell_s", "dwell_radius_px", "white_calibration"});
-    in.laser.dwell_s = l.number_or("dwell_s", in.laser.dwell_s);
-    if (in.laser.dwell_s < 0) l["dwell_s"].fail("dwell time is >= 0 (0: off)");
-    in.laser.dwell_radius_px = l.positive_or("dwell_radius_px", in.laser.dwell_radius_px);
+    in.laser.dwell_s =
+        ranged_or(l, "dwell_s", in.laser.dwell_s, limits::kDwellS, "the dwell time (s, 0: off)");
+    in.laser.dwell_radius_px = ranged_or(l, "dwell_radius_px", in.laser.dwell_radius_px,
+                                         limits::kDwellRadiusPx, "the dwell radius (px)");
     in.laser.white_calibration = l.boolean_or("white_calibration", in.laser.white_calibration);
   }
-  in.lost_after_s = v.positive_or("lost_after_s", in.lost_after_s);
-  in.max_position_m = v.positive_or("max_position_m", in.max_position_m);
-  in.cursor_margin_px = v.positive_or("cursor_margin_px", in.cursor_margin_px);
-  in.grab_radius_m = v.number_or("grab_radius_m", in.grab_radius_m);
-  if (in.grab_radius_m < 0) v["grab_radius_m"].fail("grab radius is >= 0");
+  in.lost_after_s =
+      ranged_or(v, "lost_after_s", in.lost_after_s, limits::kLostAfterS, "the lost time (s)");
+  in.max_position_m = ranged_or(v, "max_position_m", in.max_position_m, limits::kMaxPositionM,
+                                "the position limit (m)");
+  in.cursor_margin_px = ranged_or(v, "cursor_margin_px", in.cursor_margin_px,
+                                  limits::kCursorMarginPx, "the cursor margin (px)");
+  in.grab_radius_m =
+      ranged_or(v, "grab_radius_m", in.grab_radius_m, limits::kGrabRadiusM, "the grab radius (m)");
   return in;
 }
 

@@ -116,6 +116,47 @@ TEST(SceneLoader, InteractionBlockParses) {
   EXPECT_THROW(parse_interaction(JsonValue(bad)), JsonFileError);
 }
 
+std::string interaction_error(const std::string& text) {
+  try {
+    const JsonFile f = JsonFile::parse(text, "i.json");
+    parse_interaction(JsonValue(f));
+  } catch (const JsonFileError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// The interaction block's numbers have ranges like the scene's (limits.hpp): 1e300 or a
+// negative gain were taken (sign and finiteness only).
+TEST(SceneLimits, InteractionNumbersAreRanged) {
+  const std::pair<const char*, const char*> refused[] = {
+      {R"({"navigation": {"gain": 1e300}})",
+       "/navigation/gain: the navigation gain is in [0.001, 1000], got 1e+300"},
+      {R"({"navigation": {"max_speed_mps": 1e9}})", "/navigation/max_speed_mps: the speed limit"},
+      {R"({"navigation": {"dead_zone_m": 50}})",
+       "/navigation/dead_zone_m: the dead zone (m) is in"},
+      {R"({"navigation": {"roll_gain": -1e6}})", "/navigation/roll_gain: the roll gain is in"},
+      {R"({"laser": {"dwell_s": 1e12}})",
+       "/laser/dwell_s: the dwell time (s, 0: off) is in [0, 60]"},
+      {R"({"laser": {"dwell_radius_px": 1e300}})", "/laser/dwell_radius_px: the dwell radius"},
+      {R"({"lost_after_s": 1e300})", "/lost_after_s: the lost time (s) is in [0.01, 3600]"},
+      {R"({"max_position_m": 1e6})", "/max_position_m: the position limit (m) is in [0.01, 100]"},
+      {R"({"cursor_margin_px": 0.5})", "/cursor_margin_px: the cursor margin (px) is in [1, "},
+      {R"({"grab_radius_m": -1})", "/grab_radius_m: the grab radius (m) is in [0, 10], got -1"},
+  };
+  for (const auto& [text, expected] : refused) {
+    const std::string e = interaction_error(text);
+    EXPECT_NE(e.find(expected), std::string::npos) << text << " -> " << e;
+    EXPECT_EQ(e.rfind("i.json:1:", 0), 0u) << e;
+  }
+  // The shipped values and the limits themselves are accepted.
+  EXPECT_EQ(interaction_error(R"({"navigation": {"gain": 1000, "max_speed_mps": 0.5,)"
+                              R"( "dead_zone_m": 0, "roll_gain": -100},)"
+                              R"( "laser": {"dwell_s": 0, "dwell_radius_px": 12},)"
+                              R"( "lost_after_s": 0.01, "grab_radius_m": 0.03})"),
+            "");
+}
+
 // A fresh directory under the system temp dir, removed at the end of the test.
 class TempDir {
  public:

@@ -260,6 +260,12 @@ TEST_F(BadInput, OutOfRangeFlagValues) {
   expect_failure("--mode mouse6d --duration nan" + src, 2, "--duration must be");
   expect_failure("--mode mouse6d --duration 1e300" + src, 2, "--duration must be");
   expect_failure("--mode mouse6d --status-interval inf" + src, 2, "--status-interval must be");
+  // 1e-9 printed 30,000 status lines in half a second.
+  expect_failure(
+      "--mode mouse6d --status-interval 1e-9" + src, 2,
+      "--status-interval must be 0.05 to 1e6 seconds (--quiet: no status line), got 0.0");
+  expect_failure("--config " + quote(write("s.yaml", "mode: mouse6d\nstatus_interval: 0.01\n")), 2,
+                 "'status_interval' must be 0.05 to 1e6 seconds, got 0.01 (line 2)");
   expect_failure("--mode mouse6d --fps 0" + src, 2, "--fps must be in (0, 1000], got 0");
   expect_failure("--mode mouse6d --width 100000" + src, 2, "--width and --height must be 1..16384");
   expect_failure("--mode mouse6d --exposure -5" + src, 2, "--exposure must be positive");
@@ -521,6 +527,29 @@ TEST_F(OutputsAndInputs, PreviewDumpThatCannotBeWrittenIsRefusedAtStart) {
             "vg-tracker: --preview-dump /nonexistent-vg/p.png: the folder /nonexistent-vg does not "
             "exist\n");
   EXPECT_FALSE(std::filesystem::exists(record_));
+}
+
+// A frame of another size mid-sequence (no camera file) kept "tracking" with the pose 0.3 m
+// off: the run stops at that frame (exit 3) naming it, like a corrupt frame.
+TEST_F(OutputsAndInputs, AFrameOfAnotherSizeStopsTheSequence) {
+  const auto seq = recording("seq", 4);
+  const auto small = dir_ / "small";
+  const auto synth =
+      testing::run_command(std::string(VG_SYNTH_EXE) +
+                               " -q --scene mouse4d-static --frames 1 --size 320x240 "
+                               "--out " +
+                               quote(small.string()),
+                           dir_);
+  ASSERT_EQ(synth.code, 0) << synth.err;
+  std::filesystem::copy_file(small / "00000.png", seq / "000002.png",
+                             std::filesystem::copy_options::overwrite_existing);
+  const auto r = tracker("--mode mouse4d --source " + quote((seq / "%06d.png").string()) +
+                         " --record " + quote(record_.string()));
+  EXPECT_EQ(r.code, 3) << r.err;
+  EXPECT_NE(r.err.find("frame 2 ('" + (seq / "000002.png").string() +
+                       "'): it is 320x240, the sequence's first frame 640x480"),
+            std::string::npos)
+      << r.err;
 }
 
 // The other tools' outputs follow the same rule.

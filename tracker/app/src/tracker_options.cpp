@@ -101,7 +101,10 @@ bool valid_frame_side(int v) { return v > 0 && v <= 16384; }
 bool valid_fps(double v) { return v > 0 && v <= 1000; }
 bool valid_domain(int v) { return v >= 0 && v <= 232; }
 bool valid_duration(double v) { return std::isfinite(v) && v >= 0 && v <= 1e8; }
-bool valid_interval(double v) { return std::isfinite(v) && v > 0 && v <= 1e6; }
+// Status lines at most 20 a second: a person reads them, and each is a DDS sample and a record
+// line; 1e-9 printed 30,000 lines in half a second. --quiet turns them off.
+constexpr double kMinStatusIntervalS = 0.05;
+bool valid_interval(double v) { return std::isfinite(v) && v >= kMinStatusIntervalS && v <= 1e6; }
 bool valid_stall_timeout(double v) { return v == 0 || (v >= 0.01 && v <= 3600); }
 
 void load_device(const YAML::Node& node, DeviceOptions& d, const std::string& where,
@@ -227,7 +230,9 @@ void validate(const TrackerOptions& o) {
   if (!valid_duration(o.duration_s))
     throw UsageError("--duration must be 0 (until the source ends) to 1e8 seconds");
   if (!valid_interval(o.status_interval_s))
-    throw UsageError("--status-interval must be a positive number of seconds");
+    throw UsageError(
+        "--status-interval must be 0.05 to 1e6 seconds (--quiet: no status line), got " +
+        std::to_string(o.status_interval_s));
 }
 
 void assign_device_ids(TrackerOptions& o) {
@@ -292,8 +297,7 @@ void load_globals(const YAML::Node& root, const std::string& where, TrackerOptio
     else if (key == "duration")
       o.duration_s = checked<double>(v, key, where, valid_duration, "0 to 1e8 seconds");
     else if (key == "status_interval")
-      o.status_interval_s =
-          checked<double>(v, key, where, valid_interval, "a positive number of seconds");
+      o.status_interval_s = checked<double>(v, key, where, valid_interval, "0.05 to 1e6 seconds");
     else if (key == "quiet")
       o.quiet = as<bool>(v, key, where);
     else if (key == "preview")

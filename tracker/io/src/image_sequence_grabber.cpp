@@ -103,6 +103,12 @@ std::string ImageSequenceGrabber::file_for(int number) const {
   return format_number(parse_pattern(pattern_), number);
 }
 
+std::string ImageSequenceGrabber::size_problem(cv::Size size) const {
+  return "it is " + std::to_string(size.width) + "x" + std::to_string(size.height) +
+         ", the sequence's first frame " + std::to_string(size_.width) + "x" +
+         std::to_string(size_.height) + " (poses from another image size would be wrong)";
+}
+
 std::optional<Frame> ImageSequenceGrabber::grab() {
   while (next_ < length_) {
     const std::int64_t index = next_++;
@@ -110,6 +116,8 @@ std::optional<Frame> ImageSequenceGrabber::grab() {
     std::string problem;
     try {
       cv::Mat image = read_grey8(path);
+      if (size_.empty()) size_ = image.size();
+      if (image.size() != size_) throw SourceError(size_problem(image.size()));
       Frame f;
       f.capture_ns = monotonic_now_ns();
       f.image = std::move(image);

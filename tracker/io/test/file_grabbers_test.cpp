@@ -204,6 +204,30 @@ TEST_F(ImageSequence, ACorruptFrameStopsTheGraphNamingTheFrame) {
     EXPECT_EQ(frames[i].index, static_cast<std::int64_t>(i));
 }
 
+// A frame of another size mid-sequence kept "tracking" with poses 0.3 m off: it stops the
+// sequence like a corrupt frame (or is skipped and counted with CorruptFrame::Skip).
+TEST_F(ImageSequence, AFrameOfAnotherSizeIsABadFrame) {
+  write_frames(0, 4);
+  ASSERT_TRUE(cv::imwrite(dir.file("00002.png"), cv::Mat(40, 30, CV_8UC1, cv::Scalar(9))));
+  std::vector<Frame> frames;
+  const auto r = drain(std::make_unique<ImageSequenceGrabber>(pattern()), frames);
+  EXPECT_EQ(r.outcome, GraphOutcome::Failed);
+  EXPECT_NE(r.message.find("frame 2 ('" + dir.file("00002.png") +
+                           "'): it is 30x40, the "
+                           "sequence's first frame "),
+            std::string::npos)
+      << r.message;
+  ASSERT_LE(frames.size(), 2u);
+
+  auto g = std::make_unique<ImageSequenceGrabber>(pattern(), CorruptFrame::Skip);
+  ImageSequenceGrabber& seq = *g;
+  frames.clear();
+  EXPECT_EQ(drain(std::move(g), frames).outcome, GraphOutcome::Finished);
+  EXPECT_EQ(frames.size(), 3u);
+  for (const Frame& f : frames) EXPECT_NE(f.image.cols, 30);
+  EXPECT_EQ(seq.skipped_frames(), 1u);
+}
+
 TEST_F(ImageSequence, ATruncatedFrameIsCorruptToo) {
   write_frames(0, 3);
   const std::string victim = dir.file("00001.png");

@@ -9,6 +9,9 @@
 // SourceError naming the file and the frame index, and the graph stops with that message,
 // because a silently missing frame would shift every later measurement. With
 // CorruptFrame::Skip it is logged to stderr and skipped instead (its index is not reused).
+// A frame whose size differs from the sequence's first frame is treated the same way: the
+// camera model and the pose are for one image size, and a frame of another would give a wrong
+// pose (a jump of 0.3 m) with nothing said.
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -44,6 +47,9 @@ class ImageSequenceGrabber final : public graph::Grabber<Frame> {
   std::int64_t length_{0};
   std::int64_t next_{0};  // position in the sequence
   std::uint64_t skipped_{0};
+  cv::Size size_;  // of the first frame read
+
+  std::string size_problem(cv::Size size) const;
 };
 
 }  // namespace vg::io
