@@ -11,9 +11,11 @@ vg_add_gtest(vg_tracker_e2e_test
   SOURCES tracker_e2e_test.cpp
   LIBS vg_synth nlohmann_json::nlohmann_json
   TIMEOUT 120)
+# About 50 s alone on this 2-core machine (80 processes of the tools), over 120 s beside the
+# rest of the suite.
 vg_add_gtest(vg_tracker_bad_input_test
   SOURCES bad_input_test.cpp
-  TIMEOUT 120)
+  TIMEOUT 400)
 vg_add_gtest(vg_tracker_help_test
   SOURCES help_test.cpp
   TIMEOUT 30)

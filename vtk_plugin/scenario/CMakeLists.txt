@@ -40,7 +40,7 @@ if(VG_BUILD_TESTS)
             $<TARGET_FILE:vg-viewer> $<TARGET_FILE:vg-scenario>
             ${CMAKE_CURRENT_SOURCE_DIR}/../../scenes/meshes ${_domain})
   set_tests_properties(vg_scenario_bad_inputs PROPERTIES TIMEOUT 120 LABELS "vtk;scenario"
-    PASS_REGULAR_EXPRESSION "bad inputs: 25 of 25 cases refused as expected"
+    PASS_REGULAR_EXPRESSION "bad inputs: 26 of 26 cases refused as expected"
     ENVIRONMENT "CYCLONEDDS_URI=file://${VG_DDS_CONFIG}")
   # One CTest test per scenario, each on its own DDS domain (shared counter of vg_add_gtest).
   file(GLOB _vg_scenarios RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/scenarios

@@ -143,6 +143,25 @@ echo old >old.png
 shot screenshot-exists "--screenshot old.png: exists; give --overwrite to replace it" shot-scene.json old.png
 shot screenshot-unwritable "--screenshot /nonexistent-vg/s.png: the folder /nonexistent-vg does not exist" \
   shot-scene.json /nonexistent-vg/s.png
+# A screenshot that cannot be written at the end (its folder replaced by a file during the run):
+# exit 1 naming the file, not "screenshot: ..." and exit 0.
+cases=$((cases + 1))
+mkdir -p late
+"$VIEWER" shot-scene.json --offscreen --no-dds --size 160x120 --duration 8 \
+  --screenshot late/s.png >late.out 2>&1 &
+viewer=$!
+sleep 4  # past the start-up check (about 1 s here), well before the end
+rm -rf late && touch late
+wait "$viewer"
+status=$?
+if [ "$status" -ne 1 ] || ! grep -q -- "--screenshot: .*late" late.out || grep -q "^screenshot:" late.out; then
+  failures=$((failures + 1))
+  echo "FAIL screenshot-fails-at-the-end: exit status $status (want 1), output:"
+  head -c 2000 late.out
+  echo
+else
+  echo "ok   screenshot-fails-at-the-end: $(head -n 1 late.out)"
+fi
 
 echo "bad inputs: $((cases - failures)) of $cases cases refused as expected"
 [ "$failures" -eq 0 ]
