@@ -57,6 +57,7 @@ set(VG_MODULES
   cli
   record
   dds
+  ros2
   tracker/core
   tracker/graph
   tracker/camera

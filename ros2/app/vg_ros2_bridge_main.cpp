@@ -1,0 +1,102 @@
+// vg-ros2-bridge: subscribes to the Vision Graph topics and republishes them in ROS 2's shapes
+// (docs/dds.md, "ROS 2"): rt/vg/<device>/pose as geometry_msgs/PoseStamped, trigger edges as
+// std_msgs/Bool on rt/vg/<device>/trigger, the laser cursor as geometry_msgs/PointStamped on
+// rt/vg/<device>/cursor. Exit codes: 0 done, 2 bad command line, 5 DDS error.
+#include <atomic>
+#include <csignal>
+#include <iostream>
+#include <optional>
+#include <string>
+
+// GCC 12 warns of a potential null dereference inside CLI11's inline string helpers.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wnull-dereference"
+#include <CLI/CLI.hpp>
+#pragma GCC diagnostic pop
+
+#include "vg/dds/participant.hpp"
+#include "vg/dds/sample_subscriber.hpp"
+#include "vg/ros2/bridge.hpp"
+#include "vg/ros2/names.hpp"
+
+namespace {
+
+std::atomic<bool> g_stop{false};
+extern "C" void on_signal(int) { g_stop.store(true); }
+
+struct Options {
+  int domain{-1};
+  double duration{0};
+  vg::ros2::BridgeOptions bridge;
+};
+
+void add_options(CLI::App& app, Options& o) {
+  app.footer(R"(Examples:
+  vg-ros2-bridge                        until Ctrl-C, on VG_DOMAIN (or 0)
+  vg-ros2-bridge --frame-id camera_link --cursor-frame-id screen
+ROS 2 sees /vg/<device>/pose, /vg/<device>/trigger, /vg/<device>/cursor (reliable, keep last 10).
+Uses CYCLONEDDS_URI (the project ships config/cyclonedds-loopback.xml).
+Exit codes: 0 done, 2 bad command line, 5 DDS error.)");
+  app.add_option("--domain", o.domain, "DDS domain id (default VG_DOMAIN or 0)")
+      ->check(CLI::Range(0, 232));
+  app.add_option("--duration", o.duration, "exit after this many seconds (default: run)")
+      ->check(CLI::NonNegativeNumber);
+  const auto frame = [](const std::string& v) {
+    const auto why = vg::ros2::frame_id_error(v);
+    return why ? "'" + v + "': " + *why : std::string();
+  };
+  app.add_option("--frame-id", o.bridge.frame_id, "frame id of the poses")
+      ->capture_default_str()
+      ->check(frame);
+  app.add_option("--cursor-frame-id", o.bridge.cursor_frame_id,
+                 "frame id of the cursor (screen pixels)")
+      ->capture_default_str()
+      ->check(frame);
+}
+
+void run(vg::dds::SampleSubscriber& subscriber, vg::ros2::Bridge& bridge, double duration) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(duration);
+  std::vector<vg::dds::SampleSubscriber::DeviceGone> gone;
+  while (!g_stop.load() && (duration == 0 || std::chrono::steady_clock::now() < end)) {
+    subscriber.wait(std::chrono::milliseconds(100));
+    gone.clear();
+    for (const auto& sample : subscriber.take_all(gone)) bridge.handle(sample);
+    for (const auto& g : gone) bridge.device_gone(g.topic, g.device);
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"vg-ros2-bridge: the Vision Graph topics in ROS 2's message shapes"};
+  Options o;
+  add_options(app, o);
+  CLI11_PARSE(app, argc, argv);
+
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  const auto log = [](const std::string& line) { std::cerr << "vg-ros2-bridge: " << line << '\n'; };
+  std::optional<vg::dds::Participant> participant;
+  std::optional<vg::dds::SampleSubscriber> subscriber;
+  std::optional<vg::ros2::Bridge> bridge;
+  try {
+    participant.emplace(
+        static_cast<dds_domainid_t>(o.domain >= 0 ? o.domain : vg::dds::domain_from_env(0)));
+    using K = vg::dds::TopicKind;
+    subscriber.emplace(*participant, std::vector<K>{K::Pose6, K::Pose4, K::Trigger, K::Cursor});
+    bridge.emplace(*participant, o.bridge, log);
+    std::cerr << "vg-ros2-bridge: domain " << participant->domain_id() << ", frame ids '"
+              << o.bridge.frame_id << "' (poses), '" << o.bridge.cursor_frame_id << "' (cursor)\n";
+    run(*subscriber, *bridge, o.duration);
+  } catch (const std::exception& e) {
+    std::cerr << "vg-ros2-bridge: DDS: " << e.what() << '\n';
+    return 5;
+  }
+  const auto& c = bridge->counts();
+  std::cerr << "vg-ros2-bridge: published " << c.poses << " poses, " << c.triggers
+            << " trigger edges, " << c.cursors
+            << " cursors; not published: " << c.lost_not_published
+            << " lost poses or hidden cursors, " << c.refused_device_samples
+            << " samples of devices with no ROS 2 name\n";
+  return 0;
+}
