@@ -58,6 +58,7 @@ set(VG_MODULES
   record
   dds
   ros2
+  pointer
   tracker/core
   tracker/graph
   tracker/camera

@@ -10,7 +10,7 @@ if [ "${1:-}" = "--tests" ]; then tests=yes; shift; fi
 limit=${1:-60}
 command -v ctags >/dev/null 2>&1 || { echo "long-functions.sh: needs universal-ctags" >&2; exit 2; }
 ctags -R --languages=C++ --kinds-C++=f --fields=+ne -x --_xformat="%{end} %{line} %N %F" \
-  bench dds record scenes tracker vtk_plugin tests 2>/dev/null |
+  bench dds pointer record ros2 scenes tracker vtk_plugin tests 2>/dev/null |
   awk -v limit="$limit" -v tests="$tests" '
     tests == "no" && ($4 ~ /(^|\/)tests?\// || $4 ~ /_test\.cpp$/ || $4 ~ /fake_/) { next }
     { n = $1 - $2 + 1; if (n > limit) printf "%d %s %s:%d\n", n, $3, $4, $2 }' |

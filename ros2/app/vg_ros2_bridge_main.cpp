@@ -71,7 +71,11 @@ int main(int argc, char** argv) {
   CLI::App app{"vg-ros2-bridge: the Vision Graph topics in ROS 2's message shapes"};
   Options o;
   add_options(app, o);
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;  // --help: 0; a bad command line: 2, CLI11's message
+  }
 
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);

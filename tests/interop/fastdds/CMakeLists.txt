@@ -25,3 +25,38 @@ target_link_libraries(vg_fastdds_probe PRIVATE fastrtps fastcdr)
 target_compile_definitions(vg_fastdds_interop_test PRIVATE
   VG_FASTDDS_PROBE_EXE="$<TARGET_FILE:vg_fastdds_probe>")
 add_dependencies(vg_fastdds_interop_test vg_fastdds_probe)
+
+# vg_fastdds_ros2_probe: a Fast DDS reader of rt/vg/<device>/pose with the types fastddsgen
+# generates from idl/ros2/. fastddsgen writes a type's own includes flat and the other
+# packages' as "pkg/msg/Type.h": each package's file is generated into gen_ros2/<pkg>/msg/ and
+# only the types of that package are compiled from there.
+set(_gen_ros2 ${CMAKE_CURRENT_BINARY_DIR}/gen_ros2)
+set(_ros2_idl ${CMAKE_SOURCE_DIR}/idl/ros2)
+set(_ros2_fastdds_sources "")
+foreach(spec
+    "builtin_interfaces/msg/Time:Time"
+    "std_msgs/msg/Header:Header"
+    "geometry_msgs/msg/PoseStamped:PoseStamped;Pose;Point;Quaternion")
+  string(REPLACE ":" ";" _parts "${spec}")
+  list(GET _parts 0 _file)
+  list(SUBLIST _parts 1 -1 _types)
+  get_filename_component(_dir ${_file} DIRECTORY)
+  set(_outs "")
+  foreach(t IN LISTS _types)
+    list(APPEND _outs ${_gen_ros2}/${_dir}/${t}.cxx ${_gen_ros2}/${_dir}/${t}PubSubTypes.cxx)
+  endforeach()
+  add_custom_command(
+    OUTPUT ${_outs}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${_gen_ros2}/${_dir}
+    COMMAND ${VG_FASTDDSGEN} -replace -I ${_ros2_idl} -d ${_gen_ros2}/${_dir} ${_ros2_idl}/${_file}.idl
+    DEPENDS ${_ros2_idl}/${_file}.idl
+    COMMENT "fastddsgen idl/ros2/${_file}.idl"
+    VERBATIM)
+  list(APPEND _ros2_fastdds_sources ${_outs})
+endforeach()
+add_executable(vg_fastdds_ros2_probe ros2_probe.cpp ${_ros2_fastdds_sources})
+target_include_directories(vg_fastdds_ros2_probe PRIVATE ${_gen_ros2})
+target_link_libraries(vg_fastdds_ros2_probe PRIVATE fastrtps fastcdr)
+target_compile_definitions(vg_fastdds_ros2_test PRIVATE
+  VG_FASTDDS_ROS2_PROBE_EXE="$<TARGET_FILE:vg_fastdds_ros2_probe>")
+add_dependencies(vg_fastdds_ros2_test vg_fastdds_ros2_probe)

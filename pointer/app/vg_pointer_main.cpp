@@ -1,0 +1,132 @@
+// vg-pointer: the laser's cursor as the X11 desktop pointer (docs/pointer.md). Subscribes to
+// vg/cursor and vg/trigger, moves the pointer with XTest to the desktop pixel under the cursor
+// (the projected screen mapped to --region) and presses / releases a button on the trigger
+// edges of --trigger-device. Exit codes: 0 done, 2 bad command line, 4 X display unusable,
+// 5 DDS error.
+#include <atomic>
+#include <csignal>
+#include <iostream>
+#include <optional>
+#include <string>
+#include <vector>
+
+// GCC 12 warns of a potential null dereference inside CLI11's inline string helpers.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wnull-dereference"
+#include <CLI/CLI.hpp>
+#pragma GCC diagnostic pop
+
+#include "vg/dds/participant.hpp"
+#include "vg/dds/sample_subscriber.hpp"
+#include "vg/pointer/cursor_follower.hpp"
+#include "vg/pointer/xtest_pointer.hpp"
+
+namespace {
+
+std::atomic<bool> g_stop{false};
+extern "C" void on_signal(int) { g_stop.store(true); }
+
+struct Options {
+  int domain{-1};
+  double duration{0};
+  std::string display;
+  std::string region;
+  vg::pointer::FollowOptions follow;
+};
+
+void add_options(CLI::App& app, Options& o) {
+  app.footer(R"(Examples:
+  vg-pointer                                  the first laser's cursor over the whole desktop
+  vg-pointer --device laser --region 1920,0,1280,1024   the projector is the second monitor
+  vg-pointer --trigger-device mouse6d --button 1         the 6-DOF mouse's trigger clicks
+The laser device publishes no trigger of its own: without --trigger-device the pointer only
+moves (unless the cursor's device publishes trigger edges).
+Uses CYCLONEDDS_URI (the project ships config/cyclonedds-loopback.xml).
+Exit codes: 0 done, 2 bad command line, 4 X display unusable, 5 DDS error.)");
+  app.add_option("--domain", o.domain, "DDS domain id (default VG_DOMAIN or 0)")
+      ->check(CLI::Range(0, 232));
+  app.add_option("--duration", o.duration, "exit after this many seconds (default: run)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--device", o.follow.device, "the cursor's device id (default: the first seen)");
+  app.add_option("--trigger-device", o.follow.trigger_device,
+                 "device whose trigger edges click (default: the cursor's device)");
+  app.add_option("--button", o.follow.button, "X button pressed on a trigger (1 left, 3 right)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 9));
+  app.add_option("--region", o.region,
+                 "desktop region of the projected screen, X,Y,W,H (default: the whole screen)")
+      ->check([](const std::string& v) {
+        std::string error;
+        return vg::pointer::parse_region(v, error) ? std::string() : error;
+      });
+  app.add_option("--display", o.display, "X display (default: $DISPLAY)");
+}
+
+void run(vg::dds::SampleSubscriber& subscriber, vg::pointer::CursorFollower& follower,
+         double duration) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(duration);
+  std::vector<vg::dds::SampleSubscriber::DeviceGone> gone;
+  while (!g_stop.load() && (duration == 0 || std::chrono::steady_clock::now() < end)) {
+    subscriber.wait(std::chrono::milliseconds(100));
+    gone.clear();
+    for (const auto& sample : subscriber.take_all(gone)) follower.handle(sample);
+    for (const auto& g : gone) {
+      if (g.topic == vg::dds::TopicKind::Trigger) follower.trigger_device_gone(g.device);
+    }
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"vg-pointer: the laser's cursor as the X11 desktop pointer"};
+  Options o;
+  add_options(app, o);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;  // --help: 0; a bad command line: 2, CLI11's message
+  }
+
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  std::optional<vg::pointer::XTestPointer> pointer;
+  try {
+    pointer.emplace(o.display);
+  } catch (const std::exception& e) {
+    std::cerr << "vg-pointer: " << e.what() << '\n';
+    return 4;
+  }
+  std::string error;
+  o.follow.region =
+      o.region.empty() ? pointer->desktop() : *vg::pointer::parse_region(o.region, error);
+  const auto log = [](const std::string& line) { std::cerr << "vg-pointer: " << line << '\n'; };
+  std::optional<vg::dds::Participant> participant;
+  std::optional<vg::dds::SampleSubscriber> subscriber;
+  try {
+    participant.emplace(
+        static_cast<dds_domainid_t>(o.domain >= 0 ? o.domain : vg::dds::domain_from_env(0)));
+    subscriber.emplace(*participant, std::vector<vg::dds::TopicKind>{vg::dds::TopicKind::Cursor,
+                                                                     vg::dds::TopicKind::Trigger});
+  } catch (const std::exception& e) {
+    std::cerr << "vg-pointer: DDS: " << e.what() << '\n';
+    return 5;
+  }
+  const auto& r = o.follow.region;
+  std::cerr << "vg-pointer: domain " << participant->domain_id() << ", screen mapped to desktop "
+            << r.x << "," << r.y << " " << r.width << "x" << r.height << ", button "
+            << o.follow.button << " on trigger of '"
+            << (o.follow.trigger_device.empty()
+                    ? (o.follow.device.empty() ? "<cursor device>" : o.follow.device)
+                    : o.follow.trigger_device)
+            << "'\n";
+  std::optional<vg::pointer::CursorFollower> follower;
+  follower.emplace(*pointer, o.follow, log);
+  run(*subscriber, *follower, o.duration);
+  const auto c = follower->counts();
+  follower.reset();  // releases a held button
+  std::cerr << "vg-pointer: " << c.moves << " moves, " << c.presses << " presses, " << c.releases
+            << " releases; " << c.hidden << " hidden cursor samples, " << c.other_devices
+            << " samples of other devices\n";
+  return 0;
+}
