@@ -8,7 +8,7 @@ PACKAGES="
   cyclonedds-dev cyclonedds-tools
   libfastrtps-dev fastddsgen
   python3-rosidl ros-geometry-msgs ros-std-msgs
-  libx11-dev libxtst-dev xdotool
+  libx11-dev libxtst-dev
   libopencv-dev libeigen3-dev
   libv4l-dev linux-libc-dev v4l-utils
   libvtk9-dev
