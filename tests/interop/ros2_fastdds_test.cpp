@@ -148,6 +148,19 @@ class Lines {
   std::thread thread_;
 };
 
+// The tracked pose6 lines of a record by capture stamp.
+std::map<long long, nlohmann::json> tracked_poses(const std::filesystem::path& rec) {
+  std::map<long long, nlohmann::json> tracking;
+  std::ifstream in(rec);
+  for (std::string line; std::getline(in, line);) {
+    auto j = nlohmann::json::parse(line);
+    if (j["topic"] != "pose6" || j["state"] != "tracking") continue;
+    const long long capture = j["stamp_ns"].get<long long>();
+    tracking[capture] = std::move(j);
+  }
+  return tracking;
+}
+
 TEST(Ros2FastDds, AFastDdsReaderOfTheRos2TopicGetsPoseStampedBytesInRos2sLayout) {
   const std::string exe = probe();
   if (exe.empty())
@@ -175,14 +188,7 @@ TEST(Ros2FastDds, AFastDdsReaderOfTheRos2TopicGetsPoseStampedBytesInRos2sLayout)
   EXPECT_EQ(bridge.wait(), 0);
   const auto all = lines.wait_all();
 
-  std::map<long long, nlohmann::json> tracking;  // capture_ns -> pose6 line of the record
-  std::ifstream in(rec);
-  for (std::string line; std::getline(in, line);) {
-    auto j = nlohmann::json::parse(line);
-    if (j["topic"] != "pose6" || j["state"] != "tracking") continue;
-    const long long capture = j["stamp_ns"].get<long long>();
-    tracking[capture] = std::move(j);
-  }
+  const auto tracking = tracked_poses(rec);
   bool typed = false;
   int compared = 0;
   for (const auto& line : all) {
