@@ -2,6 +2,7 @@
 
 #include <time.h>
 
+#include <climits>
 #include <cmath>
 
 namespace vg::ros2 {
@@ -24,11 +25,19 @@ Stamped<M> stamped(const record::SampleHeader& h, const std::string& frame_id, C
 }  // namespace
 
 ClockOffset ClockOffset::now() noexcept {
-  // Monotonic read on both sides of the realtime read: the offset of their midpoint.
-  const std::int64_t m0 = clock_ns(CLOCK_MONOTONIC);
-  const std::int64_t r = clock_ns(CLOCK_REALTIME);
-  const std::int64_t m1 = clock_ns(CLOCK_MONOTONIC);
-  return {r - (m0 + (m1 - m0) / 2)};
+  // A monotonic read on both sides of the realtime read, the offset taken at their midpoint;
+  // of three tries the narrowest (a thread preempted between the reads widens its window).
+  std::int64_t best_window = INT64_MAX, offset = 0;
+  for (int i = 0; i < 3; ++i) {
+    const std::int64_t m0 = clock_ns(CLOCK_MONOTONIC);
+    const std::int64_t r = clock_ns(CLOCK_REALTIME);
+    const std::int64_t m1 = clock_ns(CLOCK_MONOTONIC);
+    if (m1 - m0 < best_window) {
+      best_window = m1 - m0;
+      offset = r - (m0 + (m1 - m0) / 2);
+    }
+  }
+  return {offset};
 }
 
 builtin_interfaces_msg_dds__Time_ ros_time(std::int64_t realtime_ns) noexcept {

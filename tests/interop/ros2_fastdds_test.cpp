@@ -183,6 +183,10 @@ TEST(Ros2FastDds, AFastDdsReaderOfTheRos2TopicGetsPoseStampedBytesInRos2sLayout)
       dir);
   ASSERT_EQ(r.code, 0) << r.err;
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  // The clocks' offset may drift during the run (NTP slewing): the tolerance grows with it.
+  const long long tolerance =
+      1'000'000 + std::llabs(ros2::ClockOffset::now().realtime_minus_monotonic_ns -
+                             offset.realtime_minus_monotonic_ns);
   reader.kill(SIGKILL);
   bridge.kill(SIGINT);
   EXPECT_EQ(bridge.wait(), 0);
@@ -200,17 +204,24 @@ TEST(Ros2FastDds, AFastDdsReaderOfTheRos2TopicGetsPoseStampedBytesInRos2sLayout)
     if (!pose) continue;
     const long long ros_ns = pose->sec * 1000000000LL + pose->nanosec;
     // The capture stamp it came from: ROS time is CLOCK_REALTIME, the record's CLOCK_MONOTONIC.
+    // A late tracker grabs frames back to back, so several may lie within the tolerance: the
+    // sample must be the exact ROS 2 layout of one of them.
     const long long capture = ros_ns - offset.realtime_minus_monotonic_ns;
-    auto it = tracking.lower_bound(capture - 2'000'000);
-    ASSERT_TRUE(it != tracking.end() && std::llabs(it->first - capture) < 2'000'000) << line;
-    const auto& j = it->second;
-    const auto p = j["position_m"].get<std::array<double, 3>>();
-    const auto wxyz = j["quaternion_wxyz"].get<std::array<double, 4>>();
-    const std::array<double, 4> xyzw{wxyz[1], wxyz[2], wxyz[3], wxyz[0]};
+    const nlohmann::json* match = nullptr;
+    std::string nearest;
+    for (auto it = tracking.lower_bound(capture - tolerance);
+         it != tracking.end() && it->first <= capture + tolerance && !match; ++it) {
+      const auto p = it->second["position_m"].get<std::array<double, 3>>();
+      const auto wxyz = it->second["quaternion_wxyz"].get<std::array<double, 4>>();
+      const std::array<double, 4> xyzw{wxyz[1], wxyz[2], wxyz[3], wxyz[0]};
+      const std::string want = ros2_pose_stamped_hex(pose->sec, pose->nanosec, frame, p, xyzw);
+      if (nearest.empty()) nearest = want;
+      if (pose->hex == want && pose->p == p && pose->q == xyzw) match = &it->second;
+    }
+    ASSERT_NE(match, nullptr) << "no tracked pose within " << tolerance
+                              << " ns of the stamp has these bytes: " << line
+                              << "\nfirst candidate: " << nearest;
     EXPECT_EQ(pose->frame, frame);
-    EXPECT_EQ(pose->p, p) << line;
-    EXPECT_EQ(pose->q, xyzw) << line;
-    EXPECT_EQ(pose->hex, ros2_pose_stamped_hex(pose->sec, pose->nanosec, frame, p, xyzw)) << line;
     ++compared;
   }
   EXPECT_TRUE(typed) << "no writer of rt/vg/mouse6d/pose discovered by the Fast DDS reader";
@@ -218,7 +229,7 @@ TEST(Ros2FastDds, AFastDdsReaderOfTheRos2TopicGetsPoseStampedBytesInRos2sLayout)
   std::printf(
       "Fast DDS ROS 2 reader: writer rt/vg/mouse6d/pose typed "
       "geometry_msgs::msg::dds_::PoseStamped_; %d PoseStamped samples byte for byte in ROS 2's "
-      "layout (stamp within 2 ms of the capture on CLOCK_REALTIME, frame id '%s', position and "
+      "layout (stamp within 1 ms of the capture on CLOCK_REALTIME, frame id '%s', position and "
       "x y z w equal to the record) of %zu tracked poses recorded\n",
       compared, frame.c_str(), tracking.size());
   std::filesystem::remove_all(dir);
