@@ -146,6 +146,22 @@ TEST_F(BadInput, DeviceIdsTheKeyCannotCarryAreRefused) {
   EXPECT_EQ(r.code, 0) << r.err;
 }
 
+// The laser's click settings: out of range refused naming the setting and the value, from a
+// flag or a config key; for another mode refused as unused.
+TEST_F(BadInput, LaserClickSettingsOutOfRangeAreRefused) {
+  expect_failure("--mode laser --dwell 0.05", 2,
+                 "--dwell (config key dwell) must be 0 (off) or 0.1..60 seconds, got 0.05");
+  expect_failure("--mode laser --dwell-radius -3", 2,
+                 "--dwell-radius (config key dwell_radius) must be 0.5..10000 screen px, got -3");
+  expect_failure("--mode laser --blink 0.08", 2,
+                 "--blink-min (config key blink_min) must be above 0 and below --blink");
+  expect_failure("--mode laser --blink-min 0", 2, "--blink-min");
+  expect_failure("--mode laser --blink-radius nan", 2, "--blink-radius");
+  expect_failure("--config " + quote(write("c.yaml", "mode: laser\ndwell: 100\n")), 2,
+                 "--dwell (config key dwell) must be 0 (off) or 0.1..60 seconds, got 100");
+  expect_failure("--mode mouse6d --dwell 1", 2, "does nothing in mouse6d");
+}
+
 TEST_F(BadInput, BadConfigFile) {
   expect_failure("--config " + quote(write("c.yaml", "mode: mouse6d\nsorce: x\n")), 2,
                  "unknown key 'sorce'");

@@ -254,6 +254,82 @@ TEST_F(TrackerE2E, LaserScreenAndCursorMatchGroundTruth) {
   EXPECT_LT(std::sqrt(sum_sq / std::max(visible, 1)), 2.0);
 }
 
+// A k1 = -0.2 lens: vg-synth renders the laser scene through it (plain slide) and writes its
+// camera file; vg-tracker --camera undoes the lens. The screen sample's corners are the
+// homography's own (undistorted px): the homography takes them to the screen's corners.
+TEST_F(TrackerE2E, LaserWithTheCameraFileUndoesTheLens) {
+  const auto frames = dir_ / "frames";
+  const auto made = run_command(std::string(VG_SYNTH_EXE) +
+                                    " --scene laser --k1 -0.2 --screen-contrast 0 --frames 50 -q "
+                                    "--out " +
+                                    quote(frames.string()),
+                                dir_);
+  ASSERT_EQ(made.code, 0) << made.err;
+  const auto rec = dir_ / "r.jsonl";
+  const auto r = tracker("--mode laser --source " + quote((frames / "%05d.png").string()) +
+                         " --camera " + quote((frames / "camera.yaml").string()) +
+                         " --no-dds --quiet --record " + quote(rec.string()));
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::map<std::int64_t, std::array<double, 2>> truth;
+  std::ifstream in(frames / "truth.jsonl");
+  for (std::string line; std::getline(in, line);) {
+    const json t = json::parse(line);
+    if (t["cursor"].contains("screen_px"))
+      truth[t["frame"].get<std::int64_t>()] = t["cursor"]["screen_px"].get<std::array<double, 2>>();
+  }
+  int screens = 0, cursors = 0;
+  double worst = 0;
+  for (const auto& j : read_record(rec)) {
+    if (j["topic"] == "screen") {
+      ++screens;
+      const auto c = j["corners_px"].get<std::vector<std::array<double, 2>>>();
+      const auto h = j["homography"].get<std::array<double, 9>>();
+      const double w = 1024, hh = 768;
+      const std::array<std::array<double, 2>, 4> screen{{{0, 0}, {w, 0}, {w, hh}, {0, hh}}};
+      for (int k = 0; k < 4; ++k) {
+        const double z = h[6] * c[k][0] + h[7] * c[k][1] + h[8];
+        EXPECT_NEAR((h[0] * c[k][0] + h[1] * c[k][1] + h[2]) / z, screen[k][0], 1e-3);
+        EXPECT_NEAR((h[3] * c[k][0] + h[4] * c[k][1] + h[5]) / z, screen[k][1], 1e-3);
+      }
+    } else if (j["topic"] == "cursor" && j["visible"].get<bool>()) {
+      const auto f = j["frame"].get<std::int64_t>();
+      ASSERT_TRUE(truth.count(f)) << f;
+      const auto s = j["screen_px"].get<std::array<double, 2>>();
+      worst = std::max(worst, std::hypot(s[0] - truth[f][0], s[1] - truth[f][1]));
+      ++cursors;
+    }
+  }
+  std::printf("laser through a k1 = -0.2 lens with its camera file: %d cursors, worst %.2f px\n",
+              cursors, worst);
+  EXPECT_EQ(screens, 1);
+  EXPECT_EQ(cursors, 40);
+  EXPECT_LT(worst, 1.0);  // measured 0.3-0.4 (docs/protocol.md, "The lens")
+}
+
+// The laser's clicks reach the record as trigger edges of the laser device: the laser-clicks
+// scene paced at 60 fps (capture stamps 1/60 s apart): a dwell on "play" completes 60 frames
+// after the hold began (frame 25), a blink on "next" on the frame the spot returns (139).
+// A frame the processor drops (a live source) can only move a click later, by a frame.
+TEST_F(TrackerE2E, LaserDwellAndBlinkClicksArePublishedAsTriggerEdges) {
+  const auto rec = dir_ / "r.jsonl";
+  const auto r = tracker("--mode laser --source " + quote("synthetic:laser-clicks?fps=60") +
+                         " --no-dds --quiet --record " + quote(rec.string()));
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::vector<std::pair<std::int64_t, bool>> edges;
+  for (const auto& j : read_record(rec)) {
+    if (j["topic"] != "trigger") continue;
+    EXPECT_EQ(j["device"], "laser");
+    edges.emplace_back(j["frame"].get<std::int64_t>(), j["pressed"].get<bool>());
+  }
+  ASSERT_EQ(edges.size(), 4u);
+  EXPECT_TRUE(edges[0].second && !edges[1].second && edges[2].second && !edges[3].second);
+  EXPECT_GE(edges[0].first, 84);
+  EXPECT_LE(edges[0].first, 87);
+  EXPECT_GE(edges[2].first, 139);
+  EXPECT_LE(edges[2].first, 141);
+  for (int i : {1, 3}) EXPECT_GT(edges[static_cast<std::size_t>(i)].first, edges[i - 1].first);
+}
+
 TEST_F(TrackerE2E, SeveralDevicesFromOneConfigFile) {
   const auto cfg = dir_ / "two.yaml";
   const auto rec = dir_ / "r.jsonl";

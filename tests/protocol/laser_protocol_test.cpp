@@ -31,6 +31,29 @@ TEST(LaserProtocol, AccuracyOnTheThesisSetupBeatsTheThesis) {
   EXPECT_TRUE(records.front().laser_on && records.front().cursor);
 }
 
+// A k1 = -0.2 lens at 15 degrees off-axis, with the camera file and self-calibrated from the
+// screen's sides: average <= 0.3 screen px, worst <= 1 px over the whole 9 x 9 grid (out to
+// the screen's sides); the ideal lens no worse; with no lens model at all the bent edges and
+// spots cost more than a pixel (the problem the lens model removes, measured so that the test
+// shows it).
+TEST(LaserProtocol, TheLensIsUndoneBeforeTheHomography) {
+  const auto rows = measure_laser_lens(LaserSetup{}, {-0.2, 0.0, 0.0, 0.0});
+  ASSERT_EQ(rows.size(), 4u);
+  for (const auto& r : rows) {
+    SCOPED_TRACE(r.lens);
+    ASSERT_TRUE(r.accuracy.screen.found);
+    EXPECT_EQ(r.accuracy.frames, 81);
+    EXPECT_EQ(r.accuracy.missed, 0);
+    if (r.lens.find("no lens model") != std::string::npos) {
+      EXPECT_GT(r.accuracy.dist.worst, 1.5);
+      continue;
+    }
+    EXPECT_LE(r.accuracy.dist.mean, 0.3);
+    EXPECT_LE(r.accuracy.dist.worst, 1.0);
+    EXPECT_LT(r.accuracy.screen.worst_px, 0.5);  // the corners as seen, camera px
+  }
+}
+
 TEST(LaserProtocol, StaticSpotJittersWellBelowAScreenPixel) {
   const LaserJitter j = measure_laser_jitter(LaserSetup{}, 60);
   EXPECT_EQ(j.missed, 0);

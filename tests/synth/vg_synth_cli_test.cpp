@@ -145,6 +145,35 @@ TEST_F(VgSynthCli, DeviceFileSetsTheLedGeometry) {
   EXPECT_NE(bad.err.find("broken.yaml"), std::string::npos) << bad.err;
 }
 
+// The laser screen's placement: --screen-angle turns it (the corners move as the library's
+// laser_screen puts them), only in laser scenes and within +-80 degrees.
+TEST_F(VgSynthCli, ScreenAngleAndDistancePlaceTheLaserScreen) {
+  const fs::path out = dir_ / "screen";
+  const RunResult r =
+      run("--scene laser --screen-angle 30 --screen-distance 2.5 --frames 1 "
+          "--truth-only -q --out " +
+              out.string(),
+          dir_);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream truth(out / "truth.jsonl");
+  std::string line;
+  ASSERT_TRUE(std::getline(truth, line));
+  const auto c = nlohmann::json::parse(line)["screen"]["corners_px"];
+  const auto expected = vg::synth::laser_screen(
+      vg::camera::from_fov(640, 480, 37.0 * 3.14159265358979323846 / 180.0), 30.0, 2.5);
+  for (std::size_t i = 0; i < 4; ++i) {
+    EXPECT_NEAR(c[i][0].get<double>(), expected.corners_px[i].x, 1e-6);
+    EXPECT_NEAR(c[i][1].get<double>(), expected.corners_px[i].y, 1e-6);
+  }
+  const std::string bad = " --out " + (dir_ / "bad").string();
+  RunResult b = run("--scene laser --screen-angle 85" + bad, dir_);
+  EXPECT_EQ(b.exit_code, 2);
+  EXPECT_NE(b.err.find("--screen-angle"), std::string::npos) << b.err;
+  b = run("--scene mouse6d-static --screen-distance 3" + bad, dir_);
+  EXPECT_EQ(b.exit_code, 2);
+  EXPECT_NE(b.err.find("laser scenes"), std::string::npos) << b.err;
+}
+
 TEST_F(VgSynthCli, BadFlagsFailWithAClearMessage) {
   const std::string out = " --out " + (dir_ / "bad").string();
   RunResult r = run("--scene mouse9d" + out, dir_);

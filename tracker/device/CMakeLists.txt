@@ -7,6 +7,7 @@ vg_add_library(vg_device
     src/mouse4d_processor.cpp
     src/mouse6d_processor.cpp
     src/screen_corners.cpp
+    src/laser_clicks.cpp
     src/laser_processor.cpp
   PUBLIC_LIBS vg_core vg_camera vg_detect vg_identify vg_pose4 vg_pose6 vg_filter opencv_core
               Eigen3::Eigen

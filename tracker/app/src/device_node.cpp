@@ -49,9 +49,12 @@ std::unique_ptr<DeviceNodeBase> make_device_node(std::string name, const DeviceO
       return std::make_unique<DeviceNode<device::Mouse6dProcessor>>(
           std::move(name), device, camera_source(device), std::move(processing));
     }
-    case Mode::Laser:
+    case Mode::Laser: {
+      device::LaserProcessing processing = laser_processing(device);
+      processing.camera = camera_source(device);  // --camera: the lens undone
       return std::make_unique<DeviceNode<device::LaserProcessor>>(std::move(name), device,
-                                                                  laser_processing(device));
+                                                                  std::move(processing));
+    }
   }
   throw InputError("unknown mode");
 }

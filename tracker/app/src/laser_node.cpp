@@ -2,8 +2,19 @@
 
 namespace vg::app {
 
+device::LaserClickConfig click_config(const DeviceOptions& d) {
+  device::LaserClickConfig c;
+  c.dwell_s = d.dwell_s.value_or(c.dwell_s);
+  c.dwell_radius_px = d.dwell_radius_px.value_or(c.dwell_radius_px);
+  c.blink_max_s = d.blink_s.value_or(c.blink_max_s);
+  c.blink_min_s = d.blink_min_s.value_or(c.blink_min_s);
+  c.blink_radius_px = d.blink_radius_px.value_or(c.blink_radius_px);
+  return c;
+}
+
 device::LaserProcessing laser_processing(const DeviceOptions& d) {
   device::LaserProcessing p;
+  p.clicks = click_config(d);
   if (d.threshold >= 0) {  // --threshold: exactly that threshold
     p.spot_threshold = d.threshold;
     p.adaptive_threshold = false;
@@ -20,14 +31,22 @@ publish::SampleBatch samples_of(const DeviceOptions& device, const device::Laser
   if (r.screen) {
     record::ScreenSample screen;
     screen.header = header;
-    for (std::size_t i = 0; i < 4; ++i)
-      screen.corners_px[i] = {r.screen->corners_px[i].x, r.screen->corners_px[i].y};
+    // The homography's own corners: undistorted camera pixels (camera pixels without a lens
+    // model), docs/design.md 5.
+    const auto& corners = r.screen->undistorted_corners_px;
+    for (std::size_t i = 0; i < 4; ++i) screen.corners_px[i] = {corners[i].x, corners[i].y};
     for (std::size_t i = 0; i < 9; ++i) screen.homography[i] = r.screen->homography.val[i];
     screen.camera_width = r.screen->camera_width;
     screen.camera_height = r.screen->camera_height;
     screen.screen_width = r.screen->screen_width;
     screen.screen_height = r.screen->screen_height;
     batch.push_back(screen);
+  }
+  if (r.click) {  // dwell or blink: the laser device's trigger edges
+    record::TriggerSample t;
+    t.header = header;
+    t.pressed = r.click->pressed;
+    batch.push_back(t);
   }
   if (r.calibration_frame()) return batch;
   record::CursorSample c;

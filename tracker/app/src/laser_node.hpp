@@ -6,8 +6,10 @@
 
 namespace vg::app {
 
-// The processing of a device's options (--threshold, --roi, --screen).
+// The processing of a device's options (--threshold, --roi, --screen, the clicks).
 device::LaserProcessing laser_processing(const DeviceOptions& device);
+// --dwell, --dwell-radius, --blink, --blink-min, --blink-radius over the defaults (unchecked).
+device::LaserClickConfig click_config(const DeviceOptions& device);
 
 publish::SampleBatch samples_of(const DeviceOptions& device, const device::LaserResult& r);
 

@@ -46,6 +46,8 @@ const std::set<std::string> kDeviceKeys = {
     "mode",      "source",    "camera",        "fov",     "device", "screen",       "filter",
     "device_id", "threshold", "record_video",  "width",   "height", "fps",          "pixel_format",
     "exposure",  "gain",      "auto_controls", "autocal", "roi",    "stall_timeout"};
+const std::set<std::string> kClickKeys = {"dwell", "dwell_radius", "blink", "blink_min",
+                                          "blink_radius"};  // laser
 const std::set<std::string> kGlobalKeys = {"domain",          "dds",    "record",  "duration",
                                            "status_interval", "quiet",  "preview", "preview_dump",
                                            "overwrite",       "devices"};
@@ -114,7 +116,7 @@ void load_device(const YAML::Node& node, DeviceOptions& d, const std::string& wh
   for (const auto& kv : node) {
     const auto key = key_of(kv.first, where, seen);
     const YAML::Node& v = kv.second;
-    if (!kDeviceKeys.count(key)) {
+    if (!kDeviceKeys.count(key) && !kClickKeys.count(key)) {
       if (allow_globals && kGlobalKeys.count(key)) continue;
       throw UsageError(where + ": unknown key '" + key + "'" + line_of(kv.first));
     }
@@ -165,6 +167,12 @@ void load_device(const YAML::Node& node, DeviceOptions& d, const std::string& wh
     else if (key == "stall_timeout")
       d.stall_timeout_s = checked<double>(v, key, where, valid_stall_timeout,
                                           "0 (from the frame rate) or 0.01 to 3600 seconds");
+    else  // the laser's clicks: ranges checked with the flags' (validate)
+      (key == "dwell"          ? d.dwell_s
+       : key == "dwell_radius" ? d.dwell_radius_px
+       : key == "blink"        ? d.blink_s
+       : key == "blink_min"    ? d.blink_min_s
+                               : d.blink_radius_px) = as<double>(v, key, where);
   }
 }
 
@@ -184,6 +192,36 @@ void check_device_id(const std::string& id) {
                        std::to_string(i + 1) + " (not allowed in a device id)");
     }
   }
+}
+
+// The laser's clicks: device::LaserClickConfig's ranges (laser_clicks.hpp), and its blink
+// defaults (0.5 s, at least 0.1 s) where only one of the two is given.
+void check_clicks(const DeviceOptions& d) {
+  const auto in = [](double v, double lo, double hi) {
+    return std::isfinite(v) && v >= lo && v <= hi;
+  };
+  const auto need = [&d](bool ok, std::string flag, double v, const char* range) {
+    if (ok) return;
+    std::string key = flag.substr(2);
+    for (char& c : key) c = c == '-' ? '_' : c;
+    std::ostringstream os;
+    os << flag << " (config key " << key << ") must be " << range << ", got " << v << " (device '"
+       << d.device_id << "')";
+    throw UsageError(os.str());
+  };
+  if (d.dwell_s)
+    need(*d.dwell_s == 0 || in(*d.dwell_s, 0.1, 60), "--dwell", *d.dwell_s,
+         "0 (off) or 0.1..60 seconds");
+  if (d.dwell_radius_px)
+    need(in(*d.dwell_radius_px, 0.5, 1e4), "--dwell-radius", *d.dwell_radius_px,
+         "0.5..10000 screen px");
+  const double blink = d.blink_s.value_or(0.5), shortest = d.blink_min_s.value_or(0.1);
+  need(blink == 0 || in(blink, 0, 10), "--blink", blink, "0 (off) or up to 10 seconds");
+  need(in(shortest, 0, 10) && shortest > 0 && (blink == 0 || shortest < blink), "--blink-min",
+       shortest, "above 0 and below --blink (default 0.5 s)");
+  if (d.blink_radius_px)
+    need(in(*d.blink_radius_px, 0.5, 1e4), "--blink-radius", *d.blink_radius_px,
+         "0.5..10000 screen px");
 }
 
 void validate(const TrackerOptions& o) {
@@ -222,6 +260,10 @@ void validate(const TrackerOptions& o) {
     if (!d.device_file.empty() && d.mode == Mode::Laser)
       throw unused("--device", "device", "mouse4d and mouse6d");
     check_device_id(d.device_id);
+    if ((d.dwell_s || d.dwell_radius_px || d.blink_s || d.blink_min_s || d.blink_radius_px) &&
+        d.mode != Mode::Laser)
+      throw unused("--dwell/--blink", "dwell/blink", "laser");
+    check_clicks(d);
     if (!ids.insert(d.device_id).second)
       throw UsageError("two devices share the device id '" + d.device_id + "'");
   }
@@ -306,7 +348,7 @@ void load_globals(const YAML::Node& root, const std::string& where, TrackerOptio
       o.preview_dump = as<std::string>(v, key, where);
     else if (key == "overwrite")
       o.overwrite = as<bool>(v, key, where);
-    else if (key != "devices" && !kDeviceKeys.count(key))
+    else if (key != "devices" && !kDeviceKeys.count(key) && !kClickKeys.count(key))
       throw UsageError(where + ": unknown key '" + key + "'" + line_of(kv.first));
   }
 }
@@ -340,6 +382,7 @@ void load_config_file(const std::string& path, TrackerOptions& o) {
   load_globals(root, where, o);
   bool top_level_device = false;
   for (const auto& key : kDeviceKeys) top_level_device = top_level_device || root[key];
+  for (const auto& key : kClickKeys) top_level_device = top_level_device || root[key];
   if (root["devices"]) {
     if (top_level_device)
       throw UsageError(where + ": device keys at the top level and a 'devices' list: use one");
@@ -440,6 +483,22 @@ class DeviceFlags {
                         "detector threshold 0..255 (default: the mode's own)")
              ->check(CLI::Range(0, 255)),
          [this](DeviceOptions& x) { x.threshold = d_.threshold; });
+    const auto click = [this, &app](const char* name, const char* help,
+                                    std::optional<double> DeviceOptions::*field) {
+      flag(app.add_option(name, clicks_[name], help),
+           [this, name, field](DeviceOptions& x) { x.*field = clicks_.at(name); });
+    };
+    click("--dwell", "laser: dwell click after S seconds within --dwell-radius (default 1; 0 off)",
+          &DeviceOptions::dwell_s);
+    click("--dwell-radius", "laser: dwell radius, screen px (default 12)",
+          &DeviceOptions::dwell_radius_px);
+    click("--blink",
+          "laser: blink click when the spot is back within S seconds (default 0.5; 0 off)",
+          &DeviceOptions::blink_s);
+    click("--blink-min", "laser: shortest blink, seconds (default 0.1; shorter: a missed frame)",
+          &DeviceOptions::blink_min_s);
+    click("--blink-radius", "laser: blink radius, screen px (default 40)",
+          &DeviceOptions::blink_radius_px);
     flag(app.add_option("--record-video", d_.record_video,
                         "save raw frames to DIR (replay: --source 'DIR/%06d.png')"),
          [this](DeviceOptions& x) { x.record_video = d_.record_video; });
@@ -470,6 +529,7 @@ class DeviceFlags {
   DeviceOptions d_;  // the values given (each flag copies its own)
   std::string mode_, screen_, filter_;
   int exposure_{0}, gain_{0};
+  std::map<std::string, double> clicks_;  // --dwell ... --blink-radius
   std::vector<std::pair<CLI::Option*, Apply>> flags_;
 };
 

@@ -15,6 +15,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "vg/detect/windowed_centroid.hpp"
+#include "vg/device/device_error.hpp"
 #include "vg/device/screen_corners.hpp"
 
 #include "roi_window.hpp"
@@ -77,6 +78,7 @@ LaserProcessor::LaserProcessor(LaserProcessing config)
     throw std::invalid_argument(
         "laser: background quantile must be in (0.5, 1), samples >= 16, release in (0, 1]");
   background_z_ = normal_deviate(config_.background_quantile);
+  clicks_.emplace(config_.clicks, config_.screen_width, config_.screen_height);
 }
 
 // Each row's span [begin, end) inside a convex mask, for rows 0, step, 2 step, ...
@@ -153,25 +155,31 @@ void LaserProcessor::finish_calibration(const Frame& frame, LaserResult& out) {
   // more than the arithmetic, docs/device.md).
   cv::Mat mean;
   accumulated_.convertTo(mean, CV_8U, 1.0 / n);
-  const auto corners = find_screen_corners(mean);
+  take_lens(mean);
+  const auto corners = find_screen_corners(mean, lens_ ? &*lens_ : nullptr);
   if (!corners) {
     out.overlay.state = "initialising: screen not found, retrying";
     return;
   }
   ScreenCalibration s;
-  s.corners_px = *corners;
+  s.undistorted_corners_px = *corners;
+  s.lens_corrected = lens_.has_value();
+  s.lens_estimated = lens_ && !config_.camera.calibrated;
+  s.plumb_k1 = plumb_ ? plumb_->k1 : 0.0;
+  s.plumb_rms_px = plumb_ ? plumb_->rms_px : 0.0;
+  s.plumb_rms_straight_px = plumb_ ? plumb_->rms_straight_px : 0.0;
+  for (std::size_t i = 0; i < 4; ++i)
+    s.corners_px[i] = lens_ ? distort_pixel(*lens_, (*corners)[i]) : (*corners)[i];
   const auto w = static_cast<float>(config_.screen_width);
   const auto h = static_cast<float>(config_.screen_height);
-  const std::vector<cv::Point2f> src{s.corners_px[0], s.corners_px[1], s.corners_px[2],
-                                     s.corners_px[3]};
+  const std::vector<cv::Point2f> src{(*corners)[0], (*corners)[1], (*corners)[2], (*corners)[3]};
   const std::vector<cv::Point2f> dst{{0, 0}, {w, 0}, {w, h}, {0, h}};
   s.homography = cv::Matx33d(cv::getPerspectiveTransform(src, dst));
   s.camera_width = frame.image.cols;
   s.camera_height = frame.image.rows;
   s.screen_width = config_.screen_width;
   s.screen_height = config_.screen_height;
-  screen_polygon_.clear();
-  for (const auto& p : s.corners_px) screen_polygon_.emplace_back(cv::Point(p));
+  screen_polygon_ = seen_outline(s);
   // The white level and its noise inside the screen (its border left out: the edge blur).
   cv::Mat inside = cv::Mat::zeros(mean.size(), CV_8U);
   cv::fillConvexPoly(inside, screen_polygon_, cv::Scalar(255));
@@ -216,6 +224,41 @@ void LaserProcessor::finish_calibration(const Frame& frame, LaserResult& out) {
   out.screen = s;
   out.overlay.screen = s.corners_px;
   // A calibration frame shows the white screen, never the laser: no cursor from it.
+}
+
+void LaserProcessor::take_lens(const cv::Mat& image) {
+  lens_.reset();
+  plumb_.reset();
+  const camera::CameraModel model = camera_for_frame(config_.camera, image.cols, image.rows);
+  if (config_.camera.calibrated) {
+    if (model.has_distortion()) lens_ = model;
+    return;
+  }
+  if (!config_.estimate_lens) return;
+  plumb_ = estimate_radial_distortion(image, model);
+  if (!plumb_ || std::abs(plumb_->k1) < config_.plumb_min_k1 ||
+      !(plumb_->rms_px < plumb_->rms_straight_px))
+    return;
+  lens_ = camera::CameraModel(model.intrinsics(), model.image_size(), {plumb_->k1, 0.0, 0.0, 0.0});
+}
+
+std::vector<cv::Point> LaserProcessor::seen_outline(const ScreenCalibration& s) const {
+  std::vector<cv::Point> outline;
+  if (!lens_) {
+    for (const auto& p : s.corners_px) outline.emplace_back(cv::Point(p));
+    return outline;
+  }
+  constexpr int kPerSide = 16;
+  for (std::size_t k = 0; k < 4; ++k) {
+    const cv::Point2d a = s.undistorted_corners_px[k], b = s.undistorted_corners_px[(k + 1) % 4];
+    for (int i = 0; i < kPerSide; ++i) {
+      const cv::Point2d p =
+          distort_pixel(*lens_, a + (b - a) * (static_cast<double>(i) / kPerSide));
+      const cv::Point q(static_cast<int>(std::lround(p.x)), static_cast<int>(std::lround(p.y)));
+      if (outline.empty() || outline.back() != q) outline.push_back(q);
+    }
+  }
+  return outline;
 }
 
 void LaserProcessor::follow_background(const cv::Mat& image, LaserResult& out) {
@@ -296,7 +339,8 @@ void LaserProcessor::set_cursor(const cv::Mat& image, const detect::Target& best
   cv::Point2d spot(best.centre);
   if (config_.windowed_centroid)
     if (const auto c = detect::windowed_centroid(image, spot, best.area)) spot = *c;
-  const cv::Vec3d p = screen_->homography * cv::Vec3d(spot.x, spot.y, 1.0);
+  const cv::Point2d straight = lens_ ? undistort_pixel(*lens_, spot) : spot;
+  const cv::Vec3d p = screen_->homography * cv::Vec3d(straight.x, straight.y, 1.0);
   if (std::abs(p[2]) > 1e-12) {
     out.cursor_px = cv::Point2d(p[0] / p[2], p[1] / p[2]);
     out.spot_px = spot;
@@ -426,10 +470,19 @@ LaserResult LaserProcessor::process(const Frame& frame) {
   LaserResult out;
   out.frame = frame.index;
   out.capture_ns = frame.capture_ns;
-  if (!screen_)
+  if (!screen_) {
     accumulate(frame, out);
-  else
-    track(frame, out);
+    out.click = clicks_->reset();
+    return out;
+  }
+  track(frame, out);
+  const cv::Mat& image = frame.image;
+  const bool usable = !out.washed_out && !image.empty() && image.type() == CV_8UC1 &&
+                      image.cols == screen_->camera_width && image.rows == screen_->camera_height;
+  out.click = usable ? clicks_->update(frame.capture_ns, out.cursor_px) : clicks_->reset();
+  if (out.click && out.click->pressed)
+    out.overlay.state +=
+        out.click->kind == ClickKind::Dwell ? ", click (dwell)" : ", click (blink)";
   return out;
 }
 

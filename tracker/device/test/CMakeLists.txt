@@ -7,6 +7,13 @@ vg_add_gtest(vg_device_test
   LIBS vg_device vg_synth
   TIMEOUT 60)
 
+# Dwell and blink clicks of the laser: scripted cursor sequences and a scripted spot path on
+# the synthetic screen (every edge on its expected frame).
+vg_add_gtest(vg_device_clicks_test
+  SOURCES laser_clicks_test.cpp
+  LIBS vg_device vg_synth
+  TIMEOUT 120)
+
 # ROI tracking of the 6-DOF mouse and of the laser spot against the full search on the same
 # frames.
 vg_add_gtest(vg_device_roi_test

@@ -4,12 +4,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include <opencv2/imgproc.hpp>
 
+#include "vg/device/device_error.hpp"
 #include "vg/device/screen_corners.hpp"
 #include "vg/synth/synthetic_camera.hpp"
 
@@ -47,6 +49,74 @@ TEST(LaserProcessor, CalibratesFromTheWhiteFramesThenFollowsTheSpot) {
     worst = std::max(worst, cv::norm(*r.cursor_px - cam.truth(k).cursor->screen_px));
   }
   EXPECT_LT(worst, 3.0);
+}
+
+// A k1 = -0.2 lens (the screen's edges bent, docs/synth.md): with the camera's model the
+// outline is undistorted before the sides are fitted and each spot before the homography;
+// without it the cursor is off by pixels towards the screen's sides.
+TEST(LaserProcessor, TheCameraModelUndoesTheLensBeforeTheHomography) {
+  const camera::CameraModel lens =
+      camera::from_fov(640, 480, 37.0 * std::numbers::pi / 180.0, {-0.2, 0.0, 0.0, 0.0});
+  synth::Scene scene = synth::make_scene("laser", lens);
+  scene.screen->content_contrast = 0.0;  // the geometry alone
+  const synth::SyntheticCamera cam(scene);
+  LaserProcessing with_lens, no_model;
+  with_lens.camera = CameraSource::from_model(lens, "lens");
+  no_model.estimate_lens = false;
+  LaserProcessor p(with_lens), plain(no_model), self;  // self: k1 from the screen's sides
+  double worst = 0, worst_plain = 0, worst_self = 0;
+  for (std::int64_t k = 0; k < 70; ++k) {
+    const Frame f = frame_of(cam, k);
+    const LaserResult r = p.process(f), q = plain.process(f), e = self.process(f);
+    if (k < 10) continue;
+    ASSERT_TRUE(r.cursor_px && q.cursor_px && e.cursor_px) << k;
+    const cv::Point2d truth = cam.truth(k).cursor->screen_px;
+    worst = std::max(worst, cv::norm(*r.cursor_px - truth));
+    worst_plain = std::max(worst_plain, cv::norm(*q.cursor_px - truth));
+    worst_self = std::max(worst_self, cv::norm(*e.cursor_px - truth));
+  }
+  ASSERT_TRUE(p.calibrated());
+  EXPECT_TRUE(p.screen()->lens_corrected);
+  EXPECT_FALSE(p.screen()->lens_estimated);
+  EXPECT_FALSE(plain.screen()->lens_corrected);
+  EXPECT_TRUE(self.screen()->lens_estimated);
+  EXPECT_NEAR(self.screen()->plumb_k1, -0.2, 0.03);
+  EXPECT_LT(worst_self, 1.0);
+  const auto truth = cam.truth(0).screen->corners_px;
+  for (std::size_t i = 0; i < 4; ++i) {
+    EXPECT_LT(cv::norm(p.screen()->corners_px[i] - truth[i]), 0.5) << i;
+    EXPECT_LT(cv::norm(p.screen()->undistorted_corners_px[i] - undistort_pixel(lens, truth[i])),
+              0.5)
+        << i;
+    // The homography takes its own corners to the screen's.
+    const cv::Point2d u = p.screen()->undistorted_corners_px[i];
+    const cv::Vec3d h = p.screen()->homography * cv::Vec3d(u.x, u.y, 1.0);
+    EXPECT_NEAR(h[0] / h[2], i == 1 || i == 2 ? 1024 : 0, 1e-3);
+    EXPECT_NEAR(h[1] / h[2], i >= 2 ? 768 : 0, 1e-3);
+  }
+  EXPECT_LT(worst, 1.0);
+  EXPECT_GT(worst_plain, 1.5);
+}
+
+// An ideal lens: the sides are straight already, so no k1 is taken from them and the
+// processing is the plain homography's.
+TEST(LaserProcessor, AnIdealLensGivesNoEstimatedDistortion) {
+  const synth::SyntheticCamera cam(synth::make_scene("laser"));
+  LaserProcessor p;
+  for (std::int64_t k = 0; k < 10; ++k) (void)p.process(frame_of(cam, k));
+  ASSERT_TRUE(p.calibrated());
+  EXPECT_FALSE(p.screen()->lens_corrected);
+  EXPECT_LT(std::abs(p.screen()->plumb_k1), 0.01);
+}
+
+TEST(LaserProcessor, ACameraModelForAnotherImageSizeIsADeviceError) {
+  LaserProcessing c;
+  c.camera = CameraSource::from_model(
+      camera::from_fov(800, 600, 37.0 * std::numbers::pi / 180.0, {-0.2, 0.0, 0.0, 0.0}), "x.yaml");
+  LaserProcessor p(c);
+  const synth::SyntheticCamera cam(synth::make_scene("laser"));
+  for (std::int64_t k = 0; k < 9; ++k) (void)p.process(frame_of(cam, k));
+  EXPECT_THROW((void)p.process(frame_of(cam, 9)), DeviceError);
 }
 
 // A live source may drop frames: with the first two of the scene's ten white frames lost, the

@@ -39,7 +39,16 @@ ScreenCalibrationError corner_error(const synth::Scene& scene, const device::Las
   }
   e.worst_px = worst;
   e.rms_px = std::sqrt(sum2 / 4);
+  e.lens_estimated = p.screen()->lens_estimated;
+  e.plumb_k1 = p.screen()->plumb_k1;
   return e;
+}
+
+// The processing, with the scene camera's true model when the setup gives a camera file.
+device::LaserProcessing processing_of(const LaserSetup& setup, const synth::Scene& scene) {
+  device::LaserProcessing p = setup.processing;
+  if (setup.camera_file) p.camera = device::CameraSource::from_model(scene.camera, "true lens");
+  return p;
 }
 
 // Renders and processes every frame; `visit(truth, result)` sees the frames after the
@@ -48,7 +57,7 @@ template <class Visit>
 ScreenCalibrationError run_scene(const LaserSetup& setup, LaserPath laser, std::int64_t frames,
                                  Visit visit) {
   const synth::SyntheticCamera camera(laser_scene(setup, std::move(laser), frames));
-  device::LaserProcessor processor(setup.processing);
+  device::LaserProcessor processor(processing_of(setup, camera.scene()));
   for (std::int64_t k = 0; k < frames; ++k) {
     const synth::SyntheticFrame f = camera.render(k);
     const device::LaserResult r = processor.process(Frame{f.image, k, f.truth.stamp_ns, {}});
@@ -117,7 +126,7 @@ std::string LaserSetup::label() const {
 synth::Scene laser_scene(const LaserSetup& setup, LaserPath laser, std::int64_t frames) {
   synth::Scene s;
   s.name = "protocol-laser";
-  s.camera = camera::from_fov(setup.width, setup.height, setup.hfov_deg * kDeg);
+  s.camera = camera::from_fov(setup.width, setup.height, setup.hfov_deg * kDeg, setup.distortion);
   s.sensor.read_noise_dn = setup.read_noise_dn;
   s.sensor.ambient_dn = setup.ambient_dn;
   // The screen turned about its vertical axis: the camera sees it off_axis_deg from its normal.
@@ -176,7 +185,7 @@ LaserRate measure_laser_rate(const LaserSetup& setup, int frames, int repeats) {
                                                       h * (0.5 + 0.4 * std::sin(2.0 * phase))));
       },
       calib + frames));
-  device::LaserProcessor processor(setup.processing);
+  device::LaserProcessor processor(processing_of(setup, camera.scene()));
   std::vector<Frame> cursor_frames;
   for (std::int64_t k = 0; k < calib + frames; ++k) {
     Frame f{camera.render(k).image, k, 0, {}};
@@ -212,6 +221,27 @@ std::vector<OffAxisRow> measure_off_axis(const LaserSetup& setup, double max_deg
     }
     rows.push_back(row);
   }
+  return rows;
+}
+
+std::vector<LensRow> measure_laser_lens(const LaserSetup& setup,
+                                        const std::vector<double>& distortion) {
+  LaserSetup plain = setup;
+  plain.content_contrast = 0;
+  std::ostringstream name;
+  name << "k1 = " << (distortion.empty() ? 0.0 : distortion[0]);
+  std::vector<LensRow> rows;
+  const auto run = [&](std::string lens, std::vector<double> d, bool file, bool estimate) {
+    LaserSetup s = plain;
+    s.distortion = std::move(d);
+    s.camera_file = file;
+    s.processing.estimate_lens = estimate;
+    rows.push_back({std::move(lens), grid_accuracy(s, 9, 1, nullptr, "lens")});
+  };
+  run("ideal", {}, false, true);
+  run(name.str() + ", no lens model", distortion, false, false);
+  run(name.str() + ", self-calibrated from the sides", distortion, false, true);
+  run(name.str() + ", camera file", distortion, true, true);
   return rows;
 }
 

@@ -61,6 +61,7 @@ LaserReport run_laser_protocol(const LaserRunOptions& options) {
     if (rate->frames_per_s == 0) rate->frames_per_s = 1e6 / rate->cpu_us_per_frame;
   }
   r.off_axis = measure_off_axis(r.setup, 70, 10);
+  r.lens = measure_laser_lens(r.setup, {-0.2, 0.0, 0.0, 0.0});
   r.susceptibility = measure_laser_susceptibility(r.setup);
   r.room_changes = measure_room_changes(r.setup);
   LaserSetup fixed = r.setup;
@@ -189,12 +190,33 @@ void write_room_changes(const LaserReport& r, std::ostream& out) {
          "calibration.\n";
 }
 
+void write_lens(const LaserReport& r, std::ostream& out) {
+  if (r.lens.empty()) return;
+  out << "\n## The lens (" << fmt(r.setup.off_axis_deg, 0)
+      << "° off-axis, plain white slide, 9 x 9 grid, 1 frame per point)\n\n"
+      << "| lens | k1 from the sides | worst corner error (camera px) | mean distance (screen px) "
+         "| worst | missed |\n|---|---|---|---|---|---|\n";
+  for (const auto& row : r.lens) {
+    const auto& a = row.accuracy;
+    out << "| " << row.lens << " | "
+        << (a.screen.plumb_k1 == 0.0 ? std::string("—") : fmt(a.screen.plumb_k1, 3))
+        << (a.screen.lens_estimated ? " (used)" : "") << " | " << fmt(a.screen.worst_px, 3) << " | "
+        << (a.dist.count ? fmt(a.dist.mean, 2) : "n/a") << " | "
+        << (a.dist.count ? fmt(a.dist.worst, 2) : "n/a") << " | " << a.missed << "/" << a.frames
+        << " |\n";
+  }
+  out << "\nWith a lens model (the camera file's, or k1 estimated from the screen's sides) the "
+         "screen's outline and every spot are undistorted before the homography; without one "
+         "the bent edges and spots cost pixels towards the screen's sides.\n\n";
+}
+
 }  // namespace
 
 void write_laser_markdown(const LaserReport& r, std::ostream& out, const std::string& command) {
   write_setup(r, out, command);
   write_thesis_table(r, out);
   write_off_axis(r, out);
+  write_lens(r, out);
   write_susceptibility(r, out);
   if (r.room_changes.empty()) return;
   write_room_changes(r, out);

@@ -200,6 +200,19 @@ Scene scene_from_options(const SynthOptions& o) {
     need(o.motion.empty() && o.pose.empty(), "--motion and --pose apply to mouse4d and mouse6d");
   }
 
+  need(s.screen || (!o.screen_angle_deg && !o.screen_distance_m),
+       "--screen-angle and --screen-distance apply to the laser scenes");
+  if (s.screen && (o.screen_angle_deg || o.screen_distance_m)) {
+    const double angle = o.screen_angle_deg.value_or(15.0);
+    const double distance = o.screen_distance_m.value_or(2.0);
+    need(std::isfinite(angle) && std::abs(angle) < 80.0,
+         "--screen-angle: must be within +-80 degrees");
+    need(std::isfinite(distance) && distance >= 0.5 && distance <= 100.0,
+         "--screen-distance: must be 0.5..100 m");
+    const ProjectedScreen placed = laser_screen(camera, angle, distance);
+    s.screen->corners_px = placed.corners_px;
+    s.screen->lens = placed.lens;
+  }
   if (s.screen) {
     if (o.screen_contrast) s.screen->content_contrast = *o.screen_contrast;
     if (o.laser_off) s.laser_path = nullptr;

@@ -51,6 +51,7 @@ struct SynthOptions {
 
   // Laser screen.
   std::optional<double> screen_contrast;
+  std::optional<double> screen_angle_deg, screen_distance_m;  // laser_screen()'s placement
   bool laser_off{false};
 };
 

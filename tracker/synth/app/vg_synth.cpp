@@ -26,7 +26,7 @@ frame: true pose, LED image positions, cursor; see docs/synth.md) and DIR/camera
 the images were rendered with, in the format vg-tracker --camera reads).
 
 Scenes: mouse6d-static mouse6d-grid mouse6d-lissajous mouse4d-static mouse4d-grid laser
-        laser-calibration
+        laser-calibration laser-clicks
 
 Examples:
   vg-synth --scene mouse6d-grid --out /tmp/grid6
@@ -134,6 +134,11 @@ void add_screen_options(CLI::App& app, SynthOptions& o) {
   auto* scr = app.add_option_group("Laser screen");
   scr->add_option("--screen-contrast", o.screen_contrast, "Checkerboard content contrast 0..1")
       ->check(CLI::Range(0.0, 1.0));
+  scr->add_option("--screen-angle", o.screen_angle_deg,
+                  "Angle between the camera's axis and the screen's normal, degrees (the screen "
+                  "turned about its vertical axis; default 15)");
+  scr->add_option("--screen-distance", o.screen_distance_m,
+                  "Camera to screen centre, metres (default 2)");
   scr->add_flag("--laser-off", o.laser_off, "No laser spot");
 }
 

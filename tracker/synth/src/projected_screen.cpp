@@ -37,22 +37,40 @@ cv::Point2d apply(const cv::Matx33d& H, const cv::Point2d& p) {
   return {q[0] / q[2], q[1] / q[2]};
 }
 
+// The corners in the frame the homographies use: camera pixels, or through a lens the ideal
+// normalised coordinates of the corners' rays.
+std::array<cv::Point2d, 4> homography_corners(const ProjectedScreen& s) {
+  if (!s.lens) return s.corners_px;
+  std::array<cv::Point2d, 4> ideal{};
+  for (std::size_t i = 0; i < 4; ++i) {
+    const Eigen::Vector2d n =
+        s.lens->undistort_normalised(Eigen::Vector2d(s.corners_px[i].x, s.corners_px[i].y));
+    ideal[i] = {n.x(), n.y()};
+  }
+  return ideal;
+}
+
 }  // namespace
 
 cv::Matx33d ProjectedScreen::screen_to_camera() const {
-  return homography_from_4(screen_corners(screen_width, screen_height), corners_px);
+  return homography_from_4(screen_corners(screen_width, screen_height), homography_corners(*this));
 }
 
 cv::Matx33d ProjectedScreen::camera_to_screen() const {
-  return homography_from_4(corners_px, screen_corners(screen_width, screen_height));
+  return homography_from_4(homography_corners(*this), screen_corners(screen_width, screen_height));
 }
 
 cv::Point2d ProjectedScreen::to_camera(const cv::Point2d& screen_px) const {
-  return apply(screen_to_camera(), screen_px);
+  const cv::Point2d p = apply(screen_to_camera(), screen_px);
+  if (!lens) return p;
+  const Eigen::Vector2d uv = lens->distort(Eigen::Vector2d(p.x, p.y));
+  return {uv.x(), uv.y()};
 }
 
 cv::Point2d ProjectedScreen::to_screen(const cv::Point2d& camera_px) const {
-  return apply(camera_to_screen(), camera_px);
+  if (!lens) return apply(camera_to_screen(), camera_px);
+  const Eigen::Vector2d n = lens->undistort_normalised(Eigen::Vector2d(camera_px.x, camera_px.y));
+  return apply(camera_to_screen(), {n.x(), n.y()});
 }
 
 ProjectedScreen screen_from_rectangle(const camera::CameraModel& camera, const Pose& pose,
@@ -67,6 +85,7 @@ ProjectedScreen screen_from_rectangle(const camera::CameraModel& camera, const P
     if (!uv) throw std::invalid_argument("projected screen: a corner is behind the camera");
     s.corners_px[i] = *uv;
   }
+  if (camera.has_distortion()) s.lens = camera;
   return s;
 }
 

@@ -1,5 +1,6 @@
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 
 #include "vg/synth/synthetic_camera.hpp"
@@ -36,20 +37,38 @@ GridSpec mouse4d_grid() {
   return g;
 }
 
-// A 1.0 x 0.75 m screen 2 m away, turned 15 degrees about the vertical (camera and projector
-// optical axes 15 degrees apart, docs/design.md 7).
-ProjectedScreen laser_screen(const camera::CameraModel& camera) {
-  const Pose pose = Pose::from_euler_deg(0.0, 15.0, 0.0, {0.0, 0.0, 2.0});
+cv::Point2d lerp(const cv::Point2d& a, const cv::Point2d& b, double f) { return a + (b - a) * f; }
+
+// The presentation's click script (scenes/presentation-screen.json's buttons "play" at screen
+// px (416, 640) and "next" at (800, 640)): a dwell on play, a blink on next. Frame k of the
+// scene; a trembling hand holds +-2 px.
+std::optional<cv::Point2d> click_script(std::int64_t k) {
+  const auto t = static_cast<double>(k);
+  const cv::Point2d play(416, 640), next(800, 640), away(600, 250);
+  const cv::Point2d tremble(2.0 * std::sin(1.7 * t), 2.0 * std::cos(2.3 * t));
+  if (k < 25) return lerp({150, 300}, play, (t - 10.0) / 15.0);
+  if (k < 90) return play + tremble;  // 65 frames: a dwell (1 s) at 60 fps or 30
+  if (k < 110) return lerp(play, next, (t - 90.0) / 20.0);
+  if (k < 130) return next + tremble;  // too short for a dwell at 30 fps or 60
+  if (k < 139) return std::nullopt;    // off 9 frames (a gap of 0.17 s at 60 fps, 0.33 at 30)
+  if (k < 149) return next + tremble;  // back: a blink
+  if (k < 169) return lerp(next, away, (t - 149.0) / 20.0);
+  return away + cv::Point2d(150.0 * std::sin(0.05 * (t - 169.0)), 0.0);  // wandering
+}
+
+}  // namespace
+
+ProjectedScreen laser_screen(const camera::CameraModel& camera, double off_axis_deg,
+                             double distance_m) {
+  const Pose pose = Pose::from_euler_deg(0.0, off_axis_deg, 0.0, {0.0, 0.0, distance_m});
   ProjectedScreen s = screen_from_rectangle(camera, pose, 1.0, 0.75);
   s.laser_screen_px = cv::Point2d(512.0, 384.0);
   return s;
 }
 
-}  // namespace
-
 std::vector<std::string> scene_names() {
   return {"mouse6d-static", "mouse6d-grid", "mouse6d-lissajous", "mouse4d-static",
-          "mouse4d-grid",   "laser",        "laser-calibration"};
+          "mouse4d-grid",   "laser",        "laser-calibration", "laser-clicks"};
 }
 
 Scene make_scene(const std::string& name) {
@@ -79,6 +98,11 @@ Scene make_scene(const std::string& name, const camera::CameraModel& camera) {
   } else if (name == "mouse4d-grid") {
     s.device = mouse4d_device();
     s.motion = grid_motion(mouse4d_grid());
+  } else if (name == "laser-clicks") {
+    s.screen = laser_screen(s.camera);
+    s.screen_white_frames = 10;
+    s.motion = static_motion(Pose{}, 240);
+    s.laser_path = click_script;
   } else if (name == "laser" || name == "laser-calibration") {
     s.screen = laser_screen(s.camera);
     s.screen_white_frames = 10;

@@ -3,6 +3,10 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <memory>
+#include <vector>
+
+#include <Eigen/Core>
 
 namespace vg::synth::detail {
 
@@ -19,10 +23,129 @@ long floor_to_long(double x) {
   return static_cast<double>(t) > x ? t - 1 : t;
 }
 
+// The ideal normalised coordinates (the ray x/z, y/z) of every pixel centre of a lens's image,
+// kept per thread for the last lens (the undistortion's Newton steps cost more than the
+// painting; a scene's lens does not change from frame to frame).
+class IdealMap {
+ public:
+  static const IdealMap& of(const camera::CameraModel& lens) {
+    thread_local std::unique_ptr<IdealMap> cached;
+    if (!cached || !cached->same_lens(lens)) cached.reset(new IdealMap(lens));
+    return *cached;
+  }
+  Eigen::Vector2d at(int i, int j) const {
+    return map_[static_cast<std::size_t>(j) * static_cast<std::size_t>(w_) +
+                static_cast<std::size_t>(i)];
+  }
+  // Bilinear between the pixel centres (the map is smooth: sub-pixel samples near the edges).
+  Eigen::Vector2d interpolate(double u, double v) const {
+    const int i = std::clamp(static_cast<int>(std::floor(u)), 0, w_ - 2);
+    const int j = std::clamp(static_cast<int>(std::floor(v)), 0, h_ - 2);
+    const double a = u - i, b = v - j;
+    return (1 - b) * ((1 - a) * at(i, j) + a * at(i + 1, j)) +
+           b * ((1 - a) * at(i, j + 1) + a * at(i + 1, j + 1));
+  }
+
+ private:
+  explicit IdealMap(const camera::CameraModel& lens)
+      : lens_(lens), w_(lens.width()), h_(lens.height()) {
+    std::vector<Eigen::Vector2d> px;
+    px.reserve(static_cast<std::size_t>(w_) * static_cast<std::size_t>(h_));
+    for (int j = 0; j < h_; ++j)
+      for (int i = 0; i < w_; ++i) px.emplace_back(i, j);
+    map_ = lens.undistort_normalised(px);
+  }
+  bool same_lens(const camera::CameraModel& lens) const {
+    return lens.k() == lens_.k() && lens.distortion() == lens_.distortion() &&
+           lens.image_size() == lens_.image_size();
+  }
+  camera::CameraModel lens_;
+  int w_, h_;
+  std::vector<Eigen::Vector2d> map_;
+};
+
+// The screen seen through its lens: each pixel's ray (IdealMap) through the plane's
+// homography; inside/outside against the straight edges of the ideal quadrilateral, pixels
+// within about a pixel of an edge 4 x 4 supersampled (so the curved edges' area is integrated
+// as the straight ones' is).
+void paint_through_lens(SignalImage& signal, const ProjectedScreen& screen, double white,
+                        double dark) {
+  const camera::CameraModel& lens = *screen.lens;
+  if (lens.width() != signal.width() || lens.height() != signal.height()) return;
+  const IdealMap& map = IdealMap::of(lens);
+  const cv::Matx33d H = screen.camera_to_screen();  // ideal normalised -> screen
+  const cv::Matx33d Hi = screen.screen_to_camera();
+  std::array<Eigen::Vector2d, 4> q{};
+  const std::array<cv::Point2d, 4> sc{cv::Point2d(0, 0), cv::Point2d(screen.screen_width, 0),
+                                      cv::Point2d(screen.screen_width, screen.screen_height),
+                                      cv::Point2d(0, screen.screen_height)};
+  for (std::size_t k = 0; k < 4; ++k) {
+    const cv::Vec3d p = Hi * cv::Vec3d(sc[k].x, sc[k].y, 1.0);
+    q[k] = {p[0] / p[2], p[1] / p[2]};
+  }
+  double area2 = 0.0;
+  for (std::size_t k = 0; k < 4; ++k)
+    area2 += q[k].x() * q[(k + 1) % 4].y() - q[(k + 1) % 4].x() * q[k].y();
+  const double orient = area2 >= 0.0 ? 1.0 : -1.0;
+  std::array<EdgeLine, 4> edges{};
+  const double f = lens.mean_focal_px();  // normalised distance -> about a pixel
+  for (std::size_t k = 0; k < 4; ++k) {
+    const Eigen::Vector2d d = q[(k + 1) % 4] - q[k];
+    const double len = d.norm();
+    if (len < 1e-12) return;
+    const double a = orient * -d.y() / len * f, b = orient * d.x() / len * f;
+    edges[k] = {a, b, -(a * q[k].x() + b * q[k].y())};
+  }
+  const int cells_x = std::max(1, screen.content_cells);
+  const int cells_y = std::max(1, cells_x * 3 / 4);
+  const double cell_w = static_cast<double>(screen.screen_width) / cells_x;
+  const double cell_h = static_cast<double>(screen.screen_height) / cells_y;
+  auto content = [&](const Eigen::Vector2d& n) {
+    if (dark == white) return white;
+    const cv::Vec3d p = H * cv::Vec3d(n.x(), n.y(), 1.0);
+    const long cx = floor_to_long(p[0] / p[2] / cell_w);
+    const long cy = floor_to_long(p[1] / p[2] / cell_h);
+    return ((cx + cy) & 1) != 0 ? dark : white;
+  };
+  auto distance = [&](const Eigen::Vector2d& n) {
+    double d = 1e300;
+    for (const auto& e : edges) d = std::min(d, e.a * n.x() + e.b * n.y() + e.c);
+    return d;
+  };
+  // Barrel or pincushion, a pixel near an edge is within 1.5 "ideal pixels" of it inside any
+  // real field of view (the local scale of a real lens stays within 0.5-1.5).
+  constexpr double kNear = 1.5;
+  constexpr int kSub = 4;
+  for (int j = 0; j < signal.height(); ++j) {
+    float* row = signal.signal().ptr<float>(j);
+    for (int i = 0; i < signal.width(); ++i) {
+      const Eigen::Vector2d n = map.at(i, j);
+      const double d = distance(n);
+      if (d >= kNear) {
+        row[i] += static_cast<float>(content(n));
+      } else if (d > -kNear) {
+        double sum = 0.0;
+        for (int sj = 0; sj < kSub; ++sj)
+          for (int si = 0; si < kSub; ++si) {
+            const Eigen::Vector2d m =
+                map.interpolate(i - 0.5 + (si + 0.5) / kSub, j - 0.5 + (sj + 0.5) / kSub);
+            if (distance(m) >= 0.0) sum += content(m);
+          }
+        row[i] += static_cast<float>(sum / (kSub * kSub));
+      }
+    }
+  }
+}
+
 }  // namespace
 
 void paint_screen(SignalImage& signal, const ProjectedScreen& screen, double contrast,
                   double scale) {
+  if (screen.lens) {
+    const double white = screen.level_dn * scale;
+    paint_through_lens(signal, screen, white, white * (1.0 - std::clamp(contrast, 0.0, 1.0)));
+    return;
+  }
   const auto& q = screen.corners_px;
   double area2 = 0.0;
   for (std::size_t i = 0; i < 4; ++i) {

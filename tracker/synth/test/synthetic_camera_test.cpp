@@ -220,6 +220,50 @@ TEST(SyntheticCamera, ScreenCornersLandWhereProjected) {
   EXPECT_NEAR(q[0].y, tl->y, 1e-9);
 }
 
+// Through a lens with k1 = -0.2 a flat screen's edges curve: every screen point (and the laser
+// spot) lies where the lens projects the physical point, and the painted area is the curved
+// outline's.
+TEST(SyntheticCamera, ScreenSeenThroughADistortedLensIsTheLensImageOfTheRectangle) {
+  const camera::CameraModel lens =
+      camera::from_fov(640, 480, 37.0 * std::numbers::pi / 180.0, {-0.2, 0.0, 0.0, 0.0});
+  Scene scene = make_scene("laser", lens);
+  scene.sensor = SensorModel::noise_free();
+  ASSERT_TRUE(scene.screen->lens);
+  const Pose pose = Pose::from_euler_deg(0.0, 15.0, 0.0, {0.0, 0.0, 2.0});
+  const auto physical = [](double x, double y) {
+    return Eigen::Vector3d((x / 1024.0 - 0.5) * 1.0, (y / 768.0 - 0.5) * 0.75, 0.0);
+  };
+  std::vector<cv::Point> outline;
+  for (int side = 0; side < 4; ++side)
+    for (int i = 0; i < 64; ++i) {
+      const double f = i / 64.0;
+      const cv::Point2d sp = side == 0   ? cv::Point2d(1024 * f, 0)
+                             : side == 1 ? cv::Point2d(1024, 768 * f)
+                             : side == 2 ? cv::Point2d(1024 * (1 - f), 768)
+                                         : cv::Point2d(0, 768 * (1 - f));
+      const cv::Point2d c = scene.screen->to_camera(sp);
+      const auto truth = lens.project_in_front(pose.apply(physical(sp.x, sp.y)));
+      ASSERT_NEAR(c.x, truth->x, 1e-6);
+      ASSERT_NEAR(c.y, truth->y, 1e-6);
+      const cv::Point2d back = scene.screen->to_screen(c);
+      ASSERT_NEAR(back.x, sp.x, 1e-6);
+      ASSERT_NEAR(back.y, sp.y, 1e-6);
+      outline.emplace_back(cvRound(c.x * 256), cvRound(c.y * 256));
+    }
+  const auto& q = scene.screen->corners_px;
+  const cv::Point2d mid = scene.screen->to_camera({1024, 384});  // the right side's middle
+  EXPECT_GT(cv::norm(mid - (q[1] + q[2]) * 0.5), 1.5);           // curved: 2 px from the chord
+  const SyntheticFrame white = SyntheticCamera(scene).render(0);
+  const cv::Point2d centre = scene.screen->to_camera({512, 384});
+  const cv::Point2d dir = (centre - mid) * (1.0 / cv::norm(centre - mid));
+  const cv::Point2d in = mid + dir * 2.5, out = mid - dir * 2.5;
+  EXPECT_NEAR(white.image.at<std::uint8_t>(cvRound(in.y), cvRound(in.x)), scene.screen->level_dn,
+              1.0);
+  EXPECT_EQ(white.image.at<std::uint8_t>(cvRound(out.y), cvRound(out.x)), 0);
+  const double area = cv::contourArea(outline) / (256.0 * 256.0);
+  EXPECT_NEAR(cv::sum(white.image)[0] / (scene.screen->level_dn * area), 1.0, 0.003);
+}
+
 TEST(SyntheticCamera, LaserSpotMarksTheTrueCursor) {
   Scene scene = make_scene("laser");
   scene.sensor = SensorModel::noise_free();

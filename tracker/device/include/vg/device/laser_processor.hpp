@@ -13,7 +13,10 @@
 
 #include "vg/core/frame.hpp"
 #include "vg/detect/blob_detector.hpp"
+#include "vg/device/camera_source.hpp"
+#include "vg/device/laser_clicks.hpp"
 #include "vg/device/overlay.hpp"
+#include "vg/device/screen_corners.hpp"
 #include "vg/device/tracking_state.hpp"
 
 namespace vg::device {
@@ -90,13 +93,36 @@ struct LaserProcessing {
   double background_quantile{0.995};
   double background_release{0.1};
   LaserRoi roi{};
+  // The camera's lens. A calibrated model (a camera file) is undone before the homography: the
+  // screen's outline is undistorted before its sides are fitted (a flat screen's edges are
+  // straight only without the lens's bending) and every spot before it is mapped. The FOV
+  // model (the default, no camera file) has no distortion: pixels are used as they are.
+  CameraSource camera{CameraSource::from_fov(37.0)};
+  // Without a calibrated model: estimate the lens's k1 from the white screen's sides, straight
+  // lines in the world (plumb-line calibration, estimate_radial_distortion, with the FOV
+  // model's focal length and centre), and undo it as a camera file's lens is undone when
+  // |k1| >= plumb_min_k1 and it straightens the sides (their RMS distance from straight lines
+  // below the image's as seen). Otherwise pixels are used as they are.
+  bool estimate_lens{true};
+  double plumb_min_k1{0.02};
+  // Dwell and blink clicks from the cursor (laser_clicks.hpp), on the frames' capture stamps.
+  LaserClickConfig clicks{};
 };
 
 struct ScreenCalibration {
-  std::array<cv::Point2d, 4> corners_px{};  // TL, TR, BR, BL in the camera image
-  cv::Matx33d homography{};                 // camera px -> screen px
-  double white_dn{0};                       // mean level of the white screen (camera DN)
-  double noise_dn{0};                       // its temporal noise sigma (DN)
+  std::array<cv::Point2d, 4> corners_px{};  // TL, TR, BR, BL in the camera image, as seen
+  // The same corners in undistorted camera pixels (the camera file's lens undone: K x the
+  // ideal normalised ray); equal to corners_px without a lens model. The homography maps these
+  // to (0, 0), (W, 0), (W, H), (0, H), and they are what the screen sample publishes.
+  std::array<cv::Point2d, 4> undistorted_corners_px{};
+  cv::Matx33d homography{};    // undistorted camera px -> screen px
+  bool lens_corrected{false};  // a lens model with distortion was undone
+  bool lens_estimated{false};  // ... estimated from the screen's sides (no camera file)
+  double plumb_k1{0};          // the k1 the sides gave (estimate_lens; 0 when not estimated)
+  double plumb_rms_px{0};      // the sides' RMS distance from lines with it (as seen: below)
+  double plumb_rms_straight_px{0};
+  double white_dn{0};  // mean level of the white screen (camera DN)
+  double noise_dn{0};  // its temporal noise sigma (DN)
   // The calibration's threshold: used from then on without follow_background; with it, each
   // frame's own is LaserResult::spot_threshold.
   int spot_threshold{0};
@@ -120,13 +146,15 @@ struct LaserResult {
   double background_dn{0};               // the screen's background level followed (DN)
   bool washed_out{false};                // the spot cannot be told from the screen: no cursor
   bool from_roi{false};                  // the spot was found in the ROI window
+  std::optional<ClickEdge> click;        // a dwell or blink click's press, or its release
   Overlay overlay;
   bool calibration_frame() const { return state == TrackingState::Initialising || screen; }
 };
 
 class LaserProcessor {
  public:
-  // Throws std::invalid_argument for a non-positive screen size or calibration frame count.
+  // Throws std::invalid_argument for a non-positive screen size or calibration frame count, or
+  // click settings out of their ranges (check_click_config).
   explicit LaserProcessor(LaserProcessing config = {});
 
   // Bad images (empty, not 8-bit grey) give a lost (or still initialising) result.
@@ -153,8 +181,16 @@ class LaserProcessor {
   bool spot_in_window(const cv::Mat& image, double dt_s, cv::Rect& window, LaserResult& out);
   void update_track(const LaserResult& out, double dt_s);
   void set_cursor(const cv::Mat& image, const detect::Target& spot, LaserResult& out);
+  // The lens model for frames of this size (DeviceError: a camera file for another size).
+  void take_lens(const cv::Mat& image);
+  // The screen's outline as seen: each side sampled along the undistorted straight side and
+  // put through the lens (a curved side is a polyline), or the four corners without a lens.
+  std::vector<cv::Point> seen_outline(const ScreenCalibration& s) const;
 
   LaserProcessing config_;
+  std::optional<camera::CameraModel> lens_;  // with distortion only
+  std::optional<PlumbLine> plumb_;           // the sides' estimate (no camera file)
+  std::optional<LaserClicks> clicks_;
   detect::BlobDetector detector_;
   static constexpr int kBackgroundColumnStep = 4;
   struct RowSpan {

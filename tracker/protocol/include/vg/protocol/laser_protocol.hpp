@@ -30,6 +30,12 @@ struct LaserSetup {
   double screen_level_dn{170.0};         // a white slide pixel in the camera (DN)
   double content_contrast{0.3};          // the slide's checkerboard; 0: plain white
   std::vector<synth::Spot> distractors;  // extra lights (camera pixels)
+  // The camera's lens: OpenCV's k1 k2 p1 p2 [k3] (empty: an ideal pinhole). The screen is
+  // rendered through it (a flat screen's edges curve, docs/synth.md).
+  std::vector<double> distortion;
+  // The processor is given the camera's true model, as a camera file gives it (vg-tracker
+  // --camera): the lens is undone before the homography. Off: the processor knows no lens.
+  bool camera_file{false};
   std::uint64_t seed{1};
   device::LaserProcessing processing{};
 
@@ -58,6 +64,8 @@ struct ScreenCalibrationError {
   bool found{false};
   double worst_px{kNaN};  // largest corner distance, camera px
   double rms_px{kNaN};
+  bool lens_estimated{false};  // k1 taken from the screen's sides (no camera file)
+  double plumb_k1{0};          // the k1 the sides gave
 };
 
 struct LaserAccuracy {
@@ -108,6 +116,18 @@ struct SusceptibilityRow {
 // Ambient light (dark room, indoor, brighter, sunlit) and distractor lights (lamps outside and
 // reflections on the screen) against the same grid, and frames with the laser off.
 std::vector<SusceptibilityRow> measure_laser_susceptibility(const LaserSetup& setup);
+
+// The lens (docs/device.md, "The lens"): the same screen seen through an ideal lens, through
+// `distortion` with no lens model (estimate_lens off), self-calibrated from the screen's sides
+// (plumb line, no camera file) and with the camera file; a plain white
+// slide (the geometry alone, not the checkerboard's spot-centre error), a 9 x 9 grid of cell
+// centres (out to 5.6 % of the screen from its sides), one frame per point.
+struct LensRow {
+  std::string lens;  // "ideal", "k1 = -0.2, no lens model", ...
+  LaserAccuracy accuracy;
+};
+std::vector<LensRow> measure_laser_lens(const LaserSetup& setup,
+                                        const std::vector<double>& distortion);
 
 // The room's light or the slide changing after the screen calibration (a real presentation:
 // lights switched on or off, a dark slide followed by a white one).

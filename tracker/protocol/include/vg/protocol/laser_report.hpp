@@ -28,6 +28,7 @@ struct LaserReport {
   LaserRate rate;      // full search (the screen's box) every frame
   LaserRate rate_roi;  // the same frames with ROI tracking (vg-tracker --roi)
   std::vector<OffAxisRow> off_axis;
+  std::vector<LensRow> lens;  // k1 = -0.2: ideal, no lens model, self-calibrated, camera file
   std::vector<SusceptibilityRow> susceptibility;
   std::vector<RoomChangeRow> room_changes;
   // The same changes with the threshold fixed at calibration (follow_background off).

@@ -29,17 +29,28 @@ struct ProjectedScreen {
   double laser_diameter_px{4.0};  // in the camera image
   double laser_peak_dn{600.0};    // flat-top level above the screen (saturates)
 
-  // Camera pixel -> screen coordinates and back (the homography of the four corners).
+  // The lens the screen is seen through (screen_from_rectangle sets it when the camera has
+  // distortion). The screen is then a flat rectangle seen through that lens: camera pixel ->
+  // the lens undone (ideal normalised coordinates) -> the plane's homography -> screen, so its
+  // edges curve as the lens bends them and the content and the laser spot move with them, as a
+  // real lens shows a real screen. Unset: the image is the homography of corners_px (straight
+  // edges, no lens).
+  std::optional<camera::CameraModel> lens;
+
+  // Without a lens: camera pixel -> screen coordinates and back (the homography of the four
+  // corners). With one: ideal normalised coordinates (the ray x/z, y/z) -> screen and back.
   cv::Matx33d camera_to_screen() const;
   cv::Matx33d screen_to_camera() const;
+  // Camera pixel (as seen, through the lens when there is one) <-> screen coordinates.
   cv::Point2d to_camera(const cv::Point2d& screen_px) const;
   cv::Point2d to_screen(const cv::Point2d& camera_px) const;
 };
 
 // The screen as a physical rectangle width_m x height_m whose centre and axes are given by
 // `pose` (screen x along the pose's x axis, y along its y axis), seen by `camera`: the corners
-// are the projections of the rectangle's corners (lens distortion applies to the corners;
-// edges are drawn straight). Throws std::invalid_argument when a corner is behind the camera.
+// are the projections of the rectangle's corners, and a camera with distortion becomes the
+// screen's lens (its edges are drawn curved, as that lens bends them). Throws std::invalid_argument
+// when a corner is behind the camera.
 ProjectedScreen screen_from_rectangle(const camera::CameraModel& camera, const Pose& pose,
                                       double width_m, double height_m);
 

@@ -73,6 +73,13 @@ class SyntheticCamera {
 std::vector<std::string> scene_names();
 // Throws std::invalid_argument listing the known names when `name` is unknown.
 Scene make_scene(const std::string& name);
+// The laser scenes' screen: 1.0 x 0.75 m, its centre distance_m in front of the camera, turned
+// off_axis_deg about its vertical axis (the angle between the camera's axis and the screen's
+// normal; the thesis's camera and projector axes are 15 degrees apart at 2 m, docs/design.md
+// 7), seen through the camera's lens (screen_from_rectangle). Throws std::invalid_argument
+// when a corner is behind the camera.
+ProjectedScreen laser_screen(const camera::CameraModel& camera, double off_axis_deg = 15.0,
+                             double distance_m = 2.0);
 // The same scene seen by another camera (the laser screen is placed for that camera).
 Scene make_scene(const std::string& name, const camera::CameraModel& camera);
 
