@@ -79,6 +79,33 @@ latency() {
           printf "median %.2f ms, p90 %.2f ms, max %.2f ms (%d samples)\n",
                  v[int((NR + 1) / 2)], v[int(NR * 0.9 + 0.999)], v[NR], NR }'
 }
+# The laser's clicks: its trigger presses in the record (the tracker's dwell and blink clicks,
+# docs/device.md), each with how it came (blink: the spot was gone on the frame before; dwell:
+# it was held), the cursor on that frame and the presentation screen's button under it
+# (scenes/presentation-screen.json: prev, play, stop, next, 160 x 96 screen px each, centres
+# x = 224, 416, 608, 800 at y = 640).
+laser_clicks() {
+  awk '
+    function num(key,   m) { if (!match($0, "\"" key "\":[-0-9.e]+")) return ""
+                             m = substr($0, RSTART, RLENGTH); sub(/^[^:]*:/, "", m); return m }
+    !/"device":"laser"/ { next }
+    /"topic":"trigger"/ && /"pressed":true/ { pending = num("frame"); how = seen ? "dwell" : "blink"; next }
+    /"topic":"cursor"/ {
+      seen = ($0 ~ /"visible":true/)
+      if (pending == "" || num("frame") != pending) next
+      x = ""; y = ""
+      if (match($0, /"screen_px":\[[-0-9.e]+,[-0-9.e]+\]/)) {
+        p = substr($0, RSTART + 13, RLENGTH - 14); split(p, xy, ","); x = xy[1]; y = xy[2]
+      }
+      button = "no button"
+      if (x != "" && y >= 592 && y <= 688)
+        for (i = 0; i < 4; ++i) if (x >= 144 + 192 * i && x <= 304 + 192 * i)
+          button = "button-" (i == 0 ? "prev" : i == 1 ? "play" : i == 2 ? "stop" : "next")
+      printf "%s%s at frame %s on %s (%.0f, %.0f)", (n++ ? "; " : ""), how, pending, button, x, y
+      pending = ""
+    }
+    END { if (n == 0) printf "none"; printf "\n" }' "$1"
+}
 {
   echo "Vision Graph demo, $(date -u +%Y-%m-%dT%H:%M:%SZ), ${SECONDS_TO_RUN}s, DDS domain $DOMAIN"
   echo "vg-tracker exit code: $TRACKER_RC"
@@ -99,6 +126,8 @@ latency() {
     echo "viewer $v at its end (roles, then samples taken):"
     sed -n '/^screenshot: /,$p' "$OUT/viewer-$v.log" | sed '1d; s/^/  /'
   done
+  echo "laser clicks (the tracker's dwell and blink clicks, vg/trigger of device laser):"
+  echo "  $(laser_clicks "$OUT/record.jsonl")"
   echo "last status lines:"
   grep '^\[' "$OUT/tracker.log" | tail -3
 } >"$OUT/summary.txt"

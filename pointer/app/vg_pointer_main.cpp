@@ -39,8 +39,9 @@ void add_options(CLI::App& app, Options& o) {
   vg-pointer                                  the first laser's cursor over the whole desktop
   vg-pointer --device laser --region 1920,0,1280,1024   the projector is the second monitor
   vg-pointer --trigger-device mouse6d --button 1         the 6-DOF mouse's trigger clicks
-The laser device publishes no trigger of its own: without --trigger-device the pointer only
-moves (unless the cursor's device publishes trigger edges).
+The laser device's trigger edges are vg-tracker's dwell and blink clicks: without
+--trigger-device the cursor's device (the laser) clicks the button where the spot dwells or
+blinks.
 Uses CYCLONEDDS_URI (the project ships config/cyclonedds-loopback.xml).
 Exit codes: 0 done, 2 bad command line, 4 X display unusable, 5 DDS error.)");
   app.add_option("--domain", o.domain, "DDS domain id (default VG_DOMAIN or 0)")
