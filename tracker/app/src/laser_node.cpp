@@ -31,8 +31,8 @@ publish::SampleBatch samples_of(const DeviceOptions& device, const device::Laser
   if (r.screen) {
     record::ScreenSample screen;
     screen.header = header;
-    // The homography's own corners: undistorted camera pixels (camera pixels without a lens
-    // model), docs/design.md 5.
+    // The homography's own corners: undistorted camera pixels (camera pixels when no lens model
+    // is in use), docs/design.md 5.
     const auto& corners = r.screen->undistorted_corners_px;
     for (std::size_t i = 0; i < 4; ++i) screen.corners_px[i] = {corners[i].x, corners[i].y};
     for (std::size_t i = 0; i < 9; ++i) screen.homography[i] = r.screen->homography.val[i];
