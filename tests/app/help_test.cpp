@@ -66,5 +66,17 @@ TEST_F(Help, CalibrateShowsTheDefaults) {
   EXPECT_NE(line_of(h, "--interval").find("FLOAT=1 "), std::string::npos) << h;
 }
 
+// vg-echo's documented exit codes: --help 0, a bad command line 2 (not CLI11's own codes).
+TEST_F(Help, EchoExitsTwoOnABadCommandLine) {
+  const auto help = testing::run_command(std::string(VG_ECHO_EXE) + " --help", dir_);
+  EXPECT_EQ(help.code, 0) << help.err;
+  EXPECT_NE(help.out.find("Exit codes: 0 done, 2 bad command line"), std::string::npos) << help.out;
+  for (const char* bad : {" --domain 999", " --count -1", " --no-such-flag", " --duration x"}) {
+    const auto r = testing::run_command(std::string(VG_ECHO_EXE) + bad, dir_);
+    EXPECT_EQ(r.code, 2) << bad << ": " << r.err;
+    EXPECT_FALSE(r.err.empty()) << bad;
+  }
+}
+
 }  // namespace
 }  // namespace vg::app

@@ -138,7 +138,12 @@ int main(int argc, char** argv) {
   CLI::App app{"vg-echo: print every Vision Graph DDS sample as one JSON line"};
   EchoOptions o;
   add_options(app, o);
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // --help prints and exits 0; a bad command line prints why and exits 2 (not CLI11's codes).
+    return app.exit(e) == 0 ? 0 : 2;
+  }
 
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
