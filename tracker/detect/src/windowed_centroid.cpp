@@ -339,8 +339,10 @@ Moments window_moments(const MomentInputs& in, int i0, int i1, bool simd) {
   for (; i + 1 <= pairs_end; i += 2) {
     const __m128d dx = _mm_sub_pd(_mm_set_pd(i + 1, i), _mm_set1_pd(in.cx));
     const __m128d w = _mm_loadu_pd(in.wx + i);
+    // Two floats by an unaligned 64-bit load (movq): f + i is only 4-byte aligned.
     auto two = [i](const float* f) {
-      return _mm_cvtps_pd(_mm_castpd_ps(_mm_load_sd(reinterpret_cast<const double*>(f + i))));
+      return _mm_cvtps_pd(
+          _mm_castsi128_ps(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(f + i))));
     };
     const __m128d cw = _mm_sub_pd(two(in.col_w), bw);
     const __m128d cwy = _mm_sub_pd(two(in.col_wy), bwy);
