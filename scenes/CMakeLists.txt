@@ -8,6 +8,7 @@ target_include_directories(vg_scene PUBLIC $<INSTALL_INTERFACE:include>)
 vg_add_gtest(vg_scene_test
   SOURCES test/json_file_test.cpp test/scene_loader_test.cpp
   LIBS vg_scene
+  LABELS asan
   TIMEOUT 30)
 if(TARGET vg_scene_test)
   target_compile_definitions(vg_scene_test PRIVATE VG_SCENES_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

@@ -9,11 +9,14 @@
 #   VG_FUZZ_SECONDS  detector run time (default 20)   VG_FUZZ_PARSER_SECONDS  each parser (8)
 #   VG_FUZZ_BUILD_DIR  (default build-fuzz)   VG_FUZZ_ONLY  run only the target of this name
 #   VG_FUZZ_RUNS  stop each parser after this many executions instead (the long run)
+#   VG_FUZZ_TIMEOUT  seconds one input may take (default 10; libFuzzer counts wall-clock time,
+#   so a machine shared with other builds may need more)
 set -eu
 cd "$(dirname "$0")/.."
 SECONDS_TO_RUN=${VG_FUZZ_SECONDS:-20}
 PARSER_SECONDS=${VG_FUZZ_PARSER_SECONDS:-8}
 ONLY=${VG_FUZZ_ONLY:-}
+TIMEOUT=${VG_FUZZ_TIMEOUT:-10}
 BUILD_DIR=${VG_FUZZ_BUILD_DIR:-build-fuzz}
 CC_BIN=$(command -v clang-14 || command -v clang)
 CXX_BIN=$(command -v clang++-14 || command -v clang++)
@@ -46,7 +49,7 @@ for isa in auto sse2; do
   echo "fuzz-smoke: running vg_detect_fuzz for ${HALF}s, row scan: $isa"
   if [ "$isa" = auto ]; then unset VG_DETECT_ISA; else export VG_DETECT_ISA="$isa"; fi
   "$BUILD_DIR/tracker/detect/vg_detect_fuzz" -max_total_time="$HALF" -max_len=4096 \
-    -timeout=10 -rss_limit_mb=1024 -print_final_stats=1 -artifact_prefix="$BUILD_DIR/" \
+    -timeout="$TIMEOUT" -rss_limit_mb=1024 -print_final_stats=1 -artifact_prefix="$BUILD_DIR/" \
     "$CORPUS" 2>"$BUILD_DIR/fuzz-$isa.log" ||
     { tail -60 "$BUILD_DIR/fuzz-$isa.log"; echo "fuzz-smoke: FAILED (see $BUILD_DIR/fuzz-$isa.log)"; exit 1; }
   grep -E "stat::number_of_executed_units|stat::peak_rss_mb" "$BUILD_DIR/fuzz-$isa.log" || true
@@ -77,7 +80,7 @@ fuzz_parser() {
   echo "fuzz-smoke: running $name ($limit)"
   leaks=1
   [ "$extra" != -detect_leaks=0 ] || leaks=0
-  ASAN_OPTIONS="detect_leaks=$leaks" TMPDIR="$SCRATCH" "$binary" "$limit" -max_len="$max_len" -timeout=10 -rss_limit_mb=1024 \
+  ASAN_OPTIONS="detect_leaks=$leaks" TMPDIR="$SCRATCH" "$binary" "$limit" -max_len="$max_len" -timeout="$TIMEOUT" -rss_limit_mb=1024 \
     "$dict_flag" "$extra" -print_final_stats=1 -artifact_prefix="$BUILD_DIR/$name-" \
     "$BUILD_DIR/fuzz-corpus-$name" 2>"$BUILD_DIR/fuzz-$name.log" ||
     { tail -60 "$BUILD_DIR/fuzz-$name.log"; echo "fuzz-smoke: FAILED (see $BUILD_DIR/fuzz-$name.log)"; exit 1; }

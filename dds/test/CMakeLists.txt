@@ -6,7 +6,7 @@ vg_add_gtest(vg_dds_test
   SOURCES typed_roundtrip_test.cpp qos_test.cpp convert_test.cpp config_test.cpp
           waitset_test.cpp sample_bus_test.cpp
   LIBS vg_dds vg_core
-  LABELS tsan
+  LABELS tsan asan
   TIMEOUT 60)
 
 vg_add_gtest(vg_dds_two_process_test

@@ -25,7 +25,8 @@ void check_round_trip(const vg::record::Sample& sample) {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  const auto path = vg::fuzzing::write_scratch_file("fuzz.jsonl", data, size);
+  const vg::fuzzing::ScratchFile scratch("fuzz.jsonl", data, size);
+  const auto& path = scratch.path();
   const auto lines = static_cast<std::size_t>(std::count(data, data + size, '\n')) + 1;
   vg::record::JsonlReader reader(path);
   try {

@@ -18,6 +18,7 @@ if(VG_BUILD_TESTS)
       test/camera_model_test.cpp
       test/camera_file_test.cpp
     LIBS vg_camera opencv_calib3d
+    LABELS asan
     TIMEOUT 60)
 endif()
 

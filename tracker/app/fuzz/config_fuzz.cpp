@@ -11,7 +11,8 @@
 #include "vg/fuzzing/scratch_file.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  const std::string path = vg::fuzzing::write_scratch_file("config.yaml", data, size).string();
+  const vg::fuzzing::ScratchFile scratch("config.yaml", data, size);
+  const std::string path = scratch.path().string();
   vg::app::TrackerOptions options;
   try {
     vg::app::load_config_file(path, options);

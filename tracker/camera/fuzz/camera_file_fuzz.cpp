@@ -13,7 +13,8 @@
 #include "vg/fuzzing/scratch_file.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  const std::string path = vg::fuzzing::write_scratch_file("camera.yaml", data, size).string();
+  const vg::fuzzing::ScratchFile scratch("camera.yaml", data, size);
+  const std::string path = scratch.path().string();
   try {
     const vg::camera::CameraModel model = vg::camera::read_camera_file(path);
     const auto k = model.intrinsics();

@@ -10,6 +10,7 @@ vg_add_gtest(vg_detect_test
     run_image_test.cpp
     windowed_centroid_test.cpp
   LIBS vg_detect opencv_imgproc
+  LABELS asan
   TIMEOUT 60)
 
 # The spot-profile fit (detect::fit_spot, used by the 6-DOF accuracy protocol).

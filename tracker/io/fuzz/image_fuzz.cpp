@@ -17,7 +17,8 @@
 #include "vg/io/source_error.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  const std::string path = vg::fuzzing::write_scratch_file("frame.png", data, size).string();
+  const vg::fuzzing::ScratchFile scratch("frame.png", data, size);
+  const std::string path = scratch.path().string();
   try {
     const cv::Mat grey = vg::io::read_grey8(path);
     if (grey.empty() || grey.type() != CV_8UC1 || !grey.isContinuous()) std::abort();

@@ -7,5 +7,5 @@ vg_add_gtest(vg_io_test
     spots_grabber_test.cpp
     tsan_suppressions.cpp
   LIBS vg_io opencv_imgcodecs opencv_videoio opencv_imgproc
-  LABELS tsan
+  LABELS tsan asan
   TIMEOUT 120)

@@ -12,7 +12,8 @@
 #include "vg/pose4/device.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  const std::string path = vg::fuzzing::write_scratch_file("device4.yaml", data, size).string();
+  const vg::fuzzing::ScratchFile scratch("device4.yaml", data, size);
+  const std::string path = scratch.path().string();
   try {
     const vg::pose4::Device4 d = vg::pose4::load_device4(path);
     if (!(d.baseline_m > 0 && d.baseline_m <= 10.0)) std::abort();

@@ -22,7 +22,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   static const char* const kExtensions[] = {".ply", ".obj", ".stl", ".vtp"};
   if (size < 1) return 0;
   const std::string name = std::string("mesh") + kExtensions[data[0] % std::size(kExtensions)];
-  const auto path = vg::fuzzing::write_scratch_file(name, data + 1, size - 1);
+  const vg::fuzzing::ScratchFile scratch(name, data + 1, size - 1);
+  const auto& path = scratch.path();
   try {
     const vtkSmartPointer<vtkPolyData> mesh = vg::vtk::ReadMesh(path);
     if (!mesh || mesh->GetNumberOfPoints() <= 0 || mesh->GetNumberOfCells() <= 0) std::abort();

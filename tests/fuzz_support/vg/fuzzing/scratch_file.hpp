@@ -1,6 +1,7 @@
 #pragma once
-// For fuzz targets of readers that take a path: the input bytes written to one file in a
-// directory of this process's own (under TMPDIR), removed at exit.
+// For fuzz targets of readers that take a path: the input bytes written to a file of this
+// process's own under TMPDIR ("vg_fuzz.<pid>.<name>", so the name's extension is kept), removed
+// when the ScratchFile goes (libFuzzer ends with _Exit: nothing may wait for static destructors).
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
@@ -12,32 +13,24 @@
 
 namespace vg::fuzzing {
 
-class ScratchDir {
+class ScratchFile {
  public:
-  ScratchDir()
-      : dir_(std::filesystem::temp_directory_path() / ("vg_fuzz." + std::to_string(::getpid()))) {
-    std::filesystem::create_directories(dir_);
+  ScratchFile(const std::string& name, const std::uint8_t* data, std::size_t size)
+      : path_(std::filesystem::temp_directory_path() /
+              ("vg_fuzz." + std::to_string(::getpid()) + "." + name)) {
+    std::ofstream out(path_, std::ios::binary | std::ios::trunc);
+    out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
   }
-  ~ScratchDir() {
+  ~ScratchFile() {
     std::error_code ec;
-    std::filesystem::remove_all(dir_, ec);
+    std::filesystem::remove(path_, ec);
   }
-  ScratchDir(const ScratchDir&) = delete;
-  ScratchDir& operator=(const ScratchDir&) = delete;
-  const std::filesystem::path& path() const { return dir_; }
+  ScratchFile(const ScratchFile&) = delete;
+  ScratchFile& operator=(const ScratchFile&) = delete;
+  const std::filesystem::path& path() const { return path_; }
 
  private:
-  std::filesystem::path dir_;
+  std::filesystem::path path_;
 };
-
-// Writes the bytes to <scratch dir>/<name> (replacing it) and returns that path.
-inline std::filesystem::path write_scratch_file(const std::string& name, const std::uint8_t* data,
-                                                std::size_t size) {
-  static const ScratchDir dir;
-  const auto path = dir.path() / name;
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
-  return path;
-}
 
 }  // namespace vg::fuzzing
