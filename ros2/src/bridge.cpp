@@ -71,19 +71,12 @@ void Bridge::handle(const record::Sample& sample) {
       sample);
 }
 
-void Bridge::pose(const record::Pose6Sample& s) {
-  auto msg = to_pose_stamped(s, options_.frame_id, ClockOffset::now());
-  if (!msg) {
-    ++counts_.lost_not_published;
-    return;
-  }
-  if (RosWriter* w = writer(s.header.device, RosTopic::Pose)) {
-    w->write(&msg->get());
-    ++counts_.poses;
-  }
-}
+void Bridge::pose(const record::Pose6Sample& s) { publish_pose(s); }
 
-void Bridge::pose(const record::Pose4Sample& s) {
+void Bridge::pose(const record::Pose4Sample& s) { publish_pose(s); }
+
+template <class PoseSample>
+void Bridge::publish_pose(const PoseSample& s) {
   auto msg = to_pose_stamped(s, options_.frame_id, ClockOffset::now());
   if (!msg) {
     ++counts_.lost_not_published;

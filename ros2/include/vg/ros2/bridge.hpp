@@ -47,6 +47,8 @@ class Bridge {
   RosWriter* writer(const std::string& device, RosTopic topic);
   void pose(const record::Pose6Sample& s);
   void pose(const record::Pose4Sample& s);
+  template <class PoseSample>
+  void publish_pose(const PoseSample& s);
   void trigger(const record::TriggerSample& s);
   void cursor(const record::CursorSample& s);
 
