@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <functional>
 #include <sstream>
 
 #include <opencv2/imgcodecs.hpp>
@@ -28,8 +29,10 @@ class FrameSink final : public graph::Writer<Frame> {
   void write(const Frame& f) override { frames.push_back(f); }
 };
 
-// Runs grabber -> blocking queue -> sink to the end.
-graph::GraphResult drain(std::unique_ptr<FrameGrabber> grabber, std::vector<Frame>& out) {
+// Runs grabber -> blocking queue -> sink to the end. `inspect` sees the grabber after the run,
+// before the graph (which owns it) is destroyed.
+graph::GraphResult drain(std::unique_ptr<FrameGrabber> grabber, std::vector<Frame>& out,
+                         const std::function<void(const FrameGrabber&)>& inspect = {}) {
   graph::NodeManager m;
   auto& g = m.adopt(std::move(grabber));
   auto& q = m.make<graph::QueueBuffer<Frame>>("frames", graph::QueueOptions{.capacity = 4});
@@ -38,6 +41,7 @@ graph::GraphResult drain(std::unique_ptr<FrameGrabber> grabber, std::vector<Fram
   graph::connect(q, w.input);
   graph::GraphResult r = m.run();
   out = w.frames;
+  if (inspect) inspect(g);
   return r;
 }
 
@@ -219,13 +223,17 @@ TEST_F(ImageSequence, AFrameOfAnotherSizeIsABadFrame) {
       << r.message;
   ASSERT_LE(frames.size(), 2u);
 
-  auto g = std::make_unique<ImageSequenceGrabber>(pattern(), CorruptFrame::Skip);
-  ImageSequenceGrabber& seq = *g;
   frames.clear();
-  EXPECT_EQ(drain(std::move(g), frames).outcome, GraphOutcome::Finished);
+  std::uint64_t skipped = 0;
+  EXPECT_EQ(drain(std::make_unique<ImageSequenceGrabber>(pattern(), CorruptFrame::Skip), frames,
+                  [&](const FrameGrabber& g) {
+                    skipped = dynamic_cast<const ImageSequenceGrabber&>(g).skipped_frames();
+                  })
+                .outcome,
+            GraphOutcome::Finished);
   EXPECT_EQ(frames.size(), 3u);
   for (const Frame& f : frames) EXPECT_NE(f.image.cols, 30);
-  EXPECT_EQ(seq.skipped_frames(), 1u);
+  EXPECT_EQ(skipped, 1u);
 }
 
 TEST_F(ImageSequence, ATruncatedFrameIsCorruptToo) {
