@@ -18,6 +18,7 @@
 #include <nlohmann/json.hpp>
 
 #include "child_process.hpp"
+#include "interop_support.hpp"
 #include "run_command.hpp"
 
 namespace vg::app {
@@ -25,24 +26,13 @@ namespace {
 
 using ::testing::HasSubstr;
 
-std::string domain() {
-  const char* d = std::getenv("VG_TEST_DOMAIN");
-  return d ? d : std::to_string(VG_TEST_DOMAIN_DEFAULT);
-}
-
-long long now_ns() {
-  timespec ts{};
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return static_cast<long long>(ts.tv_sec) * 1000000000LL + ts.tv_nsec;
-}
+using interop::domain;
+using interop::now_ns;
 
 // The probe's path, with the Fast DDS profile in the environment; empty without Fast DDS.
 std::string probe() {
 #ifdef VG_FASTDDS_PROBE_EXE
-  const char* src = std::getenv("VG_SOURCE_DIR");
-  const std::string profile = std::string(src ? src : ".") + "/config/fastdds-loopback.xml";
-  setenv("FASTRTPS_DEFAULT_PROFILES_FILE", profile.c_str(), 1);
-  return VG_FASTDDS_PROBE_EXE;
+  return interop::with_loopback_profile(VG_FASTDDS_PROBE_EXE);
 #else
   return "";
 #endif

@@ -24,29 +24,19 @@
 #include <nlohmann/json.hpp>
 
 #include "child_process.hpp"
+#include "interop_support.hpp"
 #include "run_command.hpp"
 #include "vg/ros2/convert.hpp"
 
 namespace vg::app {
 namespace {
 
-std::string domain() {
-  const char* d = std::getenv("VG_TEST_DOMAIN");
-  return d ? d : std::to_string(VG_TEST_DOMAIN_DEFAULT);
-}
-
-long long now_ns() {
-  timespec ts{};
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return static_cast<long long>(ts.tv_sec) * 1000000000LL + ts.tv_nsec;
-}
+using interop::domain;
+using interop::now_ns;
 
 std::string probe() {
 #ifdef VG_FASTDDS_ROS2_PROBE_EXE
-  const char* src = std::getenv("VG_SOURCE_DIR");
-  const std::string profile = std::string(src ? src : ".") + "/config/fastdds-loopback.xml";
-  setenv("FASTRTPS_DEFAULT_PROFILES_FILE", profile.c_str(), 1);
-  return VG_FASTDDS_ROS2_PROBE_EXE;
+  return interop::with_loopback_profile(VG_FASTDDS_ROS2_PROBE_EXE);
 #else
   return "";
 #endif
