@@ -1,7 +1,7 @@
 #!/bin/sh
 # Builds the fuzz targets with clang (libFuzzer + AddressSanitizer + UBSan) in their own build
 # dir and runs each briefly: the detectors, then every parser (scene, scenario, JSONL record,
-# DDS samples, camera file, 4-DOF and 6-DOF device files, config file, image decoding, meshes).
+# DDS samples, camera file, 4-DOF and 6-DOF device files, config file, image and video decoding, meshes).
 # Exits 0 when no target found anything. Called by scripts/test.sh. Configures with VTK found
 # (the scenario file's library and the mesh reader sit in vtk_plugin/) but builds the fuzz
 # targets only, none of VTK's users. Seeds are copied from where they lie in the repository
@@ -27,7 +27,7 @@ cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DVG_BUILD_FUZZ=ON -DVG_BUILD_TESTS=ON -DVG_BUILD_BENCH=OFF -DVG_BUILD_VTK=ON \
   "-DVG_SANITIZER=address;undefined" >"$BUILD_DIR.log" 2>&1 || { tail -30 "$BUILD_DIR.log"; exit 1; }
 TARGETS="vg_detect_fuzz vg_scene_fuzz vg_scenario_fuzz vg_jsonl_fuzz vg_dds_wire_fuzz \
-  vg_camera_file_fuzz vg_device4_fuzz vg_pattern_fuzz vg_config_fuzz vg_image_fuzz vg_mesh_fuzz"
+  vg_camera_file_fuzz vg_device4_fuzz vg_pattern_fuzz vg_config_fuzz vg_image_fuzz vg_video_fuzz vg_mesh_fuzz"
 [ -z "$ONLY" ] || TARGETS=$ONLY
 # shellcheck disable=SC2086
 cmake --build "$BUILD_DIR" --target $TARGETS -j "${VG_JOBS:-$(nproc)}" >>"$BUILD_DIR.log" 2>&1 ||
@@ -97,11 +97,12 @@ seeds() {
   cp "$@" "$corpus/"
 }
 
-# mesh_seed BYTE FILE: the mesh target's input, a byte that picks the extension, then the file.
-mesh_seed() {
-  corpus="$BUILD_DIR/fuzz-corpus-vg_mesh_fuzz"
+# prefixed_seed NAME BYTE FILE: an input of a target whose byte 0 picks the file's extension
+# (meshes, videos): that byte, then the file.
+prefixed_seed() {
+  corpus="$BUILD_DIR/fuzz-corpus-$1"
   mkdir -p "$corpus"
-  { printf '%b' "\\0$1"; cat "$2"; } >"$corpus/$(basename "$2")"
+  { printf '%b' "\\0$2"; cat "$3"; } >"$corpus/$(basename "$3")"
 }
 
 JSON_DICT=scenes/fuzz/json.dict
@@ -118,6 +119,7 @@ fuzz_parser vg_jsonl_fuzz record/fuzz/jsonl.dict 4096
 # dds/fuzz/seeds/ adds the bodies of findings (a device id not UTF-8, a short XCDR2 body).
 seeds vg_dds_wire_fuzz dds/fuzz/seeds/*
 for record in $RECORDS; do
+  [ -z "$ONLY" ] || [ "$ONLY" = vg_dds_wire_fuzz ] || break
   VG_FUZZ_SEEDS_FROM=$record VG_FUZZ_SEEDS_TO="$BUILD_DIR/fuzz-corpus-vg_dds_wire_fuzz" \
     "$BUILD_DIR/dds/vg_dds_wire_fuzz" -runs=0 "$BUILD_DIR/fuzz-corpus-vg_dds_wire_fuzz" \
     2>/dev/null || { echo "fuzz-smoke: DDS seeds from $record failed"; exit 1; }
@@ -133,10 +135,15 @@ seeds vg_config_fuzz config/*.yaml
 fuzz_parser vg_config_fuzz "$YAML_DICT" 4096
 seeds vg_image_fuzz tracker/io/fuzz/seeds/* vtk_plugin/scenario/references/laser-calibration.png
 fuzz_parser vg_image_fuzz - 16384
-for f in scenes/meshes/*.ply vtk_plugin/plugin/fuzz/seeds/*.ply; do mesh_seed 000 "$f"; done
-for f in scenes/meshes/*.obj vtk_plugin/plugin/fuzz/seeds/*.obj; do mesh_seed 001 "$f"; done
-for f in scenes/meshes/*.stl vtk_plugin/plugin/fuzz/seeds/*.stl; do mesh_seed 002 "$f"; done
-for f in vtk_plugin/plugin/fuzz/seeds/*.vtp; do mesh_seed 003 "$f"; done
+for f in tracker/io/fuzz/video-seeds/*.avi; do prefixed_seed vg_video_fuzz 000 "$f"; done
+for f in tracker/io/fuzz/video-seeds/*.mp4; do prefixed_seed vg_video_fuzz 001 "$f"; done
+for f in tracker/io/fuzz/video-seeds/*.mkv; do prefixed_seed vg_video_fuzz 002 "$f"; done
+for f in tracker/io/fuzz/video-seeds/*.mov; do prefixed_seed vg_video_fuzz 003 "$f"; done
+fuzz_parser vg_video_fuzz - 8192
+for f in scenes/meshes/*.ply vtk_plugin/plugin/fuzz/seeds/*.ply; do prefixed_seed vg_mesh_fuzz 000 "$f"; done
+for f in scenes/meshes/*.obj vtk_plugin/plugin/fuzz/seeds/*.obj; do prefixed_seed vg_mesh_fuzz 001 "$f"; done
+for f in scenes/meshes/*.stl vtk_plugin/plugin/fuzz/seeds/*.stl; do prefixed_seed vg_mesh_fuzz 002 "$f"; done
+for f in vtk_plugin/plugin/fuzz/seeds/*.vtp; do prefixed_seed vg_mesh_fuzz 003 "$f"; done
 # VTK 9.1's XML reader leaks ~100-500 bytes on some broken files: not a finding here (the memory
 # limit still is).
 fuzz_parser vg_mesh_fuzz vtk_plugin/plugin/fuzz/mesh.dict 8192 -detect_leaks=0

@@ -18,3 +18,5 @@ endif()
 
 # libFuzzer target of image decoding as the image-sequence source does it (scripts/fuzz-smoke.sh).
 vg_add_fuzz(vg_image_fuzz SOURCES fuzz/image_fuzz.cpp LIBS vg_io COVER vg_io)
+# ... and of video decoding as the video-file source does it.
+vg_add_fuzz(vg_video_fuzz SOURCES fuzz/video_fuzz.cpp LIBS vg_io COVER vg_io)
