@@ -16,7 +16,7 @@ PACKAGES="
   nlohmann-json3-dev libcli11-dev libyaml-cpp-dev
   xvfb xauth mesa-utils
   clang libclang-rt-14-dev
-  python3
+  python3 iproute2 openssl
 "
 
 if [ "$(id -u)" -ne 0 ]; then

@@ -1,8 +1,11 @@
 // vg-echo: subscribes to every Vision Graph topic and prints one JSONL line per sample it
 // receives (the record format of docs/design.md 6, with "received_ns" added), for the demo and
 // for checking a tracker from another process. A writer whose QoS no reader of it can match
-// (incompatible QoS) is named on stderr when found and in the closing summary. Exit codes: 0 done,
-// 2 bad command line, 5 DDS domain cannot be created.
+// (incompatible QoS) is named on stderr when found and in the closing summary. A device whose
+// writers on a topic are gone (lease expired: the tracker died or its network went; or it left)
+// is named on stderr when noticed, with the time, and again when its samples come back, so a
+// tracker on another host can be watched from here. Exit codes: 0 done, 2 bad command line,
+// 5 DDS domain cannot be created.
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -11,6 +14,7 @@
 #include <cstdio>
 #include <iostream>
 #include <mutex>
+#include <set>
 #include <string>
 #include <utility>
 #include <vector>
@@ -20,8 +24,10 @@
 #include "cli11.hpp"
 #include "vg/core/clock.hpp"
 #include "vg/dds/participant.hpp"
+#include "vg/dds/qos.hpp"
 #include "vg/dds/sample_subscriber.hpp"
 #include "vg/record/jsonl_codec.hpp"
+#include "vg/record/validate.hpp"
 
 namespace {
 
@@ -90,10 +96,20 @@ class Arrivals {
     vg::record::Sample sample;
     vg::Nanos received_ns;
   };
-  // Waits up to `timeout` for samples; returns what arrived since the last call, in order.
-  std::vector<Arrival> wait(std::chrono::milliseconds timeout) {
+  struct Departure {
+    vg::dds::SampleSubscriber::DeviceGone gone;
+    vg::Nanos noticed_ns;
+  };
+  struct Batch {
+    std::vector<Arrival> arrivals;
+    std::vector<Departure> departures;
+  };
+  // Waits up to `timeout` for samples; returns what arrived and left since the last call, in
+  // order.
+  Batch wait(std::chrono::milliseconds timeout) {
     std::unique_lock l(m_);
-    cv_.wait_for(l, timeout, [this] { return !pending_.empty(); });
+    cv_.wait_for(l, timeout,
+                 [this] { return !pending_.arrivals.empty() || !pending_.departures.empty(); });
     return std::exchange(pending_, {});
   }
 
@@ -101,13 +117,42 @@ class Arrivals {
   void take() {
     std::lock_guard l(m_);
     const vg::Nanos received = vg::monotonic_now_ns();
-    for (auto& s : subscriber_.take_all()) pending_.push_back({std::move(s), received});
-    if (!pending_.empty()) cv_.notify_one();
+    std::vector<vg::dds::SampleSubscriber::DeviceGone> gone;
+    for (auto& s : subscriber_.take_all(gone))
+      pending_.arrivals.push_back({std::move(s), received});
+    for (auto& g : gone) pending_.departures.push_back({std::move(g), received});
+    if (!pending_.arrivals.empty() || !pending_.departures.empty()) cv_.notify_one();
   }
   vg::dds::SampleSubscriber& subscriber_;
   std::mutex m_;
   std::condition_variable cv_;
-  std::vector<Arrival> pending_;
+  Batch pending_;
+};
+
+// Devices whose writers went away on a topic, named on stderr when noticed and when they are
+// back ("vg-echo: vg/pose6 'left-hand': gone at 123 ns" ... "back at 456 ns", monotonic clock,
+// the clock of received_ns).
+class Presence {
+ public:
+  void left(const Arrivals::Departure& d) {
+    const std::string topic(vg::dds::topic_name(d.gone.topic));
+    if (!gone_.insert({topic, d.gone.device}).second) return;
+    std::cerr << "vg-echo: " << topic << " '" << d.gone.device << "': gone at " << d.noticed_ns
+              << " ns (no live writer)\n";
+  }
+  void arrived(const Arrivals::Arrival& a) {
+    if (gone_.empty()) return;
+    const std::string topic =
+        std::string("vg/") + vg::record::topic_of(a.sample);  // as DDS names it
+    const std::string& device =
+        std::visit([](const auto& s) -> const std::string& { return s.header.device; }, a.sample);
+    if (gone_.erase({topic, device}) == 0) return;
+    std::cerr << "vg-echo: " << topic << " '" << device << "': back at " << a.received_ns
+              << " ns\n";
+  }
+
+ private:
+  std::set<std::pair<std::string, std::string>> gone_;
 };
 
 // Prints what arrives until a signal, --count or --duration; returns the samples printed.
@@ -115,17 +160,26 @@ long long echo(Arrivals& arrivals, QosMismatches& qos, const EchoOptions& o) {
   const vg::Nanos end =
       o.duration > 0 ? vg::monotonic_now_ns() + static_cast<vg::Nanos>(o.duration * 1e9) : 0;
   long long printed = 0;
+  Presence presence;
   while (!g_stop.load() && (o.count == 0 || printed < o.count)) {
     if (end && vg::monotonic_now_ns() >= end) break;
     auto got = arrivals.wait(std::chrono::milliseconds(100));
     qos.report();
-    for (const auto& a : got) {
+    // In the order Cyclone's receive thread saw them: a departure follows the samples taken
+    // with it (same stamp) and precedes later ones.
+    auto next_departure = got.departures.begin();
+    for (const auto& a : got.arrivals) {
+      for (; next_departure != got.departures.end() && next_departure->noticed_ns < a.received_ns;
+           ++next_departure)
+        presence.left(*next_departure);
+      presence.arrived(a);
       nlohmann::json j = vg::record::to_json_object(a.sample);
       j["received_ns"] = a.received_ns;
       std::fputs((j.dump() + "\n").c_str(), stdout);
       ++printed;
       if (o.count && printed >= o.count) break;
     }
+    for (; next_departure != got.departures.end(); ++next_departure) presence.left(*next_departure);
     std::fflush(stdout);
   }
   qos.report();

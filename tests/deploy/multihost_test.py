@@ -1,0 +1,331 @@
+#!/usr/bin/env python3
+"""Trackers and a subscriber on separate hosts, as in a VR room (docs/deploy.md).
+
+The test makes its own network: a private network namespace (unshare -n) holding a bridge, and
+one namespace per host joined to it by a veth pair, with addresses of 10.77.0.0/24 that exist
+only inside it. Nothing can reach any other network. Each host runs its processes with the
+configuration scripts/dds-room-config.sh writes for it (unicast peers, no multicast):
+
+  host 1 (10.77.0.1): vg-tracker, 6-DOF mouse on the synthetic camera, device 'hand-a'
+  host 2 (10.77.0.2): vg-tracker, 4-DOF mouse on the synthetic camera, device 'wand-b'
+  host 3 (10.77.0.3): vg-echo, the subscriber (what a viewer receives)
+
+Host 1's link is cut for a few seconds, then restored. Checked: both devices' poses reach host
+3; the loss of 'hand-a' is reported by host 3 within the 500 ms liveliness lease of its pose
+writer (plus the reader's own wake-up) of the last sample it received; 'wand-b' keeps arriving
+during the cut; after the link is back, 'hand-a' returns within the discovery period, and no
+pose is received from it while the link is down.
+
+With --secure, the room is made by scripts/dds-room-security.sh and every machine's
+configuration enables DDS Security with its identity (tracker-a, wand-b: trackers; wall: a
+viewer). Besides the checks above, three participants that must move nothing:
+  - 'anon' on host 1: a tracker without an identity (the plain room configuration);
+  - 'stranger' on host 1: a tracker whose identity comes from another room's CA;
+  - 'intruder' on host 2: a tracker run with a viewer's identity, which may not write poses: its
+    tracker must refuse to start, naming DDS Security.
+None of their samples may reach host 3, and the legitimate trackers still do.
+
+Both modes print the median and 90th percentile of capture -> received on host 3 (one kernel,
+so one monotonic clock for every namespace): the price of authentication and encryption is the
+difference between the two tests' figures.
+
+Exit 77 (CTest: skipped) with the reason when this machine cannot make namespaces (not root,
+no unshare/nsenter/ip, no veth in the kernel).
+"""
+import argparse
+import json
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+
+SKIP = 77
+SUBNET = "10.77.0"
+LEASE_S = 0.5  # kStreamLivelinessLease of the pose writers (docs/dds.md)
+
+
+def skip(reason):
+    print(f"SKIP: {reason}")
+    sys.exit(SKIP)
+
+
+def run(*cmd, check=True):
+    return subprocess.run(cmd, check=check, capture_output=True, text=True)
+
+
+class Host:
+    """A network namespace held by a sleeping process; commands enter it with nsenter."""
+
+    def __init__(self, index):
+        self.index = index
+        self.address = f"{SUBNET}.{index}"
+        self.holder = subprocess.Popen(["unshare", "-n", "sleep", "600"])
+        own = os.readlink("/proc/self/ns/net")
+        for _ in range(100):
+            try:
+                if os.readlink(f"/proc/{self.holder.pid}/ns/net") != own:
+                    break
+            except FileNotFoundError:
+                pass
+            time.sleep(0.01)
+        else:
+            raise RuntimeError(f"host {index}: its namespace did not appear")
+        self.port = f"vgp{index}"  # the bridge's end of the link
+        run("ip", "link", "add", self.port, "type", "veth", "peer", "name", f"vgh{index}")
+        run("ip", "link", "set", f"vgh{index}", "netns", str(self.holder.pid))
+        run("ip", "link", "set", self.port, "master", "vgbr", "up")
+        self.sh("ip", "link", "set", "lo", "up")
+        self.sh("ip", "addr", "add", f"{self.address}/24", "dev", f"vgh{index}")
+        self.sh("ip", "link", "set", f"vgh{index}", "up")
+
+    def command(self, *cmd):
+        return ["nsenter", "-t", str(self.holder.pid), "-n", "--", *cmd]
+
+    def sh(self, *cmd):
+        return run(*self.command(*cmd))
+
+    def spawn(self, cmd, env, stdout, stderr):
+        return subprocess.Popen(self.command(*cmd), env=env, stdout=stdout, stderr=stderr)
+
+    def link(self, up):
+        run("ip", "link", "set", self.port, "up" if up else "down")
+
+    def close(self):
+        self.holder.kill()
+        self.holder.wait()
+
+
+def check_machine():
+    if os.geteuid() != 0:
+        skip("network namespaces need root (CAP_SYS_ADMIN, CAP_NET_ADMIN)")
+    for tool in ("unshare", "nsenter", "ip"):
+        if shutil.which(tool) is None:
+            skip(f"'{tool}' not found (util-linux, iproute2)")
+    probe = subprocess.run(["unshare", "-n", "sh", "-c",
+                            "ip link add vgprobe0 type veth peer name vgprobe1 && "
+                            "ip link add vgprobebr type bridge"],
+                           capture_output=True, text=True)
+    if probe.returncode != 0:
+        skip("cannot make a network namespace with veth and bridge here: "
+             + (probe.stderr.strip() or f"exit {probe.returncode}"))
+
+
+def room_config(script, host, peers, directory, security=None, identity=None):
+    args = [script, "--address", host.address]
+    for p in peers:
+        args += ["--peer", p.address]
+    name = f"host{host.index}"
+    if security:
+        args += ["--security", security, "--identity", identity]
+        name += "-" + identity
+    path = os.path.join(directory, name + ".xml")
+    with open(path, "w") as f:
+        subprocess.run(args, check=True, stdout=f)
+    return path
+
+
+def dds_env(config):
+    env = dict(os.environ)
+    env["CYCLONEDDS_URI"] = "file://" + config
+    env.pop("VG_DOMAIN", None)
+    return env
+
+
+def poses_of(lines, device):
+    return [s["received_ns"] for s in lines if s.get("device") == device
+            and s.get("topic") in ("pose6", "pose4") and s.get("state") == "tracking"]
+
+
+def presence_events(stderr, device, topic):
+    """(kind, ns) from vg-echo's 'vg/pose6 'hand-a': gone at N ns' and 'back at N ns' lines."""
+    out = []
+    prefix = f"vg-echo: {topic} '{device}': "
+    for line in stderr.splitlines():
+        if line.startswith(prefix):
+            words = line[len(prefix):].split()
+            out.append((words[0], int(words[2])))
+    return out
+
+
+class Failures:
+    def __init__(self):
+        self.messages = []
+
+    def check(self, ok, message):
+        print(("ok   " if ok else "FAIL ") + message)
+        if not ok:
+            self.messages.append(message)
+
+
+def make_room(args, work):
+    """The room's security files: two trackers, a viewer, an intruder with a viewer's rights,
+    and a stranger from another room. Returns (room dir, stranger's room dir)."""
+    room, other = os.path.join(work, "room"), os.path.join(work, "other-room")
+    run(args.room_security, "--out", room, "--tracker", "tracker-a", "--tracker", "wand-b",
+        "--viewer", "wall", "--viewer", "intruder")
+    run(args.room_security, "--out", other, "--tracker", "stranger")
+    return room, other
+
+
+def spawn_tracker(host, args, config, work, mode, device):
+    source = {"mouse6d": "synthetic:mouse6d-lissajous?fps=60&loop=1",
+              "mouse4d": "synthetic:mouse4d-grid?fps=60&loop=1"}[mode]
+    log = open(os.path.join(work, f"tracker-{device}.log"), "w")
+    return host.spawn([args.tracker, "--mode", mode, "--source", source, "--device-id", device,
+                       "--domain", "7", "--duration", "14"], dds_env(config), log,
+                      subprocess.STDOUT)
+
+
+def scenario(args, work):
+    run("ip", "link", "add", "vgbr", "type", "bridge")
+    run("ip", "link", "set", "vgbr", "up")
+    hosts = [Host(i) for i in (1, 2, 3)]
+    procs = {}
+    try:
+        room = make_room(args, work) if args.secure else (None, None)
+
+        def config(host, identity=None, security=room[0]):
+            peers = [p for p in hosts if p is not host]
+            if not args.secure:
+                return room_config(args.room_config, host, peers, work)
+            return room_config(args.room_config, host, peers, work, security, identity)
+
+        echo_out = open(os.path.join(work, "echo.jsonl"), "w")
+        echo_err = open(os.path.join(work, "echo.log"), "w")
+        procs["echo"] = hosts[2].spawn(
+            [args.echo, "--domain", "7", "--duration", "16", "--no-status"],
+            dds_env(config(hosts[2], "wall")), echo_out, echo_err)
+        time.sleep(1.0)
+        procs["hand-a"] = spawn_tracker(hosts[0], args, config(hosts[0], "tracker-a"), work,
+                                        "mouse6d", "hand-a")
+        procs["wand-b"] = spawn_tracker(hosts[1], args, config(hosts[1], "wand-b"), work,
+                                        "mouse4d", "wand-b")
+        if args.secure:
+            plain = room_config(args.room_config, hosts[0], hosts[1:], work)
+            procs["anon"] = spawn_tracker(hosts[0], args, plain, work, "mouse6d", "anon")
+            procs["stranger"] = spawn_tracker(hosts[0], args, config(hosts[0], "stranger", room[1]),
+                                              work, "mouse6d", "stranger")
+            procs["intruder"] = spawn_tracker(hosts[1], args, config(hosts[1], "intruder"), work,
+                                              "mouse6d", "intruder")
+        time.sleep(5.0)
+        cut_ns = time.monotonic_ns()
+        hosts[0].link(False)
+        print(f"host 1's link cut at {cut_ns} ns (monotonic)")
+        time.sleep(4.0)
+        restore_ns = time.monotonic_ns()
+        hosts[0].link(True)
+        print(f"host 1's link restored at {restore_ns} ns")
+        codes = {name: p.wait(timeout=30) for name, p in procs.items()}
+        return cut_ns, restore_ns, codes
+    finally:
+        for p in procs.values():
+            if p.poll() is None:
+                p.kill()
+        for h in hosts:
+            h.close()
+
+
+def latency_line(lines, device):
+    ms = sorted((s["received_ns"] - s["stamp_ns"]) / 1e6 for s in lines
+                if s.get("device") == device and s.get("topic") in ("pose6", "pose4"))
+    if not ms:
+        return "no samples"
+    return (f"capture -> received on host 3: median {ms[len(ms) // 2]:.3f} ms, "
+            f"p90 {ms[int(len(ms) * 0.9)]:.3f} ms ({len(ms)} samples)")
+
+
+def verify_secure(f, lines, stderr, codes, work):
+    for device in ("anon", "stranger", "intruder"):
+        got = [s for s in lines if s.get("device") == device]
+        f.check(not got, f"nothing of '{device}' reached host 3: {len(got)} samples")
+    f.check(codes["anon"] == 0 and codes["stranger"] == 0,
+            f"'anon' and 'stranger' ran (exit {codes['anon']}, {codes['stranger']}): refused by "
+            "the room, not by themselves")
+    refusals = [l for l in stderr.splitlines() if "handshake" in l and "CN=stranger" in l]
+    f.check(bool(refusals), "host 3 reported the stranger's failed handshake: "
+            + (refusals[0].split("fsm: ")[-1] if refusals else "nothing"))
+    intruder_log = open(os.path.join(work, "tracker-intruder.log")).read()
+    f.check(codes["intruder"] != 0 and "Not Allowed By Security" in intruder_log,
+            f"'intruder' (a viewer's identity) refused to publish: exit {codes['intruder']}, "
+            + (intruder_log.strip().splitlines() or ["(no output)"])[-1])
+
+
+def verify(args, work, cut_ns, restore_ns, codes):
+    lines = [json.loads(l) for l in open(os.path.join(work, "echo.jsonl"))]
+    stderr = open(os.path.join(work, "echo.log")).read()
+    f = Failures()
+    f.check(codes["hand-a"] == 0 and codes["wand-b"] == 0 and codes["echo"] == 0,
+            f"trackers and vg-echo exited 0: {codes}")
+    a, b = poses_of(lines, "hand-a"), poses_of(lines, "wand-b")
+    f.check(len(a) > 100 and len(b) > 100,
+            f"host 3 received tracked poses of both other hosts: hand-a {len(a)}, wand-b {len(b)}")
+    before = [t for t in a if t < cut_ns]
+    during = [t for t in a if cut_ns + LEASE_S * 1e9 < t < restore_ns]
+    after = [t for t in a if t > restore_ns]
+    f.check(len(before) > 50, f"hand-a before the cut: {len(before)} poses")
+    f.check(not during, f"no hand-a pose while its link was down: {len(during)}")
+    events = presence_events(stderr, "hand-a", "vg/pose6")
+    gone = [ns for kind, ns in events if kind == "gone" and cut_ns < ns < restore_ns]
+    back = [ns for kind, ns in events if kind == "back" and ns > restore_ns]
+    if before and gone:
+        noticed = (gone[0] - before[-1]) / 1e6
+        f.check(noticed <= LEASE_S * 1e3 + 250,
+                f"hand-a reported gone {noticed:.0f} ms after its last pose (lease 500 ms)")
+    else:
+        f.check(False, f"hand-a reported gone during the cut (events {events})")
+    if after and back:
+        f.check((after[0] - restore_ns) / 1e9 <= 3.0,
+                f"hand-a back {(after[0] - restore_ns) / 1e6:.0f} ms after the link was "
+                f"restored, {len(after)} poses after it, 'back' reported")
+    else:
+        f.check(False, f"hand-a back after the link was restored ({len(after)} poses, "
+                       f"events {events})")
+    b_cut = [t for t in b if cut_ns <= t <= restore_ns]
+    gaps = [(y - x) / 1e6 for x, y in zip(b_cut, b_cut[1:])]
+    f.check(len(b_cut) > 150 and max(gaps, default=1e9) < 250,
+            f"wand-b kept arriving during the cut: {len(b_cut)} poses, longest gap "
+            f"{max(gaps, default=0):.0f} ms")
+    b_events = presence_events(stderr, "wand-b", "vg/pose4")
+    f.check(not [e for e in b_events if e[1] < restore_ns + 2e9],
+            f"wand-b never reported gone during the run: {b_events}")
+    if args.secure:
+        verify_secure(f, lines, stderr, codes, work)
+    print(("secured room, " if args.secure else "plain room, ") + "hand-a "
+          + latency_line(lines, "hand-a"))
+    return f.messages
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--tracker", required=True)
+    parser.add_argument("--echo", required=True)
+    parser.add_argument("--room-config", required=True, help="scripts/dds-room-config.sh")
+    parser.add_argument("--room-security", help="scripts/dds-room-security.sh (with --secure)")
+    parser.add_argument("--secure", action="store_true", help="DDS Security on every machine")
+    parser.add_argument("--keep", help="keep the outputs in this directory")
+    args = parser.parse_args()
+    if args.secure and not args.room_security:
+        parser.error("--secure needs --room-security")
+    if os.environ.get("VG_MULTIHOST_INSIDE") != "1":
+        check_machine()
+        env = dict(os.environ, VG_MULTIHOST_INSIDE="1")
+        sys.exit(subprocess.run(["unshare", "-n", sys.executable, *sys.argv], env=env).returncode)
+    work = args.keep or tempfile.mkdtemp(prefix="vg-multihost-")
+    if args.keep:
+        shutil.rmtree(work, ignore_errors=True)
+    os.makedirs(work, exist_ok=True)
+    cut_ns, restore_ns, codes = scenario(args, work)
+    failures = verify(args, work, cut_ns, restore_ns, codes)
+    if failures:
+        print(f"{len(failures)} check(s) failed; outputs in {work}")
+        print(open(os.path.join(work, "echo.log")).read())
+        sys.exit(1)
+    if not args.keep:
+        shutil.rmtree(work)
+    print("multihost: all checks passed")
+
+
+if __name__ == "__main__":
+    main()
