@@ -26,8 +26,9 @@ viewer). Besides the checks above, three participants that must move nothing:
 None of their samples may reach host 3, and the legitimate trackers still do.
 
 Both modes print the median and 90th percentile of capture -> received on host 3 (one kernel,
-so one monotonic clock for every namespace): the price of authentication and encryption is the
-difference between the two tests' figures.
+so one monotonic clock for every namespace). --latency is the benchmark of what security costs:
+no cut and no intruders, the plain room then the secured one in the same run, the same two
+trackers and subscriber, both figures printed.
 
 Exit 77 (CTest: skipped) with the reason when this machine cannot make namespaces (not root,
 no unshare/nsenter/ip, no veth in the kernel).
@@ -202,13 +203,16 @@ def scenario(args, work):
                                         "mouse6d", "hand-a")
         procs["wand-b"] = spawn_tracker(hosts[1], args, config(hosts[1], "wand-b"), work,
                                         "mouse4d", "wand-b")
-        if args.secure:
+        if args.secure and not args.latency:
             plain = room_config(args.room_config, hosts[0], hosts[1:], work)
             procs["anon"] = spawn_tracker(hosts[0], args, plain, work, "mouse6d", "anon")
             procs["stranger"] = spawn_tracker(hosts[0], args, config(hosts[0], "stranger", room[1]),
                                               work, "mouse6d", "stranger")
             procs["intruder"] = spawn_tracker(hosts[1], args, config(hosts[1], "intruder"), work,
                                               "mouse6d", "intruder")
+        if args.latency:  # no cut: 14 s of both trackers
+            codes = {name: p.wait(timeout=30) for name, p in procs.items()}
+            return 0, 0, codes
         time.sleep(5.0)
         cut_ns = time.monotonic_ns()
         hosts[0].link(False)
@@ -224,7 +228,8 @@ def scenario(args, work):
             if p.poll() is None:
                 p.kill()
         for h in hosts:
-            h.close()
+            h.close()  # their veth pairs go with their namespaces
+        run("ip", "link", "del", "vgbr", check=False)
 
 
 def latency_line(lines, device):
@@ -297,6 +302,23 @@ def verify(args, work, cut_ns, restore_ns, codes):
     return f.messages
 
 
+def measure_latency(args, work):
+    """Both rooms one after the other in this run, the same two trackers and subscriber."""
+    figures = []
+    for secure in (False, True):
+        args.secure = secure
+        run_dir = os.path.join(work, "secured" if secure else "plain")
+        os.makedirs(run_dir)
+        scenario(args, run_dir)
+        lines = [json.loads(l) for l in open(os.path.join(run_dir, "echo.jsonl"))]
+        for device in ("hand-a", "wand-b"):
+            figures.append(f"{'secured' if secure else 'plain'} room, {device} "
+                           + latency_line(lines, device))
+    print("\n".join(figures))
+    if not args.keep:
+        shutil.rmtree(work)
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--tracker", required=True)
@@ -305,9 +327,12 @@ def main():
     parser.add_argument("--room-security", help="scripts/dds-room-security.sh (with --secure)")
     parser.add_argument("--secure", action="store_true", help="DDS Security on every machine")
     parser.add_argument("--keep", help="keep the outputs in this directory")
+    parser.add_argument("--latency", action="store_true",
+                        help="benchmark: no cut, no intruders; the plain room, then the secured "
+                             "one, capture -> received of both")
     args = parser.parse_args()
-    if args.secure and not args.room_security:
-        parser.error("--secure needs --room-security")
+    if (args.secure or args.latency) and not args.room_security:
+        parser.error("--secure and --latency need --room-security")
     if os.environ.get("VG_MULTIHOST_INSIDE") != "1":
         check_machine()
         env = dict(os.environ, VG_MULTIHOST_INSIDE="1")
@@ -316,6 +341,9 @@ def main():
     if args.keep:
         shutil.rmtree(work, ignore_errors=True)
     os.makedirs(work, exist_ok=True)
+    if args.latency:
+        measure_latency(args, work)
+        return
     cut_ns, restore_ns, codes = scenario(args, work)
     failures = verify(args, work, cut_ns, restore_ns, codes)
     if failures:
