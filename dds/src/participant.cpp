@@ -6,6 +6,7 @@
 #include <fstream>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 #include "qos_mismatch_log.hpp"
 #include "vg/dds/error.hpp"
@@ -13,13 +14,57 @@
 namespace vg::dds {
 namespace {
 
+constexpr const char* kExplicitConfiguration = "explicit configuration";
+
 std::string uri_for_messages() {
   const char* uri = std::getenv("CYCLONEDDS_URI");
   return uri ? std::string("CYCLONEDDS_URI=") + uri : std::string("CYCLONEDDS_URI unset");
 }
 
+bool is_blank_stream(std::istream& in) {
+  char buf[4096];
+  while (in.read(buf, sizeof buf) || in.gcount() > 0) {
+    const std::string_view chunk(buf, static_cast<std::size_t>(in.gcount()));
+    if (chunk.find_first_not_of(" \t\r\n") != std::string_view::npos) return false;
+  }
+  return true;
+}
+
+// Cyclone DDS takes an empty or blank configuration file as "no settings" and starts with its
+// defaults (multicast on the first interface that has it), not the network the file was meant
+// to give: refused here. Other broken files Cyclone refuses itself. `uri` is Cyclone's list,
+// comma-separated, each entry a file (file:// or a path) or inline XML.
+void refuse_blank_config_files(const std::string& uri, const std::string& origin) {
+  std::size_t begin = 0;
+  while (begin <= uri.size()) {
+    std::size_t end = uri.find(',', begin);
+    if (end == std::string::npos) end = uri.size();
+    std::string entry = uri.substr(begin, end - begin);
+    begin = end + 1;
+    const auto first = entry.find_first_not_of(" \t\r\n");
+    if (first == std::string::npos || entry[first] == '<') continue;
+    entry = entry.substr(first, entry.find_last_not_of(" \t\r\n") - first + 1);
+    if (entry.rfind("file://", 0) == 0) entry.erase(0, 7);
+    std::ifstream in(entry, std::ios::binary);
+    if (!in) continue;  // Cyclone names a file it cannot open
+    if (is_blank_stream(in)) {
+      throw ConfigError("DDS configuration file " + entry + " (" + origin +
+                            ") is empty: Cyclone DDS would start with its defaults "
+                            "(multicast on the first interface) instead of the configuration "
+                            "meant",
+                        DDS_RETCODE_BAD_PARAMETER);
+    }
+  }
+}
+
+void refuse_blank_config_files_of_environment() {
+  if (const char* uri = std::getenv("CYCLONEDDS_URI"))
+    refuse_blank_config_files(uri, uri_for_messages());
+}
+
 dds_entity_t create_participant(dds_domainid_t domain, const std::string& config_text,
                                 detail::QosMismatchLog& mismatches) {
+  if (config_text != kExplicitConfiguration) refuse_blank_config_files_of_environment();
   dds_listener_t* listener = mismatches.make_listener();
   const dds_entity_t p = dds_create_participant(domain, nullptr, listener);
   dds_delete_listener(listener);  // the participant keeps its own copy
@@ -57,7 +102,7 @@ Participant::Participant(dds_domainid_t domain)
 Participant::Participant(Entity domain, dds_domainid_t id)
     : mismatches_(std::make_unique<detail::QosMismatchLog>()),
       domain_(std::move(domain)),
-      participant_(create_participant(id, "explicit configuration", *mismatches_)),
+      participant_(create_participant(id, kExplicitConfiguration, *mismatches_)),
       domain_id_(id) {}
 
 Participant::~Participant() = default;
@@ -102,6 +147,7 @@ Participant Participant::with_config_file(dds_domainid_t domain, const std::file
                       DDS_RETCODE_BAD_PARAMETER);
   }
   const std::string uri = "file://" + std::filesystem::absolute(xml).string();
+  refuse_blank_config_files(uri, "given explicitly");
   try {
     return with_config_xml(domain, uri);
   } catch (const ConfigError& e) {

@@ -96,6 +96,32 @@ TEST(Config, BrokenCycloneddsUriIsAClearErrorNamingIt) {
   std::filesystem::remove(path);
 }
 
+// Cyclone DDS itself takes an empty file as no settings and starts with its defaults
+// (multicast on the first interface): a configuration truncated while a process reads it, or
+// never written, must not put DDS on another network.
+TEST(Config, EmptyConfigurationFileIsRefusedNotReplacedByDefaults) {
+  const auto path = temp_file("empty.xml", " \n\t\n");
+  EXPECT_THAT([&] { Participant::with_config_file(test::test_domain(), path); },
+              ::testing::ThrowsMessage<ConfigError>(
+                  testing::AllOf(HasSubstr(path.string()), HasSubstr("is empty"))));
+  const char* saved = std::getenv("CYCLONEDDS_URI");
+  const std::string restore = saved ? saved : "";
+  for (const std::string& uri :
+       {"file://" + path.string(), path.string(),
+        "<Tracing><Verbosity>warning</Verbosity></Tracing>,file://" + path.string()}) {
+    ::setenv("CYCLONEDDS_URI", uri.c_str(), 1);
+    EXPECT_THAT([&] { Participant p(test::test_domain()); },
+                ::testing::ThrowsMessage<ConfigError>(testing::AllOf(
+                    HasSubstr(path.string()), HasSubstr("is empty"), HasSubstr("CYCLONEDDS_URI="))))
+        << uri;
+  }
+  if (saved)
+    ::setenv("CYCLONEDDS_URI", restore.c_str(), 1);
+  else
+    ::unsetenv("CYCLONEDDS_URI");
+  std::filesystem::remove(path);
+}
+
 TEST(Config, BadDomainEnvironmentIsAClearError) {
   ::setenv("VG_DOMAIN", "seven", 1);
   EXPECT_THAT([] { domain_from_env(); },

@@ -8,7 +8,9 @@ configuration scripts/dds-room-config.sh writes for it (unicast peers, no multic
 
   host 1 (10.77.0.1): vg-tracker, 6-DOF mouse on the synthetic camera, device 'hand-a'
   host 2 (10.77.0.2): vg-tracker, 4-DOF mouse on the synthetic camera, device 'wand-b'
-  host 3 (10.77.0.3): vg-echo, the subscriber (what a viewer receives)
+  host 3 (10.77.0.3): vg-echo, the subscriber (what a viewer receives), and with --viewer
+                      vg-viewer off screen (Xvfb) with 'hand-a' manipulating and 'wand-b'
+                      navigating a scene
 
 Host 1's link is cut for a few seconds, then restored. Checked: both devices' poses reach host
 3; the loss of 'hand-a' is reported by host 3 within the 500 ms liveliness lease of its pose
@@ -179,6 +181,30 @@ def spawn_tracker(host, args, config, work, mode, device):
                       subprocess.STDOUT)
 
 
+def spawn_viewer(host, args, env, work):
+    """vg-viewer on host 3 for 12 s: it ends while both trackers still run."""
+    interaction = os.path.join(work, "interaction.json")
+    with open(interaction, "w") as f:
+        json.dump({"roles": {"manipulate": "hand-a", "navigate": "wand-b", "laser": ""}}, f)
+    log = open(os.path.join(work, "viewer.log"), "w")
+    return host.spawn(["xvfb-run", "-a", "-s", "-screen 0 800x600x24", args.viewer, args.scene,
+                       "--offscreen", "--size", "640x480", "--domain", "7", "--duration", "12",
+                       "--interaction", interaction], env, log, subprocess.STDOUT)
+
+
+def verify_viewer(f, codes, work):
+    log = open(os.path.join(work, "viewer.log")).read()
+    samples = [int(l.split()[1].rstrip(",")) for l in log.splitlines() if l.startswith("samples ")]
+    # Each role's line names the device and ends with its tracker's last status, so both hosts'
+    # samples reached the viewer (its state may be "lost" at the end: a frame of the path).
+    roles = [l for l in log.splitlines() if "(hand-a)" in l or "(wand-b)" in l]
+    f.check(codes["viewer"] == 0 and samples and samples[-1] > 300 and len(roles) == 2
+            and all("[tracker: " in l for l in roles),
+            f"vg-viewer on host 3 ran on both devices (exit {codes['viewer']}, samples "
+            f"{samples[-1] if samples else 'none'}, final state: "
+            + "; ".join(roles) + ")")
+
+
 def scenario(args, work):
     run("ip", "link", "add", "vgbr", "type", "bridge")
     run("ip", "link", "set", "vgbr", "up")
@@ -187,17 +213,26 @@ def scenario(args, work):
     try:
         room = make_room(args, work) if args.secure else (None, None)
 
+        written = {}
+
         def config(host, identity=None, security=room[0]):
-            peers = [p for p in hosts if p is not host]
-            if not args.secure:
-                return room_config(args.room_config, host, peers, work)
-            return room_config(args.room_config, host, peers, work, security, identity)
+            # Each file once: a process may still be reading it when another one starts.
+            key = (host.index, identity if args.secure else None, security)
+            if key not in written:
+                peers = [p for p in hosts if p is not host]
+                written[key] = (room_config(args.room_config, host, peers, work, security,
+                                            identity) if args.secure else
+                                room_config(args.room_config, host, peers, work))
+            return written[key]
 
         echo_out = open(os.path.join(work, "echo.jsonl"), "w")
         echo_err = open(os.path.join(work, "echo.log"), "w")
         procs["echo"] = hosts[2].spawn(
             [args.echo, "--domain", "7", "--duration", "16", "--no-status"],
             dds_env(config(hosts[2], "wall")), echo_out, echo_err)
+        if args.viewer:
+            procs["viewer"] = spawn_viewer(hosts[2], args, dds_env(config(hosts[2], "wall")),
+                                           work)
         time.sleep(1.0)
         procs["hand-a"] = spawn_tracker(hosts[0], args, config(hosts[0], "tracker-a"), work,
                                         "mouse6d", "hand-a")
@@ -295,6 +330,8 @@ def verify(args, work, cut_ns, restore_ns, codes):
     b_events = presence_events(stderr, "wand-b", "vg/pose4")
     f.check(not [e for e in b_events if e[1] < restore_ns + 2e9],
             f"wand-b never reported gone during the run: {b_events}")
+    if args.viewer:
+        verify_viewer(f, codes, work)
     if args.secure:
         verify_secure(f, lines, stderr, codes, work)
     print(("secured room, " if args.secure else "plain room, ") + "hand-a "
@@ -326,11 +363,17 @@ def main():
     parser.add_argument("--room-config", required=True, help="scripts/dds-room-config.sh")
     parser.add_argument("--room-security", help="scripts/dds-room-security.sh (with --secure)")
     parser.add_argument("--secure", action="store_true", help="DDS Security on every machine")
+    parser.add_argument("--viewer", help="vg-viewer, run on host 3 (needs xvfb-run)")
+    parser.add_argument("--scene", help="the viewer's scene (with --viewer)")
     parser.add_argument("--keep", help="keep the outputs in this directory")
     parser.add_argument("--latency", action="store_true",
                         help="benchmark: no cut, no intruders; the plain room, then the secured "
                              "one, capture -> received of both")
     args = parser.parse_args()
+    if bool(args.viewer) != bool(args.scene):
+        parser.error("--viewer and --scene go together")
+    if args.viewer and shutil.which("xvfb-run") is None:
+        parser.error("--viewer needs xvfb-run")
     if (args.secure or args.latency) and not args.room_security:
         parser.error("--secure and --latency need --room-security")
     if os.environ.get("VG_MULTIHOST_INSIDE") != "1":
