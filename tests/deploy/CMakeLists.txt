@@ -9,7 +9,15 @@ set(_vg_multihost python3 ${CMAKE_CURRENT_SOURCE_DIR}/multihost_test.py
     --tracker $<TARGET_FILE:vg-tracker> --echo $<TARGET_FILE:vg-echo>
     --room-config ${CMAKE_SOURCE_DIR}/scripts/dds-room-config.sh
     --room-security ${CMAKE_SOURCE_DIR}/scripts/dds-room-security.sh)
-add_test(NAME vg_multihost_test COMMAND ${_vg_multihost})
+# With VTK, host 3 of the plain room also runs vg-viewer off screen on the lab bench scene.
+set(_vg_viewer_args)
+if(TARGET vg-viewer)
+  set(_vg_viewer_args --viewer $<TARGET_FILE:vg-viewer>
+      --scene ${CMAKE_SOURCE_DIR}/scenes/lab-bench.json)
+endif()
+add_test(NAME vg_multihost_test COMMAND ${_vg_multihost} ${_vg_viewer_args})
 add_test(NAME vg_multihost_secure_test COMMAND ${_vg_multihost} --secure)
+# Serial: their checks are about timing (gaps, notice of a loss) on a 2-core machine, and each
+# runs up to five trackers and a software-rendered viewer.
 set_tests_properties(vg_multihost_test vg_multihost_secure_test PROPERTIES
-  TIMEOUT 120 SKIP_RETURN_CODE 77 LABELS deploy)
+  TIMEOUT 120 SKIP_RETURN_CODE 77 LABELS deploy RUN_SERIAL TRUE)

@@ -172,9 +172,9 @@ def make_room(args, work):
     return room, other
 
 
-def spawn_tracker(host, args, config, work, mode, device):
-    source = {"mouse6d": "synthetic:mouse6d-lissajous?fps=60&loop=1",
-              "mouse4d": "synthetic:mouse4d-grid?fps=60&loop=1"}[mode]
+def spawn_tracker(host, args, config, work, mode, device, fps=60):
+    source = {"mouse6d": f"synthetic:mouse6d-lissajous?fps={fps}&loop=1",
+              "mouse4d": f"synthetic:mouse4d-grid?fps={fps}&loop=1"}[mode]
     log = open(os.path.join(work, f"tracker-{device}.log"), "w")
     return host.spawn([args.tracker, "--mode", mode, "--source", source, "--device-id", device,
                        "--domain", "7", "--duration", "14"], dds_env(config), log,
@@ -240,11 +240,12 @@ def scenario(args, work):
                                         "mouse4d", "wand-b")
         if args.secure and not args.latency:
             plain = room_config(args.room_config, hosts[0], hosts[1:], work)
-            procs["anon"] = spawn_tracker(hosts[0], args, plain, work, "mouse6d", "anon")
+            # At 15 Hz: they only have to try, and the machine has two cores.
+            procs["anon"] = spawn_tracker(hosts[0], args, plain, work, "mouse6d", "anon", 15)
             procs["stranger"] = spawn_tracker(hosts[0], args, config(hosts[0], "stranger", room[1]),
-                                              work, "mouse6d", "stranger")
+                                              work, "mouse6d", "stranger", 15)
             procs["intruder"] = spawn_tracker(hosts[1], args, config(hosts[1], "intruder"), work,
-                                              "mouse6d", "intruder")
+                                              "mouse6d", "intruder", 15)
         if args.latency:  # no cut: 14 s of both trackers
             codes = {name: p.wait(timeout=30) for name, p in procs.items()}
             return 0, 0, codes
