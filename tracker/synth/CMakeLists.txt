@@ -25,6 +25,7 @@ if(VG_BUILD_TESTS)
       test/spot_crb_test.cpp
       test/spot_renderer_test.cpp
       test/synthetic_camera_test.cpp
+      test/camera_effects_test.cpp
     LIBS vg_synth opencv_imgproc opencv_calib3d
     TIMEOUT 60
   )

@@ -115,6 +115,39 @@ LedDevice device_from_file(const std::string& path) {
 #endif
 }
 
+// --halo-*, --hot-pixel*, --desk-* and --device-light (the scene's constructor checks ranges).
+void apply_effects(const SynthOptions& o, Scene& s) {
+  if (o.halo_fraction) s.led_halo_fraction = *o.halo_fraction;
+  if (o.halo_sigma) s.led_halo_sigma_px = *o.halo_sigma;
+  if (o.halo_grain) s.led_halo_grain = *o.halo_grain;
+  s.hot_pixels.count = o.hot_pixels;
+  if (o.hot_pixel_level) s.hot_pixels.level_dn = *o.hot_pixel_level;
+  if (o.hot_pixel_pairs) s.hot_pixels.pair_fraction = *o.hot_pixel_pairs;
+  need(o.desk_y || (!o.desk_reflectance && !o.desk_blur),
+       "--desk-reflectance and --desk-blur need --desk-y (the desk plane)");
+  if (o.desk_y) {
+    need(s.device.has_value(), "--desk-y: applies to mouse6d and mouse4d");
+    DeskReflection d;
+    d.plane_y_m = *o.desk_y;
+    if (o.desk_reflectance) d.reflectance = *o.desk_reflectance;
+    if (o.desk_blur) d.blur_px = *o.desk_blur;
+    s.desk = d;
+  }
+  for (const std::string& text : o.device_lights) {
+    need(s.device.has_value(), "--device-light: applies to mouse6d and mouse4d");
+    const auto v = parse_numbers(text, "--device-light");
+    need(v.size() == 3, "--device-light: expected x,y,z (mm, device frame), got '" + text + "'");
+    need(std::abs(v[0]) <= 10000 && std::abs(v[1]) <= 10000 && std::abs(v[2]) <= 10000,
+         "--device-light: '" + text + "' is more than 10 m from the device");
+    Led light = s.device->leds.front();
+    light.name = "light" + std::to_string(s.device_lights.size() + 1);
+    light.position_m = {v[0] * 1e-3, v[1] * 1e-3, v[2] * 1e-3};
+    light.marked = false;
+    light.on = true;
+    s.device_lights.push_back(light);
+  }
+}
+
 std::string scene_device(const std::string& scene) { return scene.substr(0, scene.find('-')); }
 
 }  // namespace
@@ -236,6 +269,7 @@ Scene scene_from_options(const SynthOptions& o) {
     need(v.size() == 4, "--distractor: expected u,v,diameter_px,level_dn, got '" + d + "'");
     s.distractors.push_back(Spot{v[0], v[1], v[2], v[3], 0.02, 0.0});
   }
+  apply_effects(o, s);
   s.motion_blur_samples = o.blur_samples;
   if (o.exposure_fraction) s.exposure_fraction = *o.exposure_fraction;
   if (o.fps) {

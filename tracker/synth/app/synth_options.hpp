@@ -42,8 +42,15 @@ struct SynthOptions {
   // Sensor.
   bool no_noise{false};
   std::optional<double> read_noise, gain, ambient, black_level, exposure, psf;
-  std::vector<double> ambient_gradient;  // du dv (DN per px)
-  std::vector<std::string> distractors;  // "u,v,diameter,level"
+  std::vector<double> ambient_gradient;    // du dv (DN per px)
+  std::vector<std::string> distractors;    // "u,v,diameter,level"
+  std::vector<std::string> device_lights;  // "x,y,z" mm in the device frame
+
+  // Camera effects (docs/synth.md "Camera effects").
+  std::optional<double> halo_fraction, halo_sigma, halo_grain;
+  int hot_pixels{0};
+  std::optional<double> hot_pixel_level, hot_pixel_pairs;
+  std::optional<double> desk_y, desk_reflectance, desk_blur;
 
   // Exposure and blur.
   int blur_samples{1};

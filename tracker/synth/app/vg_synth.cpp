@@ -35,6 +35,8 @@ Examples:
   vg-synth --scene mouse6d-lissajous --speed 2 --blur 8 --exposure-fraction 1 --out /tmp/fast
   vg-synth --scene laser --ambient 40 --distractor 100,80,6,250 --out /tmp/laser
   vg-synth --scene mouse6d-static --fov 50 --size 800x600 --k1 -0.2 --k2 0.05 --out /tmp/wide
+  vg-synth --scene mouse6d-lissajous --halo-fraction 0.3 --halo-grain 1 --hot-pixels 300 \
+           --hot-pixel-pairs 0.5 --desk-y 0.06 --device-light 95,0,0 --out /tmp/harsh
 )";
 
 using vg::synth::app::SynthOptions;
@@ -121,6 +123,8 @@ void add_sensor_options(CLI::App& app, SynthOptions& o) {
   sen->add_option("--psf", o.psf, "Lens blur sigma, px (default 0.6)")
       ->check(CLI::Range(0.05, 50.0));
   sen->add_option("--distractor", o.distractors, "Extra light u,v,diameter_px,level_dn (repeat)");
+  sen->add_option("--device-light", o.device_lights,
+                  "Extra light fixed to the device x,y,z (mm, device frame; repeat)");
   sen->add_option("--blur", o.blur_samples, "Motion blur sub-frames (1: none)")
       ->check(CLI::Range(1, 64))
       ->capture_default_str();
@@ -128,6 +132,35 @@ void add_sensor_options(CLI::App& app, SynthOptions& o) {
       ->check(CLI::Range(0.0, 1.0));
   sen->add_option("--fps", o.fps, "Frame rate (stamps, motion blur), default 60")
       ->check(CLI::PositiveNumber);
+}
+
+void add_effect_options(CLI::App& app, SynthOptions& o) {
+  auto* fx = app.add_option_group("Camera effects");
+  fx->add_option("--halo-fraction", o.halo_fraction,
+                 "Share of each LED's flux scattered into its halo, 0..1 (default 0.02)")
+      ->check(CLI::Range(0.0, 1.0));
+  fx->add_option("--halo-sigma", o.halo_sigma,
+                 "Halo gaussian sigma, px, 0..200 (default 0: 1.5 x LED radius + 1)")
+      ->check(CLI::Range(0.0, 200.0));
+  fx->add_option("--halo-grain", o.halo_grain,
+                 "Halo speckle: relative rms of its pixel-scale structure, 0..4 (default 0)")
+      ->check(CLI::Range(0.0, 4.0));
+  fx->add_option("--hot-pixels", o.hot_pixels, "Hot pixels on the sensor, fixed per seed")
+      ->check(CLI::Range(0, 100000));
+  fx->add_option("--hot-pixel-level", o.hot_pixel_level,
+                 "Brightest hot pixel's excess, DN; each in [level/2, level] (default 200)")
+      ->check(CLI::Range(0.0, 1000.0));
+  fx->add_option("--hot-pixel-pairs", o.hot_pixel_pairs,
+                 "Fraction of hot pixels that are two adjacent pixels, 0..1 (default 0)")
+      ->check(CLI::Range(0.0, 1.0));
+  fx->add_option("--desk-y", o.desk_y,
+                 "Glossy desk plane y = M in the camera frame (M metres below the axis): "
+                 "mirrored LED reflections")
+      ->check(CLI::Range(1e-9, 100.0));
+  fx->add_option("--desk-reflectance", o.desk_reflectance, "Desk reflectance, 0..1 (default 0.1)")
+      ->check(CLI::Range(0.0, 1.0));
+  fx->add_option("--desk-blur", o.desk_blur, "Reflection blur sigma, px, 0..50 (default 1.5)")
+      ->check(CLI::Range(0.0, 50.0));
 }
 
 void add_screen_options(CLI::App& app, SynthOptions& o) {
@@ -233,6 +266,7 @@ int main(int argc, char** argv) {
   add_motion_options(app, o);
   add_device_options(app, o);
   add_sensor_options(app, o);
+  add_effect_options(app, o);
   add_screen_options(app, o);
   app.add_flag("--truth-only", truth_only, "Write truth.jsonl and camera.yaml, no images");
   app.add_flag("-q,--quiet", quiet, "No progress on stderr");

@@ -47,6 +47,17 @@ void gaussian_pixel_weights(double c, double sigma, int k0, int k1, std::vector<
   }
 }
 
+// The halo grain's value at a pixel offset (di, dj) from the spot: approximately standard
+// normal (the sum of four uniform deviates, scaled to unit variance), fixed by the seed.
+double grain_value(std::uint64_t seed, long di, long dj) {
+  std::uint64_t state = seed ^ (static_cast<std::uint64_t>(di) * 0x9E3779B97F4A7C15ULL) ^
+                        (static_cast<std::uint64_t>(dj) * 0xC2B2AE3D27D4EB4FULL);
+  const std::uint64_t bits = splitmix64(state);
+  double sum = 0.0;
+  for (int k = 0; k < 4; ++k) sum += static_cast<double>((bits >> (16 * k)) & 0xFFFF) / 65536.0;
+  return (sum - 2.0) * std::sqrt(3.0);  // 4 uniforms: mean 2, variance 1/3
+}
+
 }  // namespace
 
 void validate(const SensorModel& s) {
@@ -107,7 +118,8 @@ double SignalImage::add_spot(const Spot& spot, double psf_sigma_px, double weigh
     throw std::invalid_argument("spot diameter must be in [0, 4096] px");
   if (!finite_non_negative(spot.peak_dn) || spot.peak_dn > kMaxLevelDn)
     throw std::invalid_argument("spot peak must be in [0, 1e6] DN");
-  if (!finite_non_negative(spot.halo_fraction) || !finite_non_negative(spot.halo_sigma_px))
+  if (!finite_non_negative(spot.halo_fraction) || !finite_non_negative(spot.halo_sigma_px) ||
+      !finite_non_negative(spot.halo_grain))
     throw std::invalid_argument("spot halo parameters must be finite and >= 0");
 
   const double r = 0.5 * spot.diameter_px;
@@ -182,11 +194,18 @@ double SignalImage::add_spot(const Spot& spot, double psf_sigma_px, double weigh
       std::vector<double> wx, wy;
       gaussian_pixel_weights(spot.u, halo_sigma, hw.i0, hw.i1, wx);
       gaussian_pixel_weights(spot.v, halo_sigma, hw.j0, hw.j1, wy);
+      const long cu = std::lround(std::clamp(spot.u, -1e6, 1e6));
+      const long cv = std::lround(std::clamp(spot.v, -1e6, 1e6));
       for (int j = hw.j0; j <= hw.j1; ++j) {
         float* out = signal_.ptr<float>(j);
         const double fy = halo_flux * wy[static_cast<std::size_t>(j - hw.j0)];
-        for (int i = hw.i0; i <= hw.i1; ++i)
-          out[i] += static_cast<float>(fy * wx[static_cast<std::size_t>(i - hw.i0)]);
+        for (int i = hw.i0; i <= hw.i1; ++i) {
+          double value = fy * wx[static_cast<std::size_t>(i - hw.i0)];
+          if (spot.halo_grain > 0.0)
+            value *= std::max(
+                0.0, 1.0 + spot.halo_grain * grain_value(spot.halo_grain_seed, i - cu, j - cv));
+          out[i] += static_cast<float>(value);
+        }
       }
     }
   }

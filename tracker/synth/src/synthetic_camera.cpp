@@ -1,7 +1,9 @@
 #include "vg/synth/synthetic_camera.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -59,15 +61,12 @@ struct LedImage {
   Spot spot;
 };
 
-LedImage image_led(const Scene& scene, const LedDevice& device, const Led& led,
-                   const MotionSample& m) {
+// The image of a light at p (camera frame) emitting along n (camera frame): its truth and spot.
+LedImage image_light(const Scene& scene, const LedDevice& device, const Eigen::Vector3d& p,
+                     const Eigen::Vector3d& n, double radius, double radiance) {
   LedImage out;
   LedTruth& t = out.truth;
-  t.name = led.name;
-  const Eigen::Vector3d p = m.pose.apply(led.position_m);
-  const Eigen::Vector3d n = m.pose.R * led.normal.normalized();
   t.depth_m = p.z();
-  t.on = led.on && (device.trigger_led.empty() || led.name != device.trigger_led || m.trigger);
   const auto uv = scene.camera.project_in_front(p);
   t.in_front = uv.has_value();
   const double distance = p.norm();
@@ -76,20 +75,112 @@ LedImage image_led(const Scene& scene, const LedDevice& device, const Led& led,
   if (!t.in_front) return out;
   t.uv = *uv;
   t.in_frame = scene.camera.in_frame(t.uv);
-  const double radius = led.radius_m * (led.marked ? device.marked_radius_scale : 1.0);
-  const double radiance = led.radiance_dn * (led.marked ? device.marked_radiance_scale : 1.0);
   const double focal = std::sqrt(scene.camera.fx() * scene.camera.fy());
   const double r_px = focal * radius / p.z();
   t.diameter_px = 2.0 * r_px;
-  t.visible = t.on && t.facing && t.in_frame;
-  if (!t.on || !t.facing) return out;
+  if (!t.facing) return out;
   // Flux = level x image area, with the level from the emission cone and (z/d)^2, so that the
   // flux falls exactly with the inverse square of the distance d (level is radiance-like).
   const double zd = p.z() / distance;
   const double level = radiance * std::pow(cos_emit, device.emission_exponent) * zd * zd;
-  out.spot = Spot{t.uv.x, t.uv.y, t.diameter_px, level, scene.led_halo_fraction, 0.0};
+  out.spot = Spot{t.uv.x,
+                  t.uv.y,
+                  t.diameter_px,
+                  level,
+                  scene.led_halo_fraction,
+                  scene.led_halo_sigma_px,
+                  scene.led_halo_grain,
+                  0};
   t.flux_dn = level * 3.14159265358979323846 * r_px * r_px * (1.0 + scene.led_halo_fraction) *
               scene.sensor.exposure_scale;
+  return out;
+}
+
+double led_radius(const LedDevice& device, const Led& led) {
+  return led.radius_m * (led.marked ? device.marked_radius_scale : 1.0);
+}
+
+double led_radiance(const LedDevice& device, const Led& led) {
+  return led.radiance_dn * (led.marked ? device.marked_radiance_scale : 1.0);
+}
+
+LedImage image_led(const Scene& scene, const LedDevice& device, const Led& led,
+                   const MotionSample& m) {
+  const Eigen::Vector3d p = m.pose.apply(led.position_m);
+  const Eigen::Vector3d n = m.pose.R * led.normal.normalized();
+  LedImage out =
+      image_light(scene, device, p, n, led_radius(device, led), led_radiance(device, led));
+  LedTruth& t = out.truth;
+  t.name = led.name;
+  t.on = led.on && (device.trigger_led.empty() || led.name != device.trigger_led || m.trigger);
+  t.visible = t.on && t.facing && t.in_frame;
+  return out;
+}
+
+// The LED's reflection on the desk: the image of its mirror image through the desk plane,
+// dimmed by the reflectance; nullopt when there is none to draw.
+std::optional<Spot> desk_reflection(const Scene& scene, const LedDevice& device, const Led& led,
+                                    const MotionSample& m) {
+  const DeskReflection& desk = *scene.desk;
+  Eigen::Vector3d p = m.pose.apply(led.position_m);
+  if (!(p.y() < desk.plane_y_m)) return std::nullopt;  // not above the desk
+  Eigen::Vector3d n = m.pose.R * led.normal.normalized();
+  p.y() = 2.0 * desk.plane_y_m - p.y();
+  n.y() = -n.y();
+  LedImage mirrored = image_light(scene, device, p, n, led_radius(device, led),
+                                  led_radiance(device, led) * desk.reflectance);
+  if (!mirrored.truth.in_front || !mirrored.truth.facing) return std::nullopt;
+  mirrored.spot.halo_fraction = 0.0;
+  return mirrored.spot;
+}
+
+void validate_effects(const Scene& s) {
+  const HotPixels& h = s.hot_pixels;
+  if (h.count < 0 || h.count > 100000) fail("hot pixel count must be in 0..100000");
+  if (!(finite_non_negative(h.level_dn) && h.level_dn <= 1000.0))
+    fail("hot pixel level must be in [0, 1000] DN");
+  if (!(finite_non_negative(h.pair_fraction) && h.pair_fraction <= 1.0))
+    fail("hot pixel pair fraction must be in [0, 1]");
+  if (!(finite_non_negative(s.led_halo_fraction) && s.led_halo_fraction <= 1.0))
+    fail("LED halo fraction must be in [0, 1]");
+  if (!(finite_non_negative(s.led_halo_sigma_px) && s.led_halo_sigma_px <= 200.0))
+    fail("LED halo sigma must be in [0, 200] px (0: 1.5 x the LED radius + 1)");
+  if (!(finite_non_negative(s.led_halo_grain) && s.led_halo_grain <= 4.0))
+    fail("LED halo grain must be in [0, 4]");
+  if (s.desk) {
+    const DeskReflection& d = *s.desk;
+    if (!(std::isfinite(d.plane_y_m) && d.plane_y_m > 0.0 && d.plane_y_m <= 100.0))
+      fail("desk plane must lie 0..100 m below the camera's axis (plane_y_m in (0, 100])");
+    if (!(finite_non_negative(d.reflectance) && d.reflectance <= 1.0))
+      fail("desk reflectance must be in [0, 1]");
+    if (!(finite_non_negative(d.blur_px) && d.blur_px <= 50.0))
+      fail("desk reflection blur must be in [0, 50] px");
+  }
+  for (const Led& l : s.device_lights) {
+    if (!s.device) fail("device lights need a device");
+    if (!l.position_m.allFinite() || !l.normal.allFinite() || l.normal.norm() < 1e-9 ||
+        !(l.radius_m > 0.0) || !std::isfinite(l.radius_m) || !finite_non_negative(l.radiance_dn))
+      fail(
+          "device light needs a finite position, a non-zero normal, a radius > 0 and a "
+          "radiance >= 0");
+  }
+}
+
+// The sensor's hot pixels: positions and excess levels drawn from the scene's seed alone.
+std::vector<SyntheticCamera::HotPixel> place_hot_pixels(const Scene& s) {
+  std::vector<SyntheticCamera::HotPixel> out;
+  detail::Random rng(detail::derive_seed(s.seed, 0x486F7450ULL));  // its own stream
+  const int w = s.camera.width(), h = s.camera.height();
+  for (int k = 0; k < s.hot_pixels.count; ++k) {
+    const int x = std::min(w - 1, static_cast<int>(rng.uniform() * w));
+    const int y = std::min(h - 1, static_cast<int>(rng.uniform() * h));
+    const auto level = static_cast<float>(s.hot_pixels.level_dn * (0.5 + 0.5 * rng.uniform()));
+    out.push_back({x, y, level});
+    if (rng.uniform() < s.hot_pixels.pair_fraction && x + 1 < w)
+      out.push_back({x + 1, y, static_cast<float>(level * (0.5 + 0.5 * rng.uniform()))});
+  }
+  std::sort(out.begin(), out.end(),
+            [](const auto& a, const auto& b) { return a.y != b.y ? a.y < b.y : a.x < b.x; });
   return out;
 }
 
@@ -113,11 +204,12 @@ SyntheticCamera::SyntheticCamera(Scene scene) : scene_(std::move(scene)) {
     fail("exposure fraction must be in [0, 1]");
   if (scene_.motion_blur_samples < 1 || scene_.motion_blur_samples > 64)
     fail("motion blur samples must be in 1..64");
-  if (!finite_non_negative(scene_.led_halo_fraction)) fail("LED halo fraction must be >= 0");
+  validate_effects(scene_);
   for (const Spot& d : scene_.distractors)
     if (!std::isfinite(d.u) || !std::isfinite(d.v) || !finite_non_negative(d.diameter_px) ||
         !finite_non_negative(d.peak_dn))
       fail("distractor lights need a finite centre and non-negative size and level");
+  hot_ = place_hot_pixels(scene_);
 }
 
 FrameTruth SyntheticCamera::truth(std::int64_t frame) const {
@@ -148,7 +240,42 @@ FrameTruth SyntheticCamera::truth(std::int64_t frame) const {
     t.cursor = c;
   }
   for (const Spot& d : scene_.distractors) t.distractors.push_back({{d.u, d.v}, d.diameter_px});
+  if (scene_.device) {
+    const MotionSample m = scene_.motion.at(static_cast<double>(frame));
+    for (const Led& light : scene_.device_lights) {
+      const LedImage li = image_led(scene_, *scene_.device, light, m);
+      if (li.truth.visible) t.distractors.push_back({li.truth.uv, li.truth.diameter_px});
+    }
+    if (scene_.desk)
+      for (std::size_t i = 0; i < scene_.device->leds.size(); ++i) {
+        if (!t.leds[i].on) continue;
+        if (const auto r = desk_reflection(scene_, *scene_.device, scene_.device->leds[i], m))
+          if (scene_.camera.in_frame({r->u, r->v}))
+            t.distractors.push_back({{r->u, r->v}, r->diameter_px});
+      }
+  }
   return t;
+}
+
+void SyntheticCamera::add_device(detail::SignalImage& signal, const MotionSample& m,
+                                 double weight) const {
+  const LedDevice& device = *scene_.device;
+  const double psf = scene_.sensor.psf_sigma_px;
+  const double desk_psf =
+      scene_.desk ? std::sqrt(psf * psf + scene_.desk->blur_px * scene_.desk->blur_px) : psf;
+  for (std::size_t k = 0; k < device.leds.size() + scene_.device_lights.size(); ++k) {
+    const bool is_led = k < device.leds.size();
+    const Led& led = is_led ? device.leds[k] : scene_.device_lights[k - device.leds.size()];
+    LedImage li = image_led(scene_, device, led, m);
+    if (!is_led) li.truth.on = led.on;
+    if (!li.truth.on || !li.truth.facing || !li.truth.in_front) continue;
+    // Each light's halo grain: fixed by the seed and its place on the device.
+    li.spot.halo_grain_seed = detail::derive_seed(scene_.seed, 0x4861000ULL + k);
+    signal.add_spot(li.spot, psf, weight);
+    if (scene_.desk)
+      if (const auto r = desk_reflection(scene_, device, led, m))
+        signal.add_spot(*r, desk_psf, weight);
+  }
 }
 
 SyntheticFrame SyntheticCamera::render(std::int64_t frame) const {
@@ -183,15 +310,12 @@ SyntheticFrame SyntheticCamera::render(std::int64_t frame) const {
           n == 1 ? static_cast<double>(frame)
                  : static_cast<double>(frame) + scene_.exposure_fraction * ((s + 0.5) / n - 0.5);
       const MotionSample m = scene_.motion.at(t);
-      for (const Led& led : scene_.device->leds) {
-        const LedImage li = image_led(scene_, *scene_.device, led, m);
-        if (li.truth.on && li.truth.facing && li.truth.in_front)
-          signal.add_spot(li.spot, sensor.psf_sigma_px, scale / n);
-      }
+      add_device(signal, m, scale / n);
     }
   }
 
   for (const Spot& d : scene_.distractors) signal.add_spot(d, sensor.psf_sigma_px, scale);
+  for (const HotPixel& h : hot_) signal.signal().at<float>(h.y, h.x) += h.excess_dn;
 
   detail::apply_sensor(signal.signal(), sensor,
                        detail::derive_seed(scene_.seed, static_cast<std::uint64_t>(frame)),

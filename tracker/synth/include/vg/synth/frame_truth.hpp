@@ -7,7 +7,8 @@
 //  "screen":{"corners_px":[[u,v]x4],"size":[W,H]},
 //  "cursor":{"visible":true,"screen_px":[x,y],"camera_px":[u,v]},  (positions only while the
 //           laser is on)
-//  "distractors":[{"uv":[u,v],"diameter_px":d}]}
+//  "distractors":[{"uv":[u,v],"diameter_px":d}]}  (every light that is not an LED: scene
+//           distractors, device lights, desk reflections)
 // Absent parts (no device, no screen) are omitted. See docs/synth.md.
 #include <array>
 #include <cstdint>

@@ -22,6 +22,12 @@ struct Spot {
   // the disc's flux. 0 disables it.
   double halo_fraction{0.0};
   double halo_sigma_px{0.0};  // 0: 1.5 x the disc radius + 1 px
+  // Grain of the halo: scattering by dust, lens surface roughness and the LED's diffuser breaks
+  // a real halo into pixel-sized speckles. Each halo pixel is multiplied by max(0, 1 + grain x
+  // n), n an approximately standard normal value fixed by halo_grain_seed and the pixel's
+  // offset from the spot's nearest pixel (the texture moves with the spot). 0: a smooth halo.
+  double halo_grain{0.0};
+  std::uint64_t halo_grain_seed{0};
 };
 
 // Ground truth of one rendered spot.

@@ -12,6 +12,7 @@
 #include <opencv2/core/mat.hpp>
 
 #include "vg/camera/camera_model.hpp"
+#include "vg/synth/camera_effects.hpp"
 #include "vg/synth/frame_truth.hpp"
 #include "vg/synth/led_device.hpp"
 #include "vg/synth/motion.hpp"
@@ -20,6 +21,10 @@
 #include "vg/synth/spot.hpp"
 
 namespace vg::synth {
+
+namespace detail {
+class SignalImage;
+}
 
 struct Scene {
   std::string name{"custom"};
@@ -34,8 +39,18 @@ struct Scene {
   // viewer's calibration image, docs/design.md 4).
   std::int64_t screen_white_frames{0};
   std::vector<Spot> distractors;  // extra lights, image coordinates
-  // LED halo: fraction of each LED's flux in a wide gaussian around it (glare).
+  // Extra lights fixed to the device, in its frame (a status LED on its case, a ring on the
+  // hand that holds it catching a lamp): drawn as LEDs are, never identified as one; their
+  // image positions are the truth's distractors.
+  std::vector<Led> device_lights;
+  // LED halo: fraction of each LED's flux in a wide gaussian around it (glare), its sigma (0:
+  // 1.5 x the LED's image radius + 1 px) and its grain (Spot::halo_grain; 0: smooth). Each
+  // LED's grain is fixed by the scene's seed and the LED's place on the device.
   double led_halo_fraction{0.02};
+  double led_halo_sigma_px{0.0};
+  double led_halo_grain{0.0};
+  HotPixels hot_pixels;
+  std::optional<DeskReflection> desk;
   double fps{60.0};
   // Motion blur: the exposure lasts exposure_fraction of the frame period and is integrated
   // over motion_blur_samples sub-frame poses (1: no motion blur).
@@ -64,8 +79,20 @@ class SyntheticCamera {
 
   const Scene& scene() const { return scene_; }
 
+  struct HotPixel {
+    int x{0}, y{0};
+    float excess_dn{0};
+  };
+  // The sensor's hot pixels (fixed by the scene's seed), in raster order.
+  const std::vector<HotPixel>& hot_pixels() const { return hot_; }
+
  private:
+  // The device's LEDs (those lit), its extra lights and their desk reflections, at one
+  // (sub-frame) pose, each scaled by weight.
+  void add_device(detail::SignalImage& signal, const MotionSample& m, double weight) const;
+
   Scene scene_;
+  std::vector<HotPixel> hot_;
 };
 
 // Named scenes, the ones `synthetic:NAME` serves: mouse6d-static, mouse6d-grid,
