@@ -18,6 +18,7 @@ add_library(vgTrackerStyle SHARED
   src/vgAttach.cpp
   src/vgHeadTracker.cpp
   src/vgInteractorStyleTracker.cpp
+  src/vgInteractorStyleTrackerAttach.cpp
   src/vgLaserSelector.cpp
   src/vgManipulator.cpp
   src/vgMeshCheck.cpp

@@ -18,3 +18,20 @@ vg_add_gtest(vg_vtk_mesh_test
 if(TARGET vg_vtk_mesh_test)
   vtk_module_autoinit(TARGETS vg_vtk_mesh_test MODULES ${VTK_LIBRARIES})
 endif()
+
+# The new user's application (trackball style, a box widget, shared properties, actors with a
+# Position, actors added later) with the tracker attached beside its style, and VTK's own 3-D
+# widgets under the 6-DOF mouse; fed through the in-process input source, and one run over
+# loopback DDS (Xvfb).
+set(_vg_plugin_vtk_libraries ${VTK_LIBRARIES})
+find_package(VTK 9.1 REQUIRED COMPONENTS InteractionWidgets)
+vg_add_gtest(vg_vtk_attach_test
+  SOURCES attach_test.cpp
+  LIBS vgTrackerStyleInternal vg_scene VTK::InteractionWidgets
+  LABELS vtk
+  XVFB
+  TIMEOUT 60)
+if(TARGET vg_vtk_attach_test)
+  vtk_module_autoinit(TARGETS vg_vtk_attach_test
+    MODULES ${_vg_plugin_vtk_libraries} VTK::InteractionWidgets)
+endif()

@@ -184,7 +184,7 @@ TEST(Manipulation, GrabMoveRelease) {
   // The poses went through the interactor as VTK 3-D events.
   EXPECT_EQ(seen, 3);
   EXPECT_EQ(rig.style->GetMove3DEventCount(), 3u);
-  EXPECT_EQ(rig.style->GetButton3DEventCount(), 2u);
+  EXPECT_EQ(rig.style->GetSelect3DEventCount(), 2u);
 }
 
 TEST(Manipulation, PressFarFromEverythingGrabsNothing) {

@@ -9,7 +9,6 @@
 #include <vtkRenderer.h>
 
 #include "vg/vtk/vgInteractorStyleTracker.h"
-#include "vg/vtk/vgSceneView.h"
 
 namespace {
 int DomainFromEnvironment() {
@@ -29,14 +28,23 @@ int DomainFromEnvironment() {
 vgInteractorStyleTracker* vgAttachTrackerStyle(vtkRenderWindowInteractor* interactor,
                                                vtkRenderer* renderer, const char* interactionJson,
                                                int domain, int timerIntervalMs) {
-  if (!interactor || !renderer) return nullptr;
-  vtkNew<vgSceneView> view;
-  view->Adopt(renderer);
+  if (!interactor || !renderer) {
+    vtkOutputWindowDisplayErrorText(
+        "vgAttachTrackerStyle: the interactor and the renderer "
+        "must not be null");
+    return nullptr;
+  }
+  // Everything that can fail comes before the application is touched.
   vtkNew<vgInteractorStyleTracker> style;
   if (interactionJson && !style->LoadInteractionFile(interactionJson)) return nullptr;
-  style->SetSceneView(view);
-  interactor->SetInteractorStyle(style);
   if (!style->StartListening(domain >= 0 ? domain : DomainFromEnvironment())) return nullptr;
-  style->StartInputTimer(timerIntervalMs);
-  return style;
+  if (!style->AttachTo(interactor, renderer, timerIntervalMs)) {
+    style->StopListening();
+    return nullptr;
+  }
+  return style;  // the interactor's observer holds it now
+}
+
+void vgDetachTrackerStyle(vgInteractorStyleTracker* style) {
+  if (style) style->Detach();
 }

@@ -37,6 +37,10 @@ void vgHeadTracker::Update(const std::array<double, 3>& positionCam) {
   auto eye = vg::vtk::PointToWorld(this->TrackerToWorld, positionCam);
   const auto corners = this->GetScreenCorners();
   vtkCamera* camera = this->Renderer->GetActiveCamera();
+  if (!this->Saved) {
+    this->Saved = vtkSmartPointer<vtkCamera>::New();
+    this->Saved->DeepCopy(camera);
+  }
   camera->SetUseOffAxisProjection(true);
   camera->SetScreenBottomLeft(corners[0][0], corners[0][1], corners[0][2]);
   camera->SetScreenBottomRight(corners[1][0], corners[1][1], corners[1][2]);
@@ -49,6 +53,13 @@ void vgHeadTracker::Update(const std::array<double, 3>& positionCam) {
   camera->SetViewUp(0, 1, 0);
   camera->SetEyeSeparation(0);
   camera->SetEyePosition(eye.data());
+  this->Renderer->ResetCameraClippingRange();
+}
+
+void vgHeadTracker::RestoreCamera() {
+  if (!this->Saved || !this->Renderer) return;
+  this->Renderer->GetActiveCamera()->DeepCopy(this->Saved);
+  this->Saved = nullptr;
   this->Renderer->ResetCameraClippingRange();
 }
 

@@ -11,7 +11,9 @@
 #include <vtkMath.h>
 #include <vtkMatrix4x4.h>
 #include <vtkObjectFactory.h>
+#include <vtkRenderWindow.h>
 #include <vtkRenderWindowInteractor.h>
+#include <vtkRenderWindowInteractor3D.h>
 #include <vtkRenderer.h>
 #include <vtkTransform.h>
 
@@ -27,60 +29,20 @@
 #include "vg/vtk/vgStatusOverlay.h"
 #include "vg/vtk/vgTrackerInputSource.h"
 #include "vg/vtk/vgTrackerMath.h"
+#include "vgInteractorStyleTrackerInternals.h"
 
 vtkStandardNewMacro(vgInteractorStyleTracker)
 
 static_assert(std::is_same_v<vg::input::DeviceHealth::Clock, vgInteractorStyleTracker::Clock>);
 
-namespace {
-constexpr const char* kRoles[] = {"manipulate", "navigate", "laser", "head"};
-}
-
-struct vgInteractorStyleTracker::Internals {
-  vtkSmartPointer<vgSceneView> view;
-  vtkNew<vgTrackerInputSource> source;
-  vtkNew<vgManipulator> manipulator;
-  vtkNew<vgNavigator> navigator;
-  vtkNew<vgLaserSelector> laser;
-  vtkNew<vgHeadTracker> head;
-  vtkNew<vgStatusOverlay> overlay;
-  std::map<std::string, vg::input::DeviceHealth> health;  // by role
-  std::map<std::string, bool> wasLost;                    // by role
-  // By device, only of the devices that play a role: a peer inventing device ids cannot grow it.
-  std::map<std::string, std::string> statusMessages;
-  bool added{false};
-
-  const std::string& device(const vg::scene::Interaction& in, const std::string& role) const {
-    if (role == "manipulate") return in.roles.manipulate;
-    if (role == "navigate") return in.roles.navigate;
-    if (role == "laser") return in.roles.laser;
-    return in.roles.head;
-  }
-
-  // One received sample, handed to the controllers of the roles its device plays. The samples
-  // come from the input source, which has validated them (a tracking pose has its position
-  // and orientation).
-  void Apply(vgInteractorStyleTracker& style, const vg::record::Sample& sample,
-             Clock::time_point now);
-  void ApplyPose6(vgInteractorStyleTracker& style, const vg::record::Pose6Sample& p6,
-                  Clock::time_point now);
-  void ApplyPose4(const vg::scene::Roles& roles, const vg::record::Pose4Sample& p4,
-                  Clock::time_point now);
-  void ApplyTrigger(vgInteractorStyleTracker& style, const vg::record::TriggerSample& tr);
-  void ApplyCursor(const vg::scene::Roles& roles, const vg::record::CursorSample& c,
-                   Clock::time_point now);
-  void ApplyStatus(const vg::scene::Interaction& interaction, const vg::record::StatusSample& st);
-  // The roles whose devices' tracker has gone are lost.
-  void ApplyGoneTrackers(const vg::scene::Interaction& interaction);
-  // Lost and resumed roles: hold the last state, show it. Returns how many roles changed.
-  int UpdateLostRoles(const vg::scene::Interaction& interaction, Clock::time_point now);
-};
-
 vgInteractorStyleTracker::vgInteractorStyleTracker() : Internal(std::make_unique<Internals>()) {
   this->SetInteraction(vg::scene::Interaction{});
 }
 
-vgInteractorStyleTracker::~vgInteractorStyleTracker() { this->StopListening(); }
+vgInteractorStyleTracker::~vgInteractorStyleTracker() {
+  this->Undo();
+  this->StopListening();
+}
 
 void vgInteractorStyleTracker::SetSceneView(vgSceneView* view) {
   auto& in = *this->Internal;
@@ -98,6 +60,8 @@ void vgInteractorStyleTracker::SetSceneView(vgSceneView* view) {
     in.added = true;
   }
   if (view) {
+    view->Ignore(in.manipulator->GetCursorActor());
+    view->Ignore(in.manipulator->GetRayActor());
     in.head->Configure(view->GetScene().screen, this->Interaction.tracker_to_world);
     in.laser->Configure(this->Interaction.laser, view->GetScene().screen);
   }
@@ -168,42 +132,59 @@ void vgInteractorStyleTracker::OnTimer() {
   if (this->ProcessInput() > 0 && this->Interactor) this->Interactor->Render();
 }
 
-void vgInteractorStyleTracker::OnMove3D(vtkEventData* data) {
-  vtkEventDataDevice3D* ed = data ? data->GetAsEventDataDevice3D() : nullptr;
-  if (!ed) return;
-  ++this->Move3DEvents;
-  // Rebuild the hand's rigid world pose from the event's position and WXYZ orientation.
+void vgInteractorStyleTracker::OnMove3D(vtkEventData* data) { this->ProcessMove3D(data); }
+
+void vgInteractorStyleTracker::OnSelect3D(vtkEventData* data) { this->ProcessSelect3D(data); }
+
+namespace {
+// The rigid world pose of a 3-D event: its position and WXYZ (degrees, axis) orientation.
+void PoseOfEvent(vtkEventDataDevice3D* ed, vtkMatrix4x4* out) {
   const double* p = ed->GetWorldPosition();
   const double* wxyz = ed->GetWorldOrientation();
   vtkNew<vtkTransform> t;
   t->Translate(p);
   t->RotateWXYZ(wxyz[0], wxyz[1], wxyz[2], wxyz[3]);
-  this->Internal->manipulator->SetHandPose(t->GetMatrix());
+  out->DeepCopy(t->GetMatrix());
+}
+}  // namespace
+
+bool vgInteractorStyleTracker::ProcessMove3D(vtkEventData* data) {
+  vtkEventDataDevice3D* ed = data ? data->GetAsEventDataDevice3D() : nullptr;
+  if (!ed || ed->GetDevice() != this->EventDevice) return false;
+  ++this->Move3DEvents;
+  vtkNew<vtkMatrix4x4> hand;
+  PoseOfEvent(ed, hand);
+  if (!this->Internal->manipulator->SetHandPose(hand)) return false;
   if (this->Internal->view) this->Internal->view->SyncLabels();
+  this->InvokeEvent(vtkCommand::InteractionEvent, nullptr);
+  return true;
 }
 
-void vgInteractorStyleTracker::OnButton3D(vtkEventData* data) {
+bool vgInteractorStyleTracker::ProcessSelect3D(vtkEventData* data) {
   vtkEventDataDevice3D* ed = data ? data->GetAsEventDataDevice3D() : nullptr;
-  if (!ed || ed->GetInput() != vtkEventDataDeviceInput::Trigger) return;
-  ++this->Button3DEvents;
+  if (!ed || ed->GetDevice() != this->EventDevice) return false;
+  ++this->Select3DEvents;
+  auto& in = *this->Internal;
   if (ed->GetAction() == vtkEventDataAction::Press) {
-    this->Internal->manipulator->Press();
-  } else if (ed->GetAction() == vtkEventDataAction::Release) {
-    this->Internal->manipulator->Release();
+    this->SyncScene();
+    vtkNew<vtkMatrix4x4> hand;
+    PoseOfEvent(ed, hand);
+    in.manipulator->ShowHand(hand);
+    if (in.manipulator->GetGrabbed() || !in.manipulator->Press()) return false;
+    vtkActor* grabbed = in.manipulator->GetGrabbed();
+    this->InvokeEvent(vtkCommand::PickEvent, grabbed);
+    this->InvokeEvent(vtkCommand::StartInteractionEvent, nullptr);
+    return true;
   }
+  if (ed->GetAction() == vtkEventDataAction::Release && in.manipulator->GetGrabbed()) {
+    in.manipulator->Release();
+    this->InvokeEvent(vtkCommand::EndInteractionEvent, nullptr);
+    return true;
+  }
+  return false;
 }
 
 namespace {
-
-// Sends a 3-D event through the interactor so every observer sees it; falls back to the
-// style itself when there is no interactor (or the event did not reach it).
-template <class Fn>
-void Deliver(vtkRenderWindowInteractor* interactor, unsigned long event, vtkEventDataDevice3D* data,
-             std::uint64_t& received, Fn direct) {
-  const std::uint64_t before = received;
-  if (interactor) interactor->InvokeEvent(event, data);
-  if (received == before) direct(data);
-}
 
 void WorldOrientationWXYZ(vtkMatrix4x4* m, double wxyz[4]) {
   double r[3][3];
@@ -226,14 +207,12 @@ void vgInteractorStyleTracker::SetClock(std::function<Clock::time_point()> clock
 
 namespace {
 
-// The manipulating hand's pose as a Move3D event (world position, pointing direction -Z and
-// WXYZ orientation).
-void FillMove3D(const vg::scene::TrackerToWorld& trackerToWorld, const vg::record::Pose6Sample& p6,
-                vtkEventDataDevice3D* ed) {
-  vtkNew<vtkMatrix4x4> hand;
-  vg::vtk::DeviceToWorld(trackerToWorld, *p6.position_m, *p6.quaternion_wxyz, hand);
-  ed->SetType(vtkCommand::Move3DEvent);
-  ed->SetDevice(vtkEventDataDevice::RightController);
+// A device's world pose as the data of a 3-D event (world position, pointing direction -Z and
+// WXYZ orientation), as VTK's VR interactors fill it.
+void FillDevice3D(unsigned long type, vtkEventDataDevice device, vtkMatrix4x4* hand,
+                  vtkEventDataDevice3D* ed) {
+  ed->SetType(static_cast<int>(type));
+  ed->SetDevice(device);
   const double pos[3] = {hand->GetElement(0, 3), hand->GetElement(1, 3), hand->GetElement(2, 3)};
   const double dir[3] = {-hand->GetElement(0, 2), -hand->GetElement(1, 2), -hand->GetElement(2, 2)};
   double wxyz[4];
@@ -254,10 +233,8 @@ void vgInteractorStyleTracker::Internals::ApplyPose6(vgInteractorStyleTracker& s
   if (dev == roles.manipulate) {
     this->health.at("manipulate").on_sample(p6.state, now);
     if (tracking) {
-      vtkNew<vtkEventDataDevice3D> ed;
-      FillMove3D(style.Interaction.tracker_to_world, p6, ed);
-      Deliver(style.Interactor, vtkCommand::Move3DEvent, ed, style.Move3DEvents,
-              [&style](vtkEventDataDevice3D* d) { style.OnMove3D(d); });
+      this->SetHand(style, p6);
+      this->Emit(style, vtkCommand::Move3DEvent, vtkEventDataAction::Unknown);
     } else {
       this->manipulator->Suspend();
     }
@@ -299,16 +276,56 @@ void vgInteractorStyleTracker::Internals::ApplyPose4(const vg::scene::Roles& rol
 void vgInteractorStyleTracker::Internals::ApplyTrigger(vgInteractorStyleTracker& style,
                                                        const vg::record::TriggerSample& tr) {
   const auto& roles = style.Interaction.roles;
-  if (tr.header.device == roles.manipulate) {
-    vtkNew<vtkEventDataDevice3D> ed;
-    ed->SetType(vtkCommand::Button3DEvent);
-    ed->SetDevice(vtkEventDataDevice::RightController);
-    ed->SetInput(vtkEventDataDeviceInput::Trigger);
-    ed->SetAction(tr.pressed ? vtkEventDataAction::Press : vtkEventDataAction::Release);
-    Deliver(style.Interactor, vtkCommand::Button3DEvent, ed, style.Button3DEvents,
-            [&style](vtkEventDataDevice3D* d) { style.OnButton3D(d); });
+  if (tr.header.device == roles.manipulate && this->haveHand) {
+    this->Emit(style, vtkCommand::Select3DEvent,
+               tr.pressed ? vtkEventDataAction::Press : vtkEventDataAction::Release);
   }
   if (tr.header.device == roles.laser) this->laser->OnTrigger(tr.pressed);
+}
+
+// The hand's physical pose [R(q) | p] and its world pose P2W * physical, kept rigid (a scale
+// of P2W applies to the position only).
+void vgInteractorStyleTracker::Internals::SetHand(vgInteractorStyleTracker& style,
+                                                  const vg::record::Pose6Sample& p6) {
+  const auto& q = *p6.quaternion_wxyz;
+  const double quat[4] = {q[0], q[1], q[2], q[3]};
+  double r[3][3];
+  vtkMath::QuaternionToMatrix3x3(quat, r);
+  this->handPhysical->Identity();
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) this->handPhysical->SetElement(i, j, r[i][j]);
+    this->handPhysical->SetElement(i, 3, (*p6.position_m)[i]);
+  }
+  vtkNew<vtkMatrix4x4> p2w;
+  style.GetPhysicalToWorldMatrix(p2w);
+  vtkMatrix4x4::Multiply4x4(p2w, this->handPhysical, this->handWorld);
+  double rw[3][3];
+  vg::vtk::RotationOf(this->handWorld, rw);
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) this->handWorld->SetElement(i, j, rw[i][j]);
+  }
+  this->haveHand = true;
+  this->manipulator->ShowHand(this->handWorld);  // the device's own model: always follows
+}
+
+// The device layer: the hand's current pose as a VTK 3-D event on the interactor, for its
+// observers by priority (widgets, then this style); an observer that uses it aborts it.
+void vgInteractorStyleTracker::Internals::Emit(vgInteractorStyleTracker& style, unsigned long type,
+                                               vtkEventDataAction action) {
+  vtkRenderWindowInteractor* interactor = style.GetEventInteractor();
+  if (!interactor) return;
+  vtkNew<vtkEventDataDevice3D> ed;
+  FillDevice3D(type, style.EventDevice, this->handWorld, ed);
+  if (type == vtkCommand::Select3DEvent) {
+    ed->SetInput(vtkEventDataDeviceInput::Trigger);
+    ed->SetAction(action);
+  }
+  if (auto* i3 = vtkRenderWindowInteractor3D::SafeDownCast(interactor)) {
+    const int pointer = static_cast<int>(style.EventDevice);
+    i3->SetPhysicalEventPose(this->handPhysical, pointer);
+    i3->SetWorldEventPose(this->handWorld, pointer);
+  }
+  interactor->InvokeEvent(type, ed);
 }
 
 void vgInteractorStyleTracker::Internals::ApplyCursor(const vg::scene::Roles& roles,
@@ -337,6 +354,10 @@ void vgInteractorStyleTracker::Internals::Apply(vgInteractorStyleTracker& style,
                                                 const vg::record::Sample& sample,
                                                 Clock::time_point now) {
   const auto& roles = style.Interaction.roles;
+  const std::string& device =
+      std::visit([](const auto& x) -> const std::string& { return x.header.device; }, sample);
+  if (!roles.laser.empty() && device == roles.laser) this->laser->OnDeviceSeen();
+  for (const char* role : kRoles) this->heard |= this->device(style.Interaction, role) == device;
   if (const auto* p6 = std::get_if<vg::record::Pose6Sample>(&sample)) {
     this->ApplyPose6(style, *p6, now);
   } else if (const auto* p4 = std::get_if<vg::record::Pose4Sample>(&sample)) {
@@ -384,17 +405,45 @@ int vgInteractorStyleTracker::Internals::UpdateLostRoles(const vg::scene::Intera
   return changed;
 }
 
+// The laser's drag and clicks as the style's interaction and pick events.
+void vgInteractorStyleTracker::Internals::RaiseLaserEvents(vgInteractorStyleTracker& style,
+                                                           bool wasDragging, int clicksBefore) {
+  if (this->laser->GetClickCount() != clicksBefore) {
+    style.InvokeEvent(vtkCommand::PickEvent, this->view ? this->view->GetSelected() : nullptr);
+  }
+  const bool dragging = this->laser->IsDragging();
+  if (dragging && !wasDragging) style.InvokeEvent(vtkCommand::StartInteractionEvent, nullptr);
+  if (dragging && wasDragging) style.InvokeEvent(vtkCommand::InteractionEvent, nullptr);
+  if (!dragging && wasDragging) style.InvokeEvent(vtkCommand::EndInteractionEvent, nullptr);
+}
+
+void vgInteractorStyleTracker::SyncScene() {
+  auto& in = *this->Internal;
+  if (!in.view || !in.view->Sync()) return;
+  in.laser->RefreshPickList();
+  vtkActor* held = in.manipulator->GetGrabbed();
+  if (held && !in.view->Contains(held)) {
+    in.manipulator->Release();
+    this->InvokeEvent(vtkCommand::EndInteractionEvent, nullptr);
+  }
+}
+
 int vgInteractorStyleTracker::ProcessInput() {
   auto& in = *this->Internal;
   const auto now = this->Now();
+  this->SyncScene();
   int applied = 0;
   for (const auto& sample : in.source->Drain()) {
     ++applied;
+    const bool wasDragging = in.laser->IsDragging();
+    const int clicks = in.laser->GetClickCount();
     in.Apply(*this, sample, now);
+    in.RaiseLaserEvents(*this, wasDragging, clicks);
   }
   in.ApplyGoneTrackers(this->Interaction);
   applied += in.UpdateLostRoles(this->Interaction, now);
   in.overlay->SetText(this->GetStatusText());
+  if (in.attached) in.overlay->SetVisibility(in.heard);
   this->Applied += static_cast<std::uint64_t>(applied);
   return applied;
 }
@@ -461,5 +510,5 @@ void vgInteractorStyleTracker::PrintSelf(ostream& os, vtkIndent indent) {
      << " laser=" << this->Interaction.roles.laser << " head=" << this->Interaction.roles.head
      << "\n";
   os << indent << "Applied: " << this->Applied << " Move3D: " << this->Move3DEvents
-     << " Button3D: " << this->Button3DEvents << "\n";
+     << " Select3D: " << this->Select3DEvents << "\n";
 }

@@ -77,22 +77,49 @@ void vgLaserSelector::Configure(const vg::scene::Laser& laser,
   this->ScreenWidthPx = screen.width_px;
   this->ScreenHeightPx = screen.height_px;
   this->Dwell = std::make_unique<vg::input::DwellDetector>(laser.dwell_s, laser.dwell_radius_px);
-  this->CalibrationImage->SetVisibility(laser.white_calibration && !this->Calibrated);
+  this->UpdateCalibrationImage();
+}
+
+void vgLaserSelector::UpdateCalibrationImage() {
+  const bool wanted = this->BeforeContact || this->DeviceSeen;
+  this->CalibrationImage->SetVisibility(this->Laser.white_calibration && !this->Calibrated &&
+                                        wanted);
+}
+
+void vgLaserSelector::SetCalibrationBeforeContact(bool before) {
+  this->BeforeContact = before;
+  this->UpdateCalibrationImage();
+}
+
+void vgLaserSelector::OnDeviceSeen() {
+  if (this->DeviceSeen) return;
+  this->DeviceSeen = true;
+  this->UpdateCalibrationImage();
 }
 
 void vgLaserSelector::SetSceneView(vgSceneView* view) {
   this->View = view;
+  this->RefreshPickList();
+}
+
+void vgLaserSelector::RefreshPickList() {
   this->Picker->InitializePickList();
-  if (view) {
-    for (vtkActor* a : view->GetPickableActors()) this->Picker->AddPickList(a);
-  }
-  this->Locators->Track(this->Picker, view ? view->GetPickableActors() : std::vector<vtkActor*>{});
+  const auto actors = this->View ? this->View->GetPickableActors() : std::vector<vtkActor*>{};
+  for (vtkActor* a : actors) this->Picker->AddPickList(a);
+  this->Locators->Track(this->Picker, actors);
 }
 
 void vgLaserSelector::AddToRenderer(vtkRenderer* renderer) {
   this->Renderer = renderer;
   renderer->AddActor2D(this->Marker);
   renderer->AddActor2D(this->CalibrationImage);
+}
+
+void vgLaserSelector::RemoveFromRenderer() {
+  if (!this->Renderer) return;
+  this->Renderer->RemoveActor2D(this->Marker);
+  this->Renderer->RemoveActor2D(this->CalibrationImage);
+  this->Renderer = nullptr;
 }
 
 bool vgLaserSelector::IsCalibrationImageShown() const {
@@ -142,9 +169,15 @@ void vgLaserSelector::DragTo(double x, double y) {
   double world[4];
   this->Renderer->GetWorldPoint(world);
   if (world[3] == 0) return;
-  vtkMatrix4x4* pose = target->GetUserMatrix();
-  for (int i = 0; i < 3; ++i) pose->SetElement(i, 3, world[i] / world[3] + this->DragOffset[i]);
-  target->Modified();
+  // The object's centre goes to the point under the cursor plus the offset it had there.
+  const double* centre = target->GetCenter();
+  vtkNew<vtkMatrix4x4> motion;
+  if (!this->View->GetMotion(target, motion)) return;
+  for (int i = 0; i < 3; ++i) {
+    const double to = world[i] / world[3] + this->DragOffset[i];
+    motion->SetElement(i, 3, motion->GetElement(i, 3) + to - centre[i]);
+  }
+  this->View->SetMotion(target, motion);
   this->View->SyncLabels();
 }
 
@@ -192,8 +225,7 @@ bool vgLaserSelector::OnTrigger(bool pressed) {
     this->Renderer->DisplayToWorld();
     double world[4];
     this->Renderer->GetWorldPoint(world);
-    vtkMatrix4x4* pose = target->GetUserMatrix();
-    for (int i = 0; i < 3; ++i) this->DragOffset[i] = pose->GetElement(i, 3) - world[i] / world[3];
+    for (int i = 0; i < 3; ++i) this->DragOffset[i] = centre[i] - world[i] / world[3];
     this->Dragging = true;
   }
   return true;

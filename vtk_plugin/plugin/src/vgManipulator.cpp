@@ -48,13 +48,18 @@ void vgManipulator::AddToRenderer(vtkRenderer* renderer) {
   renderer->AddActor(this->Ray);
 }
 
+void vgManipulator::RemoveFromRenderer(vtkRenderer* renderer) {
+  renderer->RemoveActor(this->Cursor);
+  renderer->RemoveActor(this->Ray);
+}
+
 void vgManipulator::SetLost(bool lost) {
   double colour[3] = {lost ? 0.9 : 1.0, lost ? 0.1 : 1.0, lost ? 0.1 : 1.0};
   this->Cursor->GetProperty()->SetColor(colour);
   this->Ray->GetProperty()->SetColor(colour);
 }
 
-void vgManipulator::SetHandPose(vtkMatrix4x4* world) {
+void vgManipulator::ShowHand(vtkMatrix4x4* world) {
   this->Hand->DeepCopy(world);
   this->HaveHand = true;
   this->Cursor->SetUserMatrix(this->Hand);
@@ -64,25 +69,32 @@ void vgManipulator::SetHandPose(vtkMatrix4x4* world) {
   this->Ray->SetUserMatrix(rayPose);
   this->Cursor->VisibilityOn();
   this->Ray->VisibilityOn();
-  if (!this->Held) return;
+}
+
+bool vgManipulator::SetHandPose(vtkMatrix4x4* world) {
+  this->ShowHand(world);
+  if (!this->Held || !this->View) return false;
   if (this->NeedAnchor) {
     this->Anchor();
-    return;
+    return false;
   }
-  // Rigid follow: M_obj = M_hand * inv(M_hand_at_grab) * M_obj_at_grab.
+  // Rigid follow: M_obj = M_hand * inv(M_hand_at_grab) * M_obj_at_grab, as a motion composed
+  // on top of the object's own transform (M_obj = motion * M_own).
   vtkNew<vtkMatrix4x4> inverse;
   vtkMatrix4x4::Invert(this->HandAtGrab, inverse);
   vtkNew<vtkMatrix4x4> delta;
   vtkMatrix4x4::Multiply4x4(this->Hand, inverse, delta);
-  vtkNew<vtkMatrix4x4> pose;
-  vtkMatrix4x4::Multiply4x4(delta, this->ObjectAtGrab, pose);
-  this->Held->GetUserMatrix()->DeepCopy(pose);
-  this->Held->Modified();
+  vtkNew<vtkMatrix4x4> motion;
+  vtkMatrix4x4::Multiply4x4(delta, this->MotionAtGrab, motion);
+  this->View->SetMotion(this->Held, motion);
+  return true;
 }
 
 void vgManipulator::Anchor() {
   this->HandAtGrab->DeepCopy(this->Hand);
-  this->ObjectAtGrab->DeepCopy(this->Held->GetUserMatrix());
+  if (!this->View || !this->View->GetMotion(this->Held, this->MotionAtGrab)) {
+    this->MotionAtGrab->Identity();
+  }
   this->NeedAnchor = false;
 }
 

@@ -1,5 +1,6 @@
 #include "vg/vtk/vgSceneView.h"
 
+#include <algorithm>
 #include <map>
 
 #include <vtkActor.h>
@@ -11,16 +12,19 @@
 #include <vtkCylinderSource.h>
 #include <vtkLight.h>
 #include <vtkMatrix4x4.h>
+#include <vtkMatrixToLinearTransform.h>
 #include <vtkNew.h>
 #include <vtkObjectFactory.h>
 #include <vtkPlaneSource.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
+#include <vtkPropCollection.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
 #include <vtkSphereSource.h>
 #include <vtkTextProperty.h>
+#include <vtkTransform.h>
 
 #include "vg/vtk/vgTrackerMath.h"
 #include "vgMeshReader.h"
@@ -32,10 +36,17 @@ namespace {
 struct Entry {
   std::string name;
   vtkSmartPointer<vtkActor> actor;
-  vg::scene::Rgb color;
   bool pickable{true};
   vtkSmartPointer<vtkBillboardTextActor3D> label;
   double label_offset[3]{0, 0, 0};
+  // While tinted: the actor shows `own`, a copy of its property `app` (given back after).
+  vtkSmartPointer<vtkProperty> own;
+  vtkSmartPointer<vtkProperty> app;
+  // Once moved: the actor's UserTransform is `composed` = motion * (its own transform).
+  vtkSmartPointer<vtkTransform> motion;
+  vtkSmartPointer<vtkTransform> composed;
+  vtkSmartPointer<vtkLinearTransform> appTransform;
+  vtkSmartPointer<vtkMatrix4x4> appMatrix;
 };
 
 vtkSmartPointer<vtkPolyData> Geometry(const vg::scene::Object& o) {
@@ -98,10 +109,25 @@ struct vgSceneView::Internals {
   vtkSmartPointer<vtkRenderer> renderer;
   std::vector<Entry> entries;
   std::map<vtkProp*, std::size_t> index;
+  std::vector<vtkProp*> ignored;
+  bool adopted{false};
+  vtkMTimeType propsSeen{0};
+  int adoptedCount{0};
 
+  Entry* find(vtkProp* p) {
+    const auto it = index.find(p);
+    return it == index.end() ? nullptr : &entries[it->second];
+  }
   const Entry* find(vtkProp* p) const {
     const auto it = index.find(p);
     return it == index.end() ? nullptr : &entries[it->second];
+  }
+  void reindex() {
+    index.clear();
+    for (std::size_t i = 0; i < entries.size(); ++i) index[entries[i].actor] = i;
+  }
+  bool isIgnored(vtkProp* p) const {
+    return std::find(ignored.begin(), ignored.end(), p) != ignored.end();
   }
 };
 
@@ -114,7 +140,6 @@ namespace {
 Entry EntryOf(const vg::scene::Object& o) {
   Entry e;
   e.name = o.name;
-  e.color = o.color;
   e.pickable = o.pickable;
   vtkNew<vtkPolyDataMapper> mapper;
   mapper->SetInputData(Geometry(o));
@@ -195,31 +220,71 @@ void vgSceneView::Build(const vg::scene::Scene& scene, vtkRenderer* renderer) {
 }
 
 void vgSceneView::Adopt(vtkRenderer* renderer) {
+  this->Restore();
   this->Internal->renderer = renderer;
   this->Internal->entries.clear();
   this->Internal->index.clear();
+  this->Internal->adopted = true;
+  this->Internal->adoptedCount = 0;
   this->Scene = vg::scene::Scene{};
   this->Scene.name = "application scene";
-  vtkActorCollection* actors = renderer->GetActors();
-  actors->InitTraversal();
-  int n = 0;
-  while (vtkActor* actor = actors->GetNextActor()) {
-    Entry e;
-    e.name = "actor-" + std::to_string(n++);
-    e.actor = actor;
-    actor->GetProperty()->GetColor(e.color.data());
-    e.pickable = actor->GetPickable() != 0;
-    // The rigid follow composes on the UserMatrix: fold the actor's own pose into it.
-    vtkNew<vtkMatrix4x4> pose;
-    pose->DeepCopy(actor->GetMatrix());
-    actor->SetPosition(0, 0, 0);
-    actor->SetOrientation(0, 0, 0);
-    actor->SetScale(1, 1, 1);
-    actor->SetOrigin(0, 0, 0);
-    actor->SetUserMatrix(pose);
-    this->Internal->index[actor] = this->Internal->entries.size();
-    this->Internal->entries.push_back(std::move(e));
+  this->AdoptNew();
+  this->Internal->propsSeen = renderer ? renderer->GetViewProps()->GetMTime() : 0;
+}
+
+void vgSceneView::Ignore(vtkProp* prop) {
+  if (!prop || this->Internal->isIgnored(prop)) return;
+  this->Internal->ignored.push_back(prop);
+  for (std::size_t i = 0; i < this->Internal->entries.size(); ++i) {
+    if (this->Internal->entries[i].actor.Get() != prop) continue;
+    this->Internal->entries.erase(this->Internal->entries.begin() + static_cast<long>(i));
+    this->Internal->reindex();
+    break;
   }
+}
+
+// The view props of the renderer that are actors of the application and not objects yet.
+void vgSceneView::AdoptNew() {
+  auto& in = *this->Internal;
+  if (!in.renderer) return;
+  vtkPropCollection* props = in.renderer->GetViewProps();
+  vtkCollectionSimpleIterator it;
+  props->InitTraversal(it);
+  while (vtkProp* prop = props->GetNextProp(it)) {
+    vtkActor* actor = vtkActor::SafeDownCast(prop);
+    if (!actor || in.isIgnored(actor) || in.find(actor)) continue;
+    Entry e;
+    e.name = "actor-" + std::to_string(in.adoptedCount++);
+    e.actor = actor;
+    in.index[actor] = in.entries.size();
+    in.entries.push_back(std::move(e));
+  }
+}
+
+bool vgSceneView::Sync() {
+  auto& in = *this->Internal;
+  if (!in.adopted || !in.renderer) return false;
+  vtkPropCollection* props = in.renderer->GetViewProps();
+  if (props->GetMTime() == in.propsSeen) return false;
+  in.propsSeen = props->GetMTime();
+  const std::size_t before = in.entries.size();
+  std::vector<Entry> kept;
+  for (auto& e : in.entries) {
+    if (props->IsItemPresent(e.actor)) {
+      kept.push_back(std::move(e));
+      continue;
+    }
+    for (vtkActor** slot : {&this->Hovered, &this->Selected, &this->Grabbed}) {
+      if (*slot == e.actor) *slot = nullptr;
+    }
+    if (e.own && e.actor->GetProperty() == e.own) e.actor->SetProperty(e.app);
+  }
+  const bool removed = kept.size() != before;
+  in.entries = std::move(kept);
+  in.reindex();
+  const std::size_t known = in.entries.size();
+  this->AdoptNew();
+  return removed || in.entries.size() != known;
 }
 
 void vgSceneView::ResetCamera() {
@@ -253,15 +318,48 @@ std::string vgSceneView::NameOf(vtkProp* prop) const {
 
 bool vgSceneView::IsPickable(vtkProp* prop) const {
   const Entry* e = this->Internal->find(prop);
-  return e && e->pickable;
+  return e && e->pickable && e->actor->GetPickable();
 }
+
+bool vgSceneView::Contains(vtkProp* prop) const { return this->Internal->find(prop) != nullptr; }
 
 std::vector<vtkActor*> vgSceneView::GetPickableActors() const {
   std::vector<vtkActor*> out;
   for (const auto& e : this->Internal->entries) {
-    if (e.pickable) out.push_back(e.actor);
+    if (e.pickable && e.actor->GetPickable()) out.push_back(e.actor);
   }
   return out;
+}
+
+bool vgSceneView::GetMotion(vtkActor* actor, vtkMatrix4x4* motion) const {
+  const Entry* e = this->Internal->find(actor);
+  if (!e) return false;
+  if (e->composed && actor->GetUserTransform() == e->composed.Get()) {
+    motion->DeepCopy(e->motion->GetMatrix());
+  } else {
+    motion->Identity();
+  }
+  return true;
+}
+
+void vgSceneView::SetMotion(vtkActor* actor, vtkMatrix4x4* motion) {
+  Entry* e = this->Internal->find(actor);
+  if (!e) return;
+  if (!e->composed || actor->GetUserTransform() != e->composed.Get()) {
+    // The actor's own transform (or UserMatrix, through VTK's wrapper) stays live inside.
+    e->appTransform = actor->GetUserTransform();
+    auto* wrapper = vtkMatrixToLinearTransform::SafeDownCast(actor->GetUserTransform());
+    e->appMatrix =
+        wrapper && wrapper->GetInput() == actor->GetUserMatrix() ? actor->GetUserMatrix() : nullptr;
+    e->motion = vtkSmartPointer<vtkTransform>::New();
+    e->composed = vtkSmartPointer<vtkTransform>::New();
+    e->composed->PostMultiply();
+    if (e->appTransform) e->composed->Concatenate(e->appTransform);
+    e->composed->Concatenate(e->motion);
+    actor->SetUserTransform(e->composed);
+  }
+  e->motion->SetMatrix(motion);
+  actor->Modified();
 }
 
 std::vector<std::string> vgSceneView::GetObjectNames() const {
@@ -270,22 +368,58 @@ std::vector<std::string> vgSceneView::GetObjectNames() const {
   return out;
 }
 
+namespace {
+// The actor shows its own property again (unless the application replaced it meanwhile).
+void Untint(Entry& e) {
+  if (e.own && e.actor->GetProperty() == e.own.Get()) e.actor->SetProperty(e.app);
+  e.own = nullptr;
+  e.app = nullptr;
+}
+}  // namespace
+
 void vgSceneView::Tint(vtkActor* actor) {
-  const Entry* e = this->Internal->find(actor);
+  Entry* e = this->Internal->find(actor);
   if (!e) return;
-  vtkProperty* p = actor->GetProperty();
-  auto c = e->color;
-  if (actor == this->Hovered || actor == this->Grabbed) {
+  const bool lighter = actor == this->Hovered || actor == this->Grabbed;
+  const bool selected = actor == this->Selected;
+  if (!lighter && !selected) {
+    Untint(*e);
+    return;
+  }
+  // A copy: other actors sharing the property keep their look.
+  if (!e->own || actor->GetProperty() != e->own.Get()) {
+    e->app = actor->GetProperty();
+    e->own = vtkSmartPointer<vtkProperty>::New();
+    actor->SetProperty(e->own);
+  }
+  e->own->DeepCopy(e->app);
+  double c[3];
+  e->app->GetColor(c);
+  if (lighter) {
     for (double& x : c) x = 0.55 * x + 0.45;  // lighter while under the cursor or held
   }
-  p->SetColor(c.data());
-  if (actor == this->Selected) {
-    p->SetAmbient(0.6);
-    p->SetAmbientColor(1.0, 0.9, 0.2);  // a yellow glow marks the selection
-  } else {
-    p->SetAmbient(0.0);
-    p->SetAmbientColor(1, 1, 1);
+  e->own->SetColor(c);
+  if (selected) {
+    e->own->SetAmbient(0.6);
+    e->own->SetAmbientColor(1.0, 0.9, 0.2);  // a yellow glow marks the selection
   }
+}
+
+void vgSceneView::Restore() {
+  for (auto& e : this->Internal->entries) {
+    Untint(e);
+    if (!e.composed || e.actor->GetUserTransform() != e.composed.Get()) continue;
+    if (!e.motion->GetMatrix()->IsIdentity()) continue;
+    if (e.appMatrix) {
+      e.actor->SetUserMatrix(e.appMatrix);
+    } else {
+      e.actor->SetUserTransform(e.appTransform);
+    }
+    e.composed = nullptr;
+  }
+  this->Hovered = nullptr;
+  this->Selected = nullptr;
+  this->Grabbed = nullptr;
 }
 
 namespace {
@@ -314,7 +448,7 @@ void vgSceneView::SyncLabels() {
     if (!e.label) continue;
     double local[4] = {e.label_offset[0], e.label_offset[1], e.label_offset[2], 1.0};
     double world[4];
-    e.actor->GetUserMatrix()->MultiplyPoint(local, world);
+    e.actor->GetMatrix()->MultiplyPoint(local, world);
     e.label->SetPosition(world);
   }
 }

@@ -22,6 +22,10 @@ vgStatusOverlay::~vgStatusOverlay() = default;
 
 void vgStatusOverlay::AddToRenderer(vtkRenderer* renderer) { renderer->AddActor2D(this->Actor); }
 
+void vgStatusOverlay::RemoveFromRenderer(vtkRenderer* renderer) {
+  renderer->RemoveActor2D(this->Actor);
+}
+
 void vgStatusOverlay::SetText(const std::string& text) {
   if (text == this->Text) return;
   this->Text = text;

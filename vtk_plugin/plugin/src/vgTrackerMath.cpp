@@ -90,6 +90,16 @@ void DeviceToWorld(const scene::TrackerToWorld& t2w, const std::array<double, 3>
   }
 }
 
+void PhysicalToWorldMatrix(const scene::TrackerToWorld& t2w, vtkMatrix4x4* out) {
+  double r[3][3];
+  RotationFromEulerXYZ(t2w.rotation_deg, r);
+  out->Identity();
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) out->SetElement(i, j, t2w.scale * r[i][j]);
+    out->SetElement(i, 3, t2w.translation_m[i]);
+  }
+}
+
 Vec3 TranslationOf(const vtkMatrix4x4* m) {
   return {m->GetElement(0, 3), m->GetElement(1, 3), m->GetElement(2, 3)};
 }

@@ -9,6 +9,7 @@
 
 #include "vg/scene/scene.hpp"
 
+class vtkCamera;
 class vtkRenderer;
 
 class vgHeadTracker : public vtkObject {
@@ -23,6 +24,8 @@ class vgHeadTracker : public vtkObject {
   // A tracked head position (camera frame): the eye moves, the screen stays. The viewpoint
   // is then vtkCamera::GetEyePosition (see ViewpointOf).
   void Update(const std::array<double, 3>& positionCam);
+  // The camera as it was before the first Update changed it (nothing when Update never ran).
+  void RestoreCamera();
   // The screen corners in the world: bottom-left, bottom-right, top-right.
   std::array<std::array<double, 3>, 3> GetScreenCorners() const;
   // Where the scene is seen from: the eye under off-axis projection, else the camera position.
@@ -38,4 +41,5 @@ class vgHeadTracker : public vtkObject {
   vg::scene::WorkbenchScreen Screen;
   vg::scene::TrackerToWorld TrackerToWorld;
   vtkSmartPointer<vtkRenderer> Renderer;
+  vtkSmartPointer<vtkCamera> Saved;
 };

@@ -3,7 +3,8 @@
 // display coordinates of the window that shows the screen; the object under it (picked at
 // display coordinates) is hovered; a trigger edge or a dwell selects it; holding the trigger
 // drags the selection in the view plane. Until a screen calibration arrives a white image
-// covers the view, so the tracker can find the screen's corners.
+// covers the view, so the tracker can find the screen's corners: from the start, or (in an
+// application the plugin is attached to) only once the laser device has been heard from.
 #include <array>
 #include <cstdint>
 #include <memory>
@@ -34,11 +35,18 @@ class vgLaserSelector : public vtkObject {
   void Configure(const vg::scene::Laser& laser, const vg::scene::WorkbenchScreen& screen);
   void SetSceneView(vgSceneView* view);
   void AddToRenderer(vtkRenderer* renderer);  // calibration image and cursor marker
+  void RemoveFromRenderer();
+  // Re-reads the scene view's pickable actors (after vgSceneView::Sync changed them).
+  void RefreshPickList();
 
   // A cursor sample (screen pixels, top-left origin). Returns true when the scene changed.
   bool OnCursor(bool visible, double xPx, double yPx, std::int64_t stampNs);
   bool OnTrigger(bool pressed);
   void OnScreenCalibration(int widthPx, int heightPx);
+  // true (default): the calibration image shows from the start; false: only once OnDeviceSeen
+  // was called (a sample of the laser device arrived) and no calibration yet.
+  void SetCalibrationBeforeContact(bool before);
+  void OnDeviceSeen();
   bool IsCalibrated() const { return this->Calibrated; }
   bool IsCalibrationImageShown() const;
 
@@ -60,6 +68,7 @@ class vgLaserSelector : public vtkObject {
   void operator=(const vgLaserSelector&) = delete;
   void Click();
   void DragTo(double displayX, double displayY);
+  void UpdateCalibrationImage();
 
   vg::scene::Laser Laser;
   int ScreenWidthPx{1024};
@@ -73,6 +82,8 @@ class vgLaserSelector : public vtkObject {
   std::unique_ptr<vg::input::DwellDetector> Dwell;
   std::optional<std::array<double, 2>> Display;  // last cursor, display coordinates
   bool Calibrated{false};
+  bool BeforeContact{true};
+  bool DeviceSeen{false};
   bool Pressed{false};
   bool Dragging{false};
   double DragDepth{0};  // display z of the dragged object

@@ -1,7 +1,8 @@
 #pragma once
 // Manipulation with the 6-DOF mouse: a 3-D cursor and ray follow the hand (world pose); a
 // trigger press near a pickable object grabs it, the object then follows the hand rigidly,
-// and the release drops it where it is.
+// and the release drops it where it is. The object's motion is the scene view's (composed on
+// top of the actor's own transform, vgSceneView::SetMotion).
 #include <vtkNew.h>
 #include <vtkObject.h>
 #include <vtkSmartPointer.h>
@@ -20,14 +21,18 @@ class vgManipulator : public vtkObject {
   void SetSceneView(vgSceneView* view);
   // Adds the cursor and ray actors to the renderer (hidden until the first hand pose).
   void AddToRenderer(vtkRenderer* renderer);
+  void RemoveFromRenderer(vtkRenderer* renderer);
 
   vtkSetMacro(GrabRadius, double)  // metres from an object's bounds that still grab it
   vtkGetMacro(GrabRadius, double)
   vtkSetMacro(RayLength, double)
   vtkGetMacro(RayLength, double)
 
-  // The hand's world pose (rigid). Moves the cursor, and the grabbed object with it.
-  void SetHandPose(vtkMatrix4x4* world);
+  // The hand's world pose (rigid): moves the cursor only.
+  void ShowHand(vtkMatrix4x4* world);
+  // The hand's world pose (rigid). Moves the cursor, and the grabbed object with it; returns
+  // true when it moved a grabbed object.
+  bool SetHandPose(vtkMatrix4x4* world);
   bool HasHandPose() const { return this->HaveHand; }
   // Trigger press: grabs the pickable object nearest to the cursor within GrabRadius.
   // Returns true when something was grabbed.
@@ -58,7 +63,7 @@ class vgManipulator : public vtkObject {
   vtkNew<vtkActor> Ray;
   vtkNew<vtkMatrix4x4> Hand;
   vtkNew<vtkMatrix4x4> HandAtGrab;
-  vtkNew<vtkMatrix4x4> ObjectAtGrab;
+  vtkNew<vtkMatrix4x4> MotionAtGrab;
   vtkActor* Held{nullptr};
   bool HaveHand{false};
   bool NeedAnchor{false};

@@ -16,6 +16,7 @@ class vgStatusOverlay : public vtkObject {
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   void AddToRenderer(vtkRenderer* renderer);
+  void RemoveFromRenderer(vtkRenderer* renderer);
   void SetText(const std::string& text);
   const std::string& GetText() const { return this->Text; }
   vtkTextActor* GetActor() const { return this->Actor; }

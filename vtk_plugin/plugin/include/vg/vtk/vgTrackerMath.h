@@ -22,6 +22,8 @@ void PlacementMatrix(const scene::Placement& placement, vtkMatrix4x4* out);
 // the tracker-to-world scale applies to positions only).
 void DeviceToWorld(const scene::TrackerToWorld& t2w, const std::array<double, 3>& position_cam,
                    const std::array<double, 4>& quaternion_wxyz, vtkMatrix4x4* out);
+// The tracker-to-world transform as a matrix [scale * R | t] (the physical-to-world matrix).
+void PhysicalToWorldMatrix(const scene::TrackerToWorld& t2w, vtkMatrix4x4* out);
 Vec3 PointToWorld(const scene::TrackerToWorld& t2w, const Vec3& position_cam);
 Vec3 DirectionToWorld(const scene::TrackerToWorld& t2w, const Vec3& direction_cam);
 
