@@ -26,8 +26,8 @@ endif()
 set(_vg_plugin_vtk_libraries ${VTK_LIBRARIES})
 find_package(VTK 9.1 REQUIRED COMPONENTS InteractionWidgets)
 vg_add_gtest(vg_vtk_attach_test
-  SOURCES attach_test.cpp
-  LIBS vgTrackerStyleInternal vg_scene VTK::InteractionWidgets
+  SOURCES attach_test.cpp widgets_test.cpp dds_attach_test.cpp
+  LIBS vgTrackerStyleInternal vg_scene vg_dds VTK::InteractionWidgets
   LABELS vtk
   XVFB
   TIMEOUT 60)
