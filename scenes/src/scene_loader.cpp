@@ -240,7 +240,7 @@ WorkbenchScreen parse_screen(const JsonValue& v) {
 Interaction parse_interaction(const JsonValue& v) {
   v.require_object();
   v.allow_only({"roles", "tracker_to_world", "navigation", "laser", "lost_after_s",
-                "max_position_m", "cursor_margin_px", "grab_radius_m"});
+                "max_position_m", "cursor_margin_px", "grab_radius_m", "event_device"});
   Interaction in;
   if (v.has("roles")) {
     const JsonValue r = v["roles"];
@@ -297,6 +297,14 @@ Interaction parse_interaction(const JsonValue& v) {
                                   limits::kCursorMarginPx, "the cursor margin (px)");
   in.grab_radius_m =
       ranged_or(v, "grab_radius_m", in.grab_radius_m, limits::kGrabRadiusM, "the grab radius (m)");
+  in.event_device = v.string_or("event_device", in.event_device);
+  if (in.event_device != "RightController" && in.event_device != "LeftController" &&
+      in.event_device != "GenericTracker" && in.event_device != "HeadMountedDisplay") {
+    v["event_device"].fail(
+        "event_device is \"RightController\", \"LeftController\", \"GenericTracker\" or "
+        "\"HeadMountedDisplay\", got \"" +
+        in.event_device + "\"");
+  }
   return in;
 }
 

@@ -143,6 +143,10 @@ TEST(SceneLimits, InteractionNumbersAreRanged) {
       {R"({"max_position_m": 1e6})", "/max_position_m: the position limit (m) is in [0.01, 100]"},
       {R"({"cursor_margin_px": 0.5})", "/cursor_margin_px: the cursor margin (px) is in [1, "},
       {R"({"grab_radius_m": -1})", "/grab_radius_m: the grab radius (m) is in [0, 10], got -1"},
+      {R"({"event_device": "Joystick"})",
+       "/event_device: event_device is \"RightController\", \"LeftController\", "
+       "\"GenericTracker\" or \"HeadMountedDisplay\", got \"Joystick\""},
+      {R"({"event_device": 3})", "/event_device: "},
   };
   for (const auto& [text, expected] : refused) {
     const std::string e = interaction_error(text);
@@ -155,6 +159,11 @@ TEST(SceneLimits, InteractionNumbersAreRanged) {
                               R"( "laser": {"dwell_s": 0, "dwell_radius_px": 12},)"
                               R"( "lost_after_s": 0.01, "grab_radius_m": 0.03})"),
             "");
+  for (const char* device :
+       {"RightController", "LeftController", "GenericTracker", "HeadMountedDisplay"}) {
+    const std::string text = std::string(R"({"event_device": ")") + device + R"("})";
+    EXPECT_EQ(interaction_error(text), "") << device;
+  }
 }
 
 // A fresh directory under the system temp dir, removed at the end of the test.

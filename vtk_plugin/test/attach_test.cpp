@@ -3,6 +3,8 @@
 // Position of its own, the tracker attached beside it and fed through the in-process input
 // source. What the application set up must keep working and stay as it was.
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <map>
 #include <string>
 #include <vector>
@@ -400,6 +402,35 @@ TEST(Attach, EventsCarryTheConfiguredDeviceAndThePhysicalToWorldPose) {
   other->SetType(vtkCommand::Move3DEvent);
   app.interactor->InvokeEvent(vtkCommand::Move3DEvent, other);
   EXPECT_EQ(tracker->GetMove3DEventCount(), 1u);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(Attach, TheEventDeviceComesFromTheInteractionFile) {
+  const auto file = std::filesystem::temp_directory_path() / "vg_attach_event_device.json";
+  std::ofstream(file) << R"({"interaction": {"event_device": "LeftController"}})";
+  App app;
+  app.tracker = vtkSmartPointer<vgInteractorStyleTracker>::New();
+  ASSERT_TRUE(app.tracker->LoadInteractionFile(file.c_str()));
+  std::filesystem::remove(file);
+  EXPECT_EQ(app.tracker->GetEventDevice(), vtkEventDataDevice::LeftController);
+  ASSERT_TRUE(app.tracker->AttachTo(app.interactor, app.renderer));
+  int device = -2;
+  vtkNew<vtkCallbackCommand> watch;
+  watch->SetClientData(&device);
+  watch->SetCallback([](vtkObject*, unsigned long, void* client, void* call) {
+    auto* ed = static_cast<vtkEventData*>(call)->GetAsEventDataDevice3D();
+    *static_cast<int*>(client) = static_cast<int>(ed->GetDevice());
+  });
+  app.interactor->AddObserver(vtkCommand::Move3DEvent, watch, 0.9f);
+  Feeder feed(app.tracker);
+  feed.Hand({0.2, 0.0, 0.0});
+  EXPECT_EQ(device, static_cast<int>(vtkEventDataDevice::LeftController));
+  feed.Trigger(true);  // the style answers its own device's events: a grab
+  EXPECT_EQ(app.tracker->GetManipulator()->GetGrabbed(), app.right.Get());
+  feed.Trigger(false);
 }
 
 }  // namespace

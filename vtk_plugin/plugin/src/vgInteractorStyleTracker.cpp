@@ -70,12 +70,23 @@ void vgInteractorStyleTracker::SetSceneView(vgSceneView* view) {
 
 vgSceneView* vgInteractorStyleTracker::GetSceneView() const { return this->Internal->view; }
 
+namespace {
+// The scene format's names of the VTK devices (checked by the loader).
+vtkEventDataDevice EventDeviceNamed(const std::string& name) {
+  if (name == "LeftController") return vtkEventDataDevice::LeftController;
+  if (name == "GenericTracker") return vtkEventDataDevice::GenericTracker;
+  if (name == "HeadMountedDisplay") return vtkEventDataDevice::HeadMountedDisplay;
+  return vtkEventDataDevice::RightController;
+}
+}  // namespace
+
 void vgInteractorStyleTracker::SetInteraction(const vg::scene::Interaction& interaction) {
   auto& in = *this->Internal;
   this->Interaction = interaction;
   vg::scene::WorkbenchScreen screen;
   if (in.view) screen = in.view->GetScene().screen;
   in.manipulator->SetGrabRadius(interaction.grab_radius_m);
+  this->EventDevice = EventDeviceNamed(interaction.event_device);
   in.navigator->Configure(interaction.navigation, interaction.tracker_to_world);
   in.head->Configure(screen, interaction.tracker_to_world);
   in.laser->Configure(interaction.laser, screen);

@@ -107,6 +107,9 @@ struct Interaction {
   double max_position_m{10.0};    // positions farther than this from the camera are absurd
   double cursor_margin_px{2048};  // cursor samples this far outside the screen are absurd
   double grab_radius_m{0.03};     // a trigger press this close to an object's surface grabs it
+  // The VTK device (vtkEventDataDevice) the manipulating role's 3-D events carry:
+  // "RightController", "LeftController", "GenericTracker" or "HeadMountedDisplay".
+  std::string event_device{"RightController"};
 };
 
 struct Scene {

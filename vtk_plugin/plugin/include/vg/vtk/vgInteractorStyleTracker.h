@@ -86,7 +86,8 @@ class vgInteractorStyleTracker : public vtkInteractorStyle3D {
 
   // The VTK device of the manipulating role's Move3D/Select3D events (default
   // RightController, as VTK's widgets' 3-D bindings and the VR styles expect; GenericTracker,
-  // LeftController, ... for a second device or an application that binds them).
+  // LeftController, ... for a second device or an application that binds them). Also set by
+  // SetInteraction from the interaction's "event_device".
   void SetEventDevice(vtkEventDataDevice device);
   vtkEventDataDevice GetEventDevice() const { return this->EventDevice; }
   // Physical (the tracker's camera frame, metres) -> world. nullptr: the interaction's
