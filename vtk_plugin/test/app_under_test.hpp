@@ -156,11 +156,26 @@ class Feeder {
     s.reproj_px = 0.1;
     return s;
   }
-  void Trigger(bool pressed) {
+  void Trigger(bool pressed, const std::string& device = "mouse6d") {
     vg::record::TriggerSample t;
-    t.header = Header("mouse6d");
+    t.header = Header(device);
     t.pressed = pressed;
     Push(t);
+  }
+  // The laser's cursor at screen pixel (x, y) of the default 1024 x 768 screen.
+  void Cursor(double x, double y) {
+    vg::record::CursorSample c;
+    c.header = Header("laser");
+    c.visible = true;
+    c.screen_px = std::array<double, 2>{x, y};
+    c.normalised = std::array<double, 2>{x / 1024, y / 768};
+    Push(c);
+  }
+  // A 6-DOF pose of `device` at world point `w` (e.g. a tracked head).
+  void PoseOf(const std::string& device, const Vec3& w) {
+    auto s = PoseAt(w);
+    s.header.device = device;
+    Push(s);
   }
   void Status(const std::string& device) {
     vg::record::StatusSample s;

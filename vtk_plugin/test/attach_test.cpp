@@ -434,3 +434,65 @@ TEST(Attach, TheEventDeviceComesFromTheInteractionFile) {
 }
 
 }  // namespace
+
+namespace {
+
+// The screen pixel (1024 x 768 screen on the 400 x 300 window) that shows world point `w`.
+std::array<double, 2> ScreenPixelOf(App& app, const vg::test::Vec3& w) {
+  app.renderer->SetWorldPoint(w[0], w[1], w[2], 1.0);
+  app.renderer->WorldToDisplay();
+  double d[3];
+  app.renderer->GetDisplayPoint(d);
+  return {d[0] / 400 * 1024, (300 - d[1]) / 300 * 768};
+}
+
+TEST(Attach, TheLaserSelectsAndDragsTheApplicationsActorsWithoutRewritingThem) {
+  App app;
+  vgInteractorStyleTracker* tracker = app.Attach();
+  Feeder feed(tracker);
+  feed.Screen("laser");
+  app.window->Render();
+  const std::string sharedBefore = Printed(app.shared);
+  const auto px = ScreenPixelOf(app, {0.2, 0.0, 0.05});  // the right actor's front face
+  feed.Cursor(px[0], px[1]);
+  EXPECT_EQ(tracker->GetSceneView()->GetHovered(), app.right.Get());
+  EXPECT_NE(app.right->GetProperty(), app.shared.Get());  // tinted: its own copy
+  EXPECT_EQ(app.left->GetProperty(), app.shared.Get());
+  feed.Trigger(true, "laser");
+  EXPECT_EQ(tracker->GetSceneView()->GetSelected(), app.right.Get());
+  const auto before = Translation(app.right->GetMatrix());
+  feed.Cursor(px[0], px[1] - 64);  // up the screen
+  feed.Trigger(false, "laser");
+  const auto after = Translation(app.right->GetMatrix());
+  EXPECT_GT(after[1] - before[1], 0.05);  // dragged up in the view plane
+  EXPECT_NEAR(after[0] - before[0], 0.0, 1e-6);
+  EXPECT_DOUBLE_EQ(app.right->GetPosition()[0], 0.2);
+  EXPECT_DOUBLE_EQ(app.right->GetPosition()[1], 0.0);
+  EXPECT_EQ(Printed(app.shared), sharedBefore);
+  app.Detach();
+  EXPECT_EQ(app.right->GetProperty(), app.shared.Get());  // the selection's tint is gone
+}
+
+TEST(Attach, DetachPutsBackTheCameraHeadTrackingChanged) {
+  App app;
+  vgInteractorStyleTracker* tracker = app.Attach();
+  auto in = tracker->GetInteraction();
+  in.roles.head = "head";
+  tracker->SetInteraction(in);
+  vtkCamera* camera = app.renderer->GetActiveCamera();
+  vtkNew<vtkCamera> before;
+  before->DeepCopy(camera);
+  Feeder feed(tracker);
+  feed.PoseOf("head", {0.05, 0.1, 0.9});
+  EXPECT_TRUE(camera->GetUseOffAxisProjection());
+  app.Detach();
+  EXPECT_FALSE(camera->GetUseOffAxisProjection());
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_DOUBLE_EQ(camera->GetPosition()[k], before->GetPosition()[k]);
+    EXPECT_DOUBLE_EQ(camera->GetFocalPoint()[k], before->GetFocalPoint()[k]);
+    EXPECT_DOUBLE_EQ(camera->GetViewUp()[k], before->GetViewUp()[k]);
+  }
+  EXPECT_DOUBLE_EQ(camera->GetEyeSeparation(), before->GetEyeSeparation());
+}
+
+}  // namespace
