@@ -1,16 +1,18 @@
-# vg_calib: OpenCV calibration (Zhang's method) from chessboard or circle-grid views;
+# vg_calib: OpenCV calibration (Zhang's method) from chessboard or circle-grid views, or from
+# views of the 6-DOF LED pattern (self-calibration, pattern_views);
 # vg-calibrate: the calibration command, writing the camera file (vg_camera).
 vg_add_library(vg_calib
   SOURCES
     src/calibration_board.cpp
     src/calibrator.cpp
-  PUBLIC_LIBS vg_core vg_camera opencv_core
-  PRIVATE_LIBS opencv_calib3d opencv_imgproc)
+    src/pattern_views.cpp
+  PUBLIC_LIBS vg_core vg_camera vg_identify opencv_core
+  PRIVATE_LIBS vg_device opencv_calib3d opencv_imgproc)
 
 # vg_capture is defined after this folder; CMake resolves the name at generate time.
 if(TRUE)
-  add_executable(vg-calibrate app/vg_calibrate.cpp)
-  target_link_libraries(vg-calibrate PRIVATE vg_calib vg_capture vg_cli CLI11::CLI11 opencv_imgcodecs
+  add_executable(vg-calibrate app/vg_calibrate.cpp app/from_record.cpp)
+  target_link_libraries(vg-calibrate PRIVATE vg_calib vg_capture vg_cli vg_io vg_graph CLI11::CLI11 opencv_imgcodecs
                                              opencv_imgproc opencv_calib3d)
   vg_set_warnings(vg-calibrate)
 endif()
@@ -23,7 +25,8 @@ if(VG_BUILD_TESTS)
   vg_add_gtest(vg_calib_test
     SOURCES
       test/calibrator_test.cpp
+      test/self_calibration_test.cpp
       test/zhang_data_test.cpp
-    LIBS vg_calib_board_renderer
-    TIMEOUT 60)
+    LIBS vg_calib_board_renderer vg_device vg_synth
+    TIMEOUT 300)  # self-calibration renders 675 frames: 13 s of CPU
 endif()

@@ -1,5 +1,6 @@
-// vg-calibrate: camera intrinsics from images of a chessboard or circle grid, written as the
-// camera file vg-tracker reads (docs/design.md 6). Exit codes: 0 written, 2 bad command line,
+// vg-calibrate: camera intrinsics from images of a chessboard or circle grid, or from frames of
+// the 6-DOF mouse's own LED pattern (--from-record: self-calibration), written as the camera
+// file vg-tracker reads (docs/design.md 6). Exit codes: 0 written, 2 bad command line,
 // 3 unreadable input (image, folder, camera), 4 calibration failed, 5 output not writable.
 #include <algorithm>
 #include <chrono>
@@ -17,6 +18,7 @@
 #pragma GCC diagnostic pop
 #include <opencv2/imgcodecs.hpp>
 
+#include "from_record.hpp"
 #include "vg/calib/calibrator.hpp"
 #include "vg/camera/camera_file.hpp"
 #include "vg/camera/distortion_check.hpp"
@@ -86,6 +88,7 @@ int main(int argc, char** argv) {
   app.footer(R"(Examples:
   vg-calibrate --images shots/ --board chessboard --cols 9 --rows 6 --pitch-mm 25 -o camera.yaml
   vg-calibrate --device /dev/video0 --views 20 --cols 9 --rows 6 --pitch-mm 25 -o camera.yaml
+  vg-calibrate --from-record rec/%06d.png -o camera.yaml    (vg-tracker --record-video rec/)
 The output is OpenCV FileStorage YAML (camera_matrix, distortion_coefficients, image_width,
 image_height); pass it to vg-tracker --camera. Exit codes: 0 ok, 2 usage, 3 input, 4 calibration
 failed, 5 output not writable.)");
@@ -99,9 +102,29 @@ failed, 5 output not writable.)");
   std::string output;
   vg::calib::CalibrationOptions options;
   bool k3 = false;
+  vg::calib_app::FromRecordOptions from_record;
   auto* images_opt = app.add_option("--images", images, "image files or folders of images");
   auto* device_opt = app.add_option("--device", device, "V4L2 camera to take the views from");
+  auto* record_opt = app.add_option(
+      "--from-record", from_record.source,
+      "self-calibration: frames of the 6-DOF mouse moving (a --record-video folder's "
+      "DIR/%06d.png, an image sequence or a video file)");
   images_opt->excludes(device_opt);
+  record_opt->excludes(images_opt)->excludes(device_opt);
+  app.add_option("--device-file", from_record.device_file,
+                 "with --from-record: the 6-DOF LED pattern (default: the design's)")
+      ->needs(record_opt)
+      ->check(CLI::ExistingFile);
+  app.add_option("--fov", from_record.fov_deg,
+                 "with --from-record: the horizontal field of view to start from, degrees")
+      ->needs(record_opt)
+      ->capture_default_str()
+      ->check(CLI::Range(10.0, 150.0));
+  app.add_option("--max-views", from_record.max_views,
+                 "with --from-record: views used in the fit, spread over image and tilt")
+      ->needs(record_opt)
+      ->capture_default_str()
+      ->check(CLI::Range(12, 1000));
   app.add_option("--board", board_name, "chessboard | circles | acircles")
       ->capture_default_str()
       ->check(CLI::IsMember({"chessboard", "circles", "acircles"}));
@@ -122,11 +145,13 @@ failed, 5 output not writable.)");
   app.add_flag("--overwrite", overwrite,
                "replace an existing output (never one of the images or the device)");
   app.add_flag("--k3", k3, "also estimate k3 (wide-angle lenses)");
+  app.add_flag("--k1-only", options.fix_k2, "estimate k1 only (k2 = 0)");
   app.add_flag("--zero-tangent", options.zero_tangential, "assume no tangential distortion");
   app.add_flag("--fix-aspect", options.fix_aspect, "assume square pixels (fx = fy)");
   try {
     app.parse(argc, argv);
-    if (images.empty() && device.empty()) throw CLI::RequiredError("--images or --device");
+    if (images.empty() && device.empty() && from_record.source.empty())
+      throw CLI::RequiredError("--images, --device or --from-record");
     // CLI11's number checks let NaN through.
     if (!(std::isfinite(pitch_mm) && pitch_mm > 0 && pitch_mm <= 10000))
       throw CLI::ValidationError("--pitch-mm", "must be a size in (0, 10000] mm");
@@ -135,6 +160,10 @@ failed, 5 output not writable.)");
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     return code == 0 ? kOk : kUsage;
+  }
+  if (!std::isfinite(from_record.fov_deg)) {
+    std::cerr << "vg-calibrate: --fov must be a number of degrees\n";
+    return kUsage;
   }
   if (const auto problem = output_problem(output, images, device, overwrite)) {
     std::cerr << "vg-calibrate: " << *problem << '\n';
@@ -145,15 +174,31 @@ failed, 5 output not writable.)");
   board.pitch_m = pitch_mm / 1000.0;
 
   vg::calib::Calibrator calibrator(board);
+  std::optional<vg::calib::CalibrationResult> calibrated;
+  std::string target = board.describe();
+  if (!from_record.source.empty()) {
+    from_record.options = options;
+    from_record.options.zero_tangential = true;  // 5-6 points a view: k1 k2 only
+    target = "6-DOF LED pattern (self-calibration from " + from_record.source + ")";
+    try {
+      calibrated = vg::calib_app::calibrate_from_record(from_record);
+    } catch (const vg::calib::CalibrationError& e) {
+      std::cerr << "vg-calibrate: " << e.what() << '\n';
+      return kCalibration;
+    } catch (const std::exception& e) {
+      std::cerr << "vg-calibrate: " << e.what() << '\n';
+      return kInput;
+    }
+  }
   try {
-    if (!images.empty()) {
+    if (!calibrated && !images.empty()) {
       for (const auto& file : expand_inputs(images)) {
         const cv::Mat grey = cv::imread(file, cv::IMREAD_GRAYSCALE);
         if (grey.empty()) throw std::runtime_error("cannot read image " + file);
         const bool found = calibrator.add_view(grey, file);
         std::cerr << file << ": " << (found ? "board found" : "no board, skipped") << '\n';
       }
-    } else {
+    } else if (!calibrated) {
       vg::capture::CaptureSettings settings;
       settings.device = device;
       settings.manual_controls = false;  // calibration wants a well exposed board
@@ -178,9 +223,8 @@ failed, 5 output not writable.)");
     return kInput;
   }
 
-  std::optional<vg::calib::CalibrationResult> calibrated;
   try {
-    calibrated = calibrator.calibrate(options);
+    if (!calibrated) calibrated = calibrator.calibrate(options);
   } catch (const std::exception& e) {
     std::cerr << "vg-calibrate: " << e.what() << '\n';
     return kCalibration;
@@ -206,7 +250,7 @@ failed, 5 output not writable.)");
     vg::camera::write_camera_file(
         output, m,
         vg::camera::CalibrationInfo{result.rms_px, static_cast<int>(result.per_view_rms_px.size()),
-                                    board.describe()});
+                                    target});
   } catch (const std::exception& e) {
     std::cerr << "vg-calibrate: " << e.what() << '\n';
     return kOutput;

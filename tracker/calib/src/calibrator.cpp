@@ -39,6 +39,7 @@ CalibrationResult calibrate_from_points(const std::vector<std::vector<cv::Point3
     throw CalibrationError("calibration needs at least 3 views with matching point lists");
   int flags = 0;
   if (options.fix_k3) flags |= cv::CALIB_FIX_K3;
+  if (options.fix_k2) flags |= cv::CALIB_FIX_K2;
   if (options.zero_tangential) flags |= cv::CALIB_ZERO_TANGENT_DIST;
   if (options.fix_aspect) flags |= cv::CALIB_FIX_ASPECT_RATIO;
   cv::Mat k = cv::Mat::eye(3, 3, CV_64F);

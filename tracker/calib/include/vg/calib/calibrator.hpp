@@ -12,6 +12,7 @@ namespace vg::calib {
 
 struct CalibrationOptions {
   bool fix_k3{true};  // k1 k2 p1 p2 only: enough for webcams, steadier with few views
+  bool fix_k2{false};  // k1 only (k2 = 0)
   bool zero_tangential{false};
   bool fix_aspect{false};
 };
