@@ -496,3 +496,26 @@ TEST(Attach, DetachPutsBackTheCameraHeadTrackingChanged) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Attach, AStyleCanBeAttachedAgainAfterDetach) {
+  App app;
+  const std::string observers = Observers(app.interactor);
+  const int props = app.renderer->GetViewProps()->GetNumberOfItems();
+  vgInteractorStyleTracker* tracker = app.Attach();
+  app.Detach();
+  ASSERT_TRUE(tracker->AttachTo(app.interactor, app.renderer));
+  EXPECT_EQ(app.renderer->GetViewProps()->GetNumberOfItems(), props + 5);  // its props again
+  Feeder feed(tracker);
+  feed.Hand({0.2, 0.0, 0.0});
+  EXPECT_TRUE(tracker->GetManipulator()->GetCursorActor()->GetVisibility());
+  feed.Trigger(true);
+  EXPECT_EQ(tracker->GetManipulator()->GetGrabbed(), app.right.Get());
+  feed.Trigger(false);
+  app.Detach();
+  EXPECT_EQ(Observers(app.interactor), observers);
+  EXPECT_EQ(app.renderer->GetViewProps()->GetNumberOfItems(), props);
+}
+
+}  // namespace

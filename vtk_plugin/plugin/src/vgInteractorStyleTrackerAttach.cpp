@@ -138,6 +138,7 @@ void vgInteractorStyleTracker::Undo() {
     in.laser->RemoveFromRenderer();
     in.overlay->RemoveFromRenderer(in.renderer);
   }
+  in.added = false;  // a later AttachTo adds them again
   in.head->RestoreCamera();
   if (in.view) in.view->Restore();
   in.renderer = nullptr;
