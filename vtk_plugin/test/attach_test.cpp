@@ -28,6 +28,7 @@
 #include <vtkProperty.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderWindowInteractor.h>
+#include <vtkRenderWindowInteractor3D.h>
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
 #include <vtkTextActor.h>
@@ -516,6 +517,37 @@ TEST(Attach, AStyleCanBeAttachedAgainAfterDetach) {
   app.Detach();
   EXPECT_EQ(Observers(app.interactor), observers);
   EXPECT_EQ(app.renderer->GetViewProps()->GetNumberOfItems(), props);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(Attach, AVtkRenderWindowInteractor3DGetsTheDevicesPhysicalAndWorldPoses) {
+  vtkNew<vtkRenderer> renderer;
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  window->SetSize(200, 150);
+  window->AddRenderer(renderer);
+  vtkNew<vtkRenderWindowInteractor3D> interactor;
+  interactor->SetRenderWindow(window);
+  vtkNew<vgInteractorStyleTracker> tracker;
+  ASSERT_TRUE(tracker->AttachTo(interactor, renderer));
+  Feeder feed(tracker);
+  feed.Physical({0.1, -0.05, 0.7});  // camera frame; world = Rz(180) p + (0, 0, -0.6)
+  const int pointer = static_cast<int>(vtkEventDataDevice::RightController);
+  vtkNew<vtkMatrix4x4> physical;
+  interactor->GetPhysicalEventPose(physical, pointer);
+  EXPECT_NEAR(physical->GetElement(0, 3), 0.1, 1e-12);
+  EXPECT_NEAR(physical->GetElement(1, 3), -0.05, 1e-12);
+  EXPECT_NEAR(physical->GetElement(2, 3), 0.7, 1e-12);
+  vtkNew<vtkMatrix4x4> world;
+  interactor->GetWorldEventPose(world, pointer);
+  EXPECT_NEAR(world->GetElement(0, 3), -0.1, 1e-12);
+  EXPECT_NEAR(world->GetElement(1, 3), 0.05, 1e-12);
+  EXPECT_NEAR(world->GetElement(2, 3), 0.1, 1e-12);
+  EXPECT_NEAR(world->GetElement(0, 0), -1.0, 1e-12);  // the tracker's Rz(180)
+  tracker->Detach();
 }
 
 }  // namespace
