@@ -108,6 +108,19 @@ TEST(Attach, TheTrackersTimerTicksDoNotMoveTheApplicationsCamera) {
   tracker->GetInputSource()->Push(feed.PoseAt({0.3, 0.0, 0.0}));
   i->InvokeEvent(vtkCommand::TimerEvent, &id);
   EXPECT_EQ(tracker->GetMove3DEventCount(), 1u);
+  // A tick that applied something renders the window; one with nothing new does not.
+  int renders = 0;
+  vtkNew<vtkCallbackCommand> countRenders;
+  countRenders->SetClientData(&renders);
+  countRenders->SetCallback(
+      [](vtkObject*, unsigned long, void* client, void*) { ++*static_cast<int*>(client); });
+  app.window->AddObserver(vtkCommand::EndEvent, countRenders);
+  tracker->GetInputSource()->Push(feed.PoseAt({0.3, 0.01, 0.0}));
+  i->InvokeEvent(vtkCommand::TimerEvent, &id);
+  EXPECT_EQ(renders, 1);
+  i->InvokeEvent(vtkCommand::TimerEvent, &id);
+  EXPECT_EQ(renders, 1);
+  app.window->RemoveObserver(countRenders);
   // In a trackball drag (the style holds the interactor's focus): a trackball rotates again
   // on every timer tick it sees; the tracker's ticks are drained and leave the camera alone.
   i->SetEventInformation(200, 150, 0, 0);
@@ -120,7 +133,7 @@ TEST(Attach, TheTrackersTimerTicksDoNotMoveTheApplicationsCamera) {
     i->InvokeEvent(vtkCommand::TimerEvent, &id);
   }
   EXPECT_LT(vg::test::Distance(CameraPosition(app), during), 1e-12);
-  EXPECT_EQ(tracker->GetAppliedCount(), 6u);
+  EXPECT_EQ(tracker->GetAppliedCount(), 7u);
   // The next mouse step rotates as much as the first (30 px): nothing was lost or added.
   i->SetEventInformation(260, 150, 0, 0);
   i->InvokeEvent(vtkCommand::MouseMoveEvent);

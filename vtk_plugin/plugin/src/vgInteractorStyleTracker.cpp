@@ -140,7 +140,8 @@ void vgInteractorStyleTracker::StartInputTimer(int intervalMs) {
 }
 
 void vgInteractorStyleTracker::OnTimer() {
-  if (this->ProcessInput() > 0 && this->Interactor) this->Interactor->Render();
+  vtkRenderWindowInteractor* interactor = this->GetEventInteractor();
+  if (this->ProcessInput() > 0 && interactor) interactor->Render();
 }
 
 void vgInteractorStyleTracker::OnMove3D(vtkEventData* data) { this->ProcessMove3D(data); }
