@@ -121,6 +121,11 @@ TEST(Attach, TheTrackersTimerTicksDoNotMoveTheApplicationsCamera) {
   i->InvokeEvent(vtkCommand::TimerEvent, &id);
   EXPECT_EQ(renders, 1);
   app.window->RemoveObserver(countRenders);
+  // Another interval: the attached style's timer is replaced, its ticks still its own.
+  tracker->StartInputTimer(20);
+  ASSERT_NE(tracker->GetInputTimerId(), id);
+  EXPECT_EQ(i->GetTimerDuration(tracker->GetInputTimerId()), 20u);
+  id = tracker->GetInputTimerId();
   // In a trackball drag (the style holds the interactor's focus): a trackball rotates again
   // on every timer tick it sees; the tracker's ticks are drained and leave the camera alone.
   i->SetEventInformation(200, 150, 0, 0);

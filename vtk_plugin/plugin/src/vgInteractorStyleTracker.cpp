@@ -131,12 +131,13 @@ vgTrackerInputSource* vgInteractorStyleTracker::GetInputSource() const {
 }
 
 void vgInteractorStyleTracker::StartInputTimer(int intervalMs) {
-  if (!this->Interactor) {
+  vtkRenderWindowInteractor* interactor = this->GetEventInteractor();
+  if (!interactor) {
     vtkErrorMacro(<< "StartInputTimer: the style has no interactor yet");
     return;
   }
-  if (this->TimerId >= 0) this->Interactor->DestroyTimer(this->TimerId);
-  this->TimerId = this->Interactor->CreateRepeatingTimer(static_cast<unsigned long>(intervalMs));
+  if (this->TimerId >= 0) interactor->DestroyTimer(this->TimerId);
+  this->TimerId = interactor->CreateRepeatingTimer(static_cast<unsigned long>(intervalMs));
 }
 
 void vgInteractorStyleTracker::OnTimer() {

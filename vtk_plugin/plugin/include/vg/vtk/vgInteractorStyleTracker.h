@@ -61,7 +61,8 @@ class vgInteractorStyleTracker : public vtkInteractorStyle3D {
   bool StartListening(int domain);
   void StopListening();
   vgTrackerInputSource* GetInputSource() const;
-  // A repeating interactor timer that calls ProcessInput and renders when something changed.
+  // A repeating interactor timer that calls ProcessInput and renders when something changed
+  // (attached: replaces the timer AttachTo started, e.g. for another interval).
   void StartInputTimer(int intervalMs = 10);
 
   // Beside the application's own style: adopts `renderer`'s actors (nothing of them changed,
