@@ -160,6 +160,11 @@ TEST_F(MeshFiles, PlyHeadersVtkCannotReadAreRefused) {
                                        "element face 1\nproperty int vertex_indices\nend_header\n"
                                        "0 0 0\n1 0 0\n0 1 0\n2\n"));
   EXPECT_HAS(e, "scalarface.ply: header: the \"face\" property \"vertex_indices\" must be a list");
+  // Found by vg_mesh_fuzz: a face element whose only line is an obj_info (a comment).
+  e = Load(Write("noindices.ply", "ply\nformat ascii 1.0\nelement vertex 3\n" + xyz +
+                                      "element face 1\nobj_info list uchar int vertex_indices\n"
+                                      "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"));
+  EXPECT_HAS(e, "noindices.ply: header: the \"face\" element has no vertex_indices");
   e = Load(Write("twice.ply", "ply\nformat ascii 1.0\nelement vertex 1\n" + xyz +
                                   "property list uchar int z\nend_header\n1 2 3 0\n"));
   EXPECT_HAS(e, "twice.ply: header: the \"vertex\" element has two properties \"z\"");

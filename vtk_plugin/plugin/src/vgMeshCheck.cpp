@@ -189,7 +189,8 @@ bool ParseHeaderLine(const std::vector<std::string>& w, PlyHeader& h, bool& has_
 }
 
 // VTK's PLY reader reads the "vertex" and "face" elements by property name and trusts their
-// shape: it crashes on a header without a vertex element (or without x, y, z), on a property it
+// shape: it crashes on a header without a vertex element (or without x, y, z), on a face
+// element without vertex_indices (vertex_index), on a property it
 // reads as a list given as a value or the other way round, and on a repeated property name.
 // The properties it reads as lists are a face's vertex_indices, vertex_index and texcoord.
 void CheckElementShape(const PlyElement& e, const std::string& file) {
@@ -215,6 +216,9 @@ void CheckVtkElements(const PlyHeader& h, const std::string& file) {
     // The reader takes the first of each, the checks here count the last.
     if (!seen.insert(e.name).second) Fail(file, "header", "two \"" + e.name + "\" elements");
     CheckElementShape(e, file);
+    if (e.name == "face" && std::none_of(e.props.begin(), e.props.end(),
+                                         [](const PlyProperty& p) { return p.indices; }))
+      Fail(file, "header", "the \"face\" element has no vertex_indices (or vertex_index) list");
     if (e.name != "vertex") continue;
     for (const char* axis : {"x", "y", "z"}) {
       if (std::none_of(e.props.begin(), e.props.end(),
