@@ -175,6 +175,11 @@ TEST(Attach, NothingIsDrawnUntilARoleNeedsIt) {
   feed.Screen("laser");
   EXPECT_FALSE(tracker->GetLaserSelector()->IsCalibrationImageShown());
   EXPECT_NE(Pixels(app), plain);  // the overlay shows the laser's state
+  // An application with its own status display turns the overlay off for good.
+  tracker->SetStatusOverlayVisible(false);
+  feed.Status("laser");
+  EXPECT_FALSE(tracker->GetStatusOverlay()->GetActor()->GetVisibility());
+  EXPECT_EQ(Pixels(app), plain);
 }
 
 TEST(Attach, TheBoxWidgetTakesThe6DofMouseBeforeTheGrab) {

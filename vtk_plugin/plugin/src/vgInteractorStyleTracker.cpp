@@ -456,9 +456,15 @@ int vgInteractorStyleTracker::ProcessInput() {
   in.ApplyGoneTrackers(this->Interaction);
   applied += in.UpdateLostRoles(this->Interaction, now);
   in.overlay->SetText(this->GetStatusText());
-  if (in.attached) in.overlay->SetVisibility(in.heard);
+  in.overlay->SetVisibility(this->ShowStatus && (!in.attached || in.heard));
   this->Applied += static_cast<std::uint64_t>(applied);
   return applied;
+}
+
+void vgInteractorStyleTracker::SetStatusOverlayVisible(bool visible) {
+  this->ShowStatus = visible;
+  auto& in = *this->Internal;
+  in.overlay->SetVisibility(visible && (!in.attached || in.heard));
 }
 
 std::string vgInteractorStyleTracker::GetRoleState(const std::string& role) const {

@@ -113,6 +113,10 @@ class vgInteractorStyleTracker : public vtkInteractorStyle3D {
   using Clock = std::chrono::steady_clock;
   void SetClock(std::function<Clock::time_point()> clock);
 
+  // false: the status overlay is never shown (an application with its own status display).
+  // true (default): shown; attached, once a device of a role has been heard from.
+  void SetStatusOverlayVisible(bool visible);
+  bool GetStatusOverlayVisible() const { return this->ShowStatus; }
   // One line per role plus counters, as shown in the overlay.
   std::string GetStatusText() const;
   // "no samples", "initialising", "tracking" or "lost" for role "manipulate", "navigate",
@@ -156,5 +160,6 @@ class vgInteractorStyleTracker : public vtkInteractorStyle3D {
   int TimerId{-1};
   vtkEventDataDevice EventDevice{vtkEventDataDevice::RightController};
   float EventPriority{0.25f};
+  bool ShowStatus{true};
   std::function<Clock::time_point()> Now{&Clock::now};
 };
