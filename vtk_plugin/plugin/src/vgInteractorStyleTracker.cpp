@@ -530,4 +530,7 @@ void vgInteractorStyleTracker::PrintSelf(ostream& os, vtkIndent indent) {
      << "\n";
   os << indent << "Applied: " << this->Applied << " Move3D: " << this->Move3DEvents
      << " Select3D: " << this->Select3DEvents << "\n";
+  os << indent << "Attached: " << (this->Internal->attached ? "yes" : "no")
+     << " EventDevice: " << static_cast<int>(this->EventDevice)
+     << " EventPriority: " << this->EventPriority << " InputTimer: " << this->TimerId << "\n";
 }
