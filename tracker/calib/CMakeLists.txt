@@ -27,6 +27,6 @@ if(VG_BUILD_TESTS)
       test/calibrator_test.cpp
       test/self_calibration_test.cpp
       test/zhang_data_test.cpp
-    LIBS vg_calib_board_renderer vg_device vg_synth
+    LIBS vg_calib_board_renderer vg_device vg_synth vg_detect opencv_imgcodecs
     TIMEOUT 300)  # self-calibration renders 675 frames: 13 s of CPU
 endif()
