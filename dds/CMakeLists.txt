@@ -11,6 +11,7 @@ vg_add_library(vg_dds
     src/untyped_reader.cpp
     src/waitset.cpp
     src/convert.cpp
+    src/convert_observation.cpp
     src/sample_publisher.cpp
     src/sample_subscriber.cpp
   PUBLIC_LIBS vg_idl vg_record CycloneDDS::ddsc

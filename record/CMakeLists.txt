@@ -1,7 +1,8 @@
 # vg_record: the sample model, its validation and its JSONL codec (docs/design.md 6).
 # No DDS, no VTK.
 vg_add_library(vg_record
-  SOURCES src/validate.cpp src/jsonl_codec.cpp src/jsonl_writer.cpp src/jsonl_reader.cpp
+  SOURCES src/validate.cpp src/jsonl_codec.cpp src/observation_jsonl.cpp src/jsonl_writer.cpp
+          src/jsonl_reader.cpp
   PUBLIC_LIBS vg_core_state nlohmann_json::nlohmann_json)
 if(VG_BUILD_TESTS)
   add_subdirectory(test)

@@ -124,7 +124,7 @@ for record in $RECORDS; do
     "$BUILD_DIR/dds/vg_dds_wire_fuzz" -runs=0 "$BUILD_DIR/fuzz-corpus-vg_dds_wire_fuzz" \
     2>/dev/null || { echo "fuzz-smoke: DDS seeds from $record failed"; exit 1; }
 done
-fuzz_parser vg_dds_wire_fuzz - 1024
+fuzz_parser vg_dds_wire_fuzz - 2048  # an observation6 body is up to about 1.1 kB
 seeds vg_camera_file_fuzz tracker/camera/fuzz/seeds/*
 fuzz_parser vg_camera_file_fuzz "$YAML_DICT" 4096
 seeds vg_device4_fuzz config/device-4dof-marked.yaml tracker/pose4/fuzz/seeds/*

@@ -1,8 +1,8 @@
-// libFuzzer target for what a DDS peer can send: any bytes are one CDR sample of one of the six
+// libFuzzer target for what a DDS peer can send: any bytes are one CDR sample of one of the seven
 // topic types, taken the way Cyclone DDS takes a received sample (dds_stream_normalize_data
 // checks it against the type's ops, dds_stream_read turns it into the IDL struct), then
 // dds::from_wire turns it into a record sample and checks it with record::validate.
-// Input: byte 0 picks the topic (bits 0-2, modulo 6), byte-swapped data (bit 3) and XCDR2
+// Input: byte 0 picks the topic (bits 0-2, modulo 7), byte-swapped data (bit 3) and XCDR2
 // (bit 4); the rest is the CDR body.
 // The contract: Cyclone refuses the body, or from_wire returns a sample or throws
 // record::InvalidSample; every sample it returns can be recorded (to_jsonl) and published
@@ -33,7 +33,10 @@ constexpr std::uint8_t kXcdr2Bit = 0x10;
 
 // The topic types in input order (the index in byte 0).
 using Wires = std::variant<vg_msg_Pose6, vg_msg_Pose4, vg_msg_Trigger, vg_msg_Cursor, vg_msg_Screen,
-                           vg_msg_Status>;
+                           vg_msg_Status, vg_msg_Observation6>;
+static_assert(std::variant_size_v<Wires> == std::variant_size_v<vg::record::Sample> &&
+                  std::variant_size_v<Wires> <= 8,
+              "one wire type per topic, in record::Sample's order, picked by 3 bits");
 
 template <class Wire>
 void check_accepted(const vg::record::Sample& sample) {

@@ -12,6 +12,7 @@ QosProfile profile_for(TopicKind kind) noexcept {
     case TopicKind::Pose6:
     case TopicKind::Pose4:
     case TopicKind::Cursor:
+    case TopicKind::Observation6:
       return {R::BestEffort, D::Volatile, 1, kStreamLivelinessLease, std::nullopt};
     case TopicKind::Trigger:
       return {R::Reliable, D::Volatile, 8, std::nullopt, std::nullopt};
@@ -44,6 +45,8 @@ std::string_view topic_name(TopicKind kind) noexcept {
       return "vg/screen";
     case TopicKind::Status:
       return "vg/status";
+    case TopicKind::Observation6:
+      return "vg/observation6";
   }
   return "vg/unknown";
 }

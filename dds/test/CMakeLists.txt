@@ -4,7 +4,7 @@ vg_set_warnings(vg_dds_test_peer)
 
 vg_add_gtest(vg_dds_test
   SOURCES typed_roundtrip_test.cpp qos_test.cpp convert_test.cpp config_test.cpp
-          waitset_test.cpp sample_bus_test.cpp
+          waitset_test.cpp sample_bus_test.cpp observation_test.cpp
   LIBS vg_dds vg_core
   LABELS tsan asan
   TIMEOUT 60)

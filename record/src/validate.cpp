@@ -71,6 +71,13 @@ void check_header(const SampleHeader& h) {
   require(h.publish_ns >= 0, "publish_ns", "negative publish stamp");
 }
 
+void check_unit_quaternion(const std::array<double, 4>& q) {
+  check_finite(q, "quaternion_wxyz", 1.0 + kQuaternionNormTolerance);
+  const double norm = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+  require(std::fabs(norm - 1.0) <= kQuaternionNormTolerance, "quaternion_wxyz",
+          "not a unit quaternion (norm " + std::to_string(norm) + ")");
+}
+
 void check_leds(int leds) { require(leds >= 0 && leds <= 64, "leds", "LED count not in 0..64"); }
 
 constexpr double kMaxAngleDeg = 360.0;
@@ -87,11 +94,7 @@ void validate(const Pose6Sample& s) {
     require(s.quaternion_wxyz.has_value(), "quaternion_wxyz", "missing while tracking");
     require(s.euler_deg.has_value(), "euler_deg", "missing while tracking");
     check_finite(*s.position_m, "position_m", kMaxPositionM);
-    check_finite(*s.quaternion_wxyz, "quaternion_wxyz", 1.0 + kQuaternionNormTolerance);
-    const auto& q = *s.quaternion_wxyz;
-    const double norm = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-    require(std::fabs(norm - 1.0) <= kQuaternionNormTolerance, "quaternion_wxyz",
-            "not a unit quaternion (norm " + std::to_string(norm) + ")");
+    check_unit_quaternion(*s.quaternion_wxyz);
     check_finite(*s.euler_deg, "euler_deg", kMaxAngleDeg);
     if (s.reproj_px) {
       check_finite(*s.reproj_px, "reproj_px", kMaxScreenPx);
@@ -182,13 +185,58 @@ void validate(const StatusSample& s) {
   check_text(s.message, "message");
 }
 
+namespace {
+
+void check_observed_led(const ObservedLed& p) {
+  require(p.led >= 0 && p.led < 64, "points", "LED index not in 0..63");
+  check_finite(p.model_m, "points", kMaxModelM);
+  check_finite(p.normalised, "points", kMaxNormalisedPoint);
+  require(std::isfinite(p.sigma) && p.sigma > 0 && p.sigma <= 1.0, "points",
+          "sigma not in (0, 1] (normalised units)");
+}
+
+void check_observed_leds(const std::vector<ObservedLed>& points) {
+  require(points.size() <= kMaxObservedLeds, "points",
+          std::to_string(points.size()) + " points, at most " + std::to_string(kMaxObservedLeds));
+  std::uint64_t seen = 0;
+  for (const ObservedLed& p : points) {
+    check_observed_led(p);
+    const std::uint64_t bit = std::uint64_t{1} << p.led;
+    require((seen & bit) == 0, "points", "LED " + std::to_string(p.led) + " twice");
+    seen |= bit;
+  }
+}
+
+}  // namespace
+
+void validate(const Observation6Sample& s) {
+  check_header(s.header);
+  require(!s.camera.empty(), "camera", "empty camera id");
+  require(s.camera.size() <= kMaxDeviceIdLength, "camera",
+          "camera id longer than " + std::to_string(kMaxDeviceIdLength) + " characters");
+  check_text(s.camera, "camera");
+  check_observed_leds(s.points);
+  if (s.state == TrackingState::Tracking) {
+    require(s.position_m.has_value(), "position_m", "missing while tracking");
+    require(s.quaternion_wxyz.has_value(), "quaternion_wxyz", "missing while tracking");
+    check_finite(*s.position_m, "position_m", kMaxPositionM);
+    check_unit_quaternion(*s.quaternion_wxyz);
+    require(s.points.size() >= 4, "points",
+            "a single-view pose from " + std::to_string(s.points.size()) + " points (at least 4)");
+  } else {
+    const char* what = "a pose field on a sample that is not tracking";
+    require(!s.position_m, "position_m", what);
+    require(!s.quaternion_wxyz, "quaternion_wxyz", what);
+  }
+}
+
 void validate(const Sample& sample) {
   std::visit([](const auto& s) { validate(s); }, sample);
 }
 
 const char* topic_of(const Sample& sample) noexcept {
-  static constexpr const char* kNames[] = {"pose6",  "pose4",  "trigger",
-                                           "cursor", "screen", "status"};
+  static constexpr const char* kNames[] = {"pose6",  "pose4",  "trigger",     "cursor",
+                                           "screen", "status", "observation6"};
   static_assert(std::size(kNames) == std::variant_size_v<Sample>);
   return kNames[sample.index()];
 }

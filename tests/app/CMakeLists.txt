@@ -13,6 +13,10 @@ vg_add_gtest(vg_tracker_e2e_test
   TIMEOUT 120)
 # About 50 s alone on this 2-core machine (80 processes of the tools), over 120 s beside the
 # rest of the suite.
+vg_add_gtest(vg_tracker_observation_e2e_test
+  SOURCES observation_e2e_test.cpp
+  LIBS vg_camera vg_identify nlohmann_json::nlohmann_json
+  TIMEOUT 120)
 vg_add_gtest(vg_tracker_bad_input_test
   SOURCES bad_input_test.cpp
   TIMEOUT 400)
@@ -38,7 +42,9 @@ vg_add_gtest(vg_calibrate_e2e_test
   TIMEOUT 60)
 
 if(VG_BUILD_TESTS)
-  foreach(t vg_tracker_e2e_test vg_tracker_help_test vg_tracker_bad_input_test vg_tracker_dds_e2e_test vg_tracker_preview_test vg_calibrate_e2e_test)
+  foreach(t vg_tracker_e2e_test vg_tracker_observation_e2e_test vg_tracker_help_test
+            vg_tracker_bad_input_test vg_tracker_dds_e2e_test vg_tracker_preview_test
+            vg_calibrate_e2e_test)
     target_compile_definitions(${t} PRIVATE ${_vg_app_exes})
     add_dependencies(${t} vg-tracker vg-echo vg-calibrate vg-measure vg-synth)
   endforeach()

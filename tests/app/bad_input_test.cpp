@@ -125,6 +125,21 @@ TEST_F(BadInput, OptionsTheModeDoesNotUseAreRefused) {
   expect_failure(
       "--config " + quote(write("c.yaml", "devices:\n  - mode: mouse4d\n    roi: true\n")), 2,
       "does nothing in mouse4d (device 'mouse4d'): it is for mouse6d and laser");
+  expect_failure("--mode laser --publish-observations", 2,
+                 "--publish-observations (config key publish_observations) does nothing in laser");
+  expect_failure("--mode mouse6d --camera-id left", 2,
+                 "--camera-id (config key camera_id) does nothing in mouse6d (device 'mouse6d'): "
+                 "it is for --publish-observations");
+  expect_failure("--mode mouse6d --autocal --publish-observations", 2,
+                 "needs a known camera model (--camera or --fov), not --autocal");
+  expect_failure("--mode mouse6d --publish-observations --camera-id " + quote("cam\tleft"), 2,
+                 "--camera-id (config key camera_id) has the control character 0x09 at position 4 "
+                 "(not allowed in a camera id)");
+  expect_failure("--mode mouse6d --publish-observations --camera-id " + std::string(65, 'c'), 2,
+                 "--camera-id (config key camera_id) has 65 characters, at most 64");
+  expect_failure(
+      "--config " + quote(write("o.yaml", "mode: mouse4d\npublish_observations: true\n")), 2,
+      "does nothing in mouse4d");
 }
 
 // A device id the DDS key (string<64>) or the record cannot carry would publish and record

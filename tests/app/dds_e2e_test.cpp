@@ -35,9 +35,11 @@ TEST(TrackerDds, SecondProcessReceivesTheRecordedSamples) {
   const std::string echo_cmd = std::string(VG_ECHO_EXE) + " --domain " + domain +
                                " --duration 20 >" + quote(echo.string()) + " 2>" +
                                quote((dir / "echo.err").string());
-  const std::string tracker_cmd =
-      std::string(VG_TRACKER_EXE) + " --mode mouse6d --domain " + domain +
-      " --source 'synthetic:mouse6d-lissajous?frames=150' --quiet --record " + quote(rec.string());
+  const std::string tracker_cmd = std::string(VG_TRACKER_EXE) + " --mode mouse6d --domain " +
+                                  domain +
+                                  " --source 'synthetic:mouse6d-lissajous?frames=150' "
+                                  "--publish-observations --quiet --record " +
+                                  quote(rec.string());
   // vg-echo first (discovery), the tracker publishing at 60 fps, then stop vg-echo.
   const auto r =
       testing::run_command("sh -c " + quote(echo_cmd + " & e=$!; sleep 1; " + tracker_cmd +
@@ -49,7 +51,11 @@ TEST(TrackerDds, SecondProcessReceivesTheRecordedSamples) {
   for (auto j : read_jsonl(rec)) recorded[{j["topic"], j["frame"]}] = j;
   const auto received = read_jsonl(echo);
   int matched = 0, status = 0, triggers_recorded = 0, triggers_received = 0;
-  for (const auto& [key, j] : recorded) triggers_recorded += key.first == "trigger";
+  int observations_recorded = 0, observations_received = 0;
+  for (const auto& [key, j] : recorded) {
+    triggers_recorded += key.first == "trigger";
+    observations_recorded += key.first == "observation6";
+  }
   for (auto j : received) {
     if (j["topic"] == "status") {
       ++status;
@@ -59,18 +65,23 @@ TEST(TrackerDds, SecondProcessReceivesTheRecordedSamples) {
     const auto it = recorded.find({j["topic"], j["frame"]});
     ASSERT_NE(it, recorded.end()) << "received a sample that was not recorded: " << j.dump();
     triggers_received += j["topic"] == "trigger";
-    for (const char* field : {"state", "position_m", "quaternion_wxyz", "euler_deg", "pressed"})
+    observations_received += j["topic"] == "observation6";
+    for (const char* field :
+         {"state", "position_m", "quaternion_wxyz", "euler_deg", "pressed", "camera", "points"})
       if (it->second.contains(field)) {
         EXPECT_EQ(j[field], it->second[field]) << field;
       }
     ++matched;
   }
-  std::printf("recorded %zu samples, received %d of them over DDS (+%d status)\n", recorded.size(),
-              matched, status);
+  std::printf(
+      "recorded %zu samples, received %d of them over DDS (+%d status); observation6 %d of %d\n",
+      recorded.size(), matched, status, observations_received, observations_recorded);
   // Best-effort pose topic on loopback: allow for the samples sent before discovery finished.
   EXPECT_GE(matched, static_cast<int>(recorded.size() * 8 / 10));
   EXPECT_GE(status, 1);
   EXPECT_GE(triggers_received, triggers_recorded - 1);
+  EXPECT_EQ(observations_recorded, 150);  // one per frame beside its pose
+  EXPECT_GE(observations_received, observations_recorded * 8 / 10);
   std::filesystem::remove_all(dir);
 }
 

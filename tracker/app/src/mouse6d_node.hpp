@@ -10,6 +10,10 @@ namespace vg::app {
 // it).
 device::Mouse6dProcessing mouse6d_processing(const DeviceOptions& device);
 
+// The camera id of vg/observation6 when --camera-id is not given.
+inline constexpr const char* kDefaultCameraId = "cam0";
+
+// The pose6 sample, the observation6 sample with --publish-observations, a trigger edge.
 publish::SampleBatch samples_of(const DeviceOptions& device, const device::Mouse6dResult& r);
 
 }  // namespace vg::app

@@ -166,11 +166,12 @@ void add_sample_outputs(graph::NodeManager& manager, DeviceRun& run, const Share
   const std::string& id = run.options.device_id;
   DeviceNodeBase& node = *run.node;
   if (out.participant) {
-    auto& writer = manager.make<publish::InlineDdsBatchWriter>(
-        id + "-dds", *out.participant,
-        std::initializer_list<dds::TopicKind>{dds::TopicKind::Pose6, dds::TopicKind::Pose4,
-                                              dds::TopicKind::Trigger, dds::TopicKind::Cursor,
-                                              dds::TopicKind::Screen});
+    std::vector<dds::TopicKind> topics{dds::TopicKind::Pose6, dds::TopicKind::Pose4,
+                                       dds::TopicKind::Trigger, dds::TopicKind::Cursor,
+                                       dds::TopicKind::Screen};
+    if (run.options.publish_observations) topics.push_back(dds::TopicKind::Observation6);
+    auto& writer =
+        manager.make<publish::InlineDdsBatchWriter>(id + "-dds", *out.participant, topics);
     graph::connect(node.samples, writer);
   }
   if (out.record_queue) graph::connect(node.samples, *out.record_queue);

@@ -42,10 +42,14 @@ Mode parse_mode_or_throw(const std::string& text) {
   return *m;
 }
 
-const std::set<std::string> kDeviceKeys = {
-    "mode",      "source",    "camera",        "fov",     "device", "screen",       "filter",
-    "device_id", "threshold", "record_video",  "width",   "height", "fps",          "pixel_format",
-    "exposure",  "gain",      "auto_controls", "autocal", "roi",    "stall_timeout"};
+const std::set<std::string> kDeviceKeys = {"mode",         "source",        "camera",
+                                           "fov",          "device",        "screen",
+                                           "filter",       "device_id",     "threshold",
+                                           "record_video", "width",         "height",
+                                           "fps",          "pixel_format",  "exposure",
+                                           "gain",         "auto_controls", "autocal",
+                                           "roi",          "stall_timeout", "publish_observations",
+                                           "camera_id"};
 const std::set<std::string> kClickKeys = {"dwell", "dwell_radius", "blink", "blink_min",
                                           "blink_radius"};  // laser
 const std::set<std::string> kGlobalKeys = {"domain",          "dds",    "record",  "duration",
@@ -164,6 +168,10 @@ void load_device(const YAML::Node& node, DeviceOptions& d, const std::string& wh
       d.autocal = as<bool>(v, key, where);
     else if (key == "roi")
       d.roi = as<bool>(v, key, where);
+    else if (key == "publish_observations")
+      d.publish_observations = as<bool>(v, key, where);
+    else if (key == "camera_id")
+      d.camera_id = as<std::string>(v, key, where);
     else if (key == "stall_timeout")
       d.stall_timeout_s = checked<double>(v, key, where, valid_stall_timeout,
                                           "0 (from the frame rate) or 0.01 to 3600 seconds");
@@ -177,9 +185,10 @@ void load_device(const YAML::Node& node, DeviceOptions& d, const std::string& wh
 }
 
 // The DDS key carries at most kMaxDeviceIdLength characters (string<64> in the IDL) and the
-// record refuses control characters: such an id would publish and record nothing.
-void check_device_id(const std::string& id) {
-  const std::string what = "--device-id (config key device_id) ";
+// record refuses control characters: such an id would publish and record nothing. The camera
+// id of vg/observation6 is a key of the same kind.
+void check_key_text(const std::string& id, const char* flag, const char* key, const char* what_id) {
+  const std::string what = std::string(flag) + " (config key " + key + ") ";
   if (id.size() > record::kMaxDeviceIdLength)
     throw UsageError(what + "has " + std::to_string(id.size()) + " characters, at most " +
                      std::to_string(record::kMaxDeviceIdLength) + " are allowed (the DDS key)");
@@ -189,9 +198,13 @@ void check_device_id(const std::string& id) {
       char code[8];
       std::snprintf(code, sizeof code, "0x%02x", c);
       throw UsageError(what + "has the control character " + code + " at position " +
-                       std::to_string(i + 1) + " (not allowed in a device id)");
+                       std::to_string(i + 1) + " (not allowed in a " + what_id + ")");
     }
   }
+}
+
+void check_device_id(const std::string& id) {
+  check_key_text(id, "--device-id", "device_id", "device id");
 }
 
 // The laser's clicks: device::LaserClickConfig's ranges (laser_clicks.hpp), and its blink
@@ -222,6 +235,22 @@ void check_clicks(const DeviceOptions& d) {
   if (d.blink_radius_px)
     need(in(*d.blink_radius_px, 0.5, 1e4), "--blink-radius", *d.blink_radius_px,
          "0.5..10000 screen px");
+}
+
+// --publish-observations: mouse6d with a calibrated camera model (not --autocal), and
+// --camera-id only with it.
+template <class Unused>
+void check_observations(const DeviceOptions& d, const Unused& unused) {
+  if (d.publish_observations && d.mode != Mode::Mouse6d)
+    throw unused("--publish-observations", "publish_observations", "mouse6d");
+  if (!d.camera_id.empty() && !d.publish_observations)
+    throw unused("--camera-id", "camera_id", "--publish-observations");
+  if (d.publish_observations && d.autocal)
+    throw UsageError(
+        "--publish-observations (config key publish_observations) needs a known "
+        "camera model (--camera or --fov), not --autocal (device '" +
+        d.device_id + "')");
+  check_key_text(d.camera_id, "--camera-id", "camera_id", "camera id");
 }
 
 void validate(const TrackerOptions& o) {
@@ -255,6 +284,7 @@ void validate(const TrackerOptions& o) {
     };
     if (d.roi && d.mode == Mode::Mouse4d) throw unused("--roi", "roi", "mouse6d and laser");
     if (d.autocal && d.mode != Mode::Mouse6d) throw unused("--autocal", "autocal", "mouse6d");
+    check_observations(d, unused);
     if (d.filter != filter::PoseFilterKind::None && d.mode == Mode::Laser)
       throw unused("--filter", "filter", "mouse4d and mouse6d");
     if (!d.device_file.empty() && d.mode == Mode::Laser)
@@ -479,6 +509,13 @@ class DeviceFlags {
                       "mouse6d and laser only: ROI tracking (search windows around the last LEDs "
                       "or spot, the whole frame when they fail)"),
          [this](DeviceOptions& x) { x.roi = d_.roi; });
+    flag(app.add_flag("--publish-observations", d_.publish_observations,
+                      "mouse6d only: also publish what the camera saw (vg/observation6: the "
+                      "identified LEDs' undistorted points and the single-view pose)"),
+         [this](DeviceOptions& x) { x.publish_observations = d_.publish_observations; });
+    flag(app.add_option("--camera-id", d_.camera_id,
+                        "with --publish-observations: the camera's id (default cam0)"),
+         [this](DeviceOptions& x) { x.camera_id = d_.camera_id; });
     flag(app.add_option("--threshold", d_.threshold,
                         "detector threshold 0..255 (default: the mode's own)")
              ->check(CLI::Range(0, 255)),

@@ -29,6 +29,9 @@ struct DeviceOptions {
   int threshold{-1};      // detector threshold, -1: the mode's default
   bool autocal{false};    // mouse6d: the thesis's focal auto-calibration (no camera file)
   bool roi{false};  // mouse6d and laser: ROI tracking (device::Mouse6dProcessing::roi, LaserRoi)
+  // mouse6d: also publish what the camera saw (vg/observation6), under this camera id.
+  bool publish_observations{false};
+  std::string camera_id;  // empty: "cam0"
   // laser: dwell and blink clicks (device::LaserClickConfig; unset: its defaults).
   std::optional<double> dwell_s, dwell_radius_px, blink_s, blink_min_s, blink_radius_px;
   std::string record_video;  // folder for the raw frames (replay with --source DIR/%06d.png)

@@ -60,8 +60,8 @@ Exit codes: 0 done, 2 bad command line, 3 --count not reached before --duration,
 
 std::vector<vg::dds::TopicKind> topics(bool no_status) {
   using vg::dds::TopicKind;
-  std::vector<TopicKind> kinds{TopicKind::Pose6, TopicKind::Pose4, TopicKind::Trigger,
-                               TopicKind::Cursor, TopicKind::Screen};
+  std::vector<TopicKind> kinds{TopicKind::Pose6,  TopicKind::Pose4,  TopicKind::Trigger,
+                               TopicKind::Cursor, TopicKind::Screen, TopicKind::Observation6};
   if (!no_status) kinds.push_back(TopicKind::Status);
   return kinds;
 }

@@ -50,11 +50,13 @@ void Mouse6dProcessor::ensure_camera(int width, int height) {
   camera_ = cam;
 }
 
-int Mouse6dProcessor::refine_centre(const cv::Mat& image, detect::Target& b,
-                                    int background_hint) const {
+int Mouse6dProcessor::refine_centre(const cv::Mat& image, detect::Target& b, int background_hint,
+                                    double& sigma_px) const {
+  sigma_px = kCentroidSigmaPx;
   if (config_.centre == CentreRefinement::SpotFit) {
     if (const auto fit = detect::fit_spot(image, b.centre, b.area, config_.spot_fit)) {
       b.centre = fit->centre;
+      sigma_px = std::max(kMinCentreSigmaPx, std::max(fit->sigma_u_px, fit->sigma_v_px));
       return -1;
     }
   }
@@ -72,12 +74,15 @@ std::vector<detect::Target> Mouse6dProcessor::find_blobs(const cv::Mat& image) {
   const detect::Detections found = detector_.detect(image);
   blobs.reserve(found.targets.size());
   blob_background_.clear();
+  blob_sigma_px_.clear();
   int hint = -1;  // the LEDs of one frame mostly share their background
   for (const detect::Target& t : found.targets) {
     detect::Target b = t;
-    const int background = refine_centre(image, b, hint);
+    double sigma_px = 0;
+    const int background = refine_centre(image, b, hint, sigma_px);
     if (background >= 0) hint = background;
     blob_background_.push_back(background);
+    blob_sigma_px_.push_back(sigma_px);
     blobs.push_back(b);
   }
   return blobs;
@@ -96,6 +101,7 @@ bool Mouse6dProcessor::find_blobs_roi(const cv::Mat& image, double dt_s,
   blobs.clear();
   blobs.reserve(tracks_.size());
   blob_background_.clear();
+  blob_sigma_px_.clear();
   expected_.assign(config_.pattern.leds().size(), -1);
   if (image.empty() || image.type() != CV_8UC1) return false;
   const cv::Size size(image.cols, image.rows);
@@ -132,7 +138,9 @@ bool Mouse6dProcessor::find_blobs_roi(const cv::Mat& image, double dt_s,
     detect::Target b = *best;
     for (const auto& other : blobs)
       if (norm(other.centre - b.centre) < 1.0) return false;  // two windows, one spot
-    blob_background_.push_back(refine_centre(image, b, tr.background));
+    double sigma_px = 0;
+    blob_background_.push_back(refine_centre(image, b, tr.background, sigma_px));
+    blob_sigma_px_.push_back(sigma_px);
     expected_[i] = static_cast<int>(blobs.size());
     blobs.push_back(b);
   }
@@ -351,6 +359,32 @@ void Mouse6dProcessor::solve(const Frame& frame, Mouse6dResult& out) {
   out.overlay.axes = project_axes(p);
 }
 
+void Mouse6dProcessor::observe(Mouse6dResult& out) const {
+  if (!solver_ || blob_sigma_px_.size() != out.blobs.size()) return;
+  const camera::CameraModel& camera = solver_->camera();
+  const auto& leds = config_.pattern.leds();
+  out.observed.reserve(leds.size());
+  for (std::size_t i = 0; i < leds.size(); ++i) {
+    const int b = out.identification.blob_of_led[i];
+    if (b < 0 || b >= static_cast<int>(out.blobs.size())) continue;
+    const cv::Point2d c = out.blobs[static_cast<std::size_t>(b)].centre;
+    const Eigen::Vector2d px(c.x, c.y);
+    const Eigen::Vector2d ideal = camera.undistort_normalised(px);
+    // The pixel sigma through the local scale of px -> ideal (the lens and K^-1): the square
+    // root of the Jacobian's determinant, by differences over one pixel.
+    const Eigen::Vector2d du =
+        camera.undistort_normalised(Eigen::Vector2d(px + Eigen::Vector2d(1, 0))) - ideal;
+    const Eigen::Vector2d dv =
+        camera.undistort_normalised(Eigen::Vector2d(px + Eigen::Vector2d(0, 1))) - ideal;
+    const double scale = std::sqrt(std::fabs(du.x() * dv.y() - du.y() * dv.x()));
+    const double sigma = blob_sigma_px_[static_cast<std::size_t>(b)] * scale;
+    if (!ideal.allFinite() || !(sigma > 0) || !std::isfinite(sigma)) continue;
+    out.observed.push_back({static_cast<int>(i),
+                            Eigen::Vector3d(leds[i].position_m.x, leds[i].position_m.y, 0), ideal,
+                            sigma});
+  }
+}
+
 void Mouse6dProcessor::analyse(const Frame& frame, Mouse6dResult& out) {
   out.overlay.targets.reserve(out.blobs.size());
   for (const auto& b : out.blobs) out.overlay.targets.push_back(b.centre);
@@ -359,6 +393,7 @@ void Mouse6dProcessor::analyse(const Frame& frame, Mouse6dResult& out) {
                                              : static_cast<int>(out.blobs.size());
   if (out.identification.identified()) {
     solve(frame, out);
+    if (config_.observations) observe(out);
   } else {
     out.failure = std::string(identify::to_string(out.identification.status));
     out.overlay.state = "lost: " + out.failure;

@@ -7,7 +7,7 @@
 namespace vg::publish {
 
 DdsSampleOutput::DdsSampleOutput(const dds::Participant& participant,
-                                 std::initializer_list<dds::TopicKind> announce)
+                                 const std::vector<dds::TopicKind>& announce)
     : publisher_(participant) {
   for (dds::TopicKind kind : announce) publisher_.prepare(kind);
 }

@@ -4,7 +4,7 @@ namespace vg::publish {
 
 template <class Item>
 BasicDdsWriterNode<Item>::BasicDdsWriterNode(std::string name, const dds::Participant& participant,
-                                             std::initializer_list<dds::TopicKind> announce)
+                                             const std::vector<dds::TopicKind>& announce)
     : graph::Writer<Item>(std::move(name)), output_(participant, announce) {}
 
 template <class Item>

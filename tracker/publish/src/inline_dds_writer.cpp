@@ -7,7 +7,7 @@ namespace vg::publish {
 template <class Item>
 BasicInlineDdsWriter<Item>::BasicInlineDdsWriter(std::string name,
                                                  const dds::Participant& participant,
-                                                 std::initializer_list<dds::TopicKind> announce)
+                                                 const std::vector<dds::TopicKind>& announce)
     : graph::Buffer<Item>(std::move(name)), output_(participant, announce) {}
 
 template <class Item>

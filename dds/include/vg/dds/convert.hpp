@@ -16,6 +16,7 @@ vg_msg_Trigger to_wire(const record::TriggerSample& s);
 vg_msg_Cursor to_wire(const record::CursorSample& s);
 vg_msg_Screen to_wire(const record::ScreenSample& s);
 vg_msg_Status to_wire(const record::StatusSample& s);
+vg_msg_Observation6 to_wire(const record::Observation6Sample& s);
 
 record::Pose6Sample from_wire(const vg_msg_Pose6& w);
 record::Pose4Sample from_wire(const vg_msg_Pose4& w);
@@ -23,5 +24,7 @@ record::TriggerSample from_wire(const vg_msg_Trigger& w);
 record::CursorSample from_wire(const vg_msg_Cursor& w);
 record::ScreenSample from_wire(const vg_msg_Screen& w);
 record::StatusSample from_wire(const vg_msg_Status& w);
+// A point_count over the 16 points the wire struct holds is refused (InvalidSample "points").
+record::Observation6Sample from_wire(const vg_msg_Observation6& w);
 
 }  // namespace vg::dds

@@ -10,7 +10,8 @@
 
 namespace vg::dds {
 
-enum class TopicKind { Pose6, Pose4, Trigger, Cursor, Screen, Status };
+// In the order of record::Sample's alternatives (dds/src/topic_slots.hpp checks it).
+enum class TopicKind { Pose6, Pose4, Trigger, Cursor, Screen, Status, Observation6 };
 
 // The lease the writers of the streaming topics offer: a reader notices a dead tracker within
 // this time (the reader follows the writer's lease, whatever lease it requests itself).
@@ -36,9 +37,9 @@ struct QosProfile {
   std::optional<int> max_instances;
 };
 
-// What the writers offer. pose6/pose4/cursor: best effort, keep last 1, automatic
-// liveliness, short lease; trigger: reliable keep last 8; screen: reliable transient local
-// keep last 1; status: reliable keep last 1.
+// What the writers offer. pose6/pose4/cursor/observation6: best effort, keep last 1 (per
+// device, and per camera for observation6), automatic liveliness, short lease; trigger: reliable
+// keep last 8; screen: reliable transient local keep last 1; status: reliable keep last 1.
 QosProfile profile_for(TopicKind kind) noexcept;
 
 // What the readers request: profile_for(kind) without a liveliness lease (the DDS default,
@@ -48,7 +49,8 @@ QosProfile profile_for(TopicKind kind) noexcept;
 // project's writers).
 QosProfile reader_profile_for(TopicKind kind) noexcept;
 
-// "vg/pose6", "vg/pose4", "vg/trigger", "vg/cursor", "vg/screen", "vg/status".
+// "vg/pose6", "vg/pose4", "vg/trigger", "vg/cursor", "vg/screen", "vg/status",
+// "vg/observation6".
 std::string_view topic_name(TopicKind kind) noexcept;
 
 // An owned dds_qos_t built from a profile.

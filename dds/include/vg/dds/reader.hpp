@@ -67,8 +67,11 @@ class Reader {
     return newest;
   }
 
-  // The newest sample of one device (key); the other keys' samples stay in the reader.
-  std::optional<T> take_latest(std::string_view device_id) {
+  // The newest sample of one device (key); the other keys' samples stay in the reader. Not for
+  // a type keyed by more than the device (vg_msg_Observation6: device and camera).
+  std::optional<T> take_latest(std::string_view device_id) requires(!requires(T t) {
+    t.camera_id[0];
+  }) {
     T key{};
     const std::size_t n = std::min(device_id.size(), sizeof(key.device_id) - 1);
     std::memcpy(key.device_id, device_id.data(), n);

@@ -35,10 +35,12 @@ VG_DDS_TOPIC_TRAITS(vg_msg_Trigger, Trigger, TriggerSample);
 VG_DDS_TOPIC_TRAITS(vg_msg_Cursor, Cursor, CursorSample);
 VG_DDS_TOPIC_TRAITS(vg_msg_Screen, Screen, ScreenSample);
 VG_DDS_TOPIC_TRAITS(vg_msg_Status, Status, StatusSample);
+VG_DDS_TOPIC_TRAITS(vg_msg_Observation6, Observation6, Observation6Sample);
 
 #undef VG_DDS_TOPIC_TRAITS
 
-// An IDL struct of ours: fixed size (bounded strings and arrays only), keyed by device_id.
+// An IDL struct of ours: fixed size (bounded strings and arrays only), keyed by device_id (and
+// camera_id for vg_msg_Observation6).
 template <class T>
 concept WireType = requires(T t) {
   { TopicTraits<T>::kind } -> std::convertible_to<TopicKind>;

@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 #include <variant>
+#include <vector>
 
 #include "vg/core/tracking_state.hpp"
 
@@ -73,7 +74,28 @@ struct StatusSample {
   std::string message;
 };
 
-using Sample =
-    std::variant<Pose6Sample, Pose4Sample, TriggerSample, CursorSample, ScreenSample, StatusSample>;
+// One identified LED of a 6-DOF device in one camera's image.
+struct ObservedLed {
+  int led{0};                          // index in the device's pattern (device file order)
+  std::array<double, 3> model_m{};     // its position in the device frame, metres
+  std::array<double, 2> normalised{};  // undistorted normalised image point (x/z, y/z)
+  double sigma{0};  // standard deviation of each coordinate, normalised units (px / focal)
+};
+
+// What one camera saw of a 6-DOF device in one frame: its identified LEDs and the camera's
+// single-view pose (vg/observation6), so that several cameras' views can be combined.
+struct Observation6Sample {
+  SampleHeader header;
+  std::string camera;  // camera id, the second DDS key
+  TrackingState state{TrackingState::Lost};
+  // The single-view pose, p_cam = R p_dev + t: present only while tracking.
+  std::optional<std::array<double, 3>> position_m;
+  std::optional<std::array<double, 4>> quaternion_wxyz;
+  std::vector<ObservedLed> points;  // at most kMaxObservedLeds (validate.hpp)
+};
+
+// The order is TopicKind's (dds/qos.hpp): a new topic goes at the end.
+using Sample = std::variant<Pose6Sample, Pose4Sample, TriggerSample, CursorSample, ScreenSample,
+                            StatusSample, Observation6Sample>;
 
 }  // namespace vg::record

@@ -34,6 +34,13 @@ inline constexpr double kMaxPositionM = 100.0;
 // A unit quaternion within this tolerance of norm 1.
 inline constexpr double kQuaternionNormTolerance = 1e-3;
 
+// The LEDs one observation carries at most (ObservedLed points[16] in the IDL).
+inline constexpr std::size_t kMaxObservedLeds = 16;
+// An observed point's coordinates (x/z, y/z) within this bound: 89.9 degrees off axis.
+inline constexpr double kMaxNormalisedPoint = 1e3;
+// An LED of a device within this many metres of its origin (the device file's own bound).
+inline constexpr double kMaxModelM = 10.0;
+
 // Throws InvalidSample on the first problem found.
 void validate(const Sample& sample);
 void validate(const Pose6Sample& s);
@@ -42,6 +49,7 @@ void validate(const TriggerSample& s);
 void validate(const CursorSample& s);
 void validate(const ScreenSample& s);
 void validate(const StatusSample& s);
+void validate(const Observation6Sample& s);
 
 // "tracking" / "lost" / "initialising" (the JSONL spelling), and back (nullopt if unknown).
 using vg::to_string;

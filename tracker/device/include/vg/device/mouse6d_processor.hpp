@@ -71,7 +71,26 @@ struct Mouse6dProcessing {
   filter::PoseFilterKind filter{filter::PoseFilterKind::None};
   double axes_length_m{0.03};  // the preview's pose axes
   RoiTracking roi{};
+  // Fill Mouse6dResult::observed (what the camera saw, for vg/observation6). Calibrated
+  // cameras only: with autocal the normalised points of a guessed focal mean nothing.
+  bool observations{false};
 };
+
+// One identified LED as this camera saw it: the undistorted normalised image point and its
+// standard deviation in the same units.
+struct ObservedPoint {
+  int led{0};               // index in the pattern
+  Eigen::Vector3d model_m;  // its position in the device frame (z = 0: a planar pattern)
+  Eigen::Vector2d ideal;    // ideal normalised (x/z, y/z), the lens undone
+  double sigma{0};          // of each coordinate of `ideal`
+};
+
+// The centre's standard deviation in pixels when the refinement gives none (the windowed
+// centroid, the detector's weighted centre): the worst RMS of the centroid accuracy tests of
+// docs/detect.md (0.047 px, 3 px spots) rounded up. The spot fit gives its own standard error,
+// not below kMinCentreSigmaPx.
+inline constexpr double kCentroidSigmaPx = 0.05;
+inline constexpr double kMinCentreSigmaPx = 0.005;
 
 // The tracker's defaults: default_led_detect_params() (threshold 25 DN, min area 2, max area
 // 5000, 64 targets at most, weighted centres), windowed centroid, no ROI tracking.
@@ -90,6 +109,9 @@ struct Mouse6dResult {
   std::optional<identify::TriggerEdge> trigger;  // a debounced press/release edge
   Overlay overlay;
   bool from_roi{false};  // the blobs came from the ROI windows (not the whole frame)
+  // Mouse6dProcessing::observations: the identified LEDs (corners, identification, a lit
+  // trigger), empty when not identified.
+  std::vector<ObservedPoint> observed;
   bool tracking() const { return state == TrackingState::Tracking; }
 };
 
@@ -117,7 +139,10 @@ class Mouse6dProcessor {
   std::vector<detect::Target> find_blobs(const cv::Mat& image);
   // The centre refined in place; returns the windowed centroid's background (-1: none), which
   // is also the hint for the same spot next frame (a hint changes the cost, never the centre).
-  int refine_centre(const cv::Mat& image, detect::Target& b, int background_hint) const;
+  // `sigma_px` gets the centre's standard deviation (kCentroidSigmaPx unless the spot fit
+  // gives one).
+  int refine_centre(const cv::Mat& image, detect::Target& b, int background_hint,
+                    double& sigma_px) const;
   // ROI tracking: the blobs of the tracked LEDs from their windows; false when a window fails.
   bool find_blobs_roi(const cv::Mat& image, double dt_s, std::vector<detect::Target>& blobs);
   void update_tracks(const Mouse6dResult& out, double dt_s);
@@ -140,6 +165,8 @@ class Mouse6dProcessor {
                                          const std::vector<detect::Target>& blobs,
                                          Overlay& overlay);
   void solve(const Frame& frame, Mouse6dResult& out);
+  // Mouse6dResult::observed from the identified blobs (undistorted, sigma in normalised units).
+  void observe(Mouse6dResult& out) const;
   std::array<cv::Point2d, 4> project_axes(const pose6::Pose6& pose) const;
 
   Mouse6dProcessing config_;
@@ -154,7 +181,8 @@ class Mouse6dProcessor {
   std::vector<Eigen::Vector2d> px_scratch_, ideal_scratch_;  // reused per frame (per blob)
   std::vector<Eigen::Vector2d> ideal_points_;                // per correspondence
   std::vector<detect::Target> undistorted_scratch_;
-  std::vector<int> blob_background_;  // per blob of this frame: refine_centre's background
+  std::vector<int> blob_background_;   // per blob of this frame: refine_centre's background
+  std::vector<double> blob_sigma_px_;  // per blob of this frame: refine_centre's sigma
   struct LedTrack {
     cv::Point2d position;  // last centre (or the last pose's projection when not seen)
     cv::Point2d velocity;  // px/s

@@ -3,7 +3,7 @@
 // writer node and the inline DDS writer share. publish_ns is stamped when it is 0; an invalid
 // sample (NaN, absurd value) is counted (rejected()) and not published; a DDS failure throws
 // dds::DdsError.
-#include <initializer_list>
+#include <vector>
 
 #include "vg/dds/participant.hpp"
 #include "vg/dds/qos.hpp"
@@ -17,8 +17,7 @@ class DdsSampleOutput {
  public:
   // `participant` must outlive the output. The writers of `announce` are created now, so that
   // subscribers discover them before the first sample; others on first use.
-  DdsSampleOutput(const dds::Participant& participant,
-                  std::initializer_list<dds::TopicKind> announce);
+  DdsSampleOutput(const dds::Participant& participant, const std::vector<dds::TopicKind>& announce);
 
   void publish(const record::Sample& sample);
   const PublishCounters& counters() const noexcept { return counters_; }

@@ -4,8 +4,8 @@
 // in rejected()); a DDS failure ends the node in state Failed. At a stop it still publishes what
 // is already queued at its input (e.g. the tracker's final status report). InlineDdsWriter does
 // the same on its producer's thread.
-#include <initializer_list>
 #include <string>
+#include <vector>
 
 #include "vg/graph/writer.hpp"
 #include "vg/publish/dds_sample_output.hpp"
@@ -20,7 +20,7 @@ class BasicDdsWriterNode final : public graph::Writer<Item> {
   // `participant` must outlive the node. The writers of `announce` are created now, so that
   // subscribers discover them before the first sample; others on first use.
   BasicDdsWriterNode(std::string name, const dds::Participant& participant,
-                     std::initializer_list<dds::TopicKind> announce = {});
+                     const std::vector<dds::TopicKind>& announce = {});
 
   const PublishCounters& counters() const noexcept { return output_.counters(); }
   // Subscribers matched on one topic (0 for a topic not written yet).

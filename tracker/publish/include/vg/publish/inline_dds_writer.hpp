@@ -7,11 +7,11 @@
 // producer must never wait for DDS. It has no readers (connect_reader() throws); a DDS failure
 // throws dds::DdsError on the producer's thread, which fails the producing node.
 #include <atomic>
-#include <initializer_list>
 #include <memory>
 #include <mutex>
 #include <stop_token>
 #include <string>
+#include <vector>
 
 #include "vg/graph/buffer.hpp"
 #include "vg/publish/dds_sample_output.hpp"
@@ -25,7 +25,7 @@ class BasicInlineDdsWriter final : public graph::Buffer<Item> {
  public:
   // `participant` must outlive the writer; `announce` as DdsSampleOutput.
   BasicInlineDdsWriter(std::string name, const dds::Participant& participant,
-                       std::initializer_list<dds::TopicKind> announce = {});
+                       const std::vector<dds::TopicKind>& announce = {});
 
   void add_producer() override;
   // Publishes now; false once closed.
