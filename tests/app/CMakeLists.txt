@@ -17,6 +17,10 @@ vg_add_gtest(vg_tracker_observation_e2e_test
   SOURCES observation_e2e_test.cpp
   LIBS vg_camera vg_identify nlohmann_json::nlohmann_json
   TIMEOUT 120)
+vg_add_gtest(vg_rig_calibration_e2e_test
+  SOURCES rig_calibration_e2e_test.cpp
+  LIBS vg_camera
+  TIMEOUT 300)
 vg_add_gtest(vg_tracker_bad_input_test
   SOURCES bad_input_test.cpp
   TIMEOUT 400)
@@ -42,7 +46,8 @@ vg_add_gtest(vg_calibrate_e2e_test
   TIMEOUT 60)
 
 if(VG_BUILD_TESTS)
-  foreach(t vg_tracker_e2e_test vg_tracker_observation_e2e_test vg_tracker_help_test
+  foreach(t vg_tracker_e2e_test vg_tracker_observation_e2e_test vg_rig_calibration_e2e_test
+            vg_tracker_help_test
             vg_tracker_bad_input_test vg_tracker_dds_e2e_test vg_tracker_preview_test
             vg_calibrate_e2e_test)
     target_compile_definitions(${t} PRIVATE ${_vg_app_exes})

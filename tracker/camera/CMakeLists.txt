@@ -9,6 +9,7 @@ vg_add_library(vg_camera
     src/camera_model.cpp
     src/distortion_check.cpp
     src/camera_file.cpp
+    src/rig_file.cpp
   PUBLIC_LIBS opencv_core Eigen3::Eigen
   PRIVATE_LIBS vg_core opencv_calib3d yaml-cpp)
 
@@ -17,6 +18,7 @@ if(VG_BUILD_TESTS)
     SOURCES
       test/camera_model_test.cpp
       test/camera_file_test.cpp
+      test/rig_file_test.cpp
     LIBS vg_camera opencv_calib3d
     LABELS asan
     TIMEOUT 60)

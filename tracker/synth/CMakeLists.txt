@@ -7,6 +7,7 @@ vg_add_library(vg_synth
     src/pose.cpp
     src/projected_screen.cpp
     src/random.cpp
+    src/rig.cpp
     src/scenes.cpp
     src/screen_painter.cpp
     src/sensor_noise.cpp
@@ -22,6 +23,7 @@ if(VG_BUILD_TESTS)
     SOURCES
       test/motion_test.cpp
       test/pose_test.cpp
+      test/rig_test.cpp
       test/spot_crb_test.cpp
       test/spot_renderer_test.cpp
       test/synthetic_camera_test.cpp
@@ -34,7 +36,8 @@ endif()
 vg_add_bench(vg_synth_bench SOURCES perf/synth_bench.cpp LIBS vg_synth)
 
 # vg-synth: the command line renderer.
-add_executable(vg-synth app/vg_synth.cpp app/synth_options.cpp)
+add_executable(vg-synth app/vg_synth.cpp app/synth_options.cpp app/synth_output.cpp
+  app/rig_output.cpp)
 target_link_libraries(vg-synth PRIVATE vg_synth vg_cli CLI11::CLI11 opencv_imgcodecs)
 vg_set_warnings(vg-synth)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/../identify/CMakeLists.txt)

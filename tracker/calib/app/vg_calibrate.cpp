@@ -2,6 +2,7 @@
 // the 6-DOF mouse's own LED pattern (--from-record: self-calibration), written as the camera
 // file vg-tracker reads (docs/design.md 6). Exit codes: 0 written, 2 bad command line,
 // 3 unreadable input (image, folder, camera), 4 calibration failed, 5 output not writable.
+// `vg-calibrate extrinsics` solves a rig's camera poses instead (extrinsics_command.hpp).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -18,6 +19,7 @@
 #pragma GCC diagnostic pop
 #include <opencv2/imgcodecs.hpp>
 
+#include "extrinsics_command.hpp"
 #include "from_record.hpp"
 #include "vg/calib/calibrator.hpp"
 #include "vg/camera/camera_file.hpp"
@@ -84,11 +86,14 @@ std::optional<std::string> output_problem(const std::string& output,
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc > 1 && std::string(argv[1]) == "extrinsics")
+    return vg::calib::app::extrinsics_main(argc, argv);
   CLI::App app{"vg-calibrate: camera calibration from a chessboard or circle grid"};
   app.footer(R"(Examples:
   vg-calibrate --images shots/ --board chessboard --cols 9 --rows 6 --pitch-mm 25 -o camera.yaml
   vg-calibrate --device /dev/video0 --views 20 --cols 9 --rows 6 --pitch-mm 25 -o camera.yaml
   vg-calibrate --from-record rec/%06d.png -o camera.yaml    (vg-tracker --record-video rec/)
+  vg-calibrate extrinsics cam0.jsonl cam1.jsonl -o rig.yaml   (a rig: vg-calibrate extrinsics --help)
 The output is OpenCV FileStorage YAML (camera_matrix, distortion_coefficients, image_width,
 image_height); pass it to vg-tracker --camera. Exit codes: 0 ok, 2 usage, 3 input, 4 calibration
 failed, 5 output not writable.)");

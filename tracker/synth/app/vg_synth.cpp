@@ -12,10 +12,10 @@
 #pragma GCC diagnostic ignored "-Wnull-dereference"
 #include <CLI/CLI.hpp>
 #pragma GCC diagnostic pop
-#include <opencv2/imgcodecs.hpp>
 
+#include "rig_output.hpp"
 #include "synth_options.hpp"
-#include "vg/camera/camera_file.hpp"
+#include "synth_output.hpp"
 #include "vg/cli/output_paths.hpp"
 
 namespace {
@@ -37,9 +37,17 @@ Examples:
   vg-synth --scene mouse6d-static --fov 50 --size 800x600 --k1 -0.2 --k2 0.05 --out /tmp/wide
   vg-synth --scene mouse6d-lissajous --halo-fraction 0.3 --halo-grain 1 --hot-pixels 300 \
            --hot-pixel-pairs 0.5 --desk-y 0.06 --device-light 95,0,0 --out /tmp/harsh
+  vg-synth --scene mouse6d-lissajous --rig 3 --frames 300 --out /tmp/rig3
+
+--rig N (2..4): N cameras around the device's path, each its own lens, written to DIR/cam0 ..
+DIR/camN-1 (each a source folder as above, truth in that camera's frame), DIR/rig.yaml (the
+cameras' poses in the world: a rig file) and DIR/world-truth.jsonl (the device in the world).
 )";
 
+using vg::synth::app::open_outputs;
+using vg::synth::app::synth_owns;
 using vg::synth::app::SynthOptions;
+using vg::synth::app::write_frames;
 
 void add_scene_options(CLI::App& app, SynthOptions& o, std::string& out_dir) {
   app.add_option("--out", out_dir, "Output folder (created if missing)")->required();
@@ -163,6 +171,19 @@ void add_effect_options(CLI::App& app, SynthOptions& o) {
       ->check(CLI::Range(0.0, 50.0));
 }
 
+void add_rig_options(CLI::App& app, vg::synth::RigSpec& rig) {
+  auto* r = app.add_option_group("Several cameras");
+  r->add_option("--rig", rig.cameras, "Cameras around the device's path, 2..4 (0: one camera)")
+      ->check(CLI::Range(0, 4));
+  r->add_option("--rig-distance", rig.distance_m, "Each camera to the path's centre, m")
+      ->capture_default_str();
+  r->add_option("--rig-spread", rig.spread_deg,
+                "Yaw between the outermost cameras, deg (default 60, 60, 75 for 2, 3, 4)");
+  r->add_option("--rig-elevation", rig.elevation_deg,
+                "Cameras alternately this far above and below the centre, deg")
+      ->capture_default_str();
+}
+
 void add_screen_options(CLI::App& app, SynthOptions& o) {
   auto* scr = app.add_option_group("Laser screen");
   scr->add_option("--screen-contrast", o.screen_contrast, "Checkerboard content contrast 0..1")
@@ -173,12 +194,6 @@ void add_screen_options(CLI::App& app, SynthOptions& o) {
   scr->add_option("--screen-distance", o.screen_distance_m,
                   "Camera to screen centre, metres (default 2)");
   scr->add_flag("--laser-off", o.laser_off, "No laser spot");
-}
-
-// The files vg-synth writes into --out: NNNNN.png, truth.jsonl, camera.yaml.
-bool synth_owns(const std::string& name) {
-  static const vg::cli::OwnedName frame = vg::cli::numbered_files(5, ".png");
-  return name == "truth.jsonl" || name == "camera.yaml" || frame(name);
 }
 
 // Before anything is written: --out holding an earlier run needs --overwrite (which removes
@@ -192,61 +207,6 @@ bool prepare_out(const std::string& out_dir, const std::string& device_file, boo
     paths.clear_folders();
   } catch (const vg::cli::OutputPathError& e) {
     std::cerr << "vg-synth: " << e.what() << "\n";
-    return false;
-  }
-  return true;
-}
-
-// Creates dir, opens its truth.jsonl into truth and writes its camera.yaml; false after
-// reporting what could not be written.
-bool open_outputs(const std::filesystem::path& dir, const vg::synth::Scene& scene,
-                  std::ofstream& truth) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  truth.open(dir / "truth.jsonl");
-  if (ec || !truth) {
-    std::cerr << "vg-synth: cannot write to " << dir.string() << (ec ? ": " + ec.message() : "")
-              << "\n";
-    return false;
-  }
-  try {
-    // What vg-tracker --camera reads: the images were made with this camera.
-    vg::camera::write_camera_file((dir / "camera.yaml").string(), scene.camera);
-  } catch (const std::exception& e) {
-    std::cerr << "vg-synth: " << e.what() << "\n";
-    return false;
-  }
-  return true;
-}
-
-// Renders (or, truth_only, only computes the truth of) every frame into dir; false after
-// reporting a file it could not write.
-bool write_frames(const vg::synth::SyntheticCamera& camera, std::int64_t frames,
-                  const std::filesystem::path& dir, std::ofstream& truth, bool truth_only,
-                  bool quiet) {
-  auto last_report = std::chrono::steady_clock::now();
-  for (std::int64_t k = 0; k < frames; ++k) {
-    if (truth_only) {
-      truth << vg::synth::to_jsonl(camera.truth(k)) << '\n';
-    } else {
-      const vg::synth::SyntheticFrame f = camera.render(k);
-      char name[32];
-      std::snprintf(name, sizeof name, "%05lld.png", static_cast<long long>(k));
-      if (!cv::imwrite((dir / name).string(), f.image)) {
-        std::cerr << "vg-synth: cannot write " << (dir / name).string() << "\n";
-        return false;
-      }
-      truth << vg::synth::to_jsonl(f.truth) << '\n';
-    }
-    const auto now = std::chrono::steady_clock::now();
-    if (!quiet && now - last_report > std::chrono::seconds(1)) {
-      std::cerr << "vg-synth: " << (k + 1) << "/" << frames << " frames\r" << std::flush;
-      last_report = now;
-    }
-  }
-  truth.flush();
-  if (!truth) {
-    std::cerr << "vg-synth: writing truth.jsonl failed\n";
     return false;
   }
   return true;
@@ -268,6 +228,9 @@ int main(int argc, char** argv) {
   add_sensor_options(app, o);
   add_effect_options(app, o);
   add_screen_options(app, o);
+  vg::synth::RigSpec rig;
+  rig.cameras = 0;
+  add_rig_options(app, rig);
   app.add_flag("--truth-only", truth_only, "Write truth.jsonl and camera.yaml, no images");
   app.add_flag("-q,--quiet", quiet, "No progress on stderr");
   app.add_flag("--overwrite", overwrite, "Replace an earlier run's files in --out");
@@ -287,6 +250,16 @@ int main(int argc, char** argv) {
   }
   std::int64_t frames = scene.frame_count();
   if (frames < 0) frames = 300;
+
+  if (rig.cameras == 1) {
+    std::cerr << "vg-synth: --rig must be 2 to 4 cameras (0: one camera, no rig), got 1\n";
+    return 2;
+  }
+  if (rig.cameras > 0) {
+    if (o.size) rig.image_size = scene.camera.image_size();
+    return vg::synth::app::write_rig(
+        scene, {rig, out_dir, o.device_file, frames, truth_only, quiet, overwrite});
+  }
 
   std::unique_ptr<vg::synth::SyntheticCamera> camera;
   try {
