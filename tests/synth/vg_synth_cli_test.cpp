@@ -213,4 +213,34 @@ TEST_F(VgSynthCli, BadFlagsFailWithAClearMessage) {
   EXPECT_EQ(r.exit_code, 0);
 }
 
+// --rig: one source folder per camera beside the rig's truth; bad rigs and an earlier run in
+// the way are refused (exit 2).
+TEST_F(VgSynthCli, RigWritesOneSourceFolderPerCameraAndItsTruth) {
+  const fs::path out = dir_ / "rig";
+  const std::string args = "--scene mouse6d-lissajous --rig 2 --frames 3 -q --out " + out.string();
+  RunResult r = run(args, dir_);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* cam : {"cam0", "cam1"})
+    for (const char* f : {"00000.png", "00002.png", "camera.yaml", "truth.jsonl"})
+      EXPECT_TRUE(fs::exists(out / cam / f)) << cam << "/" << f;
+  EXPECT_TRUE(fs::exists(out / "rig.yaml"));
+  std::ifstream world(out / "world-truth.jsonl");
+  int lines = 0;
+  for (std::string line; std::getline(world, line);)
+    lines += line.find("\"pose\"") != std::string::npos;
+  EXPECT_EQ(lines, 3);
+  r = run(args, dir_);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("give --overwrite"), std::string::npos) << r.err;
+  EXPECT_EQ(run(args + " --overwrite", dir_).exit_code, 0);
+  r = run("--rig 1 --out " + (dir_ / "one").string(), dir_);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--rig must be 2 to 4 cameras"), std::string::npos) << r.err;
+  r = run("--scene laser --rig 2 --out " + (dir_ / "laser").string(), dir_);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--rig renders an LED device"), std::string::npos) << r.err;
+  r = run("--rig 5 --out " + (dir_ / "five").string(), dir_);
+  EXPECT_EQ(r.exit_code, 2);
+}
+
 }  // namespace
