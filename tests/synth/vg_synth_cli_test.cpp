@@ -174,6 +174,40 @@ TEST_F(VgSynthCli, ScreenAngleAndDistancePlaceTheLaserScreen) {
   EXPECT_NE(b.err.find("laser scenes"), std::string::npos) << b.err;
 }
 
+TEST_F(VgSynthCli, CameraEffectFlagsAreValidatedAndApplied) {
+  const std::string out = " --out " + (dir_ / "fx").string();
+  RunResult r = run("--scene mouse6d-static --desk-reflectance 0.2" + out, dir_);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("need --desk-y"), std::string::npos) << r.err;
+  r = run("--scene mouse6d-static --hot-pixel-pairs 2" + out, dir_);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--hot-pixel-pairs"), std::string::npos) << r.err;
+  r = run("--scene mouse6d-static --halo-grain 9" + out, dir_);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--halo-grain"), std::string::npos) << r.err;
+  r = run("--scene laser --device-light 80,0,0" + out, dir_);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--device-light: applies to mouse6d and mouse4d"), std::string::npos)
+      << r.err;
+  r = run("--scene mouse6d-static --device-light 80,0" + out, dir_);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("expected x,y,z"), std::string::npos) << r.err;
+  // All of them on one frame: a light beside the pattern and the reflections are in the truth.
+  r =
+      run("--scene mouse6d-static --frames 1 -q --halo-fraction 0.3 --halo-grain 1 "
+          "--hot-pixels 20 --hot-pixel-pairs 0.5 --desk-y 0.02 --desk-reflectance 0.3 "
+          "--device-light 80,0,0" +
+              out,
+          dir_);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream truth(dir_ / "fx" / "truth.jsonl");
+  std::string line;
+  ASSERT_TRUE(std::getline(truth, line));
+  const auto j = nlohmann::json::parse(line);
+  ASSERT_TRUE(j.contains("distractors"));
+  EXPECT_GE(j["distractors"].size(), 2u);  // the device light and at least one reflection
+}
+
 TEST_F(VgSynthCli, BadFlagsFailWithAClearMessage) {
   const std::string out = " --out " + (dir_ / "bad").string();
   RunResult r = run("--scene mouse9d" + out, dir_);

@@ -7,6 +7,7 @@ vg_add_library(vg_detect
     src/blob_detector.cpp
     src/components.cpp
     src/detector.cpp
+    src/fragments.cpp
     src/input.cpp
     src/preprocess.cpp
     src/red_blue_detector.cpp

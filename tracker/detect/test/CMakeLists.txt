@@ -4,6 +4,7 @@ vg_add_gtest(vg_detect_test
     red_blue_detector_test.cpp
     bad_input_test.cpp
     bit_plane_test.cpp
+    fragments_test.cpp
     isa_test.cpp
     preprocess_test.cpp
     refine_test.cpp

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <stdexcept>
+#include <string>
 
 #include <Eigen/Geometry>
 
@@ -32,13 +34,21 @@ Mouse4dProcessor::Mouse4dProcessor(std::shared_ptr<const pose4::Pose4Model> mode
       detector_(config.detect),
       estimator_(
           std::make_unique<pose4::Pose4Estimator>(std::move(model), config.device, config.rules)),
-      filter_(filter::make_pose_filter(config.filter)) {}
+      filter_(filter::make_pose_filter(config.filter)) {
+  if (const std::string problem = detect::fragment_rules_problem(config_.fragments);
+      !problem.empty())
+    throw std::invalid_argument("Mouse4dProcessor: " + problem);
+}
 
 Mouse4dProcessor::Mouse4dProcessor(CameraSource camera, Mouse4dProcessing config)
     : config_(config),
       camera_(std::move(camera)),
       detector_(config.detect),
-      filter_(filter::make_pose_filter(config.filter)) {}
+      filter_(filter::make_pose_filter(config.filter)) {
+  if (const std::string problem = detect::fragment_rules_problem(config_.fragments);
+      !problem.empty())
+    throw std::invalid_argument("Mouse4dProcessor: " + problem);
+}
 
 void Mouse4dProcessor::ensure_model(int width, int height) {
   if (!camera_ || width <= 0 || height <= 0 || (estimator_ && width == width_ && height == height_))
@@ -77,7 +87,9 @@ bool Mouse4dProcessor::detect_full(const cv::Mat& image) {
   const detect::Detections d = detector_.detect(image);
   spots_.clear();
   capped_ = d.capped;
-  for (const detect::Target& t : d.targets) add_spot(image, t);
+  targets_.assign(d.targets.begin(), d.targets.end());
+  detect::remove_fragments(targets_, config_.fragments);
+  for (const detect::Target& t : targets_) add_spot(image, t);
   return d.ok();
 }
 
@@ -93,11 +105,14 @@ bool Mouse4dProcessor::detect_windows(const cv::Mat& image) {
                         std::numeric_limits<double>::infinity());
     const cv::Rect roi = detail::window_from_corner(p.centre, p.reach_px);
     const detect::Detections d = detector_.detect(image, roi);
-    if (!d.ok() || d.targets.size() != 1) return false;
+    if (!d.ok()) return false;
+    targets_.assign(d.targets.begin(), d.targets.end());
+    detect::remove_fragments(targets_, config_.fragments);
+    if (targets_.size() != 1) return false;
     // A target cut by the window's edge may be a neighbour entering it: search whole.
-    if (detail::touches_edge(d.targets[0].bbox, roi & cv::Rect(0, 0, image.cols, image.rows)))
+    if (detail::touches_edge(targets_[0].bbox, roi & cv::Rect(0, 0, image.cols, image.rows)))
       return false;
-    add_spot(image, d.targets[0]);
+    add_spot(image, targets_[0]);
   }
   return true;
 }
@@ -139,6 +154,20 @@ Mouse4dResult Mouse4dProcessor::process(const Frame& frame) {
   return out;
 }
 
+std::optional<pose4::ExpectedPair> Mouse4dProcessor::expected_pair() const {
+  if (!have_track_ || !config_.expect_from_last_pair) return std::nullopt;
+  pose4::ExpectedPair e;
+  for (int k = 0; k < 2; ++k) {
+    const double radius = 2 * std::sqrt(std::max(static_cast<double>(track_[k].area), 1.0));
+    const detail::Prediction p =
+        detail::predict(track_[k].centre, velocity_[k], radius, 1.0, config_.roi_margin_px,
+                        std::numeric_limits<double>::infinity());
+    e.centre[static_cast<std::size_t>(k)] = p.centre;
+    e.reach_px = std::max(e.reach_px, p.reach_px);
+  }
+  return e;
+}
+
 pose4::Result Mouse4dProcessor::estimate(const cv::Mat& image) {
   pose4::Result r;
   if (!estimator_) {  // an empty image before any model: nothing to estimate with
@@ -146,34 +175,33 @@ pose4::Result Mouse4dProcessor::estimate(const cv::Mat& image) {
     return r;
   }
   bool done = false;
+  const std::optional<pose4::ExpectedPair> expected = expected_pair();
   if (config_.roi_tracking && have_track_ && detect_windows(image)) {
-    r = estimator_->estimate(spots_);
+    r = estimator_->estimate(spots_, expected);
     done = r.tracking();
   }
   if (!done) {
     detect_full(image);
-    r = estimator_->estimate(spots_);
+    r = estimator_->estimate(spots_, expected);
     if (capped_) {  // more targets than we looked at: we cannot know the pair is unique
       r.pose.reset();
       r.reason = pose4::LostReason::TooManyLeds;
     }
   }
-  if (config_.roi_tracking) {
-    if (r.tracking()) {
-      // Keep A and B in a fixed order so that each window follows the same LED.
-      std::array<detect::Target, 2> now{spots_[r.spot_index[0]], spots_[r.spot_index[1]]};
-      if (have_track_ &&
-          cv::norm(now[0].centre - track_[1].centre) + cv::norm(now[1].centre - track_[0].centre) <
-              cv::norm(now[0].centre - track_[0].centre) +
-                  cv::norm(now[1].centre - track_[1].centre))
-        std::swap(now[0], now[1]);
-      for (int k = 0; k < 2; ++k)
-        velocity_[k] = have_track_ ? now[k].centre - track_[k].centre : cv::Point2d(0, 0);
-      track_ = now;
-      have_track_ = true;
-    } else {
-      have_track_ = false;
-    }
+  // The last pair and its motion: the ROI windows' and the expected pair's.
+  if (r.tracking()) {
+    // Keep A and B in a fixed order so that each window follows the same LED.
+    std::array<detect::Target, 2> now{spots_[r.spot_index[0]], spots_[r.spot_index[1]]};
+    if (have_track_ &&
+        cv::norm(now[0].centre - track_[1].centre) + cv::norm(now[1].centre - track_[0].centre) <
+            cv::norm(now[0].centre - track_[0].centre) + cv::norm(now[1].centre - track_[1].centre))
+      std::swap(now[0], now[1]);
+    for (int k = 0; k < 2; ++k)
+      velocity_[k] = have_track_ ? now[k].centre - track_[k].centre : cv::Point2d(0, 0);
+    track_ = now;
+    have_track_ = true;
+  } else {
+    have_track_ = false;
   }
   return r;
 }

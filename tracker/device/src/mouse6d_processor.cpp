@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
+#include <string>
 
 #include <Eigen/Geometry>
 
@@ -29,6 +31,9 @@ Mouse6dProcessor::Mouse6dProcessor(CameraSource camera, Mouse6dProcessing config
       trigger_(config_.trigger_confirm_frames),
       filter_(filter::make_pose_filter(config_.filter)) {
   // Checks the pattern and rules now rather than on the first frame.
+  if (const std::string problem = detect::fragment_rules_problem(config_.fragments);
+      !problem.empty())
+    throw std::invalid_argument("Mouse6dProcessor: " + problem);
   identifier_ = std::make_unique<identify::Identifier>(config_.pattern, config_.identify);
 }
 
@@ -70,20 +75,18 @@ int Mouse6dProcessor::refine_centre(const cv::Mat& image, detect::Target& b, int
 }
 
 std::vector<detect::Target> Mouse6dProcessor::find_blobs(const cv::Mat& image) {
-  std::vector<detect::Target> blobs;
   const detect::Detections found = detector_.detect(image);
-  blobs.reserve(found.targets.size());
+  std::vector<detect::Target> blobs(found.targets.begin(), found.targets.end());
+  detect::remove_fragments(blobs, config_.fragments);
   blob_background_.clear();
   blob_sigma_px_.clear();
   int hint = -1;  // the LEDs of one frame mostly share their background
-  for (const detect::Target& t : found.targets) {
-    detect::Target b = t;
+  for (detect::Target& b : blobs) {
     double sigma_px = 0;
     const int background = refine_centre(image, b, hint, sigma_px);
     if (background >= 0) hint = background;
     blob_background_.push_back(background);
     blob_sigma_px_.push_back(sigma_px);
-    blobs.push_back(b);
   }
   return blobs;
 }

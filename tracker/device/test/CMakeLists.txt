@@ -20,3 +20,10 @@ vg_add_gtest(vg_device_roi_test
   SOURCES mouse6d_roi_test.cpp laser_roi_test.cpp
   LIBS vg_device vg_synth
   TIMEOUT 60)
+
+# Identification with outliers: whole sequences with a fragmenting halo, hot pixels, desk
+# reflections and a light beside the pattern, against the clean sequence's worst error.
+vg_add_gtest(vg_device_outlier_test
+  SOURCES outlier_sequence_test.cpp outlier_sequence4_test.cpp
+  LIBS vg_device vg_synth
+  TIMEOUT 300)

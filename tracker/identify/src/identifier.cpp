@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numeric>
 #include <stdexcept>
 
 #include "vg/identify/quad_homography.hpp"
@@ -52,8 +51,11 @@ double rigidity_noise_scale(double size_px, double reference_px) {
   return (r * r) * (r * r);
 }
 
-// The blobs to search: finite ones, at most max_blobs, preferring the most typical size.
-std::vector<int> working_set(std::span<const detect::Target> blobs, const IdentifyRules& rules) {
+// The blobs to search: finite ones within the area bounds, at most max_blobs. Beyond that the
+// expected ones (the tracked labelling's) are kept first, then the largest: what a frame adds
+// beside the LEDs is mostly smaller than them (halo fragments, hot pixels, noise).
+std::vector<int> working_set(std::span<const detect::Target> blobs, const IdentifyRules& rules,
+                             std::span<const int> expected) {
   const int max_blobs = rules.max_blobs;
   std::vector<int> idx;
   for (int i = 0; i < static_cast<int>(blobs.size()); ++i)
@@ -61,20 +63,18 @@ std::vector<int> working_set(std::span<const detect::Target> blobs, const Identi
         blobs[i].area >= rules.min_area_px && blobs[i].area <= rules.max_area_px)
       idx.push_back(i);
   if (static_cast<int>(idx.size()) <= max_blobs) return idx;
-  std::vector<double> logs;
-  for (int i : idx) logs.push_back(std::log(std::max(static_cast<double>(blobs[i].area), 1e-3)));
-  std::vector<double> sorted = logs;
-  std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
-  const double median = sorted[sorted.size() / 2];
-  std::vector<int> order(idx.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-    return std::abs(logs[a] - median) < std::abs(logs[b] - median);
+  auto is_expected = [&](int i) {
+    return std::find(expected.begin(), expected.end(), i) != expected.end();
+  };
+  std::stable_sort(idx.begin(), idx.end(), [&](int a, int b) {
+    const bool ea = is_expected(a), eb = is_expected(b);
+    if (ea != eb) return ea;
+    if (blobs[a].area != blobs[b].area) return blobs[a].area > blobs[b].area;
+    return blobs[a].peak > blobs[b].peak;
   });
-  std::vector<int> kept;
-  for (int k = 0; k < max_blobs; ++k) kept.push_back(idx[order[k]]);
-  std::sort(kept.begin(), kept.end());
-  return kept;
+  idx.resize(static_cast<std::size_t>(max_blobs));
+  std::sort(idx.begin(), idx.end());
+  return idx;
 }
 
 // Relative violation of r1 . r2 = 0 and |r1| = |r2| for the best f in range (see CameraHint).
@@ -216,6 +216,7 @@ class Identifier::Search {
   // The four cyclic corner assignments of one quadrilateral of blobs (only `only_h` when >= 0).
   void consider(std::array<int, 4> quad, int only_h) {
     if (!convex_order(quad, blobs_, id_.rules_.min_quad_area_px)) return;
+    if (!size_band(quad)) return;
     const Quad img{blobs_[quad[0]].centre, blobs_[quad[1]].centre, blobs_[quad[2]].centre,
                    blobs_[quad[3]].centre};
     const auto q = square_to_quad(img);
@@ -234,6 +235,23 @@ class Identifier::Search {
     }
   }
 
+  // The LEDs of one pattern are of one size (IdentifyRules::max_size_ratio): false when the
+  // corners are not; else the area band [band_lo_, band_hi_] the other LEDs must lie in.
+  bool size_band(const std::array<int, 4>& quad) {
+    band_lo_ = 0, band_hi_ = kInf;
+    const double ratio = id_.rules_.max_size_ratio;
+    if (!(ratio > 0)) return true;
+    double lo = kInf, hi = 0;
+    for (int b : quad) {
+      lo = std::min(lo, static_cast<double>(blobs_[b].area));
+      hi = std::max(hi, static_cast<double>(blobs_[b].area));
+    }
+    if (!(lo > 0)) return true;  // sizes unknown
+    if (hi > ratio * lo) return false;
+    band_lo_ = hi / ratio, band_hi_ = lo * ratio;
+    return true;
+  }
+
   // The other blobs of the work set in the quadrilateral's unit-square coordinates (into
   // other_ and square_pt_); returns how many lie inside the square.
   int map_others(const std::array<int, 4>& quad, const cv::Matx33d& to_square) {
@@ -242,6 +260,8 @@ class Identifier::Search {
     int inside = 0;
     for (int w : work_) {
       if (w == quad[0] || w == quad[1] || w == quad[2] || w == quad[3]) continue;
+      const int area = blobs_[w].area;
+      if (area > 0 && (area < band_lo_ || area > band_hi_)) continue;  // not this pattern's size
       const auto s = apply(to_square, blobs_[w].centre);
       if (!s) continue;
       other_.push_back(w);
@@ -331,6 +351,7 @@ class Identifier::Search {
   std::vector<double> dist_;            // per interior LED: match distance (pattern metres)
   Best best_;
   int hypotheses_{0};
+  double band_lo_{0}, band_hi_{kInf};  // the current quadrilateral's size band (blob area)
 };
 
 Identification Identifier::identify(std::span<const detect::Target> blobs,
@@ -339,7 +360,7 @@ Identification Identifier::identify(std::span<const detect::Target> blobs,
   out.blob_of_led.assign(pattern_.leds().size(), -1);
   out.score = kInf;
   out.runner_up_score = kInf;
-  const std::vector<int> work = working_set(blobs, rules_);
+  const std::vector<int> work = working_set(blobs, rules_, expected_blob_of_led);
   if (work.size() < 4) {
     out.status = IdentifyStatus::TooFewBlobs;
     return out;

@@ -299,3 +299,70 @@ TEST(Identifier, RefusesAPatternWithoutInteriorLeds) {
 
 }  // namespace
 }  // namespace vg::identify
+
+namespace vg::identify {
+namespace {
+
+// Blobs of a real LED's size (area 100 px) and a halo fragment (area 2) 5 px below corner L2,
+// inside the corner quadrilateral: the right labelling has an unexplained blob inside its
+// corners, the fragment as L2 has not, and the two score alike.
+std::vector<detect::Target> pattern_with_fragment(const Pattern& p) {
+  auto blobs = test::project(p, test::rotation(15, -10, 20), {0.01, -0.01, 0.35}, {"Lt"});
+  for (auto& b : blobs) b.area = 100;
+  const cv::Point2d l2 = blobs[static_cast<std::size_t>(*p.index_of("L2"))].centre;
+  blobs.push_back(detect::Target{l2 + cv::Point2d(0, 5), 2, {}, 30});
+  return blobs;
+}
+
+TEST(Identifier, AHaloFragmentBesideACornerIsNoCandidateOfThePatternsSize) {
+  const Identifier id = thesis_identifier();
+  const auto blobs = pattern_with_fragment(id.pattern());
+  const Identification r = id.identify(blobs);
+  ASSERT_TRUE(r.identified()) << to_string(r.status);
+  EXPECT_EQ(r.blob_of_led, expected_labels(id.pattern(), {"Lt"}));
+  // Without the size rule the two labellings tie: refused as ambiguous (or the fragment taken).
+  IdentifyRules off;
+  off.max_size_ratio = 0;
+  const Identification r0 = thesis_identifier(default_pattern(), off).identify(blobs);
+  EXPECT_FALSE(r0.identified() && r0.blob_of_led == expected_labels(id.pattern(), {"Lt"}))
+      << "score " << r0.score << " runner-up " << r0.runner_up_score;
+}
+
+TEST(Identifier, HotPixelsInsideThePatternCostNothing) {
+  const Identifier id = thesis_identifier();
+  auto blobs = test::project(id.pattern(), test::rotation(10, 20, -30), {0, 0, 0.4}, {"Lt"});
+  for (auto& b : blobs) b.area = 60;
+  // Eight hot pixel pairs inside the corner quadrilateral, one 2 px from where Lt would be.
+  const cv::Point2d c = blobs[0].centre;
+  for (int k = 0; k < 8; ++k)
+    blobs.push_back(detect::Target{c + cv::Point2d(8.0 * k - 20, 6.0 * (k % 3)), 2, {}, 200});
+  const Identification r = id.identify(blobs);
+  ASSERT_TRUE(r.identified()) << to_string(r.status);
+  EXPECT_EQ(r.blob_of_led, expected_labels(id.pattern(), {"Lt"}));
+  EXPECT_FALSE(r.trigger_lit);
+}
+
+TEST(Identifier, ManySmallBlobsNeverPushTheLedsOutOfTheSearch) {
+  const Identifier id = thesis_identifier();
+  auto blobs = test::project(id.pattern(), test::rotation(0, 25, 10), {0.02, 0, 0.35});
+  for (auto& b : blobs) b.area = 80;
+  // 40 hot pixel pairs spread over the image, more than max_blobs (12): the LEDs, larger, are
+  // kept in the working set (the median size would be a hot pixel's).
+  for (int k = 0; k < 40; ++k)
+    blobs.push_back(detect::Target{{7.0 + 15.7 * k, 10.0 + 11.3 * k}, 2, {}, 180});
+  const Identification r = id.identify(blobs);
+  ASSERT_TRUE(r.identified()) << to_string(r.status);
+  EXPECT_EQ(r.blob_of_led, expected_labels(id.pattern(), {}));
+  // The expected (tracked) labelling's blobs stay in the working set even when smaller.
+  auto small = blobs;
+  for (std::size_t i = 0; i < 6; ++i) small[i].area = 2;
+  for (std::size_t i = 6; i < small.size(); ++i) small[i].area = 5;
+  const std::vector<int> expected = expected_labels(id.pattern(), {});
+  const Identification t = id.identify(small, expected);
+  ASSERT_TRUE(t.identified()) << to_string(t.status);
+  EXPECT_TRUE(t.tracked);
+  EXPECT_EQ(t.blob_of_led, expected);
+}
+
+}  // namespace
+}  // namespace vg::identify

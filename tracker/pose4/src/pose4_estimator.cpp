@@ -73,7 +73,60 @@ std::optional<Pose4> Pose4Estimator::plausible_pair(const detect::Target& a,
   return pose;
 }
 
-Result Pose4Estimator::estimate(std::span<const detect::Target> spots) const {
+std::optional<Pose4Estimator::Pair> Pose4Estimator::choose(
+    std::span<const detect::Target> spots, const std::vector<int>& cand,
+    const std::vector<Pair>& pairs, const std::optional<ExpectedPair>& expected) const {
+  auto unique = [&](auto&& accept) -> std::optional<Pair> {
+    std::optional<Pair> found;
+    for (const Pair& p : pairs) {
+      if (!accept(p)) continue;
+      if (found) return std::nullopt;  // two of them: no choice
+      found = p;
+    }
+    return found;
+  };
+  if (expected) {
+    // The pairs with a spot within reach of each expected position; of several, the nearest
+    // when the next one is farther by at least half the reach (e.g. a hot pixel beside an LED).
+    auto distance = [&](const Pair& q) {
+      const double d01 = cv::norm(spots[q.first].centre - expected->centre[0]) +
+                         cv::norm(spots[q.second].centre - expected->centre[1]);
+      const double d10 = cv::norm(spots[q.first].centre - expected->centre[1]) +
+                         cv::norm(spots[q.second].centre - expected->centre[0]);
+      const bool near01 =
+          cv::norm(spots[q.first].centre - expected->centre[0]) <= expected->reach_px &&
+          cv::norm(spots[q.second].centre - expected->centre[1]) <= expected->reach_px;
+      const bool near10 =
+          cv::norm(spots[q.first].centre - expected->centre[1]) <= expected->reach_px &&
+          cv::norm(spots[q.second].centre - expected->centre[0]) <= expected->reach_px;
+      const double inf = std::numeric_limits<double>::infinity();
+      return std::min(near01 ? d01 : inf, near10 ? d10 : inf);
+    };
+    const Pair* best = nullptr;
+    double best_d = std::numeric_limits<double>::infinity(), second_d = best_d;
+    for (const Pair& q : pairs) {
+      const double d = distance(q);
+      if (d < best_d) {
+        second_d = best_d, best_d = d, best = &q;
+      } else if (d < second_d) {
+        second_d = d;
+      }
+    }
+    if (best && std::isfinite(best_d) && second_d >= best_d + 0.5 * expected->reach_px)
+      return *best;
+  }
+  if (!(rules_.dominance_ratio > 0)) return std::nullopt;
+  return unique([&](const Pair& q) {
+    const double smaller = std::min(spots[q.first].area, spots[q.second].area);
+    for (int c : cand)
+      if (c != q.first && c != q.second && smaller < rules_.dominance_ratio * spots[c].area)
+        return false;
+    return true;
+  });
+}
+
+Result Pose4Estimator::estimate(std::span<const detect::Target> spots,
+                                const std::optional<ExpectedPair>& expected) const {
   Result r;
   r.quality.spots_in = static_cast<int>(spots.size());
   std::vector<int> cand;
@@ -91,23 +144,26 @@ Result Pose4Estimator::estimate(std::span<const detect::Target> spots) const {
   }
   // A plausible LED is a spot that forms a plausible pair with another one.
   std::vector<bool> in_pair(cand.size(), false);
-  int pairs = 0, first = -1, second = -1;
-  std::optional<Pose4> pose;  // solved for (first, second)
+  std::vector<Pair> pairs;
   for (std::size_t i = 0; i < cand.size(); ++i)
     for (std::size_t j = i + 1; j < cand.size(); ++j)
       if (auto p = plausible_pair(spots[cand[i]], spots[cand[j]])) {
         in_pair[i] = in_pair[j] = true;
-        if (pairs++ == 0) first = cand[i], second = cand[j], pose = p;
+        pairs.push_back({cand[i], cand[j], *p});
       }
   r.quality.plausible_leds = static_cast<int>(std::count(in_pair.begin(), in_pair.end(), true));
   if (r.quality.plausible_leds < 2) {
     r.reason = LostReason::TooFewLeds;
     return r;
   }
-  if (r.quality.plausible_leds > 2) {
+  std::optional<Pair> chosen = pairs.front();
+  if (r.quality.plausible_leds > 2) chosen = choose(spots, cand, pairs, expected);
+  if (!chosen) {
     r.reason = LostReason::TooManyLeds;
     return r;
   }
+  const int first = chosen->first, second = chosen->second;
+  std::optional<Pose4> pose = chosen->pose;
 
   const detect::Target& s0 = spots[first];
   const detect::Target& s1 = spots[second];

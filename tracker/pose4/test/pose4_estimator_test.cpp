@@ -108,6 +108,46 @@ TEST_F(EstimatorTest, LostWithAThirdLookAlikeLed) {
   EXPECT_EQ(r.quality.plausible_leds, 3);
 }
 
+TEST_F(EstimatorTest, TheExpectedPairIsChosenAmongLookAlikes) {
+  const Pose4Estimator est(model, Device4{});
+  auto spots = device_spots({0.02, 0, 1}, 0.1);
+  spots.push_back(detect::Target{spots[1].centre + cv::Point2d(0, 60), 20, {}, 200});
+  // The LEDs where the last frame's pair was: that pair, and its pose.
+  const ExpectedPair e{{spots[0].centre + cv::Point2d(1, 0), spots[1].centre}, 8.0};
+  const Result r = est.estimate(spots, e);
+  ASSERT_TRUE(r.tracking()) << to_string(r.reason);
+  EXPECT_NEAR(r.pose->position_m[0], 0.02, 1e-9);
+  EXPECT_EQ(r.quality.plausible_leds, 3);
+  // Expected somewhere else: no pair near it, still lost.
+  const ExpectedPair far{{cv::Point2d(10, 10), cv::Point2d(40, 10)}, 8.0};
+  EXPECT_EQ(est.estimate(spots, far).reason, LostReason::TooManyLeds);
+  // Two look-alikes equally near the expectation: no choice.
+  spots.push_back(detect::Target{spots[1].centre + cv::Point2d(3, 0), 20, {}, 200});
+  EXPECT_EQ(
+      est.estimate(spots,
+                   ExpectedPair{{spots[0].centre, spots[1].centre + cv::Point2d(1.5, 0)}, 8.0})
+          .reason,
+      LostReason::TooManyLeds);
+}
+
+TEST_F(EstimatorTest, TheLedPairIsChosenAmongMuchSmallerSpots) {
+  const Pose4Estimator est(model, Device4{});
+  auto spots = device_spots({-0.05, 0.03, 1}, -0.3, 12, 200, 12, 200);
+  // Hot pixel pairs (area 2, as bright as the LEDs): they pair with each other at a plausible
+  // depth, but the LEDs are 6x larger than any of them.
+  for (int k = 0; k < 10; ++k)
+    spots.push_back(detect::Target{{30.0 + 55 * k, 40.0 + 37 * k}, 2, {}, 200});
+  const Result r = est.estimate(spots);
+  ASSERT_TRUE(r.tracking()) << to_string(r.reason);
+  EXPECT_NEAR(r.pose->position_m[0], -0.05, 1e-9);
+  EXPECT_EQ(std::min(r.spot_index[0], r.spot_index[1]), 0);
+  EXPECT_EQ(std::max(r.spot_index[0], r.spot_index[1]), 1);
+  // Off: lost, never a guess.
+  PlausibilityRules off;
+  off.dominance_ratio = 0;
+  EXPECT_EQ(Pose4Estimator(model, Device4{}, off).estimate(spots).reason, LostReason::TooManyLeds);
+}
+
 TEST_F(EstimatorTest, IgnoresADistractorThatCannotBeAnLed) {
   const Pose4Estimator est(model, Device4{});
   auto spots = device_spots({0.1, 0.05, 1}, 0.2);

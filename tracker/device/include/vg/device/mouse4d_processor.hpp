@@ -13,6 +13,7 @@
 
 #include "vg/core/frame.hpp"
 #include "vg/detect/blob_detector.hpp"
+#include "vg/detect/fragments.hpp"
 #include "vg/detect/windowed_centroid.hpp"
 #include "vg/device/camera_source.hpp"
 #include "vg/device/overlay.hpp"
@@ -24,6 +25,13 @@ namespace vg::device {
 
 struct Mouse4dProcessing {
   detect::DetectParams detect{};  // threshold etc. (see default_mouse4d_processing)
+  // Fragments of a spot (its halo broken up at the threshold, a hot pixel in it) are dropped
+  // before the pair search (detect::remove_fragments).
+  detect::FragmentRules fragments{};
+  // With more than two plausible LEDs, the pair near where the last frame's LEDs are expected
+  // is the device (pose4::ExpectedPair): its reach is twice the spot's equivalent side + its
+  // motion + this margin.
+  bool expect_from_last_pair{true};
   // Per-frame threshold: histogram median + k robust sigmas, never below detect.threshold
   // (for scenes with ambient light). Off: the fixed threshold, cheapest.
   bool adaptive_threshold{false};
@@ -80,6 +88,8 @@ class Mouse4dProcessor {
   bool detect_full(const cv::Mat& image);
   bool detect_windows(const cv::Mat& image);
   void add_spot(const cv::Mat& image, const detect::Target& t);
+  // Where the last pair's LEDs should be in this frame (none without a last pair).
+  std::optional<pose4::ExpectedPair> expected_pair() const;
 
   Mouse4dProcessing config_;
   std::optional<CameraSource> camera_;  // set: the model follows the frame size
@@ -88,9 +98,10 @@ class Mouse4dProcessor {
   std::unique_ptr<filter::PoseFilter> filter_;
   int width_{0}, height_{0};
   std::vector<detect::Target> spots_;
+  std::vector<detect::Target> targets_;  // one detection's targets, before their refinement
   bool capped_{false};
   std::int64_t full_searches_{0};
-  // ROI state: the last LED spots and their motion (px per frame).
+  // The last LED spots and their motion (px per frame): the ROI windows and the expected pair.
   bool have_track_{false};
   std::array<detect::Target, 2> track_{};
   std::array<cv::Point2d, 2> velocity_{};

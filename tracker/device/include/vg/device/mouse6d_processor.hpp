@@ -15,6 +15,7 @@
 
 #include "vg/core/frame.hpp"
 #include "vg/detect/blob_detector.hpp"
+#include "vg/detect/fragments.hpp"
 #include "vg/detect/spot_fit.hpp"
 #include "vg/detect/windowed_centroid.hpp"
 #include "vg/device/camera_source.hpp"
@@ -51,6 +52,9 @@ struct RoiTracking {
 
 struct Mouse6dProcessing {
   detect::DetectParams detect{};  // see default_mouse6d_processing
+  // Fragments of a spot (its halo broken up at the threshold, a hot pixel in it) are dropped
+  // from the whole-frame search before identification (detect::remove_fragments).
+  detect::FragmentRules fragments{};
   CentreRefinement centre{CentreRefinement::Windowed};
   // The windowed centroid: Newton's steps, stopped once the error they leave is bounded below
   // 2e-4 px (detect::WindowedCentroidParams::newton_stop_px): one step from the detector's

@@ -18,7 +18,7 @@
 namespace vg::identify {
 
 struct IdentifyRules {
-  int max_blobs{12};                // beyond this, keep the blobs of the most typical size
+  int max_blobs{12};                // beyond this, keep the expected blobs, then the largest
   double match_tolerance{0.08};     // interior match radius, as a fraction of the pattern size
   double miss_identification{1.0};  // score penalty for an identification LED not found
   double miss_trigger{0.5};         // ... for the trigger LED (often legitimately off)
@@ -26,6 +26,11 @@ struct IdentifyRules {
   double ambiguity_margin{0.25};    // the runner-up must score at least this much worse
   double min_quad_area_px{16};
   double min_area_px{0};  // blobs outside [min, max] area are not LEDs
+  // The LEDs of one pattern image at one size: corners whose areas differ by more than this
+  // factor are no hypothesis, and only blobs within this factor of every corner can be an
+  // interior LED or count as unexplained (a hot pixel or a halo fragment beside 100-pixel
+  // LEDs is neither). 0: off. Blobs of area 0 (size unknown) are always in.
+  double max_size_ratio{6.0};
   double max_area_px{1e9};
   bool allow_mirrored{false};       // a front-facing pattern never appears mirrored
   double rigidity_tolerance{0.05};  // see CameraHint; scale of the rigidity score term

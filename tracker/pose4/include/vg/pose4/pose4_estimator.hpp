@@ -1,9 +1,11 @@
 #pragma once
 // Picks the two LEDs among the detected spots and solves the 4-DOF pose with a model. Lost
 // when fewer or more than two plausible LEDs are seen: it never guesses.
+#include <array>
 #include <memory>
 #include <optional>
 #include <span>
+#include <vector>
 
 #include "vg/detect/target.hpp"
 #include "vg/pose4/device.hpp"
@@ -25,7 +27,20 @@ struct PlausibilityRules {
   // the pair's depth, by more than this factor plus the blur allowance (a lamp is not an LED).
   double max_size_ratio{1.5};
   double size_allowance_px{3.0};
-  int max_spots{16};  // more candidate spots than this: lost (too many), not a search
+  int max_spots{64};  // more candidate spots than this: lost (too many), not a search
+  // More than two plausible LEDs (a hot pixel pair, a reflection, another light): the pair
+  // is still chosen when exactly one plausible pair has both spots at least this many times
+  // larger (area) than every other candidate spot: the device's LEDs beside hot pixels or
+  // halo remains. 0: off.
+  double dominance_ratio{3.0};
+};
+
+// Where the two LEDs are expected in this frame (the last pair moved on by its motion), and
+// how far from there each may be: with more than two plausible LEDs, the one plausible pair
+// with a spot within reach of each expected position is the device.
+struct ExpectedPair {
+  std::array<cv::Point2d, 2> centre;
+  double reach_px{0};
 };
 
 class Pose4Estimator {
@@ -34,7 +49,8 @@ class Pose4Estimator {
   Pose4Estimator(std::shared_ptr<const Pose4Model> model, Device4 device,
                  PlausibilityRules rules = {});
 
-  Result estimate(std::span<const detect::Target> spots) const;
+  Result estimate(std::span<const detect::Target> spots,
+                  const std::optional<ExpectedPair>& expected = std::nullopt) const;
 
   const Device4& device() const { return device_; }
   const PlausibilityRules& rules() const { return rules_; }
@@ -42,6 +58,14 @@ class Pose4Estimator {
  private:
   bool plausible_spot(const detect::Target& s) const;
   std::optional<Pose4> plausible_pair(const detect::Target& a, const detect::Target& b) const;
+  struct Pair {
+    int first, second;
+    Pose4 pose;
+  };
+  // The one pair to take among several plausible ones (expected, else dominant), or none.
+  std::optional<Pair> choose(std::span<const detect::Target> spots, const std::vector<int>& cand,
+                             const std::vector<Pair>& pairs,
+                             const std::optional<ExpectedPair>& expected) const;
 
   std::shared_ptr<const Pose4Model> model_;
   Device4 device_;
