@@ -16,7 +16,7 @@ struct Pose4 {
 enum class LostReason {
   None,
   TooFewLeds,     // fewer than two plausible LEDs
-  TooManyLeds,    // more than two plausible LEDs: refuse to guess
+  TooManyLeds,    // more than two plausible LEDs and no one pair chosen: refuse to guess
   MarkAmbiguous,  // marked device, but neither spot is clearly the marked one
   Degenerate,     // the two spots coincide or project outside the valid model
 };

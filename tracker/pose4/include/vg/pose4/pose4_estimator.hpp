@@ -1,6 +1,7 @@
 #pragma once
 // Picks the two LEDs among the detected spots and solves the 4-DOF pose with a model. Lost
-// when fewer or more than two plausible LEDs are seen: it never guesses.
+// when fewer than two plausible LEDs are seen, or more and neither the expected pair nor a
+// dominant pair picks exactly one (docs/pose4.md "More spots than LEDs"): it never guesses.
 #include <array>
 #include <memory>
 #include <optional>
