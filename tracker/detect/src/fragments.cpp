@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <numeric>
 #include <stdexcept>
@@ -49,6 +50,12 @@ int remove_fragments(std::vector<Target>& targets, const FragmentRules& rules) {
   if (const std::string problem = fragment_rules_problem(rules); !problem.empty())
     throw std::invalid_argument("remove_fragments: " + problem);
   if (!rules.enabled || targets.size() < 2) return 0;
+  // The usual frame (LEDs of one size, nothing much smaller beside them) costs one pass and no
+  // allocation.
+  int smallest = std::numeric_limits<int>::max(), largest = 0;
+  for (const Target& t : targets)
+    if (usable(t)) smallest = std::min(smallest, t.area), largest = std::max(largest, t.area);
+  if (!(smallest <= rules.max_area_ratio * largest)) return 0;
   // Largest first: every host is examined before the targets that may be its fragments.
   std::vector<int> order(targets.size());
   std::iota(order.begin(), order.end(), 0);
