@@ -24,6 +24,7 @@ bool usable(const Target& t) {
 
 bool is_fragment_of(const Target& f, const Target& host, const FragmentRules& rules) {
   if (!(f.area <= rules.max_area_ratio * host.area)) return false;
+  if (!(f.peak <= rules.max_peak_ratio * host.peak)) return false;
   const double radius = std::sqrt(host.area / std::numbers::pi);
   return distance_to_box(host.centre, f.bbox) <= rules.reach_radii * radius + rules.reach_px;
 }
@@ -41,6 +42,8 @@ void merge_into(Target& host, const Target& f) {
 const char* fragment_rules_problem(const FragmentRules& r) {
   if (!(r.max_area_ratio >= 0 && r.max_area_ratio < 1))
     return "fragment max_area_ratio must be in [0, 1)";
+  if (!(r.max_peak_ratio >= 0 && r.max_peak_ratio <= 1))
+    return "fragment max_peak_ratio must be in [0, 1]";
   if (!(r.reach_radii >= 0 && r.reach_radii <= 100)) return "fragment reach_radii must be 0..100";
   if (!(r.reach_px >= 0 && r.reach_px <= 1000)) return "fragment reach_px must be 0..1000 px";
   return "";

@@ -47,13 +47,17 @@ TEST(Fragments, LedsOfOneSizeAndFarSmallSpotsAreKept) {
   // A 30 % smaller neighbour is no fragment even when it touches: the area ratio decides.
   std::vector<Target> pair{spot(100, 100, 100), spot(108, 100, 30)};
   EXPECT_EQ(remove_fragments(pair, {}), 0);
+  // A small LED as bright as a lamp beside it (a 400 px disc, reach 30 px) is a light of its
+  // own, not the lamp's fragment: the peak ratio decides.
+  std::vector<Target> lamp{spot(100, 100, 400, 255), spot(125, 100, 8, 230)};
+  EXPECT_EQ(remove_fragments(lamp, {}), 0);
 }
 
 TEST(Fragments, AFragmentIsNoHostAndOrderIsKept) {
   // A 16 px target beside a 100 px spot is its fragment; a 2 px one beside that fragment (but
   // beyond the spot's reach) stays: a fragment never hosts another.
-  std::vector<Target> t{spot(50, 50, 5), spot(100, 100, 100), spot(112, 100, 16), spot(119, 100, 2),
-                        spot(10, 10, 40)};
+  std::vector<Target> t{spot(50, 50, 5), spot(100, 100, 100), spot(112, 100, 16, 60),
+                        spot(119, 100, 2, 30), spot(10, 10, 40)};
   EXPECT_EQ(remove_fragments(t, {}), 1);
   ASSERT_EQ(t.size(), 4u);
   EXPECT_EQ(t[0].area, 5);

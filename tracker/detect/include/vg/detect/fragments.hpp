@@ -3,7 +3,7 @@
 // one- and two-pixel islands beside the spot (and a hot pixel may sit in it). They are not
 // lights of their own; left in, they are extra candidates that identification may take for
 // the LED itself a few pixels off. remove_fragments drops (or merges) every target that is much
-// smaller than a neighbour and lies inside that neighbour's halo reach.
+// smaller and dimmer than a neighbour and lies inside that neighbour's halo reach.
 #include <vector>
 
 #include "vg/detect/target.hpp"
@@ -17,8 +17,11 @@ enum class FragmentAction {
 
 struct FragmentRules {
   bool enabled{true};
-  // A fragment has at most this share of its host's area (pixels above the threshold).
+  // A fragment has at most this share of its host's area (pixels above the threshold) ...
   double max_area_ratio{0.25};
+  // ... and of its host's peak (DN): it is the faint edge of the host's halo, where a small
+  // bright spot beside a large one (an LED beside a lamp) is a light of its own.
+  double max_peak_ratio{0.6};
   // ... and its box comes within reach_radii x the host's equivalent radius (sqrt(area / pi))
   // + reach_px of the host's centre: the halo's reach, which scales with the spot.
   double reach_radii{2.5};
