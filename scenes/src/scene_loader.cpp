@@ -36,6 +36,17 @@ Vec3 parse_coordinates(const JsonValue& v) {
   return p;
 }
 
+// [x0, y0, x1, y1] within [0, 1], x0 < x1 and y0 < y1 by at least 1 % of the viewport.
+std::array<double, 4> laser_region(const JsonValue& v) {
+  const auto r = v.numbers<4>();
+  for (double c : r)
+    if (c < 0.0 || c > 1.0)
+      v.fail("the laser's region is [x0, y0, x1, y1] of the viewport, each in [0, 1]");
+  if (r[2] - r[0] < 0.01 || r[3] - r[1] < 0.01)
+    v.fail("the laser's region needs x0 < x1 and y0 < y1 (at least 0.01 apart)");
+  return r;
+}
+
 Vec3 coordinates_or(const JsonValue& v, const std::string& key, const Vec3& fallback) {
   return v.has(key) ? parse_coordinates(v[key]) : fallback;
 }
@@ -282,12 +293,13 @@ Interaction parse_interaction(const JsonValue& v) {
   }
   if (v.has("laser")) {
     const JsonValue l = v["laser"];
-    l.allow_only({"dwell_s", "dwell_radius_px", "white_calibration"});
+    l.allow_only({"dwell_s", "dwell_radius_px", "white_calibration", "region"});
     in.laser.dwell_s =
         ranged_or(l, "dwell_s", in.laser.dwell_s, limits::kDwellS, "the dwell time (s, 0: off)");
     in.laser.dwell_radius_px = ranged_or(l, "dwell_radius_px", in.laser.dwell_radius_px,
                                          limits::kDwellRadiusPx, "the dwell radius (px)");
     in.laser.white_calibration = l.boolean_or("white_calibration", in.laser.white_calibration);
+    if (l.has("region")) in.laser.region = laser_region(l["region"]);
   }
   in.lost_after_s =
       ranged_or(v, "lost_after_s", in.lost_after_s, limits::kLostAfterS, "the lost time (s)");

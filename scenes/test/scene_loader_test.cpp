@@ -321,3 +321,28 @@ TEST(SceneLimits, MeshFilesAreBounded) {
 
 }  // namespace
 }  // namespace vg::scene
+
+namespace vg::scene {
+namespace {
+
+// The laser's screen region of the viewport (docs/vtk.md, "The screen region").
+TEST(SceneLoader, LaserRegionIsAPartOfTheViewport) {
+  const JsonFile f = JsonFile::parse(R"({"laser": {"region": [0.1, 0.2, 0.9, 0.8]}})", "i.json");
+  const Interaction in = parse_interaction(JsonValue(f));
+  EXPECT_EQ(in.laser.region, (std::array<double, 4>{0.1, 0.2, 0.9, 0.8}));
+  const JsonFile plain = JsonFile::parse("{}", "i.json");
+  EXPECT_EQ(parse_interaction(JsonValue(plain)).laser.region,
+            (std::array<double, 4>{0.0, 0.0, 1.0, 1.0}));
+  EXPECT_NE(interaction_error(R"({"laser": {"region": [0.5, 0, 0.4, 1]}})")
+                .find("i.json:1:22: /laser/region: the laser's region needs x0 < x1"),
+            std::string::npos)
+      << interaction_error(R"({"laser": {"region": [0.5, 0, 0.4, 1]}})");
+  EXPECT_NE(interaction_error(R"({"laser": {"region": [0, 0, 1.5, 1]}})")
+                .find("/laser/region: the laser's region is [x0, y0, x1, y1] of the viewport"),
+            std::string::npos);
+  EXPECT_NE(interaction_error(R"({"laser": {"region": [0, 0, 1]}})").find("/laser/region"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace vg::scene

@@ -1,6 +1,6 @@
 # Unit tests of the plugin's VTK classes; they render off-screen, so they run under Xvfb.
 vg_add_gtest(vg_vtk_plugin_test
-  SOURCES plugin_test.cpp pick_locators_test.cpp
+  SOURCES plugin_test.cpp pick_locators_test.cpp laser_region_test.cpp
   LIBS vgTrackerStyleInternal vg_scene
   XVFB
   TIMEOUT 60)

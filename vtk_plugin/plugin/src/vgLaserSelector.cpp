@@ -49,7 +49,8 @@ vtkSmartPointer<vtkPolyData> Polygon(std::initializer_list<std::array<double, 2>
 vgLaserSelector::vgLaserSelector() : Dwell(std::make_unique<vg::input::DwellDetector>(1.0, 12.0)) {
   this->Picker->PickFromListOn();
   this->Picker->SetTolerance(0.001);
-  // The white calibration image: a quad covering the whole viewport.
+  // The white calibration image: a quad covering the screen's region of the viewport
+  // (Configure; the whole viewport until then).
   vtkNew<vtkPolyDataMapper2D> white;
   white->SetInputData(Polygon({{0, 0}, {1, 0}, {1, 1}, {0, 1}}, false));
   vtkNew<vtkCoordinate> normalised;
@@ -63,6 +64,8 @@ vgLaserSelector::vgLaserSelector() : Dwell(std::make_unique<vg::input::DwellDete
   vtkNew<vtkPolyDataMapper2D> cross;
   cross->SetInputData(Polygon({{-10, 0}, {10, 0}, {0, -10}, {0, 10}}, true));
   this->Marker->SetMapper(cross);
+  // Positions in the window's display coordinates (ToDisplay), not the renderer's viewport.
+  this->Marker->GetPositionCoordinate()->SetCoordinateSystemToDisplay();
   this->Marker->GetProperty()->SetColor(1, 0.2, 0.1);
   this->Marker->GetProperty()->SetLineWidth(2);
   this->Marker->VisibilityOff();
@@ -76,6 +79,10 @@ void vgLaserSelector::Configure(const vg::scene::Laser& laser,
   this->Laser = laser;
   this->ScreenWidthPx = screen.width_px;
   this->ScreenHeightPx = screen.height_px;
+  // The calibration image covers the screen's region of the viewport, nothing else.
+  const auto& r = laser.region;
+  vtkPolyDataMapper2D::SafeDownCast(this->CalibrationImage->GetMapper())
+      ->SetInputData(Polygon({{r[0], r[1]}, {r[2], r[1]}, {r[2], r[3]}, {r[0], r[3]}}, false));
   this->Dwell = std::make_unique<vg::input::DwellDetector>(laser.dwell_s, laser.dwell_radius_px);
   this->UpdateCalibrationImage();
 }
@@ -136,16 +143,21 @@ void vgLaserSelector::OnScreenCalibration(int widthPx, int heightPx) {
 }
 
 std::array<double, 2> vgLaserSelector::ToDisplay(double xPx, double yPx) const {
-  int w = this->ScreenWidthPx;
-  int h = this->ScreenHeightPx;
+  double w = this->ScreenWidthPx, h = this->ScreenHeightPx;
+  double viewport[4] = {0, 0, 1, 1};
   if (this->Renderer && this->Renderer->GetRenderWindow()) {
     const int* size = this->Renderer->GetRenderWindow()->GetSize();
     w = size[0];
     h = size[1];
+    this->Renderer->GetViewport(viewport);
   }
   // Screen pixels have their origin at the top-left corner (docs/design.md 4); VTK's display
-  // coordinates at the bottom-left.
-  return {xPx / this->ScreenWidthPx * w, h - yPx / this->ScreenHeightPx * h};
+  // coordinates at the bottom-left. The screen covers Laser.region of the renderer's viewport.
+  const auto& r = this->Laser.region;
+  const double u = r[0] + xPx / this->ScreenWidthPx * (r[2] - r[0]);
+  const double v = r[1] + (1.0 - yPx / this->ScreenHeightPx) * (r[3] - r[1]);
+  return {(viewport[0] + u * (viewport[2] - viewport[0])) * w,
+          (viewport[1] + v * (viewport[3] - viewport[1])) * h};
 }
 
 vtkActor* vgLaserSelector::PickAt(double x, double y) {

@@ -86,6 +86,10 @@ struct Laser {
   double dwell_s{1.0};           // a still cursor this long clicks (0: off)
   double dwell_radius_px{12.0};  // "still" means within this radius (screen px)
   bool white_calibration{true};  // show a white image until a screen calibration arrives
+  // The part of the renderer's viewport the projected screen covers, as VTK's normalised
+  // viewport coordinates (x0, y0, x1, y1), bottom-left origin: the whole viewport by default;
+  // less when the window is larger than what the projector shows.
+  std::array<double, 4> region{0.0, 0.0, 1.0, 1.0};
 };
 
 // Camera frame -> world: p_world = scale * R(rotation_deg) * p_cam + translation_m.
