@@ -419,6 +419,29 @@ TEST_F(BadInput, RecordThatCannotBeWritten) {
   EXPECT_NE(r.err.find("/nonexistent/dir/r.jsonl"), std::string::npos) << r.err;
 }
 
+// --fps where the frames have their own times is refused (it would do nothing); a recording
+// whose stamps file is damaged is unusable input, naming the file and the line.
+TEST_F(BadInput, FpsWhereTheFramesHaveTheirOwnTimesAndDamagedStamps) {
+  expect_failure("--mode mouse6d --source 'synthetic:mouse6d-static?frames=2&fps=0' --fps 30", 2,
+                 "a synthetic source takes its rate as its fps= parameter");
+  const auto seq = dir_ / "seq";
+  const auto ok = testing::run_command(
+      std::string(VG_TRACKER_EXE) +
+          " --mode mouse4d --source 'synthetic:mouse4d-static?frames=2&fps=0' --no-dds --quiet "
+          "--record-video " +
+          quote(seq.string()),
+      dir_);
+  ASSERT_EQ(ok.code, 0) << ok.err;
+  const std::string source = " --source " + quote((seq / "%06d.png").string());
+  expect_failure("--mode mouse4d" + source + " --fps 60", 2,
+                 "it is a recording, its frames carry their capture stamps (" +
+                     (seq / "frames.csv").string() + ")");
+  std::ofstream(seq / "frames.csv") << "index,capture_ns\n0,12\n1,1.5e9\n";
+  expect_failure("--mode mouse4d" + source, 3,
+                 "frame stamps '" + (seq / "frames.csv").string() +
+                     "' line 3: '1,1.5e9' is not 'index,capture_ns' (two integers)");
+}
+
 TEST_F(BadInput, CorruptFrameInAnImageSequence) {
   std::filesystem::create_directories(dir_ / "seq");
   const auto seq = dir_ / "seq";
@@ -431,6 +454,7 @@ TEST_F(BadInput, CorruptFrameInAnImageSequence) {
       dir_);
   ASSERT_EQ(ok.code, 0) << ok.err;
   std::ofstream(seq / "000002.png") << "not a png";
+  std::ofstream(seq / "frames.csv", std::ios::app) << "2,99000000\n";  // a stamp for it
   const auto r = testing::run_command(std::string(VG_TRACKER_EXE) + " --mode mouse4d --source " +
                                           quote((seq / "%06d.png").string()) +
                                           " --no-dds --quiet --record " + quote(record_.string()),

@@ -347,30 +347,105 @@ TEST_F(TrackerE2E, SeveralDevicesFromOneConfigFile) {
   EXPECT_EQ(per_device["mouse4d/pose4"], 15);
 }
 
-TEST_F(TrackerE2E, RecordedFramesReplayToTheSamePoses) {
-  const auto rec1 = dir_ / "live.jsonl", rec2 = dir_ / "replay.jsonl";
+// The samples of the frames (not the status, which comes by the clock), without the publish
+// stamp (when they left, which a replay cannot repeat).
+std::vector<json> frame_samples(std::vector<json> lines) {
+  std::erase_if(lines, [](const json& j) { return j["topic"] == "status"; });
+  for (json& j : lines) j.erase("publish_ns");
+  return lines;
+}
+
+std::vector<json> of_topic(const std::vector<json>& lines, const std::string& topic) {
+  std::vector<json> out;
+  for (const json& j : lines)
+    if (j["topic"] == topic) out.push_back(j);
+  return out;
+}
+
+// True time on replay: a run recorded with --record-video replays with the recorded capture
+// stamps, so the One Euro filter sees the live run's intervals and gives the same filtered
+// poses, bit for bit (the record holds doubles to the last bit). The live run is the file-like
+// synthetic camera (fps=0: every frame processed, each stamped with the scene's 60 Hz time).
+TEST_F(TrackerE2E, ARecordingReplaysToTheLiveRunsFilteredPosesBitForBit) {
+  const auto live = dir_ / "live.jsonl", replay = dir_ / "replay.jsonl";
   const auto frames = dir_ / "frames";
-  auto r = tracker("--mode mouse6d --source " + quote("synthetic:mouse6d-grid?frames=25&fps=0") +
-                   " --no-dds --quiet --record " + quote(rec1.string()) + " --record-video " +
+  auto r =
+      tracker("--mode mouse6d --source " + quote("synthetic:mouse6d-lissajous?fps=0&frames=120") +
+              " --filter oneeuro --no-dds --quiet --record " + quote(live.string()) +
+              " --record-video " + quote(frames.string()));
+  ASSERT_EQ(r.code, 0) << r.err;
+  ASSERT_TRUE(std::filesystem::exists(frames / "000119.png"));
+  const std::string sequence = quote((frames / "%06d.png").string());
+  r = tracker("--mode mouse6d --source " + sequence + " --filter oneeuro --no-dds --record " +
+              quote(replay.string()));
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("a recording: its recorded stamps"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("latency n/a (replayed stamps)"), std::string::npos) << r.err;
+  const auto a = frame_samples(read_record(live)), b = frame_samples(read_record(replay));
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i)
+    EXPECT_EQ(a[i], b[i]) << i;  // stamps, state, position, quaternion, angles, trigger edges
+  const auto poses = of_topic(a, "pose6");
+  ASSERT_EQ(poses.size(), 120u);
+  for (std::size_t i = 0; i < poses.size(); ++i)
+    EXPECT_EQ(
+        poses[i]["stamp_ns"].get<std::int64_t>() - poses[0]["stamp_ns"].get<std::int64_t>(),
+        std::llround(static_cast<double>(i) * 1e9 / 60))
+        << "frame " << i << ": the scene's 60 Hz";
+  // The stamps matter: the same frames as a plain sequence at 30 fps filter otherwise.
+  std::filesystem::remove(frames / "frames.csv");
+  const auto plain = dir_ / "plain.jsonl";
+  r = tracker("--mode mouse6d --source " + sequence + " --filter oneeuro --no-dds --quiet " +
+              "--record " + quote(plain.string()));
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto c = of_topic(read_record(plain), "pose6");
+  ASSERT_EQ(c.size(), poses.size());
+  int differ = 0;
+  for (std::size_t i = 0; i < c.size(); ++i) differ += poses[i]["position_m"] != c[i]["position_m"];
+  EXPECT_GT(differ, 100);
+}
+
+// The laser's dwell and blink clicks on replay: a recording gives the live run's trigger edges
+// (frame, stamp) and cursors exactly; the same frames as a plain sequence at --fps 60 give the
+// same edges, and at the default 30 fps the dwell completes in half the frames.
+TEST_F(TrackerE2E, ARecordingReplaysToTheLiveRunsLaserClicks) {
+  const auto live = dir_ / "live.jsonl", replay = dir_ / "replay.jsonl";
+  const auto frames = dir_ / "frames";
+  auto r = tracker("--mode laser --source " + quote("synthetic:laser-clicks?fps=0") +
+                   " --no-dds --quiet --record " + quote(live.string()) + " --record-video " +
                    quote(frames.string()));
   ASSERT_EQ(r.code, 0) << r.err;
-  ASSERT_TRUE(std::filesystem::exists(frames / "000024.png"));
-  r = tracker("--mode mouse6d --source " + quote((frames / "%06d.png").string()) +
-              " --no-dds --quiet --record " + quote(rec2.string()));
+  const std::string sequence = quote((frames / "%06d.png").string());
+  r = tracker("--mode laser --source " + sequence + " --no-dds --quiet --record " +
+              quote(replay.string()));
   ASSERT_EQ(r.code, 0) << r.err;
-  // Status reports come by the clock, not by the frame: compare the samples of the frames.
-  const auto without_status = [](std::vector<json> lines) {
-    const auto n = std::erase_if(lines, [](const json& j) { return j["topic"] == "status"; });
-    EXPECT_GE(n, 1u) << "no status line in the record";
-    return lines;
-  };
-  const auto a = without_status(read_record(rec1)), b = without_status(read_record(rec2));
+  const auto a = frame_samples(read_record(live)), b = frame_samples(read_record(replay));
   ASSERT_EQ(a.size(), b.size());
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    EXPECT_EQ(a[i]["frame"], b[i]["frame"]);
-    EXPECT_EQ(a[i]["state"], b[i]["state"]);
-    EXPECT_EQ(a[i].value("position_m", json()), b[i].value("position_m", json()));
-  }
+  for (std::size_t i = 0; i < a.size(); ++i) EXPECT_EQ(a[i], b[i]) << i;
+  const auto edges = [](const std::vector<json>& lines) {
+    std::vector<std::pair<std::int64_t, bool>> out;
+    for (const json& j : of_topic(lines, "trigger"))
+      out.emplace_back(j["frame"].get<std::int64_t>(), j["pressed"].get<bool>());
+    return out;
+  };
+  // Dwell: the hold from frame 25, 1 s = 60 frames of the scene's 60 Hz; blink: the spot back
+  // on frame 139; each press released on the next frame.
+  const std::vector<std::pair<std::int64_t, bool>> at_60{
+      {85, true}, {86, false}, {139, true}, {140, false}};
+  EXPECT_EQ(edges(a), at_60);
+  std::filesystem::remove(frames / "frames.csv");
+  const auto plain60 = dir_ / "plain60.jsonl", plain30 = dir_ / "plain30.jsonl";
+  r = tracker("--mode laser --source " + sequence + " --fps 60 --no-dds --quiet --record " +
+              quote(plain60.string()));
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(edges(read_record(plain60)), at_60);
+  r = tracker("--mode laser --source " + sequence + " --no-dds --quiet --record " +
+              quote(plain30.string()));
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto at_30 = edges(read_record(plain30));
+  ASSERT_EQ(at_30.size(), 4u);
+  EXPECT_EQ(at_30[0], (std::pair<std::int64_t, bool>{55, true}));
+  EXPECT_EQ(at_30[2], (std::pair<std::int64_t, bool>{139, true}));
 }
 
 TEST_F(TrackerE2E, WithoutSourceItSaysItUsesTheSyntheticCamera) {

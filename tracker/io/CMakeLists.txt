@@ -2,6 +2,7 @@
 # and the --source URI registry. No DDS, no VTK.
 vg_add_library(vg_io
   SOURCES
+    src/frame_stamps.cpp
     src/grey.cpp
     src/image_sequence_grabber.cpp
     src/source_node.cpp

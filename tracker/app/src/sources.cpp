@@ -20,7 +20,7 @@ std::string default_source(Mode mode) {
 
 io::SourceRegistry make_source_registry(const DeviceOptions& device, LinkListener link,
                                         std::shared_ptr<capture::DeviceIo> device_io) {
-  io::SourceRegistry registry = io::SourceRegistry::with_builtins();
+  io::SourceRegistry registry = io::SourceRegistry::with_builtins(device.fps.value_or(0.0));
   synth::register_synthetic_sources(registry);
   if (!device_io) device_io = capture::system_device_io();
   registry.add("v4l2", [device, link, device_io](const io::SourceSpec& spec) {
@@ -28,7 +28,7 @@ io::SourceRegistry make_source_registry(const DeviceOptions& device, LinkListene
     s.device = spec.target;
     s.width = device.width;
     s.height = device.height;
-    s.fps = device.fps;
+    s.fps = device.fps.value_or(60.0);
     if (!device.pixel_format.empty())
       s.formats = {*capture::parse_pixel_format(device.pixel_format)};
     s.manual_controls = !device.auto_controls;
@@ -44,6 +44,7 @@ io::SourceRegistry make_source_registry(const DeviceOptions& device, LinkListene
     if (link) g->on_link_event(link);
     io::OpenedSource out;
     out.live = true;
+    out.stamps_are_now = true;
     out.description = g->describe();
     out.files = {spec.target};
     out.grabber = std::move(g);

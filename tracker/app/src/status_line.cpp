@@ -5,10 +5,14 @@
 namespace vg::app {
 std::string format_status_line(const record::StatusSample& s, double latency_max_us,
                                std::uint64_t tracking, std::uint64_t lost,
-                               std::uint64_t processed_in_window) {
+                               std::uint64_t processed_in_window, bool latency_measured) {
   char timing[160];
   if (processed_in_window == 0)
     std::snprintf(timing, sizeof timing, "algorithm n/a | latency n/a");
+  else if (!latency_measured)
+    std::snprintf(timing, sizeof timing,
+                  "algorithm %.0f Hz, %.2f ms/frame | latency n/a (replayed stamps)",
+                  s.algorithm_rate_hz, s.processing_us / 1000.0);
   else
     std::snprintf(timing, sizeof timing,
                   "algorithm %.0f Hz, %.2f ms/frame | latency %.2f ms (max %.2f)",

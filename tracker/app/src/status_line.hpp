@@ -12,10 +12,12 @@ namespace vg::app {
 // "[mouse6d] frames in 60 (60.0/s) processed 60 | algorithm 9100 Hz, 0.11 ms/frame | latency
 // 1.40 ms (max 2.00) | tracking (tracked 58, lost 2)", then " | message" if there is one.
 // With processed_in_window == 0 (no frame since the previous line) the algorithm rate, the
-// processing time and the latency read "n/a": there is nothing to measure, not zero.
+// processing time and the latency read "n/a": there is nothing to measure, not zero. Without
+// `latency_measured` (a replay: the stamps are not the clock) the latency reads "n/a (replayed
+// stamps)".
 std::string format_status_line(const record::StatusSample& s, double latency_max_us,
                                std::uint64_t tracking, std::uint64_t lost,
-                               std::uint64_t processed_in_window);
+                               std::uint64_t processed_in_window, bool latency_measured = true);
 
 // A processor's lifetime statistics at one report: iterations and their total time.
 struct ProcessingTotals {

@@ -40,19 +40,21 @@ MainState main_state(const record::Sample& s) {
 
 }  // namespace
 
-void SampleTally::add(const publish::SampleBatch& batch, Nanos now) {
+void SampleTally::add(const publish::SampleBatch& batch, std::optional<Nanos> now) {
   ++s_.batches;
   s_.samples += batch.size();
   for (const auto& sample : batch) {
     const MainState m = main_state(sample);
     if (!m.has) continue;
-    const double us = static_cast<double>(now - m.capture_ns) / 1000.0;
-    latency_sum_us_ += us;
-    ++latency_n_;
-    s_.latency_max_us = std::max(s_.latency_max_us, us);
-    latency_run_sum_us_ += us;
-    ++s_.latency_run_n;
-    s_.latency_run_max_us = std::max(s_.latency_run_max_us, us);
+    if (now) {
+      const double us = static_cast<double>(*now - m.capture_ns) / 1000.0;
+      latency_sum_us_ += us;
+      ++latency_n_;
+      s_.latency_max_us = std::max(s_.latency_max_us, us);
+      latency_run_sum_us_ += us;
+      ++s_.latency_run_n;
+      s_.latency_run_max_us = std::max(s_.latency_run_max_us, us);
+    }
     s_.state = m.state;
     s_.last_frame = m.frame;
     if (m.state == record::TrackingState::Tracking)
@@ -115,7 +117,10 @@ void StatusNode::take_samples() {
     const std::string& id = std::visit(
         [](const auto& s) -> const std::string& { return s.header.device; }, batch->front());
     const auto it = index_.find(id);
-    if (it != index_.end()) devices_[it->second].tally.add(*batch, monotonic_now_ns());
+    if (it == index_.end()) continue;
+    Device& d = devices_[it->second];
+    d.tally.add(*batch,
+                d.nodes.stamps_are_now ? std::optional<Nanos>(monotonic_now_ns()) : std::nullopt);
   }
 }
 
@@ -168,7 +173,7 @@ publish::SampleBatch StatusNode::report(const std::string& extra, bool whole_run
     record::StatusSample s = status_of(d, message, whole_run, tally);
     if (!options_.quiet)
       std::cerr << format_status_line(s, tally.latency_max_us, tally.tracking, tally.lost,
-                                      d.processed_in_window)
+                                      d.processed_in_window, d.nodes.stamps_are_now)
                 << '\n';
     batch.push_back(std::move(s));
   }

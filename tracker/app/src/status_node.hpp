@@ -36,7 +36,8 @@ struct LinkStatus {
 };
 
 // What the published samples of one device say: counts, latency (from each main sample's
-// capture stamp to when the status node sees it) and the last tracking state.
+// capture stamp to when the status node sees it; only for a source whose stamps are the clock)
+// and the last tracking state.
 struct SampleTallySnapshot {
   std::uint64_t batches{0};
   std::uint64_t samples{0};
@@ -53,8 +54,8 @@ struct SampleTallySnapshot {
 
 class SampleTally {
  public:
-  // `now`: when the batch is seen.
-  void add(const publish::SampleBatch& batch, Nanos now);
+  // `now`: when the batch is seen; nullopt: no latency (the stamps are not the clock).
+  void add(const publish::SampleBatch& batch, std::optional<Nanos> now);
   // Resets the latency window (not the whole run's figures).
   SampleTallySnapshot snapshot();
 
@@ -88,6 +89,10 @@ struct StatusDevice {
   const graph::ActiveNode* grabber{nullptr};
   const graph::ActiveNode* device_node{nullptr};
   std::shared_ptr<LinkStatus> link;
+  // The source stamps frames with the clock as they come (io::OpenedSource::stamps_are_now):
+  // capture -> status is a latency. A replay's stamps are the recording's, or its frame index
+  // over a rate: its latency is not measured ("n/a").
+  bool stamps_are_now{true};
 };
 
 struct StatusOptions {

@@ -21,6 +21,7 @@
 #include "vg/device/device_error.hpp"
 #include "vg/graph/graph.hpp"
 #include "vg/graph/stop_signals.hpp"
+#include "vg/io/frame_stamps.hpp"
 #include "vg/io/source_error.hpp"
 #include "vg/publish/dds_writer_node.hpp"
 #include "vg/publish/inline_dds_writer.hpp"
@@ -51,32 +52,51 @@ class Failure : public std::runtime_error {
   int code_;
 };
 
+// --fps where the frames have their own times: a synthetic source (its fps= parameter) or a
+// recording (frames.csv). Refused rather than ignored: it would do nothing.
+void check_fps_applies(const DeviceOptions& d, const std::string& src,
+                       const io::SourceRegistry& registry) {
+  if (!d.fps) return;
+  const io::SourceSpec spec = io::parse_source_uri(src, registry.schemes());
+  const std::string what = "--fps (config key fps) does nothing with the source '" + src +
+                           "' (device '" + d.device_id + "'): ";
+  if (spec.scheme == "synthetic")
+    throw Failure(kExitUsage, what + "a synthetic source takes its rate as its fps= parameter");
+  if (spec.scheme == "images" && io::is_recording(spec.target))
+    throw Failure(kExitUsage, what + "it is a recording, its frames carry their capture stamps (" +
+                                  io::frame_stamps_file_for(spec.target).string() + ")");
+}
+
+// The camera link's events: on stderr, and into the device's status.
+LinkListener link_listener(std::shared_ptr<LinkStatus> link) {
+  return [link](const capture::LinkEvent& e) {
+    // One line per event: a stall is one event however many restarts it takes.
+    std::lock_guard l(link->m);
+    const bool streaming = e.state == capture::LinkState::Streaming;
+    if (streaming && link->lost) link->recovered = e.message;
+    link->lost = !streaming;
+    link->message = streaming ? "camera streaming" : e.message;
+    std::cerr << "vg-tracker: " << e.message
+              << (e.retry_in.count() ? ", retrying in " + std::to_string(e.retry_in.count()) + " ms"
+                                     : "")
+              << '\n';
+  };
+}
+
 void open_inputs(const TrackerOptions& o, std::vector<DeviceRun>& runs,
                  const std::shared_ptr<capture::DeviceIo>& device_io) {
   for (const auto& d : o.devices) {
     DeviceRun run;
     run.options = d;
-    auto link = run.link;
     const bool synthetic_default = d.source.empty();
     const std::string src = synthetic_default ? default_source(d.mode) : d.source;
     try {
-      const io::SourceRegistry registry = make_source_registry(
-          d,
-          [link](const capture::LinkEvent& e) {
-            // One line per event: a stall is one event however many restarts it takes.
-            std::lock_guard l(link->m);
-            const bool streaming = e.state == capture::LinkState::Streaming;
-            if (streaming && link->lost) link->recovered = e.message;
-            link->lost = !streaming;
-            link->message = streaming ? "camera streaming" : e.message;
-            std::cerr << "vg-tracker: " << e.message
-                      << (e.retry_in.count()
-                              ? ", retrying in " + std::to_string(e.retry_in.count()) + " ms"
-                              : "")
-                      << '\n';
-          },
-          device_io);
+      const io::SourceRegistry registry =
+          make_source_registry(d, link_listener(run.link), device_io);
+      check_fps_applies(d, src, registry);
       run.source = registry.open(src);
+    } catch (const Failure&) {
+      throw;
     } catch (const std::exception& e) {
       throw Failure(kExitInput, std::string("source: ") + e.what());
     }
@@ -235,7 +255,8 @@ StatusNode& add_status(graph::NodeManager& manager, const TrackerOptions& o,
                        const std::vector<DeviceRun>& runs, const SharedOutputs& out) {
   std::vector<StatusDevice> devices;
   for (const auto& run : runs)
-    devices.push_back({run.options.device_id, run.grabber, run.node, run.link});
+    devices.push_back(
+        {run.options.device_id, run.grabber, run.node, run.link, run.source.stamps_are_now});
   auto& clock = manager.make<StatusClock>("status-clock", o.status_interval_s);
   auto& ticks = manager.make<graph::QueueBuffer<Nanos>>(
       "status-ticks",

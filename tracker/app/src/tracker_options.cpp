@@ -267,8 +267,8 @@ void validate(const TrackerOptions& o) {
     if (!valid_frame_side(d.width) || !valid_frame_side(d.height))
       throw UsageError("--width and --height must be 1..16384, got " + std::to_string(d.width) +
                        "x" + std::to_string(d.height));
-    if (!valid_fps(d.fps))
-      throw UsageError("--fps must be in (0, 1000], got " + std::to_string(d.fps));
+    if (d.fps && !valid_fps(*d.fps))
+      throw UsageError("--fps must be in (0, 1000], got " + std::to_string(*d.fps));
     if ((d.exposure && *d.exposure <= 0) || (d.gain && *d.gain < 0))
       throw UsageError("--exposure must be positive and --gain 0 or more");
     if (!d.pixel_format.empty() && d.pixel_format != "grey" && d.pixel_format != "yuyv" &&
@@ -546,8 +546,10 @@ class DeviceFlags {
          [this](DeviceOptions& x) { x.width = d_.width; });
     flag(app.add_option("--height", d_.height, "V4L2 frame height (default 480)"),
          [this](DeviceOptions& x) { x.height = d_.height; });
-    flag(app.add_option("--fps", d_.fps, "V4L2 frame rate (default 60)"),
-         [this](DeviceOptions& x) { x.fps = d_.fps; });
+    flag(app.add_option("--fps", fps_,
+                        "frame rate: V4L2's (default 60); a video's or an image sequence's "
+                        "stamps (default the video's own rate, 30 for images)"),
+         [this](DeviceOptions& x) { x.fps = fps_; });
     flag(app.add_option("--pixel-format", d_.pixel_format, "V4L2: grey | yuyv | mjpeg"),
          [this](DeviceOptions& x) { x.pixel_format = d_.pixel_format; });
     flag(app.add_option("--exposure", exposure_, "V4L2 manual exposure (100 us units)"),
@@ -564,6 +566,7 @@ class DeviceFlags {
   }
 
   DeviceOptions d_;  // the values given (each flag copies its own)
+  double fps_{60};
   std::string mode_, screen_, filter_;
   int exposure_{0}, gain_{0};
   std::map<std::string, double> clicks_;  // --dwell ... --blink-radius

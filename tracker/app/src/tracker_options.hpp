@@ -35,9 +35,12 @@ struct DeviceOptions {
   // laser: dwell and blink clicks (device::LaserClickConfig; unset: its defaults).
   std::optional<double> dwell_s, dwell_radius_px, blink_s, blink_min_s, blink_radius_px;
   std::string record_video;  // folder for the raw frames (replay with --source DIR/%06d.png)
+  // The frame rate: V4L2's (default 60); the rate a video or a plain image sequence is stamped
+  // at (default the video's own, 30 for images; io/frame_stamps.hpp). Refused with a synthetic
+  // source (its fps= parameter) and a recording (its frames carry their stamps).
+  std::optional<double> fps;
   // V4L2 only.
   int width{640}, height{480};
-  double fps{60};
   std::string pixel_format;  // grey | yuyv | mjpeg; empty: first the camera offers
   std::optional<int> exposure, gain;
   bool auto_controls{false};  // leave the camera's auto exposure / gain / white balance on

@@ -7,6 +7,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "vg/cli/output_paths.hpp"
+#include "vg/io/frame_stamps.hpp"
 
 namespace vg::app {
 
@@ -15,15 +16,15 @@ VideoRecorder::VideoRecorder(std::string name, const std::filesystem::path& dir)
   std::error_code ec;
   std::filesystem::create_directories(dir_, ec);
   if (ec) throw std::runtime_error("--record-video " + dir_.string() + ": " + ec.message());
-  index_ = std::fopen((dir_ / "frames.csv").c_str(), "w");
+  index_ = std::fopen((dir_ / io::kFrameStampsFile).c_str(), "w");
   if (!index_)
     throw std::runtime_error("--record-video " + dir_.string() + ": " + std::strerror(errno));
-  std::fputs("index,capture_ns\n", index_);
+  std::fprintf(index_, "%s\n", io::kFrameStampsHeader);
 }
 
 bool VideoRecorder::owns(const std::string& file_name) {
   static const cli::OwnedName frame = cli::numbered_files(6, ".png");
-  return file_name == "frames.csv" || frame(file_name);
+  return file_name == io::kFrameStampsFile || frame(file_name);
 }
 
 VideoRecorder::~VideoRecorder() {
@@ -37,8 +38,7 @@ void VideoRecorder::write(const Frame& frame) {
   // Fastest PNG compression: the frames must keep up with the camera.
   if (!cv::imwrite(path.string(), frame.image, {cv::IMWRITE_PNG_COMPRESSION, 1}))
     throw std::runtime_error("--record-video: cannot write " + path.string());
-  std::fprintf(index_, "%lld,%lld\n", static_cast<long long>(frame.index),
-               static_cast<long long>(frame.capture_ns));
+  std::fputs(io::frame_stamp_line(frame.index, frame.capture_ns).c_str(), index_);
   ++written_;
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 // --record-video DIR: every raw frame as DIR/NNNNNN.png (lossless 8-bit grey, numbered by frame
-// index) plus DIR/frames.csv (index, capture_ns), so the session replays through the same graph
-// with --source 'DIR/%06d.png'.
+// index) plus DIR/frames.csv (index, capture_ns: io/frame_stamps.hpp), so the session replays
+// through the same graph with --source 'DIR/%06d.png', each frame with its capture stamp.
 #include <cstdio>
 #include <filesystem>
 

@@ -77,7 +77,7 @@ bool is_file(const std::string& path) {
 }  // namespace
 
 ImageSequenceGrabber::ImageSequenceGrabber(std::string pattern, CorruptFrame on_corrupt,
-                                           std::string node_name)
+                                           std::string node_name, double fps)
     : graph::Grabber<Frame>(std::move(node_name)),
       pattern_(std::move(pattern)),
       on_corrupt_(on_corrupt) {
@@ -97,6 +97,38 @@ ImageSequenceGrabber::ImageSequenceGrabber(std::string pattern, CorruptFrame on_
       throw SourceError("image sequence '" + pattern_ + "': '" + format_number(p, end) +
                         "' is missing but '" + format_number(p, n) +
                         "' exists (a gap in the numbering)");
+  read_recorded_stamps(fps);
+}
+
+void ImageSequenceGrabber::read_recorded_stamps(double fps) {
+  if (fps != 0.0 && !valid_replay_fps(fps))
+    throw SourceError("image sequence '" + pattern_ + "': frame rate " + std::to_string(fps) +
+                      " is not in (0, " + std::to_string(static_cast<int>(kMaxReplayFps)) + "]");
+  if (!is_recording(pattern_)) {
+    if (fps != 0.0) fps_ = fps;
+    return;
+  }
+  const auto file = frame_stamps_file_for(pattern_);
+  if (fps != 0.0)
+    throw SourceError("image sequence '" + pattern_ + "' is a recording: its frames carry their " +
+                      "capture stamps ('" + file.string() + "'), a frame rate applies only to " +
+                      "a plain image sequence");
+  auto stamps = read_frame_stamps(file);
+  for (std::int64_t i = 0; i < length_; ++i) {
+    const int number = first_ + static_cast<int>(i);
+    if (!stamps.contains(number))
+      throw SourceError("image sequence '" + pattern_ + "': '" + file.string() +
+                        "' has no stamp for frame " + std::to_string(number) + " ('" +
+                        file_for(number) + "')");
+  }
+  recorded_ = std::move(stamps);
+  fps_ = 0.0;
+}
+
+Nanos ImageSequenceGrabber::stamp_of(std::int64_t index) {
+  if (recorded()) return recorded_.at(first_ + index);
+  if (origin_ns_ == 0) origin_ns_ = monotonic_now_ns() - rate_stamp(0, index, fps_);
+  return rate_stamp(origin_ns_, index, fps_);
 }
 
 std::string ImageSequenceGrabber::file_for(int number) const {
@@ -119,7 +151,7 @@ std::optional<Frame> ImageSequenceGrabber::grab() {
       if (size_.empty()) size_ = image.size();
       if (image.size() != size_) throw SourceError(size_problem(image.size()));
       Frame f;
-      f.capture_ns = monotonic_now_ns();
+      f.capture_ns = stamp_of(index);
       f.image = std::move(image);
       f.index = index;
       f.source = path;

@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <set>
+#include <sstream>
 
 #include "vg/io/image_sequence_grabber.hpp"
 #include "vg/io/source_error.hpp"
@@ -54,6 +55,7 @@ OpenedSource open_spots(const SourceSpec& spec) {
   }
   OpenedSource out;
   out.live = o.fps > 0.0;
+  out.stamps_are_now = out.live;
   out.description = "synthetic spots " + std::to_string(o.width) + "x" + std::to_string(o.height) +
                     ", " + std::to_string(o.spots) + " spots, seed " + std::to_string(o.seed) +
                     (o.frames ? ", " + std::to_string(o.frames) + " frames" : ", endless") +
@@ -62,20 +64,30 @@ OpenedSource open_spots(const SourceSpec& spec) {
   return out;
 }
 
-OpenedSource open_file(const SourceSpec& spec) {
-  auto g = std::make_unique<VideoFileGrabber>(spec.target);
+std::string rate_text(double fps) {
+  std::ostringstream os;
+  os << fps;
+  return os.str();
+}
+
+OpenedSource open_file(const SourceSpec& spec, double fps) {
+  auto g = std::make_unique<VideoFileGrabber>(spec.target, "video-file", fps);
   OpenedSource out;
-  out.description = "video file " + spec.target;
+  out.description = "video file " + spec.target + ", stamped at " + rate_text(g->fps()) + " fps";
   out.files = {spec.target};
   out.grabber = std::move(g);
   return out;
 }
 
-OpenedSource open_images(const SourceSpec& spec) {
-  auto g = std::make_unique<ImageSequenceGrabber>(spec.target);
+OpenedSource open_images(const SourceSpec& spec, double fps) {
+  auto g = std::make_unique<ImageSequenceGrabber>(spec.target, CorruptFrame::Stop, "image-sequence",
+                                                  fps);
   OpenedSource out;
   out.description = "image sequence " + spec.target + " (" + std::to_string(g->length()) +
-                    " frames from number " + std::to_string(g->first_number()) + ")";
+                    " frames from number " + std::to_string(g->first_number()) + ", " +
+                    (g->recorded() ? "a recording: its recorded stamps"
+                                   : "stamped at " + rate_text(g->fps()) + " fps") +
+                    ")";
   for (std::int64_t i = 0; i < g->length(); ++i)
     out.files.push_back(g->file_for(g->first_number() + static_cast<int>(i)));
   out.grabber = std::move(g);
@@ -84,10 +96,10 @@ OpenedSource open_images(const SourceSpec& spec) {
 
 }  // namespace
 
-SourceRegistry SourceRegistry::with_builtins() {
+SourceRegistry SourceRegistry::with_builtins(double file_fps) {
   SourceRegistry r;
-  r.add("file", open_file);
-  r.add("images", open_images);
+  r.add("file", [file_fps](const SourceSpec& spec) { return open_file(spec, file_fps); });
+  r.add("images", [file_fps](const SourceSpec& spec) { return open_images(spec, file_fps); });
   r.add("synthetic:spots", open_spots);
   return r;
 }

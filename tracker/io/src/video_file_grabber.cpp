@@ -3,12 +3,13 @@
 #include <filesystem>
 #include <string>
 
+#include "vg/io/frame_stamps.hpp"
 #include "vg/io/grey.hpp"
 #include "vg/io/source_error.hpp"
 
 namespace vg::io {
 
-VideoFileGrabber::VideoFileGrabber(std::string path, std::string node_name)
+VideoFileGrabber::VideoFileGrabber(std::string path, std::string node_name, double fps)
     : graph::Grabber<Frame>(std::move(node_name)), path_(std::move(path)) {
   std::error_code ec;
   if (!std::filesystem::exists(path_, ec))
@@ -20,6 +21,10 @@ VideoFileGrabber::VideoFileGrabber(std::string path, std::string node_name)
                       "': not a video OpenCV can decode, or unreadable");
   count_hint_ = static_cast<std::int64_t>(capture_.get(cv::CAP_PROP_FRAME_COUNT));
   fps_hint_ = capture_.get(cv::CAP_PROP_FPS);
+  if (fps != 0.0 && !valid_replay_fps(fps))
+    throw SourceError("video file '" + path_ + "': frame rate " + std::to_string(fps) +
+                      " is not in (0, " + std::to_string(static_cast<int>(kMaxReplayFps)) + "]");
+  fps_ = fps != 0.0 ? fps : valid_replay_fps(fps_hint_) ? fps_hint_ : kDefaultSequenceFps;
   // Decode the first frame now, so that a file that opens but holds no decodable frame is an
   // error at open time rather than an empty run.
   if (!capture_.grab()) throw SourceError("video file '" + path_ + "' has no decodable frame");
@@ -44,7 +49,8 @@ std::optional<Frame> VideoFileGrabber::grab() {
     return end_of_file();
   }
   Frame f;
-  f.capture_ns = monotonic_now_ns();
+  if (next_index_ == 0) origin_ns_ = monotonic_now_ns();
+  f.capture_ns = rate_stamp(origin_ns_, next_index_, fps_);
   f.image = to_grey8(raw);
   f.index = next_index_++;
   f.source = path_;

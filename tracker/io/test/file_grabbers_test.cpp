@@ -295,6 +295,86 @@ TEST_F(ImageSequence, OpensThroughTheRegistry) {
   EXPECT_NE(src.description.find("3 frames"), std::string::npos) << src.description;
 }
 
+// The stamps of a replay (frame_stamps.hpp): the read time never enters a frame's stamp, so
+// the filter, dwell and blink see the same intervals however fast the files are read.
+std::vector<Nanos> intervals(const std::vector<Frame>& frames) {
+  std::vector<Nanos> out;
+  for (std::size_t i = 1; i < frames.size(); ++i)
+    out.push_back(frames[i].capture_ns - frames[i - 1].capture_ns);
+  return out;
+}
+
+TEST(VideoFileGrabber, FramesAreStampedAtTheFilesRateOrTheOneGiven) {
+  test::TempDir dir;
+  const std::string path = dir.file("clip.avi");
+  ASSERT_TRUE(write_clip(path, 4));  // 30 fps
+  std::vector<Frame> frames;
+  auto g = std::make_unique<VideoFileGrabber>(path);
+  EXPECT_DOUBLE_EQ(g->fps(), 30.0);
+  ASSERT_EQ(drain(std::move(g), frames).outcome, GraphOutcome::Finished);
+  EXPECT_EQ(intervals(frames), (std::vector<Nanos>{33'333'333, 33'333'334, 33'333'333}));
+  ASSERT_EQ(drain(std::make_unique<VideoFileGrabber>(path, "video", 25.0), frames).outcome,
+            GraphOutcome::Finished);
+  EXPECT_EQ(intervals(frames), (std::vector<Nanos>{40'000'000, 40'000'000, 40'000'000}));
+  EXPECT_NE(error_of([&] { VideoFileGrabber v(path, "video", -3.0); }).find("frame rate"),
+            std::string::npos);
+}
+
+TEST_F(ImageSequence, APlainSequenceIsStampedAtThirtyFramesASecondOrTheRateGiven) {
+  write_frames(0, 4);
+  std::vector<Frame> frames;
+  ASSERT_EQ(drain(std::make_unique<ImageSequenceGrabber>(pattern()), frames).outcome,
+            GraphOutcome::Finished);
+  EXPECT_EQ(intervals(frames), (std::vector<Nanos>{33'333'333, 33'333'334, 33'333'333}));
+  EXPECT_GT(frames[0].capture_ns, 0);
+  ASSERT_EQ(
+      drain(std::make_unique<ImageSequenceGrabber>(pattern(), CorruptFrame::Stop, "seq", 60.0),
+            frames)
+          .outcome,
+      GraphOutcome::Finished);
+  EXPECT_EQ(intervals(frames), (std::vector<Nanos>{16'666'667, 16'666'666, 16'666'667}));
+}
+
+TEST_F(ImageSequence, ARecordingReplaysWithItsRecordedStamps) {
+  write_frames(0, 3);
+  std::ofstream(dir.file(kFrameStampsFile)) << "index,capture_ns\n0,5000\n1,21000007\n2,90000000\n";
+  auto g = std::make_unique<ImageSequenceGrabber>(pattern());
+  EXPECT_TRUE(g->recorded());
+  std::vector<Frame> frames;
+  ASSERT_EQ(drain(std::move(g), frames).outcome, GraphOutcome::Finished);
+  ASSERT_EQ(frames.size(), 3u);
+  EXPECT_EQ(frames[0].capture_ns, 5000);
+  EXPECT_EQ(frames[1].capture_ns, 21000007);
+  EXPECT_EQ(frames[2].capture_ns, 90000000);
+  OpenedSource src = SourceRegistry::with_builtins().open(pattern());
+  EXPECT_FALSE(src.stamps_are_now);
+  EXPECT_NE(src.description.find("a recording: its recorded stamps"), std::string::npos)
+      << src.description;
+  // A rate would replace the recorded times: refused.
+  EXPECT_NE(error_of([&] {
+              ImageSequenceGrabber s(pattern(), CorruptFrame::Stop, "seq", 60.0);
+            }).find("is a recording: its frames carry their capture stamps"),
+            std::string::npos);
+}
+
+TEST_F(ImageSequence, ARecordingWhoseStampsDoNotMatchItsFilesIsRefused) {
+  write_frames(0, 3);
+  const std::string csv = dir.file(kFrameStampsFile);
+  const auto refusal = [&](const std::string& text) {
+    std::ofstream(csv) << text;
+    return error_of([&] { ImageSequenceGrabber g(pattern()); });
+  };
+  std::string e = refusal("index,capture_ns\n0,1\n2,3\n");
+  EXPECT_NE(e.find("has no stamp for frame 1"), std::string::npos) << e;
+  EXPECT_NE(e.find("00001.png"), std::string::npos) << e;
+  e = refusal("index,capture_ns\n0,1\n1,x2\n2,3\n");
+  EXPECT_NE(e.find(csv + "' line 3: '1,x2' is not 'index,capture_ns'"), std::string::npos) << e;
+  e = refusal("frame,stamp\n0,1\n");
+  EXPECT_NE(e.find("line 1: expected the header 'index,capture_ns'"), std::string::npos) << e;
+  e = refusal("index,capture_ns\n0,1\n0,2\n1,3\n2,4\n");
+  EXPECT_NE(e.find("line 3: frame 0 is given twice"), std::string::npos) << e;
+}
+
 TEST(Grey, ConvertsOrRefuses) {
   EXPECT_EQ(to_grey8(cv::Mat(4, 4, CV_8UC3, cv::Scalar(0, 0, 255))).at<std::uint8_t>(0, 0), 76);
   EXPECT_THROW(to_grey8(cv::Mat()), SourceError);

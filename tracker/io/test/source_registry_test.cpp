@@ -54,12 +54,12 @@ TEST(SourceRegistry, OtherModulesRegisterSchemesAndTheMoreSpecificKeyWins) {
   std::string seen_target;
   reg.add("v4l2", [&](const SourceSpec& spec) {
     seen_target = spec.target;
-    return OpenedSource{std::make_unique<SpotsGrabber>(), true, "fake camera for the test", {}};
+    return OpenedSource{std::make_unique<SpotsGrabber>(), true, "fake camera for the test", {}, true};
   });
   reg.add("synthetic", [](const SourceSpec&) {
     SpotsOptions o;
     o.spots = 5;
-    return OpenedSource{std::make_unique<SpotsGrabber>(o), true, "generic synthetic", {}};
+    return OpenedSource{std::make_unique<SpotsGrabber>(o), true, "generic synthetic", {}, true};
   });
   OpenedSource cam = reg.open("v4l2:/dev/video3");
   EXPECT_EQ(seen_target, "/dev/video3");

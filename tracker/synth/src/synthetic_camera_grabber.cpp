@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "vg/io/frame_stamps.hpp"
 #include "vg/io/source_error.hpp"
 #include "vg/io/source_registry.hpp"
 
@@ -59,6 +60,7 @@ io::OpenedSource open_scene(const io::SourceSpec& spec, const std::string& scene
         std::make_unique<SyntheticCameraGrabber>(std::move(scene), o, "synthetic-" + scene_name);
     out.description = g->describe();
     out.live = g->paced();
+    out.stamps_are_now = g->paced();
     out.grabber = std::move(g);
   } catch (const std::invalid_argument& e) {
     throw io::SourceError("source '" + spec.uri + "': " + e.what());
@@ -121,8 +123,11 @@ std::optional<Frame> SyntheticCameraGrabber::grab() {
   SyntheticFrame rendered = camera_.render(scene_frame(next_));
   Frame f;
   f.image = std::move(rendered.image);
+  // Paced, the time it is delivered; file-like, the scene's time (frame index / the scene's
+  // rate from the first frame), as a recording's frames carry theirs.
+  f.capture_ns =
+      paced() ? monotonic_now_ns() : io::rate_stamp(start_ns_, next_, camera_.scene().fps);
   f.index = next_++;
-  f.capture_ns = monotonic_now_ns();
   f.source = source_;
   return f;
 }

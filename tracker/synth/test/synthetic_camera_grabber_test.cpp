@@ -1,5 +1,6 @@
 #include "vg/synth/synthetic_camera_grabber.hpp"
 
+#include <cmath>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -49,9 +50,9 @@ TEST(SyntheticCameraGrabber, DeliversEveryFrameOfAGridInOrderWithItsTruth) {
     EXPECT_EQ(f.index, static_cast<std::int64_t>(k));
     EXPECT_EQ(f.image.type(), CV_8UC1);
     EXPECT_EQ(f.source, "synthetic:mouse6d-grid");
-    if (k > 0) {
-      EXPECT_GE(f.capture_ns, sink.frames[k - 1].capture_ns);
-    }
+    // File-like: stamped with the scene's time (60 Hz), not when it was rendered.
+    EXPECT_EQ(f.capture_ns - sink.frames[0].capture_ns,
+              std::llround(static_cast<double>(k) * 1e9 / cam.scene().fps));
   }
   // The frames are the renderer's, byte for byte (same seed), so the truth applies to them.
   EXPECT_EQ(cv::norm(sink.frames[30].image, cam.render(30).image, cv::NORM_INF), 0.0);

@@ -1,5 +1,6 @@
 #pragma once
 // Frame sources for the tracker, everything in one include.
+#include "vg/io/frame_stamps.hpp"
 #include "vg/io/grey.hpp"
 #include "vg/io/image_sequence_grabber.hpp"
 #include "vg/io/source_error.hpp"

@@ -29,6 +29,10 @@ struct OpenedSource {
   // The files the source reads (a video file, every image of a sequence, a V4L2 device), so
   // that a tool can refuse outputs that would replace them; empty for generated sources.
   std::vector<std::string> files;
+  // Whether the frames' stamps are the monotonic clock read as they are captured (a live
+  // source), so that now - stamp is a latency; a file-like source's stamps are recorded ones or
+  // its frame index over a rate (frame_stamps.hpp), and measure no latency.
+  bool stamps_are_now{false};
 };
 
 using SourceFactory = std::function<OpenedSource(const SourceSpec&)>;
@@ -36,8 +40,9 @@ using SourceFactory = std::function<OpenedSource(const SourceSpec&)>;
 class SourceRegistry {
  public:
   // Built-ins: "file" (VideoFileGrabber), "images" (ImageSequenceGrabber) and
-  // "synthetic:spots" (SpotsGrabber).
-  static SourceRegistry with_builtins();
+  // "synthetic:spots" (SpotsGrabber). `file_fps`: the rate videos and plain image sequences are
+  // stamped at (0: a video's own rate, 30 for an image sequence; frame_stamps.hpp).
+  static SourceRegistry with_builtins(double file_fps = 0.0);
 
   // Adds or replaces the factory for key ("scheme" or "scheme:target").
   void add(std::string key, SourceFactory factory);

@@ -4,7 +4,8 @@
 // every named scene (the tracker's --source synthetic:NAME):
 //   synthetic:NAME[?frames=N&fps=F&loop=1&seed=S&noise=0|1&read_noise=DN&ambient=DN&blur=K]
 // fps defaults to the scene's rate: a live camera, paced, dropping to the newest frame; fps=0 is
-// file-like: every frame, as fast as the graph takes them, then the end. frames defaults to the
+// file-like: every frame, as fast as the graph takes them, then the end, each stamped with the
+// scene's time (the first frame's start + index / the scene's rate), not the render's. frames defaults to the
 // scene's count; loop=1 repeats the scene endlessly (frame indices keep counting).
 #include <cstdint>
 #include <optional>
