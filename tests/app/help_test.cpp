@@ -34,7 +34,7 @@ std::string line_of(const std::string& help, const std::string& option) {
 TEST_F(Help, TrackerShowsTheDefaults) {
   const std::string h = help_of(VG_TRACKER_EXE);
   EXPECT_NE(line_of(h, "--mode").find("required"), std::string::npos) << h;
-  EXPECT_NE(line_of(h, "--filter").find("default none"), std::string::npos) << h;
+  EXPECT_NE(line_of(h, "--filter").find("default oneeuro"), std::string::npos) << h;
   EXPECT_NE(line_of(h, "--threshold").find("default: the mode's own"), std::string::npos) << h;
   EXPECT_NE(line_of(h, "--status-interval").find("default 1"), std::string::npos) << h;
   EXPECT_NE(line_of(h, "--preview-dump").find("FILE-<device>.png"), std::string::npos) << h;

@@ -58,13 +58,14 @@ TEST(ObservationE2E, ObservationsAgreeWithThePosesAndTheTruth) {
                                 dir);
   ASSERT_EQ(made.code, 0) << made.err;
   const auto rec = dir / "r.jsonl";
-  const auto r = run_command(std::string(VG_TRACKER_EXE) + " --mode mouse6d --source " +
-                                 quote((frames / "%05d.png").string()) + " --camera " +
-                                 quote((frames / "camera.yaml").string()) +
-                                 " --publish-observations --camera-id cam-left --no-dds --quiet "
-                                 "--record " +
-                                 quote(rec.string()),
-                             dir);
+  const auto r =
+      run_command(std::string(VG_TRACKER_EXE) + " --mode mouse6d --source " +
+                      quote((frames / "%05d.png").string()) + " --camera " +
+                      quote((frames / "camera.yaml").string()) +
+                      " --filter none --publish-observations --camera-id cam-left --no-dds --quiet "
+                      "--record " +
+                      quote(rec.string()),
+                  dir);
   ASSERT_EQ(r.code, 0) << r.err;
   const camera::CameraModel cam = camera::read_camera_file((frames / "camera.yaml").string());
   const identify::Pattern pattern = identify::default_pattern();
@@ -86,7 +87,8 @@ TEST(ObservationE2E, ObservationsAgreeWithThePosesAndTheTruth) {
     EXPECT_EQ(o["stamp_ns"], pose["stamp_ns"]);
     if (o["state"] != "tracking") continue;
     ++f.tracking;
-    EXPECT_EQ(o["position_m"], pose["position_m"]);  // no filter: the published pose is the raw one
+    EXPECT_EQ(o["position_m"],
+              pose["position_m"]);  // --filter none: the published pose is the raw one
     EXPECT_EQ(o["points"].size(), pose["leds"].get<std::size_t>());
     std::map<std::string, std::array<double, 2>> true_uv;
     for (const auto& led : truth.at(o["frame"])["leds"])

@@ -1,5 +1,6 @@
 // End to end: the vg-tracker command on the built-in synthetic camera, its JSONL record
-// checked against the scene's ground truth, for every wired mode.
+// checked against the scene's ground truth, for every wired mode. The accuracy tests give
+// --filter none: they measure the raw pose (the tracker's default is the One Euro filter).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -55,7 +56,7 @@ TEST_F(TrackerE2E, Mouse6dAutocalConvergesToTheTruth) {
   // poses match the truth (the worst errors are printed).
   const std::string scene = "mouse6d-lissajous";
   const auto rec = dir_ / "r.jsonl";
-  const auto r = tracker("--mode mouse6d --autocal --source " +
+  const auto r = tracker("--mode mouse6d --autocal --filter none --source " +
                          quote("synthetic:" + scene + "?frames=240&fps=0") +
                          " --no-dds --quiet --record " + quote(rec.string()));
   ASSERT_EQ(r.code, 0) << r.err;
@@ -86,7 +87,7 @@ TEST_F(TrackerE2E, Mouse6dPosesMatchGroundTruth) {
   const int frames = 120;
   const auto rec = dir_ / "r.jsonl";
   const auto r =
-      tracker("--mode mouse6d --source " +
+      tracker("--mode mouse6d --filter none --source " +
               quote("synthetic:" + scene + "?frames=" + std::to_string(frames) + "&fps=0") +
               " --no-dds --quiet --record " + quote(rec.string()));
   ASSERT_EQ(r.code, 0) << r.err;
@@ -131,8 +132,9 @@ TEST_F(TrackerE2E, Mouse6dPosesMatchGroundTruth) {
 TEST_F(TrackerE2E, Mouse4dPosesMatchGroundTruth) {
   const std::string scene = "mouse4d-grid";
   const auto rec = dir_ / "r.jsonl";
-  const auto r = tracker("--mode mouse4d --source " + quote("synthetic:" + scene + "?fps=0") +
-                         " --no-dds --quiet --record " + quote(rec.string()));
+  const auto r =
+      tracker("--mode mouse4d --filter none --source " + quote("synthetic:" + scene + "?fps=0") +
+              " --no-dds --quiet --record " + quote(rec.string()));
   ASSERT_EQ(r.code, 0) << r.err;
   const synth::SyntheticCamera camera(synth::make_scene(scene));
   int tracked = 0, both_visible = 0, samples = 0;
@@ -193,7 +195,7 @@ TEST_F(TrackerE2E, ShippedMarkedDeviceFileTracksTheSyntheticMarkedDevice) {
                                    dir_);
     ASSERT_EQ(synth.code, 0) << synth.err;
     const auto rec = dir_ / "r.jsonl";
-    const auto r = tracker("--mode mouse4d --device " + quote(device) + " --source " +
+    const auto r = tracker("--mode mouse4d --filter none --device " + quote(device) + " --source " +
                            quote((frames / "%05d.png").string()) +
                            " --no-dds --quiet --overwrite --record " + quote(rec.string()));
     ASSERT_EQ(r.code, 0) << r.err;
@@ -388,9 +390,8 @@ TEST_F(TrackerE2E, ARecordingReplaysToTheLiveRunsFilteredPosesBitForBit) {
   const auto poses = of_topic(a, "pose6");
   ASSERT_EQ(poses.size(), 120u);
   for (std::size_t i = 0; i < poses.size(); ++i)
-    EXPECT_EQ(
-        poses[i]["stamp_ns"].get<std::int64_t>() - poses[0]["stamp_ns"].get<std::int64_t>(),
-        std::llround(static_cast<double>(i) * 1e9 / 60))
+    EXPECT_EQ(poses[i]["stamp_ns"].get<std::int64_t>() - poses[0]["stamp_ns"].get<std::int64_t>(),
+              std::llround(static_cast<double>(i) * 1e9 / 60))
         << "frame " << i << ": the scene's 60 Hz";
   // The stamps matter: the same frames as a plain sequence at 30 fps filter otherwise.
   std::filesystem::remove(frames / "frames.csv");

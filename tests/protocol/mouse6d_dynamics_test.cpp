@@ -53,6 +53,29 @@ TEST(Mouse6dDynamics, FilterLagAtHalfAMetrePerSecondAndThePrediction) {
   EXPECT_GE(predicted.static_jitter_std_m, plain.static_jitter_std_m);
 }
 
+// Issue 15's target for the filter's defaults at 60 Hz: a 10 mm step of a resting device
+// filtered within 0.1 mm of its new place in at most 150 ms, along each axis (Z, the noisiest,
+// included).
+TEST(Mouse6dDynamics, ATenMillimetreStepSettlesWithinATenthOfAMillimetreIn150ms) {
+  const Mouse6dSetup s;
+  for (int axis = 0; axis < 3; ++axis) {
+    StepSpec6 spec;
+    spec.step_m = Eigen::Vector3d::Zero();
+    spec.step_m[axis] = 0.010;
+    const Step6 st = measure_step6(s, spec, {});
+    std::printf(
+        "10 mm step along %c: settled within 0.1 mm after %.1f ms (%d frames), first "
+        "frame %.2f mm off, raw spread %.3f mm\n",
+        "XYZ"[axis], st.settle_s * 1e3, st.settle_frames, st.first_error_m * 1e3,
+        st.raw_worst_m * 1e3);
+    EXPECT_EQ(st.lost, 0);
+    ASSERT_GE(st.settle_frames, 1) << "axis " << axis;  // a low-pass does not jump at once
+    EXPECT_LE(st.settle_s, 0.150) << "axis " << axis;
+    EXPECT_GT(st.first_error_m, 1e-3) << "axis " << axis;  // the filter was on
+    EXPECT_LT(st.raw_worst_m, spec.tolerance_m) << "axis " << axis;  // the noise leaves room
+  }
+}
+
 TEST(Mouse6dDynamics, ResolutionAt30cm) {
   const Mouse6dSetup s;
   const Resolution6 r = measure_resolution6(s, default_jitter_cases().front(), 6);

@@ -33,6 +33,7 @@ void run_pipeline(benchmark::State& state, app::Mode mode, const std::string& sc
   app::DeviceOptions d;
   d.mode = mode;
   d.device_id = app::to_string(mode);
+  d.filter = filter::PoseFilterKind::None;  // the processing alone, as its figures were measured
   // Laser: 10 calibration frames first, then the cursor frames are what is measured.
   const int warm = mode == app::Mode::Laser ? 10 : 0;
   const auto frames = frames_of(scene, 0, warm + 30);

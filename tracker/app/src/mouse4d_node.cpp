@@ -15,7 +15,7 @@ device::Mouse4dProcessing mouse4d_processing(const DeviceOptions& d) {
       throw InputError(e.what());
     }
   }
-  p.filter = d.filter;
+  p.filter = d.filter.value_or(kDefaultFilter);
   return p;
 }
 

@@ -18,7 +18,7 @@ device::Mouse6dProcessing mouse6d_processing(const DeviceOptions& d) {
   }
   p.autocal = d.autocal;
   p.roi.enabled = d.roi;
-  p.filter = d.filter;
+  p.filter = d.filter.value_or(kDefaultFilter);
   p.observations = d.publish_observations;
   return p;
 }

@@ -285,7 +285,7 @@ void validate(const TrackerOptions& o) {
     if (d.roi && d.mode == Mode::Mouse4d) throw unused("--roi", "roi", "mouse6d and laser");
     if (d.autocal && d.mode != Mode::Mouse6d) throw unused("--autocal", "autocal", "mouse6d");
     check_observations(d, unused);
-    if (d.filter != filter::PoseFilterKind::None && d.mode == Mode::Laser)
+    if (d.filter && *d.filter != filter::PoseFilterKind::None && d.mode == Mode::Laser)
       throw unused("--filter", "filter", "mouse4d and mouse6d");
     if (!d.device_file.empty() && d.mode == Mode::Laser)
       throw unused("--device", "device", "mouse4d and mouse6d");
@@ -497,7 +497,9 @@ class DeviceFlags {
            x.screen_width = w;
            x.screen_height = h;
          });
-    flag(app.add_option("--filter", filter_, "none | oneeuro (default none; mouse4d and mouse6d)"),
+    flag(app.add_option("--filter", filter_,
+                        "oneeuro | none (default oneeuro; mouse4d and mouse6d; none: the raw pose, "
+                        "for measurement)"),
          [this](DeviceOptions& x) { x.filter = parse_filter(filter_); });
     flag(app.add_option("--device-id", d_.device_id, "DDS key of the device (default: mode)"),
          [this](DeviceOptions& x) { x.device_id = d_.device_id; });

@@ -12,6 +12,7 @@ namespace vg::app {
 
 enum class Mode { Mouse4d, Mouse6d, Laser };
 std::string to_string(Mode mode);
+inline constexpr filter::PoseFilterKind kDefaultFilter = filter::PoseFilterKind::OneEuro;
 std::optional<Mode> parse_mode(const std::string& text);
 
 // One tracked device: its own camera and graph.
@@ -24,7 +25,9 @@ struct DeviceOptions {
   std::string device_file;  // LED geometry (6-DOF pattern or 4-DOF pair); empty: defaults
   int screen_width{1024};
   int screen_height{768};
-  filter::PoseFilterKind filter{filter::PoseFilterKind::None};
+  // The pose filter (mouse4d, mouse6d); unset: the One Euro filter (kDefaultFilter), the one
+  // people want. Measurements that need the raw pose give none.
+  std::optional<filter::PoseFilterKind> filter;
   std::string device_id;  // DDS key; empty: the mode name (+ index when several)
   int threshold{-1};      // detector threshold, -1: the mode's default
   bool autocal{false};    // mouse6d: the thesis's focal auto-calibration (no camera file)

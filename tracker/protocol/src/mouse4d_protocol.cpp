@@ -69,6 +69,7 @@ bool full_range(const Mouse4dSetup& s) {
 device::Mouse4dProcessing protocol_mouse4d_processing() {
   device::Mouse4dProcessing p = device::default_mouse4d_processing();
   p.device.led_diameter_m = 0.003;
+  p.filter = filter::PoseFilterKind::None;  // Table 4.1 measures the raw pose
   return p;
 }
 

@@ -98,6 +98,49 @@ Lag6 measure_lag6(const Mouse6dSetup& setup, const LagSpec6& spec,
   return lag;
 }
 
+Step6 measure_step6(const Mouse6dSetup& setup, const StepSpec6& spec,
+                    const filter::OneEuroPoseParams& params, std::vector<Record6>* records) {
+  const synth::Pose rest = static_pose(spec.pose);
+  synth::Pose moved = rest;
+  moved.t = rest.t + spec.step_m;
+  const synth::Motion motion("step", spec.rest_frames + spec.hold_frames,
+                             [rest, moved, spec](double frame_time) {
+                               synth::MotionSample s;
+                               s.pose = frame_time < spec.rest_frames ? rest : moved;
+                               return s;
+                             });
+  Step6 out;
+  out.spec = spec;
+  std::vector<Eigen::Vector3d> raw, filtered;  // over the hold
+  std::vector<Nanos> stamps;
+  const std::string name = "step " + std::to_string(spec.step_m.norm() * 1e3) + " mm";
+  run_mouse6d_frames(setup, motion, params, [&](const Frame6& f) {
+    if (records) records->push_back(make_record("step", name, f));
+    if (f.truth->frame < spec.rest_frames) return;
+    if (!f.raw || !f.filtered) {
+      ++out.lost;
+      return;
+    }
+    raw.push_back(f.raw->position_m);
+    filtered.push_back(f.filtered->position_m);
+    stamps.push_back(f.truth->stamp_ns);
+  });
+  if (out.lost > 0 || raw.size() < 4) return out;
+  Eigen::Vector3d target = Eigen::Vector3d::Zero();
+  const std::size_t half = raw.size() / 2;
+  for (std::size_t k = half; k < raw.size(); ++k) target += raw[k];
+  target /= static_cast<double>(raw.size() - half);
+  out.first_error_m = (filtered.front() - target).norm();
+  out.raw_worst_m = 0;
+  for (const auto& p : raw) out.raw_worst_m = std::max(out.raw_worst_m, (p - target).norm());
+  std::size_t settled = filtered.size();  // the first frame from which all stay within
+  while (settled > 0 && (filtered[settled - 1] - target).norm() < spec.tolerance_m) --settled;
+  if (settled == filtered.size()) return out;
+  out.settle_frames = static_cast<int>(settled);
+  out.settle_s = static_cast<double>(stamps[settled] - stamps.front()) * 1e-9;
+  return out;
+}
+
 Resolution6 measure_resolution6(const Mouse6dSetup& setup, const StaticCase6& pose,
                                 int frames_per_side) {
   const filter::OneEuroPoseParams unused;

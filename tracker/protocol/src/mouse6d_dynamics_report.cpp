@@ -48,6 +48,41 @@ std::vector<StaticCase6> default_jitter_cases() {
   };
 }
 
+namespace {
+
+std::vector<Step6> measure_steps(const Mouse6dSetup& setup, const filter::OneEuroPoseParams& p,
+                                 std::vector<Record6>* records) {
+  std::vector<Step6> steps;
+  for (int axis = 0; axis < 3; ++axis) {
+    StepSpec6 step;
+    step.step_m = Eigen::Vector3d::Zero();
+    step.step_m[axis] = 0.010;
+    steps.push_back(measure_step6(setup, step, p, records));
+  }
+  return steps;
+}
+
+FilterTuning6 measure_tuning(const Mouse6dDynamicsReport& r, double pos_min, double pos_beta,
+                             double rot_min, double rot_beta) {
+  FilterTuning6 t;
+  t.params.position.min_cutoff_hz = pos_min;
+  t.params.position.beta = pos_beta;
+  t.params.orientation.min_cutoff_hz = rot_min;
+  t.params.orientation.beta = rot_beta;
+  t.worst_step_settle_s = 0;
+  for (const Step6& s : measure_steps(r.setup, t.params, nullptr))
+    t.worst_step_settle_s =
+        s.settle_frames < 0 ? kNaN : std::max(t.worst_step_settle_s, s.settle_s);
+  const Jitter6 j = measure_jitter6(r.setup, default_jitter_cases().front(), r.jitter_frames,
+                                    r.jitter_settle_frames, t.params);
+  t.jitter_std_m = j.filtered.worst_position_std_m();
+  t.jitter_std_deg = j.filtered.worst_angle_std_deg();
+  t.lag_mean_m = measure_lag6(r.setup, r.lag_spec, t.params).added_m.mean;
+  return t;
+}
+
+}  // namespace
+
 Mouse6dDynamicsReport run_mouse6d_dynamics(const Mouse6dDynamicsOptions& o) {
   Mouse6dDynamicsReport r;
   r.setup.seed = o.seed;
@@ -61,6 +96,17 @@ Mouse6dDynamicsReport run_mouse6d_dynamics(const Mouse6dDynamicsOptions& o) {
     p.prediction_s = prediction_s;
     r.lag.push_back(measure_lag6(r.setup, r.lag_spec, p, &r.records));
   }
+  r.steps = measure_steps(r.setup, r.filter, &r.records);
+  // The defaults against slower and faster tunings (position min_cutoff Hz, beta s/m;
+  // orientation min_cutoff Hz, beta s/rad).
+  const auto& dp = r.filter.position;
+  const auto& dr = r.filter.orientation;
+  r.tunings.push_back(measure_tuning(r, dp.min_cutoff_hz, dp.beta, dr.min_cutoff_hz, dr.beta));
+  for (const std::array<double, 4>& t : {std::array<double, 4>{0.2, 300, 0.2, 15},
+                                         {0.3, 600, 0.3, 30},
+                                         {0.3, 150, 0.3, 8},
+                                         {0.3, 50, 0.3, 3}})
+    r.tunings.push_back(measure_tuning(r, t[0], t[1], t[2], t[3]));
   r.far_filter.position.beta = r.filter.position.beta / 10;
   r.far_filter.orientation.beta = r.filter.orientation.beta / 10;
   for (const Jitter6& j : r.jitter)
@@ -96,6 +142,15 @@ Mouse6dDynamicsReport run_mouse6d_dynamics(const Mouse6dDynamicsOptions& o) {
 
 namespace {
 
+// "83.3 / 83.3 / 100.0 ms", "not within the hold" for a step that never settles.
+std::string step_times(const std::vector<Step6>& steps) {
+  std::string out;
+  for (const Step6& s : steps)
+    out += (out.empty() ? "" : " / ") +
+           (s.settle_frames < 0 ? std::string("not within the hold") : fmt(s.settle_s * 1e3, 1));
+  return out + " ms";
+}
+
 // The title, how to reproduce it, the camera, device and processing.
 void write_setup(const Mouse6dDynamicsReport& r, std::ostream& out, const std::string& command) {
   const auto& pos = r.filter.position;
@@ -130,7 +185,10 @@ void write_summary(const Mouse6dDynamicsReport& r, std::ostream& out) {
       << mm(worst_peak_to_peak(ref.filtered, 0), 3) << " mm, ≤ "
       << fmt(worst_peak_to_peak(ref.filtered, 3), 3) << "°) |\n"
       << "| Lag the filter adds at 0.5 m/s (mean over the motion, from rest) | | "
-      << mm(lag0.added_m.mean, 2) << " mm (last frame " << mm(lag0.added_end_m, 2) << " mm) |\n";
+      << mm(lag0.added_m.mean, 2) << " mm (last frame " << mm(lag0.added_end_m, 2) << " mm) |\n"
+      << "| A 10 mm step of the device at rest, filtered within 0.1 mm after (X / Y / Z; "
+         "target ≤ 150 ms) | | "
+      << step_times(r.steps) << " |\n";
   for (const RangeZ6& z : r.range_z)
     out << "| Range Z on the axis, RX/RY/RZ " << fmt(z.euler_deg[0], 0) << "/"
         << fmt(z.euler_deg[1], 0) << "/" << fmt(z.euler_deg[2], 0) << "° | 14 cm - 1.0 m | "
@@ -144,6 +202,49 @@ void write_summary(const Mouse6dDynamicsReport& r, std::ostream& out) {
       << " / " << mm(r.resolution.step[1], 3) << " / " << mm(r.resolution.step[2], 3) << " mm, "
       << fmt(r.resolution.step[3], 3) << " / " << fmt(r.resolution.step[4], 3) << " / "
       << fmt(r.resolution.step[5], 3) << "° |\n\n";
+}
+
+void write_steps(const Mouse6dDynamicsReport& r, std::ostream& out) {
+  if (r.steps.empty()) return;
+  const StepSpec6& s = r.steps.front().spec;
+  out << "\n## Step response\n\n"
+      << "At rest " << s.rest_frames << " frames at " << case_label(s.pose) << ", then moved by "
+      << mm(s.step_m.norm(), 0) << " mm from one frame to the next and held " << s.hold_frames
+      << " frames. Settling: from the first frame at the new place until the filtered position "
+         "stays within "
+      << mm(s.tolerance_m, 1)
+      << " mm of where the raw poses put it (their mean over the second half of the hold), "
+         "on the frames' 60 Hz capture stamps.\n\n"
+      << "| step along | settled after | frames | filtered error, first frame | raw spread "
+         "(worst) | lost |\n|---|---|---|---|---|---|\n";
+  static constexpr const char* kAxes[] = {"X", "Y", "Z"};
+  for (std::size_t i = 0; i < r.steps.size(); ++i) {
+    const Step6& st = r.steps[i];
+    out << "| " << (i < 3 ? kAxes[i] : "?") << " | "
+        << (st.settle_frames < 0 ? "not within the hold" : fmt(st.settle_s * 1e3, 1) + " ms")
+        << " | " << st.settle_frames << " | " << mm(st.first_error_m, 2) << " mm | "
+        << mm(st.raw_worst_m, 3) << " mm | " << st.lost << " |\n";
+  }
+}
+
+void write_tunings(const Mouse6dDynamicsReport& r, std::ostream& out) {
+  if (r.tunings.empty()) return;
+  out << "\nThe defaults against other tunings, each measured as above (the slowest of the three "
+         "steps; the reference case's filtered jitter over "
+      << r.jitter_frames << " frames; the lag the filter adds at 0.5 m/s, mean):\n\n"
+      << "| position min_cutoff, beta / orientation | step settled | jitter std | lag at 0.5 "
+         "m/s |\n|---|---|---|---|\n";
+  for (std::size_t i = 0; i < r.tunings.size(); ++i) {
+    const FilterTuning6& t = r.tunings[i];
+    out << "| " << fmt(t.params.position.min_cutoff_hz, 1) << " Hz, "
+        << fmt(t.params.position.beta, 0) << " s/m / " << fmt(t.params.orientation.min_cutoff_hz, 1)
+        << " Hz, " << fmt(t.params.orientation.beta, 0) << " s/rad" << (i == 0 ? " (default)" : "")
+        << " | "
+        << (std::isfinite(t.worst_step_settle_s) ? fmt(t.worst_step_settle_s * 1e3, 1) + " ms"
+                                                 : std::string("not within the hold"))
+        << " | " << mm(t.jitter_std_m) << " mm, " << fmt(t.jitter_std_deg, 4) << "° | "
+        << mm(t.lag_mean_m, 2) << " mm |\n";
+  }
 }
 
 void write_jitter(const Mouse6dDynamicsReport& r, std::ostream& out) {
@@ -307,6 +408,8 @@ void write_dynamics_markdown(const Mouse6dDynamicsReport& r, std::ostream& out,
   write_summary(r, out);
   write_jitter(r, out);
   write_lag(r, out);
+  write_steps(r, out);
+  write_tunings(r, out);
   write_far_filter(r, out);
   write_resolution(r, out);
   write_range_z(r, out);

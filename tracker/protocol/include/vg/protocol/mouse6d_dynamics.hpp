@@ -59,6 +59,32 @@ struct Lag6 {
 Lag6 measure_lag6(const Mouse6dSetup& setup, const LagSpec6& spec,
                   const filter::OneEuroPoseParams& params, std::vector<Record6>* records = nullptr);
 
+// A step of a resting device: at rest rest_frames (the filter settled), then moved by step_m
+// from one frame to the next and held. The settling time is how long after the first frame at
+// the new place the filtered position takes to come, and stay, within tolerance_m of where the
+// raw poses put it (their mean over the second half of the hold: the raw pose's own bias is
+// not the filter's), at the camera's 60 Hz stamps.
+struct StepSpec6 {
+  StaticCase6 pose{"reference", {0.0, 0.0, 0.30}, {20.0, 20.0, 20.0}};
+  Eigen::Vector3d step_m{0.010, 0.0, 0.0};
+  int rest_frames{120};  // 2 s
+  int hold_frames{60};   // 1 s
+  double tolerance_m{1e-4};
+};
+
+struct Step6 {
+  StepSpec6 spec;
+  int settle_frames{-1};  // frames after the first one at the new place; -1: not within the hold
+  double settle_s{kNaN};  // the same in seconds of capture stamps
+  double first_error_m{kNaN};  // filtered - target on the first frame at the new place
+  double raw_worst_m{kNaN};    // the raw poses' worst distance from the target over the hold
+  int lost{0};
+};
+
+Step6 measure_step6(const Mouse6dSetup& setup, const StepSpec6& spec,
+                    const filter::OneEuroPoseParams& params,
+                    std::vector<Record6>* records = nullptr);
+
 // Smallest step after which every output frame lies beyond all the outputs before it
 // (frames_per_side each side), for each of the six raw outputs; NaN when no tried step
 // resolves. The frames after the step have their own noise (another seed).

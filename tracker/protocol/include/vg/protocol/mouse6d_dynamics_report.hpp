@@ -17,13 +17,25 @@ struct Mouse6dDynamicsOptions {
   std::uint64_t seed{1};
 };
 
+// One tuning of the One Euro filter measured the way the defaults are: the slowest of the
+// three 10 mm steps, the static jitter at 30 cm (jitter_frames after settling) and the lag at
+// 0.5 m/s.
+struct FilterTuning6 {
+  filter::OneEuroPoseParams params;
+  double worst_step_settle_s{kNaN};  // NaN: a step did not settle within its hold
+  double jitter_std_m{kNaN}, jitter_std_deg{kNaN};
+  double lag_mean_m{kNaN};
+};
+
 struct Mouse6dDynamicsReport {
   Mouse6dSetup setup;
   filter::OneEuroPoseParams filter;
   int jitter_frames{0}, jitter_settle_frames{0};
   std::vector<Jitter6> jitter;
   LagSpec6 lag_spec;
-  std::vector<Lag6> lag;  // one per prediction horizon
+  std::vector<Lag6> lag;               // one per prediction horizon
+  std::vector<Step6> steps;            // a 10 mm step along X, Y and Z at the reference pose
+  std::vector<FilterTuning6> tunings;  // the defaults first, then the alternatives tried
   // A smoother tuning for far work (beta / 10): jitter at 1 m and 2 m, and its lag.
   filter::OneEuroPoseParams far_filter;
   std::vector<Jitter6> far_jitter_default, far_jitter_tuned;
