@@ -318,10 +318,15 @@ TEST_F(TrackerE2E, LaserDwellAndBlinkClicksArePublishedAsTriggerEdges) {
                          " --no-dds --quiet --record " + quote(rec.string()));
   ASSERT_EQ(r.code, 0) << r.err;
   std::vector<std::pair<std::int64_t, bool>> edges;
+  std::int64_t last_cursor_frame = -1;
   for (const auto& j : read_record(rec)) {
+    if (j["topic"] == "cursor") last_cursor_frame = j["frame"].get<std::int64_t>();
     if (j["topic"] != "trigger") continue;
     EXPECT_EQ(j["device"], "laser");
     edges.emplace_back(j["frame"].get<std::int64_t>(), j["pressed"].get<bool>());
+    // The record keeps the publishing order: a click follows the cursor of its own frame, so
+    // a subscriber clicks where the spot is (after a blink the cursor before was invisible).
+    EXPECT_EQ(last_cursor_frame, edges.back().first) << "a click published before its cursor";
   }
   ASSERT_EQ(edges.size(), 4u);
   EXPECT_TRUE(edges[0].second && !edges[1].second && edges[2].second && !edges[3].second);

@@ -42,22 +42,27 @@ publish::SampleBatch samples_of(const DeviceOptions& device, const device::Laser
     screen.screen_height = r.screen->screen_height;
     batch.push_back(screen);
   }
+  if (!r.calibration_frame()) {
+    record::CursorSample c;
+    c.header = header;
+    if (r.cursor_px) {
+      c.visible = true;
+      c.screen_px = std::array<double, 2>{r.cursor_px->x, r.cursor_px->y};
+      c.normalised = std::array<double, 2>{r.cursor_px->x / device.screen_width,
+                                           r.cursor_px->y / device.screen_height};
+    }
+    batch.push_back(c);
+  }
+  // After the cursor of the same frame, as the 6-DOF mouse's trigger follows its pose: a
+  // subscriber that applies samples as they come (the plugin drains whatever has arrived)
+  // then clicks where the cursor is on that frame, not where it was the frame before (after a
+  // blink: nowhere).
   if (r.click) {  // dwell or blink: the laser device's trigger edges
     record::TriggerSample t;
     t.header = header;
     t.pressed = r.click->pressed;
     batch.push_back(t);
   }
-  if (r.calibration_frame()) return batch;
-  record::CursorSample c;
-  c.header = header;
-  if (r.cursor_px) {
-    c.visible = true;
-    c.screen_px = std::array<double, 2>{r.cursor_px->x, r.cursor_px->y};
-    c.normalised = std::array<double, 2>{r.cursor_px->x / device.screen_width,
-                                         r.cursor_px->y / device.screen_height};
-  }
-  batch.push_back(c);
   return batch;
 }
 
