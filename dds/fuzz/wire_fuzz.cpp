@@ -46,18 +46,28 @@ void check_accepted(const vg::record::Sample& sample) {
   if (vg::record::to_jsonl(again) != line) std::abort();
 }
 
+// Cyclone 0.10.2 checks an XCDR2 array of n 8-byte values against 4n bytes (its alignment, not
+// its size): a body that ends inside such an array is accepted with an end offset beyond the
+// body, its reader reads past it, and when byte-swapping it swaps up to 4n bytes past it (36 for
+// Screen's homography[9]). That is Cyclone's own code (docs/reliability.md, "Not yet handled"): the body
+// gets kSlack guard bytes after its end, such bodies are left out, and a write into the guard by
+// any other body is a finding. (Cyclone is not built with ASan: the guard is what sees its writes.)
+constexpr std::size_t kSlack = 64;
+
+// Guard byte i (no two alike within 8 bytes, so a byte swap changes them).
+unsigned char guard_byte(std::size_t i) { return static_cast<unsigned char>(0xA5 + 37 * i); }
+
 template <class Wire>
 void decode(std::vector<unsigned char>& body, bool swap, std::uint32_t xcdr) {
   const dds_topic_descriptor_t* desc = vg::dds::TopicTraits<Wire>::descriptor();
   std::uint32_t offset = 0;
-  const auto size = static_cast<std::uint32_t>(body.size());
+  const auto size = static_cast<std::uint32_t>(body.size() - kSlack);
   if (!dds_stream_normalize_data(reinterpret_cast<char*>(body.data()), &offset, size, swap, xcdr,
                                  desc->m_ops))
     return;
-  // Cyclone 0.10.2 accepts an XCDR2 body that ends inside a trailing array of doubles and returns
-  // an end offset beyond the body; its reader then reads past it. That is Cyclone's own code
-  // (docs/reliability.md, "Not yet handled"): such bodies are left out here.
   if (offset > size) return;
+  for (std::size_t i = 0; i < kSlack; ++i)
+    if (body[size + i] != guard_byte(i)) std::abort();
   Wire wire{};
   dds_istream_t in;
   dds_istream_init(&in, size, body.data(), xcdr);
@@ -122,8 +132,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::size_t topic = (data[0] & 0x07u) % std::variant_size_v<Wires>;
   const bool swap = (data[0] & kSwapBit) != 0;
   const std::uint32_t xcdr = (data[0] & kXcdr2Bit) ? CDR_ENC_VERSION_2 : CDR_ENC_VERSION_1;
-  std::vector<unsigned char> body(data + 1,
-                                  data + size);  // its own allocation: ASan sees overreads
+  std::vector<unsigned char> body(data + 1, data + size);
+  for (std::size_t i = 0; i < kSlack; ++i) body.push_back(guard_byte(i));
   decode_topic(topic, body, swap, xcdr);
   return 0;
 }
