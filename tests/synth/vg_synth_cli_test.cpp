@@ -192,11 +192,24 @@ TEST_F(VgSynthCli, CameraEffectFlagsAreValidatedAndApplied) {
   r = run("--scene mouse6d-static --device-light 80,0" + out, dir_);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("expected x,y,z"), std::string::npos) << r.err;
+  r = run("--scene mouse6d-static --rolling-shutter 2" + out, dir_);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--rolling-shutter"), std::string::npos) << r.err;
+  r = run("--scene mouse6d-static --bloom-rows 0.5" + out, dir_);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--bloom-rows needs --full-well"), std::string::npos) << r.err;
+  r = run("--scene mouse6d-static --mains-hz 60" + out, dir_);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("need --flicker"), std::string::npos) << r.err;
+  r = run("--scene mouse6d-static --vignetting 0" + out, dir_);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--vignetting"), std::string::npos) << r.err;
   // All of them on one frame: a light beside the pattern and the reflections are in the truth.
   r =
       run("--scene mouse6d-static --frames 1 -q --halo-fraction 0.3 --halo-grain 1 "
           "--hot-pixels 20 --hot-pixel-pairs 0.5 --desk-y 0.02 --desk-reflectance 0.3 "
-          "--device-light 80,0,0" +
+          "--device-light 80,0,0 --analog-gain 2 --rolling-shutter 0.5 --defocus 1 "
+          "--vignetting 0.6 --flicker 0.3 --mains-hz 60 --full-well 400 --bloom-rows 0.2" +
               out,
           dir_);
   ASSERT_EQ(r.exit_code, 0) << r.err;

@@ -15,6 +15,7 @@ vg_add_library(vg_synth
     src/spot_crb.cpp
     src/spot_renderer.cpp
     src/synthetic_camera.cpp
+    src/image_effects.cpp
   PUBLIC_LIBS vg_core vg_camera opencv_core Eigen3::Eigen nlohmann_json::nlohmann_json
 )
 
@@ -28,6 +29,7 @@ if(VG_BUILD_TESTS)
       test/spot_renderer_test.cpp
       test/synthetic_camera_test.cpp
       test/camera_effects_test.cpp
+      test/camera_optics_test.cpp
     LIBS vg_synth opencv_imgproc opencv_calib3d
     TIMEOUT 60
   )

@@ -115,7 +115,8 @@ LedDevice device_from_file(const std::string& path) {
 #endif
 }
 
-// --halo-*, --hot-pixel*, --desk-* and --device-light (the scene's constructor checks ranges).
+// The camera effects' flags (docs/synth.md "Camera effects"; the scene's constructor checks
+// ranges, the flags' own checks name them first).
 void apply_effects(const SynthOptions& o, Scene& s) {
   if (o.halo_fraction) s.led_halo_fraction = *o.halo_fraction;
   if (o.halo_sigma) s.led_halo_sigma_px = *o.halo_sigma;
@@ -133,6 +134,18 @@ void apply_effects(const SynthOptions& o, Scene& s) {
     if (o.desk_blur) d.blur_px = *o.desk_blur;
     s.desk = d;
   }
+  if (o.analog_gain) s.sensor.analog_gain = *o.analog_gain;
+  if (o.rolling_shutter) s.rolling_shutter_readout = *o.rolling_shutter;
+  if (o.defocus) s.defocus_radius_px = *o.defocus;
+  if (o.vignetting) s.vignetting_corner = *o.vignetting;
+  need(o.flicker || (!o.mains_hz && !o.flicker_phase),
+       "--mains-hz and --flicker-phase need --flicker (its depth)");
+  if (o.flicker) s.flicker.depth = *o.flicker;
+  if (o.mains_hz) s.flicker.mains_hz = *o.mains_hz;
+  if (o.flicker_phase) s.flicker.phase_deg = *o.flicker_phase;
+  need(o.full_well || !o.bloom_rows, "--bloom-rows needs --full-well");
+  if (o.full_well) s.blooming.full_well_dn = *o.full_well;
+  if (o.bloom_rows) s.blooming.along_rows = *o.bloom_rows;
   for (const std::string& text : o.device_lights) {
     need(s.device.has_value(), "--device-light: applies to mouse6d and mouse4d");
     const auto v = parse_numbers(text, "--device-light");

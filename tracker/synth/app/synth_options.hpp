@@ -51,6 +51,8 @@ struct SynthOptions {
   int hot_pixels{0};
   std::optional<double> hot_pixel_level, hot_pixel_pairs;
   std::optional<double> desk_y, desk_reflectance, desk_blur;
+  std::optional<double> analog_gain, rolling_shutter, defocus, vignetting;
+  std::optional<double> flicker, mains_hz, flicker_phase, full_well, bloom_rows;
 
   // Exposure and blur.
   int blur_samples{1};

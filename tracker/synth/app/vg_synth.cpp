@@ -37,6 +37,8 @@ Examples:
   vg-synth --scene mouse6d-static --fov 50 --size 800x600 --k1 -0.2 --k2 0.05 --out /tmp/wide
   vg-synth --scene mouse6d-lissajous --halo-fraction 0.3 --halo-grain 1 --hot-pixels 300 \
            --hot-pixel-pairs 0.5 --desk-y 0.06 --device-light 95,0,0 --out /tmp/harsh
+  vg-synth --scene mouse6d-lissajous --analog-gain 4 --rolling-shutter 0.8 --defocus 2 \
+           --vignetting 0.5 --flicker 0.3 --full-well 400 --blur 8 --out /tmp/webcam
   vg-synth --scene mouse6d-lissajous --rig 3 --frames 300 --out /tmp/rig3
 
 --rig N (2..4): N cameras around the device's path, each its own lens, written to DIR/cam0 ..
@@ -142,6 +144,33 @@ void add_sensor_options(CLI::App& app, SynthOptions& o) {
       ->check(CLI::PositiveNumber);
 }
 
+// Gain, shutter, lens and light: the effects of docs/synth.md's second table.
+void add_optic_options(CLI::Option_group& fx, SynthOptions& o) {
+  fx.add_option("--analog-gain", o.analog_gain,
+                "Analog gain, 0.1..64: signal and noise x G, saturates at 255/G (default 1)")
+      ->check(CLI::Range(0.1, 64.0));
+  fx.add_option("--rolling-shutter", o.rolling_shutter,
+                "Rolling shutter readout: first to last row, frame periods, 0..1 (default 0)")
+      ->check(CLI::Range(0.0, 1.0));
+  fx.add_option("--defocus", o.defocus, "Defocus blur circle radius, px, 0..50 (default 0)")
+      ->check(CLI::Range(0.0, 50.0));
+  fx.add_option("--vignetting", o.vignetting,
+                "Light at the image corners relative to the centre, 0.05..1 (default 1)")
+      ->check(CLI::Range(0.05, 1.0));
+  fx.add_option("--flicker", o.flicker, "Mains flicker depth of the ambient light, 0..1")
+      ->check(CLI::Range(0.0, 1.0));
+  fx.add_option("--mains-hz", o.mains_hz, "Mains frequency, Hz (light at twice it; default 50)")
+      ->check(CLI::Range(1.0, 1000.0));
+  fx.add_option("--flicker-phase", o.flicker_phase, "Flicker phase at frame 0, degrees")
+      ->check(CLI::Range(-360.0, 360.0));
+  fx.add_option("--full-well", o.full_well,
+                "Blooming: charge a pixel holds, DN at gain 1, 50..8192 (default: none)")
+      ->check(CLI::Range(50.0, 8192.0));
+  fx.add_option("--bloom-rows", o.bloom_rows,
+                "Blooming: share of the excess spilling along the row, 0..1 (default 0)")
+      ->check(CLI::Range(0.0, 1.0));
+}
+
 void add_effect_options(CLI::App& app, SynthOptions& o) {
   auto* fx = app.add_option_group("Camera effects");
   fx->add_option("--halo-fraction", o.halo_fraction,
@@ -169,6 +198,7 @@ void add_effect_options(CLI::App& app, SynthOptions& o) {
       ->check(CLI::Range(0.0, 1.0));
   fx->add_option("--desk-blur", o.desk_blur, "Reflection blur sigma, px, 0..50 (default 1.5)")
       ->check(CLI::Range(0.0, 50.0));
+  add_optic_options(*fx, o);
 }
 
 void add_rig_options(CLI::App& app, vg::synth::RigSpec& rig) {

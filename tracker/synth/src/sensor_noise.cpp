@@ -202,9 +202,18 @@ class LevelSamplers {
 
 }  // namespace
 
-void apply_sensor(const cv::Mat& signal, const SensorModel& sensor, std::uint64_t seed,
-                  cv::Mat& out) {
+SensorModel at_gain(const SensorModel& sensor) {
+  SensorModel s = sensor;
+  s.electrons_per_dn = sensor.electrons_per_dn / sensor.analog_gain;
+  s.read_noise_dn = sensor.read_noise_dn * sensor.analog_gain;
+  s.analog_gain = 1.0;
+  return s;
+}
+
+void apply_sensor(cv::Mat& signal, const SensorModel& nominal, std::uint64_t seed, cv::Mat& out) {
   CV_Assert(signal.type() == CV_32FC1);
+  if (nominal.analog_gain != 1.0) signal *= nominal.analog_gain;
+  const SensorModel sensor = at_gain(nominal);
   out.create(signal.size(), CV_8UC1);
   const float black = static_cast<float>(sensor.black_level_dn);
   if (!sensor.noise) {

@@ -8,9 +8,11 @@
 
 namespace vg::synth::detail {
 
-// Shot noise, read noise, black level, rounding and saturation: signal (CV_32FC1, DN) ->
-// CV_8UC1. Deterministic given the seed.
-void apply_sensor(const cv::Mat& signal, const SensorModel& sensor, std::uint64_t seed,
-                  cv::Mat& out);
+// Analog gain, shot noise, read noise, black level, rounding and saturation: signal (CV_32FC1,
+// DN at unit gain; multiplied by the gain in place) -> CV_8UC1. Deterministic given the seed.
+void apply_sensor(cv::Mat& signal, const SensorModel& sensor, std::uint64_t seed, cv::Mat& out);
+
+// The sensor as seen after its analog gain: electrons_per_dn / gain, read noise x gain, gain 1.
+SensorModel at_gain(const SensorModel& sensor);
 
 }  // namespace vg::synth::detail

@@ -74,6 +74,8 @@ void validate(const SensorModel& s) {
     fail("ambient gradient must be within +-1000 DN per px");
   if (!finite_non_negative(s.exposure_scale) || s.exposure_scale > 1e3)
     fail("exposure_scale must be in [0, 1000]");
+  if (!(std::isfinite(s.analog_gain) && s.analog_gain >= 0.1 && s.analog_gain <= 64.0))
+    fail("analog_gain must be in [0.1, 64]");
   if (!finite_non_negative(s.black_level_dn) || s.black_level_dn > 255.0)
     fail("black_level_dn must be in [0, 255]");
   if (!finite_non_negative(s.electrons_per_dn) || s.electrons_per_dn > 1e4 ||
@@ -93,12 +95,13 @@ SignalImage::SignalImage(int width, int height) {
 
 void SignalImage::clear() { signal_.setTo(0.0f); }
 
-void SignalImage::fill_ambient(const SensorModel& sensor) {
+void SignalImage::fill_ambient(const SensorModel& sensor, const std::vector<double>* row_scale) {
   const double cu = 0.5 * (width() - 1);
   const double cv = 0.5 * (height() - 1);
-  const double scale = sensor.exposure_scale;
   for (int j = 0; j < height(); ++j) {
     auto* row = signal_.ptr<float>(j);
+    const double scale = sensor.exposure_scale *
+                         (row_scale != nullptr ? (*row_scale)[static_cast<std::size_t>(j)] : 1.0);
     const double row_level = sensor.ambient_dn + sensor.ambient_gradient_v * (j - cv);
     if (sensor.ambient_gradient_u == 0.0) {
       std::fill(row, row + width(), static_cast<float>(std::max(0.0, row_level) * scale));
@@ -111,7 +114,15 @@ void SignalImage::fill_ambient(const SensorModel& sensor) {
   }
 }
 
-double SignalImage::add_spot(const Spot& spot, double psf_sigma_px, double weight) {
+double SignalImage::reach(const Spot& spot, double psf_sigma_px) {
+  const double r = 0.5 * spot.diameter_px;
+  const double halo_sigma = spot.halo_sigma_px > 0.0 ? spot.halo_sigma_px : 1.5 * r + 1.0;
+  const double disc = r + 5.0 * psf_sigma_px + 1.0;
+  return spot.halo_fraction > 0.0 ? std::max(disc, 3.5 * halo_sigma + 1.0) : disc;
+}
+
+double SignalImage::add_spot(const Spot& spot, double psf_sigma_px, double weight, int row_lo,
+                             int row_hi) {
   if (!std::isfinite(spot.u) || !std::isfinite(spot.v))
     throw std::invalid_argument("spot centre must be finite");
   if (!finite_non_negative(spot.diameter_px) || spot.diameter_px > 4096.0)
@@ -132,7 +143,8 @@ double SignalImage::add_spot(const Spot& spot, double psf_sigma_px, double weigh
   const double halo_sigma = spot.halo_sigma_px > 0.0 ? spot.halo_sigma_px : 1.5 * r + 1.0;
   const double halo_flux = spot.halo_fraction * disc_flux;
   const double reach = r + 5.0 * sigma + 1.0;
-  const Window win = window_around(spot.u, spot.v, reach, width(), height());
+  Window win = window_around(spot.u, spot.v, reach, width(), height());
+  win.j0 = std::max(win.j0, row_lo), win.j1 = std::min(win.j1, row_hi);
 
   if (!win.empty()) {
     // Pixel value = level * integral over the disc of B(x', y'), where B is the fraction of a
@@ -189,7 +201,8 @@ double SignalImage::add_spot(const Spot& spot, double psf_sigma_px, double weigh
 
   if (halo_flux > 0.0) {
     const double halo_reach = 3.5 * halo_sigma + 1.0;
-    const Window hw = window_around(spot.u, spot.v, halo_reach, width(), height());
+    Window hw = window_around(spot.u, spot.v, halo_reach, width(), height());
+    hw.j0 = std::max(hw.j0, row_lo), hw.j1 = std::min(hw.j1, row_hi);
     if (!hw.empty()) {
       std::vector<double> wx, wy;
       gaussian_pixel_weights(spot.u, halo_sigma, hw.i0, hw.i1, wx);

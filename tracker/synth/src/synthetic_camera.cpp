@@ -7,6 +7,9 @@
 #include <stdexcept>
 #include <string>
 
+#include <opencv2/core.hpp>
+
+#include "image_effects.hpp"
 #include "random.hpp"
 #include "screen_painter.hpp"
 #include "sensor_noise.hpp"
@@ -156,6 +159,24 @@ void validate_effects(const Scene& s) {
     if (!(finite_non_negative(d.blur_px) && d.blur_px <= 50.0))
       fail("desk reflection blur must be in [0, 50] px");
   }
+  if (!(finite_non_negative(s.rolling_shutter_readout) && s.rolling_shutter_readout <= 1.0))
+    fail("rolling shutter readout must be in [0, 1] frame periods");
+  if (!(finite_non_negative(s.defocus_radius_px) && s.defocus_radius_px <= 50.0))
+    fail("defocus radius must be in [0, 50] px");
+  if (!(std::isfinite(s.vignetting_corner) && s.vignetting_corner >= 0.05 &&
+        s.vignetting_corner <= 1.0))
+    fail("vignetting corner illumination must be in [0.05, 1]");
+  if (!(std::isfinite(s.flicker.mains_hz) && s.flicker.mains_hz >= 1.0 &&
+        s.flicker.mains_hz <= 1000.0))
+    fail("mains frequency must be in [1, 1000] Hz");
+  if (!(finite_non_negative(s.flicker.depth) && s.flicker.depth <= 1.0))
+    fail("flicker depth must be in [0, 1]");
+  if (!std::isfinite(s.flicker.phase_deg)) fail("flicker phase must be finite");
+  const Blooming& b = s.blooming;
+  if (!(b.full_well_dn == 0.0 || (b.full_well_dn >= 50.0 && b.full_well_dn <= 8192.0)))
+    fail("blooming full well must be 0 (off) or in [50, 8192] DN");
+  if (!(finite_non_negative(b.along_rows) && b.along_rows <= 1.0))
+    fail("blooming share along rows must be in [0, 1]");
   for (const Led& l : s.device_lights) {
     if (!s.device) fail("device lights need a device");
     if (!l.position_m.allFinite() || !l.normal.allFinite() || l.normal.norm() < 1e-9 ||
@@ -210,6 +231,7 @@ SyntheticCamera::SyntheticCamera(Scene scene) : scene_(std::move(scene)) {
         !finite_non_negative(d.peak_dn))
       fail("distractor lights need a finite centre and non-negative size and level");
   hot_ = place_hot_pixels(scene_);
+  vignetting_ = detail::vignetting_map(scene_.camera, scene_.vignetting_corner);
 }
 
 FrameTruth SyntheticCamera::truth(std::int64_t frame) const {
@@ -257,24 +279,53 @@ FrameTruth SyntheticCamera::truth(std::int64_t frame) const {
   return t;
 }
 
-void SyntheticCamera::add_device(detail::SignalImage& signal, const MotionSample& m,
-                                 double weight) const {
+int SyntheticCamera::light_spots(std::size_t k, const MotionSample& m, DrawnSpot (&out)[2]) const {
   const LedDevice& device = *scene_.device;
-  const double psf = scene_.sensor.psf_sigma_px;
-  const double desk_psf =
-      scene_.desk ? std::sqrt(psf * psf + scene_.desk->blur_px * scene_.desk->blur_px) : psf;
-  for (std::size_t k = 0; k < device.leds.size() + scene_.device_lights.size(); ++k) {
-    const bool is_led = k < device.leds.size();
-    const Led& led = is_led ? device.leds[k] : scene_.device_lights[k - device.leds.size()];
-    LedImage li = image_led(scene_, device, led, m);
-    if (!is_led) li.truth.on = led.on;
-    if (!li.truth.on || !li.truth.facing || !li.truth.in_front) continue;
-    // Each light's halo grain: fixed by the seed and its place on the device.
-    li.spot.halo_grain_seed = detail::derive_seed(scene_.seed, 0x4861000ULL + k);
-    signal.add_spot(li.spot, psf, weight);
-    if (scene_.desk)
-      if (const auto r = desk_reflection(scene_, device, led, m))
-        signal.add_spot(*r, desk_psf, weight);
+  const double psf = detail::defocused_psf(scene_.sensor.psf_sigma_px, scene_.defocus_radius_px);
+  const bool is_led = k < device.leds.size();
+  const Led& led = is_led ? device.leds[k] : scene_.device_lights[k - device.leds.size()];
+  LedImage li = image_led(scene_, device, led, m);
+  if (!is_led) li.truth.on = led.on;
+  if (!li.truth.on || !li.truth.facing || !li.truth.in_front) return 0;
+  // Each light's halo grain: fixed by the seed and its place on the device.
+  li.spot.halo_grain_seed = detail::derive_seed(scene_.seed, 0x4861000ULL + k);
+  out[0] = {li.spot, psf};
+  if (!scene_.desk) return 1;
+  const auto r = desk_reflection(scene_, device, led, m);
+  if (!r) return 1;
+  out[1] = {*r, std::sqrt(psf * psf + scene_.desk->blur_px * scene_.desk->blur_px)};
+  return 2;
+}
+
+void SyntheticCamera::add_device(detail::SignalImage& signal, double t, double weight) const {
+  const std::size_t lights = scene_.device->leds.size() + scene_.device_lights.size();
+  const double readout = scene_.rolling_shutter_readout;
+  const int rows = signal.height();
+  DrawnSpot spots[2];
+  for (std::size_t k = 0; k < lights; ++k) {
+    if (readout == 0.0) {
+      const int n = light_spots(k, scene_.motion.at(t), spots);
+      for (int i = 0; i < n; ++i) signal.add_spot(spots[i].spot, spots[i].psf_sigma_px, weight);
+      continue;
+    }
+    // The rows the light can touch while the rows are read out (its first, middle and last
+    // row times: the motion is smooth over one frame), then each row at its own time.
+    double lo = rows, hi = -1.0;
+    for (const double dt : {-0.5 * readout, 0.0, 0.5 * readout}) {
+      const int n = light_spots(k, scene_.motion.at(t + dt), spots);
+      for (int i = 0; i < n; ++i) {
+        const double reach = detail::SignalImage::reach(spots[i].spot, spots[i].psf_sigma_px);
+        lo = std::min(lo, spots[i].spot.v - reach), hi = std::max(hi, spots[i].spot.v + reach);
+      }
+    }
+    const int j0 = std::max(0, static_cast<int>(std::floor(std::max(lo, -1.0))));
+    const int j1 = std::min(rows - 1, static_cast<int>(std::ceil(std::min(hi, 1.0 * rows))));
+    for (int j = j0; j <= j1; ++j) {
+      const double tj = t + detail::row_time_offset(readout, j, rows);
+      const int n = light_spots(k, scene_.motion.at(tj), spots);
+      for (int i = 0; i < n; ++i)
+        signal.add_spot(spots[i].spot, spots[i].psf_sigma_px, weight, j, j);
+    }
   }
 }
 
@@ -288,8 +339,16 @@ SyntheticFrame SyntheticCamera::render(std::int64_t frame) const {
       buffer->height() != scene_.camera.height())
     buffer = std::make_unique<detail::SignalImage>(scene_.camera.width(), scene_.camera.height());
   detail::SignalImage& signal = *buffer;
-  signal.fill_ambient(sensor);
+  if (scene_.flicker.depth > 0.0) {
+    const std::vector<double> rows =
+        detail::flicker_rows(scene_.flicker, scene_.fps, scene_.exposure_fraction,
+                             scene_.rolling_shutter_readout, frame, signal.height());
+    signal.fill_ambient(sensor, &rows);
+  } else {
+    signal.fill_ambient(sensor);
+  }
   const double scale = sensor.exposure_scale;
+  const double psf = detail::defocused_psf(sensor.psf_sigma_px, scene_.defocus_radius_px);
 
   if (scene_.screen) {
     const bool white = frame < scene_.screen_white_frames;
@@ -299,7 +358,7 @@ SyntheticFrame SyntheticCamera::render(std::int64_t frame) const {
       const auto& c = out.truth.cursor->camera_px;
       signal.add_spot(
           {c.x, c.y, scene_.screen->laser_diameter_px, scene_.screen->laser_peak_dn, 0.05, 0.0},
-          sensor.psf_sigma_px, scale);
+          psf, scale);
     }
   }
 
@@ -309,13 +368,14 @@ SyntheticFrame SyntheticCamera::render(std::int64_t frame) const {
       const double t =
           n == 1 ? static_cast<double>(frame)
                  : static_cast<double>(frame) + scene_.exposure_fraction * ((s + 0.5) / n - 0.5);
-      const MotionSample m = scene_.motion.at(t);
-      add_device(signal, m, scale / n);
+      add_device(signal, t, scale / n);
     }
   }
 
-  for (const Spot& d : scene_.distractors) signal.add_spot(d, sensor.psf_sigma_px, scale);
+  for (const Spot& d : scene_.distractors) signal.add_spot(d, psf, scale);
+  if (!vignetting_.empty()) cv::multiply(signal.signal(), vignetting_, signal.signal());
   for (const HotPixel& h : hot_) signal.signal().at<float>(h.y, h.x) += h.excess_dn;
+  detail::apply_blooming(signal.signal(), scene_.blooming);
 
   detail::apply_sensor(signal.signal(), sensor,
                        detail::derive_seed(scene_.seed, static_cast<std::uint64_t>(frame)),

@@ -16,8 +16,15 @@ struct SensorModel {
   double ambient_gradient_u{0.0};
   double ambient_gradient_v{0.0};
 
-  // Multiplies every light signal (LEDs, ambient, screen, distractors): exposure time x gain.
+  // Multiplies every light signal (LEDs, ambient, screen, distractors): the exposure time
+  // relative to the nominal one (the electrons collected).
   double exposure_scale{1.0};
+
+  // Analog gain between the pixel and the converter (1: nominal). The collected electrons are
+  // amplified: every signal (light and dark current) and the read noise in DN times the gain,
+  // electrons_per_dn divided by it, so the shot noise in DN grows as sqrt(gain) x signal's and
+  // the image saturates at 255 / gain of the nominal signal.
+  double analog_gain{1.0};
 
   // Sensor offset added after the light signal (DN); not subject to shot noise. Lets a dark
   // frame show its read noise without clipping at 0.

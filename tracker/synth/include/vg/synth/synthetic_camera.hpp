@@ -51,6 +51,17 @@ struct Scene {
   double led_halo_grain{0.0};
   HotPixels hot_pixels;
   std::optional<DeskReflection> desk;
+  // Rolling shutter: the rows are exposed one after the other, the last one `readout` frame
+  // periods after the first (0: a global shutter; 0..1), the middle row at the frame's time
+  // (the truth's). A device that moves is drawn row by row at each row's time, so it skews.
+  double rolling_shutter_readout{0.0};
+  // Defocus: the radius (px) of the blur circle of a point the lens is not focused on, for
+  // every light (LEDs, reflections, distractors, the laser); 0: in focus.
+  double defocus_radius_px{0.0};
+  // Vignetting: the light reaching the image corners relative to the centre (1: none).
+  double vignetting_corner{1.0};
+  MainsFlicker flicker;  // of the ambient light
+  Blooming blooming;
   double fps{60.0};
   // Motion blur: the exposure lasts exposure_fraction of the frame period and is integrated
   // over motion_blur_samples sub-frame poses (1: no motion blur).
@@ -87,12 +98,21 @@ class SyntheticCamera {
   const std::vector<HotPixel>& hot_pixels() const { return hot_; }
 
  private:
-  // The device's LEDs (those lit), its extra lights and their desk reflections, at one
-  // (sub-frame) pose, each scaled by weight.
-  void add_device(detail::SignalImage& signal, const MotionSample& m, double weight) const;
+  // The device's LEDs (those lit), its extra lights and their desk reflections at the
+  // (sub-frame) time t (frames; each row at its own time with a rolling shutter), each scaled
+  // by weight.
+  void add_device(detail::SignalImage& signal, double t, double weight) const;
+  struct DrawnSpot {
+    Spot spot;
+    double psf_sigma_px{0};
+  };
+  // Light k's spots (the device's LEDs, then its extra lights) at m: itself and its desk
+  // reflection; returns how many (0: not drawn).
+  int light_spots(std::size_t k, const MotionSample& m, DrawnSpot (&out)[2]) const;
 
   Scene scene_;
   std::vector<HotPixel> hot_;
+  cv::Mat vignetting_;  // relative illumination per pixel; empty: none
 };
 
 // Named scenes, the ones `synthetic:NAME` serves: mouse6d-static, mouse6d-grid,
