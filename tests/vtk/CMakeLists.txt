@@ -14,6 +14,6 @@ if(VG_BUILD_VTK AND VG_BUILD_TESTS AND TARGET vgTrackerStyle)
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer_test.sh ${CMAKE_SOURCE_DIR}
             ${CMAKE_CURRENT_BINARY_DIR}/consumer-work)
   set_tests_properties(vg_vtk_install_consumer PROPERTIES TIMEOUT 900 LABELS vtk
-    PASS_REGULAR_EXPRESSION "attached: vgInteractorStyleTracker, samples accepted 1"
+    PASS_REGULAR_EXPRESSION "attached: vgInteractorStyleTracker, samples accepted 2, played 1"
     ENVIRONMENT "VG_TEST_DOMAIN=${_domain}")
 endif()

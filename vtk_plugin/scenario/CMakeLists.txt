@@ -4,10 +4,10 @@ add_library(vg_scenario_file STATIC src/scenario_file.cpp)
 target_include_directories(vg_scenario_file PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(vg_scenario_file PUBLIC vg_scene vg_record)
 vg_set_warnings(vg_scenario_file)
-add_library(vg_scenario STATIC src/scenario_runner.cpp src/image_compare.cpp)
+add_library(vg_scenario STATIC src/scenario_runner.cpp)
 target_include_directories(vg_scenario PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(vg_scenario
-  PUBLIC vg_scenario_file vgTrackerStyleInternal vg_scene vg_record vg_dds vg_idl)
+  PUBLIC vg_scenario_file vgTrackerStyleInternal vgInteractionTesting vg_scene vg_record vg_dds vg_idl)
 vg_set_warnings(vg_scenario)
 
 # libFuzzer target of the scenario file: only with clang, see scripts/fuzz-smoke.sh.

@@ -2,6 +2,7 @@
 vg_add_gtest(vg_vtk_plugin_test
   SOURCES plugin_test.cpp pick_locators_test.cpp laser_region_test.cpp
   LIBS vgTrackerStyleInternal vg_scene
+  LABELS vtk
   XVFB
   TIMEOUT 60)
 if(TARGET vg_vtk_plugin_test)
@@ -14,6 +15,7 @@ endif()
 vg_add_gtest(vg_vtk_mesh_test
   SOURCES mesh_test.cpp
   LIBS vgTrackerStyle vg_scene
+  LABELS vtk
   TIMEOUT 60)
 if(TARGET vg_vtk_mesh_test)
   vtk_module_autoinit(TARGETS vg_vtk_mesh_test MODULES ${VTK_LIBRARIES})

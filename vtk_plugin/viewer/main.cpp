@@ -24,7 +24,7 @@
 #include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>
 
-#include "image_compare.hpp"
+#include "vg/vtk/vgImageCompare.h"
 #include "scene_changes.hpp"
 #include "vg/cli/output_paths.hpp"
 #include "vg/dds/participant.hpp"
@@ -96,7 +96,7 @@ void OnKey(vtkObject* caller, unsigned long, void* client, void*) {
     }
     ++ctx->count;
     try {
-      vg::scenario::WritePng(vg::scenario::Capture(ctx->window), out);
+      vg::vtk::WritePng(vg::vtk::Capture(ctx->window), out);
       std::cout << "screenshot: " << out.string() << std::endl;
     } catch (const std::exception& e) {
       std::cerr << "vg-viewer: screenshot: " << e.what() << "\n";
@@ -220,7 +220,7 @@ int main(int argc, char** argv) {
     window->Render();
     if (!screenshot.empty()) {
       try {
-        vg::scenario::WritePng(vg::scenario::Capture(window), screenshot);
+        vg::vtk::WritePng(vg::vtk::Capture(window), screenshot);
       } catch (const std::exception& e) {
         std::cerr << "vg-viewer: --screenshot: " << e.what() << "\n";
         style->StopListening();

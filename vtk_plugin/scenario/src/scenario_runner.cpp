@@ -19,13 +19,13 @@
 #include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>
 
-#include "image_compare.hpp"
 #include "vg/dds/participant.hpp"
 #include "vg/dds/sample_publisher.hpp"
 #include "vg/dds/writer.hpp"
 #include "vg/record/validate.hpp"
 #include "vg/scene/scene_loader.hpp"
 #include "vg/vtk/vgHeadTracker.h"
+#include "vg/vtk/vgImageCompare.h"
 #include "vg/vtk/vgInteractorStyleTracker.h"
 #include "vg/vtk/vgLaserSelector.h"
 #include "vg/vtk/vgSceneView.h"
@@ -46,6 +46,11 @@ bool RunReport::ok() const {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+using vg::vtk::Capture;
+using vg::vtk::Compare;
+using vg::vtk::kBadPixelThreshold;
+using vg::vtk::ReadPng;
+using vg::vtk::WritePng;
 
 std::string fmt(const std::array<double, 3>& v) {
   std::ostringstream o;
@@ -238,6 +243,8 @@ struct Player {
           r.detail = o.str();
         } catch (const std::exception& e) {
           r.detail = e.what();
+          if (!std::filesystem::exists(c.reference))
+            r.detail += " (create it with --update-references)";
         }
         break;
       }

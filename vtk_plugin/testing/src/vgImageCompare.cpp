@@ -1,4 +1,4 @@
-#include "image_compare.hpp"
+#include "vg/vtk/vgImageCompare.h"
 
 #include <cstdlib>
 #include <stdexcept>
@@ -11,7 +11,7 @@
 #include <vtkRenderWindow.h>
 #include <vtkWindowToImageFilter.h>
 
-namespace vg::scenario {
+namespace vg::vtk {
 
 vtkSmartPointer<vtkImageData> Capture(vtkRenderWindow* window) {
   window->Render();
@@ -38,8 +38,7 @@ void WritePng(vtkImageData* image, const std::filesystem::path& path) {
 
 vtkSmartPointer<vtkImageData> ReadPng(const std::filesystem::path& path) {
   if (!std::filesystem::is_regular_file(path)) {
-    throw std::runtime_error("reference image does not exist: " + path.string() +
-                             " (create it with --update-references)");
+    throw std::runtime_error("reference image does not exist: " + path.string());
   }
   vtkNew<vtkPNGReader> reader;
   if (!reader->CanReadFile(path.c_str())) {
@@ -85,4 +84,4 @@ ImageDifference Compare(vtkImageData* actual, vtkImageData* reference) {
   return d;
 }
 
-}  // namespace vg::scenario
+}  // namespace vg::vtk

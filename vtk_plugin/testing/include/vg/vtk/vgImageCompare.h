@@ -10,7 +10,7 @@
 class vtkImageData;
 class vtkRenderWindow;
 
-namespace vg::scenario {
+namespace vg::vtk {
 
 struct ImageDifference {
   bool comparable{false};  // same size and channels
@@ -28,4 +28,4 @@ void WritePng(vtkImageData* image, const std::filesystem::path& path);
 vtkSmartPointer<vtkImageData> ReadPng(const std::filesystem::path& path);
 ImageDifference Compare(vtkImageData* actual, vtkImageData* reference);
 
-}  // namespace vg::scenario
+}  // namespace vg::vtk
