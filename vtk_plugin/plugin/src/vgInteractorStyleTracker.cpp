@@ -36,6 +36,8 @@ vtkStandardNewMacro(vgInteractorStyleTracker)
 static_assert(std::is_same_v<vg::input::DeviceHealth::Clock, vgInteractorStyleTracker::Clock>);
 
 vgInteractorStyleTracker::vgInteractorStyleTracker() : Internal(std::make_unique<Internals>()) {
+  // One locator per mesh, for the laser's picks and the grab alike.
+  this->Internal->manipulator->SetPickLocators(this->Internal->laser->GetPickLocators());
   this->SetInteraction(vg::scene::Interaction{});
 }
 

@@ -13,11 +13,12 @@
 #include <vtkRenderer.h>
 #include <vtkSphereSource.h>
 
+#include "vg/vtk/vgPickLocators.h"
 #include "vg/vtk/vgSceneView.h"
 
 vtkStandardNewMacro(vgManipulator)
 
-vgManipulator::vgManipulator() {
+vgManipulator::vgManipulator() : Locators(vtkSmartPointer<vgPickLocators>::New()) {
   vtkNew<vtkSphereSource> ball;
   ball->SetRadius(0.008);
   vtkNew<vtkPolyDataMapper> ballMapper;
@@ -42,6 +43,13 @@ vgManipulator::vgManipulator() {
 vgManipulator::~vgManipulator() = default;
 
 void vgManipulator::SetSceneView(vgSceneView* view) { this->View = view; }
+
+void vgManipulator::SetPickLocators(vgPickLocators* locators) {
+  this->OwnLocators = locators == nullptr;
+  this->Locators = locators ? locators : vtkSmartPointer<vgPickLocators>::New().Get();
+}
+
+vgPickLocators* vgManipulator::GetPickLocators() const { return this->Locators; }
 
 void vgManipulator::AddToRenderer(vtkRenderer* renderer) {
   renderer->AddActor(this->Cursor);
@@ -98,30 +106,36 @@ void vgManipulator::Anchor() {
   this->NeedAnchor = false;
 }
 
+namespace {
+// Distance from a point to an axis-aligned box (0 inside).
+double BoundsDistance(const double b[6], const double p[3]) {
+  double d2 = 0;
+  for (int i = 0; i < 3; ++i) {
+    const double out = std::max({b[2 * i] - p[i], p[i] - b[2 * i + 1], 0.0});
+    d2 += out * out;
+  }
+  return std::sqrt(d2);
+}
+}  // namespace
+
 vtkActor* vgManipulator::FindNearest(const double p[3]) const {
   if (!this->View) return nullptr;
+  const auto actors = this->View->GetPickableActors();
+  if (this->OwnLocators) this->Locators->Track(nullptr, actors);  // drops removed meshes
   vtkActor* best = nullptr;
-  double bestScore = std::numeric_limits<double>::infinity();
-  for (vtkActor* a : this->View->GetPickableActors()) {
+  vgPickLocators::Proximity bestNear{false, std::numeric_limits<double>::infinity()};
+  for (vtkActor* a : actors) {
     if (!a->GetVisibility()) continue;
-    const double* b = a->GetBounds();
-    double d2 = 0;
-    for (int i = 0; i < 3; ++i) {
-      const double below = b[2 * i] - p[i];
-      const double above = p[i] - b[2 * i + 1];
-      const double out = std::max({below, above, 0.0});
-      d2 += out * out;
-    }
-    const double d = std::sqrt(d2);
-    if (d > this->GrabRadius) continue;
-    // Outside: nearer bounds win. Inside (d = 0, scored below every outside one): the object
-    // whose centre is nearest wins.
-    const double* c = a->GetCenter();
-    const double centre = std::hypot(c[0] - p[0], c[1] - p[1], c[2] - p[2]);
-    const double score = d > 0 ? d : -1.0 / (1e-9 + centre);
-    if (score < bestScore) {
-      bestScore = score;
+    // Geometry farther than its bounds: those far from the cursor need no locator walk.
+    if (BoundsDistance(a->GetBounds(), p) > this->GrabRadius) continue;
+    vgPickLocators::Proximity near;
+    if (!this->Locators->Near(a, p, this->GrabRadius, near)) continue;
+    // Inside beats outside; then the nearer surface wins.
+    const bool better =
+        near.Inside != bestNear.Inside ? near.Inside : near.Distance < bestNear.Distance;
+    if (!best || better) {
       best = a;
+      bestNear = near;
     }
   }
   return best;

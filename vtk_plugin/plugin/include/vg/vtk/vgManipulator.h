@@ -1,6 +1,7 @@
 #pragma once
 // Manipulation with the 6-DOF mouse: a 3-D cursor and ray follow the hand (world pose); a
-// trigger press near a pickable object grabs it, the object then follows the hand rigidly,
+// trigger press with the cursor inside a pickable object's closed surface or within GrabRadius
+// of its cells grabs it (the nearest), the object then follows the hand rigidly,
 // and the release drops it where it is. The object's motion is the scene view's (composed on
 // top of the actor's own transform, vgSceneView::SetMotion).
 #include <vtkNew.h>
@@ -10,6 +11,7 @@
 class vtkActor;
 class vtkMatrix4x4;
 class vtkRenderer;
+class vgPickLocators;
 class vgSceneView;
 
 class vgManipulator : public vtkObject {
@@ -23,8 +25,12 @@ class vgManipulator : public vtkObject {
   void AddToRenderer(vtkRenderer* renderer);
   void RemoveFromRenderer(vtkRenderer* renderer);
 
-  vtkSetMacro(GrabRadius, double)  // metres from an object's bounds that still grab it
+  vtkSetMacro(GrabRadius, double)  // metres from an object's geometry that still grab it
   vtkGetMacro(GrabRadius, double)
+  // The cell locators the grab asks (vgPickLocators::Near). By default the manipulator's own;
+  // the tracker style gives it the laser's, so that each mesh has one locator.
+  void SetPickLocators(vgPickLocators* locators);
+  vgPickLocators* GetPickLocators() const;
   vtkSetMacro(RayLength, double)
   vtkGetMacro(RayLength, double)
 
@@ -34,7 +40,7 @@ class vgManipulator : public vtkObject {
   // true when it moved a grabbed object.
   bool SetHandPose(vtkMatrix4x4* world);
   bool HasHandPose() const { return this->HaveHand; }
-  // Trigger press: grabs the pickable object nearest to the cursor within GrabRadius.
+  // Trigger press: grabs the pickable object nearest to the cursor (FindNearest).
   // Returns true when something was grabbed.
   bool Press();
   void Release();
@@ -46,7 +52,9 @@ class vgManipulator : public vtkObject {
   vtkActor* GetGrabbed() const;
   vtkActor* GetCursorActor() const { return this->Cursor; }
   vtkActor* GetRayActor() const { return this->Ray; }
-  // The pickable object nearest to a world point within GrabRadius of its bounds.
+  // The visible pickable object nearest to a world point: among those whose closed surface
+  // contains it, the one whose surface is nearest (the innermost); else the one whose cells
+  // are nearest, within GrabRadius. nullptr when none is.
   vtkActor* FindNearest(const double point[3]) const;
 
  protected:
@@ -59,6 +67,8 @@ class vgManipulator : public vtkObject {
   void Anchor();
 
   vtkSmartPointer<vgSceneView> View;
+  vtkSmartPointer<vgPickLocators> Locators;
+  bool OwnLocators{true};
   vtkNew<vtkActor> Cursor;
   vtkNew<vtkActor> Ray;
   vtkNew<vtkMatrix4x4> Hand;

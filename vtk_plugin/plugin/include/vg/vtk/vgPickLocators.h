@@ -1,7 +1,9 @@
 #pragma once
-// Cell locators for a vtkCellPicker, one per pickable actor's mesh, built once and rebuilt only
-// when the mesh changes (its MTime): with them a laser pick costs a walk down a static cell
-// locator instead of a test of every cell of every mesh (docs/vtk.md, "Picking").
+// Cell locators, one per pickable actor's mesh, built once and rebuilt only when the mesh
+// changes (its MTime). The laser's vtkCellPicker gets those of the meshes of at least
+// MinimumCells cells: a laser pick costs a walk down a static cell locator instead of a test
+// of every cell of every mesh. The grab asks how near a world point is to an actor's geometry
+// (Proximity): any mesh's locator is built the first time it is asked (docs/vtk.md, "Picking").
 #include <cstddef>
 #include <vector>
 
@@ -11,6 +13,7 @@
 class vtkActor;
 class vtkCellPicker;
 class vtkDataSet;
+class vtkGenericCell;
 class vtkStaticCellLocator;
 
 class vgPickLocators : public vtkObject {
@@ -23,12 +26,26 @@ class vgPickLocators : public vtkObject {
   vtkSetMacro(MinimumCells, vtkIdType);
   vtkGetMacro(MinimumCells, vtkIdType);
 
-  // Gives `picker` a locator for the mesh of each actor (built now); drops the others.
+  // Gives `picker` (may be null) a locator for the mesh of each actor of at least
+  // MinimumCells cells (built now); drops the locators of meshes no actor shows any more.
   void Track(vtkCellPicker* picker, const std::vector<vtkActor*>& actors);
-  // Before a pick: rebuilds the locators whose mesh changed since it was built.
+  // Before a pick: rebuilds the picker's locators whose mesh changed since it was built.
   void Refresh();
 
-  std::size_t GetNumberOfLocators() const { return this->Entries.size(); }
+  // Where a world point is from an actor's geometry (its mesh under the actor's matrix).
+  struct Proximity {
+    bool Inside{false};  // within a closed surface of the mesh
+    double Distance{0};  // world distance to the nearest point of the mesh's cells
+  };
+  // Fills `out` and returns true when `world` is inside a closed surface of the actor's mesh
+  // or within `radius` (world units) of its cells; false otherwise (and for an actor without
+  // cells). The search runs in the actor's model coordinates with the radius divided by the
+  // matrix's smallest scale; the distance is measured in the world (under a non-uniform scale
+  // it is that of the nearest point in model coordinates).
+  bool Near(vtkActor* actor, const double world[3], double radius, Proximity& out);
+
+  // The picker's locators (one per mesh of at least MinimumCells cells).
+  std::size_t GetNumberOfLocators() const;
   // Locator builds so far (the first build of each counts) and their total time.
   int GetBuildCount() const { return this->Builds; }
   double GetBuildSeconds() const { return this->BuildSeconds; }
@@ -41,12 +58,16 @@ class vgPickLocators : public vtkObject {
   vgPickLocators(const vgPickLocators&) = delete;
   void operator=(const vgPickLocators&) = delete;
   struct Entry {
-    vtkDataSet* Mesh;
+    vtkDataSet* Mesh;  // kept alive by its locator
     vtkSmartPointer<vtkStaticCellLocator> Locator;
-    vtkMTimeType BuiltFor;
+    vtkMTimeType BuiltFor;  // 0: not built yet
+    bool ForPicker;
   };
   void Build(Entry& entry);
+  Entry& EntryFor(vtkDataSet* mesh);
+  bool InsideClosed(Entry& entry, const double model[3]);
   vtkSmartPointer<vtkCellPicker> Picker;
+  vtkSmartPointer<vtkGenericCell> Cell;
   std::vector<Entry> Entries;
   vtkIdType MinimumCells{1000};
   int Builds{0};
