@@ -3,6 +3,7 @@
 // the surface, or inside a closed one, grabs; the nearest object wins; the actor's matrix
 // (scale, position) and mesh changes are followed.
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -144,9 +145,13 @@ TEST(Grab, TheHoleOfATorusGrabsNothingItsTubeDoes) {
   EXPECT_EQ(rig.At(0.1, 0, 0.045), torus);
   EXPECT_EQ(rig.At(0.1, 0, 0.055), nullptr);  // 0.035 m above it
   // Inside the tube (its centre line): inside a closed surface, 0.02 m deep.
-  ASSERT_TRUE(locators->Near(torus, std::array<double, 3>{0, 0.1, 0}.data(), 0.001, near));
+  ASSERT_TRUE(locators->Near(torus, std::array<double, 3>{0, 0.1, 0}.data(), 0.03, near));
   EXPECT_TRUE(near.Inside);
   EXPECT_NEAR(near.Distance, 0.02, 2e-4);
+  // With a radius of 0.001 m: inside, its surface farther than the radius.
+  ASSERT_TRUE(locators->Near(torus, std::array<double, 3>{0, 0.1, 0}.data(), 0.001, near));
+  EXPECT_TRUE(near.Inside);
+  EXPECT_EQ(near.Distance, std::numeric_limits<double>::infinity());
   EXPECT_EQ(rig.PressAt(0, 0.1, 0), torus);
   EXPECT_EQ(rig.PressAt(0, 0, 0), nullptr);
 }
@@ -166,7 +171,7 @@ TEST(Grab, TheEmptyCornerOfAnLGrabsNothingItsArmsDo) {
   // Inside an arm, 0.025 m from its nearest faces; inside the other arm's end.
   vgPickLocators::Proximity near;
   ASSERT_TRUE(rig.manipulator->GetPickLocators()->Near(
-      l, std::array<double, 3>{0.15, 0.025, 0.025}.data(), 0.0, near));
+      l, std::array<double, 3>{0.15, 0.025, 0.025}.data(), 0.03, near));
   EXPECT_TRUE(near.Inside);
   EXPECT_NEAR(near.Distance, 0.025, 1e-9);
   EXPECT_EQ(rig.PressAt(0.025, 0.19, 0.025), l);
@@ -190,6 +195,12 @@ TEST(Grab, TheNearestSurfaceWinsAndInsideBeatsNear) {
   rig.view->Sync();
   EXPECT_EQ(rig.At(0, 0.6, 0.01), inner);
   EXPECT_EQ(rig.At(0, 0.6, 0.1), outer);  // 0.07 m outside the inner one, inside the outer
+  // Inside both, both surfaces farther than the radius: the smaller one.
+  vtkActor* middle = rig.Add(Sphere(0.1));
+  middle->SetPosition(0, 0.6, 0);
+  rig.view->Sync();
+  EXPECT_EQ(rig.At(0, 0.6, 0.05), middle);  // 0.05 m inside it, 0.15 m inside the outer
+  EXPECT_EQ(rig.At(0, 0.6, 0.01), inner);
 }
 
 TEST(Grab, TheActorsMatrixScalesTheRadiusAndAnOpenBowlHasNoInside) {

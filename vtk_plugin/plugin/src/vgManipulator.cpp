@@ -130,9 +130,12 @@ vtkActor* vgManipulator::FindNearest(const double p[3]) const {
     if (BoundsDistance(a->GetBounds(), p) > this->GrabRadius) continue;
     vgPickLocators::Proximity near;
     if (!this->Locators->Near(a, p, this->GrabRadius, near)) continue;
-    // Inside beats outside; then the nearer surface wins.
-    const bool better =
-        near.Inside != bestNear.Inside ? near.Inside : near.Distance < bestNear.Distance;
+    // Inside beats outside; then the nearer surface wins; inside several whose surfaces are
+    // all farther than the radius, the smallest (by its bounds' diagonal: the innermost).
+    bool better = near.Inside != bestNear.Inside ? near.Inside : near.Distance < bestNear.Distance;
+    if (best && near.Inside == bestNear.Inside && near.Distance == bestNear.Distance) {
+      better = a->GetLength() < best->GetLength();
+    }
     if (!best || better) {
       best = a;
       bestNear = near;

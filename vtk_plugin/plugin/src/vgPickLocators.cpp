@@ -3,13 +3,13 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 #include <vtkActor.h>
 #include <vtkCell.h>
 #include <vtkCellPicker.h>
 #include <vtkDataSet.h>
 #include <vtkGenericCell.h>
-#include <vtkIdList.h>
 #include <vtkMapper.h>
 #include <vtkMath.h>
 #include <vtkMatrix4x4.h>
@@ -88,6 +88,28 @@ vgPickLocators::Entry& vgPickLocators::EntryFor(vtkDataSet* mesh) {
   return *it;
 }
 
+// Crossings of the segment from `from` to `to` with the mesh's cells, first to last through
+// the locator (each walk stops at the first cell hit; the next starts just past it, so a
+// crossing on an edge shared by two cells counts once).
+int vgPickLocators::Crossings(Entry& entry, const double from[3], const double to[3]) {
+  double a[3] = {from[0], from[1], from[2]};
+  const double length = std::sqrt(vtkMath::Distance2BetweenPoints(from, to));
+  const double step = 1e-9 * length;
+  int n = 0;
+  for (; n < 10000; ++n) {
+    double t = 0, x[3], pcoords[3];
+    int subId = 0;
+    vtkIdType cellId = -1;
+    if (!entry.Locator->IntersectWithLine(a, to, 0.0, t, x, pcoords, subId, cellId, this->Cell)) {
+      break;
+    }
+    const double left = std::sqrt(vtkMath::Distance2BetweenPoints(x, to));
+    if (left <= step) break;
+    for (int i = 0; i < 3; ++i) a[i] = x[i] + (to[i] - x[i]) * step / left;
+  }
+  return n + (n == 10000 ? 1 : 0);  // a mesh crossed that often is not taken as closed
+}
+
 // A closed surface has an odd number of crossings on either side of a point inside it along
 // any line; an open one (a plane, a bowl) differs between the two sides. The line's direction
 // is along no axis, so that it does not run along the edges of axis-aligned meshes.
@@ -101,26 +123,12 @@ bool vgPickLocators::InsideClosed(Entry& entry, const double p[3]) {
     a[i] = p[i] - reach * dir[i];
     z[i] = p[i] + reach * dir[i];
   }
-  vtkNew<vtkIdList> cells;
-  entry.Locator->FindCellsAlongLine(a, z, 0.0, cells);
-  std::vector<double> hits;
-  for (vtkIdType k = 0; k < cells->GetNumberOfIds(); ++k) {
-    entry.Mesh->GetCell(cells->GetId(k), this->Cell);
-    double t = 0, x[3], pcoords[3];
-    int subId = 0;
-    if (this->Cell->IntersectWithLine(a, z, 1e-12, t, x, pcoords, subId)) hits.push_back(t);
-  }
-  std::sort(hits.begin(), hits.end());
-  // A crossing on an edge shared by two cells counts once.
-  hits.erase(std::unique(hits.begin(), hits.end(),
-                         [](double u, double v) { return std::abs(u - v) < 1e-12; }),
-             hits.end());
-  const auto before = std::count_if(hits.begin(), hits.end(), [](double t) { return t < 0.5; });
-  const auto after = static_cast<long>(hits.size()) - before;
-  return before % 2 == 1 && after % 2 == 1;
+  return this->Crossings(entry, p, z) % 2 == 1 && this->Crossings(entry, p, a) % 2 == 1;
 }
 
 namespace {
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
 // The smallest scale of the matrix's linear part (its smallest singular value).
 double SmallestScale(vtkMatrix4x4* m) {
   double a[3][3], u[3][3], w[3], vt[3][3];
@@ -160,15 +168,13 @@ bool vgPickLocators::Near(vtkActor* actor, const double world[3], double radius,
   double closest[3], dist2 = 0;
   vtkIdType cellId = -1;
   int subId = 0, inside = 0;
+  const bool near = entry.Locator->FindClosestPointWithinRadius(
+                        p, radius / scale, closest, this->Cell, cellId, subId, dist2, inside) != 0;
+  const double distance = near ? WorldDistance(m, closest, world) : kInfinity;
   if (inBounds && this->InsideClosed(entry, p)) {
-    entry.Locator->FindClosestPoint(p, closest, this->Cell, cellId, subId, dist2);
-    out = {true, WorldDistance(m, closest, world)};
+    out = {true, distance <= radius ? distance : kInfinity};
     return true;
   }
-  if (!entry.Locator->FindClosestPointWithinRadius(p, radius / scale, closest, this->Cell, cellId,
-                                                   subId, dist2, inside)) {
-    return false;
-  }
-  out = {false, WorldDistance(m, closest, world)};
-  return out.Distance <= radius;
+  out = {false, distance};
+  return distance <= radius;
 }

@@ -53,8 +53,9 @@ class vgManipulator : public vtkObject {
   vtkActor* GetCursorActor() const { return this->Cursor; }
   vtkActor* GetRayActor() const { return this->Ray; }
   // The visible pickable object nearest to a world point: among those whose closed surface
-  // contains it, the one whose surface is nearest (the innermost); else the one whose cells
-  // are nearest, within GrabRadius. nullptr when none is.
+  // contains it, the one whose surface is nearest within GrabRadius, else the smallest of
+  // them (the innermost); when none contains it, the one whose cells are nearest, within
+  // GrabRadius. nullptr when none is.
   vtkActor* FindNearest(const double point[3]) const;
 
  protected:

@@ -35,7 +35,9 @@ class vgPickLocators : public vtkObject {
   // Where a world point is from an actor's geometry (its mesh under the actor's matrix).
   struct Proximity {
     bool Inside{false};  // within a closed surface of the mesh
-    double Distance{0};  // world distance to the nearest point of the mesh's cells
+    // World distance to the nearest point of the mesh's cells; infinity inside when that is
+    // farther than the radius (not searched further).
+    double Distance{0};
   };
   // Fills `out` and returns true when `world` is inside a closed surface of the actor's mesh
   // or within `radius` (world units) of its cells; false otherwise (and for an actor without
@@ -66,6 +68,7 @@ class vgPickLocators : public vtkObject {
   void Build(Entry& entry);
   Entry& EntryFor(vtkDataSet* mesh);
   bool InsideClosed(Entry& entry, const double model[3]);
+  int Crossings(Entry& entry, const double from[3], const double to[3]);
   vtkSmartPointer<vtkCellPicker> Picker;
   vtkSmartPointer<vtkGenericCell> Cell;
   std::vector<Entry> Entries;
