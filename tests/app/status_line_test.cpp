@@ -16,6 +16,23 @@ TEST(StatusLine, ProcessingTimeIsTheMeanOfTheWindowNotOfTheLifetime) {
   EXPECT_FALSE(window_mean_ns(second, second));  // no frame since the previous report
 }
 
+TEST(StatusLine, BlobCapNoteCountsTheFramesOverTheCapSinceTheLastReport) {
+  BlobCapTally tally;
+  tally.add(40, 0);  // under the cap: not counted
+  EXPECT_EQ(blob_cap_note({}, tally.counts()), "");
+  tally.add(125, 61);
+  tally.add(90, 26);
+  const BlobCapCounts first = tally.counts();
+  EXPECT_EQ(blob_cap_note({}, first),
+            "blob cap: 2 frames had more blobs than it (up to 125 in a frame of the run), 87 "
+            "left out; the largest kept");
+  tally.add(70, 6);
+  EXPECT_EQ(blob_cap_note(first, tally.counts()),
+            "blob cap: 1 frame had more blobs than it (up to 125 in a frame of the run), 6 "
+            "left out; the largest kept");
+  EXPECT_EQ(blob_cap_note(tally.counts(), tally.counts()), "");
+}
+
 TEST(StatusLine, NoFrameInTheWindowReadsNotAvailable) {
   record::StatusSample s;
   s.header.device = "laser";

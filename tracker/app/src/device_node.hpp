@@ -8,6 +8,7 @@
 #include <string>
 #include <utility>
 
+#include "status_line.hpp"
 #include "tracked_frame.hpp"
 #include "tracker_options.hpp"
 #include "vg/core/frame.hpp"
@@ -38,8 +39,12 @@ class DeviceNodeBase : public graph::Processor {
   // size its camera file was not calibrated for.
   virtual publish::SampleBatch track(const Frame& frame, device::Overlay& overlay) = 0;
 
+  // The frames whose blobs were more than the detector's cap (for the status).
+  const BlobCapTally& blob_cap() const noexcept { return blob_cap_; }
+
  protected:
   bool process() final;
+  BlobCapTally blob_cap_;
 };
 
 // DeviceNode<device::Mouse6dProcessor> and so on: samples_of(options, result) gives the
@@ -55,6 +60,8 @@ class DeviceNode final : public DeviceNodeBase {
 
   publish::SampleBatch track(const Frame& frame, device::Overlay& overlay) override {
     auto result = processor_.process(frame);
+    if constexpr (requires { result.blobs_dropped; })
+      blob_cap_.add(result.blobs_found, result.blobs_dropped);
     overlay = std::move(result.overlay);
     return samples_of(options_, result);
   }

@@ -50,4 +50,18 @@ std::string final_status_message(const graph::GraphResult& r, double duration_s)
   return why + "; figures over the whole run";
 }
 
+std::string blob_cap_note(const BlobCapCounts& before, const BlobCapCounts& now) {
+  const std::uint64_t frames = now.frames - before.frames;
+  if (frames == 0) return {};
+  char buf[160];
+  std::snprintf(
+      buf, sizeof buf,
+      "blob cap: %llu frame%s had more blobs than it (up to %llu in a frame of the run), %llu "
+      "left out; the largest kept",
+      static_cast<unsigned long long>(frames), frames == 1 ? "" : "s",
+      static_cast<unsigned long long>(now.most),
+      static_cast<unsigned long long>(now.dropped - before.dropped));
+  return buf;
+}
+
 }  // namespace vg::app

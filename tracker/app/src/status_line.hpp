@@ -1,5 +1,7 @@
 #pragma once
 // The once-a-second status of one device: one line on stderr and a sample on vg/status.
+#include <atomic>
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -33,5 +35,38 @@ std::optional<double> window_mean_ns(const ProcessingTotals& before, const Proce
 // "stopped after --duration", "stopped by signal 2", "failed") and that the line's figures are
 // the whole run's (the final line reports the whole run, not its last partial interval).
 std::string final_status_message(const graph::GraphResult& result, double duration_s);
+
+// Whole-frame searches that found more blobs than the detector's cap (max_targets, which
+// keeps the largest; docs/detect.md "Caps and bounds"): lifetime counts.
+struct BlobCapCounts {
+  std::uint64_t frames{0};   // frames over the cap
+  std::uint64_t dropped{0};  // blobs the cap left out over them
+  std::uint64_t most{0};     // the most blobs one frame had
+};
+
+// Counted by a device node's thread, read by the status node's.
+class BlobCapTally {
+ public:
+  void add(std::size_t found, std::size_t dropped) noexcept {
+    if (dropped == 0) return;
+    frames_.fetch_add(1, std::memory_order_relaxed);
+    dropped_.fetch_add(dropped, std::memory_order_relaxed);
+    std::uint64_t most = most_.load(std::memory_order_relaxed);
+    while (found > most && !most_.compare_exchange_weak(most, found, std::memory_order_relaxed)) {
+    }
+  }
+  BlobCapCounts counts() const noexcept {
+    return {frames_.load(std::memory_order_relaxed), dropped_.load(std::memory_order_relaxed),
+            most_.load(std::memory_order_relaxed)};
+  }
+
+ private:
+  std::atomic<std::uint64_t> frames_{0}, dropped_{0}, most_{0};
+};
+
+// The status message's note on the frames over the cap since `before` (all of the run with
+// before = {}), "" when there were none: "blob cap: 3 frames had more blobs than it (up to 125
+// in a frame of the run), 183 left out; the largest kept".
+std::string blob_cap_note(const BlobCapCounts& before, const BlobCapCounts& now);
 
 }  // namespace vg::app

@@ -102,7 +102,7 @@ StatusNode::StatusNode(std::string name, std::vector<StatusDevice> devices, Stat
     : graph::Processor(std::move(name)), options_(std::move(options)), clock_(clock) {
   for (auto& d : devices) {
     index_[d.device_id] = devices_.size();
-    devices_.push_back(Device{std::move(d), {}, 0, 0, 0, {}, 0});
+    devices_.push_back(Device{std::move(d), {}, 0, 0, 0, {}, 0, {}});
   }
 }
 
@@ -232,6 +232,12 @@ record::StatusSample StatusNode::status_of(Device& d, const std::string& extra, 
   if (whole_run) tally.latency_max_us = tally.latency_run_max_us;
   s.state = tally.batches == 0 ? record::TrackingState::Initialising : tally.state;
   apply_link(*d.nodes.link, extra, s);
+  if (d.nodes.blob_cap != nullptr) {
+    const BlobCapCounts counts = d.nodes.blob_cap->counts();
+    const std::string note = blob_cap_note(whole_run ? BlobCapCounts{} : d.last_blob_cap, counts);
+    d.last_blob_cap = counts;
+    if (!note.empty()) s.message = s.message.empty() ? note : s.message + "; " + note;
+  }
   return s;
 }
 

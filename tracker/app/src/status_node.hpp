@@ -93,6 +93,7 @@ struct StatusDevice {
   // capture -> status is a latency. A replay's stamps are the recording's, or its frame index
   // over a rate: its latency is not measured ("n/a").
   bool stamps_are_now{true};
+  const BlobCapTally* blob_cap{nullptr};  // the device node's (nullptr: not counted)
 };
 
 struct StatusOptions {
@@ -137,6 +138,7 @@ class StatusNode final : public graph::Processor {
     Nanos last_report_ns{0};
     ProcessingTotals last_processing;  // at the previous report
     std::uint64_t processed_in_window{0};
+    BlobCapCounts last_blob_cap;  // at the previous report
   };
   void take_samples();
   // One status sample per device; `whole_run`: over the whole run (the final report).

@@ -255,8 +255,8 @@ StatusNode& add_status(graph::NodeManager& manager, const TrackerOptions& o,
                        const std::vector<DeviceRun>& runs, const SharedOutputs& out) {
   std::vector<StatusDevice> devices;
   for (const auto& run : runs)
-    devices.push_back(
-        {run.options.device_id, run.grabber, run.node, run.link, run.source.stamps_are_now});
+    devices.push_back({run.options.device_id, run.grabber, run.node, run.link,
+                       run.source.stamps_are_now, &run.node->blob_cap()});
   auto& clock = manager.make<StatusClock>("status-clock", o.status_interval_s);
   auto& ticks = manager.make<graph::QueueBuffer<Nanos>>(
       "status-ticks",

@@ -37,6 +37,8 @@ void BlobDetector::find(const cv::Mat& image, const cv::Rect& area) {
       part_of_[kept++] = c;
     }
     targets_.resize(kept);
+    keep_best(&part_of_);
+    kept = targets_.size();
     if (weighted) {
       refine_->refine(image, targets_, area, p, isa);
       for (std::size_t i = 0; i < kept; ++i) {
@@ -54,6 +56,7 @@ void BlobDetector::find(const cv::Mat& image, const cv::Rect& area) {
     if (!admit(part.area, part.box(), area)) continue;
     targets_.push_back(detail::target_of(part));
   }
+  keep_best();
   if (weighted) refine_->refine(image, targets_, area, p, isa);
 }
 

@@ -191,6 +191,7 @@ bool RedBlueDetector::find_on_plane(const cv::Mat& image, const cv::Rect& area) 
                    : cv::Point2d(part.junction_x2 / 2.0, part.junction_y2 / 2.0);
   }
   targets_.resize(kept);
+  keep_best();
   return true;
 }
 
@@ -232,6 +233,7 @@ void RedBlueDetector::find(const cv::Mat& image, const cv::Rect& area) {
     }
     targets_.push_back(t);
   }
+  keep_best();
   if (p.refinement == Refinement::weighted) refine_->refine(image, targets_, area, p, isa);
 }
 

@@ -1,5 +1,8 @@
 // Bad frames give a clear status and no targets, never a crash or an invented target.
+#include <algorithm>
+#include <cmath>
 #include <memory>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -68,6 +71,41 @@ TEST_P(BadInput, ThousandsOfNoiseBlobsAreCapped) {
   EXPECT_EQ(d.targets.size(), 64u);
   EXPECT_GT(d.found, 1000u);
   EXPECT_TRUE(d.capped);
+}
+
+// A lamp array or sparkle: 300 small bright blobs above and around five larger ones. The cap
+// keeps the largest (then brightest) in raster order, not the first found, whatever the path
+// (the bit plane and the run labelling both).
+TEST_P(BadInput, TheCapKeepsTheLargestTargetsNotTheFirstFound) {
+  cv::Mat img = testing::blank(640, 480, 10);
+  for (int k = 0; k < 300; ++k)  // 2 x 2 sparkles on a grid, from the top
+    testing::box(img, 8 + 20 * (k % 30), 6 + 14 * (k / 30), 2, 2, 180 + k % 50);
+  const std::vector<cv::Point> leds{{300, 300}, {360, 310}, {330, 350}, {290, 400}, {380, 420}};
+  for (const cv::Point& c : leds) cv::circle(img, c, 4, cv::Scalar(250), cv::FILLED);
+  for (const Refinement r : {Refinement::none, Refinement::weighted}) {
+    DetectParams p = testing::unrefined_params();
+    p.refinement = r;
+    p.max_targets = 64;
+    auto det = make(p);
+    const Detections d = det->detect(img);
+    ASSERT_TRUE(d.ok());
+    ASSERT_EQ(d.targets.size(), 64u);
+    EXPECT_EQ(d.found, 305u);
+    EXPECT_TRUE(d.capped);
+    int leds_kept = 0, last_y = -1;
+    for (const Target& t : d.targets) {
+      for (const cv::Point& c : leds)
+        if (std::abs(t.centre.x - c.x) < 0.6 && std::abs(t.centre.y - c.y) < 0.6) ++leds_kept;
+      EXPECT_GE(t.bbox.y, last_y);  // still in the order found (raster order of the top)
+      last_y = t.bbox.y;
+    }
+    EXPECT_EQ(leds_kept, 5);
+    // The other 59 are the brightest sparkles (peaks 229 down): none below 229 - 59 / 6.
+    int dimmest = 255;
+    for (const Target& t : d.targets)
+      if (t.area == 4) dimmest = std::min<int>(dimmest, t.peak);
+    EXPECT_GE(dimmest, 219);
+  }
 }
 
 TEST_P(BadInput, NonContinuousViewsWork) {

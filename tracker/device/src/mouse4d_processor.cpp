@@ -87,6 +87,8 @@ bool Mouse4dProcessor::detect_full(const cv::Mat& image) {
   const detect::Detections d = detector_.detect(image);
   spots_.clear();
   capped_ = d.capped;
+  found_ = d.found;
+  dropped_ = d.found - d.targets.size();
   targets_.assign(d.targets.begin(), d.targets.end());
   detect::remove_fragments(targets_, config_.fragments);
   for (const detect::Target& t : targets_) add_spot(image, t);
@@ -96,6 +98,7 @@ bool Mouse4dProcessor::detect_full(const cv::Mat& image) {
 bool Mouse4dProcessor::detect_windows(const cv::Mat& image) {
   spots_.clear();
   capped_ = false;
+  found_ = dropped_ = 0;
   for (int k = 0; k < 2; ++k) {
     const detect::Target& s = track_[k];
     // One frame on (velocity in px per frame, not clamped), reach 2 sqrt(area) + |v| + margin.
@@ -128,6 +131,8 @@ Mouse4dResult Mouse4dProcessor::process(const Frame& frame) {
   out.frame = frame.index;
   out.capture_ns = frame.capture_ns;
   out.raw = estimate(frame.image);
+  out.blobs_found = found_;
+  out.blobs_dropped = dropped_;
   for (const detect::Target& s : spots_) out.overlay.targets.push_back(s.centre);
   if (!out.raw.pose) {
     filter_->reset();

@@ -74,8 +74,10 @@ int Mouse6dProcessor::refine_centre(const cv::Mat& image, detect::Target& b, int
   return -1;
 }
 
-std::vector<detect::Target> Mouse6dProcessor::find_blobs(const cv::Mat& image) {
+std::vector<detect::Target> Mouse6dProcessor::find_blobs(const cv::Mat& image, Mouse6dResult& out) {
   const detect::Detections found = detector_.detect(image);
+  out.blobs_found = found.found;
+  out.blobs_dropped = found.found - found.targets.size();
   std::vector<detect::Target> blobs(found.targets.begin(), found.targets.end());
   detect::remove_fragments(blobs, config_.fragments);
   blob_background_.clear();
@@ -430,7 +432,7 @@ Mouse6dResult Mouse6dProcessor::process(const Frame& frame) {
     }
   }
   if (!done) {
-    if (camera_) out.blobs = find_blobs(frame.image);
+    if (camera_) out.blobs = find_blobs(frame.image, out);
     expect_from_tracks(out.blobs, dt_s);
     analyse(frame, out);
   }

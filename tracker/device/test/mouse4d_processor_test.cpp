@@ -57,6 +57,20 @@ TEST(Mouse4dProcessor, OneEuroFilterKeepsAStaticPoseAndResetsWhenLost) {
   EXPECT_EQ(lost.overlay.state, "lost: fewer than two plausible LEDs");
 }
 
+// More spots than the detector's cap: the pair cannot be known to be unique among them, so the
+// frame is lost (too many LEDs), and the result says how many the cap left out.
+TEST(Mouse4dProcessor, MoreSpotsThanTheCapAreLostAndCounted) {
+  synth::Scene s = synth::make_scene("mouse4d-static");
+  for (int k = 0; k < 100; ++k)
+    s.distractors.push_back({20.0 + 30.0 * (k % 20), 12.0 + 22.0 * (k / 20), 3.0, 200.0, 0, 0});
+  Mouse4dProcessor p(CameraSource::from_fov(37.0), default_mouse4d_processing());
+  const Mouse4dResult r = p.process(frame_of(synth::SyntheticCamera(s).render(0), 0, 0));
+  EXPECT_FALSE(r.tracking());
+  EXPECT_EQ(r.raw.reason, pose4::LostReason::TooManyLeds);
+  EXPECT_EQ(r.blobs_found, 102u);
+  EXPECT_EQ(r.blobs_dropped, 102u - 64u);
+}
+
 TEST(Mouse4dProcessor, BadImagesAreLostNotErrors) {
   Mouse4dProcessor p(CameraSource::from_fov(37.0), default_mouse4d_processing());
   EXPECT_FALSE(p.process(Frame{}).tracking());

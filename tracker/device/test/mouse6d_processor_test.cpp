@@ -50,6 +50,26 @@ TEST(Mouse6dProcessor, CalibratedOnADistortedLens) {
   EXPECT_GE(r.overlay.labels.size(), 5u);
 }
 
+// 120 small lights (a lamp array, sparkle) above the pattern: more blobs than the detector's
+// cap of 64, all of them first in raster order. The cap keeps the largest, so the LEDs are
+// there and the pose is right; the result counts what the cap left out.
+TEST(Mouse6dProcessor, MoreBlobsThanTheCapStillFindTheDevice) {
+  synth::Scene s = static_scene({});
+  for (int k = 0; k < 120; ++k)
+    s.distractors.push_back(
+        {20.0 + 30.0 * (k % 20), 12.0 + 22.0 * (k / 20), 2.5, 220.0 - k % 40, 0.0, 0.0});
+  const synth::SyntheticCamera cam(s);
+  Mouse6dProcessor p(CameraSource::from_model(true_camera(s)), default_mouse6d_processing());
+  const Mouse6dResult r = p.process(frame_of(cam, 0));
+  expect_pose_near_truth(r, cam.truth(0), 0.5, 0.5);
+  EXPECT_GE(r.blobs_found, 120u);  // the lights (a dim one may stay below 2 px) and 5 LEDs
+  EXPECT_EQ(r.blobs_dropped, r.blobs_found - 64u);
+  const Mouse6dResult clean =
+      Mouse6dProcessor(CameraSource::from_model(true_camera(s)), default_mouse6d_processing())
+          .process(frame_of(synth::SyntheticCamera(static_scene({})), 0));
+  EXPECT_EQ(clean.blobs_dropped, 0u);
+}
+
 TEST(Mouse6dProcessor, SpotFitCentresGiveTheSamePose) {
   const synth::Scene s = static_scene({});
   const synth::SyntheticCamera cam(s);

@@ -2,6 +2,7 @@
 // The interface every target detector implements. Input: an 8-bit single-channel image
 // (CV_8UC1, any row stride; convert other frames with to_grey8()). Anything else, or an empty
 // image, gives status bad_input and no targets, never an exception or a crash.
+#include <cstdint>
 #include <string_view>
 #include <vector>
 
@@ -31,18 +32,22 @@ class Detector {
  protected:
   // Fills targets_ (all that pass the filters, raster order) for a valid image and area.
   virtual void find(const cv::Mat& image, const cv::Rect& area) = 0;
-  // Counts a candidate that passes the area and border filters; true when there is still
-  // room for it under max_targets (the caller then refines it and appends it to targets_).
+  // Counts a candidate that passes the area and border filters; true when it does (the
+  // caller then appends it to targets_; keep_best() applies the max_targets cap).
   bool admit(int area, const cv::Rect& bbox, const cv::Rect& search) {
-    return admit(area, bbox, search, targets_.size());
-  }
-  // The same when targets_ is written in place: `kept` targets so far. (Inline: called for
-  // every component of a frame.)
-  bool admit(int area, const cv::Rect& bbox, const cv::Rect& search, std::size_t kept) {
     if (!passes(area, bbox, search)) return false;
     ++found_;
-    return kept < params_.max_targets;
+    return true;
   }
+  // The same when targets_ is written in place. (Inline: called for every component.)
+  bool admit(int area, const cv::Rect& bbox, const cv::Rect& search, std::size_t /*kept*/) {
+    return admit(area, bbox, search);
+  }
+  // The max_targets cap, applied to the candidates in targets_ before they are refined: keeps
+  // the max_targets largest (then brightest, then first: the order the identification keeps
+  // blobs in, since what a frame adds beside the LEDs is mostly smaller than them), in the
+  // order they were found. `aux` (one entry per candidate, e.g. its component) is kept in step.
+  void keep_best(std::vector<std::size_t>* aux = nullptr);
   // The area and border filters alone (admit() applies them too, then counts).
   [[nodiscard]] bool passes(int area, const cv::Rect& bbox, const cv::Rect& search) const {
     if (area < params_.min_area || area > params_.max_area) return false;
@@ -54,6 +59,7 @@ class Detector {
 
   std::vector<Target> targets_;
   std::size_t found_{0};
+  std::vector<std::uint32_t> order_;  // keep_best's work space, kept across frames
 
  private:
   DetectParams params_;

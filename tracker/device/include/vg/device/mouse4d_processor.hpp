@@ -59,6 +59,10 @@ struct Mouse4dResult {
   pose4::Result raw;                 // the estimator's result, before the filter
   std::optional<pose4::Pose4> pose;  // what to publish: filtered, present only when tracking
   Overlay overlay;
+  // A whole-frame search: the spots that passed the detector's filters, and how many of them
+  // its max_targets cap left out (such a frame is lost: TooManyLeds).
+  std::size_t blobs_found{0};
+  std::size_t blobs_dropped{0};
   bool tracking() const { return pose.has_value(); }
 };
 
@@ -100,6 +104,7 @@ class Mouse4dProcessor {
   std::vector<detect::Target> spots_;
   std::vector<detect::Target> targets_;  // one detection's targets, before their refinement
   bool capped_{false};
+  std::size_t found_{0}, dropped_{0};  // the last whole-frame search's (0 with windows)
   std::int64_t full_searches_{0};
   // The last LED spots and their motion (px per frame): the ROI windows and the expected pair.
   bool have_track_{false};

@@ -113,6 +113,10 @@ struct Mouse6dResult {
   std::optional<identify::TriggerEdge> trigger;  // a debounced press/release edge
   Overlay overlay;
   bool from_roi{false};  // the blobs came from the ROI windows (not the whole frame)
+  // A whole-frame search: the blobs that passed the detector's filters, and how many of them
+  // its max_targets cap left out (the largest, then brightest, were kept).
+  std::size_t blobs_found{0};
+  std::size_t blobs_dropped{0};
   // Mouse6dProcessing::observations: the identified LEDs (corners, identification, a lit
   // trigger), empty when not identified.
   std::vector<ObservedPoint> observed;
@@ -140,7 +144,7 @@ class Mouse6dProcessor {
   void ensure_camera(int width, int height);
   // Blobs for identification (image px) from the whole frame; find_blobs_roi searches the
   // windows around the tracked LEDs instead.
-  std::vector<detect::Target> find_blobs(const cv::Mat& image);
+  std::vector<detect::Target> find_blobs(const cv::Mat& image, Mouse6dResult& out);
   // The centre refined in place; returns the windowed centroid's background (-1: none), which
   // is also the hint for the same spot next frame (a hint changes the cost, never the centre).
   // `sigma_px` gets the centre's standard deviation (kCentroidSigmaPx unless the spot fit
