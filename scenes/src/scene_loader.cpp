@@ -1,9 +1,12 @@
 #include "vg/scene/scene_loader.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <set>
 #include <sstream>
 #include <system_error>
+#include <utility>
 
 #include "vg/scene/limits.hpp"
 
@@ -248,10 +251,41 @@ WorkbenchScreen parse_screen(const JsonValue& v) {
 
 }  // namespace
 
+namespace {
+
+Stereo parse_stereo(const JsonValue& v) {
+  v.require_object();
+  v.allow_only({"mode", "eye_separation_m"});
+  static const std::pair<const char*, StereoMode> modes[] = {
+      {"off", StereoMode::Off},
+      {"crystal_eyes", StereoMode::CrystalEyes},
+      {"split_horizontal", StereoMode::SplitViewportHorizontal},
+      {"anaglyph", StereoMode::Anaglyph},
+      {"interlaced", StereoMode::Interlaced},
+      {"left", StereoMode::Left},
+      {"right", StereoMode::Right}};
+  Stereo s;
+  const std::string mode = v.string_or("mode", "off");
+  const auto* found = std::find_if(std::begin(modes), std::end(modes),
+                                   [&](const auto& m) { return mode == m.first; });
+  if (found == std::end(modes)) {
+    v["mode"].fail(
+        "stereo mode is \"off\", \"crystal_eyes\", \"split_horizontal\", \"anaglyph\", "
+        "\"interlaced\", \"left\" or \"right\", got \"" +
+        mode + "\"");
+  }
+  s.mode = found->second;
+  s.eye_separation_m = ranged_or(v, "eye_separation_m", s.eye_separation_m, limits::kEyeSeparationM,
+                                 "the eye separation (m)");
+  return s;
+}
+
+}  // namespace
+
 Interaction parse_interaction(const JsonValue& v) {
   v.require_object();
   v.allow_only({"roles", "tracker_to_world", "navigation", "laser", "lost_after_s",
-                "max_position_m", "cursor_margin_px", "grab_radius_m", "event_device"});
+                "max_position_m", "cursor_margin_px", "grab_radius_m", "event_device", "stereo"});
   Interaction in;
   if (v.has("roles")) {
     const JsonValue r = v["roles"];
@@ -317,6 +351,7 @@ Interaction parse_interaction(const JsonValue& v) {
         "\"HeadMountedDisplay\", got \"" +
         in.event_device + "\"");
   }
+  if (v.has("stereo")) in.stereo = parse_stereo(v["stereo"]);
   return in;
 }
 

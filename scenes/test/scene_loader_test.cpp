@@ -147,6 +147,12 @@ TEST(SceneLimits, InteractionNumbersAreRanged) {
        "/event_device: event_device is \"RightController\", \"LeftController\", "
        "\"GenericTracker\" or \"HeadMountedDisplay\", got \"Joystick\""},
       {R"({"event_device": 3})", "/event_device: "},
+      {R"({"stereo": {"eye_separation_m": 0.5}})",
+       "/stereo/eye_separation_m: the eye separation (m) is in [0, 0.2], got 0.5"},
+      {R"({"stereo": {"mode": "quad"}})",
+       "/stereo/mode: stereo mode is \"off\", \"crystal_eyes\", \"split_horizontal\", "
+       "\"anaglyph\", \"interlaced\", \"left\" or \"right\", got \"quad\""},
+      {R"({"stereo": {"mode": "anaglyph", "eyes": 2}})", "/stereo/eyes: unknown key \"eyes\""},
   };
   for (const auto& [text, expected] : refused) {
     const std::string e = interaction_error(text);
@@ -163,6 +169,12 @@ TEST(SceneLimits, InteractionNumbersAreRanged) {
        {"RightController", "LeftController", "GenericTracker", "HeadMountedDisplay"}) {
     const std::string text = std::string(R"({"event_device": ")") + device + R"("})";
     EXPECT_EQ(interaction_error(text), "") << device;
+  }
+  for (const char* mode :
+       {"off", "crystal_eyes", "split_horizontal", "anaglyph", "interlaced", "left", "right"}) {
+    const std::string text =
+        std::string(R"({"stereo": {"eye_separation_m": 0.2, "mode": ")") + mode + R"("}})";
+    EXPECT_EQ(interaction_error(text), "") << mode;
   }
 }
 

@@ -37,6 +37,7 @@
 
 #include "app_under_test.hpp"
 #include "vg/vtk/vgAttach.h"
+#include "vg/vtk/vgHeadTracker.h"
 #include "vg/vtk/vgInteractorStyleTracker.h"
 #include "vg/vtk/vgLaserSelector.h"
 #include "vg/vtk/vgManipulator.h"
@@ -502,21 +503,33 @@ TEST(Attach, DetachPutsBackTheCameraHeadTrackingChanged) {
   vgInteractorStyleTracker* tracker = app.Attach();
   auto in = tracker->GetInteraction();
   in.roles.head = "head";
+  in.stereo = {vg::scene::StereoMode::SplitViewportHorizontal, 0.07};
   tracker->SetInteraction(in);
   vtkCamera* camera = app.renderer->GetActiveCamera();
+  camera->SetViewAngle(37.5);
   vtkNew<vtkCamera> before;
   before->DeepCopy(camera);
+  const int stereoType = app.window->GetStereoType();
+  ASSERT_EQ(app.window->GetStereoRender(), 0);
   Feeder feed(tracker);
   feed.PoseOf("head", {0.05, 0.1, 0.9});
   EXPECT_TRUE(camera->GetUseOffAxisProjection());
+  // The interaction's stereo: split viewport, the camera's eyes 0.07 m apart.
+  EXPECT_EQ(app.window->GetStereoRender(), 1);
+  EXPECT_EQ(app.window->GetStereoType(), VTK_STEREO_SPLITVIEWPORT_HORIZONTAL);
+  EXPECT_DOUBLE_EQ(camera->GetEyeSeparation(), vgHeadTracker::kCameraEyeSeparationScale * 0.07);
+  app.window->Render();
   app.Detach();
   EXPECT_FALSE(camera->GetUseOffAxisProjection());
   for (int k = 0; k < 3; ++k) {
-    EXPECT_DOUBLE_EQ(camera->GetPosition()[k], before->GetPosition()[k]);
-    EXPECT_DOUBLE_EQ(camera->GetFocalPoint()[k], before->GetFocalPoint()[k]);
-    EXPECT_DOUBLE_EQ(camera->GetViewUp()[k], before->GetViewUp()[k]);
+    EXPECT_EQ(camera->GetPosition()[k], before->GetPosition()[k]);
+    EXPECT_EQ(camera->GetFocalPoint()[k], before->GetFocalPoint()[k]);
+    EXPECT_EQ(camera->GetViewUp()[k], before->GetViewUp()[k]);
   }
-  EXPECT_DOUBLE_EQ(camera->GetEyeSeparation(), before->GetEyeSeparation());
+  EXPECT_EQ(camera->GetViewAngle(), 37.5);
+  EXPECT_EQ(camera->GetEyeSeparation(), before->GetEyeSeparation());
+  EXPECT_EQ(app.window->GetStereoRender(), 0);
+  EXPECT_EQ(app.window->GetStereoType(), stereoType);
 }
 
 }  // namespace

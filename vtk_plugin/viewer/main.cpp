@@ -24,12 +24,12 @@
 #include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>
 
-#include "vg/vtk/vgImageCompare.h"
 #include "scene_changes.hpp"
 #include "vg/cli/output_paths.hpp"
 #include "vg/dds/participant.hpp"
 #include "vg/record/jsonl_reader.hpp"
 #include "vg/scene/scene_loader.hpp"
+#include "vg/vtk/vgImageCompare.h"
 #include "vg/vtk/vgInteractorStyleTracker.h"
 #include "vg/vtk/vgSceneView.h"
 #include "vg/vtk/vgTrackerInputSource.h"
@@ -193,6 +193,10 @@ int main(int argc, char** argv) {
   vtkNew<vgInteractorStyleTracker> style;
   style->SetInteraction(scene.interaction);
   if (!interactionFile.empty() && !style->LoadInteractionFile(interactionFile.c_str())) return 2;
+  // Quad-buffered stereo needs a stereo visual, asked for before the window is shown.
+  if (style->GetInteraction().stereo.mode == vg::scene::StereoMode::CrystalEyes) {
+    window->SetStereoCapableWindow(1);
+  }
   style->SetSceneView(view);
   interactor->SetInteractorStyle(style);
   if (!noDds) {

@@ -91,6 +91,7 @@ void vgInteractorStyleTracker::SetInteraction(const vg::scene::Interaction& inte
   this->EventDevice = EventDeviceNamed(interaction.event_device);
   in.navigator->Configure(interaction.navigation, interaction.tracker_to_world);
   in.head->Configure(screen, interaction.tracker_to_world);
+  in.head->SetStereo(interaction.stereo);
   in.laser->Configure(interaction.laser, screen);
   if (interaction.roles.laser.empty()) in.laser->OnScreenCalibration(0, 0);  // no laser: no image
   vg::input::Limits limits;

@@ -36,6 +36,7 @@ inline constexpr Range kLostAfterS{0.01, 3600};      // lost_after_s
 inline constexpr Range kMaxPositionM{0.01, 100};     // max_position_m
 inline constexpr Range kCursorMarginPx{1, 1e6};      // cursor_margin_px
 inline constexpr Range kGrabRadiusM{0, 10};          // grab_radius_m
+inline constexpr Range kEyeSeparationM{0, 0.2};      // stereo.eye_separation_m
 
 // Meshes (STL, OBJ, PLY, VTP).
 inline constexpr std::uintmax_t kMeshFileBytes = std::uintmax_t{256} << 20;

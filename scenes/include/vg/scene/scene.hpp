@@ -102,6 +102,23 @@ struct TrackerToWorld {
   double scale{1.0};
 };
 
+// How head tracking shows the scene: mono, or one of VTK's stereo types (vtkRenderWindow::
+// SetStereoType), with the eyes eye_separation_m apart along the screen's horizontal.
+enum class StereoMode {
+  Off,                      // mono: one image from the point between the eyes
+  CrystalEyes,              // quad-buffered (shutter glasses), where the window has the visual
+  SplitViewportHorizontal,  // left eye in the left half of the viewport, right in the right
+  Anaglyph,                 // left eye red, right eye cyan
+  Interlaced,               // alternate rows (line-interlaced 3-D monitors)
+  Left,                     // the left eye's image only (one projector of a passive pair)
+  Right                     // the right eye's image only
+};
+
+struct Stereo {
+  StereoMode mode{StereoMode::Off};
+  double eye_separation_m{0.064};  // between the pupils
+};
+
 struct Interaction {
   Roles roles;
   TrackerToWorld tracker_to_world;
@@ -114,6 +131,7 @@ struct Interaction {
   // The VTK device (vtkEventDataDevice) the manipulating role's 3-D events carry:
   // "RightController", "LeftController", "GenericTracker" or "HeadMountedDisplay".
   std::string event_device{"RightController"};
+  Stereo stereo;  // head tracking's view (the "head" role)
 };
 
 struct Scene {

@@ -1,7 +1,11 @@
 #pragma once
 // Head tracking for fish-tank VR: the tracked head (eye) position drives an off-axis
 // projection through the physical workbench screen, given by its corners in the world
-// (vtkCamera's UseOffAxisProjection with ScreenBottomLeft/BottomRight/TopRight).
+// (vtkCamera's UseOffAxisProjection with ScreenBottomLeft/BottomRight/TopRight), in mono or
+// in one of vtkRenderWindow's stereo types (the interaction's `stereo`: the eyes sit
+// eye_separation_m apart along the screen's horizontal). While it drives the view the camera's
+// view transform is the identity (VTK 9.1's off-axis projection needs it); RestoreCamera gives
+// the application its camera and the window its stereo settings back exactly.
 #include <array>
 
 #include <vtkObject.h>
@@ -20,16 +24,27 @@ class vgHeadTracker : public vtkObject {
 
   void Configure(const vg::scene::WorkbenchScreen& screen,
                  const vg::scene::TrackerToWorld& trackerToWorld);
+  // The stereo mode and eye separation; applied at the next Update.
+  void SetStereo(const vg::scene::Stereo& stereo);
   void SetRenderer(vtkRenderer* renderer);
-  // A tracked head position (camera frame): the eye moves, the screen stays. The viewpoint
-  // is then vtkCamera::GetEyePosition (see ViewpointOf).
+  // A tracked head position (camera frame): the eyes move, the screen stays. The viewpoint
+  // (between the eyes) is then vtkCamera::GetEyePosition (see ViewpointOf).
   void Update(const std::array<double, 3>& positionCam);
-  // The camera as it was before the first Update changed it (nothing when Update never ran).
+  // The camera and the window's stereo settings as they were before the first Update changed
+  // them (nothing when Update never ran).
   void RestoreCamera();
   // The screen corners in the world: bottom-left, bottom-right, top-right.
   std::array<std::array<double, 3>, 3> GetScreenCorners() const;
   // Where the scene is seen from: the eye under off-axis projection, else the camera position.
   static std::array<double, 3> ViewpointOf(vtkRenderer* renderer);
+  // True while the configured stereo mode renders (false in mono, and when the window cannot
+  // show it: crystal eyes on a window without a stereo visual renders mono, with a warning).
+  bool IsStereoActive() const { return this->StereoActive; }
+
+  // vtkCamera (9.1) moves each eye of an off-axis projection by EyeSeparation / 20 (its
+  // "eye separation correction factor" of 10; the camera's distance, 1 here, does not shrink
+  // it): the camera's EyeSeparation is this times the physical one.
+  static constexpr double kCameraEyeSeparationScale = 10.0;
 
  protected:
   vgHeadTracker();
@@ -38,8 +53,15 @@ class vgHeadTracker : public vtkObject {
  private:
   vgHeadTracker(const vgHeadTracker&) = delete;
   void operator=(const vgHeadTracker&) = delete;
+  void ApplyStereo();
   vg::scene::WorkbenchScreen Screen;
   vg::scene::TrackerToWorld TrackerToWorld;
+  vg::scene::Stereo Stereo;
   vtkSmartPointer<vtkRenderer> Renderer;
   vtkSmartPointer<vtkCamera> Saved;
+  // The window's stereo settings before the first Update.
+  int SavedStereoRender{0};
+  int SavedStereoType{0};
+  bool StereoActive{false};
+  bool StereoApplied{false};
 };
