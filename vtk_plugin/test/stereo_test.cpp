@@ -3,15 +3,21 @@
 // the horizontal parallax measured (centroid difference, pixels) against the analytic one
 // from the eye separation, head position and screen geometry. And the camera and the
 // window's stereo settings come back exactly after RestoreCamera.
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdlib>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
 #include <vtkActor.h>
 #include <vtkCamera.h>
+#include <vtkImageData.h>
 #include <vtkMatrix4x4.h>
 #include <vtkNew.h>
+#include <vtkPNGWriter.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkRenderWindow.h>
@@ -164,6 +170,24 @@ void ExpectStereoPair(const std::vector<unsigned char>& leftImage, const EyeImag
       left.width, front, AnalyticParallax(kFront, w), behind, AnalyticParallax(kBehind, w));
 }
 
+// With VG_STEREO_PAIR_DIR set, the left and right images go there as PNG (docs/vtk.md shows
+// them).
+void WritePair(const std::vector<unsigned char>& left, const std::vector<unsigned char>& right) {
+  const char* dir = std::getenv("VG_STEREO_PAIR_DIR");
+  if (!dir) return;
+  for (const auto& [name, rgb] :
+       {std::pair{"stereo-left.png", &left}, {"stereo-right.png", &right}}) {
+    vtkNew<vtkImageData> image;
+    image->SetDimensions(kW, kH, 1);
+    image->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+    std::copy(rgb->begin(), rgb->end(), static_cast<unsigned char*>(image->GetScalarPointer()));
+    vtkNew<vtkPNGWriter> writer;
+    writer->SetInputData(image);
+    writer->SetFileName((std::string(dir) + "/" + name).c_str());
+    writer->Write();
+  }
+}
+
 TEST(Stereo, LeftAndRightEyeImagesHaveTheAnalyticParallax) {
   StereoRig rig;
   // Analytic, 800 px across 0.5 m: in front -0.064 * 0.1 / 0.5 m = -20.48 px, behind
@@ -176,6 +200,7 @@ TEST(Stereo, LeftAndRightEyeImagesHaveTheAnalyticParallax) {
   const auto right = rig.Render(StereoMode::Right);
   EXPECT_EQ(rig.window->GetStereoType(), VTK_STEREO_RIGHT);
   ExpectStereoPair(left, {0, 0, kW}, right, {0, 0, kW});
+  WritePair(left, right);
 }
 
 TEST(Stereo, SplitViewportAnaglyphAndInterlacedCarryBothEyes) {
