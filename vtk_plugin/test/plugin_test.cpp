@@ -405,8 +405,7 @@ TEST(HeadTracking, HeadPoseDrivesAnOffAxisProjection) {
   rig.Hand("head", {0.0, 0.1, 0.9});
   vtkCamera* camera = rig.renderer->GetActiveCamera();
   EXPECT_TRUE(camera->GetUseOffAxisProjection());
-  double eye[3];
-  camera->GetEyePosition(eye);
+  const auto eye = vgHeadTracker::ViewpointOf(rig.renderer);
   EXPECT_NEAR(eye[1], 0.1, 1e-9);
   EXPECT_NEAR(eye[2], 0.9, 1e-9);
   // The screen plane maps onto the whole viewport wherever the eye is: its corners land on

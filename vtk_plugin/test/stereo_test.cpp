@@ -203,6 +203,32 @@ TEST(Stereo, LeftAndRightEyeImagesHaveTheAnalyticParallax) {
   WritePair(left, right);
 }
 
+TEST(Stereo, TheApplicationsCameraIsKeptAndDoesNotChangeTheFirstView) {
+  for (const double distance : {2.5, 0.4}) {  // VTK shrinks the eyes' offset under 1
+    StereoRig rig;
+    vtkCamera* camera = rig.renderer->GetActiveCamera();
+    camera->SetFocalPoint(0.1, 0.2, -0.4);
+    camera->SetPosition(0.1 + 0.6 * distance, 0.2, -0.4 + 0.8 * distance);
+    camera->SetViewUp(0.0, 0.8, 0.6);
+    camera->SetViewAngle(41.5);
+    double position[3], focal[3], up[3];
+    camera->GetPosition(position);
+    camera->GetFocalPoint(focal);
+    camera->GetViewUp(up);
+    const auto left = rig.Render(StereoMode::Left);
+    const auto right = rig.Render(StereoMode::Right);
+    ExpectStereoPair(left, {0, 0, kW}, right, {0, 0, kW});
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_EQ(camera->GetPosition()[k], position[k]);
+      EXPECT_EQ(camera->GetFocalPoint()[k], focal[k]);
+      EXPECT_EQ(camera->GetViewUp()[k], up[k]);
+    }
+    EXPECT_EQ(camera->GetViewAngle(), 41.5);
+    const auto eye = vgHeadTracker::ViewpointOf(rig.renderer);
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(eye[k], kHead[k], 1e-9);
+  }
+}
+
 TEST(Stereo, SplitViewportAnaglyphAndInterlacedCarryBothEyes) {
   StereoRig rig;
   // Split horizontally: the left eye in the left half, squeezed to 400 px across the screen.

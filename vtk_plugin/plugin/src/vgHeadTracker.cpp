@@ -1,5 +1,7 @@
 #include "vg/vtk/vgHeadTracker.h"
 
+#include <algorithm>
+
 #include <vtkCamera.h>
 #include <vtkMatrix4x4.h>
 #include <vtkNew.h>
@@ -84,9 +86,34 @@ void vgHeadTracker::ApplyStereo() {
   this->StereoActive = window->GetStereoRender() != 0;
 }
 
+namespace {
+void TransformPoint(vtkMatrix4x4* m, const std::array<double, 3>& p, double out[3]) {
+  const double in[4] = {p[0], p[1], p[2], 1.0};
+  double h[4];
+  m->MultiplyPoint(in, h);
+  for (int i = 0; i < 3; ++i) out[i] = h[i] / h[3];
+}
+}  // namespace
+
+// The eyes' frame in view coordinates: its x axis is the screen's horizontal, so VTK moves
+// each eye half the separation along it; its origin is the point between the eyes.
+void vgHeadTracker::EyeMatrix(const double eye[3], vtkMatrix4x4* out) const {
+  double r[3][3];
+  vg::vtk::RotationFromEulerXYZ(this->Screen.rotation_deg, r);
+  out->Identity();
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      double v = 0;
+      for (int k = 0; k < 3; ++k) v += this->Anchor->GetElement(i, k) * r[k][j];
+      out->SetElement(i, j, v);
+    }
+    out->SetElement(i, 3, eye[i]);
+  }
+}
+
 void vgHeadTracker::Update(const std::array<double, 3>& positionCam) {
   if (!this->Renderer) return;
-  auto eye = vg::vtk::PointToWorld(this->TrackerToWorld, positionCam);
+  const auto eye = vg::vtk::PointToWorld(this->TrackerToWorld, positionCam);
   const auto corners = this->GetScreenCorners();
   vtkCamera* camera = this->Renderer->GetActiveCamera();
   vtkRenderWindow* window = this->Renderer->GetRenderWindow();
@@ -96,30 +123,31 @@ void vgHeadTracker::Update(const std::array<double, 3>& positionCam) {
     this->SavedStereoRender = window ? window->GetStereoRender() : 0;
     this->SavedStereoType = window ? window->GetStereoType() : 0;
     this->StereoApplied = false;
+    this->Anchor->DeepCopy(camera->GetViewTransformMatrix());
   }
   if (!this->StereoApplied) this->ApplyStereo();
+  // VTK 9.1's off-axis projection maps its screen frame after the camera's view transform:
+  // the screen and the eyes are given in the view coordinates of the camera as it was when
+  // head tracking started, so the camera itself is not touched and the first view is the
+  // world's screen seen from the head; the camera's later moves move the scene behind the
+  // (physical) screen.
+  double bl[3], br[3], tr[3], e[3];
+  TransformPoint(this->Anchor, corners[0], bl);
+  TransformPoint(this->Anchor, corners[1], br);
+  TransformPoint(this->Anchor, corners[2], tr);
+  TransformPoint(this->Anchor, eye, e);
   camera->SetUseOffAxisProjection(true);
-  camera->SetScreenBottomLeft(corners[0][0], corners[0][1], corners[0][2]);
-  camera->SetScreenBottomRight(corners[1][0], corners[1][1], corners[1][2]);
-  camera->SetScreenTopRight(corners[2][0], corners[2][1], corners[2][2]);
-  // VTK 9.1's off-axis projection maps world -> screen itself (WorldToScreenMatrix) after
-  // the camera's view transform, so the view transform must be the identity (camera at the
-  // origin looking down -z, distance 1).
-  camera->SetPosition(0, 0, 0);
-  camera->SetFocalPoint(0, 0, -1);
-  camera->SetViewUp(0, 1, 0);
-  // The eyes: the eye transform's x axis is the screen's horizontal, so VTK moves each eye
-  // half the separation along it; its translation is the point between the eyes.
-  double r[3][3];
-  vg::vtk::RotationFromEulerXYZ(this->Screen.rotation_deg, r);
+  camera->SetScreenBottomLeft(bl);
+  camera->SetScreenBottomRight(br);
+  camera->SetScreenTopRight(tr);
   vtkNew<vtkMatrix4x4> eyes;
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) eyes->SetElement(i, j, r[i][j]);
-    eyes->SetElement(i, 3, eye[i]);
-  }
+  this->EyeMatrix(e, eyes);
   camera->SetEyeTransformMatrix(eyes);
-  camera->SetEyeSeparation(
-      this->StereoActive ? kCameraEyeSeparationScale * this->Stereo.eye_separation_m : 0.0);
+  // VTK shrinks the eyes' offset by the camera's distance when that is under 1.
+  const double shrink = std::min(1.0, std::max(camera->GetDistance(), 1e-9));
+  camera->SetEyeSeparation(this->StereoActive
+                               ? kCameraEyeSeparationScale * this->Stereo.eye_separation_m / shrink
+                               : 0.0);
   this->Renderer->ResetCameraClippingRange();
 }
 
@@ -139,11 +167,16 @@ void vgHeadTracker::RestoreCamera() {
 std::array<double, 3> vgHeadTracker::ViewpointOf(vtkRenderer* renderer) {
   std::array<double, 3> p{};
   vtkCamera* camera = renderer->GetActiveCamera();
-  if (camera->GetUseOffAxisProjection()) {
-    camera->GetEyePosition(p.data());
-  } else {
+  if (!camera->GetUseOffAxisProjection()) {
     camera->GetPosition(p.data());
+    return p;
   }
+  // The eye is in view coordinates: back to the world through the camera's view transform.
+  std::array<double, 3> eye{};
+  camera->GetEyePosition(eye.data());
+  vtkNew<vtkMatrix4x4> toWorld;
+  vtkMatrix4x4::Invert(camera->GetViewTransformMatrix(), toWorld);
+  TransformPoint(toWorld, eye, p.data());
   return p;
 }
 
