@@ -44,12 +44,16 @@ vg_add_gtest(vg_calibrate_e2e_test
   SOURCES calibrate_e2e_test.cpp
   LIBS vg_calib_board_renderer opencv_imgcodecs
   TIMEOUT 60)
+vg_add_gtest(vg_tracker_self_calibration_e2e_test
+  SOURCES self_calibration_e2e_test.cpp
+  LIBS vg_camera opencv_imgcodecs
+  TIMEOUT 180)
 
 if(VG_BUILD_TESTS)
   foreach(t vg_tracker_e2e_test vg_tracker_observation_e2e_test vg_rig_calibration_e2e_test
             vg_tracker_help_test
             vg_tracker_bad_input_test vg_tracker_dds_e2e_test vg_tracker_preview_test
-            vg_calibrate_e2e_test)
+            vg_calibrate_e2e_test vg_tracker_self_calibration_e2e_test)
     target_compile_definitions(${t} PRIVATE ${_vg_app_exes})
     add_dependencies(${t} vg-tracker vg-echo vg-calibrate vg-measure vg-synth)
   endforeach()

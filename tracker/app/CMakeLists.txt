@@ -9,6 +9,7 @@ vg_add_library(vg_tracker_app
     src/device_node.cpp
     src/mouse4d_node.cpp
     src/mouse6d_node.cpp
+    src/self_calibration_node.cpp
     src/laser_node.cpp
     src/status_node.cpp
     src/status_line.cpp
@@ -17,7 +18,7 @@ vg_add_library(vg_tracker_app
     src/preview.cpp
     src/tracker_app.cpp
   PUBLIC_LIBS vg_device vg_core vg_graph vg_io vg_capture vg_camera vg_synth vg_synth_source vg_detect vg_identify vg_pose4
-              vg_pose6 vg_filter vg_publish vg_dds vg_record CLI11::CLI11 opencv_core
+              vg_pose6 vg_filter vg_calib vg_publish vg_dds vg_record CLI11::CLI11 opencv_core
   PRIVATE_LIBS vg_cli yaml-cpp opencv_imgproc opencv_imgcodecs opencv_highgui opencv_calib3d)
 target_include_directories(vg_tracker_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 

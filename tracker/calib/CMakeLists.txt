@@ -6,6 +6,7 @@ vg_add_library(vg_calib
     src/calibration_board.cpp
     src/calibrator.cpp
     src/pattern_views.cpp
+    src/self_calibration.cpp
     src/extrinsics.cpp
     src/bundle_adjustment.cpp
   PUBLIC_LIBS vg_core vg_camera vg_identify opencv_core

@@ -3,6 +3,7 @@
 #include "laser_node.hpp"
 #include "mouse4d_node.hpp"
 #include "mouse6d_node.hpp"
+#include "self_calibration_node.hpp"
 #include "vg/camera/camera_file.hpp"
 
 namespace vg::app {
@@ -46,6 +47,8 @@ std::unique_ptr<DeviceNodeBase> make_device_node(std::string name, const DeviceO
     }
     case Mode::Mouse6d: {
       device::Mouse6dProcessing processing = mouse6d_processing(device);
+      if (!device.self_calibrate.empty())
+        return std::make_unique<SelfCalibrationNode>(std::move(name), device, std::move(processing));
       return std::make_unique<DeviceNode<device::Mouse6dProcessor>>(
           std::move(name), device, camera_source(device), std::move(processing));
     }

@@ -1,5 +1,6 @@
 #include "preview.hpp"
 
+#include <algorithm>
 #include <cstdlib>
 #include <mutex>
 #include <stdexcept>
@@ -30,6 +31,25 @@ const char* state_text(const record::Sample& s) {
       s);
 }
 
+// Self-calibration's coverage: each grid cell tinted by the LEDs its views put there (green,
+// full at 20), its outline, and the caption at the bottom.
+void draw_coverage(cv::Mat& bgr, const device::Overlay::Coverage& c) {
+  if (c.cols <= 0 || c.rows <= 0 || c.leds_in_cell.size() != std::size_t(c.cols) * c.rows) return;
+  cv::Mat tint = bgr.clone();
+  for (int r = 0; r < c.rows; ++r) {
+    for (int k = 0; k < c.cols; ++k) {
+      const cv::Rect cell(k * bgr.cols / c.cols, r * bgr.rows / c.rows, bgr.cols / c.cols,
+                          bgr.rows / c.rows);
+      const int n = c.leds_in_cell[std::size_t(r) * c.cols + k];
+      if (n > 0) cv::rectangle(tint, cell, {0, 40 + 10.0 * std::min(n, 20), 0}, cv::FILLED);
+      cv::rectangle(bgr, cell, {90, 90, 90}, 1);
+    }
+  }
+  cv::addWeighted(tint, 0.35, bgr, 0.65, 0, bgr);
+  cv::putText(bgr, c.caption, {8, bgr.rows - 10}, cv::FONT_HERSHEY_SIMPLEX, 0.42, {255, 255, 255},
+              1, cv::LINE_AA);
+}
+
 }  // namespace
 
 cv::Mat draw_preview(const TrackedFrame& t, const std::string& title) {
@@ -56,6 +76,7 @@ cv::Mat draw_preview(const TrackedFrame& t, const std::string& title) {
   if (o.cursor) {
     cv::drawMarker(bgr, pt(*o.cursor), {0, 0, 255}, cv::MARKER_CROSS, 16, 2);
   }
+  if (o.coverage) draw_coverage(bgr, *o.coverage);
   std::string line = title + "  frame " + std::to_string(t.frame.index) + "  " + o.state;
   if (o.state.empty() && !t.samples.empty()) line += state_text(t.samples.front());
   cv::putText(bgr, line, {8, 18}, cv::FONT_HERSHEY_SIMPLEX, 0.5, {255, 255, 255}, 1, cv::LINE_AA);

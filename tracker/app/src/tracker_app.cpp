@@ -14,6 +14,7 @@
 #include "status_line.hpp"
 #include "status_node.hpp"
 #include "tracker_outputs.hpp"
+#include "vg/calib/calibrator.hpp"
 #include "vg/cli/output_paths.hpp"
 #include "vg/dds/error.hpp"
 #include "vg/dds/participant.hpp"
@@ -136,6 +137,8 @@ int exit_code_for(const graph::GraphResult& r) {
     return kExitInput;
   } catch (const std::system_error&) {
     return kExitOutput;
+  } catch (const calib::CalibrationError&) {
+    return kExitOutput;  // --self-calibrate: no camera file could be made
   } catch (...) {
     return kExitRuntime;
   }

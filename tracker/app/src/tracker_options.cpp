@@ -49,7 +49,7 @@ const std::set<std::string> kDeviceKeys = {"mode",         "source",        "cam
                                            "fps",          "pixel_format",  "exposure",
                                            "gain",         "auto_controls", "autocal",
                                            "roi",          "stall_timeout", "publish_observations",
-                                           "camera_id"};
+                                           "camera_id",    "self_calibrate"};
 const std::set<std::string> kClickKeys = {"dwell", "dwell_radius", "blink", "blink_min",
                                           "blink_radius"};  // laser
 const std::set<std::string> kGlobalKeys = {"domain",          "dds",    "record",  "duration",
@@ -172,6 +172,8 @@ void load_device(const YAML::Node& node, DeviceOptions& d, const std::string& wh
       d.publish_observations = as<bool>(v, key, where);
     else if (key == "camera_id")
       d.camera_id = as<std::string>(v, key, where);
+    else if (key == "self_calibrate")
+      d.self_calibrate = as<std::string>(v, key, where);
     else if (key == "stall_timeout")
       d.stall_timeout_s = checked<double>(v, key, where, valid_stall_timeout,
                                           "0 (from the frame rate) or 0.01 to 3600 seconds");
@@ -253,6 +255,23 @@ void check_observations(const DeviceOptions& d, const Unused& unused) {
   check_key_text(d.camera_id, "--camera-id", "camera_id", "camera id");
 }
 
+// --self-calibrate: mouse6d without a lens given (no camera file, not --autocal) and without
+// --publish-observations (their points need the lens the run is still estimating).
+template <class Unused>
+void check_self_calibration(const DeviceOptions& d, const Unused& unused) {
+  if (d.self_calibrate.empty()) return;
+  if (d.mode != Mode::Mouse6d) throw unused("--self-calibrate", "self_calibrate", "mouse6d");
+  const auto refuse = [&](const std::string& other) {
+    return UsageError(
+        "--self-calibrate (config key self_calibrate) estimates the lens: it does not "
+        "go with " +
+        other + " (device '" + d.device_id + "')");
+  };
+  if (!d.camera_file.empty()) throw refuse("--camera " + d.camera_file);
+  if (d.autocal) throw refuse("--autocal");
+  if (d.publish_observations) throw refuse("--publish-observations");
+}
+
 void validate(const TrackerOptions& o) {
   if (o.devices.empty()) throw UsageError("no device to track (give --mode or a config file)");
   std::set<std::string> ids;
@@ -285,6 +304,7 @@ void validate(const TrackerOptions& o) {
     if (d.roi && d.mode == Mode::Mouse4d) throw unused("--roi", "roi", "mouse6d and laser");
     if (d.autocal && d.mode != Mode::Mouse6d) throw unused("--autocal", "autocal", "mouse6d");
     check_observations(d, unused);
+    check_self_calibration(d, unused);
     if (d.filter && *d.filter != filter::PoseFilterKind::None && d.mode == Mode::Laser)
       throw unused("--filter", "filter", "mouse4d and mouse6d");
     if (!d.device_file.empty() && d.mode == Mode::Laser)
@@ -441,7 +461,8 @@ a live source (V4L2, paced synthetic) drops to the newest frame. DDS uses CYCLON
 
 Exit codes: 0 done (end of source, --duration, SIGINT/SIGTERM), 1 failed while running,
 2 bad command line or config, 3 unusable input (camera file, device file, source),
-4 output not writable, 5 DDS domain cannot be created.)";
+4 output not writable (or --self-calibrate could not fit the lens), 5 DDS domain cannot be
+created.)";
 }
 
 namespace {
@@ -507,6 +528,11 @@ class DeviceFlags {
                                       "mouse6d only: auto-calibrate the focal length (thesis 5.1)"),
                          [this](DeviceOptions& x) { x.autocal = d_.autocal; });
     autocal->excludes(camera);
+    flag(app.add_option("--self-calibrate", d_.self_calibrate,
+                        "mouse6d only: estimate the lens (focal lengths, principal point, k1, "
+                        "k2) from the LED pattern moved through the field of view, write this "
+                        "camera file, then track with it"),
+         [this](DeviceOptions& x) { x.self_calibrate = d_.self_calibrate; });
     flag(app.add_flag("--roi", d_.roi,
                       "mouse6d and laser only: ROI tracking (search windows around the last LEDs "
                       "or spot, the whole frame when they fail)"),

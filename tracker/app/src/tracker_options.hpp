@@ -31,6 +31,9 @@ struct DeviceOptions {
   std::string device_id;  // DDS key; empty: the mode name (+ index when several)
   int threshold{-1};      // detector threshold, -1: the mode's default
   bool autocal{false};    // mouse6d: the thesis's focal auto-calibration (no camera file)
+  // mouse6d: self-calibrate the lens from the LED pattern's views and write this camera file
+  // (SelfCalibrationNode); empty: off.
+  std::string self_calibrate;
   bool roi{false};  // mouse6d and laser: ROI tracking (device::Mouse6dProcessing::roi, LaserRoi)
   // mouse6d: also publish what the camera saw (vg/observation6), under this camera id.
   bool publish_observations{false};

@@ -31,6 +31,11 @@ void add_outputs(cli::OutputPaths& paths, const TrackerOptions& o) {
   for (const DeviceOptions& d : o.devices) {
     if (!d.record_video.empty())
       paths.add_output_folder("--record-video", d.record_video, VideoRecorder::owns);
+    if (!d.self_calibrate.empty()) {
+      if (const auto why = cli::unwritable_reason(d.self_calibrate))
+        throw cli::OutputPathError("--self-calibrate " + d.self_calibrate + ": " + *why);
+      paths.add_output_file("--self-calibrate", d.self_calibrate);
+    }
     const std::string dump = preview_dump_path(o, d.device_id);
     if (dump.empty()) continue;
     if (const auto why = cli::unwritable_reason(dump))

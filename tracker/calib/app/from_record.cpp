@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "vg/calib/pattern_views.hpp"
+#include "vg/calib/self_calibration.hpp"
 #include "vg/graph/graph.hpp"
 #include "vg/identify/pattern.hpp"
 #include "vg/io/io.hpp"
@@ -55,23 +56,12 @@ calib::CalibrationResult calibrate_from_record(const FromRecordOptions& o) {
             << cov.cells_covered() << " of " << calib::kCoverageCols * calib::kCoverageRows
             << " cells):\n"
             << cov.picture();
-  if (static_cast<int>(collector.views().size()) < o.min_views) {
-    throw calib::CalibrationError("only " + std::to_string(collector.views().size()) +
-                                  " frames show the whole pattern (" + std::to_string(o.min_views) +
-                                  " needed): move the 6-DOF mouse through the field of view, "
-                                  "turned in several directions");
-  }
-  if (cov.cells_covered() < o.min_cells) {
-    throw calib::CalibrationError(
-        "the pattern covered " + std::to_string(cov.cells_covered()) + " of the image's " +
-        std::to_string(calib::kCoverageCols * calib::kCoverageRows) + " cells (" +
-        std::to_string(o.min_cells) +
-        " needed): the lens cannot be estimated where the pattern never went; move it closer to "
-        "the image's sides and corners");
-  }
-  const calib::PatternCalibration c = calib::calibrate_from_views(
-      collector.select(static_cast<std::size_t>(o.max_views)), collector.image_size(), o.options,
-      static_cast<std::size_t>(o.min_views));
+  calib::SelfCalibrationRules rules;
+  rules.min_views = o.min_views;
+  rules.min_cells = o.min_cells;
+  rules.max_views = o.max_views;
+  rules.options = o.options;
+  const calib::PatternCalibration c = calib::self_calibrate(collector, rules);
   if (c.views_dropped) {
     std::cerr << "vg-calibrate: " << c.views_dropped << " of " << c.views_used + c.views_dropped
               << " views fitted much worse than the others (3x the median) were dropped\n";

@@ -20,6 +20,14 @@ struct Overlay {
   std::optional<std::array<cv::Point2d, 4>> screen;  // TL, TR, BR, BL
   std::optional<cv::Point2d> cursor;                 // in the camera image
   std::string state;                                 // "tracking", "lost: too few LEDs", ...
+  // Self-calibration's progress (vg-tracker --self-calibrate): the LEDs its views put in each
+  // cell of a cols x rows grid over the image (row-major), and a caption.
+  struct Coverage {
+    int cols{0}, rows{0};
+    std::vector<int> leds_in_cell;
+    std::string caption;
+  };
+  std::optional<Coverage> coverage;
 };
 
 }  // namespace vg::device
