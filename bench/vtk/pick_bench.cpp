@@ -10,8 +10,8 @@
 // tips around the sphere (radius 0.3 m): half at 0.2-0.4 m from its centre in any direction
 // (inside, on and off the surface), half towards the corners of its bounding box at 0.34-0.5 m
 // (inside the box, off the sphere): through the cell locators already built, and in the same
-// run the bounding-box grab (the nearest box within the radius, as the manipulator chose
-// before). Prints the median and p99 per grab and what each grabbed.
+// run the bounding-box grab (the reference: the nearest box within the radius). Prints the
+// median and p99 per grab and what each grabbed.
 // Usage (needs an X server): xvfb-run -a build/bench/vtk/vg_vtk_pick_bench [--sizes 2000,200000]
 #include <algorithm>
 #include <chrono>
