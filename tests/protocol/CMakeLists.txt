@@ -18,3 +18,11 @@ if(TARGET vg_protocol)
     LIBS vg_protocol
     TIMEOUT 60)
 endif()
+
+# Both mice under each camera effect at its realistic strength (the robustness table's levels).
+if(TARGET vg_protocol)
+  vg_add_gtest(vg_protocol_robustness_test
+    SOURCES robustness_test.cpp
+    LIBS vg_protocol
+    TIMEOUT 300)
+endif()

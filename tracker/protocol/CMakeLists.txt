@@ -12,6 +12,8 @@ vg_add_library(vg_protocol
     src/mouse6d_dynamics.cpp
     src/mouse6d_range.cpp
     src/mouse6d_dynamics_report.cpp
+    src/robustness.cpp
+    src/robustness_report.cpp
   PUBLIC_LIBS vg_device vg_pose4 vg_identify vg_pose6 vg_detect vg_synth vg_filter opencv_core
   PRIVATE_LIBS opencv_calib3d)
 

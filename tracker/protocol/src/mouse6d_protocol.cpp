@@ -44,9 +44,7 @@ synth::Scene mouse6d_scene(const Mouse6dSetup& setup, synth::Motion motion) {
   return s;
 }
 
-namespace {
-
-device::Mouse6dProcessing processing(const Mouse6dSetup& setup) {
+device::Mouse6dProcessing mouse6d_processing(const Mouse6dSetup& setup) {
   device::Mouse6dProcessing p = device::default_mouse6d_processing();
   p.autocal = setup.mode == PoseMode::Autocal;
   p.filter = filter::PoseFilterKind::None;
@@ -63,17 +61,15 @@ device::Mouse6dProcessing processing(const Mouse6dSetup& setup) {
   return p;
 }
 
-device::CameraSource camera_source(const Mouse6dSetup& setup) {
+device::CameraSource mouse6d_camera(const Mouse6dSetup& setup) {
   // Auto-calibrated mode knows only the FOV (thesis); calibrated mode the renderer's camera.
   if (setup.mode == PoseMode::Autocal) return device::CameraSource::from_fov(setup.hfov_deg);
   return device::CameraSource::from_model(mouse6d_scene(setup, synth::Motion{}).camera,
                                           "synthetic");
 }
 
-}  // namespace
-
 Mouse6dProcessor::Mouse6dProcessor(const Mouse6dSetup& setup)
-    : device_(camera_source(setup), processing(setup)) {}
+    : device_(mouse6d_camera(setup), mouse6d_processing(setup)) {}
 
 Mouse6dOutput Mouse6dProcessor::process(const cv::Mat& image) {
   const std::int64_t index = frame_++;

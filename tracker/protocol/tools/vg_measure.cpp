@@ -5,6 +5,7 @@
 //                                                   Figure 5.3 (SVG), trigger
 //   vg-measure mouse6d-dynamics --out DIR [--quick] 6-DOF jitter, lag, resolution, range
 //   vg-measure laser --out DIR [--quick]            Table 6.1 (laser pointer): report + CSV
+//   vg-measure robustness --out DIR [--quick]       both mice under each camera effect
 //   vg-measure fov --sample D:PX ... | --csv FILE | --image D=PATH ... | --synthetic
 //   vg-measure tilt [--z 1.0]                       error of the 4-DOF pose against yaw
 #include <cmath>
@@ -31,6 +32,7 @@
 #include "vg/protocol/mouse4d_report.hpp"
 #include "vg/protocol/mouse6d_dynamics_report.hpp"
 #include "vg/protocol/mouse6d_protocol.hpp"
+#include "vg/protocol/robustness.hpp"
 
 namespace {
 
@@ -238,9 +240,26 @@ int run_mouse6d_dynamics(const std::string& out_dir, bool overwrite, bool quick,
   return 0;
 }
 
+int run_robustness(const std::string& out_dir, bool overwrite, bool quick, std::uint64_t seed,
+                   const std::string& device, const std::string& command) {
+  ReportOutputs out =
+      open_outputs(out_dir, "robustness-report.md", "robustness-raw.csv", overwrite);
+  vg::protocol::RobustnessOptions o;
+  o.frames = quick ? 60 : 240;
+  o.seed = seed;
+  if (device == "mouse6d") o.devices = {vg::protocol::RobustDevice::Mouse6d};
+  if (device == "mouse4d") o.devices = {vg::protocol::RobustDevice::Mouse4d};
+  const auto rows = vg::protocol::run_robustness(o);
+  vg::protocol::write_robustness_markdown(rows, o.frames, out.report_out, command);
+  vg::protocol::write_robustness_csv(rows, out.data_out);
+  std::cout << "wrote " << out.report.string() << " and " << out.data.string() << " ("
+            << rows.size() << " rows)\n";
+  return 0;
+}
+
 // What each subcommand was given.
 struct MeasureArgs {
-  CLI::App *m4{}, *laser{}, *m6{}, *m6d{}, *fov{}, *tilt{};
+  CLI::App *m4{}, *laser{}, *m6{}, *m6d{}, *robust{}, *fov{}, *tilt{};
   std::uint64_t seed{1};
   bool overwrite{false};                // the report subcommands' --overwrite
   std::string out_dir = "measure-out";  // mouse4d
@@ -252,6 +271,9 @@ struct MeasureArgs {
   int fpp6{4};
   std::string out6d = "measure-out";
   bool quick6d{false};
+  std::string out_robust = "measure-out";
+  bool quick_robust{false};
+  std::string robust_device = "both";
   std::vector<std::string> samples, images;  // fov
   std::string csv;
   bool synthetic{false}, through_origin{false};
@@ -287,7 +309,15 @@ void add_report_commands(CLI::App& app, MeasureArgs& a) {
   a.m6d->add_option("--out", a.out6d, "output directory")->capture_default_str();
   a.m6d->add_flag("--quick", a.quick6d, "fewer frames, coarser sweeps (a smoke run)");
   a.m6d->add_option("--seed", a.seed, "noise seed")->capture_default_str();
-  for (CLI::App* report : {a.m4, a.laser, a.m6, a.m6d})
+  a.robust = app.add_subcommand(
+      "robustness", "both mice under each camera effect at 3 strengths (docs/protocol.md)");
+  a.robust->add_option("--out", a.out_robust, "output directory")->capture_default_str();
+  a.robust->add_flag("--quick", a.quick_robust, "60 frames per row instead of 240 (a smoke run)");
+  a.robust->add_option("--device", a.robust_device, "mouse6d, mouse4d or both")
+      ->check(CLI::IsMember({"mouse6d", "mouse4d", "both"}))
+      ->capture_default_str();
+  a.robust->add_option("--seed", a.seed, "noise seed")->capture_default_str();
+  for (CLI::App* report : {a.m4, a.laser, a.m6, a.m6d, a.robust})
     report->add_flag("--overwrite", a.overwrite, "replace the reports of an earlier run in --out");
 }
 
@@ -313,6 +343,9 @@ int run(const MeasureArgs& a, const std::string& command) {
   if (*a.laser) return run_laser(a.out_laser, a.overwrite, a.quick_laser, a.seed, command);
   if (*a.m6) return run_mouse6d(a.out6, a.overwrite, a.fpp6, a.seed, command);
   if (*a.m6d) return run_mouse6d_dynamics(a.out6d, a.overwrite, a.quick6d, a.seed, command);
+  if (*a.robust)
+    return run_robustness(a.out_robust, a.overwrite, a.quick_robust, a.seed, a.robust_device,
+                          command);
   if (*a.fov)
     return run_fov(a.samples, a.csv, a.images, a.synthetic, a.width, a.baseline, a.through_origin);
   if (*a.tilt) return run_tilt(a.tilt_z);

@@ -47,6 +47,11 @@ struct Mouse6dSetup {
 
 synth::Scene mouse6d_scene(const Mouse6dSetup& setup, synth::Motion motion);
 
+// What Mouse6dProcessor runs for a setup: the tracker's processing (no filter, the setup's
+// centre method) and camera (the renderer's in calibrated mode, the FOV in auto-calibrated).
+device::Mouse6dProcessing mouse6d_processing(const Mouse6dSetup& setup);
+device::CameraSource mouse6d_camera(const Mouse6dSetup& setup);
+
 struct Mouse6dOutput {
   identify::Identification identification;
   std::optional<pose6::Pose6> pose;  // the solver's raw pose, present only when tracking

@@ -1,0 +1,102 @@
+// The robustness table's levels (docs/protocol.md "Robustness"): both mice on 60 frames of the
+// hand-held cycle under each camera effect at its realistic strength, against bounds about
+// twice the figures measured (vg-measure robustness --quick), and the limits the table
+// documents (a fixed threshold under high gain; the 4-DOF mouse refusing frames over the cap).
+#include <map>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "vg/protocol/robustness.hpp"
+
+namespace vg::protocol {
+namespace {
+
+constexpr int kFrames = 60;
+
+const EffectLevel& level(const std::vector<EffectLevel>& levels, const std::string& effect,
+                         const std::string& strength) {
+  for (const EffectLevel& l : levels)
+    if (l.effect == effect && l.strength == strength) return l;
+  throw std::runtime_error("no level " + effect + " " + strength);
+}
+
+struct Bound {
+  double worst_mm;
+  double median_mm;
+};
+
+void expect_tracks(RobustDevice device, const std::map<std::string, Bound>& bounds) {
+  const auto levels = robustness_levels(device);
+  for (const auto& [effect, bound] : bounds) {
+    const RobustnessRow r = measure_robustness(
+        device, level(levels, effect, effect == "clean" ? "none" : "realistic"), kFrames, 1);
+    SCOPED_TRACE(std::string(to_string(device)) + ", " + effect + " " + r.flags);
+    EXPECT_EQ(r.frames, kFrames);
+    EXPECT_GE(r.tracked_fraction(), 0.95);
+    EXPECT_EQ(r.wrong, 0);
+    EXPECT_LE(r.worst_mm, bound.worst_mm);
+    EXPECT_LE(r.median_mm, bound.median_mm);
+  }
+}
+
+TEST(Robustness, Mouse6dTracksEveryEffectAtItsRealisticStrength) {
+  expect_tracks(RobustDevice::Mouse6d, {{"clean", {0.3, 0.05}},
+                                        {"motion blur", {0.4, 0.05}},
+                                        {"rolling shutter", {6.0, 2.0}},
+                                        {"defocus", {0.4, 0.05}},
+                                        {"vignetting", {0.4, 0.08}},
+                                        {"mains flicker", {0.4, 0.05}},
+                                        {"overexposure, blooming", {0.4, 0.05}},
+                                        {"halo fragments", {0.4, 0.1}},
+                                        {"hot pixels", {0.6, 0.1}},
+                                        {"desk reflection", {0.4, 0.05}}});
+}
+
+TEST(Robustness, Mouse4dTracksEveryEffectAtItsRealisticStrength) {
+  expect_tracks(RobustDevice::Mouse4d, {{"clean", {1.5, 0.4}},
+                                        {"motion blur", {3.5, 0.7}},
+                                        {"rolling shutter", {9.0, 5.0}},
+                                        {"defocus", {6.5, 0.7}},
+                                        {"vignetting", {2.5, 0.5}},
+                                        {"mains flicker", {2.5, 0.5}},
+                                        {"overexposure, blooming", {2.5, 0.4}},
+                                        {"halo fragments", {2.5, 0.5}},
+                                        {"desk reflection", {1.5, 0.4}}});
+}
+
+// The documented limits: with the fixed threshold of 25 DN a gain of 4 lifts the dark
+// background's noise above it (thousands of noise blobs, the cap's 64 all noise), and the 4-DOF
+// mouse refuses a frame whose spots exceed the cap (300 hot pixels, half of them pairs). Gain 2
+// and 60 hot pixels are tracked.
+TEST(Robustness, TheTablesLimitsHold) {
+  for (const RobustDevice d : {RobustDevice::Mouse6d, RobustDevice::Mouse4d}) {
+    const auto levels = robustness_levels(d);
+    SCOPED_TRACE(to_string(d));
+    EXPECT_GE(
+        measure_robustness(d, level(levels, "analog gain", "mild"), kFrames, 1).tracked_fraction(),
+        0.95);
+    const RobustnessRow gain4 =
+        measure_robustness(d, level(levels, "analog gain", "realistic"), kFrames, 1);
+    EXPECT_LT(gain4.tracked_fraction(), 0.1);
+    EXPECT_GT(gain4.false_blobs_per_frame, 50.0);
+  }
+  const auto levels4 = robustness_levels(RobustDevice::Mouse4d);
+  EXPECT_GE(
+      measure_robustness(RobustDevice::Mouse4d, level(levels4, "hot pixels", "mild"), kFrames, 1)
+          .tracked_fraction(),
+      0.95);
+  const RobustnessRow hot = measure_robustness(
+      RobustDevice::Mouse4d, level(levels4, "hot pixels", "realistic"), kFrames, 1);
+  EXPECT_LT(hot.tracked_fraction(), 0.1);
+  EXPECT_GT(hot.blobs_dropped, 0u);
+  // The 6-DOF mouse keeps the largest blobs over the cap: 300 hot pixels cost it nothing.
+  const auto levels6 = robustness_levels(RobustDevice::Mouse6d);
+  EXPECT_GE(measure_robustness(RobustDevice::Mouse6d, level(levels6, "hot pixels", "realistic"),
+                               kFrames, 1)
+                .tracked_fraction(),
+            0.95);
+}
+
+}  // namespace
+}  // namespace vg::protocol
