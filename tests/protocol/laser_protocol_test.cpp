@@ -143,8 +143,9 @@ TEST(LaserProtocol, AThresholdFixedAtCalibrationFailsWhenTheLightsGoOn) {
   fixed.processing.follow_background = false;
   const auto changes = default_room_changes();
   EXPECT_GT(measure_room_change(fixed, changes[5]).false_cursors, 10);
-  // The lights on: the spot is lost in the noise above the calibration's threshold.
-  EXPECT_GT(measure_room_change(fixed, changes[0]).after.missed, 10);
+  // The lights on: the noise above the calibration's threshold forms blobs, and with the
+  // laser off the largest of them is taken for the spot (10 of 30 frames).
+  EXPECT_GT(measure_room_change(fixed, changes[0]).false_cursors, 5);
 }
 
 TEST(LaserProtocol, ReportHasTheThesisColumnAndTheCsvEveryFrame) {
