@@ -11,7 +11,7 @@ PACKAGES="
   libx11-dev libxtst-dev
   libopencv-dev libeigen3-dev
   libv4l-dev linux-libc-dev v4l-utils
-  libvtk9-dev
+  libvtk9-dev python3-vtk9 python3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   nlohmann-json3-dev libcli11-dev libyaml-cpp-dev
   xvfb xauth mesa-utils

@@ -5,7 +5,16 @@
 #              package: find_package(VisionGraphVtk) + vgAttachTrackerStyle(...))
 #   testing/   vgInteractionTesting: plays tracker timelines into an application, checks
 #              (installed with the package)
+#   python/    vgvtk: the vg* classes wrapped for Python (VG_PYTHON)
 #   viewer/    vg-viewer;  scenario/  vg-scenario and the scenario tests;  test/  unit tests
+# Python 3 for the vgvtk module (python/): found before VTK, whose imported Python targets
+# name Python3::Module and are resolved where VTK is first found.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  # The distribution's interpreter, which python3-vtk9 is built for (a pyenv or venv python
+  # first on PATH may not have vtk).
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python3 3 QUIET COMPONENTS Interpreter Development.Module)
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonMath CommonTransforms CommonDataModel CommonExecutionModel
   FiltersSources FiltersCore IOGeometry IOPLY IOXML IOImage ImagingCore
@@ -13,6 +22,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
 add_subdirectory(input)
 add_subdirectory(plugin)
 add_subdirectory(testing)
+add_subdirectory(python)  # the vgvtk Python module (VG_PYTHON)
 if(VG_PLUGIN_ONLY)
   return()
 endif()

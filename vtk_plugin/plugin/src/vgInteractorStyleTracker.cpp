@@ -478,12 +478,12 @@ std::string vgInteractorStyleTracker::GetRoleState(const std::string& role) cons
   return vg::input::to_string(it->second.state(this->Now()));
 }
 
-std::uint64_t vgInteractorStyleTracker::GetLostEpisodes(const std::string& role) const {
+vtkTypeUInt64 vgInteractorStyleTracker::GetLostEpisodes(const std::string& role) const {
   const auto it = this->Internal->health.find(role);
   return it == this->Internal->health.end() ? 0 : it->second.lost_episodes(this->Now());
 }
 
-std::uint64_t vgInteractorStyleTracker::GetDroppedCount() const {
+vtkTypeUInt64 vgInteractorStyleTracker::GetDroppedCount() const {
   return this->Internal->source->GetStats().dropped;
 }
 

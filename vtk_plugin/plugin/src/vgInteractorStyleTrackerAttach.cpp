@@ -1,7 +1,12 @@
 // vgInteractorStyleTracker beside an application's own interactor style: observers on the
 // interactor, the plugin's props in the application's renderer, and the way back (Detach).
+#include <cstdlib>
+#include <string>
+
 #include <vtkCommand.h>
 #include <vtkMatrix4x4.h>
+#include <vtkNew.h>
+#include <vtkOutputWindow.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>
@@ -66,6 +71,42 @@ namespace {
 // Above any observer an application or VTK installs (styles 0, widgets 0.5, ...).
 constexpr float kTimerPriority = 100.0f;
 }  // namespace
+
+namespace {
+int DomainFromEnvironment() {
+  for (const char* name : {"VG_DOMAIN", "VG_TEST_DOMAIN"}) {
+    if (const char* v = std::getenv(name)) {
+      try {
+        return std::stoi(v);
+      } catch (const std::exception&) {
+        vtkOutputWindowDisplayErrorText((std::string(name) + " is not a number").c_str());
+      }
+    }
+  }
+  return 0;
+}
+}  // namespace
+
+vgInteractorStyleTracker* vgInteractorStyleTracker::Attach(vtkRenderWindowInteractor* interactor,
+                                                           vtkRenderer* renderer,
+                                                           const char* interactionJson, int domain,
+                                                           int timerIntervalMs) {
+  if (!interactor || !renderer) {
+    vtkOutputWindowDisplayErrorText(
+        "vgInteractorStyleTracker::Attach: the interactor and the renderer must not be null");
+    return nullptr;
+  }
+  // Everything that can fail comes before the application is touched.
+  vtkNew<vgInteractorStyleTracker> style;
+  if (interactionJson && *interactionJson && !style->LoadInteractionFile(interactionJson))
+    return nullptr;
+  if (!style->StartListening(domain >= 0 ? domain : DomainFromEnvironment())) return nullptr;
+  if (!style->AttachTo(interactor, renderer, timerIntervalMs)) {
+    style->StopListening();
+    return nullptr;
+  }
+  return style;  // the interactor's observer holds it now
+}
 
 bool vgInteractorStyleTracker::AttachTo(vtkRenderWindowInteractor* interactor,
                                         vtkRenderer* renderer, int timerIntervalMs) {

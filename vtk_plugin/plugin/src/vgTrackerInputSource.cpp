@@ -71,7 +71,14 @@ vgTrackerInputStats vgTrackerInputSource::GetStats() const {
   return s;
 }
 
-std::uint64_t vgTrackerInputSource::GetSeenCount() const {
+vtkTypeUInt64 vgTrackerInputSource::GetReceivedCount() const { return this->GetStats().received; }
+vtkTypeUInt64 vgTrackerInputSource::GetAcceptedCount() const { return this->GetStats().accepted; }
+vtkTypeUInt64 vgTrackerInputSource::GetDroppedCount() const { return this->GetStats().dropped; }
+vtkTypeUInt64 vgTrackerInputSource::GetDevicesGoneCount() const {
+  return this->GetStats().devices_gone;
+}
+
+vtkTypeUInt64 vgTrackerInputSource::GetSeenCount() const {
   return this->Internal->queue.counters().received + this->Internal->listener.rejected();
 }
 

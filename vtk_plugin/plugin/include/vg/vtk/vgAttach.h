@@ -15,11 +15,12 @@ class vgInteractorStyleTracker;
 class vtkRenderer;
 class vtkRenderWindowInteractor;
 
-// interactionJson: a file with the "interaction" block of the scene format (nullptr:
+// interactionJson: a file with the "interaction" block of the scene format (nullptr or "":
 // defaults). domain < 0: VG_DOMAIN, else VG_TEST_DOMAIN, else 0. Returns the tracker style
 // (vgInteractorStyleTracker::AttachTo: kept alive by the interactor, not its interactor
 // style), or nullptr when the configuration, DDS or the arguments are unusable: the error is
 // reported through vtkErrorMacro and the application is left exactly as it was.
+// It calls vgInteractorStyleTracker::Attach (Python: vgvtk.vgInteractorStyleTracker.Attach).
 vgInteractorStyleTracker* vgAttachTrackerStyle(vtkRenderWindowInteractor* interactor,
                                                vtkRenderer* renderer,
                                                const char* interactionJson = nullptr,

@@ -75,6 +75,16 @@ class vgInteractorStyleTracker : public vtkInteractorStyle3D {
   // when an argument is null or when the renderer is not in the interactor's window.
   bool AttachTo(vtkRenderWindowInteractor* interactor, vtkRenderer* renderer,
                 int timerIntervalMs = 10);
+  // A new style, configured (interactionJson: a file with the "interaction" block of the
+  // scene format; nullptr or "": defaults), subscribed on DDS domain `domain` (< 0: VG_DOMAIN,
+  // else VG_TEST_DOMAIN, else 0) and attached (AttachTo). Returns the style, held by the
+  // interactor until Detach, or nullptr when the configuration, DDS or the arguments are
+  // unusable: the error is reported through vtkErrorMacro and nothing was changed.
+  // vgAttachTrackerStyle calls it; it is the attach of the Python module.
+  static vgInteractorStyleTracker* Attach(vtkRenderWindowInteractor* interactor,
+                                          vtkRenderer* renderer,
+                                          const char* interactionJson = nullptr, int domain = -1,
+                                          int timerIntervalMs = 10);
   // Undoes AttachTo: observers and timer removed, the plugin's props removed from the
   // renderer, every tinted actor's own property given back, actors not moved given their own
   // transform back (moved ones keep their motion on top of it), the camera as it was when
@@ -122,12 +132,13 @@ class vgInteractorStyleTracker : public vtkInteractorStyle3D {
   // "no samples", "initialising", "tracking" or "lost" for role "manipulate", "navigate",
   // "laser" or "head" ("off" when no device is bound to it).
   std::string GetRoleState(const std::string& role) const;
-  std::uint64_t GetAppliedCount() const { return this->Applied; }
-  std::uint64_t GetDroppedCount() const;
-  std::uint64_t GetLostEpisodes(const std::string& role) const;
+  // (vtkTypeUInt64: the counters are wrapped for Python, which std::uint64_t is not.)
+  vtkTypeUInt64 GetAppliedCount() const { return this->Applied; }
+  vtkTypeUInt64 GetDroppedCount() const;
+  vtkTypeUInt64 GetLostEpisodes(const std::string& role) const;
   // 3-D events of the event device this style received through the interactor.
-  std::uint64_t GetMove3DEventCount() const { return this->Move3DEvents; }
-  std::uint64_t GetSelect3DEventCount() const { return this->Select3DEvents; }
+  vtkTypeUInt64 GetMove3DEventCount() const { return this->Move3DEvents; }
+  vtkTypeUInt64 GetSelect3DEventCount() const { return this->Select3DEvents; }
 
   vgManipulator* GetManipulator() const;
   vgNavigator* GetNavigator() const;
@@ -154,9 +165,9 @@ class vgInteractorStyleTracker : public vtkInteractorStyle3D {
   struct Internals;
   std::unique_ptr<Internals> Internal;
   vg::scene::Interaction Interaction;
-  std::uint64_t Applied{0};
-  std::uint64_t Move3DEvents{0};
-  std::uint64_t Select3DEvents{0};
+  vtkTypeUInt64 Applied{0};
+  vtkTypeUInt64 Move3DEvents{0};
+  vtkTypeUInt64 Select3DEvents{0};
   int TimerId{-1};
   vtkEventDataDevice EventDevice{vtkEventDataDevice::RightController};
   float EventPriority{0.25f};

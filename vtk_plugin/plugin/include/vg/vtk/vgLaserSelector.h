@@ -22,9 +22,11 @@ class vtkActor2D;
 class vtkCellPicker;
 class vtkRenderer;
 class vgSceneView;
+#ifndef __VTK_WRAP__  // VTK 9.1's wrapper parser does not read C++17 nested namespaces
 namespace vg::input {
 class DwellDetector;
 }
+#endif
 
 class vgLaserSelector : public vtkObject {
  public:

@@ -19,6 +19,7 @@ class vtkMatrix4x4;
 class vtkProp;
 class vtkRenderer;
 
+#ifndef __VTK_WRAP__  // VTK 9.1's wrapper parser does not read C++17 nested namespaces
 namespace vg::vtk {
 // A scene that cannot be shown: a mesh file that does not parse, or has no geometry.
 class SceneError : public std::runtime_error {
@@ -26,6 +27,7 @@ class SceneError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 }  // namespace vg::vtk
+#endif
 
 class vgSceneView : public vtkObject {
  public:

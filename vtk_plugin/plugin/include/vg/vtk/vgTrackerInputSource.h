@@ -10,12 +10,15 @@
 #include <vector>
 
 #include <vtkObject.h>
+#include <vtkWrappingHints.h>
 
 #include "vg/record/samples.hpp"
 
+#ifndef __VTK_WRAP__  // VTK 9.1's wrapper parser does not read C++17 nested namespaces
 namespace vg::input {
 struct Limits;
 }
+#endif
 
 struct vgTrackerInputStats {
   std::uint64_t received{0};  // samples that reached the plugin (DDS and pushed)
@@ -56,9 +59,15 @@ class vgTrackerInputSource : public vtkObject {
   // Any thread: as if DDS had reported the tracker of `device` gone.
   void MarkGone(const std::string& device);
 
-  vgTrackerInputStats GetStats() const;
+  // (A struct: not in the Python module, which has the counters below.)
+  VTK_WRAPEXCLUDE vgTrackerInputStats GetStats() const;
+  // GetStats' counters one by one.
+  vtkTypeUInt64 GetReceivedCount() const;
+  vtkTypeUInt64 GetAcceptedCount() const;
+  vtkTypeUInt64 GetDroppedCount() const;
+  vtkTypeUInt64 GetDevicesGoneCount() const;
   // Samples the listener has seen (accepted, dropped by the filter, or rejected by DDS).
-  std::uint64_t GetSeenCount() const;
+  vtkTypeUInt64 GetSeenCount() const;
 
  protected:
   vgTrackerInputSource();
