@@ -142,3 +142,27 @@ add_test(NAME vg_python_import_test
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test/import_test.py)
 set_tests_properties(vg_python_import_test PROPERTIES TIMEOUT 60 LABELS "vtk;python"
   ENVIRONMENT "PYTHONPATH=${VG_PYTHON_MODULE_DIR}")
+# A real vg-tracker process on the synthetic camera drives a Python application over loopback
+# DDS, under Xvfb, each test on its own DDS domain (as every DDS test): tracker_test.py checks
+# the numbers, vg_python_docs_example runs docs/vtk.md's script as written.
+if(NOT TARGET vg-tracker)
+  return()
+endif()
+set(_vg_xvfb xvfb-run -a -s "-screen 0 1280x1024x24")
+set(_vg_py_env "PYTHONPATH=${VG_PYTHON_MODULE_DIR};CYCLONEDDS_URI=file://${VG_DDS_CONFIG}")
+get_property(_domain GLOBAL PROPERTY VG_NEXT_TEST_DOMAIN)
+math(EXPR _next "${_domain} + 2")
+set_property(GLOBAL PROPERTY VG_NEXT_TEST_DOMAIN ${_next})
+add_test(NAME vg_python_tracker_test
+  COMMAND ${_vg_xvfb} ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test/tracker_test.py
+          --tracker $<TARGET_FILE:vg-tracker> --domain ${_domain})
+math(EXPR _domain "${_domain} + 1")
+add_test(NAME vg_python_docs_example
+  COMMAND ${_vg_xvfb} ${CMAKE_CURRENT_SOURCE_DIR}/test/docs_example_test.sh ${CMAKE_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/docs-example ${Python3_EXECUTABLE}
+          $<TARGET_FILE:vg-tracker>)
+set_tests_properties(vg_python_tracker_test vg_python_docs_example PROPERTIES
+  TIMEOUT 120 LABELS "vtk;python")
+set_tests_properties(vg_python_tracker_test PROPERTIES ENVIRONMENT "${_vg_py_env}")
+set_tests_properties(vg_python_docs_example PROPERTIES
+  ENVIRONMENT "${_vg_py_env};VG_DOMAIN=${_domain}")
