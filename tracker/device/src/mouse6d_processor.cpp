@@ -1,5 +1,6 @@
 #include "vg/device/mouse6d_processor.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -284,10 +285,23 @@ pose6::Correspondences Mouse6dProcessor::correspondences(const identify::Identif
   overlay.labels.reserve(overlay.labels.size() + points.size());
   ideal_points_.clear();
   for (const auto& p : points) overlay.labels.emplace_back(std::string(p.name), p.image_px);
+  auto in_pose = [&](const identify::LabelledPoint& p) {
+    return p.role != identify::LedRole::Trigger || config_.trigger_in_pose;
+  };
+  // An LED cut by the image's edge has its centre pulled inwards (up to a radius); the
+  // calibrated pose leaves it out when at least four whole ones remain.
+  auto cut = [&](const identify::LabelledPoint& p) {
+    const int b = id.blob_of_led[static_cast<std::size_t>(p.led)];
+    return camera_ && detail::touches_edge(blobs[static_cast<std::size_t>(b)].bbox,
+                                           cv::Rect(0, 0, camera_->width(), camera_->height()));
+  };
+  const auto whole = std::count_if(points.begin(), points.end(),
+                                   [&](const auto& p) { return in_pose(p) && !cut(p); });
+  const bool drop_cut = !autocal_ && whole >= 4;
   // Homography corners first (pose6 expects L2..L5 first), then the interior LEDs.
   for (int pass = 0; pass < 2; ++pass)
     for (const auto& p : points) {
-      if (p.role == identify::LedRole::Trigger && !config_.trigger_in_pose) continue;
+      if (!in_pose(p) || (drop_cut && cut(p))) continue;
       if ((pass == 0) != (p.role == identify::LedRole::Corner)) continue;
       c.model.emplace_back(p.pattern_m.x, p.pattern_m.y);
       c.image.emplace_back(p.image_px.x, p.image_px.y);

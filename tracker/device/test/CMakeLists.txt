@@ -3,6 +3,7 @@ vg_add_gtest(vg_device_test
   SOURCES
     mouse4d_processor_test.cpp
     mouse6d_processor_test.cpp
+    mouse6d_edge_test.cpp
     laser_processor_test.cpp
   LIBS vg_device vg_synth
   TIMEOUT 60)
