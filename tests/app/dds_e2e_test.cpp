@@ -51,10 +51,11 @@ TEST(TrackerDds, SecondProcessReceivesTheRecordedSamples) {
   for (auto j : read_jsonl(rec)) recorded[{j["topic"], j["frame"]}] = j;
   const auto received = read_jsonl(echo);
   int matched = 0, status = 0, triggers_recorded = 0, triggers_received = 0;
-  int observations_recorded = 0, observations_received = 0;
+  int observations_recorded = 0, observations_received = 0, poses_recorded = 0;
   for (const auto& [key, j] : recorded) {
     triggers_recorded += key.first == "trigger";
     observations_recorded += key.first == "observation6";
+    poses_recorded += key.first == "pose6";
   }
   for (auto j : received) {
     if (j["topic"] == "status") {
@@ -80,7 +81,11 @@ TEST(TrackerDds, SecondProcessReceivesTheRecordedSamples) {
   EXPECT_GE(matched, static_cast<int>(recorded.size() * 8 / 10));
   EXPECT_GE(status, 1);
   EXPECT_GE(triggers_received, triggers_recorded - 1);
-  EXPECT_EQ(observations_recorded, 150);  // one per frame beside its pose
+  // One observation per frame beside its pose. The paced synthetic camera is a live source: a
+  // tracker that falls behind takes the newest frame, so a loaded machine processes fewer than
+  // the 150 frames.
+  EXPECT_EQ(observations_recorded, poses_recorded);
+  EXPECT_GE(poses_recorded, 100);
   EXPECT_GE(observations_received, observations_recorded * 8 / 10);
   std::filesystem::remove_all(dir);
 }
