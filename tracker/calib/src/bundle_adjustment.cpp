@@ -10,25 +10,9 @@ namespace vg::calib::detail {
 namespace {
 
 using Mat6 = Eigen::Matrix<double, 6, 6>;
-using Vec6 = Eigen::Matrix<double, 6, 1>;
-using Mat26 = Eigen::Matrix<double, 2, 6>;
-
-Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
-  Eigen::Matrix3d s;
-  s << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
-  return s;
-}
-
-Eigen::Matrix3d exp_so3(const Eigen::Vector3d& w) {
-  const double angle = w.norm();
-  if (angle < 1e-15) return Eigen::Matrix3d::Identity() + skew(w);
-  return Eigen::AngleAxisd(angle, w / angle).toRotationMatrix();
-}
-
-void update(RigidPose& pose, const Vec6& d) {
-  pose.rotation = exp_so3(d.head<3>()) * pose.rotation;
-  pose.translation += d.tail<3>();
-}
+using camera::left_update;
+using camera::Mat26;
+using camera::Vec6;
 
 double cost(const BaProblem& p) {
   double c = 0;
@@ -52,19 +36,9 @@ struct Normal {
 
 // d(residual) / d(instant's dw, dt) and d / d(camera's dw, dt) of one observation.
 void jacobians(const BaProblem& p, const BaObservation& o, Mat26& ji, Mat26& jc) {
-  const RigidPose& dev = p.instants[static_cast<std::size_t>(o.instant)];
-  const RigidPose& cam = p.cameras[static_cast<std::size_t>(o.camera)];
-  const Eigen::Vector3d rm = dev.rotation * o.model_m;
-  const Eigen::Vector3d d = rm + dev.translation - cam.translation;
-  const Eigen::Matrix3d rt = cam.rotation.transpose();
-  const Eigen::Vector3d pc = rt * d;
-  Eigen::Matrix<double, 2, 3> proj;  // d(x/z, y/z) / d(p_cam)
-  proj << 1 / pc.z(), 0, -pc.x() / (pc.z() * pc.z()), 0, 1 / pc.z(), -pc.y() / (pc.z() * pc.z());
-  const Eigen::Matrix<double, 2, 3> a = proj * rt / o.sigma;
-  ji.leftCols<3>() = -a * skew(rm);
-  ji.rightCols<3>() = a;
-  jc.leftCols<3>() = a * skew(d);
-  jc.rightCols<3>() = -a;
+  camera::reprojection_jacobians(p.instants[static_cast<std::size_t>(o.instant)],
+                                 p.cameras[static_cast<std::size_t>(o.camera)], o.model_m, o.sigma,
+                                 ji, &jc);
 }
 
 Normal build_normal(const BaProblem& p) {
@@ -124,22 +98,18 @@ bool solve(const Normal& n, double lambda, std::vector<Vec6>& di, Eigen::VectorX
 
 BaProblem stepped(const BaProblem& p, const std::vector<Vec6>& di, const Eigen::VectorXd& dc) {
   BaProblem q = p;
-  for (std::size_t i = 0; i < q.instants.size(); ++i) update(q.instants[i], di[i]);
+  for (std::size_t i = 0; i < q.instants.size(); ++i) left_update(q.instants[i], di[i]);
   for (std::size_t k = 1; k < q.cameras.size(); ++k)
-    update(q.cameras[k], dc.segment<6>(static_cast<Eigen::Index>(6 * (k - 1))));
+    left_update(q.cameras[k], dc.segment<6>(static_cast<Eigen::Index>(6 * (k - 1))));
   return q;
 }
 
 }  // namespace
 
 bool residual(const BaProblem& p, const BaObservation& o, Eigen::Vector2d& r) {
-  const RigidPose& dev = p.instants[static_cast<std::size_t>(o.instant)];
-  const RigidPose& cam = p.cameras[static_cast<std::size_t>(o.camera)];
-  const Eigen::Vector3d pc =
-      cam.rotation.transpose() * (dev.rotation * o.model_m + dev.translation - cam.translation);
-  if (!(pc.z() > 1e-6)) return false;
-  r = (pc.head<2>() / pc.z() - o.normalised) / o.sigma;
-  return true;
+  return camera::reprojection_residual(p.instants[static_cast<std::size_t>(o.instant)],
+                                       p.cameras[static_cast<std::size_t>(o.camera)], o.model_m,
+                                       o.normalised, o.sigma, r);
 }
 
 BaReport bundle_adjust(BaProblem& p, int max_iterations) {

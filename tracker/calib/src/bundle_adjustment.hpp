@@ -4,6 +4,7 @@
 // device poses of the instants and the cameras' poses (camera 0 fixed) are the unknowns; their
 // rotations are updated on the left, R <- exp([dw]x) R. The normal equations are solved by
 // eliminating the instants' 6x6 blocks (a Schur complement on the cameras' 6(K-1) unknowns).
+// The residual and its Jacobians are vg/camera/reprojection.hpp's.
 #include <vector>
 
 #include <Eigen/Core>

@@ -20,13 +20,12 @@
 
 #include <Eigen/Core>
 
+#include "vg/camera/reprojection.hpp"
+
 namespace vg::calib {
 
-// A rigid transform p_a = R p_b + t.
-struct RigidPose {
-  Eigen::Matrix3d rotation{Eigen::Matrix3d::Identity()};
-  Eigen::Vector3d translation{Eigen::Vector3d::Zero()};
-};
+// A rigid transform p_a = R p_b + t (the reprojection's, shared with tracker/fusion).
+using RigidPose = camera::RigidPose;
 
 struct ObservedPoint {
   Eigen::Vector3d model_m;     // in the device frame
