@@ -69,6 +69,7 @@ set(VG_MODULES
   tracker/pose6
   tracker/filter
   tracker/calib
+  tracker/fusion
   tracker/capture
   tracker/io
   tracker/device
