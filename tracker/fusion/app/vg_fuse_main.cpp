@@ -195,22 +195,27 @@ int main(int argc, char** argv) {
     for (const auto& r : o.replay) paths.add_input("--replay", r);
     if (!o.record.empty()) paths.add_output_file("--record", o.record);
     paths.check();
-    if (!o.record.empty()) record.emplace(o.record);
   } catch (const std::exception& e) {
     std::cerr << "vg-fuse: " << e.what() << '\n';
+    return kOutput;
+  }
+  std::vector<vg::record::Observation6Sample> samples;  // --replay's, read before any output
+  try {
+    samples = replayed(o.replay);
+  } catch (const std::exception& e) {
+    std::cerr << "vg-fuse: --replay: " << e.what() << '\n';
+    return kInput;
+  }
+  try {
+    if (!o.record.empty()) record.emplace(o.record);
+  } catch (const std::exception& e) {
+    std::cerr << "vg-fuse: --record: " << e.what() << '\n';
     return kOutput;
   }
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
 
   if (!o.replay.empty()) {
-    std::vector<vg::record::Observation6Sample> samples;
-    try {
-      samples = replayed(o.replay);
-    } catch (const std::exception& e) {
-      std::cerr << "vg-fuse: --replay: " << e.what() << '\n';
-      return kInput;
-    }
     vg::fusion::app::FuseNode node(
         rig_cameras(rig), o.node, [&](const vg::record::Sample& s) { record->write(s); },
         std::cerr);
