@@ -290,4 +290,40 @@ TEST_F(VgSynthCli, RigWritesOneSourceFolderPerCameraAndItsTruth) {
   EXPECT_EQ(r.exit_code, 2);
 }
 
+// --rig-hide: the device out of one camera's view in a span of frames (no LED drawn there, the
+// other camera unaffected); bad spans refused naming the value (exit 2).
+TEST_F(VgSynthCli, RigHideTakesTheDeviceOutOfOneCamerasViewForASpan) {
+  const fs::path out = dir_ / "hidden";
+  RunResult r =
+      run("--scene mouse6d-lissajous --rig 2 --frames 4 --rig-hide cam1:1-2 -q "
+          "--truth-only --out " +
+              out.string(),
+          dir_);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::vector<std::string> cam0, cam1;
+  for (const auto& [cam, lines] : {std::pair{"cam0", &cam0}, std::pair{"cam1", &cam1}}) {
+    std::ifstream in(out / cam / "truth.jsonl");
+    for (std::string line; std::getline(in, line);) lines->push_back(line);
+  }
+  ASSERT_EQ(cam0.size(), 4u);
+  ASSERT_EQ(cam1.size(), 4u);
+  for (int f = 0; f < 4; ++f) {
+    const bool hidden = f == 1 || f == 2;
+    // A hidden device is behind the camera: no LED in front of it.
+    const std::string in_front = "\"in_front\":true";
+    EXPECT_NE(cam0[static_cast<std::size_t>(f)].find(in_front), std::string::npos) << f;
+    EXPECT_EQ(cam1[static_cast<std::size_t>(f)].find(in_front) == std::string::npos, hidden) << f;
+  }
+  for (const char* bad : {"cam5:1-2", "cam1:5-2", "cam1:x-2", "cam1", "cam1:-3-4"}) {
+    r = run("--scene mouse6d-lissajous --rig 2 --frames 4 --truth-only --rig-hide " +
+                std::string(bad) + " --out " + (dir_ / "bad").string(),
+            dir_);
+    EXPECT_EQ(r.exit_code, 2) << bad;
+    EXPECT_NE(r.err.find("--rig-hide '" + std::string(bad) + "'"), std::string::npos) << r.err;
+  }
+  r = run("--scene mouse6d-lissajous --rig-hide cam1:1-2 --out " + (dir_ / "none").string(), dir_);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--rig-hide needs --rig N"), std::string::npos) << r.err;
+}
+
 }  // namespace

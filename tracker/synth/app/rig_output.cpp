@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
@@ -64,6 +65,53 @@ bool write_world_truth(const Scene& world, std::int64_t frames, const std::files
   return static_cast<bool>(out);
 }
 
+// A hidden span of one camera: camera `camera` does not see the device in frames first..last.
+struct Hidden {
+  std::size_t camera{0};
+  std::int64_t first{0}, last{0};
+};
+
+// Parses "camK:FIRST-LAST"; throws std::invalid_argument naming the value.
+Hidden parse_hidden(const std::string& v, const std::vector<RigCamera>& rig) {
+  const auto colon = v.find(':');
+  const auto dash = v.find('-', colon == std::string::npos ? 0 : colon);
+  const auto bad = [&](const std::string& why) {
+    return std::invalid_argument("--rig-hide '" + v + "': " + why);
+  };
+  if (colon == std::string::npos || dash == std::string::npos)
+    throw bad("expected CAMERA:FIRST-LAST, e.g. cam1:100-180");
+  Hidden h;
+  const std::string id = v.substr(0, colon);
+  h.camera = rig.size();
+  for (std::size_t i = 0; i < rig.size(); ++i)
+    if (rig[i].id == id) h.camera = i;
+  if (h.camera == rig.size()) throw bad("no camera '" + id + "' in the rig");
+  try {
+    std::size_t used = 0;
+    const std::string a = v.substr(colon + 1, dash - colon - 1), b = v.substr(dash + 1);
+    h.first = std::stoll(a, &used);
+    if (used != a.size()) throw std::invalid_argument(a);
+    h.last = std::stoll(b, &used);
+    if (used != b.size()) throw std::invalid_argument(b);
+  } catch (const std::exception&) {
+    throw bad("FIRST and LAST must be frame numbers");
+  }
+  if (h.first < 0 || h.last < h.first) throw bad("needs 0 <= FIRST <= LAST");
+  return h;
+}
+
+// The device out of camera `scene`'s view in [first, last + 1) frames: moved 1 m behind the
+// camera, where nothing is drawn (the camera's truth.jsonl says so: that pose, no LED).
+void hide(Scene& scene, const Hidden& h) {
+  const Motion seen = scene.motion;
+  const double first = static_cast<double>(h.first), end = static_cast<double>(h.last + 1);
+  scene.motion = Motion(seen.name(), seen.frame_count(), [seen, first, end](double t) {
+    MotionSample s = seen.at(t);
+    if (t >= first && t < end) s.pose.t = Eigen::Vector3d(0, 0, -1);
+    return s;
+  });
+}
+
 }  // namespace
 
 int write_rig(const Scene& world, const RigRun& run) {
@@ -78,6 +126,10 @@ int write_rig(const Scene& world, const RigRun& run) {
     rig = make_rig(run.spec, working_centre(world));
     for (std::size_t i = 0; i < rig.size(); ++i)
       scenes.push_back(camera_scene(world, rig[i], static_cast<int>(i)));
+    for (const auto& v : run.hide) {
+      const Hidden h = parse_hidden(v, rig);
+      hide(scenes[h.camera], h);
+    }
     for (const auto& s : scenes) (void)SyntheticCamera(s);  // validates
   } catch (const std::exception& e) {
     std::cerr << "vg-synth: --rig: " << e.what() << "\n";

@@ -5,6 +5,7 @@
 // file: docs/camera.md) and OUT/world-truth.jsonl (the device's pose in the world per frame).
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "vg/synth/rig.hpp"
 
@@ -16,6 +17,8 @@ struct RigRun {
   std::string device_file;  // never replaced
   std::int64_t frames{0};
   bool truth_only{false}, quiet{false}, overwrite{false};
+  // --rig-hide camK:FIRST-LAST (frames, inclusive): camera K does not see the device then.
+  std::vector<std::string> hide;
 };
 
 // Exit status as vg-synth's: 0 written, 2 bad rig or an earlier run in the way, 5 not writable.

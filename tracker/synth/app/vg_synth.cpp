@@ -201,7 +201,7 @@ void add_effect_options(CLI::App& app, SynthOptions& o) {
   add_optic_options(*fx, o);
 }
 
-void add_rig_options(CLI::App& app, vg::synth::RigSpec& rig) {
+void add_rig_options(CLI::App& app, vg::synth::RigSpec& rig, std::vector<std::string>& hide) {
   auto* r = app.add_option_group("Several cameras");
   r->add_option("--rig", rig.cameras, "Cameras around the device's path, 2..4 (0: one camera)")
       ->check(CLI::Range(0, 4));
@@ -212,6 +212,9 @@ void add_rig_options(CLI::App& app, vg::synth::RigSpec& rig) {
   r->add_option("--rig-elevation", rig.elevation_deg,
                 "Cameras alternately this far above and below the centre, deg")
       ->capture_default_str();
+  r->add_option("--rig-hide", hide,
+                "CAMERA:FIRST-LAST: that camera does not see the device in those frames "
+                "(repeatable)");
 }
 
 void add_screen_options(CLI::App& app, SynthOptions& o) {
@@ -260,7 +263,8 @@ int main(int argc, char** argv) {
   add_screen_options(app, o);
   vg::synth::RigSpec rig;
   rig.cameras = 0;
-  add_rig_options(app, rig);
+  std::vector<std::string> hide;
+  add_rig_options(app, rig, hide);
   app.add_flag("--truth-only", truth_only, "Write truth.jsonl and camera.yaml, no images");
   app.add_flag("-q,--quiet", quiet, "No progress on stderr");
   app.add_flag("--overwrite", overwrite, "Replace an earlier run's files in --out");
@@ -285,10 +289,14 @@ int main(int argc, char** argv) {
     std::cerr << "vg-synth: --rig must be 2 to 4 cameras (0: one camera, no rig), got 1\n";
     return 2;
   }
+  if (!hide.empty() && rig.cameras == 0) {
+    std::cerr << "vg-synth: --rig-hide needs --rig N\n";
+    return 2;
+  }
   if (rig.cameras > 0) {
     if (o.size) rig.image_size = scene.camera.image_size();
     return vg::synth::app::write_rig(
-        scene, {rig, out_dir, o.device_file, frames, truth_only, quiet, overwrite});
+        scene, {rig, out_dir, o.device_file, frames, truth_only, quiet, overwrite, hide});
   }
 
   std::unique_ptr<vg::synth::SyntheticCamera> camera;
