@@ -11,6 +11,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <numbers>
 
@@ -64,51 +65,22 @@ void write_frame_stamps(const std::filesystem::path& cam) {
     out << j["frame"].get<std::int64_t>() << ',' << j["stamp_ns"].get<std::int64_t>() << '\n';
 }
 
-class FusionAccuracyE2E : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    dir_ = new std::filesystem::path(std::filesystem::temp_directory_path() /
-                                     ("vg-fusion-e2e-" + std::to_string(::getpid())));
-    std::filesystem::create_directories(*dir_);
-    const auto made = run_command(std::string(VG_SYNTH_EXE) +
-                                      " --scene mouse6d-lissajous --rig 2 --rig-spread 60 "
-                                      "--rig-distance 0.7 --frames 300 -q --out " +
-                                      quote((*dir_ / "rig").string()),
-                                  *dir_);
-    ASSERT_EQ(made.code, 0) << made.err;
-    for (int k = 0; k < 2; ++k) {
-      const std::string id = "cam" + std::to_string(k);
-      const auto src = *dir_ / "rig" / id;
-      write_frame_stamps(src);
-      const auto r = run_command(
-          std::string(VG_TRACKER_EXE) + " --mode mouse6d --source " +
-              quote((src / "%05d.png").string()) + " --camera " +
-              quote((src / "camera.yaml").string()) + " --publish-observations --camera-id " + id +
-              " --no-dds --quiet --record " + quote((*dir_ / (id + ".jsonl")).string()),
-          *dir_);
-      ASSERT_EQ(r.code, 0) << r.err;
-    }
-  }
-  static void TearDownTestSuite() {
-    std::filesystem::remove_all(*dir_);
-    delete dir_;
-  }
-  static std::filesystem::path* dir_;
-};
-std::filesystem::path* FusionAccuracyE2E::dir_ = nullptr;
-
-TEST_F(FusionAccuracyE2E, TwoCamerasCutTheLineOfSightErrorToUnderAThird) {
-  const auto fused_path = *dir_ / "fused.jsonl";
-  const auto r = run_command(
-      std::string(VG_FUSE_EXE) + " --rig " + quote((*dir_ / "rig" / "rig.yaml").string()) +
-          " --replay " + quote((*dir_ / "cam0.jsonl").string()) + " " +
-          quote((*dir_ / "cam1.jsonl").string()) + " --record " + quote(fused_path.string()),
-      *dir_);
+// Fuses the records with `options`, compares with the truth, prints the figures and asserts
+// the goal of docs/fusion.md.
+void compare(const std::filesystem::path& dir, const std::string& options) {
+  const auto fused_path =
+      dir / ("fused" + std::to_string(std::hash<std::string>{}(options)) + ".jsonl");
+  const auto r = run_command(std::string(VG_FUSE_EXE) + " --rig " +
+                                 quote((dir / "rig" / "rig.yaml").string()) + " --replay " +
+                                 quote((dir / "cam0.jsonl").string()) + " " +
+                                 quote((dir / "cam1.jsonl").string()) + " --record " +
+                                 quote(fused_path.string()) + options,
+                             dir);
   ASSERT_EQ(r.code, 0) << r.err;
   std::printf("%s", r.err.c_str());
-  const camera::RigFile rig = camera::read_rig_file((*dir_ / "rig" / "rig.yaml").string());
+  const camera::RigFile rig = camera::read_rig_file((dir / "rig" / "rig.yaml").string());
   std::map<std::int64_t, Pose> truth;
-  for (const auto& j : read_jsonl(*dir_ / "rig" / "world-truth.jsonl"))
+  for (const auto& j : read_jsonl(dir / "rig" / "world-truth.jsonl"))
     truth[j["stamp_ns"].get<std::int64_t>()] =
         pose_of(j["pose"]["position_m"], j["pose"]["quaternion_wxyz"]);
   // Per stamp: the single cameras' poses in the world (their observations through the rig),
@@ -118,7 +90,7 @@ TEST_F(FusionAccuracyE2E, TwoCamerasCutTheLineOfSightErrorToUnderAThird) {
     const std::string id = "cam" + std::to_string(k);
     const camera::RigCameraPose& c = *rig.find(id);
     const Eigen::Quaterniond qc(c.rotation);
-    for (const auto& j : read_jsonl(*dir_ / (id + ".jsonl")))
+    for (const auto& j : read_jsonl(dir / (id + ".jsonl")))
       if (j["topic"] == "observation6" && j["state"] == "tracking") {
         const Pose p = pose_of(j["position_m"], j["quaternion_wxyz"]);
         single[j["stamp_ns"].get<std::int64_t>()][id] = {qc * p.q, c.rotation * p.t + c.position_m};
@@ -164,14 +136,15 @@ TEST_F(FusionAccuracyE2E, TwoCamerasCutTheLineOfSightErrorToUnderAThird) {
   }
   const int better = worst_single_los[0] <= worst_single_los[1] ? 0 : 1;
   std::printf(
-      "%d frames; worst error along the line of sight: cam0 alone %.4f mm, cam1 alone %.4f mm; "
+      "vg-fuse%s: %d frames; worst error along the line of sight: cam0 alone %.4f mm, cam1 alone "
+      "%.4f mm; "
       "fused along cam0's %.4f mm, along cam1's %.4f mm (better single / fused worst: %.1fx); "
       "fused 3-D worst %.4f mm\n"
       "worst angle: cam0 alone %.4f deg, cam1 alone %.4f deg, fused %.4f deg\n"
       "fused with the other camera a frame old (predicted): along cam0's %.4f mm, cam1's %.4f "
       "mm, angle %.4f deg\n",
-      compared, 1e3 * worst_single_los[0], 1e3 * worst_single_los[1], 1e3 * worst_fused_los[0],
-      1e3 * worst_fused_los[1],
+      options.c_str(), compared, 1e3 * worst_single_los[0], 1e3 * worst_single_los[1],
+      1e3 * worst_fused_los[0], 1e3 * worst_fused_los[1],
       worst_single_los[better] / std::max(worst_fused_los[0], worst_fused_los[1]), worst_fused_mm,
       worst_single_deg[0], worst_single_deg[1], worst_fused_deg, 1e3 * worst_first_los[0],
       1e3 * worst_first_los[1], worst_first_deg);
@@ -180,6 +153,47 @@ TEST_F(FusionAccuracyE2E, TwoCamerasCutTheLineOfSightErrorToUnderAThird) {
   // better single camera's worst along its own; angles no worse than the best single camera.
   for (int k = 0; k < 2; ++k) EXPECT_LT(worst_fused_los[k], worst_single_los[better] / 3) << k;
   EXPECT_LE(worst_fused_deg, std::min(worst_single_deg[0], worst_single_deg[1]));
+}
+
+class FusionAccuracyE2E : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new std::filesystem::path(std::filesystem::temp_directory_path() /
+                                     ("vg-fusion-e2e-" + std::to_string(::getpid())));
+    std::filesystem::create_directories(*dir_);
+    const auto made = run_command(std::string(VG_SYNTH_EXE) +
+                                      " --scene mouse6d-lissajous --rig 2 --rig-spread 60 "
+                                      "--rig-distance 0.7 --frames 300 -q --out " +
+                                      quote((*dir_ / "rig").string()),
+                                  *dir_);
+    ASSERT_EQ(made.code, 0) << made.err;
+    for (int k = 0; k < 2; ++k) {
+      const std::string id = "cam" + std::to_string(k);
+      const auto src = *dir_ / "rig" / id;
+      write_frame_stamps(src);
+      const auto r = run_command(
+          std::string(VG_TRACKER_EXE) + " --mode mouse6d --source " +
+              quote((src / "%05d.png").string()) + " --camera " +
+              quote((src / "camera.yaml").string()) + " --publish-observations --camera-id " + id +
+              " --no-dds --quiet --record " + quote((*dir_ / (id + ".jsonl")).string()),
+          *dir_);
+      ASSERT_EQ(r.code, 0) << r.err;
+    }
+  }
+  static void TearDownTestSuite() {
+    std::filesystem::remove_all(*dir_);
+    delete dir_;
+  }
+  static std::filesystem::path* dir_;
+};
+std::filesystem::path* FusionAccuracyE2E::dir_ = nullptr;
+
+TEST_F(FusionAccuracyE2E, TwoCamerasCutTheLineOfSightErrorToUnderAThird) { compare(*dir_, ""); }
+
+// The same without fading the hand-overs' differences: the solve alone (the fade's cost near
+// the hand-overs is the difference, docs/fusion.md).
+TEST_F(FusionAccuracyE2E, WithoutTheHandOverFadeTheGoalHoldsToo) {
+  compare(*dir_, " --handover-ms 0");
 }
 
 }  // namespace

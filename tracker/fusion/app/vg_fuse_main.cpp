@@ -43,6 +43,7 @@ struct Options {
   int domain{-1};
   double duration{0};
   double window_ms{40}, future_ms{5}, max_age_ms{200}, silent_ms{250}, status_interval{1};
+  double handover_ms{100};
   bool overwrite{false};
 };
 
@@ -75,6 +76,9 @@ writable, 5 DDS error.)");
   app.add_option("--window-ms", o.window_ms,
                  "another camera's observation is used when at most this much older (40)")
       ->check(CLI::Range(0.0, 1000.0));
+  app.add_option("--handover-ms", o.handover_ms,
+                 "fade a hand-over's position difference over this long (100; 0: none)")
+      ->check(CLI::Range(0.0, 10000.0));
   app.add_option("--future-ms", o.future_ms, "refuse stamps this far ahead of the clock (5)")
       ->check(CLI::Range(0.0, 60000.0));
   app.add_option("--max-age-ms", o.max_age_ms, "refuse stamps this far behind the clock (200)")
@@ -176,6 +180,7 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? kOk : kUsage;
   }
   o.node.fuser.match_window_ns = ns(o.window_ms);
+  o.node.fuser.handover_ns = ns(o.handover_ms);
   o.node.future_ns = ns(o.future_ms);
   o.node.max_age_ns = ns(o.max_age_ms);
   o.node.silent_ns = ns(o.silent_ms);
