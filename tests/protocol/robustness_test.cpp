@@ -44,6 +44,7 @@ TEST(Robustness, Mouse6dTracksEveryEffectAtItsRealisticStrength) {
   expect_tracks(RobustDevice::Mouse6d, {{"clean", {0.3, 0.05}},
                                         {"motion blur", {0.4, 0.05}},
                                         {"rolling shutter", {6.0, 2.0}},
+                                        {"analog gain, adaptive threshold", {0.4, 0.08}},
                                         {"defocus", {0.4, 0.05}},
                                         {"vignetting", {0.4, 0.08}},
                                         {"mains flicker", {0.4, 0.05}},
@@ -57,6 +58,7 @@ TEST(Robustness, Mouse4dTracksEveryEffectAtItsRealisticStrength) {
   expect_tracks(RobustDevice::Mouse4d, {{"clean", {1.5, 0.4}},
                                         {"motion blur", {3.5, 0.7}},
                                         {"rolling shutter", {9.0, 5.0}},
+                                        {"analog gain, adaptive threshold", {4.5, 0.7}},
                                         {"defocus", {6.5, 0.7}},
                                         {"vignetting", {2.5, 0.5}},
                                         {"mains flicker", {2.5, 0.5}},
@@ -66,7 +68,8 @@ TEST(Robustness, Mouse4dTracksEveryEffectAtItsRealisticStrength) {
 }
 
 // The documented limits: with the fixed threshold of 25 DN a gain of 4 lifts the dark
-// background's noise above it (thousands of noise blobs, the cap's 64 all noise), and the 4-DOF
+// background's noise above it (thousands of noise blobs, the cap's 64 all noise; the adaptive
+// threshold, above, tracks it), and the 4-DOF
 // mouse refuses a frame whose spots exceed the cap (300 hot pixels, half of them pairs). Gain 2
 // and 60 hot pixels are tracked.
 TEST(Robustness, TheTablesLimitsHold) {

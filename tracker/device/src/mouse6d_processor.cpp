@@ -8,6 +8,7 @@
 
 #include <Eigen/Geometry>
 
+#include "vg/detect/preprocess.hpp"
 #include "vg/detect/windowed_centroid.hpp"
 #include "vg/device/device_error.hpp"
 #include "vg/device/led_detect_params.hpp"
@@ -76,6 +77,12 @@ int Mouse6dProcessor::refine_centre(const cv::Mat& image, detect::Target& b, int
 }
 
 std::vector<detect::Target> Mouse6dProcessor::find_blobs(const cv::Mat& image, Mouse6dResult& out) {
+  if (config_.adaptive_threshold && !image.empty() && image.type() == CV_8UC1) {
+    detect::DetectParams p = config_.detect;
+    p.threshold =
+        std::max(p.threshold, detect::background_sigma_threshold(image, config_.adaptive_k));
+    detector_.set_params(p);
+  }
   const detect::Detections found = detector_.detect(image);
   out.blobs_found = found.found;
   out.blobs_dropped = found.found - found.targets.size();

@@ -51,6 +51,15 @@ std::vector<EffectLevel> robustness_levels(RobustDevice device) {
              [](synth::Scene& s, double v) { s.rolling_shutter_readout = v; });
   add_effect(out, "analog gain", {2, 4, 8}, "--analog-gain %",
              [](synth::Scene& s, double v) { s.sensor.analog_gain = v; });
+  // The same gains with the threshold following the background (the remedy of the fixed
+  // threshold's limit, docs/protocol.md).
+  const std::size_t gain = out.size() - 3;
+  for (std::size_t i = gain; i < gain + 3; ++i) {
+    EffectLevel l = out[i];
+    l.effect = "analog gain, adaptive threshold";
+    l.adaptive_threshold = true;
+    out.push_back(l);
+  }
   add_effect(out, "defocus", {1, 2.5, 5}, "--defocus %",
              [](synth::Scene& s, double v) { s.defocus_radius_px = v; });
   add_effect(out, "vignetting", {0.7, 0.5, 0.3}, "--vignetting %",
@@ -166,10 +175,12 @@ RobustnessRow score(const synth::Scene& scene, int frames, Process process) {
   return row;
 }
 
-RobustnessRow score6(const synth::Scene& scene, int frames, std::uint64_t seed) {
+RobustnessRow score6(const synth::Scene& scene, int frames, std::uint64_t seed, bool adaptive) {
   Mouse6dSetup setup;
   setup.seed = seed;
-  device::Mouse6dProcessor proc(mouse6d_camera(setup), mouse6d_processing(setup));
+  device::Mouse6dProcessing processing = mouse6d_processing(setup);
+  processing.adaptive_threshold = adaptive;
+  device::Mouse6dProcessor proc(mouse6d_camera(setup), processing);
   return score(scene, frames, [&proc](const Frame& f) {
     const device::Mouse6dResult r = proc.process(f);
     FrameOutcome o;
@@ -183,9 +194,10 @@ RobustnessRow score6(const synth::Scene& scene, int frames, std::uint64_t seed) 
   });
 }
 
-RobustnessRow score4(const synth::Scene& scene, int frames, std::uint64_t seed) {
+RobustnessRow score4(const synth::Scene& scene, int frames, std::uint64_t seed, bool adaptive) {
   Mouse4dSetup setup;
   setup.seed = seed;
+  setup.processing.adaptive_threshold = adaptive;
   device::Mouse4dProcessor proc(make_model(setup), setup.processing);
   return score(scene, frames, [&proc](const Frame& f) {
     const device::Mouse4dResult r = proc.process(f);
@@ -203,8 +215,9 @@ RobustnessRow measure_robustness(RobustDevice device, const EffectLevel& level, 
                                  std::uint64_t seed) {
   synth::Scene scene = robustness_scene(device, seed);
   level.apply(scene);
-  RobustnessRow row =
-      device == RobustDevice::Mouse6d ? score6(scene, frames, seed) : score4(scene, frames, seed);
+  RobustnessRow row = device == RobustDevice::Mouse6d
+                          ? score6(scene, frames, seed, level.adaptive_threshold)
+                          : score4(scene, frames, seed, level.adaptive_threshold);
   row.device = to_string(device);
   row.effect = level.effect;
   row.strength = level.strength;

@@ -55,6 +55,11 @@ struct Mouse6dProcessing {
   // Fragments of a spot (its halo broken up at the threshold, a hot pixel in it) are dropped
   // from the whole-frame search before identification (detect::remove_fragments).
   detect::FragmentRules fragments{};
+  // Per-frame threshold of the whole-frame search: histogram median + k robust sigmas, never
+  // below detect.threshold (a camera's high gain or long exposure lifts the background and
+  // its noise over a fixed threshold), as Mouse4dProcessing's. Off: the fixed threshold.
+  bool adaptive_threshold{false};
+  double adaptive_k{8.0};
   CentreRefinement centre{CentreRefinement::Windowed};
   // The windowed centroid: Newton's steps, stopped once the error they leave is bounded below
   // 2e-4 px (detect::WindowedCentroidParams::newton_stop_px): one step from the detector's

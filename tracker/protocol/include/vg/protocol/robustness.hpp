@@ -23,6 +23,9 @@ struct EffectLevel {
   std::string strength;  // "none", "mild", "realistic" or "severe"
   std::string flags;     // the vg-synth flags of the same setting
   std::function<void(synth::Scene&)> apply;
+  // The tracker with its adaptive threshold (Mouse4dProcessing / Mouse6dProcessing::
+  // adaptive_threshold) instead of the fixed one.
+  bool adaptive_threshold{false};
 };
 
 // "clean" first, then every effect at its three strengths, for the device's scene.
