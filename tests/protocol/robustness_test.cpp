@@ -44,6 +44,7 @@ TEST(Robustness, Mouse6dTracksEveryEffectAtItsRealisticStrength) {
   expect_tracks(RobustDevice::Mouse6d, {{"clean", {0.3, 0.05}},
                                         {"motion blur", {0.4, 0.05}},
                                         {"rolling shutter", {6.0, 2.0}},
+                                        {"analog gain", {0.4, 0.08}},
                                         {"analog gain, adaptive threshold", {0.4, 0.08}},
                                         {"defocus", {0.4, 0.05}},
                                         {"vignetting", {0.4, 0.08}},
@@ -58,6 +59,7 @@ TEST(Robustness, Mouse4dTracksEveryEffectAtItsRealisticStrength) {
   expect_tracks(RobustDevice::Mouse4d, {{"clean", {1.5, 0.4}},
                                         {"motion blur", {3.5, 0.7}},
                                         {"rolling shutter", {9.0, 5.0}},
+                                        {"analog gain", {4.5, 0.7}},
                                         {"analog gain, adaptive threshold", {4.5, 0.7}},
                                         {"defocus", {6.5, 0.7}},
                                         {"vignetting", {2.5, 0.5}},
@@ -67,22 +69,21 @@ TEST(Robustness, Mouse4dTracksEveryEffectAtItsRealisticStrength) {
                                         {"desk reflection", {1.5, 0.4}}});
 }
 
-// The documented limits: with the fixed threshold of 25 DN a gain of 4 lifts the dark
-// background's noise above it (thousands of noise blobs, the cap's 64 all noise; the adaptive
-// threshold, above, tracks it), and the 4-DOF
-// mouse refuses a frame whose spots exceed the cap (300 hot pixels, half of them pairs). Gain 2
-// and 60 hot pixels are tracked.
+// The documented limits: at a gain of 8 the dark background itself (48 DN) is above the fixed
+// threshold of 25 DN (the frame one area over max_area): lost with the fixed threshold, tracked
+// with the adaptive one; and the 4-DOF mouse refuses a frame whose spots exceed the cap (300
+// hot pixels, half of them pairs), while 60 hot pixels are tracked.
 TEST(Robustness, TheTablesLimitsHold) {
   for (const RobustDevice d : {RobustDevice::Mouse6d, RobustDevice::Mouse4d}) {
     const auto levels = robustness_levels(d);
     SCOPED_TRACE(to_string(d));
-    EXPECT_GE(
-        measure_robustness(d, level(levels, "analog gain", "mild"), kFrames, 1).tracked_fraction(),
-        0.95);
-    const RobustnessRow gain4 =
-        measure_robustness(d, level(levels, "analog gain", "realistic"), kFrames, 1);
-    EXPECT_LT(gain4.tracked_fraction(), 0.1);
-    EXPECT_GT(gain4.false_blobs_per_frame, 50.0);
+    EXPECT_LT(measure_robustness(d, level(levels, "analog gain", "severe"), kFrames, 1)
+                  .tracked_fraction(),
+              0.1);
+    const RobustnessRow adaptive = measure_robustness(
+        d, level(levels, "analog gain, adaptive threshold", "severe"), kFrames, 1);
+    EXPECT_GE(adaptive.tracked_fraction(), 0.95);
+    EXPECT_EQ(adaptive.wrong, 0);
   }
   const auto levels4 = robustness_levels(RobustDevice::Mouse4d);
   EXPECT_GE(

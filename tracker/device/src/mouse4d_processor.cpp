@@ -15,6 +15,7 @@
 #include "vg/filter/pose_filter_factory.hpp"
 #include "vg/pose4/pinhole_model.hpp"
 #include "vg/pose4/thesis_model.hpp"
+#include "whole_frame_search.hpp"
 
 #include "roi_window.hpp"
 
@@ -78,13 +79,8 @@ void Mouse4dProcessor::add_spot(const cv::Mat& image, const detect::Target& t) {
 
 bool Mouse4dProcessor::detect_full(const cv::Mat& image) {
   ++full_searches_;
-  if (config_.adaptive_threshold && !image.empty() && image.type() == CV_8UC1) {
-    detect::DetectParams p = config_.detect;
-    p.threshold =
-        std::max(p.threshold, detect::background_sigma_threshold(image, config_.adaptive_k));
-    detector_.set_params(p);
-  }
-  const detect::Detections d = detector_.detect(image);
+  const detect::Detections d = detail::search_whole_frame(
+      detector_, config_.detect, image, config_.adaptive_threshold, config_.adaptive_k);
   spots_.clear();
   capped_ = d.capped;
   found_ = d.found;

@@ -8,13 +8,13 @@
 
 #include <Eigen/Geometry>
 
-#include "vg/detect/preprocess.hpp"
 #include "vg/detect/windowed_centroid.hpp"
 #include "vg/device/device_error.hpp"
 #include "vg/device/led_detect_params.hpp"
 #include "vg/filter/pose_filter_factory.hpp"
 #include "vg/identify/quad_homography.hpp"
 #include "vg/pose6/rotation.hpp"
+#include "whole_frame_search.hpp"
 
 #include "roi_window.hpp"
 
@@ -77,13 +77,8 @@ int Mouse6dProcessor::refine_centre(const cv::Mat& image, detect::Target& b, int
 }
 
 std::vector<detect::Target> Mouse6dProcessor::find_blobs(const cv::Mat& image, Mouse6dResult& out) {
-  if (config_.adaptive_threshold && !image.empty() && image.type() == CV_8UC1) {
-    detect::DetectParams p = config_.detect;
-    p.threshold =
-        std::max(p.threshold, detect::background_sigma_threshold(image, config_.adaptive_k));
-    detector_.set_params(p);
-  }
-  const detect::Detections found = detector_.detect(image);
+  const detect::Detections found = detail::search_whole_frame(
+      detector_, config_.detect, image, config_.adaptive_threshold, config_.adaptive_k);
   out.blobs_found = found.found;
   out.blobs_dropped = found.found - found.targets.size();
   std::vector<detect::Target> blobs(found.targets.begin(), found.targets.end());

@@ -71,22 +71,26 @@ TEST(Mouse6dProcessor, MoreBlobsThanTheCapStillFindTheDevice) {
 }
 
 // A camera's gain of 4 lifts the dark background (6 DN) and its noise to 24 +- 9 DN: over the
-// fixed threshold of 25 DN noise fills the frame with blobs and the pattern is lost; the
-// adaptive threshold (median + 8 robust sigmas) follows the background and finds it.
-TEST(Mouse6dProcessor, AdaptiveThresholdTracksUnderHighGain) {
+// fixed threshold of 25 DN noise fills the frame with 2,700 blobs, the cap's 64 largest hold
+// the LEDs and noise as large, and a labelling among them gave a pose 144 mm off. A frame over
+// the cap whose background crosses the threshold is searched again with the threshold raised
+// to median + 8 robust sigmas: the pose is right, nothing is capped. The adaptive threshold
+// (every frame) gives the same.
+TEST(Mouse6dProcessor, ANoisyBackgroundOverTheCapIsSearchedAgainAboveItsNoise) {
   synth::Scene s = static_scene({});
   s.sensor.analog_gain = 4.0;
   const synth::SyntheticCamera cam(s);
-  Mouse6dProcessor fixed(CameraSource::from_model(true_camera(s)), default_mouse6d_processing());
-  const Mouse6dResult lost = fixed.process(frame_of(cam, 0));
-  EXPECT_FALSE(lost.tracking());
-  EXPECT_GT(lost.blobs_found, 1000u);
-  Mouse6dProcessing cfg = default_mouse6d_processing();
-  cfg.adaptive_threshold = true;
-  Mouse6dProcessor adaptive(CameraSource::from_model(true_camera(s)), cfg);
-  const Mouse6dResult r = adaptive.process(frame_of(cam, 0));
-  expect_pose_near_truth(r, cam.truth(0), 0.5, 0.5);
-  EXPECT_EQ(r.blobs_dropped, 0u);
+  for (const bool adaptive : {false, true}) {
+    Mouse6dProcessing cfg = default_mouse6d_processing();
+    cfg.adaptive_threshold = adaptive;
+    Mouse6dProcessor p(CameraSource::from_model(true_camera(s)), cfg);
+    const Mouse6dResult r = p.process(frame_of(cam, 0));
+    expect_pose_near_truth(r, cam.truth(0), 0.5, 0.5);
+    EXPECT_EQ(r.blobs_dropped, 0u);
+    EXPECT_LT(r.blobs_found, 20u);
+  }
+  // The sparkle of MoreBlobsThanTheCapStillFindTheDevice is on a dark, quiet background: the
+  // threshold stays, the cap keeps the largest (that test).
 }
 
 TEST(Mouse6dProcessor, SpotFitCentresGiveTheSamePose) {
