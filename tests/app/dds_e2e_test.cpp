@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "jsonl_lines.hpp"
 #include "run_command.hpp"
 
 namespace vg::app {
@@ -16,14 +17,7 @@ namespace {
 
 using nlohmann::json;
 using testing::quote;
-
-std::vector<json> read_jsonl(const std::filesystem::path& p) {
-  std::vector<json> out;
-  std::ifstream in(p);
-  std::string line;
-  while (std::getline(in, line)) out.push_back(json::parse(line));
-  return out;
-}
+using testing::read_jsonl;
 
 TEST(TrackerDds, SecondProcessReceivesTheRecordedSamples) {
   const char* domain_env = std::getenv("VG_TEST_DOMAIN");

@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "jsonl_lines.hpp"
 #include "run_command.hpp"
 #include "vg/camera/camera_file.hpp"
 #include "vg/identify/pattern.hpp"
@@ -19,14 +20,8 @@ namespace {
 
 using nlohmann::json;
 using testing::quote;
+using testing::read_jsonl;
 using testing::run_command;
-
-std::vector<json> read_jsonl(const std::filesystem::path& p) {
-  std::vector<json> out;
-  std::ifstream in(p);
-  for (std::string line; std::getline(in, line);) out.push_back(json::parse(line));
-  return out;
-}
 
 // x/z, y/z of R m + t for the pose of a JSONL line (quaternion w x y z).
 std::array<double, 2> reproject(const json& pose_line, const std::array<double, 3>& m) {

@@ -20,6 +20,7 @@
 #include <Eigen/Geometry>
 #include <nlohmann/json.hpp>
 
+#include "../app/jsonl_lines.hpp"
 #include "../app/run_command.hpp"
 #include "vg/camera/rig_file.hpp"
 
@@ -28,16 +29,8 @@ namespace {
 
 using nlohmann::json;
 using testing::quote;
+using testing::read_jsonl;
 using testing::run_command;
-
-std::vector<json> read_jsonl(const std::filesystem::path& p) {
-  std::vector<json> out;
-  std::ifstream in(p);
-  std::string line;
-  while (std::getline(in, line))
-    if (!line.empty()) out.push_back(json::parse(line));
-  return out;
-}
 
 struct Pose {
   Eigen::Quaterniond q;

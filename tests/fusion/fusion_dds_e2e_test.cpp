@@ -20,6 +20,7 @@
 #include <Eigen/Geometry>
 #include <nlohmann/json.hpp>
 
+#include "../app/jsonl_lines.hpp"
 #include "../app/run_command.hpp"
 
 namespace vg::app {
@@ -27,15 +28,7 @@ namespace {
 
 using nlohmann::json;
 using testing::quote;
-
-std::vector<json> read_jsonl(const std::filesystem::path& p) {
-  std::vector<json> out;
-  std::ifstream in(p);
-  std::string line;
-  while (std::getline(in, line))
-    if (!line.empty()) out.push_back(json::parse(line));
-  return out;
-}
+using testing::read_jsonl;
 
 std::size_t count(const std::string& text, const std::string& what) {
   std::size_t n = 0;

@@ -16,6 +16,7 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
+#include "../app/jsonl_lines.hpp"
 #include "../app/run_command.hpp"
 
 namespace vg::app {
@@ -23,16 +24,8 @@ namespace {
 
 using nlohmann::json;
 using testing::quote;
+using testing::read_jsonl;
 using testing::run_command;
-
-std::vector<json> read_jsonl(const std::filesystem::path& p) {
-  std::vector<json> out;
-  std::ifstream in(p);
-  std::string line;
-  while (std::getline(in, line))
-    if (!line.empty()) out.push_back(json::parse(line));
-  return out;
-}
 
 Eigen::Vector3d vec(const json& a) {
   return {a[0].get<double>(), a[1].get<double>(), a[2].get<double>()};
