@@ -9,6 +9,8 @@
 #   VG_FUZZ_SECONDS  detector run time (default 20)   VG_FUZZ_PARSER_SECONDS  each parser (8)
 #   VG_FUZZ_BUILD_DIR  (default build-fuzz)   VG_FUZZ_ONLY  run only the target of this name
 #   VG_FUZZ_RUNS  stop each parser after this many executions instead (the long run)
+#   VG_FUZZ_LEAKS=0  no LeakSanitizer (ASan and UBSan stay on): its heap scan after each input
+#   that allocated costs most of the time of the image and video targets (16x and 3x)
 #   VG_FUZZ_TIMEOUT  seconds one input may take (default 10; libFuzzer counts wall-clock time,
 #   so a machine shared with other builds may need more)
 set -eu
@@ -78,8 +80,9 @@ fuzz_parser() {
   limit="-max_total_time=$PARSER_SECONDS"
   [ -z "${VG_FUZZ_RUNS:-}" ] || limit="-runs=$VG_FUZZ_RUNS"
   echo "fuzz-smoke: running $name ($limit)"
-  leaks=1
+  leaks=${VG_FUZZ_LEAKS:-1}
   [ "$extra" != -detect_leaks=0 ] || leaks=0
+  [ "$leaks" = 1 ] || extra=-detect_leaks=0
   ASAN_OPTIONS="detect_leaks=$leaks" TMPDIR="$SCRATCH" "$binary" "$limit" -max_len="$max_len" -timeout="$TIMEOUT" -rss_limit_mb=1024 \
     "$dict_flag" "$extra" -print_final_stats=1 -artifact_prefix="$BUILD_DIR/$name-" \
     "$BUILD_DIR/fuzz-corpus-$name" 2>"$BUILD_DIR/fuzz-$name.log" ||
