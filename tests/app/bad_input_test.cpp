@@ -409,6 +409,28 @@ TEST_F(BadInput, CalibrateRefusesNonFiniteOrTooSmallBoards) {
   EXPECT_FALSE(std::filesystem::exists(dir_ / "cam.yaml"));
 }
 
+// An image OpenCV refuses by throwing (a PNM header of 8 x 21111111 pixels), or cannot decode:
+// exit 3 naming the file and why.
+TEST_F(BadInput, CalibrateNamesAnImageItCannotDecode) {
+  for (const std::string& body :
+       {std::string("P4\n8 21111111\n\x0e\x05\xd5"), std::string("\x89PNG\r\n\x1a\ngarbage")}) {
+    const auto image = dir_ / "shot.pbm";
+    {
+      std::ofstream f(image, std::ios::binary | std::ios::trunc);
+      f << body;
+    }
+    const auto r =
+        testing::run_command(std::string(VG_CALIBRATE_EXE) + " --images " + quote(image.string()) +
+                                 " --cols 9 --rows 6 -o " + quote((dir_ / "cam.yaml").string()),
+                             dir_);
+    EXPECT_EQ(r.code, 3) << r.err;
+    EXPECT_NE(r.err.find("cannot read image " + image.string() + ": cannot decode"),
+              std::string::npos)
+        << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir_ / "cam.yaml"));
+  }
+}
+
 TEST_F(BadInput, RecordThatCannotBeWritten) {
   const auto r = testing::run_command(
       std::string(VG_TRACKER_EXE) +

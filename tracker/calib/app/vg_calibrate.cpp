@@ -26,6 +26,8 @@
 #include "vg/camera/distortion_check.hpp"
 #include "vg/capture/v4l2_camera.hpp"
 #include "vg/cli/output_paths.hpp"
+#include "vg/io/grey.hpp"
+#include "vg/io/source_error.hpp"
 
 namespace {
 
@@ -198,8 +200,12 @@ failed, 5 output not writable.)");
   try {
     if (!calibrated && !images.empty()) {
       for (const auto& file : expand_inputs(images)) {
-        const cv::Mat grey = cv::imread(file, cv::IMREAD_GRAYSCALE);
-        if (grey.empty()) throw std::runtime_error("cannot read image " + file);
+        cv::Mat grey;
+        try {
+          grey = vg::io::read_grey8(file);
+        } catch (const vg::io::SourceError& e) {
+          throw std::runtime_error("cannot read image " + file + ": " + e.what());
+        }
         const bool found = calibrator.add_view(grey, file);
         std::cerr << file << ": " << (found ? "board found" : "no board, skipped") << '\n';
       }

@@ -41,7 +41,13 @@ cv::Mat to_grey8(const cv::Mat& image) {
 }
 
 cv::Mat read_grey8(const std::string& path) {
-  const cv::Mat raw = cv::imread(path, cv::IMREAD_UNCHANGED);
+  cv::Mat raw;
+  try {
+    raw = cv::imread(path, cv::IMREAD_UNCHANGED);
+  } catch (const cv::Exception& e) {
+    // imread checks a header's size outside its own try (a PNM header of 8 x 21111111 pixels).
+    throw SourceError("cannot decode (" + e.err + ")");
+  }
   if (raw.empty()) throw SourceError("cannot decode");
   return to_grey8(raw);
 }

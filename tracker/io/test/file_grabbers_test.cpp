@@ -208,6 +208,29 @@ TEST_F(ImageSequence, ACorruptFrameStopsTheGraphNamingTheFrame) {
     EXPECT_EQ(frames[i].index, static_cast<std::int64_t>(i));
 }
 
+// A PNM header claiming more rows than OpenCV decodes makes cv::imread throw a cv::Exception
+// rather than return an empty image: a corrupt frame like any other, named, and skippable.
+TEST_F(ImageSequence, AnImageHeaderTooLargeForTheDecoderIsACorruptFrame) {
+  for (const int i : {0, 1, 2}) {
+    std::ofstream f(dir.file("0000" + std::to_string(i) + ".pbm"), std::ios::binary);
+    f << (i == 1 ? std::string("P4\n8 21111111\n\x0e\x05\xd5")
+                 : std::string("P5\n4 4\n255\n") + std::string(16, '\x40'));
+  }
+  std::vector<Frame> frames;
+  const std::string pbm = dir.file("%05d.pbm");
+  const auto stopped = drain(std::make_unique<ImageSequenceGrabber>(pbm), frames);
+  EXPECT_EQ(stopped.outcome, GraphOutcome::Failed);
+  EXPECT_NE(stopped.message.find("frame 1"), std::string::npos) << stopped.message;
+  EXPECT_NE(stopped.message.find("00001.pbm"), std::string::npos) << stopped.message;
+  EXPECT_NE(stopped.message.find("cannot decode"), std::string::npos) << stopped.message;
+  frames.clear();
+  const auto skipped =
+      drain(std::make_unique<ImageSequenceGrabber>(pbm, CorruptFrame::Skip), frames);
+  EXPECT_EQ(skipped.outcome, GraphOutcome::Finished) << skipped.message;
+  ASSERT_EQ(frames.size(), 2u);
+  EXPECT_EQ(frames[1].source, dir.file("00002.pbm"));
+}
+
 // A frame of another size mid-sequence kept "tracking" with poses 0.3 m off: it stops the
 // sequence like a corrupt frame (or is skipped and counted with CorruptFrame::Skip).
 TEST_F(ImageSequence, AFrameOfAnotherSizeIsABadFrame) {
