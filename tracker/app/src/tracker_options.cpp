@@ -455,6 +455,7 @@ std::string help_footer() {
 
 SRC = v4l2:/dev/videoN | path/to/video | 'dir/%05d.png' | synthetic:NAME[?KEY=VALUE&...]
   synthetic keys: frames=N fps=F loop=1 seed=S noise=0|1 read_noise=DN ambient=DN blur=K
+                  rig=RIG.yaml camera=ID (one live camera of a rig, docs/synth.md)
 A file or image-sequence source is processed frame by frame and the tracker exits at its end;
 a live source (V4L2, paced synthetic) drops to the newest frame. DDS uses CYCLONEDDS_URI
 (the project ships config/cyclonedds-loopback.xml).

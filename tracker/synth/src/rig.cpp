@@ -2,8 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <numbers>
 #include <stdexcept>
+
+#include "vg/camera/camera_file.hpp"
+#include "vg/camera/rig_file.hpp"
 
 namespace vg::synth {
 
@@ -82,6 +86,46 @@ Scene camera_scene(const Scene& world, const RigCamera& cam, int index) {
                     });
   s.distractors.clear();  // image positions of the world camera's view
   return s;
+}
+
+RigCameraOfFile read_rig_camera(const std::string& rig_path, const std::string& id) {
+  camera::RigFile rig;
+  try {
+    rig = camera::read_rig_file(rig_path);
+  } catch (const std::exception& e) {
+    throw std::invalid_argument(std::string("rig: ") + e.what());
+  }
+  std::string known;
+  for (std::size_t i = 0; i < rig.cameras.size(); ++i) {
+    const camera::RigCameraPose& c = rig.cameras[i];
+    known += (known.empty() ? "" : ", ") + c.id;
+    if (c.id != id) continue;
+    if (c.camera_file.empty())
+      throw std::invalid_argument("rig file " + rig_path + ": camera '" + id +
+                                  "' has no camera_file (its lens)");
+    const std::filesystem::path lens =
+        std::filesystem::path(rig_path).parent_path() / c.camera_file;
+    Pose pose;
+    pose.R = c.rotation;
+    pose.t = c.position_m;
+    try {
+      return {{c.id, pose, camera::read_camera_file(lens.string())}, static_cast<int>(i)};
+    } catch (const std::exception& e) {
+      throw std::invalid_argument("rig file " + rig_path + ": camera '" + id + "': " + e.what());
+    }
+  }
+  throw std::invalid_argument("rig file " + rig_path + ": no camera '" + id + "' (it has " +
+                              known + ")");
+}
+
+double clock_frame_time(const Scene& scene, std::int64_t stamp_ns) {
+  const std::int64_t frames = scene.frame_count();
+  if (frames <= 0) return static_cast<double>(stamp_ns) * 1e-9 * scene.fps;
+  const auto period_ns =
+      static_cast<std::int64_t>(std::llround(static_cast<double>(frames) * 1e9 / scene.fps));
+  std::int64_t phase = stamp_ns % period_ns;
+  if (phase < 0) phase += period_ns;
+  return std::min(static_cast<double>(phase) * 1e-9 * scene.fps, static_cast<double>(frames));
 }
 
 }  // namespace vg::synth

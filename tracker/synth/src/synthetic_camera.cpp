@@ -235,13 +235,17 @@ SyntheticCamera::SyntheticCamera(Scene scene) : scene_(std::move(scene)) {
 }
 
 FrameTruth SyntheticCamera::truth(std::int64_t frame) const {
+  return truth(frame, static_cast<double>(frame));
+}
+
+FrameTruth SyntheticCamera::truth(std::int64_t frame, double time) const {
   FrameTruth t;
   t.frame = frame;
   t.stamp_ns =
       scene_.start_stamp_ns +
       static_cast<std::int64_t>(std::llround(static_cast<double>(frame) * 1e9 / scene_.fps));
   if (scene_.device) {
-    const MotionSample m = scene_.motion.at(static_cast<double>(frame));
+    const MotionSample m = scene_.motion.at(time);
     t.device = scene_.device->name;
     t.pose = m.pose;
     t.trigger = m.trigger;
@@ -263,7 +267,7 @@ FrameTruth SyntheticCamera::truth(std::int64_t frame) const {
   }
   for (const Spot& d : scene_.distractors) t.distractors.push_back({{d.u, d.v}, d.diameter_px});
   if (scene_.device) {
-    const MotionSample m = scene_.motion.at(static_cast<double>(frame));
+    const MotionSample m = scene_.motion.at(time);
     for (const Led& light : scene_.device_lights) {
       const LedImage li = image_led(scene_, *scene_.device, light, m);
       if (li.truth.visible) t.distractors.push_back({li.truth.uv, li.truth.diameter_px});
@@ -330,8 +334,12 @@ void SyntheticCamera::add_device(detail::SignalImage& signal, double t, double w
 }
 
 SyntheticFrame SyntheticCamera::render(std::int64_t frame) const {
+  return render(frame, static_cast<double>(frame));
+}
+
+SyntheticFrame SyntheticCamera::render(std::int64_t frame, double time) const {
   SyntheticFrame out;
-  out.truth = truth(frame);
+  out.truth = truth(frame, time);
   const SensorModel& sensor = scene_.sensor;
   // One signal buffer per thread: rendering allocates nothing per frame after the first.
   thread_local std::unique_ptr<detail::SignalImage> buffer;
@@ -365,9 +373,7 @@ SyntheticFrame SyntheticCamera::render(std::int64_t frame) const {
   if (scene_.device) {
     const int n = scene_.motion_blur_samples;
     for (int s = 0; s < n; ++s) {
-      const double t =
-          n == 1 ? static_cast<double>(frame)
-                 : static_cast<double>(frame) + scene_.exposure_fraction * ((s + 0.5) / n - 0.5);
+      const double t = n == 1 ? time : time + scene_.exposure_fraction * ((s + 0.5) / n - 0.5);
       add_device(signal, t, scale / n);
     }
   }

@@ -10,6 +10,7 @@
 #include "vg/io/frame_stamps.hpp"
 #include "vg/io/source_error.hpp"
 #include "vg/io/source_registry.hpp"
+#include "vg/synth/rig.hpp"
 
 namespace vg::synth {
 
@@ -28,14 +29,32 @@ Number parse_number(const io::SourceSpec& spec, const std::string& key, const st
   return value;
 }
 
+// Camera `id` of the rig file `rig_path`: the world scene seen from it, clocked.
+Scene rig_camera_scene(const io::SourceSpec& spec, const Scene& world, const std::string& rig_path,
+                       const std::string& id) {
+  if (rig_path.empty() || id.empty())
+    throw io::SourceError("source '" + spec.uri + "': rig and camera go together (rig=RIG.yaml" +
+                          "&camera=ID, docs/synth.md)");
+  if (!world.device || world.screen)
+    throw io::SourceError("source '" + spec.uri + "': rig= renders an LED device (mouse6d or " +
+                          "mouse4d scenes), not a projected screen");
+  const RigCameraOfFile c = read_rig_camera(rig_path, id);
+  return camera_scene(world, c.camera, c.index);
+}
+
 io::OpenedSource open_scene(const io::SourceSpec& spec, const std::string& scene_name) {
   io::OpenedSource out;
   try {
     Scene scene = make_scene(scene_name);
     SyntheticSourceOptions o;
     o.fps = scene.fps;  // a camera runs at its rate unless told otherwise
+    std::string rig, camera_id;
     for (const auto& [key, value] : spec.params) {
-      if (key == "frames")
+      if (key == "rig")
+        rig = value;
+      else if (key == "camera")
+        camera_id = value;
+      else if (key == "frames")
         o.frames = parse_number<std::int64_t>(spec, key, value);
       else if (key == "fps")
         o.fps = parse_number<double>(spec, key, value);
@@ -54,7 +73,14 @@ io::OpenedSource open_scene(const io::SourceSpec& spec, const std::string& scene
       else
         throw io::SourceError("source '" + spec.uri + "': unknown parameter '" + key +
                               "' (known: frames, fps, loop, seed, noise, read_noise, ambient, "
-                              "blur)");
+                              "blur, rig, camera)");
+    }
+    if (spec.params.count("rig") || spec.params.count("camera")) {
+      if (o.fps <= 0.0)
+        throw io::SourceError("source '" + spec.uri + "': a rig camera is paced: fps must be " +
+                              "above 0");
+      scene = rig_camera_scene(spec, scene, rig, camera_id);
+      o.clocked = true;
     }
     auto g =
         std::make_unique<SyntheticCameraGrabber>(std::move(scene), o, "synthetic-" + scene_name);
@@ -81,7 +107,11 @@ SyntheticCameraGrabber::SyntheticCameraGrabber(Scene scene, SyntheticSourceOptio
     throw std::invalid_argument("synthetic camera: frames must be positive");
   if (!(options_.fps >= 0.0 && options_.fps <= 10000.0))
     throw std::invalid_argument("synthetic camera: fps must be 0..10000");
-  if (options_.frames > 0)
+  if (options_.clocked && !(options_.fps > 0.0))
+    throw std::invalid_argument("synthetic camera: a clocked script needs fps above 0");
+  if (options_.clocked)
+    limit_ = options_.frames > 0 ? options_.frames : -1;
+  else if (options_.frames > 0)
     limit_ = options_.loop || scene_frames_ < 0 ? options_.frames
                                                 : std::min(options_.frames, scene_frames_);
   else
@@ -101,7 +131,8 @@ std::string SyntheticCameraGrabber::describe() const {
     out << "endless";
   else
     out << limit_ << " frames";
-  if (options_.loop) out << ", looped";
+  if (options_.loop && !options_.clocked) out << ", looped";
+  if (options_.clocked) out << ", its script on the capture clock";
   if (options_.fps > 0)
     out << " at " << options_.fps << " fps)";
   else
@@ -120,16 +151,27 @@ std::optional<Frame> SyntheticCameraGrabber::grab() {
       std::this_thread::sleep_for(std::chrono::nanoseconds(std::min(due - now, kMaxSleepSliceNs)));
     if (stop_requested()) return std::nullopt;
   }
-  SyntheticFrame rendered = camera_.render(scene_frame(next_));
   Frame f;
-  f.image = std::move(rendered.image);
-  // Paced, the time it is delivered; file-like, the scene's time (frame index / the scene's
-  // rate from the first frame), as a recording's frames carry theirs.
-  f.capture_ns =
-      paced() ? monotonic_now_ns() : io::rate_stamp(start_ns_, next_, camera_.scene().fps);
+  if (options_.clocked) {
+    // The stamp first: the device is drawn where the script has it at that instant.
+    f.capture_ns = monotonic_now_ns();
+    f.image = camera_.render(next_, clock_frame_time(camera_.scene(), f.capture_ns)).image;
+  } else {
+    f.image = camera_.render(scene_frame(next_)).image;
+    // Paced, the time it is delivered; file-like, the scene's time (frame index / the scene's
+    // rate from the first frame), as a recording's frames carry theirs.
+    f.capture_ns =
+        paced() ? monotonic_now_ns() : io::rate_stamp(start_ns_, next_, camera_.scene().fps);
+  }
   f.index = next_++;
   f.source = source_;
   return f;
+}
+
+FrameTruth SyntheticCameraGrabber::truth(std::int64_t index, Nanos stamp_ns) const {
+  FrameTruth t = camera_.truth(index, clock_frame_time(camera_.scene(), stamp_ns));
+  t.stamp_ns = stamp_ns;
+  return t;
 }
 
 void register_synthetic_sources(io::SourceRegistry& registry) {

@@ -1,7 +1,10 @@
 #include "vg/synth/synthetic_camera_grabber.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <vector>
+
+#include <unistd.h>
 
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
@@ -10,6 +13,9 @@
 #include "vg/io/source_error.hpp"
 #include "vg/io/source_node.hpp"
 #include "vg/io/source_registry.hpp"
+#include "vg/camera/camera_file.hpp"
+#include "vg/camera/rig_file.hpp"
+#include "vg/synth/rig.hpp"
 
 namespace vg::synth {
 namespace {
@@ -132,6 +138,147 @@ TEST(SyntheticCameraGrabber, PacedSourceRunsAsALiveCamera) {
   ASSERT_FALSE(sink.frames.empty());
   EXPECT_LE(sink.frames.size(), 6u);
   EXPECT_EQ(sink.frames.back().index, 5);  // a live buffer may drop, never reorders
+}
+
+// A two-camera rig of the lissajous scene as vg-synth --rig writes it: rig.yaml, camK/camera.yaml.
+std::filesystem::path write_rig(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("vg-synth-source-" + name + "-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const Scene world = make_scene("mouse6d-lissajous");
+  RigSpec spec;
+  spec.spread_deg = 75;
+  camera::RigFile file;
+  file.frame = "world";
+  for (const RigCamera& c : make_rig(spec, working_centre(world))) {
+    std::filesystem::create_directories(dir / c.id);
+    camera::write_camera_file((dir / c.id / "camera.yaml").string(), c.lens);
+    file.cameras.push_back({c.id, c.id + "/camera.yaml", c.world_from_camera.R,
+                            c.world_from_camera.t, std::nullopt});
+  }
+  camera::write_rig_file((dir / "rig.yaml").string(), file);
+  return dir;
+}
+
+struct Delivered {
+  std::vector<Frame> frames;
+  const SyntheticCameraGrabber* grabber{nullptr};
+  std::unique_ptr<graph::NodeManager> graph;  // owns the grabber
+};
+
+Delivered run_source(const std::string& uri) {
+  Delivered d;
+  d.graph = std::make_unique<graph::NodeManager>();
+  io::OpenedSource src = registry().open(uri);
+  EXPECT_TRUE(src.live) << uri;
+  d.grabber = dynamic_cast<SyntheticCameraGrabber*>(src.grabber.get());
+  io::SourceNodes s = io::add_source(*d.graph, std::move(src));
+  auto& sink = d.graph->make<FrameSink>("sink");
+  graph::connect(s.frames, sink.input);
+  EXPECT_EQ(d.graph->run().outcome, graph::GraphOutcome::Finished);
+  d.frames = sink.frames;
+  return d;
+}
+
+// The device in the world frame as camera `g` saw it in frame f (its truth through its pose).
+Pose world_pose(const Delivered& d, const Frame& f, const Pose& world_from_camera) {
+  const FrameTruth t = d.grabber->truth(f.index, f.capture_ns);
+  EXPECT_EQ(t.stamp_ns, f.capture_ns);
+  Pose p;
+  p.R = world_from_camera.R * t.pose->R;
+  p.t = world_from_camera.R * t.pose->t + world_from_camera.t;
+  return p;
+}
+
+TEST(SyntheticCameraGrabber, ClockFrameTimeIsTheStampModuloTheScriptsPeriod) {
+  const Scene s = make_scene("mouse6d-lissajous");  // 600 frames at 60 fps: a 10 s period
+  EXPECT_DOUBLE_EQ(clock_frame_time(s, 0), 0.0);
+  EXPECT_DOUBLE_EQ(clock_frame_time(s, 500'000'000), 30.0);
+  EXPECT_DOUBLE_EQ(clock_frame_time(s, 123'410'500'000'000), 30.0);  // 12341 periods later
+  EXPECT_NEAR(clock_frame_time(s, 9'999'000'000), 599.94, 1e-9);
+  EXPECT_DOUBLE_EQ(clock_frame_time(s, -500'000'000), 570.0);
+}
+
+// Two trackers' sources, one per camera of a rig, started one after the other at different
+// rates: every frame of each is drawn at its capture stamp's script time, so both see the
+// device where the world script has it at that stamp, whenever each started.
+TEST(SyntheticCameraGrabber, RigCamerasOfSeparateSourcesSeeOneDevicePoseAtOneStamp) {
+  const auto dir = write_rig("clocked");
+  const std::string rig = (dir / "rig.yaml").string();
+  const Delivered a =
+      run_source("synthetic:mouse6d-lissajous?rig=" + rig + "&camera=cam0&fps=120&frames=8");
+  const Delivered b =
+      run_source("synthetic:mouse6d-lissajous?rig=" + rig + "&camera=cam1&fps=90&frames=8");
+  ASSERT_NE(a.grabber, nullptr);
+  ASSERT_NE(b.grabber, nullptr);
+  ASSERT_GE(a.frames.size(), 2u);
+  ASSERT_GE(b.frames.size(), 2u);
+  EXPECT_TRUE(a.grabber->clocked());
+  EXPECT_EQ(a.grabber->frames(), 8);
+  EXPECT_EQ(a.grabber->camera().scene().name, "mouse6d-lissajous@cam0");
+  const RigCameraOfFile cam0 = read_rig_camera(rig, "cam0"), cam1 = read_rig_camera(rig, "cam1");
+  EXPECT_EQ(cam1.index, 1);
+  EXPECT_EQ(a.grabber->camera().scene().camera.fx(), cam0.camera.lens.fx());
+  EXPECT_EQ(b.grabber->camera().scene().camera.fx(), cam1.camera.lens.fx());
+  const Scene world = make_scene("mouse6d-lissajous");
+  double worst_m = 0, worst_rad = 0;
+  int moved = 0;
+  for (const auto* d : {&a, &b})
+    for (const Frame& f : d->frames) {
+      const double time = clock_frame_time(d->grabber->camera().scene(), f.capture_ns);
+      // The image is the one drawn at the stamp's script time, byte for byte.
+      EXPECT_EQ(cv::norm(f.image, d->grabber->camera().render(f.index, time).image,
+                         cv::NORM_INF),
+                0.0)
+          << f.index;
+      const Pose seen = world_pose(*d, f, (d == &a ? cam0 : cam1).camera.world_from_camera);
+      const Pose scripted = world.motion.at(clock_frame_time(world, f.capture_ns)).pose;
+      worst_m = std::max(worst_m, (seen.t - scripted.t).norm());
+      worst_rad = std::max(worst_rad, Eigen::AngleAxisd(seen.R.transpose() * scripted.R).angle());
+      // Not the script from the source's own start: frame k is not scene frame k.
+      moved += (seen.t - world.motion.at(static_cast<double>(f.index)).pose.t).norm() > 1e-6;
+    }
+  EXPECT_LT(worst_m, 1e-12);
+  EXPECT_LT(worst_rad, 1e-9);
+  EXPECT_GT(moved, 0);
+  // At one stamp (one of b's), both cameras see the same device pose in the world.
+  const Frame& fb = b.frames.front();
+  Frame at_b = fb;
+  at_b.index = 0;
+  const Pose from_a = world_pose(a, at_b, cam0.camera.world_from_camera);
+  const Pose from_b = world_pose(b, fb, cam1.camera.world_from_camera);
+  EXPECT_LT((from_a.t - from_b.t).norm(), 1e-12);
+  EXPECT_LT(Eigen::AngleAxisd(from_a.R.transpose() * from_b.R).angle(), 1e-9);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(SyntheticCameraGrabber, RigCameraOptionsAreCheckedAndNamed) {
+  const auto dir = write_rig("errors");
+  const std::string rig = (dir / "rig.yaml").string();
+  const auto r = registry();
+  const auto message = [&](const std::string& uri) {
+    try {
+      r.open(uri);
+    } catch (const io::SourceError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string base = "synthetic:mouse6d-lissajous?rig=" + rig;
+  EXPECT_NE(message(base).find("rig and camera go together"), std::string::npos) << message(base);
+  EXPECT_NE(message(base + "&camera=cam7").find("no camera 'cam7' (it has cam0, cam1)"),
+            std::string::npos)
+      << message(base + "&camera=cam7");
+  EXPECT_NE(message(base + "&camera=cam0&fps=0").find("a rig camera is paced"),
+            std::string::npos);
+  EXPECT_NE(message("synthetic:laser?rig=" + rig + "&camera=cam0").find("not a projected screen"),
+            std::string::npos);
+  const std::string missing = "synthetic:mouse6d-lissajous?rig=/nonexistent/rig.yaml&camera=cam0";
+  EXPECT_NE(message(missing).find("/nonexistent/rig.yaml"), std::string::npos) << message(missing);
+  std::filesystem::remove(dir / "cam1" / "camera.yaml");
+  EXPECT_NE(message(base + "&camera=cam1").find("camera 'cam1'"), std::string::npos)
+      << message(base + "&camera=cam1");
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

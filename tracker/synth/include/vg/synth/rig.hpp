@@ -52,4 +52,22 @@ Eigen::Vector3d working_centre(const Scene& world);
 // their noise.
 Scene camera_scene(const Scene& world, const RigCamera& cam, int index);
 
+// Camera `id` of the rig file `rig_path` (docs/camera.md, "Rig file"; its frame the scene's world
+// frame, as vg-synth --rig writes it): its pose, and its lens from its camera_file (relative to
+// the rig file); also its place in the file (the index camera_scene takes). Throws
+// std::invalid_argument naming the file and the camera: an unreadable rig or camera file, no
+// camera `id` (listing the rig's), no camera_file.
+struct RigCameraOfFile {
+  RigCamera camera;
+  int index{0};
+};
+RigCameraOfFile read_rig_camera(const std::string& rig_path, const std::string& id);
+
+// The script's time (frames) of a camera whose motion runs on the capture clock: the stamp
+// (ns) modulo the motion's period (frame_count / fps seconds), times the scene's fps; the stamp
+// times the fps for an endless motion. Processes that read one clock (CLOCK_MONOTONIC of one
+// kernel, or any clock the machines keep in step) see the device where it is at that stamp,
+// whenever each of them started: the script's epoch is the clock's zero.
+double clock_frame_time(const Scene& scene, std::int64_t stamp_ns);
+
 }  // namespace vg::synth

@@ -87,6 +87,11 @@ class SyntheticCamera {
   SyntheticFrame render(std::int64_t frame) const;
   // Ground truth only (no image), e.g. for an accuracy evaluation after the fact.
   FrameTruth truth(std::int64_t frame) const;
+  // Frame `frame` (its noise, flicker, laser and stamp) with the device where the motion has it
+  // at `time` (frames, fractional): a camera whose script runs on a clock of its own
+  // (clock_frame_time). render(k) and truth(k) are these with time = k.
+  SyntheticFrame render(std::int64_t frame, double time) const;
+  FrameTruth truth(std::int64_t frame, double time) const;
 
   const Scene& scene() const { return scene_; }
 

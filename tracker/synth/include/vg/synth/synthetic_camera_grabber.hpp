@@ -7,6 +7,11 @@
 // file-like: every frame, as fast as the graph takes them, then the end, each stamped with the
 // scene's time (the first frame's start + index / the scene's rate), not the render's. frames defaults to the
 // scene's count; loop=1 repeats the scene endlessly (frame indices keep counting).
+//   synthetic:NAME?rig=RIG.yaml&camera=ID[&fps=F&frames=N&...]
+// is camera ID of a rig file (vg-synth --rig writes one): the scene seen from that camera, with
+// its lens, paced and endless, its script's time taken from each frame's capture stamp
+// (clock_frame_time, rig.hpp), so that trackers started at any time, at any rate, each on one
+// camera of the rig, see the same device pose at the same stamp.
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -25,11 +30,15 @@ struct SyntheticSourceOptions {
   std::int64_t frames{-1};  // -1: the scene's count (endless with loop or an endless scene)
   double fps{0.0};          // 0: unpaced (file-like); > 0: paced like a live camera
   bool loop{false};         // repeat the scene; with frames, stop after that many in total
+  // The script's time from the capture stamp (clock_frame_time) instead of the frame index:
+  // endless unless frames is given; needs fps > 0.
+  bool clocked{false};
 };
 
 class SyntheticCameraGrabber final : public graph::Grabber<Frame> {
  public:
-  // Throws std::invalid_argument for a bad scene, frames == 0 or < -1, fps outside 0..10000.
+  // Throws std::invalid_argument for a bad scene, frames == 0 or < -1, fps outside 0..10000,
+  // clocked and not paced.
   SyntheticCameraGrabber(Scene scene, SyntheticSourceOptions options = {},
                          std::string node_name = "synthetic-camera");
 
@@ -40,7 +49,11 @@ class SyntheticCameraGrabber final : public graph::Grabber<Frame> {
   // E.g. "built-in synthetic camera, scene laser (640x480, 310 frames at 60 fps)".
   std::string describe() const;
   // Ground truth of the frame whose Frame::index is `index` (the scene frame, with loop).
+  // Not clocked: only the index counts.
   FrameTruth truth(std::int64_t index) const { return camera_.truth(scene_frame(index)); }
+  // Clocked: the truth of the frame `index` stamped `stamp_ns` (its Frame::capture_ns).
+  FrameTruth truth(std::int64_t index, Nanos stamp_ns) const;
+  bool clocked() const noexcept { return options_.clocked; }
 
  protected:
   std::optional<Frame> grab() override;
