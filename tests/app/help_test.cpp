@@ -38,9 +38,8 @@ TEST_F(Help, TrackerShowsTheDefaults) {
   EXPECT_NE(line_of(h, "--threshold").find("default: the mode's own"), std::string::npos) << h;
   EXPECT_NE(line_of(h, "--status-interval").find("default 1"), std::string::npos) << h;
   EXPECT_NE(line_of(h, "--preview-dump").find("FILE-<device>.png"), std::string::npos) << h;
-  for (const char* key :
-       {"frames=", "fps=", "loop=", "seed=", "noise=", "read_noise=", "ambient=", "blur=", "rig=",
-        "camera="})
+  for (const char* key : {"frames=", "fps=", "loop=", "seed=", "noise=", "read_noise=", "ambient=",
+                          "blur=", "rig=", "camera="})
     EXPECT_NE(h.find(key), std::string::npos) << key << " not in the SRC help";
 }
 

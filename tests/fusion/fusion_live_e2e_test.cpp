@@ -66,8 +66,7 @@ TEST(FusionLive, TwoPacedTrackersOnRigCamerasFuseAtUnalignedStampsThroughTheMoti
   const std::string rig = (rig_dir / "rig.yaml").string();
   const auto tracker = [&](const std::string& id, int fps) {
     return std::string(VG_TRACKER_EXE) + " --mode mouse6d --filter none --quiet --domain " +
-           domain + " --camera " + quote((rig_dir / id / "camera.yaml").string()) +
-           " --source " +
+           domain + " --camera " + quote((rig_dir / id / "camera.yaml").string()) + " --source " +
            quote("synthetic:mouse6d-lissajous?rig=" + rig + "&camera=" + id +
                  "&fps=" + std::to_string(fps)) +
            " --publish-observations --camera-id " + id + " --duration 6 --record " +
@@ -98,8 +97,7 @@ TEST(FusionLive, TwoPacedTrackersOnRigCamerasFuseAtUnalignedStampsThroughTheMoti
     for (const auto& j : read_jsonl(dir / (id + ".jsonl")))
       if (j["topic"] == "observation6" && j["state"] == "tracking")
         seen[id][j["stamp_ns"].get<std::int64_t>()] = {
-            static_cast<int>(j["points"].size()),
-            c.rotation * vec(j["position_m"]) + c.position_m};
+            static_cast<int>(j["points"].size()), c.rotation * vec(j["position_m"]) + c.position_m};
   }
   ASSERT_GT(seen["cam0"].size(), 150u);
   ASSERT_GT(seen["cam1"].size(), 100u);
@@ -140,8 +138,8 @@ TEST(FusionLive, TwoPacedTrackersOnRigCamerasFuseAtUnalignedStampsThroughTheMoti
     const std::int64_t c = std::prev(it)->first;
     if (c == t) continue;
     both_mm.push_back(error_mm);
-    both_deg.push_back(quat(j["quaternion_wxyz"]).angularDistance(Eigen::Quaterniond(tr.R)) *
-                       180 / 3.14159265358979323846);
+    both_deg.push_back(quat(j["quaternion_wxyz"]).angularDistance(Eigen::Quaterniond(tr.R)) * 180 /
+                       3.14159265358979323846);
     age_ms.push_back(static_cast<double>(t - c) / 1e6);
     still_mm.push_back(1e3 * (truth(c).t - tr.t).norm());
   }
@@ -149,14 +147,14 @@ TEST(FusionLive, TwoPacedTrackersOnRigCamerasFuseAtUnalignedStampsThroughTheMoti
       "cam0 %zu, cam1 %zu tracking observations; cam1 to the nearest cam0 stamp: median %.2f ms "
       "(min %.2f, max %.2f)\n"
       "fused %d tracking, %d lost; with both cameras (the other's view older, median %.2f ms, "
-      "p90 %.2f ms): %zu poses, error median %.3f mm, p90 %.3f mm, worst %.3f mm, angle p90 %.3f deg; the device's "
+      "p90 %.2f ms): %zu poses, error median %.3f mm, p90 %.3f mm, worst %.3f mm, angle p90 %.3f "
+      "deg; the device's "
       "motion over that age (taken as still): median %.3f mm, p90 %.3f mm; one camera: %zu poses, "
       "median %.3f mm\n",
       seen["cam0"].size(), seen["cam1"].size(), percentile(offset_ms, 0.5),
-      percentile(offset_ms, 0), percentile(offset_ms, 1.0), tracking, lost,
-      percentile(age_ms, 0.5), percentile(age_ms, 0.9), both_mm.size(), percentile(both_mm, 0.5),
-      percentile(both_mm, 0.9), percentile(both_mm, 1.0), percentile(both_deg, 0.9),
-      percentile(still_mm, 0.5),
+      percentile(offset_ms, 0), percentile(offset_ms, 1.0), tracking, lost, percentile(age_ms, 0.5),
+      percentile(age_ms, 0.9), both_mm.size(), percentile(both_mm, 0.5), percentile(both_mm, 0.9),
+      percentile(both_mm, 1.0), percentile(both_deg, 0.9), percentile(still_mm, 0.5),
       percentile(still_mm, 0.9), single_mm.size(), percentile(single_mm, 0.5));
   EXPECT_GT(percentile(offset_ms, 0.5), 2.0);  // staggered: not one capture instant
   ASSERT_GT(both_mm.size(), 120u);

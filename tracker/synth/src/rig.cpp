@@ -114,8 +114,8 @@ RigCameraOfFile read_rig_camera(const std::string& rig_path, const std::string& 
       throw std::invalid_argument("rig file " + rig_path + ": camera '" + id + "': " + e.what());
     }
   }
-  throw std::invalid_argument("rig file " + rig_path + ": no camera '" + id + "' (it has " +
-                              known + ")");
+  throw std::invalid_argument("rig file " + rig_path + ": no camera '" + id + "' (it has " + known +
+                              ")");
 }
 
 double clock_frame_time(const Scene& scene, std::int64_t stamp_ns) {

@@ -9,12 +9,12 @@
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
 
+#include "vg/camera/camera_file.hpp"
+#include "vg/camera/rig_file.hpp"
 #include "vg/graph/graph.hpp"
 #include "vg/io/source_error.hpp"
 #include "vg/io/source_node.hpp"
 #include "vg/io/source_registry.hpp"
-#include "vg/camera/camera_file.hpp"
-#include "vg/camera/rig_file.hpp"
 #include "vg/synth/rig.hpp"
 
 namespace vg::synth {
@@ -84,7 +84,8 @@ TEST(SyntheticCameraGrabber, DefaultsToTheScenesRateAsALiveCamera) {
   ASSERT_NE(g, nullptr);
   EXPECT_TRUE(g->paced());
   EXPECT_EQ(g->frames(), g->camera().scene().frame_count());
-  EXPECT_EQ(src.description, "built-in synthetic camera, scene laser (640x480, 310 frames at 60 fps)");
+  EXPECT_EQ(src.description,
+            "built-in synthetic camera, scene laser (640x480, 310 frames at 60 fps)");
 }
 
 TEST(SyntheticCameraGrabber, LoopRepeatsTheSceneWithIndicesCounting) {
@@ -107,10 +108,10 @@ TEST(SyntheticCameraGrabber, LoopRepeatsTheSceneWithIndicesCounting) {
       registry().open("synthetic:laser-calibration?frames=50&fps=0").grabber.get());
   ASSERT_NE(cut, nullptr);
   EXPECT_EQ(cut->frames(), 10);
-  EXPECT_EQ(dynamic_cast<SyntheticCameraGrabber*>(
-                registry().open("synthetic:laser?loop=1").grabber.get())
-                ->frames(),
-            -1);
+  EXPECT_EQ(
+      dynamic_cast<SyntheticCameraGrabber*>(registry().open("synthetic:laser?loop=1").grabber.get())
+          ->frames(),
+      -1);
 }
 
 TEST(SyntheticCameraGrabber, UnknownSceneAndBadCountsAreClearErrors) {
@@ -153,8 +154,8 @@ std::filesystem::path write_rig(const std::string& name) {
   for (const RigCamera& c : make_rig(spec, working_centre(world))) {
     std::filesystem::create_directories(dir / c.id);
     camera::write_camera_file((dir / c.id / "camera.yaml").string(), c.lens);
-    file.cameras.push_back({c.id, c.id + "/camera.yaml", c.world_from_camera.R,
-                            c.world_from_camera.t, std::nullopt});
+    file.cameras.push_back(
+        {c.id, c.id + "/camera.yaml", c.world_from_camera.R, c.world_from_camera.t, std::nullopt});
   }
   camera::write_rig_file((dir / "rig.yaml").string(), file);
   return dir;
@@ -227,8 +228,7 @@ TEST(SyntheticCameraGrabber, RigCamerasOfSeparateSourcesSeeOneDevicePoseAtOneSta
     for (const Frame& f : d->frames) {
       const double time = clock_frame_time(d->grabber->camera().scene(), f.capture_ns);
       // The image is the one drawn at the stamp's script time, byte for byte.
-      EXPECT_EQ(cv::norm(f.image, d->grabber->camera().render(f.index, time).image,
-                         cv::NORM_INF),
+      EXPECT_EQ(cv::norm(f.image, d->grabber->camera().render(f.index, time).image, cv::NORM_INF),
                 0.0)
           << f.index;
       const Pose seen = world_pose(*d, f, (d == &a ? cam0 : cam1).camera.world_from_camera);
@@ -269,8 +269,7 @@ TEST(SyntheticCameraGrabber, RigCameraOptionsAreCheckedAndNamed) {
   EXPECT_NE(message(base + "&camera=cam7").find("no camera 'cam7' (it has cam0, cam1)"),
             std::string::npos)
       << message(base + "&camera=cam7");
-  EXPECT_NE(message(base + "&camera=cam0&fps=0").find("a rig camera is paced"),
-            std::string::npos);
+  EXPECT_NE(message(base + "&camera=cam0&fps=0").find("a rig camera is paced"), std::string::npos);
   EXPECT_NE(message("synthetic:laser?rig=" + rig + "&camera=cam0").find("not a projected screen"),
             std::string::npos);
   const std::string missing = "synthetic:mouse6d-lissajous?rig=/nonexistent/rig.yaml&camera=cam0";

@@ -5,8 +5,8 @@
 //   synthetic:NAME[?frames=N&fps=F&loop=1&seed=S&noise=0|1&read_noise=DN&ambient=DN&blur=K]
 // fps defaults to the scene's rate: a live camera, paced, dropping to the newest frame; fps=0 is
 // file-like: every frame, as fast as the graph takes them, then the end, each stamped with the
-// scene's time (the first frame's start + index / the scene's rate), not the render's. frames defaults to the
-// scene's count; loop=1 repeats the scene endlessly (frame indices keep counting).
+// scene's time (the first frame's start + index / the scene's rate), not the render's. frames
+// defaults to the scene's count; loop=1 repeats the scene endlessly (frame indices keep counting).
 //   synthetic:NAME?rig=RIG.yaml&camera=ID[&fps=F&frames=N&...]
 // is camera ID of a rig file (vg-synth --rig writes one): the scene seen from that camera, with
 // its lens, paced and endless, its script's time taken from each frame's capture stamp
