@@ -14,6 +14,7 @@ vg_add_library(vg_dds
     src/convert_observation.cpp
     src/sample_publisher.cpp
     src/sample_subscriber.cpp
+    src/drain.cpp
   PUBLIC_LIBS vg_idl vg_record CycloneDDS::ddsc
   PRIVATE_LIBS vg_core_state)  # vg/core/clock.hpp; no OpenCV
 

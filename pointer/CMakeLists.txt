@@ -14,7 +14,7 @@ vg_add_library(vg_pointer_x11
   PRIVATE_LIBS X11::X11 X11::Xtst)
 
 add_executable(vg-pointer app/vg_pointer_main.cpp)
-target_link_libraries(vg-pointer PRIVATE vg_pointer_x11 vg_dds CLI11::CLI11)
+target_link_libraries(vg-pointer PRIVATE vg_pointer_x11 vg_cli vg_dds CLI11::CLI11)
 vg_set_warnings(vg-pointer)
 
 if(VG_BUILD_TESTS)

@@ -40,7 +40,7 @@ vg_add_library(vg_ros2
   PUBLIC_LIBS vg_ros2_idl vg_dds vg_record)
 
 add_executable(vg-ros2-bridge app/vg_ros2_bridge_main.cpp)
-target_link_libraries(vg-ros2-bridge PRIVATE vg_ros2 vg_dds CLI11::CLI11)
+target_link_libraries(vg-ros2-bridge PRIVATE vg_ros2 vg_cli vg_dds CLI11::CLI11)
 vg_set_warnings(vg-ros2-bridge)
 
 if(VG_BUILD_TESTS)

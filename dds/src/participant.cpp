@@ -94,6 +94,13 @@ dds_domainid_t domain_from_env(dds_domainid_t fallback) {
   return fallback;
 }
 
+dds_domainid_t domain_or_env(int chosen) {
+  if (chosen > 232) {
+    throw std::invalid_argument(std::to_string(chosen) + " is not a DDS domain id (0..232)");
+  }
+  return chosen >= 0 ? static_cast<dds_domainid_t>(chosen) : domain_from_env(0);
+}
+
 Participant::Participant(dds_domainid_t domain)
     : mismatches_(std::make_unique<detail::QosMismatchLog>()),
       participant_(create_participant(domain, uri_for_messages(), *mismatches_)),

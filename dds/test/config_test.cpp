@@ -131,5 +131,20 @@ TEST(Config, BadDomainEnvironmentIsAClearError) {
   ::unsetenv("VG_DOMAIN");
 }
 
+TEST(Config, AToolsDomainOptionWinsOverTheEnvironment) {
+  const char* test_domain = std::getenv("VG_TEST_DOMAIN");
+  const std::string saved = test_domain ? test_domain : "";
+  ::unsetenv("VG_TEST_DOMAIN");
+  ::setenv("VG_DOMAIN", "7", 1);
+  EXPECT_EQ(domain_or_env(3), 3);
+  EXPECT_EQ(domain_or_env(0), 0);
+  EXPECT_EQ(domain_or_env(-1), 7);  // not given
+  ::unsetenv("VG_DOMAIN");
+  EXPECT_EQ(domain_or_env(-1), 0);
+  EXPECT_THAT([] { domain_or_env(233); }, ::testing::ThrowsMessage<std::invalid_argument>(
+                                              HasSubstr("233 is not a DDS domain id")));
+  if (test_domain) ::setenv("VG_TEST_DOMAIN", saved.c_str(), 1);
+}
+
 }  // namespace
 }  // namespace vg::dds

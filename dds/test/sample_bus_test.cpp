@@ -1,10 +1,14 @@
+#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
 #include "test_domain.hpp"
 #include "vg/core/clock.hpp"
+#include "vg/dds/drain.hpp"
 #include "vg/dds/sample_publisher.hpp"
 #include "vg/dds/sample_subscriber.hpp"
 
@@ -47,6 +51,37 @@ TEST(SampleBus, RecordSamplesTravelOnTheirTopics) {
   EXPECT_EQ(p4.header.capture_ns, 11);
   EXPECT_GE(p4.header.publish_ns, before);  // stamped by the publisher
   EXPECT_TRUE(std::get<record::TriggerSample>(got[1]).pressed);
+}
+
+TEST(SampleBus, DrainHandsOverSamplesAndGoneDevicesUntilItsDuration) {
+  Participant p(test::test_domain());
+  SampleSubscriber sub(p, {TopicKind::Trigger});
+  std::atomic<bool> stop{false};
+  std::vector<bool> pressed;
+  std::vector<std::string> gone;
+  {
+    SamplePublisher pub(p);
+    ASSERT_TRUE(pub.wait_for_readers(TopicKind::Trigger, 1, 5s));
+    pub.publish(record::TriggerSample{{"mouse6d", 1, 11, 0}, true});
+    pub.publish(record::TriggerSample{{"mouse6d", 2, 22, 0}, false});
+    const auto start = std::chrono::steady_clock::now();
+    drain_until(
+        sub, stop, 0.5,
+        [&](const record::Sample& s) {
+          pressed.push_back(std::get<record::TriggerSample>(s).pressed);
+        },
+        [&](const SampleSubscriber::DeviceGone& g) { gone.push_back(g.device); });
+    EXPECT_GE(std::chrono::steady_clock::now() - start, 500ms);
+  }
+  EXPECT_EQ(pressed, (std::vector<bool>{true, false}));
+  // The publisher has left: its device is reported gone.
+  drain_until(
+      sub, stop, 2.0, [&](const record::Sample&) { ADD_FAILURE() << "no sample expected"; },
+      [&](const SampleSubscriber::DeviceGone& g) {
+        gone.push_back(g.device);
+        stop.store(true);  // the tool's Ctrl-C: ends the loop at once
+      });
+  EXPECT_EQ(gone, std::vector<std::string>{"mouse6d"});
 }
 
 TEST(SampleBus, InvalidSamplesAreRefusedBeforeSending) {

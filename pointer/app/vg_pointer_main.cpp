@@ -3,8 +3,6 @@
 // (the projected screen mapped to --region) and presses / releases a button on the trigger
 // edges of --trigger-device. Exit codes: 0 done, 2 bad command line, 4 X display unusable,
 // 5 DDS error.
-#include <atomic>
-#include <csignal>
 #include <iostream>
 #include <optional>
 #include <string>
@@ -16,15 +14,14 @@
 #include <CLI/CLI.hpp>
 #pragma GCC diagnostic pop
 
+#include "vg/cli/interrupt.hpp"
+#include "vg/dds/drain.hpp"
 #include "vg/dds/participant.hpp"
 #include "vg/dds/sample_subscriber.hpp"
 #include "vg/pointer/cursor_follower.hpp"
 #include "vg/pointer/xtest_pointer.hpp"
 
 namespace {
-
-std::atomic<bool> g_stop{false};
-extern "C" void on_signal(int) { g_stop.store(true); }
 
 struct Options {
   int domain{-1};
@@ -63,20 +60,6 @@ Exit codes: 0 done, 2 bad command line, 4 X display unusable, 5 DDS error.)");
   app.add_option("--display", o.display, "X display (default: $DISPLAY)");
 }
 
-void run(vg::dds::SampleSubscriber& subscriber, vg::pointer::CursorFollower& follower,
-         double duration) {
-  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(duration);
-  std::vector<vg::dds::SampleSubscriber::DeviceGone> gone;
-  while (!g_stop.load() && (duration == 0 || std::chrono::steady_clock::now() < end)) {
-    subscriber.wait(std::chrono::milliseconds(100));
-    gone.clear();
-    for (const auto& sample : subscriber.take_all(gone)) follower.handle(sample);
-    for (const auto& g : gone) {
-      if (g.topic == vg::dds::TopicKind::Trigger) follower.trigger_device_gone(g.device);
-    }
-  }
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -89,8 +72,7 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : 2;  // --help: 0; a bad command line: 2, CLI11's message
   }
 
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
+  const auto& stop = vg::cli::stop_on_interrupt();
   std::optional<vg::pointer::XTestPointer> pointer;
   try {
     pointer.emplace(o.display);
@@ -105,8 +87,7 @@ int main(int argc, char** argv) {
   std::optional<vg::dds::Participant> participant;
   std::optional<vg::dds::SampleSubscriber> subscriber;
   try {
-    participant.emplace(
-        static_cast<dds_domainid_t>(o.domain >= 0 ? o.domain : vg::dds::domain_from_env(0)));
+    participant.emplace(vg::dds::domain_or_env(o.domain));
     subscriber.emplace(*participant, std::vector<vg::dds::TopicKind>{vg::dds::TopicKind::Cursor,
                                                                      vg::dds::TopicKind::Trigger});
   } catch (const std::exception& e) {
@@ -123,7 +104,11 @@ int main(int argc, char** argv) {
             << "'\n";
   std::optional<vg::pointer::CursorFollower> follower;
   follower.emplace(*pointer, o.follow, log);
-  run(*subscriber, *follower, o.duration);
+  vg::dds::drain_until(
+      *subscriber, stop, o.duration, [&](const auto& sample) { follower->handle(sample); },
+      [&](const auto& gone) {
+        if (gone.topic == vg::dds::TopicKind::Trigger) follower->trigger_device_gone(gone.device);
+      });
   const auto c = follower->counts();
   follower.reset();  // releases a held button
   std::cerr << "vg-pointer: " << c.moves << " moves, " << c.presses << " presses, " << c.releases

@@ -2,8 +2,6 @@
 // (docs/dds.md, "ROS 2"): rt/vg/<device>/pose as geometry_msgs/PoseStamped, trigger edges as
 // std_msgs/Bool on rt/vg/<device>/trigger, the laser cursor as geometry_msgs/PointStamped on
 // rt/vg/<device>/cursor. Exit codes: 0 done, 2 bad command line, 5 DDS error.
-#include <atomic>
-#include <csignal>
 #include <iostream>
 #include <optional>
 #include <string>
@@ -14,15 +12,14 @@
 #include <CLI/CLI.hpp>
 #pragma GCC diagnostic pop
 
+#include "vg/cli/interrupt.hpp"
+#include "vg/dds/drain.hpp"
 #include "vg/dds/participant.hpp"
 #include "vg/dds/sample_subscriber.hpp"
 #include "vg/ros2/bridge.hpp"
 #include "vg/ros2/names.hpp"
 
 namespace {
-
-std::atomic<bool> g_stop{false};
-extern "C" void on_signal(int) { g_stop.store(true); }
 
 struct Options {
   int domain{-1};
@@ -54,17 +51,6 @@ Exit codes: 0 done, 2 bad command line, 5 DDS error.)");
       ->check(frame);
 }
 
-void run(vg::dds::SampleSubscriber& subscriber, vg::ros2::Bridge& bridge, double duration) {
-  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(duration);
-  std::vector<vg::dds::SampleSubscriber::DeviceGone> gone;
-  while (!g_stop.load() && (duration == 0 || std::chrono::steady_clock::now() < end)) {
-    subscriber.wait(std::chrono::milliseconds(100));
-    gone.clear();
-    for (const auto& sample : subscriber.take_all(gone)) bridge.handle(sample);
-    for (const auto& g : gone) bridge.device_gone(g.topic, g.device);
-  }
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -77,21 +63,21 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : 2;  // --help: 0; a bad command line: 2, CLI11's message
   }
 
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
+  const auto& stop = vg::cli::stop_on_interrupt();
   const auto log = [](const std::string& line) { std::cerr << "vg-ros2-bridge: " << line << '\n'; };
   std::optional<vg::dds::Participant> participant;
   std::optional<vg::dds::SampleSubscriber> subscriber;
   std::optional<vg::ros2::Bridge> bridge;
   try {
-    participant.emplace(
-        static_cast<dds_domainid_t>(o.domain >= 0 ? o.domain : vg::dds::domain_from_env(0)));
+    participant.emplace(vg::dds::domain_or_env(o.domain));
     using K = vg::dds::TopicKind;
     subscriber.emplace(*participant, std::vector<K>{K::Pose6, K::Pose4, K::Trigger, K::Cursor});
     bridge.emplace(*participant, o.bridge, log);
     std::cerr << "vg-ros2-bridge: domain " << participant->domain_id() << ", frame ids '"
               << o.bridge.frame_id << "' (poses), '" << o.bridge.cursor_frame_id << "' (cursor)\n";
-    run(*subscriber, *bridge, o.duration);
+    vg::dds::drain_until(
+        *subscriber, stop, o.duration, [&](const auto& sample) { bridge->handle(sample); },
+        [&](const auto& gone) { bridge->device_gone(gone.topic, gone.device); });
   } catch (const std::exception& e) {
     std::cerr << "vg-ros2-bridge: DDS: " << e.what() << '\n';
     return 5;

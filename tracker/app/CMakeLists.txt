@@ -27,7 +27,7 @@ target_link_libraries(vg-tracker PRIVATE vg_tracker_app)
 vg_set_warnings(vg-tracker)
 
 add_executable(vg-echo src/vg_echo_main.cpp)
-target_link_libraries(vg-echo PRIVATE vg_dds vg_record vg_core CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(vg-echo PRIVATE vg_cli vg_dds vg_record vg_core CLI11::CLI11 nlohmann_json::nlohmann_json)
 vg_set_warnings(vg-echo)
 
 vg_add_bench(vg_tracker_pipeline_bench SOURCES perf/pipeline_bench.cpp LIBS vg_tracker_app)

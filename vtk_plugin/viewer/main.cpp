@@ -201,7 +201,7 @@ int main(int argc, char** argv) {
   interactor->SetInteractorStyle(style);
   if (!noDds) {
     try {
-      domain = domain >= 0 ? domain : static_cast<int>(vg::dds::domain_from_env(0));
+      domain = static_cast<int>(vg::dds::domain_or_env(domain));
     } catch (const std::exception& e) {
       std::cerr << "vg-viewer: " << e.what() << "\n";
       return 2;

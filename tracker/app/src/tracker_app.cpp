@@ -149,8 +149,8 @@ std::optional<dds::Participant> open_dds(const TrackerOptions& o) {
   std::optional<dds::Participant> participant;
   if (!o.dds) return participant;
   try {
-    const int domain = o.domain >= 0 ? o.domain : static_cast<int>(dds::domain_from_env(0));
-    participant.emplace(static_cast<dds_domainid_t>(domain));
+    const dds_domainid_t domain = dds::domain_or_env(o.domain);
+    participant.emplace(domain);
     std::cerr << "vg-tracker: publishing on DDS domain " << domain << '\n';
   } catch (const std::exception& e) {
     throw Failure(kExitDds, std::string("DDS: ") + e.what());

@@ -10,7 +10,6 @@
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
-#include <csignal>
 #include <cstdio>
 #include <iostream>
 #include <mutex>
@@ -22,6 +21,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli11.hpp"
+#include "vg/cli/interrupt.hpp"
 #include "vg/core/clock.hpp"
 #include "vg/dds/participant.hpp"
 #include "vg/dds/qos.hpp"
@@ -30,9 +30,6 @@
 #include "vg/record/validate.hpp"
 
 namespace {
-
-std::atomic<bool> g_stop{false};
-extern "C" void on_signal(int) { g_stop.store(true); }
 
 std::string topic_list() { return "pose6,pose4,trigger,cursor,screen,status"; }
 
@@ -161,7 +158,8 @@ long long echo(Arrivals& arrivals, QosMismatches& qos, const EchoOptions& o) {
       o.duration > 0 ? vg::monotonic_now_ns() + static_cast<vg::Nanos>(o.duration * 1e9) : 0;
   long long printed = 0;
   Presence presence;
-  while (!g_stop.load() && (o.count == 0 || printed < o.count)) {
+  const auto& stop = vg::cli::stop_on_interrupt();
+  while (!stop.load() && (o.count == 0 || printed < o.count)) {
     if (end && vg::monotonic_now_ns() >= end) break;
     auto got = arrivals.wait(std::chrono::milliseconds(100));
     qos.report();
@@ -199,13 +197,11 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : 2;
   }
 
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
+  vg::cli::stop_on_interrupt();  // before the participant: Ctrl-C during discovery counts
   std::optional<vg::dds::Participant> participant;
   std::optional<vg::dds::SampleSubscriber> subscriber;
   try {
-    participant.emplace(
-        static_cast<dds_domainid_t>(o.domain >= 0 ? o.domain : vg::dds::domain_from_env(0)));
+    participant.emplace(vg::dds::domain_or_env(o.domain));
     subscriber.emplace(*participant, topics(o.no_status));
   } catch (const std::exception& e) {
     std::cerr << "vg-echo: DDS: " << e.what() << '\n';

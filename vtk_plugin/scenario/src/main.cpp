@@ -35,7 +35,7 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : 2;
   }
   try {
-    options.domain = domain >= 0 ? domain : static_cast<int>(vg::dds::domain_from_env(0));
+    options.domain = static_cast<int>(vg::dds::domain_or_env(domain));
   } catch (const std::exception& e) {
     std::cerr << "vg-scenario: " << e.what() << "\n";
     return 2;

@@ -21,6 +21,8 @@ class QosMismatchLog;
 // The domain id from the environment: VG_DOMAIN, else VG_TEST_DOMAIN, else fallback.
 // Throws std::invalid_argument when the variable is set but not a number in [0, 232].
 dds_domainid_t domain_from_env(dds_domainid_t fallback = 0);
+// A tool's --domain: `chosen` when given (0..232; negative: not given), else domain_from_env(0).
+dds_domainid_t domain_or_env(int chosen);
 
 class Participant {
  public:
