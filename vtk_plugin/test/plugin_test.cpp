@@ -267,6 +267,33 @@ TEST(Manipulation, BadSamplesAreDroppedAndCounted) {
       << rig.style->GetStatusText();
 }
 
+// The plain-argument push (the Python module's): a JSONL line moves the hand as the same
+// sample pushed as a struct does; a line that is not a sample, or breaks the record contract,
+// is refused with its reason and pushes nothing.
+TEST(InputSource, PushJsonLineFeedsASampleAndRefusesBadLines) {
+  Rig rig("lab-bench.json");
+  vgTrackerInputSource* source = rig.style->GetInputSource();
+  ASSERT_TRUE(source->PushJsonLine(
+      R"({"topic":"pose6","frame":1,"stamp_ns":16666667,"device":"mouse6d","state":"tracking",)"
+      R"("position_m":[-0.1,-0.05,0.7],"quaternion_wxyz":[1,0,0,0],"euler_deg":[0,0,0],"leds":5})"))
+      << source->GetLastError();
+  EXPECT_EQ(rig.style->ProcessInput(), 1);
+  const auto hand =
+      vg::vtk::TranslationOf(rig.style->GetManipulator()->GetCursorActor()->GetUserMatrix());
+  EXPECT_LT(Distance(hand, {0.1, 0.05, 0.1}), 1e-12);  // the default tracker-to-world
+  EXPECT_FALSE(source->PushJsonLine("{\"topic\":\"pose6\""));
+  EXPECT_NE(source->GetLastError().find("not a sample line"), std::string::npos)
+      << source->GetLastError();
+  EXPECT_FALSE(source->PushJsonLine(
+      R"({"topic":"pose6","frame":2,"stamp_ns":33333333,"device":"mouse6d","state":"tracking",)"
+      R"("position_m":[0,0,0.7],"quaternion_wxyz":[2,0,0,0],"euler_deg":[0,0,0],"leds":5})"));
+  EXPECT_NE(source->GetLastError().find("quaternion_wxyz"), std::string::npos)
+      << source->GetLastError();
+  EXPECT_FALSE(source->PushJsonLine(nullptr));
+  EXPECT_EQ(source->GetReceivedCount(), 1u);
+  EXPECT_EQ(rig.style->ProcessInput(), 0);
+}
+
 TEST(Navigation, FlyHasDeadZoneGainAndSpeedLimit) {
   Rig rig("lab-bench.json");
   vtkCamera* camera = rig.renderer->GetActiveCamera();

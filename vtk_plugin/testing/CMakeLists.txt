@@ -19,7 +19,10 @@ target_link_libraries(vgInteractionTesting
   PUBLIC vgTrackerStyle ${VTK_LIBRARIES}
   PRIVATE vg_dds vg_record)
 target_link_options(vgInteractionTesting PRIVATE "LINKER:--exclude-libs,ALL")
-set_target_properties(vgInteractionTesting PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
+# Installed, it finds libvgTrackerStyle beside itself (whoever loads it: an application, or
+# the vgvtktesting Python module, whose own RPATH does not reach a library's dependencies).
+set_target_properties(vgInteractionTesting PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0
+  INSTALL_RPATH "$ORIGIN")
 vg_set_warnings(vgInteractionTesting)
 vtk_module_autoinit(TARGETS vgInteractionTesting MODULES ${VTK_LIBRARIES})
 

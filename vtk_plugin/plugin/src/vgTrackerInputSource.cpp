@@ -1,9 +1,13 @@
 #include "vg/vtk/vgTrackerInputSource.h"
 
+#include <exception>
+#include <string>
+
 #include <vtkObjectFactory.h>
 
 #include "vg/input/input_queue.hpp"
 #include "vg/input/tracker_listener.hpp"
+#include "vg/record/jsonl_codec.hpp"
 
 vtkStandardNewMacro(vgTrackerInputSource)
 
@@ -36,6 +40,20 @@ void vgTrackerInputSource::SetLimits(const vg::input::Limits& limits) {
 
 void vgTrackerInputSource::Push(const vg::record::Sample& sample) {
   this->Internal->queue.push(sample);
+}
+
+bool vgTrackerInputSource::PushJsonLine(const char* line) {
+  if (!line) {
+    this->LastError = "PushJsonLine: null line";
+    return false;
+  }
+  try {
+    this->Push(vg::record::from_jsonl(line));
+  } catch (const std::exception& e) {
+    this->LastError = std::string("PushJsonLine: not a sample line: ") + e.what();
+    return false;
+  }
+  return true;
 }
 
 void vgTrackerInputSource::PushRead(const vg::record::Sample& sample) {

@@ -8,14 +8,7 @@ source=$1
 work=$2
 python=$3
 tracker=$4
-rm -rf "$work"
-mkdir -p "$work"
-awk -v dir="$work" '
-  /^<!-- python: / { file = dir "/" $3; want = 1; next }
-  want && /^```/ && !inside { inside = 1; next }
-  inside && /^```/ { inside = 0; want = 0; close(file); next }
-  inside { print > file }
-' "$source/docs/vtk.md"
+"$(dirname "$0")/extract_docs_python.sh" "$source" "$work"
 test -s "$work/cone.py" || { echo "docs/vtk.md has no python block for cone.py"; exit 1; }
 echo "cone.py from docs/vtk.md: $(wc -l <"$work/cone.py") lines"
 "$python" "$work/cone.py" 8 &

@@ -1,4 +1,5 @@
-"""vgvtk imports beside VTK's own modules and its classes are real VTK classes (no DDS).
+"""vgvtk and vgvtktesting import beside VTK's own modules and their classes are real VTK
+classes (no DDS).
 
 Run with PYTHONPATH holding vgvtk (the build's python/ folder): python3 import_test.py
 """
@@ -6,9 +7,12 @@ import sys
 
 import vtk
 import vgvtk
+import vgvtktesting
+import vgvtk_unittest
 
 CLASSES = ["vgInteractorStyleTracker", "vgTrackerInputSource", "vgSceneView", "vgManipulator",
            "vgNavigator", "vgLaserSelector", "vgHeadTracker", "vgStatusOverlay", "vgPickLocators"]
+TESTING_CLASSES = ["vgInteractionPlayer", "vgInteractionCheck"]
 
 
 def main():
@@ -41,7 +45,21 @@ def main():
     check(style.AttachTo(vtk.vtkRenderWindowInteractor(), renderer) is False,
           "AttachTo a renderer not in the interactor's window -> False")
     check(style.GetAppliedCount() == 0 and style.GetMove3DEventCount() == 0, "nothing applied")
-    print("vgvtk: %d classes, %d failure(s)" % (len(CLASSES), len(failures)))
+    # vgvtktesting: the player takes a vgvtk style and gives it back as one.
+    for name in TESTING_CLASSES:
+        check(hasattr(vgvtktesting, name), "vgvtktesting." + name)
+    player = vgvtktesting.vgInteractionPlayer()
+    check(isinstance(player, vtk.vtkObject), "a player is a vtkObject")
+    player.SetTracker(style)
+    check(isinstance(player.GetTracker(), vgvtk.vgInteractorStyleTracker) and
+          player.GetTracker() is style, "player.GetTracker() is the style")
+    player.SetTracker(None)
+    check(hasattr(source, "PushJsonLine") and not hasattr(player, "AddSample"),
+          "plain-argument push wrapped, struct overloads not")
+    check(issubclass(vgvtk_unittest.InteractionTestCase, vgvtk_unittest.unittest.TestCase),
+          "vgvtk_unittest.InteractionTestCase")
+    print("vgvtk: %d classes, vgvtktesting: %d classes, %d failure(s)"
+          % (len(CLASSES), len(TESTING_CLASSES), len(failures)))
     return 1 if failures else 0
 
 

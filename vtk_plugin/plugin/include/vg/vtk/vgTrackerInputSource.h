@@ -49,6 +49,11 @@ class vgTrackerInputSource : public vtkObject {
   void SetLimits(const vg::input::Limits& limits);
   // Any thread: as if the sample had arrived over DDS (the record contract is checked here).
   void Push(const vg::record::Sample& sample);
+  // Push of the sample one line of the JSONL record format holds (docs/dds.md; the
+  // plain-argument push of the Python module). Returns false, sets GetLastError() and pushes
+  // nothing when the line is not a sample or breaks the record contract. (GetLastError is
+  // shared: one thread at a time.)
+  bool PushJsonLine(const char* line);
   // Any thread: a sample the JSONL reader has validated (a replayed record).
   void PushRead(const vg::record::Sample& sample);
   // Render thread: everything new since the last call, in frame order.

@@ -18,11 +18,11 @@
 // style's listener has received it. Time: the player gives the style its own clock, advanced
 // by the samples' capture-stamp steps and by the pauses, so a silent device is lost after the
 // same replayed time however loaded the machine running the test is.
-#include <cstdint>
 #include <memory>
 #include <string>
 
 #include <vtkObject.h>
+#include <vtkWrappingHints.h>
 
 #include "vg/record/samples.hpp"
 
@@ -50,8 +50,9 @@ class vgInteractionPlayer : public vtkObject {
 
   // Timeline building. Each returns false and sets GetLastError() when the step is refused
   // (a sample the record contract refuses, a line that is not a sample, a negative pause).
-  // VTK_WRAPEXCLUDE keeps the C++-only overload out of the wrapped (Python) interface.
-  bool AddSample(const vg::record::Sample& sample) VTK_WRAPEXCLUDE;
+  // VTK_WRAPEXCLUDE keeps the C++-only overload out of the wrapped (Python) interface, which
+  // adds samples as JSONL lines.
+  VTK_WRAPEXCLUDE bool AddSample(const vg::record::Sample& sample);
   bool AddJsonLine(const char* line);
   // Appends every sample of a JSONL record (vg-tracker --record, vg-echo --jsonl); refuses
   // the whole file, naming the line, when one line is bad. A record's observation6 samples
@@ -68,8 +69,8 @@ class vgInteractionPlayer : public vtkObject {
   bool PlayAll();
   int GetNumberOfSteps() const;
   int GetPlayedSteps() const { return this->Played; }
-  // Samples played so far (steps that are not pauses).
-  std::uint64_t GetPlayedSamples() const { return this->PlayedSamples; }
+  // Samples played so far (steps that are not pauses). (vtkTypeUInt64: wrapped for Python.)
+  vtkTypeUInt64 GetPlayedSamples() const { return this->PlayedSamples; }
   // Seconds of replayed time since the first step.
   double GetReplayTime() const;
 
@@ -91,7 +92,7 @@ class vgInteractionPlayer : public vtkObject {
   int Domain{-1};
   double DeliveryTimeoutS{3.0};
   int Played{0};
-  std::uint64_t PlayedSamples{0};
+  vtkTypeUInt64 PlayedSamples{0};
   int LeftOut{0};
   std::string LastError;
 };
