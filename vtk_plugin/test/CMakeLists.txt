@@ -4,7 +4,7 @@ set(_vg_plugin_vtk_libraries ${VTK_LIBRARIES})
 find_package(VTK 9.1 REQUIRED COMPONENTS CommonComputationalGeometry FiltersModeling)
 vg_add_gtest(vg_vtk_plugin_test
   SOURCES plugin_test.cpp pick_locators_test.cpp laser_region_test.cpp grab_test.cpp
-    stereo_test.cpp
+    stereo_test.cpp head_navigation_test.cpp
   LIBS vgTrackerStyleInternal vg_scene VTK::CommonComputationalGeometry VTK::FiltersModeling
   LABELS vtk
   XVFB
