@@ -150,6 +150,7 @@ vg_wrap_python(NAME vgvtktesting LIBRARY vgInteractionTesting
   VTK_MODULES CommonCore RenderingCore
   TYPES ${vgvtk_HIERARCHY}
   DEPENDS vgvtk)
+add_dependencies(vgvtktesting vgvtk)  # its wrapping reads vgvtk's hierarchy; it imports vgvtk
 # vgvtk_unittest: unittest assertions of the checks (the Python vgInteractionGTest.h).
 configure_file(vgvtk_unittest.py ${VG_PYTHON_MODULE_DIR}/vgvtk_unittest.py COPYONLY)
 install(FILES vgvtk_unittest.py DESTINATION ${VG_PYTHON_INSTALL_DIR}

@@ -138,6 +138,17 @@ class InProcess(vgvtk_unittest.InteractionTestCase):
         self.assertAlmostEqual(self.player.GetReplayTime(), 6 / 60.0, delta=1e-6)
         self.assertEqual(self.style.GetRoleState("manipulate"), "tracking")
 
+    def test_samples_rotation_is_the_records_euler_order(self):
+        # Grabbed at its centre with the hand's identity pose, the cube turns exactly as the
+        # hand: Samples' quaternion of R = Rx Ry Rz is the rotation PropRotation reads back.
+        turn = (20.0, -35.0, 50.0)
+        self.add(self.hand((0.2, 0, 0)), self.samples.trigger("mouse6d", True),
+                 self.hand((0.2, 0, 0), turn), self.samples.lost("mouse6d"))
+        self.assertPlayed(self.player, self.player.PlayAll())
+        self.assertPropRotation(self.app.cube, turn, 1e-6)
+        self.assertPropAt(self.app.cube, (0.2, 0, 0), 1e-12)
+        self.assertEqual(self.style.GetRoleState("manipulate"), "lost")
+
     def test_a_check_that_is_off_fails_with_its_detail(self):
         self.assertNotPassed(self.check.PropAt(self.app.cube, 0.21, 0, 0, 0.001))
         self.assertIn("10 mm from", self.check.GetDetail())
