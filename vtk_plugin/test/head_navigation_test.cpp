@@ -5,9 +5,12 @@
 // is drawn where the head sees P - D through the screen. Measured: the centroids of two small
 // bright spheres (one behind the screen plane, one in front of it) against the analytic
 // projection from the head through the screen plane, before and after a 1 s fly, and after
-// the head moves as well.
+// the head moves as well. The application's own trackball likewise: after a drag turned the
+// camera, P is drawn where the head sees inv(V0) V1 P (V0, V1: the camera's view transforms
+// when head tracking began and now).
 #include <array>
 #include <chrono>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <vector>
@@ -15,6 +18,9 @@
 #include <gtest/gtest.h>
 #include <vtkActor.h>
 #include <vtkCamera.h>
+#include <vtkCommand.h>
+#include <vtkInteractorStyleTrackballCamera.h>
+#include <vtkMatrix4x4.h>
 #include <vtkNew.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
@@ -49,6 +55,7 @@ struct HeadNavigationRig {
   vtkNew<vtkRenderer> renderer;
   vtkNew<vtkRenderWindow> window;
   vtkNew<vtkRenderWindowInteractor> interactor;
+  vtkNew<vtkInteractorStyleTrackballCamera> trackball;  // the application's style
   vtkSmartPointer<vgInteractorStyleTracker> tracker;
   vgInteractorStyleTracker::Clock::time_point now{};
   std::int64_t frame{0};
@@ -58,6 +65,7 @@ struct HeadNavigationRig {
     window->SetSize(kW, kH);
     window->AddRenderer(renderer);
     interactor->SetRenderWindow(window);
+    interactor->SetInteractorStyle(trackball);
     renderer->SetBackground(0, 0, 0);
     for (const auto& c : {kBehind, kFront}) {
       vtkNew<vtkSphereSource> ball;
@@ -166,12 +174,32 @@ Pixel Analytic(const Vec3& eye, const Vec3& q) {
 
 Vec3 Minus(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
 
+// The world -> view transform of a camera at the given position, focal point and view up (the
+// application's camera without its off-axis part).
+void ViewOf(vtkCamera* camera, vtkMatrix4x4* out) {
+  vtkNew<vtkCamera> plain;
+  plain->SetPosition(camera->GetPosition());
+  plain->SetFocalPoint(camera->GetFocalPoint());
+  plain->SetViewUp(camera->GetViewUp());
+  out->DeepCopy(plain->GetViewTransformMatrix());
+}
+
+// Point p in the view of the camera when head tracking began: inv(v0) v1 p.
+Vec3 InFirstView(vtkMatrix4x4* v0, vtkMatrix4x4* v1, const Vec3& p) {
+  vtkNew<vtkMatrix4x4> inv, m;
+  vtkMatrix4x4::Invert(v0, inv);
+  vtkMatrix4x4::Multiply4x4(inv, v1, m);
+  double in[4] = {p[0], p[1], p[2], 1}, q[4];
+  m->MultiplyPoint(in, q);
+  return {q[0] / q[3], q[1] / q[3], q[2] / q[3]};
+}
+
 // Both spheres where the head sees them with the scene moved by -moved (the camera's travel).
-void ExpectSpheres(const std::vector<unsigned char>& rgb, const Vec3& eye, const Vec3& moved,
-                   const char* when) {
+void ExpectSpheresAt(const std::vector<unsigned char>& rgb, const Vec3& eye, const Vec3& behindQ,
+                     const Vec3& frontQ, const char* when) {
   const Pixel behind = Centroid(rgb, kW / 2, kW), front = Centroid(rgb, 0, kW / 2);
-  const Pixel wantBehind = Analytic(eye, Minus(kBehind, moved));
-  const Pixel wantFront = Analytic(eye, Minus(kFront, moved));
+  const Pixel wantBehind = Analytic(eye, behindQ);
+  const Pixel wantFront = Analytic(eye, frontQ);
   // A sphere of 0.01 m radius covers 40 px or more across here: its centroid lies within a
   // few tenths of a pixel of its centre's projection (the outline's perspective asymmetry).
   constexpr double kTolerancePx = 0.5;
@@ -184,6 +212,11 @@ void ExpectSpheres(const std::vector<unsigned char>& rgb, const Vec3& eye, const
       "analytic (%.2f, %.2f)\n",
       when, behind.x, behind.y, wantBehind.x, wantBehind.y, front.x, front.y, wantFront.x,
       wantFront.y);
+}
+
+void ExpectSpheres(const std::vector<unsigned char>& rgb, const Vec3& eye, const Vec3& moved,
+                   const char* when) {
+  ExpectSpheresAt(rgb, eye, Minus(kBehind, moved), Minus(kFront, moved), when);
 }
 
 TEST(HeadNavigation, FlyingWhileHeadTrackedMovesTheSceneBehindTheScreen) {
@@ -224,6 +257,34 @@ TEST(HeadNavigation, FlyingWhileHeadTrackedMovesTheSceneBehindTheScreen) {
   rig.Tick();
   rig.Head(head2);
   ExpectSpheres(rig.Render(), head2, moved, "after the fly, head moved");
+}
+
+TEST(HeadNavigation, TheApplicationsTrackballWhileHeadTrackedTurnsTheSceneBehindTheScreen) {
+  HeadNavigationRig rig;
+  const Vec3 head{0.05, 0.03, 0.6};
+  rig.Tick();
+  rig.Head(head);
+  vtkCamera* camera = rig.renderer->GetActiveCamera();
+  vtkNew<vtkMatrix4x4> v0, v1;
+  ViewOf(camera, v0);
+  ExpectSpheres(rig.Render(), head, {0, 0, 0}, "head tracked, before the drag");
+
+  // The user's trackball drag: 40 px to the right and 10 px up from the window's centre.
+  vtkRenderWindowInteractor* i = rig.interactor;
+  i->SetEventInformation(kW / 2, kH / 2, 0, 0);
+  i->InvokeEvent(vtkCommand::LeftButtonPressEvent);
+  for (int k = 1; k <= 4; ++k) {
+    i->SetEventInformation(kW / 2 + 10 * k, kH / 2 + 10 * k / 4, 0, 0);
+    i->InvokeEvent(vtkCommand::MouseMoveEvent);
+  }
+  i->InvokeEvent(vtkCommand::LeftButtonReleaseEvent);
+  ViewOf(camera, v1);
+  // The camera turned about its focal point (the origin), 0.6 m away as before.
+  EXPECT_GT(std::abs(camera->GetPosition()[0]), 0.05);
+  EXPECT_NEAR(camera->GetDistance(), 0.6, 1e-9);
+  EXPECT_TRUE(camera->GetUseOffAxisProjection());
+  ExpectSpheresAt(rig.Render(), head, InFirstView(v0, v1, kBehind), InFirstView(v0, v1, kFront),
+                  "after the trackball drag");
 }
 
 }  // namespace
