@@ -11,7 +11,7 @@ endif()
 # process), for one or more vg-tracker builds in alternating runs.
 if(VG_BUILD_BENCH)
   add_executable(vg_latency_tail latency_tail_main.cpp)
-  target_link_libraries(vg_latency_tail PRIVATE vg_dds vg_core CLI11::CLI11)
+  target_link_libraries(vg_latency_tail PRIVATE vg_cli vg_dds vg_core CLI11::CLI11)
   target_include_directories(vg_latency_tail PRIVATE ${PROJECT_SOURCE_DIR}/dds/test)
   vg_set_warnings(vg_latency_tail)
 endif()

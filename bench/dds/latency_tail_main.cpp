@@ -19,11 +19,7 @@
 #include <thread>
 #include <vector>
 
-// GCC 12's false "potential null pointer dereference" inside CLI11's string helpers.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wnull-dereference"
-#include <CLI/CLI.hpp>
-#pragma GCC diagnostic pop
+#include "vg/cli/cli11.hpp"
 
 #include "child_process.hpp"
 #include "vg/core/clock.hpp"

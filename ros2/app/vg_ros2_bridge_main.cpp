@@ -6,11 +6,7 @@
 #include <optional>
 #include <string>
 
-// GCC 12 warns of a potential null dereference inside CLI11's inline string helpers.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wnull-dereference"
-#include <CLI/CLI.hpp>
-#pragma GCC diagnostic pop
+#include "vg/cli/cli11.hpp"
 
 #include "vg/cli/interrupt.hpp"
 #include "vg/dds/drain.hpp"

@@ -21,7 +21,7 @@ if(VG_BUILD_FUZZ AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
 endif()
 
 add_executable(vg-scenario src/main.cpp)
-target_link_libraries(vg-scenario PRIVATE vg_scenario CLI11::CLI11)
+target_link_libraries(vg-scenario PRIVATE vg_scenario vg_cli CLI11::CLI11)
 vg_set_warnings(vg-scenario)
 vtk_module_autoinit(TARGETS vg-scenario MODULES ${VTK_LIBRARIES})
 

@@ -9,7 +9,7 @@
 #include <set>
 #include <sstream>
 
-#include "cli11.hpp"
+#include "vg/cli/cli11.hpp"
 #include "vg/core/yaml_document.hpp"
 #include "vg/record/validate.hpp"
 

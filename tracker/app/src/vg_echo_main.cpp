@@ -20,7 +20,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cli11.hpp"
+#include "vg/cli/cli11.hpp"
 #include "vg/cli/interrupt.hpp"
 #include "vg/core/clock.hpp"
 #include "vg/dds/participant.hpp"

@@ -9,12 +9,8 @@
 #include <string>
 #include <vector>
 
-// GCC 12 reports a false "potential null pointer dereference" inside CLI11's inline helpers.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wnull-dereference"
-#include <CLI/CLI.hpp>
-#pragma GCC diagnostic pop
 #include <Eigen/Geometry>
+#include "vg/cli/cli11.hpp"
 
 #include "vg/calib/extrinsics.hpp"
 #include "vg/camera/rig_file.hpp"

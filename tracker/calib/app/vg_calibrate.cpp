@@ -12,12 +12,8 @@
 #include <numbers>
 #include <optional>
 
-// GCC 12 reports a false "potential null pointer dereference" inside CLI11's inline helpers.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wnull-dereference"
-#include <CLI/CLI.hpp>
-#pragma GCC diagnostic pop
 #include <opencv2/imgcodecs.hpp>
+#include "vg/cli/cli11.hpp"
 
 #include "extrinsics_command.hpp"
 #include "from_record.hpp"

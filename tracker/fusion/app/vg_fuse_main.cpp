@@ -16,9 +16,9 @@
 #include <utility>
 #include <vector>
 
-#include "cli11.hpp"
 #include "fuse_node.hpp"
 #include "vg/camera/rig_file.hpp"
+#include "vg/cli/cli11.hpp"
 #include "vg/cli/output_paths.hpp"
 #include "vg/core/clock.hpp"
 #include "vg/dds/participant.hpp"

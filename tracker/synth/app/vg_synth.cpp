@@ -7,11 +7,7 @@
 #include <fstream>
 #include <iostream>
 
-// GCC 12 reports a false "potential null pointer dereference" inside CLI11's inline helpers.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wnull-dereference"
-#include <CLI/CLI.hpp>
-#pragma GCC diagnostic pop
+#include "vg/cli/cli11.hpp"
 
 #include "rig_output.hpp"
 #include "synth_options.hpp"

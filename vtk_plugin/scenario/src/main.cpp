@@ -4,11 +4,7 @@
 // 2 a scenario or scene file is wrong (the message names file, line and what is wrong).
 #include <iostream>
 
-// GCC 12 reports a false -Wnull-dereference inside CLI11's inlined string code.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wnull-dereference"
-#include <CLI/CLI.hpp>
-#pragma GCC diagnostic pop
+#include "vg/cli/cli11.hpp"
 
 #include "scenario_file.hpp"
 #include "scenario_runner.hpp"
