@@ -1,12 +1,14 @@
 # Several hosts in network namespaces the tests make themselves (docs/deploy.md): trackers on
-# two hosts, the subscriber on a third, one link cut and restored; then the same in a secured
+# two hosts, the two cameras of a rig on two (one shared), vg-fuse on a fifth, the subscriber on
+# a third, one link cut and restored; then the same in a secured
 # room (DDS Security) with three participants that must move nothing. Skipped (exit 77, the
 # reason printed) where the machine cannot make namespaces.
-if(NOT TARGET vg-tracker OR NOT TARGET vg-echo)
+if(NOT TARGET vg-tracker OR NOT TARGET vg-echo OR NOT TARGET vg-fuse OR NOT TARGET vg-synth)
   return()
 endif()
 set(_vg_multihost python3 ${CMAKE_CURRENT_SOURCE_DIR}/multihost_test.py
     --tracker $<TARGET_FILE:vg-tracker> --echo $<TARGET_FILE:vg-echo>
+    --fuse $<TARGET_FILE:vg-fuse> --synth $<TARGET_FILE:vg-synth>
     --room-config ${CMAKE_SOURCE_DIR}/scripts/dds-room-config.sh
     --room-security ${CMAKE_SOURCE_DIR}/scripts/dds-room-security.sh)
 # With VTK, host 3 of the plain room also runs vg-viewer off screen on the lab bench scene.

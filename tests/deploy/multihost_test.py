@@ -8,19 +8,33 @@ configuration scripts/dds-room-config.sh writes for it (unicast peers, no multic
 
   host 1 (10.77.0.1): vg-tracker, 6-DOF mouse on the synthetic camera, device 'hand-a'
   host 2 (10.77.0.2): vg-tracker, 4-DOF mouse on the synthetic camera, device 'wand-b'
+  host 1 also:         vg-tracker on camera cam1 of a two-camera rig (vg-synth --rig 2, 60
+                      degrees apart), device 'hand', publishing its observations
+                      (vg/observation6)
+  host 4 (10.77.0.4): vg-tracker on the rig's camera cam0, device 'hand'
+  host 5 (10.77.0.5): vg-fuse --rig, fusing 'hand' into 'hand-fused' (docs/fusion.md)
   host 3 (10.77.0.3): vg-echo, the subscriber (what a viewer receives), and with --viewer
-                      vg-viewer off screen (Xvfb) with 'hand-a' manipulating and 'wand-b'
+                      vg-viewer off screen (Xvfb) with 'hand-fused' manipulating and 'wand-b'
                       navigating a scene
+
+The rig's trackers run the synthetic source's rig cameras (synthetic:NAME?rig=RIG&camera=camK,
+docs/synth.md): separate processes on separate hosts that see one device pose at one stamp.
 
 Host 1's link is cut for a few seconds, then restored. Checked: both devices' poses reach host
 3; the loss of 'hand-a' is reported by host 3 within the 500 ms liveliness lease of its pose
 writer (plus the reader's own wake-up) of the last sample it received; 'wand-b' keeps arriving
 during the cut; after the link is back, 'hand-a' returns within the discovery period, and no
-pose is received from it while the link is down.
+pose is received from it while the link is down. The fusion: 'hand-fused' reaches host 3 from
+host 5 fused from both cameras; cam1 leaves the fusion (vg-fuse's stderr) within the lease of
+its last observation, 'hand-fused' keeps arriving during the cut fused from cam0 alone (its
+vg/status 'cameras cam0'), and after the restore cam1 joins again ('cameras cam0+cam1'). cam0
+is the camera kept: on this path its tracker loses the device in 1 frame of 600 at 60 degrees,
+cam1's in 66 (one span of 1.2 s).
 
 With --secure, the room is made by scripts/dds-room-security.sh and every machine's
 configuration enables DDS Security with its identity (tracker-a, wand-b: trackers; wall: a
-viewer). Besides the checks above, three participants that must move nothing:
+viewer; cam0, cam1: trackers; fuse: the fusion node, which may write vg/pose6). Besides the
+checks above, three participants that must move nothing:
   - 'anon' on host 1: a tracker without an identity (the plain room configuration);
   - 'stranger' on host 1: a tracker whose identity comes from another room's CA;
   - 'intruder' on host 2: a tracker run with a viewer's identity, which may not write poses: its
@@ -39,6 +53,7 @@ import argparse
 import json
 import os
 import shutil
+import signal
 import subprocess
 import sys
 import tempfile
@@ -47,6 +62,11 @@ import time
 SKIP = 77
 SUBNET = "10.77.0"
 LEASE_S = 0.5  # kStreamLivelinessLease of the pose writers (docs/dds.md)
+# Every process but the viewer is stopped by SIGINT once the scenario is over (so that its run
+# does not depend on how long the others took to start); --duration only caps it.
+MAX_RUN_S = "40"
+RIG_FPS = {"cam0": 60, "cam1": 50}  # unsynchronised cameras: their stamps never line up
+CUT, KEPT = "cam1", "cam0"  # the rig camera on host 1 (whose link is cut), the one on host 4
 
 
 def skip(reason):
@@ -167,7 +187,8 @@ def make_room(args, work):
     and a stranger from another room. Returns (room dir, stranger's room dir)."""
     room, other = os.path.join(work, "room"), os.path.join(work, "other-room")
     run(args.room_security, "--out", room, "--tracker", "tracker-a", "--tracker", "wand-b",
-        "--viewer", "wall", "--viewer", "intruder")
+        "--tracker", "cam0", "--tracker", "cam1", "--fusion", "fuse", "--viewer", "wall",
+        "--viewer", "intruder")
     run(args.room_security, "--out", other, "--tracker", "stranger")
     return room, other
 
@@ -177,15 +198,43 @@ def spawn_tracker(host, args, config, work, mode, device, fps=60):
               "mouse4d": f"synthetic:mouse4d-grid?fps={fps}&loop=1"}[mode]
     log = open(os.path.join(work, f"tracker-{device}.log"), "w")
     return host.spawn([args.tracker, "--mode", mode, "--source", source, "--device-id", device,
-                       "--domain", "7", "--duration", "14"], dds_env(config), log,
+                       "--domain", "7", "--duration", MAX_RUN_S], dds_env(config), log,
                       subprocess.STDOUT)
+
+
+def make_rig(args, work):
+    """The rig's files (rig.yaml, camK/camera.yaml) without rendering: the rig cameras render
+    live in the trackers."""
+    rig = os.path.join(work, "rig")
+    run(args.synth, "--scene", "mouse6d-lissajous", "--rig", "2", "--rig-spread", "60",
+        "--truth-only", "--frames", "1", "-q", "--out", rig)
+    return rig
+
+
+def spawn_rig_tracker(host, args, config, work, rig, camera):
+    source = (f"synthetic:mouse6d-lissajous?rig={rig}/rig.yaml&camera={camera}"
+              f"&fps={RIG_FPS[camera]}")
+    log = open(os.path.join(work, f"tracker-{camera}.log"), "w")
+    return host.spawn([args.tracker, "--mode", "mouse6d", "--source", source, "--camera",
+                       os.path.join(rig, camera, "camera.yaml"), "--device-id", "hand",
+                       "--publish-observations", "--camera-id", camera, "--filter", "none",
+                       "--domain", "7", "--duration", MAX_RUN_S, "--record",
+                       os.path.join(work, f"{camera}.jsonl")], dds_env(config), log,
+                      subprocess.STDOUT)
+
+
+def spawn_fuse(host, args, config, work, rig):
+    log = open(os.path.join(work, "fuse.log"), "w")
+    return host.spawn([args.fuse, "--rig", os.path.join(rig, "rig.yaml"), "--device", "hand",
+                       "--domain", "7", "--duration", MAX_RUN_S, "--record",
+                       os.path.join(work, "fused.jsonl")], dds_env(config), log, log)
 
 
 def spawn_viewer(host, args, env, work):
     """vg-viewer on host 3 for 12 s: it ends while both trackers still run."""
     interaction = os.path.join(work, "interaction.json")
     with open(interaction, "w") as f:
-        json.dump({"roles": {"manipulate": "hand-a", "navigate": "wand-b", "laser": ""}}, f)
+        json.dump({"roles": {"manipulate": "hand-fused", "navigate": "wand-b", "laser": ""}}, f)
     log = open(os.path.join(work, "viewer.log"), "w")
     return host.spawn(["xvfb-run", "-a", "-s", "-screen 0 800x600x24", args.viewer, args.scene,
                        "--offscreen", "--size", "640x480", "--domain", "7", "--duration", "12",
@@ -195,20 +244,35 @@ def spawn_viewer(host, args, env, work):
 def verify_viewer(f, codes, work):
     log = open(os.path.join(work, "viewer.log")).read()
     samples = [int(l.split()[1].rstrip(",")) for l in log.splitlines() if l.startswith("samples ")]
-    # Each role's line names the device and ends with its tracker's last status, so both hosts'
-    # samples reached the viewer (its state may be "lost" at the end: a frame of the path).
-    roles = [l for l in log.splitlines() if "(hand-a)" in l or "(wand-b)" in l]
+    # Each role's line names the device and ends with its tracker's (or vg-fuse's) last status,
+    # so the samples of vg-fuse on host 5 and of host 2 reached the viewer (its state may be
+    # "lost" at the end: a frame of the path).
+    roles = [l for l in log.splitlines() if "(hand-fused)" in l or "(wand-b)" in l]
     f.check(codes["viewer"] == 0 and samples and samples[-1] > 300 and len(roles) == 2
             and all("[tracker: " in l for l in roles),
-            f"vg-viewer on host 3 ran on both devices (exit {codes['viewer']}, samples "
+            f"vg-viewer on host 3 ran on hand-fused and wand-b (exit {codes['viewer']}, samples "
             f"{samples[-1] if samples else 'none'}, final state: "
             + "; ".join(roles) + ")")
+
+
+def stop(procs):
+    """SIGINT to the trackers, then (their last samples delivered) to vg-fuse and vg-echo; the
+    viewer ends by its --duration. Returns every exit status."""
+    last = ("fuse", "echo", "viewer")
+    for name, p in procs.items():
+        if name not in last and p.poll() is None:
+            p.send_signal(signal.SIGINT)
+    time.sleep(0.5)
+    for name in ("fuse", "echo"):
+        if name in procs and procs[name].poll() is None:
+            procs[name].send_signal(signal.SIGINT)
+    return {name: p.wait(timeout=30) for name, p in procs.items()}
 
 
 def scenario(args, work):
     run("ip", "link", "add", "vgbr", "type", "bridge")
     run("ip", "link", "set", "vgbr", "up")
-    hosts = [Host(i) for i in (1, 2, 3)]
+    hosts = [Host(i) for i in (1, 2, 3, 4, 5)]
     procs = {}
     try:
         room = make_room(args, work) if args.secure else (None, None)
@@ -228,12 +292,16 @@ def scenario(args, work):
         echo_out = open(os.path.join(work, "echo.jsonl"), "w")
         echo_err = open(os.path.join(work, "echo.log"), "w")
         procs["echo"] = hosts[2].spawn(
-            [args.echo, "--domain", "7", "--duration", "16", "--no-status"],
+            [args.echo, "--domain", "7", "--duration", MAX_RUN_S, "--no-status"],
             dds_env(config(hosts[2], "wall")), echo_out, echo_err)
         if args.viewer:
             procs["viewer"] = spawn_viewer(hosts[2], args, dds_env(config(hosts[2], "wall")),
                                            work)
+        rig = make_rig(args, work)
+        procs["fuse"] = spawn_fuse(hosts[4], args, config(hosts[4], "fuse"), work, rig)
         time.sleep(1.0)
+        procs[CUT] = spawn_rig_tracker(hosts[0], args, config(hosts[0], CUT), work, rig, CUT)
+        procs[KEPT] = spawn_rig_tracker(hosts[3], args, config(hosts[3], KEPT), work, rig, KEPT)
         procs["hand-a"] = spawn_tracker(hosts[0], args, config(hosts[0], "tracker-a"), work,
                                         "mouse6d", "hand-a")
         procs["wand-b"] = spawn_tracker(hosts[1], args, config(hosts[1], "wand-b"), work,
@@ -246,9 +314,9 @@ def scenario(args, work):
                                               work, "mouse6d", "stranger", 15)
             procs["intruder"] = spawn_tracker(hosts[1], args, config(hosts[1], "intruder"), work,
                                               "mouse6d", "intruder", 15)
-        if args.latency:  # no cut: 14 s of both trackers
-            codes = {name: p.wait(timeout=30) for name, p in procs.items()}
-            return 0, 0, codes
+        if args.latency:  # no cut: 13 s of both trackers
+            time.sleep(13.0)
+            return 0, 0, stop(procs)
         time.sleep(5.0)
         cut_ns = time.monotonic_ns()
         hosts[0].link(False)
@@ -257,8 +325,8 @@ def scenario(args, work):
         restore_ns = time.monotonic_ns()
         hosts[0].link(True)
         print(f"host 1's link restored at {restore_ns} ns")
-        codes = {name: p.wait(timeout=30) for name, p in procs.items()}
-        return cut_ns, restore_ns, codes
+        time.sleep(4.0)
+        return cut_ns, restore_ns, stop(procs)
     finally:
         for p in procs.values():
             if p.poll() is None:
@@ -291,6 +359,69 @@ def verify_secure(f, lines, stderr, codes, work):
     f.check(codes["intruder"] != 0 and "Not Allowed By Security" in intruder_log,
             f"'intruder' (a viewer's identity) refused to publish: exit {codes['intruder']}, "
             + (intruder_log.strip().splitlines() or ["(no output)"])[-1])
+
+
+def fuse_events(log, camera):
+    """(kind, stamp ns, rest) from vg-fuse's 'camera 'cam0' out at stamp N ns (why); fusing ...'
+    and '... in at stamp N ns; fusing ...' lines."""
+    out = []
+    prefix = f"vg-fuse: camera '{camera}' "
+    for line in log.splitlines():
+        if line.startswith(prefix) and " at stamp " in line:
+            words = line[len(prefix):].split()
+            out.append((words[0], int(words[3]), " ".join(words[5:])))
+    return out
+
+
+def verify_fusion(f, lines, work, cut_ns, restore_ns, codes):
+    """vg-fuse on host 5 fusing CUT (host 1, cut) and KEPT (host 4) for host 3."""
+    log = open(os.path.join(work, "fuse.log")).read()
+    f.check(codes["fuse"] == 0 and codes["cam0"] == 0 and codes["cam1"] == 0,
+            f"vg-fuse and the rig's trackers exited 0: fuse {codes['fuse']}, cam0 "
+            f"{codes['cam0']}, cam1 {codes['cam1']}")
+    fused = poses_of(lines, "hand-fused")
+    before = [t for t in fused if t < cut_ns]
+    f.check(len(before) > 100, f"host 3 received hand-fused from host 5 before the cut: "
+                               f"{len(before)} poses")
+    cut = [t for t in fused if cut_ns <= t <= restore_ns]
+    gaps = [(y - x) / 1e6 for x, y in zip(cut, cut[1:])]
+    f.check(len(cut) > 100 and max(gaps, default=1e9) < 250,
+            f"hand-fused kept arriving during the cut: {len(cut)} poses, longest gap "
+            f"{max(gaps, default=0):.0f} ms")
+    records = (json.loads(l) for l in open(os.path.join(work, CUT + ".jsonl")))
+    stamps = [j["stamp_ns"] for j in records if j.get("topic") == "observation6"]
+    last = max((t for t in stamps if t < cut_ns), default=None)
+    events = fuse_events(log, CUT)
+    # Out of the fusion no later than the lease after its last observation before the cut (or
+    # already out, not seeing the device), and not in again until the restore.
+    outs = [e for e in events if e[0] == "out" and e[1] < restore_ns]
+    if outs and last is not None:
+        noticed = (outs[-1][1] - last) / 1e6
+        again = [e for e in events if e[0] == "in" and outs[-1][1] < e[1] < restore_ns]
+        f.check(noticed <= LEASE_S * 1e3 and not again,
+                f"vg-fuse: {CUT} out {noticed:.0f} ms after its last observation before the cut "
+                f"(lease 500 ms), until the restore: '{outs[-1][2]}'")
+    else:
+        f.check(False, f"vg-fuse reported {CUT} out during the cut (last {CUT} stamp {last}, "
+                       f"events {events})")
+    back = [e for e in events if e[0] == "in" and e[1] > restore_ns]
+    f.check(bool(back) and (back[0][1] - restore_ns) / 1e9 <= 3.0,
+            f"vg-fuse: {CUT} back in "
+            + (f"{(back[0][1] - restore_ns) / 1e6:.0f} ms after the restore: '{back[0][2]}'"
+               if back else f"never (events {events})"))
+    status = [json.loads(l) for l in open(os.path.join(work, "fused.jsonl"))]
+    status = [(j["publish_ns"], j["message"]) for j in status if j.get("topic") == "status"]
+    during = [m for t, m in status if cut_ns + LEASE_S * 1e9 < t < restore_ns]
+    after = [m for t, m in status if t > restore_ns]
+    f.check(f"cameras {KEPT}" in during and all(m in (f"cameras {KEPT}", "cameras none")
+                                                for m in during),
+            f"vg-fuse's status during the cut: {sorted(set(during))} ({len(during)} samples)")
+    both_before = [m for t, m in status if t < cut_ns and m == "cameras cam0+cam1"]
+    f.check(bool(both_before) and "cameras cam0+cam1" in after,
+            f"vg-fuse's status 'cameras cam0+cam1' before the cut ({len(both_before)}) and after "
+            f"the restore ({after.count('cameras cam0+cam1')} of {len(after)})")
+    closing = [l for l in log.splitlines() if " observations, " in l]
+    print("vg-fuse: " + (closing[-1].split("vg-fuse: ")[-1] if closing else "no closing line"))
 
 
 def verify(args, work, cut_ns, restore_ns, codes):
@@ -331,12 +462,14 @@ def verify(args, work, cut_ns, restore_ns, codes):
     b_events = presence_events(stderr, "wand-b", "vg/pose4")
     f.check(not [e for e in b_events if e[1] < restore_ns + 2e9],
             f"wand-b never reported gone during the run: {b_events}")
+    verify_fusion(f, lines, work, cut_ns, restore_ns, codes)
     if args.viewer:
         verify_viewer(f, codes, work)
     if args.secure:
         verify_secure(f, lines, stderr, codes, work)
-    print(("secured room, " if args.secure else "plain room, ") + "hand-a "
-          + latency_line(lines, "hand-a"))
+    for device in ("hand-a", "hand-fused"):
+        print(("secured room, " if args.secure else "plain room, ") + f"{device} "
+              + latency_line(lines, device))
     return f.messages
 
 
@@ -349,7 +482,7 @@ def measure_latency(args, work):
         os.makedirs(run_dir)
         scenario(args, run_dir)
         lines = [json.loads(l) for l in open(os.path.join(run_dir, "echo.jsonl"))]
-        for device in ("hand-a", "wand-b"):
+        for device in ("hand-a", "wand-b", "hand-fused"):
             figures.append(f"{'secured' if secure else 'plain'} room, {device} "
                            + latency_line(lines, device))
     print("\n".join(figures))
@@ -361,6 +494,8 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--tracker", required=True)
     parser.add_argument("--echo", required=True)
+    parser.add_argument("--fuse", required=True, help="vg-fuse")
+    parser.add_argument("--synth", required=True, help="vg-synth (the rig's files)")
     parser.add_argument("--room-config", required=True, help="scripts/dds-room-config.sh")
     parser.add_argument("--room-security", help="scripts/dds-room-security.sh (with --secure)")
     parser.add_argument("--secure", action="store_true", help="DDS Security on every machine")
