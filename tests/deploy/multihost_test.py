@@ -325,7 +325,7 @@ def scenario(args, work):
         restore_ns = time.monotonic_ns()
         hosts[0].link(True)
         print(f"host 1's link restored at {restore_ns} ns")
-        time.sleep(4.0)
+        time.sleep(5.0)
         return cut_ns, restore_ns, stop(procs)
     finally:
         for p in procs.values():
@@ -405,7 +405,9 @@ def verify_fusion(f, lines, work, cut_ns, restore_ns, codes):
         f.check(False, f"vg-fuse reported {CUT} out during the cut (last {CUT} stamp {last}, "
                        f"events {events})")
     back = [e for e in events if e[0] == "in" and e[1] > restore_ns]
-    f.check(bool(back) and (back[0][1] - restore_ns) / 1e9 <= 3.0,
+    # Within the 3 s discovery allows for hand-a, plus the 1.2 s in which cam1's tracker may not
+    # see the device (its span of the script's period, where it cannot join).
+    f.check(bool(back) and (back[0][1] - restore_ns) / 1e9 <= 4.2,
             f"vg-fuse: {CUT} back in "
             + (f"{(back[0][1] - restore_ns) / 1e6:.0f} ms after the restore: '{back[0][2]}'"
                if back else f"never (events {events})"))
