@@ -300,10 +300,13 @@ pose6::Correspondences Mouse6dProcessor::correspondences(const identify::Identif
   const auto whole = std::count_if(points.begin(), points.end(),
                                    [&](const auto& p) { return in_pose(p) && !cut(p); });
   const bool drop_cut = !autocal_ && whole >= 4;
+  left_out_.assign(config_.pattern.leds().size(), false);
+  for (const auto& p : points)
+    if (drop_cut && cut(p)) left_out_[static_cast<std::size_t>(p.led)] = true;
   // Homography corners first (pose6 expects L2..L5 first), then the interior LEDs.
   for (int pass = 0; pass < 2; ++pass)
     for (const auto& p : points) {
-      if (!in_pose(p) || (drop_cut && cut(p))) continue;
+      if (!in_pose(p) || left_out_[static_cast<std::size_t>(p.led)]) continue;
       if ((pass == 0) != (p.role == identify::LedRole::Corner)) continue;
       c.model.emplace_back(p.pattern_m.x, p.pattern_m.y);
       c.image.emplace_back(p.image_px.x, p.image_px.y);
@@ -388,6 +391,7 @@ void Mouse6dProcessor::observe(Mouse6dResult& out) const {
   for (std::size_t i = 0; i < leds.size(); ++i) {
     const int b = out.identification.blob_of_led[i];
     if (b < 0 || b >= static_cast<int>(out.blobs.size())) continue;
+    if (i < left_out_.size() && left_out_[i]) continue;  // cut by the edge: a biased centre
     const cv::Point2d c = out.blobs[static_cast<std::size_t>(b)].centre;
     const Eigen::Vector2d px(c.x, c.y);
     const Eigen::Vector2d ideal = camera.undistort_normalised(px);

@@ -24,21 +24,42 @@ bool all_lit_leds_visible(const synth::FrameTruth& t) {
   return true;
 }
 
+bool touches_edge(const cv::Rect& box, int width, int height) {
+  return box.x <= 0 || box.y <= 0 || box.x + box.width >= width || box.y + box.height >= height;
+}
+
 // An identified LED's blob touches the image's edge.
 bool uses_a_cut_blob(const Mouse6dResult& r, int width, int height) {
-  for (const int b : r.identification.blob_of_led) {
-    if (b < 0) continue;
-    const cv::Rect& box = r.blobs[static_cast<std::size_t>(b)].bbox;
-    if (box.x <= 0 || box.y <= 0 || box.x + box.width >= width || box.y + box.height >= height)
+  for (const int b : r.identification.blob_of_led)
+    if (b >= 0 && touches_edge(r.blobs[static_cast<std::size_t>(b)].bbox, width, height))
       return true;
-  }
   return false;
+}
+
+bool observed(const Mouse6dResult& r, int led) {
+  return std::any_of(r.observed.begin(), r.observed.end(),
+                     [led](const ObservedPoint& q) { return q.led == led; });
 }
 
 struct EdgeRun {
   int all_visible{0}, all_visible_tracked{0}, tracked_with_a_cut_blob{0};
   double worst_mm{0};
+  // Mouse6dProcessing::observations: identified LEDs published in the observation, whole and
+  // cut by the edge, and those left out of it.
+  int whole_observed{0}, whole_missing{0}, cut_observed{0}, cut_left_out{0};
 };
+
+// The observation of a tracked frame against its identified blobs.
+void count_observed(const Mouse6dResult& r, EdgeRun& out) {
+  const auto& leds = r.identification.blob_of_led;
+  for (std::size_t i = 0; i < leds.size(); ++i) {
+    if (leds[i] < 0) continue;
+    const bool cut = touches_edge(r.blobs[static_cast<std::size_t>(leds[i])].bbox, 640, 480);
+    const bool seen = observed(r, static_cast<int>(i));
+    (cut ? (seen ? out.cut_observed : out.cut_left_out)
+         : (seen ? out.whole_observed : out.whole_missing)) += 1;
+  }
+}
 
 EdgeRun run(bool roi) {
   const synth::Scene s = synth::make_scene(
@@ -47,6 +68,7 @@ EdgeRun run(bool roi) {
   const synth::SyntheticCamera cam(s);
   Mouse6dProcessing cfg = default_mouse6d_processing();
   cfg.roi.enabled = roi;
+  cfg.observations = true;
   Mouse6dProcessor p(CameraSource::from_model(true_camera(s)), cfg);
   EdgeRun out;
   for (std::int64_t k = 360; k < 400; ++k) {
@@ -59,6 +81,7 @@ EdgeRun run(bool roi) {
     }
     if (!r.tracking()) continue;
     out.tracked_with_a_cut_blob += uses_a_cut_blob(r, 640, 480);
+    count_observed(r, out);
     const double mm = (r.raw_pose->position_m - t.pose->t).norm() * 1e3;
     EXPECT_LT(mm, 0.1) << "frame " << k;
     out.worst_mm = std::max(out.worst_mm, mm);
@@ -79,6 +102,20 @@ TEST(Mouse6dProcessor, AnLedCutByTheImageEdgeIsLeftOutOfThePose) {
     EXPECT_EQ(r.all_visible_tracked, r.all_visible);
     EXPECT_GE(r.tracked_with_a_cut_blob, 3);  // the case is exercised
     EXPECT_LT(r.worst_mm, 0.1);
+  }
+}
+
+// The published observation (vg/observation6, what vg-fuse combines) leaves the cut LED out as
+// the pose does: its centre, pulled inwards by up to its radius, would bias the fused pose.
+// Every whole identified LED is in it.
+TEST(Mouse6dProcessor, AnLedCutByTheImageEdgeIsLeftOutOfTheObservation) {
+  for (const bool roi : {false, true}) {
+    SCOPED_TRACE(roi ? "ROI tracking" : "full-frame search");
+    const EdgeRun r = run(roi);
+    EXPECT_GE(r.cut_left_out, 3);  // the case is exercised
+    EXPECT_EQ(r.cut_observed, 0);
+    EXPECT_GT(r.whole_observed, 8 * 4);
+    EXPECT_EQ(r.whole_missing, 0);
   }
 }
 

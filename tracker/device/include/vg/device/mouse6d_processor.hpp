@@ -123,7 +123,8 @@ struct Mouse6dResult {
   std::size_t blobs_found{0};
   std::size_t blobs_dropped{0};
   // Mouse6dProcessing::observations: the identified LEDs (corners, identification, a lit
-  // trigger), empty when not identified.
+  // trigger) but one the calibrated pose leaves out (cut by the image's edge), empty when not
+  // identified.
   std::vector<ObservedPoint> observed;
   bool tracking() const { return state == TrackingState::Tracking; }
 };
@@ -193,6 +194,9 @@ class Mouse6dProcessor {
   std::unique_ptr<pose6::AutocalPoseSolver> autocal_;
   std::vector<Eigen::Vector2d> px_scratch_, ideal_scratch_;  // reused per frame (per blob)
   std::vector<Eigen::Vector2d> ideal_points_;                // per correspondence
+  // Per pattern LED: identified but left out of this frame's calibrated pose (its blob cut by
+  // the image's edge), and so out of its observation too.
+  std::vector<bool> left_out_;
   std::vector<detect::Target> undistorted_scratch_;
   std::vector<int> blob_background_;   // per blob of this frame: refine_centre's background
   std::vector<double> blob_sigma_px_;  // per blob of this frame: refine_centre's sigma
