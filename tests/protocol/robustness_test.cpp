@@ -71,8 +71,9 @@ TEST(Robustness, Mouse4dTracksEveryEffectAtItsRealisticStrength) {
 
 // The documented limits: at a gain of 8 the dark background itself (48 DN) is above the fixed
 // threshold of 25 DN (the frame one area over max_area): lost with the fixed threshold, tracked
-// with the adaptive one; and the 4-DOF mouse refuses a frame whose spots exceed the cap (300
-// hot pixels, half of them pairs), while 60 hot pixels are tracked.
+// with the adaptive one; and both mice track frames whose blobs exceed the cap (300 hot
+// pixels, half of them pairs: the largest kept), the 4-DOF mouse because its pair dominates
+// every blob, those left out too.
 TEST(Robustness, TheTablesLimitsHold) {
   for (const RobustDevice d : {RobustDevice::Mouse6d, RobustDevice::Mouse4d}) {
     const auto levels = robustness_levels(d);
@@ -90,10 +91,16 @@ TEST(Robustness, TheTablesLimitsHold) {
       measure_robustness(RobustDevice::Mouse4d, level(levels4, "hot pixels", "mild"), kFrames, 1)
           .tracked_fraction(),
       0.95);
+  // Over the cap (about 150 blobs): every frame tracked; no pair but the LEDs' is ever taken,
+  // and the one frame more than 5 mm off (frame 32, 6.1 mm) is a hot pixel inside LED A's spot
+  // (its peak 234 DN against B's 176), which moves that centre by 0.4 px.
   const RobustnessRow hot = measure_robustness(
       RobustDevice::Mouse4d, level(levels4, "hot pixels", "realistic"), kFrames, 1);
-  EXPECT_LT(hot.tracked_fraction(), 0.1);
   EXPECT_GT(hot.blobs_dropped, 0u);
+  EXPECT_GE(hot.tracked_fraction(), 0.95);
+  EXPECT_LE(hot.wrong, 1);
+  EXPECT_LE(hot.worst_mm, 8.0);
+  EXPECT_LE(hot.median_mm, 0.4);
   // The 6-DOF mouse keeps the largest blobs over the cap: 300 hot pixels cost it nothing.
   const auto levels6 = robustness_levels(RobustDevice::Mouse6d);
   EXPECT_GE(measure_robustness(RobustDevice::Mouse6d, level(levels6, "hot pixels", "realistic"),

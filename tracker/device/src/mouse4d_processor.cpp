@@ -86,6 +86,13 @@ bool Mouse4dProcessor::detect_full(const cv::Mat& image) {
   found_ = d.found;
   dropped_ = d.found - d.targets.size();
   targets_.assign(d.targets.begin(), d.targets.end());
+  // The cap keeps the largest: every spot it left out is no larger than the smallest kept.
+  cap_floor_area_ = 0;
+  if (capped_ && !targets_.empty())
+    cap_floor_area_ =
+        std::min_element(targets_.begin(), targets_.end(), [](const auto& a, const auto& b) {
+          return a.area < b.area;
+        })->area;
   detect::remove_fragments(targets_, config_.fragments);
   for (const detect::Target& t : targets_) add_spot(image, t);
   return d.ok();
@@ -169,6 +176,18 @@ std::optional<pose4::ExpectedPair> Mouse4dProcessor::expected_pair() const {
   return e;
 }
 
+bool Mouse4dProcessor::dominates_over_cap(const pose4::Result& r) const {
+  const double ratio = config_.rules.dominance_ratio;
+  if (!(ratio > 0)) return false;
+  const auto a = static_cast<std::size_t>(r.spot_index[0]);
+  const auto b = static_cast<std::size_t>(r.spot_index[1]);
+  const double smaller = std::min(spots_[a].area, spots_[b].area);
+  if (smaller < ratio * cap_floor_area_) return false;
+  for (std::size_t i = 0; i < spots_.size(); ++i)
+    if (i != a && i != b && smaller < ratio * spots_[i].area) return false;
+  return true;
+}
+
 pose4::Result Mouse4dProcessor::estimate(const cv::Mat& image) {
   pose4::Result r;
   if (!estimator_) {  // an empty image before any model: nothing to estimate with
@@ -184,7 +203,7 @@ pose4::Result Mouse4dProcessor::estimate(const cv::Mat& image) {
   if (!done) {
     detect_full(image);
     r = estimator_->estimate(spots_, expected);
-    if (capped_) {  // more targets than we looked at: we cannot know the pair is unique
+    if (capped_ && r.tracking() && !dominates_over_cap(r)) {
       r.pose.reset();
       r.reason = pose4::LostReason::TooManyLeds;
     }

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <numbers>
 
 #include "vg/device/device_error.hpp"
@@ -57,8 +58,9 @@ TEST(Mouse4dProcessor, OneEuroFilterKeepsAStaticPoseAndResetsWhenLost) {
   EXPECT_EQ(lost.overlay.state, "lost: fewer than two plausible LEDs");
 }
 
-// More spots than the detector's cap: the pair cannot be known to be unique among them, so the
-// frame is lost (too many LEDs), and the result says how many the cap left out.
+// More spots of an LED's size than the detector's cap: the pair cannot be known to be unique
+// among them (the spots left out are as large as the LEDs), so the frame is lost (too many
+// LEDs), and the result says how many the cap left out.
 TEST(Mouse4dProcessor, MoreSpotsThanTheCapAreLostAndCounted) {
   synth::Scene s = synth::make_scene("mouse4d-static");
   for (int k = 0; k < 100; ++k)
@@ -69,6 +71,32 @@ TEST(Mouse4dProcessor, MoreSpotsThanTheCapAreLostAndCounted) {
   EXPECT_EQ(r.raw.reason, pose4::LostReason::TooManyLeds);
   EXPECT_EQ(r.blobs_found, 102u);
   EXPECT_EQ(r.blobs_dropped, 102u - 64u);
+}
+
+// 300 hot pixels, half of them pairs, give about 150 spots of 2 px: over the cap of 64, which
+// keeps the two LEDs (the largest) and 62 of them. Every spot left out is no larger than those
+// kept, so the LED pair, at least 3x larger than every one, is the device among all of them:
+// tracked on every pose, as near the truth as without hot pixels, and never another pair.
+TEST(Mouse4dProcessor, HotPixelsOverTheCapStillGiveThePair) {
+  const std::array<cv::Vec4d, 4> poses{cv::Vec4d(0.05, -0.02, 1.0, 10),
+                                       cv::Vec4d(-0.1, 0.05, 0.8, -25),
+                                       cv::Vec4d(0.12, 0.08, 1.2, 40), cv::Vec4d(0, 0, 1.0, 0)};
+  for (const cv::Vec4d& q : poses) {
+    SCOPED_TRACE(testing::Message()
+                 << "pose " << q[0] << ", " << q[1] << ", " << q[2] << " m, roll " << q[3]);
+    synth::Scene s = synth::make_scene("mouse4d-static");
+    s.motion = synth::static_motion(synth::Pose::from_euler_deg(0, 0, q[3], {q[0], q[1], q[2]}), 1);
+    s.hot_pixels.count = 300;
+    s.hot_pixels.pair_fraction = 0.5;
+    Mouse4dProcessor p(CameraSource::from_fov(37.0), default_mouse4d_processing());
+    const Mouse4dResult r = p.process(frame_of(synth::SyntheticCamera(s).render(0), 0, 0));
+    EXPECT_GT(r.blobs_dropped, 0u);  // over the cap
+    ASSERT_TRUE(r.tracking()) << r.overlay.state;
+    EXPECT_NEAR(r.pose->position_m[0], q[0], 0.003);
+    EXPECT_NEAR(r.pose->position_m[1], q[1], 0.003);
+    EXPECT_NEAR(r.pose->position_m[2], q[2], 0.01);
+    EXPECT_NEAR(r.pose->roll_rad, q[3] * kDeg, 0.5 * kDeg);
+  }
 }
 
 TEST(Mouse4dProcessor, BadImagesAreLostNotErrors) {

@@ -60,7 +60,8 @@ struct Mouse4dResult {
   std::optional<pose4::Pose4> pose;  // what to publish: filtered, present only when tracking
   Overlay overlay;
   // A whole-frame search: the spots that passed the detector's filters, and how many of them
-  // its max_targets cap left out (such a frame is lost: TooManyLeds).
+  // its max_targets cap left out (the largest were kept; such a frame is tracked only when its
+  // pair dominates every spot, kept or left out: Mouse4dProcessor::dominates_over_cap).
   std::size_t blobs_found{0};
   std::size_t blobs_dropped{0};
   bool tracking() const { return pose.has_value(); }
@@ -92,6 +93,11 @@ class Mouse4dProcessor {
   bool detect_full(const cv::Mat& image);
   bool detect_windows(const cv::Mat& image);
   void add_spot(const cv::Mat& image, const detect::Target& t);
+  // A frame over the detector's cap: the chosen pair is the device only when both its spots
+  // are at least rules.dominance_ratio times larger (area) than every other spot kept and than
+  // the smallest kept (every spot left out is no larger): then no spot the cap left out could
+  // make another pair the choice (pose4's dominance rule holds over all of them).
+  bool dominates_over_cap(const pose4::Result& r) const;
   // Where the last pair's LEDs should be in this frame (none without a last pair).
   std::optional<pose4::ExpectedPair> expected_pair() const;
 
@@ -104,6 +110,7 @@ class Mouse4dProcessor {
   std::vector<detect::Target> spots_;
   std::vector<detect::Target> targets_;  // one detection's targets, before their refinement
   bool capped_{false};
+  double cap_floor_area_{0};           // capped: the smallest area the cap kept
   std::size_t found_{0}, dropped_{0};  // the last whole-frame search's (0 with windows)
   std::int64_t full_searches_{0};
   // The last LED spots and their motion (px per frame): the ROI windows and the expected pair.
