@@ -78,7 +78,9 @@ void check_unit_quaternion(const std::array<double, 4>& q) {
           "not a unit quaternion (norm " + std::to_string(norm) + ")");
 }
 
-void check_leds(int leds) { require(leds >= 0 && leds <= 64, "leds", "LED count not in 0..64"); }
+void check_leds(int leds) {
+  require(leds >= 0 && leds <= kMaxLedsSeen, "leds", "LED count not in 0..64");
+}
 
 constexpr double kMaxAngleDeg = 360.0;
 constexpr double kMaxScreenPx = 1e6;  // screen and camera coordinates

@@ -302,6 +302,21 @@ TEST_F(BadInput, OutOfRangeFlagValues) {
   expect_failure("--mode mouse6d --exposure -5" + src, 2, "--exposure must be positive");
   expect_failure("--mode mouse6d --stall-timeout -1" + src, 2, "--stall-timeout must be 0");
   expect_failure("--mode mouse6d --stall-timeout nan" + src, 2, "--stall-timeout must be 0");
+  expect_failure("--mode mouse6d --max-blobs 15" + src, 2,
+                 "--max-blobs (config key max_blobs) must be 16..1024, got 15");
+  expect_failure("--mode mouse4d --max-blobs 1025" + src, 2,
+                 "--max-blobs (config key max_blobs) must be 16..1024, got 1025");
+  expect_failure("--mode mouse6d --max-blobs -1" + src, 2, "must be 16..1024, got -1");
+  expect_failure("--mode mouse6d --max-blobs x" + src, 2, "--max-blobs");
+  expect_failure("--config " + quote(write("m.yaml", "mode: mouse4d\nmax_blobs: 8\n")), 2,
+                 "'max_blobs' must be 16..1024, got 8 (line 2)");
+  expect_failure("--config " + quote(write("a.yaml", "mode: mouse6d\nadaptive_threshold: 3\n")), 2,
+                 "'adaptive_threshold' has a wrong type (line 2)");
+  // The laser follows the screen's background itself and keeps its own cap.
+  expect_failure("--mode laser --adaptive-threshold", 2,
+                 "--adaptive-threshold (config key adaptive_threshold) does nothing in laser");
+  expect_failure("--mode laser --max-blobs 64", 2,
+                 "--max-blobs (config key max_blobs) does nothing in laser");
   // A screen this large could publish nothing the record accepts (no screen, no cursor).
   expect_failure("--mode laser --screen 2147483647x2147483647", 2, "at most 65536 a side");
 }

@@ -569,5 +569,44 @@ TEST_F(TrackerE2E, OneEuroFilterReducesJitterOfAStaticDevice) {
   EXPECT_LT(b, 0.7 * a);
 }
 
+// The detector's flags reach the 4-DOF mouse: frames from vg-synth at an analog gain of 8 (the
+// dark background itself above the fixed threshold of 25 DN) are tracked only with
+// --adaptive-threshold; 300 hot pixels (about 150 blobs) go over a cap of --max-blobs 16, said
+// on the status line, and stay under --max-blobs 1024; tracked either way (the LED pair
+// dominates every blob, those the cap left out too), and published: the ~150 plausible LEDs
+// of the uncapped frames are a sample's `leds` of 64, its most.
+TEST_F(TrackerE2E, DetectorFlagsAdaptiveThresholdAndMaxBlobsTakeEffect) {
+  const auto frames = [this](const std::string& name, const std::string& effect) {
+    const auto out = dir_ / name;
+    const auto made =
+        run_command(std::string(VG_SYNTH_EXE) + " -q --scene mouse4d-static --frames 3 " + effect +
+                        " --out " + quote(out.string()),
+                    dir_);
+    EXPECT_EQ(made.code, 0) << made.err;
+    return " --source " + quote((out / "%05d.png").string());
+  };
+  const auto tracked = [this](const std::string& args) {
+    const auto rec = dir_ / "r.jsonl";
+    std::filesystem::remove(rec);
+    const auto r =
+        tracker("--mode mouse4d --filter none --no-dds --record " + quote(rec.string()) + args);
+    EXPECT_EQ(r.code, 0) << r.err;
+    int n = 0;  // every frame published (a sample the record refuses is missing from it)
+    for (const auto& j : read_record(rec)) n += j["topic"] == "pose4" && j["state"] == "tracking";
+    return std::make_pair(n, r.err);
+  };
+  const std::string gain = frames("gain", "--analog-gain 8");
+  EXPECT_EQ(tracked(gain).first, 0);
+  EXPECT_EQ(tracked(gain + " --adaptive-threshold").first, 3);
+  const std::string hot = frames("hot", "--hot-pixels 300 --hot-pixel-pairs 0.5");
+  const auto [capped, capped_err] = tracked(hot + " --max-blobs 16");
+  EXPECT_EQ(capped, 3);
+  EXPECT_NE(capped_err.find("blob cap: 3 frames had more blobs than it"), std::string::npos)
+      << capped_err;
+  const auto [all, all_err] = tracked(hot + " --max-blobs 1024");
+  EXPECT_EQ(all, 3);
+  EXPECT_EQ(all_err.find("blob cap"), std::string::npos) << all_err;
+}
+
 }  // namespace
 }  // namespace vg::app

@@ -9,6 +9,8 @@ namespace vg::app {
 device::Mouse6dProcessing mouse6d_processing(const DeviceOptions& d) {
   device::Mouse6dProcessing p = device::default_mouse6d_processing();
   if (d.threshold >= 0) p.detect.threshold = d.threshold;
+  p.adaptive_threshold = d.adaptive_threshold;
+  if (d.max_blobs) p.detect.max_targets = static_cast<std::size_t>(*d.max_blobs);
   if (!d.device_file.empty()) {
     try {
       p.pattern = identify::load_pattern(d.device_file);
@@ -58,7 +60,7 @@ publish::SampleBatch samples_of(const DeviceOptions& device, const device::Mouse
   record::Pose6Sample s;
   s.header = header_of(device, r.frame, r.capture_ns);
   s.state = r.state;
-  s.leds = r.leds;
+  s.leds = std::min(r.leds, record::kMaxLedsSeen);  // blobs seen, with --max-blobs > 64
   if (r.pose) {
     const pose6::Pose6& p = *r.pose;
     s.position_m = std::array<double, 3>{p.position_m.x(), p.position_m.y(), p.position_m.z()};

@@ -42,14 +42,15 @@ Mode parse_mode_or_throw(const std::string& text) {
   return *m;
 }
 
-const std::set<std::string> kDeviceKeys = {"mode",         "source",        "camera",
-                                           "fov",          "device",        "screen",
-                                           "filter",       "device_id",     "threshold",
-                                           "record_video", "width",         "height",
-                                           "fps",          "pixel_format",  "exposure",
-                                           "gain",         "auto_controls", "autocal",
-                                           "roi",          "stall_timeout", "publish_observations",
-                                           "camera_id",    "self_calibrate"};
+const std::set<std::string> kDeviceKeys = {"mode",         "source",         "camera",
+                                           "fov",          "device",         "screen",
+                                           "filter",       "device_id",      "threshold",
+                                           "record_video", "width",          "height",
+                                           "fps",          "pixel_format",   "exposure",
+                                           "gain",         "auto_controls",  "autocal",
+                                           "roi",          "stall_timeout",  "publish_observations",
+                                           "camera_id",    "self_calibrate", "adaptive_threshold",
+                                           "max_blobs"};
 const std::set<std::string> kClickKeys = {"dwell", "dwell_radius", "blink", "blink_min",
                                           "blink_radius"};  // laser
 const std::set<std::string> kGlobalKeys = {"domain",          "dds",    "record",  "duration",
@@ -103,6 +104,10 @@ auto parsed(const YAML::Node& node, const std::string& key, const std::string& w
 
 bool valid_fov(double v) { return v > 0 && v < 180; }
 bool valid_threshold(int v) { return v >= 0 && v <= 255; }
+// The detector's cap: at least the 16 LEDs a pattern may have; at most 1024 (the 4-DOF pair
+// search's cost grows with its square).
+constexpr int kMinBlobs = 16, kMaxBlobs = 1024;
+bool valid_max_blobs(int v) { return v >= kMinBlobs && v <= kMaxBlobs; }
 bool valid_frame_side(int v) { return v > 0 && v <= 16384; }
 bool valid_fps(double v) { return v > 0 && v <= 1000; }
 bool valid_domain(int v) { return v >= 0 && v <= 232; }
@@ -146,6 +151,10 @@ void load_device(const YAML::Node& node, DeviceOptions& d, const std::string& wh
       d.device_id = as<std::string>(v, key, where);
     else if (key == "threshold")
       d.threshold = checked<int>(v, key, where, valid_threshold, "0..255");
+    else if (key == "adaptive_threshold")
+      d.adaptive_threshold = as<bool>(v, key, where);
+    else if (key == "max_blobs")
+      d.max_blobs = checked<int>(v, key, where, valid_max_blobs, "16..1024");
     else if (key == "record_video")
       d.record_video = as<std::string>(v, key, where);
     else if (key == "width")
@@ -272,6 +281,19 @@ void check_self_calibration(const DeviceOptions& d, const Unused& unused) {
   if (d.publish_observations) throw refuse("--publish-observations");
 }
 
+// --adaptive-threshold and --max-blobs: the LED modes' detector (the laser follows its screen's
+// background and keeps its own cap).
+template <class Unused>
+void check_detector(const DeviceOptions& d, const Unused& unused) {
+  if (d.adaptive_threshold && d.mode == Mode::Laser)
+    throw unused("--adaptive-threshold", "adaptive_threshold", "mouse4d and mouse6d");
+  if (!d.max_blobs) return;
+  if (d.mode == Mode::Laser) throw unused("--max-blobs", "max_blobs", "mouse4d and mouse6d");
+  if (!valid_max_blobs(*d.max_blobs))
+    throw UsageError("--max-blobs (config key max_blobs) must be 16..1024, got " +
+                     std::to_string(*d.max_blobs) + " (device '" + d.device_id + "')");
+}
+
 void validate(const TrackerOptions& o) {
   if (o.devices.empty()) throw UsageError("no device to track (give --mode or a config file)");
   std::set<std::string> ids;
@@ -302,6 +324,7 @@ void validate(const TrackerOptions& o) {
                         for_modes);
     };
     if (d.roi && d.mode == Mode::Mouse4d) throw unused("--roi", "roi", "mouse6d and laser");
+    check_detector(d, unused);
     if (d.autocal && d.mode != Mode::Mouse6d) throw unused("--autocal", "autocal", "mouse6d");
     check_observations(d, unused);
     check_self_calibration(d, unused);
@@ -549,6 +572,15 @@ class DeviceFlags {
                         "detector threshold 0..255 (default: the mode's own)")
              ->check(CLI::Range(0, 255)),
          [this](DeviceOptions& x) { x.threshold = d_.threshold; });
+    flag(app.add_flag("--adaptive-threshold", d_.adaptive_threshold,
+                      "mouse4d and mouse6d: raise the threshold per frame to the background's "
+                      "median + 8 robust sigmas when higher (a camera's high gain or exposure; "
+                      "default off)"),
+         [this](DeviceOptions& x) { x.adaptive_threshold = d_.adaptive_threshold; });
+    flag(app.add_option("--max-blobs", max_blobs_,
+                        "mouse4d and mouse6d: at most N blobs per frame, the largest kept "
+                        "(16..1024, default 64)"),
+         [this](DeviceOptions& x) { x.max_blobs = max_blobs_; });
     const auto click = [this, &app](const char* name, const char* help,
                                     std::optional<double> DeviceOptions::*field) {
       flag(app.add_option(name, clicks_[name], help),
@@ -597,7 +629,7 @@ class DeviceFlags {
   DeviceOptions d_;  // the values given (each flag copies its own)
   double fps_{60};
   std::string mode_, screen_, filter_;
-  int exposure_{0}, gain_{0};
+  int exposure_{0}, gain_{0}, max_blobs_{0};
   std::map<std::string, double> clicks_;  // --dwell ... --blink-radius
   std::vector<std::pair<CLI::Option*, Apply>> flags_;
 };

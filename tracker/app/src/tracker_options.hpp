@@ -30,7 +30,14 @@ struct DeviceOptions {
   std::optional<filter::PoseFilterKind> filter;
   std::string device_id;  // DDS key; empty: the mode name (+ index when several)
   int threshold{-1};      // detector threshold, -1: the mode's default
-  bool autocal{false};    // mouse6d: the thesis's focal auto-calibration (no camera file)
+  // mouse4d, mouse6d: the threshold raised per whole-frame search to the histogram's median
+  // + 8 robust sigmas when that is higher (Mouse4dProcessing / Mouse6dProcessing::
+  // adaptive_threshold), for a background lifted by gain or exposure.
+  bool adaptive_threshold{false};
+  // mouse4d, mouse6d: the detector's cap (DetectParams::max_targets; the largest kept), and the
+  // 4-DOF pair search's spot limit with it; unset: the default (64).
+  std::optional<int> max_blobs;
+  bool autocal{false};  // mouse6d: the thesis's focal auto-calibration (no camera file)
   // mouse6d: self-calibrate the lens from the LED pattern's views and write this camera file
   // (SelfCalibrationNode); empty: off.
   std::string self_calibrate;

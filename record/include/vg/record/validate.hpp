@@ -36,6 +36,9 @@ inline constexpr double kQuaternionNormTolerance = 1e-3;
 
 // The LEDs one observation carries at most (ObservedLed points[16] in the IDL).
 inline constexpr std::size_t kMaxObservedLeds = 16;
+// The `leds` count of pose6 / pose4 samples: 0..kMaxLedsSeen (a tracker seeing more, with a
+// detector cap above it, says kMaxLedsSeen).
+inline constexpr int kMaxLedsSeen = 64;
 // An observed point's coordinates (x/z, y/z) within this bound: 89.9 degrees off axis.
 inline constexpr double kMaxNormalisedPoint = 1e3;
 // An LED of a device within this many metres of its origin (the device file's own bound).
