@@ -101,6 +101,14 @@ TEST(Robustness, TheTablesLimitsHold) {
   EXPECT_LE(hot.wrong, 1);
   EXPECT_LE(hot.worst_mm, 8.0);
   EXPECT_LE(hot.median_mm, 0.4);
+  // A 5 px defocus: the window grown to the LED's disc (Mouse4dProcessing::spread) leaves the
+  // noise of a disc ~8 DN over the background, worst 5.3 mm (18 mm with the window sized from
+  // the few pixels the threshold keeps: 14 mm on frame 24, 8.8 mm on 36 of these frames).
+  const RobustnessRow defocus =
+      measure_robustness(RobustDevice::Mouse4d, level(levels4, "defocus", "severe"), kFrames, 1);
+  EXPECT_GE(defocus.tracked_fraction(), 0.9);
+  EXPECT_LE(defocus.worst_mm, 7.0);
+  EXPECT_LE(defocus.wrong, 2);
   // The 6-DOF mouse keeps the largest blobs over the cap: 300 hot pixels cost it nothing.
   const auto levels6 = robustness_levels(RobustDevice::Mouse6d);
   EXPECT_GE(measure_robustness(RobustDevice::Mouse6d, level(levels6, "hot pixels", "realistic"),

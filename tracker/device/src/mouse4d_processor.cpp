@@ -29,6 +29,20 @@ Mouse4dProcessing default_mouse4d_processing() {
   return p;
 }
 
+namespace {
+
+void check_processing(const Mouse4dProcessing& config) {
+  if (const std::string problem = detect::fragment_rules_problem(config.fragments);
+      !problem.empty())
+    throw std::invalid_argument("Mouse4dProcessor: " + problem);
+  if (config.spread.max_doublings < 0 || config.spread.max_doublings > 6 ||
+      !(config.spread.ring_excess >= 0 && config.spread.ring_excess <= 1))
+    throw std::invalid_argument(
+        "Mouse4dProcessor: spread.max_doublings must be 0..6 and spread.ring_excess 0..1");
+}
+
+}  // namespace
+
 Mouse4dProcessor::Mouse4dProcessor(std::shared_ptr<const pose4::Pose4Model> model,
                                    Mouse4dProcessing config)
     : config_(config),
@@ -36,9 +50,7 @@ Mouse4dProcessor::Mouse4dProcessor(std::shared_ptr<const pose4::Pose4Model> mode
       estimator_(
           std::make_unique<pose4::Pose4Estimator>(std::move(model), config.device, config.rules)),
       filter_(filter::make_pose_filter(config.filter)) {
-  if (const std::string problem = detect::fragment_rules_problem(config_.fragments);
-      !problem.empty())
-    throw std::invalid_argument("Mouse4dProcessor: " + problem);
+  check_processing(config_);
 }
 
 Mouse4dProcessor::Mouse4dProcessor(CameraSource camera, Mouse4dProcessing config)
@@ -46,9 +58,7 @@ Mouse4dProcessor::Mouse4dProcessor(CameraSource camera, Mouse4dProcessing config
       camera_(std::move(camera)),
       detector_(config.detect),
       filter_(filter::make_pose_filter(config.filter)) {
-  if (const std::string problem = detect::fragment_rules_problem(config_.fragments);
-      !problem.empty())
-    throw std::invalid_argument("Mouse4dProcessor: " + problem);
+  check_processing(config_);
 }
 
 void Mouse4dProcessor::ensure_model(int width, int height) {
@@ -72,9 +82,28 @@ void Mouse4dProcessor::ensure_model(int width, int height) {
 void Mouse4dProcessor::add_spot(const cv::Mat& image, const detect::Target& t) {
   detect::Target s = t;
   if (config_.windowed_centroid)
-    if (const auto c = detect::windowed_centroid(image, s.centre, s.area, config_.centroid))
-      s.centre = *c;
+    if (const auto c = centre_of(image, s)) s.centre = *c;
   spots_.push_back(s);
+}
+
+std::optional<cv::Point2d> Mouse4dProcessor::centre_of(const cv::Mat& image,
+                                                       const detect::Target& s) const {
+  double area = s.area;  // the window's size: sigma grows as sqrt(area)
+  auto c = detect::windowed_centroid_with_background(image, s.centre, area, -1, config_.centroid);
+  // The spot's light reaching past the window (its ring brighter than a ring twice as far):
+  // the window doubled, from the centre found.
+  const SpreadSpots& spread = config_.spread;
+  for (int k = 0; c && k < spread.max_doublings; ++k) {
+    const auto wider =
+        detect::windowed_centroid_with_background(image, c->centre, 4 * area, -1, config_.centroid);
+    if (!wider ||
+        c->background - wider->background <= spread.ring_excess * (s.peak - wider->background))
+      break;
+    c = wider;
+    area *= 4;
+  }
+  if (!c) return std::nullopt;
+  return c->centre;
 }
 
 bool Mouse4dProcessor::detect_full(const cv::Mat& image) {

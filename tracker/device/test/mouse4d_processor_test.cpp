@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
+#include <cstdio>
 #include <numbers>
 
 #include "vg/device/device_error.hpp"
@@ -97,6 +99,44 @@ TEST(Mouse4dProcessor, HotPixelsOverTheCapStillGiveThePair) {
     EXPECT_NEAR(r.pose->position_m[2], q[2], 0.01);
     EXPECT_NEAR(r.pose->roll_rad, q[3] * kDeg, 0.5 * kDeg);
   }
+}
+
+// Defocus of 5 px at 1.26 m: each LED a disc of ~110 px about 8 DN over the background (its
+// ~900 DN spread over it), of which the 25 DN threshold keeps a few pixels of noise peaks. The
+// window grown to the disc (SpreadSpots) measures the disc's centre; the window sized from those
+// few pixels follows the noise: worst 19.5 mm over the same 40 frames, 5.2 mm with the window
+// grown.
+double worst_defocused_error_mm(const SpreadSpots& spread) {
+  synth::Scene s = synth::make_scene("mouse4d-static");
+  const cv::Vec3d t(0.15, 0.0, 1.26);
+  s.motion = synth::static_motion(synth::Pose::from_euler_deg(0, 0, 30, {t[0], t[1], t[2]}), 40);
+  s.defocus_radius_px = 5;
+  const synth::SyntheticCamera cam(s);
+  Mouse4dProcessing cfg = default_mouse4d_processing();
+  cfg.spread = spread;
+  double worst = 0;
+  int tracked = 0;
+  for (std::int64_t k = 0; k < 40; ++k) {
+    Mouse4dProcessor p(CameraSource::from_fov(37.0), cfg);  // no track: every frame on its own
+    const Mouse4dResult r = p.process(frame_of(cam.render(k), k, 0));
+    if (!r.tracking()) continue;
+    ++tracked;
+    worst = std::max(worst, cv::norm(cv::Vec3d(r.pose->position_m[0], r.pose->position_m[1],
+                                               r.pose->position_m[2]) -
+                                     t) *
+                                1e3);
+  }
+  EXPECT_GE(tracked, 30);
+  return worst;
+}
+
+TEST(Mouse4dProcessor, ADefocusedSpotIsMeasuredWithAWindowGrownToIt) {
+  const double grown = worst_defocused_error_mm(SpreadSpots{});
+  const double fixed = worst_defocused_error_mm(SpreadSpots{0, 0.05});
+  std::printf("defocus 5 px at 1.26 m: worst %.2f mm (window from the threshold's area: %.2f)\n",
+              grown, fixed);
+  EXPECT_LT(grown, 7.0);  // measured 5.19: the noise on a disc of ~8 DN
+  EXPECT_GT(fixed, 2 * grown);
 }
 
 TEST(Mouse4dProcessor, BadImagesAreLostNotErrors) {

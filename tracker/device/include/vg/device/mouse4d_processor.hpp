@@ -23,6 +23,18 @@
 
 namespace vg::device {
 
+// A spot whose light spreads far past what the threshold keeps of it (defocus: a 5 px blur
+// circle makes a 2.2 px LED at 1.3 m a disc of ~110 px about 8 DN over the background, of
+// which the 25 DN threshold keeps 2-8 px of noise peaks): the windowed centroid's window, sized
+// from that area, lies inside the disc and follows the noise. When the window's background ring is
+// brighter than a ring twice as far out by more than ring_excess of the spot's peak over the
+// latter, the window is doubled (at most max_doublings times) and the centre measured again
+// from where it is. A compact spot's rings both see the background: nothing changes.
+struct SpreadSpots {
+  int max_doublings{3};  // 0: off
+  double ring_excess{0.05};
+};
+
 struct Mouse4dProcessing {
   detect::DetectParams detect{};  // threshold etc. (see default_mouse4d_processing)
   // Fragments of a spot (its halo broken up at the threshold, a hot pixel in it) are dropped
@@ -39,6 +51,7 @@ struct Mouse4dProcessing {
   // Re-centre each spot with detect::windowed_centroid (unbiased for symmetric spots).
   bool windowed_centroid{true};
   detect::WindowedCentroidParams centroid{};
+  SpreadSpots spread{};
   // ROI tracking (thesis 3.3): once both LEDs are found, search only a window around each
   // predicted LED position; when a window does not hold exactly one target, the same frame
   // is searched whole again, so ROI tracking never loses a frame that full search would keep.
@@ -93,6 +106,9 @@ class Mouse4dProcessor {
   bool detect_full(const cv::Mat& image);
   bool detect_windows(const cv::Mat& image);
   void add_spot(const cv::Mat& image, const detect::Target& t);
+  // The windowed centroid of a spot, its window grown while the spot's light reaches past it
+  // (SpreadSpots); nullopt when the centroid fails (the detector's centre is kept).
+  std::optional<cv::Point2d> centre_of(const cv::Mat& image, const detect::Target& s) const;
   // A frame over the detector's cap: the chosen pair is the device only when both its spots
   // are at least rules.dominance_ratio times larger (area) than every other spot kept and than
   // the smallest kept (every spot left out is no larger): then no spot the cap left out could
