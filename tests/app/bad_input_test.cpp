@@ -127,6 +127,7 @@ TEST_F(BadInput, OptionsTheModeDoesNotUseAreRefused) {
       "does nothing in mouse4d (device 'mouse4d'): it is for mouse6d and laser");
   expect_failure("--mode laser --publish-observations", 2,
                  "--publish-observations (config key publish_observations) does nothing in laser");
+  expect_failure("--mode mouse6d --clock utc", 2, "unknown clock 'utc' (monotonic, realtime)");
   expect_failure("--mode mouse6d --camera-id left", 2,
                  "--camera-id (config key camera_id) does nothing in mouse6d (device 'mouse6d'): "
                  "it is for --publish-observations");

@@ -36,6 +36,10 @@ TEST_F(FusionBadInput, CommandLineErrorsExitTwo) {
   r = fuse("--rig " + path("rig.yaml") + " --window-ms -1");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("--window-ms"), std::string::npos) << r.err;
+  r = fuse("--rig " + path("rig.yaml") + " --clock utc");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("--clock"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("utc"), std::string::npos) << r.err;
   std::ofstream(dir_ / "a.jsonl") << "";
   r = fuse("--rig " + path("rig.yaml") + " --replay " + path("a.jsonl"));
   EXPECT_EQ(r.code, 2);

@@ -129,5 +129,81 @@ TEST(FusionDds, FusesPublishesStatusAndReportsUnknownCamerasLostDeviceAndBadStam
   std::filesystem::remove_all(dir);
 }
 
+// Another machine's monotonic clock: a time namespace whose CLOCK_MONOTONIC is 2 s ahead of
+// this one's (unshare -T), the command run in it; empty when the machine cannot make one.
+std::string other_machines_clock() {
+  const int probe = std::system("unshare -T --monotonic 2 --fork true >/dev/null 2>&1");
+  return probe == 0 ? "unshare -T --monotonic 2 --fork " : "";
+}
+
+struct ClockRun {
+  std::string err;
+  std::map<std::string, int> contributions;  // from the closing line: "cam0 in N"
+};
+
+// vg-fuse (--clock `fuse_clock`) on a three-camera rig for 6 s, fed by the trackers `cams`
+// (camera id, "PREFIX|OPTIONS": the command the tracker runs under and its extra options), all
+// on the paced synthetic camera for 2 s.
+ClockRun run_clocks(const std::filesystem::path& dir, const std::string& fuse_clock,
+                    const std::vector<std::pair<std::string, std::string>>& cams) {
+  const char* domain_env = std::getenv("VG_TEST_DOMAIN");
+  const std::string domain = domain_env ? domain_env : std::to_string(VG_TEST_DOMAIN_DEFAULT);
+  {
+    std::ofstream rig(dir / "rig.yaml");
+    rig << "frame: room\ncameras:\n";
+    // One place for all three: each tracker renders the same view, so their views agree.
+    for (int k = 0; k < 3; ++k)
+      rig << "  - id: cam" << k
+          << "\n    position_m: [0, 0, 0]\n    quaternion_wxyz: [1, 0, 0, 0]\n";
+  }
+  std::string script = std::string(VG_FUSE_EXE) + " --domain " + domain + " --rig " +
+                       quote((dir / "rig.yaml").string()) + " --clock " + fuse_clock +
+                       " --duration 6 2>" + quote((dir / "fuse.err").string()) +
+                       " & f=$!; sleep 1.5; ";
+  for (const auto& [id, how] : cams) {
+    const auto space = how.find('|');
+    script += how.substr(0, space) + VG_TRACKER_EXE + " --mode mouse6d --fov 37 --quiet --domain " +
+              domain + " --publish-observations --camera-id " + id + " " + how.substr(space + 1) +
+              " --source 'synthetic:mouse6d-lissajous?frames=120' & ";
+  }
+  script += "wait";
+  const auto r = testing::run_command("sh -c " + quote(script), dir);
+  ClockRun out;
+  out.err = testing::slurp(dir / "fuse.err");
+  EXPECT_EQ(r.code, 0) << r.err << out.err;
+  std::printf("%s", out.err.c_str());
+  for (int k = 0; k < 3; ++k) {
+    const std::string key = "cam" + std::to_string(k) + " in ";
+    const auto p = out.err.rfind(key);
+    out.contributions[key.substr(0, 4)] =
+        p == std::string::npos ? 0 : std::atoi(out.err.c_str() + p + key.size());
+  }
+  return out;
+}
+
+// On the monotonic clock (one machine), a tracker on another machine's monotonic clock is refused
+// and reported; on CLOCK_REALTIME (--clock realtime, kept in step across machines) the same
+// tracker is fused, and one left on its monotonic clock is refused as behind.
+TEST(FusionDds, StampsOnAnotherMachinesClockAreRefusedAndTheRealtimeClockFusesThem) {
+  const std::string elsewhere = other_machines_clock();
+  if (elsewhere.empty()) GTEST_SKIP() << "no time namespace here (unshare -T): needs root";
+  const auto dir = testing::scratch_dir_for_test("vg-fusion-clock");
+  const ClockRun mono = run_clocks(dir, "monotonic", {{"cam0", "|"}, {"cam1", elsewhere + "|"}});
+  EXPECT_GT(mono.contributions.at("cam0"), 30);
+  EXPECT_EQ(mono.contributions.at("cam1"), 0);
+  EXPECT_EQ(count(mono.err, "camera 'cam1': capture stamp "), 1u);
+  EXPECT_NE(mono.err.find(" ahead of this machine's monotonic clock"), std::string::npos);
+  const ClockRun real = run_clocks(
+      dir, "realtime",
+      {{"cam0", "|--clock realtime"}, {"cam1", elsewhere + "|--clock realtime"}, {"cam2", "|"}});
+  EXPECT_GT(real.contributions.at("cam0"), 30);
+  EXPECT_GT(real.contributions.at("cam1"), 30);  // its other monotonic clock does not matter
+  EXPECT_EQ(real.contributions.at("cam2"), 0);
+  EXPECT_EQ(count(real.err, "camera 'cam2': capture stamp "), 1u);
+  EXPECT_NE(real.err.find(" behind this machine's realtime clock"), std::string::npos);
+  EXPECT_EQ(count(real.err, "camera 'cam1': capture stamp "), 0u);
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace vg::app

@@ -32,7 +32,7 @@ record::SampleHeader header_of(const DeviceOptions& device, std::int64_t frame, 
   record::SampleHeader h;
   h.device = device.device_id;
   h.frame = frame;
-  h.capture_ns = capture_ns;
+  h.capture_ns = on_clock(device.clock, capture_ns);
   return h;
 }
 
@@ -48,7 +48,8 @@ std::unique_ptr<DeviceNodeBase> make_device_node(std::string name, const DeviceO
     case Mode::Mouse6d: {
       device::Mouse6dProcessing processing = mouse6d_processing(device);
       if (!device.self_calibrate.empty())
-        return std::make_unique<SelfCalibrationNode>(std::move(name), device, std::move(processing));
+        return std::make_unique<SelfCalibrationNode>(std::move(name), device,
+                                                     std::move(processing));
       return std::make_unique<DeviceNode<device::Mouse6dProcessor>>(
           std::move(name), device, camera_source(device), std::move(processing));
     }

@@ -119,8 +119,8 @@ void StatusNode::take_samples() {
     const auto it = index_.find(id);
     if (it == index_.end()) continue;
     Device& d = devices_[it->second];
-    d.tally.add(*batch,
-                d.nodes.stamps_are_now ? std::optional<Nanos>(monotonic_now_ns()) : std::nullopt);
+    d.tally.add(*batch, d.nodes.stamps_are_now ? std::optional<Nanos>(now_on(d.nodes.clock))
+                                               : std::nullopt);
   }
 }
 
@@ -202,7 +202,7 @@ record::StatusSample StatusNode::status_of(Device& d, const std::string& extra, 
                                            SampleTallySnapshot& tally) {
   record::StatusSample s;
   s.header.device = d.nodes.device_id;
-  s.header.capture_ns = monotonic_now_ns();
+  s.header.capture_ns = now_on(d.nodes.clock);
   tally = d.tally.snapshot();
   const graph::NodeStats g = d.nodes.grabber->stats();
   const graph::NodeStats p = d.nodes.device_node->stats();

@@ -94,6 +94,9 @@ struct StatusDevice {
   // over a rate: its latency is not measured ("n/a").
   bool stamps_are_now{true};
   const BlobCapTally* blob_cap{nullptr};  // the device node's (nullptr: not counted)
+  // The clock of the samples' capture stamps (DeviceOptions::clock): latency is measured on it,
+  // and the status sample is stamped on it.
+  StampClock clock{StampClock::Monotonic};
 };
 
 struct StatusOptions {

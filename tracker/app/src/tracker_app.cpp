@@ -259,7 +259,7 @@ StatusNode& add_status(graph::NodeManager& manager, const TrackerOptions& o,
   std::vector<StatusDevice> devices;
   for (const auto& run : runs)
     devices.push_back({run.options.device_id, run.grabber, run.node, run.link,
-                       run.source.stamps_are_now, &run.node->blob_cap()});
+                       run.source.stamps_are_now, &run.node->blob_cap(), run.options.clock});
   auto& clock = manager.make<StatusClock>("status-clock", o.status_interval_s);
   auto& ticks = manager.make<graph::QueueBuffer<Nanos>>(
       "status-ticks",

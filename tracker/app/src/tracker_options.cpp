@@ -36,6 +36,12 @@ filter::PoseFilterKind parse_filter(const std::string& text) {
   }
 }
 
+StampClock parse_clock_or_throw(const std::string& text) {
+  auto c = parse_stamp_clock(text);
+  if (!c) throw UsageError("unknown clock '" + text + "' (monotonic, realtime)");
+  return *c;
+}
+
 Mode parse_mode_or_throw(const std::string& text) {
   auto m = parse_mode(text);
   if (!m) throw UsageError("unknown mode '" + text + "' (mouse4d, mouse6d, laser)");
@@ -50,7 +56,7 @@ const std::set<std::string> kDeviceKeys = {"mode",         "source",         "ca
                                            "gain",         "auto_controls",  "autocal",
                                            "roi",          "stall_timeout",  "publish_observations",
                                            "camera_id",    "self_calibrate", "adaptive_threshold",
-                                           "max_blobs"};
+                                           "max_blobs",    "clock"};
 const std::set<std::string> kClickKeys = {"dwell", "dwell_radius", "blink", "blink_min",
                                           "blink_radius"};  // laser
 const std::set<std::string> kGlobalKeys = {"domain",          "dds",    "record",  "duration",
@@ -181,6 +187,8 @@ void load_device(const YAML::Node& node, DeviceOptions& d, const std::string& wh
       d.publish_observations = as<bool>(v, key, where);
     else if (key == "camera_id")
       d.camera_id = as<std::string>(v, key, where);
+    else if (key == "clock")
+      d.clock = parsed(v, key, where, parse_clock_or_throw);
     else if (key == "self_calibrate")
       d.self_calibrate = as<std::string>(v, key, where);
     else if (key == "stall_timeout")
@@ -568,6 +576,10 @@ class DeviceFlags {
     flag(app.add_option("--camera-id", d_.camera_id,
                         "with --publish-observations: the camera's id (default cam0)"),
          [this](DeviceOptions& x) { x.camera_id = d_.camera_id; });
+    flag(app.add_option("--clock", clock_,
+                        "the clock of the published capture stamps: monotonic (default) or "
+                        "realtime (machines kept in step by PTP or chrony, docs/fusion.md)"),
+         [this](DeviceOptions& x) { x.clock = parse_clock_or_throw(clock_); });
     flag(app.add_option("--threshold", d_.threshold,
                         "detector threshold 0..255 (default: the mode's own)")
              ->check(CLI::Range(0, 255)),
@@ -628,7 +640,7 @@ class DeviceFlags {
 
   DeviceOptions d_;  // the values given (each flag copies its own)
   double fps_{60};
-  std::string mode_, screen_, filter_;
+  std::string mode_, screen_, filter_, clock_;
   int exposure_{0}, gain_{0}, max_blobs_{0};
   std::map<std::string, double> clicks_;  // --dwell ... --blink-radius
   std::vector<std::pair<CLI::Option*, Apply>> flags_;

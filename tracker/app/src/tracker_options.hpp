@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "vg/core/clock.hpp"
 #include "vg/filter/pose_filter_factory.hpp"
 
 namespace vg::app {
@@ -45,6 +46,9 @@ struct DeviceOptions {
   // mouse6d: also publish what the camera saw (vg/observation6), under this camera id.
   bool publish_observations{false};
   std::string camera_id;  // empty: "cam0"
+  // The clock of the capture stamps it publishes and records (docs/fusion.md, "Time base");
+  // inside the process every time stays on CLOCK_MONOTONIC.
+  StampClock clock{StampClock::Monotonic};
   // laser: dwell and blink clicks (device::LaserClickConfig; unset: its defaults).
   std::optional<double> dwell_s, dwell_radius_px, blink_s, blink_min_s, blink_radius_px;
   std::string record_video;  // folder for the raw frames (replay with --source DIR/%06d.png)

@@ -34,11 +34,11 @@ bool FuseNode::stamp_ok(const record::Observation6Sample& s, std::int64_t now_ns
   ++(future ? counters_.future : counters_.too_old);
   if (clock_reported_.insert(s.camera).second)
     log_ << "vg-fuse: camera '" << s.camera << "': capture stamp " << seconds(future ? -age : age)
-         << (future ? " ahead of" : " behind")
-         << " this machine's monotonic clock (accepted: " << seconds(options_.future_ns)
-         << " ahead to " << seconds(options_.max_age_ns)
-         << " behind): refused; its tracker must stamp on this machine's clock (docs/fusion.md, "
-            "\"Time base\")\n";
+         << (future ? " ahead of" : " behind") << " this machine's " << to_string(options_.clock)
+         << " clock (accepted: " << seconds(options_.future_ns) << " ahead to "
+         << seconds(options_.max_age_ns)
+         << " behind): refused; its tracker must stamp on this machine's clock, kept in step "
+            "(docs/fusion.md, \"Time base\")\n";
   return false;
 }
 

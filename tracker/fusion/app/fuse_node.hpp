@@ -10,7 +10,9 @@
 #include <ostream>
 #include <set>
 #include <string>
+
 #include <vector>
+#include "vg/core/clock.hpp"
 
 #include "vg/fusion/fuser.hpp"
 #include "vg/record/samples.hpp"
@@ -18,12 +20,13 @@
 namespace vg::fusion::app {
 
 struct NodeOptions {
-  std::string device{"mouse6d"};         // the observations' device id
-  std::string out_device;                // the fused pose's device id
-  bool check_clock{true};                // off for a replay of records
-  std::int64_t future_ns{5'000'000};     // a stamp this far ahead of the clock is refused
-  std::int64_t max_age_ns{200'000'000};  // a stamp this far behind is refused
-  std::int64_t silent_ns{250'000'000};   // no observation at all for this long: the device lost
+  std::string device{"mouse6d"};            // the observations' device id
+  std::string out_device;                   // the fused pose's device id
+  bool check_clock{true};                   // off for a replay of records
+  StampClock clock{StampClock::Monotonic};  // the clock the stamps and `now_ns` are on
+  std::int64_t future_ns{5'000'000};        // a stamp this far ahead of the clock is refused
+  std::int64_t max_age_ns{200'000'000};     // a stamp this far behind is refused
+  std::int64_t silent_ns{250'000'000};      // no observation at all for this long: the device lost
   std::int64_t status_interval_ns{1'000'000'000};
   FuserOptions fuser;
 };

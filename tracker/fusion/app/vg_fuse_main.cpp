@@ -45,6 +45,7 @@ struct Options {
   double window_ms{40}, future_ms{5}, max_age_ms{200}, silent_ms{250}, status_interval{1};
   double handover_ms{100};
   bool overwrite{false};
+  std::string clock{"monotonic"};
 };
 
 void add_options(CLI::App& app, Options& o) {
@@ -53,9 +54,10 @@ void add_options(CLI::App& app, Options& o) {
   vg-fuse --rig rig.yaml                        fuse device mouse6d, publish mouse6d-fused
   vg-fuse --rig rig.yaml --device hand --out-device hand-fused --record fused.jsonl
   vg-fuse --rig rig.yaml --replay cam0.jsonl cam1.jsonl --record fused.jsonl
-The fused pose is in the rig file's frame. Capture stamps must be on this machine's monotonic
-clock (one machine, or network namespaces of one kernel): a stamp more than --future-ms ahead
-of it or --max-age-ms behind is refused and counted (docs/fusion.md, "Time base").
+The fused pose is in the rig file's frame. Capture stamps must be on this machine's --clock:
+monotonic (one machine, or network namespaces of one kernel) or realtime (machines kept in step
+by PTP or chrony, every tracker with --clock realtime): a stamp more than --future-ms ahead of
+it or --max-age-ms behind is refused and counted (docs/fusion.md, "Time base").
 Uses CYCLONEDDS_URI (the project ships config/cyclonedds-loopback.xml).
 Exit codes: 0 done, 2 bad command line, 3 rig file or replayed record unusable, 4 --record not
 writable, 5 DDS error.)");
@@ -88,6 +90,10 @@ writable, 5 DDS error.)");
       ->check(CLI::Range(1.0, 60000.0));
   app.add_option("--status-interval", o.status_interval, "seconds between vg/status reports (1)")
       ->check(CLI::Range(0.05, 3600.0));
+  app.add_option("--clock", o.clock,
+                 "the clock capture stamps are on and checked against: monotonic (default) or "
+                 "realtime (docs/fusion.md, \"Time base\")")
+      ->check(CLI::IsMember({"monotonic", "realtime"}));
 }
 
 std::int64_t ns(double ms) { return static_cast<std::int64_t>(ms * 1e6); }
@@ -114,7 +120,7 @@ std::vector<vg::record::Observation6Sample> replayed(const std::vector<std::stri
 // Observations taken on Cyclone's receive thread, each stamped when it arrived.
 class Arrivals {
  public:
-  explicit Arrivals(vg::dds::SampleSubscriber& s) : subscriber_(s) {
+  Arrivals(vg::dds::SampleSubscriber& s, vg::StampClock clock) : subscriber_(s), clock_(clock) {
     subscriber_.on_data_available([this] { take(); });
   }
   struct Arrival {
@@ -130,13 +136,14 @@ class Arrivals {
  private:
   void take() {
     std::lock_guard l(m_);
-    const vg::Nanos received = vg::monotonic_now_ns();
+    const vg::Nanos received = vg::now_on(clock_);
     for (auto& s : subscriber_.take_all())
       if (auto* o = std::get_if<vg::record::Observation6Sample>(&s))
         pending_.push_back({std::move(*o), received});
     if (!pending_.empty()) cv_.notify_one();
   }
   vg::dds::SampleSubscriber& subscriber_;
+  vg::StampClock clock_;
   std::mutex m_;
   std::condition_variable cv_;
   std::vector<Arrival> pending_;
@@ -144,7 +151,8 @@ class Arrivals {
 
 // The live node: until a signal or --duration. Returns the exit status.
 int run_live(const Options& o, vg::fusion::app::FuseNode& node, vg::dds::SampleSubscriber& sub) {
-  Arrivals arrivals(sub);
+  const vg::StampClock clock = o.node.clock;
+  Arrivals arrivals(sub, clock);
   const vg::Nanos end =
       o.duration > 0 ? vg::monotonic_now_ns() + static_cast<vg::Nanos>(o.duration * 1e9) : 0;
   std::vector<vg::Nanos> latency;
@@ -153,9 +161,9 @@ int run_live(const Options& o, vg::fusion::app::FuseNode& node, vg::dds::SampleS
       const auto before = node.counters().fused + node.counters().lost;
       node.observe(a.sample, a.received_ns);
       if (node.counters().fused + node.counters().lost > before)
-        latency.push_back(vg::monotonic_now_ns() - a.received_ns);
+        latency.push_back(vg::now_on(clock) - a.received_ns);
     }
-    node.tick(vg::monotonic_now_ns());
+    node.tick(vg::now_on(clock));
   }
   std::cerr << node.summary();
   if (!latency.empty()) {
@@ -186,6 +194,7 @@ int main(int argc, char** argv) {
   o.node.silent_ns = ns(o.silent_ms);
   o.node.status_interval_ns = ns(o.status_interval * 1000);
   o.node.check_clock = o.replay.empty();
+  o.node.clock = *vg::parse_stamp_clock(o.clock);
   vg::camera::RigFile rig;
   try {
     rig = vg::camera::read_rig_file(o.rig);
