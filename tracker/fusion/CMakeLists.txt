@@ -12,7 +12,7 @@ if(VG_BUILD_TESTS)
     SOURCES
       test/multi_view_solver_test.cpp
       test/fuser_test.cpp
-    LIBS vg_fusion
+    LIBS vg_fusion vg_synth
     LABELS asan
     TIMEOUT 60)
 endif()

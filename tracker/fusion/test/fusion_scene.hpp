@@ -8,6 +8,7 @@
 #include <Eigen/Geometry>
 
 #include "vg/fusion/fuser.hpp"
+#include "vg/synth/rig.hpp"
 
 namespace vg::fusion::test {
 
@@ -41,15 +42,8 @@ inline RigidPose compose(const RigidPose& a, const RigidPose& b) {
 inline RigidPose camera_around(const Eigen::Vector3d& centre, double distance, double yaw) {
   const Eigen::Vector3d position =
       centre + distance * Eigen::Vector3d(std::sin(deg(yaw)), 0, -std::cos(deg(yaw)));
-  const Eigen::Vector3d z = (centre - position).normalized();
-  const Eigen::Vector3d x = Eigen::Vector3d::UnitY().cross(z).normalized();
-  const Eigen::Vector3d y = z.cross(x);
-  RigidPose p;
-  p.rotation.col(0) = x;
-  p.rotation.col(1) = y;
-  p.rotation.col(2) = z;
-  p.translation = position;
-  return p;
+  const synth::Pose p = synth::look_at(position, centre);  // the synthetic rig's placement
+  return {p.R, p.t};
 }
 
 // The points camera `cam` (world pose) sees of the device at `device` (world pose), with
