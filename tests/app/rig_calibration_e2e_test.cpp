@@ -11,6 +11,7 @@
 
 #include <Eigen/Geometry>
 
+#include "rig_records.hpp"
 #include "run_command.hpp"
 #include "vg/camera/rig_file.hpp"
 
@@ -27,22 +28,7 @@ class RigCalibrationE2E : public ::testing::Test {
     dir_ = new std::filesystem::path(std::filesystem::temp_directory_path() /
                                      ("vg-rig-e2e-" + std::to_string(::getpid())));
     std::filesystem::create_directories(*dir_);
-    const auto made = run_command(std::string(VG_SYNTH_EXE) +
-                                      " --scene mouse6d-lissajous --rig 3 --frames 300 -q --out " +
-                                      quote((*dir_ / "rig").string()),
-                                  *dir_);
-    ASSERT_EQ(made.code, 0) << made.err;
-    for (int k = 0; k < 3; ++k) {
-      const std::string id = "cam" + std::to_string(k);
-      const auto src = *dir_ / "rig" / id;
-      const auto r = run_command(
-          std::string(VG_TRACKER_EXE) + " --mode mouse6d --source " +
-              quote((src / "%05d.png").string()) + " --camera " +
-              quote((src / "camera.yaml").string()) + " --publish-observations --camera-id " + id +
-              " --no-dds --quiet --record " + quote((*dir_ / (id + ".jsonl")).string()),
-          *dir_);
-      ASSERT_EQ(r.code, 0) << r.err;
-    }
+    ASSERT_TRUE(testing::render_and_track(*dir_, 3, "--frames 300", false));
   }
   static void TearDownTestSuite() {
     std::filesystem::remove_all(*dir_);

@@ -21,6 +21,7 @@
 #include <nlohmann/json.hpp>
 
 #include "../app/jsonl_lines.hpp"
+#include "../app/rig_records.hpp"
 #include "../app/run_command.hpp"
 #include "vg/camera/rig_file.hpp"
 
@@ -47,15 +48,6 @@ Pose pose_of(const json& position, const json& quaternion) {
 
 double angle_deg(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) {
   return a.angularDistance(b) * 180.0 / std::numbers::pi;
-}
-
-// The capture stamps of vg-synth's frames beside them (frames.csv, the tracker's recording
-// format), so that each tracker stamps frame k as vg-synth did: the cameras' stamps agree.
-void write_frame_stamps(const std::filesystem::path& cam) {
-  std::ofstream out(cam / "frames.csv");
-  out << "index,capture_ns\n";
-  for (const auto& j : read_jsonl(cam / "truth.jsonl"))
-    out << j["frame"].get<std::int64_t>() << ',' << j["stamp_ns"].get<std::int64_t>() << '\n';
 }
 
 // Fuses the records with `options`, compares with the truth, prints the figures and asserts
@@ -154,24 +146,8 @@ class FusionAccuracyE2E : public ::testing::Test {
     dir_ = new std::filesystem::path(std::filesystem::temp_directory_path() /
                                      ("vg-fusion-e2e-" + std::to_string(::getpid())));
     std::filesystem::create_directories(*dir_);
-    const auto made = run_command(std::string(VG_SYNTH_EXE) +
-                                      " --scene mouse6d-lissajous --rig 2 --rig-spread 60 "
-                                      "--rig-distance 0.7 --frames 300 -q --out " +
-                                      quote((*dir_ / "rig").string()),
-                                  *dir_);
-    ASSERT_EQ(made.code, 0) << made.err;
-    for (int k = 0; k < 2; ++k) {
-      const std::string id = "cam" + std::to_string(k);
-      const auto src = *dir_ / "rig" / id;
-      write_frame_stamps(src);
-      const auto r = run_command(
-          std::string(VG_TRACKER_EXE) + " --mode mouse6d --source " +
-              quote((src / "%05d.png").string()) + " --camera " +
-              quote((src / "camera.yaml").string()) + " --publish-observations --camera-id " + id +
-              " --no-dds --quiet --record " + quote((*dir_ / (id + ".jsonl")).string()),
-          *dir_);
-      ASSERT_EQ(r.code, 0) << r.err;
-    }
+    ASSERT_TRUE(testing::render_and_track(*dir_, 2,
+                                          "--rig-spread 60 --rig-distance 0.7 --frames 300", true));
   }
   static void TearDownTestSuite() {
     std::filesystem::remove_all(*dir_);

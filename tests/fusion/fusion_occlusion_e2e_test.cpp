@@ -17,6 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "../app/jsonl_lines.hpp"
+#include "../app/rig_records.hpp"
 #include "../app/run_command.hpp"
 
 namespace vg::app {
@@ -33,32 +34,14 @@ Eigen::Vector3d vec(const json& a) {
 
 TEST(FusionOcclusionE2E, EveryFrameSeenByOneCameraIsFusedWithoutAJumpAtTheHandOvers) {
   const auto dir = testing::scratch_dir_for_test("vg-fusion-occlusion");
-  const auto made = run_command(std::string(VG_SYNTH_EXE) +
-                                    " --scene mouse6d-lissajous --rig 2 --rig-spread 60 "
-                                    "--rig-distance 0.7 --frames 300 --rig-hide cam1:60-140 "
-                                    "--rig-hide cam0:200-250 -q --out " +
-                                    quote((dir / "rig").string()),
-                                dir);
-  ASSERT_EQ(made.code, 0) << made.err;
+  ASSERT_TRUE(testing::render_and_track(dir, 2,
+                                        "--rig-spread 60 --rig-distance 0.7 --frames 300 "
+                                        "--rig-hide cam1:60-140 --rig-hide cam0:200-250",
+                                        true));
   // Per stamp, the cameras whose tracker tracks the device.
   std::map<std::int64_t, std::set<std::string>> seen;
   for (int k = 0; k < 2; ++k) {
     const std::string id = "cam" + std::to_string(k);
-    const auto src = dir / "rig" / id;
-    {
-      std::ofstream stamps(src / "frames.csv");
-      stamps << "index,capture_ns\n";
-      for (const auto& j : read_jsonl(src / "truth.jsonl"))
-        stamps << j["frame"].get<std::int64_t>() << ',' << j["stamp_ns"].get<std::int64_t>()
-               << '\n';
-    }
-    const auto r = run_command(
-        std::string(VG_TRACKER_EXE) + " --mode mouse6d --source " +
-            quote((src / "%05d.png").string()) + " --camera " +
-            quote((src / "camera.yaml").string()) + " --publish-observations --camera-id " + id +
-            " --no-dds --quiet --record " + quote((dir / (id + ".jsonl")).string()),
-        dir);
-    ASSERT_EQ(r.code, 0) << r.err;
     for (const auto& j : read_jsonl(dir / (id + ".jsonl")))
       if (j["topic"] == "observation6") {
         auto& s = seen[j["stamp_ns"].get<std::int64_t>()];
