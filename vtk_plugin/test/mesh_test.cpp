@@ -180,6 +180,23 @@ TEST_F(MeshFiles, PlyHeadersVtkCannotReadAreRefused) {
   e = Load(Write("nul.ply", "ply\nformat ascii 1.0\nelement vertex 1\n" + xyz +
                                 std::string("element face\0x 0\n", 17) + "end_header\n0 0 0\n"));
   EXPECT_HAS(e, "nul.ply: line 7: a header line with a byte that is not printable ASCII");
+  // Found by vg_mesh_fuzz: VTK's reader does not skip an element it does not know, so one before
+  // the vertices is read as vertices, and the faces after them from the wrong place (a SEGV
+  // in vtkPLYReader::RequestData). After the vertex and face data such an element is harmless.
+  const std::string triangle = "element face 1\nproperty list uchar int vertex_indices\n";
+  e = Load(Write("before.ply", "ply\nformat ascii 1.0\nelement extra 2\n" + xyz +
+                                   "element vertex 3\n" + xyz + triangle +
+                                   "end_header\n9 9 9\n9 9 9\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"));
+  EXPECT_HAS(e, "before.ply: header: the \"extra\" element comes before the vertex or face data");
+  EXPECT_EQ(
+      Load(Write("after.ply", "ply\nformat ascii 1.0\nelement vertex 3\n" + xyz + triangle +
+                                  "element extra 2\n" + xyz +
+                                  "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n9 9 9\n9 9 9\n")),
+      "");
+  EXPECT_EQ(Load(Write("empty.ply", "ply\nformat ascii 1.0\nelement extra 0\n" + xyz +
+                                        "element vertex 3\n" + xyz + triangle +
+                                        "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n")),
+            "");
 }
 
 std::string Bytes(const void* data, std::size_t n) {

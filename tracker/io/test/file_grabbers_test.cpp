@@ -405,5 +405,56 @@ TEST(Grey, ConvertsOrRefuses) {
   EXPECT_THROW(to_grey8(cv::Mat(4, 4, CV_8UC2)), SourceError);
 }
 
+// read_grey8 decodes the formats a camera or an image tool writes, and refuses OpenCV's other
+// decoders before they see the file: GDCM aborts the process on a truncated DICOM file (found
+// by vg_image_fuzz; the file below is that input).
+TEST(Grey, ReadsTheCameraFormatsAndRefusesTheOthersBeforeDecoding) {
+  test::TempDir dir;
+  const cv::Mat image(48, 64, CV_8UC1, cv::Scalar(120));
+  for (const char* ext : {"png", "jpg", "bmp", "pgm", "ppm", "pbm", "tif", "webp", "jp2"}) {
+    const std::string path = dir.file(std::string("grey.") + ext);
+    cv::Mat written = image;
+    if (std::string(ext) == "ppm") cv::cvtColor(image, written, cv::COLOR_GRAY2BGR);
+    ASSERT_TRUE(cv::imwrite(path, written)) << ext;
+    const cv::Mat back = read_grey8(path);
+    EXPECT_EQ(back.size(), image.size()) << ext;
+  }
+  int refused = 0;
+  for (const char* ext : {"hdr", "exr", "ras"}) {
+    const std::string path = dir.file(std::string("other.") + ext);
+    cv::Mat written = image;
+    if (std::string(ext) != "ras") image.convertTo(written, CV_32FC1);
+    if (!cv::imwrite(path, written)) continue;  // an OpenCV built without that encoder
+    try {
+      read_grey8(path);
+      ADD_FAILURE() << ext << " was decoded";
+    } catch (const SourceError& e) {
+      ++refused;
+      EXPECT_NE(std::string(e.what()).find("not a PNG, JPEG, JPEG 2000, BMP, PNM, TIFF or WebP"),
+                std::string::npos)
+          << e.what();
+    }
+  }
+  EXPECT_GE(refused, 2);  // Radiance and Sun raster: OpenCV always has their encoders
+  // vg_image_fuzz's input (tracker/io/fuzz/seeds/gdcm-truncated.dcm): 'DICM' at byte 128.
+  const std::string dicom(
+      "\x1a\x0a\x00\x00\x00\x0d\x49\x48\x44\x01\x01\x00\x00\x00\x00\x00"
+      "\x00\x15\x00\x00\x00\x04\x08\x06\x00\x00\x00\xad\x04\x4e\x43\x00"
+      "\x50\x34\x0a\x38\x20\x32\x31\x31\x31\x31\x31\x31\x00\x00\x22\x49"
+      "\x44\x41\x54\x08\x1d\x6d\xc1\x41\x01\x00\x00\x00\x06\x00\x00\x00"
+      "\x04\x08\x06\x00\x00\x00\xad\x04\x4e\x43\x00\x00\x00\x22\x49\x44"
+      "\x41\x54\x08\x1d\x6d\xc1\x41\x01\x00\x00\x00\x01\x31\xbe\x97\x5a"
+      "\x3c\xb1\x14\xb0\x19\x1a\x1d\x86\x46\x87\xa1\xd1\x61\x68\x0a\x74"
+      "\x0c\x43\x6d\x05\x75\x50\xdd\xcd\x0a\x00\x00\x00\x00\x01\x71\xbe"
+      "\x44\x49\x43\x4d\x14\x87\x4d",
+      135);
+  {
+    std::ofstream f(dir.file("truncated.dcm"), std::ios::binary);
+    f << dicom;
+  }
+  EXPECT_THROW(read_grey8(dir.file("truncated.dcm")), SourceError);
+  EXPECT_THROW(read_grey8(dir.file("missing.png")), SourceError);
+}
+
 }  // namespace
 }  // namespace vg::io

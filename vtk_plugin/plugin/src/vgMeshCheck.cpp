@@ -209,8 +209,22 @@ void CheckElementShape(const PlyElement& e, const std::string& file) {
   }
 }
 
+// VTK's reader reads the vertex and face elements where it stands in the body and does not
+// skip any other element: one before them (with a count) would be read as vertices or faces.
+void CheckNoElementBeforeVtksData(const PlyHeader& h, const std::string& file) {
+  const auto is_data = [](const PlyElement& e) { return e.name == "vertex" || e.name == "face"; };
+  const auto last_data = std::find_if(h.elements.rbegin(), h.elements.rend(), is_data);
+  for (auto e = h.elements.begin(); e != last_data.base(); ++e) {
+    if (is_data(*e) || e->count == 0) continue;
+    Fail(file, "header",
+         "the \"" + e->name + "\" element comes before the vertex or face data, which VTK's " +
+             "reader would then misread (an element it does not know goes after them)");
+  }
+}
+
 void CheckVtkElements(const PlyHeader& h, const std::string& file) {
   std::set<std::string> seen;
+  CheckNoElementBeforeVtksData(h, file);
   for (const auto& e : h.elements) {
     if (e.name != "vertex" && e.name != "face") continue;
     // The reader takes the first of each, the checks here count the last.

@@ -10,9 +10,11 @@ namespace vg::io {
 // Throws SourceError for anything else or an empty image.
 cv::Mat to_grey8(const cv::Mat& image);
 
-// An image file read as the image-sequence source reads each frame: cv::imread with
-// IMREAD_UNCHANGED, then to_grey8. Throws SourceError "cannot decode" when OpenCV reads no image
-// (missing, unreadable or corrupt file), or to_grey8's error.
+// An image file read as the image-sequence source reads each frame: PNG, JPEG, JPEG 2000, BMP,
+// PNM (PBM, PGM, PPM, PAM), TIFF or WebP by its first bytes, then cv::imread with
+// IMREAD_UNCHANGED, then to_grey8. Throws SourceError "cannot decode (...)" for another format,
+// when OpenCV reads no image (missing, unreadable or corrupt file) or throws, or to_grey8's
+// error.
 cv::Mat read_grey8(const std::string& path);
 
 }  // namespace vg::io
