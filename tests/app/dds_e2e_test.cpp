@@ -84,5 +84,29 @@ TEST(TrackerDds, SecondProcessReceivesTheRecordedSamples) {
   std::filesystem::remove_all(dir);
 }
 
+// vg-echo's start-up line names the topics it subscribes to: observation6 too, status only
+// without --no-status.
+TEST(EchoCli, TheStartLineNamesTheTopicsSubscribed) {
+  const char* domain_env = std::getenv("VG_TEST_DOMAIN");
+  const std::string domain = domain_env ? domain_env : std::to_string(VG_TEST_DOMAIN_DEFAULT);
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("vg-echo-topics-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string echo = std::string(VG_ECHO_EXE) + " --domain " + domain + " --duration 0.1";
+  const auto all = testing::run_command(echo, dir);
+  EXPECT_EQ(all.code, 0) << all.err;
+  EXPECT_NE(all.err.find("listening on domain " + domain +
+                         " (pose6,pose4,trigger,cursor,screen,observation6,status)"),
+            std::string::npos)
+      << all.err;
+  const auto no_status = testing::run_command(echo + " --no-status", dir);
+  EXPECT_EQ(no_status.code, 0) << no_status.err;
+  EXPECT_NE(no_status.err.find("listening on domain " + domain +
+                               " (pose6,pose4,trigger,cursor,screen,observation6)\n"),
+            std::string::npos)
+      << no_status.err;
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace vg::app

@@ -15,6 +15,7 @@
 #include <mutex>
 #include <set>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -30,8 +31,6 @@
 #include "vg/record/validate.hpp"
 
 namespace {
-
-std::string topic_list() { return "pose6,pose4,trigger,cursor,screen,status"; }
 
 struct EchoOptions {
   int domain{-1};
@@ -61,6 +60,17 @@ std::vector<vg::dds::TopicKind> topics(bool no_status) {
                                TopicKind::Cursor, TopicKind::Screen, TopicKind::Observation6};
   if (!no_status) kinds.push_back(TopicKind::Status);
   return kinds;
+}
+
+// "pose6,pose4,...": the topics subscribed, without their "vg/" prefix.
+std::string topic_list(const std::vector<vg::dds::TopicKind>& kinds) {
+  std::string list;
+  for (const auto kind : kinds) {
+    const std::string_view name = vg::dds::topic_name(kind);
+    if (!list.empty()) list += ',';
+    list += name.substr(name.find('/') + 1);
+  }
+  return list;
 }
 
 // Incompatible QoS of the participant's readers: each event on stderr as found, each topic and
@@ -207,8 +217,8 @@ int main(int argc, char** argv) {
     std::cerr << "vg-echo: DDS: " << e.what() << '\n';
     return 5;
   }
-  std::cerr << "vg-echo: listening on domain " << participant->domain_id() << " (" << topic_list()
-            << ")\n";
+  std::cerr << "vg-echo: listening on domain " << participant->domain_id() << " ("
+            << topic_list(topics(o.no_status)) << ")\n";
   QosMismatches qos(*participant);
   Arrivals arrivals(*subscriber);
   const long long printed = echo(arrivals, qos, o);
