@@ -109,6 +109,13 @@ TEST(Robustness, TheTablesLimitsHold) {
   EXPECT_GE(defocus.tracked_fraction(), 0.9);
   EXPECT_LE(defocus.worst_mm, 7.0);
   EXPECT_LE(defocus.wrong, 2);
+  // A whole-frame exposure at up to 0.88 m/s (an 8 px smear at 1.3 m): the window as wide as
+  // the smear, worst 5.7 mm (10.7 mm and 6 frames over 5 mm with the round window of its area).
+  const RobustnessRow blur = measure_robustness(
+      RobustDevice::Mouse4d, level(levels4, "motion blur", "severe"), kFrames, 1);
+  EXPECT_GE(blur.tracked_fraction(), 0.9);
+  EXPECT_LE(blur.worst_mm, 7.0);
+  EXPECT_LE(blur.wrong, 2);
   // The 6-DOF mouse keeps the largest blobs over the cap: 300 hot pixels cost it nothing.
   const auto levels6 = robustness_levels(RobustDevice::Mouse6d);
   EXPECT_GE(measure_robustness(RobustDevice::Mouse6d, level(levels6, "hot pixels", "realistic"),

@@ -36,9 +36,12 @@ void check_processing(const Mouse4dProcessing& config) {
       !problem.empty())
     throw std::invalid_argument("Mouse4dProcessor: " + problem);
   if (config.spread.max_doublings < 0 || config.spread.max_doublings > 6 ||
-      !(config.spread.ring_excess >= 0 && config.spread.ring_excess <= 1))
+      !(config.spread.ring_excess >= 0 && config.spread.ring_excess <= 1) ||
+      !(config.spread.elongation == 0 ||
+        (config.spread.elongation >= 1 && config.spread.elongation <= 100)))
     throw std::invalid_argument(
-        "Mouse4dProcessor: spread.max_doublings must be 0..6 and spread.ring_excess 0..1");
+        "Mouse4dProcessor: spread.max_doublings must be 0..6, spread.ring_excess 0..1 and "
+        "spread.elongation 0 (off) or 1..100");
 }
 
 }  // namespace
@@ -89,10 +92,14 @@ void Mouse4dProcessor::add_spot(const cv::Mat& image, const detect::Target& t) {
 std::optional<cv::Point2d> Mouse4dProcessor::centre_of(const cv::Mat& image,
                                                        const detect::Target& s) const {
   double area = s.area;  // the window's size: sigma grows as sqrt(area)
+  // A smear (motion blur) much longer than round: the window as wide as its longest side.
+  const SpreadSpots& spread = config_.spread;
+  const double side = std::max(s.bbox.width, s.bbox.height);
+  if (spread.elongation > 0 && side > spread.elongation * 2 * std::sqrt(area / std::numbers::pi))
+    area = std::numbers::pi * side * side / 4;
   auto c = detect::windowed_centroid_with_background(image, s.centre, area, -1, config_.centroid);
   // The spot's light reaching past the window (its ring brighter than a ring twice as far):
   // the window doubled, from the centre found.
-  const SpreadSpots& spread = config_.spread;
   for (int k = 0; c && k < spread.max_doublings; ++k) {
     const auto wider =
         detect::windowed_centroid_with_background(image, c->centre, 4 * area, -1, config_.centroid);

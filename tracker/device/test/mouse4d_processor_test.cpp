@@ -104,7 +104,7 @@ TEST(Mouse4dProcessor, HotPixelsOverTheCapStillGiveThePair) {
 // Defocus of 5 px at 1.26 m: each LED a disc of ~110 px about 8 DN over the background (its
 // ~900 DN spread over it), of which the 25 DN threshold keeps a few pixels of noise peaks. The
 // window grown to the disc (SpreadSpots) measures the disc's centre; the window sized from those
-// few pixels follows the noise: worst 19.5 mm over the same 40 frames, 5.2 mm with the window
+// few pixels follows the noise: worst 19.5 mm over the same 40 frames, 5.8 mm with the window
 // grown.
 double worst_defocused_error_mm(const SpreadSpots& spread) {
   synth::Scene s = synth::make_scene("mouse4d-static");
@@ -132,10 +132,10 @@ double worst_defocused_error_mm(const SpreadSpots& spread) {
 
 TEST(Mouse4dProcessor, ADefocusedSpotIsMeasuredWithAWindowGrownToIt) {
   const double grown = worst_defocused_error_mm(SpreadSpots{});
-  const double fixed = worst_defocused_error_mm(SpreadSpots{0, 0.05});
+  const double fixed = worst_defocused_error_mm(SpreadSpots{0, 0.05, 1.5});
   std::printf("defocus 5 px at 1.26 m: worst %.2f mm (window from the threshold's area: %.2f)\n",
               grown, fixed);
-  EXPECT_LT(grown, 7.0);  // measured 5.19: the noise on a disc of ~8 DN
+  EXPECT_LT(grown, 7.0);  // measured 5.82: the noise on a disc of ~8 DN
   EXPECT_GT(fixed, 2 * grown);
 }
 

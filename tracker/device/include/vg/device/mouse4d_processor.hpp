@@ -30,9 +30,14 @@ namespace vg::device {
 // brighter than a ring twice as far out by more than ring_excess of the spot's peak over the
 // latter, the window is doubled (at most max_doublings times) and the centre measured again
 // from where it is. A compact spot's rings both see the background: nothing changes.
+// A smear (motion blur: an LED moving ~8 px in a whole-frame exposure) is longer than the round
+// window of its area: when the blob's longest box side exceeds `elongation` times its
+// equivalent diameter, the window starts as wide as that side (a round spot's box, or an LED
+// with a hot pixel beside it, stays below 1.5).
 struct SpreadSpots {
   int max_doublings{3};  // 0: off
   double ring_excess{0.05};
+  double elongation{1.5};  // 0: off
 };
 
 struct Mouse4dProcessing {
