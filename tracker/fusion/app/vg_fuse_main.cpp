@@ -6,10 +6,8 @@
 // the live topic. docs/fusion.md. Exit codes: 0 done, 2 bad command line, 3 rig file or replayed
 // record unusable, 4 --record not writable, 5 DDS domain cannot be created.
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <condition_variable>
-#include <csignal>
 #include <iostream>
 #include <mutex>
 #include <optional>
@@ -19,6 +17,7 @@
 #include "fuse_node.hpp"
 #include "vg/camera/rig_file.hpp"
 #include "vg/cli/cli11.hpp"
+#include "vg/cli/interrupt.hpp"
 #include "vg/cli/output_paths.hpp"
 #include "vg/core/clock.hpp"
 #include "vg/dds/participant.hpp"
@@ -31,9 +30,6 @@
 namespace {
 
 enum Exit { kOk = 0, kUsage = 2, kInput = 3, kOutput = 4, kDds = 5 };
-
-std::atomic<bool> g_stop{false};
-extern "C" void on_signal(int) { g_stop.store(true); }
 
 struct Options {
   std::string rig;
@@ -156,7 +152,8 @@ int run_live(const Options& o, vg::fusion::app::FuseNode& node, vg::dds::SampleS
   const vg::Nanos end =
       o.duration > 0 ? vg::monotonic_now_ns() + static_cast<vg::Nanos>(o.duration * 1e9) : 0;
   std::vector<vg::Nanos> latency;
-  while (!g_stop.load() && !(end && vg::monotonic_now_ns() >= end)) {
+  const auto& stop = vg::cli::stop_on_interrupt();
+  while (!stop.load() && !(end && vg::monotonic_now_ns() >= end)) {
     for (const auto& a : arrivals.wait(std::chrono::milliseconds(20))) {
       const auto before = node.counters().fused + node.counters().lost;
       node.observe(a.sample, a.received_ns);
@@ -226,8 +223,7 @@ int main(int argc, char** argv) {
     std::cerr << "vg-fuse: --record: " << e.what() << '\n';
     return kOutput;
   }
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
+  vg::cli::stop_on_interrupt();  // before the participant: Ctrl-C during discovery counts
 
   if (!o.replay.empty()) {
     vg::fusion::app::FuseNode node(
@@ -242,8 +238,7 @@ int main(int argc, char** argv) {
   std::optional<vg::dds::SampleSubscriber> subscriber;
   std::optional<vg::dds::SamplePublisher> publisher;
   try {
-    participant.emplace(
-        static_cast<dds_domainid_t>(o.domain >= 0 ? o.domain : vg::dds::domain_from_env(0)));
+    participant.emplace(vg::dds::domain_or_env(o.domain));
     publisher.emplace(*participant);
     publisher->prepare(vg::dds::TopicKind::Pose6);
     publisher->prepare(vg::dds::TopicKind::Status);
