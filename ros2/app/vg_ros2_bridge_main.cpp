@@ -21,6 +21,7 @@ struct Options {
   int domain{-1};
   double duration{0};
   vg::ros2::BridgeOptions bridge;
+  std::string clock{"monotonic"};
 };
 
 void add_options(CLI::App& app, Options& o) {
@@ -38,6 +39,10 @@ Exit codes: 0 done, 2 bad command line, 5 DDS error.)");
     const auto why = vg::ros2::frame_id_error(v);
     return why ? "'" + v + "': " + *why : std::string();
   };
+  app.add_option("--clock", o.clock,
+                 "the trackers' --clock, the clock of the capture stamps: monotonic (default: "
+                 "moved onto CLOCK_REALTIME here) or realtime (ROS time already)")
+      ->check(CLI::IsMember({"monotonic", "realtime"}));
   app.add_option("--frame-id", o.bridge.frame_id, "frame id of the poses")
       ->capture_default_str()
       ->check(frame);
@@ -59,6 +64,7 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : 2;  // --help: 0; a bad command line: 2, CLI11's message
   }
 
+  o.bridge.stamps = *vg::parse_stamp_clock(o.clock);
   const auto& stop = vg::cli::stop_on_interrupt();
   const auto log = [](const std::string& line) { std::cerr << "vg-ros2-bridge: " << line << '\n'; };
   std::optional<vg::dds::Participant> participant;
@@ -70,7 +76,8 @@ int main(int argc, char** argv) {
     subscriber.emplace(*participant, std::vector<K>{K::Pose6, K::Pose4, K::Trigger, K::Cursor});
     bridge.emplace(*participant, o.bridge, log);
     std::cerr << "vg-ros2-bridge: domain " << participant->domain_id() << ", frame ids '"
-              << o.bridge.frame_id << "' (poses), '" << o.bridge.cursor_frame_id << "' (cursor)\n";
+              << o.bridge.frame_id << "' (poses), '" << o.bridge.cursor_frame_id
+              << "' (cursor), capture stamps on " << o.clock << "\n";
     vg::dds::drain_until(
         *subscriber, stop, o.duration, [&](const auto& sample) { bridge->handle(sample); },
         [&](const auto& gone) { bridge->device_gone(gone.topic, gone.device); });

@@ -71,13 +71,17 @@ void Bridge::handle(const record::Sample& sample) {
       sample);
 }
 
+ClockOffset Bridge::offset() const noexcept {
+  return options_.stamps == StampClock::Realtime ? ClockOffset{} : ClockOffset::now();
+}
+
 void Bridge::pose(const record::Pose6Sample& s) { publish_pose(s); }
 
 void Bridge::pose(const record::Pose4Sample& s) { publish_pose(s); }
 
 template <class PoseSample>
 void Bridge::publish_pose(const PoseSample& s) {
-  auto msg = to_pose_stamped(s, options_.frame_id, ClockOffset::now());
+  auto msg = to_pose_stamped(s, options_.frame_id, offset());
   if (!msg) {
     ++counts_.lost_not_published;
     return;
@@ -97,7 +101,7 @@ void Bridge::trigger(const record::TriggerSample& s) {
 }
 
 void Bridge::cursor(const record::CursorSample& s) {
-  auto msg = to_point_stamped(s, options_.cursor_frame_id, ClockOffset::now());
+  auto msg = to_point_stamped(s, options_.cursor_frame_id, offset());
   if (!msg) {
     ++counts_.lost_not_published;
     return;

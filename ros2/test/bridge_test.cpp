@@ -99,6 +99,36 @@ TEST(Ros2Bridge, PublishesTrackedPosesOnlyOnTheDevicesRosTopic) {
   std::printf("bridge: %zu of 10 poses published (3 lost ones not), frame id checked\n", xs.size());
 }
 
+// A tracker on --clock monotonic: its stamps are moved by this machine's offset to ROS time; on
+// --clock realtime they are ROS time already and pass as they are (moved again they would be
+// the offset late: 56 years on a machine booted today).
+TEST(Ros2Bridge, StampsOnTheRealtimeClockAreRosTimeAlready) {
+  const vg::dds::Participant p(vg::dds::test::test_domain());
+  const auto stamp_of = [&](StampClock clock) {
+    BridgeOptions options;
+    options.stamps = clock;
+    Bridge bridge(p, options, [](const std::string&) {});
+    RosReader reader(p, &geometry_msgs_msg_dds__PoseStamped__desc, "rt/vg/mouse6d/pose");
+    bridge.handle(pose(0, true));
+    EXPECT_TRUE(eventually([&] { return reader.matched() == 1; }));
+    bridge.handle(pose(1, true));
+    std::vector<std::int64_t> stamps;
+    EXPECT_TRUE(eventually([&] {
+      reader.take<geometry_msgs_msg_dds__PoseStamped_>([&](const auto& m) {
+        stamps.push_back(static_cast<std::int64_t>(m.header.stamp.sec) * 1'000'000'000LL +
+                         m.header.stamp.nanosec);
+      });
+      return stamps.size() >= 2;
+    }));
+    return stamps.empty() ? std::int64_t{0} : stamps.back();
+  };
+  const std::int64_t capture = pose(1, true).header.capture_ns;
+  EXPECT_EQ(stamp_of(StampClock::Realtime), capture);
+  const std::int64_t offset = ClockOffset::now().realtime_minus_monotonic_ns;
+  EXPECT_NEAR(static_cast<double>(stamp_of(StampClock::Monotonic) - capture),
+              static_cast<double>(offset), 1e6);  // within 1 ms of the offset read here
+}
+
 TEST(Ros2Bridge, TriggerEdgesAndCursorOnTheirTopics) {
   const vg::dds::Participant p(vg::dds::test::test_domain());
   Bridge bridge(p, {}, [](const std::string&) {});

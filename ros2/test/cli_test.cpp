@@ -16,6 +16,7 @@ TEST(Ros2BridgeCli, BadFrameIdsAndOptionsAreRefusedNamingTheValue) {
                         Case{"--cursor-frame-id 'a b'", "--cursor-frame-id: 'a b': only letters"},
                         Case{"--frame-id ''", "--frame-id: '': empty frame id"},
                         Case{"--domain 999", "--domain: Value 999 not in range 0 to 232"},
+                        Case{"--clock utc", "--clock: utc not in {monotonic,realtime}"},
                         Case{"--duration -1", "--duration"}, Case{"--bogus", "--bogus"}}) {
     const auto r = testing::run_command(exe + " " + c.args, dir);
     EXPECT_EQ(r.code, 2) << c.args << ": " << r.err;

@@ -11,9 +11,11 @@
 #include <string>
 #include <utility>
 
+#include "vg/core/clock.hpp"
 #include "vg/dds/participant.hpp"
 #include "vg/dds/qos.hpp"
 #include "vg/record/samples.hpp"
+#include "vg/ros2/convert.hpp"
 #include "vg/ros2/names.hpp"
 #include "vg/ros2/ros_writer.hpp"
 
@@ -22,6 +24,9 @@ namespace vg::ros2 {
 struct BridgeOptions {
   std::string frame_id{"vg_camera"};         // poses: the camera frame
   std::string cursor_frame_id{"vg_screen"};  // cursor: screen pixels
+  // The trackers' --clock: monotonic stamps are moved onto CLOCK_REALTIME (ROS time) by this
+  // machine's offset between the clocks; realtime stamps are ROS time already.
+  StampClock stamps{StampClock::Monotonic};
 };
 
 struct BridgeCounts {
@@ -45,6 +50,7 @@ class Bridge {
 
  private:
   RosWriter* writer(const std::string& device, RosTopic topic);
+  ClockOffset offset() const noexcept;  // from the samples' stamps to ROS time
   void pose(const record::Pose6Sample& s);
   void pose(const record::Pose4Sample& s);
   template <class PoseSample>
