@@ -37,7 +37,7 @@ The laser device's trigger edges are vg-tracker's dwell and blink clicks: withou
 blinks.
 Uses CYCLONEDDS_URI (the project ships config/cyclonedds-loopback.xml).
 Exit codes: 0 done, 2 bad command line, 4 X display unusable, 5 DDS error.)");
-  app.add_option("--domain", o.domain, "DDS domain id (default VG_DOMAIN or 0)")
+  app.add_option("--domain", o.domain, "DDS domain id (default VG_DOMAIN, VG_TEST_DOMAIN or 0)")
       ->check(CLI::Range(0, 232));
   app.add_option("--duration", o.duration, "exit after this many seconds (default: run)")
       ->check(CLI::NonNegativeNumber);

@@ -31,7 +31,7 @@ void add_options(CLI::App& app, Options& o) {
 ROS 2 sees /vg/<device>/pose, /vg/<device>/trigger, /vg/<device>/cursor (reliable, keep last 10).
 Uses CYCLONEDDS_URI (the project ships config/cyclonedds-loopback.xml).
 Exit codes: 0 done, 2 bad command line, 5 DDS error.)");
-  app.add_option("--domain", o.domain, "DDS domain id (default VG_DOMAIN or 0)")
+  app.add_option("--domain", o.domain, "DDS domain id (default VG_DOMAIN, VG_TEST_DOMAIN or 0)")
       ->check(CLI::Range(0, 232));
   app.add_option("--duration", o.duration, "exit after this many seconds (default: run)")
       ->check(CLI::NonNegativeNumber);

@@ -78,5 +78,18 @@ TEST_F(Help, EchoExitsTwoOnABadCommandLine) {
   }
 }
 
+// --domain's default as the tools take it (vg::dds::domain_or_env): VG_DOMAIN, then
+// VG_TEST_DOMAIN, then 0; the help says so, and vg-echo uses VG_TEST_DOMAIN without VG_DOMAIN.
+TEST_F(Help, DomainDefaultNamesTheVariablesTheToolsRead) {
+  for (const char* exe : {VG_TRACKER_EXE, VG_ECHO_EXE})
+    EXPECT_NE(line_of(help_of(exe), "--domain").find("default VG_DOMAIN, VG_TEST_DOMAIN or 0"),
+              std::string::npos)
+        << exe;
+  const auto r = testing::run_command(
+      "env -u VG_DOMAIN VG_TEST_DOMAIN=37 " + std::string(VG_ECHO_EXE) + " --duration 0.1", dir_);
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("listening on domain 37 "), std::string::npos) << r.err;
+}
+
 }  // namespace
 }  // namespace vg::app

@@ -653,7 +653,8 @@ class GlobalFlags {
   void add_to(CLI::App& app) {
     record_ = app.add_option("--record", cli_.record, "JSONL record of every published sample");
     no_dds_ = app.add_flag("--no-dds", no_dds_value_, "do not publish on DDS");
-    domain_ = app.add_option("--domain", cli_.domain, "DDS domain id (default VG_DOMAIN or 0)")
+    domain_ = app.add_option("--domain", cli_.domain,
+                             "DDS domain id (default VG_DOMAIN, VG_TEST_DOMAIN or 0)")
                   ->check(CLI::Range(0, 232));
     duration_ =
         app.add_option("--duration", cli_.duration_s,

@@ -46,7 +46,7 @@ void add_options(CLI::App& app, EchoOptions& o) {
   vg-echo --duration 5 --no-status
 Uses CYCLONEDDS_URI (the project ships config/cyclonedds-loopback.xml).
 Exit codes: 0 done, 2 bad command line, 3 --count not reached before --duration, 5 DDS error.)");
-  app.add_option("--domain", o.domain, "DDS domain id (default VG_DOMAIN or 0)")
+  app.add_option("--domain", o.domain, "DDS domain id (default VG_DOMAIN, VG_TEST_DOMAIN or 0)")
       ->check(CLI::Range(0, 232));
   app.add_option("--count", o.count, "exit after this many samples")->check(CLI::NonNegativeNumber);
   app.add_option("--duration", o.duration, "exit after this many seconds")

@@ -67,7 +67,7 @@ writable, 5 DDS error.)");
       ->check(CLI::ExistingFile);
   app.add_option("--record", o.record, "JSONL record of every published sample");
   app.add_flag("--overwrite", o.overwrite, "replace an existing --record file");
-  app.add_option("--domain", o.domain, "DDS domain id (default VG_DOMAIN or 0)")
+  app.add_option("--domain", o.domain, "DDS domain id (default VG_DOMAIN, VG_TEST_DOMAIN or 0)")
       ->check(CLI::Range(0, 232));
   app.add_option("--duration", o.duration, "exit after this many seconds")
       ->check(CLI::NonNegativeNumber);
