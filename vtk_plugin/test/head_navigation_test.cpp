@@ -16,21 +16,18 @@
 #include <vector>
 
 #include <gtest/gtest.h>
-#include <vtkActor.h>
 #include <vtkCamera.h>
 #include <vtkCommand.h>
 #include <vtkInteractorStyleTrackballCamera.h>
 #include <vtkMatrix4x4.h>
 #include <vtkNew.h>
-#include <vtkPolyDataMapper.h>
-#include <vtkProperty.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
-#include <vtkSphereSource.h>
 #include <vtkUnsignedCharArray.h>
 
+#include "marker_sphere.hpp"
 #include "vg/vtk/vgHeadTracker.h"
 #include "vg/vtk/vgInteractorStyleTracker.h"
 #include "vg/vtk/vgTrackerInputSource.h"
@@ -67,22 +64,7 @@ struct HeadNavigationRig {
     interactor->SetRenderWindow(window);
     interactor->SetInteractorStyle(trackball);
     renderer->SetBackground(0, 0, 0);
-    for (const auto& c : {kBehind, kFront}) {
-      vtkNew<vtkSphereSource> ball;
-      ball->SetCenter(c[0], c[1], c[2]);
-      ball->SetRadius(0.01);
-      ball->SetThetaResolution(48);
-      ball->SetPhiResolution(48);
-      vtkNew<vtkPolyDataMapper> mapper;
-      mapper->SetInputConnection(ball->GetOutputPort());
-      vtkNew<vtkActor> actor;
-      actor->SetMapper(mapper);
-      actor->GetProperty()->SetColor(1, 1, 1);
-      actor->GetProperty()->SetAmbient(1);
-      actor->GetProperty()->SetDiffuse(0);
-      actor->GetProperty()->SetSpecular(0);
-      renderer->AddActor(actor);
-    }
+    for (const auto& c : {kBehind, kFront}) vg::vtk::test::AddMarkerSphere(renderer, c);
     vtkCamera* camera = renderer->GetActiveCamera();
     camera->SetPosition(0, 0, 0.6);
     camera->SetFocalPoint(0, 0, 0);

@@ -12,19 +12,16 @@
 #include <vector>
 
 #include <gtest/gtest.h>
-#include <vtkActor.h>
 #include <vtkCamera.h>
 #include <vtkImageData.h>
 #include <vtkMatrix4x4.h>
 #include <vtkNew.h>
 #include <vtkPNGWriter.h>
-#include <vtkPolyDataMapper.h>
-#include <vtkProperty.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
-#include <vtkSphereSource.h>
 #include <vtkUnsignedCharArray.h>
 
+#include "marker_sphere.hpp"
 #include "vg/vtk/vgHeadTracker.h"
 
 namespace {
@@ -52,22 +49,7 @@ struct StereoRig {
     window->SetSize(kW, kH);
     window->AddRenderer(renderer);
     renderer->SetBackground(0, 0, 0);
-    for (const auto& c : {kFront, kBehind}) {
-      vtkNew<vtkSphereSource> ball;
-      ball->SetCenter(c[0], c[1], c[2]);
-      ball->SetRadius(0.01);
-      ball->SetThetaResolution(48);
-      ball->SetPhiResolution(48);
-      vtkNew<vtkPolyDataMapper> mapper;
-      mapper->SetInputConnection(ball->GetOutputPort());
-      vtkNew<vtkActor> actor;
-      actor->SetMapper(mapper);
-      actor->GetProperty()->SetColor(1, 1, 1);
-      actor->GetProperty()->SetAmbient(1);
-      actor->GetProperty()->SetDiffuse(0);
-      actor->GetProperty()->SetSpecular(0);
-      renderer->AddActor(actor);
-    }
+    for (const auto& c : {kFront, kBehind}) vg::vtk::test::AddMarkerSphere(renderer, c);
     vg::scene::WorkbenchScreen screen;
     screen.width_m = kScreenW;
     screen.height_m = kScreenH;
