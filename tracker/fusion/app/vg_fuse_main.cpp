@@ -49,7 +49,8 @@ void add_options(CLI::App& app, Options& o) {
   vg-tracker --mode mouse6d --camera cam0.yaml --publish-observations --camera-id cam0 ...  (one per camera)
   vg-fuse --rig rig.yaml                        fuse device mouse6d, publish mouse6d-fused
   vg-fuse --rig rig.yaml --device hand --out-device hand-fused --record fused.jsonl
-  vg-fuse --rig rig.yaml --replay cam0.jsonl cam1.jsonl --record fused.jsonl
+  vg-fuse --rig rig.yaml --replay cam0.jsonl cam1.jsonl --record fused.jsonl   (records of one time
+      line: made together, or from --record-video folders)
 The fused pose is in the rig file's frame. Capture stamps must be on this machine's --clock:
 monotonic (one machine, or network namespaces of one kernel) or realtime (machines kept in step
 by PTP or chrony, every tracker with --clock realtime): a stamp more than --future-ms ahead of
