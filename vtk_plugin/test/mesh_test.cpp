@@ -97,6 +97,11 @@ TEST_F(MeshFiles, ObjTextureAndNormalReferencesMustExist) {
   EXPECT_HAS(e, "rel.obj: line 6: a reference to texture coordinate -2, 1 defined before it");
   e = Load(Write("word.obj", uv + "f 1/a 2/1 3/1\n"));
   EXPECT_HAS(e, "word.obj: line 6: \"a\" is not a texture coordinate index");
+  // Found by vg_mesh_fuzz: VTK's reader splits words at any isspace byte, \v and \f too.
+  e = Load(Write("vtab.obj", "f\v\v\v\v\v 1/5"));
+  EXPECT_HAS(e, "vtab.obj: line 1: a reference to texture coordinate 5, 0 defined before it");
+  e = Load(Write("ff.obj", kTriangle + "f\f1/2 2/1 3/1\n"));
+  EXPECT_HAS(e, "ff.obj: line 4: a reference to texture coordinate 2, 0 defined before it");
 }
 
 std::string PlyHeader(const char* format, std::uint64_t vertices, std::uint64_t faces) {

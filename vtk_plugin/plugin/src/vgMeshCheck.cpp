@@ -97,10 +97,14 @@ LineRead ReadLine(std::streambuf& in, std::string& line, std::size_t max) {
   }
 }
 
-std::vector<std::string> Words(const std::string& line) {
+// A PLY header's words (its other control bytes are refused before); `vertical_space` also
+// splits at \v and \f, as VTK's OBJ reader does (isspace).
+std::vector<std::string> Words(const std::string& line, bool vertical_space = false) {
   std::vector<std::string> out;
   std::size_t i = 0;
-  const auto space = [](char c) { return c == ' ' || c == '\t' || c == '\r'; };
+  const auto space = [&](char c) {
+    return c == ' ' || c == '\t' || c == '\r' || (vertical_space && (c == '\v' || c == '\f'));
+  };
   while (i < line.size()) {
     while (i < line.size() && space(line[i])) ++i;
     const std::size_t start = i;
@@ -531,7 +535,7 @@ void CheckObjFile(const std::filesystem::path& path) {
   std::string line;
   while (std::getline(in, line)) {
     ++line_number;
-    const auto w = Words(line);
+    const auto w = Words(line, true);
     if (w.empty()) continue;
     if (w[0] == "vt") ++textures;
     if (w[0] == "vn") ++normals;
