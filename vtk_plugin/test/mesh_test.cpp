@@ -193,6 +193,12 @@ TEST_F(MeshFiles, PlyHeadersVtkCannotReadAreRefused) {
                                    "element vertex 3\n" + xyz + triangle +
                                    "end_header\n9 9 9\n9 9 9\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"));
   EXPECT_HAS(e, "before.ply: header: the \"extra\" element comes before the vertex or face data");
+  // Found by vg_mesh_fuzz: an element without properties (its only line a comment), even with a
+  // count of 0, makes vtkPLY::ply_close free what it never allocated (SEGV).
+  e = Load(Write("bare.ply", "ply\nformat ascii 1.0\nelement vertex 3\n" + xyz + triangle +
+                                 "element extra 0\nobj_info list uchar int vertex_indices\n" +
+                                 "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"));
+  EXPECT_HAS(e, "bare.ply: header: the \"extra\" element has no properties");
   EXPECT_EQ(
       Load(Write("after.ply", "ply\nformat ascii 1.0\nelement vertex 3\n" + xyz + triangle +
                                   "element extra 2\n" + xyz +

@@ -218,6 +218,12 @@ void CheckElementShape(const PlyElement& e, const std::string& file) {
 void CheckNoElementBeforeVtksData(const PlyHeader& h, const std::string& file) {
   const auto is_data = [](const PlyElement& e) { return e.name == "vertex" || e.name == "face"; };
   const auto last_data = std::find_if(h.elements.rbegin(), h.elements.rend(), is_data);
+  for (const auto& e : h.elements) {
+    // VTK's reader frees memory it never allocated when it closes such a file (count 0 too);
+    // a vertex or face element without its properties is named below.
+    if (e.props.empty() && !is_data(e))
+      Fail(file, "header", "the \"" + e.name + "\" element has no properties");
+  }
   for (auto e = h.elements.begin(); e != last_data.base(); ++e) {
     if (is_data(*e) || e->count == 0) continue;
     Fail(file, "header",
