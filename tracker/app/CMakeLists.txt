@@ -35,7 +35,7 @@ vg_add_bench(vg_tracker_pipeline_bench SOURCES perf/pipeline_bench.cpp LIBS vg_t
 # libFuzzer target of the config file (scripts/fuzz-smoke.sh, docs/reliability.md): the options
 # file alone, not the whole tracker library, so that the fuzz build stays small.
 vg_add_fuzz(vg_config_fuzz SOURCES fuzz/config_fuzz.cpp src/tracker_options.cpp
-  LIBS vg_filter vg_record vg_core yaml-cpp CLI11::CLI11)
+  LIBS vg_cli vg_filter vg_record vg_core yaml-cpp CLI11::CLI11)
 if(TARGET vg_config_fuzz)
   target_include_directories(vg_config_fuzz PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 endif()
