@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "vg/cli/cli11.hpp"
+#include "vg/cli/parse.hpp"
 
 #include "vg/cli/interrupt.hpp"
 #include "vg/dds/drain.hpp"
@@ -62,11 +62,7 @@ int main(int argc, char** argv) {
   CLI::App app{"vg-pointer: the laser's cursor as the X11 desktop pointer"};
   Options o;
   add_options(app, o);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;  // --help: 0; a bad command line: 2, CLI11's message
-  }
+  if (const auto code = vg::cli::parse_command_line(app, argc, argv)) return *code;
 
   const auto& stop = vg::cli::stop_on_interrupt();
   std::optional<vg::pointer::XTestPointer> pointer;

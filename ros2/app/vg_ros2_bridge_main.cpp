@@ -6,7 +6,7 @@
 #include <optional>
 #include <string>
 
-#include "vg/cli/cli11.hpp"
+#include "vg/cli/parse.hpp"
 
 #include "vg/cli/interrupt.hpp"
 #include "vg/dds/drain.hpp"
@@ -58,11 +58,7 @@ int main(int argc, char** argv) {
   CLI::App app{"vg-ros2-bridge: the Vision Graph topics in ROS 2's message shapes"};
   Options o;
   add_options(app, o);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;  // --help: 0; a bad command line: 2, CLI11's message
-  }
+  if (const auto code = vg::cli::parse_command_line(app, argc, argv)) return *code;
 
   o.bridge.stamps = *vg::parse_stamp_clock(o.clock);
   const auto& stop = vg::cli::stop_on_interrupt();

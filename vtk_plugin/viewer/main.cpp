@@ -19,7 +19,7 @@
 #include <vtkRenderWindow.h>
 #include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>
-#include "vg/cli/cli11.hpp"
+#include "vg/cli/parse.hpp"
 
 #include "scene_changes.hpp"
 #include "vg/cli/output_paths.hpp"
@@ -151,12 +151,7 @@ int main(int argc, char** argv) {
   std::string replayFile;
   app.add_option("--replay", replayFile, "feed a recorded JSONL session (no DDS needed)")
       ->check(CLI::ExistingFile);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    // app.exit prints the help (0) or the message; a bad command line exits 2, as vg-tracker's.
-    return app.exit(e) == 0 ? 0 : 2;
-  }
+  if (const auto code = vg::cli::parse_command_line(app, argc, argv)) return *code;
 
   int width = 0, height = 0;
   if (std::sscanf(size.c_str(), "%dx%d", &width, &height) != 2 || width < 64 || height < 64) {

@@ -21,8 +21,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "vg/cli/cli11.hpp"
 #include "vg/cli/interrupt.hpp"
+#include "vg/cli/parse.hpp"
 #include "vg/core/clock.hpp"
 #include "vg/dds/participant.hpp"
 #include "vg/dds/qos.hpp"
@@ -200,12 +200,7 @@ int main(int argc, char** argv) {
   CLI::App app{"vg-echo: print every Vision Graph DDS sample as one JSON line"};
   EchoOptions o;
   add_options(app, o);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    // --help prints and exits 0; a bad command line prints why and exits 2 (not CLI11's codes).
-    return app.exit(e) == 0 ? 0 : 2;
-  }
+  if (const auto code = vg::cli::parse_command_line(app, argc, argv)) return *code;
 
   vg::cli::stop_on_interrupt();  // before the participant: Ctrl-C during discovery counts
   std::optional<vg::dds::Participant> participant;

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include <Eigen/Geometry>
-#include "vg/cli/cli11.hpp"
+#include "vg/cli/parse.hpp"
 
 #include "vg/calib/extrinsics.hpp"
 #include "vg/camera/rig_file.hpp"
@@ -145,11 +145,7 @@ int extrinsics_main(int argc, char** argv) {
       "the 6-DOF device seen by several cameras at once"};
   Options o;
   add_options(app, o);
-  try {
-    app.parse(argc - 1, argv + 1);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? kOk : kUsage;
-  }
+  if (const auto code = vg::cli::parse_command_line(app, argc - 1, argv + 1)) return *code;
   try {
     cli::OutputPaths paths(o.overwrite);
     for (const auto& r : o.records) paths.add_input("records", r);

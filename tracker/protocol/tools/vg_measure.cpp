@@ -17,11 +17,11 @@
 #include <string>
 #include <vector>
 
-#include <CLI/CLI.hpp>
 #include <opencv2/imgcodecs.hpp>
 
 #include "vg/camera/camera_model.hpp"
 #include "vg/cli/output_paths.hpp"
+#include "vg/cli/parse.hpp"
 #include "vg/detect/blob_detector.hpp"
 #include "vg/device/mouse4d_processor.hpp"
 #include "vg/pose4/fov.hpp"
@@ -365,11 +365,7 @@ int main(int argc, char** argv) {
   MeasureArgs args;
   add_report_commands(app, args);
   add_camera_commands(app, args);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;  // help: 0; a bad command line: 2 (not CLI11's 104-106)
-  }
+  if (const auto code = vg::cli::parse_command_line(app, argc, argv)) return *code;
   try {
     return run(args, command_line(argc, argv));
   } catch (const OutputRefused& e) {

@@ -7,7 +7,7 @@
 #include <fstream>
 #include <iostream>
 
-#include "vg/cli/cli11.hpp"
+#include "vg/cli/parse.hpp"
 
 #include "rig_output.hpp"
 #include "synth_options.hpp"
@@ -265,11 +265,7 @@ int main(int argc, char** argv) {
   app.add_flag("-q,--quiet", quiet, "No progress on stderr");
   app.add_flag("--overwrite", overwrite, "Replace an earlier run's files in --out");
 
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
-  }
+  if (const auto code = vg::cli::parse_command_line(app, argc, argv)) return *code;
 
   vg::synth::Scene scene;
   try {

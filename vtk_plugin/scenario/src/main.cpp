@@ -4,7 +4,7 @@
 // 2 a scenario or scene file is wrong (the message names file, line and what is wrong).
 #include <iostream>
 
-#include "vg/cli/cli11.hpp"
+#include "vg/cli/parse.hpp"
 
 #include "scenario_file.hpp"
 #include "scenario_runner.hpp"
@@ -24,12 +24,7 @@ int main(int argc, char** argv) {
   app.add_flag("--update-references", options.update_references,
                "write the screenshots as the new reference images");
   app.add_option("--out", out, "directory for the screenshots of failing image checks");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    // app.exit prints the help (0) or the message; a bad command line exits 2, as vg-tracker's.
-    return app.exit(e) == 0 ? 0 : 2;
-  }
+  if (const auto code = vg::cli::parse_command_line(app, argc, argv)) return *code;
   try {
     options.domain = static_cast<int>(vg::dds::domain_or_env(domain));
   } catch (const std::exception& e) {
