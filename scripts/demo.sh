@@ -83,26 +83,32 @@ latency() {
 # docs/device.md), each with how it came (blink: the spot was gone on the frame before; dwell:
 # it was held), the cursor on that frame and the presentation screen's button under it
 # (scenes/presentation-screen.json: prev, play, stop, next, 160 x 96 screen px each, centres
-# x = 224, 416, 608, 800 at y = 640).
+# x = 224, 416, 608, 800 at y = 640). A frame's trigger comes after its cursor in the record,
+# but the press is matched to the cursor of its frame in either order.
 laser_clicks() {
   awk '
     function num(key,   m) { if (!match($0, "\"" key "\":[-0-9.e]+")) return ""
                              m = substr($0, RSTART, RLENGTH); sub(/^[^:]*:/, "", m); return m }
-    !/"device":"laser"/ { next }
-    /"topic":"trigger"/ && /"pressed":true/ { pending = num("frame"); how = seen ? "dwell" : "blink"; next }
-    /"topic":"cursor"/ {
-      seen = ($0 ~ /"visible":true/)
-      if (pending == "" || num("frame") != pending) next
-      x = ""; y = ""
-      if (match($0, /"screen_px":\[[-0-9.e]+,[-0-9.e]+\]/)) {
-        p = substr($0, RSTART + 13, RLENGTH - 14); split(p, xy, ","); x = xy[1]; y = xy[2]
-      }
+    function report(frame, was_visible, x, y,   button, i) {
       button = "no button"
       if (x != "" && y >= 592 && y <= 688)
         for (i = 0; i < 4; ++i) if (x >= 144 + 192 * i && x <= 304 + 192 * i)
           button = "button-" (i == 0 ? "prev" : i == 1 ? "play" : i == 2 ? "stop" : "next")
-      printf "%s%s at frame %s on %s (%.0f, %.0f)", (n++ ? "; " : ""), how, pending, button, x, y
-      pending = ""
+      printf "%s%s at frame %s on %s (%.0f, %.0f)", (n++ ? "; " : ""),
+             was_visible ? "dwell" : "blink", frame, button, x, y
+    }
+    !/"device":"laser"/ { next }
+    /"topic":"cursor"/ {
+      before = visible
+      frame = num("frame"); visible = ($0 ~ /"visible":true/); x = ""; y = ""
+      if (match($0, /"screen_px":\[[-0-9.e]+,[-0-9.e]+\]/)) {
+        p = substr($0, RSTART + 13, RLENGTH - 14); split(p, xy, ","); x = xy[1]; y = xy[2]
+      }
+      if (pending != "" && frame == pending) { report(pending, before, x, y); pending = "" }
+      next
+    }
+    /"topic":"trigger"/ && /"pressed":true/ {
+      if (num("frame") == frame) report(frame, before, x, y); else pending = num("frame")
     }
     END { if (n == 0) printf "none"; printf "\n" }' "$1"
 }

@@ -1,9 +1,11 @@
 // The plugin's classes on real VTK rendering (off-screen, under Xvfb), fed with samples
 // pushed straight into the input source (the DDS path is covered by the scenario tests).
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <optional>
 
 #include <gtest/gtest.h>
 #include <vtkActor.h>
@@ -95,6 +97,30 @@ struct Rig {
     return vg::vtk::TranslationOf(view->FindActor(name)->GetUserMatrix());
   }
 };
+
+// The screen pixel (top-left origin, 1024 x 768 on the rig's 512 x 384 window) of an actor's
+// centre.
+std::array<double, 2> ScreenPxOf(Rig& rig, const std::string& name) {
+  const double* c = rig.view->FindActor(name)->GetCenter();
+  rig.renderer->SetWorldPoint(c[0], c[1], c[2], 1);
+  rig.renderer->WorldToDisplay();
+  double d[3];
+  rig.renderer->GetDisplayPoint(d);
+  return {d[0] / 512 * 1024, (384 - d[1]) / 384 * 768};
+}
+
+vg::record::CursorSample Cursor(std::int64_t frame, std::optional<std::array<double, 2>> px) {
+  vg::record::CursorSample s;
+  s.header.device = "laser";
+  s.header.frame = frame;
+  s.header.capture_ns = frame * 16'666'667;
+  s.visible = px.has_value();
+  if (px) {
+    s.screen_px = *px;
+    s.normalised = std::array<double, 2>{(*px)[0] / 1024, (*px)[1] / 768};
+  }
+  return s;
+}
 
 double Distance(const vg::vtk::Vec3& a, const vg::vtk::Vec3& b) {
   return std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
@@ -373,22 +399,10 @@ TEST(Laser, HoverSelectDragAndCalibrationImage) {
   rig.Push(screen);
   EXPECT_FALSE(laser->IsCalibrationImageShown());
   rig.window->Render();
-  // The centre of button-next, in screen pixels.
   vtkActor* next = rig.view->FindActor("button-next");
-  const double* c = next->GetCenter();
-  rig.renderer->SetWorldPoint(c[0], c[1], c[2], 1);
-  rig.renderer->WorldToDisplay();
-  double d[3];
-  rig.renderer->GetDisplayPoint(d);
-  const double x = d[0] / 512 * 1024;
-  const double y = (384 - d[1]) / 384 * 768;
+  const auto [x, y] = ScreenPxOf(rig, "button-next");
   const auto cursor = [&](double cx, double cy) {
-    vg::record::CursorSample s;
-    s.header = rig.Header("laser");
-    s.visible = true;
-    s.screen_px = std::array<double, 2>{cx, cy};
-    s.normalised = std::array<double, 2>{cx / 1024, cy / 768};
-    rig.Push(s);
+    rig.Push(Cursor(++rig.frame, std::array<double, 2>{cx, cy}));
   };
   cursor(x, y);
   EXPECT_EQ(rig.view->GetHovered(), next);
@@ -407,21 +421,36 @@ TEST(Laser, HoverSelectDragAndCalibrationImage) {
 TEST(Laser, DwellClicks) {
   Rig rig("presentation-screen.json");
   rig.window->Render();
-  vtkActor* marker = rig.view->FindActor("marker");
-  const double* c = marker->GetCenter();
-  rig.renderer->SetWorldPoint(c[0], c[1], c[2], 1);
-  rig.renderer->WorldToDisplay();
-  double d[3];
-  rig.renderer->GetDisplayPoint(d);
+  const auto [x, y] = ScreenPxOf(rig, "marker");
   for (int i = 0; i < 70; ++i) {  // 70 frames of 1/60 s: more than the 1 s dwell
-    vg::record::CursorSample s;
-    s.header = rig.Header("laser");
-    s.visible = true;
-    s.screen_px = std::array<double, 2>{d[0] / 512 * 1024 + (i % 3), (384 - d[1]) / 384 * 768};
-    rig.Push(s);
+    rig.Push(Cursor(++rig.frame, std::array<double, 2>{x + (i % 3), y}));
   }
-  EXPECT_EQ(rig.view->GetSelected(), marker);
+  EXPECT_EQ(rig.view->GetSelected(), rig.view->FindActor("marker"));
   EXPECT_EQ(rig.style->GetLaserSelector()->GetClickCount(), 1);
+}
+
+// The tracker's blink click is a press on the frame where the spot comes back. The render
+// thread may drain after the next frame's cursor has arrived too: the press still acts where the
+// spot came back, not where the cursor was before (nowhere) nor after.
+TEST(Laser, ABlinkClickSelectsWhereTheSpotCameBackThoughANewerCursorWaits) {
+  Rig rig("presentation-screen.json");
+  rig.window->Render();
+  const auto play = ScreenPxOf(rig, "button-play");
+  const auto next = ScreenPxOf(rig, "button-next");
+  rig.Push(Cursor(10, play));
+  rig.Push(Cursor(11, std::nullopt));  // the spot is gone
+  EXPECT_EQ(rig.view->GetHovered(), nullptr);
+  vg::record::TriggerSample press;
+  press.header = Cursor(12, next).header;
+  press.pressed = true;
+  auto* source = rig.style->GetInputSource();
+  source->Push(Cursor(12, next));  // back, on button-next
+  source->Push(press);
+  source->Push(Cursor(13, std::array<double, 2>{next[0] + 2, next[1]}));
+  rig.style->ProcessInput();
+  EXPECT_EQ(rig.view->GetSelected(), rig.view->FindActor("button-next"));
+  EXPECT_EQ(rig.style->GetLaserSelector()->GetClickCount(), 1);
+  EXPECT_TRUE(rig.style->GetLaserSelector()->IsDragging());
 }
 
 TEST(HeadTracking, HeadPoseDrivesAnOffAxisProjection) {

@@ -19,6 +19,25 @@ bool is_stream(const record::Sample& s) {
          std::holds_alternative<record::CursorSample>(s);
 }
 
+// The variant indices of is_stream's samples (the keys of their slots).
+const std::size_t kStreamTopics[] = {record::Sample(record::Pose6Sample{}).index(),
+                                     record::Sample(record::Pose4Sample{}).index(),
+                                     record::Sample(record::CursorSample{}).index()};
+
+bool is_edge(const record::Sample& s) { return std::holds_alternative<record::TriggerSample>(s); }
+
+// Frame order; at equal frames the streams' samples before the edges, so an edge acts at the
+// pose or cursor of its own frame.
+void sort_by_frame(std::vector<record::Sample>& samples) {
+  std::stable_sort(samples.begin(), samples.end(),
+                   [](const record::Sample& a, const record::Sample& b) {
+                     const auto fa = header_of(a).frame;
+                     const auto fb = header_of(b).frame;
+                     if (fa != fb) return fa < fb;
+                     return !is_edge(a) && is_edge(b);
+                   });
+}
+
 }  // namespace
 
 InputQueue::InputQueue(SampleFilter filter, std::size_t edge_capacity)
@@ -38,6 +57,16 @@ void InputQueue::push(record::Sample sample) {
 
 void InputQueue::push_read(record::Sample sample) {
   std::lock_guard lock(mutex_);
+  push_read_locked(std::move(sample));
+}
+
+void InputQueue::push_read(std::vector<record::Sample> samples) {
+  sort_by_frame(samples);
+  std::lock_guard lock(mutex_);
+  for (auto& s : samples) push_read_locked(std::move(s));
+}
+
+void InputQueue::push_read_locked(record::Sample sample) {
   ++counters_.received;
   if (auto why = filter_.check_limits(sample)) return drop_locked(sample, *why);
   accept_locked(std::move(sample));
@@ -51,12 +80,21 @@ void InputQueue::drop_locked(const record::Sample& sample, const std::string& wh
 void InputQueue::accept_locked(record::Sample sample) {
   ++counters_.accepted;
   if (is_stream(sample)) gone_.erase(header_of(sample).device);
-  if (std::holds_alternative<record::TriggerSample>(sample)) {
+  if (is_edge(sample)) {
     if (edges_.size() >= edge_capacity_) {
       edges_.pop_front();
       ++counters_.edges_overflowed;
     }
-    edges_.push_back(std::move(sample));
+    const auto& edge = header_of(sample);
+    std::vector<record::Sample> entry;
+    for (const std::size_t topic : kStreamTopics) {
+      const auto it = latest_.find(std::make_pair(topic, edge.device));
+      if (it == latest_.end() || header_of(it->second).frame > edge.frame) continue;
+      entry.push_back(std::move(it->second));
+      latest_.erase(it);
+    }
+    entry.push_back(std::move(sample));
+    edges_.push_back(std::move(entry));
     return;
   }
   auto key = std::make_pair(sample.index(), header_of(sample).device);
@@ -72,20 +110,14 @@ std::vector<record::Sample> InputQueue::drain() {
   {
     std::lock_guard lock(mutex_);
     out.reserve(latest_.size() + edges_.size());
+    for (auto& entry : edges_) {
+      for (auto& s : entry) out.push_back(std::move(s));
+    }
+    edges_.clear();
     for (auto& [key, sample] : latest_) out.push_back(std::move(sample));
     latest_.clear();
-    for (auto& e : edges_) out.push_back(std::move(e));
-    edges_.clear();
   }
-  const auto is_edge = [](const record::Sample& s) {
-    return std::holds_alternative<record::TriggerSample>(s);
-  };
-  std::stable_sort(out.begin(), out.end(), [&](const record::Sample& a, const record::Sample& b) {
-    const auto fa = header_of(a).frame;
-    const auto fb = header_of(b).frame;
-    if (fa != fb) return fa < fb;
-    return !is_edge(a) && is_edge(b);
-  });
+  sort_by_frame(out);
   return out;
 }
 

@@ -50,7 +50,7 @@ void TrackerListener::listen() {
   while (running_.load()) {
     dds_->subscriber.wait(20ms);
     gone.clear();
-    for (auto& s : dds_->subscriber.take_all(gone)) queue_.push_read(std::move(s));
+    queue_.push_read(dds_->subscriber.take_all(gone));
     // Status, trigger and screen writers leave with the same tracker; its pose or cursor
     // stream is what the scene follows.
     for (const auto& g : gone) {

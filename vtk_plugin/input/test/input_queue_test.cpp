@@ -13,6 +13,7 @@
 namespace vg::input {
 namespace {
 
+using testing::cursor;
 using testing::pose6;
 using testing::trigger;
 
@@ -42,6 +43,57 @@ TEST(InputQueue, KeepsEveryTriggerEdgeInOrder) {
   EXPECT_TRUE(std::get<record::TriggerSample>(out[1]).pressed);
   EXPECT_FALSE(std::get<record::TriggerSample>(out[2]).pressed);
   EXPECT_TRUE(std::get<record::TriggerSample>(out[3]).pressed);
+}
+
+TEST(InputQueue, AnEdgeKeepsTheCursorOfItsFrameThatANewerCursorWouldReplace) {
+  InputQueue q;
+  auto gone = cursor("laser", 138, 0, 0);
+  gone.visible = false;
+  gone.screen_px.reset();
+  gone.normalised.reset();
+  q.push(gone);
+  q.push(cursor("laser", 139, 800, 640));  // the spot is back: a blink click on this frame
+  q.push(cursor("mouse", 5, 10, 10));
+  q.push(trigger("laser", 139, true));
+  q.push(cursor("laser", 140, 805, 642));  // arrives before the render thread drains
+  q.push(cursor("mouse", 6, 12, 10));      // the other device's cursor was not taken along
+  q.push(trigger("laser", 140, false));
+  const auto out = q.drain();
+  ASSERT_EQ(out.size(), 5u);
+  EXPECT_EQ(header_of(out[0]).device, "mouse");
+  EXPECT_EQ(header_of(out[0]).frame, 6);
+  // The press comes right after the cursor it acts at, the release after its own.
+  const auto& c139 = std::get<record::CursorSample>(out[1]);
+  EXPECT_EQ(c139.header.frame, 139);
+  EXPECT_DOUBLE_EQ((*c139.screen_px)[0], 800);
+  EXPECT_TRUE(std::get<record::TriggerSample>(out[2]).pressed);
+  EXPECT_EQ(std::get<record::CursorSample>(out[3]).header.frame, 140);
+  EXPECT_FALSE(std::get<record::TriggerSample>(out[4]).pressed);
+  EXPECT_EQ(q.counters().coalesced, 2u);  // laser frame 138, mouse frame 5
+}
+
+TEST(InputQueue, AnEdgeLeavesANewerPoseInItsSlot) {
+  InputQueue q;
+  q.push(pose6("a", 9, 0.1));
+  q.push(trigger("a", 8, true));  // a late edge: the pose of frame 9 is not its own
+  q.push(pose6("a", 10, 0.2));
+  const auto out = q.drain();
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_TRUE(std::holds_alternative<record::TriggerSample>(out[0]));
+  EXPECT_EQ(header_of(out[1]).frame, 10);
+}
+
+TEST(InputQueue, OneReadOfTheReadersIsHandedOverInFrameOrder) {
+  InputQueue q;
+  // The DDS readers are read topic after topic: the trigger reader before the cursor reader.
+  q.push_read(std::vector<record::Sample>{trigger("laser", 7, true), cursor("laser", 7, 400, 640)});
+  q.push_read(cursor("laser", 8, 402, 641));
+  const auto out = q.drain();
+  ASSERT_EQ(out.size(), 3u);
+  EXPECT_EQ(std::get<record::CursorSample>(out[0]).header.frame, 7);
+  EXPECT_TRUE(std::holds_alternative<record::TriggerSample>(out[1]));
+  EXPECT_EQ(std::get<record::CursorSample>(out[2]).header.frame, 8);
+  EXPECT_EQ(q.counters().received, 3u);
 }
 
 TEST(InputQueue, EdgeQueueIsBoundedAndCountsOverflow) {

@@ -2,7 +2,11 @@
 // The hand-over between the DDS listener thread and the render thread (as ParaView's VR
 // plugin does it): the newest pose, cursor, screen and status sample per device wait in a
 // latest-value slot, so a slow frame never builds a backlog; trigger edges go into a small
-// bounded queue, because a press or release must not be lost. Samples that break the record
+// bounded queue, because a press or release must not be lost. An edge takes its device's
+// waiting pose and cursor samples of its frame or older along with it (out of their slots), so
+// a newer sample of the stream cannot replace the one the edge acts at before the render thread
+// drains: a blink click acts where the cursor came back, a press grabs at its frame's pose.
+// Samples that break the record
 // contract or the plugin's limits (SampleFilter) are dropped and counted here, before they
 // can reach the scene; what the render thread drains has passed both, and the VTK classes
 // trust it. Devices whose tracker went away (DDS:
@@ -27,7 +31,8 @@ struct InputCounters {
   std::uint64_t accepted{0};
   std::uint64_t dropped{0};           // failed the filter
   std::uint64_t coalesced{0};         // overwritten in their slot before the render thread saw them
-  std::uint64_t edges_overflowed{0};  // trigger edges lost to a full edge queue (oldest first)
+  std::uint64_t edges_overflowed{0};  // trigger edges lost to a full edge queue (oldest first,
+                                      // with the samples they took along)
   std::uint64_t devices_gone{0};      // mark_gone() calls
   std::string last_drop_reason;
 };
@@ -41,6 +46,9 @@ class InputQueue {
   // Any thread. A sample a record reader has validated (dds::SampleSubscriber, the JSONL
   // reader): only the limits are checked.
   void push_read(record::Sample sample);
+  // The same for what one read of the DDS readers returned, handed over at once and in frame
+  // order (the readers are taken one topic after the other, trigger edges before cursors).
+  void push_read(std::vector<record::Sample> samples);
   // Render thread: everything new since the last drain, ordered by frame index (at equal
   // frames, poses and cursors come before trigger edges, so an edge acts at its pose).
   std::vector<record::Sample> drain();
@@ -54,6 +62,7 @@ class InputQueue {
   void set_filter(SampleFilter filter);
 
  private:
+  void push_read_locked(record::Sample sample);
   void accept_locked(record::Sample sample);
   void drop_locked(const record::Sample& sample, const std::string& why);
 
@@ -61,7 +70,8 @@ class InputQueue {
   SampleFilter filter_;
   std::size_t edge_capacity_;
   std::map<std::pair<std::size_t, std::string>, record::Sample> latest_;  // (topic, device)
-  std::deque<record::Sample> edges_;
+  // Each entry: the streams' samples the edge took along, then the edge (the last element).
+  std::deque<std::vector<record::Sample>> edges_;
   std::set<std::string> gone_;
   InputCounters counters_;
 };
