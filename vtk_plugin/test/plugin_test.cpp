@@ -431,7 +431,8 @@ TEST(Laser, DwellClicks) {
 
 // The tracker's blink click is a press on the frame where the spot comes back. The render
 // thread may drain after the next frame's cursor has arrived too: the press still acts where the
-// spot came back, not where the cursor was before (nowhere) nor after.
+// spot came back, not where the cursor was before (nowhere) nor after. The spot's jitter while
+// pressed (within the dwell radius, 12 px) does not drag the button.
 TEST(Laser, ABlinkClickSelectsWhereTheSpotCameBackThoughANewerCursorWaits) {
   Rig rig("presentation-screen.json");
   rig.window->Render();
@@ -443,6 +444,7 @@ TEST(Laser, ABlinkClickSelectsWhereTheSpotCameBackThoughANewerCursorWaits) {
   vg::record::TriggerSample press;
   press.header = Cursor(12, next).header;
   press.pressed = true;
+  const vg::vtk::Vec3 before = rig.Position("button-next");
   auto* source = rig.style->GetInputSource();
   source->Push(Cursor(12, next));  // back, on button-next
   source->Push(press);
@@ -450,7 +452,11 @@ TEST(Laser, ABlinkClickSelectsWhereTheSpotCameBackThoughANewerCursorWaits) {
   rig.style->ProcessInput();
   EXPECT_EQ(rig.view->GetSelected(), rig.view->FindActor("button-next"));
   EXPECT_EQ(rig.style->GetLaserSelector()->GetClickCount(), 1);
+  EXPECT_FALSE(rig.style->GetLaserSelector()->IsDragging());
+  EXPECT_EQ(Distance(rig.Position("button-next"), before), 0.0);
+  rig.Push(Cursor(14, std::array<double, 2>{next[0] + 40, next[1]}));  // out of the radius
   EXPECT_TRUE(rig.style->GetLaserSelector()->IsDragging());
+  EXPECT_GT(Distance(rig.Position("button-next"), before), 0.1);  // 40 px: 0.125 m
 }
 
 TEST(HeadTracking, HeadPoseDrivesAnOffAxisProjection) {

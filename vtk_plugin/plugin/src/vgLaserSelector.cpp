@@ -1,5 +1,7 @@
 #include "vg/vtk/vgLaserSelector.h"
 
+#include <cmath>
+
 #include <vtkActor.h>
 #include <vtkActor2D.h>
 #include <vtkCellArray.h>
@@ -198,17 +200,25 @@ bool vgLaserSelector::OnCursor(bool visible, double xPx, double yPx, std::int64_
     this->Display.reset();
     this->Dwell->reset();
     this->Marker->VisibilityOff();
-    if (this->View && !this->Dragging) this->View->SetHovered(nullptr);
+    if (this->View && !this->DragArmed) this->View->SetHovered(nullptr);
     return true;
   }
   const auto d = this->ToDisplay(xPx, yPx);
   this->Display = d;
+  this->CursorPx = {xPx, yPx};
   this->Marker->SetPosition(d[0], d[1]);
   this->Marker->VisibilityOn();
+  // A press drags its selection once the cursor has left the dwell radius around where it was
+  // pressed, so the spot's jitter between a click's press and release moves nothing.
+  if (this->DragArmed && !this->Dragging &&
+      std::hypot(xPx - this->PressPx[0], yPx - this->PressPx[1]) > this->Laser.dwell_radius_px) {
+    this->Dragging = true;
+  }
   if (this->Dragging) {
     this->DragTo(d[0], d[1]);
     return true;
   }
+  if (this->DragArmed) return true;
   if (this->View) this->View->SetHovered(this->PickAt(d[0], d[1]));
   if (this->Dwell->update(xPx, yPx, stampNs) && this->View && this->View->GetHovered()) {
     this->Click();
@@ -220,6 +230,7 @@ bool vgLaserSelector::OnTrigger(bool pressed) {
   if (pressed == this->Pressed) return false;
   this->Pressed = pressed;
   if (!pressed) {
+    this->DragArmed = false;
     this->Dragging = false;
     return true;
   }
@@ -238,7 +249,8 @@ bool vgLaserSelector::OnTrigger(bool pressed) {
     double world[4];
     this->Renderer->GetWorldPoint(world);
     for (int i = 0; i < 3; ++i) this->DragOffset[i] = centre[i] - world[i] / world[3];
-    this->Dragging = true;
+    this->DragArmed = true;
+    this->PressPx = this->CursorPx;
   }
   return true;
 }
@@ -246,6 +258,7 @@ bool vgLaserSelector::OnTrigger(bool pressed) {
 void vgLaserSelector::PrintSelf(ostream& os, vtkIndent indent) {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Calibrated: " << this->Calibrated << "\n";
-  os << indent << "Clicks: " << this->Clicks << " Dragging: " << this->Dragging << "\n";
+  os << indent << "Clicks: " << this->Clicks << " Pressed on a selection: " << this->DragArmed
+     << " Dragging: " << this->Dragging << "\n";
   os << indent << "Screen: " << this->ScreenWidthPx << "x" << this->ScreenHeightPx << "\n";
 }

@@ -87,8 +87,11 @@ class vgLaserSelector : public vtkObject {
   bool BeforeContact{true};
   bool DeviceSeen{false};
   bool Pressed{false};
+  bool DragArmed{false};  // pressed on a selection: a drag once the cursor leaves the radius
   bool Dragging{false};
-  double DragDepth{0};  // display z of the dragged object
+  std::array<double, 2> CursorPx{0, 0};  // last visible cursor, screen px
+  std::array<double, 2> PressPx{0, 0};   // the cursor at the press
+  double DragDepth{0};                   // display z of the dragged object
   double DragOffset[3]{0, 0, 0};
   int Clicks{0};
 };
