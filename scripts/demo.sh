@@ -9,7 +9,8 @@
 # preview), viewer-lab-bench.png and viewer-presentation.png (the scenes a second before the
 # tracker stops, with the status overlay), viewer-*.log, summary.txt.
 # VG_DEMO_SECONDS (default 8) sets the duration, VG_DOMAIN (default 42) the DDS domain,
-# VG_BUILD_DIR (default build) the build; VG_DEMO_NO_BUILD=1 skips install and build.
+# VG_BUILD_DIR (default build) the build, VG_DEMO_OUT (default out/demo) the outputs' folder;
+# VG_DEMO_NO_BUILD=1 skips install and build.
 set -eu
 cd "$(dirname "$0")/.."
 if [ "${VG_DEMO_NO_BUILD:-0}" != 1 ]; then
@@ -18,12 +19,14 @@ if [ "${VG_DEMO_NO_BUILD:-0}" != 1 ]; then
 fi
 
 BUILD=${VG_BUILD_DIR:-build}
-OUT=out/demo
+OUT=${VG_DEMO_OUT:-out/demo}
 SECONDS_TO_RUN=${VG_DEMO_SECONDS:-8}
 DOMAIN=${VG_DOMAIN:-42}
 export CYCLONEDDS_URI="file://$(pwd)/config/cyclonedds-loopback.xml"
-rm -rf "$OUT"
 mkdir -p "$OUT"
+# The demo's own files only: VG_DEMO_OUT may name a folder that holds other things.
+rm -f "$OUT/summary.txt" "$OUT/record.jsonl" "$OUT/echo.jsonl" "$OUT/echo.log" "$OUT/tracker.log" \
+  "$OUT"/preview-*.png "$OUT"/viewer-*.png "$OUT"/viewer-*.log
 
 echo "== demo: vg-echo listening on DDS domain $DOMAIN (loopback)"
 "$BUILD/tracker/app/vg-echo" --domain "$DOMAIN" --duration $((SECONDS_TO_RUN + 4)) \
