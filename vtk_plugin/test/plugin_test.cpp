@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 #include <vtkActor.h>
+#include <vtkBillboardTextActor3D.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
 #include <vtkCommand.h>
@@ -20,6 +21,7 @@
 #include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>
 #include <vtkSphereSource.h>
+#include <vtkTextProperty.h>
 #include <vtkXMLPolyDataWriter.h>
 
 #include "vg/scene/scene_loader.hpp"
@@ -407,6 +409,11 @@ TEST(Laser, HoverSelectDragAndCalibrationImage) {
   cursor(x, y);
   EXPECT_EQ(rig.view->GetHovered(), next);
   EXPECT_EQ(rig.view->GetSelected(), nullptr);
+  const auto labelGrey = [&](const char* name) {
+    return rig.view->GetLabel(rig.view->FindActor(name))->GetTextProperty()->GetColor()[0];
+  };
+  EXPECT_EQ(labelGrey("button-prev"), 1.0);  // white on the object's own colour
+  EXPECT_LT(labelGrey("button-next"), 0.2);  // dark on the hover tint
   rig.Trigger("laser", true);
   EXPECT_EQ(rig.view->GetSelected(), next);
   const double x0 = vg::vtk::TranslationOf(next->GetUserMatrix())[0];
@@ -416,6 +423,7 @@ TEST(Laser, HoverSelectDragAndCalibrationImage) {
   cursor(10, 10);
   EXPECT_EQ(rig.view->GetHovered(), nullptr);
   EXPECT_EQ(rig.view->GetSelected(), next);  // the selection stays
+  EXPECT_LT(labelGrey("button-next"), 0.2);  // and its label reads on the selection's glow
 }
 
 TEST(Laser, DwellClicks) {

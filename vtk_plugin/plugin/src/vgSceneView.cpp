@@ -311,6 +311,11 @@ vtkActor* vgSceneView::FindActor(const std::string& name) const {
   return nullptr;
 }
 
+vtkBillboardTextActor3D* vgSceneView::GetLabel(vtkActor* actor) const {
+  const Entry* e = this->Internal->find(actor);
+  return e ? e->label.Get() : nullptr;
+}
+
 std::string vgSceneView::NameOf(vtkProp* prop) const {
   const Entry* e = this->Internal->find(prop);
   return e ? e->name : std::string();
@@ -370,10 +375,19 @@ std::vector<std::string> vgSceneView::GetObjectNames() const {
 
 namespace {
 // The actor shows its own property again (unless the application replaced it meanwhile).
+// A label is white on the object's own colour and dark on the lighter tints, where white
+// would not read.
+void SetLabelDark(Entry& e, bool dark) {
+  if (!e.label) return;
+  const double v = dark ? 0.08 : 1.0;
+  e.label->GetTextProperty()->SetColor(v, v, v);
+}
+
 void Untint(Entry& e) {
   if (e.own && e.actor->GetProperty() == e.own.Get()) e.actor->SetProperty(e.app);
   e.own = nullptr;
   e.app = nullptr;
+  SetLabelDark(e, false);
 }
 }  // namespace
 
@@ -403,6 +417,7 @@ void vgSceneView::Tint(vtkActor* actor) {
     e->own->SetAmbient(0.6);
     e->own->SetAmbientColor(1.0, 0.9, 0.2);  // a yellow glow marks the selection
   }
+  SetLabelDark(*e, true);
 }
 
 void vgSceneView::Restore() {

@@ -15,6 +15,7 @@
 #include "vg/scene/scene.hpp"
 
 class vtkActor;
+class vtkBillboardTextActor3D;
 class vtkMatrix4x4;
 class vtkProp;
 class vtkRenderer;
@@ -85,6 +86,9 @@ class vgSceneView : public vtkObject {
 
   // Moves labels with their objects (call after moving objects).
   void SyncLabels();
+  // The label of a scene object (its "label" key), or nullptr. White on the object's colour,
+  // dark while it is hovered, held or selected (lighter tints).
+  vtkBillboardTextActor3D* GetLabel(vtkActor* actor) const;
 
  protected:
   vgSceneView();
