@@ -4,7 +4,10 @@
 // are not instrumented; the project's part is what the grabber accepts and delivers. The
 // contract: every frame delivered is a non-empty, continuous 8-bit one-channel image with the
 // next index, and the run ends at end of file or with a SourceError. A crash, a sanitizer
-// report, any other exception, a hang or 1 GB of memory is a finding.
+// report, any other exception, a hang or 1 GB of memory is a finding. Each input runs a graph,
+// so new threads: OpenCV keeps about 0.8 KB for every thread that ever converted a frame
+// (cvtColor's trace region) until the process exits, and one fuzzing process reaches the 1 GB
+// limit after some 400,000 inputs that decode; long runs go in parts (docs/reliability.md).
 #include <array>
 #include <cstddef>
 #include <cstdint>
