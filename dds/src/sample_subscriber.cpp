@@ -51,25 +51,30 @@ std::vector<record::Sample> SampleSubscriber::take_all() {
 }
 
 std::vector<record::Sample> SampleSubscriber::take_all(std::vector<DeviceGone>& gone) {
+  std::vector<record::Sample> edges;
   std::vector<record::Sample> out;
   std::vector<std::string> gone_here;
+  const auto drain = [&](auto& s, std::vector<record::Sample>& into) {
+    if (!s) return;
+    gone_here.clear();
+    for (const auto& wire : s->take_all(gone_here)) {
+      try {
+        into.emplace_back(from_wire(wire));
+      } catch (const record::InvalidSample&) {
+        readers_->rejected.fetch_add(1, std::memory_order_relaxed);
+      }
+    }
+    for (auto& device : gone_here) gone.push_back({s->kind, std::move(device)});
+  };
+  // The trigger reader first: an edge taken now had its frame's pose or cursor, which its
+  // tracker writes before it, already received, so the readers read after it hold that sample.
+  detail::visit_slot(readers_->all, TopicKind::Trigger, [&](auto& s) { drain(s, edges); });
   std::apply(
       [&](auto&... slot) {
-        const auto drain = [&](auto& s) {
-          if (!s) return;
-          gone_here.clear();
-          for (const auto& wire : s->take_all(gone_here)) {
-            try {
-              out.emplace_back(from_wire(wire));
-            } catch (const record::InvalidSample&) {
-              readers_->rejected.fetch_add(1, std::memory_order_relaxed);
-            }
-          }
-          for (auto& device : gone_here) gone.push_back({s->kind, std::move(device)});
-        };
-        (drain(slot), ...);
+        ((slot && slot->kind == TopicKind::Trigger ? void() : drain(slot, out)), ...);
       },
       readers_->all);
+  for (auto& e : edges) out.push_back(std::move(e));
   return out;
 }
 

@@ -1,7 +1,9 @@
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cmath>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -51,6 +53,46 @@ TEST(SampleBus, RecordSamplesTravelOnTheirTopics) {
   EXPECT_EQ(p4.header.capture_ns, 11);
   EXPECT_GE(p4.header.publish_ns, before);  // stamped by the publisher
   EXPECT_TRUE(std::get<record::TriggerSample>(got[1]).pressed);
+}
+
+// A tracker writes a frame's cursor before its trigger edge. However the two readers' samples
+// fall into take_all() calls, every edge comes after a cursor of its frame or a newer one, so a
+// consumer that applies them in order clicks where the cursor is on the edge's frame.
+TEST(SampleBus, AnEdgeIsTakenAfterTheCursorOfItsFrame) {
+  Participant p(test::test_domain());
+  SampleSubscriber sub(p, {TopicKind::Trigger, TopicKind::Cursor});
+  SamplePublisher pub(p);
+  ASSERT_TRUE(pub.wait_for_readers(TopicKind::Trigger, 1, 5s));
+  ASSERT_TRUE(pub.wait_for_readers(TopicKind::Cursor, 1, 5s));
+  constexpr int kFrames = 400;
+  std::thread tracker([&] {
+    for (int f = 0; f < kFrames; ++f) {
+      record::CursorSample c;
+      c.header = {"laser", f, 1000 + f, 0};
+      c.visible = true;
+      c.screen_px = std::array<double, 2>{1.0 * f, 2.0};
+      c.normalised = std::array<double, 2>{0.001 * f, 0.002};
+      pub.publish(c);
+      pub.publish(record::TriggerSample{{"laser", f, 1000 + f, 0}, f % 2 == 0});
+      std::this_thread::sleep_for(1ms);  // within the trigger reader's history between takes
+    }
+  });
+  int edges = 0;
+  std::int64_t last_cursor = -1;
+  const auto deadline = std::chrono::steady_clock::now() + 10s;
+  while (edges < kFrames && std::chrono::steady_clock::now() < deadline) {
+    sub.wait(5ms);
+    for (const auto& s : sub.take_all()) {
+      if (const auto* t = std::get_if<record::TriggerSample>(&s)) {
+        EXPECT_GE(last_cursor, t->header.frame) << "the edge of frame " << t->header.frame;
+        ++edges;
+      } else {
+        last_cursor = std::get<record::CursorSample>(s).header.frame;
+      }
+    }
+  }
+  tracker.join();
+  EXPECT_EQ(edges, kFrames);  // reliable: every edge arrives
 }
 
 TEST(SampleBus, DrainHandsOverSamplesAndGoneDevicesUntilItsDuration) {

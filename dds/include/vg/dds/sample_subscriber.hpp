@@ -27,7 +27,10 @@ class SampleSubscriber {
   SampleSubscriber(SampleSubscriber&&) noexcept;
   SampleSubscriber& operator=(SampleSubscriber&&) noexcept;
 
-  // Everything received since the last call, topic by topic.
+  // Everything received since the last call, topic by topic, the trigger edges last. The
+  // trigger reader is read first (so an edge's cursor or pose, which its tracker writes before
+  // it, is in the same call) and its edges listed after the other topics' samples, so a
+  // consumer that applies them in order presses at the cursor or pose of the edge's frame.
   std::vector<record::Sample> take_all();
 
   // A device whose instance on one topic has no live writer any more.
