@@ -8,7 +8,8 @@
 # (shipped files, and each target's fuzz/seeds/ of test files); docs/reliability.md, "Fuzzing".
 #   VG_FUZZ_SECONDS  detector run time (default 20)   VG_FUZZ_PARSER_SECONDS  each parser (8)
 #   VG_FUZZ_BUILD_DIR  (default build-fuzz)   VG_FUZZ_ONLY  run only the target of this name
-#   VG_FUZZ_RUNS  stop each parser after this many executions instead (the long run)
+#   VG_FUZZ_RUNS  stop each parser, and each half of the detectors' run, after this many
+#   executions instead (the long run)
 #   VG_FUZZ_LEAKS=0  no LeakSanitizer (ASan and UBSan stay on): its heap scan after each input
 #   that allocated costs most of the time of the image and video targets (16x and 3x)
 #   VG_FUZZ_TIMEOUT  seconds one input may take (default 10; libFuzzer counts wall-clock time,
@@ -45,12 +46,16 @@ printf '\040\030\000\144\000\000\010\001\020\020' >"$CORPUS/seed-empty-payload"
 
 # Half the time on the row scan this CPU's widest instruction set picks, half on SSE2 (the
 # x86-64 baseline every machine has), so the fallback path is fuzzed too (VG_DETECT_ISA).
+# With VG_FUZZ_RUNS, that many executions on each instead.
 HALF=$(( (SECONDS_TO_RUN + 1) / 2 ))
+DETECT_LIMIT="-max_total_time=$HALF"
+DETECT_SPAN="${HALF}s"
+if [ -n "${VG_FUZZ_RUNS:-}" ]; then DETECT_LIMIT="-runs=$VG_FUZZ_RUNS"; DETECT_SPAN="$VG_FUZZ_RUNS executions"; fi
 for isa in auto sse2; do
   [ -z "$ONLY" ] || [ "$ONLY" = vg_detect_fuzz ] || break
-  echo "fuzz-smoke: running vg_detect_fuzz for ${HALF}s, row scan: $isa"
+  echo "fuzz-smoke: running vg_detect_fuzz for $DETECT_SPAN, row scan: $isa"
   if [ "$isa" = auto ]; then unset VG_DETECT_ISA; else export VG_DETECT_ISA="$isa"; fi
-  "$BUILD_DIR/tracker/detect/vg_detect_fuzz" -max_total_time="$HALF" -max_len=4096 \
+  "$BUILD_DIR/tracker/detect/vg_detect_fuzz" "$DETECT_LIMIT" -max_len=4096 \
     -timeout="$TIMEOUT" -rss_limit_mb=1024 -print_final_stats=1 -artifact_prefix="$BUILD_DIR/" \
     "$CORPUS" 2>"$BUILD_DIR/fuzz-$isa.log" ||
     { tail -60 "$BUILD_DIR/fuzz-$isa.log"; echo "fuzz-smoke: FAILED (see $BUILD_DIR/fuzz-$isa.log)"; exit 1; }

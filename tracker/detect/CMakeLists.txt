@@ -37,15 +37,6 @@ if(VG_BUILD_BENCH)
   add_subdirectory(perf)
 endif()
 
-# libFuzzer target: only with clang (-fsanitize=fuzzer,address), see scripts/fuzz-smoke.sh.
-if(VG_BUILD_FUZZ)
-  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-    add_executable(vg_detect_fuzz fuzz/detect_fuzz.cpp)
-    target_link_libraries(vg_detect_fuzz PRIVATE vg_detect opencv_core)
-    target_compile_options(vg_detect_fuzz PRIVATE -fsanitize=fuzzer,address)
-    target_link_options(vg_detect_fuzz PRIVATE -fsanitize=fuzzer,address)
-    vg_set_warnings(vg_detect_fuzz)
-  else()
-    message(STATUS "vg_detect_fuzz: VG_BUILD_FUZZ needs clang; skipped with ${CMAKE_CXX_COMPILER_ID}")
-  endif()
-endif()
+# libFuzzer target (scripts/fuzz-smoke.sh, docs/reliability.md), with the detectors' own
+# coverage.
+vg_add_fuzz(vg_detect_fuzz SOURCES fuzz/detect_fuzz.cpp LIBS vg_detect opencv_core COVER vg_detect)
