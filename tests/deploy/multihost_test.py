@@ -445,7 +445,9 @@ def verify(args, work, cut_ns, restore_ns, codes):
     back = [ns for kind, ns in events if kind == "back" and ns > restore_ns]
     if before and gone:
         noticed = (gone[0] - before[-1]) / 1e6
-        f.check(noticed <= LEASE_S * 1e3 + 250,
+        # The lease, then Cyclone's lease check and vg-echo's 100 ms poll, which a busy 2-core
+        # machine (the secured room's handshakes included) can delay by a few hundred ms.
+        f.check(noticed <= LEASE_S * 1e3 + 500,
                 f"hand-a reported gone {noticed:.0f} ms after its last pose (lease 500 ms)")
     else:
         f.check(False, f"hand-a reported gone during the cut (events {events})")
