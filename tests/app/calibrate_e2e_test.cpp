@@ -27,6 +27,7 @@ template <std::size_t N>
 void write_board_views(const camera::CameraModel& camera, const double (&poses)[N][6],
                        const std::filesystem::path& dir) {
   const calib::BoardSpec board{calib::BoardKind::Chessboard, 9, 6, 0.025};
+  std::filesystem::remove_all(dir);  // a folder an earlier process of this PID left
   std::filesystem::create_directories(dir / "shots");
   for (std::size_t n = 0; n < N; ++n) {
     const auto& v = poses[n];

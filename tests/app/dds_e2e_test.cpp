@@ -24,6 +24,7 @@ TEST(TrackerDds, SecondProcessReceivesTheRecordedSamples) {
   const std::string domain = domain_env ? domain_env : std::to_string(VG_TEST_DOMAIN_DEFAULT);
   const auto dir =
       std::filesystem::temp_directory_path() / ("vg-dds-e2e-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);  // a folder an earlier process of this PID left
   std::filesystem::create_directories(dir);
   const auto rec = dir / "record.jsonl", echo = dir / "echo.jsonl";
   const std::string echo_cmd = std::string(VG_ECHO_EXE) + " --domain " + domain +
@@ -91,6 +92,7 @@ TEST(EchoCli, TheStartLineNamesTheTopicsSubscribed) {
   const std::string domain = domain_env ? domain_env : std::to_string(VG_TEST_DOMAIN_DEFAULT);
   const auto dir =
       std::filesystem::temp_directory_path() / ("vg-echo-topics-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);  // a folder an earlier process of this PID left
   std::filesystem::create_directories(dir);
   const std::string echo = std::string(VG_ECHO_EXE) + " --domain " + domain + " --duration 0.1";
   const auto all = testing::run_command(echo, dir);

@@ -19,6 +19,7 @@ TEST(TrackerPreview, WindowUnderXvfbAndDumpShowsTheOverlay) {
   if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no X display (run under xvfb-run)";
   const auto dir =
       std::filesystem::temp_directory_path() / ("vg-preview-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);  // a folder an earlier process of this PID left
   std::filesystem::create_directories(dir);
   const auto png = dir / "preview.png";
   const auto r = testing::run_command(
@@ -49,6 +50,7 @@ TEST(TrackerPreview, WindowUnderXvfbAndDumpShowsTheOverlay) {
 TEST(TrackerPreview, WithoutDisplayItIsAClearError) {
   const auto dir =
       std::filesystem::temp_directory_path() / ("vg-preview-nd-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);  // a folder an earlier process of this PID left
   std::filesystem::create_directories(dir);
   const auto r = testing::run_command(
       "env -u DISPLAY " + std::string(VG_TRACKER_EXE) +

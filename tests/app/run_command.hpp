@@ -26,11 +26,14 @@ inline std::string slurp(const std::filesystem::path& p) {
   return s.str();
 }
 
-// A fresh folder for the running test: TMPDIR/PREFIX-PID-TESTNAME, created.
+// A fresh folder for the running test: TMPDIR/PREFIX-PID-TESTNAME, created empty. A folder of
+// that name left by an earlier process that had the same PID is removed first (its outputs
+// would make the tools refuse to overwrite them).
 inline std::filesystem::path scratch_dir_for_test(const std::string& prefix) {
   const auto dir = std::filesystem::temp_directory_path() /
                    (prefix + "-" + std::to_string(::getpid()) + "-" +
                     ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
 }

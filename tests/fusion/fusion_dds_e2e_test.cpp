@@ -41,6 +41,7 @@ TEST(FusionDds, FusesPublishesStatusAndReportsUnknownCamerasLostDeviceAndBadStam
   const std::string domain = domain_env ? domain_env : std::to_string(VG_TEST_DOMAIN_DEFAULT);
   const auto dir =
       std::filesystem::temp_directory_path() / ("vg-fusion-dds-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);  // a folder an earlier process of this PID left
   std::filesystem::create_directories(dir);
   // cam0 0.1 m right, 0.05 m up, 0.2 m back, turned 30 degrees about y; w = cos 15, y = sin 15.
   const double half = 15 * std::numbers::pi / 180;

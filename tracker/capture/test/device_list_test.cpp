@@ -14,6 +14,7 @@ namespace {
 TEST(DeviceList, FindsVideoNodesInNumericOrder) {
   const auto dir =
       std::filesystem::temp_directory_path() / ("vg-devlist-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);  // a folder an earlier process of this PID left
   std::filesystem::create_directories(dir);
   for (const char* name : {"video10", "video2", "video0", "videoX", "media0", "video"})
     std::ofstream(dir / name) << "";
