@@ -22,10 +22,7 @@ using testing::read_jsonl;
 TEST(TrackerDds, SecondProcessReceivesTheRecordedSamples) {
   const char* domain_env = std::getenv("VG_TEST_DOMAIN");
   const std::string domain = domain_env ? domain_env : std::to_string(VG_TEST_DOMAIN_DEFAULT);
-  const auto dir =
-      std::filesystem::temp_directory_path() / ("vg-dds-e2e-" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);  // a folder an earlier process of this PID left
-  std::filesystem::create_directories(dir);
+  const auto dir = testing::scratch_dir_for_test("vg-dds-e2e");
   const auto rec = dir / "record.jsonl", echo = dir / "echo.jsonl";
   const std::string echo_cmd = std::string(VG_ECHO_EXE) + " --domain " + domain +
                                " --duration 20 >" + quote(echo.string()) + " 2>" +
@@ -90,10 +87,7 @@ TEST(TrackerDds, SecondProcessReceivesTheRecordedSamples) {
 TEST(EchoCli, TheStartLineNamesTheTopicsSubscribed) {
   const char* domain_env = std::getenv("VG_TEST_DOMAIN");
   const std::string domain = domain_env ? domain_env : std::to_string(VG_TEST_DOMAIN_DEFAULT);
-  const auto dir =
-      std::filesystem::temp_directory_path() / ("vg-echo-topics-" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);  // a folder an earlier process of this PID left
-  std::filesystem::create_directories(dir);
+  const auto dir = testing::scratch_dir_for_test("vg-echo-topics");
   const std::string echo = std::string(VG_ECHO_EXE) + " --domain " + domain + " --duration 0.1";
   const auto all = testing::run_command(echo, dir);
   EXPECT_EQ(all.code, 0) << all.err;

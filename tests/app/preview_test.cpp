@@ -17,10 +17,7 @@ using testing::quote;
 
 TEST(TrackerPreview, WindowUnderXvfbAndDumpShowsTheOverlay) {
   if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no X display (run under xvfb-run)";
-  const auto dir =
-      std::filesystem::temp_directory_path() / ("vg-preview-" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);  // a folder an earlier process of this PID left
-  std::filesystem::create_directories(dir);
+  const auto dir = testing::scratch_dir_for_test("vg-preview");
   const auto png = dir / "preview.png";
   const auto r = testing::run_command(
       std::string(VG_TRACKER_EXE) +
@@ -48,10 +45,7 @@ TEST(TrackerPreview, WindowUnderXvfbAndDumpShowsTheOverlay) {
 }
 
 TEST(TrackerPreview, WithoutDisplayItIsAClearError) {
-  const auto dir =
-      std::filesystem::temp_directory_path() / ("vg-preview-nd-" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);  // a folder an earlier process of this PID left
-  std::filesystem::create_directories(dir);
+  const auto dir = testing::scratch_dir_for_test("vg-preview-nd");
   const auto r = testing::run_command(
       "env -u DISPLAY " + std::string(VG_TRACKER_EXE) +
           " --mode mouse6d --source 'synthetic:mouse6d-static?frames=5&fps=0' --no-dds --preview",
