@@ -10,7 +10,7 @@ vg_add_library(vg_capture
     src/device_list.cpp
     src/v4l2_grabber.cpp
   PUBLIC_LIBS vg_core vg_graph opencv_core
-  PRIVATE_LIBS opencv_imgproc opencv_imgcodecs)
+  PRIVATE_LIBS vg_io opencv_imgproc opencv_imgcodecs)
 
 if(VG_BUILD_TESTS)
   add_library(vg_capture_fake STATIC test/fake_v4l2_device.cpp)

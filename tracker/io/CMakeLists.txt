@@ -4,6 +4,7 @@ vg_add_library(vg_io
   SOURCES
     src/frame_stamps.cpp
     src/grey.cpp
+    src/image_header.cpp
     src/image_sequence_grabber.cpp
     src/source_node.cpp
     src/source_registry.cpp

@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <cctype>
+#include <span>
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "vg/capture/pixel_format.hpp"
+#include "vg/io/image_header.hpp"
 
 namespace vg::capture {
 
@@ -90,7 +92,11 @@ cv::Mat to_grey(PixelFormat format, const std::uint8_t* data, std::size_t bytes,
       return grey;
     }
     case PixelFormat::Mjpeg: {
-      if (bytes == 0) return {};
+      // The frame's own header must give the negotiated size, and that size stay within the
+      // decode limit: OpenCV allocates the image the header declares before it reads a row.
+      if (bytes == 0 || w * h > io::kMaxImagePixels) return {};
+      const auto header = io::read_image_header(std::span(data, bytes));
+      if (!header || header->format != "JPEG" || header->size != io::ImageSize{w, h}) return {};
       const cv::Mat encoded(1, static_cast<int>(bytes), CV_8UC1, const_cast<std::uint8_t*>(data));
       cv::Mat grey;
       try {

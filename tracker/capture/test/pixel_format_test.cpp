@@ -1,7 +1,11 @@
 #include "vg/capture/pixel_format.hpp"
 
 #include <gtest/gtest.h>
+
 #include <linux/videodev2.h>
+#include <sys/resource.h>
+#include <algorithm>
+#include <array>
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -70,10 +74,42 @@ TEST(PixelFormat, ShortOrCorruptBuffersGiveEmpty) {
   EXPECT_TRUE(to_grey(PixelFormat::Grey, nullptr, 0, 16, 4, 0).empty());
 }
 
+// Baseline start of frame (FF C0): then its length, the precision, lines, samples per line.
+constexpr std::array<std::uint8_t, 2> kSof0{0xFF, 0xC0};
+
 TEST(PixelFormat, MjpegOfTheWrongSizeIsDropped) {
   std::vector<std::uint8_t> jpeg;
   ASSERT_TRUE(cv::imencode(".jpg", ramp(32, 32), jpeg));
   EXPECT_TRUE(to_grey(PixelFormat::Mjpeg, jpeg.data(), jpeg.size(), 64, 48, 0).empty());
+}
+
+long peak_rss_kb() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_maxrss;
+}
+
+// A frame whose start of frame declares a huge size is not decoded: 20000 x 20000 would be 400 MB
+// of grey that OpenCV allocates and fills (libjpeg pads the missing rows) before the size is
+// compared; 60000 x 60000 is refused even when the driver claims that size too.
+TEST(PixelFormat, MjpegDeclaringAHugeSizeIsDroppedBeforeDecoding) {
+  std::vector<std::uint8_t> jpeg;
+  ASSERT_TRUE(cv::imencode(".jpg", ramp(32, 32), jpeg));
+  const auto sof = std::search(jpeg.begin(), jpeg.end(), kSof0.begin(), kSof0.end());
+  ASSERT_NE(sof, jpeg.end());
+  const auto at = static_cast<std::size_t>(sof - jpeg.begin());
+  const auto declare = [&](std::uint16_t side) {
+    for (std::size_t i : {at + 5, at + 7}) {  // lines, then samples per line
+      jpeg[i] = static_cast<std::uint8_t>(side >> 8);
+      jpeg[i + 1] = static_cast<std::uint8_t>(side);
+    }
+  };
+  declare(20000);
+  const long before = peak_rss_kb();
+  EXPECT_TRUE(to_grey(PixelFormat::Mjpeg, jpeg.data(), jpeg.size(), 32, 32, 0).empty());
+  EXPECT_LT(peak_rss_kb() - before, 64 * 1024);
+  declare(60000);
+  EXPECT_TRUE(to_grey(PixelFormat::Mjpeg, jpeg.data(), jpeg.size(), 60000, 60000, 0).empty());
 }
 
 }  // namespace
