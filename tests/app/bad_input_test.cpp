@@ -385,8 +385,8 @@ TEST_F(BadInput, CameraFilesWithImplausibleIntrinsicsAreRefused) {
                  "k1.yaml: 'distortion_coefficients' k1 = 999 is beyond +-10 for a polynomial");
 }
 
-// vg-measure's own inputs: a number that is not one is named (not a bare "stod"), a negative
-// depth is refused (it would be a camera looking backwards).
+// vg-measure's own inputs: a number that is not one is named (not a bare "stod"), an image it
+// cannot decode is named, a negative depth is refused (it would be a camera looking backwards).
 TEST_F(BadInput, MeasureToolNamesTheBadNumber) {
   auto measure = [&](const std::string& args) {
     return testing::run_command(std::string(VG_MEASURE_EXE) + " " + args, dir_);
@@ -398,6 +398,14 @@ TEST_F(BadInput, MeasureToolNamesTheBadNumber) {
   r = measure("fov --csv " + quote(csv));
   EXPECT_EQ(r.code, 1) << r.err;
   EXPECT_NE(r.err.find(csv + ":2: 'x50' is not a number"), std::string::npos) << r.err;
+  // An image goes through the image-sequence source's checks: a header over the pixel limit.
+  const std::string huge = write("huge.pgm", "P5 40000 40000 255\n");
+  r = measure("fov --image 1=" + quote(huge) + " --image 2=" + quote(huge));
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_NE(r.err.find("cannot read image " + huge +
+                       ": cannot decode (the PNM header declares 40000 x 40000 pixels, more than"),
+            std::string::npos)
+      << r.err;
   r = measure("tilt --z -1");
   EXPECT_NE(r.code, 0) << r.out;
   EXPECT_NE(r.err.find("--z"), std::string::npos) << r.err;

@@ -18,7 +18,7 @@ vg_add_library(vg_protocol
   PRIVATE_LIBS opencv_calib3d)
 
 add_executable(vg-measure tools/vg_measure.cpp)
-target_link_libraries(vg-measure PRIVATE vg_protocol vg_cli opencv_imgcodecs CLI11::CLI11)
+target_link_libraries(vg-measure PRIVATE vg_protocol vg_io vg_cli opencv_imgcodecs CLI11::CLI11)
 vg_set_warnings(vg-measure)
 # GCC 12 reports a false null dereference inside CLI11::detail::split (inlined std::string).
 target_compile_options(vg-measure PRIVATE -Wno-null-dereference)

@@ -1,6 +1,7 @@
 // libFuzzer target for image decoding as the image-sequence source does it: any bytes are an
-// image file, read with read_grey8 (cv::imread, then to_grey8). OpenCV's decoders are not
-// instrumented; the project's part is the conversion and what it accepts. The contract: the
+// image file, read with read_grey8 (the format and size from its header, cv::imread, then
+// to_grey8). OpenCV's decoders are not instrumented; the project's part is the header check,
+// the conversion and what it accepts. The contract: the
 // file gives a non-empty, continuous 8-bit one-channel image or it is refused with a
 // SourceError. A crash, a sanitizer report, any other exception (cv::Exception included), a
 // 10 s hang or 1 GB of memory is a finding. cv::imread picks the decoder from the file's first

@@ -17,13 +17,13 @@
 #include <string>
 #include <vector>
 
-#include <opencv2/imgcodecs.hpp>
-
 #include "vg/camera/camera_model.hpp"
 #include "vg/cli/output_paths.hpp"
 #include "vg/cli/parse.hpp"
 #include "vg/detect/blob_detector.hpp"
 #include "vg/device/mouse4d_processor.hpp"
+#include "vg/io/grey.hpp"
+#include "vg/io/source_error.hpp"
 #include "vg/pose4/fov.hpp"
 #include "vg/pose4/pinhole_model.hpp"
 #include "vg/pose4/thesis_model.hpp"
@@ -83,8 +83,12 @@ std::string command_line(int argc, char** argv) {
 
 // Baseline in pixels of the two LEDs in an image (thesis model: only the pixel distance).
 double baseline_from_image(const std::string& path) {
-  const cv::Mat im = cv::imread(path, cv::IMREAD_GRAYSCALE);
-  if (im.empty()) throw std::runtime_error("cannot read image " + path);
+  cv::Mat im;
+  try {
+    im = vg::io::read_grey8(path);  // the image-sequence source's checks and decode
+  } catch (const vg::io::SourceError& e) {
+    throw std::runtime_error("cannot read image " + path + ": " + e.what());
+  }
   vg::device::Mouse4dProcessing p = vg::protocol::protocol_mouse4d_processing();
   p.adaptive_threshold = true;
   p.rules.min_depth_m = 1e-3;
