@@ -52,6 +52,7 @@ no unshare/nsenter/ip, no veth in the kernel).
 import argparse
 import json
 import os
+import re
 import shutil
 import signal
 import subprocess
@@ -67,6 +68,11 @@ LEASE_S = 0.5  # kStreamLivelinessLease of the pose writers (docs/dds.md)
 MAX_RUN_S = "40"
 RIG_FPS = {"cam0": 60, "cam1": 50}  # unsynchronised cameras: their stamps never line up
 CUT, KEPT = "cam1", "cam0"  # the rig camera on host 1 (whose link is cut), the one on host 4
+# Each host's neighbour (ARP) queue, as docs/deploy.md has a tracker's machine set it: at most
+# this many bytes of packets wait for an address that does not resolve, so that while a link is
+# down the kernel drops them instead of filling the sender's socket buffer (212992 bytes by
+# default), where they would block the tracker's DDS write until ARP gives up (about 3 s).
+UNRES_QLEN_BYTES = 16384
 
 
 def skip(reason):
@@ -100,6 +106,8 @@ class Host:
         run("ip", "link", "set", f"vgh{index}", "netns", str(self.holder.pid))
         run("ip", "link", "set", self.port, "master", "vgbr", "up")
         self.sh("ip", "link", "set", "lo", "up")
+        self.sh("sysctl", "-q", "-w",
+                f"net.ipv4.neigh.vgh{index}.unres_qlen_bytes={UNRES_QLEN_BYTES}")
         self.sh("ip", "addr", "add", f"{self.address}/24", "dev", f"vgh{index}")
         self.sh("ip", "link", "set", f"vgh{index}", "up")
 
@@ -426,6 +434,24 @@ def verify_fusion(f, lines, work, cut_ns, restore_ns, codes):
     print("vg-fuse: " + (closing[-1].split("vg-fuse: ")[-1] if closing else "no closing line"))
 
 
+def verify_cut_host(f, work, cut_ns, restore_ns):
+    """Host 1's trackers go on while their link is down: cam1's record has a pose of every
+    frame, and neither reports a frame's processing held up (their status lines' 'max')."""
+    stamps = sorted(s["stamp_ns"] for s in map(json.loads, open(os.path.join(work, f"{CUT}.jsonl")))
+                    if s.get("topic") == "pose6" and cut_ns <= s["stamp_ns"] <= restore_ns)
+    gaps = [(y - x) / 1e6 for x, y in zip(stamps, stamps[1:])]
+    f.check(len(stamps) > 100 and max(gaps, default=1e9) < 250,
+            f"{CUT}'s tracker on host 1 recorded during the cut: {len(stamps)} poses, longest "
+            f"gap {max(gaps, default=0):.0f} ms")
+    for log in ("tracker-hand-a.log", f"tracker-{CUT}.log"):
+        text = open(os.path.join(work, log)).read()
+        worst = max((float(m) for m in re.findall(r"latency [0-9.]+ ms \(max ([0-9.]+)\)", text)),
+                    default=None)
+        f.check(worst is not None and worst < 250,
+                f"{log}: processing latency at most {worst} ms (a DDS write blocked by the "
+                "cut link would hold a frame for seconds)")
+
+
 def verify(args, work, cut_ns, restore_ns, codes):
     lines = [json.loads(l) for l in open(os.path.join(work, "echo.jsonl"))]
     stderr = open(os.path.join(work, "echo.log")).read()
@@ -466,6 +492,7 @@ def verify(args, work, cut_ns, restore_ns, codes):
     b_events = presence_events(stderr, "wand-b", "vg/pose4")
     f.check(not [e for e in b_events if e[1] < restore_ns + 2e9],
             f"wand-b never reported gone during the run: {b_events}")
+    verify_cut_host(f, work, cut_ns, restore_ns)
     verify_fusion(f, lines, work, cut_ns, restore_ns, codes)
     if args.viewer:
         verify_viewer(f, codes, work)
