@@ -145,6 +145,9 @@ class FusionAccuracyE2E : public ::testing::Test {
   static void SetUpTestSuite() {
     dir_ = new std::filesystem::path(std::filesystem::temp_directory_path() /
                                      ("vg-fusion-e2e-" + std::to_string(::getpid())));
+    // Empty: a folder an earlier process of this PID left would make vg-synth refuse to write.
+    // (scratch_dir_for_test needs a running test, which a suite's set-up has not.)
+    std::filesystem::remove_all(*dir_);
     std::filesystem::create_directories(*dir_);
     ASSERT_TRUE(testing::render_and_track(*dir_, 2,
                                           "--rig-spread 60 --rig-distance 0.7 --frames 300", true));

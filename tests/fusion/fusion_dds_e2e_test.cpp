@@ -15,8 +15,6 @@
 #include <numbers>
 #include <vector>
 
-#include <unistd.h>
-
 #include <Eigen/Geometry>
 #include <nlohmann/json.hpp>
 
@@ -39,10 +37,7 @@ std::size_t count(const std::string& text, const std::string& what) {
 TEST(FusionDds, FusesPublishesStatusAndReportsUnknownCamerasLostDeviceAndBadStamps) {
   const char* domain_env = std::getenv("VG_TEST_DOMAIN");
   const std::string domain = domain_env ? domain_env : std::to_string(VG_TEST_DOMAIN_DEFAULT);
-  const auto dir =
-      std::filesystem::temp_directory_path() / ("vg-fusion-dds-" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);  // a folder an earlier process of this PID left
-  std::filesystem::create_directories(dir);
+  const auto dir = testing::scratch_dir_for_test("vg-fusion-dds");
   // cam0 0.1 m right, 0.05 m up, 0.2 m back, turned 30 degrees about y; w = cos 15, y = sin 15.
   const double half = 15 * std::numbers::pi / 180;
   {

@@ -1,6 +1,7 @@
 #include "vg/input/input_queue.hpp"
 
 #include <algorithm>
+#include <array>
 
 #include "vg/record/validate.hpp"
 
@@ -12,17 +13,15 @@ const record::SampleHeader& header_of(const record::Sample& sample) {
 
 namespace {
 
-// The samples a tracker sends continuously: the ones whose writers are watched for going away.
-bool is_stream(const record::Sample& s) {
-  return std::holds_alternative<record::Pose6Sample>(s) ||
-         std::holds_alternative<record::Pose4Sample>(s) ||
-         std::holds_alternative<record::CursorSample>(s);
-}
+// The variant indices of the samples a tracker sends continuously (the keys of their slots):
+// the ones whose writers are watched for going away, and that an edge takes along.
+const std::array<std::size_t, 3> kStreamTopics{record::Sample(record::Pose6Sample{}).index(),
+                                               record::Sample(record::Pose4Sample{}).index(),
+                                               record::Sample(record::CursorSample{}).index()};
 
-// The variant indices of is_stream's samples (the keys of their slots).
-const std::size_t kStreamTopics[] = {record::Sample(record::Pose6Sample{}).index(),
-                                     record::Sample(record::Pose4Sample{}).index(),
-                                     record::Sample(record::CursorSample{}).index()};
+bool is_stream(const record::Sample& s) {
+  return std::find(kStreamTopics.begin(), kStreamTopics.end(), s.index()) != kStreamTopics.end();
+}
 
 bool is_edge(const record::Sample& s) { return std::holds_alternative<record::TriggerSample>(s); }
 
