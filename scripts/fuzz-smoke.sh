@@ -11,7 +11,7 @@
 #   VG_FUZZ_RUNS  stop each parser, and each half of the detectors' run, after this many
 #   executions instead (the long run)
 #   VG_FUZZ_LEAKS=0  no LeakSanitizer (ASan and UBSan stay on): its heap scan after each input
-#   that allocated costs most of the time of the image and video targets (16x and 3x)
+#   that allocated costs most of the time of the video target (3x)
 #   VG_FUZZ_TIMEOUT  seconds one input may take (default 10; libFuzzer counts wall-clock time,
 #   so a machine shared with other builds may need more)
 set -eu
