@@ -54,7 +54,9 @@ fi
 cat <<EOF
 <?xml version="1.0" encoding="UTF-8" ?>
 <!-- Vision Graph room configuration for the machine at $ADDRESS (scripts/dds-room-config.sh,
-     docs/deploy.md). Unicast discovery of the peers below, no multicast. -->
+     docs/deploy.md). Unicast discovery of the peers below, no multicast. A tracker machine also
+     sets net.ipv4.neigh.<its interface>.unres_qlen_bytes = 16384, or a cut link stalls the
+     tracker for up to 3 s (docs/deploy.md, "A tracker machine's neighbour queue"). -->
 <CycloneDDS xmlns="https://cdds.io/config">
   <Domain Id="any">
     <General>
