@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -467,7 +468,9 @@ TEST_F(TrackerE2E, WithoutSourceItSaysItUsesTheSyntheticCamera) {
 }
 
 // The last status line after a stop reports the whole run (not the last partial interval,
-// which may hold no frame) and why the run ended.
+// which may hold no frame) and why the run ended. The source is live (paced at 20/s, it drops
+// to the newest frame): on a loaded machine a frame may be dropped, so the processed count is
+// read from the line and checked against its tracked count and the record.
 TEST_F(TrackerE2E, FinalStatusLineSummarisesTheWholeRun) {
   const auto rec = dir_ / "r.jsonl";
   const auto r =
@@ -476,8 +479,17 @@ TEST_F(TrackerE2E, FinalStatusLineSummarisesTheWholeRun) {
   ASSERT_EQ(r.code, 0) << r.err;
   const std::string last = r.err.substr(r.err.rfind('[', r.err.size() - 2));
   EXPECT_NE(last.find("[mouse4d] frames in 20 ("), std::string::npos) << last;
-  EXPECT_NE(last.find("processed 20 | algorithm "), std::string::npos) << last;
-  EXPECT_NE(last.find("(tracked 20, lost 0) | end of source; figures over the whole run"),
+  int processed = 0;
+  ASSERT_EQ(std::sscanf(last.c_str() + last.find(") processed "), ") processed %d", &processed), 1)
+      << last;
+  // A line of the last 0.25 s alone would count about 5 frames.
+  EXPECT_GE(processed, 17) << last;
+  EXPECT_LE(processed, 20) << last;
+  EXPECT_NE(last.find("processed " + std::to_string(processed) + " | algorithm "),
+            std::string::npos)
+      << last;
+  EXPECT_NE(last.find("(tracked " + std::to_string(processed) +
+                      ", lost 0) | end of source; figures over the whole run"),
             std::string::npos)
       << last;
   EXPECT_EQ(last.find("0.00 ms"), std::string::npos) << last;
@@ -487,7 +499,7 @@ TEST_F(TrackerE2E, FinalStatusLineSummarisesTheWholeRun) {
     if (j["topic"] == "status") status.push_back(j);
   ASSERT_GE(status.size(), 2u);
   const json& final = status.back();
-  EXPECT_EQ(final["frames_processed"], 20);
+  EXPECT_EQ(final["frames_processed"], processed);
   EXPECT_GT(final["latency_us"].get<double>(), 0);
   EXPECT_GT(final["processing_us"].get<double>(), 0);
   // 20 frames paced at 20/s over the run: the whole run's rate (a later window's would be of
