@@ -387,6 +387,15 @@ void Mouse6dProcessor::observe(Mouse6dResult& out) const {
   if (!solver_ || blob_sigma_px_.size() != out.blobs.size()) return;
   const camera::CameraModel& camera = solver_->camera();
   const auto& leds = config_.pattern.leds();
+  // A posteriori, from this camera's own fit: where its pose leaves larger residuals than the
+  // centres' prior sigma allows (dim or blurred spots, 0.2-1 px off at 30-45 DN over a 25 DN
+  // threshold), the residuals give the sigma: s^2 = their sum of squares / (2n - 6), the pose
+  // taking 6 of the 2n coordinates.
+  double fit_sigma_px = 0;
+  if (out.raw_pose && out.raw_pose->points_used > 3) {
+    const double n = out.raw_pose->points_used;
+    fit_sigma_px = out.raw_pose->reprojection_rms_px * std::sqrt(n / (2 * n - 6));
+  }
   out.observed.reserve(leds.size());
   for (std::size_t i = 0; i < leds.size(); ++i) {
     const int b = out.identification.blob_of_led[i];
@@ -402,7 +411,8 @@ void Mouse6dProcessor::observe(Mouse6dResult& out) const {
     const Eigen::Vector2d dv =
         camera.undistort_normalised(Eigen::Vector2d(px + Eigen::Vector2d(0, 1))) - ideal;
     const double scale = std::sqrt(std::fabs(du.x() * dv.y() - du.y() * dv.x()));
-    const double sigma = blob_sigma_px_[static_cast<std::size_t>(b)] * scale;
+    const double sigma =
+        std::max(blob_sigma_px_[static_cast<std::size_t>(b)], fit_sigma_px) * scale;
     if (!ideal.allFinite() || !(sigma > 0) || !std::isfinite(sigma)) continue;
     out.observed.push_back({static_cast<int>(i),
                             Eigen::Vector3d(leds[i].position_m.x, leds[i].position_m.y, 0), ideal,

@@ -125,6 +125,8 @@ Identifier::Identifier(Pattern pattern, IdentifyRules rules, std::optional<Camer
     throw std::invalid_argument("Identifier: max_blobs must be in [4, 32]");
   if (!(rules_.match_tolerance > 0 && rules_.match_tolerance < 1))
     throw std::invalid_argument("Identifier: match_tolerance must be in (0, 1)");
+  if (!(rules_.size_floor_px >= 0 && std::isfinite(rules_.size_floor_px)))
+    throw std::invalid_argument("Identifier: size_floor_px must be finite and >= 0");
   if (!(rules_.rigidity_reference_px >= 0))
     throw std::invalid_argument("Identifier: rigidity_reference_px must be >= 0 (0: off)");
   tolerance_m_ = rules_.match_tolerance * pattern_.size_m();
@@ -235,6 +237,11 @@ class Identifier::Search {
     }
   }
 
+  // A blob's area as the size rule reads it (IdentifyRules::size_floor_px).
+  double size_of(int area) const {
+    return std::max(static_cast<double>(area), id_.rules_.size_floor_px);
+  }
+
   // The LEDs of one pattern are of one size (IdentifyRules::max_size_ratio): false when the
   // corners are not; else the area band [band_lo_, band_hi_] the other LEDs must lie in.
   bool size_band(const std::array<int, 4>& quad) {
@@ -243,10 +250,10 @@ class Identifier::Search {
     if (!(ratio > 0)) return true;
     double lo = kInf, hi = 0;
     for (int b : quad) {
-      lo = std::min(lo, static_cast<double>(blobs_[b].area));
-      hi = std::max(hi, static_cast<double>(blobs_[b].area));
+      if (blobs_[b].area <= 0) return true;  // sizes unknown
+      lo = std::min(lo, size_of(blobs_[b].area));
+      hi = std::max(hi, size_of(blobs_[b].area));
     }
-    if (!(lo > 0)) return true;  // sizes unknown
     if (hi > ratio * lo) return false;
     band_lo_ = hi / ratio, band_hi_ = lo * ratio;
     return true;
@@ -261,7 +268,8 @@ class Identifier::Search {
     for (int w : work_) {
       if (w == quad[0] || w == quad[1] || w == quad[2] || w == quad[3]) continue;
       const int area = blobs_[w].area;
-      if (area > 0 && (area < band_lo_ || area > band_hi_)) continue;  // not this pattern's size
+      if (area > 0 && (size_of(area) < band_lo_ || size_of(area) > band_hi_))
+        continue;  // not this pattern's size
       const auto s = apply(to_square, blobs_[w].centre);
       if (!s) continue;
       other_.push_back(w);

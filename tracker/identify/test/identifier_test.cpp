@@ -328,6 +328,35 @@ TEST(Identifier, AHaloFragmentBesideACornerIsNoCandidateOfThePatternsSize) {
       << "score " << r0.score << " runner-up " << r0.runner_up_score;
 }
 
+// The pattern 0.7 m away, turned 49 degrees from the camera, with the areas of the five lit LEDs
+// of one such frame of the fusion accuracy run (2 to 14 px: dim spots, their thresholded areas
+// measure brightness more than size). Read as they are, the corners' areas differ by 7x and no
+// quadrilateral is a hypothesis; with areas under size_floor_px read as 4, they are one size.
+TEST(Identifier, SmallDimLedsOfUnequalAreasAreStillOneSize) {
+  const Identifier id = thesis_identifier();
+  auto blobs = project(id.pattern(), rotation(5, -49, 27), {0.05, -0.027, 0.7}, {"Lt"});
+  ASSERT_EQ(blobs.size(), 5u);
+  const int areas[] = {10, 9, 2, 5, 14};  // L1, L2, L3, L4, L5
+  for (std::size_t i = 0; i < blobs.size(); ++i) blobs[i].area = areas[i];
+  const Identification r = id.identify(blobs);
+  ASSERT_TRUE(r.identified()) << to_string(r.status);
+  EXPECT_EQ(r.blob_of_led, expected_labels(id.pattern(), {"Lt"}));
+  IdentifyRules no_floor;
+  no_floor.size_floor_px = 0;
+  EXPECT_EQ(thesis_identifier(default_pattern(), no_floor).identify(blobs).status,
+            IdentifyStatus::NoPattern);
+  // LEDs of 30 px and a hot pixel (1 px) beside a corner: the floor leaves it out of the
+  // pattern's size (30 / 4 is over the ratio of 6), the labelling is the right one.
+  for (auto& b : blobs) b.area = 30;
+  blobs.push_back(detect::Target{blobs[4].centre + cv::Point2d(4, 0), 1, {}, 40});
+  const Identification h = id.identify(blobs);
+  ASSERT_TRUE(h.identified()) << to_string(h.status);
+  EXPECT_EQ(h.blob_of_led, expected_labels(id.pattern(), {"Lt"}));
+  IdentifyRules bad;
+  bad.size_floor_px = -1;
+  EXPECT_THROW(thesis_identifier(default_pattern(), bad), std::invalid_argument);
+}
+
 TEST(Identifier, HotPixelsInsideThePatternCostNothing) {
   const Identifier id = thesis_identifier();
   auto blobs = test::project(id.pattern(), test::rotation(10, 20, -30), {0, 0, 0.4}, {"Lt"});

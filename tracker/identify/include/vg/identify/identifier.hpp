@@ -31,6 +31,11 @@ struct IdentifyRules {
   // interior LED or count as unexplained (a hot pixel or a halo fragment beside 100-pixel
   // LEDs is neither). 0: off. Blobs of area 0 (size unknown) are always in.
   double max_size_ratio{6.0};
+  // Below this area a blob's thresholded area says little of its size: the same small LED
+  // covers 1-2 px when its peak barely crosses the threshold, 10-15 px well lit (areas 2 to 14
+  // on one frame of the pattern 0.7 m away, turned 49 degrees). The size rule reads smaller
+  // areas as this; 0: areas as they are.
+  double size_floor_px{4.0};
   double max_area_px{1e9};
   bool allow_mirrored{false};       // a front-facing pattern never appears mirrored
   double rigidity_tolerance{0.05};  // see CameraHint; scale of the rigidity score term
