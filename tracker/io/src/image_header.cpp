@@ -54,13 +54,15 @@ std::optional<ImageSize> png_size(const HeaderBytes& b) {
 }
 
 // Marker segments up to the first start of frame (ITU T.81 B.1.1); its lines and samples per
-// line follow the segment length and the sample precision.
+// line follow the segment length and the sample precision. At most 4096 reads, fill bytes
+// included: a file of nothing but 0xFF is no reason to read it byte by byte to its end.
 std::optional<ImageSize> jpeg_size(const HeaderBytes& b) {
   std::uint64_t pos = 2;
   for (int step = 0; step < 4096; ++step) {
     auto byte = b.big(pos, 1);
     if (byte != 0xFF) return std::nullopt;
-    while (byte == 0xFF) byte = b.big(++pos, 1);  // fill bytes
+    while (byte == 0xFF && ++step < 4096) byte = b.big(++pos, 1);  // fill bytes
+    if (byte == 0xFF) return std::nullopt;
     if (!byte) return std::nullopt;
     const std::uint64_t marker = *byte;
     ++pos;

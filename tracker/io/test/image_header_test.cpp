@@ -147,6 +147,7 @@ TEST(ImageHeader, AHeaderWithoutASizeOrWithAZeroSideIsRefused) {
       {"BMP", "BM"s + std::string(12, '\0') + "\x14\0\0\0"s + std::string(20, '\0')},  // 20
       {"PNG", "\x89PNG\r\n\x1a\n\0\0\0\x0dIHDR\0\0"s},          // cut in the width
       {"JPEG", "\xff\xd8\xff\xda\0\x08"s},                      // a scan before any frame
+      {"JPEG", "\xff\xd8"s + std::string(1 << 20, '\xff')},     // a megabyte of fill bytes only
       {"TIFF", "II*\0\xff\xff\0\0"s},                           // its directory past the end
       {"PNM", "P5\n64"},                                        // no height
       {"JPEG 2000", "\0\0\0\x0cjP  \r\n\x87\n\0\0\0\0ftyp"s},   // a box to the end first
